@@ -1,0 +1,83 @@
+//! From a parsed command line to output and an exit code.
+
+use crate::cli::{Cli, Command};
+use crate::model::Analysis;
+use crate::solve;
+use std::io::Write;
+use std::process::ExitCode;
+
+/// Exit status for bad flags or values.
+pub const USAGE_ERROR: u8 = 2;
+
+/// Parses `args`, runs what they ask for, and says how the process should exit.
+pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> ExitCode {
+    use clap::Parser;
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => return clap_error(e),
+    };
+    match run(cli) {
+        Ok(code) => code,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::from(USAGE_ERROR)
+        }
+    }
+}
+
+/// Help and version go to stdout with status 0; every other clap error becomes one line
+/// on stderr (the first line clap wrote, which names the flag) and status 2.
+fn clap_error(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp
+        | ErrorKind::DisplayVersion
+        | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let _ = e.print();
+            ExitCode::SUCCESS
+        }
+        _ => {
+            let text = e.render().to_string();
+            let first = text.lines().next().unwrap_or("error: invalid arguments");
+            eprintln!("{first}");
+            ExitCode::from(USAGE_ERROR)
+        }
+    }
+}
+
+fn print(text: &str) -> ExitCode {
+    let mut out = std::io::stdout().lock();
+    // A closed pipe (`resonance solve | head`) is not an error worth a message.
+    let _ = out.write_all(text.as_bytes());
+    let _ = out.flush();
+    ExitCode::SUCCESS
+}
+
+fn run(cli: Cli) -> Result<ExitCode, String> {
+    match cli.command {
+        Some(Command::Solve(args)) => {
+            let params = args.params.resolve().map_err(|e| flagged(&e))?;
+            let analysis = Analysis::new(&params);
+            if args.json {
+                Ok(print(&format!("{}\n", solve::json(&analysis, &args.at))))
+            } else {
+                Ok(print(&solve::human(&analysis, &args.at)))
+            }
+        }
+        None => {
+            let params = cli.params.resolve().map_err(|e| flagged(&e))?;
+            let analysis = Analysis::new(&params);
+            Ok(print(&solve::human(&analysis, &[0.0, 1.0, 2.0, 5.0, 10.0])))
+        }
+    }
+}
+
+/// A parameter error phrased for the command line: it names the flag.
+fn flagged(e: &crate::model::ParamError) -> String {
+    format!(
+        "invalid value '{}' for '{}': {}",
+        e.given,
+        e.param.flag(),
+        e
+    )
+}

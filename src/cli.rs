@@ -1,0 +1,131 @@
+//! The command line: the tutor and its subcommands, sharing one set of parameter flags.
+
+use crate::model::{Param, ParamError, Params};
+use clap::{Args, Parser, Subcommand};
+
+/// A terminal tutor for the forced, damped oscillator m·x'' + b·x' + k·x = F0·cos(ωt),
+/// taught through the vibration of an airplane wing.
+#[derive(Debug, Parser)]
+#[command(name = "resonance", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Solve the equation for one set of parameters and print every derived quantity.
+    Solve(SolveArgs),
+}
+
+/// The seven parameters, each optional: what is left out takes the Airplane W value.
+#[derive(Debug, Clone, Default, Args)]
+pub struct ParamArgs {
+    /// Mass m in kg (> 0) [default: 900]
+    #[arg(long, value_name = "KG", allow_negative_numbers = true, value_parser = parse_mass)]
+    pub mass: Option<f64>,
+    /// Stiffness k in N/m (≥ 0) [default: 8100]
+    #[arg(long, value_name = "N_PER_M", allow_negative_numbers = true, value_parser = parse_stiffness)]
+    pub stiffness: Option<f64>,
+    /// Damping b in kg/s (≥ 0) [default: 1800]
+    #[arg(long, value_name = "KG_PER_S", allow_negative_numbers = true, value_parser = parse_damping)]
+    pub damping: Option<f64>,
+    /// Force amplitude F0 in N [default: 1800]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = parse_force)]
+    pub force: Option<f64>,
+    /// Driving angular frequency ω in 1/s (≥ 0) [default: ω_r, or ω0 when there is no peak]
+    #[arg(long, value_name = "PER_S", allow_negative_numbers = true, value_parser = parse_omega)]
+    pub omega: Option<f64>,
+    /// Initial displacement x(0) in m [default: 0]
+    #[arg(long, value_name = "M", allow_negative_numbers = true, value_parser = parse_x0)]
+    pub x0: Option<f64>,
+    /// Initial velocity x'(0) in m/s [default: 0]
+    #[arg(long, value_name = "M_PER_S", allow_negative_numbers = true, value_parser = parse_v0)]
+    pub v0: Option<f64>,
+}
+
+fn reason(e: ParamError) -> String {
+    let text = e.to_string();
+    // clap already names the flag and the value; keep only the rule.
+    match text.split_once(" is not allowed: ") {
+        Some((_, rule)) => rule.to_string(),
+        None => text,
+    }
+}
+
+fn parse_mass(s: &str) -> Result<f64, String> {
+    Param::Mass.parse(s).map_err(reason)
+}
+fn parse_stiffness(s: &str) -> Result<f64, String> {
+    Param::Stiffness.parse(s).map_err(reason)
+}
+fn parse_damping(s: &str) -> Result<f64, String> {
+    Param::Damping.parse(s).map_err(reason)
+}
+fn parse_force(s: &str) -> Result<f64, String> {
+    Param::Force.parse(s).map_err(reason)
+}
+fn parse_omega(s: &str) -> Result<f64, String> {
+    Param::Omega.parse(s).map_err(reason)
+}
+fn parse_x0(s: &str) -> Result<f64, String> {
+    Param::X0.parse(s).map_err(reason)
+}
+fn parse_v0(s: &str) -> Result<f64, String> {
+    Param::V0.parse(s).map_err(reason)
+}
+
+impl ParamArgs {
+    /// The parameters these flags describe, with Airplane W filling the gaps and ω
+    /// defaulting to the resonant frequency of the wing that was described.
+    pub fn resolve(&self) -> Result<Params, ParamError> {
+        let base = Params::airplane_w();
+        let mass = self.mass.unwrap_or(base.mass);
+        let stiffness = self.stiffness.unwrap_or(base.stiffness);
+        let damping = self.damping.unwrap_or(base.damping);
+        let omega = self
+            .omega
+            .unwrap_or_else(|| Params::default_omega(mass, stiffness, damping));
+        Params::new(
+            mass,
+            stiffness,
+            damping,
+            self.force.unwrap_or(base.force),
+            omega,
+            self.x0.unwrap_or(base.x0),
+            self.v0.unwrap_or(base.v0),
+        )
+    }
+
+    /// Flags that reproduce `params` exactly (shortest round-trip digits).
+    pub fn command_line(params: &Params) -> String {
+        Param::ALL
+            .iter()
+            .map(|&p| format!("{} {}", p.flag(), params.get(p)))
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+}
+
+#[derive(Debug, Args)]
+pub struct SolveArgs {
+    #[command(flatten)]
+    pub params: ParamArgs,
+    /// Times (s, ≥ 0) at which to evaluate X(t) and X'(t), separated by commas
+    #[arg(long, value_name = "T1,T2,…", value_delimiter = ',', default_value = "0,1,2,5,10",
+          allow_negative_numbers = true, value_parser = parse_time)]
+    pub at: Vec<f64>,
+    /// Print one JSON object instead of the report
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn parse_time(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(t) if t.is_finite() && t >= 0.0 => Ok(if t == 0.0 { 0.0 } else { t }),
+        Ok(_) => Err("a time must be a finite number ≥ 0 (seconds)".to_string()),
+        Err(_) => Err("a time must be a number of seconds, like 2.5".to_string()),
+    }
+}

@@ -1,0 +1,258 @@
+//! Equations and formulas with the numbers of one [`Analysis`] written in. Every screen,
+//! the `solve` report and the plain-text lessons share these, so they always agree.
+
+use crate::format::{num, sig};
+use crate::model::{Analysis, Complementary, NoPeak, Particular, Resonance};
+
+/// `a·u + b·v` with the signs folded in: `-0.125 cos(2.828t) - 0.3536 sin(2.828t)`.
+/// Terms whose coefficient prints as zero are left out; all zero gives "0".
+fn combine(terms: &[(f64, &str)], digits: usize) -> String {
+    let mut out = String::new();
+    for &(coef, basis) in terms {
+        let mag = sig(coef.abs(), digits);
+        if mag == "0" {
+            continue;
+        }
+        let body = match (mag.as_str(), basis) {
+            (m, "") => m.to_string(),
+            ("1", b) => b.to_string(),
+            (m, b) => format!("{m} {b}"),
+        };
+        if out.is_empty() {
+            if coef < 0.0 {
+                out.push('-');
+            }
+        } else {
+            out.push_str(if coef < 0.0 { " - " } else { " + " });
+        }
+        out.push_str(&body);
+    }
+    if out.is_empty() { "0".to_string() } else { out }
+}
+
+/// `(ωt)` as `2.646t`; `t` alone when the factor is 1.
+fn rate_t(rate: f64) -> String {
+    let r = num(rate);
+    if r == "1" {
+        "t".to_string()
+    } else {
+        format!("{r}t")
+    }
+}
+
+/// `e^(-pt)`: the decay factor, or nothing when p = 0.
+fn decay(rate: f64) -> String {
+    if num(rate) == "0" {
+        String::new()
+    } else {
+        format!("e^(-{})", rate_t(rate))
+    }
+}
+
+/// m·x'' + b·x' + k·x = F0·cos(ωt) with the numbers in.
+pub fn equation(a: &Analysis) -> String {
+    let pr = &a.params;
+    format!(
+        "{} = {}",
+        combine(
+            &[(pr.mass, "x''"), (pr.damping, "x'"), (pr.stiffness, "x")],
+            4
+        ),
+        drive(pr.force, pr.omega)
+    )
+}
+
+/// x'' + 2p·x' + ω0²·x = (F0/m)·cos(ωt) with the numbers in.
+pub fn normalized_equation(a: &Analysis) -> String {
+    format!(
+        "{} = {}",
+        combine(&[(1.0, "x''"), (2.0 * a.p, "x'"), (a.omega0_sq, "x")], 4),
+        drive(a.force_per_mass, a.params.omega)
+    )
+}
+
+fn drive(amplitude: f64, omega: f64) -> String {
+    if num(omega) == "0" {
+        num(amplitude)
+    } else {
+        combine(&[(amplitude, &format!("cos({})", rate_t(omega)))], 4)
+    }
+}
+
+/// The characteristic equation r² + 2p·r + ω0² = 0.
+pub fn characteristic_equation(a: &Analysis) -> String {
+    format!(
+        "{} = 0",
+        combine(&[(1.0, "r²"), (2.0 * a.p, "r"), (a.omega0_sq, "")], 4)
+    )
+}
+
+/// The particular solution's right-hand side, e.g. `0.3536 cos(2.646t - 1.209)`.
+pub fn particular(a: &Analysis) -> String {
+    let omega = a.params.omega;
+    match a.particular {
+        Particular::Steady {
+            amplitude, phase, ..
+        } => {
+            let signed = amplitude.copysign(a.params.force);
+            if num(omega) == "0" {
+                // A constant drive: x_p = F0/k.
+                return num(signed);
+            }
+            let arg = if num(phase) == "0" {
+                rate_t(omega)
+            } else {
+                format!("{} - {}", rate_t(omega), num(phase))
+            };
+            combine(&[(signed, &format!("cos({arg})"))], 4)
+        }
+        Particular::Linear { p_prime } => {
+            // Re[t·(F0/m)·e^{iωt}/p'(iω)], written out for the two ways p(iω) can vanish.
+            if a.p == 0.0 {
+                let coef = a.force_per_mass / (2.0 * omega);
+                combine(&[(coef, &format!("t sin({})", rate_t(omega)))], 4)
+            } else {
+                let coef = a.force_per_mass / p_prime.re;
+                combine(&[(coef, "t")], 4)
+            }
+        }
+        Particular::Quadratic => combine(&[(0.5 * a.force_per_mass, "t²")], 4),
+    }
+}
+
+/// The complementary solution with its constants, e.g.
+/// `e^(-t)(-0.125 cos(2.828t) - 0.3536 sin(2.828t))`.
+pub fn complementary(a: &Analysis) -> String {
+    let (c1, c2) = (a.c1, a.c2);
+    match a.complementary {
+        Complementary::Underdamped { p, omega_d } => {
+            let w = rate_t(omega_d);
+            let inner = combine(&[(c1, &format!("cos({w})")), (c2, &format!("sin({w})"))], 4);
+            wrap_decay(&decay(p), &inner)
+        }
+        Complementary::Critical { p } => {
+            let inner = combine(&[(c1, ""), (c2, "t")], 4);
+            wrap_decay(&decay(p), &inner)
+        }
+        Complementary::Overdamped { r1, r2 } => {
+            let e1 = decay(-r1);
+            let e2 = decay(-r2);
+            let e1 = if e1.is_empty() { "1".to_string() } else { e1 };
+            combine(&[(c1, &e1), (c2, &e2)], 4)
+        }
+        Complementary::Undamped { omega0 } => {
+            let w = rate_t(omega0);
+            combine(&[(c1, &format!("cos({w})")), (c2, &format!("sin({w})"))], 4)
+        }
+        Complementary::FreeMass => combine(&[(c1, ""), (c2, "t")], 4),
+    }
+}
+
+fn wrap_decay(factor: &str, inner: &str) -> String {
+    if inner == "0" {
+        "0".to_string()
+    } else if factor.is_empty() {
+        inner.to_string()
+    } else {
+        format!("{factor}({inner})")
+    }
+}
+
+/// The general form of x_c for the case, with symbols: `e^(-pt)(c1 cos ω_d t + c2 sin ω_d t)`.
+pub fn complementary_form(a: &Analysis) -> &'static str {
+    match a.complementary {
+        Complementary::Underdamped { .. } => "e^(-pt)(c1 cos(ω_d t) + c2 sin(ω_d t))",
+        Complementary::Critical { .. } => "(c1 + c2 t) e^(-pt)",
+        Complementary::Overdamped { .. } => "c1 e^(r1 t) + c2 e^(r2 t)",
+        Complementary::Undamped { .. } => "c1 cos(ω0 t) + c2 sin(ω0 t)",
+        Complementary::FreeMass => "c1 + c2 t",
+    }
+}
+
+/// X(t) = x_p + x_c with every number in.
+pub fn general_solution(a: &Analysis) -> String {
+    let xp = particular(a);
+    let xc = complementary(a);
+    match (xp.as_str(), xc.as_str()) {
+        (_, "0") => xp,
+        ("0", _) => xc,
+        _ if xc.starts_with('-') => format!("{xp} - {}", &xc[1..]),
+        _ => format!("{xp} + {xc}"),
+    }
+}
+
+/// One sentence on the resonance peak, or why there is none.
+pub fn resonance_sentence(a: &Analysis) -> String {
+    match a.resonance {
+        Resonance::Peak {
+            omega_r,
+            peak_amplitude,
+        } => format!(
+            "the amplitude peaks at ω_r = {} s⁻¹, where A = {} m",
+            num(omega_r),
+            num(peak_amplitude)
+        ),
+        Resonance::None(NoPeak::HeavilyDamped) => format!(
+            "no resonant peak: {}; A(0) = F0/k = {} m",
+            NoPeak::HeavilyDamped.reason(),
+            num(a.force_per_mass.abs() / a.omega0_sq)
+        ),
+        Resonance::None(reason) => format!("no resonant peak: {}", reason.reason()),
+    }
+}
+
+/// One sentence on the half-power bandwidth.
+pub fn bandwidth_sentence(a: &Analysis) -> String {
+    match a.half_power {
+        Some(hp) => match (hp.lower, hp.width()) {
+            (Some(lo), Some(w)) => format!(
+                "half-power points ω₋ = {} and ω₊ = {} s⁻¹, so Δω = {} s⁻¹",
+                num(lo),
+                num(hp.upper),
+                num(w)
+            ),
+            _ => format!(
+                "only one half-power point, ω₊ = {} s⁻¹: A never falls to A_max/√2 below the peak, so there is no bandwidth",
+                num(hp.upper)
+            ),
+        },
+        None => "no half-power bandwidth: the amplitude has no finite maximum".to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Params;
+
+    #[test]
+    fn airplane_w_formulas() {
+        let a = Analysis::new(&Params::airplane_w());
+        assert_eq!(
+            equation(&a),
+            "900 x'' + 1800 x' + 8100 x = 1800 cos(2.646t)"
+        );
+        assert_eq!(normalized_equation(&a), "x'' + 2 x' + 9 x = 2 cos(2.646t)");
+        assert_eq!(characteristic_equation(&a), "r² + 2 r + 9 = 0");
+        assert_eq!(particular(&a), "0.3536 cos(2.646t - 1.209)");
+        assert_eq!(
+            complementary(&a),
+            "e^(-t)(-0.125 cos(2.828t) - 0.3536 sin(2.828t))"
+        );
+        assert_eq!(
+            general_solution(&a),
+            "0.3536 cos(2.646t - 1.209) + e^(-t)(-0.125 cos(2.828t) - 0.3536 sin(2.828t))"
+        );
+    }
+
+    #[test]
+    fn pure_resonance_grows_like_t() {
+        let params = Params {
+            damping: 0.0,
+            omega: 3.0,
+            ..Params::airplane_w()
+        };
+        let a = Analysis::new(&params);
+        assert_eq!(particular(&a), "0.3333 t sin(3t)");
+    }
+}

@@ -1,0 +1,18 @@
+//! resonance: a terminal tutor for the forced, damped oscillator
+//! m·x'' + b·x' + k·x = F0·cos(ωt), taught through an airplane wing.
+//!
+//! Module map:
+//! - [`model`]: the mathematics (parameters, roots, ERF, resonance, X(t)); no I/O.
+//! - [`format`]: numbers as a student reads them.
+//! - [`describe`]: equations and formulas with the numbers written in.
+//! - [`cli`]: the command line, one shared set of parameter flags.
+//! - [`solve`]: `resonance solve`, for people and as JSON.
+//! - [`app`]: dispatching a parsed command line, mapping errors to exit codes.
+#![deny(clippy::unwrap_used, clippy::expect_used)]
+
+pub mod app;
+pub mod cli;
+pub mod describe;
+pub mod format;
+pub mod model;
+pub mod solve;

@@ -1,0 +1,133 @@
+//! Divided differences of z ↦ e^{zt}, evaluated without catastrophic cancellation.
+//!
+//! Why: the response of the wing starting from rest to the drive e^{αt} is exactly the
+//! second divided difference e^{zt}[α, r1, r2] over the drive exponent α = iω and the two
+//! characteristic roots. The textbook form, x_p plus a complementary solution fitted to
+//! cancel it at t = 0, subtracts two huge numbers near pure resonance (α ≈ r1) and near
+//! critical damping (r1 ≈ r2). Divided differences have no such trouble when each level is
+//! formed from the two nodes farthest apart, with a Taylor series for nodes that lie close
+//! together on the scale 1/t.
+
+use num_complex::Complex64;
+
+/// Below this value of |Δz|·t nodes count as "close": a series replaces the quotient.
+const CLOSE: f64 = 1.0;
+
+/// sinh(w)/w, with the series 1 + w²/3! + w⁴/5! + … for small |w|.
+fn sinhc(w: Complex64) -> Complex64 {
+    if w.norm() >= 0.5 {
+        return w.sinh() / w;
+    }
+    let w2 = w * w;
+    let mut term = Complex64::new(1.0, 0.0);
+    let mut sum = term;
+    for n in 1..20 {
+        term = term * w2 / (((2 * n) * (2 * n + 1)) as f64);
+        sum += term;
+        if term.norm() < 1e-18 * sum.norm() {
+            break;
+        }
+    }
+    sum
+}
+
+/// e^{zt}[a, b] = (e^{at} − e^{bt}) / (a − b), which is t·e^{at} when a = b.
+pub fn first(a: Complex64, b: Complex64, t: f64) -> Complex64 {
+    let half = (a - b) * (0.5 * t);
+    if half.norm() < CLOSE {
+        // t·e^{(a+b)t/2}·sinhc((a−b)t/2): |Re half| < 1, so nothing overflows here.
+        ((a + b) * (0.5 * t)).exp() * sinhc(half) * t
+    } else {
+        ((a * t).exp() - (b * t).exp()) / (a - b)
+    }
+}
+
+/// e^{zt}[z0, z1, z2], symmetric in its nodes.
+pub fn second(nodes: [Complex64; 3], t: f64) -> Complex64 {
+    // Put the two nodes farthest apart on the outside of the quotient.
+    let [a, b, c] = nodes;
+    let (dab, dbc, dac) = ((a - b).norm(), (b - c).norm(), (a - c).norm());
+    let (lo, mid, hi) = if dac >= dab && dac >= dbc {
+        (a, b, c)
+    } else if dab >= dbc {
+        (a, c, b)
+    } else {
+        (b, a, c)
+    };
+    let spread = (lo - hi).norm();
+    if spread * t >= CLOSE {
+        return (first(lo, mid, t) - first(mid, hi, t)) / (lo - hi);
+    }
+    // All three within 1/t of each other: expand about the middle node.
+    // e^{zt}[mid+d0, mid, mid+d2] = e^{mid·t} Σ_{n≥2} tⁿ/n! · h_{n−2}(d0, d2),
+    // where h_k(d0, d2) = Σ_j d0^j d2^{k−j} is the complete homogeneous polynomial.
+    let (d0, d2) = (lo - mid, hi - mid);
+    let mut sum = Complex64::new(0.0, 0.0);
+    let mut coeff = 0.5 * t * t; // tⁿ/n! at n = 2
+    let mut h = Complex64::new(1.0, 0.0); // h_0
+    let mut d2_pow = Complex64::new(1.0, 0.0); // d2^k
+    for n in 2..60 {
+        let term = h * coeff;
+        sum += term;
+        if n > 4 && term.norm() <= 1e-18 * sum.norm() {
+            break;
+        }
+        // h_{k+1} = d0·h_k + d2^{k+1}
+        d2_pow *= d2;
+        h = d0 * h + d2_pow;
+        coeff *= t / (n + 1) as f64;
+    }
+    (mid * t).exp() * sum
+}
+
+/// d/dt e^{zt}[z0, z1, z2] = (z·e^{zt})[z0, z1, z2] = z_j·e^{zt}[z0, z1, z2] + e^{zt}[others],
+/// by Leibniz's rule for divided differences; z_j is the node of least size, so the
+/// product adds as little rounding as it can.
+pub fn second_rate(nodes: [Complex64; 3], t: f64) -> Complex64 {
+    let j = (0..3)
+        .min_by(|&i, &k| nodes[i].norm().total_cmp(&nodes[k].norm()))
+        .unwrap_or(0);
+    let others: Vec<Complex64> = (0..3).filter(|&i| i != j).map(|i| nodes[i]).collect();
+    nodes[j] * second(nodes, t) + first(others[0], others[1], t)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> Complex64 {
+        Complex64::new(re, im)
+    }
+
+    #[test]
+    fn first_matches_quotient_and_limit() {
+        let (a, b, t) = (c(-1.0, 2.0), c(0.5, -1.0), 1.3);
+        let direct = ((a * t).exp() - (b * t).exp()) / (a - b);
+        assert!((first(a, b, t) - direct).norm() < 1e-14);
+        let same = first(a, a, t);
+        assert!((same - (a * t).exp() * t).norm() < 1e-14);
+    }
+
+    #[test]
+    fn second_of_three_equal_nodes_is_half_t_squared_exp() {
+        let z = c(-0.3, 0.7);
+        for t in [0.0, 0.1, 1.0, 5.0] {
+            let got = second([z, z, z], t);
+            let want = (z * t).exp() * (0.5 * t * t);
+            assert!(
+                (got - want).norm() <= 1e-15 * want.norm().max(1e-300),
+                "{t}"
+            );
+        }
+    }
+
+    #[test]
+    fn second_is_continuous_when_nodes_merge() {
+        let (a, b, t) = (c(0.0, 3.0), c(-1.0, 0.0), 2.0);
+        let merged = second([a, a, b], t);
+        for eps in [1e-3, 1e-6, 1e-9, 1e-12] {
+            let near = second([a, a + c(eps, eps), b], t);
+            assert!((near - merged).norm() < 10.0 * eps * merged.norm(), "{eps}");
+        }
+    }
+}

@@ -1,0 +1,15 @@
+//! The mathematics of the forced, damped oscillator. No terminal, no files: pure functions
+//! of [`Params`], gathered once into an [`Analysis`].
+
+pub mod analysis;
+pub mod divided;
+pub mod params;
+pub mod response;
+pub mod roots;
+pub mod solution;
+
+pub use analysis::Analysis;
+pub use params::{Param, ParamError, Params};
+pub use response::{HalfPower, NoPeak, Particular, Resonance};
+pub use roots::{DampingCase, Roots};
+pub use solution::Complementary;
