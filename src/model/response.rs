@@ -187,7 +187,7 @@ mod tests {
 
     #[test]
     fn half_power_points_halve_the_power() {
-        let (fm, p, w0sq) = (2.0, 0.4, 9.0);
+        let (fm, p, w0sq): (f64, f64, f64) = (2.0, 0.4, 9.0);
         let wd = (w0sq - p * p).sqrt();
         let peak = Resonance::new(fm, p, w0sq, Some(wd))
             .peak_amplitude()
