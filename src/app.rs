@@ -1,8 +1,10 @@
 //! From a parsed command line to output and an exit code.
 
-use crate::cli::{Cli, Command};
-use crate::model::Analysis;
+use crate::cli::{Cli, Command, TutorArgs};
+use crate::model::{Analysis, Params};
 use crate::solve;
+use crate::tui::{App, Look};
+use std::io::IsTerminal;
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -66,8 +68,53 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         }
         None => {
             let params = cli.params.resolve().map_err(|e| flagged(&e))?;
-            let analysis = Analysis::new(&params);
-            Ok(print(&solve::human(&analysis, &[0.0, 1.0, 2.0, 5.0, 10.0])))
+            tutor(&cli.tutor, params)
+        }
+    }
+}
+
+/// Exit status when the tutor cannot start or its terminal fails.
+pub const RUNTIME_ERROR: u8 = 1;
+
+/// The lessons the tutor and the text outputs use: a teacher's folder, or the built-in set.
+pub fn load_lessons(tutor: &TutorArgs) -> Result<Vec<crate::lessons::Lesson>, String> {
+    match &tutor.lessons {
+        Some(dir) => crate::lessons::load_dir(dir),
+        None => crate::lessons::builtin(),
+    }
+    .map_err(|e| format!("cannot load the lessons: {e}"))
+}
+
+/// The look the environment asks for: `--ascii`, and NO_COLOR (any non-empty value).
+pub fn look(tutor: &TutorArgs) -> Look {
+    Look {
+        ascii: tutor.ascii,
+        no_color: std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty()),
+    }
+}
+
+fn tutor(args: &TutorArgs, params: Params) -> Result<ExitCode, String> {
+    let lessons = load_lessons(args)?;
+    let lesson = usize::from(args.lesson.unwrap_or(1)) - 1;
+    if lesson >= lessons.len() {
+        return Err(format!(
+            "invalid value '{}' for '--lesson': there are {} lessons",
+            lesson + 1,
+            lessons.len()
+        ));
+    }
+    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
+        eprintln!(
+            "error: the tutor needs a terminal; for plain text try `resonance solve` or `resonance --help`"
+        );
+        return Ok(ExitCode::from(RUNTIME_ERROR));
+    }
+    let app = App::new(lessons, params, lesson, look(args));
+    match crate::tui::terminal::run(app) {
+        Ok(()) => Ok(ExitCode::SUCCESS),
+        Err(e) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(RUNTIME_ERROR))
         }
     }
 }

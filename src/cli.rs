@@ -12,6 +12,22 @@ pub struct Cli {
     pub command: Option<Command>,
     #[command(flatten)]
     pub params: ParamArgs,
+    #[command(flatten)]
+    pub tutor: TutorArgs,
+}
+
+/// How the tutor opens and looks.
+#[derive(Debug, Clone, Default, Args)]
+pub struct TutorArgs {
+    /// Open on lesson N (1 is the first)
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    pub lesson: Option<u16>,
+    /// Load the lesson files (*.toml) in DIR instead of the built-in ones
+    #[arg(long, value_name = "DIR")]
+    pub lessons: Option<std::path::PathBuf>,
+    /// ASCII only: no braille or box-drawing characters, for terminals without Unicode
+    #[arg(long)]
+    pub ascii: bool,
 }
 
 #[derive(Debug, Subcommand)]

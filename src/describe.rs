@@ -135,10 +135,8 @@ pub fn complementary(a: &Analysis) -> String {
             wrap_decay(&decay(p), &inner)
         }
         Complementary::Overdamped { r1, r2 } => {
-            let e1 = decay(-r1);
-            let e2 = decay(-r2);
-            let e1 = if e1.is_empty() { "1".to_string() } else { e1 };
-            combine(&[(c1, &e1), (c2, &e2)], 4)
+            // A zero root (no spring) leaves a bare constant term.
+            combine(&[(c1, &decay(-r1)), (c2, &decay(-r2))], 4)
         }
         Complementary::Undamped { omega0 } => {
             let w = rate_t(omega0);
@@ -243,6 +241,18 @@ mod tests {
             general_solution(&a),
             "0.3536 cos(2.646t - 1.209) + e^(-t)(-0.125 cos(2.828t) - 0.3536 sin(2.828t))"
         );
+    }
+
+    #[test]
+    fn a_zero_root_gives_a_bare_constant() {
+        let params = Params {
+            stiffness: 0.0,
+            x0: 0.1,
+            ..Params::airplane_w()
+        };
+        let a = Analysis::new(&params);
+        assert!(!complementary(&a).contains(" 1 "), "{}", complementary(&a));
+        assert!(complementary(&a).contains("e^(-2t)"), "{}", complementary(&a));
     }
 
     #[test]

@@ -5,8 +5,11 @@
 //! - [`model`]: the mathematics (parameters, roots, ERF, resonance, X(t)); no I/O.
 //! - [`format`]: numbers as a student reads them.
 //! - [`describe`]: equations and formulas with the numbers written in.
+//! - [`lessons`]: lesson files: load, check, fill placeholders from an Analysis.
 //! - [`cli`]: the command line, one shared set of parameter flags.
 //! - [`solve`]: `resonance solve`, for people and as JSON.
+//! - [`text`]: word wrapping and ASCII transliteration for plain-text output.
+//! - [`tui`]: the full-screen tutor: state, keys, update, view.
 //! - [`app`]: dispatching a parsed command line, mapping errors to exit codes.
 #![deny(clippy::unwrap_used, clippy::expect_used)]
 
@@ -14,5 +17,8 @@ pub mod app;
 pub mod cli;
 pub mod describe;
 pub mod format;
+pub mod lessons;
 pub mod model;
 pub mod solve;
+pub mod text;
+pub mod tui;

@@ -242,11 +242,18 @@ impl Analysis {
             // The envelope's largest value is at t_lo, so it is under the target throughout.
             return Some(0.0);
         }
-        let slowest = self.roots.exact[0]
-            .re
-            .abs()
-            .min(self.p)
-            .max(f64::MIN_POSITIVE);
+        // A zero root (no spring) leaves a constant c1 in x_c that never decays.
+        let slowest = match self.complementary {
+            Complementary::Overdamped { r1, r2 } if r1 == 0.0 => {
+                if self.c1.abs() >= target {
+                    return None;
+                }
+                r2.abs()
+            }
+            Complementary::Overdamped { r1, .. } => r1.abs(),
+            _ => self.p,
+        }
+        .max(f64::MIN_POSITIVE);
         let mut t_hi = t_lo + 1.0 / slowest;
         let mut t_lo = t_lo;
         for _ in 0..200 {
@@ -291,6 +298,21 @@ mod tests {
         assert!(close(a.c1, -0.125) && close(a.c2, -1.0 / s8));
         assert!(close(a.quality_factor.unwrap(), 1.5));
         assert!(close(a.x(0.0), 0.0) && close(a.at(0.0).1, 0.0));
+    }
+
+    #[test]
+    fn no_spring_settles_only_when_the_constant_term_is_small() {
+        let free = Params {
+            stiffness: 0.0,
+            omega: 2.0,
+            ..Params::airplane_w()
+        };
+        let a = Analysis::new(&free);
+        let ts = a.settling_time.unwrap();
+        // x_c = c1 + c2·e^{-2t} with c1 = 0 here: the decay e^{-2t} sets the time.
+        assert!(ts > 0.5 && ts < 5.0, "{ts}");
+        let displaced = Params { x0: 1.0, ..free };
+        assert_eq!(Analysis::new(&displaced).settling_time, None);
     }
 
     #[test]

@@ -2,14 +2,18 @@
 //! of [`Params`], gathered once into an [`Analysis`].
 
 pub mod analysis;
+pub mod curves;
 pub mod divided;
 pub mod params;
 pub mod response;
 pub mod roots;
+pub mod setups;
 pub mod solution;
 
 pub use analysis::Analysis;
+pub use curves::Curves;
 pub use params::{Param, ParamError, Params};
 pub use response::{HalfPower, NoPeak, Particular, Resonance};
 pub use roots::{DampingCase, Roots};
+pub use setups::{SETUPS, Setup};
 pub use solution::Complementary;

@@ -1,0 +1,327 @@
+//! The names a lesson may use: placeholders for live values, conditions, figures.
+
+use crate::describe;
+use crate::format::{complex, num};
+use crate::model::{Analysis, Curves, DampingCase};
+use num_complex::Complex64;
+
+/// A live value a lesson can write with `{name}`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Field {
+    Mass,
+    Stiffness,
+    Damping,
+    Force,
+    Omega,
+    X0,
+    V0,
+    P,
+    TwoP,
+    Omega0,
+    Omega0Sq,
+    Zeta,
+    ForceOverMass,
+    OmegaRatio,
+    Case,
+    Disc,
+    R1,
+    R2,
+    OmegaD,
+    PRe,
+    PIm,
+    POfIOmega,
+    PAbs,
+    PPrime,
+    Gain,
+    Amplitude,
+    Phi,
+    PhiDeg,
+    ArctanPhi,
+    ArctanPhiDeg,
+    Equation,
+    NormalizedEquation,
+    CharEquation,
+    Xp,
+    XcForm,
+    Xc,
+    X,
+    OmegaR,
+    OmegaRSq,
+    TwoPSq,
+    PeakA,
+    ResonanceSentence,
+    Q,
+    Bandwidth,
+    BandwidthApprox,
+    OmegaLower,
+    OmegaUpper,
+    BandwidthSentence,
+    Xp0,
+    Vp0,
+    Y0,
+    Y1,
+    C1,
+    C2,
+    SettlingTime,
+    Residual,
+}
+
+const FIELDS: &[(&str, Field)] = &[
+    ("m", Field::Mass),
+    ("k", Field::Stiffness),
+    ("b", Field::Damping),
+    ("F0", Field::Force),
+    ("omega", Field::Omega),
+    ("x0", Field::X0),
+    ("v0", Field::V0),
+    ("p", Field::P),
+    ("two_p", Field::TwoP),
+    ("omega0", Field::Omega0),
+    ("omega0_sq", Field::Omega0Sq),
+    ("zeta", Field::Zeta),
+    ("F_over_m", Field::ForceOverMass),
+    ("omega_ratio", Field::OmegaRatio),
+    ("case", Field::Case),
+    ("disc", Field::Disc),
+    ("r1", Field::R1),
+    ("r2", Field::R2),
+    ("omega_d", Field::OmegaD),
+    ("p_re", Field::PRe),
+    ("p_im", Field::PIm),
+    ("p_of_i_omega", Field::POfIOmega),
+    ("p_abs", Field::PAbs),
+    ("p_prime", Field::PPrime),
+    ("gain", Field::Gain),
+    ("A", Field::Amplitude),
+    ("phi", Field::Phi),
+    ("phi_deg", Field::PhiDeg),
+    ("arctan_phi", Field::ArctanPhi),
+    ("arctan_phi_deg", Field::ArctanPhiDeg),
+    ("equation", Field::Equation),
+    ("normalized_equation", Field::NormalizedEquation),
+    ("char_equation", Field::CharEquation),
+    ("xp", Field::Xp),
+    ("xc_form", Field::XcForm),
+    ("xc", Field::Xc),
+    ("X", Field::X),
+    ("omega_r", Field::OmegaR),
+    ("omega_r_sq", Field::OmegaRSq),
+    ("two_p_sq", Field::TwoPSq),
+    ("peak_A", Field::PeakA),
+    ("resonance_sentence", Field::ResonanceSentence),
+    ("Q", Field::Q),
+    ("bandwidth", Field::Bandwidth),
+    ("bandwidth_approx", Field::BandwidthApprox),
+    ("omega_lower", Field::OmegaLower),
+    ("omega_upper", Field::OmegaUpper),
+    ("bandwidth_sentence", Field::BandwidthSentence),
+    ("xp0", Field::Xp0),
+    ("vp0", Field::Vp0),
+    ("y0", Field::Y0),
+    ("y1", Field::Y1),
+    ("c1", Field::C1),
+    ("c2", Field::C2),
+    ("settling_time", Field::SettlingTime),
+    ("residual", Field::Residual),
+];
+
+const NONE: &str = "none";
+
+fn opt(v: Option<f64>) -> String {
+    v.map_or_else(|| NONE.to_string(), num)
+}
+
+impl Field {
+    pub fn from_name(name: &str) -> Option<Field> {
+        FIELDS.iter().find(|(n, _)| *n == name).map(|&(_, f)| f)
+    }
+
+    pub fn names() -> impl Iterator<Item = &'static str> {
+        FIELDS.iter().map(|(n, _)| *n)
+    }
+
+    /// The value as the lesson prints it.
+    pub fn value(self, a: &Analysis, curves: &Curves) -> String {
+        let pr = &a.params;
+        let y = (pr.x0 - a.particular_start.0, pr.v0 - a.particular_start.1);
+        match self {
+            Field::Mass => num(pr.mass),
+            Field::Stiffness => num(pr.stiffness),
+            Field::Damping => num(pr.damping),
+            Field::Force => num(pr.force),
+            Field::Omega => num(pr.omega),
+            Field::X0 => num(pr.x0),
+            Field::V0 => num(pr.v0),
+            Field::P => num(a.p),
+            Field::TwoP => num(2.0 * a.p),
+            Field::Omega0 => num(a.omega0),
+            Field::Omega0Sq => num(a.omega0_sq),
+            Field::Zeta => opt(a.zeta),
+            Field::ForceOverMass => num(a.force_per_mass),
+            Field::OmegaRatio => opt((a.omega0 > 0.0).then(|| pr.omega / a.omega0)),
+            Field::Case => a.case().label().to_string(),
+            Field::Disc => num(a.p.mul_add(a.p, -a.omega0_sq)),
+            Field::R1 => complex(a.roots.shown[0], 4),
+            Field::R2 => complex(a.roots.shown[1], 4),
+            Field::OmegaD => opt(a.damped_frequency),
+            Field::PRe => num(a.p_of_i_omega.re),
+            Field::PIm => num(a.p_of_i_omega.im),
+            Field::POfIOmega => complex(a.p_of_i_omega, 4),
+            Field::PAbs => num(a.p_of_i_omega.norm()),
+            Field::PPrime => complex(Complex64::new(2.0 * a.p, 2.0 * pr.omega), 4),
+            Field::Gain => opt(a.gain()),
+            Field::Amplitude => opt(a.amplitude()),
+            Field::Phi => opt(a.phase()),
+            Field::PhiDeg => opt(a.phase().map(f64::to_degrees)),
+            Field::ArctanPhi => opt(a.naive_arctan_phase()),
+            Field::ArctanPhiDeg => opt(a.naive_arctan_phase().map(f64::to_degrees)),
+            Field::Equation => describe::equation(a),
+            Field::NormalizedEquation => describe::normalized_equation(a),
+            Field::CharEquation => describe::characteristic_equation(a),
+            Field::Xp => describe::particular(a),
+            Field::XcForm => describe::complementary_form(a).to_string(),
+            Field::Xc => describe::complementary(a),
+            Field::X => describe::general_solution(a),
+            Field::OmegaR => opt(a.resonance.omega_r()),
+            Field::OmegaRSq => num((-2.0 * a.p).mul_add(a.p, a.omega0_sq)),
+            Field::TwoPSq => num(2.0 * a.p * a.p),
+            Field::PeakA => opt(a.resonance.peak_amplitude()),
+            Field::ResonanceSentence => describe::resonance_sentence(a),
+            Field::Q => opt(a.quality_factor),
+            Field::Bandwidth => opt(a.half_power.and_then(|h| h.width())),
+            Field::BandwidthApprox => opt(a.approximate_bandwidth()),
+            Field::OmegaLower => opt(a.half_power.and_then(|h| h.lower)),
+            Field::OmegaUpper => opt(a.half_power.map(|h| h.upper)),
+            Field::BandwidthSentence => describe::bandwidth_sentence(a),
+            Field::Xp0 => num(a.particular_start.0),
+            Field::Vp0 => num(a.particular_start.1),
+            Field::Y0 => num(y.0),
+            Field::Y1 => num(y.1),
+            Field::C1 => num(a.c1),
+            Field::C2 => num(a.c2),
+            Field::SettlingTime => opt(a.settling_time),
+            Field::Residual => crate::format::sig(curves.residual, 2),
+        }
+    }
+}
+
+/// A fact about the current parameters that decides whether a paragraph shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Cond {
+    Undamped,
+    Damped,
+    Underdamped,
+    CriticallyDamped,
+    Overdamped,
+    Unbounded,
+    Bounded,
+    Peak,
+    NoPeak,
+    AboveOmega0,
+    BelowOmega0,
+    AtOmega0,
+    NoSpring,
+    AtRest,
+    Settles,
+    TwoHalfPower,
+    OneHalfPower,
+    NegativeForce,
+}
+
+const CONDS: &[(&str, Cond)] = &[
+    ("undamped", Cond::Undamped),
+    ("damped", Cond::Damped),
+    ("underdamped", Cond::Underdamped),
+    ("critically_damped", Cond::CriticallyDamped),
+    ("overdamped", Cond::Overdamped),
+    ("unbounded", Cond::Unbounded),
+    ("bounded", Cond::Bounded),
+    ("peak", Cond::Peak),
+    ("no_peak", Cond::NoPeak),
+    ("above_omega0", Cond::AboveOmega0),
+    ("below_omega0", Cond::BelowOmega0),
+    ("at_omega0", Cond::AtOmega0),
+    ("no_spring", Cond::NoSpring),
+    ("at_rest", Cond::AtRest),
+    ("settles", Cond::Settles),
+    ("two_half_power", Cond::TwoHalfPower),
+    ("one_half_power", Cond::OneHalfPower),
+    ("negative_force", Cond::NegativeForce),
+];
+
+impl Cond {
+    pub fn from_name(name: &str) -> Option<Cond> {
+        CONDS.iter().find(|(n, _)| *n == name).map(|&(_, c)| c)
+    }
+
+    pub fn names() -> impl Iterator<Item = &'static str> {
+        CONDS.iter().map(|(n, _)| *n)
+    }
+
+    pub fn holds(self, a: &Analysis) -> bool {
+        let omega = a.params.omega;
+        // ω = ω0 up to the rounding of √(k/m).
+        let at_omega0 = (omega - a.omega0).abs() <= 4.0 * f64::EPSILON * a.omega0.max(omega);
+        match self {
+            Cond::Undamped => a.case() == DampingCase::Undamped,
+            Cond::Damped => a.case() != DampingCase::Undamped,
+            Cond::Underdamped => a.case() == DampingCase::Underdamped,
+            Cond::CriticallyDamped => a.case() == DampingCase::CriticallyDamped,
+            Cond::Overdamped => a.case() == DampingCase::Overdamped,
+            Cond::Unbounded => a.unbounded(),
+            Cond::Bounded => !a.unbounded(),
+            Cond::Peak => a.resonance.omega_r().is_some(),
+            Cond::NoPeak => a.resonance.omega_r().is_none(),
+            Cond::AboveOmega0 => omega > a.omega0 && !at_omega0,
+            Cond::BelowOmega0 => omega < a.omega0 && !at_omega0,
+            Cond::AtOmega0 => at_omega0,
+            Cond::NoSpring => a.params.stiffness == 0.0,
+            Cond::AtRest => a.params.x0 == 0.0 && a.params.v0 == 0.0,
+            Cond::Settles => a.settling_time.is_some(),
+            Cond::TwoHalfPower => a.half_power.is_some_and(|h| h.lower.is_some()),
+            Cond::OneHalfPower => a.half_power.is_some_and(|h| h.lower.is_none()),
+            Cond::NegativeForce => a.params.force < 0.0,
+        }
+    }
+}
+
+/// A figure a lesson can show.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Figure {
+    Wing,
+    Displacement,
+    Amplitude,
+    Phase,
+    PhaseTriangle,
+    Roots,
+}
+
+const FIGURES: &[(&str, Figure)] = &[
+    ("wing", Figure::Wing),
+    ("displacement", Figure::Displacement),
+    ("amplitude", Figure::Amplitude),
+    ("phase", Figure::Phase),
+    ("phase_triangle", Figure::PhaseTriangle),
+    ("roots", Figure::Roots),
+];
+
+impl Figure {
+    pub fn from_name(name: &str) -> Option<Figure> {
+        FIGURES.iter().find(|(n, _)| *n == name).map(|&(_, f)| f)
+    }
+
+    pub fn names() -> impl Iterator<Item = &'static str> {
+        FIGURES.iter().map(|(n, _)| *n)
+    }
+
+    pub fn title(self) -> &'static str {
+        match self {
+            Figure::Wing => "The wing: mass, spring, damper",
+            Figure::Displacement => "Displacement X(t)",
+            Figure::Amplitude => "Amplitude A(ω)",
+            Figure::Phase => "Phase lag φ(ω)",
+            Figure::PhaseTriangle => "Phase triangle of p(iω)",
+            Figure::Roots => "Roots in the complex plane",
+        }
+    }
+}

@@ -1,0 +1,443 @@
+//! Lessons are data: TOML files (see `lessons/README.md`) checked when loaded, then filled
+//! with live values from an [`Analysis`].
+
+pub mod fields;
+
+use crate::model::{Analysis, Curves};
+pub use fields::{Cond, Field, Figure};
+use serde::Deserialize;
+use std::fmt;
+use std::path::Path;
+
+/// A lesson file that cannot be used, with the file and line at fault.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LessonError {
+    pub file: String,
+    pub line: Option<usize>,
+    pub message: String,
+}
+
+impl fmt::Display for LessonError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(line) => write!(f, "{}:{}: {}", self.file, line, self.message),
+            None => write!(f, "{}: {}", self.file, self.message),
+        }
+    }
+}
+
+impl std::error::Error for LessonError {}
+
+/// One piece of a template: literal text or a live value.
+#[derive(Debug, Clone, PartialEq)]
+enum Part {
+    Text(String),
+    Field(Field),
+}
+
+/// Text with `{placeholders}`, checked when loaded.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Template {
+    parts: Vec<Part>,
+}
+
+impl Template {
+    /// Fills the placeholders with live values.
+    pub fn render(&self, a: &Analysis, curves: &Curves) -> String {
+        let mut out = String::new();
+        for part in &self.parts {
+            match part {
+                Part::Text(s) => out.push_str(s),
+                Part::Field(f) => out.push_str(&f.value(a, curves)),
+            }
+        }
+        out
+    }
+}
+
+/// A paragraph condition, possibly negated with `not `.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Condition {
+    pub negated: bool,
+    pub cond: Cond,
+}
+
+impl Condition {
+    pub fn holds(&self, a: &Analysis) -> bool {
+        self.cond.holds(a) != self.negated
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Block {
+    pub when: Option<Condition>,
+    pub text: Template,
+}
+
+/// One stage of the derivation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Lesson {
+    /// The file it came from, for messages.
+    pub file: String,
+    pub title: String,
+    pub blocks: Vec<Block>,
+    pub figures: Vec<Figure>,
+    pub try_this: Option<Template>,
+}
+
+impl Lesson {
+    /// The paragraphs that hold for these parameters, filled in. A blank line inside a
+    /// block's text separates paragraphs; single newlines are folded into spaces.
+    pub fn paragraphs(&self, a: &Analysis, curves: &Curves) -> Vec<String> {
+        let mut out = Vec::new();
+        for block in &self.blocks {
+            if block.when.is_some_and(|c| !c.holds(a)) {
+                continue;
+            }
+            let text = block.text.render(a, curves);
+            for para in text.split("\n\n") {
+                let joined = para.split_whitespace().collect::<Vec<_>>().join(" ");
+                if !joined.is_empty() {
+                    out.push(joined);
+                }
+            }
+        }
+        out
+    }
+
+    pub fn try_this(&self, a: &Analysis, curves: &Curves) -> Option<String> {
+        self.try_this.as_ref().map(|t| {
+            t.render(a, curves)
+                .split_whitespace()
+                .collect::<Vec<_>>()
+                .join(" ")
+        })
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLesson {
+    title: toml::Spanned<String>,
+    paragraphs: toml::Spanned<Vec<RawBlock>>,
+    #[serde(default)]
+    figures: Vec<toml::Spanned<String>>,
+    try_this: Option<toml::Spanned<String>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawBlock {
+    when: Option<toml::Spanned<String>>,
+    text: toml::Spanned<String>,
+}
+
+/// 1-based line of a byte offset.
+fn line_of(source: &str, offset: usize) -> usize {
+    source
+        .get(..offset.min(source.len()))
+        .map_or(1, |s| s.matches('\n').count() + 1)
+}
+
+/// Parses one lesson file's text. `file` names it in errors.
+pub fn parse(file: &str, source: &str) -> Result<Lesson, LessonError> {
+    let err = |line: Option<usize>, message: String| LessonError {
+        file: file.to_string(),
+        line,
+        message,
+    };
+    let raw: RawLesson = toml::from_str(source).map_err(|e| {
+        let line = e.span().map(|s| line_of(source, s.start));
+        err(line, e.message().trim().to_string())
+    })?;
+
+    let title_line = line_of(source, raw.title.span().start);
+    let title = raw.title.into_inner().trim().to_string();
+    if title.is_empty() {
+        return Err(err(Some(title_line), "the title is empty".to_string()));
+    }
+    let para_line = line_of(source, raw.paragraphs.span().start);
+    let raw_blocks = raw.paragraphs.into_inner();
+    if raw_blocks.is_empty() {
+        return Err(err(
+            Some(para_line),
+            "a lesson needs at least one paragraph".to_string(),
+        ));
+    }
+
+    let mut blocks = Vec::with_capacity(raw_blocks.len());
+    for rb in raw_blocks {
+        let when = match rb.when {
+            None => None,
+            Some(w) => {
+                let line = line_of(source, w.span().start);
+                Some(parse_condition(w.get_ref()).map_err(|m| err(Some(line), m))?)
+            }
+        };
+        let text = template(source, &rb.text).map_err(|(line, m)| err(Some(line), m))?;
+        blocks.push(Block { when, text });
+    }
+
+    let mut figures = Vec::new();
+    for f in raw.figures {
+        let line = line_of(source, f.span().start);
+        match Figure::from_name(f.get_ref().trim()) {
+            Some(fig) => figures.push(fig),
+            None => {
+                return Err(err(
+                    Some(line),
+                    format!(
+                        "unknown figure \"{}\" (known: {})",
+                        f.get_ref(),
+                        Figure::names().collect::<Vec<_>>().join(", ")
+                    ),
+                ));
+            }
+        }
+    }
+
+    let try_this = match raw.try_this {
+        None => None,
+        Some(t) => Some(template(source, &t).map_err(|(line, m)| err(Some(line), m))?),
+    };
+
+    Ok(Lesson {
+        file: file.to_string(),
+        title,
+        blocks,
+        figures,
+        try_this,
+    })
+}
+
+fn parse_condition(text: &str) -> Result<Condition, String> {
+    let t = text.trim();
+    let (negated, name) = match t.strip_prefix("not ") {
+        Some(rest) => (true, rest.trim()),
+        None => (false, t),
+    };
+    Cond::from_name(name)
+        .map(|cond| Condition { negated, cond })
+        .ok_or_else(|| {
+            format!(
+                "unknown condition \"{}\" (known: {}; any may start with \"not \")",
+                name,
+                Cond::names().collect::<Vec<_>>().join(", ")
+            )
+        })
+}
+
+/// Splits text into literal parts and checked placeholders. Errors carry the line of the
+/// offending placeholder in the file.
+fn template(source: &str, text: &toml::Spanned<String>) -> Result<Template, (usize, String)> {
+    let start_line = line_of(source, text.span().start);
+    // A multi-line string that opens with `"""` and a newline drops that first newline.
+    let raw = source.get(text.span()).unwrap_or("");
+    let skipped = usize::from(raw.starts_with("\"\"\"\n") || raw.starts_with("'''\n"));
+    let s = text.get_ref();
+    let line_at = |byte: usize| start_line + skipped + s[..byte].matches('\n').count();
+
+    let mut parts = Vec::new();
+    let mut literal = String::new();
+    let mut chars = s.char_indices().peekable();
+    while let Some((i, c)) = chars.next() {
+        match c {
+            '{' if chars.peek().map(|&(_, n)| n) == Some('{') => {
+                chars.next();
+                literal.push('{');
+            }
+            '}' if chars.peek().map(|&(_, n)| n) == Some('}') => {
+                chars.next();
+                literal.push('}');
+            }
+            '{' => {
+                let mut name = String::new();
+                let mut closed = false;
+                for (_, n) in chars.by_ref() {
+                    if n == '}' {
+                        closed = true;
+                        break;
+                    }
+                    name.push(n);
+                }
+                if !closed {
+                    return Err((
+                        line_at(i),
+                        "a '{' is never closed (write {{ for a literal brace)".to_string(),
+                    ));
+                }
+                let field = Field::from_name(name.trim()).ok_or_else(|| {
+                    (
+                        line_at(i),
+                        format!(
+                            "unknown placeholder {{{}}} (see lessons/README.md for the list)",
+                            name
+                        ),
+                    )
+                })?;
+                if !literal.is_empty() {
+                    parts.push(Part::Text(std::mem::take(&mut literal)));
+                }
+                parts.push(Part::Field(field));
+            }
+            '}' => {
+                return Err((
+                    line_at(i),
+                    "a '}' without a matching '{' (write }} for a literal brace)".to_string(),
+                ));
+            }
+            _ => literal.push(c),
+        }
+    }
+    if !literal.is_empty() {
+        parts.push(Part::Text(literal));
+    }
+    Ok(Template { parts })
+}
+
+/// The lessons compiled into the binary, from the `lessons/` folder.
+pub fn builtin() -> Result<Vec<Lesson>, LessonError> {
+    let files: &[(&str, &str)] = &include!(concat!(env!("OUT_DIR"), "/lessons.rs"));
+    let lessons = files
+        .iter()
+        .map(|(name, text)| parse(&format!("lessons/{name}"), text))
+        .collect::<Result<Vec<_>, _>>()?;
+    if lessons.is_empty() {
+        return Err(LessonError {
+            file: "lessons/".to_string(),
+            line: None,
+            message: "no lesson files were compiled in".to_string(),
+        });
+    }
+    Ok(lessons)
+}
+
+/// Every `*.toml` in `dir`, in name order.
+pub fn load_dir(dir: &Path) -> Result<Vec<Lesson>, LessonError> {
+    let shown = dir.display().to_string();
+    let io_err = |e: std::io::Error| LessonError {
+        file: shown.clone(),
+        line: None,
+        message: format!("cannot read the lesson folder: {e}"),
+    };
+    let mut paths: Vec<_> = std::fs::read_dir(dir)
+        .map_err(io_err)?
+        .filter_map(|entry| entry.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    paths.sort();
+    if paths.is_empty() {
+        return Err(LessonError {
+            file: shown,
+            line: None,
+            message: "the folder has no .toml lesson files".to_string(),
+        });
+    }
+    paths
+        .iter()
+        .map(|path| {
+            let name = path.display().to_string();
+            let text = std::fs::read_to_string(path).map_err(|e| LessonError {
+                file: name.clone(),
+                line: None,
+                message: format!("cannot read the file: {e}"),
+            })?;
+            parse(&name, &text)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Params;
+
+    fn a_and_curves() -> (Analysis, Curves) {
+        let a = Analysis::new(&Params::airplane_w());
+        let c = Curves::new(&a);
+        (a, c)
+    }
+
+    #[test]
+    fn fills_placeholders_and_conditions() {
+        let src = r#"
+title = "T"
+figures = ["amplitude"]
+try_this = "Raise b past {b}."
+
+[[paragraphs]]
+text = "ω_r = {omega_r} s⁻¹ and {{braces}}."
+
+[[paragraphs]]
+when = "unbounded"
+text = "never shown for Airplane W"
+
+[[paragraphs]]
+when = "not unbounded"
+text = """
+first
+line
+
+second"""
+"#;
+        let lesson = parse("t.toml", src).unwrap();
+        let (a, c) = a_and_curves();
+        assert_eq!(
+            lesson.paragraphs(&a, &c),
+            vec!["ω_r = 2.646 s⁻¹ and {braces}.", "first line", "second"]
+        );
+        assert_eq!(lesson.try_this(&a, &c).unwrap(), "Raise b past 1800.");
+        assert_eq!(lesson.figures, vec![Figure::Amplitude]);
+    }
+
+    #[test]
+    fn errors_name_file_and_line() {
+        let cases = [
+            (
+                "title = \"T\"\n[[paragraphs]]\ntext = \"\"\"\nok\n{omgea}\"\"\"\n",
+                5,
+                "unknown placeholder {omgea}",
+            ),
+            (
+                "title = \"T\"\n[[paragraphs]]\nwhen = \"sometimes\"\ntext = \"x\"\n",
+                3,
+                "unknown condition",
+            ),
+            (
+                "title = \"T\"\nfigures = [\"wing\",\n \"pie\"]\n[[paragraphs]]\ntext = \"x\"\n",
+                3,
+                "unknown figure",
+            ),
+            (
+                "title = \"T\"\n[[paragraphs]]\ntext = \"x\"\ncolour = 1\n",
+                4,
+                "colour",
+            ),
+            ("title = \"T\n", 1, ""),
+            (
+                "title = \"T\"\n[[paragraphs]]\ntext = \"a { b\"\n",
+                3,
+                "never closed",
+            ),
+            (
+                "title = \"T\"\n[[paragraphs]]\ntext = \"a } b\"\n",
+                3,
+                "without a matching",
+            ),
+            (
+                "title = \"  \"\n[[paragraphs]]\ntext = \"x\"\n",
+                1,
+                "title is empty",
+            ),
+        ];
+        for (src, line, needle) in cases {
+            let e = parse("bad.toml", src).unwrap_err();
+            assert_eq!(e.file, "bad.toml");
+            assert_eq!(e.line, Some(line), "{src:?} → {e}");
+            assert!(e.message.contains(needle), "{e}");
+            assert!(e.to_string().starts_with(&format!("bad.toml:{line}:")));
+        }
+        let missing = parse("m.toml", "title = \"T\"\n").unwrap_err();
+        assert!(missing.message.contains("paragraphs"), "{missing}");
+    }
+}

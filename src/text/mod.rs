@@ -1,0 +1,156 @@
+//! Plain text: word wrapping by display width, and ASCII transliteration.
+
+use unicode_width::UnicodeWidthStr;
+
+/// Display width of `s` in terminal columns.
+pub fn width(s: &str) -> usize {
+    UnicodeWidthStr::width(s)
+}
+
+/// Greedy word wrap to `cols` columns. Words longer than a line are split.
+pub fn wrap(text: &str, cols: usize) -> Vec<String> {
+    let cols = cols.max(1);
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    let mut line_w = 0;
+    for word in text.split_whitespace() {
+        let mut word = word.to_string();
+        loop {
+            let w = width(&word);
+            let need = if line.is_empty() { w } else { line_w + 1 + w };
+            if need <= cols {
+                if !line.is_empty() {
+                    line.push(' ');
+                    line_w += 1;
+                }
+                line.push_str(&word);
+                line_w += w;
+                break;
+            }
+            if !line.is_empty() {
+                lines.push(std::mem::take(&mut line));
+                line_w = 0;
+                continue;
+            }
+            // A word wider than the line: cut it at the column limit (at least one
+            // character, so a line narrower than one wide character still progresses).
+            let mut cut = word.len();
+            let mut head_w = 0;
+            for (i, c) in word.char_indices() {
+                let cw = width(c.encode_utf8(&mut [0; 4]));
+                if head_w + cw > cols && i > 0 {
+                    cut = i;
+                    break;
+                }
+                head_w += cw;
+            }
+            let tail = word.split_off(cut);
+            if tail.is_empty() {
+                line = word;
+                line_w = head_w;
+                break;
+            }
+            lines.push(word);
+            word = tail;
+        }
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// The text with every character outside printable ASCII spelled in ASCII: ω → w,
+/// φ → phi, ² → ^2, √ → sqrt, and so on; anything unknown becomes '?'.
+pub fn to_ascii(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        if c == '\n' || (' '..='~').contains(&c) {
+            out.push(c);
+            continue;
+        }
+        let rep = match c {
+            'ω' => "w",
+            'Ω' => "W",
+            'φ' | 'ϕ' => "phi",
+            'ζ' => "zeta",
+            'π' => "pi",
+            'Δ' => "D",
+            'δ' => "d",
+            'ε' => "eps",
+            'α' => "alpha",
+            'θ' => "theta",
+            'λ' => "lambda",
+            'μ' => "mu",
+            'τ' => "tau",
+            '²' => "^2",
+            '³' => "^3",
+            '⁴' => "^4",
+            '⁻' => "^-",
+            '¹' => "1",
+            '⁰' => "0",
+            '₀' => "0",
+            '₁' => "1",
+            '₂' => "2",
+            '₊' => "+",
+            '₋' => "-",
+            '√' => "sqrt",
+            '≈' => "~",
+            '≤' => "<=",
+            '≥' => ">=",
+            '≠' => "!=",
+            '≪' => "<<",
+            '≫' => ">>",
+            '−' | '–' | '‐' => "-",
+            '—' => "--",
+            '·' | '×' | '⋅' => "*",
+            '÷' => "/",
+            '±' => "+/-",
+            '°' => " deg",
+            '∞' => "inf",
+            '→' => "->",
+            '←' => "<-",
+            '↑' => "^",
+            '↓' => "v",
+            '⇒' => "=>",
+            '…' => "...",
+            '‘' | '’' => "'",
+            '“' | '”' => "\"",
+            '▶' | '►' => ">",
+            '•' => "*",
+            '∈' => "in",
+            '∫' => "integral",
+            '∂' => "d",
+            '\u{a0}' => " ",
+            _ => "?",
+        };
+        out.push_str(rep);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wraps_at_word_boundaries() {
+        assert_eq!(
+            wrap("the quick brown fox", 9),
+            vec!["the quick", "brown fox"]
+        );
+        assert_eq!(wrap("ω0 = √(k/m)", 6), vec!["ω0 =", "√(k/m)"]);
+        assert_eq!(wrap("abcdefghij", 4), vec!["abcd", "efgh", "ij"]);
+        assert!(wrap("   ", 5).is_empty());
+    }
+
+    #[test]
+    fn every_byte_ascii() {
+        let s = to_ascii("ω0² = k/m ≈ 9 s⁻¹, φ ∈ [0, π] — ✓");
+        assert!(
+            s.bytes().all(|b| b == b'\n' || (32..127).contains(&b)),
+            "{s}"
+        );
+        assert_eq!(to_ascii("ω0² ≈ 9"), "w0^2 ~ 9");
+    }
+}

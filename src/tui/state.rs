@@ -1,0 +1,490 @@
+//! The tutor's state, the actions that change it, and `update`: the only place state changes.
+
+use crate::cli::ParamArgs;
+use crate::lessons::{Figure, Lesson};
+use crate::model::{Analysis, Curves, Param, Params, SETUPS};
+
+/// How the screen is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Look {
+    /// ASCII only: no braille, no box drawing.
+    pub ascii: bool,
+    /// Colours off (NO_COLOR): meaning is carried by bold, reverse and words.
+    pub no_color: bool,
+}
+
+/// What has the keyboard.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Mode {
+    Normal,
+    /// Typing an exact value for the selected parameter.
+    Edit {
+        buffer: String,
+        error: Option<String>,
+    },
+    Help,
+    Contents {
+        cursor: usize,
+    },
+    Setups {
+        cursor: usize,
+    },
+    /// Showing the command line that reproduces this setup.
+    Command,
+}
+
+/// Everything a key can ask for. Keys become actions in `input`; nothing else sees keys.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Action {
+    Quit,
+    SelectPrev,
+    SelectNext,
+    /// Change the selected parameter by one step: `up` or down, fine or `coarse`.
+    Step {
+        up: bool,
+        coarse: bool,
+    },
+    StartEdit,
+    Type(char),
+    Backspace,
+    Submit,
+    Cancel,
+    Reset,
+    OpenSetups,
+    NextLesson,
+    PrevLesson,
+    GoLesson(usize),
+    OpenContents,
+    CursorUp,
+    CursorDown,
+    TogglePlay,
+    Faster,
+    Slower,
+    ShowCommand,
+    ToggleHelp,
+    ScrollUp,
+    ScrollDown,
+    NextFigure,
+    /// Time passing while the animation plays, in seconds of wall time.
+    Tick(f64),
+    /// The terminal is now this many columns and rows.
+    Resize(u16, u16),
+}
+
+/// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Animation {
+    pub playing: bool,
+    /// Model time shown, s.
+    pub t: f64,
+    /// Model seconds per wall second.
+    pub speed: f64,
+}
+
+pub const SPEEDS: [f64; 7] = [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
+
+/// The lesson text with live values filled in, kept until the parameters or lesson change.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LessonText {
+    pub paragraphs: Vec<String>,
+    pub try_this: Option<String>,
+}
+
+#[derive(Debug, Clone)]
+pub struct App {
+    pub lessons: Vec<Lesson>,
+    pub lesson: usize,
+    /// The setup `r` resets to and the panel names.
+    pub setup: usize,
+    /// The values `r` resets to (a setup's, or those given on the command line).
+    pub base: Params,
+    pub params: Params,
+    pub analysis: Analysis,
+    pub curves: Curves,
+    pub text: LessonText,
+    pub selected: Param,
+    pub mode: Mode,
+    /// First line of the lesson text shown.
+    pub scroll: u16,
+    pub figure: usize,
+    pub anim: Animation,
+    pub look: Look,
+    /// A one-line message under the panel (a refused step, a reset …).
+    pub status: Option<String>,
+    /// Terminal size in columns and rows, for scrolling limits.
+    pub size: (u16, u16),
+    pub quit: bool,
+}
+
+impl App {
+    /// A tutor on lesson `lesson` (0-based, clamped) with `params` as its starting values.
+    pub fn new(lessons: Vec<Lesson>, params: Params, lesson: usize, look: Look) -> App {
+        let analysis = Analysis::new(&params);
+        let curves = Curves::new(&analysis);
+        let setup = SETUPS
+            .iter()
+            .position(|s| s.params == params)
+            .unwrap_or(usize::MAX);
+        let lesson = lesson.min(lessons.len().saturating_sub(1));
+        let mut app = App {
+            lessons,
+            lesson,
+            setup,
+            base: params,
+            params,
+            analysis,
+            curves,
+            text: LessonText {
+                paragraphs: Vec::new(),
+                try_this: None,
+            },
+            selected: Param::Mass,
+            mode: Mode::Normal,
+            scroll: 0,
+            figure: 0,
+            anim: Animation {
+                playing: false,
+                t: 0.0,
+                speed: 1.0,
+            },
+            look,
+            status: None,
+            size: (80, 24),
+            quit: false,
+        };
+        app.refresh_text();
+        app
+    }
+
+    pub fn current_lesson(&self) -> Option<&Lesson> {
+        self.lessons.get(self.lesson)
+    }
+
+    /// The figure on screen, if the lesson has any.
+    pub fn current_figure(&self) -> Option<Figure> {
+        let figures = &self.current_lesson()?.figures;
+        if figures.is_empty() {
+            None
+        } else {
+            figures.get(self.figure % figures.len()).copied()
+        }
+    }
+
+    pub fn setup_name(&self) -> &'static str {
+        match SETUPS.get(self.setup) {
+            Some(s) if s.params == self.params => s.name,
+            Some(_) => "custom (edited)",
+            None => "custom",
+        }
+    }
+
+    /// The `resonance …` command that opens this very screen.
+    pub fn command_line(&self) -> String {
+        format!(
+            "resonance --lesson {} {}",
+            self.lesson + 1,
+            ParamArgs::command_line(&self.params)
+        )
+    }
+
+    fn refresh_text(&mut self) {
+        self.text = match self.lessons.get(self.lesson) {
+            Some(lesson) => LessonText {
+                paragraphs: lesson.paragraphs(&self.analysis, &self.curves),
+                try_this: lesson.try_this(&self.analysis, &self.curves),
+            },
+            None => LessonText {
+                paragraphs: Vec::new(),
+                try_this: None,
+            },
+        };
+    }
+
+    /// Recomputes everything derived, once, after the parameters changed.
+    fn set_params(&mut self, params: Params) {
+        self.params = params;
+        self.analysis = Analysis::new(&params);
+        self.curves = Curves::new(&self.analysis);
+        if self.anim.t > self.curves.t_end {
+            self.anim.t = 0.0;
+        }
+        self.refresh_text();
+    }
+
+    fn go_lesson(&mut self, index: usize) {
+        if index < self.lessons.len() && index != self.lesson {
+            self.lesson = index;
+            self.scroll = 0;
+            self.figure = 0;
+            self.refresh_text();
+        }
+    }
+
+    fn choose_setup(&mut self, index: usize) {
+        if let Some(setup) = SETUPS.get(index) {
+            self.setup = index;
+            self.base = setup.params;
+            self.set_params(setup.params);
+            self.status = Some(format!("setup: {}", setup.name));
+        }
+    }
+}
+
+/// The step sizes for a parameter at its current value: one digit in the second (fine) or
+/// first (coarse) significant place, so 900 moves by 10 or 100 and 2.6 by 0.1 or 1.
+/// Returned as a power of ten's exponent so stepped values stay exact decimals.
+fn step_exponent(param: Param, value: f64, coarse: bool) -> i32 {
+    let decade = if value == 0.0 {
+        match param {
+            Param::Stiffness | Param::Damping | Param::Force => 2,
+            Param::Mass => 1,
+            Param::Omega | Param::X0 | Param::V0 => -1,
+        }
+    } else {
+        value.abs().log10().floor() as i32
+    };
+    if coarse { decade } else { decade - 1 }
+}
+
+/// value ± 10^e, landed on the grid of multiples of 10^e (so 2.6458 + 0.1 gives 2.7, and
+/// stepping up from 2.6 reaches 3 exactly).
+fn stepped(value: f64, exponent: i32, up: bool) -> f64 {
+    let scale = 10f64.powi(exponent.abs());
+    let units = if exponent >= 0 {
+        value / scale
+    } else {
+        value * scale
+    };
+    let on_grid = (units - units.round()).abs() < 1e-9;
+    let next = match (up, on_grid) {
+        (true, true) => units.round() + 1.0,
+        (false, true) => units.round() - 1.0,
+        (true, false) => units.ceil(),
+        (false, false) => units.floor(),
+    };
+    if exponent >= 0 {
+        next * scale
+    } else {
+        next / scale
+    }
+}
+
+/// The one place state changes.
+pub fn update(app: &mut App, action: Action) {
+    if let Action::Tick(dt) = action {
+        if app.anim.playing {
+            let t = app.anim.t + dt * app.anim.speed;
+            app.anim.t = if t > app.curves.t_end { 0.0 } else { t };
+        }
+        return;
+    }
+    if action == Action::Quit {
+        app.quit = true;
+        return;
+    }
+    if let Action::Resize(w, h) = action {
+        app.size = (w, h);
+        app.scroll = app.scroll.min(super::view::max_scroll(app));
+        return;
+    }
+    match app.mode.clone() {
+        Mode::Edit { buffer, .. } => update_edit(app, action, buffer),
+        Mode::Help | Mode::Command => {
+            if matches!(action, Action::Cancel | Action::Submit | Action::ToggleHelp) {
+                app.mode = Mode::Normal;
+            }
+        }
+        Mode::Contents { cursor } => {
+            let n = app.lessons.len();
+            match action {
+                Action::CursorUp => {
+                    app.mode = Mode::Contents {
+                        cursor: cursor.saturating_sub(1),
+                    }
+                }
+                Action::CursorDown => {
+                    app.mode = Mode::Contents {
+                        cursor: (cursor + 1).min(n.saturating_sub(1)),
+                    }
+                }
+                Action::Submit => {
+                    app.mode = Mode::Normal;
+                    app.go_lesson(cursor);
+                }
+                Action::GoLesson(i) => {
+                    app.mode = Mode::Normal;
+                    app.go_lesson(i);
+                }
+                Action::Cancel | Action::OpenContents => app.mode = Mode::Normal,
+                _ => {}
+            }
+        }
+        Mode::Setups { cursor } => match action {
+            Action::CursorUp => {
+                app.mode = Mode::Setups {
+                    cursor: cursor.saturating_sub(1),
+                }
+            }
+            Action::CursorDown => {
+                app.mode = Mode::Setups {
+                    cursor: (cursor + 1).min(SETUPS.len() - 1),
+                }
+            }
+            Action::Submit => {
+                app.mode = Mode::Normal;
+                app.choose_setup(cursor);
+            }
+            Action::GoLesson(i) if i < SETUPS.len() => {
+                app.mode = Mode::Normal;
+                app.choose_setup(i);
+            }
+            Action::Cancel | Action::OpenSetups => app.mode = Mode::Normal,
+            _ => {}
+        },
+        Mode::Normal => update_normal(app, action),
+    }
+}
+
+fn update_normal(app: &mut App, action: Action) {
+    let index = |p: Param| Param::ALL.iter().position(|&q| q == p).unwrap_or(0);
+    match action {
+        Action::SelectPrev => {
+            let i = index(app.selected);
+            app.selected = Param::ALL[(i + Param::ALL.len() - 1) % Param::ALL.len()];
+        }
+        Action::SelectNext => {
+            let i = index(app.selected);
+            app.selected = Param::ALL[(i + 1) % Param::ALL.len()];
+        }
+        Action::Step { up, coarse } => step(app, up, coarse),
+        Action::StartEdit => {
+            app.mode = Mode::Edit {
+                buffer: String::new(),
+                error: None,
+            };
+        }
+        Action::Reset => {
+            let base = app.base;
+            app.set_params(base);
+            app.status = Some("reset to the setup's values".to_string());
+        }
+        Action::OpenSetups => {
+            app.mode = Mode::Setups {
+                cursor: app.setup.min(SETUPS.len() - 1),
+            };
+        }
+        Action::NextLesson => app.go_lesson(app.lesson + 1),
+        Action::PrevLesson => app.go_lesson(app.lesson.saturating_sub(1)),
+        Action::GoLesson(i) => app.go_lesson(i),
+        Action::OpenContents => app.mode = Mode::Contents { cursor: app.lesson },
+        Action::TogglePlay => app.anim.playing = !app.anim.playing,
+        Action::Faster | Action::Slower => {
+            let i = SPEEDS
+                .iter()
+                .position(|&s| s == app.anim.speed)
+                .unwrap_or(2);
+            let j = if action == Action::Faster {
+                (i + 1).min(SPEEDS.len() - 1)
+            } else {
+                i.saturating_sub(1)
+            };
+            app.anim.speed = SPEEDS[j];
+            app.status = Some(format!("animation speed ×{}", app.anim.speed));
+        }
+        Action::ShowCommand => app.mode = Mode::Command,
+        Action::ToggleHelp => app.mode = Mode::Help,
+        Action::ScrollUp => app.scroll = app.scroll.saturating_sub(1),
+        Action::ScrollDown => {
+            app.scroll = app
+                .scroll
+                .saturating_add(1)
+                .min(super::view::max_scroll(app));
+        }
+        Action::NextFigure => app.figure = app.figure.wrapping_add(1),
+        Action::Cancel => app.quit = true,
+        _ => {}
+    }
+}
+
+fn step(app: &mut App, up: bool, coarse: bool) {
+    let param = app.selected;
+    let value = app.params.get(param);
+    let next = stepped(value, step_exponent(param, value, coarse), up);
+    // Rules with an inclusive bound clamp to it; the mass (> 0) refuses instead.
+    let next = match param {
+        Param::Stiffness | Param::Damping | Param::Omega if next < 0.0 => 0.0,
+        _ => next,
+    };
+    match app.params.with(param, next) {
+        Ok(params) => {
+            app.status = None;
+            app.set_params(params);
+        }
+        Err(e) => app.status = Some(e.to_string()),
+    }
+}
+
+fn update_edit(app: &mut App, action: Action, mut buffer: String) {
+    match action {
+        Action::Type(c) => {
+            if buffer.chars().count() < 32 {
+                buffer.push(c);
+            }
+            app.mode = Mode::Edit {
+                buffer,
+                error: None,
+            };
+        }
+        Action::Backspace => {
+            buffer.pop();
+            app.mode = Mode::Edit {
+                buffer,
+                error: None,
+            };
+        }
+        Action::Cancel => app.mode = Mode::Normal,
+        Action::Submit => {
+            let parsed = app
+                .selected
+                .parse(&buffer)
+                .and_then(|v| app.params.with(app.selected, v));
+            match parsed {
+                Ok(params) => {
+                    app.mode = Mode::Normal;
+                    app.status = None;
+                    app.set_params(params);
+                }
+                Err(e) => {
+                    app.mode = Mode::Edit {
+                        buffer,
+                        error: Some(e.to_string()),
+                    }
+                }
+            }
+        }
+        _ => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_land_on_round_numbers() {
+        assert_eq!(stepped(900.0, 1, true), 910.0);
+        assert_eq!(stepped(900.0, 2, false), 800.0);
+        assert_eq!(stepped(7f64.sqrt(), -1, true), 2.7);
+        assert_eq!(stepped(7f64.sqrt(), -1, false), 2.6);
+        assert_eq!(stepped(2.9, -1, true), 3.0);
+        assert_eq!(stepped(0.0, -2, true), 0.01);
+    }
+
+    #[test]
+    fn step_sizes_follow_the_value() {
+        assert_eq!(step_exponent(Param::Damping, 1800.0, false), 2);
+        assert_eq!(step_exponent(Param::Damping, 1800.0, true), 3);
+        assert_eq!(step_exponent(Param::Omega, 2.6, false), -1);
+        assert_eq!(step_exponent(Param::Omega, 0.0, false), -2);
+    }
+}

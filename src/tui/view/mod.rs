@@ -1,0 +1,308 @@
+//! Drawing: a pure function of the `App`. Nothing here changes state or computes physics;
+//! every number is read from the `Analysis` and `Curves` the state holds.
+
+mod figures;
+mod overlay;
+mod panel;
+
+use super::state::{App, Mode};
+use super::theme::Theme;
+use crate::text::wrap;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph, Widget};
+
+/// Smallest terminal the layout is drawn in; below it a message says what is needed.
+pub const MIN_WIDTH: u16 = 64;
+pub const MIN_HEIGHT: u16 = 20;
+/// Width of the parameter panel, borders included.
+const PANEL_WIDTH: u16 = 26;
+
+/// Where each part of the screen goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Areas {
+    pub header: Rect,
+    pub panel: Rect,
+    pub text: Rect,
+    pub figure: Option<Rect>,
+    pub footer: Rect,
+}
+
+/// The layout for a terminal of `area`, or None when it is too small to be usable.
+pub fn areas(area: Rect, has_figure: bool) -> Option<Areas> {
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        return None;
+    }
+    let header = Rect { height: 1, ..area };
+    let footer = Rect {
+        y: area.bottom() - 1,
+        height: 1,
+        ..area
+    };
+    let middle_h = area.height - 2;
+    let panel = Rect {
+        x: area.x,
+        y: area.y + 1,
+        width: PANEL_WIDTH,
+        height: middle_h,
+    };
+    let right = Rect {
+        x: area.x + PANEL_WIDTH,
+        y: area.y + 1,
+        width: area.width - PANEL_WIDTH,
+        height: middle_h,
+    };
+    if !has_figure {
+        return Some(Areas {
+            header,
+            panel,
+            text: right,
+            figure: None,
+            footer,
+        });
+    }
+    // The figure takes a little over half the height; the text scrolls in the rest.
+    let fig_h = (middle_h * 11 / 20).clamp(11, middle_h.saturating_sub(6).max(11));
+    let text = Rect {
+        height: middle_h - fig_h,
+        ..right
+    };
+    let figure = Rect {
+        y: right.y + text.height,
+        height: fig_h,
+        ..right
+    };
+    Some(Areas {
+        header,
+        panel,
+        text,
+        figure: Some(figure),
+        footer,
+    })
+}
+
+/// The lesson text as wrapped lines for a pane `cols` wide: paragraphs separated by blank
+/// lines, then the "Try this" prompt. The bool marks lines of the prompt.
+pub fn text_lines(app: &App, cols: u16) -> Vec<(String, bool)> {
+    let cols = usize::from(cols.saturating_sub(2)).max(8);
+    let theme = Theme::new(app.look);
+    let mut lines = Vec::new();
+    for para in &app.text.paragraphs {
+        if !lines.is_empty() {
+            lines.push((String::new(), false));
+        }
+        lines.extend(
+            wrap(&say(&theme, para), cols)
+                .into_iter()
+                .map(|l| (l, false)),
+        );
+    }
+    if let Some(t) = &app.text.try_this {
+        if !lines.is_empty() {
+            lines.push((String::new(), false));
+        }
+        let prompt = say(&theme, &format!("Try this: {t}"));
+        lines.extend(wrap(&prompt, cols).into_iter().map(|l| (l, true)));
+    }
+    lines
+}
+
+/// How far the text can scroll at the current terminal size.
+pub fn max_scroll(app: &App) -> u16 {
+    let (w, h) = app.size;
+    let Some(a) = areas(Rect::new(0, 0, w, h), app.current_figure().is_some()) else {
+        return 0;
+    };
+    let n = text_lines(app, a.text.width).len();
+    u16::try_from(n.saturating_sub(usize::from(a.text.height))).unwrap_or(u16::MAX)
+}
+
+impl Widget for &App {
+    fn render(self, area: Rect, buf: &mut Buffer) {
+        let theme = Theme::new(self.look);
+        let Some(a) = areas(area, self.current_figure().is_some()) else {
+            too_small(area, buf, &theme);
+            return;
+        };
+        header(self, a.header, buf, &theme);
+        panel::render(self, a.panel, buf, &theme);
+        lesson_text(self, a.text, buf, &theme);
+        if let (Some(rect), Some(fig)) = (a.figure, self.current_figure()) {
+            figures::render(self, fig, rect, buf, &theme);
+        }
+        footer(self, a.footer, buf, &theme);
+        match &self.mode {
+            Mode::Help => overlay::help(area, buf, &theme),
+            Mode::Contents { cursor } => overlay::contents(self, *cursor, area, buf, &theme),
+            Mode::Setups { cursor } => overlay::setups(*cursor, area, buf, &theme),
+            Mode::Command => overlay::command(self, area, buf, &theme),
+            Mode::Normal | Mode::Edit { .. } => {}
+        }
+    }
+}
+
+fn too_small(area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let msg = format!(
+        "terminal too small (need {MIN_WIDTH}×{MIN_HEIGHT}, have {}×{}) — enlarge it, or press q to quit",
+        area.width, area.height
+    );
+    let msg = if theme.look.ascii {
+        crate::text::to_ascii(&msg)
+    } else {
+        msg
+    };
+    let lines: Vec<Line> = wrap(&msg, usize::from(area.width.max(1)))
+        .into_iter()
+        .map(Line::from)
+        .collect();
+    Paragraph::new(lines).render(area, buf);
+}
+
+fn header(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    buf.set_style(area, theme.bar());
+    let title = app
+        .current_lesson()
+        .map_or("", |l| l.title.as_str())
+        .to_string();
+    let left = say(
+        theme,
+        &format!(
+            " resonance · {}/{} {}",
+            app.lesson + 1,
+            app.lessons.len(),
+            title
+        ),
+    );
+    let right = format!("setup: {} ", app.setup_name());
+    let width = usize::from(area.width);
+    let right_w = crate::text::width(&right);
+    let left = fit(&left, width.saturating_sub(right_w + 1));
+    buf.set_string(
+        area.x,
+        area.y,
+        &left,
+        theme.bar().add_modifier(ratatui::style::Modifier::BOLD),
+    );
+    if right_w + crate::text::width(&left) < width {
+        let x = area
+            .right()
+            .saturating_sub(u16::try_from(right_w).unwrap_or(0));
+        buf.set_string(x, area.y, &right, theme.bar());
+    }
+}
+
+/// `s` cut to `cols` display columns, with ~ when cut (ASCII, so it suits every look).
+pub(crate) fn fit(s: &str, cols: usize) -> String {
+    if crate::text::width(s) <= cols {
+        return s.to_string();
+    }
+    let mut out = String::new();
+    let mut w = 0;
+    for c in s.chars() {
+        let cw = crate::text::width(c.encode_utf8(&mut [0; 4]));
+        if w + cw + 1 > cols {
+            break;
+        }
+        out.push(c);
+        w += cw;
+    }
+    out.push('~');
+    out
+}
+
+fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let lines = text_lines(app, area.width);
+    let height = usize::from(area.height);
+    let max = lines.len().saturating_sub(height);
+    let top = usize::from(app.scroll).min(max);
+    let shown: Vec<Line> = lines
+        .iter()
+        .skip(top)
+        .take(height)
+        .map(|(l, prompt)| {
+            let style = if *prompt {
+                theme.accent()
+            } else {
+                theme.text()
+            };
+            Line::from(Span::styled(format!(" {l}"), style))
+        })
+        .collect();
+    Paragraph::new(shown).render(area, buf);
+    let more = |label: &str| {
+        let s = format!(" {label} ");
+        let w = u16::try_from(crate::text::width(&s)).unwrap_or(0);
+        (s, area.right().saturating_sub(w))
+    };
+    if top > 0 {
+        let (s, x) = more(if theme.look.ascii {
+            "[ more above"
+        } else {
+            "[ ↑ more"
+        });
+        buf.set_string(x, area.y, s, theme.dim());
+    }
+    if top < max {
+        let (s, x) = more(if theme.look.ascii {
+            "] more below"
+        } else {
+            "] ↓ more"
+        });
+        buf.set_string(x, area.bottom() - 1, s, theme.dim());
+    }
+}
+
+fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    buf.set_style(area, theme.bar());
+    let keys = match &app.mode {
+        Mode::Edit { .. } => "type a value · Enter set · Esc cancel · Backspace delete",
+        Mode::Help | Mode::Command => "Esc close · q quit",
+        Mode::Contents { .. } | Mode::Setups { .. } => "↑↓ choose · Enter open · Esc close",
+        Mode::Normal => {
+            "?help ↑↓param ←→step Enter type n/p lesson t contents s setup f fig Space play [ ] scroll q quit"
+        }
+    };
+    let keys = if theme.look.ascii {
+        crate::text::to_ascii(keys)
+    } else {
+        keys.to_string()
+    };
+    let play = if app.anim.playing {
+        format!(" ▶ t = {:.1} s ×{} ", app.anim.t, app.anim.speed)
+    } else {
+        String::new()
+    };
+    let play = if theme.look.ascii {
+        crate::text::to_ascii(&play)
+    } else {
+        play
+    };
+    let width = usize::from(area.width);
+    let left = fit(
+        &format!(" {keys}"),
+        width.saturating_sub(crate::text::width(&play)),
+    );
+    buf.set_string(area.x, area.y, &left, theme.bar());
+    let pw = u16::try_from(crate::text::width(&play)).unwrap_or(0);
+    buf.set_string(area.right().saturating_sub(pw), area.y, &play, theme.bar());
+}
+
+/// A bordered block in the theme's border set.
+pub(crate) fn block<'a>(title: impl Into<Line<'a>>, theme: &Theme) -> Block<'a> {
+    Block::bordered()
+        .border_set(theme.border())
+        .border_style(theme.dim())
+        .title(title)
+        .title_style(Style::default())
+}
+
+/// Text for the screen in the theme's alphabet.
+pub(crate) fn say(theme: &Theme, s: &str) -> String {
+    if theme.look.ascii {
+        crate::text::to_ascii(s)
+    } else {
+        s.to_string()
+    }
+}

@@ -1,0 +1,128 @@
+//! Boxes drawn over the lesson: help, contents, setups, the command line.
+
+use super::{block, fit, say};
+use crate::model::SETUPS;
+use crate::text::wrap;
+use crate::tui::input::KEYS;
+use crate::tui::state::App;
+use crate::tui::theme::Theme;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Clear, Paragraph, Widget};
+
+/// A centred rectangle of at most `w`×`h` inside `area`.
+fn centred(area: Rect, w: u16, h: u16) -> Rect {
+    let w = w.min(area.width);
+    let h = h.min(area.height);
+    Rect {
+        x: area.x + (area.width - w) / 2,
+        y: area.y + (area.height - h) / 2,
+        width: w,
+        height: h,
+    }
+}
+
+fn boxed(area: Rect, buf: &mut Buffer, theme: &Theme, title: &str, lines: Vec<Line>, w: u16) {
+    let h = u16::try_from(lines.len())
+        .unwrap_or(u16::MAX)
+        .saturating_add(2);
+    let rect = centred(area, w, h);
+    Clear.render(rect, buf);
+    let b = block(format!(" {} ", say(theme, title)), theme);
+    let inner = b.inner(rect);
+    b.render(rect, buf);
+    Paragraph::new(lines).render(inner, buf);
+}
+
+pub fn help(area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let key_w = KEYS
+        .iter()
+        .map(|(k, _)| crate::text::width(k))
+        .max()
+        .unwrap_or(0);
+    let mut lines: Vec<Line> = KEYS
+        .iter()
+        .map(|(k, what)| {
+            let k = say(theme, k);
+            let pad = key_w.saturating_sub(crate::text::width(&k));
+            Line::from(vec![
+                Span::styled(format!(" {k}{} ", " ".repeat(pad)), theme.heading()),
+                Span::raw(say(theme, what)),
+            ])
+        })
+        .collect();
+    lines.push(Line::from(""));
+    lines.push(Line::from(Span::styled(
+        " Esc or ? closes this help",
+        theme.dim(),
+    )));
+    boxed(area, buf, theme, "Keys", lines, 60);
+}
+
+pub fn contents(app: &App, cursor: usize, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let w = area.width.saturating_sub(8).min(60);
+    let cols = usize::from(w.saturating_sub(4));
+    let lines = app
+        .lessons
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            let marker = if i == cursor { ">" } else { " " };
+            let text = fit(
+                &say(theme, &format!("{marker}{:>2}  {}", i + 1, l.title)),
+                cols,
+            );
+            let style = if i == cursor {
+                theme.selected()
+            } else if i == app.lesson {
+                theme.heading()
+            } else {
+                theme.text()
+            };
+            Line::from(Span::styled(text, style))
+        })
+        .collect();
+    boxed(area, buf, theme, "Contents (Enter opens)", lines, w);
+}
+
+pub fn setups(cursor: usize, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let w = area.width.saturating_sub(6).min(72);
+    let cols = usize::from(w.saturating_sub(4));
+    let mut lines = Vec::new();
+    for (i, s) in SETUPS.iter().enumerate() {
+        let marker = if i == cursor { ">" } else { " " };
+        let style = if i == cursor {
+            theme.selected()
+        } else {
+            theme.heading()
+        };
+        lines.push(Line::from(Span::styled(
+            fit(&say(theme, &format!("{marker}{} {}", i + 1, s.name)), cols),
+            style,
+        )));
+        for l in wrap(&say(theme, s.shows), cols.saturating_sub(4)) {
+            lines.push(Line::from(Span::styled(format!("    {l}"), theme.dim())));
+        }
+    }
+    boxed(area, buf, theme, "Choose a setup (Enter)", lines, w);
+}
+
+pub fn command(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let w = area.width.saturating_sub(4);
+    let cols = usize::from(w.saturating_sub(3));
+    let mut lines: Vec<Line> = vec![Line::from(Span::styled(
+        " This command opens this screen with these values:",
+        theme.dim(),
+    ))];
+    lines.push(Line::from(""));
+    for l in wrap(&app.command_line(), cols) {
+        lines.push(Line::from(Span::styled(format!(" {l}"), theme.heading())));
+    }
+    lines.push(Line::from(""));
+    lines.push(Line::from(Span::styled(
+        " Select it with the mouse to copy. Esc closes.",
+        theme.dim(),
+    )));
+    boxed(area, buf, theme, "Command line", lines, w);
+}
