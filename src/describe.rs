@@ -252,7 +252,11 @@ mod tests {
         };
         let a = Analysis::new(&params);
         assert!(!complementary(&a).contains(" 1 "), "{}", complementary(&a));
-        assert!(complementary(&a).contains("e^(-2t)"), "{}", complementary(&a));
+        assert!(
+            complementary(&a).contains("e^(-2t)"),
+            "{}",
+            complementary(&a)
+        );
     }
 
     #[test]

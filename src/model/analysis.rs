@@ -244,7 +244,7 @@ impl Analysis {
         }
         // A zero root (no spring) leaves a constant c1 in x_c that never decays.
         let slowest = match self.complementary {
-            Complementary::Overdamped { r1, r2 } if r1 == 0.0 => {
+            Complementary::Overdamped { r1: 0.0, r2 } => {
                 if self.c1.abs() >= target {
                     return None;
                 }

@@ -117,7 +117,8 @@ impl Axes {
                     .clamp(0.0, f64::from(plot.width - 1)) as u16
         };
         // The axis name sits under the y labels when it fits there, else at the far right.
-        let name_w = u16::try_from(crate::text::width(self.x_name)).unwrap_or(0);
+        let x_name = say(theme, self.x_name);
+        let name_w = u16::try_from(crate::text::width(&x_name)).unwrap_or(0);
         let (name_x, right_limit) = if name_w < label_w {
             (area.x, area.right())
         } else {
@@ -136,7 +137,7 @@ impl Axes {
                 next_free = cx + w + 1;
             }
         }
-        buf.set_string(name_x, bottom, self.x_name, theme.dim());
+        buf.set_string(name_x, bottom, &x_name, theme.dim());
         plot
     }
 }
@@ -537,12 +538,16 @@ fn roots(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
             }
             let dx = (xb[1] - xb[0]) / f64::from(area.width.max(2));
             ctx.print(xb[1] - 3.0 * dx, 0.0, "Re");
-            ctx.print(dx, yb[1], "Im");
+            let dy = (yb[1] - yb[0]) / f64::from(area.height.max(2));
+            ctx.print(dx, yb[0] + dy, "Im");
+            // Labels land on the row below their point's; half a row down puts a root
+            // at y = 0 on the real axis even when rounding falls just short.
+            let nudge = 0.5 * dy;
             for (r, name) in [(r1, "r1"), (r2, "r2")] {
-                ctx.print(r.re, r.im, Span::styled(mark, theme.accent()));
+                ctx.print(r.re, r.im - nudge, Span::styled(mark, theme.accent()));
                 if r1 != r2 || name == "r1" {
                     let label = if r1 == r2 { "r1 = r2" } else { name };
-                    ctx.print(r.re + 2.0 * dx, r.im, label);
+                    ctx.print(r.re + 2.0 * dx, r.im - nudge, label);
                 }
             }
         })

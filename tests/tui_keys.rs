@@ -1,0 +1,317 @@
+//! Every key in the tutor's table, from KeyEvent through Action to the state a student sees,
+//! with no terminal involved.
+
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+use resonance::lessons;
+use resonance::model::{DampingCase, Param, Params, SETUPS};
+use resonance::tui::input::action_for;
+use resonance::tui::{App, Look, Mode, update};
+
+fn app() -> App {
+    App::new(
+        lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        0,
+        Look::default(),
+    )
+}
+
+fn press(app: &mut App, code: KeyCode) {
+    press_mod(app, code, KeyModifiers::NONE);
+}
+
+fn press_mod(app: &mut App, code: KeyCode, modifiers: KeyModifiers) {
+    let key = KeyEvent::new(code, modifiers);
+    if let Some(action) = action_for(&app.mode, key) {
+        update(app, action);
+    }
+}
+
+fn chars(app: &mut App, s: &str) {
+    for c in s.chars() {
+        press(app, KeyCode::Char(c));
+    }
+}
+
+#[test]
+fn arrows_and_vim_keys_choose_a_parameter() {
+    let mut a = app();
+    assert_eq!(a.selected, Param::Mass);
+    press(&mut a, KeyCode::Down);
+    assert_eq!(a.selected, Param::Stiffness);
+    press(&mut a, KeyCode::Char('j'));
+    assert_eq!(a.selected, Param::Damping);
+    press(&mut a, KeyCode::Up);
+    assert_eq!(a.selected, Param::Stiffness);
+    press(&mut a, KeyCode::Char('k'));
+    assert_eq!(a.selected, Param::Mass);
+    press(&mut a, KeyCode::Up);
+    assert_eq!(a.selected, Param::V0, "the choice wraps around");
+}
+
+#[test]
+fn fine_and_coarse_steps_move_the_value_and_every_number() {
+    let mut a = app();
+    chars(&mut a, "jj"); // damping
+    press(&mut a, KeyCode::Right);
+    assert_eq!(a.params.damping, 1900.0);
+    assert_eq!(a.analysis.params.damping, 1900.0, "analysis follows");
+    press(&mut a, KeyCode::Char('l'));
+    assert_eq!(a.params.damping, 2000.0);
+    press(&mut a, KeyCode::Left);
+    press(&mut a, KeyCode::Char('h'));
+    assert_eq!(a.params.damping, 1800.0);
+    press_mod(&mut a, KeyCode::Right, KeyModifiers::SHIFT);
+    assert_eq!(
+        a.params.damping, 2000.0,
+        "coarse steps land on round numbers"
+    );
+    press(&mut a, KeyCode::Char('L'));
+    assert_eq!(a.params.damping, 3000.0);
+    press(&mut a, KeyCode::Char('H'));
+    press_mod(&mut a, KeyCode::Left, KeyModifiers::SHIFT);
+    assert_eq!(a.params.damping, 1000.0);
+}
+
+#[test]
+fn stepping_damping_up_reaches_critical_then_overdamped() {
+    let mut a = app();
+    chars(&mut a, "jj");
+    let mut seen = Vec::new();
+    for _ in 0..40 {
+        press(&mut a, KeyCode::Right);
+        seen.push(a.analysis.case());
+    }
+    assert_eq!(a.params.damping, 5800.0);
+    assert!(seen.contains(&DampingCase::Underdamped));
+    assert!(
+        seen.contains(&DampingCase::CriticallyDamped),
+        "5400 is hit exactly"
+    );
+    assert_eq!(a.analysis.case(), DampingCase::Overdamped);
+}
+
+#[test]
+fn steps_stop_at_the_rules() {
+    let mut a = app();
+    chars(&mut a, "jj");
+    for _ in 0..5 {
+        press(&mut a, KeyCode::Char('H'));
+    }
+    assert_eq!(a.params.damping, 0.0, "damping clamps at 0");
+    assert_eq!(a.analysis.case(), DampingCase::Undamped);
+    let mut a = app();
+    for _ in 0..20 {
+        press(&mut a, KeyCode::Char('H'));
+    }
+    assert!(a.params.mass > 0.0, "mass never reaches 0");
+    assert!(
+        a.status.as_deref().unwrap_or("").contains("mass"),
+        "{:?}",
+        a.status
+    );
+}
+
+#[test]
+fn enter_types_an_exact_value_and_esc_cancels() {
+    let mut a = app();
+    chars(&mut a, "jjjj"); // omega
+    press(&mut a, KeyCode::Enter);
+    assert!(matches!(a.mode, Mode::Edit { .. }));
+    chars(&mut a, "3.5");
+    press(&mut a, KeyCode::Backspace);
+    chars(&mut a, "25");
+    press(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal);
+    assert_eq!(a.params.omega, 3.25);
+
+    press(&mut a, KeyCode::Enter);
+    chars(&mut a, "9");
+    press(&mut a, KeyCode::Esc);
+    assert_eq!(a.mode, Mode::Normal);
+    assert_eq!(a.params.omega, 3.25, "Esc keeps the old value");
+    assert!(!a.quit, "Esc in the input box does not quit");
+}
+
+#[test]
+fn invalid_text_shows_an_error_and_keeps_the_old_value() {
+    let mut a = app();
+    chars(&mut a, "jj");
+    press(&mut a, KeyCode::Enter);
+    chars(&mut a, "-5");
+    press(&mut a, KeyCode::Enter);
+    match &a.mode {
+        Mode::Edit { error: Some(e), .. } => {
+            assert!(e.contains("damping") && e.contains("-5"), "{e}")
+        }
+        other => panic!("expected an inline error, got {other:?}"),
+    }
+    assert_eq!(a.params.damping, 1800.0);
+    press(&mut a, KeyCode::Esc);
+    press(&mut a, KeyCode::Enter);
+    chars(&mut a, "lots");
+    press(&mut a, KeyCode::Enter);
+    assert!(matches!(&a.mode, Mode::Edit { error: Some(e), .. } if e.contains("not a number")));
+    // q is text while typing, not quit.
+    chars(&mut a, "q");
+    assert!(!a.quit);
+}
+
+#[test]
+fn r_resets_to_the_setup() {
+    let mut a = app();
+    chars(&mut a, "jjll");
+    assert_ne!(a.params, Params::airplane_w());
+    press(&mut a, KeyCode::Char('r'));
+    assert_eq!(a.params, Params::airplane_w());
+}
+
+#[test]
+fn s_chooses_each_setup() {
+    for (i, setup) in SETUPS.iter().enumerate() {
+        let mut a = app();
+        press(&mut a, KeyCode::Char('s'));
+        assert!(matches!(a.mode, Mode::Setups { .. }));
+        for _ in 0..i {
+            press(&mut a, KeyCode::Down);
+        }
+        press(&mut a, KeyCode::Enter);
+        assert_eq!(a.mode, Mode::Normal);
+        assert_eq!(a.params, setup.params, "{}", setup.name);
+        assert_eq!(a.setup_name(), setup.name);
+        // r now resets to this setup.
+        chars(&mut a, "jjl");
+        press(&mut a, KeyCode::Char('r'));
+        assert_eq!(a.params, setup.params);
+    }
+    let mut a = app();
+    press(&mut a, KeyCode::Char('s'));
+    press(&mut a, KeyCode::Esc);
+    assert_eq!(a.mode, Mode::Normal);
+    assert!(!a.quit, "Esc closes the menu first");
+}
+
+#[test]
+fn lesson_navigation_keys() {
+    let mut a = app();
+    press(&mut a, KeyCode::Char('n'));
+    assert_eq!(a.lesson, 1);
+    press(&mut a, KeyCode::PageDown);
+    assert_eq!(a.lesson, 2);
+    press(&mut a, KeyCode::Char('p'));
+    assert_eq!(a.lesson, 1);
+    press(&mut a, KeyCode::PageUp);
+    press(&mut a, KeyCode::PageUp);
+    assert_eq!(a.lesson, 0, "no lesson before the first");
+    for (key, lesson) in [('1', 0), ('5', 4), ('9', 8), ('0', 9)] {
+        press(&mut a, KeyCode::Char(key));
+        assert_eq!(a.lesson, lesson, "key {key}");
+    }
+    press(&mut a, KeyCode::Char('n'));
+    assert_eq!(a.lesson, 9, "no lesson after the last");
+}
+
+#[test]
+fn t_opens_the_contents_and_enter_jumps() {
+    let mut a = app();
+    press(&mut a, KeyCode::Char('t'));
+    assert_eq!(a.mode, Mode::Contents { cursor: 0 });
+    press(&mut a, KeyCode::Down);
+    press(&mut a, KeyCode::Down);
+    press(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal);
+    assert_eq!(a.lesson, 2);
+}
+
+#[test]
+fn space_plays_and_pauses_and_ticks_move_time_only_while_playing() {
+    let mut a = app();
+    press(&mut a, KeyCode::Char(' '));
+    assert!(a.anim.playing);
+    update(&mut a, resonance::tui::Action::Tick(0.5));
+    assert!((a.anim.t - 0.5).abs() < 1e-12);
+    press(&mut a, KeyCode::Char('+'));
+    update(&mut a, resonance::tui::Action::Tick(0.5));
+    assert!((a.anim.t - 1.5).abs() < 1e-12, "speed doubled");
+    press(&mut a, KeyCode::Char('-'));
+    press(&mut a, KeyCode::Char(' '));
+    update(&mut a, resonance::tui::Action::Tick(0.5));
+    assert!((a.anim.t - 1.5).abs() < 1e-12, "paused time stands still");
+}
+
+#[test]
+fn y_shows_a_command_line_that_reproduces_the_setup() {
+    let mut a = app();
+    chars(&mut a, "jjl6");
+    press(&mut a, KeyCode::Char('y'));
+    assert_eq!(a.mode, Mode::Command);
+    let line = a.command_line();
+    assert!(line.starts_with("resonance --lesson 6 "), "{line}");
+    // Parse it back with the real CLI: the same parameters come out.
+    let args: Vec<String> = line.split_whitespace().map(String::from).collect();
+    let cli = <resonance::cli::Cli as clap::Parser>::try_parse_from(args).unwrap();
+    assert_eq!(cli.params.resolve().unwrap(), a.params);
+    assert_eq!(cli.tutor.lesson, Some(6));
+    press(&mut a, KeyCode::Esc);
+    assert_eq!(a.mode, Mode::Normal);
+}
+
+#[test]
+fn help_opens_and_closes() {
+    let mut a = app();
+    press(&mut a, KeyCode::Char('?'));
+    assert_eq!(a.mode, Mode::Help);
+    press(&mut a, KeyCode::Char('?'));
+    assert_eq!(a.mode, Mode::Normal);
+    press(&mut a, KeyCode::Char('?'));
+    press(&mut a, KeyCode::Esc);
+    assert_eq!(a.mode, Mode::Normal);
+    assert!(!a.quit);
+}
+
+#[test]
+fn scroll_and_figure_keys() {
+    let mut a = app();
+    update(&mut a, resonance::tui::Action::Resize(80, 24));
+    press(&mut a, KeyCode::Char(']'));
+    assert_eq!(a.scroll, 1);
+    press(&mut a, KeyCode::Char('['));
+    press(&mut a, KeyCode::Char('['));
+    assert_eq!(a.scroll, 0);
+    for _ in 0..500 {
+        press(&mut a, KeyCode::Char(']'));
+    }
+    assert!(a.scroll < 100, "scrolling stops at the end of the text");
+    press(&mut a, KeyCode::Char('6'));
+    let first = a.current_figure();
+    press(&mut a, KeyCode::Char('f'));
+    assert_ne!(a.current_figure(), first, "lesson 6 has two figures");
+    press(&mut a, KeyCode::Char('f'));
+    assert_eq!(a.current_figure(), first);
+}
+
+#[test]
+fn q_ctrl_c_and_esc_quit() {
+    let mut a = app();
+    press(&mut a, KeyCode::Char('q'));
+    assert!(a.quit);
+    let mut a = app();
+    press_mod(&mut a, KeyCode::Char('c'), KeyModifiers::CONTROL);
+    assert!(a.quit);
+    let mut a = app();
+    press(&mut a, KeyCode::Esc);
+    assert!(a.quit);
+    // Ctrl-C quits even while typing a value.
+    let mut a = app();
+    press(&mut a, KeyCode::Enter);
+    press_mod(&mut a, KeyCode::Char('c'), KeyModifiers::CONTROL);
+    assert!(a.quit);
+}
+
+#[test]
+fn key_releases_are_ignored() {
+    let a = app();
+    let mut release = KeyEvent::new(KeyCode::Char('q'), KeyModifiers::NONE);
+    release.kind = KeyEventKind::Release;
+    assert_eq!(action_for(&a.mode, release), None);
+}

@@ -1,0 +1,196 @@
+//! Snapshots of the tutor's screens, rendered into a TestBackend and stored under the
+//! top-level `snapshots/` folder. Each one was read by eye before it was accepted.
+
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use resonance::lessons;
+use resonance::model::{Params, SETUPS};
+use resonance::tui::input::action_for;
+use resonance::tui::{Action, App, Look, update};
+
+fn app_with(params: Params, lesson: usize, look: Look) -> App {
+    let mut app = App::new(lessons::builtin().unwrap(), params, lesson, look);
+    update(&mut app, Action::Resize(80, 24));
+    app
+}
+
+fn screen(app: &mut App, w: u16, h: u16) -> String {
+    update(app, Action::Resize(w, h));
+    let mut terminal = Terminal::new(TestBackend::new(w, h)).unwrap();
+    terminal.draw(|f| f.render_widget(&*app, f.area())).unwrap();
+    let buf = terminal.backend().buffer();
+    let mut out = String::new();
+    for y in 0..h {
+        let mut line = String::new();
+        for x in 0..w {
+            line.push_str(buf[(x, y)].symbol());
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+    }
+    out
+}
+
+fn keys(app: &mut App, codes: &[KeyCode]) {
+    for &code in codes {
+        if let Some(action) = action_for(&app.mode, KeyEvent::new(code, KeyModifiers::NONE)) {
+            update(app, action);
+        }
+    }
+}
+
+macro_rules! snap {
+    ($name:expr, $text:expr) => {
+        insta::with_settings!({
+            snapshot_path => "../snapshots",
+            prepend_module_to_snapshot => false,
+            omit_expression => true,
+        }, {
+            insta::assert_snapshot!($name, $text);
+        })
+    };
+}
+
+/// Setup names as file-name slugs.
+fn slug(name: &str) -> String {
+    name.to_lowercase()
+        .chars()
+        .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
+        .collect::<String>()
+        .split('_')
+        .filter(|s| !s.is_empty())
+        .collect::<Vec<_>>()
+        .join("_")
+}
+
+#[test]
+fn every_lesson_with_airplane_w() {
+    for lesson in 0..10 {
+        for (w, h) in [(80, 24), (120, 40)] {
+            let mut app = app_with(Params::airplane_w(), lesson, Look::default());
+            snap!(
+                format!("lesson{:02}_airplane_w_{w}x{h}", lesson + 1),
+                screen(&mut app, w, h)
+            );
+        }
+    }
+}
+
+#[test]
+fn lessons_4_to_9_under_each_other_setup() {
+    for setup in &SETUPS[1..] {
+        for lesson in 3..9 {
+            let mut app = app_with(setup.params, lesson, Look::default());
+            snap!(
+                format!("lesson{:02}_{}_80x24", lesson + 1, slug(setup.name)),
+                screen(&mut app, 80, 24)
+            );
+        }
+    }
+}
+
+#[test]
+fn ascii_lessons_5_to_7() {
+    let look = Look {
+        ascii: true,
+        no_color: true,
+    };
+    for lesson in 4..7 {
+        let mut app = app_with(Params::airplane_w(), lesson, look);
+        let text = screen(&mut app, 80, 24);
+        let odd: String = text
+            .chars()
+            .filter(|&c| c != '\n' && !(' '..='~').contains(&c))
+            .collect();
+        assert!(odd.is_empty(), "non-ASCII {odd:?} on lesson {}", lesson + 1);
+        snap!(format!("lesson{:02}_ascii_80x24", lesson + 1), text);
+    }
+}
+
+#[test]
+fn phase_triangle_turns_obtuse_above_omega0() {
+    let params = Params {
+        omega: 4.0,
+        ..Params::airplane_w()
+    };
+    let mut app = app_with(params, 4, Look::default());
+    let text = screen(&mut app, 80, 24);
+    assert!(text.contains("φ > 90°"), "{text}");
+    snap!("flow_phase_triangle_obtuse_80x24", text);
+}
+
+#[test]
+fn flow_stepping_damping_across_critical() {
+    let mut app = app_with(Params::airplane_w(), 6, Look::default());
+    keys(&mut app, &[KeyCode::Char('j'), KeyCode::Char('j')]);
+    for _ in 0..35 {
+        keys(&mut app, &[KeyCode::Right]);
+    }
+    assert_eq!(app.params.damping, 5300.0);
+    snap!("flow_damping_5300_underdamped", screen(&mut app, 80, 24));
+    keys(&mut app, &[KeyCode::Right]);
+    snap!("flow_damping_5400_critical", screen(&mut app, 80, 24));
+    keys(&mut app, &[KeyCode::Right]);
+    snap!("flow_damping_5500_overdamped", screen(&mut app, 80, 24));
+}
+
+#[test]
+fn flow_typing_an_invalid_value() {
+    let mut app = app_with(Params::airplane_w(), 0, Look::default());
+    keys(
+        &mut app,
+        &[
+            KeyCode::Char('j'),
+            KeyCode::Char('j'),
+            KeyCode::Enter,
+            KeyCode::Char('-'),
+            KeyCode::Char('3'),
+        ],
+    );
+    snap!("flow_edit_typing", screen(&mut app, 80, 24));
+    keys(&mut app, &[KeyCode::Enter]);
+    let text = screen(&mut app, 80, 24);
+    assert!(text.contains("error"), "{text}");
+    snap!("flow_edit_invalid", text);
+}
+
+#[test]
+fn flow_overlays() {
+    let mut app = app_with(Params::airplane_w(), 0, Look::default());
+    keys(&mut app, &[KeyCode::Char('?')]);
+    snap!("flow_help_overlay", screen(&mut app, 80, 24));
+    keys(&mut app, &[KeyCode::Esc, KeyCode::Char('t')]);
+    snap!("flow_contents_overlay", screen(&mut app, 80, 24));
+    keys(&mut app, &[KeyCode::Esc, KeyCode::Char('s')]);
+    snap!("flow_setups_overlay", screen(&mut app, 80, 24));
+    keys(&mut app, &[KeyCode::Esc, KeyCode::Char('y')]);
+    snap!("flow_command_overlay", screen(&mut app, 80, 24));
+}
+
+#[test]
+fn flow_terminal_too_small() {
+    let mut app = app_with(Params::airplane_w(), 0, Look::default());
+    let text = screen(&mut app, 50, 12);
+    assert!(text.contains("terminal too small (need 64×20"), "{text}");
+    snap!("flow_too_small_50x12", text);
+    // And back to a usable size: the lesson is drawn again.
+    let text = screen(&mut app, 80, 24);
+    assert!(text.contains("Resonance and the wing"), "{text}");
+}
+
+#[test]
+fn tiny_and_odd_sizes_never_panic() {
+    let mut app = app_with(Params::airplane_w(), 5, Look::default());
+    for (w, h) in [
+        (1, 1),
+        (2, 1),
+        (63, 19),
+        (64, 20),
+        (64, 19),
+        (300, 100),
+        (200, 60),
+    ] {
+        let _ = screen(&mut app, w, h);
+    }
+}
