@@ -122,18 +122,7 @@ fn event_loop(
             }
         };
         match input {
-            None => {
-                // A frame is due: advance by the wall time that passed, and schedule the
-                // next frame from the previous deadline so the rate does not drift.
-                let now = Instant::now();
-                update(app, Action::Tick((now - last_tick).as_secs_f64()));
-                last_tick = now;
-                next_frame += frame;
-                if next_frame < now {
-                    next_frame = now + frame;
-                }
-                continue;
-            }
+            None => {}
             Some(Input::Stop) => return Ok(()),
             Some(Input::Failed(msg)) => return Err(io::Error::other(msg)),
             Some(Input::Event(Event::Key(key))) if key.kind == KeyEventKind::Press => {
@@ -151,6 +140,18 @@ fn event_loop(
                 terminal.autoresize()?;
             }
             Some(Input::Event(_)) => {}
+        }
+        // A frame is due (whether or not a key also came): advance by the wall time that
+        // passed, and schedule the next frame from the previous deadline so the rate
+        // does not drift.
+        let now = Instant::now();
+        if app.anim.playing && now >= next_frame {
+            update(app, Action::Tick((now - last_tick).as_secs_f64()));
+            last_tick = now;
+            next_frame += frame;
+            if next_frame < now {
+                next_frame = now + frame;
+            }
         }
     }
 }
