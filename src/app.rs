@@ -57,6 +57,7 @@ fn print(text: &str) -> ExitCode {
 
 fn run(cli: Cli) -> Result<ExitCode, String> {
     match cli.command {
+        Some(Command::Practice(args)) => crate::practice::command::run(&args),
         Some(Command::Solve(args)) => {
             let params = args.params.resolve().map_err(|e| flagged(&e))?;
             let analysis = Analysis::new(&params);

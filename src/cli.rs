@@ -34,6 +34,8 @@ pub struct TutorArgs {
 pub enum Command {
     /// Solve the equation for one set of parameters and print every derived quantity.
     Solve(SolveArgs),
+    /// Practise exam questions on fresh numbers: answers checked, hints, progress saved.
+    Practice(crate::practice::PracticeArgs),
 }
 
 /// The seven parameters, each optional: what is left out takes the Airplane W value.

@@ -8,6 +8,7 @@
 //! - [`lessons`]: lesson files: load, check, fill placeholders from an Analysis.
 //! - [`cli`]: the command line, one shared set of parameter flags.
 //! - [`solve`]: `resonance solve`, for people and as JSON.
+//! - [`practice`]: exam practice: generated questions, answer checking, hints, progress.
 //! - [`text`]: word wrapping and ASCII transliteration for plain-text output.
 //! - [`tui`]: the full-screen tutor: state, keys, update, view.
 //! - [`app`]: dispatching a parsed command line, mapping errors to exit codes.
@@ -19,6 +20,7 @@ pub mod describe;
 pub mod format;
 pub mod lessons;
 pub mod model;
+pub mod practice;
 pub mod solve;
 pub mod text;
 pub mod tui;

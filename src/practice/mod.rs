@@ -1,0 +1,29 @@
+//! Exam practice: generated questions on fresh numbers, answers read and marked, stepwise
+//! hints, a score and a record per topic, a timed exam round, and progress kept on disk.
+//!
+//! - [`rng`]: the seeded generator (SplitMix64), so a seed means the same set everywhere.
+//! - [`generate`]: wings with round numbers in every regime, and a question per topic.
+//! - [`question`]: topics, questions, marking within 3 significant figures.
+//! - [`answer`]: the answer parser (numbers, expressions, complex roots, angles, words).
+//! - [`session`]: a practice session: submit, hint, reveal, next; score and records.
+//! - [`exam`]: a timed round with no hints, marked at the end.
+//! - [`progress`]: the progress file: atomic writes, corrupt files kept, merge on save.
+//! - [`command`]: `resonance practice` (`--json`, `--where`, and the screen).
+
+pub mod answer;
+pub mod command;
+pub mod exam;
+pub mod generate;
+pub mod progress;
+pub mod question;
+pub mod rng;
+pub mod session;
+
+pub use answer::{Answer, Category, ParseError, Typed, parse};
+pub use command::PracticeArgs;
+pub use exam::{ExamMark, ExamRefusal, ExamResult, ExamRound};
+pub use generate::{build, question_at, question_on, questions};
+pub use progress::{ProgressError, ProgressStore, Resume, default_path};
+pub use question::{AnswerKind, Mark, Question, TOLERANCE, TOLERANCE_NOTE, Topic};
+pub use rng::Rng;
+pub use session::{Outcome, PracticeSession, Records, Score, TopicRecord, fresh_seed};

@@ -1,0 +1,318 @@
+//! A practice session: one question at a time, answers marked at once, hints on request,
+//! a score, and a record per topic.
+
+use super::generate;
+use super::question::{Question, Topic};
+use super::rng::Rng;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// One topic's record.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TopicRecord {
+    /// Questions attempted: answered at least once, or given up.
+    pub attempts: u32,
+    /// Questions whose first answer was right.
+    pub right_first_time: u32,
+    /// Hints taken.
+    pub hints_used: u32,
+}
+
+impl TopicRecord {
+    /// How well the topic is known, in (0, 1): the share right first time, with each hint
+    /// counting as half a miss, starting from one right and one wrong (so an untried topic
+    /// stands at 1/2 and one lucky answer does not make a topic "known").
+    pub fn mastery(&self) -> f64 {
+        (self.right_first_time as f64 + 1.0)
+            / (self.attempts as f64 + 2.0 + 0.5 * self.hints_used as f64)
+    }
+
+    pub fn add(&mut self, other: &TopicRecord) {
+        self.attempts = self.attempts.saturating_add(other.attempts);
+        self.right_first_time = self.right_first_time.saturating_add(other.right_first_time);
+        self.hints_used = self.hints_used.saturating_add(other.hints_used);
+    }
+
+    pub fn is_empty(&self) -> bool {
+        *self == TopicRecord::default()
+    }
+}
+
+/// A record for each topic.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Records {
+    by_topic: BTreeMap<Topic, TopicRecord>,
+}
+
+impl Records {
+    pub fn get(&self, topic: Topic) -> TopicRecord {
+        self.by_topic.get(&topic).copied().unwrap_or_default()
+    }
+
+    pub fn entry(&mut self, topic: Topic) -> &mut TopicRecord {
+        self.by_topic.entry(topic).or_default()
+    }
+
+    pub fn add(&mut self, other: &Records) {
+        for (&topic, record) in &other.by_topic {
+            self.entry(topic).add(record);
+        }
+    }
+
+    /// Every topic with its record, in topic order (untried topics included).
+    pub fn all(&self) -> Vec<(Topic, TopicRecord)> {
+        Topic::ALL.iter().map(|&t| (t, self.get(t))).collect()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.by_topic.values().all(TopicRecord::is_empty)
+    }
+
+    /// The topic to practise next: the lowest [`TopicRecord::mastery`]; on a tie the one
+    /// tried least, then the earlier topic.
+    pub fn weakest(&self) -> Topic {
+        let mut best = Topic::ALL[0];
+        let mut best_key = (f64::INFINITY, u32::MAX);
+        for (topic, r) in self.all() {
+            let key = (r.mastery(), r.attempts);
+            if key.0 < best_key.0 || (key.0 == best_key.0 && key.1 < best_key.1) {
+                best = topic;
+                best_key = key;
+            }
+        }
+        best
+    }
+}
+
+/// The session's score.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Score {
+    /// Questions attempted.
+    pub attempted: u32,
+    pub right_first_time: u32,
+    /// Questions answered right in the end (not given up).
+    pub solved: u32,
+    pub hints_used: u32,
+}
+
+impl Score {
+    /// "3/5 right first time, 4 solved, 2 hints"
+    pub fn summary(&self) -> String {
+        format!(
+            "{}/{} right first time, {} solved, {} hint{}",
+            self.right_first_time,
+            self.attempted,
+            self.solved,
+            self.hints_used,
+            if self.hints_used == 1 { "" } else { "s" }
+        )
+    }
+}
+
+/// What happened to one submitted answer.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// Right; the worked solution is now available.
+    Correct { feedback: String, first_try: bool },
+    /// Wrong; the student may try again, take a hint, or reveal the solution.
+    Wrong { feedback: String, tries: u32 },
+    /// The input could not be read as an answer of this question's form; not counted.
+    Unreadable { message: String },
+    /// The question is already answered or revealed; move on with `next_question`.
+    Finished,
+}
+
+#[derive(Debug, Clone, Default, PartialEq)]
+struct Progress {
+    tries: u32,
+    hints_shown: usize,
+    solved: bool,
+    revealed: bool,
+}
+
+/// Salt for questions picked by topic rather than taken from the seed's sequence.
+const TOPIC_SALT: u64 = 0x7F4A_7C15_9E37_79B9;
+
+/// A practice session. Reproducible: the same seed and the same actions give the same
+/// questions (the plain sequence is the one `resonance practice --seed N --json` prints).
+#[derive(Debug, Clone)]
+pub struct PracticeSession {
+    seed: u64,
+    index: u64,
+    question: Question,
+    progress: Progress,
+    score: Score,
+    records: Records,
+    unsaved: Records,
+}
+
+impl PracticeSession {
+    pub fn new(seed: u64) -> PracticeSession {
+        PracticeSession {
+            seed,
+            index: 0,
+            question: generate::question_at(seed, 0),
+            progress: Progress::default(),
+            score: Score::default(),
+            records: Records::default(),
+            unsaved: Records::default(),
+        }
+    }
+
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// Which question this is, from 1.
+    pub fn number(&self) -> u64 {
+        self.index + 1
+    }
+
+    pub fn current(&self) -> &Question {
+        &self.question
+    }
+
+    /// Counted answers to the current question so far.
+    pub fn tries(&self) -> u32 {
+        self.progress.tries
+    }
+
+    /// Whether the current question is done with (answered right or revealed).
+    pub fn is_finished(&self) -> bool {
+        self.progress.solved || self.progress.revealed
+    }
+
+    pub fn submit(&mut self, input: &str) -> Outcome {
+        if self.is_finished() {
+            return Outcome::Finished;
+        }
+        let mark = match self.question.check(input) {
+            Ok(mark) => mark,
+            Err(e) => return Outcome::Unreadable { message: e.message },
+        };
+        let first = self.progress.tries == 0;
+        self.progress.tries += 1;
+        if first {
+            self.count(|r| r.attempts += 1);
+            self.score.attempted += 1;
+            if mark.correct {
+                self.count(|r| r.right_first_time += 1);
+                self.score.right_first_time += 1;
+            }
+        }
+        if mark.correct {
+            self.progress.solved = true;
+            self.score.solved += 1;
+            Outcome::Correct {
+                feedback: mark.feedback,
+                first_try: first,
+            }
+        } else {
+            Outcome::Wrong {
+                feedback: mark.feedback,
+                tries: self.progress.tries,
+            }
+        }
+    }
+
+    /// Shows the next hint and counts it, or `None` when there are no more (or the question
+    /// is finished).
+    pub fn hint(&mut self) -> Option<&str> {
+        if self.is_finished() || self.progress.hints_shown >= self.question.hints.len() {
+            return None;
+        }
+        self.progress.hints_shown += 1;
+        self.count(|r| r.hints_used += 1);
+        self.score.hints_used += 1;
+        self.question
+            .hints
+            .get(self.progress.hints_shown - 1)
+            .map(String::as_str)
+    }
+
+    /// The hints shown so far, in order.
+    pub fn hints_shown(&self) -> &[String] {
+        let n = self.progress.hints_shown.min(self.question.hints.len());
+        &self.question.hints[..n]
+    }
+
+    pub fn hints_left(&self) -> usize {
+        self.question
+            .hints
+            .len()
+            .saturating_sub(self.progress.hints_shown)
+    }
+
+    /// Gives up and returns the worked solution. A question given up before any answer
+    /// counts as attempted and not right first time.
+    pub fn reveal(&mut self) -> &str {
+        if !self.is_finished() {
+            if self.progress.tries == 0 {
+                self.count(|r| r.attempts += 1);
+                self.score.attempted += 1;
+            }
+            self.progress.revealed = true;
+        }
+        &self.question.solution
+    }
+
+    /// The worked solution, once the question is answered right or revealed.
+    pub fn solution(&self) -> Option<&str> {
+        self.is_finished()
+            .then_some(self.question.solution.as_str())
+    }
+
+    /// Moves to the next question of the seed's sequence.
+    pub fn next_question(&mut self) -> &Question {
+        self.index += 1;
+        self.question = generate::question_at(self.seed, self.index);
+        self.progress = Progress::default();
+        &self.question
+    }
+
+    /// Moves on to a question on `topic` (for "practise your weakest topic").
+    pub fn next_on(&mut self, topic: Topic) -> &Question {
+        self.index += 1;
+        let mut rng = Rng::for_item(self.seed ^ TOPIC_SALT, self.index);
+        self.question = generate::question_on(topic, &mut rng);
+        self.progress = Progress::default();
+        &self.question
+    }
+
+    pub fn score(&self) -> Score {
+        self.score
+    }
+
+    /// This session's record per topic.
+    pub fn records(&self) -> &Records {
+        &self.records
+    }
+
+    /// The weakest topic counting `history` (e.g. the saved progress) and this session.
+    pub fn suggestion(&self, history: &Records) -> Topic {
+        let mut all = history.clone();
+        all.add(&self.records);
+        all.weakest()
+    }
+
+    /// What the session has added since the last call, to hand to the progress store.
+    pub fn take_unsaved(&mut self) -> Records {
+        std::mem::take(&mut self.unsaved)
+    }
+
+    fn count(&mut self, change: impl Fn(&mut TopicRecord)) {
+        let topic = self.question.topic;
+        change(self.records.entry(topic));
+        change(self.unsaved.entry(topic));
+    }
+}
+
+/// A seed for a session started without `--seed`: six digits, short enough to read out
+/// to a class.
+pub fn fresh_seed() -> u64 {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_nanos() as u64)
+        .unwrap_or(0);
+    Rng::new(nanos ^ u64::from(std::process::id())).next_u64() % 1_000_000
+}
