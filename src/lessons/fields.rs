@@ -64,6 +64,10 @@ pub enum Field {
     C2,
     SettlingTime,
     Residual,
+    RelativeResidual,
+    BCritical,
+    StaticDeflection,
+    PhaseDelay,
 }
 
 const FIELDS: &[(&str, Field)] = &[
@@ -123,6 +127,10 @@ const FIELDS: &[(&str, Field)] = &[
     ("c2", Field::C2),
     ("settling_time", Field::SettlingTime),
     ("residual", Field::Residual),
+    ("relative_residual", Field::RelativeResidual),
+    ("b_critical", Field::BCritical),
+    ("A0", Field::StaticDeflection),
+    ("phase_delay", Field::PhaseDelay),
 ];
 
 const NONE: &str = "none";
@@ -201,6 +209,16 @@ impl Field {
             Field::C2 => num(a.c2),
             Field::SettlingTime => opt(a.settling_time),
             Field::Residual => crate::format::sig(curves.residual, 2),
+            Field::RelativeResidual => crate::format::sig(curves.relative_residual, 2),
+            // b = 2√(mk) makes p = ω0.
+            Field::BCritical => num(2.0 * (pr.mass * pr.stiffness).sqrt()),
+            Field::StaticDeflection => {
+                opt((pr.stiffness > 0.0).then(|| pr.force.abs() / pr.stiffness))
+            }
+            Field::PhaseDelay => opt(a
+                .phase()
+                .filter(|_| pr.omega > 0.0)
+                .map(|phi| phi / pr.omega)),
         }
     }
 }

@@ -391,6 +391,27 @@ second"""
     }
 
     #[test]
+    fn the_format_guide_lists_every_name_the_loader_accepts() {
+        let guide = include_str!("../../lessons/README.md");
+        let names = Field::names().chain(Cond::names()).chain(Figure::names());
+        for name in names {
+            assert!(
+                guide.contains(&format!("`{name}`")),
+                "{name} is not documented"
+            );
+        }
+    }
+
+    #[test]
+    fn new_placeholders_for_airplane_w() {
+        let (a, c) = a_and_curves();
+        let v = |n: &str| Field::from_name(n).unwrap().value(&a, &c);
+        assert_eq!(v("b_critical"), "5400");
+        assert_eq!(v("A0"), "0.2222");
+        assert_eq!(v("phase_delay"), "0.4571");
+    }
+
+    #[test]
     fn errors_name_file_and_line() {
         let cases = [
             (
