@@ -62,19 +62,25 @@ pub fn second(nodes: [Complex64; 3], t: f64) -> Complex64 {
     // e^{zt}[mid+d0, mid, mid+d2] = e^{mid·t} Σ_{n≥2} tⁿ/n! · h_{n−2}(d0, d2),
     // where h_k(d0, d2) = Σ_j d0^j d2^{k−j} is the complete homogeneous polynomial.
     let (d0, d2) = (lo - mid, hi - mid);
+    let d_max = d0.norm().max(d2.norm());
     let mut sum = Complex64::new(0.0, 0.0);
     let mut coeff = 0.5 * t * t; // tⁿ/n! at n = 2
     let mut h = Complex64::new(1.0, 0.0); // h_0
     let mut d2_pow = Complex64::new(1.0, 0.0); // d2^k
+    let mut d_max_pow = 1.0; // d_max^k
     for n in 2..60 {
         let term = h * coeff;
         sum += term;
-        if n > 4 && term.norm() <= 1e-18 * sum.norm() {
+        // Stop on the bound |h_k| ≤ (k+1)·d_max^k, not on the term itself: a term can
+        // vanish while later ones do not (h_k = 0 for every odd k when d0 = −d2, as for
+        // the nodes 0, ±iω0 of an undamped wing under a constant force).
+        if n > 4 && coeff * (n - 1) as f64 * d_max_pow <= 1e-18 * sum.norm() {
             break;
         }
         // h_{k+1} = d0·h_k + d2^{k+1}
         d2_pow *= d2;
         h = d0 * h + d2_pow;
+        d_max_pow *= d_max;
         coeff *= t / (n + 1) as f64;
     }
     (mid * t).exp() * sum
