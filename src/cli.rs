@@ -42,25 +42,25 @@ pub enum Command {
 #[derive(Debug, Clone, Default, Args)]
 pub struct ParamArgs {
     /// Mass m in kg (> 0) [default: 900]
-    #[arg(long, value_name = "KG", allow_negative_numbers = true, value_parser = parse_mass)]
+    #[arg(long, value_name = "KG", allow_hyphen_values = true, value_parser = parse_mass)]
     pub mass: Option<f64>,
     /// Stiffness k in N/m (≥ 0) [default: 8100]
-    #[arg(long, value_name = "N_PER_M", allow_negative_numbers = true, value_parser = parse_stiffness)]
+    #[arg(long, value_name = "N_PER_M", allow_hyphen_values = true, value_parser = parse_stiffness)]
     pub stiffness: Option<f64>,
     /// Damping b in kg/s (≥ 0) [default: 1800]
-    #[arg(long, value_name = "KG_PER_S", allow_negative_numbers = true, value_parser = parse_damping)]
+    #[arg(long, value_name = "KG_PER_S", allow_hyphen_values = true, value_parser = parse_damping)]
     pub damping: Option<f64>,
     /// Force amplitude F0 in N [default: 1800]
-    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = parse_force)]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = parse_force)]
     pub force: Option<f64>,
     /// Driving angular frequency ω in 1/s (≥ 0) [default: ω_r, or ω0 when there is no peak]
-    #[arg(long, value_name = "PER_S", allow_negative_numbers = true, value_parser = parse_omega)]
+    #[arg(long, value_name = "PER_S", allow_hyphen_values = true, value_parser = parse_omega)]
     pub omega: Option<f64>,
     /// Initial displacement x(0) in m [default: 0]
-    #[arg(long, value_name = "M", allow_negative_numbers = true, value_parser = parse_x0)]
+    #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = parse_x0)]
     pub x0: Option<f64>,
     /// Initial velocity x'(0) in m/s [default: 0]
-    #[arg(long, value_name = "M_PER_S", allow_negative_numbers = true, value_parser = parse_v0)]
+    #[arg(long, value_name = "M_PER_S", allow_hyphen_values = true, value_parser = parse_v0)]
     pub v0: Option<f64>,
 }
 
@@ -133,7 +133,7 @@ pub struct SolveArgs {
     pub params: ParamArgs,
     /// Times (s, ≥ 0) at which to evaluate X(t) and X'(t), separated by commas
     #[arg(long, value_name = "T1,T2,…", value_delimiter = ',', default_value = "0,1,2,5,10",
-          allow_negative_numbers = true, value_parser = parse_time)]
+          allow_hyphen_values = true, value_parser = parse_time)]
     pub at: Vec<f64>,
     /// Print one JSON object instead of the report
     #[arg(long)]

@@ -125,8 +125,6 @@ fn every_rejected_value_names_its_flag() {
 /// Values clap does not recognise as negative numbers (`-inf`, `-1e-300`): they must be
 /// taken as the flag's value, and refused by its rule, not read as an unknown flag `-i`.
 #[test]
-#[ignore = "src/cli.rs bug: clap's allow_negative_numbers does not cover -inf or -1e-300, \
-            so the error names '-i'/'-1' instead of the flag; fix with allow_hyphen_values"]
 fn hyphen_values_that_are_not_plain_negatives_name_their_flag() {
     for flag in ["--mass", "--force", "--x0", "--v0", "--stiffness"] {
         assert_refused(&[flag, "-inf"], flag);
