@@ -1,0 +1,312 @@
+//! The practice session and the exam round, as the Practice screen will drive them.
+
+use resonance::model::Params;
+use resonance::practice::{
+    ExamRefusal, ExamRound, Outcome, PracticeSession, Question, Records, Topic, TopicRecord, build,
+    questions,
+};
+use std::time::{Duration, Instant};
+
+/// What a student types to get `q` right.
+fn right_answer(q: &Question) -> String {
+    use resonance::practice::Answer;
+    let f = |x: f64| resonance::format::sig(x, 6);
+    match &q.answer {
+        Answer::Category(c) => c.label().to_string(),
+        Answer::Numbers(v) if q.topic == Topic::Roots => {
+            format!("{} + {}i, {} + {}i", f(v[0]), f(v[1]), f(v[2]), f(v[3]))
+        }
+        Answer::Numbers(v) => v.iter().map(|&x| f(x)).collect::<Vec<_>>().join(", "),
+    }
+}
+
+/// Something of the right form that is wrong.
+fn wrong_answer(q: &Question) -> String {
+    use resonance::practice::{Answer, Category};
+    match &q.answer {
+        Answer::Category(Category::Overdamped) => "under".to_string(),
+        Answer::Category(Category::None) => "1234".to_string(),
+        Answer::Category(_) => "over".to_string(),
+        Answer::Numbers(v) if q.topic == Topic::Roots => "1000, 2000".to_string(),
+        Answer::Numbers(v) if q.topic == Topic::Phase => {
+            let x = if v[0] > 1.5 { 0.1 } else { 3.0 };
+            x.to_string()
+        }
+        Answer::Numbers(v) => v
+            .iter()
+            .map(|&x| (x * 2.0 + 1.0).to_string())
+            .collect::<Vec<_>>()
+            .join(", "),
+    }
+}
+
+#[test]
+fn the_session_asks_the_same_questions_as_the_json_set() {
+    let set = questions(77, 12);
+    let mut s = PracticeSession::new(77);
+    assert_eq!(s.seed(), 77);
+    for (i, q) in set.iter().enumerate() {
+        assert_eq!(s.number(), i as u64 + 1);
+        assert_eq!(s.current(), q);
+        s.next_question();
+    }
+    assert_ne!(PracticeSession::new(78).current(), &set[0]);
+}
+
+#[test]
+fn right_first_time_is_counted_once() {
+    let mut s = PracticeSession::new(1);
+    let topic = s.current().topic;
+    let answer = right_answer(s.current());
+    match s.submit(&answer) {
+        Outcome::Correct {
+            first_try,
+            feedback,
+        } => {
+            assert!(first_try);
+            assert!(feedback.starts_with("Right"), "{feedback}");
+        }
+        other => panic!("{answer}: {other:?}"),
+    }
+    assert!(s.is_finished());
+    assert_eq!(s.solution(), Some(s.current().solution.as_str()));
+    assert_eq!(s.submit(&answer), Outcome::Finished);
+    assert_eq!(
+        s.records().get(topic),
+        TopicRecord {
+            attempts: 1,
+            right_first_time: 1,
+            hints_used: 0
+        }
+    );
+    assert_eq!(
+        s.score().summary(),
+        "1/1 right first time, 1 solved, 0 hints"
+    );
+}
+
+#[test]
+fn a_wrong_answer_then_a_right_one_is_not_right_first_time() {
+    let mut s = PracticeSession::new(2);
+    let topic = s.current().topic;
+    assert_eq!(s.solution(), None);
+    let wrong = wrong_answer(s.current());
+    match s.submit(&wrong) {
+        Outcome::Wrong { tries, feedback } => {
+            assert_eq!(tries, 1);
+            assert!(feedback.contains("Not right"), "{feedback}");
+        }
+        other => panic!("{wrong}: {other:?}"),
+    }
+    assert_eq!(s.solution(), None, "no solution until answered or revealed");
+    let right = right_answer(s.current());
+    assert!(matches!(
+        s.submit(&right),
+        Outcome::Correct {
+            first_try: false,
+            ..
+        }
+    ));
+    let r = s.records().get(topic);
+    assert_eq!((r.attempts, r.right_first_time), (1, 0));
+    assert_eq!(s.score().solved, 1);
+}
+
+#[test]
+fn unreadable_input_is_not_an_attempt() {
+    let mut s = PracticeSession::new(3);
+    let topic = s.current().topic;
+    match s.submit("banana") {
+        Outcome::Unreadable { message } => {
+            assert!(message.contains("sqrt") || message.contains("wants"))
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(s.tries(), 0);
+    assert!(s.records().get(topic).is_empty());
+    // And the first real answer still counts as the first.
+    let right = right_answer(s.current());
+    assert!(matches!(
+        s.submit(&right),
+        Outcome::Correct {
+            first_try: true,
+            ..
+        }
+    ));
+}
+
+#[test]
+fn hints_come_in_order_are_counted_and_run_out() {
+    let mut s = PracticeSession::new(4);
+    let hints = s.current().hints.clone();
+    assert!((1..=3).contains(&hints.len()));
+    for (i, h) in hints.iter().enumerate() {
+        assert_eq!(s.hints_left(), hints.len() - i);
+        assert_eq!(s.hint(), Some(h.as_str()));
+        assert_eq!(s.hints_shown(), &hints[..=i]);
+    }
+    assert_eq!(s.hint(), None);
+    let topic = s.current().topic;
+    assert_eq!(s.records().get(topic).hints_used, hints.len() as u32);
+    assert_eq!(s.score().hints_used, hints.len() as u32);
+}
+
+#[test]
+fn hints_carry_the_question_numbers() {
+    // Airplane W: k/m = 8100/900 = 9.
+    let q = build(Topic::NaturalFrequency, &Params::airplane_w());
+    assert!(
+        q.hints.iter().any(|h| h.contains("8100/900 = 9")),
+        "{:?}",
+        q.hints
+    );
+    let q = build(Topic::ResonantFrequency, &Params::airplane_w());
+    assert!(
+        q.hints.iter().any(|h| h.contains("9 − 2·1 = 7")),
+        "{:?}",
+        q.hints
+    );
+    assert!(q.solution.contains("2.646"), "{}", q.solution);
+    let q = build(Topic::Constants, &Params::airplane_w());
+    assert!(
+        q.solution.contains("-0.125") && q.solution.contains("-0.3536"),
+        "{}",
+        q.solution
+    );
+}
+
+#[test]
+fn giving_up_shows_the_solution_and_counts_an_attempt() {
+    let mut s = PracticeSession::new(5);
+    let topic = s.current().topic;
+    let solution = s.current().solution.clone();
+    assert_eq!(s.reveal(), solution);
+    assert!(s.is_finished());
+    assert_eq!(s.hint(), None);
+    assert_eq!(s.records().get(topic).attempts, 1);
+    assert_eq!(s.records().get(topic).right_first_time, 0);
+    let before = s.current().clone();
+    s.next_question();
+    assert_ne!(s.current(), &before);
+    assert!(!s.is_finished());
+    assert_eq!(s.tries(), 0);
+}
+
+#[test]
+fn unsaved_records_are_handed_over_once() {
+    let mut s = PracticeSession::new(6);
+    let right = right_answer(s.current());
+    s.submit(&right);
+    let first = s.take_unsaved();
+    assert!(!first.is_empty());
+    assert!(s.take_unsaved().is_empty());
+    assert_eq!(
+        s.records().get(s.current().topic).attempts,
+        1,
+        "the session keeps its own"
+    );
+}
+
+#[test]
+fn the_weakest_topic_is_suggested_and_practised() {
+    let mut history = Records::default();
+    for t in Topic::ALL {
+        *history.entry(t) = TopicRecord {
+            attempts: 4,
+            right_first_time: 4,
+            hints_used: 0,
+        };
+    }
+    *history.entry(Topic::Phase) = TopicRecord {
+        attempts: 4,
+        right_first_time: 1,
+        hints_used: 2,
+    };
+    let mut s = PracticeSession::new(7);
+    assert_eq!(s.suggestion(&history), Topic::Phase);
+    assert_eq!(s.next_on(Topic::Phase).topic, Topic::Phase);
+    // An untried topic counts as half known, below a topic mostly right.
+    let mut partial = history.clone();
+    *partial.entry(Topic::Roots) = TopicRecord::default();
+    *partial.entry(Topic::Phase) = TopicRecord {
+        attempts: 4,
+        right_first_time: 3,
+        hints_used: 0,
+    };
+    assert_eq!(partial.weakest(), Topic::Roots);
+    // Hints count against a topic.
+    let mut hinted = Records::default();
+    for t in Topic::ALL {
+        *hinted.entry(t) = TopicRecord {
+            attempts: 2,
+            right_first_time: 2,
+            hints_used: 0,
+        };
+    }
+    hinted.entry(Topic::Amplitude).hints_used = 3;
+    assert_eq!(hinted.weakest(), Topic::Amplitude);
+}
+
+#[test]
+fn an_exam_round_is_marked_at_the_end() {
+    let t0 = Instant::now();
+    let mut exam = ExamRound::new(11, 5, Some(Duration::from_secs(600)), t0);
+    assert_eq!(exam.len(), 5);
+    let topics: Vec<Topic> = exam.questions().iter().map(|q| q.topic).collect();
+    let mut distinct = topics.clone();
+    distinct.sort();
+    distinct.dedup();
+    assert_eq!(distinct.len(), 5, "five different topics: {topics:?}");
+    // Unreadable input is refused and not recorded.
+    let e = exam.answer("banana", t0).unwrap_err();
+    assert!(matches!(e, ExamRefusal::Unreadable(_)));
+    assert_eq!(exam.answered(), 0);
+    // Right, wrong, right, unanswered, right.
+    for i in 0..5 {
+        exam.go_to(i);
+        let q = exam.current().clone();
+        match i {
+            1 => exam.answer(&wrong_answer(&q), t0).unwrap(),
+            3 => {}
+            _ => exam.answer(&right_answer(&q), t0).unwrap(),
+        }
+    }
+    assert_eq!(exam.answered(), 4);
+    assert!(exam.result().is_none(), "nothing is marked before the end");
+    let result = exam.finish(t0 + Duration::from_secs(125)).clone();
+    assert_eq!(result.right, 3);
+    assert_eq!(result.total, 5);
+    assert!(!result.timed_out);
+    let correct: Vec<bool> = result.marks.iter().map(|m| m.correct).collect();
+    assert_eq!(correct, [true, false, true, false, true]);
+    assert_eq!(result.marks[3].feedback, "Not answered.");
+    assert_eq!(result.summary(), "3/5 (60%) in 2:05");
+    assert_eq!(exam.answer("1", t0), Err(ExamRefusal::Marked));
+    let records = exam.take_unsaved();
+    let total: u32 = records.all().iter().map(|(_, r)| r.attempts).sum();
+    let right: u32 = records.all().iter().map(|(_, r)| r.right_first_time).sum();
+    assert_eq!((total, right), (5, 3));
+    assert!(exam.take_unsaved().is_empty());
+}
+
+#[test]
+fn when_time_runs_out_answers_are_refused_and_the_round_is_marked() {
+    let t0 = Instant::now();
+    let mut exam = ExamRound::new(12, 3, Some(Duration::from_secs(60)), t0);
+    let q = exam.current().clone();
+    exam.answer(&right_answer(&q), t0 + Duration::from_secs(30))
+        .unwrap();
+    assert_eq!(
+        exam.remaining(t0 + Duration::from_secs(45)),
+        Some(Duration::from_secs(15))
+    );
+    exam.next_question();
+    let q2 = exam.current().clone();
+    let late = exam.answer(&right_answer(&q2), t0 + Duration::from_secs(61));
+    assert_eq!(late, Err(ExamRefusal::TimeUp));
+    let result = exam.result().expect("marked when time ran out");
+    assert!(result.timed_out);
+    assert_eq!(result.right, 1);
+    assert_eq!(result.elapsed, Duration::from_secs(60));
+    assert!(result.summary().contains("time ran out"));
+}
