@@ -18,7 +18,7 @@ pub const MAX_COUNT: u64 = 10_000;
 #[derive(Debug, Clone, Default, Args)]
 pub struct PracticeArgs {
     /// Seed of the question set: the same seed gives the same questions [default: a fresh one, shown on screen]
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = parse_seed)]
     pub seed: Option<u64>,
     /// How many questions --json prints
     #[arg(long, value_name = "K", default_value_t = 10,
@@ -33,6 +33,12 @@ pub struct PracticeArgs {
     /// Keep this session's progress in memory only
     #[arg(long)]
     pub no_save: bool,
+}
+
+fn parse_seed(s: &str) -> Result<u64, String> {
+    s.trim()
+        .parse::<u64>()
+        .map_err(|_| format!("a seed is a whole number from 0 to {}", u64::MAX))
 }
 
 /// One question in the `--json` contract: these five fields, in this order.
@@ -83,21 +89,9 @@ pub fn run(args: &PracticeArgs) -> Result<ExitCode, String> {
     open_practice_screen(seed, args.no_save)
 }
 
-// ---------------------------------------------------------------------------------------
-// PLACEHOLDER FOR THE UI ENGINEER: replace this function with the one that opens the
-// Practice screen of the TUI (build it on `PracticeSession::new(seed)`, `ExamRound` and
-// `ProgressStore::open_default(no_save)`; show the seed on screen).
-// ---------------------------------------------------------------------------------------
+/// Opens the tutor on its Practice screen, showing the seed so the set can be shared.
 pub fn open_practice_screen(seed: u64, no_save: bool) -> Result<ExitCode, String> {
-    let saving = if no_save {
-        "progress would not be saved (--no-save)"
-    } else {
-        "progress will be saved (see resonance practice --where)"
-    };
-    Ok(print(&format!(
-        "The Practice screen is not built yet. Seed {seed}; {saving}.\n\
-         `resonance practice --seed {seed} --json` prints this seed's questions.\n"
-    )))
+    crate::tui::run_practice(seed, no_save)
 }
 
 fn print(text: &str) -> ExitCode {

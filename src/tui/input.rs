@@ -14,6 +14,9 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
     if ctrl && matches!(key.code, KeyCode::Char('c') | KeyCode::Char('C')) {
         return Some(Action::Quit);
     }
+    if let Mode::Practice = mode {
+        return practice_action(key.code, ctrl);
+    }
     if ctrl {
         return None;
     }
@@ -44,6 +47,7 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
             KeyCode::Char(c) => digit_lesson(c),
             _ => None,
         },
+        Mode::Practice => None,
         Mode::Normal => match key.code {
             KeyCode::Char('q') => Some(Action::Quit),
             KeyCode::Esc => Some(Action::Cancel),
@@ -87,9 +91,34 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
             KeyCode::Char('[') => Some(Action::ScrollUp),
             KeyCode::Char(']') => Some(Action::ScrollDown),
             KeyCode::Char('f') => Some(Action::NextFigure),
+            KeyCode::Char('x') => Some(Action::OpenPractice),
+            KeyCode::Char('R') => Some(Action::Resume),
             KeyCode::Char(c) => digit_lesson(c),
             _ => None,
         },
+    }
+}
+
+/// Keys on the Practice screen: letters are answer text, so commands use Enter, Tab,
+/// PgDn, Esc and Ctrl.
+fn practice_action(code: KeyCode, ctrl: bool) -> Option<Action> {
+    if ctrl {
+        return match code {
+            KeyCode::Char('e') => Some(Action::StartExam),
+            KeyCode::Char('w') => Some(Action::WeakestTopic),
+            KeyCode::Char('l') => Some(Action::QuestionLesson),
+            _ => None,
+        };
+    }
+    match code {
+        KeyCode::Enter => Some(Action::Submit),
+        KeyCode::Esc => Some(Action::Cancel),
+        KeyCode::Backspace => Some(Action::Backspace),
+        KeyCode::Tab => Some(Action::Hint),
+        KeyCode::BackTab => Some(Action::RevealSolution),
+        KeyCode::PageDown => Some(Action::NextQuestion),
+        KeyCode::Char(c) if !c.is_control() => Some(Action::Type(c)),
+        _ => None,
     }
 }
 
@@ -118,6 +147,20 @@ pub const KEYS: &[(&str, &str)] = &[
     ("Space", "play / pause the animation"),
     ("+ -", "animation faster / slower"),
     ("y", "show the command line for this setup"),
+    ("x", "practice exam questions (Esc returns)"),
+    ("R", "resume the lesson you were on last time"),
     ("?", "this help"),
     ("q  Ctrl-C  Esc", "quit (Esc closes an overlay first)"),
+];
+
+/// Keys on the Practice screen.
+pub const PRACTICE_KEYS: &[(&str, &str)] = &[
+    ("Enter", "check (again: next question)"),
+    ("Tab", "hint (the next step)"),
+    ("Shift+Tab", "solution (worked)"),
+    ("PgDn", "next question"),
+    ("Ctrl-W", "weakest topic next"),
+    ("Ctrl-E", "exam (timed, no hints)"),
+    ("Ctrl-L", "lesson behind this question"),
+    ("Esc", "lessons"),
 ];

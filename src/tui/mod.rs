@@ -2,9 +2,30 @@
 //! and the terminal loop (terminal.rs).
 
 pub mod input;
+pub mod practice;
 pub mod state;
 pub mod terminal;
 pub mod theme;
 pub mod view;
 
 pub use state::{Action, App, Look, Mode, update};
+
+/// `resonance practice`: the tutor opened straight on its Practice screen.
+pub fn run_practice(seed: u64, no_save: bool) -> Result<std::process::ExitCode, String> {
+    use std::io::IsTerminal;
+    let lessons = crate::lessons::builtin().map_err(|e| format!("cannot load the lessons: {e}"))?;
+    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
+        return Err(format!(
+            "the Practice screen needs a terminal; `resonance practice --seed {seed} --json` prints the questions instead"
+        ));
+    }
+    let look = Look {
+        ascii: false,
+        no_color: std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty()),
+    };
+    let mut app = App::new(lessons, crate::model::Params::airplane_w(), 0, look);
+    app.open_practice(seed, no_save);
+    terminal::run(app)
+        .map(|()| std::process::ExitCode::SUCCESS)
+        .map_err(|e| e.to_string())
+}

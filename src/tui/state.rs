@@ -31,6 +31,8 @@ pub enum Mode {
     },
     /// Showing the command line that reproduces this setup.
     Command,
+    /// The Practice screen: typing answers to generated questions.
+    Practice,
 }
 
 /// Everything a key can ask for. Keys become actions in `input`; nothing else sees keys.
@@ -69,6 +71,17 @@ pub enum Action {
     Tick(f64),
     /// The terminal is now this many columns and rows.
     Resize(u16, u16),
+    /// Open the Practice screen (from any lesson).
+    OpenPractice,
+    Hint,
+    RevealSolution,
+    NextQuestion,
+    WeakestTopic,
+    StartExam,
+    /// Open the lesson behind the current question, with its parameters loaded.
+    QuestionLesson,
+    /// Go back to the lesson and setup saved last time.
+    Resume,
 }
 
 /// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
@@ -113,6 +126,10 @@ pub struct App {
     pub status: Option<String>,
     /// Terminal size in columns and rows, for scrolling limits.
     pub size: (u16, u16),
+    /// The Practice screen's session, once opened.
+    pub practice: Option<Box<super::practice::Practice>>,
+    /// Where the student left off last time, offered with R.
+    pub resume: Option<crate::practice::progress::Resume>,
     pub quit: bool,
 }
 
@@ -150,6 +167,8 @@ impl App {
             look,
             status: None,
             size: (80, 24),
+            practice: None,
+            resume: None,
             quit: false,
         };
         app.refresh_text();
@@ -341,7 +360,72 @@ pub fn update(app: &mut App, action: Action) {
             Action::Cancel | Action::OpenSetups => app.mode = Mode::Normal,
             _ => {}
         },
+        Mode::Practice => update_practice(app, action),
         Mode::Normal => update_normal(app, action),
+    }
+}
+
+fn update_practice(app: &mut App, action: Action) {
+    let now = std::time::Instant::now();
+    if action == Action::Cancel {
+        app.mode = Mode::Normal;
+        return;
+    }
+    if action == Action::QuestionLesson {
+        let target = app.practice.as_ref().map(|p| {
+            let q = p.session.current();
+            (q.topic.lesson_file(), q.params)
+        });
+        if let Some((file, params)) = target {
+            let index = app.lessons.iter().position(|l| l.file.contains(file));
+            app.mode = Mode::Normal;
+            app.base = params;
+            app.set_params(params);
+            if let Some(i) = index {
+                app.go_lesson(i);
+            }
+            app.status = Some("the question's wing is loaded; x returns to practice".to_string());
+        }
+        return;
+    }
+    let Some(p) = app.practice.as_mut() else {
+        app.mode = Mode::Normal;
+        return;
+    };
+    match action {
+        Action::Type(c) if p.input.chars().count() < 64 => p.input.push(c),
+        Action::Backspace => {
+            p.input.pop();
+        }
+        Action::Submit => p.submit(now),
+        Action::Hint => p.hint(),
+        Action::RevealSolution => p.reveal(),
+        Action::NextQuestion => p.next(),
+        Action::WeakestTopic => p.weakest(),
+        Action::StartExam => p.start_exam(now),
+        _ => {}
+    }
+}
+
+impl App {
+    /// Opens the Practice screen, starting a session with `seed` the first time.
+    pub fn open_practice(&mut self, seed: u64, no_save: bool) {
+        if self.practice.is_none() {
+            let (store, warnings) = crate::practice::progress::ProgressStore::open_default(no_save);
+            self.practice = Some(Box::new(super::practice::Practice::new(
+                seed, store, warnings,
+            )));
+        }
+        self.mode = Mode::Practice;
+    }
+
+    /// Records the lesson and setup on screen so the next start can offer to resume.
+    pub fn remember_place(&mut self) {
+        if let Some(p) = self.practice.as_mut() {
+            let lesson = u32::try_from(self.lesson + 1).unwrap_or(1);
+            p.store.set_last_lesson(lesson, &self.params);
+            let _ = p.store.save();
+        }
     }
 }
 
@@ -402,6 +486,21 @@ fn update_normal(app: &mut App, action: Action) {
         }
         Action::NextFigure => app.figure = app.figure.wrapping_add(1),
         Action::Cancel => app.quit = true,
+        Action::OpenPractice => {
+            let seed = crate::practice::session::fresh_seed();
+            app.open_practice(seed, false);
+        }
+        Action::Resume => {
+            if let Some(r) = app.resume.take() {
+                if let Some(params) = r.params {
+                    app.base = params;
+                    app.set_params(params);
+                }
+                let lesson = usize::try_from(r.lesson).unwrap_or(1).saturating_sub(1);
+                app.go_lesson(lesson.min(app.lessons.len().saturating_sub(1)));
+                app.status = Some("back where you left off".to_string());
+            }
+        }
         _ => {}
     }
 }

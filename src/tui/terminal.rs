@@ -12,16 +12,25 @@ use ratatui::crossterm::terminal::{
 };
 use ratatui::crossterm::{cursor, execute};
 use std::io::{self, Stdout};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 /// Frames per second while the animation plays.
 pub const FPS: u32 = 30;
 
-/// Leaves raw mode and the alternate screen and shows the cursor. Safe to call twice.
+/// Whether the terminal is ours (raw, alternate screen) and not yet given back.
+static TAKEN: AtomicBool = AtomicBool::new(false);
+
+/// Leaves raw mode and the alternate screen and shows the cursor. Safe to call twice: only
+/// the first call after taking the terminal writes anything. (A second "leave the
+/// alternate screen" would restore the cursor saved on entry, moving it back above a panic
+/// message that was printed in between, where the shell's next prompt overwrites it.)
 pub fn restore() {
-    let _ = disable_raw_mode();
-    let _ = execute!(io::stdout(), LeaveAlternateScreen, cursor::Show);
+    if TAKEN.swap(false, Ordering::SeqCst) {
+        let _ = disable_raw_mode();
+        let _ = execute!(io::stdout(), LeaveAlternateScreen, cursor::Show);
+    }
 }
 
 /// Restores the terminal when dropped, so an early return cannot leave it raw.
@@ -81,6 +90,7 @@ fn spawn_readers(tx: mpsc::Sender<Input>) -> io::Result<()> {
 /// Runs the tutor until the user quits. The terminal is restored however this returns.
 pub fn run(mut app: App) -> io::Result<()> {
     install_panic_hook();
+    TAKEN.store(true, Ordering::SeqCst);
     enable_raw_mode()?;
     let _guard = Guard;
     execute!(io::stdout(), EnterAlternateScreen, cursor::Hide)?;
@@ -92,6 +102,17 @@ pub fn run(mut app: App) -> io::Result<()> {
     let (tx, rx) = mpsc::channel();
     spawn_readers(tx)?;
     event_loop(&mut terminal, &mut app, &rx)
+}
+
+/// For tests only (tests/pty.rs): with RESONANCE_TEST_PANIC=1 in the environment, the key
+/// `!` panics, so a test can check that a panic gives the terminal back. Without the
+/// variable the key does nothing; it is not in the help.
+fn test_panic_key(key: &event::KeyEvent) {
+    if key.code == event::KeyCode::Char('!')
+        && std::env::var_os("RESONANCE_TEST_PANIC").is_some_and(|v| v == "1")
+    {
+        panic!("test panic: RESONANCE_TEST_PANIC=1 and `!` was pressed");
+    }
 }
 
 fn event_loop(
@@ -126,6 +147,7 @@ fn event_loop(
             Some(Input::Stop) => return Ok(()),
             Some(Input::Failed(msg)) => return Err(io::Error::other(msg)),
             Some(Input::Event(Event::Key(key))) if key.kind == KeyEventKind::Press => {
+                test_panic_key(&key);
                 let was_playing = app.anim.playing;
                 if let Some(action) = action_for(&app.mode, key) {
                     update(app, action);

@@ -4,6 +4,7 @@
 mod figures;
 mod overlay;
 mod panel;
+mod practice;
 
 use super::state::{App, Mode};
 use super::theme::Theme;
@@ -126,6 +127,10 @@ impl Widget for &App {
             too_small(area, buf, &theme);
             return;
         };
+        if let (Mode::Practice, Some(p)) = (&self.mode, &self.practice) {
+            practice::render(p, area, buf, &theme);
+            return;
+        }
         header(self, a.header, buf, &theme);
         panel::render(self, a.panel, buf, &theme);
         lesson_text(self, a.text, buf, &theme);
@@ -138,7 +143,7 @@ impl Widget for &App {
             Mode::Contents { cursor } => overlay::contents(self, *cursor, area, buf, &theme),
             Mode::Setups { cursor } => overlay::setups(*cursor, area, buf, &theme),
             Mode::Command => overlay::command(self, area, buf, &theme),
-            Mode::Normal | Mode::Edit { .. } => {}
+            Mode::Normal | Mode::Edit { .. } | Mode::Practice => {}
         }
     }
 }
@@ -259,6 +264,7 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let keys = match &app.mode {
         Mode::Edit { .. } => "type a value · Enter set · Esc cancel · Backspace delete",
         Mode::Help | Mode::Command => "Esc close · q quit",
+        Mode::Practice => "Esc back to the lessons",
         Mode::Contents { .. } | Mode::Setups { .. } => "↑↓ choose · Enter open · Esc close",
         Mode::Normal => {
             "?help ↑↓param ←→step Enter type n/p lesson t contents s setup f fig Space play [ ] scroll q quit"

@@ -1,0 +1,300 @@
+//! The Practice screen: the question, the answer being typed, feedback, hints, the worked
+//! solution, and the student's record.
+
+use super::{block, fit, say};
+use crate::practice::question::Topic;
+use crate::text::wrap;
+use crate::tui::input::PRACTICE_KEYS;
+use crate::tui::practice::{EXAM_MINUTES, Feedback, Practice};
+use crate::tui::theme::Theme;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Paragraph, Widget};
+
+const RECORD_WIDTH: u16 = 30;
+
+fn push_wrapped(
+    lines: &mut Vec<Line<'static>>,
+    theme: &Theme,
+    text: &str,
+    cols: usize,
+    style: Style,
+) {
+    for l in wrap(&say(theme, text), cols) {
+        lines.push(Line::from(Span::styled(format!(" {l}"), style)));
+    }
+}
+
+pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let header = Rect { height: 1, ..area };
+    let footer = Rect {
+        y: area.bottom() - 1,
+        height: 1,
+        ..area
+    };
+    let body = Rect {
+        y: area.y + 1,
+        height: area.height - 2,
+        ..area
+    };
+    let seed = p.session.seed();
+    let score = p.session.score();
+    let title = format!(
+        " resonance · Practice   seed {seed} (resonance practice --seed {seed})   {}",
+        score.summary()
+    );
+    buf.set_style(header, theme.bar());
+    buf.set_string(
+        header.x,
+        header.y,
+        fit(&say(theme, &title), usize::from(area.width)),
+        theme.bar(),
+    );
+    buf.set_style(footer, theme.bar());
+    let keys: Vec<String> = PRACTICE_KEYS
+        .iter()
+        .map(|(k, w)| format!("{k} {}", w.split(' ').next().unwrap_or(w)))
+        .collect();
+    let keys = if p.exam.is_some() {
+        " Enter answer · PgDn skip · Esc back to lessons (the round goes on)".to_string()
+    } else {
+        format!(" {}", keys.join(" · "))
+    };
+    buf.set_string(
+        footer.x,
+        footer.y,
+        fit(&say(theme, &keys), usize::from(area.width)),
+        theme.bar(),
+    );
+
+    let question_area = Rect {
+        width: body.width - RECORD_WIDTH,
+        ..body
+    };
+    let record_area = Rect {
+        x: body.x + body.width - RECORD_WIDTH,
+        width: RECORD_WIDTH,
+        ..body
+    };
+    match &p.exam {
+        Some(_) => exam(p, question_area, buf, theme),
+        None => question(p, question_area, buf, theme),
+    }
+    record(p, record_area, buf, theme);
+}
+
+fn answer_line(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Line<'static>> {
+    let mut lines = Vec::new();
+    push_wrapped(
+        &mut lines,
+        theme,
+        &format!("Answer as {form}. Checked to 3 significant figures (within 0.5%)."),
+        cols,
+        theme.dim(),
+    );
+    lines.push(Line::from(vec![
+        Span::styled(" > ", theme.heading()),
+        Span::styled(format!("{}_", say(theme, &p.input)), theme.selected()),
+    ]));
+    lines
+}
+
+fn feedback(p: &Practice, lines: &mut Vec<Line<'static>>, theme: &Theme, cols: usize) {
+    match &p.feedback {
+        Some(Feedback::Right(s)) => push_wrapped(lines, theme, s, cols, theme.accent()),
+        Some(Feedback::Wrong(s)) => push_wrapped(lines, theme, s, cols, theme.error()),
+        Some(Feedback::Unreadable(s)) => push_wrapped(
+            lines,
+            theme,
+            &format!("Can't read that: {s} (not counted)"),
+            cols,
+            theme.error(),
+        ),
+        Some(Feedback::Note(s)) => push_wrapped(lines, theme, s, cols, theme.dim()),
+        None => {}
+    }
+}
+
+fn question(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let q = p.session.current();
+    let b = block(
+        say(
+            theme,
+            &format!(" Question {} · {} ", p.session.number(), q.topic.label()),
+        ),
+        theme,
+    );
+    let inner = b.inner(area);
+    b.render(area, buf);
+    let cols = usize::from(inner.width.saturating_sub(2));
+    let mut lines = Vec::new();
+    push_wrapped(&mut lines, theme, &q.prompt, cols, theme.text());
+    lines.push(Line::from(""));
+    lines.extend(answer_line(p, theme, cols, q.topic.answer_form()));
+    feedback(p, &mut lines, theme, cols);
+    for (i, h) in p.session.hints_shown().iter().enumerate() {
+        push_wrapped(
+            &mut lines,
+            theme,
+            &format!("Hint {}: {h}", i + 1),
+            cols,
+            theme.text(),
+        );
+    }
+    if let Some(sol) = p.session.solution() {
+        lines.push(Line::from(""));
+        lines.push(Line::from(Span::styled(
+            " Worked solution",
+            theme.heading(),
+        )));
+        for para in sol.split('\n') {
+            push_wrapped(&mut lines, theme, para, cols, theme.text());
+        }
+        push_wrapped(
+            &mut lines,
+            theme,
+            "Enter or PgDn: next question. Ctrl-L: see this in its lesson.",
+            cols,
+            theme.dim(),
+        );
+    } else if p.session.hints_left() > 0 {
+        push_wrapped(
+            &mut lines,
+            theme,
+            &format!("Stuck? Tab gives a hint ({} left).", p.session.hints_left()),
+            cols,
+            theme.dim(),
+        );
+    }
+    // Keep the newest lines in view when the text is longer than the box.
+    let h = usize::from(inner.height);
+    let skip = lines.len().saturating_sub(h);
+    Paragraph::new(lines.into_iter().skip(skip).collect::<Vec<_>>()).render(inner, buf);
+}
+
+fn exam(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let Some(round) = &p.exam else { return };
+    let now = std::time::Instant::now();
+    if let Some(result) = round.result() {
+        let b = block(
+            say(theme, &format!(" Exam round marked: {} ", result.summary())),
+            theme,
+        );
+        let inner = b.inner(area);
+        b.render(area, buf);
+        let cols = usize::from(inner.width.saturating_sub(2));
+        let mut lines = Vec::new();
+        for (i, m) in result.marks.iter().enumerate() {
+            let verdict = if m.correct { "right" } else { "wrong" };
+            let given = m.given.as_deref().unwrap_or("(no answer)");
+            let style = if m.correct {
+                theme.accent()
+            } else {
+                theme.error()
+            };
+            push_wrapped(
+                &mut lines,
+                theme,
+                &format!(
+                    "{}. {}: {verdict}. You: {given}. Answer: {}",
+                    i + 1,
+                    m.topic.label(),
+                    m.answer
+                ),
+                cols,
+                style,
+            );
+        }
+        lines.push(Line::from(""));
+        push_wrapped(
+            &mut lines,
+            theme,
+            "Enter or PgDn: back to practice with hints.",
+            cols,
+            theme.dim(),
+        );
+        Paragraph::new(lines).render(inner, buf);
+        return;
+    }
+    let left = round.remaining(now).map_or(String::new(), |d| {
+        format!(", {}:{:02} left", d.as_secs() / 60, d.as_secs() % 60)
+    });
+    let q = round.current();
+    let b = block(
+        say(
+            theme,
+            &format!(
+                " Exam {}/{}{left} · {} ",
+                round.position() + 1,
+                round.len(),
+                q.topic.label()
+            ),
+        ),
+        theme,
+    );
+    let inner = b.inner(area);
+    b.render(area, buf);
+    let cols = usize::from(inner.width.saturating_sub(2));
+    let mut lines = Vec::new();
+    push_wrapped(&mut lines, theme, &q.prompt, cols, theme.text());
+    lines.push(Line::from(""));
+    lines.extend(answer_line(p, theme, cols, q.topic.answer_form()));
+    feedback(p, &mut lines, theme, cols);
+    push_wrapped(
+        &mut lines,
+        theme,
+        &format!(
+            "{} questions, {EXAM_MINUTES} minutes, no hints; marked at the end.",
+            round.len()
+        ),
+        cols,
+        theme.dim(),
+    );
+    Paragraph::new(lines).render(inner, buf);
+}
+
+fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let b = block(" Your record ", theme);
+    let inner = b.inner(area);
+    b.render(area, buf);
+    // Every answer is added to the store as it is given, so the store holds this
+    // session's work too.
+    let history = p.store.records();
+    let mut lines = vec![Line::from(Span::styled(
+        " topic        done 1st hint",
+        theme.heading(),
+    ))];
+    for (topic, r) in history.all().into_iter().filter(|(_, r)| !r.is_empty()) {
+        let name: String = fit(&say(theme, topic.label()), 12);
+        lines.push(Line::from(format!(
+            " {name:<12} {:>4} {:>3} {:>4}",
+            r.attempts, r.right_first_time, r.hints_used
+        )));
+    }
+    if history.is_empty() {
+        lines.push(Line::from(Span::styled(" nothing yet", theme.dim())));
+    }
+    lines.push(Line::from(""));
+    let weakest: Topic = p.session.suggestion(&p.store.records());
+    for l in wrap(
+        &say(theme, &format!("Weakest: {} (Ctrl-W)", weakest.label())),
+        usize::from(inner.width.saturating_sub(1)),
+    ) {
+        lines.push(Line::from(Span::styled(format!(" {l}"), theme.accent())));
+    }
+    let saved = match p.store.path() {
+        Some(path) => format!("saved to {}", path.display()),
+        None => "not saved (this session only)".to_string(),
+    };
+    for l in wrap(&saved, usize::from(inner.width.saturating_sub(1))) {
+        lines.push(Line::from(Span::styled(format!(" {l}"), theme.dim())));
+    }
+    for w in &p.warnings {
+        for l in wrap(&say(theme, w), usize::from(inner.width.saturating_sub(1))) {
+            lines.push(Line::from(Span::styled(format!(" {l}"), theme.error())));
+        }
+    }
+    Paragraph::new(lines).render(inner, buf);
+}

@@ -1,0 +1,173 @@
+//! The Practice screen inside the tutor: reached with x, answers checked, hints and the
+//! worked solution shown, the score kept; snapshots of each state, read by eye.
+
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use resonance::lessons;
+use resonance::model::Params;
+use resonance::tui::input::action_for;
+use resonance::tui::{Action, App, Look, Mode, update};
+
+fn app() -> App {
+    let mut app = App::new(
+        lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        0,
+        Look::default(),
+    );
+    // A fixed seed and no file: the same questions every run, nothing written.
+    app.open_practice(7, true);
+    app
+}
+
+fn key(app: &mut App, code: KeyCode, m: KeyModifiers) {
+    if let Some(a) = action_for(&app.mode, KeyEvent::new(code, m)) {
+        update(app, a);
+    }
+}
+
+fn typed(app: &mut App, s: &str) {
+    for c in s.chars() {
+        key(app, KeyCode::Char(c), KeyModifiers::NONE);
+    }
+}
+
+fn screen(app: &App) -> String {
+    let mut t = Terminal::new(TestBackend::new(80, 24)).unwrap();
+    t.draw(|f| f.render_widget(app, f.area())).unwrap();
+    let buf = t.backend().buffer();
+    (0..24)
+        .map(|y| {
+            (0..80)
+                .map(|x| buf[(x, y)].symbol())
+                .collect::<String>()
+                .trim_end()
+                .to_string()
+                + "\n"
+        })
+        .collect()
+}
+
+macro_rules! snap {
+    ($name:expr, $text:expr) => {
+        insta::with_settings!({snapshot_path => "../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
+            insta::assert_snapshot!($name, $text);
+        })
+    };
+}
+
+/// The expected answer typed the way a student would.
+fn answer_text(q: &resonance::practice::question::Question) -> String {
+    match serde_json::to_value(&q.answer).unwrap() {
+        serde_json::Value::Array(v) => {
+            let n: Vec<f64> = v.iter().map(|x| x.as_f64().unwrap()).collect();
+            if q.topic.id() == "roots" {
+                format!("{}{:+}i, {}{:+}i", n[0], n[1], n[2], n[3])
+            } else {
+                n.iter().map(f64::to_string).collect::<Vec<_>>().join(", ")
+            }
+        }
+        serde_json::Value::String(s) => s,
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn x_opens_practice_from_a_lesson_and_esc_returns() {
+    let mut a = App::new(
+        lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        3,
+        Look::default(),
+    );
+    key(&mut a, KeyCode::Char('x'), KeyModifiers::NONE);
+    assert_eq!(a.mode, Mode::Practice);
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    assert_eq!(a.mode, Mode::Normal);
+    assert_eq!(a.lesson, 3);
+    assert!(!a.quit);
+}
+
+#[test]
+fn a_question_its_hint_a_wrong_answer_and_the_worked_solution() {
+    let mut a = app();
+    let first = screen(&a);
+    assert!(first.contains("seed 7"), "the seed is on screen:\n{first}");
+    snap!("practice_question", first);
+
+    key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+    let hinted = screen(&a);
+    assert!(hinted.contains("Hint 1"), "{hinted}");
+    snap!("practice_hint", hinted);
+
+    typed(&mut a, "0.5, 5");
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let wrong = screen(&a);
+    assert!(wrong.contains("Not right"), "{wrong}");
+    snap!("practice_wrong_answer", wrong);
+
+    key(&mut a, KeyCode::BackTab, KeyModifiers::NONE);
+    let solved = screen(&a);
+    assert!(solved.contains("Worked solution"), "{solved}");
+    snap!("practice_worked_solution", solved);
+}
+
+#[test]
+fn a_right_answer_scores_and_unreadable_input_is_not_counted() {
+    let mut a = app();
+    let answer = answer_text(a.practice.as_ref().unwrap().session.current());
+    typed(&mut a, "sqrt(");
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    assert!(screen(&a).contains("Can't read that"));
+    assert_eq!(
+        a.practice.as_ref().unwrap().session.score().attempted,
+        0,
+        "not an attempt"
+    );
+    for _ in 0..5 {
+        key(&mut a, KeyCode::Backspace, KeyModifiers::NONE);
+    }
+    typed(&mut a, &answer);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(s.contains("Right"), "{answer}\n{s}");
+    snap!("practice_score", s);
+    let score = a.practice.as_ref().unwrap().session.score();
+    assert_eq!((score.attempted, score.right_first_time), (1, 1));
+}
+
+#[test]
+fn ctrl_l_opens_the_lesson_behind_the_question_with_its_numbers() {
+    let mut a = app();
+    let q_params = a.practice.as_ref().unwrap().session.current().params;
+    key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
+    assert_eq!(a.mode, Mode::Normal);
+    assert_eq!(a.params, q_params);
+    assert!(a.current_lesson().unwrap().file.contains("09-steady-state"));
+}
+
+#[test]
+fn an_exam_round_takes_answers_without_hints_and_marks_at_the_end() {
+    let mut a = app();
+    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+    assert!(screen(&a).contains("no hints"));
+    for _ in 0..resonance::tui::practice::EXAM_QUESTIONS {
+        let text = answer_text(
+            a.practice
+                .as_ref()
+                .unwrap()
+                .exam
+                .as_ref()
+                .unwrap()
+                .current(),
+        );
+        typed(&mut a, &text);
+        key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    }
+    let s = screen(&a);
+    assert!(s.contains("Exam round marked: 5/5"), "{s}");
+    update(&mut a, Action::NextQuestion);
+    assert!(a.practice.as_ref().unwrap().exam.is_none());
+}
