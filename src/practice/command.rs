@@ -89,9 +89,21 @@ pub fn run(args: &PracticeArgs) -> Result<ExitCode, String> {
     open_practice_screen(seed, args.no_save)
 }
 
-/// Opens the tutor on its Practice screen, showing the seed so the set can be shared.
+// ---------------------------------------------------------------------------------------
+// PLACEHOLDER FOR THE UI ENGINEER: replace this function with the one that opens the
+// Practice screen of the TUI (build it on `PracticeSession::new(seed)`, `ExamRound` and
+// `ProgressStore::open_default(no_save)`; show the seed on screen).
+// ---------------------------------------------------------------------------------------
 pub fn open_practice_screen(seed: u64, no_save: bool) -> Result<ExitCode, String> {
-    crate::tui::run_practice(seed, no_save)
+    let saving = if no_save {
+        "progress would not be saved (--no-save)"
+    } else {
+        "progress will be saved (see resonance practice --where)"
+    };
+    Ok(print(&format!(
+        "The Practice screen is not built yet. Seed {seed}; {saving}.\n\
+         `resonance practice --seed {seed} --json` prints this seed's questions.\n"
+    )))
 }
 
 fn print(text: &str) -> ExitCode {

@@ -1,0 +1,322 @@
+//! The progress store: round trip, atomic replace, corrupt files kept aside, and two
+//! tutors writing at once without losing records.
+
+use resonance::model::Params;
+use resonance::practice::progress::{ProgressData, write_atomic};
+use resonance::practice::{ProgressStore, Records, Topic, TopicRecord};
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU32, Ordering};
+
+/// A fresh, empty directory for one test.
+fn temp_dir(name: &str) -> PathBuf {
+    static N: AtomicU32 = AtomicU32::new(0);
+    let dir = std::env::temp_dir().join(format!(
+        "resonance-progress-{name}-{}-{}",
+        std::process::id(),
+        N.fetch_add(1, Ordering::SeqCst)
+    ));
+    let _ = fs::remove_dir_all(&dir);
+    fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn records(topic: Topic, attempts: u32, right: u32, hints: u32) -> Records {
+    let mut r = Records::default();
+    *r.entry(topic) = TopicRecord {
+        attempts,
+        right_first_time: right,
+        hints_used: hints,
+    };
+    r
+}
+
+fn open(path: &Path) -> ProgressStore {
+    let (store, warnings) = ProgressStore::open(path).unwrap();
+    assert!(warnings.is_empty(), "{warnings:?}");
+    store
+}
+
+fn on_disk(path: &Path) -> ProgressData {
+    serde_json::from_str(&fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn leftovers(dir: &Path) -> Vec<String> {
+    fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.contains(".tmp"))
+        .collect()
+}
+
+#[test]
+fn progress_survives_a_restart() {
+    let dir = temp_dir("roundtrip");
+    // The folder does not exist yet: the first save makes it.
+    let path = dir.join("resonance").join("progress.json");
+    let mut store = open(&path);
+    assert!(store.records().is_empty());
+    assert_eq!(store.resume(), None);
+    store.add(&records(Topic::Roots, 3, 2, 1));
+    store.add(&records(Topic::Phase, 1, 0, 3));
+    let setup = Params {
+        damping: 5400.0,
+        omega: 3.0,
+        ..Params::airplane_w()
+    };
+    store.set_last_lesson(6, &setup);
+    assert!(store.is_dirty());
+    assert!(store.save().unwrap().is_empty());
+    assert!(!store.is_dirty());
+
+    let again = open(&path);
+    assert_eq!(
+        again.records().get(Topic::Roots),
+        records(Topic::Roots, 3, 2, 1).get(Topic::Roots)
+    );
+    assert_eq!(again.records().get(Topic::Phase).hints_used, 3);
+    let resume = again.resume().unwrap();
+    assert_eq!(resume.lesson, 6);
+    assert_eq!(resume.params, Some(setup));
+    // The file is readable JSON keyed by topic id.
+    let text = fs::read_to_string(&path).unwrap();
+    assert!(
+        text.contains("\"roots\"") && text.contains("\"right_first_time\": 2"),
+        "{text}"
+    );
+}
+
+#[test]
+fn a_save_replaces_the_file_in_one_step() {
+    let dir = temp_dir("atomic");
+    let path = dir.join("progress.json");
+    let mut store = open(&path);
+    store.add(&records(Topic::Amplitude, 1, 1, 0));
+    store.save().unwrap();
+    let before = fs::read_to_string(&path).unwrap();
+    // A reader that opened the old file keeps reading the whole old file: the new one is
+    // written beside it and renamed over it, never written into it.
+    let mut old_handle = fs::File::open(&path).unwrap();
+    #[cfg(unix)]
+    let old_inode = {
+        use std::os::unix::fs::MetadataExt;
+        fs::metadata(&path).unwrap().ino()
+    };
+    store.add(&records(Topic::Amplitude, 5, 5, 0));
+    store.save().unwrap();
+    let mut seen = String::new();
+    std::io::Read::read_to_string(&mut old_handle, &mut seen).unwrap();
+    assert_eq!(seen, before);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        assert_ne!(fs::metadata(&path).unwrap().ino(), old_inode);
+    }
+    assert_eq!(on_disk(&path).topics["amplitude"].attempts, 6);
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+}
+
+#[test]
+fn a_failed_write_leaves_the_old_file_and_no_temporary() {
+    let dir = temp_dir("failed");
+    let path = dir.join("progress.json");
+    fs::write(&path, "{\"version\":1}").unwrap();
+    // Renaming a file over a non-empty directory fails after the temporary is written.
+    let blocker = dir.join("blocked");
+    fs::create_dir_all(blocker.join("inside")).unwrap();
+    assert!(write_atomic(&blocker, b"new").is_err());
+    assert!(blocker.join("inside").is_dir());
+    assert!(leftovers(&dir).is_empty(), "{:?}", leftovers(&dir));
+    assert_eq!(fs::read_to_string(&path).unwrap(), "{\"version\":1}");
+}
+
+#[test]
+fn a_corrupt_file_is_kept_aside_with_a_warning() {
+    let dir = temp_dir("corrupt");
+    let path = dir.join("progress.json");
+    let garbage = "{\"topics\": {\"roots\": {\"attempts\": 3, \"right_fi";
+    fs::write(&path, garbage).unwrap();
+    let (mut store, warnings) = ProgressStore::open(&path).unwrap();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    let w = &warnings[0];
+    assert!(
+        w.contains(&path.display().to_string()) && w.contains(".corrupt-"),
+        "{w}"
+    );
+    let kept: Vec<PathBuf> = fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.to_string_lossy().contains("progress.json.corrupt-"))
+        .collect();
+    assert_eq!(kept.len(), 1);
+    assert_eq!(
+        fs::read_to_string(&kept[0]).unwrap(),
+        garbage,
+        "kept byte for byte"
+    );
+    assert!(w.contains(&kept[0].display().to_string()), "{w}");
+    // Saving afterwards writes a good file and leaves the kept one alone.
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    store.save().unwrap();
+    assert_eq!(on_disk(&path).topics["roots"].attempts, 1);
+    assert_eq!(fs::read_to_string(&kept[0]).unwrap(), garbage);
+
+    // A second bad file in the same second does not overwrite the first one kept.
+    fs::write(&path, [0xff, 0xfe, 0x00]).unwrap();
+    let (_, warnings) = ProgressStore::open(&path).unwrap();
+    assert!(warnings[0].contains("not UTF-8"), "{warnings:?}");
+    let kept_now = fs::read_dir(&dir)
+        .unwrap()
+        .filter(|e| {
+            e.as_ref()
+                .unwrap()
+                .file_name()
+                .to_string_lossy()
+                .contains(".corrupt-")
+        })
+        .count();
+    assert_eq!(kept_now, 2);
+    assert_eq!(fs::read_to_string(&kept[0]).unwrap(), garbage);
+}
+
+#[test]
+fn a_file_with_impossible_values_counts_as_corrupt() {
+    let dir = temp_dir("values");
+    let path = dir.join("progress.json");
+    fs::write(&path, "{\"topics\": {\"roots\": {\"attempts\": -1}}}").unwrap();
+    let (store, warnings) = ProgressStore::open(&path).unwrap();
+    assert_eq!(warnings.len(), 1);
+    assert!(store.records().is_empty());
+    assert!(!path.exists(), "moved aside, not left to be overwritten");
+}
+
+#[test]
+fn a_file_corrupted_while_open_is_kept_aside_at_save() {
+    let dir = temp_dir("corrupt-later");
+    let path = dir.join("progress.json");
+    let mut store = open(&path);
+    store.add(&records(Topic::Phase, 2, 1, 0));
+    store.save().unwrap();
+    fs::write(&path, "not json").unwrap();
+    store.add(&records(Topic::Phase, 1, 1, 0));
+    let warnings = store.save().unwrap();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert_eq!(
+        on_disk(&path).topics["phase"].attempts,
+        3,
+        "nothing this tutor knew is lost"
+    );
+}
+
+#[test]
+fn an_unreadable_path_is_an_error_naming_it() {
+    let dir = temp_dir("unreadable");
+    let path = dir.join("progress.json");
+    fs::create_dir_all(&path).unwrap();
+    let err = ProgressStore::open(&path).unwrap_err();
+    assert!(
+        err.to_string().contains(&path.display().to_string()),
+        "{err}"
+    );
+    assert!(path.is_dir(), "left as it was");
+}
+
+#[test]
+fn two_tutors_open_at_once_lose_nothing() {
+    let dir = temp_dir("two");
+    let path = dir.join("progress.json");
+    let mut a = open(&path);
+    let mut b = open(&path);
+    a.add(&records(Topic::Roots, 3, 2, 1));
+    b.add(&records(Topic::Roots, 2, 1, 0));
+    b.add(&records(Topic::Phase, 1, 0, 2));
+    a.set_last_lesson(3, &Params::airplane_w());
+    a.save().unwrap();
+    b.save().unwrap();
+    a.add(&records(Topic::Roots, 1, 1, 0));
+    a.save().unwrap();
+    let disk = on_disk(&path);
+    assert_eq!(
+        disk.topics["roots"],
+        TopicRecord {
+            attempts: 6,
+            right_first_time: 4,
+            hints_used: 1
+        }
+    );
+    assert_eq!(disk.topics["phase"].hints_used, 2);
+    // b never moved the lesson, so a's stays.
+    assert_eq!(disk.last_lesson, Some(3));
+    // Each store now sees everything.
+    assert_eq!(a.records().get(Topic::Roots).attempts, 6);
+    b.set_last_lesson(8, &Params::airplane_w());
+    b.save().unwrap();
+    assert_eq!(on_disk(&path).last_lesson, Some(8));
+    assert_eq!(on_disk(&path).topics["roots"].attempts, 6);
+}
+
+#[test]
+fn many_writers_at_the_same_moment_lose_nothing() {
+    let dir = temp_dir("many");
+    let path = dir.join("progress.json");
+    let threads: Vec<_> = (0..6)
+        .map(|_| {
+            let path = path.clone();
+            std::thread::spawn(move || {
+                let (mut store, _) = ProgressStore::open(&path).unwrap();
+                for _ in 0..15 {
+                    store.add(&records(Topic::Constants, 1, 0, 1));
+                    store.save().unwrap();
+                }
+            })
+        })
+        .collect();
+    for t in threads {
+        t.join().unwrap();
+    }
+    let disk = on_disk(&path);
+    assert_eq!(disk.topics["constants"].attempts, 90);
+    assert_eq!(disk.topics["constants"].hints_used, 90);
+    assert!(leftovers(&dir).is_empty());
+}
+
+#[test]
+fn records_of_unknown_topics_are_kept() {
+    let dir = temp_dir("future");
+    let path = dir.join("progress.json");
+    fs::write(
+        &path,
+        "{\"version\": 2, \"topics\": {\"bandwidth\": {\"attempts\": 4, \"right_first_time\": 1, \"hints_used\": 0}}, \"extra\": true}",
+    )
+    .unwrap();
+    let mut store = open(&path);
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    store.save().unwrap();
+    let disk = on_disk(&path);
+    assert_eq!(disk.topics["bandwidth"].attempts, 4);
+    assert_eq!(disk.version, 2);
+}
+
+#[test]
+fn a_saved_setup_that_breaks_the_rules_is_not_offered() {
+    let dir = temp_dir("badsetup");
+    let path = dir.join("progress.json");
+    fs::write(
+        &path,
+        "{\"last_lesson\": 4, \"last_setup\": {\"mass\": -1, \"stiffness\": 1, \"damping\": 1, \"force\": 1, \"omega\": 1, \"x0\": 0, \"v0\": 0}}",
+    )
+    .unwrap();
+    let resume = open(&path).resume().unwrap();
+    assert_eq!(resume.lesson, 4);
+    assert_eq!(resume.params, None);
+}
+
+#[test]
+fn no_save_keeps_progress_in_memory() {
+    let (mut store, warnings) = ProgressStore::open_default(true);
+    assert!(warnings.is_empty());
+    assert_eq!(store.path(), None);
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    assert!(store.save().unwrap().is_empty());
+    assert_eq!(store.records().get(Topic::Roots).attempts, 1);
+}
