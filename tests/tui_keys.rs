@@ -315,3 +315,17 @@ fn key_releases_are_ignored() {
     release.kind = KeyEventKind::Release;
     assert_eq!(action_for(&a.mode, release), None);
 }
+
+#[test]
+fn capital_r_resumes_the_saved_lesson_and_setup() {
+    let mut a = app();
+    let saved = SETUPS[2].params;
+    a.resume = Some(resonance::practice::progress::Resume {
+        lesson: 7,
+        params: Some(saved),
+    });
+    press(&mut a, KeyCode::Char('R'));
+    assert_eq!(a.lesson, 6);
+    assert_eq!(a.params, saved);
+    assert!(a.resume.is_none(), "offered once");
+}

@@ -419,12 +419,36 @@ impl App {
         self.mode = Mode::Practice;
     }
 
-    /// Records the lesson and setup on screen so the next start can offer to resume.
+    /// Records the lesson and setup on screen in the progress file, so the next start
+    /// can offer to resume. A failure to save is not worth stopping a quit for.
     pub fn remember_place(&mut self) {
-        if let Some(p) = self.practice.as_mut() {
-            let lesson = u32::try_from(self.lesson + 1).unwrap_or(1);
-            p.store.set_last_lesson(lesson, &self.params);
-            let _ = p.store.save();
+        let lesson = u32::try_from(self.lesson + 1).unwrap_or(1);
+        match self.practice.as_mut() {
+            Some(p) => {
+                p.store.set_last_lesson(lesson, &self.params);
+                let _ = p.store.save();
+            }
+            None => {
+                let (mut store, _) = crate::practice::progress::ProgressStore::open_default(false);
+                store.set_last_lesson(lesson, &self.params);
+                let _ = store.save();
+            }
+        }
+    }
+
+    /// On a plain start, offers (with R) the lesson and setup saved last time.
+    pub fn offer_resume(&mut self) {
+        let (store, _) = crate::practice::progress::ProgressStore::open_default(false);
+        if let Some(r) = store.resume() {
+            let same = usize::try_from(r.lesson).is_ok_and(|l| l == self.lesson + 1)
+                && r.params.is_none_or(|p| p == self.params);
+            if !same {
+                self.status = Some(format!(
+                    "last time you were on lesson {}: press R to go back there",
+                    r.lesson
+                ));
+                self.resume = Some(r);
+            }
         }
     }
 }

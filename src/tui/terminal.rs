@@ -99,9 +99,16 @@ pub fn run(mut app: App) -> io::Result<()> {
     let size = terminal.size()?;
     update(&mut app, Action::Resize(size.width, size.height));
 
+    if app.lesson == 0 && app.params == crate::model::Params::airplane_w() && app.practice.is_none()
+    {
+        app.offer_resume();
+    }
+
     let (tx, rx) = mpsc::channel();
     spawn_readers(tx)?;
-    event_loop(&mut terminal, &mut app, &rx)
+    let result = event_loop(&mut terminal, &mut app, &rx);
+    app.remember_place();
+    result
 }
 
 /// For tests only (tests/pty.rs): with RESONANCE_TEST_PANIC=1 in the environment, the key
