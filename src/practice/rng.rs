@@ -45,8 +45,7 @@ impl Rng {
         }
     }
 
-    /// One element of a non-empty slice (the first when `items` is empty is impossible:
-    /// callers pass constant tables, and an empty one returns `None`).
+    /// One element of `items`, each equally likely; `None` for an empty slice.
     pub fn pick<T: Copy>(&mut self, items: &[T]) -> Option<T> {
         if items.is_empty() {
             None
