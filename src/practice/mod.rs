@@ -9,6 +9,14 @@
 //! - [`exam`]: a timed round with no hints, marked at the end.
 //! - [`progress`]: the progress file: atomic writes, corrupt files kept, merge on save.
 //! - [`command`]: `resonance practice` (`--json`, `--where`, and the screen).
+//!
+//! Answers, in SI units and radians (also the `--json` contract): one number as `[x]`;
+//! roots as `[re1, im1, re2, im2]`; constants as `[c1, c2]` in the case's own basis of
+//! x_c; the steady state as `[A, ω]`, the amplitude and angular frequency of the term that
+//! survives (x_p, at the drive frequency — a student who answers with ω_d has picked the
+//! transient); categories as `undamped`, `underdamped`, `critically_damped`,
+//! `overdamped` or `none`. Marking accepts a relative error of 0.5% (3 significant
+//! figures); see [`question::Question::check`] for zeros and roots.
 
 pub mod answer;
 pub mod command;

@@ -217,8 +217,15 @@ impl Question {
     }
 
     /// Reads and marks `input`. Input that cannot be read, or that has the wrong form for
-    /// this question (a word where a number is wanted, one value where two are), is an
-    /// `Err` naming the expected form; it should not count as an attempt.
+    /// this question (a word where a number is wanted, one value where two are, a phase
+    /// over π that is surely degrees without `deg`), is an `Err` naming the expected form;
+    /// it should not count as an attempt.
+    ///
+    /// Within the tolerance means: one number |x − e| ≤ tol·|e| (≤ tol when e = 0); each
+    /// root |r − e| ≤ tol·|e| as complex numbers, in either order (a double root may be
+    /// typed once); constants each within tol·max(|e|, a tenth of the larger constant), so
+    /// a constant that is exactly 0 is judged on the scale of its partner; A and ω of the
+    /// steady state each relative.
     pub fn check(&self, input: &str) -> Result<Mark, ParseError> {
         let typed = answer::parse(input)?;
         let given = self.shape(&typed)?;
