@@ -89,21 +89,9 @@ pub fn run(args: &PracticeArgs) -> Result<ExitCode, String> {
     open_practice_screen(seed, args.no_save)
 }
 
-// ---------------------------------------------------------------------------------------
-// PLACEHOLDER FOR THE UI ENGINEER: replace this function with the one that opens the
-// Practice screen of the TUI (build it on `PracticeSession::new(seed)`, `ExamRound` and
-// `ProgressStore::open_default(no_save)`; show the seed on screen).
-// ---------------------------------------------------------------------------------------
+/// Opens the tutor on its Practice screen, showing the seed so the set can be shared.
 pub fn open_practice_screen(seed: u64, no_save: bool) -> Result<ExitCode, String> {
-    let saving = if no_save {
-        "progress would not be saved (--no-save)"
-    } else {
-        "progress will be saved (see resonance practice --where)"
-    };
-    Ok(print(&format!(
-        "The Practice screen is not built yet. Seed {seed}; {saving}.\n\
-         `resonance practice --seed {seed} --json` prints this seed's questions.\n"
-    )))
+    crate::tui::run_practice(seed, no_save)
 }
 
 fn print(text: &str) -> ExitCode {
