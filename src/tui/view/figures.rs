@@ -155,6 +155,18 @@ fn polyline(ctx: &mut Context, pts: &[(f64, f64)], color: Color) {
     }
 }
 
+/// The student's ω: a solid line from the axis to `top`, labelled at the top.
+fn current_omega(ctx: &mut Context, omega: f64, top: f64, theme: &Theme) {
+    ctx.draw(&Line {
+        x1: omega,
+        y1: 0.0,
+        x2: omega,
+        y2: top,
+        color: theme.current(),
+    });
+    ctx.print(omega, top, Span::styled(say(theme, "ω"), theme.accent()));
+}
+
 /// A dotted vertical guide from y0 to y1 at x.
 fn guide_v(x: f64, y0: f64, y1: f64, steps: usize) -> Vec<(f64, f64)> {
     (0..=steps)
@@ -298,14 +310,7 @@ fn amplitude(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
             }
             ctx.marker(theme.line_marker());
             polyline(ctx, &c.amplitude, theme.curve());
-            ctx.draw(&Line {
-                x1: omega,
-                y1: 0.0,
-                x2: omega,
-                y2: top,
-                color: theme.current(),
-            });
-            ctx.print(omega, top, Span::styled(say(theme, "ω"), theme.accent()));
+            current_omega(ctx, omega, top, theme);
         })
         .render(plot, buf);
 }
@@ -354,14 +359,7 @@ fn phase(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
             ctx.print(a.omega0, pi * 0.08, say(theme, "ω0"));
             ctx.marker(theme.line_marker());
             polyline(ctx, &c.phase, theme.curve());
-            ctx.draw(&Line {
-                x1: omega,
-                y1: 0.0,
-                x2: omega,
-                y2: pi,
-                color: theme.current(),
-            });
-            ctx.print(omega, pi, Span::styled(say(theme, "ω"), theme.accent()));
+            current_omega(ctx, omega, pi, theme);
         })
         .render(plot, buf);
 }

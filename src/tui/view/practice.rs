@@ -2,7 +2,7 @@
 //! solution, and the student's record.
 
 use super::{block, fit, say};
-use crate::practice::question::Topic;
+use crate::practice::question::{Question, Topic};
 use crate::text::wrap;
 use crate::tui::input::PRACTICE_KEYS;
 use crate::tui::practice::{EXAM_MINUTES, Feedback, Practice};
@@ -101,6 +101,16 @@ fn answer_line(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Line
     lines
 }
 
+/// The prompt, the answer being typed and the feedback on the last try.
+fn question_body(p: &Practice, q: &Question, theme: &Theme, cols: usize) -> Vec<Line<'static>> {
+    let mut lines = Vec::new();
+    push_wrapped(&mut lines, theme, &q.prompt, cols, theme.text());
+    lines.push(Line::from(""));
+    lines.extend(answer_line(p, theme, cols, q.topic.answer_form()));
+    feedback(p, &mut lines, theme, cols);
+    lines
+}
+
 fn feedback(p: &Practice, lines: &mut Vec<Line<'static>>, theme: &Theme, cols: usize) {
     match &p.feedback {
         Some(Feedback::Right(s)) => push_wrapped(lines, theme, s, cols, theme.accent()),
@@ -129,11 +139,7 @@ fn question(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let inner = b.inner(area);
     b.render(area, buf);
     let cols = usize::from(inner.width.saturating_sub(2));
-    let mut lines = Vec::new();
-    push_wrapped(&mut lines, theme, &q.prompt, cols, theme.text());
-    lines.push(Line::from(""));
-    lines.extend(answer_line(p, theme, cols, q.topic.answer_form()));
-    feedback(p, &mut lines, theme, cols);
+    let mut lines = question_body(p, q, theme, cols);
     for (i, h) in p.session.hints_shown().iter().enumerate() {
         push_wrapped(
             &mut lines,
@@ -237,11 +243,7 @@ fn exam(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let inner = b.inner(area);
     b.render(area, buf);
     let cols = usize::from(inner.width.saturating_sub(2));
-    let mut lines = Vec::new();
-    push_wrapped(&mut lines, theme, &q.prompt, cols, theme.text());
-    lines.push(Line::from(""));
-    lines.extend(answer_line(p, theme, cols, q.topic.answer_form()));
-    feedback(p, &mut lines, theme, cols);
+    let mut lines = question_body(p, q, theme, cols);
     push_wrapped(
         &mut lines,
         theme,
