@@ -438,7 +438,12 @@ impl App {
 
     /// On a plain start, offers (with R) the lesson and setup saved last time.
     pub fn offer_resume(&mut self) {
-        let (store, _) = crate::practice::progress::ProgressStore::open_default(false);
+        let (store, warnings) = crate::practice::progress::ProgressStore::open_default(false);
+        if !warnings.is_empty() {
+            // A corrupt file was moved aside, or the data directory is missing: say so.
+            self.status = Some(warnings.join("; "));
+            return;
+        }
         if let Some(r) = store.resume() {
             let same = usize::try_from(r.lesson).is_ok_and(|l| l == self.lesson + 1)
                 && r.params.is_none_or(|p| p == self.params);
