@@ -1,0 +1,323 @@
+//! Input that cannot break the tutor: long random sequences of key events, typed garbage,
+//! resizes from 1×1 to 300×100 and animation ticks, rendering after every event.
+//!
+//! After each event: no panic, the parameters still pass their rules, the Analysis is the
+//! one for those parameters, no "NaN"/"inf" reaches the screen, and nothing is drawn
+//! outside the area the tutor was given.
+//!
+//! `cargo test` runs about 100 000 events. Set RESONANCE_ROBUST_EVENTS for more, e.g.
+//! `RESONANCE_ROBUST_EVENTS=2000000 cargo test --release --test robust_keys`.
+
+use proptest::prelude::*;
+use proptest::test_runner::{Config, TestCaseError, TestRunner};
+use ratatui::buffer::Buffer;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+use ratatui::layout::Rect;
+use ratatui::widgets::Widget;
+use resonance::lessons::{self, Lesson};
+use resonance::model::{Params, SETUPS};
+use resonance::tui::input::action_for;
+use resonance::tui::{Action, App, Look, Mode, update};
+
+const DEFAULT_EVENTS: usize = 100_000;
+const EVENTS_PER_CASE: usize = 1_000;
+/// Drawn around the tutor's area; a cell that changes means something drew outside it.
+const SENTINEL: &str = "§";
+
+#[derive(Debug, Clone)]
+enum Ev {
+    Key(KeyEvent),
+    Resize(u16, u16),
+    Tick(f64),
+}
+
+fn key(code: KeyCode) -> KeyEvent {
+    KeyEvent::new(code, KeyModifiers::NONE)
+}
+
+fn shifted(code: KeyCode) -> KeyEvent {
+    KeyEvent::new(code, KeyModifiers::SHIFT)
+}
+
+/// Every key in the key table (input::KEYS), with and without Shift where it matters.
+fn bound_keys() -> Vec<KeyEvent> {
+    use KeyCode::*;
+    let mut keys = vec![
+        key(Up),
+        key(Down),
+        key(Left),
+        key(Right),
+        shifted(Up),
+        shifted(Down),
+        shifted(Left),
+        shifted(Right),
+        key(Enter),
+        key(Backspace),
+        key(PageUp),
+        key(PageDown),
+        shifted(Char('H')),
+        shifted(Char('L')),
+    ];
+    for c in "hjklHLrsnpty?[]f +=-0123456789xR".chars() {
+        keys.push(key(Char(c)));
+    }
+    // The Practice screen's commands.
+    keys.extend([key(Tab), shifted(BackTab)]);
+    for c in "ewl".chars() {
+        keys.push(KeyEvent::new(Char(c), KeyModifiers::CONTROL));
+    }
+    keys
+}
+
+/// Keys that leave (or may leave) the tutor; kept rarer so sessions get deep.
+fn leaving_keys() -> Vec<KeyEvent> {
+    vec![
+        key(KeyCode::Esc),
+        key(KeyCode::Char('q')),
+        KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL),
+    ]
+}
+
+/// Keys the tutor does not bind, and events it must ignore.
+fn unbound_keys() -> Vec<KeyEvent> {
+    use KeyCode::*;
+    let mut release = key(Char('l'));
+    release.kind = KeyEventKind::Release;
+    let mut repeat = key(Right);
+    repeat.kind = KeyEventKind::Repeat;
+    vec![
+        key(Home),
+        key(End),
+        key(Delete),
+        key(Insert),
+        key(F(1)),
+        key(F(12)),
+        key(Null),
+        KeyEvent::new(Char('x'), KeyModifiers::CONTROL),
+        KeyEvent::new(Char('l'), KeyModifiers::ALT),
+        KeyEvent::new(Enter, KeyModifiers::CONTROL),
+        release,
+        repeat,
+    ]
+}
+
+/// Characters a student might type into the value box, or paste by mistake.
+fn typed_char() -> impl Strategy<Value = char> {
+    prop_oneof![
+        6 => prop::sample::select("0123456789".chars().collect::<Vec<_>>()),
+        4 => prop::sample::select(".eE-+".chars().collect::<Vec<_>>()),
+        1 => prop::sample::select(" _,xinfNaa∞é√½\u{200b}\u{301}😀".chars().collect::<Vec<_>>()),
+        1 => any::<char>(),
+    ]
+}
+
+fn event() -> impl Strategy<Value = Ev> {
+    prop_oneof![
+        30 => prop::sample::select(bound_keys()).prop_map(Ev::Key),
+        3 => prop::sample::select(leaving_keys()).prop_map(Ev::Key),
+        2 => prop::sample::select(unbound_keys()).prop_map(Ev::Key),
+        20 => typed_char().prop_map(|c| Ev::Key(key(KeyCode::Char(c)))),
+        4 => (1u16..=300, 1u16..=100).prop_map(|(w, h)| Ev::Resize(w, h)),
+        // A few usual sizes, so most frames exercise the full layout.
+        4 => prop::sample::select(vec![(64, 20), (80, 24), (120, 40), (200, 60), (300, 100)])
+            .prop_map(|(w, h)| Ev::Resize(w, h)),
+        5 => prop_oneof![0.0..0.1f64, 0.0..100.0f64, Just(1e9)].prop_map(Ev::Tick),
+    ]
+}
+
+fn fresh(lessons: &[Lesson], size: (u16, u16), seed: u64) -> App {
+    let mut app = App::new(lessons.to_vec(), Params::airplane_w(), 0, Look::default());
+    // Practice opened once without a progress file, so `x` never writes to the user's data
+    // folder; Esc comes back to the lesson.
+    app.open_practice(seed, true);
+    update(&mut app, Action::Cancel);
+    assert_eq!(app.mode, Mode::Normal);
+    update(&mut app, Action::Resize(size.0, size.1));
+    app
+}
+
+/// "NaN", or "inf" standing as a word of its own ("infinite" is fine; so is ∞). `row` holds
+/// one byte per cell: the cell's symbol if it is one ASCII byte, else 0 (neither word can
+/// run through a wider symbol).
+fn leaks_non_finite(row: &[u8]) -> bool {
+    let Ok(text) = std::str::from_utf8(row) else {
+        return true;
+    };
+    if text.contains("NaN") {
+        return true;
+    }
+    if !text.contains("inf") {
+        return false;
+    }
+    let letter = |j: Option<usize>| {
+        j.and_then(|j| row.get(j))
+            .is_some_and(u8::is_ascii_alphabetic)
+    };
+    text.match_indices("inf")
+        .any(|(i, _)| !letter(i.checked_sub(1)) && !letter(Some(i + 3)))
+}
+
+/// Renders the tutor into a `w`×`h` area inset by one cell in a buffer whose outer ring
+/// holds a sentinel, and checks everything a user could see.
+fn render_and_check(app: &App, buf: &mut Buffer) -> Result<(), TestCaseError> {
+    let (w, h) = app.size;
+    let outer = Rect::new(0, 0, w + 2, h + 2);
+    if buf.area == outer {
+        buf.reset();
+    } else {
+        *buf = Buffer::empty(outer);
+    }
+    let ring: Vec<(u16, u16)> = (0..outer.width)
+        .flat_map(|x| [(x, 0), (x, outer.height - 1)])
+        .chain((1..outer.height - 1).flat_map(|y| [(0, y), (outer.width - 1, y)]))
+        .collect();
+    for &(x, y) in &ring {
+        buf[(x, y)].set_symbol(SENTINEL);
+    }
+    let inner = Rect::new(1, 1, w, h);
+    app.render(inner, buf);
+    prop_assert_eq!(buf.area, outer, "rendering resized the buffer");
+    for &(x, y) in &ring {
+        prop_assert_eq!(
+            buf[(x, y)].symbol(),
+            SENTINEL,
+            "drew outside its {}×{} area at ({}, {})",
+            w,
+            h,
+            x,
+            y
+        );
+    }
+    let mut row = Vec::with_capacity(usize::from(w));
+    for (y, cells) in buf.content.chunks(usize::from(outer.width)).enumerate() {
+        row.clear();
+        row.extend(cells.iter().map(|c| match c.symbol().as_bytes() {
+            [b] if b.is_ascii() => *b,
+            _ => 0,
+        }));
+        if leaks_non_finite(&row) {
+            let text: String = cells.iter().map(|c| c.symbol()).collect();
+            prop_assert!(
+                false,
+                "non-finite number on screen at {}×{}, row {}: {:?}\nparams {:?}",
+                w,
+                h,
+                y,
+                text,
+                app.params
+            );
+        }
+    }
+    Ok(())
+}
+
+fn check_state(app: &App) -> Result<(), TestCaseError> {
+    let p = app.params;
+    prop_assert!(
+        Params::new(p.mass, p.stiffness, p.damping, p.force, p.omega, p.x0, p.v0).is_ok(),
+        "parameters broke their rules: {:?}",
+        p
+    );
+    prop_assert_eq!(app.analysis.params, p, "the Analysis is stale");
+    prop_assert!(app.lesson < app.lessons.len());
+    prop_assert!(app.anim.t.is_finite() && app.anim.t >= 0.0);
+    prop_assert!(app.anim.t <= app.curves.t_end);
+    if let Mode::Edit { buffer, .. } = &app.mode {
+        prop_assert!(
+            buffer.chars().count() <= 32,
+            "the value box grew without bound"
+        );
+    }
+    if let Mode::Setups { cursor } = app.mode {
+        prop_assert!(cursor < SETUPS.len());
+    }
+    if let Mode::Contents { cursor } = app.mode {
+        prop_assert!(cursor < app.lessons.len());
+    }
+    Ok(())
+}
+
+/// Everything the view reads. The view is a pure function of the App, so a frame whose
+/// fingerprint matches the last one drawn would be the same frame and is not drawn again.
+fn fingerprint(app: &App) -> String {
+    format!(
+        "{:?}|{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}",
+        app.size,
+        app.lesson,
+        app.scroll,
+        app.figure,
+        app.mode,
+        app.params,
+        app.selected,
+        app.status,
+        app.anim,
+        app.setup,
+        app.look
+    )
+}
+
+fn run(events: &[Ev], lessons: &[Lesson], buf: &mut Buffer) -> Result<(), TestCaseError> {
+    let mut seed = 1;
+    let mut app = fresh(lessons, (80, 24), seed);
+    render_and_check(&app, buf)?;
+    let mut last = fingerprint(&app);
+    for ev in events {
+        match *ev {
+            Ev::Key(k) => {
+                if let Some(action) = action_for(&app.mode, k) {
+                    update(&mut app, action);
+                }
+            }
+            Ev::Resize(w, h) => update(&mut app, Action::Resize(w, h)),
+            Ev::Tick(dt) => update(&mut app, Action::Tick(dt)),
+        }
+        if app.quit {
+            // Quitting is allowed; the run goes on with a new tutor at the same size.
+            seed += 1;
+            app = fresh(lessons, app.size, seed);
+        }
+        check_state(&app)?;
+        let now = fingerprint(&app);
+        // The Practice screen's session is not in the fingerprint: always draw it.
+        if now != last || app.mode == Mode::Practice {
+            render_and_check(&app, buf)?;
+            last = now;
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn random_keys_resizes_and_ticks_never_break_the_tutor() {
+    let total = std::env::var("RESONANCE_ROBUST_EVENTS")
+        .ok()
+        .and_then(|s| s.parse::<usize>().ok())
+        .unwrap_or(DEFAULT_EVENTS);
+    let cases = total.div_ceil(EVENTS_PER_CASE).max(1);
+    let lessons = lessons::builtin().unwrap();
+    let config = Config {
+        cases: u32::try_from(cases).unwrap(),
+        // Shrinking a 1000-event sequence is slow; a failure prints the whole sequence.
+        max_shrink_iters: 64,
+        failure_persistence: None,
+        ..Config::default()
+    };
+    let mut runner = TestRunner::new(config);
+    let buf = std::cell::RefCell::new(Buffer::empty(Rect::new(0, 0, 1, 1)));
+    runner
+        .run(&prop::collection::vec(event(), EVENTS_PER_CASE), |events| {
+            run(&events, &lessons, &mut buf.borrow_mut())
+        })
+        .unwrap();
+}
+
+#[test]
+fn the_leak_check_sees_nan_and_inf_but_not_words() {
+    let leaks = |s: &str| leaks_non_finite(s.as_bytes());
+    assert!(leaks("A = NaN m"));
+    assert!(leaks("Q = inf"));
+    assert!(leaks("inf"));
+    assert!(leaks("x = -inf m"));
+    assert!(!leaks("grows to infinity"));
+    assert!(!leaks("an infinite amplitude, Q = ∞"));
+}
