@@ -1,0 +1,472 @@
+//! The tutor in a real terminal: the test binary runs in a pseudo-terminal, its output
+//! goes through a terminal emulator (vt100), and the tests read the screen as a user
+//! would — then check that every way out (q, Ctrl-C, SIGTERM, SIGHUP, a panic) gives
+//! the terminal back: main screen, cursor visible, raw mode off.
+//!
+//! Every wait polls with a generous deadline, so a loaded machine only makes them slower.
+#![cfg(unix)]
+
+use portable_pty::{Child, CommandBuilder, MasterPty, PtySize, native_pty_system};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use resonance::model::Params;
+use resonance::tui::{Action, App, Look, update};
+use std::io::{Read, Write};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+/// How long anything may take before the test gives up.
+const DEADLINE: Duration = Duration::from_secs(10);
+const POLL: Duration = Duration::from_millis(20);
+/// "Report the cursor position", which the tutor asks when it starts.
+const DSR: &[u8] = b"\x1b[6n";
+
+fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
+    hay.windows(needle.len()).position(|w| w == needle)
+}
+
+fn nz(n: u16) -> std::num::NonZeroU16 {
+    std::num::NonZeroU16::new(n).unwrap()
+}
+
+struct Tutor {
+    master: Box<dyn MasterPty + Send>,
+    child: Box<dyn Child + Send + Sync>,
+    writer: Arc<Mutex<Box<dyn Write + Send>>>,
+    parser: Arc<Mutex<vt100::Parser>>,
+    /// Every byte the tutor wrote, in order.
+    output: Arc<Mutex<Vec<u8>>>,
+}
+
+impl Tutor {
+    fn start(cols: u16, rows: u16, args: &[&str], env: &[(&str, &str)]) -> Tutor {
+        let pty = native_pty_system()
+            .openpty(PtySize {
+                rows,
+                cols,
+                pixel_width: 0,
+                pixel_height: 0,
+            })
+            .unwrap();
+        let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_resonance"));
+        cmd.args(args);
+        cmd.env("TERM", "xterm-256color");
+        cmd.env_remove("NO_COLOR");
+        cmd.env_remove("RESONANCE_TEST_PANIC");
+        // A panic's message, not a backtrace that scrolls it off the screen.
+        cmd.env("RUST_BACKTRACE", "0");
+        for (k, v) in env {
+            cmd.env(k, v);
+        }
+        let child = pty.slave.spawn_command(cmd).unwrap();
+        // Only the child holds the terminal's slave side, so its exit ends our reads.
+        drop(pty.slave);
+        let parser = Arc::new(Mutex::new(vt100::Parser::new(nz(rows), nz(cols), 0)));
+        let output = Arc::new(Mutex::new(Vec::new()));
+        let mut reader = pty.master.try_clone_reader().unwrap();
+        let writer = Arc::new(Mutex::new(pty.master.take_writer().unwrap()));
+        let (p, o, w) = (
+            Arc::clone(&parser),
+            Arc::clone(&output),
+            Arc::clone(&writer),
+        );
+        std::thread::spawn(move || {
+            let mut buf = [0u8; 8192];
+            while let Ok(n) = reader.read(&mut buf) {
+                if n == 0 {
+                    break;
+                }
+                let mut parser = p.lock().unwrap();
+                let mut out = o.lock().unwrap();
+                let seen = out.len();
+                out.extend_from_slice(&buf[..n]);
+                // Answer "where is the cursor?" (DSR 6) as a real terminal does, at the
+                // point of the output where it was asked.
+                let mut done = seen;
+                let mut search = seen.saturating_sub(DSR.len() - 1);
+                while let Some(at) = find(&out[search..], DSR) {
+                    let end = search + at + DSR.len();
+                    search = end;
+                    parser.process(&out[done..end]);
+                    done = end;
+                    let (row, col) = parser.screen().cursor_position();
+                    let reply = format!("\x1b[{};{}R", row + 1, col + 1);
+                    let mut w = w.lock().unwrap();
+                    let _ = w.write_all(reply.as_bytes());
+                    let _ = w.flush();
+                }
+                parser.process(&out[done..]);
+            }
+        });
+        Tutor {
+            master: pty.master,
+            child,
+            writer,
+            parser,
+            output,
+        }
+    }
+
+    fn screen(&self) -> vt100::Screen {
+        self.parser.lock().unwrap().screen().clone()
+    }
+
+    fn text(&self) -> String {
+        self.screen().contents()
+    }
+
+    /// Waits until `ok` holds for the screen; fails with the screen shown if it never does.
+    fn wait_until(&self, what: &str, ok: impl Fn(&vt100::Screen) -> bool) {
+        let start = Instant::now();
+        loop {
+            let screen = self.screen();
+            if ok(&screen) {
+                return;
+            }
+            if start.elapsed() > DEADLINE {
+                panic!(
+                    "waited {DEADLINE:?} for {what}; the screen shows:\n{}",
+                    screen.contents()
+                );
+            }
+            std::thread::sleep(POLL);
+        }
+    }
+
+    fn wait_for_text(&self, needle: &str) {
+        self.wait_until(&format!("{needle:?} on screen"), |s| {
+            s.contents().contains(needle)
+        });
+    }
+
+    fn send(&mut self, bytes: &[u8]) {
+        let mut w = self.writer.lock().unwrap();
+        w.write_all(bytes).unwrap();
+        w.flush().unwrap();
+    }
+
+    fn resize(&self, cols: u16, rows: u16) {
+        // The emulator first, so the redraw that follows lands on a screen of the new size.
+        self.parser
+            .lock()
+            .unwrap()
+            .screen_mut()
+            .set_size(nz(rows), nz(cols));
+        self.master
+            .resize(PtySize {
+                rows,
+                cols,
+                pixel_width: 0,
+                pixel_height: 0,
+            })
+            .unwrap();
+    }
+
+    fn pid(&self) -> libc::pid_t {
+        self.child.process_id().unwrap() as libc::pid_t
+    }
+
+    /// Waits for the process to end; returns its exit code and how long it took.
+    fn wait_exit(&mut self) -> (u32, Duration) {
+        let start = Instant::now();
+        loop {
+            if let Some(status) = self.child.try_wait().unwrap() {
+                return (status.exit_code(), start.elapsed());
+            }
+            if start.elapsed() > DEADLINE {
+                let _ = self.child.kill();
+                panic!(
+                    "the tutor did not exit within {DEADLINE:?}; the screen shows:\n{}",
+                    self.text()
+                );
+            }
+            std::thread::sleep(POLL);
+        }
+    }
+
+    /// Waits until the emulator has seen all the output (the reader reached the end).
+    fn drain(&self) {
+        // After the exit the last bytes may still be in flight through the reader thread.
+        let start = Instant::now();
+        let mut last = usize::MAX;
+        while start.elapsed() < Duration::from_secs(2) {
+            let n = self.output.lock().unwrap().len();
+            if n == last {
+                break;
+            }
+            last = n;
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+
+    /// The terminal's line discipline, read through the master side.
+    fn termios(&self) -> libc::termios {
+        let fd = self.master.as_raw_fd().unwrap();
+        let mut t: libc::termios = unsafe { std::mem::zeroed() };
+        let rc = unsafe { libc::tcgetattr(fd, &mut t) };
+        assert_eq!(rc, 0, "tcgetattr: {}", std::io::Error::last_os_error());
+        t
+    }
+
+    /// Raw mode is off when the terminal echoes and reads whole lines again.
+    fn cooked(&self) -> bool {
+        let lflag = self.termios().c_lflag;
+        lflag & libc::ICANON != 0 && lflag & libc::ECHO != 0 && lflag & libc::ISIG != 0
+    }
+}
+
+impl Drop for Tutor {
+    fn drop(&mut self) {
+        if let Ok(None) = self.child.try_wait() {
+            let _ = self.child.kill();
+            let _ = self.child.wait();
+        }
+    }
+}
+
+/// The screen the tutor should show, rendered by the library into a test buffer: the
+/// same `App`, the same actions, the same size.
+fn expected_screen(actions: &[Action], cols: u16, rows: u16) -> Vec<String> {
+    let lessons = resonance::lessons::builtin().unwrap();
+    let mut app = App::new(lessons, Params::airplane_w(), 0, Look::default());
+    update(&mut app, Action::Resize(cols, rows));
+    for &a in actions {
+        update(&mut app, a);
+    }
+    let mut terminal = Terminal::new(TestBackend::new(cols, rows)).unwrap();
+    terminal.draw(|f| f.render_widget(&app, f.area())).unwrap();
+    let buf = terminal.backend().buffer().clone();
+    (0..rows)
+        .map(|y| {
+            let row: String = (0..cols).map(|x| buf[(x, y)].symbol()).collect();
+            row.trim_end().to_string()
+        })
+        .collect()
+}
+
+fn screen_rows(screen: &vt100::Screen) -> Vec<String> {
+    let (_, cols) = screen.size();
+    screen
+        .rows(0, cols.get())
+        .map(|r| r.trim_end().to_string())
+        .collect()
+}
+
+/// Waits until the emulator shows exactly the screen the library renders.
+fn wait_for_screen(tutor: &Tutor, actions: &[Action], cols: u16, rows: u16) {
+    let expected = expected_screen(actions, cols, rows);
+    let start = Instant::now();
+    loop {
+        let got = screen_rows(&tutor.screen());
+        if got == expected {
+            return;
+        }
+        if start.elapsed() > DEADLINE {
+            let diff: Vec<String> = expected
+                .iter()
+                .zip(got.iter().chain(std::iter::repeat(&String::new())))
+                .enumerate()
+                .filter(|(_, (e, g))| e != g)
+                .map(|(i, (e, g))| format!("row {i}:\n  expected {e:?}\n  got      {g:?}"))
+                .collect();
+            panic!(
+                "the {cols}×{rows} screen never matched the library's rendering:\n{}",
+                diff.join("\n")
+            );
+        }
+        std::thread::sleep(POLL);
+    }
+}
+
+/// The row of the parameter panel for damping b.
+fn damping_row(screen: &vt100::Screen) -> Option<String> {
+    screen_rows(screen)
+        .into_iter()
+        .find(|r| r.contains(">b "))
+        .map(|r| r.chars().take(26).collect())
+}
+
+/// Checks the terminal was given back: main screen, cursor shown, raw mode off.
+fn assert_restored(tutor: &Tutor) {
+    tutor.drain();
+    let screen = tutor.screen();
+    assert!(
+        !screen.alternate_screen(),
+        "still on the alternate screen after exit:\n{}",
+        screen.contents()
+    );
+    assert!(
+        !screen.hide_cursor(),
+        "the cursor is still hidden after exit"
+    );
+    assert!(
+        tutor.cooked(),
+        "the terminal is still in raw mode after exit"
+    );
+}
+
+/// Starts the tutor and waits for lesson 1; checks the terminal is raw while it runs, so
+/// the "raw mode off" checks afterwards mean something.
+fn started(env: &[(&str, &str)]) -> Tutor {
+    let tutor = Tutor::start(80, 24, &[], env);
+    tutor.wait_for_text("1/10 Resonance and the wing");
+    let screen = tutor.screen();
+    assert!(
+        screen.alternate_screen(),
+        "the tutor should draw on the alternate screen"
+    );
+    assert!(screen.hide_cursor(), "the tutor should hide the cursor");
+    assert!(
+        !tutor.cooked(),
+        "the terminal should be raw while the tutor runs"
+    );
+    tutor
+}
+
+#[test]
+fn lessons_keys_resize_and_the_minimum_size() {
+    let mut t = Tutor::start(80, 24, &[], &[]);
+    // Lesson 1, exactly as the library draws it at 80×24.
+    wait_for_screen(&t, &[], 80, 24);
+    assert!(t.text().contains("1/10 Resonance and the wing"));
+    assert!(!t.text().contains("ω_r = 2.646"));
+
+    t.send(b"n");
+    t.wait_for_text("2/10 Modelling");
+
+    t.send(b"6");
+    t.wait_for_text("6/10 The resonant frequency");
+    t.wait_for_text("ω_r = 2.646");
+
+    // mass → stiffness → damping, then one fine step up each way the keys allow.
+    t.send(b"jj");
+    t.wait_until("damping selected", |s| damping_row(s).is_some());
+    let before = damping_row(&t.screen()).unwrap();
+    assert!(before.contains("1800 kg/s"), "{before}");
+    t.send(b"\x1b[C"); // Right
+    t.wait_until("b = 1900 after Right", |s| {
+        damping_row(s).is_some_and(|r| r.contains("1900 kg/s"))
+    });
+    t.send(b"l");
+    t.wait_until("b = 2000 after l", |s| {
+        damping_row(s).is_some_and(|r| r.contains("2000 kg/s"))
+    });
+    // The live value in the figure moved with it: ω_r = √(9 − 2·(2000/1800)²) ≈ 2.55.
+    t.wait_for_text("ω_r = 2.55");
+
+    let keys = [
+        Action::NextLesson,
+        Action::GoLesson(5),
+        Action::SelectNext,
+        Action::SelectNext,
+        Action::Step {
+            up: true,
+            coarse: false,
+        },
+        Action::Step {
+            up: true,
+            coarse: false,
+        },
+    ];
+    wait_for_screen(&t, &keys, 80, 24);
+
+    // Larger: everything is laid out again for 100×30, not stretched or left half drawn.
+    t.resize(100, 30);
+    wait_for_screen(&t, &keys, 100, 30);
+
+    // Below the minimum, a message instead of a broken layout.
+    t.resize(60, 18);
+    t.wait_for_text("terminal too small");
+    t.wait_for_text("need 64×20");
+
+    // And back.
+    t.resize(80, 24);
+    wait_for_screen(&t, &keys, 80, 24);
+
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+}
+
+/// Each way out ends the process within the deadline with status 0 and a restored terminal.
+fn quits_cleanly(how: &str, act: impl FnOnce(&mut Tutor)) {
+    let mut t = started(&[]);
+    act(&mut t);
+    let (code, took) = t.wait_exit();
+    assert_eq!(code, 0, "{how}: exit status");
+    assert!(took < DEADLINE, "{how}: took {took:?}");
+    assert_restored(&t);
+}
+
+#[test]
+fn q_quits_and_restores_the_terminal() {
+    quits_cleanly("q", |t| t.send(b"q"));
+}
+
+#[test]
+fn ctrl_c_quits_and_restores_the_terminal() {
+    quits_cleanly("Ctrl-C", |t| t.send(b"\x03"));
+}
+
+#[test]
+fn sigterm_quits_and_restores_the_terminal() {
+    quits_cleanly("SIGTERM", |t| {
+        assert_eq!(unsafe { libc::kill(t.pid(), libc::SIGTERM) }, 0);
+    });
+}
+
+#[test]
+fn sighup_quits_and_restores_the_terminal() {
+    quits_cleanly("SIGHUP", |t| {
+        assert_eq!(unsafe { libc::kill(t.pid(), libc::SIGHUP) }, 0);
+    });
+}
+
+#[test]
+fn a_panic_restores_the_terminal_then_prints_its_message() {
+    let mut t = started(&[("RESONANCE_TEST_PANIC", "1")]);
+    t.send(b"!");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 101, "a panic exits with Rust's panic status");
+    assert_restored(&t);
+
+    let screen = t.screen();
+    let text = screen.contents();
+    assert!(
+        text.contains("RESONANCE_TEST_PANIC"),
+        "the panic message should be on the main screen:\n{text}"
+    );
+    // Printed after the terminal was restored: after the last exit from the alternate
+    // screen, so nothing drawn later hides it ...
+    let out = t.output.lock().unwrap().clone();
+    let out = String::from_utf8_lossy(&out);
+    let message = out.find("RESONANCE_TEST_PANIC").unwrap();
+    let left = out.rfind("\x1b[?1049l").unwrap();
+    assert!(
+        left < message,
+        "the alternate screen was left after the message"
+    );
+    // ... and the cursor is below it, so the shell's next prompt does not overwrite it.
+    let row = screen_rows(&screen)
+        .iter()
+        .rposition(|r| r.contains("RESONANCE_TEST_PANIC"))
+        .unwrap();
+    let (cursor_row, _) = screen.cursor_position();
+    assert!(
+        usize::from(cursor_row) > row,
+        "cursor on row {cursor_row}, at or above the message on row {row}:\n{text}"
+    );
+}
+
+#[test]
+fn the_panic_key_does_nothing_without_the_variable() {
+    let mut t = started(&[]);
+    t.send(b"!n");
+    // The key after it is still handled: the tutor did not die on `!`.
+    t.wait_for_text("2/10 Modelling");
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+}
