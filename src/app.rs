@@ -58,6 +58,26 @@ fn print(text: &str) -> ExitCode {
 fn run(cli: Cli) -> Result<ExitCode, String> {
     match cli.command {
         Some(Command::Practice(args)) => crate::practice::command::run(&args),
+        Some(Command::Lessons(args)) => crate::plain::command::lessons(&args),
+        Some(Command::Lesson(args)) => {
+            let params = args.params.resolve().map_err(|e| flagged(&e))?;
+            if args.print {
+                return crate::plain::command::lesson(&args, params);
+            }
+            crate::plain::command::check_tutor_flags(&args)?;
+            let tutor_args = TutorArgs {
+                lesson: Some(args.number),
+                lessons: args.tutor.lessons.clone(),
+                ascii: args.tutor.ascii,
+            };
+            tutor(&tutor_args, params)
+        }
+        Some(Command::Plot(args)) => {
+            let params = args.params.resolve().map_err(|e| flagged(&e))?;
+            crate::plain::command::plot(&args, params)
+        }
+        Some(Command::Completions(args)) => Ok(crate::plain::command::completions(&args)),
+        Some(Command::Man) => crate::plain::command::man(),
         Some(Command::Solve(args)) => {
             let params = args.params.resolve().map_err(|e| flagged(&e))?;
             let analysis = Analysis::new(&params);

@@ -36,6 +36,16 @@ pub enum Command {
     Solve(SolveArgs),
     /// Practise exam questions on fresh numbers: answers checked, hints, progress saved.
     Practice(crate::practice::PracticeArgs),
+    /// List the lessons, one a line: number and title.
+    Lessons(LessonsArgs),
+    /// Open the tutor on lesson N, or with --print write it as plain text with its figures.
+    Lesson(LessonArgs),
+    /// Print one plot as text, with its axes' ranges and units in words.
+    Plot(PlotArgs),
+    /// Print a shell completion script (source it from your shell's start-up file).
+    Completions(CompletionsArgs),
+    /// Print the man page (roff), e.g. `resonance man > resonance.1`.
+    Man,
 }
 
 /// The seven parameters, each optional: what is left out takes the Airplane W value.
@@ -146,4 +156,64 @@ fn parse_time(s: &str) -> Result<f64, String> {
         Ok(_) => Err("a time must be a finite number ≥ 0 (seconds)".to_string()),
         Err(_) => Err("a time must be a number of seconds, like 2.5".to_string()),
     }
+}
+
+/// Where the lessons come from and the alphabet, for `resonance lessons`.
+#[derive(Debug, Clone, Default, Args)]
+pub struct LessonsArgs {
+    /// Load the lesson files (*.toml) in DIR instead of the built-in ones
+    #[arg(long, value_name = "DIR")]
+    pub lessons: Option<std::path::PathBuf>,
+    /// ASCII only: every byte printable ASCII
+    #[arg(long)]
+    pub ascii: bool,
+}
+
+/// Narrowest and widest --width the text outputs accept.
+pub const MIN_TEXT_WIDTH: u16 = 20;
+pub const MAX_TEXT_WIDTH: u16 = 1000;
+
+#[derive(Debug, Clone, Args)]
+pub struct LessonArgs {
+    /// The lesson's number (1 is the first; `resonance lessons` lists them)
+    #[arg(value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    pub number: u16,
+    /// Write the lesson as plain text on stdout instead of opening the tutor
+    #[arg(long)]
+    pub print: bool,
+    /// With --print: wrap to W columns [default: the terminal's width, or 80 when not a terminal]
+    #[arg(long, value_name = "W",
+          value_parser = clap::value_parser!(u16).range(i64::from(MIN_TEXT_WIDTH)..=i64::from(MAX_TEXT_WIDTH)))]
+    pub width: Option<u16>,
+    #[command(flatten)]
+    pub tutor: LessonsArgs,
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct PlotArgs {
+    /// Which plot: X(t) with x_p, A(ω) with ω_r marked, or φ(ω)
+    #[arg(value_name = "PLOT")]
+    pub kind: crate::plain::PlotKind,
+    /// Columns of the whole plot, labels included [default: the terminal's width, or 80]
+    #[arg(long, value_name = "W",
+          value_parser = clap::value_parser!(u16).range(i64::from(MIN_TEXT_WIDTH)..=i64::from(MAX_TEXT_WIDTH)))]
+    pub width: Option<u16>,
+    /// Rows of the plot area
+    #[arg(long, value_name = "H", default_value_t = 16,
+          value_parser = clap::value_parser!(u16).range(3..=500))]
+    pub height: u16,
+    /// ASCII only: the plot drawn with ASCII characters instead of braille
+    #[arg(long)]
+    pub ascii: bool,
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+#[derive(Debug, Clone, Args)]
+pub struct CompletionsArgs {
+    /// The shell to complete for
+    #[arg(value_name = "SHELL")]
+    pub shell: crate::plain::command::Shell,
 }

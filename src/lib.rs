@@ -9,6 +9,7 @@
 //! - [`cli`]: the command line, one shared set of parameter flags.
 //! - [`solve`]: `resonance solve`, for people and as JSON.
 //! - [`practice`]: exam practice: generated questions, answer checking, hints, progress.
+//! - [`plain`]: `lessons`, `lesson N --print`, `plot`, completions and the man page.
 //! - [`text`]: word wrapping and ASCII transliteration for plain-text output.
 //! - [`tui`]: the full-screen tutor: state, keys, update, view.
 //! - [`app`]: dispatching a parsed command line, mapping errors to exit codes.
@@ -20,6 +21,7 @@ pub mod describe;
 pub mod format;
 pub mod lessons;
 pub mod model;
+pub mod plain;
 pub mod practice;
 pub mod solve;
 pub mod text;

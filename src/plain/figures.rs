@@ -1,0 +1,710 @@
+//! The figures in words: for each, the chart it draws (for the plots), its labelled values
+//! (for the drawings), how to read its axes, and one paragraph saying what it shows. All
+//! read the `Analysis` and the `Curves`; none computes physics of its own.
+
+use super::chart::{Chart, Mark, Series};
+use crate::describe;
+use crate::format::{complex, degrees, num};
+use crate::lessons::Figure;
+use crate::model::{Analysis, Complementary, Curves, DampingCase, NoPeak, Resonance};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+/// Unit of frequencies in the text.
+const PER_S: &str = "s⁻¹";
+
+/// Every x_p sample drawn as a dot (the rest would merge into a line).
+const DOT_EVERY: usize = 4;
+
+/// The chart of a plotted figure; None for the drawings (wing, triangle, roots).
+pub fn chart(fig: Figure, a: &Analysis, c: &Curves) -> Option<Chart> {
+    match fig {
+        Figure::Displacement => Some(displacement_chart(a, c)),
+        Figure::Amplitude => Some(amplitude_chart(a, c)),
+        Figure::Phase => Some(phase_chart(a, c)),
+        Figure::Wing | Figure::PhaseTriangle | Figure::Roots => None,
+    }
+}
+
+fn displacement_chart(a: &Analysis, c: &Curves) -> Chart {
+    let settle = a.settling_time.filter(|&ts| ts > 0.0 && ts < c.t_end);
+    Chart {
+        x: [0.0, c.t_end],
+        y: [-c.x_max, c.x_max],
+        series: vec![
+            Series {
+                points: c.particular.iter().step_by(DOT_EVERY).copied().collect(),
+                mark: Mark::Dots,
+            },
+            Series {
+                points: c.displacement.clone(),
+                mark: Mark::Line,
+            },
+        ],
+        guides_v: settle.into_iter().collect(),
+        guides_h: vec![0.0],
+        markers: settle
+            .map(|ts| {
+                (
+                    ts,
+                    format!("t = {} s: the transient is under 1% of A", num(ts)),
+                )
+            })
+            .into_iter()
+            .collect(),
+        x_labels: ["0 s".to_string(), format!("{} s", num(c.t_end))],
+        y_labels: [
+            format!("{} m", num(-c.x_max)),
+            format!("{} m", num(c.x_max)),
+        ],
+    }
+}
+
+fn amplitude_chart(a: &Analysis, c: &Curves) -> Chart {
+    let (guide, marker) = match (a.resonance.omega_r(), a.case()) {
+        (Some(wr), _) => (
+            Some(wr),
+            Some(format!(
+                "ω_r = {} {PER_S}, the peak (A = {} m)",
+                num(wr),
+                a.resonance.peak_amplitude().map_or("none".to_string(), num)
+            )),
+        ),
+        (None, DampingCase::Undamped) if a.omega0 > 0.0 => (
+            Some(a.omega0),
+            Some(format!(
+                "ω0 = {} {PER_S}: no damping, A is infinite here",
+                num(a.omega0)
+            )),
+        ),
+        _ => (None, None),
+    };
+    Chart {
+        x: [0.0, c.omega_end],
+        y: [0.0, c.a_max],
+        series: vec![Series {
+            points: c.amplitude.clone(),
+            mark: Mark::Line,
+        }],
+        guides_v: guide.into_iter().collect(),
+        guides_h: Vec::new(),
+        markers: guide.zip(marker).into_iter().collect(),
+        x_labels: ["0".to_string(), format!("{} {PER_S}", num(c.omega_end))],
+        y_labels: ["0 m".to_string(), format!("{} m", num(c.a_max))],
+    }
+}
+
+fn phase_chart(a: &Analysis, c: &Curves) -> Chart {
+    let w0 = (a.omega0 > 0.0 && a.omega0 < c.omega_end).then_some(a.omega0);
+    let what = if a.case() == DampingCase::Undamped {
+        "φ jumps from 0 to 180°"
+    } else {
+        "φ = 90°"
+    };
+    Chart {
+        x: [0.0, c.omega_end],
+        y: [0.0, PI],
+        series: vec![Series {
+            points: c.phase.clone(),
+            mark: Mark::Line,
+        }],
+        guides_v: w0.into_iter().collect(),
+        guides_h: vec![FRAC_PI_2],
+        markers: w0
+            .map(|w| (w, format!("ω0 = {} {PER_S}, where {what}", num(w))))
+            .into_iter()
+            .collect(),
+        x_labels: ["0".to_string(), format!("{} {PER_S}", num(c.omega_end))],
+        y_labels: ["0°".to_string(), "180°".to_string()],
+    }
+}
+
+/// How to read a plot's axes and marks, in words.
+pub fn axes(fig: Figure, a: &Analysis, c: &Curves) -> Option<String> {
+    let text = match fig {
+        Figure::Displacement => format!(
+            "Across: time t from 0 to {} s. Up: displacement from {} to {} m, the dashed line \
+             at 0 m being the rest position. The line is X(t); the dots are the steady state \
+             x_p(t) = {}.",
+            num(c.t_end),
+            num(-c.x_max),
+            num(c.x_max),
+            describe::particular(a)
+        ),
+        Figure::Amplitude => format!(
+            "Across: drive frequency ω from 0 to {} {PER_S}. Up: steady-state amplitude A from \
+             0 to {} m{}.",
+            num(c.omega_end),
+            num(c.a_max),
+            match a.resonance.omega_r() {
+                Some(_) => "; the dotted line marks ω_r",
+                None if a.case() == DampingCase::Undamped && a.omega0 > 0.0 =>
+                    "; the dotted line marks ω0",
+                None => "",
+            }
+        ),
+        Figure::Phase => format!(
+            "Across: drive frequency ω from 0 to {} {PER_S}. Up: phase lag φ from 0° to 180°, \
+             the dashed line at 90°{}.",
+            num(c.omega_end),
+            if a.omega0 > 0.0 && a.omega0 < c.omega_end {
+                "; the dotted line marks ω0"
+            } else {
+                ""
+            }
+        ),
+        Figure::Wing | Figure::PhaseTriangle | Figure::Roots => return None,
+    };
+    Some(text)
+}
+
+/// The labelled values a drawing shows, as (label, value) pairs.
+pub fn values(fig: Figure, a: &Analysis) -> Vec<(String, String)> {
+    let pr = &a.params;
+    let pair = |l: &str, v: String| (l.to_string(), v);
+    match fig {
+        Figure::Wing => vec![
+            pair("mass m", format!("{} kg", num(pr.mass))),
+            pair("spring stiffness k", format!("{} N/m", num(pr.stiffness))),
+            pair("damper b", format!("{} kg/s", num(pr.damping))),
+            pair(
+                "drive F0 cos(ωt)",
+                format!("F0 = {} N at ω = {} {PER_S}", num(pr.force), num(pr.omega)),
+            ),
+            pair(
+                "start",
+                format!("x(0) = {} m, x'(0) = {} m/s", num(pr.x0), num(pr.v0)),
+            ),
+        ],
+        Figure::PhaseTriangle => {
+            let z = a.p_of_i_omega;
+            let mut v = vec![
+                pair("p(iω)", complex(z, 4)),
+                pair("horizontal leg ω0² − ω²", format!("{} s⁻²", num(z.re))),
+                pair("vertical leg 2pω", format!("{} s⁻²", num(z.im))),
+                pair("hypotenuse |p(iω)|", format!("{} s⁻²", num(z.norm()))),
+            ];
+            match a.phase() {
+                Some(phi) => v.push(pair(
+                    "angle φ",
+                    format!("{} = {} rad", degrees(phi), num(phi)),
+                )),
+                None => v.push(pair("angle φ", "undefined: p(iω) = 0".to_string())),
+            }
+            v
+        }
+        Figure::Roots => {
+            let [r1, r2] = a.roots.shown;
+            vec![
+                pair("r1", format!("{} {PER_S}", complex(r1, 4))),
+                pair("r2", format!("{} {PER_S}", complex(r2, 4))),
+                pair("case", a.case().label().to_string()),
+                pair(
+                    "characteristic equation",
+                    describe::characteristic_equation(a),
+                ),
+            ]
+        }
+        Figure::Displacement | Figure::Amplitude | Figure::Phase => Vec::new(),
+    }
+}
+
+/// One paragraph on what the figure shows for these parameters.
+pub fn description(fig: Figure, a: &Analysis, c: &Curves) -> String {
+    match fig {
+        Figure::Wing => wing(a),
+        Figure::Displacement => displacement(a, c),
+        Figure::Amplitude => amplitude(a, c),
+        Figure::Phase => phase(a, c),
+        Figure::PhaseTriangle => triangle(a),
+        Figure::Roots => roots(a),
+    }
+}
+
+/// How the motion goes on once started: the steady swing and the transient.
+fn steady_sentence(a: &Analysis) -> String {
+    let Some(amp) = a.amplitude() else {
+        return format!(
+            "Because p(iω) = 0 the drive keeps pace with the free motion, so the swings grow \
+             without bound: x_p = {}.",
+            describe::particular(a)
+        );
+    };
+    let lag = a.phase().map_or(String::new(), |phi| {
+        format!(", lagging the drive by φ = {}", degrees(phi))
+    });
+    if amp == 0.0 {
+        return "With F0 = 0 there is no drive: the wing only moves freely, with x_c.".to_string();
+    }
+    let transient = match a.settling_time {
+        Some(0.0) => " from the start: the transient is under 1% of A already".to_string(),
+        Some(ts) => format!(
+            " once the transient has died away (under 1% of A after {} s)",
+            num(ts)
+        ),
+        None if a.p == 0.0 => {
+            ", while with no damping the transient never dies away but rides on top".to_string()
+        }
+        None => ", while the transient never falls under 1% of A".to_string(),
+    };
+    format!(
+        "The steady swing has amplitude A = {} m{lag}{transient}.",
+        num(amp)
+    )
+}
+
+fn wing(a: &Analysis) -> String {
+    let pr = &a.params;
+    format!(
+        "The wing is drawn as a mass m = {} kg hanging from a spring (k = {} N/m) and a \
+         damper (b = {} kg/s), pushed by the force F0 cos(ωt) with F0 = {} N and \
+         ω = {} {PER_S}; it starts at x(0) = {} m moving at x'(0) = {} m/s, and the mass \
+         moves with X(t). {}",
+        num(pr.mass),
+        num(pr.stiffness),
+        num(pr.damping),
+        num(pr.force),
+        num(pr.omega),
+        num(pr.x0),
+        num(pr.v0),
+        steady_sentence(a)
+    )
+}
+
+/// The sample of `pts` with the largest |y|.
+fn largest(pts: &[(f64, f64)]) -> Option<(f64, f64)> {
+    pts.iter()
+        .copied()
+        .filter(|(_, y)| y.is_finite())
+        .max_by(|p, q| p.1.abs().total_cmp(&q.1.abs()))
+}
+
+fn displacement(a: &Analysis, c: &Curves) -> String {
+    let pr = &a.params;
+    let mut s = format!(
+        "X(t) over the first {} s starts at x(0) = {} m with x'(0) = {} m/s. ",
+        num(c.t_end),
+        num(pr.x0),
+        num(pr.v0)
+    );
+    let xc = describe::complementary(a);
+    if a.unbounded() {
+        s.push_str(&format!(
+            "p(iω) = 0, so it grows without bound, following x_p(t) = {}.",
+            describe::particular(a)
+        ));
+    } else if xc == "0" {
+        s.push_str(&format!(
+            "The start matches x_p(0) and x_p'(0), so there is no transient: X(t) is the \
+             steady state x_p(t) = {} from the first instant.",
+            describe::particular(a)
+        ));
+    } else {
+        let fate = match a.settling_time {
+            Some(0.0) => "is under 1% of A from the start".to_string(),
+            Some(ts) => format!("dies away, under 1% of A after {} s", num(ts)),
+            None if a.p == 0.0 => "never dies away, since there is no damping".to_string(),
+            None => "never falls under 1% of A".to_string(),
+        };
+        s.push_str(&format!(
+            "The transient x_c(t) = {xc} {fate}; X(t) then follows the steady state \
+             x_p(t) = {}, swinging between ±{} m.",
+            describe::particular(a),
+            a.amplitude().map_or("none".to_string(), num)
+        ));
+    }
+    if let Some((t, x)) = largest(&c.displacement) {
+        s.push_str(&format!(
+            " The largest |X| on the plot is {} m, at t = {} s.",
+            num(x.abs()),
+            num(t)
+        ));
+    }
+    s
+}
+
+fn amplitude(a: &Analysis, c: &Curves) -> String {
+    let pr = &a.params;
+    let mut s = format!(
+        "A(ω) is the steady-state amplitude |F0|/(m·|p(iω)|) for each drive frequency from 0 \
+         to {} {PER_S}. ",
+        num(c.omega_end)
+    );
+    let a0 = a.amplitude_at(0.0).filter(|v| v.is_finite());
+    match a.resonance {
+        Resonance::Peak {
+            omega_r,
+            peak_amplitude,
+        } => {
+            s.push_str(&format!(
+                "It starts at A(0) = |F0|/k = {} m, the peak is at ω = ω_r = {} {PER_S} where \
+                 A = {} m (a little below ω0 = {} {PER_S}), and it falls off beyond.",
+                a0.map_or("none".to_string(), num),
+                num(omega_r),
+                num(peak_amplitude),
+                num(a.omega0)
+            ));
+        }
+        Resonance::None(NoPeak::HeavilyDamped) => s.push_str(&format!(
+            "It has no peak: 2p² ≥ ω0², so A falls steadily from its largest value \
+             A(0) = |F0|/k = {} m.",
+            a0.map_or("none".to_string(), num)
+        )),
+        Resonance::None(NoPeak::Undamped) if a.omega0 > 0.0 => s.push_str(&format!(
+            "With no damping A is infinite at ω0 = {} {PER_S}: the curve runs off the top of \
+             the chart there (cut at {} m).",
+            num(a.omega0),
+            num(c.a_max)
+        )),
+        Resonance::None(NoPeak::Undamped | NoPeak::NoSpring) => s.push_str(&format!(
+            "With no spring A grows without bound as ω → 0: the curve is cut at {} m on the \
+             left.",
+            num(c.a_max)
+        )),
+    }
+    if a.half_power.is_some() {
+        s.push_str(&format!(
+            " {}.",
+            capitalize(&describe::bandwidth_sentence(a))
+        ));
+    }
+    match a.amplitude() {
+        Some(amp) => s.push_str(&format!(
+            " Your drive, ω = {} {PER_S}, gives A = {} m.",
+            num(pr.omega),
+            num(amp)
+        )),
+        None => s.push_str(&format!(
+            " Your drive, ω = {} {PER_S}, is where p(iω) = 0: the response grows without \
+             bound.",
+            num(pr.omega)
+        )),
+    }
+    s
+}
+
+fn phase(a: &Analysis, c: &Curves) -> String {
+    let mut s = format!(
+        "φ(ω) is how far the steady response lags behind the drive, for drive frequencies \
+         from 0 to {} {PER_S}. ",
+        num(c.omega_end)
+    );
+    match (a.case(), a.omega0 > 0.0) {
+        (DampingCase::Undamped, true) => s.push_str(&format!(
+            "With no damping it jumps at ω0 = {} {PER_S}: below it the wing moves in step with \
+             the drive (φ = 0), past it exactly opposite (φ = 180°).",
+            num(a.omega0)
+        )),
+        (_, true) => s.push_str(&format!(
+            "It rises from 0 at ω = 0 through 90° at ω0 = {} {PER_S} towards 180°: below ω0 \
+             the lag is under 90°, past ω0 the phase lag exceeds 90°.",
+            num(a.omega0)
+        )),
+        (DampingCase::Undamped, false) => s.push_str(
+            "With neither spring nor damper the mass moves opposite to the drive at every \
+             ω > 0: φ = 180°.",
+        ),
+        (_, false) => s.push_str(
+            "With no spring ω0 = 0, so the lag is over 90° at every ω > 0, rising towards \
+             180°.",
+        ),
+    }
+    match a.phase() {
+        Some(phi) => s.push_str(&format!(
+            " At your drive, ω = {} {PER_S}, φ = {} ({} rad).",
+            num(a.params.omega),
+            degrees(phi),
+            num(phi)
+        )),
+        None => s.push_str(&format!(
+            " At your drive, ω = {} {PER_S}, p(iω) = 0 and φ is undefined: the response grows \
+             without bound.",
+            num(a.params.omega)
+        )),
+    }
+    s
+}
+
+fn triangle(a: &Analysis) -> String {
+    let z = a.p_of_i_omega;
+    let Some(phi) = a.phase() else {
+        return format!(
+            "p(iω) = 0: the triangle has shrunk to a point. The ERF would divide by zero, so \
+             the generalized formula takes over and x_p = {} grows without bound.",
+            describe::particular(a)
+        );
+    };
+    let (direction, side) = if z.re > 0.0 {
+        ("right", "ω is below ω0")
+    } else if z.re < 0.0 {
+        ("left", "ω is above ω0")
+    } else {
+        ("nowhere (it is 0)", "ω = ω0")
+    };
+    let mut s = format!(
+        "p(iω) = (ω0² − ω²) + i·2pω is drawn as a right triangle: the horizontal leg \
+         ω0² − ω² = {} s⁻² points {direction} because {side}, the vertical leg 2pω = {} s⁻² \
+         points up, and the hypotenuse is |p(iω)| = {} s⁻². The angle at the origin is the \
+         phase lag φ = {}",
+        num(z.re),
+        num(z.im),
+        num(z.norm()),
+        degrees(phi)
+    );
+    if z.re < 0.0 {
+        s.push_str(&format!(
+            ", past 90° because the triangle leans left; arctan(2pω/(ω0² − ω²)) would give {}, \
+             the wrong quadrant",
+            a.naive_arctan_phase()
+                .map_or("undefined".to_string(), degrees)
+        ));
+    } else if z.re > 0.0 {
+        s.push_str(", under 90°");
+    } else {
+        s.push_str(", exactly 90°");
+    }
+    match a.amplitude() {
+        Some(amp) => s.push_str(&format!(
+            ". The amplitude is A = (|F0|/m)/|p(iω)| = {}/{} = {} m.",
+            num(a.force_per_mass.abs()),
+            num(z.norm()),
+            num(amp)
+        )),
+        None => s.push('.'),
+    }
+    s
+}
+
+fn roots(a: &Analysis) -> String {
+    let [r1, r2] = a.roots.shown;
+    let (r1s, r2s) = (complex(r1, 4), complex(r2, 4));
+    match (a.case(), a.complementary) {
+        (DampingCase::Underdamped, _) => format!(
+            "The roots r = −p ± iω_d = {r1s} and {r2s} {PER_S} are a complex pair in the left \
+             half of the plane, on the circle |r| = ω0 = {}: the real part −p = {} sets how \
+             fast x_c decays, as e^(−pt), and the imaginary part ±ω_d = ±{} {PER_S} how fast \
+             it rings.",
+            num(a.omega0),
+            num(-a.p),
+            a.damped_frequency.map_or("none".to_string(), num)
+        ),
+        (DampingCase::Undamped, Complementary::FreeMass) => format!(
+            "Both roots are 0 ({r1s} and {r2s}): with neither spring nor damper x_c = c1 + c2·t, \
+             so the free mass just drifts."
+        ),
+        (DampingCase::Undamped, _) => format!(
+            "The roots ±iω0 = {r1s} and {r2s} {PER_S} lie on the imaginary axis: x_c oscillates \
+             at ω0 = {} {PER_S} and never decays.",
+            num(a.omega0)
+        ),
+        (DampingCase::CriticallyDamped, _) => format!(
+            "A double real root at r = −p = {r1s} {PER_S}: x_c = (c1 + c2·t)e^(−pt), the \
+             fastest return to rest without oscillating."
+        ),
+        (DampingCase::Overdamped, _) if r1.re == 0.0 => format!(
+            "Two real roots, r1 = 0 and r2 = {r2s} {PER_S}: with no spring, x_c keeps a \
+             constant part c1 and the rest decays as e^({}t), without oscillating.",
+            num(r2.re)
+        ),
+        (DampingCase::Overdamped, _) => format!(
+            "Two real negative roots, r1 = {r1s} and r2 = {r2s} {PER_S}, on the real axis: x_c \
+             is a sum of two decaying exponentials and does not oscillate; r1, nearer 0, \
+             decays slowest and sets how long the return takes."
+        ),
+    }
+}
+
+/// `s` with its first letter in upper case.
+fn capitalize(s: &str) -> String {
+    let mut chars = s.chars();
+    match chars.next() {
+        Some(first) => first.to_uppercase().chain(chars).collect(),
+        None => String::new(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::{Params, SETUPS};
+
+    fn analysed(params: Params) -> (Analysis, Curves) {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        (a, c)
+    }
+
+    const ALL: [Figure; 6] = [
+        Figure::Wing,
+        Figure::Displacement,
+        Figure::Amplitude,
+        Figure::Phase,
+        Figure::PhaseTriangle,
+        Figure::Roots,
+    ];
+
+    /// Every regime the tutor can reach, including the edges.
+    fn regimes() -> Vec<Params> {
+        let w = Params::airplane_w();
+        let mut v: Vec<Params> = SETUPS.iter().map(|s| s.params).collect();
+        v.extend([
+            Params {
+                stiffness: 0.0,
+                omega: 1.0,
+                ..w
+            },
+            Params {
+                stiffness: 0.0,
+                damping: 0.0,
+                omega: 0.0,
+                ..w
+            },
+            Params {
+                stiffness: 0.0,
+                damping: 0.0,
+                omega: 2.0,
+                ..w
+            },
+            Params {
+                force: 0.0,
+                x0: 0.1,
+                ..w
+            },
+            Params {
+                force: -1800.0,
+                ..w
+            },
+            Params {
+                omega: 5.0,
+                x0: 0.2,
+                v0: -1.0,
+                ..w
+            },
+            Params {
+                damping: 0.0,
+                omega: 2.0,
+                ..w
+            },
+            Params {
+                mass: 1e40,
+                stiffness: 1e45,
+                damping: 1e42,
+                force: 1e40,
+                ..w
+            },
+            Params {
+                mass: 1e-40,
+                stiffness: 1e-38,
+                damping: 1e-41,
+                omega: 10.0,
+                ..w
+            },
+        ]);
+        v
+    }
+
+    #[test]
+    fn airplane_w_in_words() {
+        let (a, c) = analysed(Params::airplane_w());
+        let amp = description(Figure::Amplitude, &a, &c);
+        assert!(
+            amp.contains("the peak is at ω = ω_r = 2.646 s⁻¹ where A = 0.3536 m"),
+            "{amp}"
+        );
+        assert!(amp.contains("A(0) = |F0|/k = 0.2222 m"), "{amp}");
+        let phase = description(Figure::Phase, &a, &c);
+        assert!(
+            phase.contains("past ω0 the phase lag exceeds 90°"),
+            "{phase}"
+        );
+        assert!(phase.contains("φ = 69.3°"), "{phase}");
+        let tri = description(Figure::PhaseTriangle, &a, &c);
+        assert!(tri.contains("ω0² − ω² = 2 s⁻² points right"), "{tri}");
+        assert!(tri.contains("2/5.657 = 0.3536 m"), "{tri}");
+        let roots = description(Figure::Roots, &a, &c);
+        assert!(roots.contains("-1 + 2.828i and -1 - 2.828i"), "{roots}");
+        let x = description(Figure::Displacement, &a, &c);
+        assert!(x.contains("under 1% of A after 4.664 s"), "{x}");
+    }
+
+    #[test]
+    fn above_omega0_the_triangle_leans_left() {
+        let (a, c) = analysed(Params {
+            omega: 4.0,
+            ..Params::airplane_w()
+        });
+        let tri = description(Figure::PhaseTriangle, &a, &c);
+        assert!(tri.contains("points left because ω is above ω0"), "{tri}");
+        assert!(tri.contains("the wrong quadrant"), "{tri}");
+    }
+
+    #[test]
+    fn each_regime_reads_its_own_way() {
+        let w = Params::airplane_w();
+        let undamped = analysed(Params {
+            damping: 0.0,
+            omega: 3.0,
+            ..w
+        });
+        let text = description(Figure::Amplitude, &undamped.0, &undamped.1);
+        assert!(text.contains("A is infinite at ω0 = 3"), "{text}");
+        let text = description(Figure::Displacement, &undamped.0, &undamped.1);
+        assert!(text.contains("grows without bound"), "{text}");
+        let heavy = analysed(Params {
+            damping: 6000.0,
+            omega: 3.0,
+            ..w
+        });
+        let text = description(Figure::Amplitude, &heavy.0, &heavy.1);
+        assert!(text.contains("It has no peak"), "{text}");
+        let text = description(Figure::Roots, &heavy.0, &heavy.1);
+        assert!(text.contains("Two real negative roots"), "{text}");
+        let critical = analysed(Params {
+            damping: 5400.0,
+            omega: 3.0,
+            ..w
+        });
+        let text = description(Figure::Roots, &critical.0, &critical.1);
+        assert!(text.contains("A double real root at r = −p = -3"), "{text}");
+        let free = analysed(Params {
+            stiffness: 0.0,
+            omega: 1.0,
+            ..w
+        });
+        let text = description(Figure::Roots, &free.0, &free.1);
+        assert!(text.contains("r1 = 0"), "{text}");
+    }
+
+    #[test]
+    fn every_figure_in_every_regime_has_words_and_no_broken_numbers() {
+        for params in regimes() {
+            let (a, c) = analysed(params);
+            for fig in ALL {
+                let text = description(fig, &a, &c);
+                assert!(text.len() > 80, "{fig:?} {params:?}: {text}");
+                for bad in [
+                    "NaN",
+                    "= undefined",
+                    "undefined°",
+                    "undefined m",
+                    "undefined s",
+                ] {
+                    assert!(!text.contains(bad), "{fig:?} {params:?}: {text}");
+                }
+                for (label, value) in values(fig, &a) {
+                    assert!(!label.is_empty() && !value.is_empty());
+                    assert!(!value.contains("NaN"), "{fig:?} {params:?}: {value}");
+                }
+                if let Some(chart) = chart(fig, &a, &c) {
+                    assert!(axes(fig, &a, &c).is_some());
+                    for ascii in [false, true] {
+                        let lines = chart.render(60, 8, ascii).unwrap();
+                        assert!(
+                            lines.iter().all(|l| crate::text::width(l) <= 60),
+                            "{fig:?} {params:?}: {lines:#?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

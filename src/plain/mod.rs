@@ -1,0 +1,284 @@
+//! Plain text on stdout, for whoever cannot or will not use the full screen: the lesson
+//! list, a lesson with its figures in words (`lesson N --print`), and one plot (`plot`).
+//! Nothing here writes an escape code.
+//!
+//! - [`chart`]: a plot as lines of text, in braille (textplots) or ASCII.
+//! - [`figures`]: each figure's chart, labelled values and one-paragraph description.
+//! - [`command`]: the subcommands' glue: widths, completions, the man page.
+
+pub mod chart;
+pub mod command;
+pub mod figures;
+
+use crate::lessons::{Figure, Lesson};
+use crate::model::{Analysis, Curves, Param, SETUPS};
+use crate::text::{to_ascii, width, wrap};
+
+/// The plots `resonance plot` draws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum PlotKind {
+    /// X(t), with the steady state x_p(t)
+    Displacement,
+    /// A(ω), with ω_r marked
+    Amplitude,
+    /// φ(ω), with ω0 marked
+    Phase,
+}
+
+impl PlotKind {
+    pub fn figure(self) -> Figure {
+        match self {
+            PlotKind::Displacement => Figure::Displacement,
+            PlotKind::Amplitude => Figure::Amplitude,
+            PlotKind::Phase => Figure::Phase,
+        }
+    }
+}
+
+/// Rows of each plot inside a printed lesson.
+pub const LESSON_PLOT_ROWS: usize = 12;
+
+/// How text is laid out: the column limit and the alphabet.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layout {
+    /// No line is wider than this many columns.
+    pub width: usize,
+    /// Every byte printable ASCII.
+    pub ascii: bool,
+}
+
+/// Lines of output under a [`Layout`].
+struct Out {
+    layout: Layout,
+    lines: Vec<String>,
+}
+
+impl Out {
+    fn new(layout: Layout) -> Out {
+        Out {
+            layout,
+            lines: Vec::new(),
+        }
+    }
+
+    /// Text in the layout's alphabet.
+    fn say(&self, s: &str) -> String {
+        if self.layout.ascii {
+            to_ascii(s)
+        } else {
+            s.to_string()
+        }
+    }
+
+    /// A paragraph, wrapped.
+    fn para(&mut self, s: &str) {
+        let s = self.say(s);
+        self.lines.extend(wrap(&s, self.layout.width));
+    }
+
+    /// A paragraph wrapped with every line after the first indented by `indent` columns.
+    fn hanging(&mut self, s: &str, indent: usize) {
+        let s = self.say(s);
+        let cols = self.layout.width;
+        let lines = wrap(&s, cols);
+        let Some((first, rest)) = lines.split_first() else {
+            return;
+        };
+        self.lines.push(first.clone());
+        let pad = " ".repeat(indent.min(cols / 2));
+        for line in wrap(&rest.join(" "), cols - pad.len()) {
+            self.lines.push(format!("{pad}{line}"));
+        }
+    }
+
+    fn blank(&mut self) {
+        if self.lines.last().is_some_and(|l| !l.is_empty()) {
+            self.lines.push(String::new());
+        }
+    }
+
+    /// A heading underlined with `mark`.
+    fn heading(&mut self, s: &str, mark: char) {
+        let start = self.lines.len();
+        self.para(s);
+        let w = self.lines[start..]
+            .iter()
+            .map(|l| width(l))
+            .max()
+            .unwrap_or(0);
+        self.lines.push(mark.to_string().repeat(w));
+    }
+
+    fn text(mut self) -> String {
+        while self.lines.last().is_some_and(|l| l.is_empty()) {
+            self.lines.pop();
+        }
+        let mut s = self.lines.join("\n");
+        s.push('\n');
+        s
+    }
+}
+
+/// `resonance lessons`: one line per lesson, number then title.
+pub fn lesson_list(lessons: &[Lesson], ascii: bool) -> String {
+    let digits = lessons.len().to_string().len();
+    let mut s = String::new();
+    for (i, lesson) in lessons.iter().enumerate() {
+        let title = if ascii {
+            to_ascii(&lesson.title)
+        } else {
+            lesson.title.clone()
+        };
+        s.push_str(&format!("{:>digits$}  {title}\n", i + 1));
+    }
+    s
+}
+
+/// The parameters in one sentence, with the setup's name when they are one.
+pub fn parameters_sentence(a: &Analysis) -> String {
+    let values: Vec<String> = Param::ALL
+        .iter()
+        .map(|&p| {
+            // Frequencies in s⁻¹, as the lessons write them.
+            let unit = match p.unit() {
+                "1/s" => "s⁻¹",
+                u => u,
+            };
+            format!(
+                "{} = {} {unit}",
+                p.symbol(),
+                crate::format::num(a.params.get(p))
+            )
+        })
+        .collect();
+    let setup = SETUPS
+        .iter()
+        .find(|s| s.params == a.params)
+        .map_or("custom".to_string(), |s| format!("the {} setup", s.name));
+    format!("Parameters ({setup}): {}.", values.join(", "))
+}
+
+/// `resonance lesson N --print`: lesson `index` (0-based) of `lessons` as plain text.
+pub fn lesson(
+    lessons: &[Lesson],
+    index: usize,
+    a: &Analysis,
+    c: &Curves,
+    layout: Layout,
+) -> Option<String> {
+    let lesson = lessons.get(index)?;
+    let mut out = Out::new(layout);
+    out.heading(
+        &format!(
+            "Lesson {} of {}: {}",
+            index + 1,
+            lessons.len(),
+            lesson.title
+        ),
+        '=',
+    );
+    out.para(&parameters_sentence(a));
+    for para in lesson.paragraphs(a, c) {
+        out.blank();
+        out.para(&para);
+    }
+    if let Some(t) = lesson.try_this(a, c) {
+        out.blank();
+        out.para(&format!("Try this: {t}"));
+    }
+    let count = lesson.figures.len();
+    for (i, &fig) in lesson.figures.iter().enumerate() {
+        out.blank();
+        let title = if count > 1 {
+            format!("Figure {} of {count}: {}", i + 1, fig.title())
+        } else {
+            format!("Figure: {}", fig.title())
+        };
+        out.heading(&title, '-');
+        figure(&mut out, fig, a, c, LESSON_PLOT_ROWS);
+    }
+    Some(out.text())
+}
+
+/// A figure's body: the plot with its axes in words, or the labelled values; then what it
+/// shows.
+fn figure(out: &mut Out, fig: Figure, a: &Analysis, c: &Curves, rows: usize) {
+    if let Some(axes) = figures::axes(fig, a, c) {
+        out.para(&axes);
+    }
+    if let Some(chart) = figures::chart(fig, a, c) {
+        let chart = localize(&chart, out.layout.ascii);
+        match chart.render(out.layout.width, rows, out.layout.ascii) {
+            Some(lines) => {
+                out.blank();
+                out.lines.extend(lines);
+            }
+            None => {
+                out.para(&format!(
+                    "(The plot needs at least {} columns; --width {} shows it.)",
+                    chart.min_width(),
+                    chart.min_width()
+                ));
+            }
+        }
+    }
+    let values = figures::values(fig, a);
+    if !values.is_empty() {
+        out.blank();
+        for (label, value) in values {
+            out.hanging(&format!("{label}: {value}"), 2);
+        }
+    }
+    out.blank();
+    out.para(&figures::description(fig, a, c));
+}
+
+/// The chart's labels in the output's alphabet.
+fn localize(chart: &chart::Chart, ascii: bool) -> chart::Chart {
+    if !ascii {
+        return chart.clone();
+    }
+    let mut c = chart.clone();
+    for l in c.x_labels.iter_mut().chain(c.y_labels.iter_mut()) {
+        *l = to_ascii(l);
+    }
+    for (_, l) in c.markers.iter_mut() {
+        *l = to_ascii(l);
+    }
+    c
+}
+
+/// Why a plot cannot be drawn at the width asked for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TooNarrow {
+    pub needed: usize,
+}
+
+/// `resonance plot KIND`: the plot `width` columns wide with `rows` rows of plot area, the
+/// axes and marks in words above it.
+pub fn plot(
+    kind: PlotKind,
+    a: &Analysis,
+    c: &Curves,
+    width: usize,
+    rows: usize,
+    ascii: bool,
+) -> Result<String, TooNarrow> {
+    let fig = kind.figure();
+    let Some(chart) = figures::chart(fig, a, c) else {
+        return Err(TooNarrow { needed: 0 });
+    };
+    let chart = localize(&chart, ascii);
+    let lines = chart.render(width, rows, ascii).ok_or(TooNarrow {
+        needed: chart.min_width(),
+    })?;
+    let mut out = Out::new(Layout { width, ascii });
+    out.heading(fig.title(), '=');
+    out.para(&parameters_sentence(a));
+    if let Some(axes) = figures::axes(fig, a, c) {
+        out.para(&axes);
+    }
+    out.blank();
+    out.lines.extend(lines);
+    Ok(out.text())
+}

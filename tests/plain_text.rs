@@ -1,0 +1,342 @@
+//! The plain-text outputs as a user runs them, with stdout a pipe: `lessons`,
+//! `lesson N --print`, `plot`, `completions` and `man`.
+
+use resonance::text::width;
+use std::process::{Command, Output};
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_resonance"))
+        .args(args)
+        .env_remove("NO_COLOR")
+        .output()
+        .unwrap()
+}
+
+/// stdout of a run that must succeed.
+fn ok(args: &[&str]) -> String {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "{args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stderr.is_empty(), "{args:?} wrote to stderr");
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        !text.contains('\x1b'),
+        "{args:?}: an escape code in piped output"
+    );
+    text
+}
+
+/// stderr of a run that must fail with status 2 and print nothing on stdout.
+fn usage_error(args: &[&str]) -> String {
+    let out = run(args);
+    assert_eq!(out.status.code(), Some(2), "{args:?}");
+    assert!(out.stdout.is_empty(), "{args:?}");
+    String::from_utf8(out.stderr).unwrap()
+}
+
+/// Whether `phrase` is in `text`, however the lines were wrapped.
+fn says(text: &str, phrase: &str) -> bool {
+    let flat = |s: &str| s.split_whitespace().collect::<Vec<_>>().join(" ");
+    flat(text).contains(&flat(phrase))
+}
+
+fn widest(text: &str) -> usize {
+    text.lines().map(width).max().unwrap_or(0)
+}
+
+fn titles() -> Vec<String> {
+    resonance::lessons::builtin()
+        .unwrap()
+        .into_iter()
+        .map(|l| l.title)
+        .collect()
+}
+
+#[test]
+fn lessons_lists_number_and_title_one_a_line() {
+    let text = ok(&["lessons"]);
+    let titles = titles();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), titles.len());
+    for (i, (line, title)) in lines.iter().zip(&titles).enumerate() {
+        let (number, rest) = line.trim_start().split_once("  ").unwrap();
+        assert_eq!(number, (i + 1).to_string());
+        assert_eq!(rest, title);
+    }
+}
+
+#[test]
+fn every_lesson_prints_its_text_try_this_and_figures() {
+    let lessons = resonance::lessons::builtin().unwrap();
+    for (i, lesson) in lessons.iter().enumerate() {
+        let n = (i + 1).to_string();
+        let text = ok(&["lesson", &n, "--print"]);
+        assert!(
+            text.starts_with(&format!(
+                "Lesson {n} of {}: {}",
+                lessons.len(),
+                lesson.title
+            )),
+            "{text}"
+        );
+        if lesson.try_this.is_some() {
+            assert!(says(&text, "Try this: "), "lesson {n}");
+        }
+        for fig in &lesson.figures {
+            assert!(
+                text.contains(fig.title()),
+                "lesson {n} lacks {:?}",
+                fig.title()
+            );
+        }
+        // Text, figures and descriptions: far more than a title.
+        assert!(text.lines().count() > 25, "lesson {n}: {text}");
+    }
+}
+
+#[test]
+fn lesson_6_shows_the_live_resonance_and_its_plots() {
+    let text = ok(&["lesson", "6", "--print"]);
+    assert!(
+        says(&text, "Verdict: the amplitude peaks at ω_r = 2.646 s⁻¹"),
+        "{text}"
+    );
+    // The amplitude figure: a braille plot, ω_r marked under it, and the words.
+    assert!(says(&text, "^ ω_r = 2.646 s⁻¹, the peak"), "{text}");
+    assert!(text.chars().any(|c| ('\u{2801}'..='\u{28ff}').contains(&c)));
+    assert!(
+        says(
+            &text,
+            "the peak is at ω = ω_r = 2.646 s⁻¹ where A = 0.3536 m"
+        ),
+        "{text}"
+    );
+    assert!(says(&text, "past ω0 the phase lag exceeds 90°"), "{text}");
+}
+
+#[test]
+fn drawings_become_labelled_values() {
+    let text = ok(&["lesson", "5", "--print"]);
+    assert!(says(&text, "horizontal leg ω0² − ω²: 2 s⁻²"), "{text}");
+    assert!(says(&text, "hypotenuse |p(iω)|: 5.657 s⁻²"), "{text}");
+    assert!(says(&text, "angle φ: 69.3° = 1.209 rad"), "{text}");
+    let text = ok(&["lesson", "7", "--print"]);
+    assert!(says(&text, "r1: -1 + 2.828i s⁻¹"), "{text}");
+    assert!(says(&text, "r2: -1 - 2.828i s⁻¹"), "{text}");
+    assert!(says(&text, "case: underdamped"), "{text}");
+}
+
+#[test]
+fn parameter_flags_change_the_numbers() {
+    let text = ok(&["lesson", "6", "--print", "--damping", "2000"]);
+    // p = 10/9, ω_r = √(9 − 2p²) ≈ 2.556.
+    assert!(says(&text, "peaks at ω_r = 2.556 s⁻¹"), "{text}");
+    assert!(says(&text, "b = 2000 kg/s"), "{text}");
+    let text = ok(&["lesson", "6", "--print", "--damping", "6000"]);
+    assert!(says(&text, "Verdict: no resonant peak"), "{text}");
+    assert!(says(&text, "It has no peak"), "{text}");
+    let text = ok(&["lesson", "7", "--print", "--damping", "5400"]);
+    assert!(says(&text, "case: critically damped"), "{text}");
+}
+
+#[test]
+fn width_is_honoured_for_every_lesson() {
+    for w in [20usize, 40, 57, 100] {
+        for n in 1..=titles().len() {
+            let n = n.to_string();
+            let ws = w.to_string();
+            for ascii in [false, true] {
+                let mut args = vec!["lesson", &n, "--print", "--width", &ws];
+                if ascii {
+                    args.push("--ascii");
+                }
+                let text = ok(&args);
+                let widest = widest(&text);
+                assert!(widest <= w, "{args:?}: a line of {widest} columns");
+                // Wrapped to the width, not far narrower.
+                assert!(widest + 8 >= w, "{args:?}: widest line only {widest}");
+            }
+        }
+    }
+}
+
+#[test]
+fn piped_output_defaults_to_80_columns() {
+    let text = ok(&["lesson", "6", "--print"]);
+    let widest = widest(&text);
+    assert!((72..=80).contains(&widest), "{widest}");
+}
+
+#[test]
+fn narrow_lessons_say_how_to_see_the_plot() {
+    let text = ok(&["lesson", "6", "--print", "--width", "24"]);
+    assert!(says(&text, "(The plot needs at least"), "{text}");
+    // The description is there all the same.
+    assert!(says(&text, "past ω0 the phase lag exceeds 90°"), "{text}");
+}
+
+fn printable_ascii(text: &str) -> bool {
+    text.bytes()
+        .all(|b| b == b'\n' || (0x20..0x7f).contains(&b))
+}
+
+#[test]
+fn ascii_is_every_byte_printable_ascii() {
+    for n in 1..=titles().len() {
+        let n = n.to_string();
+        let text = ok(&["lesson", &n, "--print", "--ascii"]);
+        assert!(printable_ascii(&text), "lesson {n}");
+    }
+    let text = ok(&["lesson", "6", "--print", "--ascii"]);
+    assert!(says(&text, "w_r = 2.646 s^-1"), "{text}");
+    assert!(
+        text.contains('*'),
+        "the plot is drawn with ASCII characters"
+    );
+    assert!(printable_ascii(&ok(&["lessons", "--ascii"])));
+}
+
+#[test]
+fn bad_lesson_numbers_and_flags_name_what_was_wrong() {
+    let err = usage_error(&["lesson", "11", "--print"]);
+    assert!(err.contains("'11'") && err.contains("<N>"), "{err}");
+    assert!(err.contains("10 lessons"), "{err}");
+    let err = usage_error(&["lesson", "0", "--print"]);
+    assert!(err.contains("'0'") && err.contains("<N>"), "{err}");
+    let err = usage_error(&["lesson", "2", "--print", "--mass", "-1"]);
+    assert!(err.contains("--mass"), "{err}");
+    let err = usage_error(&["lesson", "2", "--width", "60"]);
+    assert!(err.contains("--print"), "{err}");
+    let err = usage_error(&["lesson", "2", "--print", "--width", "5"]);
+    assert!(err.contains("--width"), "{err}");
+}
+
+#[test]
+fn a_lesson_folder_of_ones_own() {
+    let dir = std::env::temp_dir().join(format!("resonance-plain-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("01-mine.toml"),
+        "title = \"My wing\"\nfigures = [\"roots\"]\n[[paragraphs]]\ntext = \"ω0 is {omega0}.\"\n",
+    )
+    .unwrap();
+    let d = dir.to_str().unwrap();
+    assert_eq!(ok(&["lessons", "--lessons", d]), "1  My wing\n");
+    let text = ok(&[
+        "lesson",
+        "1",
+        "--print",
+        "--lessons",
+        d,
+        "--stiffness",
+        "3600",
+    ]);
+    assert!(says(&text, "ω0 is 2."), "{text}");
+    assert!(says(&text, "Figure: Roots in the complex plane"), "{text}");
+    let err = usage_error(&["lesson", "2", "--print", "--lessons", d]);
+    assert!(err.contains("there is 1 lesson"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Rows of a braille plot: lines holding braille dots.
+fn braille_rows(text: &str) -> usize {
+    text.lines()
+        .filter(|l| l.chars().any(|c| ('\u{2801}'..='\u{28ff}').contains(&c)))
+        .count()
+}
+
+#[test]
+fn plots_have_their_axes_in_words_and_fit_the_size_asked() {
+    let text = ok(&["plot", "displacement", "--width", "70", "--height", "12"]);
+    assert!(text.starts_with("Displacement X(t)"), "{text}");
+    assert!(says(&text, "Across: time t from 0 to"), "{text}");
+    assert!(says(&text, "Up: displacement from"), "{text}");
+    assert!(says(&text, "x_p(t) = 0.3536 cos(2.646t - 1.209)"), "{text}");
+    assert_eq!(braille_rows(&text), 12);
+    assert!(widest(&text) <= 70);
+
+    let text = ok(&["plot", "amplitude", "--width", "90", "--height", "20"]);
+    assert!(
+        says(&text, "Across: drive frequency ω from 0 to 6 s⁻¹"),
+        "{text}"
+    );
+    assert!(says(&text, "^ ω_r = 2.646 s⁻¹"), "{text}");
+    assert_eq!(braille_rows(&text), 20);
+    assert!(widest(&text) <= 90);
+
+    let text = ok(&["plot", "phase", "--width", "50", "--height", "6"]);
+    assert!(says(&text, "Up: phase lag φ from 0° to 180°"), "{text}");
+    assert!(says(&text, " 180°") && says(&text, " 0°"), "{text}");
+    assert!(says(&text, "^ ω0 = 3 s⁻¹, where φ = 90°"), "{text}");
+    assert_eq!(braille_rows(&text), 6);
+    assert!(widest(&text) <= 50);
+
+    // Defaults when piped: 80 columns.
+    let text = ok(&["plot", "amplitude"]);
+    assert_eq!(widest(&text), 80);
+}
+
+#[test]
+fn plot_flags_change_the_plot() {
+    let a = ok(&["plot", "amplitude"]);
+    let b = ok(&["plot", "amplitude", "--damping", "900"]);
+    // p = 0.5, ω_r = √(9 − 0.5) ≈ 2.915.
+    assert!(says(&b, "ω_r = 2.915 s⁻¹"), "{b}");
+    assert_ne!(a, b);
+    let text = ok(&["plot", "phase", "--damping", "0", "--omega", "3"]);
+    assert!(says(&text, "where φ jumps from 0 to 180°"), "{text}");
+}
+
+#[test]
+fn ascii_plots_use_ascii_characters() {
+    for kind in ["displacement", "amplitude", "phase"] {
+        let text = ok(&["plot", kind, "--ascii", "--width", "60", "--height", "10"]);
+        assert!(printable_ascii(&text), "{kind}");
+        assert!(text.contains('*'), "{kind}: {text}");
+        assert!(widest(&text) <= 60, "{kind}");
+        // Ten plot rows, each starting on the left axis or the curve.
+        let rows = text
+            .lines()
+            .filter(|l| l.starts_with(['|', '+', '*', 'o']))
+            .count();
+        assert_eq!(rows, 10, "{kind}: {text}");
+    }
+}
+
+#[test]
+fn plot_errors_name_the_flag() {
+    let err = usage_error(&["plot", "amplitude", "--width", "22"]);
+    assert!(
+        err.contains("--width") && err.contains("needs at least"),
+        "{err}"
+    );
+    let err = usage_error(&["plot", "pie"]);
+    assert!(err.contains("pie"), "{err}");
+    let err = usage_error(&["plot", "phase", "--height", "1"]);
+    assert!(err.contains("--height"), "{err}");
+    let err = usage_error(&["plot", "phase", "--omega", "-2"]);
+    assert!(err.contains("--omega"), "{err}");
+}
+
+#[test]
+fn completions_and_the_man_page_come_from_the_command_line() {
+    for shell in ["bash", "zsh", "fish"] {
+        let text = ok(&["completions", shell]);
+        for word in ["resonance", "lesson", "plot", "damping", "print", "ascii"] {
+            assert!(text.contains(word), "{shell} completions lack {word}");
+        }
+    }
+    let err = usage_error(&["completions", "tcsh"]);
+    assert!(err.contains("tcsh"), "{err}");
+    let man = ok(&["man"]);
+    assert!(
+        man.starts_with(".ie") || says(&man, ".TH resonance"),
+        "{man}"
+    );
+    for word in ["lesson", "plot", "completions", "damping"] {
+        assert!(man.contains(word), "the man page lacks {word}");
+    }
+}
