@@ -12,6 +12,8 @@ use ratatui::backend::TestBackend;
 use resonance::model::Params;
 use resonance::tui::{Action, App, Look, update};
 use std::io::{Read, Write};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -36,6 +38,8 @@ struct Tutor {
     parser: Arc<Mutex<vt100::Parser>>,
     /// Every byte the tutor wrote, in order.
     output: Arc<Mutex<Vec<u8>>>,
+    /// The tutor's XDG_DATA_HOME, removed with it.
+    data: PathBuf,
 }
 
 impl Tutor {
@@ -55,6 +59,16 @@ impl Tutor {
         cmd.env_remove("RESONANCE_TEST_PANIC");
         // A panic's message, not a backtrace that scrolls it off the screen.
         cmd.env("RUST_BACKTRACE", "0");
+        // A data folder of its own: the tutor saves where it was on quit and offers to
+        // resume there, which must neither touch the user's file nor leak between tests.
+        static NEXT: AtomicUsize = AtomicUsize::new(0);
+        let data = std::env::temp_dir().join(format!(
+            "resonance-pty-{}-{}",
+            std::process::id(),
+            NEXT.fetch_add(1, Ordering::SeqCst)
+        ));
+        std::fs::create_dir_all(&data).unwrap();
+        cmd.env("XDG_DATA_HOME", &data);
         for (k, v) in env {
             cmd.env(k, v);
         }
@@ -104,6 +118,7 @@ impl Tutor {
             writer,
             parser,
             output,
+            data,
         }
     }
 
@@ -221,6 +236,7 @@ impl Drop for Tutor {
             let _ = self.child.kill();
             let _ = self.child.wait();
         }
+        let _ = std::fs::remove_dir_all(&self.data);
     }
 }
 
