@@ -126,7 +126,8 @@ fn tutor(args: &TutorArgs, params: Params) -> Result<ExitCode, String> {
     }
     if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
         eprintln!(
-            "error: the tutor needs a terminal; for plain text try `resonance solve` or `resonance --help`"
+            "error: the tutor needs a terminal; for plain text try `resonance lesson {} --print`, `resonance solve` or `resonance --help`",
+            lesson + 1
         );
         return Ok(ExitCode::from(RUNTIME_ERROR));
     }

@@ -215,6 +215,14 @@ fn bad_lesson_numbers_and_flags_name_what_was_wrong() {
 }
 
 #[test]
+fn without_a_terminal_the_tutor_points_to_the_text() {
+    let out = run(&["lesson", "3"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("`resonance lesson 3 --print`"), "{err}");
+}
+
+#[test]
 fn a_lesson_folder_of_ones_own() {
     let dir = std::env::temp_dir().join(format!("resonance-plain-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
