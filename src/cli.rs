@@ -6,7 +6,12 @@ use clap::{Args, Parser, Subcommand};
 /// A terminal tutor for the forced, damped oscillator m·x'' + b·x' + k·x = F0·cos(ωt),
 /// taught through the vibration of an airplane wing.
 #[derive(Debug, Parser)]
-#[command(name = "resonance", version, about)]
+#[command(
+    name = "resonance",
+    version,
+    about,
+    args_conflicts_with_subcommands = true
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,

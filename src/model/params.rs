@@ -78,7 +78,7 @@ impl Param {
             Param::Stiffness => "N/m",
             Param::Damping => "kg/s",
             Param::Force => "N",
-            Param::Omega => "1/s",
+            Param::Omega => "s⁻¹",
             Param::X0 => "m",
             Param::V0 => "m/s",
         }

@@ -139,11 +139,7 @@ pub fn parameters_sentence(a: &Analysis) -> String {
     let values: Vec<String> = Param::ALL
         .iter()
         .map(|&p| {
-            // Frequencies in s⁻¹, as the lessons write them.
-            let unit = match p.unit() {
-                "1/s" => "s⁻¹",
-                u => u,
-            };
+            let unit = p.unit();
             format!(
                 "{} = {} {unit}",
                 p.symbol(),

@@ -64,7 +64,17 @@ pub fn wrap(text: &str, cols: usize) -> Vec<String> {
 /// φ → phi, ² → ^2, √ → sqrt, and so on; anything unknown becomes '?'.
 pub fn to_ascii(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
+    let mut chars = s.chars().peekable();
+    while let Some(c) = chars.next() {
+        // √7 → sqrt 7, but √(…) → sqrt(…).
+        if c == '√' {
+            out.push_str(if chars.peek() == Some(&'(') {
+                "sqrt"
+            } else {
+                "sqrt "
+            });
+            continue;
+        }
         if c == '\n' || (' '..='~').contains(&c) {
             out.push(c);
             continue;
@@ -94,7 +104,6 @@ pub fn to_ascii(s: &str) -> String {
             '₂' => "2",
             '₊' => "+",
             '₋' => "-",
-            '√' => "sqrt",
             '≈' => "~",
             '≤' => "<=",
             '≥' => ">=",
@@ -152,5 +161,6 @@ mod tests {
             "{s}"
         );
         assert_eq!(to_ascii("ω0² ≈ 9"), "w0^2 ~ 9");
+        assert_eq!(to_ascii("√7 and √(k/m)"), "sqrt 7 and sqrt(k/m)");
     }
 }

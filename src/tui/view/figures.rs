@@ -182,10 +182,15 @@ fn guide_h(y: f64, x0: f64, x1: f64, steps: usize) -> Vec<(f64, f64)> {
 
 fn displacement(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let c = &app.curves;
-    let keys = vec![if theme.look.ascii {
-        "* X(t)   . x_p(t) (steady part)   . +/-envelope of x_c".to_string()
+    let (p_mark, e_mark) = if theme.look.ascii {
+        ('.', ':')
     } else {
-        "⣿ X(t)   • x_p(t) (steady part)   • ±envelope of x_c (grey)".to_string()
+        ('•', '·')
+    };
+    let keys = vec![if theme.look.ascii {
+        "* X(t)   . x_p (steady part)   : +/-envelope of x_c".to_string()
+    } else {
+        "⣿ X(t)   • x_p (steady part)   · ±envelope of x_c".to_string()
     }];
     let area = key_lines(area, buf, theme, &keys);
     let ym = c.x_max * 1.15;
@@ -208,12 +213,14 @@ fn displacement(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     Canvas::default()
         .x_bounds(axes.x)
         .y_bounds(axes.y)
-        .marker(theme.dot_marker())
+        .marker(ratatui::symbols::Marker::Custom(e_mark))
         .paint(|ctx| {
             ctx.draw(&Points {
                 coords: &guide_h(0.0, 0.0, c.t_end, 60),
                 color: theme.guide(),
             });
+            // Different marks, not only colours, tell x_p from the envelope.
+            ctx.marker(ratatui::symbols::Marker::Custom(e_mark));
             ctx.draw(&Points {
                 coords: &envelope_up,
                 color: theme.guide(),
@@ -222,6 +229,7 @@ fn displacement(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
                 coords: &envelope_down,
                 color: theme.guide(),
             });
+            ctx.marker(ratatui::symbols::Marker::Custom(p_mark));
             ctx.draw(&Points {
                 coords: &particular,
                 color: theme.companion(),
@@ -268,7 +276,7 @@ fn amplitude(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
             (c.omega_end, num(c.omega_end)),
         ],
         y_ticks: vec![(c.a_max, num(c.a_max)), (0.0, "0 m".into())],
-        x_name: "ω (1/s)",
+        x_name: "ω (s⁻¹)",
     };
     let plot = axes.draw(area, buf, theme);
     let top = c.a_max;
@@ -340,7 +348,7 @@ fn phase(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
             (pi / 2.0, say(theme, "90°")),
             (0.0, say(theme, "0°")),
         ],
-        x_name: "ω (1/s)",
+        x_name: "ω (s⁻¹)",
     };
     let plot = axes.draw(area, buf, theme);
     Canvas::default()
@@ -460,11 +468,9 @@ fn triangle(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
                 -0.3 * size
             };
             ctx.print(z.re + side, z.im / 2.0, say(theme, "2pω"));
-            ctx.print(
-                z.re / 2.0 - 0.25 * size * z.re.signum().max(0.0),
-                z.im / 2.0 + dy,
-                say(theme, "|p(iω)|"),
-            );
+            // Left of the hypotenuse's midpoint, which is outside the triangle either way.
+            let dx = (xb[1] - xb[0]) / f64::from(area.width.max(2));
+            ctx.print(z.re / 2.0 - 9.0 * dx, z.im / 2.0, say(theme, "|p(iω)|"));
             ctx.print(
                 0.25 * size * (phi / 2.0).cos(),
                 0.25 * size * (phi / 2.0).sin(),
@@ -656,9 +662,9 @@ fn wing(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
                 line(ctx, 50.0, tip, 53.0, tip + head, theme.current());
             }
             ctx.print(spring_x - 12.0, (top + bottom) / 2.0, "k");
-            ctx.print(damper_x + 8.0, 80.0, "b");
+            ctx.print(damper_x + 10.0, 80.0, "b");
             ctx.print(48.0, yc, "m");
-            ctx.print(56.0, yc - half - 10.0, say(theme, "F0 cos ωt"));
+            ctx.print(60.0, yc - half - 10.0, say(theme, "F0 cos ωt"));
         })
         .render(area, buf);
 }

@@ -267,7 +267,7 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         Mode::Practice => "Esc back to the lessons",
         Mode::Contents { .. } | Mode::Setups { .. } => "↑↓ choose · Enter open · Esc close",
         Mode::Normal => {
-            "?help ↑↓param ←→step Enter type n/p lesson x practice t contents s setup f fig Space play [ ] scroll q quit"
+            "?help q quit ↑↓ param ←→ step Enter type n/p lesson x practice t contents s setup f figure Space play [ ] scroll"
         }
     };
     let keys = if theme.look.ascii {

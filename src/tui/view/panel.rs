@@ -22,7 +22,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     for &param in &Param::ALL {
         let selected = param == app.selected;
         let symbol = say(theme, param.symbol());
-        let unit = param.unit();
+        let unit = say(theme, param.unit());
         let row = match (&app.mode, selected) {
             (Mode::Edit { buffer, .. }, true) => {
                 let text = format!("{symbol:<3}= {buffer}_");
@@ -53,15 +53,20 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         theme.dim(),
     )));
     let derived = |label: &str, value: String, unit: &str| {
-        Line::from(format!(" {:<3}{:>10} {unit}", say(theme, label), value))
+        Line::from(format!(
+            " {:<3}{:>10} {}",
+            say(theme, label),
+            value,
+            say(theme, unit)
+        ))
     };
-    lines.push(derived("p", num(a.p), "1/s"));
-    lines.push(derived("ω0", num(a.omega0), "1/s"));
+    lines.push(derived("p", num(a.p), "s⁻¹"));
+    lines.push(derived("ω0", num(a.omega0), "s⁻¹"));
     lines.push(derived(
         "ω_r",
         a.resonance.omega_r().map_or("none".to_string(), num),
         if a.resonance.omega_r().is_some() {
-            "1/s"
+            "s⁻¹"
         } else {
             ""
         },
