@@ -92,7 +92,9 @@ impl Curves {
         for i in 0..n {
             let w = omega_end * i as f64 / (n - 1) as f64;
             let amp = a.amplitude_at(w);
-            if let Some(v) = amp {
+            // A(0) = F0/k overflows to ∞ for a spring of k ≈ 1e-310: leave it out of the
+            // scale, or the whole axis reads "undefined".
+            if let Some(v) = amp.filter(|v| v.is_finite()) {
                 finite_max = finite_max.max(v);
             }
             raw.push((w, amp));

@@ -59,31 +59,35 @@ pub fn second(nodes: [Complex64; 3], t: f64) -> Complex64 {
         return (first(lo, mid, t) - first(mid, hi, t)) / (lo - hi);
     }
     // All three within 1/t of each other: expand about the middle node.
-    // e^{zt}[mid+d0, mid, mid+d2] = e^{mid·t} Σ_{n≥2} tⁿ/n! · h_{n−2}(d0, d2),
-    // where h_k(d0, d2) = Σ_j d0^j d2^{k−j} is the complete homogeneous polynomial.
-    let (d0, d2) = (lo - mid, hi - mid);
-    let d_max = d0.norm().max(d2.norm());
+    // e^{zt}[mid+d0, mid, mid+d2] = e^{mid·t} Σ_{n≥2} tⁿ/n! · h_{n−2}(d0, d2)
+    //                              = e^{mid·t} t² Σ_{n≥2} h_{n−2}(d0·t, d2·t)/n!,
+    // where h_k(d0, d2) = Σ_j d0^j d2^{k−j} is the complete homogeneous polynomial. The
+    // scaled form keeps every factor near 1 (|dᵢ·t| < 1): with tⁿ and dᵏ apart, a long
+    // time over close nodes (t = 1e23 s, |d| = 1e-24 s⁻¹) overflowed one to ∞ and the
+    // other to 0, and their product was NaN.
+    let (u0, u2) = ((lo - mid) * t, (hi - mid) * t);
+    let u_max = u0.norm().max(u2.norm());
     let mut sum = Complex64::new(0.0, 0.0);
-    let mut coeff = 0.5 * t * t; // tⁿ/n! at n = 2
+    let mut coeff = 0.5; // 1/n! at n = 2
     let mut h = Complex64::new(1.0, 0.0); // h_0
-    let mut d2_pow = Complex64::new(1.0, 0.0); // d2^k
-    let mut d_max_pow = 1.0; // d_max^k
+    let mut u2_pow = Complex64::new(1.0, 0.0); // u2^k
+    let mut u_max_pow = 1.0; // u_max^k
     for n in 2..60 {
         let term = h * coeff;
         sum += term;
-        // Stop on the bound |h_k| ≤ (k+1)·d_max^k, not on the term itself: a term can
+        // Stop on the bound |h_k| ≤ (k+1)·u_max^k, not on the term itself: a term can
         // vanish while later ones do not (h_k = 0 for every odd k when d0 = −d2, as for
         // the nodes 0, ±iω0 of an undamped wing under a constant force).
-        if n > 4 && coeff * (n - 1) as f64 * d_max_pow <= 1e-18 * sum.norm() {
+        if n > 4 && coeff * (n - 1) as f64 * u_max_pow <= 1e-18 * sum.norm() {
             break;
         }
-        // h_{k+1} = d0·h_k + d2^{k+1}
-        d2_pow *= d2;
-        h = d0 * h + d2_pow;
-        d_max_pow *= d_max;
-        coeff *= t / (n + 1) as f64;
+        // h_{k+1} = u0·h_k + u2^{k+1}
+        u2_pow *= u2;
+        h = u0 * h + u2_pow;
+        u_max_pow *= u_max;
+        coeff /= (n + 1) as f64;
     }
-    (mid * t).exp() * sum
+    (mid * t).exp() * sum * (t * t)
 }
 
 /// d/dt e^{zt}[z0, z1, z2] = (z·e^{zt})[z0, z1, z2] = z_j·e^{zt}[z0, z1, z2] + e^{zt}[others],
@@ -123,6 +127,22 @@ mod tests {
             assert!(
                 (got - want).norm() <= 1e-15 * want.norm().max(1e-300),
                 "{t}"
+            );
+        }
+    }
+
+    #[test]
+    fn second_stays_finite_for_long_times_over_close_nodes() {
+        // An undamped wing with ω0 = 1e-24 s⁻¹ under a constant force, watched for 1e23 s.
+        let w0 = 1.0540925533894598e-24;
+        let nodes = [c(0.0, 0.0), c(0.0, w0), c(0.0, -w0)];
+        for t in [1e22, 1.9869176531592203e23, 3.9738353063184405e23, 4.7e25] {
+            let got = second(nodes, t);
+            // e^{zt}[0, iω0, −iω0] = (1 − cos ω0t)/ω0² = 2·sin²(ω0t/2)/ω0².
+            let want = 2.0 * (0.5 * w0 * t).sin().powi(2) / (w0 * w0);
+            assert!(
+                (got.re - want).abs() <= 1e-12 * want.abs(),
+                "{t}: {got} vs {want}"
             );
         }
     }

@@ -9,6 +9,10 @@ use std::fmt;
 pub const MAX_MAGNITUDE: f64 = 1e50;
 /// Smallest mass accepted, for the same reason: k/m and b/m must stay finite.
 pub const MIN_MASS: f64 = 1e-50;
+/// Smallest size of any other non-zero value: below it p = b/2m, ω0 or A(0) = F0/k run
+/// to 0 or ∞ (b = 1e-310 gave Q = ∞ and an infinite peak), so such values are refused
+/// rather than rounded.
+pub const MIN_MAGNITUDE: f64 = 1e-50;
 
 /// One of the seven parameters, in the order the tutor lists them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -121,6 +125,11 @@ impl Param {
         if self == Param::Mass && value < MIN_MASS {
             return Err(fail(format!(
                 "must be at least {MIN_MASS:e} (smaller masses overflow k/m and b/m)"
+            )));
+        }
+        if value != 0.0 && value.abs() < MIN_MAGNITUDE {
+            return Err(fail(format!(
+                "must be 0 or at least {MIN_MAGNITUDE:e} in size (smaller values overflow the derived quantities)"
             )));
         }
         // -0.0 would print as "-0"; it is the same physical value as 0.
@@ -304,6 +313,8 @@ mod tests {
             (Param::X0, f64::INFINITY),
             (Param::V0, f64::NEG_INFINITY),
             (Param::Stiffness, 1e60),
+            (Param::Damping, 1e-310),
+            (Param::X0, -1e-51),
         ];
         for &(param, value) in cases {
             let err = param.check(value).unwrap_err();
