@@ -204,13 +204,17 @@ fn steps_from_every_boundary_keep_every_number_finite() {
                 let mut app = new_app(&lessons, start, lesson);
                 for other in Param::ALL {
                     select(&mut app, other);
-                    for (up, coarse) in [(true, true)] {
-                        let before = app.params.get(other);
-                        update(&mut app, Action::Step { up, coarse });
-                        let what = format!("base {b}, {param} = {value:e}, then {other} stepped");
-                        check_step(&app, other, before, &what);
-                        check(&app, &what);
-                    }
+                    let before = app.params.get(other);
+                    update(
+                        &mut app,
+                        Action::Step {
+                            up: true,
+                            coarse: true,
+                        },
+                    );
+                    let what = format!("base {b}, {param} = {value:e}, then {other} stepped up");
+                    check_step(&app, other, before, &what);
+                    check(&app, &what);
                 }
             }
         }

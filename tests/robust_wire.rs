@@ -1,0 +1,135 @@
+//! Bytes on the wire: what the tutor writes to the terminal for one parameter step,
+//! against a full repaint of the same screen, through ratatui's CrosstermBackend (the
+//! backend the real tutor uses) over a writer that only counts. A slow SSH link pays for
+//! every byte; a step must cost at most a quarter of a repaint.
+
+use ratatui::backend::CrosstermBackend;
+use ratatui::layout::Rect;
+use ratatui::{Terminal, TerminalOptions, Viewport};
+use resonance::lessons;
+use resonance::model::Params;
+use resonance::tui::{Action, App, Look, update};
+use std::io::{self, Write};
+use std::sync::{Arc, Mutex};
+
+/// A writer that keeps a running count of the bytes written to it.
+#[derive(Clone, Default)]
+struct Counter(Arc<Mutex<usize>>);
+
+impl Write for Counter {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        *self.0.lock().unwrap() += buf.len();
+        Ok(buf.len())
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        Ok(())
+    }
+}
+
+impl Counter {
+    fn take(&self) -> usize {
+        std::mem::take(&mut *self.0.lock().unwrap())
+    }
+}
+
+fn terminal(w: u16, h: u16) -> (Terminal<CrosstermBackend<Counter>>, Counter) {
+    let counter = Counter::default();
+    let options = TerminalOptions {
+        viewport: Viewport::Fixed(Rect::new(0, 0, w, h)),
+    };
+    let t = Terminal::with_options(CrosstermBackend::new(counter.clone()), options).unwrap();
+    (t, counter)
+}
+
+/// Bytes for each of `steps` fine steps up of the parameter `down` the list from the mass,
+/// at w×h on `lesson` (0-based), and the bytes for a full repaint of the screen after the
+/// first step.
+fn measure(lesson: usize, down: usize, (w, h): (u16, u16), steps: usize) -> (Vec<usize>, usize) {
+    let mut app = App::new(
+        lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        lesson,
+        Look::default(),
+    );
+    update(&mut app, Action::Resize(w, h));
+    for _ in 0..down {
+        update(&mut app, Action::SelectNext);
+    }
+    let (mut term, count) = terminal(w, h);
+    term.draw(|f| f.render_widget(&app, f.area())).unwrap();
+    count.take();
+    let mut per_step = Vec::new();
+    let mut full = 0;
+    for i in 0..steps {
+        update(
+            &mut app,
+            Action::Step {
+                up: true,
+                coarse: false,
+            },
+        );
+        term.draw(|f| f.render_widget(&app, f.area())).unwrap();
+        per_step.push(count.take());
+        if i == 0 {
+            // A repaint: a fresh terminal (as after a clear or a resize) draws every
+            // non-blank cell.
+            let (mut fresh, fresh_count) = terminal(w, h);
+            fresh.draw(|f| f.render_widget(&app, f.area())).unwrap();
+            full = fresh_count.take();
+        }
+    }
+    (per_step, full)
+}
+
+fn median(v: &[usize]) -> usize {
+    let mut v = v.to_vec();
+    v.sort_unstable();
+    v[v.len() / 2]
+}
+
+/// Lesson 9 (the general solution: panel, equation text and X(t) all move), mass stepped
+/// 900 → 910 → … → 1000 kg at 80×24.
+#[test]
+fn a_parameter_step_sends_at_most_a_quarter_of_a_repaint() {
+    let (steps, full) = measure(8, 0, (80, 24), 10);
+    let pct = |b: usize| 100.0 * b as f64 / full as f64;
+    let med = median(&steps);
+    eprintln!(
+        "lesson 9, mass steps at 80x24: repaint {full} B; steps {steps:?} B; median {med} B ({:.1}%), first {:.1}%",
+        pct(med),
+        pct(steps[0])
+    );
+    assert!(full > 1000, "a repaint of 80x24 should be sizeable: {full}");
+    assert!(
+        med * 4 <= full,
+        "a step sent {med} bytes (median), more than 25% of a {full}-byte repaint"
+    );
+    // The first step from Airplane W turns e^(-t) into e^(-0.989t): the equation wraps
+    // onto one more line and the text under it moves down a line, so it costs more.
+    assert!(
+        steps[0] * 5 <= full * 2,
+        "the first step sent {} bytes, over 40% of a repaint",
+        steps[0]
+    );
+}
+
+#[test]
+fn bytes_per_step_across_lessons_and_parameters() {
+    // Reported, not held to 25%: a step that reflows the text or rescales a figure
+    // redraws much of the pane.
+    for lesson in 0..10 {
+        for down in [0, 2, 4] {
+            let (steps, full) = measure(lesson, down, (80, 24), 3);
+            let med = median(&steps);
+            eprintln!(
+                "lesson {:2}, param {down}: steps {steps:?} B, repaint {full:5} B, median {:5.1}%",
+                lesson + 1,
+                100.0 * med as f64 / full as f64
+            );
+            assert!(
+                steps.iter().all(|&s| s <= full + 200),
+                "a step cannot cost much more than a repaint"
+            );
+        }
+    }
+}
