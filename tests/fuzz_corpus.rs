@@ -53,7 +53,10 @@ fn lesson_corpus_loads_or_names_file_and_line() {
                     (1..=lines + 1).contains(&line),
                     "{name}: line {line} is outside the file's {lines} lines: {e}"
                 );
-                assert!(e.to_string().starts_with(&format!("{name}:{line}: ")), "{e}");
+                assert!(
+                    e.to_string().starts_with(&format!("{name}:{line}: ")),
+                    "{e}"
+                );
             }
         }
     }
