@@ -1,0 +1,142 @@
+//! An idle tutor costs nothing: in a real terminal (a pseudo-terminal, its output read by
+//! a vt100 emulator) the tutor, once its first screen is drawn, blocks on input. Over 5 s
+//! of idle it may use at most 10 ms of CPU, read from /proc/<pid>/stat (user + system
+//! time of all its threads). While the animation plays it draws ~30 frames a second; that
+//! cost is printed for BENCHMARKS.md, and pausing must bring it back to idle.
+#![cfg(target_os = "linux")]
+
+use portable_pty::{CommandBuilder, PtySize, native_pty_system};
+use std::io::{Read, Write};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+const DEADLINE: Duration = Duration::from_secs(20);
+const IDLE: Duration = Duration::from_secs(5);
+/// "Report the cursor position", which the tutor asks when it starts.
+const DSR: &[u8] = b"\x1b[6n";
+
+fn nz(n: u16) -> std::num::NonZeroU16 {
+    std::num::NonZeroU16::new(n).unwrap()
+}
+
+/// utime + stime of `pid` in milliseconds.
+fn cpu_ms(pid: u32) -> f64 {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap();
+    // Fields after the command name, which is in parentheses and may hold spaces.
+    let rest = &stat[stat.rfind(')').unwrap() + 2..];
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    // Field 3 of the rest is the state; utime and stime are fields 14 and 15 of the
+    // whole line, so 12 and 13 of the rest (0-based, starting at the state).
+    let ticks: u64 = fields[11].parse::<u64>().unwrap() + fields[12].parse::<u64>().unwrap();
+    let per_second = unsafe { libc::sysconf(libc::_SC_CLK_TCK) } as f64;
+    ticks as f64 * 1000.0 / per_second
+}
+
+#[test]
+fn five_seconds_idle_cost_at_most_ten_ms_of_cpu() {
+    let pty = native_pty_system()
+        .openpty(PtySize {
+            rows: 24,
+            cols: 80,
+            pixel_width: 0,
+            pixel_height: 0,
+        })
+        .unwrap();
+    let data = std::env::temp_dir().join(format!("resonance-idle-{}", std::process::id()));
+    std::fs::create_dir_all(&data).unwrap();
+    let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_resonance"));
+    cmd.env("TERM", "xterm-256color");
+    cmd.env("XDG_DATA_HOME", &data);
+    cmd.env("RUST_BACKTRACE", "0");
+    let mut child = pty.slave.spawn_command(cmd).unwrap();
+    drop(pty.slave);
+    let pid = child.process_id().unwrap();
+
+    let mut reader = pty.master.try_clone_reader().unwrap();
+    let writer = Arc::new(Mutex::new(pty.master.take_writer().unwrap()));
+    let parser = Arc::new(Mutex::new(vt100::Parser::new(nz(24), nz(80), 0)));
+    let bytes = Arc::new(Mutex::new(0usize));
+    {
+        let (parser, writer, bytes) = (parser.clone(), writer.clone(), bytes.clone());
+        std::thread::spawn(move || {
+            let mut buf = [0u8; 8192];
+            while let Ok(n) = reader.read(&mut buf) {
+                if n == 0 {
+                    break;
+                }
+                *bytes.lock().unwrap() += n;
+                let mut p = parser.lock().unwrap();
+                p.process(&buf[..n]);
+                if buf[..n].windows(DSR.len()).any(|w| w == DSR) {
+                    let (row, col) = p.screen().cursor_position();
+                    let mut w = writer.lock().unwrap();
+                    let _ = write!(w, "\x1b[{};{}R", row + 1, col + 1);
+                    let _ = w.flush();
+                }
+            }
+        });
+    }
+    let send = |b: &[u8]| {
+        let mut w = writer.lock().unwrap();
+        w.write_all(b).unwrap();
+        w.flush().unwrap();
+    };
+    let start = Instant::now();
+    while !parser
+        .lock()
+        .unwrap()
+        .screen()
+        .contents()
+        .contains("Parameters")
+    {
+        if start.elapsed() > DEADLINE {
+            let _ = child.kill();
+            panic!(
+                "no first screen after {DEADLINE:?}:\n{}",
+                parser.lock().unwrap().screen().contents()
+            );
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // Let the first frame finish.
+    std::thread::sleep(Duration::from_millis(300));
+
+    let before = cpu_ms(pid);
+    let out_before = *bytes.lock().unwrap();
+    std::thread::sleep(IDLE);
+    let idle = cpu_ms(pid) - before;
+    let idle_bytes = *bytes.lock().unwrap() - out_before;
+
+    // The animation: Space plays, Space pauses.
+    send(b" ");
+    let before = cpu_ms(pid);
+    let out_before = *bytes.lock().unwrap();
+    std::thread::sleep(Duration::from_secs(2));
+    let playing = cpu_ms(pid) - before;
+    let playing_bytes = *bytes.lock().unwrap() - out_before;
+    send(b" ");
+    std::thread::sleep(Duration::from_millis(300));
+    let before = cpu_ms(pid);
+    std::thread::sleep(Duration::from_secs(2));
+    let paused = cpu_ms(pid) - before;
+
+    send(b"q");
+    let start = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > DEADLINE {
+            let _ = child.kill();
+            panic!("the tutor did not quit");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let _ = std::fs::remove_dir_all(&data);
+
+    eprintln!(
+        "idle 5 s: {idle:.0} ms CPU, {idle_bytes} bytes out; playing 2 s: {playing:.0} ms CPU, \
+         {playing_bytes} bytes out; paused 2 s: {paused:.0} ms CPU"
+    );
+    assert!(idle <= 10.0, "5 s idle used {idle} ms of CPU");
+    assert_eq!(idle_bytes, 0, "an idle tutor wrote to the terminal");
+    assert!(playing_bytes > 0, "the animation drew nothing");
+    assert!(paused <= 10.0, "2 s paused used {paused} ms of CPU");
+}
