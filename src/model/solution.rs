@@ -86,19 +86,31 @@ pub struct Motion {
 impl Motion {
     /// (X(t), X'(t)).
     pub fn at(&self, t: f64) -> (f64, f64) {
-        let [_, r1, r2] = self.nodes;
-        // e^{−pt}·cos-like and e^{−pt}·sin-like parts of the free motion.
-        let even = ((r1 * t).exp() + (r2 * t).exp()).re * 0.5;
-        let odd = divided::first(r1, r2, t).re;
-        let free_x = self.x0 * even + (self.v0 + self.p * self.x0) * odd;
+        let (even, odd) = self.free_parts(t);
         let free_v = self.v0 * even - (self.omega0_sq * self.x0 + self.p * self.v0) * odd;
-        let forced_x = divided::second(self.nodes, t).re * self.force_per_mass;
         let forced_v = divided::second_rate(self.nodes, t).re * self.force_per_mass;
-        (free_x + forced_x, free_v + forced_v)
+        (self.x_from(even, odd, t), free_v + forced_v)
     }
 
+    /// X(t) alone, the same value as `at(t).0` without the work for X'(t) (the plots
+    /// sample X at 241 times per change of parameters).
     pub fn x(&self, t: f64) -> f64 {
-        self.at(t).0
+        let (even, odd) = self.free_parts(t);
+        self.x_from(even, odd, t)
+    }
+
+    /// e^{−pt}·cos-like and e^{−pt}·sin-like parts of the free motion.
+    fn free_parts(&self, t: f64) -> (f64, f64) {
+        let [_, r1, r2] = self.nodes;
+        let even = ((r1 * t).exp() + (r2 * t).exp()).re * 0.5;
+        let odd = divided::first(r1, r2, t).re;
+        (even, odd)
+    }
+
+    fn x_from(&self, even: f64, odd: f64, t: f64) -> f64 {
+        let free_x = self.x0 * even + (self.v0 + self.p * self.x0) * odd;
+        let forced_x = divided::second(self.nodes, t).re * self.force_per_mass;
+        free_x + forced_x
     }
 }
 
