@@ -5,11 +5,13 @@
 //! one for those parameters, no "NaN"/"inf" reaches the screen, and nothing is drawn
 //! outside the area the tutor was given.
 //!
-//! `cargo test` runs about 100 000 events. Set RESONANCE_ROBUST_EVENTS for more, e.g.
-//! `RESONANCE_ROBUST_EVENTS=2000000 cargo test --release --test robust_keys`.
+//! `cargo test` runs 100 000 events, in two tests the harness runs in parallel, each with
+//! a fixed seed (so a failure reproduces). Set RESONANCE_ROBUST_EVENTS for more events and
+//! RESONANCE_ROBUST_SEED (a number) for other sequences, e.g.
+//! `RESONANCE_ROBUST_EVENTS=2000000 RESONANCE_ROBUST_SEED=7 cargo test --release --test robust_keys`.
 
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestCaseError, TestRunner};
+use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
 use ratatui::buffer::Buffer;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 use ratatui::layout::Rect;
@@ -21,6 +23,8 @@ use resonance::tui::{Action, App, Look, Mode, update};
 
 const DEFAULT_EVENTS: usize = 100_000;
 const EVENTS_PER_CASE: usize = 1_000;
+/// The run is split over this many tests, which the harness runs in parallel.
+const SHARDS: usize = 2;
 /// Drawn around the tutor's area; a cell that changes means something drew outside it.
 const SENTINEL: &str = "§";
 
@@ -111,16 +115,26 @@ fn typed_char() -> impl Strategy<Value = char> {
     ]
 }
 
+/// Terminal sizes from 1×1 to 300×100. Below 64×20 the tutor only says it needs more room,
+/// so a third of the sizes are there; most of the rest are the sizes people use, and big
+/// screens (slow to draw in a debug build) come up often enough to be covered.
+fn size() -> impl Strategy<Value = (u16, u16)> {
+    prop_oneof![
+        2 => (1u16..64, 1u16..=100),
+        1 => (64u16..=300, 1u16..20),
+        4 => (64u16..=140, 20u16..=45),
+        1 => (140u16..=300, 45u16..=100),
+        2 => prop::sample::select(vec![(64, 20), (80, 24), (120, 40), (1, 1), (300, 100)]),
+    ]
+}
+
 fn event() -> impl Strategy<Value = Ev> {
     prop_oneof![
         30 => prop::sample::select(bound_keys()).prop_map(Ev::Key),
         3 => prop::sample::select(leaving_keys()).prop_map(Ev::Key),
         2 => prop::sample::select(unbound_keys()).prop_map(Ev::Key),
         20 => typed_char().prop_map(|c| Ev::Key(key(KeyCode::Char(c)))),
-        4 => (1u16..=300, 1u16..=100).prop_map(|(w, h)| Ev::Resize(w, h)),
-        // A few usual sizes, so most frames exercise the full layout.
-        4 => prop::sample::select(vec![(64, 20), (80, 24), (120, 40), (200, 60), (300, 100)])
-            .prop_map(|(w, h)| Ev::Resize(w, h)),
+        8 => size().prop_map(|(w, h)| Ev::Resize(w, h)),
         5 => prop_oneof![0.0..0.1f64, 0.0..100.0f64, Just(1e9)].prop_map(Ev::Tick),
     ]
 }
@@ -287,13 +301,14 @@ fn run(events: &[Ev], lessons: &[Lesson], buf: &mut Buffer) -> Result<(), TestCa
     Ok(())
 }
 
-#[test]
-fn random_keys_resizes_and_ticks_never_break_the_tutor() {
+/// Runs `total / SHARDS` events (rounded up to whole cases) with its own seed, so the
+/// shards, run in parallel by the test harness, cover different sequences.
+fn run_shard(shard: u8) {
     let total = std::env::var("RESONANCE_ROBUST_EVENTS")
         .ok()
         .and_then(|s| s.parse::<usize>().ok())
         .unwrap_or(DEFAULT_EVENTS);
-    let cases = total.div_ceil(EVENTS_PER_CASE).max(1);
+    let cases = total.div_ceil(EVENTS_PER_CASE * SHARDS).max(1);
     let lessons = lessons::builtin().unwrap();
     let config = Config {
         cases: u32::try_from(cases).unwrap(),
@@ -302,13 +317,31 @@ fn random_keys_resizes_and_ticks_never_break_the_tutor() {
         failure_persistence: None,
         ..Config::default()
     };
-    let mut runner = TestRunner::new(config);
+    let mut seed = [0u8; 32];
+    seed[0] = shard;
+    let extra: u64 = std::env::var("RESONANCE_ROBUST_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    seed[1..9].copy_from_slice(&extra.to_le_bytes());
+    let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &seed);
+    let mut runner = TestRunner::new_with_rng(config, rng);
     let buf = std::cell::RefCell::new(Buffer::empty(Rect::new(0, 0, 1, 1)));
     runner
         .run(&prop::collection::vec(event(), EVENTS_PER_CASE), |events| {
             run(&events, &lessons, &mut buf.borrow_mut())
         })
         .unwrap();
+}
+
+#[test]
+fn random_keys_resizes_and_ticks_never_break_the_tutor_1() {
+    run_shard(1);
+}
+
+#[test]
+fn random_keys_resizes_and_ticks_never_break_the_tutor_2() {
+    run_shard(2);
 }
 
 #[test]
