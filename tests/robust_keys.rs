@@ -140,7 +140,12 @@ fn event() -> impl Strategy<Value = Ev> {
 }
 
 fn fresh(lessons: &[Lesson], size: (u16, u16), seed: u64) -> App {
-    let mut app = App::new(lessons.to_vec(), Params::airplane_w(), 0, Look::default());
+    // Every look in turn: colour, NO_COLOR, ASCII, both.
+    let look = Look {
+        ascii: seed % 4 >= 2,
+        no_color: seed % 2 == 1,
+    };
+    let mut app = App::new(lessons.to_vec(), Params::airplane_w(), 0, look);
     // Practice opened once without a progress file, so `x` never writes to the user's data
     // folder; Esc comes back to the lesson.
     app.open_practice(seed, true);
@@ -209,7 +214,13 @@ fn render_and_check(app: &App, buf: &mut Buffer) -> Result<(), TestCaseError> {
             [b] if b.is_ascii() => *b,
             _ => 0,
         }));
-        if leaks_non_finite(&row) {
+        // In ASCII, ∞ is written "inf" on purpose; NaN never is.
+        let leak = if app.look.ascii {
+            row.windows(3).any(|w| w == b"NaN")
+        } else {
+            leaks_non_finite(&row)
+        };
+        if leak {
             let text: String = cells.iter().map(|c| c.symbol()).collect();
             prop_assert!(
                 false,
@@ -270,7 +281,26 @@ fn fingerprint(app: &App) -> String {
     )
 }
 
-fn run(events: &[Ev], lessons: &[Lesson], buf: &mut Buffer) -> Result<(), TestCaseError> {
+/// A bit for each mode, to show every one was reached.
+fn mode_bit(mode: &Mode) -> u8 {
+    match mode {
+        Mode::Normal => 1,
+        Mode::Edit { .. } => 2,
+        Mode::Help => 4,
+        Mode::Contents { .. } => 8,
+        Mode::Setups { .. } => 16,
+        Mode::Command => 32,
+        Mode::Practice => 64,
+    }
+}
+const ALL_MODES: u8 = 127;
+
+fn run(
+    events: &[Ev],
+    lessons: &[Lesson],
+    buf: &mut Buffer,
+    seen: &mut u8,
+) -> Result<(), TestCaseError> {
     let mut seed = 1;
     let mut app = fresh(lessons, (80, 24), seed);
     render_and_check(&app, buf)?;
@@ -291,6 +321,7 @@ fn run(events: &[Ev], lessons: &[Lesson], buf: &mut Buffer) -> Result<(), TestCa
             app = fresh(lessons, app.size, seed);
         }
         check_state(&app)?;
+        *seen |= mode_bit(&app.mode);
         let now = fingerprint(&app);
         // The Practice screen's session is not in the fingerprint: always draw it.
         if now != last || app.mode == Mode::Practice {
@@ -327,11 +358,21 @@ fn run_shard(shard: u8) {
     let rng = TestRng::from_seed(RngAlgorithm::ChaCha, &seed);
     let mut runner = TestRunner::new_with_rng(config, rng);
     let buf = std::cell::RefCell::new(Buffer::empty(Rect::new(0, 0, 1, 1)));
+    let seen = std::cell::Cell::new(0u8);
     runner
         .run(&prop::collection::vec(event(), EVENTS_PER_CASE), |events| {
-            run(&events, &lessons, &mut buf.borrow_mut())
+            let mut modes = seen.get();
+            let result = run(&events, &lessons, &mut buf.borrow_mut(), &mut modes);
+            seen.set(modes);
+            result
         })
         .unwrap();
+    assert_eq!(
+        seen.get(),
+        ALL_MODES,
+        "some mode was never reached (bits: Normal 1, Edit 2, Help 4, Contents 8, Setups 16, \
+         Command 32, Practice 64)"
+    );
 }
 
 #[test]
