@@ -2,7 +2,8 @@
 //! input the fuzzers were seeded with, or found, keeps passing in `cargo test`.
 //!
 //! Lesson files: `bad-*` must be refused with an error naming the file and a line inside
-//! it; the built-in lessons and `ok-*` must load and fill in. Answers: anything typed
+//! it; the built-in lessons and `ok-*` must load and fill in; `found-*` (inputs the fuzzer
+//! found, kept for their coverage) may go either way, but an error names file and line. Answers: anything typed
 //! gives a value or a message, never a panic.
 
 use resonance::lessons;
@@ -40,11 +41,17 @@ fn lesson_corpus_loads_or_names_file_and_line() {
         match lessons::parse(&name, text) {
             Ok(lesson) => {
                 assert!(!name.starts_with("bad-"), "{name} should be refused");
-                assert!(!lesson.paragraphs(&a, &c).is_empty() || text.contains("when"));
+                // `found-*` came from the fuzzer: any outcome but a panic will do.
+                if name.starts_with("ok-") {
+                    assert!(!lesson.paragraphs(&a, &c).is_empty() || text.contains("when"));
+                }
                 let _ = lesson.try_this(&a, &c);
             }
             Err(e) => {
-                assert!(name.starts_with("bad-"), "{name} should load: {e}");
+                assert!(
+                    name.starts_with("bad-") || name.starts_with("found-"),
+                    "{name} should load: {e}"
+                );
                 assert_eq!(e.file, name, "the error names the file");
                 let line = e
                     .line
