@@ -1,8 +1,9 @@
 //! An idle tutor costs nothing: in a real terminal (a pseudo-terminal, its output read by
 //! a vt100 emulator) the tutor, once its first screen is drawn, blocks on input. Over 5 s
 //! of idle it may use at most 10 ms of CPU, read from /proc/<pid>/stat (user + system
-//! time of all its threads). While the animation plays it draws ~30 frames a second; that
-//! cost is printed for BENCHMARKS.md, and pausing must bring it back to idle.
+//! time of all its threads). While the animation plays, the model time it shows keeps pace
+//! with the wall clock (no drift); the cost of playing is printed for BENCHMARKS.md, and
+//! pausing must bring it back to idle.
 #![cfg(target_os = "linux")]
 
 use portable_pty::{CommandBuilder, PtySize, native_pty_system};
@@ -32,8 +33,14 @@ fn cpu_ms(pid: u32) -> f64 {
     ticks as f64 * 1000.0 / per_second
 }
 
+/// The model time in the footer ("t = 2.0 s"), if shown.
+fn model_time(screen: &str) -> Option<f64> {
+    let after = &screen[screen.rfind("t = ")? + 4..];
+    after.split_whitespace().next()?.parse().ok()
+}
+
 #[test]
-fn five_seconds_idle_cost_at_most_ten_ms_of_cpu() {
+fn idle_costs_nothing_and_the_animation_keeps_time() {
     let pty = native_pty_system()
         .openpty(PtySize {
             rows: 24,
@@ -109,11 +116,17 @@ fn five_seconds_idle_cost_at_most_ten_ms_of_cpu() {
 
     // The animation: Space plays, Space pauses.
     send(b" ");
+    let played = Instant::now();
     let before = cpu_ms(pid);
     let out_before = *bytes.lock().unwrap();
     std::thread::sleep(Duration::from_secs(2));
     let playing = cpu_ms(pid) - before;
     let playing_bytes = *bytes.lock().unwrap() - out_before;
+    // The footer reads "▶ t = 2.0 s ×1": model time at speed 1 keeps up with the wall
+    // clock (frames are scheduled from the previous deadline, and t advances by the wall
+    // time that passed), to within a frame and the rounding to 0.1 s.
+    let shown = model_time(&parser.lock().unwrap().screen().contents());
+    let wall = played.elapsed().as_secs_f64();
     send(b" ");
     std::thread::sleep(Duration::from_millis(300));
     let before = cpu_ms(pid);
@@ -133,7 +146,12 @@ fn five_seconds_idle_cost_at_most_ten_ms_of_cpu() {
 
     eprintln!(
         "idle 5 s: {idle:.0} ms CPU, {idle_bytes} bytes out; playing 2 s: {playing:.0} ms CPU, \
-         {playing_bytes} bytes out; paused 2 s: {paused:.0} ms CPU"
+         {playing_bytes} bytes out, t = {shown:?} s after {wall:.2} s; paused 2 s: {paused:.0} ms CPU"
+    );
+    let shown = shown.expect("the footer shows the model time while playing");
+    assert!(
+        (shown - wall).abs() <= 0.25,
+        "after {wall:.2} s of play the footer shows t = {shown} s"
     );
     assert!(idle <= 10.0, "5 s idle used {idle} ms of CPU");
     assert_eq!(idle_bytes, 0, "an idle tutor wrote to the terminal");
