@@ -151,6 +151,10 @@ fn fresh(lessons: &[Lesson], size: (u16, u16), seed: u64) -> App {
     app.open_practice(seed, true);
     update(&mut app, Action::Cancel);
     assert_eq!(app.mode, Mode::Normal);
+    assert!(
+        app.practice.as_ref().and_then(|p| p.store.path()).is_none(),
+        "the practice store must be in memory"
+    );
     update(&mut app, Action::Resize(size.0, size.1));
     app
 }
@@ -321,6 +325,10 @@ fn run(
             app = fresh(lessons, app.size, seed);
         }
         check_state(&app)?;
+        prop_assert!(
+            app.practice.as_ref().and_then(|p| p.store.path()).is_none(),
+            "a progress file was opened"
+        );
         *seen |= mode_bit(&app.mode);
         let now = fingerprint(&app);
         // The Practice screen's session is not in the fingerprint: always draw it.
