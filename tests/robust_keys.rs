@@ -1,5 +1,7 @@
 //! Input that cannot break the tutor: long random sequences of key events, typed garbage,
-//! resizes from 1×1 to 300×100 and animation ticks, rendering after every event.
+//! resizes from 1×1 to 300×100 and animation ticks, rendering after every event (a frame
+//! identical in every input of the view to the one before is not drawn twice: the view is
+//! a pure function of the App).
 //!
 //! After each event: no panic, the parameters still pass their rules, the Analysis is the
 //! one for those parameters, no "NaN"/"inf" reaches the screen, and nothing is drawn
