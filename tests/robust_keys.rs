@@ -30,11 +30,42 @@ const SHARDS: usize = 2;
 /// Drawn around the tutor's area; a cell that changes means something drew outside it.
 const SENTINEL: &str = "§";
 
-#[derive(Debug, Clone)]
+#[derive(Clone)]
 enum Ev {
     Key(KeyEvent),
     Resize(u16, u16),
     Tick(f64),
+}
+
+/// Short, so a failing sequence of 1000 events stays readable: `S-Left`, `C-c`, `'x'`,
+/// `120x40`, `tick 0.03`; `(release)`/`(repeat)` mark the other key kinds.
+impl std::fmt::Debug for Ev {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Ev::Key(k) => {
+                for (m, p) in [
+                    (KeyModifiers::CONTROL, "C-"),
+                    (KeyModifiers::ALT, "M-"),
+                    (KeyModifiers::SHIFT, "S-"),
+                ] {
+                    if k.modifiers.contains(m) {
+                        f.write_str(p)?;
+                    }
+                }
+                match k.code {
+                    KeyCode::Char(c) => write!(f, "{c:?}")?,
+                    code => write!(f, "{code:?}")?,
+                }
+                match k.kind {
+                    KeyEventKind::Press => Ok(()),
+                    KeyEventKind::Release => f.write_str("(release)"),
+                    KeyEventKind::Repeat => f.write_str("(repeat)"),
+                }
+            }
+            Ev::Resize(w, h) => write!(f, "{w}x{h}"),
+            Ev::Tick(dt) => write!(f, "tick {dt}"),
+        }
+    }
 }
 
 fn key(code: KeyCode) -> KeyEvent {
@@ -287,6 +318,17 @@ fn fingerprint(app: &App) -> String {
     )
 }
 
+/// Where in the sequence a check failed, and in what state.
+fn context(i: usize, ev: &Ev, app: &App, e: TestCaseError) -> TestCaseError {
+    TestCaseError::fail(format!(
+        "after event #{i} ({ev:?}), mode {:?}, lesson {}, {}x{}: {e}",
+        app.mode,
+        app.lesson + 1,
+        app.size.0,
+        app.size.1
+    ))
+}
+
 /// A bit for each mode, to show every one was reached.
 fn mode_bit(mode: &Mode) -> u8 {
     match mode {
@@ -311,7 +353,7 @@ fn run(
     let mut app = fresh(lessons, (80, 24), seed);
     render_and_check(&app, buf)?;
     let mut last = fingerprint(&app);
-    for ev in events {
+    for (i, ev) in events.iter().enumerate() {
         match *ev {
             Ev::Key(k) => {
                 if let Some(action) = action_for(&app.mode, k) {
@@ -326,7 +368,7 @@ fn run(
             seed += 1;
             app = fresh(lessons, app.size, seed);
         }
-        check_state(&app)?;
+        check_state(&app).map_err(|e| context(i, ev, &app, e))?;
         prop_assert!(
             app.practice.as_ref().and_then(|p| p.store.path()).is_none(),
             "a progress file was opened"
@@ -335,7 +377,7 @@ fn run(
         let now = fingerprint(&app);
         // The Practice screen's session is not in the fingerprint: always draw it.
         if now != last || app.mode == Mode::Practice {
-            render_and_check(&app, buf)?;
+            render_and_check(&app, buf).map_err(|e| context(i, ev, &app, e))?;
             last = now;
         }
     }
