@@ -482,9 +482,13 @@ fn update_normal(app: &mut App, action: Action) {
             app.status = Some("reset to the setup's values".to_string());
         }
         Action::OpenSetups => {
-            app.mode = Mode::Setups {
-                cursor: app.setup.min(SETUPS.len() - 1),
+            // On the current setup, or the first when the values are the student's own.
+            let cursor = if app.setup < SETUPS.len() {
+                app.setup
+            } else {
+                0
             };
+            app.mode = Mode::Setups { cursor };
         }
         Action::NextLesson => app.go_lesson(app.lesson + 1),
         Action::PrevLesson => app.go_lesson(app.lesson.saturating_sub(1)),

@@ -406,7 +406,7 @@ fn triangle(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     )];
     if z.re < 0.0 {
         key.push(format!(
-            "ω > ω0: φ > 90°. arctan(2pω/(ω0²−ω²)) would say {}: the wrong quadrant",
+            "past ω0, φ > 90°; arctan would wrongly give {}",
             a.naive_arctan_phase()
                 .map_or("undefined".to_string(), degrees)
         ));
@@ -462,15 +462,22 @@ fn triangle(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
             });
             let dy = (yb[1] - yb[0]) / f64::from(area.height.max(2));
             ctx.print(z.re / 2.0, -dy * 1.2, say(theme, "ω0²−ω²"));
-            let side = if z.re >= 0.0 {
-                0.04 * size
-            } else {
-                -0.3 * size
-            };
-            ctx.print(z.re + side, z.im / 2.0, say(theme, "2pω"));
-            // Left of the hypotenuse's midpoint, which is outside the triangle either way.
+            // Each label outside the triangle: the vertical leg's on the far side from the
+            // origin, the hypotenuse's on the side away from the vertical leg.
             let dx = (xb[1] - xb[0]) / f64::from(area.width.max(2));
-            ctx.print(z.re / 2.0 - 9.0 * dx, z.im / 2.0, say(theme, "|p(iω)|"));
+            let acute = z.re >= 0.0;
+            let leg_x = if acute {
+                z.re + 2.0 * dx
+            } else {
+                z.re - 5.0 * dx
+            };
+            ctx.print(leg_x, z.im / 2.0, say(theme, "2pω"));
+            let hyp_x = if acute {
+                z.re / 2.0 - 9.0 * dx
+            } else {
+                z.re / 2.0 + 2.0 * dx
+            };
+            ctx.print(hyp_x, z.im / 2.0, say(theme, "|p(iω)|"));
             ctx.print(
                 0.25 * size * (phi / 2.0).cos(),
                 0.25 * size * (phi / 2.0).sin(),
