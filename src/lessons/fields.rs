@@ -244,6 +244,8 @@ pub enum Cond {
     TwoHalfPower,
     OneHalfPower,
     NegativeForce,
+    GrowsQuadratically,
+    ResidualSmall,
 }
 
 const CONDS: &[(&str, Cond)] = &[
@@ -265,6 +267,8 @@ const CONDS: &[(&str, Cond)] = &[
     ("two_half_power", Cond::TwoHalfPower),
     ("one_half_power", Cond::OneHalfPower),
     ("negative_force", Cond::NegativeForce),
+    ("grows_quadratically", Cond::GrowsQuadratically),
+    ("residual_small", Cond::ResidualSmall),
 ];
 
 impl Cond {
@@ -276,7 +280,7 @@ impl Cond {
         CONDS.iter().map(|(n, _)| *n)
     }
 
-    pub fn holds(self, a: &Analysis) -> bool {
+    pub fn holds(self, a: &Analysis, curves: &Curves) -> bool {
         let omega = a.params.omega;
         // ω = ω0 up to the rounding of √(k/m).
         let at_omega0 = (omega - a.omega0).abs() <= 4.0 * f64::EPSILON * a.omega0.max(omega);
@@ -299,6 +303,9 @@ impl Cond {
             Cond::TwoHalfPower => a.half_power.is_some_and(|h| h.lower.is_some()),
             Cond::OneHalfPower => a.half_power.is_some_and(|h| h.lower.is_none()),
             Cond::NegativeForce => a.params.force < 0.0,
+            Cond::GrowsQuadratically => matches!(a.particular, crate::model::Particular::Quadratic),
+            // The numerical check agrees to a millionth of the largest term.
+            Cond::ResidualSmall => curves.relative_residual < 1e-6,
         }
     }
 }

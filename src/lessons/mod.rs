@@ -63,14 +63,15 @@ pub struct Condition {
 }
 
 impl Condition {
-    pub fn holds(&self, a: &Analysis) -> bool {
-        self.cond.holds(a) != self.negated
+    pub fn holds(&self, a: &Analysis, curves: &Curves) -> bool {
+        self.cond.holds(a, curves) != self.negated
     }
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Block {
-    pub when: Option<Condition>,
+    /// Shown only when every one of these holds (`when = "damped and not no_spring"`).
+    pub when: Vec<Condition>,
     pub text: Template,
 }
 
@@ -91,7 +92,7 @@ impl Lesson {
     pub fn paragraphs(&self, a: &Analysis, curves: &Curves) -> Vec<String> {
         let mut out = Vec::new();
         for block in &self.blocks {
-            if block.when.is_some_and(|c| !c.holds(a)) {
+            if !block.when.iter().all(|c| c.holds(a, curves)) {
                 continue;
             }
             let text = block.text.render(a, curves);
@@ -168,10 +169,14 @@ pub fn parse(file: &str, source: &str) -> Result<Lesson, LessonError> {
     let mut blocks = Vec::with_capacity(raw_blocks.len());
     for rb in raw_blocks {
         let when = match rb.when {
-            None => None,
+            None => Vec::new(),
             Some(w) => {
                 let line = line_of(source, w.span().start);
-                Some(parse_condition(w.get_ref()).map_err(|m| err(Some(line), m))?)
+                w.get_ref()
+                    .split(" and ")
+                    .map(parse_condition)
+                    .collect::<Result<Vec<_>, _>>()
+                    .map_err(|m| err(Some(line), m))?
             }
         };
         let text = template(source, &rb.text).map_err(|(line, m)| err(Some(line), m))?;
@@ -220,7 +225,7 @@ fn parse_condition(text: &str) -> Result<Condition, String> {
         .map(|cond| Condition { negated, cond })
         .ok_or_else(|| {
             format!(
-                "unknown condition \"{}\" (known: {}; any may start with \"not \")",
+                "unknown condition \"{}\" (known: {}; any may start with \"not \", and \"and\" joins them)",
                 name,
                 Cond::names().collect::<Vec<_>>().join(", ")
             )
@@ -373,7 +378,11 @@ when = "unbounded"
 text = "never shown for Airplane W"
 
 [[paragraphs]]
-when = "not unbounded"
+when = "damped and undamped"
+text = "never shown: no wing is both"
+
+[[paragraphs]]
+when = "damped and not unbounded"
 text = """
 first
 line
