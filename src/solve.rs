@@ -131,9 +131,14 @@ pub fn human(a: &Analysis, times: &[f64]) -> String {
             ));
         }
         _ => {
-            line(
-                "  p(iω) = 0: the generalized formula x_p = t·(F0/m)·e^{iωt}/p'(iω) applies".into(),
-            );
+            line(match a.particular {
+                crate::model::Particular::Quadratic => {
+                    "  p(iω) = p'(iω) = 0 (a double root at 0): x_p = t²·(F0/m)/p''(0) applies"
+                        .into()
+                }
+                _ => "  p(iω) = 0: the generalized formula x_p = t·(F0/m)·e^{iωt}/p'(iω) applies"
+                    .into(),
+            });
             line(format!(
                 "  x_p = {}   (grows without bound)",
                 describe::particular(a)

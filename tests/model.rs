@@ -248,12 +248,7 @@ fn params_new_refuses_every_bad_value() {
         (Param::Mass, -900.0, "-900", "greater than 0"),
         (Param::Mass, f64::NAN, "NaN", finite),
         (Param::Mass, f64::INFINITY, "inf", finite),
-        (
-            Param::Mass,
-            1e-60,
-            "0.000000000000000000000000000000000000000000000000000000000001",
-            "at least",
-        ),
+        (Param::Mass, 1e-60, "1e-60", "at least"),
         (Param::Stiffness, -1.0, "-1", "greater than or equal to 0"),
         (Param::Stiffness, f64::NEG_INFINITY, "-inf", finite),
         (Param::Damping, -0.5, "-0.5", "greater than or equal to 0"),
@@ -275,11 +270,11 @@ fn params_new_refuses_every_bad_value() {
     // Too large for any parameter, either sign where a sign is allowed.
     for param in Param::ALL {
         let err = new_with(param, 1e51).unwrap_err();
-        assert_refused(&err, param, &format!("{}", 1e51), "at most");
+        assert_refused(&err, param, "1e51", "at most");
     }
     for param in [Param::Force, Param::X0, Param::V0] {
         let err = new_with(param, -1e51).unwrap_err();
-        assert_refused(&err, param, &format!("{}", -1e51), "at most");
+        assert_refused(&err, param, "-1e51", "at most");
     }
 }
 
@@ -330,12 +325,7 @@ fn param_parse_refuses_every_bad_text() {
         (Param::V0, "1,5", "1,5", not_a_number),
         (Param::Damping, "12kg", "12kg", not_a_number),
         (Param::Omega, "  ", "", not_a_number),
-        (
-            Param::Force,
-            "1e51",
-            "1000000000000000000000000000000000000000000000000000",
-            "at most",
-        ),
+        (Param::Force, "1e51", "1e51", "at most"),
     ];
     for (param, text, given, rule) in cases {
         let err = param.parse(text).unwrap_err();

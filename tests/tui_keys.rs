@@ -327,5 +327,6 @@ fn capital_r_resumes_the_saved_lesson_and_setup() {
     press(&mut a, KeyCode::Char('R'));
     assert_eq!(a.lesson, 6);
     assert_eq!(a.params, saved);
+    assert_eq!(a.setup_name(), SETUPS[2].name, "the setup is named again");
     assert!(a.resume.is_none(), "offered once");
 }

@@ -168,6 +168,19 @@ fn an_exam_round_takes_answers_without_hints_and_marks_at_the_end() {
     }
     let s = screen(&a);
     assert!(s.contains("Exam round marked: 5/5"), "{s}");
-    update(&mut a, Action::NextQuestion);
+    // Enter, as the screen says, goes back to practice with hints.
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
     assert!(a.practice.as_ref().unwrap().exam.is_none());
+}
+
+#[test]
+fn skipping_past_the_last_exam_question_hands_the_round_in() {
+    let mut a = app();
+    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    for _ in 0..resonance::tui::practice::EXAM_QUESTIONS {
+        update(&mut a, Action::NextQuestion);
+    }
+    let s = screen(&a);
+    assert!(s.contains("Exam round marked: 0/5"), "{s}");
+    assert!(s.contains("(no answer)"), "{s}");
 }

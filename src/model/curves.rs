@@ -144,11 +144,14 @@ impl Curves {
 /// central difference of X' (step chosen for the time scale of the motion).
 fn residual(a: &Analysis, t_end: f64) -> (f64, f64) {
     let pr = &a.params;
+    // The fastest time scale of the motion, and never slower than the plot window: a
+    // fixed floor made h vanish against t for very slow wings (m = 1e50 kg), and the
+    // difference quotient then measured rounding, not X''.
     let rate = pr
         .omega
         .max(a.omega0)
         .max(a.roots.exact[1].norm())
-        .max(1e-3);
+        .max(1.0 / t_end);
     let h = 1e-4 / rate;
     let mut worst: f64 = 0.0;
     let mut scale = pr.force.abs();

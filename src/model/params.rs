@@ -161,6 +161,9 @@ fn format_given(value: f64) -> String {
         "NaN".to_string()
     } else if value.is_infinite() {
         if value > 0.0 { "inf" } else { "-inf" }.to_string()
+    } else if value != 0.0 && !(1e-4..1e15).contains(&value.abs()) {
+        // 1e-60, not sixty zeros.
+        format!("{value:e}")
     } else {
         format!("{value}")
     }

@@ -135,6 +135,8 @@ pub struct HalfPower {
     /// The half-power point below the peak; `None` when A(0) is already above A_max/√2.
     pub lower: Option<f64>,
     pub upper: f64,
+    /// ω₊² − ω₋² = 4p·ω_d, kept so the width needs no subtraction of close numbers.
+    span_sq: f64,
 }
 
 impl HalfPower {
@@ -152,7 +154,11 @@ impl HalfPower {
                 let half = 2.0 * p * wd;
                 let upper = (u_r + half).sqrt();
                 let lower = (u_r > half).then(|| ((u_r - half) / (u_r + half)).sqrt() * upper);
-                Some(HalfPower { lower, upper })
+                Some(HalfPower {
+                    lower,
+                    upper,
+                    span_sq: 2.0 * half,
+                })
             }
             _ => {
                 let w0sq = omega0_sq;
@@ -162,14 +168,17 @@ impl HalfPower {
                 Some(HalfPower {
                     lower: None,
                     upper: upper_sq.sqrt(),
+                    span_sq: 0.0, // no width: there is no lower point
                 })
             }
         }
     }
 
     /// Δω = ω₊ − ω₋ when both points exist.
+    /// Δω = ω₊ − ω₋ = (ω₊² − ω₋²)/(ω₊ + ω₋) = 4p·ω_d/(ω₊ + ω₋) when both points exist:
+    /// the quotient keeps its digits for a sharp peak, where ω₊ − ω₋ would cancel.
     pub fn width(&self) -> Option<f64> {
-        self.lower.map(|lo| self.upper - lo)
+        self.lower.map(|lo| self.span_sq / (self.upper + lo))
     }
 }
 
@@ -183,6 +192,15 @@ mod tests {
         assert!(phase_at(1.0, 9.0, 5.0) > std::f64::consts::FRAC_PI_2);
         assert!(phase_at(1.0, 9.0, 1.0) < std::f64::consts::FRAC_PI_2);
         assert_eq!(phase_at(1.0, 9.0, 0.0), 0.0);
+    }
+
+    #[test]
+    fn a_sharp_peak_keeps_its_bandwidth() {
+        // Q ≈ 1.4e13: the width 2p·(1 + …) is far below the rounding of ω₊ and ω₋.
+        let (p, w0sq): (f64, f64) = (1e-13, 9.0);
+        let wd = (w0sq - p * p).sqrt();
+        let width = HalfPower::new(p, w0sq, Some(wd)).unwrap().width().unwrap();
+        assert!((width / (2.0 * p) - 1.0).abs() < 1e-6, "{width}");
     }
 
     #[test]

@@ -63,6 +63,8 @@ impl Practice {
         let input = std::mem::take(&mut self.input);
         if let Some(exam) = &mut self.exam {
             if exam.result().is_some() {
+                // The marked round is on screen: Enter goes back to practice.
+                self.next();
                 return;
             }
             match exam.answer(&input, now) {
@@ -133,10 +135,17 @@ impl Practice {
         if self.exam.as_ref().is_some_and(|e| e.result().is_some()) {
             self.exam = None;
         }
-        if self.exam.is_none() {
-            self.session.next_question();
-        } else if let Some(exam) = &mut self.exam {
-            exam.next_question();
+        match &mut self.exam {
+            None => {
+                self.session.next_question();
+            }
+            // Skipping past the last question hands the round in for marking.
+            Some(exam) => {
+                if !exam.next_question() {
+                    exam.finish(Instant::now());
+                    self.save();
+                }
+            }
         }
         self.input.clear();
         self.feedback = None;

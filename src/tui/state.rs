@@ -527,6 +527,10 @@ fn update_normal(app: &mut App, action: Action) {
             if let Some(r) = app.resume.take() {
                 if let Some(params) = r.params {
                     app.base = params;
+                    app.setup = SETUPS
+                        .iter()
+                        .position(|s| s.params == params)
+                        .unwrap_or(usize::MAX);
                     app.set_params(params);
                 }
                 let lesson = usize::try_from(r.lesson).unwrap_or(1).saturating_sub(1);

@@ -41,23 +41,26 @@ pub fn render(app: &App, fig: Figure, area: Rect, buf: &mut Buffer, theme: &Them
     }
 }
 
-/// Key lines under a figure; returns the area left above them.
+/// Key lines under a figure, wrapped so no value is cut off (at most a third of the
+/// figure's height); returns the area left above them.
 fn key_lines(area: Rect, buf: &mut Buffer, theme: &Theme, lines: &[String]) -> Rect {
-    let n = u16::try_from(lines.len()).unwrap_or(0).min(area.height / 3);
+    let cols = usize::from(area.width);
+    let wrapped: Vec<String> = lines
+        .iter()
+        .flat_map(|l| crate::text::wrap(&say(theme, l), cols))
+        .collect();
+    let n = u16::try_from(wrapped.len())
+        .unwrap_or(0)
+        .min(area.height / 3);
     let key = Rect {
         y: area.bottom() - n,
         height: n,
         ..area
     };
-    let text: Vec<TextLine> = lines
-        .iter()
+    let text: Vec<TextLine> = wrapped
+        .into_iter()
         .take(usize::from(n))
-        .map(|l| {
-            TextLine::from(Span::styled(
-                super::fit(&say(theme, l), usize::from(area.width)),
-                theme.dim(),
-            ))
-        })
+        .map(|l| TextLine::from(Span::styled(l, theme.dim())))
         .collect();
     Paragraph::new(text).render(key, buf);
     Rect {
@@ -188,9 +191,9 @@ fn displacement(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         ('•', '·')
     };
     let keys = vec![if theme.look.ascii {
-        "* X(t)   . x_p (steady part)   : +/-envelope of x_c".to_string()
+        "* X(t), . x_p, : +/-envelope of x_c".to_string()
     } else {
-        "⣿ X(t)   • x_p (steady part)   · ±envelope of x_c".to_string()
+        "⣿ X(t), • x_p, · ±envelope of x_c".to_string()
     }];
     let area = key_lines(area, buf, theme, &keys);
     let ym = c.x_max * 1.15;
@@ -266,7 +269,7 @@ fn amplitude(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         num(omega),
         a.amplitude().map_or("unbounded".to_string(), num)
     ));
-    let area = key_lines(area, buf, theme, &[key.join("   ")]);
+    let area = key_lines(area, buf, theme, &[key.join(", ")]);
     let axes = Axes {
         x: [0.0, c.omega_end],
         y: [0.0, c.a_max],
@@ -327,8 +330,14 @@ fn phase(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let a = &app.analysis;
     let c = &app.curves;
     let omega = a.params.omega;
+    // With no spring ω0 = 0, where p(iω) = 0 and the phase is undefined.
+    let lead = if a.omega0 > 0.0 {
+        "φ(ω0) = 90°; "
+    } else {
+        ""
+    };
     let key = format!(
-        "φ(ω0) = 90°   at ω = {}: φ = {}",
+        "{lead}at ω = {}: φ = {}",
         num(omega),
         a.phase()
             .map_or("undefined (unbounded)".to_string(), degrees)
@@ -389,7 +398,11 @@ fn triangle(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let a = &app.analysis;
     let z = a.p_of_i_omega;
     let Some(phi) = a.phase() else {
-        let msg = "p(iω) = 0: the triangle has shrunk to a point. The ERF divides by zero here, so the generalized formula x_p = t·(F0/m)·e^{iωt}/p'(iω) takes over and the response grows without bound.";
+        let msg = if matches!(a.particular, crate::model::Particular::Quadratic) {
+            "p(iω) = 0: the triangle has shrunk to a point. Here p'(iω) = 0 too (a double root at 0), so x_p = t²·(F0/m)/p''(0) = (F0/m)·t²/2: the response grows like t², without bound."
+        } else {
+            "p(iω) = 0: the triangle has shrunk to a point. The ERF divides by zero here, so the generalized formula x_p = t·(F0/m)·e^{iωt}/p'(iω) takes over and the response grows without bound."
+        };
         let lines: Vec<TextLine> = crate::text::wrap(&say(theme, msg), usize::from(area.width))
             .into_iter()
             .map(TextLine::from)
@@ -398,7 +411,7 @@ fn triangle(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         return;
     };
     let mut key = vec![format!(
-        "ω0²−ω² = {}   2pω = {}   |p(iω)| = {}   φ = {}",
+        "ω0²−ω² = {}, 2pω = {}, |p(iω)| = {}, φ = {}",
         num(z.re),
         num(z.im),
         num(z.norm()),
@@ -492,12 +505,19 @@ fn roots(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let [r1, r2] = a.roots.shown;
     let key = vec![
         format!(
-            "r1 = {}   r2 = {}   ({})",
+            "r1 = {}, r2 = {} ({})",
             crate::format::complex(r1, 4),
             crate::format::complex(r2, 4),
             a.case().label()
         ),
         match a.case() {
+            // No spring: a root at 0 means a term that neither oscillates nor decays.
+            crate::model::DampingCase::Undamped if a.omega0 == 0.0 => {
+                "a double root at 0: x_c = c1 + c2·t, a steady drift".to_string()
+            }
+            crate::model::DampingCase::Overdamped if a.omega0 == 0.0 => {
+                "roots 0 and −2p: x_c settles to a constant, not to rest".to_string()
+            }
             crate::model::DampingCase::Undamped => {
                 "on the imaginary axis: oscillation that never decays".to_string()
             }
@@ -572,7 +592,7 @@ fn wing(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let scale = app.curves.x_max;
     let drive = a.params.force * (a.params.omega * t).cos();
     let key = vec![format!(
-        "t = {} s   X(t) = {} m   drive F0·cos(ωt) = {} N   (Space animates)",
+        "t = {} s, X(t) = {} m, drive F0·cos(ωt) = {} N (Space animates)",
         num(t),
         num(x),
         num(drive)

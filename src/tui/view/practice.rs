@@ -57,7 +57,9 @@ pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
         .iter()
         .map(|(k, w)| format!("{k} {}", w.split(' ').next().unwrap_or(w)))
         .collect();
-    let keys = if p.exam.is_some() {
+    let keys = if p.exam.as_ref().is_some_and(|e| e.result().is_some()) {
+        " Enter or PgDn back to practice · Esc lessons".to_string()
+    } else if p.exam.is_some() {
         " Enter answer · PgDn skip · Esc back to lessons (the round goes on)".to_string()
     } else {
         format!(" {}", keys.join(" · "))
