@@ -348,3 +348,41 @@ fn completions_and_the_man_page_come_from_the_command_line() {
         assert!(man.contains(word), "the man page lacks {word}");
     }
 }
+
+/// With no spring the free motion keeps a constant part and the peak formulas lose
+/// their meaning; the prose must say so instead of repeating the spring's story.
+#[test]
+fn lessons_tell_the_truth_without_a_spring() {
+    let damped = ["--stiffness", "0", "--omega", "1", "--x0", "0.1"];
+    let lesson = |n: &str, extra: &[&str]| {
+        let mut args = vec!["lesson", n, "--print", "--width", "200"];
+        args.extend_from_slice(extra);
+        ok(&args)
+    };
+    let seven = lesson("7", &damped);
+    assert!(!says(&seven, "x_c → 0"), "{seven}");
+    assert!(says(&seven, "x_c = c1 + c2·e^(−2pt)"), "{seven}");
+    let nine = lesson("9", &damped);
+    assert!(
+        !says(&nine, "each term of x_c carries a decaying"),
+        "{nine}"
+    );
+    assert!(says(&nine, "comes ever closer to x_p + c1"), "{nine}");
+    let six = lesson("6", &damped);
+    assert!(!says(&six, "A(0) = |F0|/k"), "{six}");
+
+    // A steady push on a free mass: p(0) = p'(0) = 0, so x_p grows like t², not t.
+    let free = ["--stiffness", "0", "--damping", "0", "--omega", "0"];
+    let four = lesson("4", &free);
+    assert!(says(&four, "x_p = t²"), "{four}");
+    assert!(!says(&four, "grow linearly"), "{four}");
+    let five = lesson("5", &free);
+    assert!(says(&five, "grows like t² instead"), "{five}");
+
+    // Damped but springless under a steady push: a drift at F0/b, not swings.
+    let drift = ["--stiffness", "0", "--omega", "0"];
+    let one = lesson("1", &drift);
+    assert!(says(&one, "constant speed F0/b"), "{one}");
+    assert!(!says(&one, "nothing absorbs the energy"), "{one}");
+    assert!(!says(&one, "swings grow"), "{one}");
+}

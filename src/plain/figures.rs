@@ -6,7 +6,7 @@ use super::chart::{Chart, Mark, Series};
 use crate::describe;
 use crate::format::{complex, degrees, num};
 use crate::lessons::Figure;
-use crate::model::{Analysis, Complementary, Curves, DampingCase, NoPeak, Resonance};
+use crate::model::{Analysis, Complementary, Curves, DampingCase, NoPeak, Particular, Resonance};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Unit of frequencies in the text.
@@ -223,9 +223,21 @@ pub fn description(fig: Figure, a: &Analysis, c: &Curves) -> String {
 /// How the motion goes on once started: the steady swing and the transient.
 fn steady_sentence(a: &Analysis) -> String {
     let Some(amp) = a.amplitude() else {
+        let how = match a.particular {
+            Particular::Linear { .. } if a.params.omega > 0.0 => {
+                "the drive keeps pace with the free motion, so the swings grow without bound"
+            }
+            Particular::Linear { .. } => {
+                "the steady push meets no spring, so the damper lets the wing drift away at \
+                 the constant speed F0/b"
+            }
+            _ => {
+                "the steady push meets neither spring nor damper, so the wing speeds up for \
+                 ever and moves away like t²"
+            }
+        };
         return format!(
-            "Because p(iω) = 0 the drive keeps pace with the free motion, so the swings grow \
-             without bound: x_p = {}.",
+            "Because p(iω) = 0 {how}: x_p = {}.",
             describe::particular(a)
         );
     };

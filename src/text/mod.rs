@@ -79,6 +79,16 @@ pub fn to_ascii(s: &str) -> String {
             out.push(c);
             continue;
         }
+        // A run of superscripts is one exponent: s⁻² → s^-2, not s^-^2.
+        if let Some(first) = superscript(c) {
+            out.push('^');
+            out.push(first);
+            while let Some(next) = chars.peek().copied().and_then(superscript) {
+                out.push(next);
+                chars.next();
+            }
+            continue;
+        }
         let rep = match c {
             'ω' => "w",
             'Ω' => "W",
@@ -93,12 +103,6 @@ pub fn to_ascii(s: &str) -> String {
             'λ' => "lambda",
             'μ' => "mu",
             'τ' => "tau",
-            '²' => "^2",
-            '³' => "^3",
-            '⁴' => "^4",
-            '⁻' => "^-",
-            '¹' => "1",
-            '⁰' => "0",
             '₀' => "0",
             '₁' => "1",
             '₂' => "2",
@@ -134,8 +138,28 @@ pub fn to_ascii(s: &str) -> String {
             _ => "?",
         };
         out.push_str(rep);
+        // A Greek name runs into a following letter: αt → alpha t, not alphat.
+        if rep.len() > 1
+            && rep.bytes().all(|b| b.is_ascii_alphabetic())
+            && chars.peek().is_some_and(|n| n.is_ascii_alphabetic())
+        {
+            out.push(' ');
+        }
     }
     out
+}
+
+/// The plain character a superscript stands for, if `c` is one.
+fn superscript(c: char) -> Option<char> {
+    Some(match c {
+        '⁰' => '0',
+        '¹' => '1',
+        '²' => '2',
+        '³' => '3',
+        '⁴' => '4',
+        '⁻' => '-',
+        _ => return None,
+    })
 }
 
 #[cfg(test)]
@@ -162,5 +186,7 @@ mod tests {
         );
         assert_eq!(to_ascii("ω0² ≈ 9"), "w0^2 ~ 9");
         assert_eq!(to_ascii("√7 and √(k/m)"), "sqrt 7 and sqrt(k/m)");
+        assert_eq!(to_ascii("0 s⁻², 2 s⁻¹"), "0 s^-2, 2 s^-1");
+        assert_eq!(to_ascii("e^(αt) and e^(iωt)"), "e^(alpha t) and e^(iwt)");
     }
 }
