@@ -117,7 +117,19 @@ pub fn max_scroll(app: &App) -> u16 {
         return 0;
     };
     let n = text_lines(app, a.text.width).len();
-    u16::try_from(n.saturating_sub(usize::from(a.text.height))).unwrap_or(u16::MAX)
+    let rows = text_rows(n, usize::from(a.text.height));
+    u16::try_from(n.saturating_sub(rows)).unwrap_or(u16::MAX)
+}
+
+/// How many rows of a pane `height` high hold text: all of them when the text fits,
+/// otherwise all but the last, which says that there is more, so that no marker ever
+/// hides a word.
+fn text_rows(lines: usize, height: usize) -> usize {
+    if lines > height && height > 1 {
+        height - 1
+    } else {
+        height
+    }
 }
 
 impl Widget for &App {
@@ -219,13 +231,13 @@ pub(crate) fn fit(s: &str, cols: usize) -> String {
 
 fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let lines = text_lines(app, area.width);
-    let height = usize::from(area.height);
-    let max = lines.len().saturating_sub(height);
+    let rows = text_rows(lines.len(), usize::from(area.height));
+    let max = lines.len().saturating_sub(rows);
     let top = usize::from(app.scroll).min(max);
     let shown: Vec<Line> = lines
         .iter()
         .skip(top)
-        .take(height)
+        .take(rows)
         .map(|(l, prompt)| {
             let style = if *prompt {
                 theme.accent()
@@ -236,27 +248,23 @@ fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         })
         .collect();
     Paragraph::new(shown).render(area, buf);
-    let more = |label: &str| {
-        let s = format!(" {label} ");
-        let w = u16::try_from(crate::text::width(&s)).unwrap_or(0);
-        (s, area.right().saturating_sub(w))
+    if rows == usize::from(area.height) {
+        return;
+    }
+    let (above, below) = if theme.look.ascii {
+        ("[ more above", "] more below")
+    } else {
+        ("[ ↑ more above", "] ↓ more below")
     };
-    if top > 0 {
-        let (s, x) = more(if theme.look.ascii {
-            "[ more above"
-        } else {
-            "[ ↑ more"
-        });
-        buf.set_string(x, area.y, s, theme.dim());
-    }
-    if top < max {
-        let (s, x) = more(if theme.look.ascii {
-            "] more below"
-        } else {
-            "] ↓ more"
-        });
-        buf.set_string(x, area.bottom() - 1, s, theme.dim());
-    }
+    let marks: Vec<&str> = [(top > 0, above), (top < max, below)]
+        .into_iter()
+        .filter_map(|(on, label)| on.then_some(label))
+        .collect();
+    let s = format!("{} ", marks.join("   "));
+    let w = u16::try_from(crate::text::width(&s)).unwrap_or(0);
+    let x = area.right().saturating_sub(w).max(area.x);
+    let room = usize::from(area.right() - x);
+    buf.set_stringn(x, area.bottom() - 1, s, room, theme.dim());
 }
 
 fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
