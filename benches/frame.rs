@@ -10,6 +10,7 @@ use ratatui::layout::Rect;
 use ratatui::widgets::Widget;
 use resonance::lessons;
 use resonance::model::Params;
+use resonance::tui::wire::Frugal;
 use resonance::tui::{Action, App, Look, update};
 use std::hint::black_box;
 use std::time::Duration;
@@ -41,10 +42,12 @@ fn frames(c: &mut Criterion) {
 
 /// One fine step of the selected parameter (the mass, 900 ⇄ 910 kg) on lesson 9: update,
 /// which recomputes the Analysis, the Curves and the lesson text, then a draw, which
-/// renders and diffs against the previous frame.
+/// renders and diffs against the previous frame, through the tutor's own backend wrapper
+/// (`Frugal`) into a test backend.
 fn keypress(c: &mut Criterion) {
     let mut app = app(8, (120, 40));
-    let mut terminal = Terminal::new(TestBackend::new(120, 40)).expect("a test terminal");
+    let mut terminal =
+        Terminal::new(Frugal::new(TestBackend::new(120, 40))).expect("a test terminal");
     terminal
         .draw(|f| f.render_widget(&app, f.area()))
         .expect("draw");

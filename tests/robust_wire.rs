@@ -1,6 +1,6 @@
 //! Bytes on the wire: what the tutor writes to the terminal for one parameter step,
-//! against a full repaint of the same screen, through ratatui's CrosstermBackend (the
-//! backend the real tutor uses) over a writer that only counts. A slow SSH link pays for
+//! against a full repaint of the same screen, through the tutor's own backend (ratatui's
+//! CrosstermBackend inside `Frugal`) over a writer that only counts. A slow SSH link pays for
 //! every byte; a step must cost at most a quarter of a repaint.
 
 use ratatui::backend::CrosstermBackend;
@@ -8,6 +8,7 @@ use ratatui::layout::Rect;
 use ratatui::{Terminal, TerminalOptions, Viewport};
 use resonance::lessons;
 use resonance::model::Params;
+use resonance::tui::wire::Frugal;
 use resonance::tui::{Action, App, Look, update};
 use std::io::{self, Write};
 use std::sync::{Arc, Mutex};
@@ -32,12 +33,13 @@ impl Counter {
     }
 }
 
-fn terminal(w: u16, h: u16) -> (Terminal<CrosstermBackend<Counter>>, Counter) {
+fn terminal(w: u16, h: u16) -> (Terminal<Frugal<CrosstermBackend<Counter>>>, Counter) {
     let counter = Counter::default();
     let options = TerminalOptions {
         viewport: Viewport::Fixed(Rect::new(0, 0, w, h)),
     };
-    let t = Terminal::with_options(CrosstermBackend::new(counter.clone()), options).unwrap();
+    let backend = Frugal::new(CrosstermBackend::new(counter.clone()));
+    let t = Terminal::with_options(backend, options).unwrap();
     (t, counter)
 }
 
@@ -107,8 +109,8 @@ fn a_parameter_step_sends_at_most_a_quarter_of_a_repaint() {
     // The first step from Airplane W turns e^(-t) into e^(-0.989t): the equation wraps
     // onto one more line and the text under it moves down a line, so it costs more.
     assert!(
-        steps[0] * 5 <= full * 2,
-        "the first step sent {} bytes, over 40% of a repaint",
+        steps[0] * 10 <= full * 3,
+        "the first step sent {} bytes, over 30% of a repaint",
         steps[0]
     );
 }
@@ -132,4 +134,77 @@ fn bytes_per_step_across_lessons_and_parameters() {
             );
         }
     }
+}
+
+/// Frugal sends fewer bytes, never a different picture: after every step, lesson change,
+/// figure change and resize, the screen it drew shows what the app rendered (the same
+/// characters; the same colours wherever a colour can be seen).
+#[test]
+fn the_frugal_backend_shows_exactly_what_the_app_drew() {
+    use ratatui::backend::TestBackend;
+    use ratatui::buffer::Buffer;
+    use ratatui::style::Modifier;
+    let visible = Modifier::REVERSED | Modifier::UNDERLINED | Modifier::CROSSED_OUT;
+    let mut app = App::new(
+        lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        0,
+        Look::default(),
+    );
+    let mut term = Terminal::new(Frugal::new(TestBackend::new(80, 24))).unwrap();
+    let mut checked = 0;
+    let sizes = [(80, 24), (120, 40), (100, 30), (80, 24)];
+    for (round, &(w, h)) in sizes.iter().enumerate() {
+        term.backend_mut().inner_mut().resize(w, h);
+        update(&mut app, Action::Resize(w, h));
+        for lesson in 0..10 {
+            update(&mut app, Action::GoLesson(lesson));
+            for (i, action) in [
+                Action::Step {
+                    up: true,
+                    coarse: false,
+                },
+                Action::SelectNext,
+                Action::Step {
+                    up: false,
+                    coarse: true,
+                },
+                Action::NextFigure,
+                Action::ScrollDown,
+                Action::TogglePlay,
+                Action::Tick(0.4),
+                Action::SelectNext,
+                Action::Step {
+                    up: true,
+                    coarse: round % 2 == 0,
+                },
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                update(&mut app, action);
+                term.draw(|f| f.render_widget(&app, f.area())).unwrap();
+                let mut want = Buffer::empty(Rect::new(0, 0, w, h));
+                ratatui::widgets::Widget::render(&app, want.area, &mut want);
+                let got = term.backend().inner().buffer();
+                for y in 0..h {
+                    for x in 0..w {
+                        let (g, e) = (&got[(x, y)], &want[(x, y)]);
+                        let at = format!(
+                            "lesson {} action {i} at {w}x{h}, cell ({x}, {y})",
+                            lesson + 1
+                        );
+                        assert_eq!(g.symbol(), e.symbol(), "{at}");
+                        assert_eq!(g.bg, e.bg, "{at}");
+                        assert_eq!(g.modifier & visible, e.modifier & visible, "{at}");
+                        if e.symbol() != " " {
+                            assert_eq!((g.fg, g.modifier), (e.fg, e.modifier), "{at}");
+                        }
+                    }
+                }
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 4 * 10 * 9);
 }

@@ -7,6 +7,7 @@ pub mod state;
 pub mod terminal;
 pub mod theme;
 pub mod view;
+pub mod wire;
 
 pub use state::{Action, App, Look, Mode, update};
 

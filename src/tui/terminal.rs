@@ -4,6 +4,7 @@
 
 use super::input::action_for;
 use super::state::{Action, App, update};
+use super::wire::Frugal;
 use ratatui::Terminal;
 use ratatui::backend::CrosstermBackend;
 use ratatui::crossterm::event::{self, Event, KeyEventKind};
@@ -94,7 +95,7 @@ pub fn run(mut app: App) -> io::Result<()> {
     enable_raw_mode()?;
     let _guard = Guard;
     execute!(io::stdout(), EnterAlternateScreen, cursor::Hide)?;
-    let mut terminal = Terminal::new(CrosstermBackend::new(io::stdout()))?;
+    let mut terminal = Terminal::new(Frugal::new(CrosstermBackend::new(io::stdout())))?;
     terminal.clear()?;
     let size = terminal.size()?;
     update(&mut app, Action::Resize(size.width, size.height));
@@ -123,7 +124,7 @@ fn test_panic_key(key: &event::KeyEvent) {
 }
 
 fn event_loop(
-    terminal: &mut Terminal<CrosstermBackend<Stdout>>,
+    terminal: &mut Terminal<Frugal<CrosstermBackend<Stdout>>>,
     app: &mut App,
     rx: &mpsc::Receiver<Input>,
 ) -> io::Result<()> {

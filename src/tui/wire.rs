@@ -1,0 +1,402 @@
+//! A backend wrapper that sends fewer bytes for the same picture.
+//!
+//! ratatui's diff hands the backend every changed cell, and the crossterm backend sends a
+//! colour change whenever a cell's colours differ from the previous cell's. When a curve
+//! moves, most changed cells in a plot become blank, and a blank cell carries the
+//! default foreground: between two cyan braille cells it costs two colour changes (about
+//! 28 bytes) for a character that shows no foreground at all. [`Frugal`] gives such a
+//! blank the colours already in force, so the terminal shows exactly the same thing and
+//! the colour change is not sent.
+//!
+//! The backend also moves the cursor (6 to 8 bytes) over every run of unchanged cells
+//! between two changed ones. [`Frugal`] keeps a copy of what the screen shows, and where
+//! the gap is a few cells of the style already in force, it sends those cells again
+//! instead, which is shorter than the move and leaves the screen as it was.
+
+use ratatui::backend::{Backend, ClearType, WindowSize};
+use ratatui::buffer::Cell;
+use ratatui::layout::{Position, Size};
+use ratatui::style::{Color, Modifier};
+
+/// Modifiers that show on a blank cell, so a blank that has them is sent as it is.
+const SHOWS_ON_BLANK: Modifier = Modifier::REVERSED
+    .union(Modifier::UNDERLINED)
+    .union(Modifier::CROSSED_OUT);
+
+/// Wraps a backend; see the module documentation.
+pub struct Frugal<B> {
+    inner: B,
+    /// The cells of one draw, reworked; kept to reuse its allocation.
+    cells: Vec<(u16, u16, Cell)>,
+    /// What the screen shows, row by row, as far as this backend has drawn it; `None`
+    /// when that is not known (after a partial clear), until the next full clear. A new terminal counts as blank, as ratatui assumes.
+    screen: Option<Screen>,
+}
+
+struct Screen {
+    width: u16,
+    height: u16,
+    cells: Vec<Cell>,
+}
+
+impl Screen {
+    /// A blank screen; it grows to cover every cell drawn on it.
+    fn blank() -> Screen {
+        Screen {
+            width: 0,
+            height: 0,
+            cells: Vec::new(),
+        }
+    }
+
+    fn grow(&mut self, width: u16, height: u16) {
+        if width <= self.width && height <= self.height {
+            return;
+        }
+        let (w, h) = (width.max(self.width), height.max(self.height));
+        let mut cells = vec![Cell::default(); usize::from(w) * usize::from(h)];
+        for (y, row) in self
+            .cells
+            .chunks(usize::from(self.width).max(1))
+            .enumerate()
+        {
+            let start = y * usize::from(w);
+            cells[start..start + row.len()].clone_from_slice(row);
+        }
+        *self = Screen {
+            width: w,
+            height: h,
+            cells,
+        };
+    }
+
+    fn get(&self, x: u16, y: u16) -> Option<&Cell> {
+        if x >= self.width || y >= self.height {
+            return None;
+        }
+        self.cells
+            .get(usize::from(y) * usize::from(self.width) + usize::from(x))
+    }
+
+    fn set(&mut self, x: u16, y: u16, cell: &Cell) {
+        self.grow(x.saturating_add(1), y.saturating_add(1));
+        if x >= self.width || y >= self.height {
+            return;
+        }
+        let i = usize::from(y) * usize::from(self.width) + usize::from(x);
+        if let Some(c) = self.cells.get_mut(i) {
+            c.clone_from(cell);
+        }
+        // A wide character covers the cells after it: mark them unknown (an empty
+        // symbol), so that no gap is ever filled over its right half.
+        let wide = crate::text::width(cell.symbol());
+        let row_end = (usize::from(y) + 1) * usize::from(self.width);
+        for c in self
+            .cells
+            .iter_mut()
+            .take(row_end)
+            .skip(i + 1)
+            .take(wide.saturating_sub(1))
+        {
+            c.set_symbol("");
+        }
+    }
+}
+
+impl Screen {
+    /// The cells of `xs` on row `y`, ready to send again in the style in force, when
+    /// that is cheaper than moving the cursor over them: each one column wide and
+    /// either in that style already or a blank that shows none.
+    fn resendable(
+        &self,
+        xs: std::ops::Range<u16>,
+        y: u16,
+        (fg, bg, modifier): (Color, Color, Modifier),
+    ) -> Option<Vec<Cell>> {
+        let mut bytes = 0;
+        let mut gap = Vec::new();
+        for x in xs.clone() {
+            let c = self.get(x, y)?;
+            let same = c.fg == fg && c.bg == bg && c.modifier == modifier;
+            if crate::text::width(c.symbol()) != 1 || !(same || blank_under(c, bg, modifier)) {
+                return None;
+            }
+            bytes += c.symbol().len();
+            if bytes >= move_cost(xs.end, y) {
+                return None;
+            }
+            let mut c = c.clone();
+            c.fg = fg;
+            c.modifier = modifier;
+            gap.push(c);
+        }
+        Some(gap)
+    }
+}
+
+/// Bytes of the cursor move to column x, row y (CSI row ; col H, both counted from 1).
+fn move_cost(x: u16, y: u16) -> usize {
+    let digits = |n: u32| n.checked_ilog10().map_or(1, |d| d as usize + 1);
+    4 + digits(u32::from(y) + 1) + digits(u32::from(x) + 1)
+}
+
+impl<B> Frugal<B> {
+    pub fn new(inner: B) -> Self {
+        Frugal {
+            inner,
+            cells: Vec::new(),
+            screen: Some(Screen::blank()),
+        }
+    }
+
+    pub fn inner(&self) -> &B {
+        &self.inner
+    }
+
+    pub fn inner_mut(&mut self) -> &mut B {
+        &mut self.inner
+    }
+}
+
+/// Whether `cell` looks the same drawn with foreground `fg` and modifiers `modifier`:
+/// a plain space whose background is already in force, with no modifier that shows on a
+/// blank on either side.
+fn blank_under(cell: &Cell, bg: Color, modifier: Modifier) -> bool {
+    cell.symbol() == " "
+        && cell.bg == bg
+        && !cell.modifier.intersects(SHOWS_ON_BLANK)
+        && !modifier.intersects(SHOWS_ON_BLANK)
+}
+
+impl<B: Backend> Backend for Frugal<B> {
+    type Error = B::Error;
+
+    fn draw<'a, I>(&mut self, content: I) -> Result<(), Self::Error>
+    where
+        I: Iterator<Item = (u16, u16, &'a Cell)>,
+    {
+        // The crossterm backend starts every draw from the default colours.
+        let (mut fg, mut bg, mut modifier) = (Color::Reset, Color::Reset, Modifier::empty());
+        // The last cell sent: where, and how wide.
+        let mut last: Option<(u16, u16, usize)> = None;
+        self.cells.clear();
+        for (x, y, cell) in content {
+            if let (Some((lx, ly, 1)), Some(screen)) = (last, &self.screen)
+                && ly == y
+                && x > lx + 1
+                && let Some(gap) = screen.resendable(lx + 1..x, y, (fg, bg, modifier))
+            {
+                self.cells
+                    .extend((lx + 1..x).zip(gap).map(|(gx, c)| (gx, y, c)));
+            }
+            let mut cell = cell.clone();
+            if blank_under(&cell, bg, modifier) {
+                cell.fg = fg;
+                cell.modifier = modifier;
+            } else {
+                fg = cell.fg;
+                bg = cell.bg;
+                modifier = cell.modifier;
+            }
+            last = Some((x, y, crate::text::width(cell.symbol())));
+            self.cells.push((x, y, cell));
+        }
+        if let Some(screen) = &mut self.screen {
+            for (x, y, cell) in &self.cells {
+                screen.set(*x, *y, cell);
+            }
+        }
+        self.inner
+            .draw(self.cells.iter().map(|(x, y, cell)| (*x, *y, cell)))
+    }
+
+    fn append_lines(&mut self, n: u16) -> Result<(), Self::Error> {
+        self.screen = None;
+        self.inner.append_lines(n)
+    }
+
+    fn hide_cursor(&mut self) -> Result<(), Self::Error> {
+        self.inner.hide_cursor()
+    }
+
+    fn show_cursor(&mut self) -> Result<(), Self::Error> {
+        self.inner.show_cursor()
+    }
+
+    fn get_cursor_position(&mut self) -> Result<Position, Self::Error> {
+        self.inner.get_cursor_position()
+    }
+
+    fn set_cursor_position<P: Into<Position>>(&mut self, position: P) -> Result<(), Self::Error> {
+        self.inner.set_cursor_position(position)
+    }
+
+    fn clear(&mut self) -> Result<(), Self::Error> {
+        self.inner.clear()?;
+        self.screen = Some(Screen::blank());
+        Ok(())
+    }
+
+    fn clear_region(&mut self, clear_type: ClearType) -> Result<(), Self::Error> {
+        self.inner.clear_region(clear_type)?;
+        self.screen = match clear_type {
+            ClearType::All => Some(Screen::blank()),
+            _ => None,
+        };
+        Ok(())
+    }
+
+    fn size(&self) -> Result<Size, Self::Error> {
+        self.inner.size()
+    }
+
+    fn window_size(&mut self) -> Result<WindowSize, Self::Error> {
+        self.inner.window_size()
+    }
+
+    fn flush(&mut self) -> Result<(), Self::Error> {
+        self.inner.flush()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ratatui::backend::TestBackend;
+    use ratatui::style::Style;
+
+    fn cell(symbol: &'static str, style: Style) -> Cell {
+        let mut c = Cell::new(symbol);
+        c.set_style(style);
+        c
+    }
+
+    /// Draws one row through Frugal into a TestBackend and returns what each cell got.
+    fn drawn(row: &[Cell]) -> Vec<Cell> {
+        let width = u16::try_from(row.len()).unwrap();
+        let mut f = Frugal::new(TestBackend::new(width, 1));
+        f.draw(
+            row.iter()
+                .enumerate()
+                .map(|(x, c)| (u16::try_from(x).unwrap(), 0, c)),
+        )
+        .unwrap();
+        let buf = f.inner().buffer();
+        (0..width).map(|x| buf[(x, 0)].clone()).collect()
+    }
+
+    #[test]
+    fn a_plain_blank_takes_the_colour_in_force() {
+        let cyan = Style::new().fg(Color::Cyan);
+        let out = drawn(&[cell("⡇", cyan), cell(" ", Style::new()), cell("⡇", cyan)]);
+        assert_eq!(out[1].fg, Color::Cyan);
+        assert_eq!(out[1].symbol(), " ");
+        assert_eq!(out[2].fg, Color::Cyan);
+    }
+
+    #[test]
+    fn blanks_that_show_their_style_are_sent_as_they_are() {
+        let cyan = Style::new().fg(Color::Cyan);
+        let bar = Style::new().bg(Color::Blue);
+        let under = Style::new().add_modifier(Modifier::UNDERLINED);
+        let out = drawn(&[cell("a", cyan), cell(" ", bar), cell(" ", under)]);
+        assert_eq!(out[1].bg, Color::Blue, "a blank with its own background");
+        assert_eq!(out[1].fg, Color::Reset);
+        assert!(out[2].modifier.contains(Modifier::UNDERLINED));
+        assert_eq!(
+            out[2].fg,
+            Color::Reset,
+            "an underlined blank keeps its colour"
+        );
+        // A blank after reversed text would show the reversal; it is sent as it is.
+        let rev = Style::new().add_modifier(Modifier::REVERSED);
+        let out = drawn(&[cell("a", rev), cell(" ", Style::new())]);
+        assert!(!out[1].modifier.contains(Modifier::REVERSED));
+    }
+
+    #[test]
+    fn text_is_never_touched() {
+        let cyan = Style::new().fg(Color::Cyan);
+        let out = drawn(&[cell("a", cyan), cell("b", Style::new())]);
+        assert_eq!(out[1].fg, Color::Reset);
+    }
+
+    /// A writer whose bytes can be read while a backend owns it.
+    #[derive(Clone, Default)]
+    struct Shared(std::rc::Rc<std::cell::RefCell<Vec<u8>>>);
+
+    impl std::io::Write for Shared {
+        fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+            self.0.borrow_mut().extend_from_slice(buf);
+            Ok(buf.len())
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+
+    fn at(row: &[Cell]) -> impl Iterator<Item = (u16, u16, &Cell)> {
+        (0u16..).zip(row).map(|(x, c)| (x, 0, c))
+    }
+
+    /// What a crossterm backend inside Frugal sends for the cells of `second` that differ
+    /// from `first`, drawn before it; and what the bare backend sends for them.
+    fn bytes_for_second(first: &[Cell], second: &[Cell]) -> (String, usize) {
+        use ratatui::backend::CrosstermBackend;
+        let (out, bare_out) = (Shared::default(), Shared::default());
+        let mut f = Frugal {
+            inner: CrosstermBackend::new(out.clone()),
+            cells: Vec::new(),
+            screen: Some(Screen::blank()),
+        };
+        let mut bare = CrosstermBackend::new(bare_out.clone());
+        f.draw(at(first)).unwrap();
+        out.0.borrow_mut().clear();
+        let changed = || at(second).filter(|(x, _, c)| first[usize::from(*x)] != **c);
+        f.draw(changed()).unwrap();
+        bare.draw(changed()).unwrap();
+        let sent = String::from_utf8(out.0.borrow().clone()).unwrap();
+        let bare_len = bare_out.0.borrow().len();
+        (sent, bare_len)
+    }
+
+    fn row(text: &'static str) -> Vec<Cell> {
+        text.char_indices()
+            .map(|(i, c)| cell(&text[i..i + c.len_utf8()], Style::new()))
+            .collect()
+    }
+
+    #[test]
+    fn a_short_gap_is_resent_instead_of_moved_over() {
+        let (sent, bare) = bytes_for_second(&row("abcdef"), &row("xbcyef"));
+        assert!(sent.contains("xbcy"), "the gap 'bc' is resent: {sent:?}");
+        assert!(
+            sent.len() < bare,
+            "{} bytes, not fewer than {bare}",
+            sent.len()
+        );
+        // A long gap is cheaper to move over.
+        let (sent, _) = bytes_for_second(&row("abcdefghijkl"), &row("xbcdefghijky"));
+        assert!(!sent.contains("bcdefghijk"), "{sent:?}");
+    }
+
+    #[test]
+    fn a_gap_in_another_colour_is_moved_over() {
+        let red = Style::new().fg(Color::Red);
+        let plain = Style::new();
+        let first = [cell("a", plain), cell("b", red), cell("c", plain)];
+        let second = [cell("x", plain), cell("b", red), cell("y", plain)];
+        let (sent, _) = bytes_for_second(&first, &second);
+        assert!(!sent.contains('b'), "{sent:?}");
+    }
+
+    #[test]
+    fn no_gap_is_filled_over_half_a_wide_character() {
+        let s = Style::new();
+        let mut screen = Screen::blank();
+        screen.set(3, 0, &cell(" ", s));
+        screen.set(0, 0, &cell("コ", s));
+        assert_eq!(screen.get(1, 0).map(Cell::symbol), Some(""));
+        assert_eq!(screen.get(2, 0).map(Cell::symbol), Some(" "));
+    }
+}
