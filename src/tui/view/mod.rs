@@ -267,6 +267,22 @@ fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     buf.set_stringn(x, area.bottom() - 1, s, room, theme.dim());
 }
 
+/// The footer's keys on a lesson, most needed first.
+const NORMAL_KEYS: [&str; 12] = [
+    "?help",
+    "q quit",
+    "↑↓ param",
+    "←→ step",
+    "Enter type",
+    "n/p lesson",
+    "s setup",
+    "x practice",
+    "t contents",
+    "Space play",
+    "f figure",
+    "[ ] scroll",
+];
+
 fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     buf.set_style(area, theme.bar());
     let keys = match &app.mode {
@@ -274,9 +290,7 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         Mode::Help | Mode::Command => "Esc close · q quit",
         Mode::Practice => "Esc back to the lessons",
         Mode::Contents { .. } | Mode::Setups { .. } => "↑↓ choose · Enter open · Esc close",
-        Mode::Normal => {
-            "?help q quit ↑↓ param ←→ step Enter type n/p lesson x practice t contents s setup f figure Space play [ ] scroll"
-        }
+        Mode::Normal => "",
     };
     let keys = if theme.look.ascii {
         crate::text::to_ascii(keys)
@@ -294,10 +308,26 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         play
     };
     let width = usize::from(area.width);
-    let left = fit(
-        &format!(" {keys}"),
-        width.saturating_sub(crate::text::width(&play)),
-    );
+    let room = width.saturating_sub(crate::text::width(&play));
+    let left = if matches!(app.mode, Mode::Normal) {
+        // As many whole keys as fit, most needed first; ? lists them all.
+        let mut line = String::new();
+        for key in NORMAL_KEYS {
+            let key = if theme.look.ascii {
+                crate::text::to_ascii(key)
+            } else {
+                key.to_string()
+            };
+            if crate::text::width(&line) + 1 + crate::text::width(&key) > room {
+                break;
+            }
+            line.push(' ');
+            line.push_str(&key);
+        }
+        line
+    } else {
+        fit(&format!(" {keys}"), room)
+    };
     buf.set_string(area.x, area.y, &left, theme.bar());
     let pw = u16::try_from(crate::text::width(&play)).unwrap_or(0);
     buf.set_string(area.right().saturating_sub(pw), area.y, &play, theme.bar());
