@@ -29,7 +29,8 @@ pub struct Frugal<B> {
     /// The cells of one draw, reworked; kept to reuse its allocation.
     cells: Vec<(u16, u16, Cell)>,
     /// What the screen shows, row by row, as far as this backend has drawn it; `None`
-    /// when that is not known (after a partial clear), until the next full clear. A new terminal counts as blank, as ratatui assumes.
+    /// when that is not known (after a partial clear), until the next full clear. A new
+    /// terminal counts as blank, as ratatui assumes.
     screen: Option<Screen>,
 }
 
@@ -101,9 +102,7 @@ impl Screen {
             c.set_symbol("");
         }
     }
-}
 
-impl Screen {
     /// The cells of `xs` on row `y`, ready to send again in the style in force, when
     /// that is cheaper than moving the cursor over them: each one column wide and
     /// either in that style already or a blank that shows none.
