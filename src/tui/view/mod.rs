@@ -268,19 +268,20 @@ fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
 }
 
 /// The footer's keys on a lesson, most needed first.
-const NORMAL_KEYS: [&str; 12] = [
+const NORMAL_KEYS: [&str; 13] = [
     "?help",
     "q quit",
     "↑↓ param",
     "←→ step",
     "Enter type",
     "n/p lesson",
+    "[ ] scroll",
     "s setup",
     "x practice",
-    "t contents",
     "Space play",
+    "t contents",
     "f figure",
-    "[ ] scroll",
+    "+- speed",
 ];
 
 fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
@@ -298,7 +299,7 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         keys.to_string()
     };
     let play = if app.anim.playing {
-        format!(" ▶ t = {:.1} s ×{} ", app.anim.t, app.anim.speed)
+        format!(" ▶ t = {:.1} s ×{} (+- speed) ", app.anim.t, app.anim.speed)
     } else {
         String::new()
     };
@@ -313,13 +314,18 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         // As many whole keys as fit, most needed first; ? lists them all.
         let mut line = String::new();
         for key in NORMAL_KEYS {
+            let key = if app.anim.playing && key == "Space play" {
+                "Space pause"
+            } else {
+                key
+            };
             let key = if theme.look.ascii {
                 crate::text::to_ascii(key)
             } else {
                 key.to_string()
             };
             if crate::text::width(&line) + 1 + crate::text::width(&key) > room {
-                break;
+                continue;
             }
             line.push(' ');
             line.push_str(&key);
