@@ -194,3 +194,21 @@ fn tiny_and_odd_sizes_never_panic() {
         let _ = screen(&mut app, w, h);
     }
 }
+
+/// The footer names the keys of the moment at 80 columns, in whole words: scrolling on
+/// a lesson, the speed keys while the animation plays.
+#[test]
+fn footer_names_the_keys_of_the_moment() {
+    let mut app = app_with(Params::airplane_w(), 8, Look::default());
+    let text = screen(&mut app, 80, 24);
+    let footer = text.lines().nth(23).unwrap_or_default();
+    for key in ["?help", "q quit", "[ ] scroll", "Space play"] {
+        assert!(footer.contains(key), "{key:?} missing from {footer:?}");
+    }
+    assert!(!footer.contains('~'), "a key cut in half: {footer:?}");
+    keys(&mut app, &[KeyCode::Char(' ')]);
+    let text = screen(&mut app, 80, 24);
+    let footer = text.lines().nth(23).unwrap_or_default();
+    assert!(footer.contains("+- speed"), "{footer:?}");
+    assert!(footer.contains("▶ t = "), "{footer:?}");
+}

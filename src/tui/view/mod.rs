@@ -267,7 +267,8 @@ fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     buf.set_stringn(x, area.bottom() - 1, s, room, theme.dim());
 }
 
-/// The footer's keys on a lesson, most needed first.
+/// The footer's keys on a lesson, most needed first (the lessons' "Try this" prompts
+/// name s and the arrows themselves).
 const NORMAL_KEYS: [&str; 13] = [
     "?help",
     "q quit",
@@ -276,9 +277,9 @@ const NORMAL_KEYS: [&str; 13] = [
     "Enter type",
     "n/p lesson",
     "[ ] scroll",
+    "Space play",
     "s setup",
     "x practice",
-    "Space play",
     "t contents",
     "f figure",
     "+- speed",
