@@ -115,6 +115,17 @@ fn a_parameter_step_sends_at_most_a_quarter_of_a_repaint() {
     );
 }
 
+/// An ω step redraws the whole X(t) curve of lesson 9, the dearest kind of step.
+#[test]
+fn an_omega_step_sends_at_most_a_quarter_of_a_repaint() {
+    let (steps, full) = measure(8, 4, (80, 24), 3);
+    let med = median(&steps);
+    assert!(
+        med * 4 <= full,
+        "an ω step sent {med} bytes (median of {steps:?}), more than 25% of a {full}-byte repaint"
+    );
+}
+
 #[test]
 fn bytes_per_step_across_lessons_and_parameters() {
     // Reported, not held to 25%: a step that reflows the text or rescales a figure
@@ -207,4 +218,139 @@ fn the_frugal_backend_shows_exactly_what_the_app_drew() {
         }
     }
     assert_eq!(checked, 4 * 10 * 9);
+}
+
+/// ratatui's colours as a terminal emulator reports them.
+fn as_vt100(c: ratatui::style::Color) -> vt100::Color {
+    use ratatui::style::Color as C;
+    let idx = |i: u8| vt100::Color::Idx(i);
+    match c {
+        C::Reset => vt100::Color::Default,
+        C::Black => idx(0),
+        C::Red => idx(1),
+        C::Green => idx(2),
+        C::Yellow => idx(3),
+        C::Blue => idx(4),
+        C::Magenta => idx(5),
+        C::Cyan => idx(6),
+        C::Gray => idx(7),
+        C::DarkGray => idx(8),
+        C::LightRed => idx(9),
+        C::LightGreen => idx(10),
+        C::LightYellow => idx(11),
+        C::LightBlue => idx(12),
+        C::LightMagenta => idx(13),
+        C::LightCyan => idx(14),
+        C::White => idx(15),
+        C::Indexed(i) => idx(i),
+        C::Rgb(r, g, b) => vt100::Color::Rgb(r, g, b),
+    }
+}
+
+/// The bytes the tutor's backend writes, fed to a terminal emulator, leave on its screen
+/// exactly what the app drew: every character, and every colour and attribute that can
+/// be seen, after each of many steps, lesson and figure changes, scrolls and animation
+/// ticks, in colour and in the plain looks.
+#[test]
+fn a_terminal_emulator_shows_exactly_what_the_app_drew() {
+    use ratatui::buffer::Buffer;
+    use ratatui::style::Modifier;
+    #[derive(Clone, Default)]
+    struct Tape(Arc<Mutex<Vec<u8>>>);
+    impl Write for Tape {
+        fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+            self.0.lock().unwrap().extend_from_slice(buf);
+            Ok(buf.len())
+        }
+        fn flush(&mut self) -> io::Result<()> {
+            Ok(())
+        }
+    }
+    let looks = [
+        Look::default(),
+        Look {
+            ascii: true,
+            no_color: true,
+        },
+    ];
+    let mut frames = 0;
+    for (look, (w, h)) in looks.into_iter().zip([(80, 24), (120, 40)]) {
+        let mut app = App::new(lessons::builtin().unwrap(), Params::airplane_w(), 0, look);
+        update(&mut app, Action::Resize(w, h));
+        let tape = Tape::default();
+        let options = TerminalOptions {
+            viewport: Viewport::Fixed(Rect::new(0, 0, w, h)),
+        };
+        let backend = Frugal::new(CrosstermBackend::new(tape.clone()));
+        let mut term = Terminal::with_options(backend, options).unwrap();
+        let nz = |n: u16| std::num::NonZeroU16::new(n).unwrap();
+        let mut screen = vt100::Parser::new(nz(h), nz(w), 0);
+        for lesson in 0..10 {
+            update(&mut app, Action::GoLesson(lesson));
+            for (i, action) in [
+                Action::Step {
+                    up: true,
+                    coarse: false,
+                },
+                Action::SelectNext,
+                Action::Step {
+                    up: false,
+                    coarse: true,
+                },
+                Action::NextFigure,
+                Action::ScrollDown,
+                Action::TogglePlay,
+                Action::Tick(0.7),
+                Action::TogglePlay,
+                Action::ToggleHelp,
+                Action::ToggleHelp,
+                Action::SelectNext,
+                Action::SelectNext,
+                Action::Step {
+                    up: true,
+                    coarse: true,
+                },
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                update(&mut app, action);
+                term.draw(|f| f.render_widget(&app, f.area())).unwrap();
+                screen.process(&std::mem::take(&mut *tape.0.lock().unwrap()));
+                let mut want = Buffer::empty(Rect::new(0, 0, w, h));
+                ratatui::widgets::Widget::render(&app, want.area, &mut want);
+                for y in 0..h {
+                    for x in 0..w {
+                        let e = &want[(x, y)];
+                        let g = screen.screen().cell(y, x).unwrap();
+                        let at = format!(
+                            "lesson {} action {i} at {w}x{h}, cell ({x}, {y})",
+                            lesson + 1
+                        );
+                        let shown = if g.contents().is_empty() {
+                            " "
+                        } else {
+                            g.contents()
+                        };
+                        assert_eq!(shown, e.symbol(), "{at}");
+                        assert_eq!(g.bgcolor(), as_vt100(e.bg), "{at}");
+                        assert_eq!(g.inverse(), e.modifier.contains(Modifier::REVERSED), "{at}");
+                        assert_eq!(
+                            g.underline(),
+                            e.modifier.contains(Modifier::UNDERLINED),
+                            "{at}"
+                        );
+                        if e.symbol() != " " {
+                            assert_eq!(g.fgcolor(), as_vt100(e.fg), "{at}");
+                            assert_eq!(g.bold(), e.modifier.contains(Modifier::BOLD), "{at}");
+                            assert_eq!(g.dim(), e.modifier.contains(Modifier::DIM), "{at}");
+                            assert_eq!(g.italic(), e.modifier.contains(Modifier::ITALIC), "{at}");
+                        }
+                    }
+                }
+                frames += 1;
+            }
+        }
+    }
+    assert_eq!(frames, 2 * 10 * 13);
 }

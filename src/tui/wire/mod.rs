@@ -10,10 +10,16 @@
 //!
 //! The backend also moves the cursor (6 to 8 bytes) over every run of unchanged cells
 //! between two changed ones. [`Frugal`] keeps a copy of what the screen shows, and where
-//! the gap is a few cells of the style already in force, it sends those cells again
-//! instead, which is shorter than the move and leaves the screen as it was.
+//! sending the gap's cells again (with the style changes they need) is shorter than the
+//! move, it sends them instead, which leaves the screen as it was.
+//!
+//! Last, it writes the cells itself ([`sgr`]): the crossterm backend restates both
+//! colours in 256-colour form at every change (`ESC[38;5;6;49m`, 12 bytes), where the
+//! 16-colour code says the same in 5 (`ESC[36m`).
 
-use ratatui::backend::{Backend, ClearType, WindowSize};
+pub mod sgr;
+
+use ratatui::backend::{Backend, ClearType, CrosstermBackend, TestBackend, WindowSize};
 use ratatui::buffer::Cell;
 use ratatui::layout::{Position, Size};
 use ratatui::style::{Color, Modifier};
@@ -103,33 +109,36 @@ impl Screen {
         }
     }
 
-    /// The cells of `xs` on row `y`, ready to send again in the style in force, when
-    /// that is cheaper than moving the cursor over them: each one column wide and
-    /// either in that style already or a blank that shows none.
-    fn resendable(
+    /// The cells of `xs` on row `y` as they would be sent again after `style`, if
+    /// sending them (with any style changes they need, and the change to `next` after
+    /// them) costs fewer bytes than moving the cursor over them to `next`. Each must be
+    /// known and one column wide.
+    fn resend(
         &self,
         xs: std::ops::Range<u16>,
         y: u16,
-        (fg, bg, modifier): (Color, Color, Modifier),
+        style: &Cell,
+        next: &Cell,
     ) -> Option<Vec<Cell>> {
-        let mut bytes = 0;
-        let mut gap = Vec::new();
-        for x in xs.clone() {
+        let budget = move_cost(xs.end, y) + sgr::change_len(style, next);
+        let mut cost = 0;
+        let mut running = style;
+        let mut gap: Vec<Cell> = Vec::new();
+        for x in xs {
             let c = self.get(x, y)?;
-            let same = c.fg == fg && c.bg == bg && c.modifier == modifier;
-            if crate::text::width(c.symbol()) != 1 || !(same || blank_under(c, bg, modifier)) {
+            if crate::text::width(c.symbol()) != 1 {
                 return None;
             }
-            bytes += c.symbol().len();
-            if bytes >= move_cost(xs.end, y) {
+            let c = as_sent(c, running);
+            cost += c.symbol().len() + sgr::change_len(running, &c);
+            if cost >= budget {
                 return None;
             }
-            let mut c = c.clone();
-            c.fg = fg;
-            c.modifier = modifier;
             gap.push(c);
+            running = gap.last()?;
         }
-        Some(gap)
+        cost += sgr::change_len(running, next);
+        (cost < budget).then_some(gap)
     }
 }
 
@@ -167,36 +176,63 @@ fn blank_under(cell: &Cell, bg: Color, modifier: Modifier) -> bool {
         && !modifier.intersects(SHOWS_ON_BLANK)
 }
 
-impl<B: Backend> Backend for Frugal<B> {
+/// A backend that Frugal can hand its reworked cells to.
+pub trait Sink: Backend {
+    fn send(&mut self, cells: &[(u16, u16, Cell)]) -> Result<(), Self::Error>;
+}
+
+/// The terminal: the cells are written by [`sgr::write_cells`].
+impl<W: std::io::Write> Sink for CrosstermBackend<W> {
+    fn send(&mut self, cells: &[(u16, u16, Cell)]) -> std::io::Result<()> {
+        sgr::write_cells(self, cells)
+    }
+}
+
+/// Tests: the cells land in the test buffer as they are.
+impl Sink for TestBackend {
+    fn send(&mut self, cells: &[(u16, u16, Cell)]) -> Result<(), Self::Error> {
+        self.draw(cells.iter().map(|(x, y, cell)| (*x, *y, cell)))
+    }
+}
+
+/// `cell` as it is sent after a cell of style `style`: a blank that shows no
+/// foreground or attribute takes them from `style`, so that no style change is sent.
+fn as_sent(cell: &Cell, style: &Cell) -> Cell {
+    let mut cell = cell.clone();
+    if blank_under(&cell, style.bg, style.modifier) {
+        cell.fg = style.fg;
+        cell.modifier = style.modifier;
+        cell.underline_color = style.underline_color;
+    }
+    cell
+}
+
+impl<B: Sink> Backend for Frugal<B> {
     type Error = B::Error;
 
     fn draw<'a, I>(&mut self, content: I) -> Result<(), Self::Error>
     where
         I: Iterator<Item = (u16, u16, &'a Cell)>,
     {
-        // The crossterm backend starts every draw from the default colours.
-        let (mut fg, mut bg, mut modifier) = (Color::Reset, Color::Reset, Modifier::empty());
+        // Every draw starts from the default style; `style` holds the one in force.
+        let mut style = Cell::default();
         // The last cell sent: where, and how wide.
         let mut last: Option<(u16, u16, usize)> = None;
         self.cells.clear();
         for (x, y, cell) in content {
+            let cell = as_sent(cell, &style);
             if let (Some((lx, ly, 1)), Some(screen)) = (last, &self.screen)
                 && ly == y
                 && x > lx + 1
-                && let Some(gap) = screen.resendable(lx + 1..x, y, (fg, bg, modifier))
+                && let Some(gap) = screen.resend(lx + 1..x, y, &style, &cell)
             {
+                if let Some(c) = gap.last() {
+                    style.clone_from(c);
+                }
                 self.cells
                     .extend((lx + 1..x).zip(gap).map(|(gx, c)| (gx, y, c)));
             }
-            let mut cell = cell.clone();
-            if blank_under(&cell, bg, modifier) {
-                cell.fg = fg;
-                cell.modifier = modifier;
-            } else {
-                fg = cell.fg;
-                bg = cell.bg;
-                modifier = cell.modifier;
-            }
+            style.clone_from(&cell);
             last = Some((x, y, crate::text::width(cell.symbol())));
             self.cells.push((x, y, cell));
         }
@@ -205,8 +241,7 @@ impl<B: Backend> Backend for Frugal<B> {
                 screen.set(*x, *y, cell);
             }
         }
-        self.inner
-            .draw(self.cells.iter().map(|(x, y, cell)| (*x, *y, cell)))
+        self.inner.send(&self.cells)
     }
 
     fn append_lines(&mut self, n: u16) -> Result<(), Self::Error> {
