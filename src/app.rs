@@ -60,7 +60,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         Some(Command::Practice(args)) => crate::practice::command::run(&args),
         Some(Command::Lessons(args)) => crate::plain::command::lessons(&args),
         Some(Command::Lesson(args)) => {
-            let params = args.params.resolve().map_err(|e| flagged(&e))?;
+            let params = args.params.resolve()?;
             if args.print {
                 return crate::plain::command::lesson(&args, params);
             }
@@ -70,16 +70,16 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 lessons: args.tutor.lessons.clone(),
                 ascii: args.tutor.ascii,
             };
-            tutor(&tutor_args, params)
+            tutor(&tutor_args, params, crate::plain::command::out_of_range)
         }
         Some(Command::Plot(args)) => {
-            let params = args.params.resolve().map_err(|e| flagged(&e))?;
+            let params = args.params.resolve()?;
             crate::plain::command::plot(&args, params)
         }
         Some(Command::Completions(args)) => Ok(crate::plain::command::completions(&args)),
         Some(Command::Man) => crate::plain::command::man(),
         Some(Command::Solve(args)) => {
-            let params = args.params.resolve().map_err(|e| flagged(&e))?;
+            let params = args.params.resolve()?;
             let analysis = Analysis::new(&params);
             if args.json {
                 Ok(print(&format!("{}\n", solve::json(&analysis, &args.at))))
@@ -88,8 +88,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             }
         }
         None => {
-            let params = cli.params.resolve().map_err(|e| flagged(&e))?;
-            tutor(&cli.tutor, params)
+            let params = cli.params.resolve()?;
+            tutor(&cli.tutor, params, |n, count| {
+                format!("invalid value '{n}' for '--lesson': there are {count} lessons")
+            })
         }
     }
 }
@@ -114,15 +116,18 @@ pub fn look(tutor: &TutorArgs) -> Look {
     }
 }
 
-fn tutor(args: &TutorArgs, params: Params) -> Result<ExitCode, String> {
+/// Opens the tutor; `out_of_range` phrases the error for a lesson number past the last,
+/// naming the argument the number came from.
+fn tutor(
+    args: &TutorArgs,
+    params: Params,
+    out_of_range: fn(u16, usize) -> String,
+) -> Result<ExitCode, String> {
     let lessons = load_lessons(args)?;
-    let lesson = usize::from(args.lesson.unwrap_or(1)) - 1;
+    let number = args.lesson.unwrap_or(1);
+    let lesson = usize::from(number) - 1;
     if lesson >= lessons.len() {
-        return Err(format!(
-            "invalid value '{}' for '--lesson': there are {} lessons",
-            lesson + 1,
-            lessons.len()
-        ));
+        return Err(out_of_range(number, lessons.len()));
     }
     if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
         eprintln!(
@@ -139,14 +144,4 @@ fn tutor(args: &TutorArgs, params: Params) -> Result<ExitCode, String> {
             Ok(ExitCode::from(RUNTIME_ERROR))
         }
     }
-}
-
-/// A parameter error phrased for the command line: it names the flag.
-fn flagged(e: &crate::model::ParamError) -> String {
-    format!(
-        "invalid value '{}' for '{}': {}",
-        e.given,
-        e.param.flag(),
-        e
-    )
 }

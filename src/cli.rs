@@ -25,7 +25,7 @@ pub struct Cli {
 #[derive(Debug, Clone, Default, Args)]
 pub struct TutorArgs {
     /// Open on lesson N (1 is the first)
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    #[arg(long, value_name = "N", value_parser = parse_lesson_number)]
     pub lesson: Option<u16>,
     /// Load the lesson files (*.toml) in DIR instead of the built-in ones
     #[arg(long, value_name = "DIR")]
@@ -112,8 +112,10 @@ fn parse_v0(s: &str) -> Result<f64, String> {
 
 impl ParamArgs {
     /// The parameters these flags describe, with Airplane W filling the gaps and ω
-    /// defaulting to the resonant frequency of the wing that was described.
-    pub fn resolve(&self) -> Result<Params, ParamError> {
+    /// defaulting to the resonant frequency of the wing that was described. The error
+    /// is phrased for the command line: it names the flag, or says that the default ω
+    /// was refused when no --omega was given.
+    pub fn resolve(&self) -> Result<Params, String> {
         let base = Params::airplane_w();
         let mass = self.mass.unwrap_or(base.mass);
         let stiffness = self.stiffness.unwrap_or(base.stiffness);
@@ -130,6 +132,18 @@ impl ParamArgs {
             self.x0.unwrap_or(base.x0),
             self.v0.unwrap_or(base.v0),
         )
+        .map_err(|e| {
+            if e.param == Param::Omega && self.omega.is_none() {
+                format!(
+                    "this wing's default drive frequency (its resonant frequency, or ω0 when \
+                     there is no peak) is ω = {}, which is not allowed: omega {}; give one \
+                     with --omega",
+                    e.given, e.rule
+                )
+            } else {
+                flagged(&e)
+            }
+        })
     }
 
     /// Flags that reproduce `params` exactly (shortest round-trip digits).
@@ -181,7 +195,7 @@ pub const MAX_TEXT_WIDTH: u16 = 1000;
 #[derive(Debug, Clone, Args)]
 pub struct LessonArgs {
     /// The lesson's number (1 is the first; `resonance lessons` lists them)
-    #[arg(value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    #[arg(value_name = "N", value_parser = parse_lesson_number)]
     pub number: u16,
     /// Write the lesson as plain text on stdout instead of opening the tutor
     #[arg(long)]
@@ -221,4 +235,24 @@ pub struct CompletionsArgs {
     /// The shell to complete for
     #[arg(value_name = "SHELL")]
     pub shell: crate::plain::command::Shell,
+}
+
+/// A lesson number: a whole number from 1 (how many lessons there are is checked once
+/// they are loaded).
+fn parse_lesson_number(s: &str) -> Result<u16, String> {
+    match s.trim().parse::<u64>() {
+        Ok(0) => Err("lessons are numbered from 1".to_string()),
+        Ok(n) => u16::try_from(n).map_err(|_| format!("there is no lesson {n}")),
+        Err(_) => Err("a lesson number is a whole number, such as 1 or 6".to_string()),
+    }
+}
+
+/// A parameter error phrased for the command line: it names the flag.
+pub fn flagged(e: &ParamError) -> String {
+    format!(
+        "invalid value '{}' for '{}': {}",
+        e.given,
+        e.param.flag(),
+        e
+    )
 }

@@ -206,6 +206,15 @@ fn bad_lesson_numbers_and_flags_name_what_was_wrong() {
     assert!(err.contains("10 lessons"), "{err}");
     let err = usage_error(&["lesson", "0", "--print"]);
     assert!(err.contains("'0'") && err.contains("<N>"), "{err}");
+    assert!(err.contains("numbered from 1"), "{err}");
+    // Without --print the number opens the tutor, and the error still names <N>.
+    let err = usage_error(&["lesson", "11"]);
+    assert!(err.contains("'11'") && err.contains("<N>"), "{err}");
+    assert!(!err.contains("--lesson"), "{err}");
+    let err = usage_error(&["--lesson", "11"]);
+    assert!(err.contains("'11'") && err.contains("--lesson"), "{err}");
+    let err = usage_error(&["lesson", "six", "--print"]);
+    assert!(err.contains("whole number"), "{err}");
     let err = usage_error(&["lesson", "2", "--print", "--mass", "-1"]);
     assert!(err.contains("--mass"), "{err}");
     let err = usage_error(&["lesson", "2", "--width", "60"]);

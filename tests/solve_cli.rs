@@ -388,6 +388,24 @@ fn omitted_omega_defaults_to_the_peak_or_omega0() {
     assert_num(&v, "roots.1.re", -3.0);
 }
 
+/// When the ω the tutor would pick breaks the small-value rule, the error says so and
+/// asks for --omega, instead of blaming a flag the user never gave.
+#[test]
+fn a_refused_default_omega_says_it_was_the_default() {
+    // m = 1e50, k = 1e-50: ω0 = 1e-50 (just under, by rounding), no peak.
+    assert_refused(
+        &["--mass", "1e50", "--stiffness", "1e-50"],
+        "default drive frequency",
+    );
+    let out = solve(&["--mass", "1e50", "--stiffness", "1e-50"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("for '--omega'"), "{stderr}");
+    assert!(stderr.contains("give one with --omega"), "{stderr}");
+    // Giving ω settles it.
+    let v = solve_json(&["--mass", "1e50", "--stiffness", "1e-50", "--omega", "0"]);
+    assert_num(&v, "params.omega", 0.0);
+}
+
 #[test]
 fn pure_resonance_is_unbounded() {
     let v = solve_json(&["--damping", "0", "--omega", "3"]);
