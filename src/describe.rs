@@ -181,6 +181,16 @@ pub fn general_solution(a: &Analysis) -> String {
 
 /// One sentence on the resonance peak, or why there is none.
 pub fn resonance_sentence(a: &Analysis) -> String {
+    if a.params.force == 0.0 {
+        return match a.resonance.omega_r() {
+            Some(omega_r) => format!(
+                "with F0 = 0 there is no drive and A = 0 at every ω, but the gain \
+                 1/|p(iω)| peaks at ω_r = {} s⁻¹, where any drive would resonate",
+                num(omega_r)
+            ),
+            None => "with F0 = 0 there is no drive, and A = 0 at every ω".to_string(),
+        };
+    }
     match a.resonance {
         Resonance::Peak {
             omega_r,
@@ -191,7 +201,7 @@ pub fn resonance_sentence(a: &Analysis) -> String {
             num(peak_amplitude)
         ),
         Resonance::None(NoPeak::HeavilyDamped) => format!(
-            "no resonant peak: {}; A(0) = F0/k = {} m",
+            "no resonant peak: {}; A(0) = |F0|/k = {} m",
             NoPeak::HeavilyDamped.reason(),
             num(a.force_per_mass.abs() / a.omega0_sq)
         ),
@@ -209,8 +219,14 @@ pub fn bandwidth_sentence(a: &Analysis) -> String {
                 num(hp.upper),
                 num(w)
             ),
+            _ if a.resonance.omega_r().is_none() => format!(
+                "only one half-power point, ω₊ = {} s⁻¹: A is largest at ω = 0, so there is \
+                 no lower one and no bandwidth",
+                num(hp.upper)
+            ),
             _ => format!(
-                "only one half-power point, ω₊ = {} s⁻¹: A never falls to A_max/√2 below the peak, so there is no bandwidth",
+                "only one half-power point, ω₊ = {} s⁻¹: A never falls to A_max/√2 below the \
+                 peak, so there is no bandwidth",
                 num(hp.upper)
             ),
         },

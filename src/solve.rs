@@ -139,10 +139,17 @@ pub fn human(a: &Analysis, times: &[f64]) -> String {
                 _ => "  p(iω) = 0: the generalized formula x_p = t·(F0/m)·e^{iωt}/p'(iω) applies"
                     .into(),
             });
-            line(format!(
-                "  x_p = {}   (grows without bound)",
-                describe::particular(a)
-            ));
+            line(if a.unbounded() {
+                format!(
+                    "  x_p = {}   (grows without bound)",
+                    describe::particular(a)
+                )
+            } else {
+                format!(
+                    "  x_p = {}   (F0 = 0: no drive, so nothing grows)",
+                    describe::particular(a)
+                )
+            });
         }
     }
     line(format!("  {}", describe::resonance_sentence(a)));

@@ -395,3 +395,98 @@ fn lessons_tell_the_truth_without_a_spring() {
     assert!(!says(&one, "nothing absorbs the energy"), "{one}");
     assert!(!says(&one, "swings grow"), "{one}");
 }
+
+/// The number after `before` in `text` (flattened), e.g. "is 27.12 m" → 27.12.
+fn number_after(text: &str, before: &str) -> f64 {
+    let flat = text.split_whitespace().collect::<Vec<_>>().join(" ");
+    let at = flat
+        .find(before)
+        .unwrap_or_else(|| panic!("{before:?} not in {flat}"))
+        + before.len();
+    flat[at..]
+        .split([' ', ','])
+        .find(|w| !w.is_empty())
+        .and_then(|w| w.parse().ok())
+        .unwrap_or_else(|| panic!("no number after {before:?} in {flat}"))
+}
+
+/// max |X(t)| over [0, t_end] for m x'' + b x' + k x = F0 cos ωt ([m, b, k, F0, ω, x0,
+/// v0]), and when, by classical RK4 with
+/// a small step: independent of the tutor's closed form.
+fn rk4_max([m, b, k, f0, w, x0, v0]: [f64; 7], t_end: f64) -> (f64, f64) {
+    let acc = |t: f64, x: f64, v: f64| (f0 * (w * t).cos() - b * v - k * x) / m;
+    let n = (t_end / 2e-4).ceil() as usize;
+    let h = t_end / n as f64;
+    let (mut x, mut v) = (x0, v0);
+    let mut best = (x0.abs(), 0.0);
+    for i in 0..n {
+        let t = i as f64 * h;
+        let (k1x, k1v) = (v, acc(t, x, v));
+        let (k2x, k2v) = (
+            v + 0.5 * h * k1v,
+            acc(t + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v),
+        );
+        let (k3x, k3v) = (
+            v + 0.5 * h * k2v,
+            acc(t + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v),
+        );
+        let (k4x, k4v) = (v + h * k3v, acc(t + h, x + h * k3x, v + h * k3v));
+        x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+        v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        if x.abs() > best.0 {
+            best = (x.abs(), t + h);
+        }
+    }
+    best
+}
+
+/// The edge regimes read true: beats that never settle, a steady push that deflects
+/// without swinging, no drive at all; and the largest |X| quoted under the plot is the
+/// true one, checked by integrating the equation.
+#[test]
+fn edge_regimes_read_true_and_the_largest_swing_is_right() {
+    let lesson = |n: &str, extra: &[&str]| {
+        let mut args = vec!["lesson", n, "--print", "--width", "200"];
+        args.extend_from_slice(extra);
+        ok(&args)
+    };
+    // Undamped, ω = 2.8 near ω0 = 3: beats between A − C and A + C, never settling.
+    let beats = lesson("9", &["--damping", "0", "--omega", "2.8", "--x0", "0.1"]);
+    assert!(says(&beats, "never settles onto x_p"), "{beats}");
+    assert!(
+        !says(&beats, "X(t) then follows the steady state"),
+        "{beats}"
+    );
+    let high = number_after(&beats, "beats between 0.1 m and");
+    let (want, _) = rk4_max([900.0, 0.0, 8100.0, 1800.0, 2.8, 0.1, 0.0], 16.0);
+    assert!(
+        (high - want).abs() <= 5e-4 * want,
+        "A + C = {high}, integrated max {want}"
+    );
+    // Very light damping over 40 cycles: the quoted largest |X| is the true maximum.
+    let light = lesson("9", &["--damping", "1", "--omega", "3"]);
+    let t_end = number_after(&light, "over the first");
+    let quoted = number_after(&light, "The largest |X| on the plot is");
+    let (want, _) = rk4_max([900.0, 1.0, 8100.0, 1800.0, 3.0, 0.0, 0.0], t_end);
+    assert!(
+        (quoted - want).abs() <= 5e-4 * want,
+        "quoted {quoted}, integrated {want}"
+    );
+    // A steady push deflects the wing to F0/k; nothing swings.
+    let push = lesson("9", &["--omega", "0", "--x0", "0.1"]);
+    assert!(says(&push, "static deflection F0/k = 0.2222 m"), "{push}");
+    assert!(!says(&push, "swings with amplitude"), "{push}");
+    assert!(!says(&push, "moves at the drive's frequency"), "{push}");
+    let five = lesson("5", &["--omega", "0"]);
+    assert!(!says(&five, "φ/ω seconds"), "{five}");
+    // No drive: no peak of A, no swing, no growth.
+    let six = lesson("6", &["--force", "0"]);
+    assert!(says(&six, "with F0 = 0 there is no drive"), "{six}");
+    assert!(!says(&six, "the amplitude peaks at"), "{six}");
+    assert!(!says(&six, "from 0 to 2.225e-308"), "{six}");
+    let nine = lesson("9", &["--force", "0", "--x0", "0.1"]);
+    assert!(says(&nine, "comes back to rest at x = 0"), "{nine}");
+    assert!(!says(&nine, "swinging between ±0 m"), "{nine}");
+    let resonance = lesson("4", &["--damping", "0", "--omega", "3", "--force", "0"]);
+    assert!(!says(&resonance, "grows without bound"), "{resonance}");
+}

@@ -246,6 +246,8 @@ pub enum Cond {
     NegativeForce,
     GrowsQuadratically,
     ResidualSmall,
+    NoForce,
+    StaticDrive,
 }
 
 const CONDS: &[(&str, Cond)] = &[
@@ -269,6 +271,8 @@ const CONDS: &[(&str, Cond)] = &[
     ("negative_force", Cond::NegativeForce),
     ("grows_quadratically", Cond::GrowsQuadratically),
     ("residual_small", Cond::ResidualSmall),
+    ("no_force", Cond::NoForce),
+    ("static_drive", Cond::StaticDrive),
 ];
 
 impl Cond {
@@ -306,6 +310,9 @@ impl Cond {
             Cond::GrowsQuadratically => matches!(a.particular, crate::model::Particular::Quadratic),
             // The numerical check agrees to a millionth of the largest term.
             Cond::ResidualSmall => curves.relative_residual < 1e-6,
+            Cond::NoForce => a.params.force == 0.0,
+            // ω = 0: the drive is a steady push F0, not a vibration.
+            Cond::StaticDrive => omega == 0.0,
         }
     }
 }

@@ -140,19 +140,23 @@ impl Analysis {
         self.roots.case
     }
 
+    /// Whether the response grows without bound: p(iω) = 0 and there is a drive. (With
+    /// F0 = 0 the generalized ERF gives x_p = 0, which stays put.)
     pub fn unbounded(&self) -> bool {
-        self.particular.unbounded()
+        self.particular.unbounded() && self.force_per_mass != 0.0
     }
 
-    /// A = |F0|/(m·|p(iω)|), or None when the response is unbounded.
+    /// A = |F0|/(m·|p(iω)|), or None when the response is unbounded. With F0 = 0 it is 0
+    /// at every ω, even where p(iω) = 0.
     pub fn amplitude(&self) -> Option<f64> {
         match self.particular {
             Particular::Steady { amplitude, .. } => Some(amplitude),
+            _ if self.force_per_mass == 0.0 => Some(0.0),
             _ => None,
         }
     }
 
-    /// φ = arg p(iω) ∈ [0, π], or None when the response is unbounded.
+    /// φ = arg p(iω) ∈ [0, π], or None where p(iω) = 0 (there it has no argument).
     pub fn phase(&self) -> Option<f64> {
         match self.particular {
             Particular::Steady { phase, .. } => Some(phase),
@@ -160,7 +164,7 @@ impl Analysis {
         }
     }
 
-    /// 1/|p(iω)|, or None when the response is unbounded.
+    /// 1/|p(iω)|, or None where p(iω) = 0.
     pub fn gain(&self) -> Option<f64> {
         match self.particular {
             Particular::Steady { gain, .. } => Some(gain),

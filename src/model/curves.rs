@@ -6,6 +6,9 @@ use super::analysis::Analysis;
 /// Points per curve: enough for a smooth braille line at 200 columns.
 pub const SAMPLES: usize = 241;
 
+/// Most points on the X(t) curves, for the longest windows (40 cycles).
+pub const MAX_TIME_SAMPLES: usize = 601;
+
 /// Everything the plots draw, sampled from one [`Analysis`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curves {
@@ -54,7 +57,14 @@ impl Curves {
             10.0
         };
 
-        let n = SAMPLES;
+        // A long window (a lightly damped wing) holds many cycles: keep about a dozen
+        // samples a cycle there, so the plot and its scale do not alias.
+        let cycles = t_end / period;
+        let n = if cycles.is_finite() {
+            ((12.0 * cycles) as usize).clamp(SAMPLES, MAX_TIME_SAMPLES)
+        } else {
+            SAMPLES
+        };
         let mut displacement = Vec::with_capacity(n);
         let mut particular = Vec::with_capacity(n);
         let mut envelope = Vec::new();
@@ -72,7 +82,9 @@ impl Curves {
                 envelope.push((t, e));
             }
         }
-        // The envelope can start far above X (a fast decay); do not let it squash the plot.
+        // x_p's own peak belongs on the scale even if no sample lands on it. (The envelope
+        // can start far above X, a fast decay: it does not set the scale.)
+        x_max = x_max.max(a.amplitude().unwrap_or(0.0));
         if !x_max.is_finite() || x_max == 0.0 {
             x_max = 1.0;
         }
@@ -89,6 +101,7 @@ impl Curves {
         let mut phase = Vec::with_capacity(n);
         let mut finite_max: f64 = 0.0;
         let mut raw = Vec::with_capacity(n);
+        let n = SAMPLES;
         for i in 0..n {
             let w = omega_end * i as f64 / (n - 1) as f64;
             let amp = a.amplitude_at(w);
@@ -108,7 +121,10 @@ impl Curves {
         .into_iter()
         .flatten()
         .fold(0.0, f64::max);
-        let a_max = if a.p == 0.0 || a.omega0 == 0.0 {
+        let a_max = if finite_max == 0.0 {
+            // F0 = 0: A is 0 everywhere; any scale will do, so take 1 m.
+            1.0
+        } else if a.p == 0.0 || a.omega0 == 0.0 {
             // Unbounded somewhere: show up to a few times the response away from the pole.
             let base = if reference > 0.0 {
                 reference

@@ -61,6 +61,14 @@ fn displacement_chart(a: &Analysis, c: &Curves) -> Chart {
 
 fn amplitude_chart(a: &Analysis, c: &Curves) -> Chart {
     let (guide, marker) = match (a.resonance.omega_r(), a.case()) {
+        (Some(wr), _) if a.params.force == 0.0 => (
+            Some(wr),
+            Some(format!(
+                "ω_r = {} {PER_S}, where any drive would peak",
+                num(wr)
+            )),
+        ),
+        (None, DampingCase::Undamped) if a.params.force == 0.0 => (None, None),
         (Some(wr), _) => (
             Some(wr),
             Some(format!(
@@ -244,7 +252,7 @@ fn steady_sentence(a: &Analysis) -> String {
     let lag = a.phase().map_or(String::new(), |phi| {
         format!(", lagging the drive by φ = {}", degrees(phi))
     });
-    if amp == 0.0 {
+    if a.params.force == 0.0 {
         return "With F0 = 0 there is no drive: the wing only moves freely, with x_c.".to_string();
     }
     let transient = match a.settling_time {
@@ -258,6 +266,13 @@ fn steady_sentence(a: &Analysis) -> String {
         }
         None => ", while the transient never falls under 1% of A".to_string(),
     };
+    if a.params.omega == 0.0 {
+        // A steady push: x_p = F0/k, a constant.
+        return format!(
+            "The steady push holds the wing at the static deflection x_p = F0/k = {} m{transient}.",
+            num(a.particular_at(0.0).0)
+        );
+    }
     format!(
         "The steady swing has amplitude A = {} m{lag}{transient}.",
         num(amp)
@@ -282,12 +297,37 @@ fn wing(a: &Analysis) -> String {
     )
 }
 
-/// The sample of `pts` with the largest |y|.
-fn largest(pts: &[(f64, f64)]) -> Option<(f64, f64)> {
-    pts.iter()
-        .copied()
-        .filter(|(_, y)| y.is_finite())
-        .max_by(|p, q| p.1.abs().total_cmp(&q.1.abs()))
+/// The largest |X(t)| over 0 ≤ t ≤ t_end and where it is: a dense scan (64 points a
+/// cycle of the fastest motion), then a golden-section search around the best point.
+fn largest_x(a: &Analysis, t_end: f64) -> Option<(f64, f64)> {
+    let fastest = a
+        .params
+        .omega
+        .max(a.omega0)
+        .max(a.damped_frequency.unwrap_or(0.0));
+    let cycles = t_end * fastest / std::f64::consts::TAU;
+    let n = ((64.0 * cycles) as usize).clamp(4000, 200_000);
+    let h = t_end / n as f64;
+    let size = |t: f64| a.x(t).abs();
+    let best = (0..=n)
+        .map(|i| (i as f64 * h).min(t_end))
+        .map(|t| (t, size(t)))
+        .filter(|(_, x)| x.is_finite())
+        .max_by(|p, q| p.1.total_cmp(&q.1))?;
+    // Refine inside the two steps around the best sample.
+    let (mut lo, mut hi) = ((best.0 - h).max(0.0), (best.0 + h).min(t_end));
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    for _ in 0..60 {
+        let (m1, m2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        if size(m1) < size(m2) {
+            lo = m1;
+        } else {
+            hi = m2;
+        }
+    }
+    let t = 0.5 * (lo + hi);
+    let refined = (t, size(t));
+    Some(if refined.1 > best.1 { refined } else { best })
 }
 
 fn displacement(a: &Analysis, c: &Curves) -> String {
@@ -299,35 +339,82 @@ fn displacement(a: &Analysis, c: &Curves) -> String {
         num(pr.v0)
     );
     let xc = describe::complementary(a);
+    let xp = describe::particular(a);
+    let amp = a.amplitude().unwrap_or(0.0);
+    let no_spring = pr.stiffness == 0.0;
     if a.unbounded() {
         s.push_str(&format!(
-            "p(iω) = 0, so it grows without bound, following x_p(t) = {}.",
-            describe::particular(a)
+            "p(iω) = 0, so it grows without bound, following x_p(t) = {xp}."
+        ));
+    } else if pr.force == 0.0 {
+        let fate = if a.p == 0.0 && no_spring {
+            "moves off at its starting speed for ever"
+        } else if a.p == 0.0 {
+            "vibrates at ω0 for ever, since there is no damping"
+        } else if no_spring {
+            "comes to rest at a new position, since nothing pulls it back"
+        } else {
+            "dies away to rest"
+        };
+        s.push_str(&format!(
+            "With F0 = 0 there is no drive: X(t) is the free motion x_c(t) = {xc} alone, and \
+             it {fate}."
         ));
     } else if xc == "0" {
         s.push_str(&format!(
             "The start matches x_p(0) and x_p'(0), so there is no transient: X(t) is the \
-             steady state x_p(t) = {} from the first instant.",
-            describe::particular(a)
+             steady state x_p(t) = {xp} from the first instant."
+        ));
+    } else if a.p == 0.0 && !no_spring {
+        // Two undamped vibrations, at ω and ω0, that never settle: beats.
+        let c_amp = a.envelope(0.0);
+        let beat = std::f64::consts::TAU / (pr.omega - a.omega0).abs();
+        s.push_str(&format!(
+            "With no damping the transient x_c(t) = {xc} never dies away, so X(t) never \
+             settles onto x_p(t) = {xp}: the two vibrations, at ω and at ω0, drift in and out \
+             of step, and the size of the swing beats between {} m and {} m, once every \
+             2π/|ω − ω0| = {} s.",
+            num((amp - c_amp).abs()),
+            num(amp + c_amp),
+            num(beat)
+        ));
+    } else if a.p == 0.0 {
+        s.push_str(&format!(
+            "With neither spring nor damper the transient x_c(t) = {xc} never fades: X(t) \
+             swings like x_p(t) = {xp} about a centre that {}.",
+            if a.c2 == 0.0 {
+                "stays put"
+            } else {
+                "moves off steadily"
+            }
+        ));
+    } else if no_spring {
+        s.push_str(&format!(
+            "The decaying part of the transient x_c(t) = {xc} dies away and its constant \
+             stays: X(t) comes to follow x_p(t) = {xp} shifted by that constant."
         ));
     } else {
         let fate = match a.settling_time {
             Some(0.0) => "is under 1% of A from the start".to_string(),
             Some(ts) => format!("dies away, under 1% of A after {} s", num(ts)),
-            None if a.p == 0.0 => "never dies away, since there is no damping".to_string(),
-            None => "never falls under 1% of A".to_string(),
+            None => "dies away slowly".to_string(),
+        };
+        let follows = if pr.omega == 0.0 {
+            format!("settles at the static deflection x_p = F0/k = {xp} m")
+        } else {
+            format!(
+                "follows the steady state x_p(t) = {xp}, swinging between ±{} m",
+                num(amp)
+            )
         };
         s.push_str(&format!(
-            "The transient x_c(t) = {xc} {fate}; X(t) then follows the steady state \
-             x_p(t) = {}, swinging between ±{} m.",
-            describe::particular(a),
-            a.amplitude().map_or("none".to_string(), num)
+            "The transient x_c(t) = {xc} {fate}; X(t) then {follows}."
         ));
     }
-    if let Some((t, x)) = largest(&c.displacement) {
+    if let Some((t, x)) = largest_x(a, c.t_end) {
         s.push_str(&format!(
             " The largest |X| on the plot is {} m, at t = {} s.",
-            num(x.abs()),
+            num(x),
             num(t)
         ));
     }
@@ -342,18 +429,30 @@ fn amplitude(a: &Analysis, c: &Curves) -> String {
         num(c.omega_end)
     );
     let a0 = a.amplitude_at(0.0).filter(|v| v.is_finite());
+    if pr.force == 0.0 {
+        s.push_str(
+            "With F0 = 0 there is no drive, so A = 0 at every ω: the curve lies flat on the axis.",
+        );
+        if let Some(omega_r) = a.resonance.omega_r() {
+            s.push_str(&format!(
+                " The wing's gain 1/|p(iω)| still peaks at ω_r = {} {PER_S}: any drive there \
+                 would resonate.",
+                num(omega_r)
+            ));
+        }
+        return s;
+    }
     match a.resonance {
         Resonance::Peak {
             omega_r,
             peak_amplitude,
         } => {
+            let (wr, w0) = apart(omega_r, a.omega0);
             s.push_str(&format!(
-                "It starts at A(0) = |F0|/k = {} m, the peak is at ω = ω_r = {} {PER_S} where \
-                 A = {} m (a little below ω0 = {} {PER_S}), and it falls off beyond.",
+                "It starts at A(0) = |F0|/k = {} m, the peak is at ω = ω_r = {wr} {PER_S} where \
+                 A = {} m (a little below ω0 = {w0} {PER_S}), and it falls off beyond.",
                 a0.map_or("none".to_string(), num),
-                num(omega_r),
                 num(peak_amplitude),
-                num(a.omega0)
             ));
         }
         Resonance::None(NoPeak::HeavilyDamped) => s.push_str(&format!(
@@ -392,6 +491,20 @@ fn amplitude(a: &Analysis, c: &Curves) -> String {
         )),
     }
     s
+}
+
+/// Two values that differ, each written with as few significant figures (from 4) as
+/// tell them apart: ω_r = 2.9999999 and ω0 = 3, not both "3".
+fn apart(x: f64, y: f64) -> (String, String) {
+    let mut digits = 4;
+    while digits < 17 && crate::format::sig(x, digits) == crate::format::sig(y, digits) {
+        digits += 1;
+    }
+    if digits == 4 {
+        (num(x), num(y))
+    } else {
+        (crate::format::sig(x, digits), crate::format::sig(y, digits))
+    }
 }
 
 fn phase(a: &Analysis, c: &Curves) -> String {
@@ -439,6 +552,11 @@ fn phase(a: &Analysis, c: &Curves) -> String {
 fn triangle(a: &Analysis) -> String {
     let z = a.p_of_i_omega;
     let Some(phi) = a.phase() else {
+        if !a.unbounded() {
+            return "p(iω) = 0: the triangle has shrunk to a point. With F0 = 0, though, there \
+                    is no drive, so x_p = 0 and nothing grows."
+                .to_string();
+        }
         return format!(
             "p(iω) = 0: the triangle has shrunk to a point. The ERF would divide by zero, so \
              the generalized formula takes over and x_p = {} grows without bound.",
@@ -452,16 +570,31 @@ fn triangle(a: &Analysis) -> String {
     } else {
         ("nowhere (it is 0)", "ω = ω0")
     };
-    let mut s = format!(
-        "p(iω) = (ω0² − ω²) + i·2pω is drawn as a right triangle: the horizontal leg \
-         ω0² − ω² = {} s⁻² points {direction} because {side}, the vertical leg 2pω = {} s⁻² \
-         points up, and the hypotenuse is |p(iω)| = {} s⁻². The angle at the origin is the \
-         phase lag φ = {}",
-        num(z.re),
-        num(z.im),
-        num(z.norm()),
-        degrees(phi)
-    );
+    let mut s = if z.im == 0.0 {
+        let why = if a.p == 0.0 {
+            "there is no damping"
+        } else {
+            "ω = 0"
+        };
+        format!(
+            "p(iω) = (ω0² − ω²) + i·2pω has no vertical leg here: 2pω = 0 because {why}, so \
+             the triangle lies flat along its horizontal leg ω0² − ω² = {} s⁻², which points \
+             {direction} because {side}. The angle at the origin is the phase lag φ = {}",
+            num(z.re),
+            degrees(phi)
+        )
+    } else {
+        format!(
+            "p(iω) = (ω0² − ω²) + i·2pω is drawn as a right triangle: the horizontal leg \
+             ω0² − ω² = {} s⁻² points {direction} because {side}, the vertical leg 2pω = {} s⁻² \
+             points up, and the hypotenuse is |p(iω)| = {} s⁻². The angle at the origin is the \
+             phase lag φ = {}",
+            num(z.re),
+            num(z.im),
+            num(z.norm()),
+            degrees(phi)
+        )
+    };
     if z.re < 0.0 {
         s.push_str(&format!(
             ", past 90° because the triangle leans left; arctan(2pω/(ω0² − ω²)) would give {}, \

@@ -398,7 +398,9 @@ fn triangle(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let a = &app.analysis;
     let z = a.p_of_i_omega;
     let Some(phi) = a.phase() else {
-        let msg = if matches!(a.particular, crate::model::Particular::Quadratic) {
+        let msg = if !a.unbounded() {
+            "p(iω) = 0: the triangle has shrunk to a point. With F0 = 0, though, there is no drive, so x_p = 0 and nothing grows."
+        } else if matches!(a.particular, crate::model::Particular::Quadratic) {
             "p(iω) = 0: the triangle has shrunk to a point. Here p'(iω) = 0 too (a double root at 0), so x_p = t²·(F0/m)/p''(0) = (F0/m)·t²/2: the response grows like t², without bound."
         } else {
             "p(iω) = 0: the triangle has shrunk to a point. The ERF divides by zero here, so the generalized formula x_p = t·(F0/m)·e^{iωt}/p'(iω) takes over and the response grows without bound."
