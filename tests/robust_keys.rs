@@ -286,7 +286,7 @@ fn check_state(app: &App) -> Result<(), TestCaseError> {
     prop_assert!(app.anim.t <= app.curves.t_end);
     if let Mode::Edit { buffer, .. } = &app.mode {
         prop_assert!(
-            buffer.chars().count() <= 32,
+            buffer.chars().count() <= resonance::tui::state::MAX_VALUE,
             "the value box grew without bound"
         );
     }

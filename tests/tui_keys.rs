@@ -133,6 +133,31 @@ fn enter_types_an_exact_value_and_esc_cancels() {
     assert!(!a.quit, "Esc in the input box does not quit");
 }
 
+/// A value longer than the box keeps its end in view, and one past the limit is refused
+/// out loud, not cut silently into another number.
+#[test]
+fn a_long_value_is_refused_out_loud_at_the_limit() {
+    let mut a = app();
+    press(&mut a, KeyCode::Enter);
+    let long = format!("0.{}1", "0".repeat(40)); // 1e-41, written out: 43 characters
+    chars(&mut a, &long);
+    press(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Normal);
+    assert_eq!(a.params.mass, 1e-41);
+    press(&mut a, KeyCode::Enter);
+    chars(&mut a, &"1".repeat(60));
+    match &a.mode {
+        Mode::Edit { buffer, error } => {
+            assert_eq!(buffer.len(), resonance::tui::state::MAX_VALUE);
+            assert!(
+                error.as_deref().is_some_and(|e| e.contains("at most")),
+                "{error:?}"
+            );
+        }
+        other => panic!("expected the editor, got {other:?}"),
+    }
+}
+
 #[test]
 fn invalid_text_shows_an_error_and_keeps_the_old_value() {
     let mut a = app();

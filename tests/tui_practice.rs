@@ -184,3 +184,37 @@ fn skipping_past_the_last_exam_question_hands_the_round_in() {
     assert!(s.contains("Exam round marked: 0/5"), "{s}");
     assert!(s.contains("(no answer)"), "{s}");
 }
+
+/// An exam round is marked without help: Ctrl-L does not leave it for a lesson (nor load
+/// another question's wing), and says why.
+#[test]
+fn ctrl_l_is_refused_during_an_exam_round() {
+    let mut a = app();
+    let before = a.params;
+    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
+    assert_eq!(a.mode, Mode::Practice);
+    assert_eq!(a.params, before);
+    assert!(a.practice.as_ref().unwrap().exam.is_some());
+    let s = screen(&a);
+    assert!(s.contains("no lessons during an exam round"), "{s}");
+}
+
+/// A long answer stays in view (its end, where the cursor is), and one past the limit is
+/// refused out loud rather than cut without a word.
+#[test]
+fn a_long_answer_shows_its_end_and_the_limit_is_announced() {
+    let mut a = app();
+    let long = format!("{}7", "1+".repeat(40));
+    typed(&mut a, &long);
+    let s = screen(&a);
+    assert!(s.contains("1+1+7_"), "{s}");
+    typed(&mut a, &"9".repeat(200));
+    let p = a.practice.as_ref().unwrap();
+    assert_eq!(p.input.chars().count(), resonance::tui::state::MAX_ANSWER);
+    assert!(
+        screen(&a).contains("at most 128 characters"),
+        "{}",
+        screen(&a)
+    );
+}

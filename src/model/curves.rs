@@ -40,12 +40,30 @@ pub struct Curves {
 impl Curves {
     pub fn new(a: &Analysis) -> Curves {
         let omega = a.params.omega;
-        let fastest = omega.max(a.omega0).max(a.damped_frequency.unwrap_or(0.0));
+        // The fastest vibration on show: the drive's, and the wing's own when it rings
+        // (an overdamped wing has an ω0 but does not vibrate at it).
+        let rings = a.damped_frequency.is_some();
+        let natural = if rings {
+            a.omega0.max(a.damped_frequency.unwrap_or(0.0))
+        } else {
+            0.0
+        };
+        let fastest = omega.max(natural);
+        // The slowest decay of the free motion: the root nearest 0.
+        let slowest_decay = a
+            .roots
+            .exact
+            .iter()
+            .map(|r| -r.re)
+            .filter(|&rate| rate > 0.0)
+            .fold(f64::INFINITY, f64::min);
         let period = if fastest > 0.0 {
             std::f64::consts::TAU / fastest
+        } else if slowest_decay.is_finite() {
+            // No vibration at all: scale time by the slowest decay.
+            1.0 / slowest_decay
         } else {
-            // No oscillation at all: scale time by the decay rate, or just show 10 s.
-            if a.p > 0.0 { 1.0 / a.p } else { 10.0 }
+            10.0
         };
         let t_end = match a.settling_time {
             Some(ts) => (ts * 1.25).clamp(3.0 * period, 40.0 * period),

@@ -372,6 +372,18 @@ fn update_practice(app: &mut App, action: Action) {
         return;
     }
     if action == Action::QuestionLesson {
+        // An exam round is marked without help, and the lesson is help.
+        if let Some(p) = app.practice.as_mut()
+            && let Some(exam) = &p.exam
+        {
+            let note = if exam.result().is_some() {
+                "Enter goes back to practice first; Ctrl-L then opens a question's lesson"
+            } else {
+                "no lessons during an exam round: it is marked without help"
+            };
+            p.feedback = Some(super::practice::Feedback::Note(note.to_string()));
+            return;
+        }
         let target = app.practice.as_ref().map(|p| {
             let q = p.session.current();
             (q.topic.lesson_file(), q.params)
@@ -393,7 +405,12 @@ fn update_practice(app: &mut App, action: Action) {
         return;
     };
     match action {
-        Action::Type(c) if p.input.chars().count() < 64 => p.input.push(c),
+        Action::Type(c) if p.input.chars().count() < MAX_ANSWER => p.input.push(c),
+        Action::Type(_) => {
+            p.feedback = Some(super::practice::Feedback::Note(format!(
+                "an answer has at most {MAX_ANSWER} characters"
+            )));
+        }
         Action::Backspace => {
             p.input.pop();
         }
@@ -560,16 +577,23 @@ fn step(app: &mut App, up: bool, coarse: bool) {
     }
 }
 
+/// The longest value the parameter editor takes, in characters.
+pub const MAX_VALUE: usize = 48;
+/// The longest answer the Practice screen takes, in characters.
+pub const MAX_ANSWER: usize = 128;
+
 fn update_edit(app: &mut App, action: Action, mut buffer: String) {
     match action {
         Action::Type(c) => {
-            if buffer.chars().count() < 32 {
+            let error = if buffer.chars().count() < MAX_VALUE {
                 buffer.push(c);
-            }
-            app.mode = Mode::Edit {
-                buffer,
-                error: None,
+                None
+            } else {
+                Some(format!(
+                    "a value has at most {MAX_VALUE} characters: write long numbers as, say, 1e-41"
+                ))
             };
+            app.mode = Mode::Edit { buffer, error };
         }
         Action::Backspace => {
             buffer.pop();

@@ -229,6 +229,25 @@ pub(crate) fn fit(s: &str, cols: usize) -> String {
     out
 }
 
+/// The end of `s` in `cols` display columns, with ~ in front when the start is cut: an
+/// input line keeps its cursor in view however long it grows.
+pub(crate) fn tail_fit(s: &str, cols: usize) -> String {
+    if crate::text::width(s) <= cols {
+        return s.to_string();
+    }
+    let mut kept: Vec<char> = Vec::new();
+    let mut w = 0;
+    for c in s.chars().rev() {
+        let cw = crate::text::width(c.encode_utf8(&mut [0; 4]));
+        if w + cw + 1 > cols {
+            break;
+        }
+        kept.push(c);
+        w += cw;
+    }
+    std::iter::once('~').chain(kept.into_iter().rev()).collect()
+}
+
 fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let lines = text_lines(app, area.width);
     let rows = text_rows(lines.len(), usize::from(area.height));

@@ -25,7 +25,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         let unit = say(theme, param.unit());
         let row = match (&app.mode, selected) {
             (Mode::Edit { buffer, .. }, true) => {
-                let text = format!("{symbol:<3}= {buffer}_");
+                let head = format!("{symbol:<3}= ");
+                let room = cols.saturating_sub(crate::text::width(&head));
+                let text = format!("{head}{}", super::tail_fit(&format!("{buffer}_"), room));
                 Line::from(Span::styled(pad(&text, cols), theme.selected()))
             }
             _ => {

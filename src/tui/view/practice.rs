@@ -96,9 +96,13 @@ fn answer_line(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Line
         cols,
         theme.dim(),
     );
+    let typed = super::tail_fit(
+        &format!("{}_", say(theme, &p.input)),
+        cols.saturating_sub(3),
+    );
     lines.push(Line::from(vec![
         Span::styled(" > ", theme.heading()),
-        Span::styled(format!("{}_", say(theme, &p.input)), theme.selected()),
+        Span::styled(typed, theme.selected()),
     ]));
     lines
 }
