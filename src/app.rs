@@ -136,7 +136,8 @@ fn tutor(
         );
         return Ok(ExitCode::from(RUNTIME_ERROR));
     }
-    let app = App::new(lessons, params, lesson, look(args));
+    let mut app = App::new(lessons, params, lesson, look(args));
+    app.lessons_dir = args.lessons.clone();
     match crate::tui::terminal::run(app) {
         Ok(()) => Ok(ExitCode::SUCCESS),
         Err(e) => {

@@ -12,9 +12,18 @@ struct ComplexJson {
 }
 
 impl From<num_complex::Complex64> for ComplexJson {
-    fn from(z: num_complex::Complex64) -> Self {
-        ComplexJson { re: z.re, im: z.im }
+    fn from(c: num_complex::Complex64) -> Self {
+        ComplexJson {
+            re: z(c.re),
+            im: z(c.im),
+        }
     }
+}
+
+/// −0.0 written as 0.0: the sign of a zero carries no meaning here, and "-0.0" in the
+/// output only puzzles.
+fn z(x: f64) -> f64 {
+    x + 0.0
 }
 
 #[derive(Serialize)]
@@ -49,29 +58,43 @@ struct SolveJson {
 
 /// One JSON object, on one line, with every number at full precision.
 pub fn json(a: &Analysis, times: &[f64]) -> String {
+    let pr = a.params;
+    let params = Params {
+        mass: z(pr.mass),
+        stiffness: z(pr.stiffness),
+        damping: z(pr.damping),
+        force: z(pr.force),
+        omega: z(pr.omega),
+        x0: z(pr.x0),
+        v0: z(pr.v0),
+    };
     let doc = SolveJson {
-        params: a.params,
-        p: a.p,
-        omega0: a.omega0,
-        zeta: a.zeta,
+        params,
+        p: z(a.p),
+        omega0: z(a.omega0),
+        zeta: a.zeta.map(z),
         damping: a.case().id(),
         roots: [a.roots.shown[0].into(), a.roots.shown[1].into()],
-        damped_frequency: a.damped_frequency,
+        damped_frequency: a.damped_frequency.map(z),
         p_of_i_omega: a.p_of_i_omega.into(),
-        amplitude: a.amplitude(),
-        phase: a.phase(),
+        amplitude: a.amplitude().map(z),
+        phase: a.phase().map(z),
         unbounded: a.unbounded(),
-        resonant_frequency: a.resonance.omega_r(),
-        peak_amplitude: a.resonance.peak_amplitude(),
-        quality_factor: a.quality_factor,
-        bandwidth: a.half_power.and_then(|h| h.width()),
-        c1: a.c1,
-        c2: a.c2,
+        resonant_frequency: a.resonance.omega_r().map(z),
+        peak_amplitude: a.resonance.peak_amplitude().map(z),
+        quality_factor: a.quality_factor.map(z),
+        bandwidth: a.half_power.and_then(|h| h.width()).map(z),
+        c1: z(a.c1),
+        c2: z(a.c2),
         samples: times
             .iter()
             .map(|&t| {
                 let (x, v) = a.at(t);
-                Sample { t, x, v }
+                Sample {
+                    t: z(t),
+                    x: z(x),
+                    v: z(v),
+                }
             })
             .collect(),
     };

@@ -308,8 +308,21 @@ fn param_parse_refuses_every_bad_text() {
         (Param::Mass, "inf", "inf", finite),
         (Param::Mass, "-inf", "-inf", finite),
         (Param::Mass, "infinity", "inf", finite),
-        (Param::Stiffness, "1e400", "inf", finite),
-        (Param::Stiffness, "-1e400", "-inf", finite),
+        // Too big or too small for a float: the text typed is named, not its rounding.
+        (
+            Param::Stiffness,
+            "1e400",
+            "1e400",
+            "beyond what a number can hold",
+        ),
+        (
+            Param::Stiffness,
+            "-1e400",
+            "-1e400",
+            "beyond what a number can hold",
+        ),
+        (Param::Mass, "1e-400", "1e-400", "rounds to 0"),
+        (Param::Force, "-2.5e-999", "-2.5e-999", "rounds to 0"),
         (Param::Mass, "0", "0", "greater than 0"),
         (Param::Mass, "-3", "-3", "greater than 0"),
         (

@@ -161,7 +161,8 @@ fn garbage_is_refused_with_the_expected_form() {
         "1 ±",
         "atan2(1)",
         "atan2(1, 2",
-        "x = 3",
+        "x = y = 3",
+        "= 3",
         "c",
         "3 meters",
         "inf",
@@ -174,6 +175,8 @@ fn garbage_is_refused_with_the_expected_form() {
             Ok(v) => panic!("{s:?} was read as {v:?}"),
         }
     }
+    // A label before the value, as the worked solutions write it, is read past.
+    assert!(matches!(parse("x = 3"), Ok(Typed::Values(v)) if v.len() == 1 && v[0].re == 3.0));
     // The message says which forms would do.
     assert!(parse("banana").unwrap_err().message.contains("sqrt"));
     assert!(parse("2 +").unwrap_err().message.contains("sqrt(7)"));

@@ -140,9 +140,10 @@ fn a_corrupt_file_is_kept_aside_with_a_warning() {
     assert_eq!(warnings.len(), 1, "{warnings:?}");
     let w = &warnings[0];
     assert!(
-        w.contains(&path.display().to_string()) && w.contains(".corrupt-"),
+        w.starts_with("progress.json could not be read, so it was kept as progress.json.corrupt-"),
         "{w}"
     );
+    assert!(w.contains(&dir.display().to_string()), "{w}");
     let kept: Vec<PathBuf> = fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -154,7 +155,8 @@ fn a_corrupt_file_is_kept_aside_with_a_warning() {
         garbage,
         "kept byte for byte"
     );
-    assert!(w.contains(&kept[0].display().to_string()), "{w}");
+    let kept_name = kept[0].file_name().unwrap().to_string_lossy().into_owned();
+    assert!(w.contains(&kept_name), "{w}");
     // Saving afterwards writes a good file and leaves the kept one alone.
     store.add(&records(Topic::Roots, 1, 1, 0));
     store.save().unwrap();

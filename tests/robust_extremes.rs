@@ -241,10 +241,12 @@ fn values_typed_at_and_past_the_limits_are_taken_or_refused_with_a_reason() {
             press(&mut app, KeyCode::Enter);
             let what = format!("{param} typed {text:?}");
             if text.trim().parse::<f64>().is_ok_and(|v| !v.is_finite()) {
-                // The refusal names the value as read ("mass = inf is not allowed: mass
-                // must be a finite number"); the screen is checked once it is closed.
+                // The refusal names the value ("mass = inf is not allowed: mass must be a
+                // finite number", or for 1e309 that it is beyond what a number can hold);
+                // the screen is checked once it is closed.
                 assert!(
-                    matches!(&app.mode, Mode::Edit { error: Some(e), .. } if e.contains("finite")),
+                    matches!(&app.mode, Mode::Edit { error: Some(e), .. }
+                        if e.contains("finite") || e.contains("beyond what a number can hold")),
                     "{what}: {:?}",
                     app.mode
                 );

@@ -406,6 +406,17 @@ fn a_refused_default_omega_says_it_was_the_default() {
     assert_num(&v, "params.omega", 0.0);
 }
 
+/// A zero is written 0.0, never -0.0 (the roots ±iω0 of an undamped wing have real part
+/// −p = −0 in floating point).
+#[test]
+fn json_writes_no_negative_zero() {
+    let out = solve(&["--damping", "0", "--x0", "0", "--json"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(!text.contains("-0.0,") && !text.contains("-0.0}"), "{text}");
+    let v: Value = serde_json::from_str(&text).unwrap();
+    assert_num(&v, "roots.0.re", 0.0);
+}
+
 #[test]
 fn pure_resonance_is_unbounded() {
     let v = solve_json(&["--damping", "0", "--omega", "3"]);

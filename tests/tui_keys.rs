@@ -281,6 +281,37 @@ fn y_shows_a_command_line_that_reproduces_the_setup() {
     assert_eq!(a.mode, Mode::Normal);
 }
 
+/// The command line keeps the flags that shaped the screen: a teacher's lesson folder
+/// (quoted for the shell) and the ASCII look.
+#[test]
+fn y_keeps_the_lesson_folder_and_ascii() {
+    let mut a = App::new(
+        lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        2,
+        Look {
+            ascii: true,
+            no_color: false,
+        },
+    );
+    a.lessons_dir = Some("/tmp/my lessons/it's".into());
+    let line = a.command_line();
+    assert!(
+        line.ends_with(" --lessons '/tmp/my lessons/it'\\''s' --ascii"),
+        "{line}"
+    );
+    a.lessons_dir = Some("/srv/course/lessons".into());
+    let line = a.command_line();
+    let args: Vec<String> = line.split_whitespace().map(String::from).collect();
+    let cli = <resonance::cli::Cli as clap::Parser>::try_parse_from(args).unwrap();
+    assert_eq!(
+        cli.tutor.lessons.as_deref(),
+        Some("/srv/course/lessons".as_ref())
+    );
+    assert!(cli.tutor.ascii);
+    assert_eq!(cli.tutor.lesson, Some(3));
+}
+
 #[test]
 fn help_opens_and_closes() {
     let mut a = app();

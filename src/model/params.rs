@@ -140,6 +140,31 @@ impl Param {
     pub fn parse(self, text: &str) -> Result<f64, ParamError> {
         let trimmed = text.trim();
         match trimmed.parse::<f64>() {
+            // 1e-400 reads as 0 and 1e400 as inf: judge what was typed, not the rounding.
+            Ok(0.0) if mantissa_is_nonzero(trimmed) => Err(ParamError {
+                param: self,
+                given: trimmed.to_string(),
+                rule: if self == Param::Mass {
+                    format!(
+                        "is not usable: it rounds to 0, and the mass must be at least {MIN_MASS:e}"
+                    )
+                } else {
+                    format!(
+                        "is not usable: it rounds to 0, and a nonzero {} must be at least {MIN_MAGNITUDE:e} in size",
+                        self.name()
+                    )
+                },
+            }),
+            Ok(v) if v.is_infinite() && !trimmed.to_ascii_lowercase().contains("inf") => {
+                Err(ParamError {
+                    param: self,
+                    given: trimmed.to_string(),
+                    rule: format!(
+                        "is not usable: it is beyond what a number can hold, and {} must be at most {MAX_MAGNITUDE:e} in size",
+                        self.name()
+                    ),
+                })
+            }
             Ok(v) => self.check(v),
             Err(_) => Err(ParamError {
                 param: self,
@@ -148,6 +173,14 @@ impl Param {
             }),
         }
     }
+}
+
+/// Whether the digits before any exponent include one that is not 0: "1e-400" is a
+/// nonzero number too small for a float, "0e5" and "-0.0" are zero.
+fn mantissa_is_nonzero(text: &str) -> bool {
+    text.split(['e', 'E'])
+        .next()
+        .is_some_and(|m| m.chars().any(|c| matches!(c, '1'..='9')))
 }
 
 impl fmt::Display for Param {

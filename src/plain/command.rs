@@ -103,12 +103,19 @@ pub fn plot(args: &PlotArgs, params: Params) -> Result<ExitCode, String> {
         usize::from(args.height),
         args.ascii,
     )
-    .map_err(|e| {
-        format!(
+    .map_err(|e| match args.width {
+        Some(_) => format!(
             "invalid value '{cols}' for '--width': the {} plot needs at least {} columns",
             plot_name(args.kind),
             e.needed
-        )
+        ),
+        None => format!(
+            "the terminal is {cols} columns wide, and the {} plot needs at least {}: widen it, \
+             or give --width {}",
+            plot_name(args.kind),
+            e.needed,
+            e.needed
+        ),
     })?;
     Ok(print(text.as_bytes()))
 }

@@ -151,7 +151,8 @@ pub fn parse(input: &str) -> Result<Typed, ParseError> {
         }
         WordMatch::NoWord => {}
     }
-    let tokens = lex(text)?;
+    let cleaned = strip_labels_and_units(text);
+    let tokens = lex(&cleaned)?;
     let mut parser = Parser {
         tokens,
         pos: 0,
@@ -438,9 +439,60 @@ fn number(chars: &[char], start: usize) -> Result<(f64, usize), ParseError> {
         ));
     }
     let text: String = chars[start..i].iter().collect();
-    text.parse::<f64>()
-        .map(|v| (v, i))
-        .map_err(|_| ParseError::new(format!("'{text}' is not a number: {FORMS}")))
+    match text.parse::<f64>() {
+        Ok(v) if v.is_infinite() => Err(ParseError::new(format!(
+            "'{text}' is too large to be a number here"
+        ))),
+        Ok(v) => Ok((v, i)),
+        Err(_) => Err(ParseError::new(format!(
+            "'{text}' is not a number: {FORMS}"
+        ))),
+    }
+}
+
+/// Units a student may write after a value; they are dropped, since every answer is in
+/// the SI unit the question names (radians for angles, unless `deg` is written).
+const UNITS: &[&str] = &[
+    "rad/s", "s^-1", "s⁻¹", "1/s", "/s", "kg/s", "N/m", "m/s", "rad", "kg", "m", "s", "N",
+];
+
+/// The answer with labels and units taken off each comma-separated value, so that an
+/// answer written like the worked solution ("c1 = 0.1128, c2 = -1.58", "0.0308 m")
+/// reads as its numbers.
+fn strip_labels_and_units(text: &str) -> String {
+    text.split(',')
+        .map(|part| {
+            let mut part = part.trim();
+            // "c1 = 0.1128": only a plain name before a single '='.
+            if let Some((name, value)) = part.split_once('=') {
+                let name = name.trim();
+                let plain = !name.is_empty()
+                    && !value.contains('=')
+                    && name
+                        .chars()
+                        .all(|c| c.is_alphanumeric() || "_₀₁₂₊₋'".contains(c));
+                if plain {
+                    part = value.trim();
+                }
+            }
+            // A unit only counts right after a value: a digit, a point, a closing
+            // bracket or the i of an imaginary part.
+            let ends_a_value = |rest: &str| {
+                rest.trim_end()
+                    .chars()
+                    .last()
+                    .is_some_and(|c| c.is_ascii_digit() || matches!(c, '.' | ')' | 'i'))
+            };
+            if let Some(rest) = UNITS
+                .iter()
+                .find_map(|unit| part.strip_suffix(unit).filter(|rest| ends_a_value(rest)))
+            {
+                part = rest.trim_end();
+            }
+            part.to_string()
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 struct Parser {
@@ -791,6 +843,33 @@ mod tests {
         assert!(near(one("atan2(2, -2)"), 0.75 * PI, 0.0));
         assert!(near(one("(1 + 2) * 3 − 1"), 8.0, 0.0));
         assert!(near(one(".5"), 0.5, 0.0));
+    }
+
+    /// An answer written the way the worked solution writes it reads as its numbers.
+    #[test]
+    fn labels_and_units_are_read_past() {
+        let Ok(Typed::Values(v)) = parse("c1=0.1128, c2=-1.58") else {
+            panic!()
+        };
+        assert!(near(v[0], 0.1128, 0.0) && near(v[1], -1.58, 0.0));
+        let Ok(Typed::Values(v)) = parse("r1 = -1 + 2.83i s^-1, r2 = -1 - 2.83i s⁻¹") else {
+            panic!()
+        };
+        assert!(near(v[0], -1.0, 2.83) && near(v[1], -1.0, -2.83));
+        assert!(near(one("0.0308 m"), 0.0308, 0.0));
+        assert!(near(one("ω0 = sqrt(7) rad/s"), 7f64.sqrt(), 0.0));
+        assert!(near(one("4 s^-1"), 4.0, 0.0));
+        assert!(near(one("1.25 rad"), 1.25, 0.0));
+        assert!(near(one("atan2(2, -2)"), 0.75 * PI, 0.0));
+        // Not a unit: the s of a name, or a unit with no value before it.
+        assert!(parse("s").is_err());
+        assert!(parse("x = y = 2").is_err());
+    }
+
+    #[test]
+    fn a_number_too_large_says_so() {
+        let e = parse("1e400").unwrap_err().to_string();
+        assert!(e.contains("too large"), "{e}");
     }
 
     #[test]

@@ -15,14 +15,31 @@ use std::process::ExitCode;
 /// Most questions `--count` accepts.
 pub const MAX_COUNT: u64 = 10_000;
 
+/// A question count: a whole number from 0 to MAX_COUNT, with one message for every way
+/// of missing it.
+fn parse_count(s: &str) -> Result<u64, String> {
+    let t = s.trim();
+    let whole = !t.is_empty()
+        && t.trim_start_matches(['-', '+'])
+            .chars()
+            .all(|c| c.is_ascii_digit());
+    if !whole {
+        return Err(format!("the count is a whole number from 0 to {MAX_COUNT}"));
+    }
+    match t.parse::<u64>() {
+        Ok(n) if n <= MAX_COUNT => Ok(n),
+        _ => Err(format!("the count must be from 0 to {MAX_COUNT}")),
+    }
+}
+
 #[derive(Debug, Clone, Default, Args)]
 pub struct PracticeArgs {
     /// Seed of the question set: the same seed gives the same questions [default: a fresh one, shown on screen]
     #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = parse_seed)]
     pub seed: Option<u64>,
     /// How many questions --json prints
-    #[arg(long, value_name = "K", default_value_t = 10,
-          value_parser = clap::value_parser!(u64).range(0..=MAX_COUNT))]
+    #[arg(long, value_name = "K", default_value_t = 10, allow_negative_numbers = true,
+          value_parser = parse_count)]
     pub count: u64,
     /// Print the questions as one JSON array and exit, without the UI
     #[arg(long, conflicts_with = "where_")]

@@ -351,10 +351,20 @@ fn read(path: &Path) -> Result<Read, ProgressError> {
         action: "move aside the unreadable",
         source,
     })?;
+    // What happened and what was done come first: on a small screen the end is cut.
+    let name = |p: &Path| {
+        p.file_name().map_or_else(
+            || p.display().to_string(),
+            |n| n.to_string_lossy().into_owned(),
+        )
+    };
     Ok(Read::MovedAside(format!(
-        "progress file {} could not be read: {problem}. It was kept as {} and progress starts afresh.",
-        path.display(),
-        aside.display()
+        "{} could not be read, so it was kept as {} and progress starts afresh ({problem}; \
+         both are in {})",
+        name(path),
+        name(&aside),
+        path.parent()
+            .map_or_else(String::new, |d| d.display().to_string())
     )))
 }
 

@@ -130,6 +130,9 @@ pub struct App {
     pub practice: Option<Box<super::practice::Practice>>,
     /// Where the student left off last time, offered with R.
     pub resume: Option<crate::practice::progress::Resume>,
+    /// A teacher's lesson folder the tutor was started with (`--lessons DIR`), so that
+    /// the command line y shows opens this very screen.
+    pub lessons_dir: Option<std::path::PathBuf>,
     pub quit: bool,
 }
 
@@ -169,6 +172,7 @@ impl App {
             size: (80, 24),
             practice: None,
             resume: None,
+            lessons_dir: None,
             quit: false,
         };
         app.refresh_text();
@@ -199,11 +203,19 @@ impl App {
 
     /// The `resonance …` command that opens this very screen.
     pub fn command_line(&self) -> String {
-        format!(
+        let mut line = format!(
             "resonance --lesson {} {}",
             self.lesson + 1,
             ParamArgs::command_line(&self.params)
-        )
+        );
+        if let Some(dir) = &self.lessons_dir {
+            line.push_str(" --lessons ");
+            line.push_str(&shell_quote(&dir.to_string_lossy()));
+        }
+        if self.look.ascii {
+            line.push_str(" --ascii");
+        }
+        line
     }
 
     fn refresh_text(&mut self) {
@@ -461,7 +473,12 @@ impl App {
             self.status = Some(warnings.join("; "));
             return;
         }
-        if let Some(r) = store.resume() {
+        // A lesson this set does not have (another set of lessons, or an edited file)
+        // is not offered.
+        let known = |r: &crate::practice::progress::Resume| {
+            usize::try_from(r.lesson).is_ok_and(|l| (1..=self.lessons.len()).contains(&l))
+        };
+        if let Some(r) = store.resume().filter(known) {
             let same = usize::try_from(r.lesson).is_ok_and(|l| l == self.lesson + 1)
                 && r.params.is_none_or(|p| p == self.params);
             if !same {
@@ -623,6 +640,19 @@ fn update_edit(app: &mut App, action: Action, mut buffer: String) {
             }
         }
         _ => {}
+    }
+}
+
+/// `s` as one word for a POSIX shell: as it is when it is plainly safe, else in single
+/// quotes (a quote inside written as '\'').
+fn shell_quote(s: &str) -> String {
+    let plain = !s.is_empty()
+        && s.chars()
+            .all(|c| c.is_ascii_alphanumeric() || "/._-+,:@%".contains(c));
+    if plain {
+        s.to_string()
+    } else {
+        format!("'{}'", s.replace('\'', "'\\''"))
     }
 }
 

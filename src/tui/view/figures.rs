@@ -594,10 +594,15 @@ fn wing(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let scale = app.curves.x_max;
     let drive = a.params.force * (a.params.omega * t).cos();
     let key = vec![format!(
-        "t = {} s, X(t) = {} m, drive F0·cos(ωt) = {} N (Space animates)",
+        "t = {} s, X(t) = {} m, drive F0·cos(ωt) = {} N (Space {})",
         num(t),
         num(x),
-        num(drive)
+        num(drive),
+        if app.anim.playing {
+            "pauses"
+        } else {
+            "animates"
+        }
     )];
     let area = key_lines(area, buf, theme, &key);
     // A schematic, not to scale: it fills the pane.

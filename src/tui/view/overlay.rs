@@ -57,7 +57,8 @@ pub fn help(area: Rect, buf: &mut Buffer, theme: &Theme) {
         " Esc or ? closes this help",
         theme.dim(),
     )));
-    boxed(area, buf, theme, "Keys", lines, 60);
+    // The way out is in the title too, so it shows when the list is cut short.
+    boxed(area, buf, theme, "Keys · Esc or ? closes", lines, 60);
 }
 
 pub fn contents(app: &App, cursor: usize, area: Rect, buf: &mut Buffer, theme: &Theme) {

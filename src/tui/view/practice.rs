@@ -27,49 +27,95 @@ fn push_wrapped(
     }
 }
 
+/// Items laid out on lines `cols` wide, joined by " · ", as few lines as they take.
+fn key_lines(items: &[String], cols: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for item in items {
+        let candidate = if line.is_empty() {
+            format!(" {item}")
+        } else {
+            format!("{line} · {item}")
+        };
+        if crate::text::width(&candidate) > cols && !line.is_empty() {
+            lines.push(std::mem::take(&mut line));
+            line = format!(" {item}");
+        } else {
+            line = candidate;
+        }
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
 pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let cols = usize::from(area.width);
+    let items: Vec<String> = if p.exam.as_ref().is_some_and(|e| e.result().is_some()) {
+        vec![
+            "Enter or PgDn back to practice".into(),
+            "Esc lessons".into(),
+        ]
+    } else if p.exam.is_some() {
+        vec![
+            "Enter answer".into(),
+            "PgDn skip".into(),
+            "Esc back to lessons (the round goes on)".into(),
+        ]
+    } else {
+        let done = p.session.is_finished();
+        PRACTICE_KEYS
+            .iter()
+            .map(|(k, w)| {
+                let what = if *k == "Enter" && done {
+                    "next"
+                } else {
+                    w.split(' ').next().unwrap_or(w)
+                };
+                format!("{k} {what}")
+            })
+            .collect()
+    };
+    let items: Vec<String> = items.iter().map(|i| say(theme, i)).collect();
+    // Every key in view: a second footer line rather than a key cut off.
+    let footer_lines = key_lines(&items, cols);
+    let footer_rows = u16::try_from(footer_lines.len().clamp(1, 2)).unwrap_or(1);
     let header = Rect { height: 1, ..area };
     let footer = Rect {
-        y: area.bottom() - 1,
-        height: 1,
+        y: area.bottom() - footer_rows,
+        height: footer_rows,
         ..area
     };
     let body = Rect {
         y: area.y + 1,
-        height: area.height - 2,
+        height: area.height - 1 - footer_rows,
         ..area
     };
     let seed = p.session.seed();
     let score = p.session.score();
-    let title = format!(
-        " resonance · Practice   seed {seed} (resonance practice --seed {seed})   {}",
+    let short = format!(" resonance · Practice · seed {seed} · {}", score.summary());
+    let long = format!(
+        " resonance · Practice · seed {seed} (resonance practice --seed {seed}) · {}",
         score.summary()
     );
+    let title = if crate::text::width(&say(theme, &long)) <= cols {
+        long
+    } else {
+        short
+    };
     buf.set_style(header, theme.bar());
     buf.set_string(
         header.x,
         header.y,
-        fit(&say(theme, &title), usize::from(area.width)),
+        fit(&say(theme, &title), cols),
         theme.bar(),
     );
     buf.set_style(footer, theme.bar());
-    let keys: Vec<String> = PRACTICE_KEYS
-        .iter()
-        .map(|(k, w)| format!("{k} {}", w.split(' ').next().unwrap_or(w)))
-        .collect();
-    let keys = if p.exam.as_ref().is_some_and(|e| e.result().is_some()) {
-        " Enter or PgDn back to practice · Esc lessons".to_string()
-    } else if p.exam.is_some() {
-        " Enter answer · PgDn skip · Esc back to lessons (the round goes on)".to_string()
-    } else {
-        format!(" {}", keys.join(" · "))
-    };
-    buf.set_string(
-        footer.x,
-        footer.y,
-        fit(&say(theme, &keys), usize::from(area.width)),
-        theme.bar(),
-    );
+    for (i, line) in footer_lines.iter().take(2).enumerate() {
+        let y = footer.y + u16::try_from(i).unwrap_or(0);
+        buf.set_string(footer.x, y, fit(line, cols), theme.bar());
+    }
 
     let question_area = Rect {
         width: body.width - RECORD_WIDTH,
@@ -112,7 +158,11 @@ fn question_body(p: &Practice, q: &Question, theme: &Theme, cols: usize) -> Vec<
     let mut lines = Vec::new();
     push_wrapped(&mut lines, theme, &q.prompt, cols, theme.text());
     lines.push(Line::from(""));
-    lines.extend(answer_line(p, theme, cols, q.topic.answer_form()));
+    // Once the question is done, the answer box has nothing more to take: its rows go to
+    // the worked solution.
+    if !(p.exam.is_none() && p.session.is_finished()) {
+        lines.extend(answer_line(p, theme, cols, q.topic.answer_form()));
+    }
     feedback(p, &mut lines, theme, cols);
     lines
 }
@@ -146,6 +196,7 @@ fn question(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     b.render(area, buf);
     let cols = usize::from(inner.width.saturating_sub(2));
     let mut lines = question_body(p, q, theme, cols);
+    let head = lines.len();
     for (i, h) in p.session.hints_shown().iter().enumerate() {
         push_wrapped(
             &mut lines,
@@ -180,10 +231,21 @@ fn question(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
             theme.dim(),
         );
     }
-    // Keep the newest lines in view when the text is longer than the box.
+    // Longer than the box: keep the question and the answer line at the top and the
+    // newest lines under them, and say that lines between were left out.
     let h = usize::from(inner.height);
-    let skip = lines.len().saturating_sub(h);
-    Paragraph::new(lines.into_iter().skip(skip).collect::<Vec<_>>()).render(inner, buf);
+    if lines.len() > h {
+        let head = head.min(h.saturating_sub(2));
+        let tail = h.saturating_sub(head + 1);
+        let mut shown: Vec<Line<'static>> = lines.iter().take(head).cloned().collect();
+        shown.push(Line::from(Span::styled(
+            say(theme, " … (earlier lines left out for room)"),
+            theme.dim(),
+        )));
+        shown.extend(lines.iter().skip(lines.len() - tail).cloned());
+        lines = shown;
+    }
+    Paragraph::new(lines).render(inner, buf);
 }
 
 fn exam(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
