@@ -198,9 +198,40 @@ pub fn human(a: &Analysis, times: &[f64]) -> String {
         "{:>12}  {:>16}  {:>16}",
         "t (s)", "X(t) (m)", "X'(t) (m/s)"
     ));
+    // Past about 1e15 rad a float cannot place ωt within a fraction of a cycle, so
+    // cos(ωt) there is noise however it is computed: say so rather than print digits.
+    let fastest =
+        pr.omega
+            .max(a.damped_frequency.unwrap_or(0.0))
+            .max(if a.damped_frequency.is_some() {
+                a.omega0
+            } else {
+                0.0
+            });
+    let mut lost = false;
     for &t in times {
         let (x, v) = a.at(t);
-        line(format!("{:>12}  {:>16}  {:>16}", n(t), n(x), n(v)));
+        if fastest * t > PHASE_LIMIT {
+            lost = true;
+            line(format!(
+                "{:>12}  {:>16}  {:>16}",
+                n(t),
+                "phase lost *",
+                "phase lost *"
+            ));
+        } else {
+            line(format!("{:>12}  {:>16}  {:>16}", n(t), n(x), n(v)));
+        }
+    }
+    if lost {
+        line(format!(
+            "  * at these times the phase ωt is past {PHASE_LIMIT:e} rad, where a float holds it \
+             no better than to 0.1 rad: no digit of X would mean anything"
+        ));
     }
     out
 }
+
+/// The largest phase, in radians, that a float still holds to about 0.1 rad (its
+/// spacing there is 1/8).
+const PHASE_LIMIT: f64 = 1e15;

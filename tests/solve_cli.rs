@@ -417,6 +417,15 @@ fn json_writes_no_negative_zero() {
     assert_num(&v, "roots.0.re", 0.0);
 }
 
+/// At a time so late that ωt is past what a float can place within a cycle, the report
+/// says the phase is lost instead of printing digits that mean nothing.
+#[test]
+fn a_time_past_the_phase_limit_is_flagged() {
+    let text = human(&["--at", "1,1e300"]);
+    assert!(text.contains("phase lost"), "{text}");
+    assert!(!human(&["--at", "1,1e6"]).contains("phase lost"));
+}
+
 #[test]
 fn pure_resonance_is_unbounded() {
     let v = solve_json(&["--damping", "0", "--omega", "3"]);
