@@ -34,6 +34,8 @@ pub struct Frugal<B> {
     inner: B,
     /// The cells of one draw, reworked; kept to reuse its allocation.
     cells: Vec<(u16, u16, Cell)>,
+    /// The same as operations for the sink, with erases for blank row ends.
+    ops: Vec<Op>,
     /// What the screen shows, row by row, as far as this backend has drawn it; `None`
     /// when that is not known (after a partial clear), until the next full clear. A new
     /// terminal counts as blank, as ratatui assumes.
@@ -75,6 +77,18 @@ impl Screen {
             height: h,
             cells,
         };
+    }
+
+    /// The first column from which row `y` is erasable blanks to its end (the row's
+    /// width when its last cell is not).
+    fn blank_from(&self, y: u16) -> u16 {
+        if y >= self.height {
+            return 0;
+        }
+        let start = usize::from(y) * usize::from(self.width);
+        let row = &self.cells[start..start + usize::from(self.width)];
+        let trailing = row.iter().rev().take_while(|c| erasable(c)).count();
+        self.width - u16::try_from(trailing).unwrap_or(self.width)
     }
 
     fn get(&self, x: u16, y: u16) -> Option<&Cell> {
@@ -153,6 +167,7 @@ impl<B> Frugal<B> {
         Frugal {
             inner,
             cells: Vec::new(),
+            ops: Vec::new(),
             screen: Some(Screen::blank()),
         }
     }
@@ -178,22 +193,50 @@ fn blank_under(cell: &Cell, bg: Color, modifier: Modifier) -> bool {
 
 /// A backend that Frugal can hand its reworked cells to.
 pub trait Sink: Backend {
-    fn send(&mut self, cells: &[(u16, u16, Cell)]) -> Result<(), Self::Error>;
+    fn send(&mut self, ops: &[Op]) -> Result<(), Self::Error>;
 }
 
-/// The terminal: the cells are written by [`sgr::write_cells`].
+/// What Frugal hands its sink.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Op {
+    /// Draw this cell at (column, row).
+    Cell(u16, u16, Cell),
+    /// Blank the row from this column to its end (the terminal's "erase in line"), in
+    /// the default style: cheaper than sending the blanks one by one.
+    EraseToEnd(u16, u16),
+}
+
+/// The terminal: the cells are written by [`sgr::write_ops`].
 impl<W: std::io::Write> Sink for CrosstermBackend<W> {
-    fn send(&mut self, cells: &[(u16, u16, Cell)]) -> std::io::Result<()> {
-        sgr::write_cells(self, cells)
+    fn send(&mut self, ops: &[Op]) -> std::io::Result<()> {
+        sgr::write_ops(self, ops)
     }
 }
 
-/// Tests: the cells land in the test buffer as they are.
+/// Tests: the cells land in the test buffer as they are; an erase writes default blanks.
 impl Sink for TestBackend {
-    fn send(&mut self, cells: &[(u16, u16, Cell)]) -> Result<(), Self::Error> {
-        self.draw(cells.iter().map(|(x, y, cell)| (*x, *y, cell)))
+    fn send(&mut self, ops: &[Op]) -> Result<(), Self::Error> {
+        let width = self.buffer().area.width;
+        let blank = Cell::default();
+        for op in ops {
+            match op {
+                Op::Cell(x, y, cell) => self.draw(std::iter::once((*x, *y, cell)))?,
+                Op::EraseToEnd(x, y) => self.draw((*x..width).map(|cx| (cx, *y, &blank)))?,
+            }
+        }
+        Ok(())
     }
 }
+
+/// Whether the terminal's erase leaves `cell` looking as it is: a space on the default
+/// background with no attribute that shows on a blank.
+fn erasable(cell: &Cell) -> bool {
+    cell.symbol() == " " && cell.bg == Color::Reset && !cell.modifier.intersects(SHOWS_ON_BLANK)
+}
+
+/// Fewest blanks at the end of a row worth an erase instead (it costs 3 bytes, and may
+/// need a style reset of 4).
+const ERASE_FROM: usize = 8;
 
 /// `cell` as it is sent after a cell of style `style`: a blank that shows no
 /// foreground or attribute takes them from `style`, so that no style change is sent.
@@ -241,7 +284,31 @@ impl<B: Sink> Backend for Frugal<B> {
                 screen.set(*x, *y, cell);
             }
         }
-        self.inner.send(&self.cells)
+        self.ops.clear();
+        let mut i = 0;
+        while i < self.cells.len() {
+            let y = self.cells[i].1;
+            let row_end = self.cells[i..]
+                .iter()
+                .position(|c| c.1 != y)
+                .map_or(self.cells.len(), |n| i + n);
+            // Where the row is blank to its end, once this draw is done.
+            let blank_from = self.screen.as_ref().map(|s| s.blank_from(y));
+            let row = &self.cells[i..row_end];
+            let tail = blank_from.map_or(0, |b| row.iter().filter(|c| c.0 >= b).count());
+            for (x, cy, cell) in row {
+                match blank_from {
+                    Some(b) if tail >= ERASE_FROM && *x >= b => {
+                        if !matches!(self.ops.last(), Some(Op::EraseToEnd(_, ey)) if ey == cy) {
+                            self.ops.push(Op::EraseToEnd(*x, *cy));
+                        }
+                    }
+                    _ => self.ops.push(Op::Cell(*x, *cy, cell.clone())),
+                }
+            }
+            i = row_end;
+        }
+        self.inner.send(&self.ops)
     }
 
     fn append_lines(&mut self, n: u16) -> Result<(), Self::Error> {
@@ -381,6 +448,7 @@ mod tests {
         let mut f = Frugal {
             inner: CrosstermBackend::new(out.clone()),
             cells: Vec::new(),
+            ops: Vec::new(),
             screen: Some(Screen::blank()),
         };
         let mut bare = CrosstermBackend::new(bare_out.clone());
@@ -412,6 +480,22 @@ mod tests {
         // A long gap is cheaper to move over.
         let (sent, _) = bytes_for_second(&row("abcdefghijkl"), &row("xbcdefghijky"));
         assert!(!sent.contains("bcdefghijk"), "{sent:?}");
+    }
+
+    #[test]
+    fn a_row_that_ends_blank_is_erased_not_spelled_out() {
+        let (sent, bare) =
+            bytes_for_second(&row("a line of text here"), &row("a                  "));
+        assert!(sent.ends_with("\x1b[K"), "{sent:?}");
+        assert!(!sent.contains("    "), "{sent:?}");
+        assert!(
+            sent.len() < bare,
+            "{} bytes, not fewer than {bare}",
+            sent.len()
+        );
+        // A few blanks are cheaper sent as they are.
+        let (sent, _) = bytes_for_second(&row("abcdef"), &row("abc   "));
+        assert!(!sent.contains("\x1b[K"), "{sent:?}");
     }
 
     #[test]

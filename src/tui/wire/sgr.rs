@@ -2,18 +2,36 @@
 //! next cell is not the one after the last, and one SGR sequence that changes only what
 //! differs (`ESC[36m` for cyan, not `ESC[38;5;6;49m` with the background restated).
 
+use super::Op;
 use ratatui::buffer::Cell;
 use ratatui::style::{Color, Modifier};
 use std::io::{self, Write};
 
-/// Writes `cells` (column, row, cell) to `out`, starting from and returning to the
-/// default style, as ratatui's crossterm backend does.
-pub fn write_cells<W: Write>(out: &mut W, cells: &[(u16, u16, Cell)]) -> io::Result<()> {
+/// Writes `ops` to `out`, starting from and returning to the default style, as
+/// ratatui's crossterm backend does.
+pub fn write_ops<W: Write>(out: &mut W, ops: &[Op]) -> io::Result<()> {
     let mut style = Style::default();
     let mut last: Option<(u16, u16)> = None;
     let mut params = Params::default();
-    for (x, y, cell) in cells {
-        if !matches!(last, Some((lx, ly)) if ly == *y && lx.checked_add(1) == Some(*x)) {
+    let moved = |last: Option<(u16, u16)>, x: u16, y: u16| !matches!(last, Some((lx, ly)) if ly == y && lx.checked_add(1) == Some(x));
+    for op in ops {
+        let (x, y, cell) = match op {
+            Op::Cell(x, y, cell) => (x, y, cell),
+            Op::EraseToEnd(x, y) => {
+                if moved(last, *x, *y) {
+                    write!(out, "\x1b[{};{}H", u32::from(*y) + 1, u32::from(*x) + 1)?;
+                }
+                // The erase fills with the current background: make it the default.
+                if style != Style::default() {
+                    out.write_all(b"\x1b[0m")?;
+                    style = Style::default();
+                }
+                out.write_all(b"\x1b[K")?;
+                last = None;
+                continue;
+            }
+        };
+        if moved(last, *x, *y) {
             write!(out, "\x1b[{};{}H", u32::from(*y) + 1, u32::from(*x) + 1)?;
         }
         last = Some((*x, *y));
@@ -32,7 +50,7 @@ pub fn write_cells<W: Write>(out: &mut W, cells: &[(u16, u16, Cell)]) -> io::Res
     Ok(())
 }
 
-/// Bytes of the SGR sequence that [`write_cells`] sends between a cell styled like
+/// Bytes of the SGR sequence that [`write_ops`] sends between a cell styled like
 /// `from` and one styled like `to` (0 when the style does not change).
 pub fn change_len(from: &Cell, to: &Cell) -> usize {
     let mut count = Count::default();
@@ -210,8 +228,12 @@ mod tests {
     }
 
     fn written(cells: &[(u16, u16, Cell)]) -> String {
+        let ops: Vec<Op> = cells
+            .iter()
+            .map(|(x, y, c)| Op::Cell(*x, *y, c.clone()))
+            .collect();
         let mut out = Vec::new();
-        write_cells(&mut out, cells).unwrap();
+        write_ops(&mut out, &ops).unwrap();
         String::from_utf8(out).unwrap()
     }
 
