@@ -198,20 +198,19 @@ pub fn human(a: &Analysis, times: &[f64]) -> String {
         "{:>12}  {:>16}  {:>16}",
         "t (s)", "X(t) (m)", "X'(t) (m/s)"
     ));
-    // Past about 1e15 rad a float cannot place ωt within a fraction of a cycle, so
-    // cos(ωt) there is noise however it is computed: say so rather than print digits.
-    let fastest =
-        pr.omega
-            .max(a.damped_frequency.unwrap_or(0.0))
-            .max(if a.damped_frequency.is_some() {
-                a.omega0
-            } else {
-                0.0
-            });
+    // Past about 1e15 rad a float cannot place a phase within a fraction of a cycle, so
+    // a vibration there is noise however it is computed: say so rather than print digits.
+    // Only a vibration that is still there counts: the drive's when it moves the wing,
+    // the free one's while its envelope has not decayed to nothing.
+    let drives = pr.omega > 0.0 && a.amplitude() != Some(0.0);
     let mut lost = false;
     for &t in times {
         let (x, v) = a.at(t);
-        if fastest * t > PHASE_LIMIT {
+        let drive_lost = drives && pr.omega * t > PHASE_LIMIT;
+        let free_lost = a
+            .damped_frequency
+            .is_some_and(|wd| wd * t > PHASE_LIMIT && a.envelope(t) > 0.0);
+        if drive_lost || free_lost {
             lost = true;
             line(format!(
                 "{:>12}  {:>16}  {:>16}",
@@ -225,8 +224,9 @@ pub fn human(a: &Analysis, times: &[f64]) -> String {
     }
     if lost {
         line(format!(
-            "  * at these times the phase ωt is past {PHASE_LIMIT:e} rad, where a float holds it \
-             no better than to 0.1 rad: no digit of X would mean anything"
+            "  * at these times the phase of a vibration still going (ωt of the drive, or ω_d·t \
+             of the free motion) is past {PHASE_LIMIT:e} rad, where a float holds it no better \
+             than to 0.1 rad: no digit of X would mean anything"
         ));
     }
     out

@@ -487,6 +487,27 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
     let nine = lesson("9", &["--force", "0", "--x0", "0.1"]);
     assert!(says(&nine, "comes back to rest at x = 0"), "{nine}");
     assert!(!says(&nine, "swinging between ±0 m"), "{nine}");
-    let resonance = lesson("4", &["--damping", "0", "--omega", "3", "--force", "0"]);
-    assert!(!says(&resonance, "grows without bound"), "{resonance}");
+    for n in ["4", "5", "6", "9"] {
+        let text = lesson(n, &["--damping", "0", "--omega", "3", "--force", "0"]);
+        assert!(!says(&text, "grows without bound"), "lesson {n}: {text}");
+        assert!(!says(&text, "grows like t"), "lesson {n}: {text}");
+    }
+    let free = lesson(
+        "5",
+        &[
+            "--stiffness",
+            "0",
+            "--damping",
+            "0",
+            "--omega",
+            "0",
+            "--force",
+            "0",
+        ],
+    );
+    assert!(!says(&free, "grows like t²"), "{free}");
+    // A steady push on an undamped wing: one vibration about F0/k, not beats.
+    let push = lesson("9", &["--damping", "0", "--omega", "0", "--x0", "0.1"]);
+    assert!(!says(&push, "beats"), "{push}");
+    assert!(says(&push, "about the static deflection"), "{push}");
 }

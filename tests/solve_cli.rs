@@ -424,6 +424,12 @@ fn a_time_past_the_phase_limit_is_flagged() {
     let text = human(&["--at", "1,1e300"]);
     assert!(text.contains("phase lost"), "{text}");
     assert!(!human(&["--at", "1,1e6"]).contains("phase lost"));
+    // A steady push has no phase to lose: X = F0/k at any time.
+    let text = human(&["--omega", "0", "--at", "1e16"]);
+    assert!(
+        !text.contains("phase lost") && text.contains("0.222222"),
+        "{text}"
+    );
 }
 
 #[test]

@@ -307,7 +307,9 @@ impl Cond {
             Cond::TwoHalfPower => a.half_power.is_some_and(|h| h.lower.is_some()),
             Cond::OneHalfPower => a.half_power.is_some_and(|h| h.lower.is_none()),
             Cond::NegativeForce => a.params.force < 0.0,
-            Cond::GrowsQuadratically => matches!(a.particular, crate::model::Particular::Quadratic),
+            Cond::GrowsQuadratically => {
+                matches!(a.particular, crate::model::Particular::Quadratic) && a.unbounded()
+            }
             // The numerical check agrees to a millionth of the largest term.
             Cond::ResidualSmall => curves.relative_residual < 1e-6,
             Cond::NoForce => a.params.force == 0.0,

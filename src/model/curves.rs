@@ -66,7 +66,10 @@ impl Curves {
             10.0
         };
         let t_end = match a.settling_time {
-            Some(ts) => (ts * 1.25).clamp(3.0 * period, 40.0 * period),
+            // Room for the transient and a few cycles of the drive, but a drive far slower
+            // than the decay must not squash the transient against the left edge.
+            Some(ts) if ts > 0.0 => (ts * 1.25).clamp((3.0 * period).min(4.0 * ts), 40.0 * period),
+            Some(_) => 3.0 * period,
             None => 8.0 * period,
         };
         let t_end = if t_end.is_finite() && t_end > 0.0 {

@@ -365,6 +365,14 @@ fn displacement(a: &Analysis, c: &Curves) -> String {
             "The start matches x_p(0) and x_p'(0), so there is no transient: X(t) is the \
              steady state x_p(t) = {xp} from the first instant."
         ));
+    } else if a.p == 0.0 && !no_spring && pr.omega == 0.0 {
+        s.push_str(&format!(
+            "With no damping the transient x_c(t) = {xc} never dies away: X(t) vibrates at \
+             ω0 for ever about the static deflection x_p = F0/k = {xp} m, between {} m and \
+             {} m.",
+            num(a.particular_at(0.0).0 - a.envelope(0.0)),
+            num(a.particular_at(0.0).0 + a.envelope(0.0))
+        ));
     } else if a.p == 0.0 && !no_spring {
         // Two undamped vibrations, at ω and ω0, that never settle: beats.
         let c_amp = a.envelope(0.0);
@@ -541,9 +549,13 @@ fn phase(a: &Analysis, c: &Curves) -> String {
             num(phi)
         )),
         None => s.push_str(&format!(
-            " At your drive, ω = {} {PER_S}, p(iω) = 0 and φ is undefined: the response grows \
-             without bound.",
-            num(a.params.omega)
+            " At your drive, ω = {} {PER_S}, p(iω) = 0 and φ is undefined: {}.",
+            num(a.params.omega),
+            if a.unbounded() {
+                "the response grows without bound"
+            } else {
+                "with F0 = 0, though, there is no drive and nothing grows"
+            }
         )),
     }
     s

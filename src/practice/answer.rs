@@ -151,7 +151,7 @@ pub fn parse(input: &str) -> Result<Typed, ParseError> {
         }
         WordMatch::NoWord => {}
     }
-    let cleaned = strip_labels_and_units(text);
+    let cleaned = strip_labels(text)?;
     let tokens = lex(&cleaned)?;
     let mut parser = Parser {
         tokens,
@@ -381,6 +381,9 @@ fn lex(text: &str) -> Result<Vec<Tok>, ParseError> {
     Ok(out)
 }
 
+/// Unit names a student may add out of habit; they get their own message.
+const UNIT_WORDS: &[&str] = &["m", "s", "kg", "N", "mm", "cm", "Hz", "ms"];
+
 fn split_names(run: &str, out: &mut Vec<Tok>) -> Result<(), ParseError> {
     let mut rest = run;
     while !rest.is_empty() {
@@ -388,6 +391,12 @@ fn split_names(run: &str, out: &mut Vec<Tok>) -> Result<(), ParseError> {
             Some(&(n, name)) => {
                 out.push(Tok::Name(name));
                 rest = &rest[n.len()..];
+            }
+            None if UNIT_WORDS.contains(&run) => {
+                return Err(ParseError::new(format!(
+                    "leave out the unit '{run}': the answer is read in the unit the question \
+                     names (radians for angles, or write deg)"
+                )));
             }
             None => {
                 return Err(ParseError::new(format!(
@@ -450,49 +459,53 @@ fn number(chars: &[char], start: usize) -> Result<(f64, usize), ParseError> {
     }
 }
 
-/// Units a student may write after a value; they are dropped, since every answer is in
-/// the SI unit the question names (radians for angles, unless `deg` is written).
-const UNITS: &[&str] = &[
-    "rad/s", "s^-1", "s⁻¹", "1/s", "/s", "kg/s", "N/m", "m/s", "rad", "kg", "m", "s", "N",
+/// Labels that fix a value's place in a two-value answer: (label, place).
+const PLACED_LABELS: &[(&str, usize)] = &[
+    ("c1", 0),
+    ("c2", 1),
+    ("r1", 0),
+    ("r2", 1),
+    ("A", 0),
+    ("ω", 1),
+    ("w", 1),
+    ("omega", 1),
 ];
 
-/// The answer with labels and units taken off each comma-separated value, so that an
-/// answer written like the worked solution ("c1 = 0.1128, c2 = -1.58", "0.0308 m")
-/// reads as its numbers.
-fn strip_labels_and_units(text: &str) -> String {
-    text.split(',')
-        .map(|part| {
-            let mut part = part.trim();
-            // "c1 = 0.1128": only a plain name before a single '='.
-            if let Some((name, value)) = part.split_once('=') {
-                let name = name.trim();
-                let plain = !name.is_empty()
-                    && !value.contains('=')
-                    && name
-                        .chars()
-                        .all(|c| c.is_alphanumeric() || "_₀₁₂₊₋'".contains(c));
-                if plain {
-                    part = value.trim();
-                }
-            }
-            // A unit only counts right after a value: a digit, a point, a closing
-            // bracket or the i of an imaginary part.
-            let ends_a_value = |rest: &str| {
-                rest.trim_end()
-                    .chars()
-                    .last()
-                    .is_some_and(|c| c.is_ascii_digit() || matches!(c, '.' | ')' | 'i'))
-            };
-            if let Some(rest) = UNITS
-                .iter()
-                .find_map(|unit| part.strip_suffix(unit).filter(|rest| ends_a_value(rest)))
-            {
-                part = rest.trim_end();
-            }
-            part.to_string()
-        })
-        .collect::<Vec<_>>()
-        .join(", ")
+/// The answer with a label taken off each comma-separated value ("c1 = 0.1128, c2 =
+/// -1.58", as the worked solutions write it). A label must start with a letter; one
+/// that names a place (c1 first, c2 second, …) must be in that place, so that a value is
+/// never read into the wrong slot.
+fn strip_labels(text: &str) -> Result<String, ParseError> {
+    let parts: Vec<&str> = text.split(',').collect();
+    let mut out = Vec::with_capacity(parts.len());
+    for (place, part) in parts.iter().enumerate() {
+        let part = part.trim();
+        let Some((name, value)) = part.split_once('=') else {
+            out.push(part.to_string());
+            continue;
+        };
+        let name = name.trim();
+        let plain = name.chars().next().is_some_and(char::is_alphabetic)
+            && !value.contains('=')
+            && name
+                .chars()
+                .all(|c| c.is_alphanumeric() || "_₀₁₂'".contains(c));
+        if !plain {
+            out.push(part.to_string());
+            continue;
+        }
+        if let Some(&(_, want)) = PLACED_LABELS.iter().find(|(l, _)| *l == name)
+            && parts.len() == 2
+            && want != place
+        {
+            let order = if want == 0 { "first" } else { "second" };
+            return Err(ParseError::new(format!(
+                "{name} goes {order}: write the values in the order the question asks for"
+            )));
+        }
+        out.push(value.trim().to_string());
+    }
+    Ok(out.join(", "))
 }
 
 struct Parser {
@@ -845,25 +858,30 @@ mod tests {
         assert!(near(one(".5"), 0.5, 0.0));
     }
 
-    /// An answer written the way the worked solution writes it reads as its numbers.
+    /// An answer written the way the worked solution writes it reads as its numbers; a
+    /// label in the wrong place, or a unit, is refused with a reason, never misread.
     #[test]
-    fn labels_and_units_are_read_past() {
+    fn labels_are_read_past_and_units_refused() {
         let Ok(Typed::Values(v)) = parse("c1=0.1128, c2=-1.58") else {
             panic!()
         };
         assert!(near(v[0], 0.1128, 0.0) && near(v[1], -1.58, 0.0));
-        let Ok(Typed::Values(v)) = parse("r1 = -1 + 2.83i s^-1, r2 = -1 - 2.83i s⁻¹") else {
+        let Ok(Typed::Values(v)) = parse("r1 = -1 + 2.83i, r2 = -1 - 2.83i") else {
             panic!()
         };
         assert!(near(v[0], -1.0, 2.83) && near(v[1], -1.0, -2.83));
-        assert!(near(one("0.0308 m"), 0.0308, 0.0));
-        assert!(near(one("ω0 = sqrt(7) rad/s"), 7f64.sqrt(), 0.0));
-        assert!(near(one("4 s^-1"), 4.0, 0.0));
-        assert!(near(one("1.25 rad"), 1.25, 0.0));
+        assert!(near(one("ω0 = sqrt(7)"), 7f64.sqrt(), 0.0));
         assert!(near(one("atan2(2, -2)"), 0.75 * PI, 0.0));
-        // Not a unit: the s of a name, or a unit with no value before it.
-        assert!(parse("s").is_err());
+        let e = parse("ω = 5, A = 0.3").unwrap_err().to_string();
+        assert!(e.contains("goes second"), "{e}");
+        let e = parse("c2 = 1, c1 = 2").unwrap_err().to_string();
+        assert!(e.contains("goes second"), "{e}");
+        assert!(parse("1 = 2").is_err());
         assert!(parse("x = y = 2").is_err());
+        for unit in ["0.0308 m", "4 s", "2 kg"] {
+            let e = parse(unit).unwrap_err().to_string();
+            assert!(e.contains("leave out the unit"), "{unit}: {e}");
+        }
     }
 
     #[test]

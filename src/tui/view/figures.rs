@@ -339,8 +339,14 @@ fn phase(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let key = format!(
         "{lead}at ω = {}: φ = {}",
         num(omega),
-        a.phase()
-            .map_or("undefined (unbounded)".to_string(), degrees)
+        a.phase().map_or_else(
+            || if a.unbounded() {
+                "undefined (unbounded)".to_string()
+            } else {
+                "undefined (p(iω) = 0)".to_string()
+            },
+            degrees
+        )
     );
     let area = key_lines(area, buf, theme, &[key]);
     let pi = std::f64::consts::PI;

@@ -117,20 +117,24 @@ pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
         buf.set_string(footer.x, y, fit(line, cols), theme.bar());
     }
 
+    // Below 80 columns the question needs the whole width; the score stays in the title.
+    let record_width = if body.width >= 80 { RECORD_WIDTH } else { 0 };
     let question_area = Rect {
-        width: body.width - RECORD_WIDTH,
+        width: body.width - record_width,
         ..body
     };
     let record_area = Rect {
-        x: body.x + body.width - RECORD_WIDTH,
-        width: RECORD_WIDTH,
+        x: body.x + body.width - record_width,
+        width: record_width,
         ..body
     };
     match &p.exam {
         Some(_) => exam(p, question_area, buf, theme),
         None => question(p, question_area, buf, theme),
     }
-    record(p, record_area, buf, theme);
+    if record_width > 0 {
+        record(p, record_area, buf, theme);
+    }
 }
 
 fn answer_line(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Line<'static>> {
@@ -235,11 +239,13 @@ fn question(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     // newest lines under them, and say that lines between were left out.
     let h = usize::from(inner.height);
     if lines.len() > h {
-        let head = head.min(h.saturating_sub(2));
+        // The question gets at most half the box, so the newest lines (the worked
+        // solution) always have room.
+        let head = head.min(h / 2);
         let tail = h.saturating_sub(head + 1);
         let mut shown: Vec<Line<'static>> = lines.iter().take(head).cloned().collect();
         shown.push(Line::from(Span::styled(
-            say(theme, " … (earlier lines left out for room)"),
+            fit(&say(theme, " … (lines left out for room)"), cols + 2),
             theme.dim(),
         )));
         shown.extend(lines.iter().skip(lines.len() - tail).cloned());

@@ -27,7 +27,9 @@ use ratatui::style::{Color, Modifier};
 /// Modifiers that show on a blank cell, so a blank that has them is sent as it is.
 const SHOWS_ON_BLANK: Modifier = Modifier::REVERSED
     .union(Modifier::UNDERLINED)
-    .union(Modifier::CROSSED_OUT);
+    .union(Modifier::CROSSED_OUT)
+    .union(Modifier::SLOW_BLINK)
+    .union(Modifier::RAPID_BLINK);
 
 /// Wraps a backend; see the module documentation.
 pub struct Frugal<B> {
@@ -62,7 +64,16 @@ impl Screen {
         if width <= self.width && height <= self.height {
             return;
         }
-        let (w, h) = (width.max(self.width), height.max(self.height));
+        // Grow by at least half again each time, so a first frame that fills the screen
+        // row by row copies the grid a few times, not once per row.
+        let ahead = |want: u16, have: u16| {
+            if want <= have {
+                have
+            } else {
+                want.max(have.saturating_add(have / 2))
+            }
+        };
+        let (w, h) = (ahead(width, self.width), ahead(height, self.height));
         let mut cells = vec![Cell::default(); usize::from(w) * usize::from(h)];
         for (y, row) in self
             .cells
@@ -250,6 +261,17 @@ fn as_sent(cell: &Cell, style: &Cell) -> Cell {
     cell
 }
 
+impl<B: Sink> Frugal<B> {
+    /// A blank mirror, sized to the terminal when its size is known.
+    fn blank_screen(&self) -> Screen {
+        let mut screen = Screen::blank();
+        if let Ok(size) = self.inner.size() {
+            screen.grow(size.width, size.height);
+        }
+        screen
+    }
+}
+
 impl<B: Sink> Backend for Frugal<B> {
     type Error = B::Error;
 
@@ -334,14 +356,14 @@ impl<B: Sink> Backend for Frugal<B> {
 
     fn clear(&mut self) -> Result<(), Self::Error> {
         self.inner.clear()?;
-        self.screen = Some(Screen::blank());
+        self.screen = Some(self.blank_screen());
         Ok(())
     }
 
     fn clear_region(&mut self, clear_type: ClearType) -> Result<(), Self::Error> {
         self.inner.clear_region(clear_type)?;
         self.screen = match clear_type {
-            ClearType::All => Some(Screen::blank()),
+            ClearType::All => Some(self.blank_screen()),
             _ => None,
         };
         Ok(())
