@@ -229,13 +229,19 @@ impl Sink for TestBackend {
     fn send(&mut self, ops: &[Op]) -> Result<(), Self::Error> {
         let width = self.buffer().area.width;
         let blank = Cell::default();
-        for op in ops {
-            match op {
-                Op::Cell(x, y, cell) => self.draw(std::iter::once((*x, *y, cell)))?,
-                Op::EraseToEnd(x, y) => self.draw((*x..width).map(|cx| (cx, *y, &blank)))?,
-            }
-        }
-        Ok(())
+        let cells = ops.iter().flat_map(|op| {
+            let (cells, erased) = match op {
+                Op::Cell(x, y, cell) => (Some((*x, *y, cell)), None),
+                Op::EraseToEnd(x, y) => (None, Some((*x..width).map(move |cx| (cx, *y)))),
+            };
+            cells.into_iter().chain(
+                erased
+                    .into_iter()
+                    .flatten()
+                    .map(|(cx, cy)| (cx, cy, &blank)),
+            )
+        });
+        self.draw(cells)
     }
 }
 
@@ -306,29 +312,42 @@ impl<B: Sink> Backend for Frugal<B> {
                 screen.set(*x, *y, cell);
             }
         }
-        self.ops.clear();
-        let mut i = 0;
-        while i < self.cells.len() {
-            let y = self.cells[i].1;
-            let row_end = self.cells[i..]
-                .iter()
-                .position(|c| c.1 != y)
-                .map_or(self.cells.len(), |n| i + n);
-            // Where the row is blank to its end, once this draw is done.
-            let blank_from = self.screen.as_ref().map(|s| s.blank_from(y));
-            let row = &self.cells[i..row_end];
-            let tail = blank_from.map_or(0, |b| row.iter().filter(|c| c.0 >= b).count());
-            for (x, cy, cell) in row {
-                match blank_from {
-                    Some(b) if tail >= ERASE_FROM && *x >= b => {
-                        if !matches!(self.ops.last(), Some(Op::EraseToEnd(_, ey)) if ey == cy) {
-                            self.ops.push(Op::EraseToEnd(*x, *cy));
-                        }
-                    }
-                    _ => self.ops.push(Op::Cell(*x, *cy, cell.clone())),
+        // Rows whose changed cells end in enough blanks: erase from where the row is
+        // blank to its end (as the mirror shows it once this draw is done).
+        let mut erase_from: Vec<(u16, u16)> = Vec::new();
+        if let Some(screen) = &self.screen {
+            let mut i = 0;
+            while i < self.cells.len() {
+                let y = self.cells[i].1;
+                let row_end = self.cells[i..]
+                    .iter()
+                    .position(|c| c.1 != y)
+                    .map_or(self.cells.len(), |n| i + n);
+                let from = screen.blank_from(y);
+                let tail = self.cells[i..row_end]
+                    .iter()
+                    .filter(|c| c.0 >= from)
+                    .count();
+                if tail >= ERASE_FROM {
+                    erase_from.push((y, from));
                 }
+                i = row_end;
             }
-            i = row_end;
+        }
+        self.ops.clear();
+        let mut rows = erase_from.iter().peekable();
+        for (x, y, cell) in self.cells.drain(..) {
+            while rows.peek().is_some_and(|(ry, _)| *ry < y) {
+                rows.next();
+            }
+            match rows.peek() {
+                Some(&&(ry, from)) if ry == y && x >= from => {
+                    if !matches!(self.ops.last(), Some(Op::EraseToEnd(_, ey)) if *ey == y) {
+                        self.ops.push(Op::EraseToEnd(x, y));
+                    }
+                }
+                _ => self.ops.push(Op::Cell(x, y, cell)),
+            }
         }
         self.inner.send(&self.ops)
     }
