@@ -218,3 +218,26 @@ fn a_long_answer_shows_its_end_and_the_limit_is_announced() {
         screen(&a)
     );
 }
+
+/// With --ascii the Practice screen is printable ASCII, footer separators included.
+#[test]
+fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
+    let mut a = App::new(
+        lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        0,
+        Look {
+            ascii: true,
+            no_color: true,
+        },
+    );
+    a.open_practice(7, true);
+    key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+    key(&mut a, KeyCode::BackTab, KeyModifiers::NONE);
+    let s = screen(&a);
+    let odd: String = s
+        .chars()
+        .filter(|&c| c != '\n' && !(' '..='~').contains(&c))
+        .collect();
+    assert!(odd.is_empty(), "non-ASCII {odd:?} in\n{s}");
+}

@@ -114,7 +114,7 @@ pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     buf.set_style(footer, theme.bar());
     for (i, line) in footer_lines.iter().take(2).enumerate() {
         let y = footer.y + u16::try_from(i).unwrap_or(0);
-        buf.set_string(footer.x, y, fit(line, cols), theme.bar());
+        buf.set_string(footer.x, y, fit(&say(theme, line), cols), theme.bar());
     }
 
     // Below 80 columns the question needs the whole width; the score stays in the title.
