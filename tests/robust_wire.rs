@@ -147,6 +147,35 @@ fn bytes_per_step_across_lessons_and_parameters() {
     }
 }
 
+/// What the screen-equality tests do on each lesson: every kind of step, a figure
+/// change, a scroll, the animation and the help overlay; the last step coarse or fine.
+fn script(coarse_last: bool) -> Vec<Action> {
+    vec![
+        Action::Step {
+            up: true,
+            coarse: false,
+        },
+        Action::SelectNext,
+        Action::Step {
+            up: false,
+            coarse: true,
+        },
+        Action::NextFigure,
+        Action::ScrollDown,
+        Action::TogglePlay,
+        Action::Tick(0.7),
+        Action::TogglePlay,
+        Action::ToggleHelp,
+        Action::ToggleHelp,
+        Action::SelectNext,
+        Action::SelectNext,
+        Action::Step {
+            up: true,
+            coarse: coarse_last,
+        },
+    ]
+}
+
 /// Frugal sends fewer bytes, never a different picture: after every step, lesson change,
 /// figure change and resize, the screen it drew shows what the app rendered (the same
 /// characters; the same colours wherever a colour can be seen).
@@ -170,29 +199,7 @@ fn the_frugal_backend_shows_exactly_what_the_app_drew() {
         update(&mut app, Action::Resize(w, h));
         for lesson in 0..10 {
             update(&mut app, Action::GoLesson(lesson));
-            for (i, action) in [
-                Action::Step {
-                    up: true,
-                    coarse: false,
-                },
-                Action::SelectNext,
-                Action::Step {
-                    up: false,
-                    coarse: true,
-                },
-                Action::NextFigure,
-                Action::ScrollDown,
-                Action::TogglePlay,
-                Action::Tick(0.4),
-                Action::SelectNext,
-                Action::Step {
-                    up: true,
-                    coarse: round % 2 == 0,
-                },
-            ]
-            .into_iter()
-            .enumerate()
-            {
+            for (i, action) in script(round % 2 == 0).into_iter().enumerate() {
                 update(&mut app, action);
                 term.draw(|f| f.render_widget(&app, f.area())).unwrap();
                 let mut want = Buffer::empty(Rect::new(0, 0, w, h));
@@ -217,7 +224,7 @@ fn the_frugal_backend_shows_exactly_what_the_app_drew() {
             }
         }
     }
-    assert_eq!(checked, 4 * 10 * 9);
+    assert_eq!(checked, 4 * 10 * script(true).len());
 }
 
 /// ratatui's colours as a terminal emulator reports them.
@@ -287,33 +294,7 @@ fn a_terminal_emulator_shows_exactly_what_the_app_drew() {
         let mut screen = vt100::Parser::new(nz(h), nz(w), 0);
         for lesson in 0..10 {
             update(&mut app, Action::GoLesson(lesson));
-            for (i, action) in [
-                Action::Step {
-                    up: true,
-                    coarse: false,
-                },
-                Action::SelectNext,
-                Action::Step {
-                    up: false,
-                    coarse: true,
-                },
-                Action::NextFigure,
-                Action::ScrollDown,
-                Action::TogglePlay,
-                Action::Tick(0.7),
-                Action::TogglePlay,
-                Action::ToggleHelp,
-                Action::ToggleHelp,
-                Action::SelectNext,
-                Action::SelectNext,
-                Action::Step {
-                    up: true,
-                    coarse: true,
-                },
-            ]
-            .into_iter()
-            .enumerate()
-            {
+            for (i, action) in script(true).into_iter().enumerate() {
                 update(&mut app, action);
                 term.draw(|f| f.render_widget(&app, f.area())).unwrap();
                 screen.process(&std::mem::take(&mut *tape.0.lock().unwrap()));
@@ -352,5 +333,5 @@ fn a_terminal_emulator_shows_exactly_what_the_app_drew() {
             }
         }
     }
-    assert_eq!(frames, 2 * 10 * 13);
+    assert_eq!(frames, 2 * 10 * script(true).len());
 }
