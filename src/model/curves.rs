@@ -42,9 +42,8 @@ impl Curves {
         let omega = a.params.omega;
         // The fastest vibration on show: the drive's, and the wing's own when it rings
         // (an overdamped wing has an ω0 but does not vibrate at it).
-        let rings = a.damped_frequency.is_some();
-        let natural = if rings {
-            a.omega0.max(a.damped_frequency.unwrap_or(0.0))
+        let natural = if a.damped_frequency.is_some() {
+            a.omega0
         } else {
             0.0
         };

@@ -248,7 +248,7 @@ impl Sink for TestBackend {
 /// Whether the terminal's erase leaves `cell` looking as it is: a space on the default
 /// background with no attribute that shows on a blank.
 fn erasable(cell: &Cell) -> bool {
-    cell.symbol() == " " && cell.bg == Color::Reset && !cell.modifier.intersects(SHOWS_ON_BLANK)
+    blank_under(cell, Color::Reset, Modifier::empty())
 }
 
 /// Fewest blanks at the end of a row worth an erase instead (it costs 3 bytes, and may
