@@ -22,7 +22,7 @@ fn sample(topic: Topic) -> Vec<Question> {
 fn numbers(q: &Question) -> &[f64] {
     match &q.answer {
         Answer::Numbers(v) => v,
-        Answer::Category(c) => panic!("{}: expected numbers, got {c:?}", q.prompt),
+        other => panic!("{}: expected numbers, got {other:?}", q.prompt),
     }
 }
 
@@ -303,6 +303,7 @@ fn damped_frequency_is_the_rate_of_the_free_oscillation() {
                 let zeros = crossings(&sim.run(1.0, 0.0, 20.0 / w0, h));
                 assert!(zeros.is_empty(), "{}: it oscillates", q.prompt);
             }
+            Answer::Expression(e) => panic!("{}: a number, not {}", q.prompt, e.text),
         }
     }
     assert!(numeric > 0 && none > 0, "{numeric} numeric, {none} none");
@@ -353,6 +354,7 @@ fn resonant_frequency_maximises_the_amplitude() {
                     last = a;
                 }
             }
+            Answer::Expression(e) => panic!("{}: a number, not {}", q.prompt, e.text),
         }
     }
     assert!(peaks > 0 && none > 0, "{peaks} peaks, {none} none");

@@ -193,6 +193,7 @@ fn typed(q: &Question, digits: usize, scale: f64) -> String {
     let f = |x: f64| resonance::format::sig(x * scale, digits);
     match &q.answer {
         Answer::Category(c) => c.label().to_string(),
+        Answer::Expression(e) => e.text.clone(),
         Answer::Numbers(v) => match (q.topic, v.as_slice()) {
             (Topic::Roots, [a, b, c, d]) => {
                 format!("{} + {}i, {} + {}i", f(*a), f(*b), f(*c), f(*d))

@@ -13,6 +13,7 @@ fn right_answer(q: &Question) -> String {
     let f = |x: f64| resonance::format::sig(x, 6);
     match &q.answer {
         Answer::Category(c) => c.label().to_string(),
+        Answer::Expression(e) => e.text.clone(),
         Answer::Numbers(v) if q.topic == Topic::Roots => {
             format!("{} + {}i, {} + {}i", f(v[0]), f(v[1]), f(v[2]), f(v[3]))
         }
@@ -27,6 +28,7 @@ fn wrong_answer(q: &Question) -> String {
         Answer::Category(Category::Overdamped) => "under".to_string(),
         Answer::Category(Category::None) => "1234".to_string(),
         Answer::Category(_) => "over".to_string(),
+        Answer::Expression(_) => "1000 t".to_string(),
         Answer::Numbers(v) if q.topic == Topic::Roots => "1000, 2000".to_string(),
         Answer::Numbers(v) if q.topic == Topic::Phase => {
             let x = if v[0] > 1.5 { 0.1 } else { 3.0 };

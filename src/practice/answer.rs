@@ -86,6 +86,28 @@ impl Category {
 pub enum Answer {
     Numbers(Vec<f64>),
     Category(Category),
+    /// A function of t, typed as an expression (`x_p(t)`, `X(t)`).
+    Expression(ExpressionAnswer),
+}
+
+/// The expected answer of a question that asks for a function of t.
+///
+/// The answer is judged on samples: the student's expression is evaluated at `times` and
+/// compared with `values`. Where the question allows arbitrary constants (a general
+/// solution: A, B, c1, c2 free), `basis` holds the functions those constants multiply,
+/// and a student's answer is right when its family is `values + span(basis)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExpressionAnswer {
+    /// The true function as the worked solution writes it, in t, e.g.
+    /// `0.3536·cos(2.646t − 1.209)`.
+    pub text: String,
+    /// Times (s) at which the answer is judged: about two drive periods and the transient.
+    pub times: Vec<f64>,
+    /// The true function at `times` (m); with free constants, one member of the family.
+    pub values: Vec<f64>,
+    /// The functions the free constants multiply, each sampled at `times`; empty when
+    /// the answer has no free constants.
+    pub basis: Vec<Vec<f64>>,
 }
 
 impl Serialize for Answer {
@@ -93,6 +115,19 @@ impl Serialize for Answer {
         match self {
             Answer::Numbers(v) => v.serialize(s),
             Answer::Category(c) => s.serialize_str(c.id()),
+            Answer::Expression(e) => {
+                use serde::ser::SerializeMap;
+                let samples: Vec<[f64; 2]> = e
+                    .times
+                    .iter()
+                    .zip(&e.values)
+                    .map(|(&t, &x)| [t, x])
+                    .collect();
+                let mut map = s.serialize_map(Some(2))?;
+                map.serialize_entry("expression", &e.text)?;
+                map.serialize_entry("samples", &samples)?;
+                map.end()
+            }
         }
     }
 }

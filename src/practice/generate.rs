@@ -2,7 +2,7 @@
 //! hand, every damping regime represented, and every answer read off the [`Analysis`].
 
 use super::answer::{Answer, Category};
-use super::question::{Question, TOLERANCE, Topic, Trap};
+use super::question::{Drive, Question, TOLERANCE, Topic, Trap};
 use super::rng::Rng;
 use crate::describe;
 use crate::format::{self, num};
@@ -195,6 +195,7 @@ pub fn build(topic: Topic, params: &Params) -> Question {
         topic,
         prompt,
         params: *params,
+        drive: Drive::Cos,
         answer,
         tolerance: TOLERANCE,
         hints,
@@ -290,6 +291,7 @@ fn trap(v: &[f64], why: impl Into<String>) -> Trap {
     Trap {
         answer: numbers(v),
         explanation: why.into(),
+        misconception: None,
     }
 }
 

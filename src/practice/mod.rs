@@ -27,11 +27,13 @@ pub mod question;
 pub mod rng;
 pub mod session;
 
-pub use answer::{Answer, Category, ParseError, Typed, parse};
+pub use answer::{Answer, Category, ExpressionAnswer, ParseError, Typed, parse};
 pub use command::PracticeArgs;
 pub use exam::{ExamMark, ExamRefusal, ExamResult, ExamRound};
 pub use generate::{build, question_at, question_on, questions};
 pub use progress::{ProgressError, ProgressStore, Resume, default_path};
-pub use question::{AnswerKind, Mark, Question, TOLERANCE, TOLERANCE_NOTE, Topic};
+pub use question::{
+    AnswerKind, Drive, Mark, Misconception, Question, TOLERANCE, TOLERANCE_NOTE, Topic,
+};
 pub use rng::Rng;
 pub use session::{Outcome, PracticeSession, Records, Score, TopicRecord, fresh_seed};

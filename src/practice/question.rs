@@ -157,6 +157,127 @@ impl Serialize for Topic {
 pub struct Trap {
     pub answer: Answer,
     pub explanation: String,
+    /// The named mistake behind it, where it is one of the documented list.
+    pub misconception: Option<Misconception>,
+}
+
+/// A named mistake that a wrong answer can reveal. The ids are a contract (`--mark
+/// --json` reports them).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Misconception {
+    /// ω0 given for ω_r.
+    NaturalForResonant,
+    /// ω_d given for ω_r.
+    DampedForResonant,
+    /// ω0 given for ω_d.
+    NaturalForDamped,
+    /// ω_r given for ω0.
+    ResonantForNatural,
+    /// The right size with the wrong sign.
+    Sign,
+    /// f = ω/2π given for ω, or the reverse.
+    Hertz,
+    /// A degree value typed as radians, or the reverse.
+    DegreesRadians,
+    /// arctan without the +π past ω0.
+    ArctanQuadrant,
+    /// b/m used where p = b/(2m).
+    BOverMForP,
+    /// ω0² given for ω0 (a square for its root).
+    Squared,
+    /// F0/k and F0/m confused in the amplitude.
+    ForgotMass,
+    /// c1 and c2 swapped.
+    SwappedConstants,
+    /// A phase lead given instead of a lag.
+    PhaseLead,
+}
+
+impl Misconception {
+    pub const ALL: [Misconception; 13] = [
+        Misconception::NaturalForResonant,
+        Misconception::DampedForResonant,
+        Misconception::NaturalForDamped,
+        Misconception::ResonantForNatural,
+        Misconception::Sign,
+        Misconception::Hertz,
+        Misconception::DegreesRadians,
+        Misconception::ArctanQuadrant,
+        Misconception::BOverMForP,
+        Misconception::Squared,
+        Misconception::ForgotMass,
+        Misconception::SwappedConstants,
+        Misconception::PhaseLead,
+    ];
+
+    /// The machine name, as `--mark --json` reports it.
+    pub fn id(self) -> &'static str {
+        match self {
+            Misconception::NaturalForResonant => "natural_for_resonant",
+            Misconception::DampedForResonant => "damped_for_resonant",
+            Misconception::NaturalForDamped => "natural_for_damped",
+            Misconception::ResonantForNatural => "resonant_for_natural",
+            Misconception::Sign => "sign",
+            Misconception::Hertz => "hertz",
+            Misconception::DegreesRadians => "degrees_radians",
+            Misconception::ArctanQuadrant => "arctan_quadrant",
+            Misconception::BOverMForP => "b_over_m_for_p",
+            Misconception::Squared => "squared",
+            Misconception::ForgotMass => "forgot_mass",
+            Misconception::SwappedConstants => "swapped_constants",
+            Misconception::PhaseLead => "phase_lead",
+        }
+    }
+
+    pub fn from_id(id: &str) -> Option<Misconception> {
+        Misconception::ALL.into_iter().find(|m| m.id() == id)
+    }
+
+    /// The topic whose lesson covers this mistake (the lesson the feedback points to).
+    pub fn topic(self) -> Topic {
+        match self {
+            Misconception::NaturalForResonant
+            | Misconception::DampedForResonant
+            | Misconception::ResonantForNatural => Topic::ResonantFrequency,
+            Misconception::NaturalForDamped | Misconception::BOverMForP => Topic::Roots,
+            Misconception::Squared => Topic::NaturalFrequency,
+            Misconception::Hertz | Misconception::Sign => Topic::NaturalFrequency,
+            Misconception::DegreesRadians
+            | Misconception::ArctanQuadrant
+            | Misconception::PhaseLead => Topic::Phase,
+            Misconception::ForgotMass => Topic::Amplitude,
+            Misconception::SwappedConstants => Topic::Constants,
+        }
+    }
+}
+
+impl Serialize for Misconception {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.id())
+    }
+}
+
+/// The force on the wing. The model's F0·cos(ωt) covers all three: a sine drive is a
+/// cosine drive a quarter period late, and a constant force is ω = 0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Drive {
+    #[default]
+    Cos,
+    /// F0·sin(ωt).
+    Sin,
+    /// A constant force F0 (a weight).
+    Constant,
+}
+
+impl Drive {
+    /// The id in the question JSON's `params.drive` (absent for `Cos`).
+    pub fn id(self) -> &'static str {
+        match self {
+            Drive::Cos => "cos",
+            Drive::Sin => "sin",
+            Drive::Constant => "constant",
+        }
+    }
 }
 
 /// One generated question. Every number in it comes from the [`Analysis`] of `params`.
@@ -166,6 +287,9 @@ pub struct Question {
     /// The question with its numbers (Unicode).
     pub prompt: String,
     pub params: Params,
+    /// The force's time dependence; the question JSON adds `"drive"` to `params` unless
+    /// it is the usual cosine.
+    pub drive: Drive,
     /// In SI units and radians: roots as [re1, im1, re2, im2], constants as [c1, c2],
     /// steady_state as [A, ω] (amplitude and angular frequency of the term that survives).
     pub answer: Answer,
@@ -197,6 +321,7 @@ impl Question {
         let n = format::num;
         match &self.answer {
             Answer::Category(c) => c.label().to_string(),
+            Answer::Expression(e) => e.text.clone(),
             Answer::Numbers(v) => match (self.topic, v.as_slice()) {
                 (Topic::Roots, [a, b, c, d]) => {
                     let (r1, r2) = (Complex64::new(*a, *b), Complex64::new(*c, *d));
