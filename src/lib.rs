@@ -6,6 +6,7 @@
 //! - [`format`]: numbers as a student reads them.
 //! - [`describe`]: equations and formulas with the numbers written in.
 //! - [`lessons`]: lesson files: load, check, fill placeholders from an Analysis.
+//! - [`figures`]: each figure once, as a description both the screen and the page draw.
 //! - [`cli`]: the command line, one shared set of parameter flags.
 //! - [`solve`]: `resonance solve`, for people and as JSON.
 //! - [`practice`]: exam practice: generated questions, answer checking, hints, progress.
@@ -18,6 +19,7 @@
 pub mod app;
 pub mod cli;
 pub mod describe;
+pub mod figures;
 pub mod format;
 pub mod lessons;
 pub mod model;

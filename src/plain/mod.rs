@@ -3,13 +3,12 @@
 //! Nothing here writes an escape code.
 //!
 //! - [`chart`]: a plot as lines of text, in braille (textplots) or ASCII.
-//! - [`figures`]: each figure's chart, labelled values and one-paragraph description.
 //! - [`command`]: the subcommands' glue: widths, completions, the man page.
 
 pub mod chart;
 pub mod command;
-pub mod figures;
 
+use crate::figures::{self, Description, Item, Moment, Pen, Picture, Plot, Show};
 use crate::lessons::{Figure, Lesson};
 use crate::model::{Analysis, Curves, Param, SETUPS};
 use crate::text::{to_ascii, width, wrap};
@@ -196,14 +195,20 @@ pub fn lesson(
     Some(out.text())
 }
 
-/// A figure's body: the plot with its axes in words, or the labelled values; then what it
-/// shows.
+/// A figure's body: the plot with its axes in words, or the labelled values; the key;
+/// then what it shows.
 fn figure(out: &mut Out, fig: Figure, a: &Analysis, c: &Curves, rows: usize) {
-    if let Some(axes) = figures::axes(fig, a, c) {
-        out.para(&axes);
+    let d = figures::describe(fig, a, c, Moment::START);
+    body(out, &d, rows);
+}
+
+/// A figure's description as text under `out`'s layout, plots `rows` high.
+fn body(out: &mut Out, d: &Description, rows: usize) {
+    if let Some(axes) = &d.axes {
+        out.para(axes);
     }
-    if let Some(chart) = figures::chart(fig, a, c) {
-        let chart = localize(&chart, out.layout.ascii);
+    if let Picture::Plot(plot) = &d.picture {
+        let chart = chart_of(plot, out.layout.ascii);
         match chart.render(out.layout.width, rows, out.layout.ascii) {
             Some(lines) => {
                 out.blank();
@@ -218,30 +223,75 @@ fn figure(out: &mut Out, fig: Figure, a: &Analysis, c: &Curves, rows: usize) {
             }
         }
     }
-    let values = figures::values(fig, a);
-    if !values.is_empty() {
+    if !d.values.is_empty() {
         out.blank();
-        for (label, value) in values {
+        for (label, value) in &d.values {
             out.hanging(&format!("{label}: {value}"), 2);
         }
     }
+    // A still moment of the animation means nothing on the page.
+    if !d.animated && !d.caption.is_empty() {
+        out.blank();
+        out.para(&format!("Key: {}.", d.caption.join("; ")));
+    }
     out.blank();
-    out.para(&figures::description(fig, a, c));
+    out.para(&d.paragraph);
 }
 
-/// The chart's labels in the output's alphabet.
-fn localize(chart: &chart::Chart, ascii: bool) -> chart::Chart {
-    if !ascii {
-        return chart.clone();
+/// A figure's description as plain text `width` columns wide (plots `rows` high).
+pub fn figure_text(d: &Description, layout: Layout, rows: usize) -> String {
+    let mut out = Out::new(layout);
+    body(&mut out, d, rows);
+    out.text()
+}
+
+/// A plot as the page draws it: its curves, the steady state's dots, the guides the
+/// page shows and the markers with their sentences, in the output's alphabet. The
+/// envelope and the student's ω are left to the screen: braille has one kind of dot, so
+/// a second dotted curve could not be told from x_p, and the page names ω in words.
+pub fn chart_of(plot: &Plot, ascii: bool) -> chart::Chart {
+    let say = |s: &str| if ascii { to_ascii(s) } else { s.to_string() };
+    let mut series = Vec::new();
+    let (mut guides_v, mut guides_h) = (Vec::new(), Vec::new());
+    for item in &plot.items {
+        match item {
+            Item::Curve { points, pen, .. } | Item::Points { points, pen, .. } => match pen {
+                Pen::Line => series.push(chart::Series {
+                    points: points.clone(),
+                    mark: chart::Mark::Line,
+                }),
+                // Every other of the screen's dots: closer ones merge into a line.
+                Pen::Steady => series.push(chart::Series {
+                    points: points.iter().step_by(2).copied().collect(),
+                    mark: chart::Mark::Dots,
+                }),
+                Pen::Dots | Pen::Envelope => {}
+            },
+            Item::Guide { from, to, show, .. } if *show != Show::Screen => {
+                use figures::Coord::At;
+                match (from, to) {
+                    ((At(x0), _), (At(x1), _)) if x0 == x1 => guides_v.push(*x0),
+                    ((_, At(y0)), (_, At(y1))) if y0 == y1 => guides_h.push(*y0),
+                    _ => {}
+                }
+            }
+            _ => {}
+        }
     }
-    let mut c = chart.clone();
-    for l in c.x_labels.iter_mut().chain(c.y_labels.iter_mut()) {
-        *l = to_ascii(l);
+    chart::Chart {
+        x: plot.x.range,
+        y: plot.y.range,
+        series,
+        guides_v,
+        guides_h,
+        markers: plot
+            .markers
+            .iter()
+            .map(|(x, label)| (*x, say(label)))
+            .collect(),
+        x_labels: plot.x.ends.clone().map(|l: String| say(&l)),
+        y_labels: plot.y.ends.clone().map(|l: String| say(&l)),
     }
-    for (_, l) in c.markers.iter_mut() {
-        *l = to_ascii(l);
-    }
-    c
 }
 
 /// Why a plot cannot be drawn at the width asked for.
@@ -261,18 +311,19 @@ pub fn plot(
     ascii: bool,
 ) -> Result<String, TooNarrow> {
     let fig = kind.figure();
-    let Some(chart) = figures::chart(fig, a, c) else {
+    let d = figures::describe(fig, a, c, Moment::START);
+    let Picture::Plot(plot) = &d.picture else {
         return Err(TooNarrow { needed: 0 });
     };
-    let chart = localize(&chart, ascii);
+    let chart = chart_of(plot, ascii);
     let lines = chart.render(width, rows, ascii).ok_or(TooNarrow {
         needed: chart.min_width(),
     })?;
     let mut out = Out::new(Layout { width, ascii });
     out.heading(fig.title(), '=');
     out.para(&parameters_sentence(a));
-    if let Some(axes) = figures::axes(fig, a, c) {
-        out.para(&axes);
+    if let Some(axes) = &d.axes {
+        out.para(axes);
     }
     out.blank();
     out.lines.extend(lines);

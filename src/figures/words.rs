@@ -1,128 +1,117 @@
-//! The figures in words: for each, the chart it draws (for the plots), its labelled values
-//! (for the drawings), how to read its axes, and one paragraph saying what it shows. All
-//! read the `Analysis` and the `Curves`; none computes physics of its own.
+//! The figures in words: the key under each, how to read a plot's axes, a drawing's
+//! labelled values, and one paragraph saying what the figure shows. All read the
+//! `Analysis` and the `Curves`; none computes physics of its own.
 
-use super::chart::{Chart, Mark, Series};
+use super::{HEADROOM, Moment, PER_S};
 use crate::describe;
 use crate::format::{complex, degrees, num};
 use crate::lessons::Figure;
 use crate::model::{Analysis, Complementary, Curves, DampingCase, NoPeak, Particular, Resonance};
-use std::f64::consts::{FRAC_PI_2, PI};
 
-/// Unit of frequencies in the text.
-const PER_S: &str = "s⁻¹";
-
-/// Every x_p sample drawn as a dot (the rest would merge into a line).
-const DOT_EVERY: usize = 4;
-
-/// The chart of a plotted figure; None for the drawings (wing, triangle, roots).
-pub fn chart(fig: Figure, a: &Analysis, c: &Curves) -> Option<Chart> {
+/// The key under a figure: the values it shows, in short.
+pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
     match fig {
-        Figure::Displacement => Some(displacement_chart(a, c)),
-        Figure::Amplitude => Some(amplitude_chart(a, c)),
-        Figure::Phase => Some(phase_chart(a, c)),
-        Figure::Wing | Figure::PhaseTriangle | Figure::Roots => None,
-    }
-}
-
-fn displacement_chart(a: &Analysis, c: &Curves) -> Chart {
-    let settle = a.settling_time.filter(|&ts| ts > 0.0 && ts < c.t_end);
-    Chart {
-        x: [0.0, c.t_end],
-        y: [-c.x_max, c.x_max],
-        series: vec![
-            Series {
-                points: c.particular.iter().step_by(DOT_EVERY).copied().collect(),
-                mark: Mark::Dots,
-            },
-            Series {
-                points: c.displacement.clone(),
-                mark: Mark::Line,
-            },
-        ],
-        guides_v: settle.into_iter().collect(),
-        guides_h: vec![0.0],
-        markers: settle
-            .map(|ts| {
-                (
-                    ts,
-                    format!("t = {} s: the transient is under 1% of A", num(ts)),
+        Figure::Wing => {
+            let t = m.t;
+            vec![format!(
+                "t = {} s, X(t) = {} m, drive F0·cos(ωt) = {} N",
+                num(t),
+                num(a.x(t)),
+                num(a.params.force * (a.params.omega * t).cos()),
+            )]
+        }
+        Figure::Displacement => Vec::new(),
+        Figure::Amplitude => {
+            let mut key = vec![format!("ω0 = {}", num(a.omega0))];
+            if let Some(wd) = a.damped_frequency {
+                key.push(format!("ω_d = {}", num(wd)));
+            }
+            match a.resonance.omega_r() {
+                Some(wr) => key.push(format!("ω_r = {}", num(wr))),
+                None => key.push("no peak".to_string()),
+            }
+            key.push(format!(
+                "ω = {} (A = {})",
+                num(a.params.omega),
+                a.amplitude().map_or("unbounded".to_string(), num)
+            ));
+            vec![key.join(", ")]
+        }
+        Figure::Phase => {
+            // With no spring ω0 = 0, where p(iω) = 0 and the phase is undefined.
+            let lead = if a.omega0 > 0.0 {
+                "φ(ω0) = 90°; "
+            } else {
+                ""
+            };
+            vec![format!(
+                "{lead}at ω = {}: φ = {}",
+                num(a.params.omega),
+                a.phase().map_or_else(
+                    || if a.unbounded() {
+                        "undefined (unbounded)".to_string()
+                    } else {
+                        "undefined (p(iω) = 0)".to_string()
+                    },
+                    degrees
                 )
-            })
-            .into_iter()
-            .collect(),
-        x_labels: ["0 s".to_string(), format!("{} s", num(c.t_end))],
-        y_labels: [
-            format!("{} m", num(-c.x_max)),
-            format!("{} m", num(c.x_max)),
-        ],
-    }
-}
-
-fn amplitude_chart(a: &Analysis, c: &Curves) -> Chart {
-    let (guide, marker) = match (a.resonance.omega_r(), a.case()) {
-        (Some(wr), _) if a.params.force == 0.0 => (
-            Some(wr),
-            Some(format!(
-                "ω_r = {} {PER_S}, where any drive would peak",
-                num(wr)
-            )),
-        ),
-        (None, DampingCase::Undamped) if a.params.force == 0.0 => (None, None),
-        (Some(wr), _) => (
-            Some(wr),
-            Some(format!(
-                "ω_r = {} {PER_S}, the peak (A = {} m)",
-                num(wr),
-                a.resonance.peak_amplitude().map_or("none".to_string(), num)
-            )),
-        ),
-        (None, DampingCase::Undamped) if a.omega0 > 0.0 => (
-            Some(a.omega0),
-            Some(format!(
-                "ω0 = {} {PER_S}: no damping, A is infinite here",
-                num(a.omega0)
-            )),
-        ),
-        _ => (None, None),
-    };
-    Chart {
-        x: [0.0, c.omega_end],
-        y: [0.0, c.a_max],
-        series: vec![Series {
-            points: c.amplitude.clone(),
-            mark: Mark::Line,
-        }],
-        guides_v: guide.into_iter().collect(),
-        guides_h: Vec::new(),
-        markers: guide.zip(marker).into_iter().collect(),
-        x_labels: ["0".to_string(), format!("{} {PER_S}", num(c.omega_end))],
-        y_labels: ["0 m".to_string(), format!("{} m", num(c.a_max))],
-    }
-}
-
-fn phase_chart(a: &Analysis, c: &Curves) -> Chart {
-    let w0 = (a.omega0 > 0.0 && a.omega0 < c.omega_end).then_some(a.omega0);
-    let what = if a.case() == DampingCase::Undamped {
-        "φ jumps from 0 to 180°"
-    } else {
-        "φ = 90°"
-    };
-    Chart {
-        x: [0.0, c.omega_end],
-        y: [0.0, PI],
-        series: vec![Series {
-            points: c.phase.clone(),
-            mark: Mark::Line,
-        }],
-        guides_v: w0.into_iter().collect(),
-        guides_h: vec![FRAC_PI_2],
-        markers: w0
-            .map(|w| (w, format!("ω0 = {} {PER_S}, where {what}", num(w))))
-            .into_iter()
-            .collect(),
-        x_labels: ["0".to_string(), format!("{} {PER_S}", num(c.omega_end))],
-        y_labels: ["0°".to_string(), "180°".to_string()],
+            )]
+        }
+        Figure::PhaseTriangle => {
+            let z = a.p_of_i_omega;
+            let Some(phi) = a.phase() else {
+                return Vec::new();
+            };
+            let mut key = vec![format!(
+                "ω0²−ω² = {}, 2pω = {}, |p(iω)| = {}, φ = {}",
+                num(z.re),
+                num(z.im),
+                num(z.norm()),
+                degrees(phi)
+            )];
+            if z.re < 0.0 {
+                key.push(format!(
+                    "past ω0, φ > 90°; arctan would wrongly give {}",
+                    a.naive_arctan_phase()
+                        .map_or("undefined".to_string(), degrees)
+                ));
+            }
+            key
+        }
+        Figure::Roots => {
+            let [r1, r2] = a.roots.shown;
+            vec![
+                format!(
+                    "r1 = {}, r2 = {} ({})",
+                    complex(r1, 4),
+                    complex(r2, 4),
+                    a.case().label()
+                ),
+                match a.case() {
+                    // No spring: a root at 0 means a term that neither oscillates nor decays.
+                    DampingCase::Undamped if a.omega0 == 0.0 => {
+                        "a double root at 0: x_c = c1 + c2·t, a steady drift".to_string()
+                    }
+                    DampingCase::Overdamped if a.omega0 == 0.0 => {
+                        "roots 0 and −2p: x_c settles to a constant, not to rest".to_string()
+                    }
+                    DampingCase::Undamped => {
+                        "on the imaginary axis: oscillation that never decays".to_string()
+                    }
+                    DampingCase::Underdamped => format!(
+                        "complex pair on the circle |r| = ω0 = {}: decaying oscillation",
+                        num(a.omega0)
+                    ),
+                    DampingCase::CriticallyDamped => {
+                        "a double real root at −p: the fastest return without oscillation"
+                            .to_string()
+                    }
+                    DampingCase::Overdamped => {
+                        "two real roots: two decaying exponentials, no oscillation".to_string()
+                    }
+                },
+            ]
+        }
     }
 }
 
@@ -134,8 +123,8 @@ pub fn axes(fig: Figure, a: &Analysis, c: &Curves) -> Option<String> {
              at 0 m being the rest position. The line is X(t); the dots are the steady state \
              x_p(t) = {}.",
             num(c.t_end),
-            num(-c.x_max),
-            num(c.x_max),
+            num(-c.x_max * HEADROOM),
+            num(c.x_max * HEADROOM),
             describe::particular(a)
         ),
         Figure::Amplitude => format!(
@@ -561,7 +550,7 @@ fn phase(a: &Analysis, c: &Curves) -> String {
     s
 }
 
-fn triangle(a: &Analysis) -> String {
+pub(crate) fn triangle(a: &Analysis) -> String {
     let z = a.p_of_i_omega;
     let Some(phi) = a.phase() else {
         if !a.unbounded() {
@@ -851,16 +840,11 @@ mod tests {
                     assert!(!label.is_empty() && !value.is_empty());
                     assert!(!value.contains("NaN"), "{fig:?} {params:?}: {value}");
                 }
-                if let Some(chart) = chart(fig, &a, &c) {
-                    assert!(axes(fig, &a, &c).is_some());
-                    for ascii in [false, true] {
-                        let lines = chart.render(60, 8, ascii).unwrap();
-                        assert!(
-                            lines.iter().all(|l| crate::text::width(l) <= 60),
-                            "{fig:?} {params:?}: {lines:#?}"
-                        );
-                    }
-                }
+                let plot = matches!(
+                    fig,
+                    Figure::Displacement | Figure::Amplitude | Figure::Phase
+                );
+                assert_eq!(axes(fig, &a, &c).is_some(), plot, "{fig:?}");
             }
         }
     }
