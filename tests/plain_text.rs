@@ -511,3 +511,160 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
     assert!(!says(&push, "beats"), "{push}");
     assert!(says(&push, "about the static deflection"), "{push}");
 }
+
+/// The numbers quoted in `text`: a run of digits (with sign, point and exponent) that is
+/// not part of a name like r1, ω0 or F0, and not a coefficient like the 2 of 2pω.
+fn numbers(text: &str) -> std::collections::BTreeSet<String> {
+    let chars: Vec<char> = text.chars().collect();
+    let mut found = std::collections::BTreeSet::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let start = i;
+        let negative = chars[i] == '-' && chars.get(i + 1).is_some_and(char::is_ascii_digit);
+        if !(chars[i].is_ascii_digit() || negative) {
+            i += 1;
+            continue;
+        }
+        let named = start > 0 && (chars[start - 1].is_alphanumeric() || chars[start - 1] == '_');
+        i += 1;
+        while i < chars.len()
+            && (chars[i].is_ascii_digit()
+                || (chars[i] == '.' && chars.get(i + 1).is_some_and(char::is_ascii_digit))
+                || (chars[i] == 'e'
+                    && chars
+                        .get(i + 1)
+                        .is_some_and(|c| c.is_ascii_digit() || *c == '-' || *c == '+')))
+        {
+            i += if chars[i] == 'e' { 2 } else { 1 };
+        }
+        let mut token: String = chars[start..i].iter().collect();
+        // An imaginary part (2.828i) counts; a coefficient (2pω, 3t) does not.
+        let imaginary =
+            chars.get(i) == Some(&'i') && !chars.get(i + 1).is_some_and(|c| c.is_alphanumeric());
+        if imaginary {
+            token.push('i');
+            i += 1;
+        }
+        let coefficient = !imaginary && chars.get(i).is_some_and(|c| c.is_alphabetic());
+        if !named && !coefficient {
+            found.insert(token);
+        }
+    }
+    found
+}
+
+#[test]
+fn every_figure_quotes_the_same_numbers_on_screen_and_on_the_page() {
+    use resonance::figures::{Figure, Moment, Picture, describe};
+    use resonance::model::{Analysis, Curves, Params, SETUPS};
+    use resonance::plain::{Layout, figure_text};
+    use resonance::tui::theme::Theme;
+    use resonance::tui::{Look, view::figures::draw};
+    let w = Params::airplane_w();
+    let mut regimes: Vec<Params> = SETUPS.iter().map(|s| s.params).collect();
+    regimes.extend([
+        Params { omega: 4.0, ..w },
+        Params {
+            force: 0.0,
+            x0: 0.1,
+            ..w
+        },
+        Params {
+            stiffness: 0.0,
+            omega: 1.0,
+            ..w
+        },
+        Params { omega: 0.0, ..w },
+    ]);
+    let figures = [
+        Figure::Wing,
+        Figure::Displacement,
+        Figure::Amplitude,
+        Figure::Phase,
+        Figure::PhaseTriangle,
+        Figure::Roots,
+    ];
+    for params in regimes {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        for fig in figures {
+            let d = describe(fig, &a, &c, Moment::START);
+            for ascii in [false, true] {
+                let say = |s: &str| {
+                    if ascii {
+                        resonance::text::to_ascii(s)
+                    } else {
+                        s.to_string()
+                    }
+                };
+                let area = ratatui::layout::Rect::new(0, 0, 100, 40);
+                let mut buf = ratatui::buffer::Buffer::empty(area);
+                let theme = Theme::new(Look {
+                    ascii,
+                    no_color: true,
+                });
+                draw(&d, area, &mut buf, &theme, false);
+                let screen: String = (0..area.height)
+                    .map(|y| {
+                        let row: String = (0..area.width).map(|x| buf[(x, y)].symbol()).collect();
+                        row + "\n"
+                    })
+                    .collect();
+                let page = figure_text(&d, Layout { width: 100, ascii }, 12);
+                let case = format!("{fig:?} {params:?} ascii {ascii}");
+                assert!(widest(&page) <= 100, "{case}:\n{page}");
+
+                // What each renderer may quote: the description's strings, and nothing else.
+                let mut given: Vec<String> = d.caption.clone();
+                given.extend(d.axes.clone());
+                given.push(d.paragraph.clone());
+                given.extend(d.values.iter().map(|(l, v)| format!("{l}: {v}")));
+                let mut quoted_both: Vec<String> = d.caption.clone();
+                match &d.picture {
+                    Picture::Plot(p) => {
+                        for axis in [&p.x, &p.y] {
+                            given.extend(axis.ticks.iter().map(|(_, l)| l.clone()));
+                            given.extend(axis.ends.iter().cloned());
+                        }
+                        given.extend(p.markers.iter().map(|(_, l)| l.clone()));
+                        // The range the values span, as both show it. (The screen gives
+                        // the x axis's name where the page gives its far end.)
+                        quoted_both.extend(p.y.ends.iter().cloned());
+                    }
+                    Picture::Note(text) => given.push(text.clone()),
+                    Picture::Drawing(_) => {}
+                }
+                let allowed = numbers(&say(&given.join("\n")));
+                for (name, text) in [("screen", &screen), ("page", &page)] {
+                    let extra: Vec<_> = numbers(text).difference(&allowed).cloned().collect();
+                    assert!(
+                        extra.is_empty(),
+                        "{case}: the {name} quotes {extra:?}:\n{text}"
+                    );
+                }
+                for number in numbers(&say(&quoted_both.join("\n"))) {
+                    assert!(
+                        numbers(&screen).contains(&number),
+                        "{case}: {number} missing on screen:\n{screen}"
+                    );
+                    // The animated wing's key is for the screen: the page has no moment.
+                    if !d.animated {
+                        assert!(
+                            numbers(&page).contains(&number),
+                            "{case}: {number} missing on the page:\n{page}"
+                        );
+                    }
+                }
+                // The page gives every labelled value of a drawing.
+                for (_, value) in &d.values {
+                    for number in numbers(&say(value)) {
+                        assert!(
+                            numbers(&page).contains(&number),
+                            "{case}: {number}:\n{page}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,7 +1,7 @@
 //! Drawing: a pure function of the `App`. Nothing here changes state or computes physics;
 //! every number is read from the `Analysis` and `Curves` the state holds.
 
-mod figures;
+pub mod figures;
 mod overlay;
 mod panel;
 mod practice;
