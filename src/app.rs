@@ -57,14 +57,24 @@ fn print(text: &str) -> ExitCode {
 
 fn run(cli: Cli) -> Result<ExitCode, String> {
     match cli.command {
-        Some(Command::Practice(args)) => crate::practice::command::run(&args),
-        Some(Command::Lessons(args)) => crate::plain::command::lessons(&args),
+        Some(Command::Practice(args)) => {
+            crate::practice::command::run(&args, crate::tui::run_practice)
+        }
+        Some(Command::Lessons(args)) => {
+            crate::plain::command::lessons(args.lessons.as_deref(), args.ascii)
+        }
         Some(Command::Lesson(args)) => {
             let params = args.params.resolve()?;
             if args.print {
-                return crate::plain::command::lesson(&args, params);
+                return crate::plain::command::lesson(
+                    args.number,
+                    args.width,
+                    args.tutor.lessons.as_deref(),
+                    args.tutor.ascii,
+                    params,
+                );
             }
-            crate::plain::command::check_tutor_flags(&args)?;
+            crate::plain::command::check_tutor_flags(args.number, args.width)?;
             let tutor_args = TutorArgs {
                 lesson: Some(args.number),
                 lessons: args.tutor.lessons.clone(),
@@ -74,10 +84,13 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
         }
         Some(Command::Plot(args)) => {
             let params = args.params.resolve()?;
-            crate::plain::command::plot(&args, params)
+            crate::plain::command::plot(args.kind, args.width, args.height, args.ascii, params)
         }
-        Some(Command::Completions(args)) => Ok(crate::plain::command::completions(&args)),
-        Some(Command::Man) => crate::plain::command::man(),
+        Some(Command::Completions(args)) => Ok(crate::plain::command::completions(
+            args.shell,
+            <Cli as clap::CommandFactory>::command(),
+        )),
+        Some(Command::Man) => crate::plain::command::man(<Cli as clap::CommandFactory>::command()),
         Some(Command::Solve(args)) => {
             let params = args.params.resolve()?;
             let analysis = Analysis::new(&params);
@@ -99,13 +112,9 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
 /// Exit status when the tutor cannot start or its terminal fails.
 pub const RUNTIME_ERROR: u8 = 1;
 
-/// The lessons the tutor and the text outputs use: a teacher's folder, or the built-in set.
+/// The lessons the tutor uses: a teacher's folder, or the built-in set.
 pub fn load_lessons(tutor: &TutorArgs) -> Result<Vec<crate::lessons::Lesson>, String> {
-    match &tutor.lessons {
-        Some(dir) => crate::lessons::load_dir(dir),
-        None => crate::lessons::builtin(),
-    }
-    .map_err(|e| format!("cannot load the lessons: {e}"))
+    crate::lessons::load(tutor.lessons.as_deref())
 }
 
 /// The look the environment asks for: `--ascii`, and NO_COLOR (any non-empty value).

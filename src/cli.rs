@@ -148,11 +148,7 @@ impl ParamArgs {
 
     /// Flags that reproduce `params` exactly (shortest round-trip digits).
     pub fn command_line(params: &Params) -> String {
-        Param::ALL
-            .iter()
-            .map(|&p| format!("{} {}", p.flag(), params.get(p)))
-            .collect::<Vec<_>>()
-            .join(" ")
+        params.command_line()
     }
 }
 
@@ -188,9 +184,7 @@ pub struct LessonsArgs {
     pub ascii: bool,
 }
 
-/// Narrowest and widest --width the text outputs accept.
-pub const MIN_TEXT_WIDTH: u16 = 20;
-pub const MAX_TEXT_WIDTH: u16 = 1000;
+pub use crate::plain::command::{MAX_TEXT_WIDTH, MIN_TEXT_WIDTH};
 
 #[derive(Debug, Clone, Args)]
 pub struct LessonArgs {

@@ -14,7 +14,15 @@
 //! - [`text`]: word wrapping and ASCII transliteration for plain-text output.
 //! - [`tui`]: the full-screen tutor: state, keys, update, view.
 //! - [`app`]: dispatching a parsed command line, mapping errors to exit codes.
+//!
+//! Modules point one way: each uses only those to its left, and those between commas do
+//! not use each other (`cargo test` checks it, see `direction.rs`):
+//!
+//! Direction: `model` ← `format`, `text` ← `describe` ← `lessons` ← `figures`, `practice` ← `solve`, `plain`, `tui` ← `cli` ← `app`
 #![deny(clippy::unwrap_used, clippy::expect_used)]
+
+#[cfg(test)]
+mod direction;
 
 pub mod app;
 pub mod cli;

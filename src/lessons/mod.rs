@@ -317,6 +317,16 @@ pub fn builtin() -> Result<Vec<Lesson>, LessonError> {
     Ok(lessons)
 }
 
+/// The lessons from a teacher's folder `dir`, or the built-in set; the error says why
+/// they cannot be used, naming the file and line at fault.
+pub fn load(dir: Option<&Path>) -> Result<Vec<Lesson>, String> {
+    match dir {
+        Some(dir) => load_dir(dir),
+        None => builtin(),
+    }
+    .map_err(|e| format!("cannot load the lessons: {e}"))
+}
+
 /// Every `*.toml` in `dir`, in name order.
 pub fn load_dir(dir: &Path) -> Result<Vec<Lesson>, LessonError> {
     let shown = dir.display().to_string();

@@ -327,6 +327,17 @@ impl Params {
     }
 }
 
+impl Params {
+    /// Flags that reproduce these values exactly (shortest round-trip digits).
+    pub fn command_line(&self) -> String {
+        Param::ALL
+            .iter()
+            .map(|&p| format!("{} {}", p.flag(), self.get(p)))
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+}
+
 impl Default for Params {
     fn default() -> Self {
         Params::airplane_w()

@@ -1,13 +1,18 @@
 //! The plain-text subcommands: `lessons`, `lesson N --print`, `plot`, `completions`, `man`.
 
+//!
+//! Each takes the values its flags gave (the command line itself is `cli`'s, above this
+//! module), so nothing here reaches up to the parser.
+
 use super::{Layout, PlotKind};
-use crate::cli::{
-    Cli, CompletionsArgs, LessonArgs, LessonsArgs, MAX_TEXT_WIDTH, MIN_TEXT_WIDTH, PlotArgs,
-    TutorArgs,
-};
 use crate::model::{Analysis, Curves, Params};
 use std::io::{IsTerminal, Write};
+use std::path::Path;
 use std::process::ExitCode;
+
+/// Narrowest and widest --width the text outputs accept.
+pub const MIN_TEXT_WIDTH: u16 = 20;
+pub const MAX_TEXT_WIDTH: u16 = 1000;
 
 /// Width of the text when stdout is not a terminal and no --width was given.
 pub const PIPE_WIDTH: usize = 80;
@@ -40,42 +45,39 @@ fn width(flag: Option<u16>) -> usize {
     usize::from(cols)
 }
 
-fn load(args: &LessonsArgs) -> Result<Vec<crate::lessons::Lesson>, String> {
-    crate::app::load_lessons(&TutorArgs {
-        lesson: None,
-        lessons: args.lessons.clone(),
-        ascii: args.ascii,
-    })
+/// `resonance lessons [--lessons DIR] [--ascii]`
+pub fn lessons(dir: Option<&Path>, ascii: bool) -> Result<ExitCode, String> {
+    let lessons = crate::lessons::load(dir)?;
+    Ok(print(super::lesson_list(&lessons, ascii).as_bytes()))
 }
 
-/// `resonance lessons`
-pub fn lessons(args: &LessonsArgs) -> Result<ExitCode, String> {
-    let lessons = load(args)?;
-    Ok(print(super::lesson_list(&lessons, args.ascii).as_bytes()))
-}
-
-/// `resonance lesson N --print`, with the parameters already checked.
-pub fn lesson(args: &LessonArgs, params: Params) -> Result<ExitCode, String> {
-    let lessons = load(&args.tutor)?;
-    let index = usize::from(args.number).saturating_sub(1);
+/// `resonance lesson N --print [--width W]`, with the parameters already checked.
+pub fn lesson(
+    number: u16,
+    width_flag: Option<u16>,
+    dir: Option<&Path>,
+    ascii: bool,
+    params: Params,
+) -> Result<ExitCode, String> {
+    let lessons = crate::lessons::load(dir)?;
+    let index = usize::from(number).saturating_sub(1);
     let a = Analysis::new(&params);
     let c = Curves::new(&a);
     let layout = Layout {
-        width: width(args.width),
-        ascii: args.tutor.ascii,
+        width: width(width_flag),
+        ascii,
     };
     match super::lesson(&lessons, index, &a, &c, layout) {
         Some(text) => Ok(print(text.as_bytes())),
-        None => Err(out_of_range(args.number, lessons.len())),
+        None => Err(out_of_range(number, lessons.len())),
     }
 }
 
 /// `lesson N` without --print opens the tutor, where a text width means nothing.
-pub fn check_tutor_flags(args: &LessonArgs) -> Result<(), String> {
-    match args.width {
+pub fn check_tutor_flags(number: u16, width: Option<u16>) -> Result<(), String> {
+    match width {
         Some(w) => Err(format!(
-            "'--width {w}' only applies to text: add --print to write lesson {} as plain text",
-            args.number
+            "'--width {w}' only applies to text: add --print to write lesson {number} as plain text"
         )),
         None => Ok(()),
     }
@@ -90,32 +92,33 @@ pub fn out_of_range(number: u16, count: usize) -> String {
     format!("invalid value '{number}' for '<N>': {there} (`resonance lessons` lists them)")
 }
 
-/// `resonance plot KIND`, with the parameters already checked.
-pub fn plot(args: &PlotArgs, params: Params) -> Result<ExitCode, String> {
+/// `resonance plot KIND [--width W] [--height H] [--ascii]`, with the parameters
+/// already checked.
+pub fn plot(
+    kind: PlotKind,
+    width_flag: Option<u16>,
+    height: u16,
+    ascii: bool,
+    params: Params,
+) -> Result<ExitCode, String> {
     let a = Analysis::new(&params);
     let c = Curves::new(&a);
-    let cols = width(args.width);
-    let text = super::plot(
-        args.kind,
-        &a,
-        &c,
-        cols,
-        usize::from(args.height),
-        args.ascii,
-    )
-    .map_err(|e| match args.width {
-        Some(_) => format!(
-            "invalid value '{cols}' for '--width': the {} plot needs at least {} columns",
-            plot_name(args.kind),
-            e.needed
-        ),
-        None => format!(
-            "the terminal is {cols} columns wide, and the {} plot needs at least {}: widen it, \
+    let cols = width(width_flag);
+    let text = super::plot(kind, &a, &c, cols, usize::from(height), ascii).map_err(|e| {
+        match width_flag {
+            Some(_) => format!(
+                "invalid value '{cols}' for '--width': the {} plot needs at least {} columns",
+                plot_name(kind),
+                e.needed
+            ),
+            None => format!(
+                "the terminal is {cols} columns wide, and the {} plot needs at least {}: widen it, \
              or give --width {}",
-            plot_name(args.kind),
-            e.needed,
-            e.needed
-        ),
+                plot_name(kind),
+                e.needed,
+                e.needed
+            ),
+        }
     })?;
     Ok(print(text.as_bytes()))
 }
@@ -128,24 +131,23 @@ fn plot_name(kind: PlotKind) -> &'static str {
     }
 }
 
-/// `resonance completions SHELL`: the script clap_complete generates from the command line.
-pub fn completions(args: &CompletionsArgs) -> ExitCode {
-    use clap::CommandFactory;
-    let shell = match args.shell {
+/// `resonance completions SHELL`: the script clap_complete generates from the command
+/// line `cli`.
+pub fn completions(shell: Shell, mut cli: clap::Command) -> ExitCode {
+    let shell = match shell {
         Shell::Bash => clap_complete::Shell::Bash,
         Shell::Zsh => clap_complete::Shell::Zsh,
         Shell::Fish => clap_complete::Shell::Fish,
     };
     let mut out = Vec::new();
-    clap_complete::generate(shell, &mut Cli::command(), "resonance", &mut out);
+    clap_complete::generate(shell, &mut cli, "resonance", &mut out);
     print(&out)
 }
 
-/// `resonance man`: the man page clap_mangen renders from the command line.
-pub fn man() -> Result<ExitCode, String> {
-    use clap::CommandFactory;
+/// `resonance man`: the man page clap_mangen renders from the command line `cli`.
+pub fn man(cli: clap::Command) -> Result<ExitCode, String> {
     let mut out = Vec::new();
-    clap_mangen::Man::new(Cli::command())
+    clap_mangen::Man::new(cli)
         .render(&mut out)
         .map_err(|e| format!("cannot render the man page: {e}"))?;
     Ok(print(&out))

@@ -89,7 +89,12 @@ pub fn json_of(questions: &[Question]) -> String {
     serde_json::to_string(&docs).unwrap_or_else(|_| "[]".to_string())
 }
 
-pub fn run(args: &PracticeArgs) -> Result<ExitCode, String> {
+/// `resonance practice`; `screen` opens the Practice screen with the seed and whether to
+/// save (the tutor's, handed down by the caller so practice never reaches up to it).
+pub fn run(
+    args: &PracticeArgs,
+    screen: impl FnOnce(u64, bool) -> Result<ExitCode, String>,
+) -> Result<ExitCode, String> {
     if args.where_ {
         return match default_path() {
             Some(path) => Ok(print(&format!("{}\n", path.display()))),
@@ -103,12 +108,7 @@ pub fn run(args: &PracticeArgs) -> Result<ExitCode, String> {
     if args.json {
         return Ok(print(&format!("{}\n", json(seed, args.count as usize))));
     }
-    open_practice_screen(seed, args.no_save)
-}
-
-/// Opens the tutor on its Practice screen, showing the seed so the set can be shared.
-pub fn open_practice_screen(seed: u64, no_save: bool) -> Result<ExitCode, String> {
-    crate::tui::run_practice(seed, no_save)
+    screen(seed, args.no_save)
 }
 
 fn print(text: &str) -> ExitCode {

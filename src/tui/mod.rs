@@ -1,7 +1,11 @@
-//! The full-screen tutor: state and `update` (state.rs), keys (input.rs), drawing (view/),
-//! and the terminal loop (terminal.rs).
+//! The full-screen tutor: state and `update` (state.rs), keys (input.rs), the screen's
+//! geometry (layout.rs), drawing (view/), and the terminal loop (terminal.rs). Inside,
+//! as for the crate (see `lib.rs`):
+//!
+//! Direction: `layout`, `wire`, `practice` ← `state` ← `theme`, `input` ← `view` ← `terminal`
 
 pub mod input;
+pub mod layout;
 pub mod practice;
 pub mod state;
 pub mod terminal;

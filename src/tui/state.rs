@@ -1,6 +1,5 @@
 //! The tutor's state, the actions that change it, and `update`: the only place state changes.
 
-use crate::cli::ParamArgs;
 use crate::lessons::{Figure, Lesson};
 use crate::model::{Analysis, Curves, Param, Params, SETUPS};
 
@@ -97,11 +96,7 @@ pub struct Animation {
 pub const SPEEDS: [f64; 7] = [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
 
 /// The lesson text with live values filled in, kept until the parameters or lesson change.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LessonText {
-    pub paragraphs: Vec<String>,
-    pub try_this: Option<String>,
-}
+pub use super::layout::LessonText;
 
 #[derive(Debug, Clone)]
 pub struct App {
@@ -206,7 +201,7 @@ impl App {
         let mut line = format!(
             "resonance --lesson {} {}",
             self.lesson + 1,
-            ParamArgs::command_line(&self.params)
+            self.params.command_line()
         );
         if let Some(dir) = &self.lessons_dir {
             line.push_str(" --lessons ");
@@ -300,6 +295,16 @@ fn stepped(value: f64, exponent: i32, up: bool) -> f64 {
     }
 }
 
+/// How far the lesson text can scroll at the current terminal size.
+fn max_scroll(app: &App) -> u16 {
+    super::layout::max_scroll(
+        app.size,
+        app.current_figure().is_some(),
+        &app.text,
+        app.look.ascii,
+    )
+}
+
 /// The one place state changes.
 pub fn update(app: &mut App, action: Action) {
     if let Action::Tick(dt) = action {
@@ -315,7 +320,7 @@ pub fn update(app: &mut App, action: Action) {
     }
     if let Action::Resize(w, h) = action {
         app.size = (w, h);
-        app.scroll = app.scroll.min(super::view::max_scroll(app));
+        app.scroll = app.scroll.min(max_scroll(app));
         return;
     }
     match app.mode.clone() {
@@ -546,10 +551,7 @@ fn update_normal(app: &mut App, action: Action) {
         Action::ToggleHelp => app.mode = Mode::Help,
         Action::ScrollUp => app.scroll = app.scroll.saturating_sub(1),
         Action::ScrollDown => {
-            app.scroll = app
-                .scroll
-                .saturating_add(1)
-                .min(super::view::max_scroll(app));
+            app.scroll = app.scroll.saturating_add(1).min(max_scroll(app));
         }
         Action::NextFigure => app.figure = app.figure.wrapping_add(1),
         Action::Cancel => app.quit = true,
