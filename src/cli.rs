@@ -79,12 +79,13 @@ pub struct ParamArgs {
     pub v0: Option<f64>,
 }
 
+/// The rule a refused value broke, for clap, which already names the flag and the value.
 fn reason(e: ParamError) -> String {
-    let text = e.to_string();
-    // clap already names the flag and the value; keep only the rule.
-    match text.split_once(" is not allowed: ") {
-        Some((_, rule)) => rule.to_string(),
-        None => text,
+    if e.rule.starts_with("is not") {
+        // The value cannot be read at all: "mass 'abc' is not a number (…)".
+        e.to_string()
+    } else {
+        format!("{} {}", e.param.name(), e.rule)
     }
 }
 

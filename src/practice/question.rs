@@ -10,6 +10,14 @@ use std::f64::consts::PI;
 /// Relative tolerance of every numeric answer: 3 significant figures.
 pub const TOLERANCE: f64 = 0.005;
 
+/// How answers are checked, in the words the Practice screen shows under each question.
+pub fn tolerance_sentence() -> String {
+    format!(
+        "Checked to 3 significant figures (within {}%).",
+        TOLERANCE * 100.0
+    )
+}
+
 /// The sentence shown with every question that has a numeric answer.
 pub const TOLERANCE_NOTE: &str = "Answers within 0.5% (3 significant figures) are accepted; angles in radians unless you add deg.";
 

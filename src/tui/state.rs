@@ -102,8 +102,9 @@ pub use super::layout::LessonText;
 pub struct App {
     pub lessons: Vec<Lesson>,
     pub lesson: usize,
-    /// The setup `r` resets to and the panel names.
-    pub setup: usize,
+    /// The setup (an index into `SETUPS`) `r` resets to and the panel names; None for
+    /// values of the student's own (a custom setup).
+    pub setup: Option<usize>,
     /// The values `r` resets to (a setup's, or those given on the command line).
     pub base: Params,
     pub params: Params,
@@ -136,10 +137,7 @@ impl App {
     pub fn new(lessons: Vec<Lesson>, params: Params, lesson: usize, look: Look) -> App {
         let analysis = Analysis::new(&params);
         let curves = Curves::new(&analysis);
-        let setup = SETUPS
-            .iter()
-            .position(|s| s.params == params)
-            .unwrap_or(usize::MAX);
+        let setup = SETUPS.iter().position(|s| s.params == params);
         let lesson = lesson.min(lessons.len().saturating_sub(1));
         let mut app = App {
             lessons,
@@ -189,7 +187,7 @@ impl App {
     }
 
     pub fn setup_name(&self) -> &'static str {
-        match SETUPS.get(self.setup) {
+        match self.setup.and_then(|i| SETUPS.get(i)) {
             Some(s) if s.params == self.params => s.name,
             Some(_) => "custom (edited)",
             None => "custom",
@@ -248,7 +246,7 @@ impl App {
 
     fn choose_setup(&mut self, index: usize) {
         if let Some(setup) = SETUPS.get(index) {
-            self.setup = index;
+            self.setup = Some(index);
             self.base = setup.params;
             self.set_params(setup.params);
             self.status = Some(format!("setup: {}", setup.name));
@@ -522,11 +520,7 @@ fn update_normal(app: &mut App, action: Action) {
         }
         Action::OpenSetups => {
             // On the current setup, or the first when the values are the student's own.
-            let cursor = if app.setup < SETUPS.len() {
-                app.setup
-            } else {
-                0
-            };
+            let cursor = app.setup.filter(|&i| i < SETUPS.len()).unwrap_or(0);
             app.mode = Mode::Setups { cursor };
         }
         Action::NextLesson => app.go_lesson(app.lesson + 1),
@@ -563,10 +557,7 @@ fn update_normal(app: &mut App, action: Action) {
             if let Some(r) = app.resume.take() {
                 if let Some(params) = r.params {
                     app.base = params;
-                    app.setup = SETUPS
-                        .iter()
-                        .position(|s| s.params == params)
-                        .unwrap_or(usize::MAX);
+                    app.setup = SETUPS.iter().position(|s| s.params == params);
                     app.set_params(params);
                 }
                 let lesson = usize::try_from(r.lesson).unwrap_or(1).saturating_sub(1);

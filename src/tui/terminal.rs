@@ -112,11 +112,13 @@ pub fn run(mut app: App) -> io::Result<()> {
     result
 }
 
-/// For tests only (tests/pty.rs): with RESONANCE_TEST_PANIC=1 in the environment, the key
-/// `!` panics, so a test can check that a panic gives the terminal back. Without the
-/// variable the key does nothing; it is not in the help.
+/// For tests only (tests/pty.rs): in a debug build (the one `cargo test` runs) with
+/// RESONANCE_TEST_PANIC=1 in the environment, the key `!` panics, so a test can check that
+/// a panic gives the terminal back. A release build never reads the variable, and without
+/// it the key does nothing; it is not in the help.
 fn test_panic_key(key: &event::KeyEvent) {
-    if key.code == event::KeyCode::Char('!')
+    if cfg!(debug_assertions)
+        && key.code == event::KeyCode::Char('!')
         && std::env::var_os("RESONANCE_TEST_PANIC").is_some_and(|v| v == "1")
     {
         panic!("test panic: RESONANCE_TEST_PANIC=1 and `!` was pressed");

@@ -142,7 +142,10 @@ fn answer_line(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Line
     push_wrapped(
         &mut lines,
         theme,
-        &format!("Answer as {form}. Checked to 3 significant figures (within 0.5%)."),
+        &format!(
+            "Answer as {form}. {}",
+            crate::practice::question::tolerance_sentence()
+        ),
         cols,
         theme.dim(),
     );
