@@ -117,6 +117,35 @@ pub fn load_lessons(tutor: &TutorArgs) -> Result<Vec<crate::lessons::Lesson>, St
     crate::lessons::load(tutor.lessons.as_deref())
 }
 
+/// What to say when `lessons` lack ids that practice topics link to (Ctrl-L opens a
+/// question's lesson by id): a teacher's folder may teach less, but the tutor says so as
+/// it starts rather than let the link fail in silence.
+pub fn unlinked(lessons: &[crate::lessons::Lesson]) -> Option<String> {
+    let mut missing: Vec<&'static str> = Vec::new();
+    for topic in crate::practice::Topic::ALL {
+        let id = topic.lesson_id();
+        if !missing.contains(&id) && !lessons.iter().any(|l| l.id == id) {
+            missing.push(id);
+        }
+    }
+    if missing.is_empty() {
+        return None;
+    }
+    // The status line has a few short rows: name two, count the rest.
+    let named = match missing.len() {
+        1 | 2 => missing.join(", "),
+        n => format!(
+            "{}, {} and {} more (lessons/README.md lists them)",
+            missing[0],
+            missing[1],
+            n - 2
+        ),
+    };
+    Some(format!(
+        "Ctrl-L in practice finds no lesson with id {named}"
+    ))
+}
+
 /// The look the environment asks for: `--ascii`, and NO_COLOR (any non-empty value).
 pub fn look(tutor: &TutorArgs) -> Look {
     Look {
@@ -145,13 +174,36 @@ fn tutor(
         );
         return Ok(ExitCode::from(RUNTIME_ERROR));
     }
+    let missing = unlinked(&lessons);
     let mut app = App::new(lessons, params, lesson, look(args));
     app.lessons_dir = args.lessons.clone();
+    if let Some(note) = missing {
+        app.status = Some(note);
+    }
     match crate::tui::terminal::run(app) {
         Ok(()) => Ok(ExitCode::SUCCESS),
         Err(e) => {
             eprintln!("error: {e}");
             Ok(ExitCode::from(RUNTIME_ERROR))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_topic_links_to_a_built_in_lesson_and_a_partial_folder_is_named() {
+        let lessons = crate::lessons::builtin().unwrap_or_default();
+        assert_eq!(lessons.len(), 10);
+        assert_eq!(unlinked(&lessons), None);
+        let partial: Vec<_> = lessons
+            .into_iter()
+            .filter(|l| l.id != "complementary")
+            .collect();
+        let note = unlinked(&partial).unwrap_or_default();
+        assert!(note.ends_with("with id complementary"), "{note}");
+        assert!(!note.contains("modelling"), "{note}");
     }
 }

@@ -147,6 +147,40 @@ fn ctrl_l_opens_the_lesson_behind_the_question_with_its_numbers() {
     assert!(a.current_lesson().unwrap().file.contains("09-steady-state"));
 }
 
+/// The link is the lesson's id, not its file name: renamed files still open, and a
+/// teacher's set without the lesson says so and stays where it was.
+#[test]
+fn ctrl_l_finds_the_lesson_by_its_id_and_says_so_when_there_is_none() {
+    let mut renamed = lessons::builtin().unwrap();
+    for (i, l) in renamed.iter_mut().enumerate() {
+        l.file = format!("mine/{i}.toml");
+    }
+    let mut a = App::new(renamed, Params::airplane_w(), 0, Look::default());
+    a.open_practice(7, true);
+    let topic = a.practice.as_ref().unwrap().session.current().topic;
+    key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
+    assert_eq!(a.current_lesson().unwrap().id, topic.lesson_id());
+    assert_ne!(a.lesson, 0);
+
+    let own = lessons::parse(
+        "mine/01-wing.toml",
+        "title = \"My wing\"\n[[paragraphs]]\ntext = \"ω0 is {omega0}.\"\n",
+    )
+    .unwrap();
+    assert_eq!(own.id, "wing");
+    let mut a = App::new(vec![own], Params::airplane_w(), 0, Look::default());
+    a.open_practice(7, true);
+    let q = a.practice.as_ref().unwrap().session.current().clone();
+    key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
+    assert_eq!(a.mode, Mode::Normal);
+    assert_eq!(a.params, q.params);
+    let status = a.status.clone().unwrap_or_default();
+    assert!(
+        status.contains(&format!("none with id \"{}\"", q.topic.lesson_id())),
+        "{status}"
+    );
+}
+
 #[test]
 fn an_exam_round_takes_answers_without_hints_and_marks_at_the_end() {
     let mut a = app();

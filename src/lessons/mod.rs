@@ -80,6 +80,9 @@ pub struct Block {
 pub struct Lesson {
     /// The file it came from, for messages.
     pub file: String,
+    /// The stable name other parts link to (a practice topic opens its lesson by id):
+    /// `id = "…"` in the file, or else the file's name without its number and `.toml`.
+    pub id: String,
     pub title: String,
     pub blocks: Vec<Block>,
     pub figures: Vec<Figure>,
@@ -119,6 +122,7 @@ impl Lesson {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawLesson {
+    id: Option<toml::Spanned<String>>,
     title: toml::Spanned<String>,
     paragraphs: toml::Spanned<Vec<RawBlock>>,
     #[serde(default)]
@@ -152,6 +156,26 @@ pub fn parse(file: &str, source: &str) -> Result<Lesson, LessonError> {
         err(line, e.message().trim().to_string())
     })?;
 
+    let id = match &raw.id {
+        Some(id) => {
+            let line = line_of(source, id.span().start);
+            let text = id.get_ref().as_str();
+            let fine = !text.is_empty()
+                && text
+                    .chars()
+                    .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-' || c == '_');
+            if !fine {
+                return Err(err(
+                    Some(line),
+                    format!(
+                        "the id \"{text}\" must be lower-case letters, digits, '-' or '_' (like \"complementary\")"
+                    ),
+                ));
+            }
+            text.to_string()
+        }
+        None => id_from_file(file),
+    };
     let title_line = line_of(source, raw.title.span().start);
     let title = raw.title.into_inner().trim().to_string();
     if title.is_empty() {
@@ -208,11 +232,41 @@ pub fn parse(file: &str, source: &str) -> Result<Lesson, LessonError> {
 
     Ok(Lesson {
         file: file.to_string(),
+        id,
         title,
         blocks,
         figures,
         try_this,
     })
+}
+
+/// The id a file without `id = "…"` gets: its name without the folder, the `.toml` and a
+/// leading number (`07-complementary.toml` is `complementary`).
+fn id_from_file(file: &str) -> String {
+    let name = file.rsplit(['/', '\\']).next().unwrap_or(file);
+    let stem = name.strip_suffix(".toml").unwrap_or(name);
+    let unnumbered = stem.trim_start_matches(|c: char| c.is_ascii_digit());
+    match unnumbered.strip_prefix(['-', '_']) {
+        Some(rest) if !rest.is_empty() && unnumbered.len() < stem.len() => rest.to_string(),
+        _ => stem.to_string(),
+    }
+}
+
+/// Refuses two lessons with the same id: a link to it would be ambiguous.
+fn unique_ids(lessons: Vec<Lesson>) -> Result<Vec<Lesson>, LessonError> {
+    for (i, lesson) in lessons.iter().enumerate() {
+        if let Some(first) = lessons[..i].iter().find(|l| l.id == lesson.id) {
+            return Err(LessonError {
+                file: lesson.file.clone(),
+                line: None,
+                message: format!(
+                    "the id \"{}\" is already the id of {}: give each lesson its own id = \"…\"",
+                    lesson.id, first.file
+                ),
+            });
+        }
+    }
+    Ok(lessons)
 }
 
 fn parse_condition(text: &str) -> Result<Condition, String> {
@@ -305,8 +359,21 @@ pub fn builtin() -> Result<Vec<Lesson>, LessonError> {
     let files: &[(&str, &str)] = &include!(concat!(env!("OUT_DIR"), "/lessons.rs"));
     let lessons = files
         .iter()
-        .map(|(name, text)| parse(&format!("lessons/{name}"), text))
+        .map(|(name, text)| {
+            let file = format!("lessons/{name}");
+            // The built-in lessons spell their ids out: links to them must not depend
+            // on what the files are called.
+            if !text.lines().any(|l| l.trim_start().starts_with("id =")) {
+                return Err(LessonError {
+                    file,
+                    line: Some(1),
+                    message: "a built-in lesson needs id = \"…\"".to_string(),
+                });
+            }
+            parse(&file, text)
+        })
         .collect::<Result<Vec<_>, _>>()?;
+    let lessons = unique_ids(lessons)?;
     if lessons.is_empty() {
         return Err(LessonError {
             file: "lessons/".to_string(),
@@ -359,7 +426,8 @@ pub fn load_dir(dir: &Path) -> Result<Vec<Lesson>, LessonError> {
             })?;
             parse(&name, &text)
         })
-        .collect()
+        .collect::<Result<Vec<_>, _>>()
+        .and_then(unique_ids)
 }
 
 #[cfg(test)]
@@ -407,6 +475,44 @@ second"""
         );
         assert_eq!(lesson.try_this(&a, &c).unwrap(), "Raise b past 1800.");
         assert_eq!(lesson.figures, vec![Figure::Amplitude]);
+    }
+
+    #[test]
+    fn ids_are_given_or_come_from_the_file_name_and_are_unique() {
+        let body = "title = \"T\"\n[[paragraphs]]\ntext = \"x\"\n";
+        assert_eq!(
+            parse("d/07-complementary.toml", body).unwrap().id,
+            "complementary"
+        );
+        assert_eq!(parse("d/notes.toml", body).unwrap().id, "notes");
+        let given = format!("id = \"roots-2\"\n{body}");
+        assert_eq!(parse("d/01-x.toml", &given).unwrap().id, "roots-2");
+        let bad = parse("d/01-x.toml", &format!("id = \"Two Words\"\n{body}")).unwrap_err();
+        assert_eq!(bad.line, Some(1));
+        assert!(bad.message.contains("lower-case"), "{bad}");
+        let twice = vec![
+            parse("d/01-a.toml", &given).unwrap(),
+            parse("d/02-b.toml", &given).unwrap(),
+        ];
+        let e = unique_ids(twice).unwrap_err();
+        assert_eq!(e.file, "d/02-b.toml");
+        assert!(e.message.contains("d/01-a.toml"), "{e}");
+    }
+
+    #[test]
+    fn every_built_in_lesson_spells_out_a_distinct_id() {
+        let lessons = builtin().unwrap();
+        for l in &lessons {
+            let source = std::fs::read_to_string(
+                std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&l.file),
+            )
+            .unwrap();
+            assert!(source.contains(&format!("id = \"{}\"", l.id)), "{}", l.file);
+        }
+        let mut ids: Vec<&str> = lessons.iter().map(|l| l.id.as_str()).collect();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), lessons.len());
     }
 
     #[test]

@@ -140,16 +140,16 @@ impl Topic {
 }
 
 impl Topic {
-    /// The lesson file (its name without `.toml`) that teaches this topic, so the tutor
+    /// The id (`id = "…"` in its file) of the lesson that teaches this topic, so the tutor
     /// can open it with the question's parameters loaded.
-    pub fn lesson_file(self) -> &'static str {
+    pub fn lesson_id(self) -> &'static str {
         match self {
-            Topic::NaturalFrequency => "02-modelling",
-            Topic::DampingCase | Topic::Roots | Topic::DampedFrequency => "07-complementary",
-            Topic::ResonantFrequency | Topic::QualityFactor => "06-resonant-frequency",
-            Topic::Amplitude | Topic::Phase => "05-amplitude-phase",
-            Topic::Constants => "08-initial-conditions",
-            Topic::SteadyState => "09-steady-state",
+            Topic::NaturalFrequency => "modelling",
+            Topic::DampingCase | Topic::Roots | Topic::DampedFrequency => "complementary",
+            Topic::ResonantFrequency | Topic::QualityFactor => "resonant-frequency",
+            Topic::Amplitude | Topic::Phase => "amplitude-phase",
+            Topic::Constants => "initial-conditions",
+            Topic::SteadyState => "steady-state",
         }
     }
 }

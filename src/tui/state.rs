@@ -401,17 +401,23 @@ fn update_practice(app: &mut App, action: Action) {
         }
         let target = app.practice.as_ref().map(|p| {
             let q = p.session.current();
-            (q.topic.lesson_file(), q.params)
+            (q.topic.lesson_id(), q.params)
         });
-        if let Some((file, params)) = target {
-            let index = app.lessons.iter().position(|l| l.file.contains(file));
+        if let Some((id, params)) = target {
+            let index = app.lessons.iter().position(|l| l.id == id);
             app.mode = Mode::Normal;
             app.base = params;
             app.set_params(params);
-            if let Some(i) = index {
-                app.go_lesson(i);
-            }
-            app.status = Some("the question's wing is loaded; x returns to practice".to_string());
+            app.status = Some(match index {
+                Some(i) => {
+                    app.go_lesson(i);
+                    "the question's wing is loaded; x returns to practice".to_string()
+                }
+                // A teacher's folder without the lesson: say so rather than open another.
+                None => format!(
+                    "the question's wing is loaded, but these lessons have none with id \"{id}\"; x returns to practice"
+                ),
+            });
         }
         return;
     }
