@@ -356,6 +356,20 @@ fn completions_and_the_man_page_come_from_the_command_line() {
     for word in ["lesson", "plot", "completions", "damping"] {
         assert!(man.contains(word), "the man page lacks {word}");
     }
+    // The synopsis names what each flag takes, as --help does.
+    let synopsis = man
+        .lines()
+        .skip_while(|l| *l != ".SH SYNOPSIS")
+        .nth(1)
+        .unwrap_or_default();
+    for flag in [
+        r"\fB\-\-mass\fR \fI<KG>\fR",
+        r"\fB\-\-omega\fR \fI<PER_S>\fR",
+        r"\fB\-\-lessons\fR \fI<DIR>\fR",
+        r"[\fB\-\-ascii\fR]",
+    ] {
+        assert!(synopsis.contains(flag), "{flag} not in {synopsis}");
+    }
 }
 
 /// With no spring the free motion keeps a constant part and the peak formulas lose

@@ -144,11 +144,62 @@ pub fn completions(shell: Shell, mut cli: clap::Command) -> ExitCode {
     print(&out)
 }
 
-/// `resonance man`: the man page clap_mangen renders from the command line `cli`.
+/// `resonance man`: the man page clap_mangen renders from the command line `cli`, with a
+/// synopsis that names each flag's value (`--mass <KG>`), which clap_mangen leaves out.
 pub fn man(cli: clap::Command) -> Result<ExitCode, String> {
+    let mut cli = cli;
+    cli.build();
+    let synopsis = synopsis(&cli);
     let mut out = Vec::new();
     clap_mangen::Man::new(cli)
         .render(&mut out)
         .map_err(|e| format!("cannot render the man page: {e}"))?;
-    Ok(print(&out))
+    let page = String::from_utf8_lossy(&out);
+    let mut lines: Vec<&str> = page.lines().collect();
+    if let Some(i) = lines.iter().position(|l| *l == ".SH SYNOPSIS")
+        && i + 1 < lines.len()
+    {
+        lines[i + 1] = &synopsis;
+    }
+    let mut text = lines.join("\n");
+    text.push('\n');
+    Ok(print(text.as_bytes()))
+}
+
+/// The synopsis line in roff: every flag in brackets with its value's name in italics.
+fn synopsis(cmd: &clap::Command) -> String {
+    let esc = |s: &str| s.replace('-', "\\-");
+    let mut parts = vec![format!("\\fB{}\\fR", esc(cmd.get_name()))];
+    for arg in cmd.get_arguments().filter(|a| !a.is_hide_set()) {
+        let values = || {
+            arg.get_value_names()
+                .map(|names| {
+                    names
+                        .iter()
+                        .map(|n| format!("\\fI<{}>\\fR", esc(n)))
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                })
+                .unwrap_or_else(|| format!("\\fI<{}>\\fR", esc(arg.get_id().as_str())))
+        };
+        if arg.is_positional() {
+            parts.push(values());
+            continue;
+        }
+        let flag = match (arg.get_short(), arg.get_long()) {
+            (Some(s), Some(l)) => format!("\\fB\\-{s}\\fR|\\fB\\-\\-{}\\fR", esc(l)),
+            (None, Some(l)) => format!("\\fB\\-\\-{}\\fR", esc(l)),
+            (Some(s), None) => format!("\\fB\\-{s}\\fR"),
+            (None, None) => continue,
+        };
+        if arg.get_action().takes_values() {
+            parts.push(format!("[{flag} {}]", values()));
+        } else {
+            parts.push(format!("[{flag}]"));
+        }
+    }
+    if cmd.has_subcommands() {
+        parts.push("[\\fIsubcommand\\fR]".to_string());
+    }
+    parts.join(" ")
 }
