@@ -6,10 +6,13 @@
 //! from it, so a number, a mark or a sentence is written in one place and cannot drift
 //! between the screen and the page.
 //!
-//! Adding a figure: a [`Figure`] variant, a builder here (items, axes, caption, values)
-//! and its paragraph in [`words`]; both renderers draw it unchanged. Adding a labelled
-//! mark: push an [`Item::Label`] (screen) or a [`Plot::markers`] entry (the caret under a
-//! printed plot) in the figure's builder.
+//! Adding a figure: a [`Figure`] variant (its name and title are in `lessons::fields`),
+//! its builder here (what [`describe`] calls for it) and its words in [`words`] (key,
+//! axes, values, paragraph); every match on `Figure` is exhaustive, so the compiler names
+//! each place, and both renderers draw the new figure without a change. Adding a
+//! labelled mark: push an [`Item::Label`] (drawn on screen) or a [`Plot::markers`] entry
+//! (a caret and a sentence under the printed plot) in the figure's builder; labels that
+//! must not collide can be placed there, once, for both.
 //!
 //! The printed plots keep `textplots` (braille) and a small ASCII grid
 //! (`plain::chart`) rather than drawing the screen's ratatui canvas into a buffer. What
