@@ -1,5 +1,6 @@
 //! The math core: building the Analysis (and the sampled Curves) for Airplane W and each
-//! setup, and sampling X(t). `cargo bench --bench solve`; figures in BENCHMARKS.md.
+//! setup, and sampling X(t). `cargo bench --features bench --bench solve`; figures in
+//! BENCHMARKS.md.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use resonance::model::{Analysis, Curves, Params, SETUPS};
