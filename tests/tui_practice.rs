@@ -49,6 +49,15 @@ fn screen(app: &App) -> String {
         .collect()
 }
 
+/// Ctrl-E opens the round's setup; Enter starts it with the length and time shown.
+fn start_exam(app: &mut App) {
+    key(app, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    let s = screen(app);
+    assert!(s.contains("Questions") && s.contains("Minutes"), "{s}");
+    key(app, KeyCode::Enter, KeyModifiers::NONE);
+    assert!(app.practice.as_ref().unwrap().in_round());
+}
+
 macro_rules! snap {
     ($name:expr, $text:expr) => {
         insta::with_settings!({snapshot_path => "../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
@@ -150,7 +159,7 @@ fn ctrl_l_opens_the_lesson_behind_the_question_with_its_numbers() {
 #[test]
 fn an_exam_round_takes_answers_without_hints_and_marks_at_the_end() {
     let mut a = app();
-    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    start_exam(&mut a);
     key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
     assert!(screen(&a).contains("no hints"));
     for _ in 0..resonance::tui::practice::EXAM_QUESTIONS {
@@ -176,13 +185,13 @@ fn an_exam_round_takes_answers_without_hints_and_marks_at_the_end() {
 #[test]
 fn skipping_past_the_last_exam_question_hands_the_round_in() {
     let mut a = app();
-    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    start_exam(&mut a);
     for _ in 0..resonance::tui::practice::EXAM_QUESTIONS {
         update(&mut a, Action::NextQuestion);
     }
     let s = screen(&a);
     assert!(s.contains("Exam round marked: 0/5"), "{s}");
-    assert!(s.contains("(no answer)"), "{s}");
+    assert!(s.contains("No answer"), "{s}");
 }
 
 /// An exam round is marked without help: Ctrl-L does not leave it for a lesson (nor load
@@ -191,7 +200,7 @@ fn skipping_past_the_last_exam_question_hands_the_round_in() {
 fn ctrl_l_is_refused_during_an_exam_round() {
     let mut a = app();
     let before = a.params;
-    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    start_exam(&mut a);
     key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
     assert_eq!(a.mode, Mode::Practice);
     assert_eq!(a.params, before);

@@ -50,6 +50,37 @@ pub struct PracticeArgs {
     /// Keep this session's progress in memory only
     #[arg(long)]
     pub no_save: bool,
+    /// Open on a timed exam round of N questions (1-100) [default length: 5]
+    #[arg(long, value_name = "N", value_parser = parse_exam_questions,
+          conflicts_with_all = ["json", "where_", "review", "due"])]
+    pub exam: Option<usize>,
+    /// Minutes of the exam round (1-600) [default: 15]; on its own it opens a round of 5
+    #[arg(long, value_name = "M", value_parser = parse_exam_minutes,
+          conflicts_with_all = ["json", "where_", "review", "due"])]
+    pub minutes: Option<u64>,
+    /// Open on review: the topics that are due, weakest first
+    #[arg(long, conflicts_with_all = ["json", "where_", "due"])]
+    pub review: bool,
+    /// Print each topic's attempts, right first time, mastery and next review, and exit (--json for JSON)
+    #[arg(long, conflicts_with = "where_")]
+    pub due: bool,
+}
+
+/// A whole number in `lo..=hi`, or a message naming what was wanted.
+fn parse_in(s: &str, lo: u64, hi: u64, what: &str) -> Result<u64, String> {
+    match s.trim().parse::<u64>() {
+        Ok(n) if (lo..=hi).contains(&n) => Ok(n),
+        _ => Err(format!("{what} is a whole number from {lo} to {hi}")),
+    }
+}
+
+fn parse_exam_questions(s: &str) -> Result<usize, String> {
+    let max = super::exam::MAX_QUESTIONS as u64;
+    parse_in(s, 1, max, "the number of exam questions").map(|n| n as usize)
+}
+
+fn parse_exam_minutes(s: &str) -> Result<u64, String> {
+    parse_in(s, 1, super::exam::MAX_MINUTES, "an exam round's minutes")
 }
 
 fn parse_seed(s: &str) -> Result<u64, String> {
@@ -99,11 +130,33 @@ pub fn run(args: &PracticeArgs) -> Result<ExitCode, String> {
             ),
         };
     }
+    if args.due {
+        let (store, warnings) = super::progress::ProgressStore::open_default(args.no_save);
+        for w in warnings {
+            eprintln!("resonance: {w}");
+        }
+        let now = chrono::Utc::now();
+        let standings = store.standings(now);
+        let text = if args.json {
+            format!("{}\n", super::schedule::listing_json(&standings))
+        } else {
+            super::schedule::listing(&standings, now)
+        };
+        return Ok(print(&text));
+    }
     let seed = args.seed.unwrap_or_else(fresh_seed);
     if args.json {
         return Ok(print(&format!("{}\n", json(seed, args.count as usize))));
     }
-    open_practice_screen(seed, args.no_save)
+    let start = match (args.exam, args.minutes) {
+        (None, None) if args.review => crate::tui::practice::Start::Review,
+        (None, None) => crate::tui::practice::Start::Practice,
+        (n, m) => crate::tui::practice::Start::Exam {
+            questions: n.unwrap_or(super::exam::DEFAULT_QUESTIONS),
+            minutes: m.unwrap_or(super::exam::DEFAULT_MINUTES),
+        },
+    };
+    crate::tui::run_practice_with(seed, args.no_save, start)
 }
 
 /// Opens the tutor on its Practice screen, showing the seed so the set can be shared.

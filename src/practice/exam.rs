@@ -1,9 +1,18 @@
-//! A timed exam round: N questions, no hints, marked at the end.
+//! A timed exam round: N questions across the topics, no hints, marked at the end.
 
 use super::generate;
-use super::question::{Question, Topic};
+use super::question::{Misconception, Question, Topic};
+use super::rng::Rng;
+use super::schedule::Grade;
 use super::session::Records;
 use std::time::{Duration, Instant};
+
+/// Questions in a round and its time limit unless the student chooses others.
+pub const DEFAULT_QUESTIONS: usize = 5;
+pub const DEFAULT_MINUTES: u64 = 15;
+/// The range a round's length and time may be set in.
+pub const MAX_QUESTIONS: usize = 100;
+pub const MAX_MINUTES: u64 = 600;
 
 /// Salt so that an exam for seed N is not the practice sequence for seed N.
 const EXAM_SALT: u64 = 0xE8A3_0000_0000_0001;
@@ -19,7 +28,32 @@ pub struct ExamMark {
     pub answer: String,
     /// Why it was wrong, where that is known.
     pub feedback: String,
+    /// The named mistake the answer shows, where it matched a known one.
+    pub misconception: Option<Misconception>,
+    pub prompt: String,
     pub solution: String,
+}
+
+/// How a round came to be marked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ended {
+    /// Every question answered, or the student handed it in.
+    Finished,
+    /// The clock reached 0:00.
+    TimeUp,
+    /// The student abandoned it (Esc, then y).
+    Abandoned,
+}
+
+impl Ended {
+    /// The id kept in the progress file.
+    pub fn id(self) -> &'static str {
+        match self {
+            Ended::Finished => "finished",
+            Ended::TimeUp => "time_up",
+            Ended::Abandoned => "abandoned",
+        }
+    }
 }
 
 /// The marked round.
@@ -32,6 +66,7 @@ pub struct ExamResult {
     pub elapsed: Duration,
     /// Whether the time ran out before the student finished.
     pub timed_out: bool,
+    pub ended: Ended,
 }
 
 impl ExamResult {
@@ -47,7 +82,11 @@ impl ExamResult {
             self.total,
             secs / 60,
             secs % 60,
-            if self.timed_out { ", time ran out" } else { "" }
+            match self.ended {
+                Ended::TimeUp => ", time ran out",
+                Ended::Abandoned => ", abandoned",
+                Ended::Finished => "",
+            }
         )
     }
 }
@@ -84,22 +123,58 @@ pub struct ExamRound {
     limit: Option<Duration>,
     result: Option<ExamResult>,
     unsaved: Records,
+    grades: Vec<(Topic, Grade)>,
+}
+
+/// `count` topics for a round: every run through the topics in an order shuffled by the
+/// seed, and never one topic twice in a row (across runs too).
+pub fn topics(seed: u64, count: usize) -> Vec<Topic> {
+    let mut out: Vec<Topic> = Vec::with_capacity(count);
+    let mut block = 0u64;
+    while out.len() < count {
+        let mut order = Topic::ALL.to_vec();
+        Rng::for_item(seed, block | (1 << 62)).shuffle(&mut order);
+        if order.len() > 1 && out.last() == order.first() {
+            let j = 1 + Rng::for_item(seed, block | (1 << 61)).below(order.len() - 1);
+            order.swap(0, j);
+        }
+        out.extend(order.into_iter().take(count - out.len()));
+        block += 1;
+    }
+    out
 }
 
 impl ExamRound {
     /// `count` questions (at least 1) covering the topics in turn; `limit` None for no clock.
     pub fn new(seed: u64, count: usize, limit: Option<Duration>, now: Instant) -> ExamRound {
-        let count = count.max(1);
+        let count = count.clamp(1, MAX_QUESTIONS);
+        let salted = seed ^ EXAM_SALT;
+        let questions = topics(salted, count)
+            .into_iter()
+            .enumerate()
+            .map(|(i, t)| generate::question_on(t, &mut Rng::for_item(salted, i as u64)))
+            .collect();
         ExamRound {
             seed,
-            questions: generate::questions(seed ^ EXAM_SALT, count),
+            questions,
             answers: vec![None; count],
             position: 0,
             started: now,
             limit,
             result: None,
             unsaved: Records::default(),
+            grades: Vec::new(),
         }
+    }
+
+    /// The time limit, if any.
+    pub fn limit(&self) -> Option<Duration> {
+        self.limit
+    }
+
+    /// Whether the round is under way: started and not yet marked.
+    pub fn is_running(&self) -> bool {
+        self.result.is_none()
     }
 
     pub fn seed(&self) -> u64 {
@@ -134,6 +209,11 @@ impl ExamRound {
 
     pub fn answered(&self) -> usize {
         self.answers.iter().filter(|a| a.is_some()).count()
+    }
+
+    /// The first question without an answer, if any.
+    pub fn first_unanswered(&self) -> Option<usize> {
+        self.answers.iter().position(Option::is_none)
     }
 
     pub fn go_to(&mut self, i: usize) {
@@ -190,41 +270,76 @@ impl ExamRound {
     /// Marks the round (once; later calls return the same result). Unanswered questions
     /// are wrong. Every question counts as attempted in the topic records.
     pub fn finish(&mut self, now: Instant) -> &ExamResult {
+        self.end(now, None, Ended::Finished)
+    }
+
+    /// Marks the round with `pending`, an answer typed and not yet submitted, taken as it
+    /// stands for the current question (when not blank): at 0:00, or when the student
+    /// abandons the round.
+    pub fn end(&mut self, now: Instant, pending: Option<&str>, how: Ended) -> &ExamResult {
+        if self.result.is_none()
+            && let Some(text) = pending.map(str::trim).filter(|t| !t.is_empty())
+        {
+            let i = self.position.min(self.answers.len() - 1);
+            self.answers[i] = Some(text.to_string());
+        }
         let result = match self.result.take() {
             Some(r) => r,
-            None => self.mark(now),
+            None => self.mark(now, how),
         };
         self.result.insert(result)
     }
 
-    fn mark(&mut self, now: Instant) -> ExamResult {
+    fn mark(&mut self, now: Instant, how: Ended) -> ExamResult {
         let mut elapsed = now.saturating_duration_since(self.started);
         let mut timed_out = false;
+        let mut ended = how;
         if let Some(limit) = self.limit
             && elapsed >= limit
         {
             elapsed = limit;
             timed_out = true;
+            ended = Ended::TimeUp;
         }
         let mut marks = Vec::with_capacity(self.questions.len());
         for (q, given) in self.questions.iter().zip(&self.answers) {
-            let mark = given.as_deref().and_then(|g| q.check(g).ok());
-            let correct = mark.as_ref().is_some_and(|m| m.correct);
+            let mark = given.as_deref().map(|g| q.check(g));
+            let correct = matches!(&mark, Some(Ok(m)) if m.correct);
             let feedback = match &mark {
-                Some(m) => m.feedback.clone(),
+                Some(Ok(m)) => m.feedback.clone(),
+                Some(Err(e)) => format!("Not right: that could not be read ({}).", e.message),
                 None => "Not answered.".to_string(),
+            };
+            // The known mistake whose explanation the marking gave.
+            let misconception = match &mark {
+                Some(Ok(m)) if !m.correct => q
+                    .traps
+                    .iter()
+                    .find(|t| !t.explanation.is_empty() && m.feedback.ends_with(&t.explanation))
+                    .and_then(|t| t.misconception),
+                _ => None,
             };
             let record = self.unsaved.entry(q.topic);
             record.attempts += 1;
             if correct {
                 record.right_first_time += 1;
             }
+            self.grades.push((
+                q.topic,
+                if correct {
+                    Grade::RightFirstTime
+                } else {
+                    Grade::Wrong
+                },
+            ));
             marks.push(ExamMark {
                 topic: q.topic,
                 given: given.clone(),
                 correct,
                 answer: q.answer_text(),
                 feedback,
+                misconception,
+                prompt: q.prompt.clone(),
                 solution: q.solution.clone(),
             });
         }
@@ -235,6 +350,7 @@ impl ExamRound {
             right,
             elapsed,
             timed_out,
+            ended,
         }
     }
 
@@ -246,5 +362,10 @@ impl ExamRound {
     /// call), to hand to the progress store.
     pub fn take_unsaved(&mut self) -> Records {
         std::mem::take(&mut self.unsaved)
+    }
+
+    /// The marked questions graded for the scheduler (once).
+    pub fn take_grades(&mut self) -> Vec<(Topic, Grade)> {
+        std::mem::take(&mut self.grades)
     }
 }

@@ -7,6 +7,7 @@
 //! - [`answer`]: the answer parser (numbers, expressions, complex roots, angles, words).
 //! - [`session`]: a practice session: submit, hint, reveal, next; score and records.
 //! - [`exam`]: a timed round with no hints, marked at the end.
+//! - [`schedule`]: spaced review with FSRS: mastery and next due per topic.
 //! - [`progress`]: the progress file: atomic writes, corrupt files kept, merge on save.
 //! - [`command`]: `resonance practice` (`--json`, `--where`, and the screen).
 //!
@@ -25,11 +26,12 @@ pub mod generate;
 pub mod progress;
 pub mod question;
 pub mod rng;
+pub mod schedule;
 pub mod session;
 
 pub use answer::{Answer, Category, ExpressionAnswer, ParseError, Typed, parse};
 pub use command::PracticeArgs;
-pub use exam::{ExamMark, ExamRefusal, ExamResult, ExamRound};
+pub use exam::{Ended, ExamMark, ExamRefusal, ExamResult, ExamRound};
 pub use generate::{build, question_at, question_on, questions};
 pub use progress::{ProgressError, ProgressStore, Resume, default_path};
 pub use question::{

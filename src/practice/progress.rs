@@ -11,6 +11,7 @@
 //!   loaded (or last saved) to what is there now.
 
 use super::question::Topic;
+use super::schedule::{self, Grade, Memory, Standing};
 use super::session::{Records, TopicRecord};
 use crate::model::Params;
 use serde::{Deserialize, Serialize};
@@ -80,6 +81,30 @@ pub struct ProgressData {
     pub last_lesson: Option<u32>,
     #[serde(default)]
     pub last_setup: Option<SavedParams>,
+    /// Each topic's memory for spaced review, by topic id (absent in files written before
+    /// scheduling: such topics are due at once, see [`schedule::standings`]).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub schedule: BTreeMap<String, Memory>,
+    /// Exam rounds marked, oldest first (at most [`MAX_EXAMS`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub exams: Vec<ExamEntry>,
+}
+
+/// Most exam rounds the file keeps.
+pub const MAX_EXAMS: usize = 100;
+
+/// One marked exam round.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ExamEntry {
+    /// When it was marked.
+    pub at: chrono::DateTime<chrono::Utc>,
+    pub right: u32,
+    pub total: u32,
+    /// Seconds from the start to the marking.
+    pub seconds: u64,
+    /// `finished`, `time_up` or `abandoned`.
+    #[serde(default)]
+    pub ended: String,
 }
 
 /// Where the student left off.
@@ -244,6 +269,44 @@ impl ProgressStore {
         }
     }
 
+    /// Schedules `topic`'s next review after an attempt graded `grade` at `at`.
+    pub fn review(&mut self, topic: Topic, grade: Grade, at: chrono::DateTime<chrono::Utc>) {
+        let id = topic.id().to_string();
+        let before = self.data.schedule.get(&id).copied().or_else(|| {
+            // A topic tried before scheduling existed starts from its record.
+            let r = self.data.topics.get(&id).copied().unwrap_or_default();
+            schedule::upgraded(r, at)
+        });
+        let after = schedule::review(before.as_ref(), grade, at);
+        self.data.schedule.insert(id, after);
+    }
+
+    /// Each known topic's memory.
+    pub fn memories(&self) -> BTreeMap<Topic, Memory> {
+        self.data
+            .schedule
+            .iter()
+            .filter_map(|(id, m)| Topic::from_id(id).map(|t| (t, *m)))
+            .collect()
+    }
+
+    /// Every topic's standing (attempts, mastery, next due) at `now`.
+    pub fn standings(&self, now: chrono::DateTime<chrono::Utc>) -> Vec<Standing> {
+        schedule::standings(&self.records(), &self.memories(), now)
+    }
+
+    /// Keeps a marked exam round.
+    pub fn add_exam(&mut self, entry: ExamEntry) {
+        self.data.exams.push(entry);
+        let extra = self.data.exams.len().saturating_sub(MAX_EXAMS);
+        self.data.exams.drain(..extra);
+    }
+
+    /// The exam rounds kept, oldest first.
+    pub fn exams(&self) -> &[ExamEntry] {
+        &self.data.exams
+    }
+
     /// Remembers the lesson (from 1) and setup the student is on.
     pub fn set_last_lesson(&mut self, lesson: u32, params: &Params) {
         self.data.last_lesson = Some(lesson);
@@ -320,6 +383,23 @@ fn merge(disk: &ProgressData, base: &ProgressData, ours: &ProgressData) -> Progr
             out.topics.entry(id.clone()).or_default().add(&delta);
         }
     }
+    // A topic's memory is the state after its latest review: ours where we reviewed it,
+    // unless the other tutor reviewed it later.
+    for (id, m) in &ours.schedule {
+        let theirs = out.schedule.get(id);
+        if base.schedule.get(id) != Some(m) && theirs.is_none_or(|t| t.last_review <= m.last_review)
+        {
+            out.schedule.insert(id.clone(), *m);
+        }
+    }
+    for e in &ours.exams {
+        if !base.exams.contains(e) && !out.exams.contains(e) {
+            out.exams.push(e.clone());
+        }
+    }
+    out.exams.sort_by_key(|e| e.at);
+    let extra = out.exams.len().saturating_sub(MAX_EXAMS);
+    out.exams.drain(..extra);
     if ours.last_lesson != base.last_lesson || ours.last_setup != base.last_setup {
         out.last_lesson = ours.last_lesson;
         out.last_setup = ours.last_setup;

@@ -4,6 +4,7 @@
 use super::generate;
 use super::question::{Question, Topic};
 use super::rng::Rng;
+use super::schedule::Grade;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -128,6 +129,8 @@ struct Progress {
     hints_shown: usize,
     solved: bool,
     revealed: bool,
+    /// Whether this question's grade has gone to the scheduler.
+    graded: bool,
 }
 
 /// Salt for questions picked by topic rather than taken from the seed's sequence.
@@ -144,6 +147,8 @@ pub struct PracticeSession {
     score: Score,
     records: Records,
     unsaved: Records,
+    /// Attempts graded for the scheduler and not yet handed over.
+    grades: Vec<(Topic, Grade)>,
 }
 
 impl PracticeSession {
@@ -156,6 +161,7 @@ impl PracticeSession {
             score: Score::default(),
             records: Records::default(),
             unsaved: Records::default(),
+            grades: Vec::new(),
         }
     }
 
@@ -191,11 +197,13 @@ impl PracticeSession {
             Err(e) => return Outcome::Unreadable { message: e.message },
         };
         let first = self.progress.tries == 0;
+        // Right after a hint is right, not right first time.
+        let unaided = first && self.progress.hints_shown == 0;
         self.progress.tries += 1;
         if first {
             self.count(|r| r.attempts += 1);
             self.score.attempted += 1;
-            if mark.correct {
+            if mark.correct && unaided {
                 self.count(|r| r.right_first_time += 1);
                 self.score.right_first_time += 1;
             }
@@ -203,6 +211,11 @@ impl PracticeSession {
         if mark.correct {
             self.progress.solved = true;
             self.score.solved += 1;
+            self.grade(if unaided {
+                Grade::RightFirstTime
+            } else {
+                Grade::RightAfterHelp
+            });
             Outcome::Correct {
                 feedback: mark.feedback,
                 first_try: first,
@@ -252,6 +265,7 @@ impl PracticeSession {
                 self.score.attempted += 1;
             }
             self.progress.revealed = true;
+            self.grade(Grade::Wrong);
         }
         &self.question.solution
     }
@@ -262,8 +276,33 @@ impl PracticeSession {
             .then_some(self.question.solution.as_str())
     }
 
+    /// Whether the current question is as it was served: no answer, hint or reveal.
+    pub fn is_untouched(&self) -> bool {
+        self.progress == Progress::default()
+    }
+
+    /// Grades a question left after wrong answers as wrong (moving on, or quitting).
+    pub fn settle(&mut self) {
+        if self.progress.tries > 0 && !self.is_finished() {
+            self.grade(Grade::Wrong);
+        }
+    }
+
+    fn grade(&mut self, grade: Grade) {
+        if !self.progress.graded {
+            self.progress.graded = true;
+            self.grades.push((self.question.topic, grade));
+        }
+    }
+
+    /// The attempts graded since the last call, to hand to the scheduler.
+    pub fn take_grades(&mut self) -> Vec<(Topic, Grade)> {
+        std::mem::take(&mut self.grades)
+    }
+
     /// Moves to the next question of the seed's sequence.
     pub fn next_question(&mut self) -> &Question {
+        self.settle();
         self.index += 1;
         self.question = generate::question_at(self.seed, self.index);
         self.progress = Progress::default();
@@ -272,6 +311,7 @@ impl PracticeSession {
 
     /// Moves on to a question on `topic` (for "practise your weakest topic").
     pub fn next_on(&mut self, topic: Topic) -> &Question {
+        self.settle();
         self.index += 1;
         let mut rng = Rng::for_item(self.seed ^ TOPIC_SALT, self.index);
         self.question = generate::question_on(topic, &mut rng);

@@ -15,7 +15,7 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
         return Some(Action::Quit);
     }
     if let Mode::Practice = mode {
-        return practice_action(key.code, ctrl);
+        return practice_action(key.code, ctrl, shift);
     }
     if ctrl {
         return None;
@@ -101,12 +101,16 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
 
 /// Keys on the Practice screen: letters are answer text, so commands use Enter, Tab,
 /// PgDn, Esc and Ctrl.
-fn practice_action(code: KeyCode, ctrl: bool) -> Option<Action> {
+fn practice_action(code: KeyCode, ctrl: bool, shift: bool) -> Option<Action> {
     if ctrl {
         return match code {
             KeyCode::Char('e') => Some(Action::StartExam),
             KeyCode::Char('w') => Some(Action::WeakestTopic),
             KeyCode::Char('l') => Some(Action::QuestionLesson),
+            KeyCode::Char('n') => Some(Action::NextQuestion),
+            KeyCode::Char('p') => Some(Action::PrevQuestion),
+            KeyCode::Char('r') => Some(Action::Review),
+            KeyCode::Char('t') => Some(Action::ToggleRecord),
             _ => None,
         };
     }
@@ -116,7 +120,14 @@ fn practice_action(code: KeyCode, ctrl: bool) -> Option<Action> {
         KeyCode::Backspace => Some(Action::Backspace),
         KeyCode::Tab => Some(Action::Hint),
         KeyCode::BackTab => Some(Action::RevealSolution),
-        KeyCode::PageDown => Some(Action::NextQuestion),
+        KeyCode::Up => Some(Action::ScrollUp),
+        KeyCode::Down => Some(Action::ScrollDown),
+        KeyCode::PageUp => Some(Action::PageUp),
+        KeyCode::PageDown => Some(Action::PageDown),
+        KeyCode::Left | KeyCode::Right => Some(Action::Step {
+            up: code == KeyCode::Right,
+            coarse: shift,
+        }),
         KeyCode::Char(c) if !c.is_control() => Some(Action::Type(c)),
         _ => None,
     }
@@ -153,14 +164,17 @@ pub const KEYS: &[(&str, &str)] = &[
     ("q  Ctrl-C  Esc", "quit (Esc closes an overlay first)"),
 ];
 
-/// Keys on the Practice screen.
+/// Keys on the Practice screen (outside an exam round).
 pub const PRACTICE_KEYS: &[(&str, &str)] = &[
     ("Enter", "check (again: next question)"),
     ("Tab", "hint (the next step)"),
     ("Shift+Tab", "solution (worked)"),
-    ("PgDn", "next question"),
+    ("↑↓ PgUp PgDn", "scroll"),
+    ("Ctrl-N", "next question"),
     ("Ctrl-W", "weakest topic next"),
+    ("Ctrl-R", "review what is due"),
     ("Ctrl-E", "exam (timed, no hints)"),
     ("Ctrl-L", "lesson behind this question"),
+    ("Ctrl-T", "record (shown or hidden)"),
     ("Esc", "lessons"),
 ];

@@ -13,6 +13,15 @@ pub use state::{Action, App, Look, Mode, update};
 
 /// `resonance practice`: the tutor opened straight on its Practice screen.
 pub fn run_practice(seed: u64, no_save: bool) -> Result<std::process::ExitCode, String> {
+    run_practice_with(seed, no_save, practice::Start::Practice)
+}
+
+/// `resonance practice` opening on `start`: a question, an exam round, or review.
+pub fn run_practice_with(
+    seed: u64,
+    no_save: bool,
+    start: practice::Start,
+) -> Result<std::process::ExitCode, String> {
     use std::io::IsTerminal;
     let lessons = crate::lessons::builtin().map_err(|e| format!("cannot load the lessons: {e}"))?;
     if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
@@ -26,6 +35,9 @@ pub fn run_practice(seed: u64, no_save: bool) -> Result<std::process::ExitCode, 
     };
     let mut app = App::new(lessons, crate::model::Params::airplane_w(), 0, look);
     app.open_practice(seed, no_save);
+    if let Some(p) = app.practice.as_mut() {
+        p.begin(start);
+    }
     terminal::run(app)
         .map(|()| std::process::ExitCode::SUCCESS)
         .map_err(|e| e.to_string())

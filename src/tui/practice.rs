@@ -1,14 +1,17 @@
-//! The Practice screen's state: a session of generated questions, an optional timed exam
-//! round, and the progress store every answer is saved to.
+//! The Practice screen's state: a session of generated questions, review of the topics
+//! that are due, an optional timed exam round with its mark sheet, and the progress store
+//! every answer is saved to.
 
-use crate::practice::exam::ExamRound;
-use crate::practice::progress::ProgressStore;
+use crate::practice::exam::{self, Ended, ExamRound};
+use crate::practice::progress::{ExamEntry, ProgressStore};
+use crate::practice::schedule;
 use crate::practice::session::{Outcome, PracticeSession};
+use chrono::{DateTime, Utc};
 use std::time::{Duration, Instant};
 
-/// Questions in an exam round, and its time limit.
-pub const EXAM_QUESTIONS: usize = 5;
-pub const EXAM_MINUTES: u64 = 15;
+/// Questions in an exam round, and its time limit, unless chosen otherwise.
+pub const EXAM_QUESTIONS: usize = exam::DEFAULT_QUESTIONS;
+pub const EXAM_MINUTES: u64 = exam::DEFAULT_MINUTES;
 
 /// What the student last saw happen.
 #[derive(Debug, Clone, PartialEq)]
@@ -20,6 +23,80 @@ pub enum Feedback {
     Note(String),
 }
 
+/// Where the Practice screen reads the time: the system's clocks, or a clock a test sets
+/// and moves on by hand.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Clock {
+    System,
+    Fixed { at: Instant, wall: DateTime<Utc> },
+}
+
+impl Clock {
+    /// A clock standing still at `wall` until [`Clock::advance`] moves it.
+    pub fn fixed(wall: DateTime<Utc>) -> Clock {
+        Clock::Fixed {
+            at: Instant::now(),
+            wall,
+        }
+    }
+
+    pub fn now(&self) -> Instant {
+        match self {
+            Clock::System => Instant::now(),
+            Clock::Fixed { at, .. } => *at,
+        }
+    }
+
+    pub fn wall(&self) -> DateTime<Utc> {
+        match self {
+            Clock::System => Utc::now(),
+            Clock::Fixed { wall, .. } => *wall,
+        }
+    }
+
+    pub fn advance(&mut self, by: Duration) {
+        if let Clock::Fixed { at, wall } = self {
+            *at += by;
+            *wall += chrono::Duration::from_std(by).unwrap_or_default();
+        }
+    }
+}
+
+/// What the Practice screen opens on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Start {
+    Practice,
+    Exam { questions: usize, minutes: u64 },
+    Review,
+}
+
+/// An exam round's length and time, as chosen before it starts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ExamSetup {
+    pub questions: usize,
+    pub minutes: u64,
+    /// Which of the two ↑↓ has chosen: false questions, true minutes.
+    pub on_minutes: bool,
+}
+
+impl Default for ExamSetup {
+    fn default() -> Self {
+        ExamSetup {
+            questions: EXAM_QUESTIONS,
+            minutes: EXAM_MINUTES,
+            on_minutes: false,
+        }
+    }
+}
+
+/// The marked round on screen: which question is chosen, and whether its worked solution
+/// is open.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Sheet {
+    pub selected: usize,
+    pub open: bool,
+}
+
 #[derive(Debug, Clone)]
 pub struct Practice {
     pub session: PracticeSession,
@@ -29,6 +106,25 @@ pub struct Practice {
     /// Problems with the progress file (a corrupt file moved aside, a failed save …).
     pub warnings: Vec<String>,
     pub exam: Option<ExamRound>,
+    pub clock: Clock,
+    /// The exam round being set up (Ctrl-E), before it starts.
+    pub setup: Option<ExamSetup>,
+    /// The length and time of the last round, offered for the next.
+    pub last_setup: ExamSetup,
+    /// Asking "abandon the round? y/n".
+    pub abandon: bool,
+    pub sheet: Sheet,
+    /// First line shown of the question box's scrolling part.
+    pub scroll: u16,
+    /// Below the width where the record sits beside the question, whether it is shown
+    /// instead of the question.
+    pub show_record: bool,
+    /// Serving the topics that are due, one after another.
+    pub review: bool,
+    /// Exam rounds started, so that each gets its own questions.
+    pub rounds: u64,
+    /// The last marked round's score this session, for the title bar.
+    pub last_exam: Option<String>,
 }
 
 impl Practice {
@@ -40,16 +136,57 @@ impl Practice {
             feedback: None,
             warnings,
             exam: None,
+            clock: Clock::System,
+            setup: None,
+            last_setup: ExamSetup::default(),
+            abandon: false,
+            sheet: Sheet::default(),
+            scroll: 0,
+            show_record: false,
+            review: false,
+            rounds: 0,
+            last_exam: None,
         }
     }
 
-    /// Saves what this session added to the records; a failure becomes a warning.
+    /// Opens on `start`.
+    pub fn begin(&mut self, start: Start) {
+        match start {
+            Start::Practice => {}
+            Start::Exam { questions, minutes } => self.start_exam_with(questions, minutes),
+            Start::Review => self.start_review(),
+        }
+    }
+
+    /// Whether an exam round is under way (started, not yet marked).
+    pub fn in_round(&self) -> bool {
+        self.exam.as_ref().is_some_and(ExamRound::is_running)
+    }
+
+    /// Whether a marked round's sheet is on screen.
+    pub fn on_sheet(&self) -> bool {
+        self.exam.as_ref().is_some_and(|e| !e.is_running())
+    }
+
+    fn note(&mut self, text: &str) {
+        self.feedback = Some(Feedback::Note(text.to_string()));
+    }
+
+    /// Saves what this session added to the records and the schedule; a failure becomes a
+    /// warning.
     fn save(&mut self) {
+        let at = self.clock.wall();
         let unsaved = self.session.take_unsaved();
         self.store.add(&unsaved);
+        for (topic, grade) in self.session.take_grades() {
+            self.store.review(topic, grade, at);
+        }
         if let Some(exam) = &mut self.exam {
             let marked = exam.take_unsaved();
             self.store.add(&marked);
+            for (topic, grade) in exam.take_grades() {
+                self.store.review(topic, grade, at);
+            }
         }
         match self.store.save() {
             Ok(w) => self.warnings.extend(w),
@@ -59,31 +196,101 @@ impl Practice {
         }
     }
 
-    pub fn submit(&mut self, now: Instant) {
+    /// Grades a question left half done and marks a round still running (as abandoned),
+    /// before the tutor quits, so that neither is lost.
+    pub fn settle(&mut self) {
+        self.session.settle();
+        if self.in_round() {
+            let input = std::mem::take(&mut self.input);
+            self.end_round(Some(&input), Ended::Abandoned);
+        } else {
+            self.save();
+        }
+    }
+
+    /// Time moved on: at 0:00 the round ends by itself, with the answer being typed
+    /// marked as it stands.
+    pub fn tick(&mut self) {
+        let now = self.clock.now();
+        if self.in_round() && self.exam.as_ref().is_some_and(|e| e.is_time_up(now)) {
+            let input = std::mem::take(&mut self.input);
+            self.end_round(Some(&input), Ended::TimeUp);
+        }
+    }
+
+    /// When the screen next needs drawing with no key pressed: the moment the exam clock
+    /// shows one second less (or at once when time is up). None outside a round.
+    pub fn wake_at(&self) -> Option<Instant> {
+        let exam = self.exam.as_ref().filter(|e| e.is_running())?;
+        let now = self.clock.now();
+        let left = exam.remaining(now)?;
+        let into_second = left - Duration::from_secs(left.as_secs());
+        Some(if left.is_zero() {
+            now
+        } else if into_second.is_zero() {
+            now + Duration::from_secs(1)
+        } else {
+            now + into_second
+        })
+    }
+
+    fn end_round(&mut self, pending: Option<&str>, how: Ended) {
+        let now = self.clock.now();
+        let at = self.clock.wall();
+        let Some(exam) = &mut self.exam else { return };
+        let result = exam.end(now, pending, how).clone();
+        self.input.clear();
+        self.abandon = false;
+        self.sheet = Sheet::default();
+        self.scroll = 0;
+        self.feedback = None;
+        self.last_exam = Some(result.summary());
+        self.store.add_exam(ExamEntry {
+            at,
+            right: u32::try_from(result.right).unwrap_or(u32::MAX),
+            total: u32::try_from(result.total).unwrap_or(u32::MAX),
+            seconds: result.elapsed.as_secs(),
+            ended: result.ended.id().to_string(),
+        });
+        self.save();
+    }
+
+    pub fn submit(&mut self) {
+        let now = self.clock.now();
+        if let Some(setup) = self.setup.take() {
+            self.start_exam_with(setup.questions, setup.minutes);
+            return;
+        }
+        if self.abandon {
+            return;
+        }
+        if self.on_sheet() {
+            self.back_to_practice();
+            return;
+        }
         let input = std::mem::take(&mut self.input);
         if let Some(exam) = &mut self.exam {
-            if exam.result().is_some() {
-                // The marked round is on screen: Enter goes back to practice.
-                self.next();
-                return;
-            }
             match exam.answer(&input, now) {
                 Ok(()) => {
-                    if !exam.next_question() {
-                        exam.finish(now);
-                        self.feedback = None;
-                        self.save();
-                    } else {
-                        self.feedback = Some(Feedback::Note("answer taken".to_string()));
+                    // On to the next question without an answer, after this one first.
+                    let n = exam.len();
+                    let from = exam.position();
+                    let next = (1..n)
+                        .map(|k| (from + k) % n)
+                        .find(|&i| exam.answer_at(i).is_none());
+                    match next {
+                        Some(i) => {
+                            exam.go_to(i);
+                            self.scroll = 0;
+                            self.note("answer taken");
+                        }
+                        None => self.end_round(None, Ended::Finished),
                     }
                 }
                 Err(refusal) => {
                     self.feedback = Some(Feedback::Unreadable(refusal.to_string()));
                     self.input = input;
-                    if exam.is_time_up(now) {
-                        exam.finish(now);
-                        self.save();
-                    }
+                    self.tick();
                 }
             }
             return;
@@ -98,6 +305,7 @@ impl Practice {
             Outcome::Correct { feedback, .. } => {
                 self.feedback = Some(Feedback::Right(feedback));
                 self.save();
+                self.scroll = u16::MAX;
             }
             Outcome::Wrong { feedback, .. } => {
                 self.feedback = Some(Feedback::Wrong(feedback));
@@ -113,66 +321,310 @@ impl Practice {
     }
 
     pub fn hint(&mut self) {
+        if self.on_sheet() {
+            self.toggle_sheet_solution();
+            return;
+        }
         if self.exam.is_some() {
-            self.feedback = Some(Feedback::Note("no hints in an exam round".to_string()));
+            self.note("no hints in an exam round: it is marked without help");
             return;
         }
         if self.session.hint().is_none() {
-            self.feedback = Some(Feedback::Note(
-                "no more hints: Shift+Tab shows the worked solution".to_string(),
-            ));
+            self.note("no more hints: Shift+Tab shows the worked solution");
+        } else {
+            // The newest hint in view.
+            self.scroll = u16::MAX;
         }
     }
 
     pub fn reveal(&mut self) {
-        if self.exam.is_none() {
-            self.session.reveal();
+        if self.on_sheet() {
+            self.toggle_sheet_solution();
+            return;
+        }
+        if self.exam.is_some() {
+            self.note("no worked solutions until the round is marked");
+            return;
+        }
+        self.session.reveal();
+        self.save();
+        self.scroll = u16::MAX;
+    }
+
+    fn toggle_sheet_solution(&mut self) {
+        self.sheet.open = !self.sheet.open;
+        self.scroll = 0;
+    }
+
+    /// From the mark sheet to practice: the question left for the round if it was never
+    /// touched, otherwise a fresh one.
+    fn back_to_practice(&mut self) {
+        self.exam = None;
+        self.sheet = Sheet::default();
+        self.input.clear();
+        self.feedback = None;
+        self.scroll = 0;
+        if !self.session.is_untouched() {
+            self.session.next_question();
+        }
+    }
+
+    /// Ctrl-N: the next question (in a round: the next one, and past the last, hand it in).
+    pub fn next(&mut self) {
+        if self.on_sheet() {
+            self.back_to_practice();
+            return;
+        }
+        self.scroll = 0;
+        self.input.clear();
+        self.feedback = None;
+        if let Some(exam) = &mut self.exam {
+            if !exam.next_question() {
+                self.end_round(None, Ended::Finished);
+            }
+            return;
+        }
+        if self.review {
+            self.serve_due();
+        } else {
+            self.session.next_question();
             self.save();
         }
     }
 
-    pub fn next(&mut self) {
-        if self.exam.as_ref().is_some_and(|e| e.result().is_some()) {
-            self.exam = None;
+    /// Ctrl-P in a round: back to the previous question.
+    pub fn previous(&mut self) {
+        if let Some(exam) = self.exam.as_mut().filter(|e| e.is_running()) {
+            exam.previous_question();
+            self.scroll = 0;
+            self.input.clear();
+            self.feedback = None;
         }
-        match &mut self.exam {
-            None => {
-                self.session.next_question();
-            }
-            // Skipping past the last question hands the round in for marking.
-            Some(exam) => {
-                if !exam.next_question() {
-                    exam.finish(Instant::now());
-                    self.save();
-                }
-            }
-        }
-        self.input.clear();
-        self.feedback = None;
     }
 
     pub fn weakest(&mut self) {
-        if self.exam.is_none() {
-            let history = self.store.records();
-            let topic = self.session.suggestion(&history);
-            self.session.next_on(topic);
-            self.input.clear();
-            self.feedback = Some(Feedback::Note(format!(
-                "a question on your weakest topic: {}",
-                topic.label()
-            )));
+        if self.exam.is_some() {
+            self.note("the round comes first: Ctrl-W works in practice");
+            return;
+        }
+        let (topic, start) = self.suggestion();
+        self.review = false;
+        self.session.next_on(topic);
+        self.save();
+        self.input.clear();
+        self.scroll = 0;
+        let text = if start {
+            format!("a first question on {}", topic.label())
+        } else {
+            format!("a question on your weakest topic: {}", topic.label())
+        };
+        self.note(&text);
+    }
+
+    /// The topic to suggest and whether it is a start (nothing tried yet) rather than
+    /// the weakest topic.
+    pub fn suggestion(&self) -> (crate::practice::Topic, bool) {
+        let standings = self.store.standings(self.clock.wall());
+        let weakest = standings
+            .iter()
+            .filter(|s| s.tried)
+            .min_by_key(|s| (s.mastery, s.due));
+        match weakest {
+            Some(s) => (s.topic, false),
+            None => (crate::practice::Topic::ALL[0], true),
         }
     }
 
-    pub fn start_exam(&mut self, now: Instant) {
-        let seed = self.session.seed().wrapping_add(self.session.number());
+    /// Ctrl-R: serve the topics that are due, weakest first.
+    pub fn start_review(&mut self) {
+        if self.exam.is_some() {
+            self.note("the round comes first: Ctrl-R works in practice");
+            return;
+        }
+        self.review = true;
+        self.serve_due();
+    }
+
+    fn serve_due(&mut self) {
+        let now = self.clock.wall();
+        let standings = self.store.standings(now);
+        let order = schedule::review_order(&standings, now, Some(self.session.current().topic));
+        self.scroll = 0;
+        self.input.clear();
+        match order.first() {
+            Some(&topic) => {
+                self.session.next_on(topic);
+                self.save();
+                let more = order.len() - 1;
+                self.note(&format!(
+                    "review: {} ({} more due after this)",
+                    topic.label(),
+                    more
+                ));
+            }
+            None => {
+                self.review = false;
+                let text = match schedule::next_due(&standings, now) {
+                    Some((t, at)) => format!(
+                        "nothing is due for review; next: {} {}",
+                        t.label(),
+                        schedule::when(at, now)
+                    ),
+                    None => "nothing is due for review".to_string(),
+                };
+                self.note(&text);
+            }
+        }
+    }
+
+    /// Ctrl-E: choose a round's length and time (refused while a round runs).
+    pub fn open_exam_setup(&mut self) {
+        if self.in_round() {
+            self.note(
+                "a round is running and cannot be restarted: finish it, or Esc to abandon it (it is then marked)",
+            );
+            return;
+        }
+        self.setup = Some(ExamSetup {
+            on_minutes: false,
+            ..self.last_setup
+        });
+    }
+
+    /// Starts a round of `questions` questions and `minutes` minutes at once.
+    pub fn start_exam_with(&mut self, questions: usize, minutes: u64) {
+        if self.in_round() {
+            return;
+        }
+        let questions = questions.clamp(1, exam::MAX_QUESTIONS);
+        let minutes = minutes.clamp(1, exam::MAX_MINUTES);
+        self.last_setup = ExamSetup {
+            questions,
+            minutes,
+            on_minutes: false,
+        };
+        self.rounds += 1;
+        let seed = self
+            .session
+            .seed()
+            .wrapping_add(self.session.number())
+            .wrapping_add(self.rounds.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        self.session.settle();
+        self.save();
+        self.review = false;
+        self.setup = None;
         self.exam = Some(ExamRound::new(
             seed,
-            EXAM_QUESTIONS,
-            Some(Duration::from_secs(EXAM_MINUTES * 60)),
-            now,
+            questions,
+            Some(Duration::from_secs(minutes * 60)),
+            self.clock.now(),
         ));
         self.input.clear();
         self.feedback = None;
+        self.scroll = 0;
+    }
+
+    /// The default round, as Ctrl-E then Enter starts it.
+    pub fn start_exam(&mut self) {
+        self.start_exam_with(EXAM_QUESTIONS, EXAM_MINUTES);
+    }
+
+    /// ←→ in the exam setup: change the chosen value (by 5 with `coarse`).
+    pub fn step_setup(&mut self, up: bool, coarse: bool) {
+        if let Some(s) = &mut self.setup {
+            let by = if coarse { 5 } else { 1 };
+            if s.on_minutes {
+                s.minutes = if up {
+                    s.minutes.saturating_add(by)
+                } else {
+                    s.minutes.saturating_sub(by)
+                }
+                .clamp(1, exam::MAX_MINUTES);
+            } else {
+                s.questions = if up {
+                    s.questions.saturating_add(by as usize)
+                } else {
+                    s.questions.saturating_sub(by as usize)
+                }
+                .clamp(1, exam::MAX_QUESTIONS);
+            }
+        }
+    }
+
+    /// Esc: closes what is open (setup, prompt, a worked solution, the record); in a
+    /// round it asks whether to abandon it. True when nothing was open and the screen
+    /// should go back to the lessons.
+    pub fn cancel(&mut self) -> bool {
+        if self.setup.take().is_some() {
+            return false;
+        }
+        if self.abandon {
+            self.abandon = false;
+            return false;
+        }
+        if self.in_round() {
+            self.abandon = true;
+            return false;
+        }
+        if self.on_sheet() && self.sheet.open {
+            self.sheet.open = false;
+            self.scroll = 0;
+            return false;
+        }
+        if self.show_record {
+            self.show_record = false;
+            return false;
+        }
+        true
+    }
+
+    /// A letter typed: the answer to the abandon prompt when it is asked, else answer text.
+    /// Returns false when the character was not taken.
+    pub fn typed(&mut self, c: char, max: usize) -> bool {
+        if self.abandon {
+            match c {
+                'y' | 'Y' => {
+                    let input = std::mem::take(&mut self.input);
+                    self.end_round(Some(&input), Ended::Abandoned);
+                }
+                'n' | 'N' => self.abandon = false,
+                _ => {}
+            }
+            return true;
+        }
+        if self.setup.is_some() || self.on_sheet() {
+            return true;
+        }
+        if self.input.chars().count() < max {
+            self.input.push(c);
+            true
+        } else {
+            false
+        }
+    }
+
+    /// ↑↓ (by one) and PgUp PgDn (by `page`): on the mark sheet they choose a question,
+    /// in the exam setup ↑↓ choose between its two values; elsewhere they scroll.
+    pub fn scroll_by(&mut self, down: bool, page: u16, max: u16) {
+        if let Some(s) = &mut self.setup {
+            s.on_minutes = down;
+            return;
+        }
+        if self.on_sheet() && !self.sheet.open {
+            let n = self.exam.as_ref().map_or(1, ExamRound::len);
+            let step = if page > 1 { 3 } else { 1 };
+            self.sheet.selected = if down {
+                (self.sheet.selected + step).min(n.saturating_sub(1))
+            } else {
+                self.sheet.selected.saturating_sub(step)
+            };
+            return;
+        }
+        let from = self.scroll.min(max);
+        self.scroll = if down {
+            from.saturating_add(page).min(max)
+        } else {
+            from.saturating_sub(page)
+        };
     }
 }

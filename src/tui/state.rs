@@ -82,6 +82,17 @@ pub enum Action {
     QuestionLesson,
     /// Go back to the lesson and setup saved last time.
     Resume,
+    /// Scroll a page (the Practice screen's PgUp PgDn).
+    PageUp,
+    PageDown,
+    /// Back to the previous question of an exam round.
+    PrevQuestion,
+    /// Serve the practice topics that are due for review.
+    Review,
+    /// Show or hide the record beside (or instead of) the question.
+    ToggleRecord,
+    /// Time passed with no key: the exam clock needs redrawing, or has reached 0:00.
+    Clock,
 }
 
 /// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
@@ -309,6 +320,12 @@ pub fn update(app: &mut App, action: Action) {
         }
         return;
     }
+    if action == Action::Clock {
+        if let Some(p) = app.practice.as_mut() {
+            p.tick();
+        }
+        return;
+    }
     if action == Action::Quit {
         app.quit = true;
         return;
@@ -378,9 +395,14 @@ pub fn update(app: &mut App, action: Action) {
 }
 
 fn update_practice(app: &mut App, action: Action) {
-    let now = std::time::Instant::now();
+    if let Some(p) = app.practice.as_mut() {
+        // A key pressed after 0:00 finds the round already marked, its typed answer in.
+        p.tick();
+    }
     if action == Action::Cancel {
-        app.mode = Mode::Normal;
+        if app.practice.as_mut().is_none_or(|p| p.cancel()) {
+            app.mode = Mode::Normal;
+        }
         return;
     }
     if action == Action::QuestionLesson {
@@ -388,7 +410,7 @@ fn update_practice(app: &mut App, action: Action) {
         if let Some(p) = app.practice.as_mut()
             && let Some(exam) = &p.exam
         {
-            let note = if exam.result().is_some() {
+            let note = if !exam.is_running() {
                 "Enter goes back to practice first; Ctrl-L then opens a question's lesson"
             } else {
                 "no lessons during an exam round: it is marked without help"
@@ -412,26 +434,36 @@ fn update_practice(app: &mut App, action: Action) {
         }
         return;
     }
+    let (page, max) = super::view::practice_scroll(app);
     let Some(p) = app.practice.as_mut() else {
         app.mode = Mode::Normal;
         return;
     };
     match action {
-        Action::Type(c) if p.input.chars().count() < MAX_ANSWER => p.input.push(c),
-        Action::Type(_) => {
-            p.feedback = Some(super::practice::Feedback::Note(format!(
-                "an answer has at most {MAX_ANSWER} characters"
-            )));
+        Action::Type(c) => {
+            if !p.typed(c, MAX_ANSWER) {
+                p.feedback = Some(super::practice::Feedback::Note(format!(
+                    "an answer has at most {MAX_ANSWER} characters"
+                )));
+            }
         }
         Action::Backspace => {
             p.input.pop();
         }
-        Action::Submit => p.submit(now),
+        Action::Submit => p.submit(),
         Action::Hint => p.hint(),
         Action::RevealSolution => p.reveal(),
         Action::NextQuestion => p.next(),
+        Action::PrevQuestion => p.previous(),
         Action::WeakestTopic => p.weakest(),
-        Action::StartExam => p.start_exam(now),
+        Action::StartExam => p.open_exam_setup(),
+        Action::Review => p.start_review(),
+        Action::ToggleRecord => p.show_record = !p.show_record,
+        Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, max),
+        Action::ScrollDown | Action::SelectNext => p.scroll_by(true, 1, max),
+        Action::PageUp => p.scroll_by(false, page, max),
+        Action::PageDown => p.scroll_by(true, page, max),
+        Action::Step { up, coarse } => p.step_setup(up, coarse),
         _ => {}
     }
 }
@@ -448,12 +480,18 @@ impl App {
         self.mode = Mode::Practice;
     }
 
+    /// When the screen must next be drawn with no key pressed (the exam clock), if ever.
+    pub fn wake_at(&self) -> Option<std::time::Instant> {
+        self.practice.as_ref().and_then(|p| p.wake_at())
+    }
+
     /// Records the lesson and setup on screen in the progress file, so the next start
     /// can offer to resume. A failure to save is not worth stopping a quit for.
     pub fn remember_place(&mut self) {
         let lesson = u32::try_from(self.lesson + 1).unwrap_or(1);
         match self.practice.as_mut() {
             Some(p) => {
+                p.settle();
                 p.store.set_last_lesson(lesson, &self.params);
                 let _ = p.store.save();
             }

@@ -136,10 +136,16 @@ fn event_loop(
         if app.quit {
             return Ok(());
         }
-        // Idle means idle: block until a key arrives unless the animation is playing.
-        let input = if app.anim.playing {
+        // Idle means idle: block until a key arrives unless the animation is playing or
+        // the state asks to be woken (an exam clock showing one second less).
+        let wake = app.wake_at();
+        let deadline = match (app.anim.playing.then_some(next_frame), wake) {
+            (Some(frame_at), Some(wake_at)) => Some(frame_at.min(wake_at)),
+            (frame_at, wake_at) => frame_at.or(wake_at),
+        };
+        let input = if let Some(deadline) = deadline {
             let now = Instant::now();
-            match rx.recv_timeout(next_frame.saturating_duration_since(now)) {
+            match rx.recv_timeout(deadline.saturating_duration_since(now)) {
                 Ok(input) => Some(input),
                 Err(mpsc::RecvTimeoutError::Timeout) => None,
                 Err(mpsc::RecvTimeoutError::Disconnected) => return Ok(()),
@@ -170,6 +176,9 @@ fn event_loop(
                 terminal.autoresize()?;
             }
             Some(Input::Event(_)) => {}
+        }
+        if wake.is_some_and(|w| Instant::now() >= w) {
+            update(app, Action::Clock);
         }
         // A frame is due (whether or not a key also came): advance by the wall time that
         // passed, and schedule the next frame from the previous deadline so the rate

@@ -121,6 +121,14 @@ pub fn max_scroll(app: &App) -> u16 {
     u16::try_from(n.saturating_sub(rows)).unwrap_or(u16::MAX)
 }
 
+/// The Practice screen's page (rows) and largest scroll at the terminal's size.
+pub fn practice_scroll(app: &App) -> (u16, u16) {
+    match &app.practice {
+        Some(p) => practice::scroll_room(p, app.size, &Theme::new(app.look)),
+        None => (1, 0),
+    }
+}
+
 /// How many rows of a pane `height` high hold text: all of them when the text fits,
 /// otherwise all but the last, which says that there is more, so that no marker ever
 /// hides a word.

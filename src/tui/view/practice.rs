@@ -1,19 +1,26 @@
 //! The Practice screen: the question, the answer being typed, feedback, hints, the worked
-//! solution, and the student's record.
+//! solution, the exam round with its clock, setup, abandon prompt and mark sheet, and the
+//! student's record. The question box scrolls (↑↓ PgUp PgDn) and keeps the answer line
+//! and the verdict pinned at its foot, so they are always in view.
 
 use super::{block, fit, say};
-use crate::practice::question::{Question, Topic};
+use crate::practice::exam::ExamRound;
+use crate::practice::question::Misconception;
+use crate::practice::schedule;
 use crate::text::wrap;
 use crate::tui::input::PRACTICE_KEYS;
-use crate::tui::practice::{EXAM_MINUTES, Feedback, Practice};
+use crate::tui::practice::{Feedback, Practice};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
+use std::time::Duration;
 
 const RECORD_WIDTH: u16 = 30;
+/// From this width the record sits beside the question; below it Ctrl-T shows it instead.
+pub const RECORD_BESIDE_FROM: u16 = 100;
 
 fn push_wrapped(
     lines: &mut Vec<Line<'static>>,
@@ -25,6 +32,30 @@ fn push_wrapped(
     for l in wrap(&say(theme, text), cols) {
         lines.push(Line::from(Span::styled(format!(" {l}"), style)));
     }
+}
+
+/// Like [`push_wrapped`], every line indented by `indent` spaces.
+fn push_indented(
+    lines: &mut Vec<Line<'static>>,
+    theme: &Theme,
+    text: &str,
+    cols: usize,
+    style: Style,
+    indent: usize,
+) {
+    let pad = " ".repeat(indent);
+    for l in wrap(&say(theme, text), cols.saturating_sub(indent).max(8)) {
+        lines.push(Line::from(Span::styled(format!(" {pad}{l}"), style)));
+    }
+}
+
+/// What the marking said beyond "Not right (you gave …).", if anything.
+fn explanation(feedback: &str) -> Option<&str> {
+    let rest = match feedback.strip_prefix("Not right (you gave ") {
+        Some(r) => r.split_once(").").map(|(_, rest)| rest.trim())?,
+        None => feedback.trim(),
+    };
+    (!rest.is_empty()).then_some(rest)
 }
 
 /// Items laid out on lines `cols` wide, joined by " · ", as few lines as they take.
@@ -50,94 +81,267 @@ fn key_lines(items: &[String], cols: usize) -> Vec<String> {
     lines
 }
 
-pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
+/// "4:59": the time left, counting a started second as whole, so 0:00 is shown only
+/// once time is up.
+pub fn clock(left: Duration) -> String {
+    let secs = left.as_secs() + u64::from(left.subsec_nanos() > 0);
+    format!("{}:{:02}", secs / 60, secs % 60)
+}
+
+fn footer_items(p: &Practice, record_hidden: bool) -> Vec<String> {
+    let v = |items: &[&str]| items.iter().map(|s| s.to_string()).collect();
+    if p.setup.is_some() {
+        return v(&[
+            "Enter start",
+            "↑↓ choose",
+            "←→ change",
+            "Esc cancel",
+        ]);
+    }
+    if p.abandon {
+        return v(&["y abandon (it is marked)", "n carry on"]);
+    }
+    if p.in_round() {
+        return v(&[
+            "Enter answer",
+            "Ctrl-N skip",
+            "Ctrl-P back",
+            "↑↓ PgUp PgDn scroll",
+            "Esc abandon",
+        ]);
+    }
+    if p.on_sheet() {
+        if p.sheet.open {
+            return v(&[
+                "↑↓ PgUp PgDn scroll",
+                "Shift+Tab or Esc mark sheet",
+                "Enter practice",
+            ]);
+        }
+        return v(&[
+            "↑↓ choose",
+            "Shift+Tab worked solution",
+            "Enter practice",
+            "Esc lessons",
+        ]);
+    }
+    if p.show_record && record_hidden {
+        return v(&["Ctrl-T or Esc back to the question"]);
+    }
+    let done = p.session.is_finished();
+    PRACTICE_KEYS
+        .iter()
+        .filter(|(k, _)| *k != "Ctrl-T" || record_hidden)
+        .map(|(k, w)| {
+            let what = if *k == "Enter" && done {
+                "next"
+            } else {
+                w.split(' ').next().unwrap_or(w)
+            };
+            format!("{k} {what}")
+        })
+        .collect()
+}
+
+/// Where the parts of the Practice screen go.
+struct Layout {
+    header: Rect,
+    footer: Rect,
+    footer_lines: Vec<String>,
+    /// The question box (or the record, when Ctrl-T shows it instead).
+    main: Rect,
+    record: Option<Rect>,
+}
+
+fn layout(p: &Practice, area: Rect, theme: &Theme) -> Layout {
     let cols = usize::from(area.width);
-    let items: Vec<String> = if p.exam.as_ref().is_some_and(|e| e.result().is_some()) {
-        vec![
-            "Enter or PgDn back to practice".into(),
-            "Esc lessons".into(),
-        ]
-    } else if p.exam.is_some() {
-        vec![
-            "Enter answer".into(),
-            "PgDn skip".into(),
-            "Esc back to lessons (the round goes on)".into(),
-        ]
-    } else {
-        let done = p.session.is_finished();
-        PRACTICE_KEYS
-            .iter()
-            .map(|(k, w)| {
-                let what = if *k == "Enter" && done {
-                    "next"
-                } else {
-                    w.split(' ').next().unwrap_or(w)
-                };
-                format!("{k} {what}")
-            })
-            .collect()
-    };
-    let items: Vec<String> = items.iter().map(|i| say(theme, i)).collect();
+    let beside = area.width >= RECORD_BESIDE_FROM;
+    let items: Vec<String> = footer_items(p, !beside)
+        .iter()
+        .map(|i| say(theme, i))
+        .collect();
     // Every key in view: a second footer line rather than a key cut off.
     let footer_lines = key_lines(&items, cols);
     let footer_rows = u16::try_from(footer_lines.len().clamp(1, 2)).unwrap_or(1);
     let header = Rect { height: 1, ..area };
     let footer = Rect {
-        y: area.bottom() - footer_rows,
+        y: area.bottom().saturating_sub(footer_rows),
         height: footer_rows,
         ..area
     };
     let body = Rect {
         y: area.y + 1,
-        height: area.height - 1 - footer_rows,
+        height: area.height.saturating_sub(1 + footer_rows),
         ..area
     };
-    let seed = p.session.seed();
-    let score = p.session.score();
-    let short = format!(" resonance · Practice · seed {seed} · {}", score.summary());
-    let long = format!(
-        " resonance · Practice · seed {seed} (resonance practice --seed {seed}) · {}",
-        score.summary()
-    );
-    let title = if crate::text::width(&say(theme, &long)) <= cols {
-        long
-    } else {
-        short
-    };
-    buf.set_style(header, theme.bar());
-    buf.set_string(
-        header.x,
-        header.y,
-        fit(&say(theme, &title), cols),
-        theme.bar(),
-    );
-    buf.set_style(footer, theme.bar());
-    for (i, line) in footer_lines.iter().take(2).enumerate() {
-        let y = footer.y + u16::try_from(i).unwrap_or(0);
-        buf.set_string(footer.x, y, fit(&say(theme, line), cols), theme.bar());
-    }
-
-    // Below 80 columns the question needs the whole width; the score stays in the title.
-    let record_width = if body.width >= 80 { RECORD_WIDTH } else { 0 };
-    let question_area = Rect {
+    let record_width = if beside { RECORD_WIDTH } else { 0 };
+    let main = Rect {
         width: body.width - record_width,
         ..body
     };
-    let record_area = Rect {
+    let record = beside.then_some(Rect {
         x: body.x + body.width - record_width,
         width: record_width,
         ..body
-    };
-    match &p.exam {
-        Some(_) => exam(p, question_area, buf, theme),
-        None => question(p, question_area, buf, theme),
-    }
-    if record_width > 0 {
-        record(p, record_area, buf, theme);
+    });
+    Layout {
+        header,
+        footer,
+        footer_lines,
+        main,
+        record,
     }
 }
 
-fn answer_line(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Line<'static>> {
+/// What the question box holds: a title, lines that scroll, and lines pinned at its foot.
+struct Content {
+    title: String,
+    body: Vec<Line<'static>>,
+    pinned: Vec<Line<'static>>,
+    /// The line a jump in scroll (hint, solution) brings to the top.
+    anchor: Option<usize>,
+    /// Lines that must be in view (the chosen question of the mark sheet); this decides
+    /// the scroll instead of the stored one.
+    focus: Option<(usize, usize)>,
+}
+
+/// Rows of the scrolling part, and its largest scroll, for `content` in a box with
+/// `height` inner rows.
+fn rows_and_room(content: &Content, height: usize) -> (usize, usize) {
+    let avail = height.saturating_sub(content.pinned.len());
+    let n = content.body.len();
+    if n > avail {
+        let rows = avail.saturating_sub(1).max(1);
+        (rows, n.saturating_sub(rows))
+    } else {
+        (n, 0)
+    }
+}
+
+/// The page size and largest scroll of the question box at `size`, so keys scroll no
+/// further than there is to see.
+pub fn scroll_room(p: &Practice, size: (u16, u16), theme: &Theme) -> (u16, u16) {
+    let area = Rect::new(0, 0, size.0, size.1);
+    let l = layout(p, area, theme);
+    let inner = block("", theme).inner(l.main);
+    let cols = usize::from(inner.width.saturating_sub(2)).max(8);
+    let c = content(p, theme, cols);
+    let (rows, room) = rows_and_room(&c, usize::from(inner.height));
+    let cap = |x: usize| u16::try_from(x).unwrap_or(u16::MAX);
+    (cap(rows.saturating_sub(1).max(1)), cap(room))
+}
+
+pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let cols = usize::from(area.width);
+    let l = layout(p, area, theme);
+    let seed = p.session.seed();
+    let score = p.session.score();
+    let now = p.clock.now();
+    let title = match p.exam.as_ref().filter(|e| e.is_running()) {
+        Some(e) => {
+            let left = e.remaining(now).map(clock).unwrap_or_default();
+            vec![
+                format!(" resonance · Exam round · {left} left · seed {seed}"),
+                format!(" resonance · Exam · {left} left"),
+            ]
+        }
+        None => {
+            let exam = p
+                .last_exam
+                .as_ref()
+                .map(|s| format!(" · exam {s}"))
+                .unwrap_or_default();
+            vec![
+                format!(
+                    " resonance · Practice · seed {seed} (resonance practice --seed {seed}) · {}{exam}",
+                    score.summary()
+                ),
+                format!(
+                    " resonance · Practice · seed {seed} · {}{exam}",
+                    score.summary()
+                ),
+                format!(" resonance · Practice · seed {seed}{exam}"),
+            ]
+        }
+    };
+    let title = title
+        .iter()
+        .find(|t| crate::text::width(&say(theme, t)) <= cols)
+        .or(title.last())
+        .cloned()
+        .unwrap_or_default();
+    buf.set_style(l.header, theme.bar());
+    buf.set_string(
+        l.header.x,
+        l.header.y,
+        fit(&say(theme, &title), cols),
+        theme.bar(),
+    );
+    buf.set_style(l.footer, theme.bar());
+    for (i, line) in l.footer_lines.iter().take(2).enumerate() {
+        let y = l.footer.y + u16::try_from(i).unwrap_or(0);
+        buf.set_string(l.footer.x, y, fit(&say(theme, line), cols), theme.bar());
+    }
+    if p.show_record && l.record.is_none() {
+        record(p, l.main, buf, theme);
+        return;
+    }
+    question_box(p, l.main, buf, theme);
+    if let Some(r) = l.record {
+        record(p, r, buf, theme);
+    }
+}
+
+fn question_box(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let probe = block("", theme).inner(area);
+    let cols = usize::from(probe.width.saturating_sub(2)).max(8);
+    let c = content(p, theme, cols);
+    let b = block(say(theme, &c.title), theme);
+    let inner = b.inner(area);
+    b.render(area, buf);
+    let h = usize::from(inner.height);
+    let (rows, room) = rows_and_room(&c, h);
+    let scroll = match c.focus {
+        Some((start, end)) => end.saturating_sub(rows).min(start).min(room),
+        None if p.scroll == u16::MAX => c.anchor.unwrap_or(room).min(room),
+        None => usize::from(p.scroll).min(room),
+    };
+    let mut lines: Vec<Line<'static>> = c.body.iter().skip(scroll).take(rows).cloned().collect();
+    if room > 0 {
+        let last = (scroll + rows).min(c.body.len());
+        let more = match (scroll > 0, last < c.body.len()) {
+            (true, true) => "↑↓ PgUp PgDn: more above and below",
+            (true, false) => "↑ PgUp: more above",
+            _ => "↓ PgDn: more below",
+        };
+        lines.push(Line::from(Span::styled(
+            fit(
+                &say(
+                    theme,
+                    &format!(" {more} (lines {}–{last} of {})", scroll + 1, c.body.len()),
+                ),
+                cols + 2,
+            ),
+            theme.dim(),
+        )));
+    }
+    lines.extend(c.pinned);
+    Paragraph::new(lines).render(inner, buf);
+}
+
+fn content(p: &Practice, theme: &Theme, cols: usize) -> Content {
+    if p.setup.is_some() {
+        return setup(p, theme, cols);
+    }
+    match &p.exam {
+        Some(e) if e.is_running() => exam(p, e, theme, cols),
+        Some(e) if p.sheet.open => sheet_solution(p, e, theme, cols),
+        Some(e) => sheet(p, e, theme, cols),
+        None => question(p, theme, cols),
+    }
+}
+
+fn answer_lines(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Line<'static>> {
     let mut lines = Vec::new();
     push_wrapped(
         &mut lines,
@@ -157,20 +361,6 @@ fn answer_line(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Line
     lines
 }
 
-/// The prompt, the answer being typed and the feedback on the last try.
-fn question_body(p: &Practice, q: &Question, theme: &Theme, cols: usize) -> Vec<Line<'static>> {
-    let mut lines = Vec::new();
-    push_wrapped(&mut lines, theme, &q.prompt, cols, theme.text());
-    lines.push(Line::from(""));
-    // Once the question is done, the answer box has nothing more to take: its rows go to
-    // the worked solution.
-    if !(p.exam.is_none() && p.session.is_finished()) {
-        lines.extend(answer_line(p, theme, cols, q.topic.answer_form()));
-    }
-    feedback(p, &mut lines, theme, cols);
-    lines
-}
-
 fn feedback(p: &Practice, lines: &mut Vec<Line<'static>>, theme: &Theme, cols: usize) {
     match &p.feedback {
         Some(Feedback::Right(s)) => push_wrapped(lines, theme, s, cols, theme.accent()),
@@ -187,189 +377,432 @@ fn feedback(p: &Practice, lines: &mut Vec<Line<'static>>, theme: &Theme, cols: u
     }
 }
 
-fn question(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
+fn solution_lines(lines: &mut Vec<Line<'static>>, theme: &Theme, cols: usize, solution: &str) {
+    lines.push(Line::from(Span::styled(
+        " Worked solution",
+        theme.heading(),
+    )));
+    for para in solution.split('\n') {
+        push_wrapped(lines, theme, para, cols, theme.text());
+    }
+}
+
+fn question(p: &Practice, theme: &Theme, cols: usize) -> Content {
     let q = p.session.current();
-    let b = block(
-        say(
-            theme,
-            &format!(" Question {} · {} ", p.session.number(), q.topic.label()),
-        ),
-        theme,
-    );
-    let inner = b.inner(area);
-    b.render(area, buf);
-    let cols = usize::from(inner.width.saturating_sub(2));
-    let mut lines = question_body(p, q, theme, cols);
-    let head = lines.len();
+    let mut body = Vec::new();
+    push_wrapped(&mut body, theme, &q.prompt, cols, theme.text());
+    let mut anchor = None;
     for (i, h) in p.session.hints_shown().iter().enumerate() {
+        body.push(Line::from(""));
+        anchor = Some(body.len());
         push_wrapped(
-            &mut lines,
+            &mut body,
             theme,
             &format!("Hint {}: {h}", i + 1),
             cols,
             theme.text(),
         );
     }
+    let mut pinned = Vec::new();
     if let Some(sol) = p.session.solution() {
-        lines.push(Line::from(""));
-        lines.push(Line::from(Span::styled(
-            " Worked solution",
-            theme.heading(),
-        )));
-        for para in sol.split('\n') {
-            push_wrapped(&mut lines, theme, para, cols, theme.text());
-        }
+        body.push(Line::from(""));
+        anchor = Some(body.len());
+        solution_lines(&mut body, theme, cols, sol);
+        feedback(p, &mut pinned, theme, cols);
         push_wrapped(
-            &mut lines,
+            &mut pinned,
             theme,
-            "Enter or PgDn: next question. Ctrl-L: see this in its lesson.",
+            "Enter: next question. Ctrl-L: see this in its lesson.",
             cols,
             theme.dim(),
         );
-    } else if p.session.hints_left() > 0 {
-        push_wrapped(
-            &mut lines,
-            theme,
-            &format!("Stuck? Tab gives a hint ({} left).", p.session.hints_left()),
-            cols,
-            theme.dim(),
-        );
-    }
-    // Longer than the box: keep the question and the answer line at the top and the
-    // newest lines under them, and say that lines between were left out.
-    let h = usize::from(inner.height);
-    if lines.len() > h {
-        // The question gets at most half the box, so the newest lines (the worked
-        // solution) always have room.
-        let head = head.min(h / 2);
-        let tail = h.saturating_sub(head + 1);
-        let mut shown: Vec<Line<'static>> = lines.iter().take(head).cloned().collect();
-        shown.push(Line::from(Span::styled(
-            fit(&say(theme, " … (lines left out for room)"), cols + 2),
-            theme.dim(),
-        )));
-        shown.extend(lines.iter().skip(lines.len() - tail).cloned());
-        lines = shown;
-    }
-    Paragraph::new(lines).render(inner, buf);
-}
-
-fn exam(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
-    let Some(round) = &p.exam else { return };
-    let now = std::time::Instant::now();
-    if let Some(result) = round.result() {
-        let b = block(
-            say(theme, &format!(" Exam round marked: {} ", result.summary())),
-            theme,
-        );
-        let inner = b.inner(area);
-        b.render(area, buf);
-        let cols = usize::from(inner.width.saturating_sub(2));
-        let mut lines = Vec::new();
-        for (i, m) in result.marks.iter().enumerate() {
-            let verdict = if m.correct { "right" } else { "wrong" };
-            let given = m.given.as_deref().unwrap_or("(no answer)");
-            let style = if m.correct {
-                theme.accent()
-            } else {
-                theme.error()
-            };
+    } else {
+        if p.session.hints_left() > 0 {
+            body.push(Line::from(""));
             push_wrapped(
-                &mut lines,
+                &mut body,
                 theme,
-                &format!(
-                    "{}. {}: {verdict}. You: {given}. Answer: {}",
-                    i + 1,
-                    m.topic.label(),
-                    m.answer
-                ),
+                &format!("Stuck? Tab gives a hint ({} left).", p.session.hints_left()),
                 cols,
-                style,
+                theme.dim(),
             );
         }
-        lines.push(Line::from(""));
-        push_wrapped(
-            &mut lines,
-            theme,
-            "Enter or PgDn: back to practice with hints.",
-            cols,
-            theme.dim(),
-        );
-        Paragraph::new(lines).render(inner, buf);
-        return;
+        body.push(Line::from(""));
+        pinned.extend(answer_lines(p, theme, cols, q.topic.answer_form()));
+        feedback(p, &mut pinned, theme, cols);
     }
-    let left = round.remaining(now).map_or(String::new(), |d| {
-        format!(", {}:{:02} left", d.as_secs() / 60, d.as_secs() % 60)
-    });
-    let q = round.current();
-    let b = block(
-        say(
-            theme,
-            &format!(
-                " Exam {}/{}{left} · {} ",
-                round.position() + 1,
-                round.len(),
-                q.topic.label()
-            ),
+    let review = if p.review { " · review" } else { "" };
+    Content {
+        title: format!(
+            " Question {} · {}{review} ",
+            p.session.number(),
+            q.topic.label()
         ),
-        theme,
-    );
-    let inner = b.inner(area);
-    b.render(area, buf);
-    let cols = usize::from(inner.width.saturating_sub(2));
-    let mut lines = question_body(p, q, theme, cols);
+        body,
+        pinned,
+        anchor,
+        focus: None,
+    }
+}
+
+fn exam(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content {
+    let now = p.clock.now();
+    let left = round
+        .remaining(now)
+        .map_or(String::new(), |d| format!(" · {} left", clock(d)));
+    let q = round.current();
+    let mut body = Vec::new();
+    push_wrapped(&mut body, theme, &q.prompt, cols, theme.text());
+    body.push(Line::from(""));
+    let minutes = round.limit().map_or(0, |l| l.as_secs() / 60);
     push_wrapped(
-        &mut lines,
+        &mut body,
         theme,
         &format!(
-            "{} questions, {EXAM_MINUTES} minutes, no hints; marked at the end.",
+            "Answered {} of {}. {} questions, {minutes} minutes, no hints or lessons; marked at the end, or when time is up.",
+            round.answered(),
+            round.len(),
             round.len()
         ),
         cols,
         theme.dim(),
     );
-    Paragraph::new(lines).render(inner, buf);
+    if let Some(given) = round.answer_at(round.position()) {
+        push_wrapped(
+            &mut body,
+            theme,
+            &format!("Your answer so far: {given} (Enter replaces it)"),
+            cols,
+            theme.dim(),
+        );
+    }
+    body.push(Line::from(""));
+    let mut pinned = answer_lines(p, theme, cols, q.topic.answer_form());
+    if p.abandon {
+        push_wrapped(
+            &mut pinned,
+            theme,
+            "Abandon the round? It is marked as it stands, unanswered questions wrong. y/n",
+            cols,
+            theme.error(),
+        );
+    } else {
+        feedback(p, &mut pinned, theme, cols);
+    }
+    Content {
+        title: format!(
+            " Exam {}/{}{left} · {} ",
+            round.position() + 1,
+            round.len(),
+            q.topic.label()
+        ),
+        body,
+        pinned,
+        anchor: None,
+        focus: None,
+    }
+}
+
+fn setup(p: &Practice, theme: &Theme, cols: usize) -> Content {
+    let s = p.setup.unwrap_or(p.last_setup);
+    let mut body = Vec::new();
+    push_wrapped(
+        &mut body,
+        theme,
+        "A timed exam round: questions across the topics, never two of one topic in a row. No hints, solutions or lessons until it is marked; at 0:00 it is marked with what you have typed.",
+        cols,
+        theme.text(),
+    );
+    body.push(Line::from(""));
+    let row = |label: &str, value: String, on: bool| {
+        let text = format!(" {} {label:<10} ◀ {value} ▶", if on { ">" } else { " " });
+        Line::from(Span::styled(
+            say(theme, &text),
+            if on { theme.selected() } else { theme.text() },
+        ))
+    };
+    body.push(row("Questions", s.questions.to_string(), !s.on_minutes));
+    body.push(row("Minutes", s.minutes.to_string(), s.on_minutes));
+    body.push(Line::from(""));
+    let mut pinned = Vec::new();
+    push_wrapped(
+        &mut pinned,
+        theme,
+        "↑↓ choose, ←→ change (Shift: by 5), Enter starts the clock, Esc cancels.",
+        cols,
+        theme.dim(),
+    );
+    Content {
+        title: " Exam round ".to_string(),
+        body,
+        pinned,
+        anchor: None,
+        focus: None,
+    }
+}
+
+/// A named mistake in words.
+pub fn misconception_words(m: Misconception) -> &'static str {
+    match m {
+        Misconception::NaturalForResonant => "ω0 given for ω_r",
+        Misconception::DampedForResonant => "ω_d given for ω_r",
+        Misconception::NaturalForDamped => "ω0 given for ω_d",
+        Misconception::ResonantForNatural => "ω_r given for ω0",
+        Misconception::Sign => "the right size with the wrong sign",
+        Misconception::Hertz => "f = ω/2π and ω confused",
+        Misconception::DegreesRadians => "degrees and radians confused",
+        Misconception::ArctanQuadrant => "arctan without the +π past ω0",
+        Misconception::BOverMForP => "b/m used where p = b/(2m)",
+        Misconception::Squared => "a square given for its root",
+        Misconception::ForgotMass => "F0/k and F0/m confused",
+        Misconception::SwappedConstants => "c1 and c2 swapped",
+        Misconception::PhaseLead => "a phase lead given for a lag",
+    }
+}
+
+fn marked_title(round: &ExamRound) -> String {
+    round
+        .result()
+        .map(|r| format!(" Exam round marked: {} ", r.summary()))
+        .unwrap_or_default()
+}
+
+fn sheet(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content {
+    let mut body = Vec::new();
+    let mut focus = None;
+    let marks = round.result().map(|r| r.marks.as_slice()).unwrap_or(&[]);
+    let selected = p.sheet.selected.min(marks.len().saturating_sub(1));
+    for (i, m) in marks.iter().enumerate() {
+        let start = body.len();
+        let on = i == selected;
+        let verdict = if m.correct { "right" } else { "wrong" };
+        let style = match (on, m.correct) {
+            (true, _) => theme.selected(),
+            (false, true) => theme.accent(),
+            (false, false) => theme.error(),
+        };
+        let marker = if on { "▶" } else { " " };
+        for (k, l) in wrap(
+            &say(theme, &format!("{}. {}: {verdict}", i + 1, m.topic.label())),
+            cols.saturating_sub(2),
+        )
+        .into_iter()
+        .enumerate()
+        {
+            let lead = if k == 0 { marker } else { " " };
+            body.push(Line::from(Span::styled(
+                say(theme, &format!(" {lead} {l}")),
+                style,
+            )));
+        }
+        let given = match m.given.as_deref() {
+            Some(g) => format!("You gave {g}"),
+            None => "No answer".to_string(),
+        };
+        push_indented(
+            &mut body,
+            theme,
+            &format!("{given}; the answer is {}.", m.answer),
+            cols,
+            theme.text(),
+            3,
+        );
+        if let Some(mc) = m.misconception {
+            push_indented(
+                &mut body,
+                theme,
+                &format!("Misconception: {}.", misconception_words(mc)),
+                cols,
+                theme.error(),
+                3,
+            );
+        }
+        if let Some(why) = explanation(&m.feedback).filter(|_| !m.correct && m.given.is_some())
+        {
+            push_indented(&mut body, theme, why, cols, theme.dim(), 3);
+        }
+        if on {
+            focus = Some((start, body.len()));
+        }
+    }
+    let mut pinned = Vec::new();
+    push_wrapped(
+        &mut pinned,
+        theme,
+        &format!(
+            "Shift+Tab: the worked solution of question {}. Enter: back to practice.",
+            selected + 1
+        ),
+        cols,
+        theme.dim(),
+    );
+    Content {
+        title: marked_title(round),
+        body,
+        pinned,
+        anchor: None,
+        focus,
+    }
+}
+
+fn sheet_solution(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content {
+    let marks = round.result().map(|r| r.marks.as_slice()).unwrap_or(&[]);
+    let i = p.sheet.selected.min(marks.len().saturating_sub(1));
+    let Some(m) = marks.get(i) else {
+        return sheet(p, round, theme, cols);
+    };
+    let mut body = Vec::new();
+    push_wrapped(&mut body, theme, &m.prompt, cols, theme.text());
+    body.push(Line::from(""));
+    if let Some(mc) = m.misconception {
+        push_wrapped(
+            &mut body,
+            theme,
+            &format!("Misconception: {}.", misconception_words(mc)),
+            cols,
+            theme.error(),
+        );
+    }
+    if let Some(why) = explanation(&m.feedback).filter(|_| !m.correct && m.given.is_some()) {
+        push_wrapped(&mut body, theme, why, cols, theme.dim());
+        body.push(Line::from(""));
+    }
+    solution_lines(&mut body, theme, cols, &m.solution);
+    let given = match m.given.as_deref() {
+        Some(g) => format!("you gave {g}"),
+        None => "no answer".to_string(),
+    };
+    let mut pinned = Vec::new();
+    let (verdict, style) = if m.correct {
+        ("Right", theme.accent())
+    } else {
+        ("Wrong", theme.error())
+    };
+    push_wrapped(
+        &mut pinned,
+        theme,
+        &format!("{verdict}: {given}; the answer is {}.", m.answer),
+        cols,
+        style,
+    );
+    Content {
+        title: format!(
+            " Question {} of {} · {} · {} ",
+            i + 1,
+            marks.len(),
+            m.topic.label(),
+            if m.correct { "right" } else { "wrong" }
+        ),
+        body,
+        pinned,
+        anchor: None,
+        focus: None,
+    }
 }
 
 fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let b = block(" Your record ", theme);
     let inner = b.inner(area);
     b.render(area, buf);
+    let w = usize::from(inner.width.saturating_sub(1));
+    let now = p.clock.wall();
     // Every answer is added to the store as it is given, so the store holds this
     // session's work too.
-    let history = p.store.records();
+    let standings = p.store.standings(now);
+    let stats_w = 14;
+    let name_w = w.saturating_sub(stats_w).max(8);
     let mut lines = vec![Line::from(Span::styled(
-        " topic        done 1st hint",
+        format!(" {:<name_w$}{:>5}{:>4}{:>5}", "topic", "tried", "1st", "know"),
         theme.heading(),
     ))];
-    for (topic, r) in history.all().into_iter().filter(|(_, r)| !r.is_empty()) {
-        let name: String = fit(&say(theme, topic.label()), 12);
-        lines.push(Line::from(format!(
-            " {name:<12} {:>4} {:>3} {:>4}",
-            r.attempts, r.right_first_time, r.hints_used
-        )));
+    let tried: Vec<_> = standings.iter().filter(|s| s.tried).collect();
+    for s in &tried {
+        // Names in full, wrapped at spaces; the numbers on the first line.
+        let name = wrap(&say(theme, s.topic.label()), name_w);
+        for (k, part) in name.iter().enumerate() {
+            let pad = name_w.saturating_sub(crate::text::width(part));
+            if k == 0 {
+                lines.push(Line::from(format!(
+                    " {part}{}{:>5}{:>4}{:>5}",
+                    " ".repeat(pad),
+                    s.attempts,
+                    s.right_first_time,
+                    s.mastery
+                )));
+            } else {
+                lines.push(Line::from(format!("  {part}")));
+            }
+        }
     }
-    if history.is_empty() {
+    if tried.is_empty() {
         lines.push(Line::from(Span::styled(" nothing yet", theme.dim())));
+    } else {
+        for l in wrap(
+            &say(theme, "1st: right first time; know: mastery, 0–100"),
+            w,
+        ) {
+            lines.push(Line::from(Span::styled(format!(" {l}"), theme.dim())));
+        }
     }
     lines.push(Line::from(""));
-    let weakest: Topic = p.session.suggestion(&p.store.records());
-    for l in wrap(
-        &say(theme, &format!("Weakest: {} (Ctrl-W)", weakest.label())),
-        usize::from(inner.width.saturating_sub(1)),
-    ) {
-        lines.push(Line::from(Span::styled(format!(" {l}"), theme.accent())));
+    let mut notes: Vec<(String, Style)> = Vec::new();
+    if let Some(e) = p.store.exams().last() {
+        notes.push((
+            format!(
+                "Last exam: {}/{} in {}:{:02}{}",
+                e.right,
+                e.total,
+                e.seconds / 60,
+                e.seconds % 60,
+                match e.ended.as_str() {
+                    "time_up" => ", time ran out",
+                    "abandoned" => ", abandoned",
+                    _ => "",
+                }
+            ),
+            theme.text(),
+        ));
     }
-    let saved = match p.store.path() {
-        Some(path) => format!("saved to {}", path.display()),
-        None => "not saved (this session only)".to_string(),
-    };
-    for l in wrap(&saved, usize::from(inner.width.saturating_sub(1))) {
-        lines.push(Line::from(Span::styled(format!(" {l}"), theme.dim())));
+    let (topic, start) = p.suggestion();
+    notes.push((
+        if start {
+            format!("Start with {} (Ctrl-W)", topic.label())
+        } else {
+            format!("Weakest: {} (Ctrl-W)", topic.label())
+        },
+        theme.accent(),
+    ));
+    let due = standings
+        .iter()
+        .filter(|s| s.tried && s.is_due(now))
+        .count();
+    if due > 0 {
+        notes.push((
+            format!(
+                "{due} topic{} due for review (Ctrl-R)",
+                if due == 1 { "" } else { "s" }
+            ),
+            theme.accent(),
+        ));
+    } else if let Some((t, at)) = schedule::next_due(&standings, now) {
+        notes.push((
+            format!("Next review: {} {}", t.label(), schedule::when(at, now)),
+            theme.dim(),
+        ));
     }
+    notes.push((
+        match p.store.path() {
+            Some(path) => format!("saved to {}", path.display()),
+            None => "not saved (this session only)".to_string(),
+        },
+        theme.dim(),
+    ));
     for w in &p.warnings {
-        for l in wrap(&say(theme, w), usize::from(inner.width.saturating_sub(1))) {
-            lines.push(Line::from(Span::styled(format!(" {l}"), theme.error())));
+        notes.push((w.clone(), theme.error()));
+    }
+    for (text, style) in notes {
+        for l in wrap(&say(theme, &text), w) {
+            lines.push(Line::from(Span::styled(format!(" {l}"), style)));
         }
     }
     Paragraph::new(lines).render(inner, buf);
