@@ -250,3 +250,361 @@ fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
         .collect();
     assert!(odd.is_empty(), "non-ASCII {odd:?} in\n{s}");
 }
+
+// ---- Exam rounds with a clock a test moves by hand ----
+
+/// Something of the right form that is wrong.
+fn wrong_answer(q: &resonance::practice::question::Question) -> String {
+    use resonance::practice::{Answer, Category};
+    match &q.answer {
+        Answer::Category(Category::Overdamped) => "under".to_string(),
+        Answer::Category(Category::None) => "1234".to_string(),
+        Answer::Category(_) => "over".to_string(),
+        Answer::Expression(_) => "1000 t".to_string(),
+        Answer::Numbers(_) if q.topic.id() == "roots" => "1000, 2000".to_string(),
+        Answer::Numbers(v) if q.topic.id() == "phase" => {
+            if v[0] > 1.5 { "0.1" } else { "3" }.to_string()
+        }
+        Answer::Numbers(v) => v
+            .iter()
+            .map(|&x| (x * 2.0 + 1.0).to_string())
+            .collect::<Vec<_>>()
+            .join(", "),
+    }
+}
+
+use chrono::TimeZone;
+use resonance::tui::practice::Clock;
+use std::time::Duration;
+
+fn practice(app: &App) -> &resonance::tui::practice::Practice {
+    app.practice.as_ref().unwrap()
+}
+
+fn practice_mut(app: &mut App) -> &mut resonance::tui::practice::Practice {
+    app.practice.as_mut().unwrap()
+}
+
+/// A Practice screen on a clock standing still at 9:00 on 1 March 2026.
+fn clocked() -> App {
+    let mut a = app();
+    let t0 = chrono::Utc
+        .with_ymd_and_hms(2026, 3, 1, 9, 0, 0)
+        .single()
+        .unwrap();
+    practice_mut(&mut a).clock = Clock::fixed(t0);
+    a
+}
+
+/// The clock moves on by `secs` and the tutor is woken, as its loop does when asked.
+fn wait(app: &mut App, secs: u64) {
+    practice_mut(app).clock.advance(Duration::from_secs(secs));
+    update(app, Action::Clock);
+}
+
+fn title(app: &App) -> String {
+    screen(app).lines().next().unwrap_or("").to_string()
+}
+
+fn current_exam_question(app: &App) -> resonance::practice::Question {
+    practice(app).exam.as_ref().unwrap().current().clone()
+}
+
+#[test]
+fn the_clock_shows_each_second_and_asks_to_be_woken_for_the_next() {
+    let mut a = clocked();
+    practice_mut(&mut a).start_exam_with(3, 1);
+    assert!(title(&a).contains("1:00 left"), "{}", title(&a));
+    let mut seen = vec![title(&a)];
+    for _ in 0..3 {
+        // Outside a key press the tutor must be woken within a second.
+        let now = practice(&a).clock.now();
+        let wake = a.wake_at().expect("a running round asks to be woken");
+        assert_eq!(wake - now, Duration::from_secs(1));
+        wait(&mut a, 1);
+        seen.push(title(&a));
+    }
+    assert!(seen[3].contains("0:57 left"), "{seen:?}");
+    let mut distinct = seen.clone();
+    distinct.dedup();
+    assert_eq!(distinct.len(), 4, "the display changes each second: {seen:?}");
+    // Outside a round nothing wakes the tutor.
+    assert_eq!(app().wake_at(), None);
+}
+
+#[test]
+fn at_zero_the_round_ends_by_itself_and_the_typed_answer_is_marked() {
+    let mut a = clocked();
+    practice_mut(&mut a).start_exam_with(3, 1);
+    wait(&mut a, 55);
+    let s = screen(&a);
+    assert!(s.contains("0:05 left"), "{s}");
+    snap!("exam_round_0_05_left", s);
+    // Typed, never submitted.
+    let q = current_exam_question(&a);
+    let typed_answer = answer_text(&q);
+    typed(&mut a, &typed_answer);
+    wait(&mut a, 4);
+    assert!(practice(&a).in_round(), "not yet: 0:01 left");
+    assert!(title(&a).contains("0:01 left"), "{}", title(&a));
+    wait(&mut a, 1);
+    let p = practice(&a);
+    assert!(!p.in_round(), "at 0:00 the round is marked with no key pressed");
+    let result = p.exam.as_ref().unwrap().result().unwrap();
+    assert!(result.timed_out);
+    assert_eq!(result.marks[0].given.as_deref(), Some(typed_answer.trim()));
+    assert!(result.marks[0].correct, "{:?}", result.marks[0]);
+    assert_eq!(result.right, 1);
+    assert_eq!(a.wake_at(), None, "no more waking once it is marked");
+    let s = screen(&a);
+    assert!(s.contains("1/3 (33%) in 1:00, time ran out"), "{s}");
+    // The score is in the title bar and the record.
+    assert!(title(&a).contains("exam 1/3"), "{}", title(&a));
+    assert_eq!(practice(&a).store.exams().len(), 1);
+    let attempts: u32 = practice(&a)
+        .store
+        .records()
+        .all()
+        .iter()
+        .map(|(_, r)| r.attempts)
+        .sum();
+    assert_eq!(attempts, 3);
+}
+
+#[test]
+fn a_key_pressed_after_zero_finds_the_round_marked_with_what_was_typed() {
+    let mut a = clocked();
+    practice_mut(&mut a).start_exam_with(2, 1);
+    typed(&mut a, "12");
+    // The clock passes 0:00 and the next event is a key, not a wake-up.
+    practice_mut(&mut a).clock.advance(Duration::from_secs(61));
+    key(&mut a, KeyCode::Char('3'), KeyModifiers::NONE);
+    let result = practice(&a).exam.as_ref().unwrap().result().cloned().unwrap();
+    assert_eq!(result.marks[0].given.as_deref(), Some("12"));
+    assert!(result.timed_out);
+}
+
+#[test]
+fn ctrl_e_during_a_round_is_refused_and_the_clock_goes_on() {
+    let mut a = clocked();
+    start_exam(&mut a);
+    let first = current_exam_question(&a);
+    update(&mut a, Action::NextQuestion);
+    wait(&mut a, 30);
+    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    assert!(s.contains("cannot be restarted"), "{s}");
+    assert!(practice(&a).setup.is_none(), "no new round to set up");
+    let round = practice(&a).exam.as_ref().unwrap();
+    assert_eq!(round.questions()[0], first, "the same round");
+    assert_eq!(round.position(), 1);
+    assert!(title(&a).contains("14:30 left"), "{}", title(&a));
+}
+
+#[test]
+fn during_a_round_help_and_the_lessons_are_out_of_reach() {
+    let mut a = clocked();
+    start_exam(&mut a);
+    let params = a.params;
+    for (code, m, words) in [
+        (KeyCode::Tab, KeyModifiers::NONE, "no hints"),
+        (KeyCode::BackTab, KeyModifiers::SHIFT, "no worked solutions"),
+        (KeyCode::Char('l'), KeyModifiers::CONTROL, "no lessons"),
+        (KeyCode::Char('w'), KeyModifiers::CONTROL, "the round comes first"),
+        (KeyCode::Char('r'), KeyModifiers::CONTROL, "the round comes first"),
+    ] {
+        key(&mut a, code, m);
+        let s = screen(&a);
+        assert!(s.contains(words), "{code:?}: {s}");
+        assert!(practice(&a).in_round());
+        assert!(practice(&a).session.hints_shown().is_empty());
+    }
+    // Esc asks; it does not leave for the lessons (where the parameters are).
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    assert_eq!(a.mode, Mode::Practice);
+    assert_eq!(a.params, params);
+    assert!(screen(&a).contains("Abandon the round?"));
+}
+
+#[test]
+fn esc_asks_to_abandon_n_carries_on_and_y_marks_the_round() {
+    let mut a = clocked();
+    start_exam(&mut a);
+    typed(&mut a, "2");
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(s.contains("Abandon the round?") && s.contains("y/n"), "{s}");
+    snap!("exam_abandon_prompt", s);
+    // n: back to the round, the typed answer kept, the clock still running.
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::NONE);
+    assert!(practice(&a).in_round());
+    assert_eq!(practice(&a).input, "2");
+    assert!(!screen(&a).contains("Abandon the round?"));
+    // Esc again, then y: marked as it stands.
+    wait(&mut a, 65);
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Char('y'), KeyModifiers::NONE);
+    assert_eq!(a.mode, Mode::Practice);
+    let p = practice(&a);
+    let result = p.exam.as_ref().unwrap().result().unwrap();
+    assert_eq!(result.ended, resonance::practice::Ended::Abandoned);
+    assert_eq!(result.marks[0].given.as_deref(), Some("2"));
+    assert!(screen(&a).contains("in 1:05, abandoned"), "{}", screen(&a));
+    assert_eq!(p.store.exams().last().unwrap().ended, "abandoned");
+}
+
+#[test]
+fn the_mark_sheet_shows_each_answer_and_its_worked_solution_one_key_away() {
+    let mut a = clocked();
+    start_exam(&mut a);
+    // Right, wrong, then skip the rest and hand it in.
+    let q = current_exam_question(&a);
+    typed(&mut a, &answer_text(&q));
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let wrong = wrong_answer(&current_exam_question(&a));
+    typed(&mut a, &wrong);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    assert_eq!(practice(&a).exam.as_ref().unwrap().answered(), 2);
+    wait(&mut a, 200);
+    for _ in 0..3 {
+        key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    }
+    let s = screen(&a);
+    assert!(s.contains("Exam round marked: 1/5 (20%) in 3:20"), "{s}");
+    assert!(s.contains(&format!("You gave {wrong}")), "{s}");
+    assert!(s.contains("No answer"), "{s}");
+    snap!("exam_mark_sheet", s);
+    // ↓ chooses question 2; Shift+Tab opens its worked solution.
+    key(&mut a, KeyCode::Down, KeyModifiers::NONE);
+    key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
+    let s = screen(&a);
+    assert!(s.contains("Question 2 of 5") && s.contains("Worked solution"), "{s}");
+    assert!(s.contains(&format!("Wrong: you gave {wrong}")), "{s}");
+    let second = practice(&a).exam.as_ref().unwrap().questions()[1].clone();
+    let first_line = second.solution.lines().next().unwrap();
+    assert!(
+        s.contains(&first_line.chars().take(30).collect::<String>()),
+        "{first_line}\n{s}"
+    );
+    // Esc back to the sheet, Enter back to practice on a question not yet touched.
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    assert!(screen(&a).contains("Exam round marked"));
+    let before = practice(&a).session.current().clone();
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let p = practice(&a);
+    assert!(p.exam.is_none());
+    assert_eq!(p.session.current(), &before, "question 1 was never touched: not skipped");
+    assert!(title(&a).contains("exam 1/5"), "{}", title(&a));
+}
+
+/// Worked solutions longer than the box scroll, with no line left out, and the verdict
+/// stays in view.
+#[test]
+fn a_long_worked_solution_scrolls_and_the_verdict_stays_in_view() {
+    let mut a = app();
+    // A question whose hints and solution overflow the box at 80×24.
+    for _ in 0..40 {
+        for _ in 0..3 {
+            key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+        }
+        key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
+        if screen(&a).contains("more above") || screen(&a).contains("more below") {
+            break;
+        }
+        key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    }
+    let s = screen(&a);
+    assert!(s.contains("PgDn") && s.contains("of "), "{s}");
+    assert!(!s.contains("left out"), "{s}");
+    // Scroll to the top, then page down to the end: every line of the solution is seen.
+    for _ in 0..50 {
+        key(&mut a, KeyCode::PageUp, KeyModifiers::NONE);
+    }
+    let top = screen(&a);
+    assert!(top.contains("more below"), "{top}");
+    let mut seen = top.clone();
+    for _ in 0..10 {
+        key(&mut a, KeyCode::PageDown, KeyModifiers::NONE);
+        seen.push_str(&screen(&a));
+    }
+    let sol = practice(&a).session.solution().unwrap().to_string();
+    for line in sol.lines() {
+        let words: String = line.split_whitespace().take(3).collect::<Vec<_>>().join(" ");
+        assert!(seen.contains(&words), "{words:?} never shown");
+    }
+    key(&mut a, KeyCode::Up, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(s.contains("Enter: next question"), "the foot stays in view:\n{s}");
+    snap!("practice_worked_solution_scrolled", s);
+}
+
+#[test]
+fn the_verdict_of_a_right_answer_is_in_view_however_long_the_working() {
+    let mut a = app();
+    for _ in 0..3 {
+        key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+    }
+    let answer = answer_text(practice(&a).session.current());
+    typed(&mut a, &answer);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(s.contains("Right:"), "{s}");
+    // Right after hints is right, not right first time.
+    let score = practice(&a).session.score();
+    assert_eq!((score.solved, score.right_first_time), (1, 0));
+}
+
+#[test]
+fn below_100_columns_the_record_gives_its_room_and_ctrl_t_shows_it() {
+    let mut a = app();
+    let answer = answer_text(practice(&a).session.current());
+    typed(&mut a, &answer);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(!s.contains("Your record"), "{s}");
+    assert!(s.contains("Ctrl-T record"), "{s}");
+    key(&mut a, KeyCode::Char('t'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    assert!(s.contains("Your record") && s.contains("steady state"), "{s}");
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    assert_eq!(a.mode, Mode::Practice, "Esc closes the record first");
+    assert!(!screen(&a).contains("Your record"));
+    // At 120 columns it sits beside the question, names in full.
+    let mut t = Terminal::new(TestBackend::new(120, 30)).unwrap();
+    t.draw(|f| f.render_widget(&a, f.area())).unwrap();
+    let buf = t.backend().buffer();
+    let wide: String = (0..30)
+        .map(|y| (0..120).map(|x| buf[(x, y)].symbol()).collect::<String>() + "\n")
+        .collect();
+    assert!(wide.contains("Your record") && wide.contains("Question 1"), "{wide}");
+    assert!(!wide.contains('~'), "{wide}");
+}
+
+#[test]
+fn a_fresh_record_suggests_where_to_start() {
+    let mut a = app();
+    a.practice.as_mut().unwrap().show_record = true;
+    let s = screen(&a);
+    assert!(s.contains("Start with natural"), "{s}");
+    assert!(!s.contains("Weakest"), "{s}");
+}
+
+#[test]
+fn the_exam_setup_chooses_length_and_time() {
+    let mut a = clocked();
+    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    key(&mut a, KeyCode::Right, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Right, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Down, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Right, KeyModifiers::SHIFT);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let round = practice(&a).exam.as_ref().unwrap();
+    assert_eq!(round.len(), 7);
+    assert_eq!(round.limit(), Some(Duration::from_secs(20 * 60)));
+    assert!(title(&a).contains("20:00 left"), "{}", title(&a));
+    // Esc in the setup cancels without a round.
+    let mut b = clocked();
+    key(&mut b, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    key(&mut b, KeyCode::Esc, KeyModifiers::NONE);
+    assert!(practice(&b).exam.is_none() && b.mode == Mode::Practice);
+}

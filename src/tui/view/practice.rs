@@ -459,10 +459,12 @@ fn exam(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content 
         &mut body,
         theme,
         &format!(
-            "Answered {} of {}. {} questions, {minutes} minutes, no hints or lessons; marked at the end, or when time is up.",
+            "Answered {} of {}. {} question{}, {minutes} minute{}, no hints or lessons; marked at the end, or when time is up.",
             round.answered(),
             round.len(),
-            round.len()
+            round.len(),
+            if round.len() == 1 { "" } else { "s" },
+            if minutes == 1 { "" } else { "s" }
         ),
         cols,
         theme.dim(),
