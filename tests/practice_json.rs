@@ -189,3 +189,112 @@ fn where_prints_the_progress_file_under_xdg_data_home() {
     #[cfg(target_os = "linux")]
     assert_eq!(path, "/home/student/.local/share/resonance/progress.json\n");
 }
+
+// ---- `practice --due [--json]` ----
+
+fn run_in(data: &std::path::Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_resonance"))
+        .args(args)
+        .env("XDG_DATA_HOME", data)
+        .output()
+        .unwrap()
+}
+
+fn due_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("resonance-due-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("resonance")).unwrap();
+    dir
+}
+
+/// Every topic, tried or not, with exactly the five fields, `due` in RFC 3339.
+#[test]
+fn due_json_lists_every_topic_with_the_five_fields() {
+    let dir = due_dir("json");
+    // A record from before scheduling: phase tried, nothing else.
+    std::fs::write(
+        dir.join("resonance/progress.json"),
+        r#"{"version":1,"topics":{"phase":{"attempts":3,"right_first_time":1,"hints_used":0}}}"#,
+    )
+    .unwrap();
+    let out = run_in(&dir, &["practice", "--due", "--json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let rows: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
+    let topics: Vec<&str> = rows.iter().map(|r| r["topic"].as_str().unwrap()).collect();
+    let ids: Vec<&str> = resonance::practice::Topic::ALL.iter().map(|t| t.id()).collect();
+    assert_eq!(topics, ids);
+    for r in &rows {
+        let keys: BTreeSet<&str> = r.as_object().unwrap().keys().map(String::as_str).collect();
+        assert_eq!(
+            keys,
+            BTreeSet::from(["topic", "attempts", "right_first_time", "mastery", "due"])
+        );
+        let due = r["due"].as_str().unwrap();
+        assert!(chrono::DateTime::parse_from_rfc3339(due).is_ok(), "{due}");
+        let m = r["mastery"].as_u64().unwrap();
+        assert!(m <= 100);
+    }
+    let phase = rows.iter().find(|r| r["topic"] == "phase").unwrap();
+    assert_eq!(phase["attempts"], 3);
+    assert_eq!(phase["right_first_time"], 1);
+    assert!(phase["mastery"].as_u64().unwrap() > 0);
+    let roots = rows.iter().find(|r| r["topic"] == "roots").unwrap();
+    assert_eq!((roots["attempts"].as_u64(), roots["mastery"].as_u64()), (Some(0), Some(0)));
+    // The plain listing names every topic in full.
+    let out = run_in(&dir, &["practice", "--due"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    for t in resonance::practice::Topic::ALL {
+        assert!(text.contains(t.label()), "{} missing:\n{text}", t.label());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn exam_flags_are_checked() {
+    for (args, words) in [
+        (&["practice", "--exam", "0"][..], "from 1 to 100"),
+        (&["practice", "--exam", "5", "--minutes", "0"][..], "from 1 to 600"),
+        (&["practice", "--exam", "5", "--json"][..], "cannot be used with"),
+        (&["practice", "--review", "--due"][..], "cannot be used with"),
+    ] {
+        let out = run(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(words), "{args:?}: {err}");
+    }
+}
+
+/// The listing as a student reads it, on a scripted history at a fixed time.
+#[test]
+fn due_listing_snapshot() {
+    use chrono::TimeZone;
+    use resonance::practice::schedule::{Grade, listing};
+    use resonance::practice::{ProgressStore, Records, Topic};
+    let t = |d, h, m| {
+        chrono::Utc
+            .with_ymd_and_hms(2026, 3, d, h, m, 0)
+            .single()
+            .unwrap()
+    };
+    let mut store = ProgressStore::in_memory();
+    let mut records = Records::default();
+    for (when, topic, grade) in [
+        (t(1, 9, 0), Topic::Phase, Grade::Wrong),
+        (t(1, 9, 5), Topic::Roots, Grade::RightFirstTime),
+        (t(1, 9, 20), Topic::Roots, Grade::RightFirstTime),
+        (t(2, 9, 0), Topic::Amplitude, Grade::RightAfterHelp),
+        (t(3, 18, 0), Topic::NaturalFrequency, Grade::RightFirstTime),
+    ] {
+        store.review(topic, grade, when);
+        let r = records.entry(topic);
+        r.attempts += 1;
+        if grade == Grade::RightFirstTime {
+            r.right_first_time += 1;
+        }
+    }
+    store.add(&records);
+    let text = listing(&store.standings(t(3, 18, 5)), t(3, 18, 5));
+    insta::with_settings!({snapshot_path => "../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
+        insta::assert_snapshot!("practice_due_listing", text);
+    });
+}

@@ -322,3 +322,92 @@ fn no_save_keeps_progress_in_memory() {
     assert!(store.save().unwrap().is_empty());
     assert_eq!(store.records().get(Topic::Roots).attempts, 1);
 }
+
+// ---- The review schedule and exam rounds in the file ----
+
+use chrono::TimeZone;
+use resonance::practice::progress::ExamEntry;
+use resonance::practice::schedule::Grade;
+
+fn day(d: u32) -> chrono::DateTime<chrono::Utc> {
+    chrono::Utc
+        .with_ymd_and_hms(2026, 3, d, 9, 0, 0)
+        .single()
+        .unwrap()
+}
+
+/// A file written before scheduling existed (version 1, counts only) is read, its topics
+/// given a standing from their counts, and written back with its records intact.
+#[test]
+fn an_old_file_is_read_and_upgraded_never_refused() {
+    let dir = temp_dir("upgrade");
+    let path = dir.join("progress.json");
+    let old = r#"{
+  "version": 1,
+  "topics": {
+    "phase": { "attempts": 4, "right_first_time": 1, "hints_used": 2 },
+    "roots": { "attempts": 5, "right_first_time": 5, "hints_used": 0 }
+  },
+  "last_lesson": 3,
+  "last_setup": null
+}"#;
+    fs::write(&path, old).unwrap();
+    let mut store = open(&path);
+    let now = day(10);
+    let standings = store.standings(now);
+    let get = |t: Topic| *standings.iter().find(|s| s.topic == t).unwrap();
+    let (phase, roots) = (get(Topic::Phase), get(Topic::Roots));
+    assert!(phase.tried && roots.tried);
+    assert!(phase.is_due(now) && roots.is_due(now), "due at once");
+    assert!(phase.mastery < roots.mastery, "{phase:?} {roots:?}");
+    assert_eq!((phase.attempts, phase.right_first_time), (4, 1));
+    // One more attempt and a save: the counts stay, a schedule is added.
+    store.review(Topic::Phase, Grade::Wrong, now);
+    store.save().unwrap();
+    let data = on_disk(&path);
+    assert_eq!(data.topics["phase"].attempts, 4);
+    assert_eq!(data.topics["roots"].right_first_time, 5);
+    assert!(data.schedule.contains_key("phase"));
+    assert_eq!(data.last_lesson, Some(3));
+    assert!(open(&path).standings(now).iter().any(|s| s.topic == Topic::Phase && s.tried));
+}
+
+#[test]
+fn the_schedule_and_exam_rounds_survive_a_restart_and_two_tutors_merge() {
+    let dir = temp_dir("schedule");
+    let path = dir.join("progress.json");
+    let mut a = open(&path);
+    let mut b = open(&path);
+    a.review(Topic::Phase, Grade::Wrong, day(1));
+    a.add_exam(ExamEntry {
+        at: day(1),
+        right: 3,
+        total: 5,
+        seconds: 600,
+        ended: "finished".into(),
+    });
+    b.review(Topic::Roots, Grade::RightFirstTime, day(2));
+    b.review(Topic::Phase, Grade::RightFirstTime, day(2));
+    b.add_exam(ExamEntry {
+        at: day(2),
+        right: 5,
+        total: 5,
+        seconds: 300,
+        ended: "time_up".into(),
+    });
+    a.save().unwrap();
+    b.save().unwrap();
+    let merged = open(&path);
+    let memories = merged.memories();
+    assert!(memories.contains_key(&Topic::Roots), "b's review kept");
+    // Both reviewed phase; the later review (b's) stands.
+    assert_eq!(memories[&Topic::Phase].last_review, day(2));
+    let exams: Vec<u32> = merged.exams().iter().map(|e| e.right).collect();
+    assert_eq!(exams, [3, 5], "both rounds, oldest first");
+    // A later save by a (which knew nothing of b) loses none of b's work.
+    a.review(Topic::Amplitude, Grade::Close, day(3));
+    a.save().unwrap();
+    let again = open(&path);
+    assert_eq!(again.exams().len(), 2);
+    assert_eq!(again.memories().len(), 3);
+}

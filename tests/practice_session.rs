@@ -312,3 +312,124 @@ fn when_time_runs_out_answers_are_refused_and_the_round_is_marked() {
     assert_eq!(result.elapsed, Duration::from_secs(60));
     assert!(result.summary().contains("time ran out"));
 }
+
+// ---- Interleaved rounds, right after hints, and the review schedule ----
+
+use chrono::TimeZone;
+use resonance::practice::ProgressStore;
+use resonance::practice::schedule::{self, Grade};
+
+#[test]
+fn an_exam_round_never_asks_two_of_one_topic_in_a_row() {
+    for seed in 0..60u64 {
+        let topics = resonance::practice::exam::topics(seed, 3 * Topic::ALL.len() + 1);
+        for pair in topics.windows(2) {
+            assert_ne!(pair[0], pair[1], "seed {seed}: {topics:?}");
+        }
+        // Each run through covers every topic once.
+        let mut first: Vec<Topic> = topics[..Topic::ALL.len()].to_vec();
+        first.sort();
+        first.dedup();
+        assert_eq!(first.len(), Topic::ALL.len());
+    }
+    let round = ExamRound::new(3, 12, None, Instant::now());
+    for pair in round.questions().windows(2) {
+        assert_ne!(pair[0].topic, pair[1].topic);
+    }
+}
+
+#[test]
+fn right_after_a_hint_is_right_but_not_right_first_time() {
+    let mut s = PracticeSession::new(5);
+    s.hint();
+    let q = s.current().clone();
+    assert!(matches!(s.submit(&right_answer(&q)), Outcome::Correct { .. }));
+    assert_eq!(s.score().right_first_time, 0);
+    assert_eq!(s.score().solved, 1);
+    assert_eq!(s.records().get(q.topic).right_first_time, 0);
+    assert_eq!(s.take_grades(), vec![(q.topic, Grade::RightAfterHelp)]);
+    // Wrong, then moving on, is graded wrong once.
+    s.next_question();
+    let q = s.current().clone();
+    s.submit(&wrong_answer(&q));
+    s.next_question();
+    assert_eq!(s.take_grades(), vec![(q.topic, Grade::Wrong)]);
+}
+
+fn at(day: u32, hour: u32, min: u32) -> chrono::DateTime<chrono::Utc> {
+    chrono::Utc
+        .with_ymd_and_hms(2026, 3, day, hour, min, 0)
+        .single()
+        .unwrap()
+}
+
+/// A scripted week: phase lag answered wrong and then right only after help, roots right
+/// first time at every sitting. Phase comes back sooner, and review serves it first.
+#[test]
+fn a_topic_answered_wrong_comes_back_sooner_than_one_right_first_time() {
+    let mut store = ProgressStore::in_memory();
+    let script = [
+        (at(1, 9, 0), Topic::Phase, Grade::Wrong),
+        (at(1, 9, 1), Topic::Roots, Grade::RightFirstTime),
+        (at(1, 9, 12), Topic::Phase, Grade::Wrong),
+        (at(1, 9, 13), Topic::Roots, Grade::RightFirstTime),
+        (at(2, 9, 0), Topic::Phase, Grade::RightAfterHelp),
+        (at(5, 9, 0), Topic::Roots, Grade::RightFirstTime),
+    ];
+    for (when, topic, grade) in script {
+        store.review(topic, grade, when);
+    }
+    let now = at(5, 9, 30);
+    let standings = store.standings(now);
+    let get = |t: Topic| *standings.iter().find(|s| s.topic == t).unwrap();
+    let (phase, roots) = (get(Topic::Phase), get(Topic::Roots));
+    assert!(phase.due < roots.due, "{phase:?} {roots:?}");
+    assert!(phase.mastery < roots.mastery, "{phase:?} {roots:?}");
+    assert!(phase.is_due(now) && !roots.is_due(now));
+    // Review: phase (tried, weakest) before the untried topics; roots not served.
+    let order = schedule::review_order(&standings, now, None);
+    assert_eq!(order[0], Topic::Phase, "{order:?}");
+    assert!(!order.contains(&Topic::Roots));
+    // Untried topics follow in course order.
+    let untried: Vec<Topic> = Topic::ALL
+        .iter()
+        .copied()
+        .filter(|t| ![Topic::Phase, Topic::Roots].contains(t))
+        .collect();
+    assert_eq!(order[1..], untried[..]);
+}
+
+/// FSRS-5's own numbers, worked by hand from its published formulas and default weights:
+/// a first answer right is seen again after 10 minutes (a short-term step), a first
+/// answer wrong after 1; a second right answer 10 minutes later gives stability
+/// S = w2·e^(w17·w18) = 3.1262·e^(0.5034·0.6567) ≈ 4.19 days, and at 90% retention the
+/// interval in days equals S, so it is due 4 days later.
+#[test]
+fn the_first_intervals_are_fsrs_s() {
+    let t = at(1, 9, 0);
+    let right = schedule::review(None, Grade::RightFirstTime, t);
+    assert_eq!((right.due - t).num_minutes(), 10);
+    let wrong = schedule::review(None, Grade::Wrong, t);
+    assert_eq!((wrong.due - t).num_minutes(), 1);
+    let t2 = t + chrono::Duration::minutes(10);
+    let again = schedule::review(Some(&right), Grade::RightFirstTime, t2);
+    let s = 3.1262 * (0.5034f64 * 0.6567).exp();
+    assert!((again.stability - s).abs() < 1e-9, "{}", again.stability);
+    assert_eq!((again.due - t2).num_days(), s.round() as i64);
+    // Right after help is rated Hard: sooner than right first time from the same state.
+    let helped = schedule::review(Some(&right), Grade::RightAfterHelp, t2);
+    assert!(helped.due < again.due);
+}
+
+#[test]
+fn a_fresh_record_is_all_due_and_mastery_zero() {
+    let store = ProgressStore::in_memory();
+    let now = at(1, 9, 0);
+    let standings = store.standings(now);
+    assert_eq!(standings.len(), Topic::ALL.len());
+    assert!(standings.iter().all(|s| s.mastery == 0 && !s.tried && s.is_due(now)));
+    assert_eq!(
+        schedule::review_order(&standings, now, None),
+        Topic::ALL.to_vec()
+    );
+}

@@ -297,7 +297,7 @@ pub fn listing(standings: &[Standing], now: DateTime<Utc>) -> String {
         format!("{s}{}", " ".repeat(w.saturating_sub(n)))
     };
     let mut out = format!(
-        "{} tried  1st  mastery     next due\n",
+        "{} tried  1st  mastery     next due (UTC)\n",
         pad("topic", name_w)
     );
     for s in standings {
@@ -308,7 +308,7 @@ pub fn listing(standings: &[Standing], now: DateTime<Utc>) -> String {
                 "now (not tried yet)".to_string()
             }
         } else {
-            format!("{} ({})", when(s.due, now), s.due.format("%Y-%m-%d %H:%M UTC"))
+            format!("{} ({})", when(s.due, now), s.due.format("%b %-d %H:%M"))
         };
         out.push_str(&format!(
             "{} {:>5} {:>4}  {:>3} {:<7} {due}\n",
@@ -332,8 +332,8 @@ pub fn listing(standings: &[Standing], now: DateTime<Utc>) -> String {
         ));
     }
     out.push_str(
-        "Mastery 0-100: the chance of recalling a topic now times how long it would last \
-         (100 at 30 days).\n",
+        "1st: right first time, with no hints. Mastery 0-100: the chance of recalling a\n\
+         topic now times how long the memory would last (100 at 30 days).\n",
     );
     out
 }
