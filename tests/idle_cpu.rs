@@ -158,3 +158,138 @@ fn idle_costs_nothing_and_the_animation_keeps_time() {
     assert!(playing_bytes > 0, "the animation drew nothing");
     assert!(paused <= 10.0, "2 s paused used {paused} ms of CPU");
 }
+
+/// A tutor in a pseudo-terminal, its screen kept by a vt100 emulator.
+struct Pty {
+    child: Box<dyn portable_pty::Child + Send + Sync>,
+    parser: Arc<Mutex<vt100::Parser>>,
+    writer: Arc<Mutex<Box<dyn Write + Send>>>,
+    bytes: Arc<Mutex<usize>>,
+    data: std::path::PathBuf,
+}
+
+impl Pty {
+    fn start(args: &[&str]) -> Pty {
+        let pty = native_pty_system()
+            .openpty(PtySize {
+                rows: 24,
+                cols: 80,
+                pixel_width: 0,
+                pixel_height: 0,
+            })
+            .unwrap();
+        let data = std::env::temp_dir().join(format!("resonance-exam-{}", std::process::id()));
+        std::fs::create_dir_all(&data).unwrap();
+        let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_resonance"));
+        cmd.args(args);
+        cmd.env("TERM", "xterm-256color");
+        cmd.env("XDG_DATA_HOME", &data);
+        let child = pty.slave.spawn_command(cmd).unwrap();
+        drop(pty.slave);
+        let mut reader = pty.master.try_clone_reader().unwrap();
+        let writer = Arc::new(Mutex::new(pty.master.take_writer().unwrap()));
+        let parser = Arc::new(Mutex::new(vt100::Parser::new(nz(24), nz(80), 0)));
+        let bytes = Arc::new(Mutex::new(0usize));
+        {
+            let (parser, writer, bytes) = (parser.clone(), writer.clone(), bytes.clone());
+            std::thread::spawn(move || {
+                let mut buf = [0u8; 8192];
+                while let Ok(n) = reader.read(&mut buf) {
+                    if n == 0 {
+                        break;
+                    }
+                    *bytes.lock().unwrap() += n;
+                    let mut p = parser.lock().unwrap();
+                    p.process(&buf[..n]);
+                    if buf[..n].windows(DSR.len()).any(|w| w == DSR) {
+                        let (row, col) = p.screen().cursor_position();
+                        let mut w = writer.lock().unwrap();
+                        let _ = write!(w, "\x1b[{};{}R", row + 1, col + 1);
+                        let _ = w.flush();
+                    }
+                }
+            });
+        }
+        // The master must outlive the child's use of the terminal.
+        std::mem::forget(pty.master);
+        Pty {
+            child,
+            parser,
+            writer,
+            bytes,
+            data,
+        }
+    }
+
+    fn text(&self) -> String {
+        self.parser.lock().unwrap().screen().contents()
+    }
+
+    fn wait_for(&mut self, needle: &str) {
+        let start = Instant::now();
+        while !self.text().contains(needle) {
+            if start.elapsed() > DEADLINE {
+                let _ = self.child.kill();
+                panic!("no {needle:?} after {DEADLINE:?}:\n{}", self.text());
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    fn send(&self, b: &[u8]) {
+        let mut w = self.writer.lock().unwrap();
+        w.write_all(b).unwrap();
+        w.flush().unwrap();
+    }
+}
+
+impl Drop for Pty {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = std::fs::remove_dir_all(&self.data);
+    }
+}
+
+/// The exam clock on screen, "m:ss left" in the title bar.
+fn exam_clock(screen: &str) -> Option<String> {
+    let first = screen.lines().next()?;
+    let end = first.find(" left")?;
+    let start = first[..end].rfind(' ')? + 1;
+    Some(first[start..end].to_string())
+}
+
+/// In a running exam round the clock on screen moves with no key pressed; once the round
+/// is marked the tutor is idle again and uses no CPU.
+#[test]
+fn the_exam_clock_ticks_with_no_key_and_stops_costing_once_marked() {
+    let mut t = Pty::start(&[
+        "practice", "--seed", "3", "--no-save", "--exam", "2", "--minutes", "1",
+    ]);
+    t.wait_for(" left");
+    let pid = t.child.process_id().unwrap();
+    let first = exam_clock(&t.text()).expect("a clock in the title bar");
+    std::thread::sleep(Duration::from_millis(2500));
+    let later = exam_clock(&t.text()).expect("the clock still shown");
+    assert_ne!(first, later, "the clock did not move with no key pressed");
+    let secs = |c: &str| {
+        let (m, s) = c.split_once(':').unwrap();
+        m.parse::<u64>().unwrap() * 60 + s.parse::<u64>().unwrap()
+    };
+    let moved = secs(&first) - secs(&later);
+    assert!((2..=3).contains(&moved), "{first} then {later} after 2.5 s");
+
+    // Hand the round in (Ctrl-N past the last question): the mark sheet, then idle.
+    t.send(b"\x0e");
+    t.send(b"\x0e");
+    t.wait_for("Exam round marked");
+    std::thread::sleep(Duration::from_millis(300));
+    let before = cpu_ms(pid);
+    let out_before = *t.bytes.lock().unwrap();
+    std::thread::sleep(IDLE);
+    let idle = cpu_ms(pid) - before;
+    let idle_bytes = *t.bytes.lock().unwrap() - out_before;
+    eprintln!("after the round: idle 5 s used {idle:.0} ms CPU, {idle_bytes} bytes out");
+    assert!(idle <= 10.0, "5 s idle after the round used {idle} ms of CPU");
+    assert_eq!(idle_bytes, 0, "the tutor kept drawing after the round was marked");
+    t.send(b"\x03");
+}
