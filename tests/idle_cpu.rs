@@ -263,7 +263,14 @@ fn exam_clock(screen: &str) -> Option<String> {
 #[test]
 fn the_exam_clock_ticks_with_no_key_and_stops_costing_once_marked() {
     let mut t = Pty::start(&[
-        "practice", "--seed", "3", "--no-save", "--exam", "2", "--minutes", "1",
+        "practice",
+        "--seed",
+        "3",
+        "--no-save",
+        "--exam",
+        "2",
+        "--minutes",
+        "1",
     ]);
     t.wait_for(" left");
     let pid = t.child.process_id().unwrap();
@@ -289,7 +296,13 @@ fn the_exam_clock_ticks_with_no_key_and_stops_costing_once_marked() {
     let idle = cpu_ms(pid) - before;
     let idle_bytes = *t.bytes.lock().unwrap() - out_before;
     eprintln!("after the round: idle 5 s used {idle:.0} ms CPU, {idle_bytes} bytes out");
-    assert!(idle <= 10.0, "5 s idle after the round used {idle} ms of CPU");
-    assert_eq!(idle_bytes, 0, "the tutor kept drawing after the round was marked");
+    assert!(
+        idle <= 10.0,
+        "5 s idle after the round used {idle} ms of CPU"
+    );
+    assert_eq!(
+        idle_bytes, 0,
+        "the tutor kept drawing after the round was marked"
+    );
     t.send(b"\x03");
 }

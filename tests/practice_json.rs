@@ -218,10 +218,17 @@ fn due_json_lists_every_topic_with_the_five_fields() {
     )
     .unwrap();
     let out = run_in(&dir, &["practice", "--due", "--json"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let rows: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
     let topics: Vec<&str> = rows.iter().map(|r| r["topic"].as_str().unwrap()).collect();
-    let ids: Vec<&str> = resonance::practice::Topic::ALL.iter().map(|t| t.id()).collect();
+    let ids: Vec<&str> = resonance::practice::Topic::ALL
+        .iter()
+        .map(|t| t.id())
+        .collect();
     assert_eq!(topics, ids);
     for r in &rows {
         let keys: BTreeSet<&str> = r.as_object().unwrap().keys().map(String::as_str).collect();
@@ -239,7 +246,10 @@ fn due_json_lists_every_topic_with_the_five_fields() {
     assert_eq!(phase["right_first_time"], 1);
     assert!(phase["mastery"].as_u64().unwrap() > 0);
     let roots = rows.iter().find(|r| r["topic"] == "roots").unwrap();
-    assert_eq!((roots["attempts"].as_u64(), roots["mastery"].as_u64()), (Some(0), Some(0)));
+    assert_eq!(
+        (roots["attempts"].as_u64(), roots["mastery"].as_u64()),
+        (Some(0), Some(0))
+    );
     // The plain listing names every topic in full.
     let out = run_in(&dir, &["practice", "--due"]);
     let text = String::from_utf8(out.stdout).unwrap();
@@ -253,9 +263,18 @@ fn due_json_lists_every_topic_with_the_five_fields() {
 fn exam_flags_are_checked() {
     for (args, words) in [
         (&["practice", "--exam", "0"][..], "from 1 to 100"),
-        (&["practice", "--exam", "5", "--minutes", "0"][..], "from 1 to 600"),
-        (&["practice", "--exam", "5", "--json"][..], "cannot be used with"),
-        (&["practice", "--review", "--due"][..], "cannot be used with"),
+        (
+            &["practice", "--exam", "5", "--minutes", "0"][..],
+            "from 1 to 600",
+        ),
+        (
+            &["practice", "--exam", "5", "--json"][..],
+            "cannot be used with",
+        ),
+        (
+            &["practice", "--review", "--due"][..],
+            "cannot be used with",
+        ),
     ] {
         let out = run(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");

@@ -369,7 +369,12 @@ fn an_old_file_is_read_and_upgraded_never_refused() {
     assert_eq!(data.topics["roots"].right_first_time, 5);
     assert!(data.schedule.contains_key("phase"));
     assert_eq!(data.last_lesson, Some(3));
-    assert!(open(&path).standings(now).iter().any(|s| s.topic == Topic::Phase && s.tried));
+    assert!(
+        open(&path)
+            .standings(now)
+            .iter()
+            .any(|s| s.topic == Topic::Phase && s.tried)
+    );
 }
 
 #[test]

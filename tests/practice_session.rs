@@ -343,7 +343,10 @@ fn right_after_a_hint_is_right_but_not_right_first_time() {
     let mut s = PracticeSession::new(5);
     s.hint();
     let q = s.current().clone();
-    assert!(matches!(s.submit(&right_answer(&q)), Outcome::Correct { .. }));
+    assert!(matches!(
+        s.submit(&right_answer(&q)),
+        Outcome::Correct { .. }
+    ));
     assert_eq!(s.score().right_first_time, 0);
     assert_eq!(s.score().solved, 1);
     assert_eq!(s.records().get(q.topic).right_first_time, 0);
@@ -427,7 +430,11 @@ fn a_fresh_record_is_all_due_and_mastery_zero() {
     let now = at(1, 9, 0);
     let standings = store.standings(now);
     assert_eq!(standings.len(), Topic::ALL.len());
-    assert!(standings.iter().all(|s| s.mastery == 0 && !s.tried && s.is_due(now)));
+    assert!(
+        standings
+            .iter()
+            .all(|s| s.mastery == 0 && !s.tried && s.is_due(now))
+    );
     assert_eq!(
         schedule::review_order(&standings, now, None),
         Topic::ALL.to_vec()

@@ -327,7 +327,11 @@ fn the_clock_shows_each_second_and_asks_to_be_woken_for_the_next() {
     assert!(seen[3].contains("0:57 left"), "{seen:?}");
     let mut distinct = seen.clone();
     distinct.dedup();
-    assert_eq!(distinct.len(), 4, "the display changes each second: {seen:?}");
+    assert_eq!(
+        distinct.len(),
+        4,
+        "the display changes each second: {seen:?}"
+    );
     // Outside a round nothing wakes the tutor.
     assert_eq!(app().wake_at(), None);
 }
@@ -349,7 +353,10 @@ fn at_zero_the_round_ends_by_itself_and_the_typed_answer_is_marked() {
     assert!(title(&a).contains("0:01 left"), "{}", title(&a));
     wait(&mut a, 1);
     let p = practice(&a);
-    assert!(!p.in_round(), "at 0:00 the round is marked with no key pressed");
+    assert!(
+        !p.in_round(),
+        "at 0:00 the round is marked with no key pressed"
+    );
     let result = p.exam.as_ref().unwrap().result().unwrap();
     assert!(result.timed_out);
     assert_eq!(result.marks[0].given.as_deref(), Some(typed_answer.trim()));
@@ -379,7 +386,13 @@ fn a_key_pressed_after_zero_finds_the_round_marked_with_what_was_typed() {
     // The clock passes 0:00 and the next event is a key, not a wake-up.
     practice_mut(&mut a).clock.advance(Duration::from_secs(61));
     key(&mut a, KeyCode::Char('3'), KeyModifiers::NONE);
-    let result = practice(&a).exam.as_ref().unwrap().result().cloned().unwrap();
+    let result = practice(&a)
+        .exam
+        .as_ref()
+        .unwrap()
+        .result()
+        .cloned()
+        .unwrap();
     assert_eq!(result.marks[0].given.as_deref(), Some("12"));
     assert!(result.timed_out);
 }
@@ -410,8 +423,16 @@ fn during_a_round_help_and_the_lessons_are_out_of_reach() {
         (KeyCode::Tab, KeyModifiers::NONE, "no hints"),
         (KeyCode::BackTab, KeyModifiers::SHIFT, "no worked solutions"),
         (KeyCode::Char('l'), KeyModifiers::CONTROL, "no lessons"),
-        (KeyCode::Char('w'), KeyModifiers::CONTROL, "the round comes first"),
-        (KeyCode::Char('r'), KeyModifiers::CONTROL, "the round comes first"),
+        (
+            KeyCode::Char('w'),
+            KeyModifiers::CONTROL,
+            "the round comes first",
+        ),
+        (
+            KeyCode::Char('r'),
+            KeyModifiers::CONTROL,
+            "the round comes first",
+        ),
     ] {
         key(&mut a, code, m);
         let s = screen(&a);
@@ -478,7 +499,10 @@ fn the_mark_sheet_shows_each_answer_and_its_worked_solution_one_key_away() {
     key(&mut a, KeyCode::Down, KeyModifiers::NONE);
     key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
     let s = screen(&a);
-    assert!(s.contains("Question 2 of 5") && s.contains("Worked solution"), "{s}");
+    assert!(
+        s.contains("Question 2 of 5") && s.contains("Worked solution"),
+        "{s}"
+    );
     assert!(s.contains(&format!("Wrong: you gave {wrong}")), "{s}");
     let second = practice(&a).exam.as_ref().unwrap().questions()[1].clone();
     let first_line = second.solution.lines().next().unwrap();
@@ -493,7 +517,11 @@ fn the_mark_sheet_shows_each_answer_and_its_worked_solution_one_key_away() {
     key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
     let p = practice(&a);
     assert!(p.exam.is_none());
-    assert_eq!(p.session.current(), &before, "question 1 was never touched: not skipped");
+    assert_eq!(
+        p.session.current(),
+        &before,
+        "question 1 was never touched: not skipped"
+    );
     assert!(title(&a).contains("exam 1/5"), "{}", title(&a));
 }
 
@@ -529,12 +557,19 @@ fn a_long_worked_solution_scrolls_and_the_verdict_stays_in_view() {
     }
     let sol = practice(&a).session.solution().unwrap().to_string();
     for line in sol.lines() {
-        let words: String = line.split_whitespace().take(3).collect::<Vec<_>>().join(" ");
+        let words: String = line
+            .split_whitespace()
+            .take(3)
+            .collect::<Vec<_>>()
+            .join(" ");
         assert!(seen.contains(&words), "{words:?} never shown");
     }
     key(&mut a, KeyCode::Up, KeyModifiers::NONE);
     let s = screen(&a);
-    assert!(s.contains("Enter: next question"), "the foot stays in view:\n{s}");
+    assert!(
+        s.contains("Enter: next question"),
+        "the foot stays in view:\n{s}"
+    );
     snap!("practice_worked_solution_scrolled", s);
 }
 
@@ -565,7 +600,10 @@ fn below_100_columns_the_record_gives_its_room_and_ctrl_t_shows_it() {
     assert!(s.contains("Ctrl-T record"), "{s}");
     key(&mut a, KeyCode::Char('t'), KeyModifiers::CONTROL);
     let s = screen(&a);
-    assert!(s.contains("Your record") && s.contains("steady state"), "{s}");
+    assert!(
+        s.contains("Your record") && s.contains("steady state"),
+        "{s}"
+    );
     key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
     assert_eq!(a.mode, Mode::Practice, "Esc closes the record first");
     assert!(!screen(&a).contains("Your record"));
@@ -576,7 +614,10 @@ fn below_100_columns_the_record_gives_its_room_and_ctrl_t_shows_it() {
     let wide: String = (0..30)
         .map(|y| (0..120).map(|x| buf[(x, y)].symbol()).collect::<String>() + "\n")
         .collect();
-    assert!(wide.contains("Your record") && wide.contains("Question 1"), "{wide}");
+    assert!(
+        wide.contains("Your record") && wide.contains("Question 1"),
+        "{wide}"
+    );
     assert!(!wide.contains('~'), "{wide}");
 }
 
@@ -607,4 +648,57 @@ fn the_exam_setup_chooses_length_and_time() {
     key(&mut b, KeyCode::Char('e'), KeyModifiers::CONTROL);
     key(&mut b, KeyCode::Esc, KeyModifiers::NONE);
     assert!(practice(&b).exam.is_none() && b.mode == Mode::Practice);
+}
+
+#[test]
+fn ctrl_r_serves_what_is_due_weakest_first_and_says_when_nothing_is() {
+    use resonance::practice::Topic;
+    use resonance::practice::schedule::Grade;
+    let mut a = clocked();
+    let t0 = practice(&a).clock.wall();
+    // Everything known but phase, answered wrong; roots answered right after help.
+    for &t in Topic::ALL.iter() {
+        let grade = match t {
+            Topic::Phase => Grade::Wrong,
+            Topic::Roots => Grade::RightAfterHelp,
+            _ => Grade::RightFirstTime,
+        };
+        practice_mut(&mut a).store.review(t, grade, t0);
+    }
+    // Six minutes on, phase (due after 1 minute) and roots (after 5) are due.
+    practice_mut(&mut a).clock.advance(Duration::from_secs(360));
+    key(&mut a, KeyCode::Char('r'), KeyModifiers::CONTROL);
+    assert_eq!(practice(&a).session.current().topic, Topic::Phase);
+    let s = screen(&a);
+    assert!(s.contains("review: phase lag φ (1 more due after this)"), "{s}");
+    assert!(s.contains("· review"), "{s}");
+    // Phase answered right: the next is roots, then nothing is due.
+    let answer = answer_text(practice(&a).session.current());
+    typed(&mut a, &answer);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    assert_eq!(practice(&a).session.current().topic, Topic::Roots);
+    let answer = answer_text(practice(&a).session.current());
+    typed(&mut a, &answer);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(s.contains("nothing is due for review; next:"), "{s}");
+    assert!(!practice(&a).review);
+}
+
+#[test]
+fn practice_can_open_on_an_exam_round_or_on_review() {
+    use resonance::tui::practice::Start;
+    let mut a = clocked();
+    practice_mut(&mut a).begin(Start::Exam {
+        questions: 8,
+        minutes: 40,
+    });
+    assert_eq!(practice(&a).exam.as_ref().unwrap().len(), 8);
+    assert!(title(&a).contains("40:00 left"), "{}", title(&a));
+    let mut b = clocked();
+    practice_mut(&mut b).begin(Start::Review);
+    assert!(practice(&b).review);
+    assert!(screen(&b).contains("review: natural frequency ω0"), "{}", screen(&b));
 }

@@ -440,12 +440,10 @@ fn update_practice(app: &mut App, action: Action) {
         return;
     };
     match action {
-        Action::Type(c) => {
-            if !p.typed(c, MAX_ANSWER) {
-                p.feedback = Some(super::practice::Feedback::Note(format!(
-                    "an answer has at most {MAX_ANSWER} characters"
-                )));
-            }
+        Action::Type(c) if !p.typed(c, MAX_ANSWER) => {
+            p.feedback = Some(super::practice::Feedback::Note(format!(
+                "an answer has at most {MAX_ANSWER} characters"
+            )));
         }
         Action::Backspace => {
             p.input.pop();

@@ -91,12 +91,7 @@ pub fn clock(left: Duration) -> String {
 fn footer_items(p: &Practice, record_hidden: bool) -> Vec<String> {
     let v = |items: &[&str]| items.iter().map(|s| s.to_string()).collect();
     if p.setup.is_some() {
-        return v(&[
-            "Enter start",
-            "↑↓ choose",
-            "←→ change",
-            "Esc cancel",
-        ]);
+        return v(&["Enter start", "↑↓ choose", "←→ change", "Esc cancel"]);
     }
     if p.abandon {
         return v(&["y abandon (it is marked)", "n carry on"]);
@@ -619,8 +614,7 @@ fn sheet(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content
                 3,
             );
         }
-        if let Some(why) = explanation(&m.feedback).filter(|_| !m.correct && m.given.is_some())
-        {
+        if let Some(why) = explanation(&m.feedback).filter(|_| !m.correct && m.given.is_some()) {
             push_indented(&mut body, theme, why, cols, theme.dim(), 3);
         }
         if on {
@@ -714,7 +708,10 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let stats_w = 14;
     let name_w = w.saturating_sub(stats_w).max(8);
     let mut lines = vec![Line::from(Span::styled(
-        format!(" {:<name_w$}{:>5}{:>4}{:>5}", "topic", "tried", "1st", "know"),
+        format!(
+            " {:<name_w$}{:>5}{:>4}{:>5}",
+            "topic", "tried", "1st", "know"
+        ),
         theme.heading(),
     ))];
     let tried: Vec<_> = standings.iter().filter(|s| s.tried).collect();
