@@ -243,12 +243,29 @@ fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
     a.open_practice(7, true);
     key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
     key(&mut a, KeyCode::BackTab, KeyModifiers::NONE);
-    let s = screen(&a);
-    let odd: String = s
-        .chars()
-        .filter(|&c| c != '\n' && !(' '..='~').contains(&c))
-        .collect();
-    assert!(odd.is_empty(), "non-ASCII {odd:?} in\n{s}");
+    let ascii = |a: &App| {
+        let s = screen(a);
+        let odd: String = s
+            .chars()
+            .filter(|&c| c != '\n' && !(' '..='~').contains(&c))
+            .collect();
+        assert!(odd.is_empty(), "non-ASCII {odd:?} in\n{s}");
+    };
+    ascii(&a);
+    // The exam round's setup, the round, the abandon prompt, the sheet and a solution.
+    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    ascii(&a);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    ascii(&a);
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    ascii(&a);
+    key(&mut a, KeyCode::Char('y'), KeyModifiers::NONE);
+    ascii(&a);
+    key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
+    ascii(&a);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Char('t'), KeyModifiers::CONTROL);
+    ascii(&a);
 }
 
 // ---- Exam rounds with a clock a test moves by hand ----
@@ -670,7 +687,10 @@ fn ctrl_r_serves_what_is_due_weakest_first_and_says_when_nothing_is() {
     key(&mut a, KeyCode::Char('r'), KeyModifiers::CONTROL);
     assert_eq!(practice(&a).session.current().topic, Topic::Phase);
     let s = screen(&a);
-    assert!(s.contains("review: phase lag φ (1 more due after this)"), "{s}");
+    assert!(
+        s.contains("review: phase lag φ (1 more due after this)"),
+        "{s}"
+    );
     assert!(s.contains("· review"), "{s}");
     // Phase answered right: the next is roots, then nothing is due.
     let answer = answer_text(practice(&a).session.current());
@@ -700,5 +720,45 @@ fn practice_can_open_on_an_exam_round_or_on_review() {
     let mut b = clocked();
     practice_mut(&mut b).begin(Start::Review);
     assert!(practice(&b).review);
-    assert!(screen(&b).contains("review: natural frequency ω0"), "{}", screen(&b));
+    assert!(
+        screen(&b).contains("review: natural frequency ω0"),
+        "{}",
+        screen(&b)
+    );
+}
+
+/// An answer that falls into a known trap names its misconception on the mark sheet.
+#[test]
+fn the_mark_sheet_names_the_misconception_behind_a_wrong_answer() {
+    use resonance::practice::question::{Misconception, Trap};
+    use resonance::practice::{Answer, ExamRound, Topic, build};
+    let mut q = build(Topic::ResonantFrequency, &Params::airplane_w());
+    let w0 = q.analysis().omega0;
+    q.traps.insert(
+        0,
+        Trap {
+            answer: Answer::Numbers(vec![w0]),
+            explanation: "That is ω0: the peak of A(ω) sits below it.".to_string(),
+            misconception: Some(Misconception::NaturalForResonant),
+        },
+    );
+    let mut a = clocked();
+    let now = practice(&a).clock.now();
+    practice_mut(&mut a).exam = ExamRound::from_questions(1, vec![q], None, now);
+    typed(&mut a, &w0.to_string());
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let result = practice(&a)
+        .exam
+        .as_ref()
+        .unwrap()
+        .result()
+        .cloned()
+        .unwrap();
+    assert_eq!(
+        result.marks[0].misconception,
+        Some(Misconception::NaturalForResonant)
+    );
+    let s = screen(&a);
+    assert!(s.contains("Misconception: ω0 given for ω_r."), "{s}");
+    assert!(s.contains("the peak of A(ω) sits below it"), "{s}");
 }

@@ -177,6 +177,22 @@ impl ExamRound {
         self.result.is_none()
     }
 
+    /// A round of the given questions (at least one), for a teacher's own set or a test.
+    pub fn from_questions(
+        seed: u64,
+        questions: Vec<Question>,
+        limit: Option<Duration>,
+        now: Instant,
+    ) -> Option<ExamRound> {
+        if questions.is_empty() {
+            return None;
+        }
+        let mut round = ExamRound::new(seed, 1, limit, now);
+        round.answers = vec![None; questions.len()];
+        round.questions = questions;
+        Some(round)
+    }
+
     pub fn seed(&self) -> u64 {
         self.seed
     }
