@@ -353,7 +353,7 @@ fn an_old_file_is_read_and_upgraded_never_refused() {
 }"#;
     fs::write(&path, old).unwrap();
     let mut store = open(&path);
-    let now = day(10);
+    let now = chrono::Utc::now();
     let standings = store.standings(now);
     let get = |t: Topic| *standings.iter().find(|s| s.topic == t).unwrap();
     let (phase, roots) = (get(Topic::Phase), get(Topic::Roots));

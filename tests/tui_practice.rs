@@ -762,3 +762,26 @@ fn the_mark_sheet_names_the_misconception_behind_a_wrong_answer() {
     assert!(s.contains("Misconception: ω0 given for ω_r."), "{s}");
     assert!(s.contains("the peak of A(ω) sits below it"), "{s}");
 }
+
+/// One attempt is one review: a first right answer schedules the topic 10 minutes on
+/// (FSRS's first short-term step), not as if it had been reviewed twice.
+#[test]
+fn each_attempt_is_scheduled_once() {
+    let mut a = clocked();
+    let t0 = practice(&a).clock.wall();
+    let q = practice(&a).session.current().clone();
+    typed(&mut a, &answer_text(&q));
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let memory = practice(&a).store.memories()[&q.topic];
+    assert_eq!(memory.reviews, 1);
+    assert_eq!((memory.due - t0).num_minutes(), 10);
+    // Wrong (counted at once), then moving on (graded then): still one review, due in 1.
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let q = practice(&a).session.current().clone();
+    typed(&mut a, &wrong_answer(&q));
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    let memory = practice(&a).store.memories()[&q.topic];
+    assert_eq!(memory.reviews, 1);
+    assert_eq!((memory.due - t0).num_minutes(), 1);
+}

@@ -90,6 +90,21 @@ pub struct ProgressData {
     pub exams: Vec<ExamEntry>,
 }
 
+impl ProgressData {
+    /// Brings a file written before scheduling up to date: each topic with attempts and no
+    /// schedule gets one replayed from its counts (see [`schedule::upgraded`]), due now.
+    pub fn upgrade(&mut self, now: chrono::DateTime<chrono::Utc>) {
+        for (id, r) in &self.topics {
+            if !self.schedule.contains_key(id)
+                && let Some(mut m) = schedule::upgraded(*r, now)
+            {
+                m.due = now;
+                self.schedule.insert(id.clone(), m);
+            }
+        }
+    }
+}
+
 /// Most exam rounds the file keeps.
 pub const MAX_EXAMS: usize = 100;
 
@@ -196,7 +211,10 @@ impl ProgressStore {
         let mut warnings = Vec::new();
         let data = match read(&path)? {
             Read::Missing => ProgressData::default(),
-            Read::Parsed(d) => d,
+            Read::Parsed(mut d) => {
+                d.upgrade(chrono::Utc::now());
+                d
+            }
             Read::MovedAside(w) => {
                 warnings.push(w);
                 ProgressData::default()
@@ -272,11 +290,7 @@ impl ProgressStore {
     /// Schedules `topic`'s next review after an attempt graded `grade` at `at`.
     pub fn review(&mut self, topic: Topic, grade: Grade, at: chrono::DateTime<chrono::Utc>) {
         let id = topic.id().to_string();
-        let before = self.data.schedule.get(&id).copied().or_else(|| {
-            // A topic tried before scheduling existed starts from its record.
-            let r = self.data.topics.get(&id).copied().unwrap_or_default();
-            schedule::upgraded(r, at)
-        });
+        let before = self.data.schedule.get(&id).copied();
         let after = schedule::review(before.as_ref(), grade, at);
         self.data.schedule.insert(id, after);
     }

@@ -192,8 +192,8 @@ impl Standing {
 }
 
 /// Every topic of [`Topic::ALL`] with its standing at `now`. A topic with attempts but no
-/// memory (a record written before scheduling existed) is due now, its mastery read
-/// from its record as if each attempt had been one review.
+/// memory yet (an attempt not yet graded, or a record from before scheduling) is due now,
+/// its mastery read from its record as if each attempt had been one review.
 pub fn standings(
     records: &Records,
     memories: &BTreeMap<Topic, Memory>,

@@ -176,17 +176,19 @@ impl Practice {
     /// warning.
     fn save(&mut self) {
         let at = self.clock.wall();
-        let unsaved = self.session.take_unsaved();
-        self.store.add(&unsaved);
+        // Each review before its attempt is counted: a record with no schedule yet is one
+        // from before scheduling, and is replayed as such.
         for (topic, grade) in self.session.take_grades() {
             self.store.review(topic, grade, at);
         }
+        let unsaved = self.session.take_unsaved();
+        self.store.add(&unsaved);
         if let Some(exam) = &mut self.exam {
-            let marked = exam.take_unsaved();
-            self.store.add(&marked);
             for (topic, grade) in exam.take_grades() {
                 self.store.review(topic, grade, at);
             }
+            let marked = exam.take_unsaved();
+            self.store.add(&marked);
         }
         match self.store.save() {
             Ok(w) => self.warnings.extend(w),

@@ -169,7 +169,12 @@ fn layout(p: &Practice, area: Rect, theme: &Theme) -> Layout {
         height: area.height.saturating_sub(1 + footer_rows),
         ..area
     };
-    let record_width = if beside { RECORD_WIDTH } else { 0 };
+    // Wider screens give the record some of their room, so topic names wrap less.
+    let record_width = if beside {
+        (RECORD_WIDTH + (area.width - RECORD_BESIDE_FROM) / 2).min(40)
+    } else {
+        0
+    };
     let main = Rect {
         width: body.width - record_width,
         ..body
