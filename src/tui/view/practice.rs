@@ -261,6 +261,10 @@ pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
                     score.summary()
                 ),
                 format!(" resonance · Practice · seed {seed}{exam}"),
+                format!(
+                    " resonance · Practice · seed {seed}{}",
+                    exam.split(" in ").next().unwrap_or_default()
+                ),
             ]
         }
     };
