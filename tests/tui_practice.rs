@@ -785,3 +785,19 @@ fn each_attempt_is_scheduled_once() {
     assert_eq!(memory.reviews, 1);
     assert_eq!((memory.due - t0).num_minutes(), 1);
 }
+
+/// Quitting in the middle of a round does not make it vanish: it is marked as abandoned,
+/// the answer being typed included.
+#[test]
+fn quitting_during_a_round_marks_it_abandoned() {
+    let mut a = clocked();
+    start_exam(&mut a);
+    typed(&mut a, "4");
+    a.remember_place();
+    let p = practice(&a);
+    assert!(!p.in_round());
+    let result = p.exam.as_ref().unwrap().result().unwrap();
+    assert_eq!(result.ended, resonance::practice::Ended::Abandoned);
+    assert_eq!(result.marks[0].given.as_deref(), Some("4"));
+    assert_eq!(p.store.exams().len(), 1);
+}

@@ -368,6 +368,7 @@ impl Practice {
         self.scroll = 0;
         if !self.session.is_untouched() {
             self.session.next_question();
+            self.save();
         }
     }
 
