@@ -4,16 +4,17 @@
 //!
 //! The scheduler is the published `rs-fsrs` crate. Its sibling `fsrs` (fsrs-rs) carries
 //! the same scheduler together with the optimizer that fits FSRS's 19 weights to a long
-//! review history, and with it a machine-learning stack (burn, ndarray, rayon) that adds
-//! minutes to a build and megabytes to the binary. A student of this tutor makes tens of
+//! review history, and with it a machine-learning stack (burn, ndarray, rayon): many more
+//! crates to build and ship, for a step this tutor has no use for. A student makes tens of
 //! attempts per topic, far too few for fitting weights to be worth anything, so the
 //! default weights are the right ones and the scheduler alone is what is needed:
 //! `rs-fsrs`, whose only dependency is chrono.
 //!
 //! Each topic is one FSRS card. An attempt is one review, rated:
 //! right first time → Good, right after hints or a wrong try → Hard, close → Hard,
-//! wrong or given up → Again. FSRS's short-term steps bring a topic answered wrong back
-//! within minutes, and one answered right back after days.
+//! wrong or given up → Again. FSRS's short-term steps bring a new topic answered wrong
+//! back after a minute and one answered right after ten; from then on each right answer
+//! pushes the next review out by days, and a wrong one brings it back within minutes.
 
 use super::question::Topic;
 use super::session::Records;
