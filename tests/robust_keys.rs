@@ -100,7 +100,7 @@ fn bound_keys() -> Vec<KeyEvent> {
     }
     // The Practice screen's commands.
     keys.extend([key(Tab), shifted(BackTab)]);
-    for c in "ewl".chars() {
+    for c in "ewlnprt".chars() {
         keys.push(KeyEvent::new(Char(c), KeyModifiers::CONTROL));
     }
     keys
