@@ -139,7 +139,7 @@ fn tutor(
     let mut app = App::new(lessons, params, lesson, look(args));
     app.lessons_dir = args.lessons.clone();
     match crate::tui::terminal::run(app) {
-        Ok(()) => Ok(ExitCode::SUCCESS),
+        Ok(code) => Ok(code),
         Err(e) => {
             eprintln!("error: {e}");
             Ok(ExitCode::from(RUNTIME_ERROR))

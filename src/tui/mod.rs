@@ -6,6 +6,7 @@ pub mod practice;
 pub mod state;
 pub mod terminal;
 pub mod theme;
+pub mod tty;
 pub mod view;
 pub mod wire;
 
@@ -26,7 +27,5 @@ pub fn run_practice(seed: u64, no_save: bool) -> Result<std::process::ExitCode, 
     };
     let mut app = App::new(lessons, crate::model::Params::airplane_w(), 0, look);
     app.open_practice(seed, no_save);
-    terminal::run(app)
-        .map(|()| std::process::ExitCode::SUCCESS)
-        .map_err(|e| e.to_string())
+    terminal::run(app).map_err(|e| e.to_string())
 }

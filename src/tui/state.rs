@@ -577,20 +577,37 @@ fn update_normal(app: &mut App, action: Action) {
 }
 
 fn step(app: &mut App, up: bool, coarse: bool) {
+    step_times(app, up, coarse, 1);
+}
+
+/// `times` steps of the selected parameter as one change: the value moves step by step
+/// (each from where the last left it, stopping at the first a rule refuses), and what is
+/// derived from it is computed once. The terminal loop folds a run of queued steps (a
+/// held key over a slow link) into one call.
+pub fn step_times(app: &mut App, up: bool, coarse: bool, times: usize) {
     let param = app.selected;
-    let value = app.params.get(param);
-    let next = stepped(value, step_exponent(param, value, coarse), up);
-    // Rules with an inclusive bound clamp to it; the mass (> 0) refuses instead.
-    let next = match param {
-        Param::Stiffness | Param::Damping | Param::Omega if next < 0.0 => 0.0,
-        _ => next,
-    };
-    match app.params.with(param, next) {
-        Ok(params) => {
-            app.status = None;
-            app.set_params(params);
+    let mut params = app.params;
+    let mut error = None;
+    for _ in 0..times {
+        let value = params.get(param);
+        let next = stepped(value, step_exponent(param, value, coarse), up);
+        // Rules with an inclusive bound clamp to it; the mass (> 0) refuses instead.
+        let next = match param {
+            Param::Stiffness | Param::Damping | Param::Omega if next < 0.0 => 0.0,
+            _ => next,
+        };
+        match params.with(param, next) {
+            Ok(p) if p == params => break,
+            Ok(p) => params = p,
+            Err(e) => {
+                error = Some(e.to_string());
+                break;
+            }
         }
-        Err(e) => app.status = Some(e.to_string()),
+    }
+    app.status = error;
+    if params != app.params {
+        app.set_params(params);
     }
 }
 

@@ -1,27 +1,77 @@
 //! The terminal loop: raw mode and the alternate screen for as long as the tutor runs, and
-//! the terminal given back on every way out — a normal quit, an error, a panic, or a
-//! signal (SIGTERM, or SIGHUP when an SSH link drops).
+//! the terminal given back on every way out — a normal quit, an error, a panic, an
+//! allocation failure, or a signal.
+//!
+//! Input is read from the terminal by this module itself, not by crossterm's event reader
+//! (see tty.rs for why): a thread blocks in `read(2)` on stdin and hands the bytes over a
+//! bounded channel; the loop decodes them with [`Decoder`], which knows when a partial
+//! escape sequence has waited long enough.
+//!
+//! One wake-up rule drives the loop ([`wake_at`]): it sleeps until input comes, or until
+//! the earliest moment the state asks for — the next animation frame while it plays, or
+//! the decoder's deadline while an `ESC` waits for the rest of its sequence. Nothing
+//! else wakes it, so an idle tutor uses no CPU.
+//!
+//! Signals (through signal-hook's iterator, on a thread of their own):
+//! - SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGALRM, SIGUSR1, SIGUSR2: the terminal is given back
+//!   and the process exits with 128 + the signal's number, as a shell reports a process
+//!   the signal ended. SIGPIPE stays ignored (Rust's default): a write to a closed
+//!   terminal is an error that ends the loop, which gives the terminal back too.
+//! - SIGTSTP, or Ctrl-Z (which raw mode delivers as a byte): the terminal is given back
+//!   and the process stops; SIGCONT takes the terminal again and redraws everything.
+//! - SIGWINCH: the screen is laid out again for the new size.
+//!
+//! The drawing area is at most [`MAX_COLS`]×[`MAX_ROWS`] cells, whatever size the terminal
+//! reports: beyond that the tutor draws in the top-left corner and says so on its last
+//! row, so memory stays bounded (a 65535×65535 report would otherwise ask for hundreds
+//! of gigabytes of cells).
 
 use super::input::action_for;
-use super::state::{Action, App, update};
-use super::wire::Frugal;
+use super::state::{Action, App, Mode, update};
+use super::tty::Decoder;
+use super::wire::{Frugal, Op, Sink};
 use ratatui::Terminal;
-use ratatui::backend::CrosstermBackend;
-use ratatui::crossterm::event::{self, Event, KeyEventKind};
+use ratatui::backend::{Backend, ClearType, CrosstermBackend, WindowSize};
+use ratatui::buffer::Cell;
+use ratatui::crossterm::event::{
+    DisableBracketedPaste, EnableBracketedPaste, Event, KeyCode, KeyEvent, KeyModifiers,
+};
 use ratatui::crossterm::terminal::{
     EnterAlternateScreen, LeaveAlternateScreen, disable_raw_mode, enable_raw_mode,
 };
 use ratatui::crossterm::{cursor, execute};
-use std::io::{self, Stdout};
+use ratatui::layout::{Position, Rect, Size};
+use ratatui::style::{Modifier, Style};
+use ratatui::text::Line;
+use std::io::{self, Read, Stdout, Write};
+use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
 /// Frames per second while the animation plays.
 pub const FPS: u32 = 30;
+/// Widest and tallest area drawn, in cells.
+pub const MAX_COLS: u16 = 1000;
+pub const MAX_ROWS: u16 = 500;
+/// Most bytes of input decoded before the screen is drawn again, so a flood of input
+/// still shows progress (and a q in it is still read soon after).
+const MAX_BATCH: usize = 1 << 20;
 
 /// Whether the terminal is ours (raw, alternate screen) and not yet given back.
 static TAKEN: AtomicBool = AtomicBool::new(false);
+
+/// What the emergency path writes to leave the tutor's screen: no bracketed paste, the
+/// main screen, the cursor shown.
+const LEAVE: &[u8] = b"\x1b[?2004l\x1b[?1049l\x1b[?25h";
+
+/// The terminal's settings before raw mode, for the emergency path (which may not lock or
+/// allocate, so cannot go through crossterm).
+#[cfg(unix)]
+static SAVED: std::sync::OnceLock<libc::termios> = std::sync::OnceLock::new();
+/// Set when the emergency path gave the terminal back and the tutor went on (a fallible
+/// allocation that failed): the loop takes the terminal again.
+static EMERGENCY: AtomicBool = AtomicBool::new(false);
 
 /// Leaves raw mode and the alternate screen and shows the cursor. Safe to call twice: only
 /// the first call after taking the terminal writes anything. (A second "leave the
@@ -30,8 +80,88 @@ static TAKEN: AtomicBool = AtomicBool::new(false);
 pub fn restore() {
     if TAKEN.swap(false, Ordering::SeqCst) {
         let _ = disable_raw_mode();
-        let _ = execute!(io::stdout(), LeaveAlternateScreen, cursor::Show);
+        let _ = execute!(
+            io::stdout(),
+            DisableBracketedPaste,
+            LeaveAlternateScreen,
+            cursor::Show
+        );
     }
+}
+
+/// Gives the terminal back using only async-signal-safe calls (`write`, `tcsetattr`), for
+/// an abort and an allocation failure, where neither locks nor memory can be had.
+pub fn restore_in_emergency() {
+    if TAKEN.swap(false, Ordering::SeqCst) {
+        EMERGENCY.store(true, Ordering::SeqCst);
+        #[cfg(unix)]
+        // SAFETY: write(2) and tcsetattr(3) are async-signal-safe; the buffer and the
+        // saved settings are statics that live for the whole process.
+        unsafe {
+            let _ = libc::write(1, LEAVE.as_ptr().cast(), LEAVE.len());
+            if let Some(t) = SAVED.get() {
+                let _ = libc::tcsetattr(0, libc::TCSANOW, t);
+            }
+        }
+    }
+}
+
+/// The system allocator, giving the terminal back before an allocation fails, so the
+/// "memory allocation of N bytes failed" message that follows lands on a usable screen.
+/// Installed as the global allocator by the binary (src/main.rs). A failure that the
+/// program survives (a fallible reservation) costs one full redraw: the loop takes the
+/// terminal again.
+pub struct RestoringAllocator;
+
+// SAFETY: every call is forwarded to the system allocator unchanged.
+unsafe impl std::alloc::GlobalAlloc for RestoringAllocator {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        let p = unsafe { std::alloc::System.alloc(layout) };
+        if p.is_null() {
+            restore_in_emergency();
+        }
+        p
+    }
+    unsafe fn alloc_zeroed(&self, layout: std::alloc::Layout) -> *mut u8 {
+        let p = unsafe { std::alloc::System.alloc_zeroed(layout) };
+        if p.is_null() {
+            restore_in_emergency();
+        }
+        p
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+        unsafe { std::alloc::System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, size: usize) -> *mut u8 {
+        let p = unsafe { std::alloc::System.realloc(ptr, layout, size) };
+        if p.is_null() {
+            restore_in_emergency();
+        }
+        p
+    }
+}
+
+/// Takes the terminal: raw mode, the alternate screen, the cursor hidden, bracketed paste.
+fn take() -> io::Result<()> {
+    #[cfg(unix)]
+    if SAVED.get().is_none() {
+        // SAFETY: tcgetattr fills the zeroed struct it is given.
+        unsafe {
+            let mut t: libc::termios = std::mem::zeroed();
+            if libc::tcgetattr(0, &mut t) == 0 {
+                let _ = SAVED.set(t);
+            }
+        }
+    }
+    TAKEN.store(true, Ordering::SeqCst);
+    EMERGENCY.store(false, Ordering::SeqCst);
+    enable_raw_mode()?;
+    execute!(
+        io::stdout(),
+        EnterAlternateScreen,
+        cursor::Hide,
+        EnableBracketedPaste
+    )
 }
 
 /// Restores the terminal when dropped, so an early return cannot leave it raw.
@@ -43,12 +173,94 @@ impl Drop for Guard {
     }
 }
 
+/// The crossterm backend with the two things a full-screen tutor must not trust: the size
+/// (clamped to [`MAX_COLS`]×[`MAX_ROWS`]) and the cursor position (never asked of the
+/// terminal: the reply would arrive in the input this module reads itself, and a
+/// full-screen program has no use for it).
+pub struct Tty<W: Write> {
+    inner: CrosstermBackend<W>,
+}
+
+/// The size the terminal reports.
+fn reported_size() -> io::Result<(u16, u16)> {
+    ratatui::crossterm::terminal::size()
+}
+
+/// The area drawn for a reported size.
+pub fn clamped(cols: u16, rows: u16) -> (u16, u16) {
+    (cols.min(MAX_COLS), rows.min(MAX_ROWS))
+}
+
+impl<W: Write> Write for Tty<W> {
+    fn write(&mut self, buf: &[u8]) -> io::Result<usize> {
+        self.inner.write(buf)
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        Write::flush(&mut self.inner)
+    }
+}
+
+impl<W: Write> Sink for Tty<W> {
+    fn send(&mut self, ops: &[Op]) -> io::Result<()> {
+        super::wire::sgr::write_ops(&mut self.inner, ops)
+    }
+}
+
+impl<W: Write> Backend for Tty<W> {
+    type Error = io::Error;
+
+    fn draw<'a, I>(&mut self, content: I) -> io::Result<()>
+    where
+        I: Iterator<Item = (u16, u16, &'a Cell)>,
+    {
+        self.inner.draw(content)
+    }
+    fn hide_cursor(&mut self) -> io::Result<()> {
+        self.inner.hide_cursor()
+    }
+    fn show_cursor(&mut self) -> io::Result<()> {
+        self.inner.show_cursor()
+    }
+    fn get_cursor_position(&mut self) -> io::Result<Position> {
+        Ok(Position::ORIGIN)
+    }
+    fn set_cursor_position<P: Into<Position>>(&mut self, position: P) -> io::Result<()> {
+        self.inner.set_cursor_position(position)
+    }
+    fn clear(&mut self) -> io::Result<()> {
+        self.inner.clear()
+    }
+    fn clear_region(&mut self, clear_type: ClearType) -> io::Result<()> {
+        self.inner.clear_region(clear_type)
+    }
+    fn size(&self) -> io::Result<Size> {
+        let (w, h) = reported_size()?;
+        let (w, h) = clamped(w, h);
+        Ok(Size::new(w, h))
+    }
+    fn window_size(&mut self) -> io::Result<WindowSize> {
+        self.inner.window_size()
+    }
+    fn flush(&mut self) -> io::Result<()> {
+        Backend::flush(&mut self.inner)
+    }
+}
+
+type Term = Terminal<Frugal<Tty<Stdout>>>;
+
 enum Input {
-    Event(Event),
-    /// A signal asked the tutor to stop.
-    Stop,
-    /// Reading the terminal failed; the message says why.
+    /// Bytes from the terminal.
+    Bytes(Vec<u8>),
+    Signal(i32),
+    /// Reading the terminal failed or it closed; the message says why.
     Failed(String),
+}
+
+/// How the loop ended.
+enum Exit {
+    Quit,
+    /// A signal asked the tutor to stop: exit with 128 + its number.
+    Signal(i32),
 }
 
 fn install_panic_hook() {
@@ -60,14 +272,32 @@ fn install_panic_hook() {
     }));
 }
 
-fn spawn_readers(tx: mpsc::Sender<Input>) -> io::Result<()> {
+/// Signals that end the tutor (after it gives the terminal back).
+#[cfg(unix)]
+const STOPPING: [i32; 7] = [
+    libc::SIGINT,
+    libc::SIGTERM,
+    libc::SIGHUP,
+    libc::SIGQUIT,
+    libc::SIGALRM,
+    libc::SIGUSR1,
+    libc::SIGUSR2,
+];
+
+fn spawn_readers(tx: mpsc::SyncSender<Input>) -> io::Result<()> {
+    // A bounded channel: if the loop falls behind, the reader waits and the terminal's
+    // own buffer holds the rest, instead of this process's memory.
     let keys = tx.clone();
     std::thread::Builder::new()
         .name("input".into())
         .spawn(move || {
+            let mut stdin = io::stdin().lock();
+            let mut buf = [0u8; 4096];
             loop {
-                let msg = match event::read() {
-                    Ok(ev) => Input::Event(ev),
+                let msg = match stdin.read(&mut buf) {
+                    Ok(0) => Input::Failed("the terminal closed".to_string()),
+                    Ok(n) => Input::Bytes(buf[..n].to_vec()),
+                    Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
                     Err(e) => Input::Failed(format!("cannot read the terminal: {e}")),
                 };
                 let failed = matches!(msg, Input::Failed(_));
@@ -76,100 +306,216 @@ fn spawn_readers(tx: mpsc::Sender<Input>) -> io::Result<()> {
                 }
             }
         })?;
-    use signal_hook::consts::{SIGHUP, SIGTERM};
-    let mut signals = signal_hook::iterator::Signals::new([SIGTERM, SIGHUP])?;
-    std::thread::Builder::new()
-        .name("signals".into())
-        .spawn(move || {
-            if signals.forever().next().is_some() {
-                let _ = tx.send(Input::Stop);
-            }
-        })?;
+    #[cfg(unix)]
+    {
+        use signal_hook::consts::{SIGCONT, SIGTSTP, SIGWINCH};
+        let mut all = STOPPING.to_vec();
+        all.extend([SIGTSTP, SIGCONT, SIGWINCH]);
+        let mut signals = signal_hook::iterator::Signals::new(&all)?;
+        // An abort (after a failed allocation or a stack overflow) gives the terminal
+        // back before the process ends.
+        // SAFETY: the action only makes async-signal-safe calls.
+        unsafe {
+            signal_hook::low_level::register(libc::SIGABRT, restore_in_emergency)?;
+        }
+        std::thread::Builder::new()
+            .name("signals".into())
+            .spawn(move || {
+                for signal in signals.forever() {
+                    if tx.send(Input::Signal(signal)).is_err() {
+                        break;
+                    }
+                }
+            })?;
+    }
     Ok(())
 }
 
-/// Runs the tutor until the user quits. The terminal is restored however this returns.
-pub fn run(mut app: App) -> io::Result<()> {
+/// Runs the tutor until the user quits, and says how the process should exit: 0 after a
+/// quit, 128 + N after signal N. The terminal is restored however this returns.
+pub fn run(mut app: App) -> io::Result<ExitCode> {
     install_panic_hook();
-    TAKEN.store(true, Ordering::SeqCst);
-    enable_raw_mode()?;
     let _guard = Guard;
-    execute!(io::stdout(), EnterAlternateScreen, cursor::Hide)?;
-    let mut terminal = Terminal::new(Frugal::new(CrosstermBackend::new(io::stdout())))?;
+    take()?;
+    let mut terminal = Terminal::new(Frugal::new(Tty {
+        inner: CrosstermBackend::new(io::stdout()),
+    }))?;
     terminal.clear()?;
-    let size = terminal.size()?;
-    update(&mut app, Action::Resize(size.width, size.height));
+    resize(&mut terminal, &mut app)?;
 
     if app.lesson == 0 && app.params == crate::model::Params::airplane_w() && app.practice.is_none()
     {
         app.offer_resume();
     }
 
-    let (tx, rx) = mpsc::channel();
+    let (tx, rx) = mpsc::sync_channel(64);
     spawn_readers(tx)?;
     let result = event_loop(&mut terminal, &mut app, &rx);
+    // The screen goes first, so a save that waits for another tutor's lock does not
+    // leave a frozen screen behind.
+    drop(terminal);
+    restore();
     app.remember_place();
-    result
-}
-
-/// For tests only (tests/pty.rs): with RESONANCE_TEST_PANIC=1 in the environment, the key
-/// `!` panics, so a test can check that a panic gives the terminal back. Without the
-/// variable the key does nothing; it is not in the help.
-fn test_panic_key(key: &event::KeyEvent) {
-    if key.code == event::KeyCode::Char('!')
-        && std::env::var_os("RESONANCE_TEST_PANIC").is_some_and(|v| v == "1")
-    {
-        panic!("test panic: RESONANCE_TEST_PANIC=1 and `!` was pressed");
+    match result? {
+        Exit::Quit => Ok(ExitCode::SUCCESS),
+        Exit::Signal(n) => Ok(ExitCode::from(u8::try_from(128 + n).unwrap_or(1))),
     }
 }
 
-fn event_loop(
-    terminal: &mut Terminal<Frugal<CrosstermBackend<Stdout>>>,
-    app: &mut App,
-    rx: &mpsc::Receiver<Input>,
-) -> io::Result<()> {
+/// For tests only (tests/pty.rs): with RESONANCE_TEST_PANIC=1 in the environment, the key
+/// `!` panics and `@` asks for more memory than there is, so a test can check that both
+/// give the terminal back. Without the variable the keys do nothing; they are not in the
+/// help.
+fn test_keys(key: &KeyEvent) {
+    if !std::env::var_os("RESONANCE_TEST_PANIC").is_some_and(|v| v == "1") {
+        return;
+    }
+    match key.code {
+        KeyCode::Char('!') => panic!("test panic: RESONANCE_TEST_PANIC=1 and `!` was pressed"),
+        KeyCode::Char('@') => {
+            let huge: Vec<u8> = Vec::with_capacity(1 << 46);
+            std::hint::black_box(huge);
+        }
+        _ => {}
+    }
+}
+
+/// Lays the screen out for the terminal's size: the area drawn is clamped, and when it
+/// is, its last row is kept for saying so.
+fn resize(terminal: &mut Term, app: &mut App) -> io::Result<()> {
+    let (w, h) = reported_size()?;
+    let (cw, ch) = clamped(w, h);
+    let note = u16::from((cw, ch) != (w, h));
+    update(app, Action::Resize(cw, ch.saturating_sub(note)));
+    terminal.autoresize()
+}
+
+fn draw(terminal: &mut Term, app: &App) -> io::Result<()> {
+    let (w, h) = reported_size().unwrap_or((0, 0));
+    terminal.draw(|f| {
+        let area = f.area();
+        if (area.width, area.height) == (w, h) || area.height < 2 {
+            f.render_widget(app, area);
+            return;
+        }
+        let (body, last) = (
+            Rect::new(0, 0, area.width, area.height - 1),
+            Rect::new(0, area.height - 1, area.width, 1),
+        );
+        f.render_widget(app, body);
+        let note = format!(
+            " The terminal reports {w}×{h} cells; the tutor draws the top-left {}×{}. ",
+            area.width, area.height
+        );
+        f.render_widget(
+            Line::styled(note, Style::default().add_modifier(Modifier::REVERSED)),
+            last,
+        );
+    })?;
+    Ok(())
+}
+
+/// When the loop must wake with no input: the next animation frame while it plays, and
+/// the moment a partial escape sequence is given up on. None: sleep until input comes.
+fn wake_at(app: &App, next_frame: Instant, decoder: &Decoder) -> Option<Instant> {
+    let frame = app.anim.playing.then_some(next_frame);
+    [frame, decoder.deadline()].into_iter().flatten().min()
+}
+
+/// Gives the terminal back and stops the process (SIGTSTP, Ctrl-Z); SIGCONT takes it
+/// again (see [`resume`]).
+fn suspend() {
+    restore();
+    #[cfg(unix)]
+    let _ = signal_hook::low_level::emulate_default_handler(libc::SIGTSTP);
+}
+
+/// Takes the terminal again after a stop (or after the emergency path gave it back), and
+/// draws everything anew: the shell may have drawn over the screen meanwhile.
+fn resume(terminal: &mut Term, app: &mut App) -> io::Result<()> {
+    restore();
+    take()?;
+    terminal.clear()?;
+    resize(terminal, app)
+}
+
+/// What the loop does after a batch of input.
+#[derive(Default)]
+struct After {
+    suspend: bool,
+    resume: bool,
+    resize: bool,
+    exit: Option<Exit>,
+}
+
+fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) -> io::Result<Exit> {
     let frame = Duration::from_secs(1) / FPS;
     let mut next_frame = Instant::now() + frame;
     let mut last_tick = Instant::now();
+    let mut decoder = Decoder::new();
+    let mut events = Vec::new();
     loop {
-        terminal.draw(|f| f.render_widget(&*app, f.area()))?;
         if app.quit {
-            return Ok(());
+            return Ok(Exit::Quit);
         }
-        // Idle means idle: block until a key arrives unless the animation is playing.
-        let input = if app.anim.playing {
-            let now = Instant::now();
-            match rx.recv_timeout(next_frame.saturating_duration_since(now)) {
+        if EMERGENCY.swap(false, Ordering::SeqCst) {
+            resume(terminal, app)?;
+        }
+        draw(terminal, app)?;
+        // Sleep until input, or until the state needs a wake-up (wake_at).
+        let first = match wake_at(app, next_frame, &decoder) {
+            Some(at) => match rx.recv_timeout(at.saturating_duration_since(Instant::now())) {
                 Ok(input) => Some(input),
                 Err(mpsc::RecvTimeoutError::Timeout) => None,
-                Err(mpsc::RecvTimeoutError::Disconnected) => return Ok(()),
-            }
-        } else {
-            match rx.recv() {
+                Err(mpsc::RecvTimeoutError::Disconnected) => return Ok(Exit::Quit),
+            },
+            None => match rx.recv() {
                 Ok(input) => Some(input),
-                Err(_) => return Ok(()),
-            }
+                Err(_) => return Ok(Exit::Quit),
+            },
         };
-        match input {
-            None => {}
-            Some(Input::Stop) => return Ok(()),
-            Some(Input::Failed(msg)) => return Err(io::Error::other(msg)),
-            Some(Input::Event(Event::Key(key))) if key.kind == KeyEventKind::Press => {
-                test_panic_key(&key);
-                let was_playing = app.anim.playing;
-                if let Some(action) = action_for(&app.mode, key) {
-                    update(app, action);
+        // Everything already waiting is taken before the next draw, so a burst of keys
+        // costs one frame, not one per key.
+        let mut after = After::default();
+        let mut taken = 0;
+        let mut next = first;
+        while let Some(input) = next {
+            match input {
+                Input::Bytes(bytes) => {
+                    taken += bytes.len();
+                    decoder.feed(&bytes, Instant::now(), &mut events);
                 }
-                if app.anim.playing && !was_playing {
-                    last_tick = Instant::now();
-                    next_frame = last_tick + frame;
-                }
+                Input::Failed(msg) => return Err(io::Error::other(msg)),
+                Input::Signal(signal) => on_signal(signal, &mut after),
             }
-            Some(Input::Event(Event::Resize(w, h))) => {
-                update(app, Action::Resize(w, h));
-                terminal.autoresize()?;
+            if after.exit.is_some() || after.suspend || taken >= MAX_BATCH {
+                break;
             }
-            Some(Input::Event(_)) => {}
+            next = rx.try_recv().ok();
+        }
+        decoder.timeout(Instant::now(), &mut events);
+        let was_playing = app.anim.playing;
+        apply(app, &mut events, &mut after);
+        if let Some(exit) = after.exit {
+            return Ok(exit);
+        }
+        if app.quit {
+            continue;
+        }
+        if after.suspend {
+            // Returns when the process is continued. (SIGCONT then comes too, and takes
+            // the terminal once more: a SIGSTOP this process never saw needs that.)
+            suspend();
+            after.resume = true;
+        }
+        if after.resume {
+            resume(terminal, app)?;
+        } else if after.resize {
+            resize(terminal, app)?;
+        }
+        if app.anim.playing && !was_playing {
+            last_tick = Instant::now();
+            next_frame = last_tick + frame;
         }
         // A frame is due (whether or not a key also came): advance by the wall time that
         // passed, and schedule the next frame from the previous deadline so the rate
@@ -184,4 +530,68 @@ fn event_loop(
             }
         }
     }
+}
+
+fn on_signal(signal: i32, after: &mut After) {
+    #[cfg(unix)]
+    {
+        use signal_hook::consts::{SIGCONT, SIGTSTP, SIGWINCH};
+        match signal {
+            SIGTSTP => after.suspend = true,
+            SIGCONT => after.resume = true,
+            SIGWINCH => after.resize = true,
+            s if STOPPING.contains(&s) => after.exit = Some(Exit::Signal(s)),
+            _ => {}
+        }
+    }
+    #[cfg(not(unix))]
+    let _ = (signal, after);
+}
+
+/// Applies decoded events in order, stopping at a quit. A run of the same parameter step
+/// (a held → over a slow link) is one change: the value moves as many steps, and what is
+/// derived from it is computed once.
+fn apply(app: &mut App, events: &mut Vec<Event>, after: &mut After) {
+    let mut i = 0;
+    while i < events.len() && !app.quit {
+        match &events[i] {
+            Event::Key(key) => {
+                test_keys(key);
+                if key.code == KeyCode::Char('z') && key.modifiers == KeyModifiers::CONTROL {
+                    // Like every full-screen program: Ctrl-Z stops, `fg` comes back. Keys
+                    // typed after it wait for the return.
+                    after.suspend = true;
+                    events.drain(..=i);
+                    return;
+                }
+                match action_for(&app.mode, *key) {
+                    Some(Action::Step { up, coarse }) if app.mode == Mode::Normal => {
+                        let mut run = 1;
+                        while let Some(Event::Key(k)) = events.get(i + run) {
+                            if action_for(&app.mode, *k) != Some(Action::Step { up, coarse }) {
+                                break;
+                            }
+                            run += 1;
+                        }
+                        super::state::step_times(app, up, coarse, run);
+                        i += run - 1;
+                    }
+                    Some(action) => update(app, action),
+                    None => {}
+                }
+            }
+            Event::Paste(text) => {
+                // Pasted text is typed into the box that has the keyboard; anywhere else a
+                // paste does nothing (its letters are not commands).
+                if matches!(app.mode, Mode::Edit { .. } | Mode::Practice) {
+                    for c in text.chars().filter(|c| !c.is_control()) {
+                        update(app, Action::Type(c));
+                    }
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    events.clear();
 }
