@@ -405,38 +405,49 @@ fn lessons_keys_resize_and_the_minimum_size() {
     assert_restored(&t);
 }
 
-/// Each way out ends the process within the deadline with status 0 and a restored terminal.
-fn quits_cleanly(how: &str, act: impl FnOnce(&mut Tutor)) {
+/// Each way out ends the process within the deadline with status `status` and a restored
+/// terminal.
+fn quits_cleanly(how: &str, status: u32, act: impl FnOnce(&mut Tutor)) {
     let mut t = started(&[]);
     act(&mut t);
     let (code, took) = t.wait_exit();
-    assert_eq!(code, 0, "{how}: exit status");
+    assert_eq!(code, status, "{how}: exit status");
     assert!(took < DEADLINE, "{how}: took {took:?}");
     assert_restored(&t);
 }
 
 #[test]
 fn q_quits_and_restores_the_terminal() {
-    quits_cleanly("q", |t| t.send(b"q"));
+    quits_cleanly("q", 0, |t| t.send(b"q"));
 }
 
 #[test]
 fn ctrl_c_quits_and_restores_the_terminal() {
-    quits_cleanly("Ctrl-C", |t| t.send(b"\x03"));
+    quits_cleanly("Ctrl-C", 0, |t| t.send(b"\x03"));
+}
+
+/// A signal that ends the tutor gives the terminal back first, and the exit status is
+/// the shell's for a process the signal ended: 128 + its number.
+fn signal_quits_cleanly(name: &str, signal: libc::c_int) {
+    quits_cleanly(name, 128 + signal as u32, |t| {
+        assert_eq!(unsafe { libc::kill(t.pid(), signal) }, 0);
+    });
 }
 
 #[test]
 fn sigterm_quits_and_restores_the_terminal() {
-    quits_cleanly("SIGTERM", |t| {
-        assert_eq!(unsafe { libc::kill(t.pid(), libc::SIGTERM) }, 0);
-    });
+    signal_quits_cleanly("SIGTERM", libc::SIGTERM);
 }
 
 #[test]
 fn sighup_quits_and_restores_the_terminal() {
-    quits_cleanly("SIGHUP", |t| {
-        assert_eq!(unsafe { libc::kill(t.pid(), libc::SIGHUP) }, 0);
-    });
+    signal_quits_cleanly("SIGHUP", libc::SIGHUP);
+}
+
+#[test]
+fn sigint_and_sigquit_quit_and_restore_the_terminal() {
+    signal_quits_cleanly("SIGINT", libc::SIGINT);
+    signal_quits_cleanly("SIGQUIT", libc::SIGQUIT);
 }
 
 #[test]
@@ -485,4 +496,195 @@ fn the_panic_key_does_nothing_without_the_variable() {
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
     assert_restored(&t);
+}
+
+/// The row of the parameter panel that is selected (starts with `>`), by its symbol.
+fn selected(screen: &vt100::Screen) -> Option<String> {
+    screen_rows(screen).into_iter().find_map(|r| {
+        let panel: String = r.chars().take(26).collect();
+        let at = panel.find('>')?;
+        panel[at + 1..]
+            .split_whitespace()
+            .next()
+            .map(str::to_string)
+    })
+}
+
+#[test]
+fn an_arrow_split_by_a_slow_link_is_still_an_arrow() {
+    // ↑ sent as ESC, then `[A` 80 ms later. The gap is measured: when the machine is
+    // so busy that it came out past 95 ms, the try says nothing and is made again.
+    for _ in 0..5 {
+        let mut t = started(&[]);
+        t.send(b"jj");
+        t.wait_until("damping selected", |s| selected(s).as_deref() == Some("b"));
+        let start = Instant::now();
+        t.send(b"\x1b");
+        std::thread::sleep(Duration::from_millis(80));
+        t.send(b"[A");
+        let gap = start.elapsed();
+        if gap > Duration::from_millis(95) {
+            continue;
+        }
+        t.wait_until("stiffness selected after ↑", |s| {
+            selected(s).as_deref() == Some("k")
+        });
+        // Still running: the ESC was not a quit.
+        assert!(t.child.try_wait().unwrap().is_none(), "the tutor quit");
+        // Alt+↑ (ESC ESC [A) moves too, and a lone Esc still quits, after its timeout.
+        t.send(b"\x1b\x1b[A");
+        t.wait_until("mass selected after Alt+↑", |s| {
+            selected(s).as_deref() == Some("m")
+        });
+        t.send(b"\x1b");
+        let (code, _) = t.wait_exit();
+        assert_eq!(code, 0);
+        assert_restored(&t);
+        return;
+    }
+    panic!("the machine was too busy to send two writes 80 ms apart in five tries");
+}
+
+#[test]
+fn a_paste_or_report_that_never_ends_does_not_swallow_the_keys_after_it() {
+    let mut t = started(&[]);
+    // A mouse report cut off; after a pause, n is a key again.
+    t.send(b"\x1b[<0;10");
+    std::thread::sleep(Duration::from_millis(300));
+    t.send(b"n");
+    t.wait_for_text("2/10 Modelling");
+    // A paste that never ends: after its silence, q quits.
+    t.send(b"\x1b[200~");
+    std::thread::sleep(Duration::from_millis(1000));
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+}
+
+#[test]
+fn a_burst_of_keys_is_read_at_once_and_q_after_it_quits() {
+    let mut t = started(&[]);
+    let mut burst = vec![b'j'; 5000];
+    burst.push(b'q');
+    // A behaviour bound with a wide margin (one draw per batch of input, not 5,000).
+    let start = Instant::now();
+    t.send(&burst);
+    let (code, _) = t.wait_exit();
+    let took = start.elapsed();
+    eprintln!("q after 5,000 j: exited after {took:?}");
+    assert_eq!(code, 0);
+    assert!(
+        took < Duration::from_secs(1),
+        "q after 5,000 j took {took:?}"
+    );
+    assert_restored(&t);
+}
+
+/// Whether the process is stopped (state T in /proc).
+fn stopped(pid: libc::pid_t) -> bool {
+    std::fs::read_to_string(format!("/proc/{pid}/stat"))
+        .ok()
+        .and_then(|s| {
+            s.rsplit_once(')')
+                .map(|(_, rest)| rest.trim_start().starts_with('T'))
+        })
+        .unwrap_or(false)
+}
+
+#[test]
+fn ctrl_z_and_sigtstp_stop_with_the_terminal_restored_and_sigcont_redraws() {
+    let mut t = started(&[]);
+    for how in ["Ctrl-Z", "SIGTSTP"] {
+        if how == "Ctrl-Z" {
+            t.send(b"\x1a");
+        } else {
+            assert_eq!(unsafe { libc::kill(t.pid(), libc::SIGTSTP) }, 0);
+        }
+        let start = Instant::now();
+        while !stopped(t.pid()) {
+            assert!(start.elapsed() < DEADLINE, "{how}: the tutor did not stop");
+            std::thread::sleep(POLL);
+        }
+        assert_restored(&t);
+        assert_eq!(unsafe { libc::kill(t.pid(), libc::SIGCONT) }, 0);
+        // Raw again, on the alternate screen, and drawn anew there (entering the
+        // alternate screen blanks it).
+        t.wait_until(&format!("{how}: the tutor redrawn after SIGCONT"), |s| {
+            s.alternate_screen() && s.contents().contains("1/10 Resonance and the wing")
+        });
+        let start = Instant::now();
+        while t.cooked() {
+            assert!(
+                start.elapsed() < DEADLINE,
+                "{how}: raw mode not taken again"
+            );
+            std::thread::sleep(POLL);
+        }
+        // Keys act at once again.
+        t.send(b"n");
+        t.wait_for_text("2/10 Modelling");
+        t.send(b"p");
+        t.wait_for_text("1/10 Resonance and the wing");
+    }
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+}
+
+/// The peak resident memory of a process, in bytes (VmHWM).
+fn peak_memory(pid: libc::pid_t) -> u64 {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap();
+    let line = status.lines().find(|l| l.starts_with("VmHWM:")).unwrap();
+    let kb: u64 = line.split_whitespace().nth(1).unwrap().parse().unwrap();
+    kb * 1024
+}
+
+#[test]
+fn a_huge_reported_size_is_drawn_clamped_in_bounded_memory() {
+    let mut t = started(&[]);
+    let seen = t.output.lock().unwrap().len();
+    // Only the terminal's size changes: the emulator stays 80×24 (it would need the
+    // memory this test says the tutor must not take).
+    t.master
+        .resize(PtySize {
+            rows: 65535,
+            cols: 65535,
+            pixel_width: 0,
+            pixel_height: 0,
+        })
+        .unwrap();
+    let note = "The terminal reports 65535×65535 cells; the tutor draws the top-left 1000×500.";
+    let start = Instant::now();
+    loop {
+        let out = t.output.lock().unwrap()[seen..].to_vec();
+        if String::from_utf8_lossy(&out).contains(note) {
+            break;
+        }
+        assert!(
+            start.elapsed() < DEADLINE,
+            "the clamped screen never said so"
+        );
+        std::thread::sleep(POLL);
+    }
+    let peak = peak_memory(t.pid());
+    eprintln!("peak memory at 65535×65535: {} MB", peak >> 20);
+    assert!(peak < 200 << 20, "peak memory {} MB", peak >> 20);
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+}
+
+#[test]
+fn an_allocation_failure_restores_the_terminal_then_prints_its_message() {
+    let mut t = started(&[("RESONANCE_TEST_PANIC", "1")]);
+    t.send(b"@");
+    let _ = t.wait_exit();
+    assert_restored(&t);
+    let text = t.text();
+    assert!(
+        text.contains("memory allocation of"),
+        "the allocation failure's message should be on the main screen:\n{text}"
+    );
 }
