@@ -39,12 +39,41 @@ fn clap_error(e: clap::Error) -> ExitCode {
             ExitCode::SUCCESS
         }
         _ => {
-            let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("error: invalid arguments");
-            eprintln!("{first}");
+            eprintln!("{}", one_line(&e));
             ExitCode::from(USAGE_ERROR)
         }
     }
+}
+
+/// Longest error line written for a bad command line, in characters.
+pub const MAX_ERROR_LINE: usize = 200;
+
+/// A clap error as one line: its first paragraph joined (so "the following required
+/// arguments were not provided: <N>" keeps the argument's name), the value it quotes cut
+/// to a readable length and made safe for the terminal, and the whole line bounded.
+fn one_line(e: &clap::Error) -> String {
+    use clap::error::{ContextKind, ContextValue};
+    let text = e.render().to_string();
+    let mut line = text
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect::<Vec<_>>()
+        .join(" ");
+    if let Some(ContextValue::String(value)) = e.get(ContextKind::InvalidValue) {
+        line = line.replacen(
+            &format!("'{value}'"),
+            &format!("'{}'", crate::cli::values::cut(value)),
+            1,
+        );
+    }
+    let line = crate::text::sanitize(&line);
+    if line.chars().count() <= MAX_ERROR_LINE {
+        return line;
+    }
+    let mut short: String = line.chars().take(MAX_ERROR_LINE - 1).collect();
+    short.push('…');
+    short
 }
 
 fn print(text: &str) -> ExitCode {
@@ -96,8 +125,24 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
     }
 }
 
-/// Exit status when the tutor cannot start or its terminal fails.
+/// Exit status when the tutor cannot start or its terminal fails — among them "needs a
+/// terminal" (stdin or stdout is not one, or TERM=dumb), for the tutor and the Practice
+/// screen alike.
 pub const RUNTIME_ERROR: u8 = 1;
+
+/// When the full-screen `screen` cannot open here, says why on stderr with what to run
+/// `instead`, and returns the exit status ([`RUNTIME_ERROR`]).
+pub fn cannot_open(screen: &str, instead: &str) -> Option<ExitCode> {
+    let why = if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
+        format!("{screen} needs a terminal")
+    } else if std::env::var_os("TERM").is_some_and(|t| t == "dumb") {
+        format!("{screen} needs a terminal that can move the cursor, and TERM=dumb cannot")
+    } else {
+        return None;
+    };
+    eprintln!("error: {why}; {instead}");
+    Some(ExitCode::from(RUNTIME_ERROR))
+}
 
 /// The lessons the tutor and the text outputs use: a teacher's folder, or the built-in set.
 pub fn load_lessons(tutor: &TutorArgs) -> Result<Vec<crate::lessons::Lesson>, String> {
@@ -129,12 +174,12 @@ fn tutor(
     if lesson >= lessons.len() {
         return Err(out_of_range(number, lessons.len()));
     }
-    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
-        eprintln!(
-            "error: the tutor needs a terminal; for plain text try `resonance lesson {} --print`, `resonance solve` or `resonance --help`",
-            lesson + 1
-        );
-        return Ok(ExitCode::from(RUNTIME_ERROR));
+    let instead = format!(
+        "for plain text try `resonance lesson {} --print`, `resonance solve` or `resonance --help`",
+        lesson + 1
+    );
+    if let Some(code) = cannot_open("the tutor", &instead) {
+        return Ok(code);
     }
     let mut app = App::new(lessons, params, lesson, look(args));
     app.lessons_dir = args.lessons.clone();

@@ -1,5 +1,7 @@
 //! The command line: the tutor and its subcommands, sharing one set of parameter flags.
 
+pub mod values;
+
 use crate::model::{Param, ParamError, Params};
 use clap::{Args, Parser, Subcommand};
 
@@ -25,7 +27,7 @@ pub struct Cli {
 #[derive(Debug, Clone, Default, Args)]
 pub struct TutorArgs {
     /// Open on lesson N (1 is the first)
-    #[arg(long, value_name = "N", value_parser = parse_lesson_number)]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = parse_lesson_number)]
     pub lesson: Option<u16>,
     /// Load the lesson files (*.toml) in DIR instead of the built-in ones
     #[arg(long, value_name = "DIR")]
@@ -57,57 +59,26 @@ pub enum Command {
 #[derive(Debug, Clone, Default, Args)]
 pub struct ParamArgs {
     /// Mass m in kg (> 0) [default: 900]
-    #[arg(long, value_name = "KG", allow_hyphen_values = true, value_parser = parse_mass)]
+    #[arg(long, value_name = "KG", allow_hyphen_values = true, value_parser = values::param(Param::Mass))]
     pub mass: Option<f64>,
     /// Stiffness k in N/m (≥ 0) [default: 8100]
-    #[arg(long, value_name = "N_PER_M", allow_hyphen_values = true, value_parser = parse_stiffness)]
+    #[arg(long, value_name = "N_PER_M", allow_hyphen_values = true, value_parser = values::param(Param::Stiffness))]
     pub stiffness: Option<f64>,
     /// Damping b in kg/s (≥ 0) [default: 1800]
-    #[arg(long, value_name = "KG_PER_S", allow_hyphen_values = true, value_parser = parse_damping)]
+    #[arg(long, value_name = "KG_PER_S", allow_hyphen_values = true, value_parser = values::param(Param::Damping))]
     pub damping: Option<f64>,
     /// Force amplitude F0 in N [default: 1800]
-    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = parse_force)]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = values::param(Param::Force))]
     pub force: Option<f64>,
     /// Driving angular frequency ω in 1/s (≥ 0) [default: ω_r, or ω0 when there is no peak]
-    #[arg(long, value_name = "PER_S", allow_hyphen_values = true, value_parser = parse_omega)]
+    #[arg(long, value_name = "PER_S", allow_hyphen_values = true, value_parser = values::param(Param::Omega))]
     pub omega: Option<f64>,
     /// Initial displacement x(0) in m [default: 0]
-    #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = parse_x0)]
+    #[arg(long, value_name = "M", allow_hyphen_values = true, value_parser = values::param(Param::X0))]
     pub x0: Option<f64>,
     /// Initial velocity x'(0) in m/s [default: 0]
-    #[arg(long, value_name = "M_PER_S", allow_hyphen_values = true, value_parser = parse_v0)]
+    #[arg(long, value_name = "M_PER_S", allow_hyphen_values = true, value_parser = values::param(Param::V0))]
     pub v0: Option<f64>,
-}
-
-fn reason(e: ParamError) -> String {
-    let text = e.to_string();
-    // clap already names the flag and the value; keep only the rule.
-    match text.split_once(" is not allowed: ") {
-        Some((_, rule)) => rule.to_string(),
-        None => text,
-    }
-}
-
-fn parse_mass(s: &str) -> Result<f64, String> {
-    Param::Mass.parse(s).map_err(reason)
-}
-fn parse_stiffness(s: &str) -> Result<f64, String> {
-    Param::Stiffness.parse(s).map_err(reason)
-}
-fn parse_damping(s: &str) -> Result<f64, String> {
-    Param::Damping.parse(s).map_err(reason)
-}
-fn parse_force(s: &str) -> Result<f64, String> {
-    Param::Force.parse(s).map_err(reason)
-}
-fn parse_omega(s: &str) -> Result<f64, String> {
-    Param::Omega.parse(s).map_err(reason)
-}
-fn parse_x0(s: &str) -> Result<f64, String> {
-    Param::X0.parse(s).map_err(reason)
-}
-fn parse_v0(s: &str) -> Result<f64, String> {
-    Param::V0.parse(s).map_err(reason)
 }
 
 impl ParamArgs {
@@ -162,19 +133,11 @@ pub struct SolveArgs {
     pub params: ParamArgs,
     /// Times (s, ≥ 0) at which to evaluate X(t) and X'(t), separated by commas
     #[arg(long, value_name = "T1,T2,…", value_delimiter = ',', default_value = "0,1,2,5,10",
-          allow_hyphen_values = true, value_parser = parse_time)]
+          allow_hyphen_values = true, value_parser = values::non_negative("a time", "seconds, like 2.5"))]
     pub at: Vec<f64>,
     /// Print one JSON object instead of the report
     #[arg(long)]
     pub json: bool,
-}
-
-fn parse_time(s: &str) -> Result<f64, String> {
-    match s.trim().parse::<f64>() {
-        Ok(t) if t.is_finite() && t >= 0.0 => Ok(if t == 0.0 { 0.0 } else { t }),
-        Ok(_) => Err("a time must be a finite number ≥ 0 (seconds)".to_string()),
-        Err(_) => Err("a time must be a number of seconds, like 2.5".to_string()),
-    }
 }
 
 /// Where the lessons come from and the alphabet, for `resonance lessons`.
@@ -195,14 +158,14 @@ pub const MAX_TEXT_WIDTH: u16 = 1000;
 #[derive(Debug, Clone, Args)]
 pub struct LessonArgs {
     /// The lesson's number (1 is the first; `resonance lessons` lists them)
-    #[arg(value_name = "N", value_parser = parse_lesson_number)]
+    #[arg(value_name = "N", allow_hyphen_values = true, value_parser = parse_lesson_number)]
     pub number: u16,
     /// Write the lesson as plain text on stdout instead of opening the tutor
     #[arg(long)]
     pub print: bool,
     /// With --print: wrap to W columns [default: the terminal's width, or 80 when not a terminal]
-    #[arg(long, value_name = "W",
-          value_parser = clap::value_parser!(u16).range(i64::from(MIN_TEXT_WIDTH)..=i64::from(MAX_TEXT_WIDTH)))]
+    #[arg(long, value_name = "W", allow_hyphen_values = true,
+          value_parser = values::whole("the width", MIN_TEXT_WIDTH, MAX_TEXT_WIDTH))]
     pub width: Option<u16>,
     #[command(flatten)]
     pub tutor: LessonsArgs,
@@ -216,12 +179,12 @@ pub struct PlotArgs {
     #[arg(value_name = "PLOT")]
     pub kind: crate::plain::PlotKind,
     /// Columns of the whole plot, labels included [default: the terminal's width, or 80]
-    #[arg(long, value_name = "W",
-          value_parser = clap::value_parser!(u16).range(i64::from(MIN_TEXT_WIDTH)..=i64::from(MAX_TEXT_WIDTH)))]
+    #[arg(long, value_name = "W", allow_hyphen_values = true,
+          value_parser = values::whole("the width", MIN_TEXT_WIDTH, MAX_TEXT_WIDTH))]
     pub width: Option<u16>,
     /// Rows of the plot area
-    #[arg(long, value_name = "H", default_value_t = 16,
-          value_parser = clap::value_parser!(u16).range(3..=500))]
+    #[arg(long, value_name = "H", default_value_t = 16, allow_hyphen_values = true,
+          value_parser = values::whole::<u16>("the height", 3, 500))]
     pub height: u16,
     /// ASCII only: the plot drawn with ASCII characters instead of braille
     #[arg(long)]
@@ -240,10 +203,15 @@ pub struct CompletionsArgs {
 /// A lesson number: a whole number from 1 (how many lessons there are is checked once
 /// they are loaded).
 fn parse_lesson_number(s: &str) -> Result<u16, String> {
-    match s.trim().parse::<u64>() {
+    let s = values::plain(s)?;
+    let whole = || "a lesson number is a whole number, such as 1 or 6".to_string();
+    if !s.bytes().all(|b| b.is_ascii_digit()) {
+        return Err(whole());
+    }
+    match s.parse::<u64>() {
         Ok(0) => Err("lessons are numbered from 1".to_string()),
-        Ok(n) => u16::try_from(n).map_err(|_| format!("there is no lesson {n}")),
-        Err(_) => Err("a lesson number is a whole number, such as 1 or 6".to_string()),
+        Ok(n) => u16::try_from(n).map_err(|_| "there are not that many lessons".to_string()),
+        Err(_) => Err("there are not that many lessons".to_string()),
     }
 }
 

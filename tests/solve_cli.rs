@@ -527,3 +527,177 @@ fn human_report_names_every_case() {
     assert!(pure.contains("undamped"), "{pure}");
     assert!(pure.contains("grows without bound"), "{pure}");
 }
+
+// ---------------------------------------------------------------------------------------
+// Every numeric flag of every subcommand under the same rules.
+// ---------------------------------------------------------------------------------------
+
+/// One numeric flag: the command line that gives it `value` (in a form that runs without
+/// a terminal), its name as errors say it, and which of [`table_values`] its own rule
+/// accepts. New numeric flags are one more row.
+struct NumericFlag {
+    name: &'static str,
+    args: fn(&str) -> Vec<String>,
+    accepts: &'static [&'static str],
+}
+
+fn with(prefix: &[&str], flag: &str, value: &str) -> Vec<String> {
+    let mut v: Vec<String> = prefix.iter().map(|s| s.to_string()).collect();
+    v.push(flag.to_string());
+    v.push(value.to_string());
+    v
+}
+
+const NUMERIC_FLAGS: &[NumericFlag] = &[
+    NumericFlag {
+        name: "--mass",
+        args: |v| with(&["solve"], "--mass", v),
+        accepts: &[],
+    },
+    NumericFlag {
+        name: "--stiffness",
+        args: |v| with(&["solve"], "--stiffness", v),
+        accepts: &["-0"],
+    },
+    NumericFlag {
+        name: "--damping",
+        args: |v| with(&["solve"], "--damping", v),
+        accepts: &["-0"],
+    },
+    NumericFlag {
+        name: "--force",
+        args: |v| with(&["solve"], "--force", v),
+        accepts: &["-5", "-0"],
+    },
+    NumericFlag {
+        name: "--omega",
+        args: |v| with(&["solve"], "--omega", v),
+        accepts: &["-0"],
+    },
+    NumericFlag {
+        name: "--x0",
+        args: |v| with(&["solve"], "--x0", v),
+        accepts: &["-5", "-0"],
+    },
+    NumericFlag {
+        name: "--v0",
+        args: |v| with(&["solve"], "--v0", v),
+        accepts: &["-5", "-0"],
+    },
+    NumericFlag {
+        name: "--at",
+        args: |v| with(&["solve"], "--at", v),
+        accepts: &["-0"],
+    },
+    NumericFlag {
+        name: "--mass",
+        args: |v| with(&["lesson", "1", "--print"], "--mass", v),
+        accepts: &[],
+    },
+    NumericFlag {
+        name: "--lesson",
+        args: |v| with(&[], "--lesson", v),
+        accepts: &[],
+    },
+    NumericFlag {
+        name: "<N>",
+        args: |v| vec!["lesson".into(), v.into(), "--print".into()],
+        accepts: &[],
+    },
+    NumericFlag {
+        name: "--width",
+        args: |v| with(&["lesson", "1", "--print"], "--width", v),
+        accepts: &[],
+    },
+    NumericFlag {
+        name: "--width",
+        args: |v| with(&["plot", "amplitude"], "--width", v),
+        accepts: &[],
+    },
+    NumericFlag {
+        name: "--height",
+        args: |v| with(&["plot", "amplitude"], "--height", v),
+        accepts: &[],
+    },
+    NumericFlag {
+        name: "--seed",
+        args: |v| with(&["practice", "--json", "--count", "1"], "--seed", v),
+        accepts: &[],
+    },
+    NumericFlag {
+        name: "--count",
+        args: |v| with(&["practice", "--json", "--seed", "1"], "--count", v),
+        accepts: &[],
+    },
+];
+
+fn table_values() -> Vec<String> {
+    let huge = "9".repeat(100_000);
+    ["-5", "-0", "-inf", " 5", "1e-400", &huge]
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+}
+
+fn assert_one_line_naming(args: &[String], name: &str, out: &Output) {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let shown = |a: &[String]| {
+        a.iter()
+            .map(|s| s.chars().take(12).collect::<String>())
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(out.status.code(), Some(2), "{:?}: {stderr}", shown(args));
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert_eq!(
+        lines.len(),
+        1,
+        "{:?}: one line, got {stderr:?}",
+        shown(args)
+    );
+    assert!(
+        lines[0].contains(name),
+        "{:?}: does not name {name}: {}",
+        shown(args),
+        lines[0]
+    );
+    assert!(
+        lines[0].chars().count() < 200,
+        "{:?}: {} characters",
+        shown(args),
+        lines[0].chars().count()
+    );
+}
+
+#[test]
+fn every_numeric_flag_takes_negative_looking_values_and_names_itself() {
+    for flag in NUMERIC_FLAGS {
+        for value in table_values() {
+            let args = (flag.args)(&value);
+            let out = Command::new(env!("CARGO_BIN_EXE_resonance"))
+                .args(&args)
+                .output()
+                .unwrap();
+            if flag.accepts.contains(&value.as_str()) {
+                assert!(
+                    out.status.success(),
+                    "{args:?} is within {}'s rule: {}",
+                    flag.name,
+                    String::from_utf8_lossy(&out.stderr)
+                );
+            } else {
+                assert_one_line_naming(&args, flag.name, &out);
+            }
+        }
+        // Missing: the flag last, with no value after it.
+        let mut args = (flag.args)("");
+        args.pop();
+        if flag.name == "<N>" {
+            args = vec!["lesson".to_string()];
+        }
+        let out = Command::new(env!("CARGO_BIN_EXE_resonance"))
+            .args(&args)
+            .output()
+            .unwrap();
+        assert_one_line_naming(&args, flag.name, &out);
+    }
+}

@@ -6,6 +6,7 @@ use super::progress::default_path;
 use super::question::Question;
 use super::session::fresh_seed;
 use super::{Answer, Topic};
+use crate::cli::values;
 use crate::model::Params;
 use clap::Args;
 use serde::Serialize;
@@ -15,31 +16,15 @@ use std::process::ExitCode;
 /// Most questions `--count` accepts.
 pub const MAX_COUNT: u64 = 10_000;
 
-/// A question count: a whole number from 0 to MAX_COUNT, with one message for every way
-/// of missing it.
-fn parse_count(s: &str) -> Result<u64, String> {
-    let t = s.trim();
-    let whole = !t.is_empty()
-        && t.trim_start_matches(['-', '+'])
-            .chars()
-            .all(|c| c.is_ascii_digit());
-    if !whole {
-        return Err(format!("the count is a whole number from 0 to {MAX_COUNT}"));
-    }
-    match t.parse::<u64>() {
-        Ok(n) if n <= MAX_COUNT => Ok(n),
-        _ => Err(format!("the count must be from 0 to {MAX_COUNT}")),
-    }
-}
-
 #[derive(Debug, Clone, Default, Args)]
 pub struct PracticeArgs {
     /// Seed of the question set: the same seed gives the same questions [default: a fresh one, shown on screen]
-    #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = parse_seed)]
+    #[arg(long, value_name = "N", allow_hyphen_values = true,
+          value_parser = values::whole("a seed", 0, u64::MAX))]
     pub seed: Option<u64>,
     /// How many questions --json prints
-    #[arg(long, value_name = "K", default_value_t = 10, allow_negative_numbers = true,
-          value_parser = parse_count)]
+    #[arg(long, value_name = "K", default_value_t = 10, allow_hyphen_values = true,
+          value_parser = values::whole("the count", 0, MAX_COUNT))]
     pub count: u64,
     /// Print the questions as one JSON array and exit, without the UI
     #[arg(long, conflicts_with = "where_")]
@@ -50,12 +35,6 @@ pub struct PracticeArgs {
     /// Keep this session's progress in memory only
     #[arg(long)]
     pub no_save: bool,
-}
-
-fn parse_seed(s: &str) -> Result<u64, String> {
-    s.trim()
-        .parse::<u64>()
-        .map_err(|_| format!("a seed is a whole number from 0 to {}", u64::MAX))
 }
 
 /// One question in the `--json` contract: these five fields, in this order.

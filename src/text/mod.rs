@@ -2,6 +2,31 @@
 
 use unicode_width::UnicodeWidthStr;
 
+/// Text from a file or a command line made safe for a terminal: every control character
+/// but newline and tab (C0, DEL and the C1 range, which can start escape sequences that
+/// set the clipboard, retitle the window or hide text) is shown as a visible escape —
+/// `^[` for ESC, `^G` for BEL, `^?` for DEL, `<U+009B>` for a C1 control — as `less` and
+/// `cat -v` show them.
+pub fn sanitize(s: &str) -> String {
+    if !s.chars().any(|c| c.is_control() && c != '\n' && c != '\t') {
+        return s.to_string();
+    }
+    let mut out = String::with_capacity(s.len() + 8);
+    for c in s.chars() {
+        match c {
+            '\n' | '\t' => out.push(c),
+            '\u{0}'..='\u{1f}' => {
+                out.push('^');
+                out.push(char::from(c as u8 + 0x40));
+            }
+            '\u{7f}' => out.push_str("^?"),
+            c if c.is_control() => out.push_str(&format!("<U+{:04X}>", u32::from(c))),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
 /// Display width of `s` in terminal columns.
 pub fn width(s: &str) -> usize {
     UnicodeWidthStr::width(s)
@@ -175,6 +200,15 @@ mod tests {
         assert_eq!(wrap("ω0 = √(k/m)", 6), vec!["ω0 =", "√(k/m)"]);
         assert_eq!(wrap("abcdefghij", 4), vec!["abcd", "efgh", "ij"]);
         assert!(wrap("   ", 5).is_empty());
+    }
+
+    #[test]
+    fn control_characters_become_visible() {
+        assert_eq!(sanitize("a\tb\nc"), "a\tb\nc");
+        assert_eq!(
+            sanitize("\x1b]52;c;aGk=\x07 \u{9b}31m \x7f"),
+            "^[]52;c;aGk=^G <U+009B>31m ^?"
+        );
     }
 
     #[test]

@@ -14,12 +14,10 @@ pub use state::{Action, App, Look, Mode, update};
 
 /// `resonance practice`: the tutor opened straight on its Practice screen.
 pub fn run_practice(seed: u64, no_save: bool) -> Result<std::process::ExitCode, String> {
-    use std::io::IsTerminal;
     let lessons = crate::lessons::builtin().map_err(|e| format!("cannot load the lessons: {e}"))?;
-    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
-        return Err(format!(
-            "the Practice screen needs a terminal; `resonance practice --seed {seed} --json` prints the questions instead"
-        ));
+    let instead = format!("`resonance practice --seed {seed} --json` prints the questions instead");
+    if let Some(code) = crate::app::cannot_open("the Practice screen", &instead) {
+        return Ok(code);
     }
     let look = Look {
         ascii: false,

@@ -367,7 +367,7 @@ pub fn run(mut app: App) -> io::Result<ExitCode> {
 /// give the terminal back. Without the variable the keys do nothing; they are not in the
 /// help.
 fn test_keys(key: &KeyEvent) {
-    if !std::env::var_os("RESONANCE_TEST_PANIC").is_some_and(|v| v == "1") {
+    if std::env::var_os("RESONANCE_TEST_PANIC").is_none_or(|v| v != "1") {
         return;
     }
     match key.code {
