@@ -170,3 +170,152 @@ fn lesson_number_out_of_range_is_refused() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
 }
+
+fn os(args: &[&str]) -> Vec<std::ffi::OsString> {
+    args.iter().map(|a| a.into()).collect()
+}
+
+/// Runs `resonance args…`, failing (not hanging) if it has not ended within 10 s.
+fn run_bounded(args: &[std::ffi::OsString]) -> std::process::Output {
+    use std::time::{Duration, Instant};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_resonance"))
+        .args(args)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let start = Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if start.elapsed() > Duration::from_secs(10) {
+            let _ = child.kill();
+            panic!("resonance {args:?} did not end within 10 s");
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    child.wait_with_output().unwrap()
+}
+
+#[cfg(unix)]
+#[test]
+fn a_fifo_in_the_lesson_folder_is_refused_by_name_without_blocking() {
+    let dir = bad_dir("fifo", "");
+    let fifo = dir.join("02-fifo.toml");
+    std::fs::remove_file(&fifo).unwrap();
+    let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o644) }, 0);
+    for sub in ["lessons", "lesson"] {
+        let mut args = os(&[sub]);
+        if sub == "lesson" {
+            args.extend(os(&["1", "--print"]));
+        }
+        args.extend(os(&["--lessons"]));
+        args.push(dir.clone().into());
+        let out = run_bounded(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{err}");
+        assert!(
+            err.contains("02-fifo.toml") && err.contains("FIFO"),
+            "{err}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn escape_sequences_in_a_lesson_file_never_reach_the_terminal() {
+    // OSC 52 (set the clipboard), a window title, a colour, a C1 CSI and BEL.
+    let body = r#"title = "Clip\u001b]52;c;aGVsbG8=\u0007board"
+try_this = "Try \u001b]0;owned\u0007 this"
+[[paragraphs]]
+text = "red \u001b[31m text \u009b2J and a bell \u0007."
+"#;
+    let dir = bad_dir("escapes", body);
+    for mut args in [
+        os(&["lessons", "--lessons"]),
+        os(&["lesson", "2", "--print", "--lessons"]),
+    ] {
+        args.push(dir.clone().into());
+        let out = run_bounded(&args);
+        assert!(out.status.success(), "{args:?}: {out:?}");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(
+            !text
+                .chars()
+                .any(|c| c.is_control() && c != '\n' && c != '\t'),
+            "{args:?}: a control character reached stdout: {text:?}"
+        );
+        // Shown, not hidden: the reader sees that the file had something odd in it.
+        assert!(text.contains("Clip^[]52;c;aGVsbG8=^Gboard"), "{text}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_word_of_a_megabyte_is_refused_with_its_line() {
+    let word = "w".repeat(1 << 20);
+    let src = format!("title = \"T\"\n[[paragraphs]]\ntext = \"\"\"\nfine\n{word}\n\"\"\"\n");
+    let e = lessons::parse("big.toml", &src).unwrap_err();
+    assert_eq!(e.line, Some(5), "{e}");
+    assert!(e.message.contains("1048576 characters"), "{e}");
+    let title = format!("title = \"{word}\"\n[[paragraphs]]\ntext = \"x\"\n");
+    assert_eq!(lessons::parse("t.toml", &title).unwrap_err().line, Some(1));
+}
+
+/// CPU time used by the calling thread.
+#[cfg(unix)]
+fn thread_cpu_time() -> std::time::Duration {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    assert_eq!(
+        unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) },
+        0
+    );
+    std::time::Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
+}
+
+#[cfg(unix)]
+#[test]
+fn a_hundred_thousand_paragraphs_load_in_linear_time() {
+    let mut src = String::from("title = \"Long\"\n");
+    for i in 0..100_000 {
+        src.push_str(&format!(
+            "[[paragraphs]]\ntext = \"paragraph {i}: ω0 = {{omega0}}\"\n"
+        ));
+    }
+    // The last one is wrong, so its line number is checked too.
+    src.push_str("[[paragraphs]]\ntext = \"{omgea}\"\n");
+    // A behaviour bound with a wide margin: quadratic loading took over a minute. The
+    // time is this thread's CPU time, so other work on a busy machine does not count.
+    let start = thread_cpu_time();
+    let e = lessons::parse("long.toml", &src).unwrap_err();
+    let took = thread_cpu_time() - start;
+    assert_eq!(e.line, Some(1 + 2 * 100_000 + 2), "{e}");
+    eprintln!("100k paragraphs: {took:?} of CPU");
+    assert!(took < std::time::Duration::from_secs(1), "took {took:?}");
+    src.truncate(src.len() - "[[paragraphs]]\ntext = \"{omgea}\"\n".len());
+    let lesson = lessons::parse("long.toml", &src).unwrap();
+    assert_eq!(lesson.blocks.len(), 100_000);
+}
+
+#[test]
+fn text_that_is_not_utf8_is_refused_with_its_line() {
+    let dir = bad_dir("latin1", "");
+    std::fs::write(
+        dir.join("02-latin1.toml"),
+        b"title = \"T\"\n[[paragraphs]]\ntext = \"caf\xe9\"\n",
+    )
+    .unwrap();
+    let mut args = os(&["lessons", "--lessons"]);
+    args.push(dir.clone().into());
+    let out = run_bounded(&args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("02-latin1.toml:3:") && err.contains("UTF-8"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

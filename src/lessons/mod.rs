@@ -4,6 +4,7 @@
 pub mod fields;
 
 use crate::model::{Analysis, Curves};
+use crate::text::sanitize;
 pub use fields::{Cond, Field, Figure};
 use serde::Deserialize;
 use std::fmt;
@@ -17,14 +18,27 @@ pub struct LessonError {
     pub message: String,
 }
 
+/// Errors quote file names and file text: both are shown with control characters made
+/// visible, so a file cannot drive the terminal through its error either.
 impl fmt::Display for LessonError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (file, message) = (sanitize(&self.file), sanitize(&self.message));
         match self.line {
-            Some(line) => write!(f, "{}:{}: {}", self.file, line, self.message),
-            None => write!(f, "{}: {}", self.file, self.message),
+            Some(line) => write!(f, "{file}:{line}: {message}"),
+            None => write!(f, "{file}: {message}"),
         }
     }
 }
+
+/// Largest lesson file read, in bytes.
+pub const MAX_FILE: u64 = 4 << 20;
+/// Largest total of the lesson files in one folder, in bytes.
+pub const MAX_FOLDER: u64 = 16 << 20;
+/// Most lesson files in one folder.
+pub const MAX_FILES: usize = 1000;
+/// Longest word in a lesson's text, in characters: wider than any screen, and a longer
+/// one is a mistake (or an attack on the line breaker), refused with its line.
+pub const MAX_WORD: usize = 200;
 
 impl std::error::Error for LessonError {}
 
@@ -133,11 +147,23 @@ struct RawBlock {
     text: toml::Spanned<String>,
 }
 
-/// 1-based line of a byte offset.
-fn line_of(source: &str, offset: usize) -> usize {
-    source
-        .get(..offset.min(source.len()))
-        .map_or(1, |s| s.matches('\n').count() + 1)
+/// Where each line of a source starts, so a byte offset's line is a binary search (a
+/// count of newlines from the top for every paragraph made loading quadratic).
+struct Lines {
+    starts: Vec<usize>,
+}
+
+impl Lines {
+    fn new(source: &str) -> Lines {
+        let mut starts = vec![0];
+        starts.extend(source.match_indices('\n').map(|(i, _)| i + 1));
+        Lines { starts }
+    }
+
+    /// 1-based line of a byte offset.
+    fn of(&self, offset: usize) -> usize {
+        self.starts.partition_point(|&s| s <= offset).max(1)
+    }
 }
 
 /// Parses one lesson file's text. `file` names it in errors.
@@ -147,15 +173,20 @@ pub fn parse(file: &str, source: &str) -> Result<Lesson, LessonError> {
         line,
         message,
     };
+    let lines = Lines::new(source);
+    let line_of = |_: &str, offset: usize| lines.of(offset);
     let raw: RawLesson = toml::from_str(source).map_err(|e| {
         let line = e.span().map(|s| line_of(source, s.start));
         err(line, e.message().trim().to_string())
     })?;
 
     let title_line = line_of(source, raw.title.span().start);
-    let title = raw.title.into_inner().trim().to_string();
+    let title = sanitize(raw.title.into_inner().trim());
     if title.is_empty() {
         return Err(err(Some(title_line), "the title is empty".to_string()));
+    }
+    if let Some(n) = longest_word(&title).filter(|&n| n > MAX_WORD) {
+        return Err(err(Some(title_line), word_too_long(n)));
     }
     let para_line = line_of(source, raw.paragraphs.span().start);
     let raw_blocks = raw.paragraphs.into_inner();
@@ -179,7 +210,7 @@ pub fn parse(file: &str, source: &str) -> Result<Lesson, LessonError> {
                     .map_err(|m| err(Some(line), m))?
             }
         };
-        let text = template(source, &rb.text).map_err(|(line, m)| err(Some(line), m))?;
+        let text = template(source, &lines, &rb.text).map_err(|(line, m)| err(Some(line), m))?;
         blocks.push(Block { when, text });
     }
 
@@ -203,7 +234,7 @@ pub fn parse(file: &str, source: &str) -> Result<Lesson, LessonError> {
 
     let try_this = match raw.try_this {
         None => None,
-        Some(t) => Some(template(source, &t).map_err(|(line, m)| err(Some(line), m))?),
+        Some(t) => Some(template(source, &lines, &t).map_err(|(line, m)| err(Some(line), m))?),
     };
 
     Ok(Lesson {
@@ -232,20 +263,53 @@ fn parse_condition(text: &str) -> Result<Condition, String> {
         })
 }
 
-/// Splits text into literal parts and checked placeholders. Errors carry the line of the
-/// offending placeholder in the file.
-fn template(source: &str, text: &toml::Spanned<String>) -> Result<Template, (usize, String)> {
-    let start_line = line_of(source, text.span().start);
+/// The length in characters of the longest run of non-space characters, if any.
+fn longest_word(s: &str) -> Option<usize> {
+    s.split_whitespace().map(|w| w.chars().count()).max()
+}
+
+fn word_too_long(n: usize) -> String {
+    format!(
+        "a word of {n} characters; the longest a lesson may have is {MAX_WORD} (break it with a space)"
+    )
+}
+
+/// Splits text into literal parts and checked placeholders, with control characters made
+/// visible. Errors carry the line of the offending placeholder (or word) in the file.
+fn template(
+    source: &str,
+    lines: &Lines,
+    text: &toml::Spanned<String>,
+) -> Result<Template, (usize, String)> {
+    let start_line = lines.of(text.span().start);
     // A multi-line string that opens with `"""` and a newline drops that first newline.
     let raw = source.get(text.span()).unwrap_or("");
     let skipped = usize::from(raw.starts_with("\"\"\"\n") || raw.starts_with("'''\n"));
     let s = text.get_ref();
-    let line_at = |byte: usize| start_line + skipped + s[..byte].matches('\n').count();
+    // Lines are counted as the text is walked, once.
+    let mut newlines = 0;
+    let mut word = 0;
+    let line_at = |newlines: usize| start_line + skipped + newlines;
 
     let mut parts = Vec::new();
     let mut literal = String::new();
     let mut chars = s.char_indices().peekable();
-    while let Some((i, c)) = chars.next() {
+    while let Some((_, c)) = chars.next() {
+        if c.is_whitespace() {
+            word = 0;
+            if c == '\n' {
+                newlines += 1;
+            }
+        } else {
+            word += 1;
+            if word > MAX_WORD {
+                let rest = chars
+                    .clone()
+                    .take_while(|(_, c)| !c.is_whitespace())
+                    .count();
+                return Err((line_at(newlines), word_too_long(word + rest)));
+            }
+        }
         match c {
             '{' if chars.peek().map(|&(_, n)| n) == Some('{') => {
                 chars.next();
@@ -267,13 +331,13 @@ fn template(source: &str, text: &toml::Spanned<String>) -> Result<Template, (usi
                 }
                 if !closed {
                     return Err((
-                        line_at(i),
+                        line_at(newlines),
                         "a '{' is never closed (write {{ for a literal brace)".to_string(),
                     ));
                 }
                 let field = Field::from_name(name.trim()).ok_or_else(|| {
                     (
-                        line_at(i),
+                        line_at(newlines),
                         format!(
                             "unknown placeholder {{{}}} (see lessons/README.md for the list)",
                             name
@@ -287,7 +351,7 @@ fn template(source: &str, text: &toml::Spanned<String>) -> Result<Template, (usi
             }
             '}' => {
                 return Err((
-                    line_at(i),
+                    line_at(newlines),
                     "a '}' without a matching '{' (write }} for a literal brace)".to_string(),
                 ));
             }
@@ -296,6 +360,11 @@ fn template(source: &str, text: &toml::Spanned<String>) -> Result<Template, (usi
     }
     if !literal.is_empty() {
         parts.push(Part::Text(literal));
+    }
+    for part in &mut parts {
+        if let Part::Text(t) = part {
+            *t = sanitize(t);
+        }
     }
     Ok(Template { parts })
 }
@@ -317,39 +386,140 @@ pub fn builtin() -> Result<Vec<Lesson>, LessonError> {
     Ok(lessons)
 }
 
-/// Every `*.toml` in `dir`, in name order.
+/// Every `*.toml` in `dir`, in name order. Only regular files are read (a FIFO or a
+/// device is refused by name and never opened for a read that could block), each of at
+/// most [`MAX_FILE`] bytes and [`MAX_FOLDER`] in all, and text that is not UTF-8 is
+/// refused with the line it is on.
 pub fn load_dir(dir: &Path) -> Result<Vec<Lesson>, LessonError> {
     let shown = dir.display().to_string();
-    let io_err = |e: std::io::Error| LessonError {
+    let folder_err = |message: String| LessonError {
         file: shown.clone(),
         line: None,
-        message: format!("cannot read the lesson folder: {e}"),
+        message,
     };
-    let mut paths: Vec<_> = std::fs::read_dir(dir)
-        .map_err(io_err)?
-        .filter_map(|entry| entry.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
-        .collect();
+    let mut paths = Vec::new();
+    for entry in std::fs::read_dir(dir)
+        .map_err(|e| folder_err(format!("cannot read the lesson folder: {e}")))?
+    {
+        let Ok(entry) = entry else { continue };
+        let path = entry.path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            if paths.len() == MAX_FILES {
+                return Err(folder_err(format!(
+                    "the folder has more than {MAX_FILES} .toml files"
+                )));
+            }
+            paths.push(path);
+        }
+    }
     paths.sort();
     if paths.is_empty() {
-        return Err(LessonError {
-            file: shown,
-            line: None,
-            message: "the folder has no .toml lesson files".to_string(),
-        });
+        return Err(folder_err(
+            "the folder has no .toml lesson files".to_string(),
+        ));
     }
-    paths
-        .iter()
-        .map(|path| {
-            let name = path.display().to_string();
-            let text = std::fs::read_to_string(path).map_err(|e| LessonError {
-                file: name.clone(),
-                line: None,
-                message: format!("cannot read the file: {e}"),
-            })?;
-            parse(&name, &text)
-        })
-        .collect()
+    let mut total = 0u64;
+    let mut lessons = Vec::with_capacity(paths.len());
+    for path in &paths {
+        let name = path.display().to_string();
+        let text = read_lesson_file(path, &mut total).map_err(|message| LessonError {
+            file: name.clone(),
+            line: None,
+            message,
+        })?;
+        let text = match String::from_utf8(text) {
+            Ok(t) => t,
+            Err(e) => {
+                let bytes = e.as_bytes();
+                let at = e.utf8_error().valid_up_to();
+                let line = bytes[..at].iter().filter(|&&b| b == b'\n').count() + 1;
+                return Err(LessonError {
+                    file: name,
+                    line: Some(line),
+                    message: "the file is not UTF-8 text here (save it as UTF-8)".to_string(),
+                });
+            }
+        };
+        lessons.push(parse(&name, &text)?);
+    }
+    Ok(lessons)
+}
+
+/// What kind of file `meta` is, in words, when it is not a regular file.
+fn not_regular(meta: &std::fs::Metadata) -> Option<&'static str> {
+    let t = meta.file_type();
+    if t.is_file() {
+        return None;
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return Some("a FIFO (named pipe)");
+        }
+        if t.is_char_device() || t.is_block_device() {
+            return Some("a device");
+        }
+        if t.is_socket() {
+            return Some("a socket");
+        }
+    }
+    Some(if t.is_dir() {
+        "a folder"
+    } else {
+        "not a regular file"
+    })
+}
+
+/// Opens `path` for reading only if it is a regular file, without blocking on a FIFO or
+/// a device even if one is swapped in after the check.
+pub fn open_regular(path: &Path) -> Result<std::fs::File, String> {
+    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read the file: {e}"))?;
+    if let Some(kind) = not_regular(&meta) {
+        return Err(format!("{kind}, not a regular file: it is not read"));
+    }
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    let file = options
+        .open(path)
+        .map_err(|e| format!("cannot read the file: {e}"))?;
+    let meta = file
+        .metadata()
+        .map_err(|e| format!("cannot read the file: {e}"))?;
+    if let Some(kind) = not_regular(&meta) {
+        return Err(format!("{kind}, not a regular file: it is not read"));
+    }
+    Ok(file)
+}
+
+/// A lesson file's bytes, within [`MAX_FILE`] and what is left of [`MAX_FOLDER`].
+fn read_lesson_file(path: &Path, total: &mut u64) -> Result<Vec<u8>, String> {
+    use std::io::Read;
+    let file = open_regular(path)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("cannot read the file: {e}"))?;
+    let n = bytes.len() as u64;
+    if n > MAX_FILE {
+        return Err(format!(
+            "the file is larger than {} MiB, the most a lesson file may be",
+            MAX_FILE >> 20
+        ));
+    }
+    *total += n;
+    if *total > MAX_FOLDER {
+        return Err(format!(
+            "the lesson files come to more than {} MiB, the most one folder may hold",
+            MAX_FOLDER >> 20
+        ));
+    }
+    Ok(bytes)
 }
 
 #[cfg(test)]
