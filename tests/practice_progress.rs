@@ -283,20 +283,51 @@ fn many_writers_at_the_same_moment_lose_nothing() {
 }
 
 #[test]
-fn records_of_unknown_topics_are_kept() {
+fn what_this_version_does_not_know_is_written_back_as_it_was() {
     let dir = temp_dir("future");
     let path = dir.join("progress.json");
     fs::write(
         &path,
-        "{\"version\": 2, \"topics\": {\"bandwidth\": {\"attempts\": 4, \"right_first_time\": 1, \"hints_used\": 0}}, \"extra\": true}",
+        r#"{"version": 1, "extra": {"theme": "dark", "list": [1, 2]},
+            "topics": {"bandwidth": {"attempts": 4, "right_first_time": 1, "hints_used": 0},
+                       "roots": {"attempts": 1, "right_first_time": 0, "hints_used": 0, "streak": 3}},
+            "last_setup": null}"#,
     )
     .unwrap();
     let mut store = open(&path);
     store.add(&records(Topic::Roots, 1, 1, 0));
     store.save().unwrap();
-    let disk = on_disk(&path);
-    assert_eq!(disk.topics["bandwidth"].attempts, 4);
-    assert_eq!(disk.version, 2);
+    let doc: serde_json::Value = serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+    // Unknown fields at the top, unknown topics, and unknown fields inside a known topic's
+    // record, all as they were; the known ones updated.
+    assert_eq!(
+        doc["extra"],
+        serde_json::json!({"theme": "dark", "list": [1, 2]})
+    );
+    assert_eq!(doc["topics"]["bandwidth"]["attempts"], 4);
+    assert_eq!(doc["topics"]["roots"]["streak"], 3);
+    assert_eq!(doc["topics"]["roots"]["attempts"], 2);
+    assert_eq!(doc["topics"]["roots"]["right_first_time"], 1);
+}
+
+#[test]
+fn a_file_from_a_newer_version_is_never_overwritten() {
+    let dir = temp_dir("newer");
+    let path = dir.join("progress.json");
+    let text = "{\"version\": 2, \"topics\": {\"bandwidth\": {\"attempts\": 4, \"right_first_time\": 1, \"hints_used\": 0}}, \"extra\": true}";
+    fs::write(&path, text).unwrap();
+    let (mut store, warnings) = ProgressStore::open(&path).unwrap();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(
+        warnings[0].contains("newer") && warnings[0].contains("format 2"),
+        "{warnings:?}"
+    );
+    // Its records still count in this session.
+    assert_eq!(store.data().topics["bandwidth"].attempts, 4);
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    assert!(store.save().unwrap().is_empty(), "said once, at open");
+    drop(store);
+    assert_eq!(fs::read_to_string(&path).unwrap(), text);
 }
 
 #[test]
@@ -321,4 +352,126 @@ fn no_save_keeps_progress_in_memory() {
     store.add(&records(Topic::Roots, 1, 1, 0));
     assert!(store.save().unwrap().is_empty());
     assert_eq!(store.records().get(Topic::Roots).attempts, 1);
+}
+
+#[cfg(unix)]
+#[test]
+fn a_symlinked_file_stays_a_link_and_a_private_file_stays_private() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = temp_dir("symlink");
+    fs::create_dir_all(dir.join("real")).unwrap();
+    let target = dir.join("real").join("mine.json");
+    fs::write(&target, "{\"version\": 1}").unwrap();
+    fs::set_permissions(&target, fs::Permissions::from_mode(0o600)).unwrap();
+    let link = dir.join("progress.json");
+    std::os::unix::fs::symlink("real/mine.json", &link).unwrap();
+
+    let mut store = open(&link);
+    store.add(&records(Topic::Roots, 2, 1, 0));
+    store.save().unwrap();
+    assert!(
+        fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink(),
+        "the link was replaced by a file"
+    );
+    assert_eq!(
+        on_disk(&target).topics["roots"].attempts,
+        2,
+        "the target was updated"
+    );
+    let mode = fs::metadata(&target).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode, 0o600, "permissions were {mode:o}");
+    assert!(leftovers(&dir.join("real")).is_empty());
+}
+
+#[cfg(unix)]
+#[test]
+fn a_fifo_in_place_of_the_file_is_refused_without_blocking() {
+    let dir = temp_dir("fifo");
+    let path = dir.join("progress.json");
+    let c = std::ffi::CString::new(path.to_str().unwrap()).unwrap();
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o644) }, 0);
+    let (tx, rx) = std::sync::mpsc::channel();
+    let p = path.clone();
+    std::thread::spawn(move || {
+        let _ = tx.send(
+            ProgressStore::open(&p)
+                .map(|_| ())
+                .map_err(|e| e.to_string()),
+        );
+    });
+    let err = rx
+        .recv_timeout(std::time::Duration::from_secs(10))
+        .expect("opening a FIFO as the progress file blocked")
+        .unwrap_err();
+    assert!(
+        err.contains("FIFO") && err.contains("progress.json"),
+        "{err}"
+    );
+}
+
+#[test]
+fn temporary_files_of_dead_processes_are_removed_and_live_ones_kept() {
+    let dir = temp_dir("stale");
+    let path = dir.join("progress.json");
+    // No process has a number this large (Linux allows at most 2^22).
+    let dead = dir.join(".progress.json.tmp-999999999-0");
+    fs::write(&dead, "half a save").unwrap();
+    // Process 1 is always there: its save may be under way.
+    let init = dir.join(".progress.json.tmp-1-0");
+    fs::write(&init, "a live save").unwrap();
+    let mut store = open(&path);
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    store.save().unwrap();
+    assert!(
+        !dead.exists(),
+        "the dead process's temporary file is still there"
+    );
+    assert!(init.exists(), "a live process's temporary file was removed");
+}
+
+#[test]
+fn a_held_lock_never_blocks_a_save_and_the_save_still_happens() {
+    let dir = temp_dir("held");
+    let path = dir.join("progress.json");
+    let mut store = open(&path);
+    // Another tutor holds the lock.
+    let lock = fs::OpenOptions::new()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(dir.join("progress.json.lock"))
+        .unwrap();
+    lock.lock().unwrap();
+    store.add(&records(Topic::Roots, 3, 1, 0));
+    // Returns at once (waiting would end in a timeout error after 10 s).
+    assert!(store.save().unwrap().is_empty());
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    assert!(store.save().unwrap().is_empty());
+    assert!(!path.exists(), "written while the lock was held");
+    drop(lock);
+    // The store saves everything before it goes.
+    drop(store);
+    assert_eq!(on_disk(&path).topics["roots"].attempts, 4);
+}
+
+#[test]
+fn the_same_failure_is_one_warning_naming_the_file_and_the_reason() {
+    let dir = temp_dir("failing");
+    let path = dir.join("resonance").join("progress.json");
+    let mut store = open(&path);
+    // Then a file appears where the data folder should be: every save fails the same way.
+    fs::write(dir.join("resonance"), "not a folder").unwrap();
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    let first = store.save().unwrap_err().to_string();
+    assert!(first.contains(&path.display().to_string()), "{first}");
+    for _ in 0..5 {
+        store.add(&records(Topic::Roots, 1, 1, 0));
+        assert!(
+            store.save().unwrap().is_empty(),
+            "the same failure reported again"
+        );
+    }
 }

@@ -8,24 +8,46 @@
 //!   and a warning is returned; it is never overwritten;
 //! - two tutors open at once keep each other's records: saving takes an advisory lock
 //!   (`progress.json.lock`), re-reads the file and adds this store's changes since it was
-//!   loaded (or last saved) to what is there now.
+//!   loaded (or last saved) to what is there now;
+//! - what this version does not know is kept: the file's JSON is read as a whole, and a
+//!   save writes the known fields ([`ProgressData`]) over it, so unknown fields (at any
+//!   depth, inside topic records too) are written back as they were. A file of a newer
+//!   format than [`FORMAT_VERSION`] is never written: the session's progress stays in
+//!   memory, with one warning;
+//! - a symlinked file is followed: its target is replaced atomically (the link stays a
+//!   link), and a file's permissions are kept;
+//! - only a regular file is read (a FIFO or device is refused, never opened for a read
+//!   that could block), of at most [`MAX_FILE`] bytes;
+//! - temporary files left by a process that died mid-save are removed at the next save;
+//! - a lock held by another tutor is waited for in the background, never by the caller:
+//!   [`ProgressStore::save`] then returns at once, and the save completes on its own
+//!   thread (dropping the store waits for it, and saves what is still unsaved);
+//! - a failure like the last one is not reported again: a full disk is one warning
+//!   naming the file and the reason, not one per answer.
 
 use super::question::Topic;
 use super::session::{Records, TopicRecord};
 use crate::model::Params;
 use serde::{Deserialize, Serialize};
+use serde_json::Value;
 use std::collections::BTreeMap;
 use std::ffi::OsString;
 use std::fmt;
 use std::fs::{self, File, OpenOptions};
-use std::io::{self, Write};
+use std::io::{self, Read as _, Write};
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 /// Version written into new files.
 pub const FORMAT_VERSION: u32 = 1;
-/// How long a save waits for another tutor holding the lock.
+/// How long a save waits for another tutor holding the lock (in the background).
 pub const LOCK_WAIT: Duration = Duration::from_secs(10);
+/// Largest progress file read, in bytes.
+pub const MAX_FILE: u64 = 16 << 20;
+/// A temporary file this old is left over whoever wrote it (a live save takes
+/// milliseconds), even if its process number has been taken by another process since.
+pub const STALE_TEMP: Duration = Duration::from_secs(3600);
 
 /// The parameters of the last setup, as stored (checked against the rules on load).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -144,11 +166,40 @@ pub struct ProgressStore {
     base: ProgressData,
     /// `base` with this store's changes.
     data: ProgressData,
+    /// The whole JSON document last read or written: what a save writes the known fields
+    /// over when the file cannot be read back at save time.
+    raw: Value,
+    /// The format of a file newer than this version, which is never written.
+    newer: Option<u32>,
+    /// A save running in the background (waiting for another tutor's lock).
+    pending: Option<Pending>,
+    /// A save was asked for and has not been done yet (it waits for the pending one).
+    wanted: bool,
+    /// The last failure reported, so that the same one is not reported again.
+    last_failure: Option<String>,
+}
+
+/// A save on its own thread: what the store held when it started, and where its
+/// outcome lands.
+#[derive(Debug, Clone)]
+struct Pending {
+    snapshot: ProgressData,
+    outcome: Arc<Mutex<Option<Result<Saved, ProgressError>>>>,
+}
+
+/// What a finished save wrote.
+#[derive(Debug, Clone)]
+struct Saved {
+    merged: ProgressData,
+    raw: Value,
+    warnings: Vec<String>,
+    newer: Option<u32>,
 }
 
 enum Read {
     Missing,
-    Parsed(ProgressData),
+    /// The known fields, and the whole document.
+    Parsed(ProgressData, Value),
     /// Unparseable and moved aside; the warning says where.
     MovedAside(String),
 }
@@ -160,6 +211,11 @@ impl ProgressStore {
             path: None,
             base: ProgressData::default(),
             data: ProgressData::default(),
+            raw: Value::Object(serde_json::Map::new()),
+            newer: None,
+            pending: None,
+            wanted: false,
+            last_failure: None,
         }
     }
 
@@ -169,22 +225,22 @@ impl ProgressStore {
     pub fn open(path: impl Into<PathBuf>) -> Result<(ProgressStore, Vec<String>), ProgressError> {
         let path = path.into();
         let mut warnings = Vec::new();
-        let data = match read(&path)? {
-            Read::Missing => ProgressData::default(),
-            Read::Parsed(d) => d,
-            Read::MovedAside(w) => {
-                warnings.push(w);
-                ProgressData::default()
+        let mut store = ProgressStore::in_memory();
+        match read(&path)? {
+            Read::Missing => {}
+            Read::Parsed(d, raw) => {
+                store.newer = newer(&d);
+                store.data = d;
+                store.raw = raw;
             }
-        };
-        Ok((
-            ProgressStore {
-                path: Some(path),
-                base: data.clone(),
-                data,
-            },
-            warnings,
-        ))
+            Read::MovedAside(w) => warnings.push(w),
+        }
+        if let Some(v) = store.newer {
+            warnings.push(newer_warning(&path, v));
+        }
+        store.base = store.data.clone();
+        store.path = Some(path);
+        Ok((store, warnings))
     }
 
     /// The store the tutor uses: in memory with `no_save`, otherwise the default path.
@@ -267,10 +323,29 @@ impl ProgressStore {
     /// since it was loaded to what another tutor may have saved meanwhile, and replaces
     /// the file atomically. Returns warnings (a file found corrupt and moved aside). In
     /// memory it does nothing.
+    ///
+    /// Never waits for another tutor: when the lock is held, the save goes on in the
+    /// background and this returns at once; its outcome (and anything changed
+    /// meanwhile) is taken up by the next call, or by dropping the store. A failure just
+    /// like the last one reported is not reported again.
     pub fn save(&mut self) -> Result<Vec<String>, ProgressError> {
         let Some(path) = self.path.clone() else {
             return Ok(Vec::new());
         };
+        self.wanted = true;
+        let mut warnings = match self.collect(false) {
+            Some(Ok(w)) => w,
+            Some(Err(e)) => return self.report(e),
+            // Still running: this save's changes go in when it is done.
+            None if self.pending.is_some() => return Ok(Vec::new()),
+            None => Vec::new(),
+        };
+        if self.newer.is_some() {
+            // Said once, when the file was found; it is never written.
+            self.wanted = false;
+            return Ok(warnings);
+        }
+        let target = resolve(&path);
         let fail = |action: &'static str| {
             let path = path.clone();
             move |source: io::Error| ProgressError {
@@ -279,28 +354,329 @@ impl ProgressStore {
                 source,
             }
         };
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            fs::create_dir_all(dir).map_err(fail("create the folder of"))?;
+        if let Some(dir) = target.parent().filter(|d| !d.as_os_str().is_empty())
+            && let Err(e) = fs::create_dir_all(dir).map_err(fail("create the folder of"))
+        {
+            return self.report(e);
         }
-        let _lock = lock(&path).map_err(fail("lock"))?;
-        let mut warnings = Vec::new();
-        let on_disk = match read(&path)? {
-            Read::Missing => ProgressData::default(),
-            Read::Parsed(d) => d,
-            Read::MovedAside(w) => {
-                warnings.push(w);
-                // What this store last knew of the file stands in for it.
-                self.base.clone()
+        let lock = match try_lock(&target) {
+            Ok(Some(lock)) => lock,
+            Ok(None) => {
+                self.in_background(path, target);
+                return Ok(warnings);
+            }
+            Err(e) => return self.report(fail("lock")(e)),
+        };
+        let outcome = save_locked(&path, &target, &self.base, &self.data, &self.raw);
+        drop(lock);
+        match outcome {
+            Ok(saved) => {
+                warnings.extend(self.apply(saved, None));
+                Ok(warnings)
+            }
+            Err(e) => self.report(e),
+        }
+    }
+
+    /// Waits for a save running in the background, then saves what is still unsaved,
+    /// waiting for the lock (up to [`LOCK_WAIT`]) if another tutor holds it. For the end
+    /// of a session; dropping the store does the same.
+    pub fn flush(&mut self) -> Result<Vec<String>, ProgressError> {
+        let mut warnings = match self.collect(true) {
+            Some(Ok(w)) => w,
+            Some(Err(e)) => {
+                self.wanted = false;
+                return Err(e);
+            }
+            None => Vec::new(),
+        };
+        if !self.wanted {
+            return Ok(warnings);
+        }
+        let Some(path) = self.path.clone() else {
+            return Ok(warnings);
+        };
+        self.wanted = false;
+        if self.newer.is_some() {
+            return Ok(warnings);
+        }
+        let target = resolve(&path);
+        let lock = lock(&target).map_err(|source| ProgressError {
+            path: path.clone(),
+            action: "lock",
+            source,
+        })?;
+        let saved = save_locked(&path, &target, &self.base, &self.data, &self.raw)?;
+        drop(lock);
+        warnings.extend(self.apply(saved, None));
+        Ok(warnings)
+    }
+
+    /// Takes up a finished background save (waiting for it if `wait`): Some(outcome)
+    /// when one finished, None when none ran or it is still running.
+    fn collect(&mut self, wait: bool) -> Option<Result<Vec<String>, ProgressError>> {
+        let pending = self.pending.as_ref()?;
+        let start = Instant::now();
+        let outcome = loop {
+            if let Ok(mut slot) = pending.outcome.lock()
+                && let Some(outcome) = slot.take()
+            {
+                break outcome;
+            }
+            // The thread gives up on the lock after LOCK_WAIT; this only guards
+            // against a thread that died.
+            if !wait || start.elapsed() > LOCK_WAIT * 2 {
+                if wait {
+                    self.pending = None;
+                }
+                return None;
+            }
+            std::thread::sleep(Duration::from_millis(5));
+        };
+        let pending = self.pending.take()?;
+        Some(match outcome {
+            Ok(saved) => Ok(self.apply(saved, Some(&pending.snapshot))),
+            Err(e) => Err(e),
+        })
+    }
+
+    /// Makes a finished save the new base. `snapshot` is what the store held when a
+    /// background save started: changes made since are kept on top.
+    fn apply(&mut self, saved: Saved, snapshot: Option<&ProgressData>) -> Vec<String> {
+        self.data = match snapshot {
+            Some(snap) => merge(&saved.merged, snap, &self.data),
+            None => saved.merged.clone(),
+        };
+        if snapshot.is_none() || self.data == saved.merged {
+            self.wanted = false;
+        }
+        self.base = saved.merged;
+        self.raw = saved.raw;
+        self.last_failure = None;
+        let mut warnings = saved.warnings;
+        if let (None, Some(v)) = (self.newer, saved.newer) {
+            // Another tutor, newer than this one, wrote the file meanwhile.
+            warnings.push(newer_warning(
+                self.path.as_deref().unwrap_or(Path::new("")),
+                v,
+            ));
+        }
+        self.newer = self.newer.or(saved.newer);
+        warnings
+    }
+
+    /// Starts the save on its own thread, which waits for the lock.
+    fn in_background(&mut self, path: PathBuf, target: PathBuf) {
+        let outcome = Arc::new(Mutex::new(None));
+        let slot = Arc::clone(&outcome);
+        let (base, data, raw) = (self.base.clone(), self.data.clone(), self.raw.clone());
+        let work = move || {
+            let result = lock(&target)
+                .map_err(|source| ProgressError {
+                    path: path.clone(),
+                    action: "lock",
+                    source,
+                })
+                .and_then(|lock| {
+                    let saved = save_locked(&path, &target, &base, &data, &raw);
+                    drop(lock);
+                    saved
+                });
+            if let Ok(mut slot) = slot.lock() {
+                *slot = Some(result);
             }
         };
-        let merged = merge(&on_disk, &self.base, &self.data);
-        let mut text = serde_json::to_string_pretty(&merged)
-            .map_err(|e| fail("encode")(io::Error::other(e)))?;
-        text.push('\n');
-        write_atomic(&path, text.as_bytes()).map_err(fail("write"))?;
-        self.base = merged.clone();
-        self.data = merged;
-        Ok(warnings)
+        // Without a thread to be had, the save stays wanted and is tried again next time.
+        if std::thread::Builder::new()
+            .name("progress-save".into())
+            .spawn(work)
+            .is_ok()
+        {
+            self.pending = Some(Pending {
+                snapshot: self.data.clone(),
+                outcome,
+            });
+        }
+    }
+
+    /// A failure, unless it is the one reported last time.
+    fn report(&mut self, e: ProgressError) -> Result<Vec<String>, ProgressError> {
+        let text = e.to_string();
+        if self.last_failure.as_deref() == Some(text.as_str()) {
+            return Ok(Vec::new());
+        }
+        self.last_failure = Some(text);
+        Err(e)
+    }
+}
+
+impl Drop for ProgressStore {
+    /// A save that was asked for is done before the store goes: a background one is
+    /// waited for, and changes made after it are saved.
+    fn drop(&mut self) {
+        if self.wanted || self.pending.is_some() {
+            let _ = self.flush();
+        }
+    }
+}
+
+/// The format of `d` when it is newer than this version's.
+fn newer(d: &ProgressData) -> Option<u32> {
+    (d.version > FORMAT_VERSION).then_some(d.version)
+}
+
+fn newer_warning(path: &Path, version: u32) -> String {
+    format!(
+        "{} was written by a newer resonance (format {version}; this one writes {FORMAT_VERSION}): \
+         it is left as it is, and this session's progress is kept in memory only",
+        path.display()
+    )
+}
+
+/// Under the lock: reads the file again, merges, writes the known fields over the whole
+/// document (keeping what this version does not know), and replaces the file.
+fn save_locked(
+    path: &Path,
+    target: &Path,
+    base: &ProgressData,
+    data: &ProgressData,
+    raw: &Value,
+) -> Result<Saved, ProgressError> {
+    let fail = |action: &'static str| {
+        move |source: io::Error| ProgressError {
+            path: path.to_path_buf(),
+            action,
+            source,
+        }
+    };
+    remove_stale_temps(target);
+    let mut warnings = Vec::new();
+    let (on_disk, mut doc) = match read(target).map_err(|e| ProgressError {
+        path: path.to_path_buf(),
+        ..e
+    })? {
+        Read::Missing => (
+            ProgressData::default(),
+            Value::Object(serde_json::Map::new()),
+        ),
+        Read::Parsed(d, raw) => (d, raw),
+        Read::MovedAside(w) => {
+            warnings.push(w);
+            // What this store last knew of the file stands in for it.
+            (base.clone(), raw.clone())
+        }
+    };
+    if let Some(v) = newer(&on_disk) {
+        // A newer tutor wrote it since: leave it, keep this session in memory.
+        return Ok(Saved {
+            merged: data.clone(),
+            raw: doc,
+            warnings,
+            newer: Some(v),
+        });
+    }
+    let merged = merge(&on_disk, base, data);
+    let known = serde_json::to_value(&merged).map_err(|e| fail("encode")(io::Error::other(e)))?;
+    overlay(&mut doc, known);
+    let mut text =
+        serde_json::to_string_pretty(&doc).map_err(|e| fail("encode")(io::Error::other(e)))?;
+    text.push('\n');
+    write_atomic(target, text.as_bytes()).map_err(fail("write"))?;
+    Ok(Saved {
+        merged,
+        raw: doc,
+        warnings,
+        newer: None,
+    })
+}
+
+/// Writes `over` onto `under`: objects field by field (so fields only `under` has are
+/// kept, at any depth), anything else replaced.
+fn overlay(under: &mut Value, over: Value) {
+    match (under, over) {
+        (Value::Object(u), Value::Object(o)) => {
+            for (k, v) in o {
+                match u.get_mut(&k) {
+                    Some(slot) => overlay(slot, v),
+                    None => {
+                        u.insert(k, v);
+                    }
+                }
+            }
+        }
+        (slot, over) => *slot = over,
+    }
+}
+
+/// The file a path names, symlinks followed (relative ones from the link's folder), so
+/// that a save replaces the target and the link stays. A dangling link names the file it
+/// would create.
+fn resolve(path: &Path) -> PathBuf {
+    let mut p = path.to_path_buf();
+    for _ in 0..40 {
+        match fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => match fs::read_link(&p) {
+                Ok(t) if t.is_absolute() => p = t,
+                Ok(t) => {
+                    p = p.parent().map_or_else(|| t.clone(), |d| d.join(&t));
+                }
+                Err(_) => break,
+            },
+            _ => break,
+        }
+    }
+    p
+}
+
+/// Removes `.progress.json.tmp-<pid>-<n>` files beside `target` whose process is gone
+/// (or that are older than [`STALE_TEMP`]); another live tutor's are left alone.
+fn remove_stale_temps(target: &Path) {
+    let (Some(dir), Some(name)) = (target.parent(), target.file_name()) else {
+        return;
+    };
+    let dir = if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    };
+    let prefix = format!(".{}.tmp-", name.to_string_lossy());
+    let Ok(entries) = fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let file = entry.file_name();
+        let Some(rest) = file.to_str().and_then(|f| f.strip_prefix(&prefix)) else {
+            continue;
+        };
+        let pid = rest.split('-').next().and_then(|p| p.parse::<u32>().ok());
+        let old = entry
+            .metadata()
+            .and_then(|m| m.modified())
+            .ok()
+            .and_then(|t| t.elapsed().ok())
+            .is_some_and(|age| age > STALE_TEMP);
+        let dead = pid.is_some_and(|p| p != std::process::id() && !alive(p));
+        if old || dead {
+            let _ = fs::remove_file(entry.path());
+        }
+    }
+}
+
+/// Whether a process with this number exists.
+fn alive(pid: u32) -> bool {
+    #[cfg(unix)]
+    {
+        let Ok(pid) = libc::pid_t::try_from(pid) else {
+            return false;
+        };
+        // SAFETY: signal 0 only checks that the process exists; nothing is sent.
+        let rc = unsafe { libc::kill(pid, 0) };
+        rc == 0 || io::Error::last_os_error().raw_os_error() == Some(libc::EPERM)
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = pid;
+        true
     }
 }
 
@@ -327,10 +703,70 @@ fn merge(disk: &ProgressData, base: &ProgressData, ours: &ProgressData) -> Progr
     out
 }
 
+/// The bytes of `path` if it is a regular file of at most [`MAX_FILE`] bytes; None if
+/// there is no file. A FIFO or a device is refused without opening it for a blocking
+/// read.
+fn read_regular(path: &Path) -> io::Result<Option<Vec<u8>>> {
+    let refuse = |kind: &str| {
+        io::Error::new(
+            io::ErrorKind::InvalidInput,
+            format!("it is {kind}, not a regular file"),
+        )
+    };
+    let meta = match fs::metadata(path) {
+        Ok(m) => m,
+        Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(None),
+        Err(e) => return Err(e),
+    };
+    let kind = |m: &fs::Metadata| -> Option<&'static str> {
+        let t = m.file_type();
+        if t.is_file() {
+            return None;
+        }
+        if t.is_dir() {
+            return Some("a folder");
+        }
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::FileTypeExt;
+            if t.is_fifo() {
+                return Some("a FIFO (named pipe)");
+            }
+            if t.is_char_device() || t.is_block_device() {
+                return Some("a device");
+            }
+        }
+        Some("not a file")
+    };
+    if let Some(k) = kind(&meta) {
+        return Err(refuse(k));
+    }
+    let mut options = OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    let file = options.open(path)?;
+    if let Some(k) = kind(&file.metadata()?) {
+        return Err(refuse(k));
+    }
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE + 1).read_to_end(&mut bytes)?;
+    if bytes.len() as u64 > MAX_FILE {
+        return Err(io::Error::new(
+            io::ErrorKind::InvalidData,
+            format!("it is larger than {} MiB", MAX_FILE >> 20),
+        ));
+    }
+    Ok(Some(bytes))
+}
+
 fn read(path: &Path) -> Result<Read, ProgressError> {
-    let bytes = match fs::read(path) {
-        Ok(b) => b,
-        Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(Read::Missing),
+    let bytes = match read_regular(path) {
+        Ok(Some(b)) => b,
+        Ok(None) => return Ok(Read::Missing),
         Err(source) => {
             return Err(ProgressError {
                 path: path.to_path_buf(),
@@ -341,8 +777,12 @@ fn read(path: &Path) -> Result<Read, ProgressError> {
     };
     let problem = match std::str::from_utf8(&bytes) {
         Err(e) => format!("it is not UTF-8 text ({e})"),
-        Ok(text) => match serde_json::from_str::<ProgressData>(text) {
-            Ok(d) => return Ok(Read::Parsed(d)),
+        Ok(text) => match serde_json::from_str::<Value>(text) {
+            Ok(doc) => match ProgressData::deserialize(&doc) {
+                Ok(d) if doc.is_object() => return Ok(Read::Parsed(d, doc)),
+                Ok(_) => "it is not a progress file (not a JSON object)".to_string(),
+                Err(e) => format!("it is not a progress file ({e})"),
+            },
             Err(e) => format!("it is not a progress file ({e})"),
         },
     };
@@ -390,15 +830,30 @@ fn move_aside(path: &Path) -> io::Result<PathBuf> {
     Ok(target)
 }
 
-/// An exclusive advisory lock on `path.lock`, held until the file is dropped.
-fn lock(path: &Path) -> io::Result<File> {
+fn open_lock(path: &Path) -> io::Result<File> {
     let mut name = path.as_os_str().to_os_string();
     name.push(".lock");
-    let file = OpenOptions::new()
+    OpenOptions::new()
         .create(true)
         .truncate(false)
         .write(true)
-        .open(PathBuf::from(name))?;
+        .open(PathBuf::from(name))
+}
+
+/// The lock if it is free now; None if another tutor holds it.
+fn try_lock(path: &Path) -> io::Result<Option<File>> {
+    let file = open_lock(path)?;
+    match file.try_lock() {
+        Ok(()) => Ok(Some(file)),
+        Err(fs::TryLockError::WouldBlock) => Ok(None),
+        Err(fs::TryLockError::Error(e)) => Err(e),
+    }
+}
+
+/// An exclusive advisory lock on `path.lock`, held until the file is dropped; waits up
+/// to [`LOCK_WAIT`] for another tutor holding it.
+fn lock(path: &Path) -> io::Result<File> {
+    let file = open_lock(path)?;
     let start = Instant::now();
     loop {
         match file.try_lock() {
@@ -440,7 +895,14 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
             Err(e) => return Err(e),
         }
     };
-    let written = file.write_all(bytes).and_then(|()| file.sync_all());
+    // The file keeps its permissions (a 0600 file stays private).
+    let kept = match fs::metadata(path) {
+        Ok(m) => file.set_permissions(m.permissions()),
+        Err(_) => Ok(()),
+    };
+    let written = kept
+        .and_then(|()| file.write_all(bytes))
+        .and_then(|()| file.sync_all());
     drop(file);
     if let Err(e) = written.and_then(|()| fs::rename(&tmp, path)) {
         let _ = fs::remove_file(&tmp);
