@@ -21,7 +21,9 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Exi
     match run(cli) {
         Ok(code) => code,
         Err(message) => {
-            eprintln!("error: {message}");
+            // Messages may quote file names and file text: no control characters reach
+            // the terminal.
+            eprintln!("error: {}", crate::text::sanitize(&message));
             ExitCode::from(USAGE_ERROR)
         }
     }

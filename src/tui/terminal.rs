@@ -415,11 +415,14 @@ fn draw(terminal: &mut Term, app: &App) -> io::Result<()> {
     Ok(())
 }
 
-/// When the loop must wake with no input: the next animation frame while it plays, and
-/// the moment a partial escape sequence is given up on. None: sleep until input comes.
+/// When the loop must wake with no input: the earliest of the moments the state asks
+/// for — the next animation frame while it plays, and the moment a partial escape
+/// sequence is given up on. None: sleep until input comes. A wake-up with no input still
+/// redraws, so anything that must change on screen by itself (a clock) adds its next
+/// moment here.
 fn wake_at(app: &App, next_frame: Instant, decoder: &Decoder) -> Option<Instant> {
-    let frame = app.anim.playing.then_some(next_frame);
-    [frame, decoder.deadline()].into_iter().flatten().min()
+    let deadlines = [app.anim.playing.then_some(next_frame), decoder.deadline()];
+    deadlines.into_iter().flatten().min()
 }
 
 /// Gives the terminal back and stops the process (SIGTSTP, Ctrl-Z); SIGCONT takes it
