@@ -672,7 +672,8 @@ fn a_huge_reported_size_is_drawn_clamped_in_bounded_memory() {
     eprintln!("peak memory at 65535×65535: {} MB", peak >> 20);
     assert!(peak < 200 << 20, "peak memory {} MB", peak >> 20);
     t.send(b"q");
-    let (code, _) = t.wait_exit();
+    let (code, took) = t.wait_exit();
+    eprintln!("q at 65535×65535: exited after {took:?}");
     assert_eq!(code, 0);
 }
 

@@ -386,3 +386,35 @@ fn capital_r_resumes_the_saved_lesson_and_setup() {
     assert_eq!(a.setup_name(), SETUPS[2].name, "the setup is named again");
     assert!(a.resume.is_none(), "offered once");
 }
+
+/// The terminal loop folds a run of queued steps into one `step_times`: it must land
+/// where the same steps one key at a time land, including where a rule stops them.
+#[test]
+fn a_run_of_steps_folded_into_one_lands_where_the_keys_one_by_one_do() {
+    let cases = [
+        (Param::Damping, false, false, 40), // down to 0 and held there (b ≥ 0)
+        (Param::Mass, false, true, 30),     // the mass refuses to reach 0
+        (Param::Omega, true, false, 25),
+        (Param::Force, false, true, 5),
+        (Param::Stiffness, true, true, 3),
+    ];
+    for (param, up, coarse, n) in cases {
+        let mut one_by_one = app();
+        let mut folded = app();
+        for a in [&mut one_by_one, &mut folded] {
+            a.selected = param;
+        }
+        let code = match (up, coarse) {
+            (true, false) => KeyCode::Char('l'),
+            (false, false) => KeyCode::Char('h'),
+            (true, true) => KeyCode::Char('L'),
+            (false, true) => KeyCode::Char('H'),
+        };
+        for _ in 0..n {
+            press(&mut one_by_one, code);
+        }
+        resonance::tui::state::step_times(&mut folded, up, coarse, n);
+        assert_eq!(folded.params, one_by_one.params, "{param:?} ×{n}");
+        assert_eq!(folded.status, one_by_one.status, "{param:?} ×{n}");
+    }
+}

@@ -373,7 +373,8 @@ fn test_keys(key: &KeyEvent) {
     match key.code {
         KeyCode::Char('!') => panic!("test panic: RESONANCE_TEST_PANIC=1 and `!` was pressed"),
         KeyCode::Char('@') => {
-            let huge: Vec<u8> = Vec::with_capacity(1 << 46);
+            // 4 EiB: more than any address space, whatever the overcommit policy.
+            let huge: Vec<u8> = Vec::with_capacity(1 << 62);
             std::hint::black_box(huge);
         }
         _ => {}
@@ -562,9 +563,10 @@ fn apply(app: &mut App, events: &mut Vec<Event>, after: &mut After) {
                 test_keys(key);
                 if key.code == KeyCode::Char('z') && key.modifiers == KeyModifiers::CONTROL {
                     // Like every full-screen program: Ctrl-Z stops, `fg` comes back. Keys
-                    // typed after it wait for the return.
+                    // typed after it in the same read were meant for the shell, not for
+                    // the screen that comes back later.
                     after.suspend = true;
-                    events.drain(..=i);
+                    events.clear();
                     return;
                 }
                 match action_for(&app.mode, *key) {
