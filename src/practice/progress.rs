@@ -9,11 +9,12 @@
 //! - two tutors open at once keep each other's records: saving takes an advisory lock
 //!   (`progress.json.lock`), re-reads the file and adds this store's changes since it was
 //!   loaded (or last saved) to what is there now;
-//! - what this version does not know is kept: the file's JSON is read as a whole, and a
-//!   save writes the known fields ([`ProgressData`]) over it, so unknown fields (at any
-//!   depth, inside topic records too) are written back as they were. A file of a newer
-//!   format than [`FORMAT_VERSION`] is never written: the session's progress stays in
-//!   memory, with one warning;
+//! - what this version does not know is kept: the file's JSON is read as a whole, the
+//!   parts that reading it as [`ProgressData`] drops are set aside ([`Unknown`]), and a
+//!   save writes them back beside the known fields — at any depth, inside topic records
+//!   too. What is known is written as this version holds it (so a map entry it removed
+//!   stays removed). A file of a newer format than [`FORMAT_VERSION`] is never written:
+//!   the session's progress stays in memory, with one warning;
 //! - a symlinked file is followed: its target is replaced atomically (the link stays a
 //!   link), and a file's permissions are kept;
 //! - only a regular file is read (a FIFO or device is refused, never opened for a read
@@ -576,8 +577,11 @@ fn save_locked(
         });
     }
     let merged = merge(&on_disk, base, data);
-    let known = serde_json::to_value(&merged).map_err(|e| fail("encode")(io::Error::other(e)))?;
-    overlay(&mut doc, known);
+    let encode =
+        |d: &ProgressData| serde_json::to_value(d).map_err(|e| fail("encode")(io::Error::other(e)));
+    let unknown = Unknown::of(&doc, &encode(&on_disk)?);
+    doc = encode(&merged)?;
+    unknown.add_to(&mut doc);
     let mut text =
         serde_json::to_string_pretty(&doc).map_err(|e| fail("encode")(io::Error::other(e)))?;
     text.push('\n');
@@ -590,21 +594,59 @@ fn save_locked(
     })
 }
 
-/// Writes `over` onto `under`: objects field by field (so fields only `under` has are
-/// kept, at any depth), anything else replaced.
-fn overlay(under: &mut Value, over: Value) {
-    match (under, over) {
-        (Value::Object(u), Value::Object(o)) => {
-            for (k, v) in o {
-                match u.get_mut(&k) {
-                    Some(slot) => overlay(slot, v),
-                    None => {
-                        u.insert(k, v);
+/// The parts of a progress document that this version does not read: fields
+/// [`ProgressData`] has no place for, at any depth.
+#[derive(Debug, Default)]
+struct Unknown(BTreeMap<String, Part>);
+
+#[derive(Debug)]
+enum Part {
+    /// A field this version has no name for, with its whole value.
+    Whole(Value),
+    /// A known field holding an object, with what is unknown inside it.
+    Inside(Unknown),
+}
+
+impl Unknown {
+    /// What `raw` holds beyond `known` (the same document read as [`ProgressData`] and
+    /// written again).
+    fn of(raw: &Value, known: &Value) -> Unknown {
+        let mut out = Unknown::default();
+        let (Value::Object(raw), Value::Object(known)) = (raw, known) else {
+            return out;
+        };
+        for (key, value) in raw {
+            match known.get(key) {
+                None => {
+                    out.0.insert(key.clone(), Part::Whole(value.clone()));
+                }
+                Some(k) => {
+                    let inside = Unknown::of(value, k);
+                    if !inside.0.is_empty() {
+                        out.0.insert(key.clone(), Part::Inside(inside));
                     }
                 }
             }
         }
-        (slot, over) => *slot = over,
+        out
+    }
+
+    /// Puts these parts back into `doc`: an unknown field where `doc` has none, and what
+    /// was unknown inside a known object into that object if it is still there.
+    fn add_to(self, doc: &mut Value) {
+        let Value::Object(map) = doc else { return };
+        for (key, part) in self.0 {
+            match part {
+                Part::Whole(value) => {
+                    map.entry(key).or_insert(value);
+                }
+                Part::Inside(inside) => {
+                    if let Some(v) = map.get_mut(&key) {
+                        inside.add_to(v);
+                    }
+                }
+            }
+        }
     }
 }
 
@@ -944,6 +986,39 @@ mod tests {
             ))
         );
         assert_eq!(path_from(None, None), None);
+    }
+
+    #[test]
+    fn unknown_parts_go_back_and_removed_known_entries_stay_removed() {
+        let raw = serde_json::json!({
+            "version": 1,
+            "theme": "dark",
+            "topics": {
+                "roots": {"attempts": 1, "right_first_time": 0, "hints_used": 0, "streak": 3},
+                "gone": {"attempts": 2, "right_first_time": 0, "hints_used": 0, "streak": 1}
+            }
+        });
+        let Ok(read) = ProgressData::deserialize(&raw) else {
+            panic!("the document reads")
+        };
+        let Ok(known) = serde_json::to_value(&read) else {
+            panic!("encodes")
+        };
+        let unknown = Unknown::of(&raw, &known);
+        // This version then drops the "gone" topic and changes "roots".
+        let mut now = read.clone();
+        now.topics.remove("gone");
+        if let Some(r) = now.topics.get_mut("roots") {
+            r.attempts = 5;
+        }
+        let Ok(mut doc) = serde_json::to_value(&now) else {
+            panic!("encodes")
+        };
+        unknown.add_to(&mut doc);
+        assert_eq!(doc["theme"], "dark");
+        assert_eq!(doc["topics"]["roots"]["streak"], 3);
+        assert_eq!(doc["topics"]["roots"]["attempts"], 5);
+        assert!(doc["topics"].get("gone").is_none(), "{doc}");
     }
 
     #[test]
