@@ -228,6 +228,20 @@ impl Tutor {
         let lflag = self.termios().c_lflag;
         lflag & libc::ICANON != 0 && lflag & libc::ECHO != 0 && lflag & libc::ISIG != 0
     }
+
+    /// What `stty -a` says of the terminal's line settings (icanon, echo, isig), as a user
+    /// would check; None where there is no stty to ask.
+    fn stty_cooked(&self) -> Option<bool> {
+        let tty = self.master.tty_name()?;
+        let out = std::process::Command::new("stty")
+            .arg("-a")
+            .stdin(std::fs::File::open(tty).ok()?)
+            .output()
+            .ok()?;
+        let text = String::from_utf8_lossy(&out.stdout);
+        let words: Vec<&str> = text.split_whitespace().collect();
+        Some(["icanon", "echo", "isig"].iter().all(|w| words.contains(w)))
+    }
 }
 
 impl Drop for Tutor {
@@ -319,6 +333,11 @@ fn assert_restored(tutor: &Tutor) {
         tutor.cooked(),
         "the terminal is still in raw mode after exit"
     );
+    assert_ne!(
+        tutor.stty_cooked(),
+        Some(false),
+        "stty -a shows the terminal still raw"
+    );
 }
 
 /// Starts the tutor and waits for lesson 1; checks the terminal is raw while it runs, so
@@ -336,6 +355,8 @@ fn started(env: &[(&str, &str)]) -> Tutor {
         !tutor.cooked(),
         "the terminal should be raw while the tutor runs"
     );
+    let stty = tutor.stty_cooked();
+    assert_ne!(stty, Some(true), "stty -a shows a cooked terminal");
     tutor
 }
 
@@ -445,9 +466,30 @@ fn sighup_quits_and_restores_the_terminal() {
 }
 
 #[test]
-fn sigint_and_sigquit_quit_and_restore_the_terminal() {
+fn sigint_sigquit_and_the_other_stop_signals_quit_and_restore_the_terminal() {
     signal_quits_cleanly("SIGINT", libc::SIGINT);
     signal_quits_cleanly("SIGQUIT", libc::SIGQUIT);
+    signal_quits_cleanly("SIGALRM", libc::SIGALRM);
+    signal_quits_cleanly("SIGUSR1", libc::SIGUSR1);
+    signal_quits_cleanly("SIGUSR2", libc::SIGUSR2);
+}
+
+#[test]
+fn a_fifo_in_place_of_the_progress_file_is_named_and_never_blocks() {
+    let data = std::env::temp_dir().join(format!("resonance-pty-fifo-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    std::fs::create_dir_all(data.join("resonance")).unwrap();
+    let fifo = data.join("resonance").join("progress.json");
+    let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o644) }, 0);
+    let mut t = Tutor::start(100, 30, &[], &[("XDG_DATA_HOME", data.to_str().unwrap())]);
+    t.wait_for_text("1/10 Resonance and the wing");
+    t.wait_for_text("FIFO");
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+    let _ = std::fs::remove_dir_all(&data);
 }
 
 #[test]
