@@ -458,6 +458,9 @@ fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) ->
     let mut last_tick = Instant::now();
     let mut decoder = Decoder::new();
     let mut events = Vec::new();
+    // After a stop of our own the terminal is taken back at once, so the SIGCONT that
+    // follows has nothing left to do.
+    let mut cont_expected = false;
     loop {
         if app.quit {
             return Ok(Exit::Quit);
@@ -490,6 +493,8 @@ fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) ->
                     decoder.feed(&bytes, Instant::now(), &mut events);
                 }
                 Input::Failed(msg) => return Err(io::Error::other(msg)),
+                #[cfg(unix)]
+                Input::Signal(libc::SIGCONT) if cont_expected => cont_expected = false,
                 Input::Signal(signal) => on_signal(signal, &mut after),
             }
             if after.exit.is_some() || after.suspend || taken >= MAX_BATCH {
@@ -507,10 +512,11 @@ fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) ->
             continue;
         }
         if after.suspend {
-            // Returns when the process is continued. (SIGCONT then comes too, and takes
-            // the terminal once more: a SIGSTOP this process never saw needs that.)
+            // Returns when the process is continued. (A SIGCONT after a SIGSTOP this
+            // process never saw takes the terminal again too.)
             suspend();
             after.resume = true;
+            cont_expected = true;
         }
         if after.resume {
             resume(terminal, app)?;
