@@ -79,12 +79,15 @@ pub fn param(p: Param) -> impl Fn(&str) -> Result<f64, String> + Clone + Send + 
 /// A parameter's rule without the value (clap shows it, cut).
 fn reason(e: &crate::model::ParamError) -> String {
     let text = e.to_string();
-    for sep in [" is not allowed: ", " is not usable: ", " is not "] {
+    for sep in [" is not allowed: ", " is not usable: "] {
         if let Some((_, rule)) = text.split_once(sep) {
             return rule.to_string();
         }
     }
-    e.rule.clone()
+    match text.split_once(" is not ") {
+        Some((_, rule)) => format!("not {rule}"),
+        None => e.rule.clone(),
+    }
 }
 
 /// A parser of real numbers ≥ 0 and finite, such as times in seconds; `what` and
