@@ -443,6 +443,22 @@ fn resume(terminal: &mut Term, app: &mut App) -> io::Result<()> {
     resize(terminal, app)
 }
 
+/// Whether the terminal has bytes waiting to be read (by the reader thread).
+fn input_waiting() -> bool {
+    #[cfg(unix)]
+    {
+        let mut fd = libc::pollfd {
+            fd: 0,
+            events: libc::POLLIN,
+            revents: 0,
+        };
+        // SAFETY: one pollfd, a zero timeout: poll only reports.
+        unsafe { libc::poll(&mut fd, 1, 0) == 1 && fd.revents & libc::POLLIN != 0 }
+    }
+    #[cfg(not(unix))]
+    false
+}
+
 /// What the loop does after a batch of input.
 #[derive(Default)]
 struct After {
@@ -473,6 +489,11 @@ fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) ->
         let first = match wake_at(app, next_frame, &decoder) {
             Some(at) => match rx.recv_timeout(at.saturating_duration_since(Instant::now())) {
                 Ok(input) => Some(input),
+                // Bytes already on the terminal but not yet through the reader are not
+                // silence: an ESC waits for them before it counts as Esc.
+                Err(mpsc::RecvTimeoutError::Timeout) if decoder.is_partial() && input_waiting() => {
+                    rx.recv_timeout(Duration::from_millis(50)).ok()
+                }
                 Err(mpsc::RecvTimeoutError::Timeout) => None,
                 Err(mpsc::RecvTimeoutError::Disconnected) => return Ok(Exit::Quit),
             },
