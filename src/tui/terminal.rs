@@ -249,8 +249,8 @@ impl<W: Write> Backend for Tty<W> {
 type Term = Terminal<Frugal<Tty<Stdout>>>;
 
 enum Input {
-    /// Bytes from the terminal.
-    Bytes(Vec<u8>),
+    /// Bytes from the terminal, and when they were read.
+    Bytes(Vec<u8>, Instant),
     Signal(i32),
     /// Reading the terminal failed or it closed; the message says why.
     Failed(String),
@@ -296,7 +296,7 @@ fn spawn_readers(tx: mpsc::SyncSender<Input>) -> io::Result<()> {
             loop {
                 let msg = match stdin.read(&mut buf) {
                     Ok(0) => Input::Failed("the terminal closed".to_string()),
-                    Ok(n) => Input::Bytes(buf[..n].to_vec()),
+                    Ok(n) => Input::Bytes(buf[..n].to_vec(), Instant::now()),
                     Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
                     Err(e) => Input::Failed(format!("cannot read the terminal: {e}")),
                 };
@@ -509,9 +509,13 @@ fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) ->
         let mut next = first;
         while let Some(input) = next {
             match input {
-                Input::Bytes(bytes) => {
+                Input::Bytes(bytes, at) => {
                     taken += bytes.len();
-                    decoder.feed(&bytes, Instant::now(), &mut events);
+                    // Silence is judged by when bytes came, not when the loop got to
+                    // them: a partial sequence that waited its time before these bytes
+                    // is over, even if both are taken now.
+                    decoder.timeout(at, &mut events);
+                    decoder.feed(&bytes, at, &mut events);
                 }
                 Input::Failed(msg) => return Err(io::Error::other(msg)),
                 #[cfg(unix)]
