@@ -229,6 +229,11 @@ fn without_a_terminal_the_tutor_points_to_the_text() {
     assert_eq!(out.status.code(), Some(1));
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(err.contains("`resonance lesson 3 --print`"), "{err}");
+    // The Practice screen needs one just as much, with the same status.
+    let out = run(&["practice", "--seed", "3"]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("--seed 3 --json"), "{err}");
 }
 
 #[test]

@@ -731,3 +731,23 @@ fn an_allocation_failure_restores_the_terminal_then_prints_its_message() {
         "the allocation failure's message should be on the main screen:\n{text}"
     );
 }
+
+#[test]
+fn term_dumb_gets_a_message_pointing_at_the_plain_text() {
+    for args in [&[][..], &["practice", "--seed", "4"][..]] {
+        let mut t = Tutor::start(80, 24, args, &[("TERM", "dumb")]);
+        let (code, _) = t.wait_exit();
+        assert_eq!(code, 1, "{args:?}: the status for 'needs a terminal'");
+        t.drain();
+        let text = t.text();
+        assert!(text.contains("TERM=dumb"), "{args:?}:\n{text}");
+        assert!(
+            text.contains("--print") || text.contains("--json"),
+            "{args:?}:\n{text}"
+        );
+        assert!(
+            !t.screen().alternate_screen(),
+            "{args:?}: the full screen was opened"
+        );
+    }
+}
