@@ -6,6 +6,7 @@ pub mod practice;
 pub mod state;
 pub mod terminal;
 pub mod theme;
+pub mod tty;
 pub mod view;
 pub mod wire;
 
@@ -22,12 +23,10 @@ pub fn run_practice_with(
     no_save: bool,
     start: practice::Start,
 ) -> Result<std::process::ExitCode, String> {
-    use std::io::IsTerminal;
     let lessons = crate::lessons::builtin().map_err(|e| format!("cannot load the lessons: {e}"))?;
-    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
-        return Err(format!(
-            "the Practice screen needs a terminal; `resonance practice --seed {seed} --json` prints the questions instead"
-        ));
+    let instead = format!("`resonance practice --seed {seed} --json` prints the questions instead");
+    if let Some(code) = crate::app::cannot_open("the Practice screen", &instead) {
+        return Ok(code);
     }
     let look = Look {
         ascii: false,
@@ -38,7 +37,5 @@ pub fn run_practice_with(
     if let Some(p) = app.practice.as_mut() {
         p.begin(start);
     }
-    terminal::run(app)
-        .map(|()| std::process::ExitCode::SUCCESS)
-        .map_err(|e| e.to_string())
+    terminal::run(app).map_err(|e| e.to_string())
 }
