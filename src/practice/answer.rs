@@ -1,20 +1,41 @@
-//! Reading what a student types, and marking it.
+//! Reading what a student types.
 //!
-//! Accepted forms (case-insensitive, spaces anywhere):
+//! Accepted forms (spaces anywhere; names in any case, units as written):
 //! - numbers `2.6458`, `.5`, `3e-2`; constants `pi` (`π`), `e`, `i` (or `j`, the imaginary unit);
 //! - `+ - * / ^ ( )`, implicit products (`2pi`, `2.83i`, `2 sqrt(7)`, `2√7`), left to
 //!   right, so `1/2pi` is π/2; `−`, `×`, `·` and `÷` work too;
 //! - functions `sqrt` (`√`), `atan`/`arctan`, `atan2(y, x)`, `sin`, `cos`, `tan`, `exp`,
 //!   `ln`, `abs`; `sqrt` of a negative number is imaginary, so `-1 ± sqrt(-8)` is a pair;
-//! - angles in degrees as `69.3deg`, `69.3°` (radians otherwise; `rad` is allowed);
-//! - several values separated by `,` or `;` (`-1+2.83i, -1-2.83i`), and `a ± b` (also `+-`,
-//!   `+/-`) for the two values a + b and a − b;
+//!   without brackets a function takes the product right after it: `sin 2t` is sin(2t),
+//!   `sin t cos t` is sin(t)·cos(t); likewise `e^-2t` is e^(−2t);
+//! - a unit after a value: `2.65 rad/s`, `2.65 s^-1` (`s⁻¹`, `/s`), `0.354 m`, `35.4 cm`,
+//!   `354 mm`, `69.4deg` (`°`, `degrees`), `1.21 rad`, `540 kg/s` (`N s/m`), `0.5 J`, `2 W`,
+//!   `0.42 Hz`, `2.4 s`, `900 kg`, `8100 N/m`, `1800 N`, `0.1 m/s`; angles are radians
+//!   unless marked in degrees. Which units an answer takes is its [`UnitKind`]: a unit of
+//!   another kind (`Hz` for an angular frequency) is refused with the reason;
+//! - several values separated by `,`, `;` or spaces (`0.354 m 2.65 rad/s`, a number after
+//!   a space starts a new value), each with an optional label (`c1=-0.5 c2=-0.125`,
+//!   `A = 0.354, ω = 2.65`); a label that names a place (c1, c2, r1, r2, A, ω) must be in
+//!   that place;
+//! - `a ± b` (also `+-`, `+/-`) for the two values a + b and a − b, also inside brackets:
+//!   `(-4 ± sqrt(16-144))/4`; one ± per value;
 //! - a damping case by name or by a prefix of at least two letters that fits only one name
-//!   (`under`, `crit`, `over`, `unda`; `un` and `und` are ambiguous and refused), and
-//!   `none` (or `no`, `no peak`) where a quantity does not exist.
+//!   (`under`, `crit`, `over`, `unda`; `un` and `und` are ambiguous and refused), in the
+//!   A-level wording too (`light damping`, `heavy damping`, `critical damping`, `light`,
+//!   `heavy`), and `none` (or `no`, `no peak`) where a quantity does not exist;
+//! - for an answer that is a function of t ([`Form::Function`]): one expression in `t`,
+//!   optionally labelled (`x(t) =`, `x_p =`), e.g. `2sin t − cos t`, `13 sin(t − 0.395)`,
+//!   `t sin(3t)/6`, `e^(-t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)`, with
+//!   free constants `A`–`D`, `c1`, `c2`, `C1`, `C2`, `k1`, `k2` (a letter, with digits
+//!   for c and k) where the question allows them.
 //!
-//! Parsing never panics; anything it cannot read comes back as a [`ParseError`] that says
+//! Parsing never panics and is bounded: at most [`MAX_INPUT_CHARS`] characters and a
+//! nesting depth of 128; anything it cannot read comes back as a [`ParseError`] that says
 //! which form was expected, and such input is not counted as an attempt.
+//!
+//! A topic says which units its answer takes with `Topic::units` (one [`UnitKind`] per
+//! value, the last repeated), a small match in `question.rs`; a new quantity needs a
+//! [`UnitKind`] here only if none of the existing ones fits.
 
 use num_complex::Complex64;
 use serde::{Serialize, Serializer};
@@ -132,12 +153,392 @@ impl Serialize for Answer {
     }
 }
 
-/// What a student typed, once read.
+/// What kind of quantity an answer is, which decides the units it may carry.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum UnitKind {
+    /// A pure number (Q, a ratio, a decrement): no unit.
+    Number,
+    /// ω, p, a root: rad/s or s⁻¹ (`/s`); Hz is refused (f = ω/2π is another quantity).
+    AngularFrequency,
+    /// f in Hz: Hz or s⁻¹; rad/s is refused.
+    Frequency,
+    /// A time (a period, a settling time): s or ms.
+    Time,
+    /// A displacement or amplitude: m, cm, mm.
+    Length,
+    /// A constant of x_c: m, cm, mm, or m/s for the one that multiplies t·e^(−pt).
+    Constant,
+    /// An angle: radians unless marked in degrees.
+    Angle,
+    /// A damping coefficient b: kg/s or N s/m.
+    Damping,
+    /// A mass: kg.
+    Mass,
+    /// A stiffness k: N/m.
+    Stiffness,
+    /// A force: N.
+    Force,
+    /// An energy: J (mJ, kJ).
+    Energy,
+    /// A power: W (mW, kW).
+    Power,
+    /// A speed or growth rate of an amplitude: m/s.
+    Velocity,
+}
+
+impl UnitKind {
+    /// The quantity in words, for messages: "an angular frequency ω".
+    pub fn name(self) -> &'static str {
+        match self {
+            UnitKind::Number => "a pure number",
+            UnitKind::AngularFrequency => "an angular frequency (rad/s)",
+            UnitKind::Frequency => "a frequency f in Hz",
+            UnitKind::Time => "a time",
+            UnitKind::Length => "a displacement",
+            UnitKind::Constant => "a constant of x_c",
+            UnitKind::Angle => "an angle",
+            UnitKind::Damping => "a damping coefficient",
+            UnitKind::Mass => "a mass",
+            UnitKind::Stiffness => "a stiffness",
+            UnitKind::Force => "a force",
+            UnitKind::Energy => "an energy",
+            UnitKind::Power => "a power",
+            UnitKind::Velocity => "a speed",
+        }
+    }
+
+    /// The units it may be given in, for messages.
+    pub fn units(self) -> &'static str {
+        match self {
+            UnitKind::Number => "no unit",
+            UnitKind::AngularFrequency => "rad/s or s⁻¹",
+            UnitKind::Frequency => "Hz or s⁻¹",
+            UnitKind::Time => "s or ms",
+            UnitKind::Length => "m, cm or mm",
+            UnitKind::Constant => "m, cm, mm (or m/s)",
+            UnitKind::Angle => "rad, deg or °",
+            UnitKind::Damping => "kg/s or N s/m",
+            UnitKind::Mass => "kg",
+            UnitKind::Stiffness => "N/m",
+            UnitKind::Force => "N",
+            UnitKind::Energy => "J",
+            UnitKind::Power => "W",
+            UnitKind::Velocity => "m/s",
+        }
+    }
+
+    /// The unit a bare number is read in, as the echo writes it ("" for none).
+    pub fn default_unit(self) -> &'static str {
+        match self {
+            UnitKind::Number => "",
+            UnitKind::AngularFrequency => "s⁻¹",
+            UnitKind::Frequency => "Hz",
+            UnitKind::Time => "s",
+            UnitKind::Length | UnitKind::Constant => "m",
+            UnitKind::Angle => "rad",
+            UnitKind::Damping => "kg/s",
+            UnitKind::Mass => "kg",
+            UnitKind::Stiffness => "N/m",
+            UnitKind::Force => "N",
+            UnitKind::Energy => "J",
+            UnitKind::Power => "W",
+            UnitKind::Velocity => "m/s",
+        }
+    }
+
+    /// Whether a unit of dimension `d` may be given for this kind of answer.
+    pub fn accepts(self, d: Dimension) -> bool {
+        use Dimension as D;
+        match self {
+            UnitKind::Number => false,
+            UnitKind::AngularFrequency => matches!(d, D::AngularFrequency | D::PerSecond),
+            UnitKind::Frequency => matches!(d, D::Hertz | D::PerSecond),
+            UnitKind::Time => d == D::Time,
+            UnitKind::Length => d == D::Length,
+            UnitKind::Constant => matches!(d, D::Length | D::Velocity),
+            UnitKind::Angle => d == D::Angle,
+            UnitKind::Damping => d == D::Damping,
+            UnitKind::Mass => d == D::Mass,
+            UnitKind::Stiffness => d == D::Stiffness,
+            UnitKind::Force => d == D::Force,
+            UnitKind::Energy => d == D::Energy,
+            UnitKind::Power => d == D::Power,
+            UnitKind::Velocity => d == D::Velocity,
+        }
+    }
+
+    /// Why a unit is refused for this kind of answer, in one sentence.
+    pub fn refusal(self, unit: &Unit) -> String {
+        if self == UnitKind::Number {
+            return format!(
+                "this answer is a pure number: leave out the unit '{}'",
+                unit.shown
+            );
+        }
+        let extra = match (self, unit.dimension) {
+            (UnitKind::AngularFrequency, Dimension::Hertz) => {
+                " (Hz counts cycles per second, f = ω/2π)"
+            }
+            (UnitKind::Frequency, Dimension::AngularFrequency) => {
+                " (rad/s is an angular frequency ω = 2πf)"
+            }
+            _ => "",
+        };
+        format!(
+            "'{}' is a unit of {}, but this answer is {}{extra}: give it in {}, or as a number alone",
+            unit.shown,
+            unit.dimension.name(),
+            self.name(),
+            self.units()
+        )
+    }
+}
+
+/// What a unit measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Dimension {
+    AngularFrequency,
+    /// s⁻¹: an angular frequency or a frequency, whichever the question asks for.
+    PerSecond,
+    Hertz,
+    Time,
+    Length,
+    Velocity,
+    Angle,
+    Damping,
+    Mass,
+    Stiffness,
+    Force,
+    Energy,
+    Power,
+}
+
+impl Dimension {
+    fn name(self) -> &'static str {
+        match self {
+            Dimension::AngularFrequency => "angular frequency",
+            Dimension::PerSecond => "rate (per second)",
+            Dimension::Hertz => "frequency in cycles per second",
+            Dimension::Time => "time",
+            Dimension::Length => "length",
+            Dimension::Velocity => "speed",
+            Dimension::Angle => "angle",
+            Dimension::Damping => "damping",
+            Dimension::Mass => "mass",
+            Dimension::Stiffness => "stiffness",
+            Dimension::Force => "force",
+            Dimension::Energy => "energy",
+            Dimension::Power => "power",
+        }
+    }
+}
+
+/// A unit a student may write after a value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unit {
+    /// How it is written back in the echo: `cm`, `°`, `s⁻¹`.
+    pub shown: &'static str,
+    pub dimension: Dimension,
+    /// The value in this unit times `factor` is the value in SI units and radians.
+    pub factor: f64,
+}
+
+/// A spelling of a unit: a space in it matches any run (or none) of spaces, `·` and `*`;
+/// `any_case` spellings match in any letter case.
+struct Spelling {
+    text: &'static str,
+    any_case: bool,
+    unit: Unit,
+}
+
+const fn unit(shown: &'static str, dimension: Dimension, factor: f64) -> Unit {
+    Unit {
+        shown,
+        dimension,
+        factor,
+    }
+}
+
+const RAD_S: Unit = unit("rad/s", Dimension::AngularFrequency, 1.0);
+const PER_S: Unit = unit("s⁻¹", Dimension::PerSecond, 1.0);
+const DEG: Unit = unit("°", Dimension::Angle, PI / 180.0);
+const RAD: Unit = unit("rad", Dimension::Angle, 1.0);
+const KG_S: Unit = unit("kg/s", Dimension::Damping, 1.0);
+
+const fn sp(text: &'static str, any_case: bool, unit: Unit) -> Spelling {
+    Spelling {
+        text,
+        any_case,
+        unit,
+    }
+}
+
+/// Every unit spelling, longest first where one is the start of another.
+const SPELLINGS: &[Spelling] = &[
+    sp("rad s^-1", true, RAD_S),
+    sp("rad s⁻¹", true, RAD_S),
+    sp("rad/s", true, RAD_S),
+    sp("radians", true, RAD),
+    sp("radian", true, RAD),
+    sp("degrees", true, DEG),
+    sp("degree", true, DEG),
+    sp("deg", true, DEG),
+    sp("rad", true, RAD),
+    sp("°", false, DEG),
+    sp("kg s^-1", false, KG_S),
+    sp("kg s⁻¹", false, KG_S),
+    sp("kg/s", false, KG_S),
+    sp("N s/m", false, KG_S),
+    sp("N s m^-1", false, KG_S),
+    sp("N s m⁻¹", false, KG_S),
+    sp("N/m", false, unit("N/m", Dimension::Stiffness, 1.0)),
+    sp("N m^-1", false, unit("N/m", Dimension::Stiffness, 1.0)),
+    sp("N m⁻¹", false, unit("N/m", Dimension::Stiffness, 1.0)),
+    sp("kg", false, unit("kg", Dimension::Mass, 1.0)),
+    sp("kJ", false, unit("kJ", Dimension::Energy, 1e3)),
+    sp("mJ", false, unit("mJ", Dimension::Energy, 1e-3)),
+    sp("kW", false, unit("kW", Dimension::Power, 1e3)),
+    sp("mW", false, unit("mW", Dimension::Power, 1e-3)),
+    sp("m/s", false, unit("m/s", Dimension::Velocity, 1.0)),
+    sp("m s^-1", false, unit("m/s", Dimension::Velocity, 1.0)),
+    sp("m s⁻¹", false, unit("m/s", Dimension::Velocity, 1.0)),
+    sp("cm", false, unit("cm", Dimension::Length, 0.01)),
+    sp("mm", false, unit("mm", Dimension::Length, 0.001)),
+    sp("ms", false, unit("ms", Dimension::Time, 0.001)),
+    sp("Hz", true, unit("Hz", Dimension::Hertz, 1.0)),
+    sp("s^-1", false, PER_S),
+    sp("s⁻¹", false, PER_S),
+    sp("/s", false, PER_S),
+    sp("m", false, unit("m", Dimension::Length, 1.0)),
+    sp("s", false, unit("s", Dimension::Time, 1.0)),
+    sp("N", false, unit("N", Dimension::Force, 1.0)),
+    sp("J", false, unit("J", Dimension::Energy, 1.0)),
+    sp("W", false, unit("W", Dimension::Power, 1.0)),
+];
+
+/// The unit spelled at `chars[i..]`, and where it ends, if one is (followed by neither a
+/// letter nor a digit).
+fn unit_at(chars: &[char], i: usize) -> Option<(Unit, usize)> {
+    for s in SPELLINGS {
+        if let Some(end) = spelled(chars, i, s) {
+            let boundary = chars
+                .get(end)
+                .is_none_or(|c| !(c.is_alphanumeric() || *c == '_'));
+            if boundary {
+                return Some((s.unit, end));
+            }
+        }
+    }
+    None
+}
+
+fn spelled(chars: &[char], start: usize, s: &Spelling) -> Option<usize> {
+    let mut i = start;
+    for want in s.text.chars() {
+        if want == ' ' {
+            while chars
+                .get(i)
+                .is_some_and(|c| matches!(c, ' ' | '\t' | '·' | '⋅' | '*'))
+            {
+                i += 1;
+            }
+            continue;
+        }
+        let got = *chars.get(i)?;
+        let same = got == want || (s.any_case && got.to_lowercase().eq(want.to_lowercase()));
+        if !same {
+            return None;
+        }
+        i += 1;
+    }
+    Some(i)
+}
+
+/// What a student typed, once read (the numbers in SI units and radians).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Typed {
     /// One or more values (complex in general; most are real).
     Values(Vec<Complex64>),
     Word(Category),
+}
+
+/// How an answer is read: as values (numbers, roots, a case) or as one function of t.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Form {
+    #[default]
+    Values,
+    /// One expression in t, with free constants allowed (the marker decides whether the
+    /// question takes them).
+    Function,
+}
+
+/// One value as read: in SI units and radians, with the unit and label it was typed with.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Value {
+    /// In SI units and radians.
+    pub value: Complex64,
+    /// The number as typed, in the unit typed (69.4 for `69.4°`, 35.4 for `35.4 cm`).
+    pub typed: Complex64,
+    pub unit: Option<Unit>,
+    pub label: Option<String>,
+}
+
+/// An answer read in full.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Reading {
+    Word(Category),
+    Values(Vec<Value>),
+    Function(Function),
+}
+
+/// A function of t typed by a student, with its free constants.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Function {
+    expr: Expr,
+    /// The free constants in the order they first appear (`A`, `B`, `c1` …).
+    pub constants: Vec<String>,
+    /// Whether t appears at all.
+    pub uses_t: bool,
+    /// A unit typed after the expression, if any.
+    pub unit: Option<Unit>,
+}
+
+impl Function {
+    /// The value at time `t` with the free constants set to `constants` (missing ones are
+    /// 0), in SI units; `Err` where the expression has no finite real value.
+    pub fn at(&self, t: f64, constants: &[f64]) -> Result<f64, ParseError> {
+        let env = Env {
+            t,
+            constants,
+            pm: 1.0,
+        };
+        let z = eval(&self.expr, &env)?;
+        let factor = self.unit.map_or(1.0, |u| u.factor);
+        let z = z * factor;
+        if !(z.re.is_finite() && z.im.is_finite()) {
+            return Err(ParseError::new(format!(
+                "your expression has no finite value at t = {} s",
+                crate::format::sig(t, 4)
+            )));
+        }
+        if z.im.abs() > 1e-9 * z.re.abs().max(1e-12) {
+            return Err(ParseError::new(format!(
+                "your expression is not a real number at t = {} s (it has an i in it)",
+                crate::format::sig(t, 4)
+            )));
+        }
+        Ok(z.re)
+    }
+
+    /// The expression as it was read, written out again: `0.354·cos(2.65t − 1.21)`.
+    pub fn text(&self) -> String {
+        let mut s = show(&self.expr, &self.constants);
+        if let Some(u) = self.unit {
+            s.push(' ');
+            s.push_str(u.shown);
+        }
+        s
+    }
 }
 
 /// Input that could not be read, with what form was expected.
@@ -147,7 +548,7 @@ pub struct ParseError {
 }
 
 impl ParseError {
-    fn new(message: impl Into<String>) -> ParseError {
+    pub fn new(message: impl Into<String>) -> ParseError {
         ParseError {
             message: message.into(),
         }
@@ -162,22 +563,40 @@ impl fmt::Display for ParseError {
 
 impl std::error::Error for ParseError {}
 
-const FORMS: &str = "write a number (2.646), an expression (sqrt(7), 1/sqrt(8), pi/2, \
+const FORMS: &str = "write a number (2.646, 0.354 m), an expression (sqrt(7), 1/sqrt(8), pi/2, \
                      -1 + 2.83i, 69.3deg), or a word (underdamped, none)";
+const FUNCTION_FORMS: &str = "write a function of t with numbers, t, sin, cos, exp or e^(…), \
+                              sqrt, pi, and free constants A, B (or c1, c2), e.g. \
+                              0.354cos(2.65t − 1.21)";
 
-/// Reads an answer. Never panics.
+/// Reads an answer as values or a word. Never panics.
 pub fn parse(input: &str) -> Result<Typed, ParseError> {
+    match read(input, Form::Values)? {
+        Reading::Word(c) => Ok(Typed::Word(c)),
+        Reading::Values(v) => Ok(Typed::Values(v.into_iter().map(|v| v.value).collect())),
+        Reading::Function(_) => Err(ParseError::new(format!(
+            "could not read that answer: {FORMS}"
+        ))),
+    }
+}
+
+/// Reads an answer in `form`. Never panics.
+pub fn read(input: &str, form: Form) -> Result<Reading, ParseError> {
+    let forms = match form {
+        Form::Values => FORMS,
+        Form::Function => FUNCTION_FORMS,
+    };
     let text = input.trim();
     if text.is_empty() {
-        return Err(ParseError::new(format!("nothing typed: {FORMS}")));
+        return Err(ParseError::new(format!("nothing typed: {forms}")));
     }
     if text.chars().count() > MAX_INPUT_CHARS {
         return Err(ParseError::new(format!(
-            "that answer is longer than {MAX_INPUT_CHARS} characters: {FORMS}"
+            "that answer is longer than {MAX_INPUT_CHARS} characters: {forms}"
         )));
     }
     match word(text) {
-        WordMatch::One(c) => return Ok(Typed::Word(c)),
+        WordMatch::One(c) => return Ok(Reading::Word(c)),
         WordMatch::Ambiguous(names) => {
             return Err(ParseError::new(format!(
                 "'{text}' could mean {}: type a few more letters",
@@ -186,22 +605,127 @@ pub fn parse(input: &str) -> Result<Typed, ParseError> {
         }
         WordMatch::NoWord => {}
     }
-    let cleaned = strip_labels(text)?;
-    let tokens = lex(&cleaned)?;
+    let function = form == Form::Function;
+    let tokens = lex(text, function)?;
     let mut parser = Parser {
         tokens,
         pos: 0,
         depth: 0,
+        function,
+        constants: Vec::new(),
+        uses_t: false,
     };
-    let values = parser.list()?;
-    for v in &values {
-        if !(v.re.is_finite() && v.im.is_finite()) {
+    let items = parser.list()?;
+    if function {
+        let [item] = <[Item; 1]>::try_from(items).map_err(|items| {
+            ParseError::new(format!(
+                "an answer that is a function of t is one expression, not {} (no commas): {FUNCTION_FORMS}",
+                items.len()
+            ))
+        })?;
+        if item.plus_minus > 0 {
             return Err(ParseError::new(
-                "that expression has no finite value (a division by zero?)",
+                "a function of t has one value: leave out the ±",
             ));
         }
+        let f = Function {
+            expr: item.expr,
+            constants: parser.constants,
+            uses_t: parser.uses_t,
+            unit: item.unit,
+        };
+        // Read once at a typical time so that a slip (1/0, ln 0) is named at once.
+        let ones = vec![1.0; f.constants.len()];
+        f.at(0.7, &ones)?;
+        return Ok(Reading::Function(f));
     }
-    Ok(Typed::Values(values))
+    check_places(&items)?;
+    let mut values = Vec::new();
+    for item in items {
+        if item.plus_minus > 1 {
+            return Err(ParseError::new(
+                "write one ± per value (a ± b gives the two values a + b and a − b)",
+            ));
+        }
+        let signs: &[f64] = if item.plus_minus == 1 {
+            &[1.0, -1.0]
+        } else {
+            &[1.0]
+        };
+        let angle = angle_unit(&item.expr);
+        for &pm in signs {
+            let env = Env {
+                t: 0.0,
+                constants: &[],
+                pm,
+            };
+            let z = eval(&item.expr, &env)?;
+            let (value, typed, unit) = match (item.unit, angle) {
+                (Some(u), _) => (z * u.factor, z, Some(u)),
+                (None, Some(u)) => (z, z / u.factor, Some(u)),
+                (None, None) => (z, z, None),
+            };
+            if !(value.re.is_finite() && value.im.is_finite()) {
+                return Err(ParseError::new(
+                    "that expression has no finite value (a division by zero?)",
+                ));
+            }
+            values.push(Value {
+                value,
+                typed,
+                unit,
+                label: item.label.clone(),
+            });
+        }
+    }
+    Ok(Reading::Values(values))
+}
+
+/// The angle unit of a value typed as `69.4°` or `1.21 rad`: the unit of its outermost
+/// term, where the whole value is one angle (not `cos(30°)`).
+fn angle_unit(e: &Expr) -> Option<Unit> {
+    match e {
+        Expr::Scale(_, u) => Some(*u),
+        Expr::Neg(a) => angle_unit(a),
+        Expr::PlusMinus(a, b) | Expr::Add(a, b) | Expr::Sub(a, b) => {
+            angle_unit(a).or_else(|| angle_unit(b))
+        }
+        _ => None,
+    }
+}
+
+/// Labels that fix a value's place in a two-value answer: (label, place).
+const PLACED_LABELS: &[(&str, usize)] = &[
+    ("c1", 0),
+    ("c2", 1),
+    ("C1", 0),
+    ("C2", 1),
+    ("r1", 0),
+    ("r2", 1),
+    ("A", 0),
+    ("ω", 1),
+    ("w", 1),
+    ("omega", 1),
+];
+
+/// A label that names a place (c1 first, c2 second, …) must be in that place, so that a
+/// value is never read into the wrong slot.
+fn check_places(items: &[Item]) -> Result<(), ParseError> {
+    if items.len() != 2 {
+        return Ok(());
+    }
+    for (place, item) in items.iter().enumerate() {
+        let Some(name) = &item.label else { continue };
+        if let Some(&(_, want)) = PLACED_LABELS.iter().find(|(l, _)| l == name)
+            && want != place
+        {
+            let order = if want == 0 { "first" } else { "second" };
+            return Err(ParseError::new(format!(
+                "{name} goes {order}: write the values in the order the question asks for"
+            )));
+        }
+    }
+    Ok(())
 }
 
 enum WordMatch {
@@ -214,9 +738,16 @@ enum WordMatch {
 const WORDS: &[(&str, Category)] = &[
     ("undamped", Category::Undamped),
     ("underdamped", Category::Underdamped),
+    ("lightdamping", Category::Underdamped),
+    ("lightlydamped", Category::Underdamped),
+    ("light", Category::Underdamped),
     ("criticallydamped", Category::CriticallyDamped),
+    ("criticaldamping", Category::CriticallyDamped),
     ("critical", Category::CriticallyDamped),
     ("overdamped", Category::Overdamped),
+    ("heavydamping", Category::Overdamped),
+    ("heavilydamped", Category::Overdamped),
+    ("heavy", Category::Overdamped),
     ("none", Category::None),
     ("nopeak", Category::None),
     ("noresonance", Category::None),
@@ -252,9 +783,15 @@ fn word(text: &str) -> WordMatch {
 }
 
 #[derive(Debug, Clone, PartialEq)]
-enum Tok {
+enum T {
     Num(f64),
     Name(Name),
+    /// The variable t.
+    Var,
+    /// A free constant, by its index in the parser's list (filled in by the parser).
+    Const(String),
+    Unit(Unit),
+    Label(String),
     Plus,
     Minus,
     PlusMinus,
@@ -265,7 +802,13 @@ enum Tok {
     Close,
     Comma,
     Root,
-    Degree,
+}
+
+/// A token, and whether white space came before it.
+#[derive(Debug, Clone, PartialEq)]
+struct Tok {
+    t: T,
+    space: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -273,8 +816,6 @@ enum Name {
     Pi,
     E,
     I,
-    Deg,
-    Rad,
     Func(Func),
 }
 
@@ -291,16 +832,28 @@ enum Func {
     Abs,
 }
 
+impl Func {
+    fn name(self) -> &'static str {
+        match self {
+            Func::Sqrt => "sqrt",
+            Func::Atan => "atan",
+            Func::Atan2 => "atan2",
+            Func::Sin => "sin",
+            Func::Cos => "cos",
+            Func::Tan => "tan",
+            Func::Exp => "exp",
+            Func::Ln => "ln",
+            Func::Abs => "abs",
+        }
+    }
+}
+
 /// Known names, longest first so that a run of letters splits greedily (`isqrt` = i·sqrt).
 const NAMES: &[(&str, Name)] = &[
-    ("degrees", Name::Deg),
     ("arctan", Name::Func(Func::Atan)),
-    ("degree", Name::Deg),
     ("atan2", Name::Func(Func::Atan2)),
     ("sqrt", Name::Func(Func::Sqrt)),
     ("atan", Name::Func(Func::Atan)),
-    ("deg", Name::Deg),
-    ("rad", Name::Rad),
     ("sin", Name::Func(Func::Sin)),
     ("cos", Name::Func(Func::Cos)),
     ("tan", Name::Func(Func::Tan)),
@@ -313,102 +866,158 @@ const NAMES: &[(&str, Name)] = &[
     ("j", Name::I),
 ];
 
-fn lex(text: &str) -> Result<Vec<Tok>, ParseError> {
+/// A character that may continue a label (`c1`, `ω_r`, `x_p`, `ω₀`).
+fn label_char(c: char) -> bool {
+    c.is_alphanumeric() || "_₀₁₂'′".contains(c)
+}
+
+/// A label at `chars[i..]`: a name (optionally `(t)`), spaces and one `=`. Returns the
+/// name and where the value after it starts.
+fn label_at(chars: &[char], i: usize) -> Option<(String, usize)> {
+    if !chars.get(i).is_some_and(|c| c.is_alphabetic()) {
+        return None;
+    }
+    let mut j = i;
+    while chars.get(j).is_some_and(|&c| label_char(c)) {
+        j += 1;
+    }
+    let name: String = chars[i..j].iter().collect();
+    if chars.get(j) == Some(&'(')
+        && chars.get(j + 1) == Some(&'t')
+        && chars.get(j + 2) == Some(&')')
+    {
+        j += 3;
+    }
+    while chars.get(j).is_some_and(|c| c.is_whitespace()) {
+        j += 1;
+    }
+    (chars.get(j) == Some(&'=') && chars.get(j + 1) != Some(&'=')).then_some((name, j + 1))
+}
+
+fn lex(text: &str, function: bool) -> Result<Vec<Tok>, ParseError> {
     let chars: Vec<char> = text.chars().collect();
-    let mut out = Vec::new();
+    let mut out: Vec<Tok> = Vec::new();
     let mut i = 0;
+    let mut space = false;
     while i < chars.len() {
         let c = chars[i];
+        let push = |out: &mut Vec<Tok>, t: T, space: &mut bool| {
+            out.push(Tok { t, space: *space });
+            *space = false;
+        };
+        if c.is_whitespace() {
+            space = true;
+            i += 1;
+            continue;
+        }
+        if let Some((name, next)) = label_at(&chars, i) {
+            push(&mut out, T::Label(name), &mut space);
+            i = next;
+            continue;
+        }
+        if c.is_alphabetic() || c == '/' || c == '°' {
+            if let Some((u, next)) = unit_at(&chars, i) {
+                push(&mut out, T::Unit(u), &mut space);
+                i = next;
+                continue;
+            }
+        }
         match c {
-            ' ' | '\t' | '\n' | '\r' => i += 1,
             '0'..='9' | '.' => {
                 let (value, next) = number(&chars, i)?;
-                out.push(Tok::Num(value));
+                push(&mut out, T::Num(value), &mut space);
                 i = next;
             }
             '+' => {
                 // `+-` and `+/-` are typed for ±.
-                if chars.get(i + 1) == Some(&'-') || chars.get(i + 1) == Some(&'−') {
-                    out.push(Tok::PlusMinus);
+                if matches!(chars.get(i + 1), Some('-') | Some('−')) {
+                    push(&mut out, T::PlusMinus, &mut space);
                     i += 2;
                 } else if chars.get(i + 1) == Some(&'/')
                     && matches!(chars.get(i + 2), Some('-') | Some('−'))
                 {
-                    out.push(Tok::PlusMinus);
+                    push(&mut out, T::PlusMinus, &mut space);
                     i += 3;
                 } else {
-                    out.push(Tok::Plus);
+                    push(&mut out, T::Plus, &mut space);
                     i += 1;
                 }
             }
             '-' | '−' | '–' => {
-                out.push(Tok::Minus);
+                push(&mut out, T::Minus, &mut space);
                 i += 1;
             }
             '±' => {
-                out.push(Tok::PlusMinus);
+                push(&mut out, T::PlusMinus, &mut space);
                 i += 1;
             }
             '*' | '×' | '·' | '⋅' => {
-                out.push(Tok::Star);
+                push(&mut out, T::Star, &mut space);
                 i += 1;
             }
             '/' | '÷' => {
-                out.push(Tok::Slash);
+                push(&mut out, T::Slash, &mut space);
                 i += 1;
             }
             '^' => {
-                out.push(Tok::Caret);
+                push(&mut out, T::Caret, &mut space);
                 i += 1;
             }
             '(' | '[' => {
-                out.push(Tok::Open);
+                push(&mut out, T::Open, &mut space);
                 i += 1;
             }
             ')' | ']' => {
-                out.push(Tok::Close);
+                push(&mut out, T::Close, &mut space);
                 i += 1;
             }
             ',' | ';' => {
-                out.push(Tok::Comma);
+                push(&mut out, T::Comma, &mut space);
                 i += 1;
             }
             '√' => {
-                out.push(Tok::Root);
-                i += 1;
-            }
-            '°' => {
-                out.push(Tok::Degree);
+                push(&mut out, T::Root, &mut space);
                 i += 1;
             }
             'π' => {
-                out.push(Tok::Name(Name::Pi));
+                push(&mut out, T::Name(Name::Pi), &mut space);
                 i += 1;
             }
-            '²' => {
-                out.push(Tok::Caret);
-                out.push(Tok::Num(2.0));
+            '²' | '³' => {
+                push(&mut out, T::Caret, &mut space);
+                out.push(Tok {
+                    t: T::Num(if c == '²' { 2.0 } else { 3.0 }),
+                    space: false,
+                });
                 i += 1;
+            }
+            '=' => {
+                return Err(ParseError::new(
+                    "'=' goes after a label, as in c1 = 0.5: check what comes before it",
+                ));
             }
             c if c.is_alphabetic() => {
                 let start = i;
                 while i < chars.len() && chars[i].is_alphabetic() {
                     i += 1;
                 }
-                let mut run: String = chars[start..i]
-                    .iter()
-                    .flat_map(|c| c.to_lowercase())
-                    .collect();
+                let run: String = chars[start..i].iter().collect();
                 // `atan2` is the one name with a digit in it.
-                if run.ends_with("atan") && chars.get(i) == Some(&'2') {
-                    run.push('2');
+                let mut lower: String = run.chars().flat_map(char::to_lowercase).collect();
+                if lower.ends_with("atan") && chars.get(i) == Some(&'2') {
+                    lower.push('2');
                     i += 1;
                 }
-                split_names(&run, &mut out)?;
+                if function {
+                    i = start + function_names(&chars[start..], &mut out, &mut space)?;
+                } else {
+                    split_names(&run, &lower, &mut out, &mut space)?;
+                }
             }
             other => {
+                let forms = if function { FUNCTION_FORMS } else { FORMS };
                 return Err(ParseError::new(format!(
-                    "'{other}' is not part of any answer form: {FORMS}"
+                    "'{other}' is not part of any answer form: {forms}"
                 )));
             }
         }
@@ -416,32 +1025,98 @@ fn lex(text: &str) -> Result<Vec<Tok>, ParseError> {
     Ok(out)
 }
 
-/// Unit names a student may add out of habit; they get their own message.
-const UNIT_WORDS: &[&str] = &["m", "s", "kg", "N", "mm", "cm", "Hz", "ms"];
+fn unknown_name(run: &str) -> ParseError {
+    ParseError::new(format!(
+        "'{run}' is not a name I know: use sqrt, pi, e, i, deg, atan, a unit (m, rad/s), \
+         or a case (underdamped, critically damped, overdamped, undamped) or none"
+    ))
+}
 
-fn split_names(run: &str, out: &mut Vec<Tok>) -> Result<(), ParseError> {
-    let mut rest = run;
+fn split_names(
+    run: &str,
+    lower: &str,
+    out: &mut Vec<Tok>,
+    space: &mut bool,
+) -> Result<(), ParseError> {
+    let mut rest = lower;
+    if rest == "t" {
+        return Err(ParseError::new(
+            "this answer is a number, not a function of t: work out its value",
+        ));
+    }
     while !rest.is_empty() {
         match NAMES.iter().find(|(n, _)| rest.starts_with(n)) {
             Some(&(n, name)) => {
-                out.push(Tok::Name(name));
+                out.push(Tok {
+                    t: T::Name(name),
+                    space: *space,
+                });
+                *space = false;
                 rest = &rest[n.len()..];
             }
-            None if UNIT_WORDS.contains(&run) => {
-                return Err(ParseError::new(format!(
-                    "leave out the unit '{run}': the answer is read in the unit the question \
-                     names (radians for angles, or write deg)"
-                )));
-            }
-            None => {
-                return Err(ParseError::new(format!(
-                    "'{run}' is not a name I know: use sqrt, pi, e, i, deg, atan, \
-                     or a case (underdamped, critically damped, overdamped, undamped) or none"
-                )));
-            }
+            None => return Err(unknown_name(run)),
         }
     }
     Ok(())
+}
+
+/// Splits a run of letters in a function of t into names, `t` and free constants: a
+/// name of two or more letters first (`cos`, `Cos`, `pi`), then a constant (`A`–`D`, or
+/// c, C, k, K with digits: `c1`), then `t`, then `e`, `i`, `j`. Returns how many
+/// characters it used (a constant takes the digits after it).
+fn function_names(
+    chars: &[char],
+    out: &mut Vec<Tok>,
+    space: &mut bool,
+) -> Result<usize, ParseError> {
+    let mut used = 0;
+    while used < chars.len() && chars[used].is_alphabetic() {
+        let rest: String = chars[used..]
+            .iter()
+            .take_while(|c| c.is_alphabetic())
+            .flat_map(|c| c.to_lowercase())
+            .collect();
+        let first = chars[used];
+        let digits = chars[used + 1..]
+            .iter()
+            .take_while(|c| c.is_ascii_digit())
+            .count();
+        let long = NAMES
+            .iter()
+            .find(|(n, _)| n.len() > 1 && rest.starts_with(n));
+        let (t, n) = if let Some(&(n, name)) = long {
+            // `atan2`: the digit is part of the name.
+            if n == "atan" && chars.get(used + 4) == Some(&'2') {
+                (T::Name(Name::Func(Func::Atan2)), 5)
+            } else {
+                (T::Name(name), n.chars().count())
+            }
+        } else if ('A'..='D').contains(&first)
+            || (matches!(first, 'c' | 'C' | 'k' | 'K') && digits > 0)
+        {
+            let text: String = chars[used..used + 1 + digits].iter().collect();
+            (T::Const(text), 1 + digits)
+        } else if first == 't' {
+            (T::Var, 1)
+        } else if let Some(&(_, name)) = NAMES
+            .iter()
+            .find(|(n, _)| n.len() == 1 && rest.starts_with(n))
+        {
+            (T::Name(name), 1)
+        } else {
+            let run: String = chars[used..]
+                .iter()
+                .take_while(|c| c.is_alphabetic())
+                .collect();
+            return Err(ParseError::new(format!(
+                "'{run}' is not a name I know here: {FUNCTION_FORMS}"
+            )));
+        };
+        out.push(Tok { t, space: *space });
+        *space = false;
+        used += n;
+    }
+    Ok(used.max(1))
 }
 
 /// A decimal number starting at `start`: digits, an optional point and digits, an
@@ -494,72 +1169,81 @@ fn number(chars: &[char], start: usize) -> Result<(f64, usize), ParseError> {
     }
 }
 
-/// Labels that fix a value's place in a two-value answer: (label, place).
-const PLACED_LABELS: &[(&str, usize)] = &[
-    ("c1", 0),
-    ("c2", 1),
-    ("r1", 0),
-    ("r2", 1),
-    ("A", 0),
-    ("ω", 1),
-    ("w", 1),
-    ("omega", 1),
-];
+/// An expression as read.
+#[derive(Debug, Clone, PartialEq)]
+enum Expr {
+    Num(f64),
+    Pi,
+    E,
+    I,
+    T,
+    /// A free constant, by its index in [`Function::constants`].
+    Const(usize),
+    Neg(Box<Expr>),
+    Add(Box<Expr>, Box<Expr>),
+    Sub(Box<Expr>, Box<Expr>),
+    /// a ± b: a + b on the first reading, a − b on the second.
+    PlusMinus(Box<Expr>, Box<Expr>),
+    Mul(Box<Expr>, Box<Expr>),
+    Div(Box<Expr>, Box<Expr>),
+    Pow(Box<Expr>, Box<Expr>),
+    Call(Func, Box<Expr>),
+    Atan2(Box<Expr>, Box<Expr>),
+    /// An angle with its unit: `69.4°` is Scale(69.4, °).
+    Scale(Box<Expr>, Unit),
+}
 
-/// The answer with a label taken off each comma-separated value ("c1 = 0.1128, c2 =
-/// -1.58", as the worked solutions write it). A label must start with a letter; one
-/// that names a place (c1 first, c2 second, …) must be in that place, so that a value is
-/// never read into the wrong slot.
-fn strip_labels(text: &str) -> Result<String, ParseError> {
-    let parts: Vec<&str> = text.split(',').collect();
-    let mut out = Vec::with_capacity(parts.len());
-    for (place, part) in parts.iter().enumerate() {
-        let part = part.trim();
-        let Some((name, value)) = part.split_once('=') else {
-            out.push(part.to_string());
-            continue;
-        };
-        let name = name.trim();
-        let plain = name.chars().next().is_some_and(char::is_alphabetic)
-            && !value.contains('=')
-            && name
-                .chars()
-                .all(|c| c.is_alphanumeric() || "_₀₁₂'".contains(c));
-        if !plain {
-            out.push(part.to_string());
-            continue;
-        }
-        if let Some(&(_, want)) = PLACED_LABELS.iter().find(|(l, _)| *l == name)
-            && parts.len() == 2
-            && want != place
-        {
-            let order = if want == 0 { "first" } else { "second" };
-            return Err(ParseError::new(format!(
-                "{name} goes {order}: write the values in the order the question asks for"
-            )));
-        }
-        out.push(value.trim().to_string());
-    }
-    Ok(out.join(", "))
+/// One value of a list, with its label and unit.
+struct Item {
+    label: Option<String>,
+    expr: Expr,
+    unit: Option<Unit>,
+    plus_minus: usize,
 }
 
 struct Parser {
     tokens: Vec<Tok>,
     pos: usize,
     depth: usize,
+    function: bool,
+    constants: Vec<String>,
+    uses_t: bool,
 }
 
-fn real(x: f64) -> Complex64 {
-    Complex64::new(x, 0.0)
+fn bx(e: Expr) -> Box<Expr> {
+    Box::new(e)
+}
+
+fn count_pm(e: &Expr) -> usize {
+    match e {
+        Expr::PlusMinus(a, b) => 1 + count_pm(a) + count_pm(b),
+        Expr::Neg(a) | Expr::Call(_, a) | Expr::Scale(a, _) => count_pm(a),
+        Expr::Add(a, b)
+        | Expr::Sub(a, b)
+        | Expr::Mul(a, b)
+        | Expr::Div(a, b)
+        | Expr::Pow(a, b)
+        | Expr::Atan2(a, b) => count_pm(a) + count_pm(b),
+        _ => 0,
+    }
 }
 
 impl Parser {
-    fn peek(&self) -> Option<&Tok> {
-        self.tokens.get(self.pos)
+    fn forms(&self) -> &'static str {
+        if self.function { FUNCTION_FORMS } else { FORMS }
     }
 
-    fn bump(&mut self) -> Option<Tok> {
-        let t = self.tokens.get(self.pos).cloned();
+    fn peek(&self) -> Option<&T> {
+        self.tokens.get(self.pos).map(|t| &t.t)
+    }
+
+    /// Whether the next token has white space before it.
+    fn spaced(&self) -> bool {
+        self.tokens.get(self.pos).is_some_and(|t| t.space)
+    }
+
+    fn bump(&mut self) -> Option<T> {
+        let t = self.tokens.get(self.pos).map(|t| t.t.clone());
         if t.is_some() {
             self.pos += 1;
         }
@@ -581,94 +1265,140 @@ impl Parser {
         self.depth = self.depth.saturating_sub(1);
     }
 
-    /// values := item (',' item)*
-    fn list(&mut self) -> Result<Vec<Complex64>, ParseError> {
-        let mut values = self.item()?;
-        while self.peek() == Some(&Tok::Comma) {
-            self.bump();
-            values.extend(self.item()?);
-        }
-        match self.peek() {
-            None => Ok(values),
-            Some(Tok::Close) => Err(ParseError::new(
-                "there is a ')' without a matching '(': check the brackets",
-            )),
-            Some(_) => Err(ParseError::new(format!(
-                "could not read the end of that answer: {FORMS}"
-            ))),
+    /// list := item ((',' | label | spaced number) item)*
+    fn list(&mut self) -> Result<Vec<Item>, ParseError> {
+        let mut items = vec![self.item()?];
+        loop {
+            match self.peek() {
+                None => return Ok(items),
+                Some(T::Comma) => {
+                    self.bump();
+                }
+                Some(T::Label(_)) => {}
+                Some(T::Num(_)) if self.spaced() => {}
+                Some(T::Close) => {
+                    return Err(ParseError::new(
+                        "there is a ')' without a matching '(': check the brackets",
+                    ));
+                }
+                Some(T::Unit(_)) => {
+                    return Err(ParseError::new(
+                        "one unit per value, right after it (0.354 m, 2.65 rad/s)",
+                    ));
+                }
+                Some(_) => {
+                    return Err(ParseError::new(format!(
+                        "could not read the end of that answer: {}",
+                        self.forms()
+                    )));
+                }
+            }
+            items.push(self.item()?);
         }
     }
 
-    /// item := ['±'] expr ['±' expr] — one value, or the two values a + b and a − b.
-    fn item(&mut self) -> Result<Vec<Complex64>, ParseError> {
-        if self.peek() == Some(&Tok::PlusMinus) {
-            self.bump();
-            let b = self.expr()?;
-            return Ok(vec![b, -b]);
-        }
-        let a = self.expr()?;
-        if self.peek() == Some(&Tok::PlusMinus) {
-            self.bump();
-            let b = self.expr()?;
-            return Ok(vec![a + b, a - b]);
-        }
-        Ok(vec![a])
+    /// item := [label] expr [unit]
+    fn item(&mut self) -> Result<Item, ParseError> {
+        let label = match self.peek() {
+            Some(T::Label(name)) => {
+                let name = name.clone();
+                self.bump();
+                if matches!(self.peek(), Some(T::Label(_))) {
+                    return Err(ParseError::new(
+                        "one label per value, as in c1 = 0.5, c2 = -0.125",
+                    ));
+                }
+                Some(name)
+            }
+            _ => None,
+        };
+        let expr = self.expr()?;
+        let unit = match self.peek() {
+            Some(T::Unit(u)) => {
+                let u = *u;
+                self.bump();
+                Some(u)
+            }
+            _ => None,
+        };
+        let plus_minus = count_pm(&expr);
+        Ok(Item {
+            label,
+            expr,
+            unit,
+            plus_minus,
+        })
     }
 
-    /// expr := term (('+' | '-') term)*
-    fn expr(&mut self) -> Result<Complex64, ParseError> {
+    /// expr := term (('+' | '-' | '±') term)*
+    fn expr(&mut self) -> Result<Expr, ParseError> {
         let mut acc = self.term()?;
         loop {
             match self.peek() {
-                Some(Tok::Plus) => {
+                Some(T::Plus) => {
                     self.bump();
-                    acc += self.term()?;
+                    acc = Expr::Add(bx(acc), bx(self.term()?));
                 }
-                Some(Tok::Minus) => {
+                Some(T::Minus) => {
                     self.bump();
-                    acc -= self.term()?;
+                    acc = Expr::Sub(bx(acc), bx(self.term()?));
+                }
+                Some(T::PlusMinus) => {
+                    self.bump();
+                    acc = Expr::PlusMinus(bx(acc), bx(self.term()?));
                 }
                 _ => return Ok(acc),
             }
+        }
+    }
+
+    /// Whether the next token continues a product without a `*` (`2pi`, `2 sqrt(7)`,
+    /// `e^(-t)(A + B)`). A number after a space starts a new value instead.
+    fn implicit(&self) -> bool {
+        match self.peek() {
+            Some(T::Num(_)) => !self.spaced(),
+            Some(T::Open | T::Root | T::Name(_) | T::Var | T::Const(_)) => true,
+            _ => false,
         }
     }
 
     /// term := signed (('*' | '/') signed | power)*, the bare `power` being an implicit product.
-    fn term(&mut self) -> Result<Complex64, ParseError> {
+    fn term(&mut self) -> Result<Expr, ParseError> {
         let mut acc = self.signed()?;
         loop {
             match self.peek() {
-                Some(Tok::Star) => {
+                Some(T::Star) => {
                     self.bump();
-                    acc *= self.signed()?;
+                    acc = Expr::Mul(bx(acc), bx(self.signed()?));
                 }
-                Some(Tok::Slash) => {
+                Some(T::Slash) => {
                     self.bump();
-                    let d = self.signed()?;
-                    acc = divide(acc, d)?;
+                    acc = Expr::Div(bx(acc), bx(self.signed()?));
                 }
-                Some(Tok::Num(_)) | Some(Tok::Open) | Some(Tok::Root) => {
-                    acc *= self.power()?;
-                }
-                Some(Tok::Name(n)) if !matches!(n, Name::Deg | Name::Rad) => {
-                    acc *= self.power()?;
+                _ if self.implicit() => {
+                    acc = Expr::Mul(bx(acc), bx(self.power()?));
                 }
                 _ => return Ok(acc),
             }
         }
     }
 
-    /// signed := ('+' | '-') signed | power
-    fn signed(&mut self) -> Result<Complex64, ParseError> {
+    /// signed := ('+' | '-' | '±') signed | power
+    fn signed(&mut self) -> Result<Expr, ParseError> {
         self.enter()?;
         let result = match self.peek() {
-            Some(Tok::Minus) => {
+            Some(T::Minus) => {
                 self.bump();
-                self.signed().map(|v| -v)
+                self.signed().map(|v| Expr::Neg(bx(v)))
             }
-            Some(Tok::Plus) => {
+            Some(T::Plus) => {
                 self.bump();
                 self.signed()
+            }
+            Some(T::PlusMinus) => {
+                self.bump();
+                self.signed()
+                    .map(|v| Expr::PlusMinus(bx(Expr::Num(0.0)), bx(v)))
             }
             _ => self.power(),
         };
@@ -676,135 +1406,250 @@ impl Parser {
         result
     }
 
-    /// power := postfix ('^' signed)?
-    fn power(&mut self) -> Result<Complex64, ParseError> {
+    /// power := postfix ('^' exponent)?
+    fn power(&mut self) -> Result<Expr, ParseError> {
         let base = self.postfix()?;
-        if self.peek() == Some(&Tok::Caret) {
+        if self.peek() == Some(&T::Caret) {
             self.bump();
             self.enter()?;
-            let exponent = self.signed();
+            let exponent = self.exponent();
             self.leave();
-            return pow(base, exponent?);
+            return Ok(Expr::Pow(bx(base), bx(exponent?)));
         }
         Ok(base)
     }
 
-    /// postfix := primary ('deg' | '°' | 'rad')*
-    fn postfix(&mut self) -> Result<Complex64, ParseError> {
-        let mut v = self.primary()?;
-        loop {
-            match self.peek() {
-                Some(Tok::Degree) | Some(Tok::Name(Name::Deg)) => {
-                    self.bump();
-                    v *= PI / 180.0;
-                }
-                Some(Tok::Name(Name::Rad)) => {
-                    self.bump();
-                }
-                _ => return Ok(v),
+    /// An exponent: a sign, then a power, and (when it starts with a number or a name) the
+    /// letters and numbers written right after it: `e^-2t` is e^(−2t), `e^(-t)(…)` is
+    /// e^(−t)·(…).
+    fn exponent(&mut self) -> Result<Expr, ParseError> {
+        self.enter()?;
+        let result = match self.peek() {
+            Some(T::Minus) => {
+                self.bump();
+                self.exponent().map(|v| Expr::Neg(bx(v)))
             }
-        }
+            Some(T::Plus) => {
+                self.bump();
+                self.exponent()
+            }
+            _ => self.tight_product(),
+        };
+        self.leave();
+        result
     }
 
-    fn primary(&mut self) -> Result<Complex64, ParseError> {
+    /// A power, then any `t`, constants, π, e, i written against it (`2t`, `2.83t`, `2pi`).
+    fn tight_product(&mut self) -> Result<Expr, ParseError> {
+        let plain = matches!(
+            self.peek(),
+            Some(T::Num(_) | T::Var | T::Const(_) | T::Name(Name::Pi | Name::E | Name::I))
+        );
+        let mut acc = self.power()?;
+        while plain
+            && !self.spaced()
+            && matches!(
+                self.peek(),
+                Some(T::Var | T::Const(_) | T::Name(Name::Pi | Name::E | Name::I))
+            )
+        {
+            acc = Expr::Mul(bx(acc), bx(self.power()?));
+        }
+        Ok(acc)
+    }
+
+    /// postfix := primary (angle unit)*
+    fn postfix(&mut self) -> Result<Expr, ParseError> {
+        let mut v = self.primary()?;
+        while let Some(T::Unit(u)) = self.peek() {
+            if u.dimension != Dimension::Angle {
+                break;
+            }
+            let u = *u;
+            self.bump();
+            v = Expr::Scale(bx(v), u);
+        }
+        Ok(v)
+    }
+
+    fn primary(&mut self) -> Result<Expr, ParseError> {
         self.enter()?;
         let result = self.primary_inner();
         self.leave();
         result
     }
 
-    fn primary_inner(&mut self) -> Result<Complex64, ParseError> {
+    fn constant(&mut self, name: String) -> Expr {
+        let i = match self.constants.iter().position(|c| *c == name) {
+            Some(i) => i,
+            None => {
+                self.constants.push(name);
+                self.constants.len() - 1
+            }
+        };
+        Expr::Const(i)
+    }
+
+    fn primary_inner(&mut self) -> Result<Expr, ParseError> {
+        let forms = self.forms();
         match self.bump() {
-            Some(Tok::Num(v)) => Ok(real(v)),
-            Some(Tok::Name(Name::Pi)) => Ok(real(PI)),
-            Some(Tok::Name(Name::E)) => Ok(real(std::f64::consts::E)),
-            Some(Tok::Name(Name::I)) => Ok(Complex64::new(0.0, 1.0)),
-            Some(Tok::Open) => {
+            Some(T::Num(v)) => Ok(Expr::Num(v)),
+            Some(T::Name(Name::Pi)) => Ok(Expr::Pi),
+            Some(T::Name(Name::E)) => Ok(Expr::E),
+            Some(T::Name(Name::I)) => Ok(Expr::I),
+            Some(T::Var) => {
+                self.uses_t = true;
+                Ok(Expr::T)
+            }
+            Some(T::Const(name)) => Ok(self.constant(name)),
+            Some(T::Open) => {
                 let v = self.expr()?;
                 self.close("(")?;
                 Ok(v)
             }
-            Some(Tok::Root) => {
+            Some(T::Root) => {
                 let v = self.postfix()?;
-                Ok(sqrt(v))
+                Ok(Expr::Call(Func::Sqrt, bx(v)))
             }
-            Some(Tok::Name(Name::Func(f))) => self.call(f),
-            Some(Tok::Name(Name::Deg)) | Some(Tok::Degree) | Some(Tok::Name(Name::Rad)) => Err(
-                ParseError::new("a unit (deg, °, rad) goes after a number, as in 69.3deg"),
-            ),
-            Some(Tok::Close) => Err(ParseError::new(
+            Some(T::Name(Name::Func(f))) => self.call(f),
+            Some(T::Unit(u)) => Err(ParseError::new(format!(
+                "a unit ('{}') goes after a number, as in 0.354 m or 69.3deg",
+                u.shown
+            ))),
+            Some(T::Label(name)) => Err(ParseError::new(format!(
+                "the label '{name} =' goes before a value, as in c1 = 0.5"
+            ))),
+            Some(T::Close) => Err(ParseError::new(
                 "a ')' came where a number was expected: check the brackets",
             )),
-            Some(Tok::Comma) | Some(Tok::PlusMinus) => Err(ParseError::new(format!(
-                "a value is missing before or after a ',' or '±': {FORMS}"
+            Some(T::Comma) | Some(T::PlusMinus) => Err(ParseError::new(format!(
+                "a value is missing before or after a ',' or '±': {forms}"
             ))),
-            Some(Tok::Plus) | Some(Tok::Minus) | Some(Tok::Star) | Some(Tok::Slash)
-            | Some(Tok::Caret) => Err(ParseError::new(format!(
-                "two operators in a row, or one with nothing on its left: {FORMS}"
-            ))),
+            Some(T::Plus) | Some(T::Minus) | Some(T::Star) | Some(T::Slash) | Some(T::Caret) => {
+                Err(ParseError::new(format!(
+                    "two operators in a row, or one with nothing on its left: {forms}"
+                )))
+            }
             None => Err(ParseError::new(format!(
-                "the answer stops where a number was expected: {FORMS}"
+                "the answer stops where a number was expected: {forms}"
             ))),
         }
     }
 
     fn close(&mut self, what: &str) -> Result<(), ParseError> {
         match self.bump() {
-            Some(Tok::Close) => Ok(()),
+            Some(T::Close) => Ok(()),
             _ => Err(ParseError::new(format!(
                 "a '{what}' is not closed: add ')'"
             ))),
         }
     }
 
-    fn call(&mut self, f: Func) -> Result<Complex64, ParseError> {
+    fn call(&mut self, f: Func) -> Result<Expr, ParseError> {
         if f == Func::Atan2 {
-            if self.bump() != Some(Tok::Open) {
+            if self.bump() != Some(T::Open) {
                 return Err(ParseError::new("write atan2 as atan2(y, x)"));
             }
             let y = self.expr()?;
-            if self.bump() != Some(Tok::Comma) {
+            if self.bump() != Some(T::Comma) {
                 return Err(ParseError::new("write atan2 as atan2(y, x)"));
             }
             let x = self.expr()?;
             self.close("atan2(")?;
-            if y.im != 0.0 || x.im != 0.0 {
-                return Err(ParseError::new("atan2 takes two real numbers"));
-            }
-            return Ok(real(y.re.atan2(x.re)));
+            return Ok(Expr::Atan2(bx(y), bx(x)));
         }
-        // `sqrt(7)`, or without brackets `sqrt 7` (then it takes one number or name).
-        let arg = if self.peek() == Some(&Tok::Open) {
+        // `sqrt(7)`, or without brackets `sqrt 7`, `sin 2t` (the product written against it).
+        let arg = if self.peek() == Some(&T::Open) {
             self.bump();
             let v = self.expr()?;
             self.close("(")?;
             v
         } else {
-            self.postfix()?
+            self.enter()?;
+            let v = self.tight_product();
+            self.leave();
+            v?
         };
-        Ok(match f {
-            Func::Sqrt => sqrt(arg),
-            Func::Atan => {
-                if arg.im == 0.0 {
-                    real(arg.re.atan())
-                } else {
-                    arg.atan()
-                }
-            }
-            Func::Sin => arg.sin(),
-            Func::Cos => arg.cos(),
-            Func::Tan => arg.tan(),
-            Func::Exp => arg.exp(),
-            Func::Ln => {
-                if arg.norm() == 0.0 {
-                    return Err(ParseError::new("ln(0) has no value"));
-                }
-                arg.ln()
-            }
-            Func::Abs => real(arg.norm()),
-            Func::Atan2 => real(f64::NAN),
-        })
+        Ok(Expr::Call(f, bx(arg)))
     }
+}
+
+/// Where an expression is evaluated.
+struct Env<'a> {
+    t: f64,
+    constants: &'a [f64],
+    /// +1 or −1: which branch of a ± is taken.
+    pm: f64,
+}
+
+fn real(x: f64) -> Complex64 {
+    Complex64::new(x, 0.0)
+}
+
+fn eval(e: &Expr, env: &Env) -> Result<Complex64, ParseError> {
+    Ok(match e {
+        Expr::Num(v) => real(*v),
+        Expr::Pi => real(PI),
+        Expr::E => real(std::f64::consts::E),
+        Expr::I => Complex64::new(0.0, 1.0),
+        Expr::T => real(env.t),
+        Expr::Const(i) => real(env.constants.get(*i).copied().unwrap_or(0.0)),
+        Expr::Neg(a) => -eval(a, env)?,
+        Expr::Add(a, b) => eval(a, env)? + eval(b, env)?,
+        Expr::Sub(a, b) => eval(a, env)? - eval(b, env)?,
+        Expr::PlusMinus(a, b) => eval(a, env)? + eval(b, env)? * env.pm,
+        Expr::Mul(a, b) => {
+            let (x, y) = (eval(a, env)?, eval(b, env)?);
+            if x.im == 0.0 && y.im == 0.0 {
+                real(x.re * y.re)
+            } else {
+                x * y
+            }
+        }
+        Expr::Div(a, b) => divide(eval(a, env)?, eval(b, env)?)?,
+        Expr::Pow(a, b) => pow(eval(a, env)?, eval(b, env)?)?,
+        Expr::Scale(a, u) => eval(a, env)? * u.factor,
+        Expr::Atan2(y, x) => {
+            let (y, x) = (eval(y, env)?, eval(x, env)?);
+            if y.im != 0.0 || x.im != 0.0 {
+                return Err(ParseError::new("atan2 takes two real numbers"));
+            }
+            real(y.re.atan2(x.re))
+        }
+        Expr::Call(f, a) => {
+            let arg = eval(a, env)?;
+            match f {
+                Func::Sqrt => sqrt(arg),
+                Func::Atan => {
+                    if arg.im == 0.0 {
+                        real(arg.re.atan())
+                    } else {
+                        arg.atan()
+                    }
+                }
+                Func::Sin if arg.im == 0.0 => real(arg.re.sin()),
+                Func::Cos if arg.im == 0.0 => real(arg.re.cos()),
+                Func::Tan if arg.im == 0.0 => real(arg.re.tan()),
+                Func::Exp if arg.im == 0.0 => real(arg.re.exp()),
+                Func::Sin => arg.sin(),
+                Func::Cos => arg.cos(),
+                Func::Tan => arg.tan(),
+                Func::Exp => arg.exp(),
+                Func::Ln => {
+                    if arg.norm() == 0.0 {
+                        return Err(ParseError::new("ln(0) has no value"));
+                    }
+                    if arg.im == 0.0 && arg.re > 0.0 {
+                        real(arg.re.ln())
+                    } else {
+                        arg.ln()
+                    }
+                }
+                Func::Abs => real(arg.norm()),
+                Func::Atan2 => real(f64::NAN),
+            }
+        }
+    })
 }
 
 fn sqrt(v: Complex64) -> Complex64 {
@@ -852,6 +1697,86 @@ fn pow(base: Complex64, exponent: Complex64) -> Result<Complex64, ParseError> {
     Ok(base.powc(exponent))
 }
 
+/// How tightly an expression binds, for writing it back with the brackets it needs.
+fn precedence(e: &Expr) -> u8 {
+    match e {
+        Expr::Add(..) | Expr::Sub(..) | Expr::PlusMinus(..) => 1,
+        Expr::Mul(..) | Expr::Div(..) => 2,
+        Expr::Neg(..) => 3,
+        Expr::Pow(..) => 4,
+        Expr::Scale(..) => 4,
+        _ => 5,
+    }
+}
+
+fn number_text(x: f64) -> String {
+    let s = format!("{x}");
+    if s.len() > 12 {
+        crate::format::sig(x, 10)
+    } else {
+        s
+    }
+}
+
+/// Writes an expression back in the tutor's notation: `0.354·cos(2.65t − 1.21)`.
+fn show(e: &Expr, names: &[String]) -> String {
+    let wrap = |child: &Expr, min: u8| {
+        let s = show(child, names);
+        if precedence(child) < min {
+            format!("({s})")
+        } else {
+            s
+        }
+    };
+    match e {
+        Expr::Num(v) => number_text(*v),
+        Expr::Pi => "π".to_string(),
+        Expr::E => "e".to_string(),
+        Expr::I => "i".to_string(),
+        Expr::T => "t".to_string(),
+        Expr::Const(i) => names.get(*i).cloned().unwrap_or_else(|| "?".to_string()),
+        Expr::Neg(a) => format!("−{}", wrap(a, 3)),
+        Expr::Add(a, b) => match &**b {
+            Expr::Neg(inner) => format!("{} − {}", wrap(a, 1), wrap(inner, 2)),
+            _ => format!("{} + {}", wrap(a, 1), wrap(b, 2)),
+        },
+        Expr::Sub(a, b) => format!("{} − {}", wrap(a, 1), wrap(b, 2)),
+        Expr::PlusMinus(a, b) => {
+            if **a == Expr::Num(0.0) {
+                format!("±{}", wrap(b, 2))
+            } else {
+                format!("{} ± {}", wrap(a, 1), wrap(b, 2))
+            }
+        }
+        Expr::Mul(a, b) => {
+            let left = wrap(a, 2);
+            let right = wrap(b, 4);
+            // A number against a letter or a bracket reads as a product: 2.65t, 3sin(t).
+            let tight = matches!(**a, Expr::Num(_))
+                && right
+                    .chars()
+                    .next()
+                    .is_some_and(|c| c.is_alphabetic() || c == '(' || c == 'π');
+            if tight {
+                format!("{left}{right}")
+            } else {
+                format!("{left}·{right}")
+            }
+        }
+        Expr::Div(a, b) => format!("{}/{}", wrap(a, 2), wrap(b, 3)),
+        Expr::Pow(a, b) => format!("{}^{}", wrap(a, 5), wrap(b, 5)),
+        Expr::Scale(a, u) => {
+            if u.shown == "°" {
+                format!("{}°", wrap(a, 5))
+            } else {
+                format!("{} {}", wrap(a, 5), u.shown)
+            }
+        }
+        Expr::Call(f, a) => format!("{}({})", f.name(), show(a, names)),
+        Expr::Atan2(y, x) => format!("atan2({}, {})", show(y, names), show(x, names)),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -894,9 +1819,9 @@ mod tests {
     }
 
     /// An answer written the way the worked solution writes it reads as its numbers; a
-    /// label in the wrong place, or a unit, is refused with a reason, never misread.
+    /// label in the wrong place is refused with a reason, never misread.
     #[test]
-    fn labels_are_read_past_and_units_refused() {
+    fn labels_are_read_past_and_misplaced_ones_refused() {
         let Ok(Typed::Values(v)) = parse("c1=0.1128, c2=-1.58") else {
             panic!()
         };
@@ -913,10 +1838,52 @@ mod tests {
         assert!(e.contains("goes second"), "{e}");
         assert!(parse("1 = 2").is_err());
         assert!(parse("x = y = 2").is_err());
-        for unit in ["0.0308 m", "4 s", "2 kg"] {
-            let e = parse(unit).unwrap_err().to_string();
-            assert!(e.contains("leave out the unit"), "{unit}: {e}");
+        // Without commas: labels and spaced numbers separate values.
+        let Ok(Typed::Values(v)) = parse("c1=-0.5 c2=-0.125") else {
+            panic!()
+        };
+        assert!(near(v[0], -0.5, 0.0) && near(v[1], -0.125, 0.0), "{v:?}");
+        let Ok(Typed::Values(v)) = parse("0.354 m 2.65 rad/s") else {
+            panic!()
+        };
+        assert!(near(v[0], 0.354, 0.0) && near(v[1], 2.65, 0.0), "{v:?}");
+    }
+
+    #[test]
+    fn units_are_read_and_converted() {
+        let unit = |s: &str| match read(s, Form::Values) {
+            Ok(Reading::Values(v)) if v.len() == 1 => (v[0].value.re, v[0].unit),
+            other => panic!("{s}: {other:?}"),
+        };
+        for (s, want, dim) in [
+            ("2.65 rad/s", 2.65, Dimension::AngularFrequency),
+            ("2.65rad s^-1", 2.65, Dimension::AngularFrequency),
+            ("2.65 s^-1", 2.65, Dimension::PerSecond),
+            ("2.65 s⁻¹", 2.65, Dimension::PerSecond),
+            ("2.65/s", 2.65, Dimension::PerSecond),
+            ("0.354 m", 0.354, Dimension::Length),
+            ("35.4 cm", 0.354, Dimension::Length),
+            ("354 mm", 0.354, Dimension::Length),
+            ("540 kg/s", 540.0, Dimension::Damping),
+            ("540 N s/m", 540.0, Dimension::Damping),
+            ("540 Ns/m", 540.0, Dimension::Damping),
+            ("0.5 J", 0.5, Dimension::Energy),
+            ("2 W", 2.0, Dimension::Power),
+            ("0.42 Hz", 0.42, Dimension::Hertz),
+            ("2.4 s", 2.4, Dimension::Time),
+            ("2400 ms", 2.4, Dimension::Time),
+            ("1.21 rad", 1.21, Dimension::Angle),
+        ] {
+            let (v, u) = unit(s);
+            assert!((v - want).abs() < 1e-12, "{s}: {v}");
+            assert_eq!(u.map(|u| u.dimension), Some(dim), "{s}");
         }
+        let (v, u) = unit("69.4°");
+        assert!((v - 69.4f64.to_radians()).abs() < 1e-12);
+        assert_eq!(u.map(|u| u.shown), Some("°"));
+        // The unit must follow a value.
+        assert!(parse("m").is_err());
+        assert!(parse("3 meters").is_err());
     }
 
     #[test]
@@ -984,7 +1951,81 @@ mod tests {
         assert!(parse("abc").unwrap_err().message.contains("sqrt"));
         assert!(parse("2 +").unwrap_err().message.contains("2.646"));
         assert!(parse(&"(".repeat(1000)).is_err());
+        assert!(parse(&format!("{}1", "(".repeat(200))).is_err());
         assert!(parse(&"-".repeat(300)).is_err());
         assert!(parse(&format!("{}1{}", "(".repeat(40), ")".repeat(40))).is_ok());
+    }
+}
+
+#[cfg(test)]
+mod function_tests {
+    use super::*;
+
+    fn f(s: &str) -> Function {
+        match read(s, Form::Function) {
+            Ok(Reading::Function(f)) => f,
+            other => panic!("{s}: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn functions_of_t_in_exam_notation() {
+        let cases: &[(&str, fn(f64) -> f64)] = &[
+            ("2sin t − cos t", |t| 2.0 * t.sin() - t.cos()),
+            ("13 sin(t − 0.395)", |t| 13.0 * (t - 0.395).sin()),
+            ("t sin(3t)/6", |t| t * (3.0 * t).sin() / 6.0),
+            ("sin 2t", |t| (2.0 * t).sin()),
+            ("sin t cos t", |t| t.sin() * t.cos()),
+            ("e^-2t", |t| (-2.0 * t).exp()),
+            ("x(t) = 0.354cos(2.65t - 1.21)", |t| {
+                0.354 * (2.65 * t - 1.21).cos()
+            }),
+            ("te^(-t)", |t| t * (-t).exp()),
+            ("exp(-t)cos(2.83t)", |t| (-t).exp() * (2.83 * t).cos()),
+        ];
+        for &(s, want) in cases {
+            let g = f(s);
+            assert!(g.constants.is_empty(), "{s}");
+            for t in [0.0, 0.3, 1.7, 4.0] {
+                let got = g.at(t, &[]).unwrap();
+                assert!(
+                    (got - want(t)).abs() < 1e-12,
+                    "{s} at {t}: {got} vs {}",
+                    want(t)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn free_constants_are_found_in_order() {
+        let g = f("e^(-t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)");
+        assert_eq!(g.constants, ["A", "B"]);
+        let t: f64 = 0.8;
+        let want = (-t).exp() * (2.0 * (2.83 * t).cos() + 3.0 * (2.83 * t).sin())
+            + 0.354 * (2.65 * t - 1.21).cos();
+        assert!((g.at(t, &[2.0, 3.0]).unwrap() - want).abs() < 1e-12);
+        assert_eq!(f("c1 e^(-t) + c2 t e^(-t)").constants, ["c1", "c2"]);
+        assert_eq!(f("C1cos(3t)+C2sin(3t)").constants, ["C1", "C2"]);
+        assert_eq!(f("Acos(t)").constants, ["A"]);
+        assert!(f("Cos(t)").constants.is_empty());
+    }
+
+    #[test]
+    fn the_expression_is_written_back_as_read() {
+        assert_eq!(f("0.354cos(2.65t - 1.21)").text(), "0.354cos(2.65t − 1.21)");
+        assert_eq!(f("2sin t − cos t").text(), "2sin(t) − cos(t)");
+        assert_eq!(f("e^(-t)*(A cos(2.83t))").text(), "e^(−t)·(A·cos(2.83t))");
+    }
+
+    #[test]
+    fn slips_in_functions_are_named() {
+        assert!(read("2 + ", Form::Function).is_err());
+        assert!(read("sin(t", Form::Function).is_err());
+        assert!(read("1, 2", Form::Function).is_err());
+        assert!(read("1 ± t", Form::Function).is_err());
+        assert!(read("cos(ωt)", Form::Function).is_err());
+        // t is not a number.
+        assert!(parse("2t").is_err());
     }
 }
