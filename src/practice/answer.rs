@@ -915,12 +915,12 @@ fn lex(text: &str, function: bool) -> Result<Vec<Tok>, ParseError> {
             i = next;
             continue;
         }
-        if c.is_alphabetic() || c == '/' || c == '°' {
-            if let Some((u, next)) = unit_at(&chars, i) {
-                push(&mut out, T::Unit(u), &mut space);
-                i = next;
-                continue;
-            }
+        if (c.is_alphabetic() || c == '/' || c == '°')
+            && let Some((u, next)) = unit_at(&chars, i)
+        {
+            push(&mut out, T::Unit(u), &mut space);
+            i = next;
+            continue;
         }
         match c {
             '0'..='9' | '.' => {
@@ -1970,7 +1970,8 @@ mod function_tests {
 
     #[test]
     fn functions_of_t_in_exam_notation() {
-        let cases: &[(&str, fn(f64) -> f64)] = &[
+        type Case = (&'static str, fn(f64) -> f64);
+        let cases: &[Case] = &[
             ("2sin t − cos t", |t| 2.0 * t.sin() - t.cos()),
             ("13 sin(t − 0.395)", |t| 13.0 * (t - 0.395).sin()),
             ("t sin(3t)/6", |t| t * (3.0 * t).sin() / 6.0),
