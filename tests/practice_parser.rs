@@ -5,7 +5,8 @@ use num_complex::Complex64;
 use proptest::prelude::*;
 use resonance::model::Params;
 use resonance::practice::{
-    Answer, Category, Question, Rng, Topic, Typed, build, parse, question_on, questions,
+    Answer, Category, Misconception, Question, Rng, Topic, Typed, build, parse, question_on,
+    questions,
 };
 use std::f64::consts::PI;
 
@@ -278,7 +279,8 @@ fn roots_in_either_order_and_a_double_root_once() {
     );
     assert!(critical.check("-3").unwrap().correct);
     assert!(critical.check("-3, -3").unwrap().correct);
-    assert!(critical.answer_text().contains("double"));
+    assert!(critical.answer_shown().contains("double"));
+    assert!(critical.check(&critical.answer_text()).unwrap().correct);
 }
 
 #[test]
@@ -287,8 +289,12 @@ fn phases_in_radians_or_degrees_and_the_arctan_slip_is_named() {
     for s in ["1.209", "arctan(sqrt(7))", "69.3deg", "69.3°", "69.30 deg"] {
         assert!(airplane.check(s).unwrap().correct, "{s}");
     }
-    // 69.3 "radians" is out of range: a message about degrees, not a wrong answer.
-    let e = airplane.check("69.3").unwrap_err();
+    // 69.3 "radians" is the answer in degrees without its unit: named as that slip.
+    let mark = airplane.check("69.3").unwrap();
+    assert_eq!(mark.misconception, Some(Misconception::DegreesRadians));
+    assert!(mark.feedback.contains("deg"), "{}", mark.feedback);
+    // Any other value over π is surely degrees: refused, not counted.
+    let e = airplane.check("50").unwrap_err();
     assert!(e.message.contains("deg"), "{e}");
     // Above ω0 the naive arctan goes negative.
     let above = build(

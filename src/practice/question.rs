@@ -1,6 +1,8 @@
 //! Topics, questions and marking.
 
-use super::answer::{self, Answer, Category, ParseError, Typed};
+use super::answer::{
+    self, Answer, Category, ExpressionAnswer, Form, Function, ParseError, Reading, UnitKind, Value,
+};
 use crate::format;
 use crate::model::{Analysis, Params};
 use num_complex::Complex64;
@@ -9,6 +11,10 @@ use std::f64::consts::PI;
 
 /// Relative tolerance of every numeric answer: 3 significant figures.
 pub const TOLERANCE: f64 = 0.005;
+
+/// Beyond the tolerance and within this, an answer is "close": a rounding slip, not
+/// counted wrong on the first try.
+pub const CLOSE_TOLERANCE: f64 = 0.02;
 
 /// The sentence shown with every question that has a numeric answer.
 pub const TOLERANCE_NOTE: &str = "Answers within 0.5% (3 significant figures) are accepted; angles in radians unless you add deg.";
@@ -43,6 +49,9 @@ pub enum AnswerKind {
     Pair,
     /// A damping case.
     Case,
+    /// A function of t, typed as an expression (the question's answer is an
+    /// [`Answer::Expression`]).
+    Function,
 }
 
 impl Topic {
@@ -104,6 +113,33 @@ impl Topic {
             Topic::Constants | Topic::SteadyState => AnswerKind::Pair,
             Topic::DampingCase => AnswerKind::Case,
         }
+    }
+
+    /// The kind of quantity of each value of the answer (the last one repeats), which
+    /// decides the units a student may type with it: `2.65 rad/s`, `35.4 cm`, `69.4°`.
+    /// A new topic adds its line here; see [`UnitKind`] for the units of each kind.
+    pub fn units(self) -> &'static [UnitKind] {
+        match self {
+            Topic::NaturalFrequency
+            | Topic::DampedFrequency
+            | Topic::ResonantFrequency
+            | Topic::Roots => &[UnitKind::AngularFrequency],
+            Topic::Amplitude => &[UnitKind::Length],
+            Topic::Phase => &[UnitKind::Angle],
+            Topic::Constants => &[UnitKind::Constant, UnitKind::Constant],
+            Topic::SteadyState => &[UnitKind::Length, UnitKind::AngularFrequency],
+            Topic::QualityFactor | Topic::DampingCase => &[UnitKind::Number],
+        }
+    }
+
+    /// The kind of the `i`-th value of the answer.
+    pub fn unit_of(self, i: usize) -> UnitKind {
+        let units = self.units();
+        units
+            .get(i)
+            .or(units.last())
+            .copied()
+            .unwrap_or(UnitKind::Number)
     }
 
     /// How to type this topic's answer, shown under the question.
@@ -233,6 +269,55 @@ impl Misconception {
         Misconception::ALL.into_iter().find(|m| m.id() == id)
     }
 
+    /// What the mistake is, in one line for the student.
+    pub fn explanation(self) -> &'static str {
+        match self {
+            Misconception::NaturalForResonant => {
+                "That is ω0 = √(k/m); with damping the driven amplitude peaks lower, at ω_r = √(ω0² − 2p²)."
+            }
+            Misconception::DampedForResonant => {
+                "That is ω_d = √(ω0² − p²), the free oscillation's frequency; the driven peak is at ω_r = √(ω0² − 2p²)."
+            }
+            Misconception::NaturalForDamped => {
+                "That is ω0; damping slows the free oscillation to ω_d = √(ω0² − p²)."
+            }
+            Misconception::ResonantForNatural => {
+                "That is ω_r, where the driven amplitude peaks; ω0 = √(k/m) leaves the damping out."
+            }
+            Misconception::Sign => {
+                "The size is right but the sign is wrong: check the signs in your working."
+            }
+            Misconception::Hertz => {
+                "That is off by a factor 2π: f = ω/(2π) counts cycles per second (Hz), ω is in rad/s."
+            }
+            Misconception::DegreesRadians => {
+                "That is the right angle in the other unit: a number alone is read in radians; write deg or ° after degrees."
+            }
+            Misconception::ArctanQuadrant => {
+                "arctan alone gives an angle in (−π/2, π/2); past ω0, Re p(iω) < 0 puts the lag in the second quadrant: φ = π + arctan(2pω/(ω0² − ω²))."
+            }
+            Misconception::BOverMForP => "That uses b/m where p = b/(2m): halve it.",
+            Misconception::Squared => {
+                "That is the square of the answer (or its square root): check the square root, as in ω0 = √(k/m)."
+            }
+            Misconception::ForgotMass => {
+                "Divide the equation by m first: the drive is F0/m, so A = (F0/m)/|p(iω)|."
+            }
+            Misconception::SwappedConstants => {
+                "Those are the right constants in the wrong order: c1 goes first, c2 second."
+            }
+            Misconception::PhaseLead => {
+                "That is a lead, not a lag: the response lags the drive by φ = arg p(iω), between 0 and π."
+            }
+        }
+    }
+
+    /// The lesson that covers this mistake, as the feedback names it: "lesson 6, The
+    /// resonant frequency" (the file name when the built-in lessons cannot be read).
+    pub fn lesson(self) -> String {
+        lesson_name(self.topic().lesson_file())
+    }
+
     /// The topic whose lesson covers this mistake (the lesson the feedback points to).
     pub fn topic(self) -> Topic {
         match self {
@@ -303,12 +388,61 @@ pub struct Question {
     pub traps: Vec<Trap>,
 }
 
-/// The verdict on one readable answer.
+/// How an answer was judged.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Verdict {
+    /// Within the tolerance (0.5%).
+    Right,
+    /// Off by more than the tolerance but within [`CLOSE_TOLERANCE`] (2%): a rounding slip.
+    Close,
+    Wrong,
+}
+
+impl Verdict {
+    /// `right`, `close` or `wrong`, as `--mark --json` reports it.
+    pub fn id(self) -> &'static str {
+        match self {
+            Verdict::Right => "right",
+            Verdict::Close => "close",
+            Verdict::Wrong => "wrong",
+        }
+    }
+}
+
+/// The mark of one readable answer.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mark {
+    pub verdict: Verdict,
+    /// `verdict == Verdict::Right`.
     pub correct: bool,
-    /// One or two sentences for the student.
+    /// The named mistake the answer shows, where it matches one.
+    pub misconception: Option<Misconception>,
+    /// The answer as the program read it: `3`, `35.4 cm = 0.354 m`, `69.4°`,
+    /// `0.354cos(2.65t − 1.21)`, `critically damped`.
+    pub read_as: String,
+    /// For the student: the answer as read, then the verdict and why (one to three
+    /// sentences).
     pub feedback: String,
+}
+
+/// The sentence of a "close" verdict.
+pub const CLOSE_NOTE: &str = "Close — check your rounding, give 3 significant figures.";
+
+/// The built-in lessons' numbers and titles, read once.
+fn lesson_name(file: &str) -> String {
+    use std::sync::OnceLock;
+    static TITLES: OnceLock<Vec<(String, String)>> = OnceLock::new();
+    let titles = TITLES.get_or_init(|| {
+        crate::lessons::builtin()
+            .map(|ls| ls.into_iter().map(|l| (l.file, l.title)).collect())
+            .unwrap_or_default()
+    });
+    titles
+        .iter()
+        .enumerate()
+        .find(|(_, (f, _))| f.contains(file))
+        .map(|(i, (_, title))| format!("lesson {}, {title}", i + 1))
+        .unwrap_or_else(|| format!("the lesson {file}"))
 }
 
 impl Question {
@@ -328,12 +462,13 @@ impl Question {
                     if r1.im != 0.0 && (r1.conj() - r2).norm() == 0.0 {
                         format!("{} ± {}i", n(r1.re), n(r1.im.abs()))
                     } else if r1 == r2 {
-                        format!("{} (a double root)", format::complex(r1, 4))
+                        let r = format::complex(r1, 4);
+                        format!("{r}, {r}")
                     } else {
                         format!("{}, {}", format::complex(r1, 4), format::complex(r2, 4))
                     }
                 }
-                (Topic::Phase, [phi]) => format!("{} rad ({})", n(*phi), format::degrees(*phi)),
+                (Topic::Phase, [phi]) => format!("{} rad", n(*phi)),
                 (Topic::SteadyState, [a, w]) => format!("A = {} m, ω = {} s⁻¹", n(*a), n(*w)),
                 (Topic::Constants, [c1, c2]) => format!("c1 = {}, c2 = {}", n(*c1), n(*c2)),
                 (_, vs) => vs.iter().map(|&x| n(x)).collect::<Vec<_>>().join(", "),
@@ -341,55 +476,353 @@ impl Question {
         }
     }
 
+    /// The expected answer as the feedback shows it: [`Question::answer_text`] with the
+    /// degrees of an angle and the word for a double root.
+    pub fn answer_shown(&self) -> String {
+        let text = self.answer_text();
+        match (&self.answer, self.topic.kind()) {
+            (Answer::Numbers(v), AnswerKind::Angle) if v.len() == 1 => {
+                format!("{text} ({})", format::degrees(v[0]))
+            }
+            (Answer::Numbers(_), AnswerKind::Roots) if self.repeated_root() => {
+                format!("{text} (a double root)")
+            }
+            _ => text,
+        }
+    }
+
     /// Reads and marks `input`. Input that cannot be read, or that has the wrong form for
-    /// this question (a word where a number is wanted, one value where two are, a phase
-    /// over π that is surely degrees without `deg`), is an `Err` naming the expected form;
-    /// it should not count as an attempt.
+    /// this question (a word where a number is wanted, one value where two are, a unit of
+    /// the wrong kind, a phase over π that is not the answer in degrees), is an `Err`
+    /// naming the expected form; it should not count as an attempt.
     ///
-    /// Within the tolerance means: one number |x − e| ≤ tol·|e| (≤ tol when e = 0); each
-    /// root |r − e| ≤ tol·|e| as complex numbers, in either order (a double root may be
-    /// typed once); constants each within tol·max(|e|, a tenth of the larger constant), so
-    /// a constant that is exactly 0 is judged on the scale of its partner; A and ω of the
-    /// steady state each relative.
+    /// The verdict: [`Verdict::Right`] within the tolerance, [`Verdict::Close`] within
+    /// [`CLOSE_TOLERANCE`], else [`Verdict::Wrong`], where the error is measured as:
+    /// one number |x − e|/|e| (|x − e| when e = 0); each root |r − e|/|e| as complex
+    /// numbers, in either order (a double root may be typed once); constants each
+    /// |x − e|/max(|e|, a tenth of the larger constant), so a constant that is exactly 0
+    /// is judged on the scale of its partner; A and ω of the steady state each relative.
+    /// Functions of t: see [`Question::check_function`].
+    ///
+    /// A wrong answer is matched against the question's traps first, then against the
+    /// mistakes any answer of its kind can show (see [`Question::generic_misconception`]);
+    /// the first match names the misconception.
     pub fn check(&self, input: &str) -> Result<Mark, ParseError> {
-        let typed = answer::parse(input)?;
-        let given = self.shape(&typed)?;
-        if self.matches(&self.answer, &given) {
-            return Ok(Mark {
-                correct: true,
-                feedback: format!("Right: {}.", self.answer_text()),
-            });
+        if let Answer::Expression(e) = &self.answer {
+            return match answer::read(input, Form::Function)? {
+                Reading::Function(f) => self.check_function(e, &f),
+                _ => Err(ParseError::new(format!(
+                    "this question wants {}",
+                    self.topic.answer_form()
+                ))),
+            };
         }
-        let mut feedback = format!("Not right (you gave {}).", shown(&given));
-        if let Some(trap) = self.traps.iter().find(|t| self.matches(&t.answer, &given)) {
-            feedback.push(' ');
-            feedback.push_str(&trap.explanation);
+        let reading = answer::read(input, Form::Values)?;
+        let shaped = self.shape(&reading)?;
+        let given = &shaped.given;
+        let tol = self.tolerance;
+        let error = self.error(&self.answer, given).unwrap_or(f64::INFINITY);
+        let echo = format!("Read as {}.", shaped.echo);
+        let mark =
+            |verdict: Verdict, misconception: Option<Misconception>, feedback: String| Mark {
+                verdict,
+                correct: verdict == Verdict::Right,
+                misconception,
+                read_as: shaped.read_as.clone(),
+                feedback,
+            };
+        if error <= tol {
+            return Ok(mark(
+                Verdict::Right,
+                None,
+                format!("{echo} Right: {}.", self.answer_shown()),
+            ));
         }
-        Ok(Mark {
-            correct: false,
-            feedback,
+        if let Some(trap) = self
+            .traps
+            .iter()
+            .find(|t| self.error(&t.answer, given).is_some_and(|e| e <= tol))
+        {
+            let named = trap
+                .misconception
+                .or_else(|| self.generic_misconception(given));
+            let pointer = named
+                .map(|m| format!(" See {}.", m.lesson()))
+                .unwrap_or_default();
+            return Ok(mark(
+                Verdict::Wrong,
+                named,
+                format!("{echo} Not right. {}{pointer}", trap.explanation),
+            ));
+        }
+        if error <= tol.max(CLOSE_TOLERANCE) {
+            return Ok(mark(Verdict::Close, None, format!("{echo} {CLOSE_NOTE}")));
+        }
+        if let Some(m) = self.generic_misconception(given) {
+            return Ok(mark(
+                Verdict::Wrong,
+                Some(m),
+                format!("{echo} Not right. {} See {}.", m.explanation(), m.lesson()),
+            ));
+        }
+        if let (AnswerKind::Angle, Given::Numbers(x)) = (self.topic.kind(), given)
+            && !shaped.units_typed
+            && x.first().is_some_and(|&x| x > PI * (1.0 + TOLERANCE))
+        {
+            let x = format::num(x[0]);
+            return Err(ParseError::new(format!(
+                "a phase lag lies between 0 and π ≈ 3.142 rad, and {x} rad is more; \
+                 for degrees write e.g. {x}deg"
+            )));
+        }
+        Ok(mark(Verdict::Wrong, None, format!("{echo} Not right.")))
+    }
+
+    /// Mistakes any answer of this kind can show, found from the expected answer alone
+    /// (the question's traps name the rest), tried in this order:
+    ///
+    /// - angles: `degrees_radians` (the answer's degrees typed as radians, or its radians
+    ///   marked deg), `arctan_quadrant` (φ − π, what arctan(2pω/(ω0² − ω²)) gives past
+    ///   ω0 without the +π, or π − φ, the arctan of the ratio's size), `phase_lead` (−φ);
+    /// - one number: `hertz` (e/2π or 2π·e, for a frequency), `squared` (e² or √e),
+    ///   `sign` (−e);
+    /// - two numbers of one kind (constants): `swapped_constants` (e2, e1), then `sign`
+    ///   (either or both negated); roots: `sign` (the real parts negated).
+    ///
+    /// A candidate that is itself within the tolerance of the answer is skipped.
+    pub fn generic_misconception(&self, given: &Given) -> Option<Misconception> {
+        let Answer::Numbers(e) = &self.answer else {
+            return None;
+        };
+        use Misconception as M;
+        let mut candidates: Vec<(Misconception, Vec<f64>)> = Vec::new();
+        match (self.topic.kind(), e.as_slice()) {
+            (AnswerKind::Angle, &[phi]) => {
+                candidates.push((M::DegreesRadians, vec![phi.to_degrees()]));
+                candidates.push((M::DegreesRadians, vec![phi.to_radians()]));
+                candidates.push((M::ArctanQuadrant, vec![phi - PI]));
+                candidates.push((M::ArctanQuadrant, vec![PI - phi]));
+                candidates.push((M::PhaseLead, vec![-phi]));
+            }
+            (AnswerKind::Real | AnswerKind::RealOrNone, &[x]) => {
+                if matches!(
+                    self.topic.unit_of(0),
+                    UnitKind::AngularFrequency | UnitKind::Frequency
+                ) {
+                    candidates.push((M::Hertz, vec![x / (2.0 * PI)]));
+                    candidates.push((M::Hertz, vec![x * 2.0 * PI]));
+                }
+                candidates.push((M::Squared, vec![x * x]));
+                if x > 0.0 {
+                    candidates.push((M::Squared, vec![x.sqrt()]));
+                }
+                candidates.push((M::Sign, vec![-x]));
+            }
+            (AnswerKind::Pair, &[a, b]) => {
+                if self.topic.unit_of(0) == self.topic.unit_of(1) {
+                    candidates.push((M::SwappedConstants, vec![b, a]));
+                }
+                candidates.push((M::Sign, vec![-a, b]));
+                candidates.push((M::Sign, vec![a, -b]));
+                candidates.push((M::Sign, vec![-a, -b]));
+            }
+            (AnswerKind::Roots, &[a, b, c, d]) => {
+                candidates.push((M::Sign, vec![-a, b, -c, d]));
+            }
+            _ => {}
+        }
+        let tol = self.tolerance;
+        candidates.into_iter().find_map(|(m, cand)| {
+            let differs = cand
+                .iter()
+                .zip(e)
+                .any(|(c, e)| (c - e).abs() > tol * e.abs().max(1e-300));
+            let candidate = Answer::Numbers(cand);
+            (differs && self.error(&candidate, given).is_some_and(|r| r <= tol)).then_some(m)
         })
     }
 
-    /// Puts typed input in this question's shape, or says what shape was expected.
-    fn shape(&self, typed: &Typed) -> Result<Given, ParseError> {
+    /// Marks a function of t against `e` on its samples.
+    ///
+    /// The error at each sample time tᵢ is measured against the scale of the function,
+    /// S + tᵢ·|x'(tᵢ)|, where S is the largest |x| over the samples and x' the slope
+    /// between neighbouring samples: a 3-significant-figure amplitude or phase moves x by
+    /// about 0.5% of S, and a 3-significant-figure frequency by about 0.5% of t·|x'|. The
+    /// answer is right when every sample is within the tolerance of that scale, close
+    /// within [`CLOSE_TOLERANCE`].
+    ///
+    /// With free constants (`e.basis` not empty) the student's answer must be linear in
+    /// its constants (A, B, c1 …), and its family must equal `values + span(basis)`:
+    /// its value with every constant 0 differs from `values` by a member of the span,
+    /// each function its constants multiply is in the span, and each basis function is
+    /// in the span of the student's (so too few constants is wrong). Membership is by
+    /// least squares weighted by the scale above. Equivalent forms (a·cos + b·sin,
+    /// R·cos(ωt − φ), R·sin(ωt + θ), other names or orders of constants) are all right.
+    pub fn check_function(&self, e: &ExpressionAnswer, f: &Function) -> Result<Mark, ParseError> {
+        if let Some(u) = f.unit
+            && !UnitKind::Length.accepts(u.dimension)
+        {
+            return Err(ParseError::new(UnitKind::Length.refusal(&u)));
+        }
+        let n = e.times.len().min(e.values.len());
+        let times = &e.times[..n];
+        let values = &e.values[..n];
+        let k = f.constants.len();
+        if e.basis.is_empty() && k > 0 {
+            return Err(ParseError::new(format!(
+                "this answer has no free constants, but yours has {}: work out their values \
+                 (from x(0) and x'(0), or by putting x_p into the equation)",
+                f.constants.join(", ")
+            )));
+        }
+        let sample = |c: &[f64]| -> Result<Vec<f64>, ParseError> {
+            times.iter().map(|&t| f.at(t, c)).collect()
+        };
+        let zeros = vec![0.0; k];
+        let g0 = sample(&zeros)?;
+        let mut columns = Vec::with_capacity(k);
+        for j in 0..k {
+            let mut c = zeros.clone();
+            c[j] = 1.0;
+            let gj = sample(&c)?;
+            columns.push(gj.iter().zip(&g0).map(|(a, b)| a - b).collect::<Vec<f64>>());
+        }
+        // Linear in its constants: two other choices of them agree with g0 + Σ c·h.
+        for trial in [0.7, -2.3] {
+            let c: Vec<f64> = (0..k).map(|j| trial * (1.0 + 0.37 * j as f64)).collect();
+            let got = sample(&c)?;
+            let scale = got.iter().chain(&g0).fold(0.0f64, |m, x| m.max(x.abs()))
+                + columns
+                    .iter()
+                    .zip(&c)
+                    .map(|(h, cj)| cj.abs() * h.iter().fold(0.0f64, |m, x| m.max(x.abs())))
+                    .sum::<f64>();
+            let linear = got.iter().enumerate().all(|(i, g)| {
+                let want = g0[i] + columns.iter().zip(&c).map(|(h, cj)| cj * h[i]).sum::<f64>();
+                (g - want).abs() <= 1e-7 * scale.max(1e-300)
+            });
+            if !linear {
+                return Err(ParseError::new(
+                    "write each free constant as a multiplier, as in \
+                     e^(−t)(A cos(2.83t) + B sin(2.83t)): the constants must not sit inside \
+                     cos, sin or a power",
+                ));
+            }
+        }
+        let read_as = f.text();
+        let echo = format!("Read as x(t) = {read_as}.");
+        let mark = |verdict: Verdict, misconception: Option<Misconception>, feedback: String| {
+            Ok(Mark {
+                verdict,
+                correct: verdict == Verdict::Right,
+                misconception,
+                read_as: read_as.clone(),
+                feedback,
+            })
+        };
+        let diff: Vec<f64> = g0.iter().zip(values).map(|(g, v)| g - v).collect();
+        let mut error = fit_error(times, values, &diff, &e.basis);
+        let mut too_few = false;
+        for h in &columns {
+            error = error.max(fit_error(times, h, h, &e.basis));
+        }
+        for b in &e.basis {
+            let r = fit_error(times, b, b, &columns);
+            if r > self.tolerance {
+                too_few = true;
+            }
+            error = error.max(r);
+        }
+        let tol = self.tolerance;
+        if error <= tol {
+            return mark(
+                Verdict::Right,
+                None,
+                format!("{echo} Right: x(t) = {}.", e.text),
+            );
+        }
+        if too_few {
+            let need = e.basis.len();
+            return mark(
+                Verdict::Wrong,
+                None,
+                format!(
+                    "{echo} Not right: the answer has {need} free constant{} (one for each \
+                     function of the transient), and yours {}.",
+                    if need == 1 { "" } else { "s" },
+                    match k {
+                        0 => "has none".to_string(),
+                        _ => format!(
+                            "do not multiply the same functions ({})",
+                            f.constants.join(", ")
+                        ),
+                    }
+                ),
+            );
+        }
+        if error <= tol.max(CLOSE_TOLERANCE) {
+            return mark(Verdict::Close, None, format!("{echo} {CLOSE_NOTE}"));
+        }
+        let negated: Vec<f64> = g0.iter().zip(values).map(|(g, v)| -g - v).collect();
+        if fit_error(times, values, &negated, &e.basis) <= tol {
+            let m = Misconception::Sign;
+            return mark(
+                Verdict::Wrong,
+                Some(m),
+                format!("{echo} Not right. {} See {}.", m.explanation(), m.lesson()),
+            );
+        }
+        mark(Verdict::Wrong, None, format!("{echo} Not right."))
+    }
+
+    /// Puts a reading in this question's shape, or says what shape was expected.
+    fn shape(&self, reading: &Reading) -> Result<Shaped, ParseError> {
         let kind = self.topic.kind();
         let form = || ParseError {
             message: format!("this question wants {}", self.topic.answer_form()),
         };
-        let values = match typed {
-            Typed::Word(c) => {
-                return match (kind, c) {
-                    (AnswerKind::Case, c) if c.is_case() => Ok(Given::Word(*c)),
-                    (AnswerKind::RealOrNone, Category::None) => Ok(Given::Word(Category::None)),
-                    _ => Err(form()),
+        let values = match reading {
+            Reading::Word(c) => {
+                let given = match (kind, c) {
+                    (AnswerKind::Case, c) if c.is_case() => Given::Word(*c),
+                    (AnswerKind::RealOrNone, Category::None) => Given::Word(Category::None),
+                    _ => return Err(form()),
                 };
+                return Ok(Shaped {
+                    given,
+                    read_as: c.label().to_string(),
+                    echo: c.label().to_string(),
+                    units_typed: false,
+                });
             }
-            Typed::Values(v) => v,
+            Reading::Function(_) => return Err(form()),
+            Reading::Values(v) => v,
         };
-        let real_only = |v: &[Complex64]| -> Result<Vec<f64>, ParseError> {
+        for (i, v) in values.iter().enumerate() {
+            let want = self.topic.unit_of(i);
+            if let Some(u) = v.unit
+                && !want.accepts(u.dimension)
+            {
+                return Err(ParseError::new(want.refusal(&u)));
+            }
+        }
+        let units_typed = values.iter().any(|v| v.unit.is_some());
+        let read_as = values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| self.echo_value(i, v, false))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let echo = values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| self.echo_value(i, v, true))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let real_only = |v: &[Value]| -> Result<Vec<f64>, ParseError> {
             v.iter()
-                .map(|z| {
+                .map(|v| {
+                    let z = v.value;
                     if z.im.abs() <= 1e-12 * z.re.abs().max(1e-300) || z.im == 0.0 {
                         Ok(z.re)
                     } else {
@@ -403,8 +836,8 @@ impl Question {
                 })
                 .collect()
         };
-        match kind {
-            AnswerKind::Case => Err(form()),
+        let given = match kind {
+            AnswerKind::Case | AnswerKind::Function => return Err(form()),
             AnswerKind::Real | AnswerKind::RealOrNone | AnswerKind::Angle => {
                 if values.len() != 1 {
                     return Err(ParseError {
@@ -415,41 +848,67 @@ impl Question {
                         ),
                     });
                 }
-                let x = real_only(values)?;
-                if kind == AnswerKind::Angle && x[0] > PI * (1.0 + TOLERANCE) {
-                    return Err(ParseError {
-                        message: format!(
-                            "a phase lag lies between 0 and π ≈ 3.142 rad, and {} rad is more; \
-                             for degrees write e.g. {}deg",
-                            format::num(x[0]),
-                            format::num(x[0])
-                        ),
-                    });
-                }
-                Ok(Given::Numbers(x))
+                Given::Numbers(real_only(values)?)
             }
             AnswerKind::Pair => {
                 if values.len() != 2 {
                     return Err(ParseError {
                         message: format!(
-                            "this question wants two values separated by a comma: {}",
+                            "this question wants two values separated by a comma or a space: {}",
                             self.topic.answer_form()
                         ),
                     });
                 }
-                Ok(Given::Numbers(real_only(values)?))
+                Given::Numbers(real_only(values)?)
             }
             AnswerKind::Roots => match values.as_slice() {
-                [a, b] => Ok(Given::Roots([*a, *b])),
+                [a, b] => Given::Roots([a.value, b.value]),
                 // A repeated root may be typed once.
-                [a] if self.repeated_root() => Ok(Given::Roots([*a, *a])),
-                _ => Err(ParseError {
-                    message: format!(
-                        "this question wants both roots: {}",
-                        self.topic.answer_form()
-                    ),
-                }),
+                [a] if self.repeated_root() => Given::Roots([a.value, a.value]),
+                _ => {
+                    return Err(ParseError {
+                        message: format!(
+                            "this question wants both roots: {}",
+                            self.topic.answer_form()
+                        ),
+                    });
+                }
             },
+        };
+        Ok(Shaped {
+            given,
+            read_as,
+            echo,
+            units_typed,
+        })
+    }
+
+    /// One value as read, in the unit it was typed in (`35.4 cm = 0.354 m`, `69.4°`);
+    /// with `assumed`, a bare number is shown in the unit it is read in (`3 s⁻¹`).
+    fn echo_value(&self, i: usize, v: &Value, assumed: bool) -> String {
+        let want = self.topic.unit_of(i);
+        let number = |z: Complex64| {
+            if z.im == 0.0 {
+                format::sig(z.re, 6)
+            } else {
+                format::complex(z, 6)
+            }
+        };
+        match v.unit {
+            Some(u) if u.shown == "°" => format!("{}°", number(v.typed)),
+            Some(u) if u.factor != 1.0 && u.dimension != answer::Dimension::Angle => format!(
+                "{} {} = {} {}",
+                number(v.typed),
+                u.shown,
+                number(v.value),
+                want.default_unit()
+            ),
+            Some(u) => format!("{} {}", number(v.typed), u.shown),
+            None if want == UnitKind::Angle => format!("{} rad", number(v.value)),
+            None if assumed && !want.default_unit().is_empty() => {
+                format!("{} {}", number(v.value), want.default_unit())
+            }
+            None => number(v.value),
         }
     }
 
@@ -457,29 +916,32 @@ impl Question {
         matches!(&self.answer, Answer::Numbers(v) if v.len() == 4 && v[0] == v[2] && v[1] == v[3])
     }
 
-    /// Whether `given` matches `expected` within the tolerance.
-    ///
-    /// - one number: |x − e| ≤ tol·|e| (or ≤ tol when e = 0);
-    /// - roots: each |r − e| ≤ tol·|e| as complex numbers, in either order;
-    /// - pairs: each |x − e| ≤ tol·max(|e|, s) where s is a tenth of the larger expected
-    ///   value of a pair of like quantities (constants), so a constant that is 0 is judged
-    ///   on the scale of its partner; the two parts of [A, ω] are judged separately.
-    fn matches(&self, expected: &Answer, given: &Given) -> bool {
-        let tol = self.tolerance;
-        let close = |x: f64, e: f64, floor: f64| {
+    /// The relative error of `given` against `expected`, as [`Question::check`] measures
+    /// it; `None` when they cannot be compared (a word against numbers).
+    fn error(&self, expected: &Answer, given: &Given) -> Option<f64> {
+        let rel = |x: f64, e: f64, floor: f64| {
             let scale = e.abs().max(floor);
-            let allowed = if scale > 0.0 { tol * scale } else { tol };
-            (x - e).abs() <= allowed
+            if scale > 0.0 {
+                (x - e).abs() / scale
+            } else {
+                (x - e).abs()
+            }
         };
         match (expected, given) {
-            (Answer::Category(c), Given::Word(w)) => c == w,
+            (Answer::Category(c), Given::Word(w)) => Some(if c == w { 0.0 } else { f64::INFINITY }),
             (Answer::Numbers(e), Given::Roots([a, b])) if e.len() == 4 => {
                 let (r1, r2) = (Complex64::new(e[0], e[1]), Complex64::new(e[2], e[3]));
-                let near = |z: Complex64, r: Complex64| {
+                let far = |z: Complex64, r: Complex64| {
                     let scale = r.norm();
-                    (z - r).norm() <= if scale > 0.0 { tol * scale } else { tol }
+                    if scale > 0.0 {
+                        (z - r).norm() / scale
+                    } else {
+                        (z - r).norm()
+                    }
                 };
-                (near(*a, r1) && near(*b, r2)) || (near(*a, r2) && near(*b, r1))
+                let straight = far(*a, r1).max(far(*b, r2));
+                let crossed = far(*a, r2).max(far(*b, r1));
+                Some(straight.min(crossed))
             }
             (Answer::Numbers(e), Given::Numbers(x)) if e.len() == x.len() => {
                 let floor = if self.topic == Topic::Constants {
@@ -487,29 +949,109 @@ impl Question {
                 } else {
                     0.0
                 };
-                e.iter().zip(x).all(|(&e, &x)| close(x, e, floor))
+                Some(
+                    e.iter()
+                        .zip(x)
+                        .map(|(&e, &x)| rel(x, e, floor))
+                        .fold(0.0, f64::max),
+                )
             }
-            _ => false,
+            _ => None,
         }
     }
 }
 
+/// A reading in a question's shape, with how it is echoed back.
+struct Shaped {
+    given: Given,
+    /// As read, in the units typed (`--mark --json`'s `parsed`).
+    read_as: String,
+    /// As read, a bare number with the unit it is read in (the feedback's first sentence).
+    echo: String,
+    units_typed: bool,
+}
+
 /// Typed input in a question's shape.
 #[derive(Debug, Clone, PartialEq)]
-enum Given {
+pub enum Given {
     Numbers(Vec<f64>),
     Roots([Complex64; 2]),
     Word(Category),
 }
 
-fn shown(given: &Given) -> String {
-    match given {
-        Given::Numbers(v) => v
-            .iter()
-            .map(|&x| format::sig(x, 4))
-            .collect::<Vec<_>>()
-            .join(", "),
-        Given::Roots([a, b]) => format!("{}, {}", format::complex(*a, 4), format::complex(*b, 4)),
-        Given::Word(c) => c.label().to_string(),
+/// The scale a function's samples are judged on at each time: S + t·|x'(t)| (see
+/// [`Question::check_function`]).
+fn scales(times: &[f64], y: &[f64]) -> Vec<f64> {
+    let size = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let slope = |i: usize, j: usize| {
+        let dt = times[j] - times[i];
+        if dt.abs() > 0.0 {
+            ((y[j] - y[i]) / dt).abs()
+        } else {
+            0.0
+        }
+    };
+    (0..y.len())
+        .map(|i| {
+            let left = if i > 0 { slope(i - 1, i) } else { 0.0 };
+            let right = if i + 1 < y.len() {
+                slope(i, i + 1)
+            } else {
+                0.0
+            };
+            size + times[i].abs() * left.max(right)
+        })
+        .collect()
+}
+
+/// How far `target` is from the span of `columns`, on the scale of `reference`: the
+/// largest |residual|/scale over the samples after a least-squares fit weighted by
+/// 1/scale. 0 for a perfect fit; infinite when the reference is zero and the target not.
+fn fit_error(times: &[f64], reference: &[f64], target: &[f64], columns: &[Vec<f64>]) -> f64 {
+    let scale = scales(times, reference);
+    let n = target.len().min(scale.len());
+    let floor = scale.iter().fold(0.0f64, |m, s| m.max(*s)) * 1e-12;
+    let w: Vec<f64> = scale[..n]
+        .iter()
+        .map(|s| if *s > floor && *s > 0.0 { 1.0 / s } else { 0.0 })
+        .collect();
+    // Weighted residual r = W·target − projection onto span(W·columns), by modified
+    // Gram–Schmidt (columns that add nothing new are skipped).
+    let mut r: Vec<f64> = (0..n).map(|i| target[i] * w[i]).collect();
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    let norm_of = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for c in columns {
+        let mut q: Vec<f64> = (0..n)
+            .map(|i| c.get(i).copied().unwrap_or(0.0) * w[i])
+            .collect();
+        let original = norm_of(&q);
+        for b in &basis {
+            let dot: f64 = q.iter().zip(b).map(|(x, y)| x * y).sum();
+            for (x, y) in q.iter_mut().zip(b) {
+                *x -= dot * y;
+            }
+        }
+        let left = norm_of(&q);
+        if original > 0.0 && left > 1e-9 * original {
+            for x in &mut q {
+                *x /= left;
+            }
+            basis.push(q);
+        }
     }
+    for b in &basis {
+        let dot: f64 = r.iter().zip(b).map(|(x, y)| x * y).sum();
+        for (x, y) in r.iter_mut().zip(b) {
+            *x -= dot * y;
+        }
+    }
+    let mut worst = 0.0f64;
+    for i in 0..n {
+        if w[i] > 0.0 {
+            worst = worst.max(r[i].abs());
+        } else if target[i].abs() > 0.0 && scale[i] == 0.0 {
+            return f64::INFINITY;
+        }
+    }
+    worst
 }

@@ -2,7 +2,7 @@
 //! a score, and a record per topic.
 
 use super::generate;
-use super::question::{Question, Topic};
+use super::question::{Question, Topic, Verdict};
 use super::rng::Rng;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -116,6 +116,9 @@ pub enum Outcome {
     Correct { feedback: String, first_try: bool },
     /// Wrong; the student may try again, take a hint, or reveal the solution.
     Wrong { feedback: String, tries: u32 },
+    /// Close (a rounding slip, within 2%): the student may try again. The first close
+    /// answer to a question is not counted; a later one counts as a wrong try.
+    Close { feedback: String, counted: bool },
     /// The input could not be read as an answer of this question's form; not counted.
     Unreadable { message: String },
     /// The question is already answered or revealed; move on with `next_question`.
@@ -125,6 +128,8 @@ pub enum Outcome {
 #[derive(Debug, Clone, Default, PartialEq)]
 struct Progress {
     tries: u32,
+    /// Whether a close answer has been forgiven already.
+    close_forgiven: bool,
     hints_shown: usize,
     solved: bool,
     revealed: bool,
@@ -190,6 +195,14 @@ impl PracticeSession {
             Ok(mark) => mark,
             Err(e) => return Outcome::Unreadable { message: e.message },
         };
+        if mark.verdict == Verdict::Close && !self.progress.close_forgiven {
+            // A first close answer is a rounding slip, not a wrong try: nothing is counted.
+            self.progress.close_forgiven = true;
+            return Outcome::Close {
+                feedback: mark.feedback,
+                counted: false,
+            };
+        }
         let first = self.progress.tries == 0;
         self.progress.tries += 1;
         if first {
@@ -206,6 +219,11 @@ impl PracticeSession {
             Outcome::Correct {
                 feedback: mark.feedback,
                 first_try: first,
+            }
+        } else if mark.verdict == Verdict::Close {
+            Outcome::Close {
+                feedback: mark.feedback,
+                counted: true,
             }
         } else {
             Outcome::Wrong {

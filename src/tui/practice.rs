@@ -104,6 +104,14 @@ impl Practice {
                 self.input = input;
                 self.save();
             }
+            // Close: the answer stays in the box to be corrected.
+            Outcome::Close { feedback, counted } => {
+                self.feedback = Some(Feedback::Note(feedback));
+                self.input = input;
+                if counted {
+                    self.save();
+                }
+            }
             Outcome::Unreadable { message } => {
                 self.feedback = Some(Feedback::Unreadable(message));
                 self.input = input;
