@@ -29,7 +29,7 @@ fn print(text: &[u8]) -> ExitCode {
 }
 
 /// --width if given; else the terminal's width when stdout is one, else 80.
-fn width(flag: Option<u16>) -> usize {
+pub(crate) fn width(flag: Option<u16>) -> usize {
     let cols = match flag {
         Some(w) => w,
         None if std::io::stdout().is_terminal() => ratatui::crossterm::terminal::size()

@@ -1,15 +1,17 @@
-//! `resonance practice`: the question set as JSON, the progress file's path, or the
-//! Practice screen.
+//! `resonance practice`: the question set as JSON, a file of answers marked (`--mark`),
+//! a printable worksheet (`--print`), the progress file's path, or the Practice screen.
 
 use super::generate;
 use super::progress::default_path;
-use super::question::Question;
+use super::question::{Drive, Misconception, Question, TOLERANCE_NOTE, Verdict};
 use super::session::fresh_seed;
 use super::{Answer, Topic};
+use crate::cli::{MAX_TEXT_WIDTH, MIN_TEXT_WIDTH};
 use crate::model::Params;
 use clap::Args;
 use serde::Serialize;
-use std::io::Write;
+use std::io::{Read, Write};
+use std::path::PathBuf;
 use std::process::ExitCode;
 
 /// Most questions `--count` accepts.
@@ -50,6 +52,19 @@ pub struct PracticeArgs {
     /// Keep this session's progress in memory only
     #[arg(long)]
     pub no_save: bool,
+    /// Mark the answers in FILE (line i answers question i, an empty line skips it; - reads stdin) and print a mark sheet, or with --json one object per question; no UI, nothing saved
+    #[arg(long, value_name = "FILE", conflicts_with = "where_")]
+    pub mark: Option<PathBuf>,
+    /// Print the questions as a worksheet, numbered, then an answer key with the worked solutions, as plain text
+    #[arg(long, conflicts_with_all = ["where_", "json", "mark"])]
+    pub print: bool,
+    /// With --print or --mark: ASCII only, every byte printable ASCII
+    #[arg(long)]
+    pub ascii: bool,
+    /// With --print or --mark: wrap to W columns [default: the terminal's width, or 80 when not a terminal]
+    #[arg(long, value_name = "W",
+          value_parser = clap::value_parser!(u16).range(i64::from(MIN_TEXT_WIDTH)..=i64::from(MAX_TEXT_WIDTH)))]
+    pub width: Option<u16>,
 }
 
 fn parse_seed(s: &str) -> Result<u64, String> {
@@ -63,9 +78,28 @@ fn parse_seed(s: &str) -> Result<u64, String> {
 struct QuestionJson<'a> {
     topic: Topic,
     prompt: &'a str,
-    params: &'a Params,
+    params: ParamsJson<'a>,
     answer: &'a Answer,
     tolerance: f64,
+}
+
+/// The seven parameters, and `drive` (`sin` or `constant`) when the force is not the
+/// usual F0·cos(ωt).
+#[derive(Serialize)]
+struct ParamsJson<'a> {
+    #[serde(flatten)]
+    params: &'a Params,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    drive: Option<&'static str>,
+}
+
+impl<'a> ParamsJson<'a> {
+    fn of(q: &'a Question) -> ParamsJson<'a> {
+        ParamsJson {
+            params: &q.params,
+            drive: (q.drive != Drive::Cos).then(|| q.drive.id()),
+        }
+    }
 }
 
 /// The `--json` document: a JSON array of the first `count` questions for `seed`.
@@ -80,7 +114,7 @@ pub fn json_of(questions: &[Question]) -> String {
         .map(|q| QuestionJson {
             topic: q.topic,
             prompt: &q.prompt,
-            params: &q.params,
+            params: ParamsJson::of(q),
             answer: &q.answer,
             tolerance: q.tolerance,
         })
@@ -100,10 +134,314 @@ pub fn run(args: &PracticeArgs) -> Result<ExitCode, String> {
         };
     }
     let seed = args.seed.unwrap_or_else(fresh_seed);
+    let text_output = args.print || args.mark.is_some();
+    if !text_output && (args.ascii || args.width.is_some()) {
+        let flag = if args.ascii { "--ascii" } else { "--width" };
+        return Err(format!(
+            "'{flag}' only applies to text: add --print for a worksheet or --mark FILE to mark answers"
+        ));
+    }
+    let layout = TextLayout {
+        width: crate::plain::command::width(args.width),
+        ascii: args.ascii,
+    };
+    if let Some(file) = &args.mark {
+        let answers = read_answers(file, args.count)?;
+        let questions = generate::questions(seed, args.count as usize);
+        let marks = mark_all(&questions, &answers);
+        let text = if args.json {
+            format!("{}\n", marks_json(&questions, &marks))
+        } else {
+            layout.finish(&mark_sheet(seed, &questions, &marks, file, layout))
+        };
+        return Ok(print(&text));
+    }
+    if args.print {
+        let questions = generate::questions(seed, args.count as usize);
+        return Ok(print(&layout.finish(&worksheet(seed, &questions, layout))));
+    }
     if args.json {
         return Ok(print(&format!("{}\n", json(seed, args.count as usize))));
     }
     open_practice_screen(seed, args.no_save)
+}
+
+impl TextLayout {
+    /// The text as printed: no control characters but newlines.
+    fn finish(&self, text: &str) -> String {
+        text.chars()
+            .filter(|&c| c == '\n' || !c.is_control())
+            .collect()
+    }
+}
+
+/// Largest answer file read.
+const MAX_MARK_FILE: u64 = 16 * 1024 * 1024;
+
+/// The lines of an answer file, one per question (fewer lines leave the rest skipped;
+/// blank lines past the last question are ignored).
+fn read_answers(file: &std::path::Path, count: u64) -> Result<Vec<String>, String> {
+    let shown = file.display();
+    let mut bytes = Vec::new();
+    let read = if file.as_os_str() == "-" {
+        std::io::stdin()
+            .lock()
+            .take(MAX_MARK_FILE + 1)
+            .read_to_end(&mut bytes)
+    } else {
+        std::fs::File::open(file).and_then(|f| f.take(MAX_MARK_FILE + 1).read_to_end(&mut bytes))
+    };
+    read.map_err(|e| format!("cannot read the answers in '{shown}' (--mark): {e}"))?;
+    if bytes.len() as u64 > MAX_MARK_FILE {
+        return Err(format!(
+            "'{shown}' (--mark) is larger than {} MiB: it should hold one answer a line",
+            MAX_MARK_FILE / (1024 * 1024)
+        ));
+    }
+    let text = String::from_utf8(bytes).map_err(|_| {
+        format!("'{shown}' (--mark) is not UTF-8 text: save the answers as plain text")
+    })?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
+    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
+    while lines.len() as u64 > count && lines.last().is_some_and(|l| l.trim().is_empty()) {
+        lines.pop();
+    }
+    if lines.len() as u64 > count {
+        return Err(format!(
+            "'{shown}' (--mark) has {} answer lines but there are only {count} questions: give --count {} or remove the extra lines",
+            lines.len(),
+            lines.len()
+        ));
+    }
+    Ok(lines)
+}
+
+/// One question's mark in `--mark`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MarkedAnswer {
+    /// The line as given (trimmed).
+    pub given: String,
+    /// The answer as read, if it could be.
+    pub parsed: Option<String>,
+    /// `right`, `close`, `wrong`, `unreadable` or `skipped`.
+    pub verdict: &'static str,
+    pub misconception: Option<Misconception>,
+    pub feedback: String,
+}
+
+/// Marks `answers[i]` against `questions[i]`; a missing or blank answer is skipped.
+pub fn mark_all(questions: &[Question], answers: &[String]) -> Vec<MarkedAnswer> {
+    questions
+        .iter()
+        .enumerate()
+        .map(|(i, q)| {
+            let given = answers.get(i).map_or("", |a| a.trim()).to_string();
+            if given.is_empty() {
+                return MarkedAnswer {
+                    given,
+                    parsed: None,
+                    verdict: "skipped",
+                    misconception: None,
+                    feedback: "Not answered.".to_string(),
+                };
+            }
+            match q.check(&given) {
+                Ok(m) => MarkedAnswer {
+                    given,
+                    parsed: Some(m.read_as),
+                    verdict: m.verdict.id(),
+                    misconception: m.misconception,
+                    feedback: m.feedback,
+                },
+                Err(e) => MarkedAnswer {
+                    given,
+                    parsed: None,
+                    verdict: "unreadable",
+                    misconception: None,
+                    feedback: format!("Can't read that: {}.", e.message),
+                },
+            }
+        })
+        .collect()
+}
+
+/// One object of the `--mark --json` contract: these eight fields, in this order.
+#[derive(Serialize)]
+struct MarkJson<'a> {
+    index: usize,
+    topic: Topic,
+    given: &'a str,
+    parsed: Option<&'a str>,
+    verdict: &'a str,
+    misconception: Option<Misconception>,
+    feedback: &'a str,
+    expected: &'a Answer,
+}
+
+/// The `--mark --json` document: one object per question, in order.
+pub fn marks_json(questions: &[Question], marks: &[MarkedAnswer]) -> String {
+    let docs: Vec<MarkJson> = questions
+        .iter()
+        .zip(marks)
+        .enumerate()
+        .map(|(index, (q, m))| MarkJson {
+            index,
+            topic: q.topic,
+            given: &m.given,
+            parsed: m.parsed.as_deref(),
+            verdict: m.verdict,
+            misconception: m.misconception,
+            feedback: &m.feedback,
+            expected: &q.answer,
+        })
+        .collect();
+    serde_json::to_string(&docs).unwrap_or_else(|_| "[]".to_string())
+}
+
+/// Width and alphabet of a plain-text output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TextLayout {
+    pub width: usize,
+    pub ascii: bool,
+}
+
+/// `text` (in ASCII if asked for) wrapped to the width, every line indented by `indent`
+/// spaces.
+fn indented(out: &mut String, text: &str, indent: usize, layout: TextLayout) {
+    let width = layout.width;
+    let pad = " ".repeat(indent);
+    let text = if layout.ascii {
+        crate::text::to_ascii(text)
+    } else {
+        text.to_string()
+    };
+    for paragraph in text.split('\n') {
+        for line in crate::text::wrap(paragraph, width.saturating_sub(indent).max(10)) {
+            out.push_str(&pad);
+            out.push_str(&line);
+            out.push('\n');
+        }
+    }
+}
+
+/// The mark sheet: each question's verdict, the answer given and as read, the feedback,
+/// the expected answer where it was not right, and a total.
+pub fn mark_sheet(
+    seed: u64,
+    questions: &[Question],
+    marks: &[MarkedAnswer],
+    file: &std::path::Path,
+    layout: TextLayout,
+) -> String {
+    let mut out = String::new();
+    indented(
+        &mut out,
+        &format!(
+            "Mark sheet: seed {seed}, {} question{}, answers from {}",
+            questions.len(),
+            if questions.len() == 1 { "" } else { "s" },
+            file.display()
+        ),
+        0,
+        layout,
+    );
+    out.push('\n');
+    let count = |v: &str| marks.iter().filter(|m| m.verdict == v).count();
+    for (i, (q, m)) in questions.iter().zip(marks).enumerate() {
+        let named = m
+            .misconception
+            .map(|c| format!(" ({})", c.id()))
+            .unwrap_or_default();
+        indented(
+            &mut out,
+            &format!("{}. {}: {}{named}", i + 1, q.topic.label(), m.verdict),
+            0,
+            layout,
+        );
+        if !m.given.is_empty() {
+            indented(&mut out, &format!("Given: {}", m.given), 4, layout);
+        }
+        if m.verdict != "skipped" {
+            indented(&mut out, &m.feedback, 4, layout);
+        }
+        if m.verdict != Verdict::Right.id() {
+            indented(
+                &mut out,
+                &format!("Expected: {}", q.answer_shown()),
+                4,
+                layout,
+            );
+        }
+    }
+    out.push('\n');
+    indented(
+        &mut out,
+        &format!(
+            "Total: {}/{} right, {} close, {} wrong, {} unreadable, {} skipped",
+            count("right"),
+            questions.len(),
+            count("close"),
+            count("wrong"),
+            count("unreadable"),
+            count("skipped")
+        ),
+        0,
+        layout,
+    );
+    out
+}
+
+/// The worksheet: a heading with the seed, the questions numbered with the form of their
+/// answers, then the answer key with each worked solution.
+pub fn worksheet(seed: u64, questions: &[Question], layout: TextLayout) -> String {
+    let mut out = String::new();
+    let n = questions.len();
+    indented(
+        &mut out,
+        &format!(
+            "Exam practice: {n} question{}, seed {seed}",
+            if n == 1 { "" } else { "s" }
+        ),
+        0,
+        layout,
+    );
+    indented(
+        &mut out,
+        &format!("The same set: resonance practice --seed {seed} --count {n} --print"),
+        0,
+        layout,
+    );
+    out.push('\n');
+    indented(&mut out, TOLERANCE_NOTE, 0, layout);
+    for (i, q) in questions.iter().enumerate() {
+        out.push('\n');
+        indented(
+            &mut out,
+            &format!("Question {} ({})", i + 1, q.topic.label()),
+            0,
+            layout,
+        );
+        indented(&mut out, &q.prompt, 3, layout);
+        indented(
+            &mut out,
+            &format!("Answer as {}.", q.topic.answer_form()),
+            3,
+            layout,
+        );
+    }
+    out.push('\n');
+    indented(&mut out, "Answer key", 0, layout);
+    for (i, q) in questions.iter().enumerate() {
+        out.push('\n');
+        indented(
+            &mut out,
+            &format!("{}. {}", i + 1, q.answer_shown()),
+            0,
+            layout,
+        );
+        indented(&mut out, &q.solution, 3, layout);
+    }
+    out
 }
 
 /// Opens the tutor on its Practice screen, showing the seed so the set can be shared.

@@ -8,7 +8,8 @@
 //! - [`session`]: a practice session: submit, hint, reveal, next; score and records.
 //! - [`exam`]: a timed round with no hints, marked at the end.
 //! - [`progress`]: the progress file: atomic writes, corrupt files kept, merge on save.
-//! - [`command`]: `resonance practice` (`--json`, `--where`, and the screen).
+//! - [`command`]: `resonance practice` (`--json`, `--mark`, `--print`, `--where`, and the
+//!   screen).
 //!
 //! Answers, in SI units and radians (also the `--json` contract): one number as `[x]`;
 //! roots as `[re1, im1, re2, im2]`; constants as `[c1, c2]` in the case's own basis of
@@ -16,7 +17,8 @@
 //! survives (x_p, at the drive frequency — a student who answers with ω_d has picked the
 //! transient); categories as `undamped`, `underdamped`, `critically_damped`,
 //! `overdamped` or `none`. Marking accepts a relative error of 0.5% (3 significant
-//! figures); see [`question::Question::check`] for zeros and roots.
+//! figures), "close" within 2%; see [`question::Question::check`] for zeros, roots and
+//! functions of t.
 
 pub mod answer;
 pub mod command;
@@ -27,13 +29,17 @@ pub mod question;
 pub mod rng;
 pub mod session;
 
-pub use answer::{Answer, Category, ExpressionAnswer, ParseError, Typed, parse};
+pub use answer::{
+    Answer, Category, Dimension, ExpressionAnswer, Form, Function, ParseError, Reading, Typed,
+    Unit, UnitKind, Value, parse, read,
+};
 pub use command::PracticeArgs;
 pub use exam::{ExamMark, ExamRefusal, ExamResult, ExamRound};
 pub use generate::{build, question_at, question_on, questions};
 pub use progress::{ProgressError, ProgressStore, Resume, default_path};
 pub use question::{
-    AnswerKind, Drive, Mark, Misconception, Question, TOLERANCE, TOLERANCE_NOTE, Topic,
+    AnswerKind, CLOSE_NOTE, CLOSE_TOLERANCE, Drive, Given, Mark, Misconception, Question,
+    TOLERANCE, TOLERANCE_NOTE, Topic, Verdict,
 };
 pub use rng::Rng;
 pub use session::{Outcome, PracticeSession, Records, Score, TopicRecord, fresh_seed};
