@@ -4,9 +4,10 @@
 use num_complex::Complex64;
 use proptest::prelude::*;
 use resonance::model::Params;
+use resonance::practice::question::Trap;
 use resonance::practice::{
-    Answer, Category, Misconception, Question, Rng, Topic, Typed, build, parse, question_on,
-    questions,
+    Answer, Category, ExpressionAnswer, Form, Mark, Misconception, Question, Reading, Rng, Topic,
+    Typed, Verdict, build, parse, question_on, questions, read,
 };
 use std::f64::consts::PI;
 
@@ -427,6 +428,574 @@ proptest! {
     #[test]
     fn marking_never_panics(s in "\\PC{0,40}", seed in 0u64..50, i in 0u64..10) {
         let q = resonance::practice::question_at(seed, i);
+        let _ = q.check(&s);
+    }
+}
+
+// ---- Marking as a teacher marks: units, words, verdicts, misconceptions, functions of t.
+
+fn airplane(topic: Topic) -> Question {
+    build(topic, &Params::airplane_w())
+}
+
+fn mark(q: &Question, s: &str) -> Mark {
+    q.check(s)
+        .unwrap_or_else(|e| panic!("{s:?} refused: {e}\n{}", q.prompt))
+}
+
+fn assert_right(q: &Question, s: &str) -> Mark {
+    let m = mark(q, s);
+    assert_eq!(m.verdict, Verdict::Right, "{s:?}: {}", m.feedback);
+    assert!(m.correct);
+    m
+}
+
+/// Airplane W: ω0 = 3, p = 1, ω_d = √8, ω_r = √7, A = 1/√8 m, φ = 1.2094 rad (69.30°).
+#[test]
+fn correct_answers_in_exam_form_are_right() {
+    let resonant = airplane(Topic::ResonantFrequency);
+    for s in [
+        "2.65 rad/s",
+        "2.65 s^-1",
+        "2.65 s⁻¹",
+        "2.65/s",
+        "2.65 rad s^-1",
+        "sqrt(7) rad/s",
+        "ω_r = 2.646 rad/s",
+    ] {
+        assert_right(&resonant, s);
+    }
+    let amplitude = airplane(Topic::Amplitude);
+    for s in [
+        "0.354 m",
+        "35.4 cm",
+        "354 mm",
+        "A = 0.3536 m",
+        "1/sqrt(8) m",
+    ] {
+        assert_right(&amplitude, s);
+    }
+    let m = assert_right(&amplitude, "35.4 cm");
+    assert_eq!(m.read_as, "35.4 cm = 0.354 m");
+    assert!(
+        m.feedback.starts_with("Read as 35.4 cm = 0.354 m."),
+        "{}",
+        m.feedback
+    );
+    let phase = airplane(Topic::Phase);
+    for s in [
+        "69.3°",
+        "69.3 deg",
+        "69.3 degrees",
+        "1.21 rad",
+        "1.209",
+        "69°",
+    ] {
+        assert_right(&phase, s);
+    }
+    // A degree answer is quoted back in degrees, not in radians.
+    let m = assert_right(&phase, "69°");
+    assert_eq!(m.read_as, "69°");
+    assert!(
+        m.feedback.contains("69°") && !m.feedback.contains("1.204"),
+        "{}",
+        m.feedback
+    );
+    // The repeated roots of 2r² + 4r + 18 by the quadratic formula, ± inside brackets.
+    let roots = airplane(Topic::Roots);
+    for s in [
+        "(-4 ± sqrt(16-144))/4",
+        "(-4 +- sqrt(16 - 144)) / 4",
+        "-1 ± 2.83i s^-1",
+    ] {
+        assert_right(&roots, s);
+    }
+    // Labels optional, separated by commas, semicolons or spaces.
+    let constants = airplane(Topic::Constants);
+    for s in [
+        "c1=-0.125 c2=-0.3536",
+        "c1 = -0.125; c2 = -0.354",
+        "-0.125, -0.354",
+        "-0.125 -0.354",
+        "-1/8 -1/sqrt(8)",
+        "c1 = -12.5 cm, c2 = -35.4 cm",
+    ] {
+        assert_right(&constants, s);
+    }
+    let steady = airplane(Topic::SteadyState);
+    for s in [
+        "A = 0.354 m, ω = 2.65 rad/s",
+        "0.354 m 2.65 rad/s",
+        "0.354 2.65",
+        "35.4 cm, sqrt(7) s^-1",
+    ] {
+        assert_right(&steady, s);
+    }
+}
+
+#[test]
+fn a_level_words_name_the_damping() {
+    let case = |b: f64| {
+        build(
+            Topic::DampingCase,
+            &Params {
+                damping: b,
+                ..Params::airplane_w()
+            },
+        )
+    };
+    // Critical damping at b = 2√(km) = 5400 kg/s.
+    let (light, critical, heavy) = (case(1800.0), case(5400.0), case(9000.0));
+    for s in ["light damping", "light", "lightly damped", "Light Damping"] {
+        assert_right(&light, s);
+        assert_eq!(mark(&heavy, s).verdict, Verdict::Wrong, "{s}");
+    }
+    for s in ["critical damping", "critical", "critically damped"] {
+        assert_right(&critical, s);
+    }
+    for s in ["heavy damping", "heavy", "heavily damped"] {
+        assert_right(&heavy, s);
+        assert_eq!(mark(&light, s).verdict, Verdict::Wrong, "{s}");
+    }
+}
+
+#[test]
+fn a_unit_of_the_wrong_kind_is_refused_with_the_reason() {
+    let resonant = airplane(Topic::ResonantFrequency);
+    let e = resonant.check("0.421 Hz").unwrap_err().message;
+    assert!(
+        e.contains("Hz") && e.contains("angular frequency") && e.contains("rad/s"),
+        "{e}"
+    );
+    let e = resonant.check("2.65 m").unwrap_err().message;
+    assert!(e.contains("length"), "{e}");
+    let e = airplane(Topic::Amplitude)
+        .check("0.354 s")
+        .unwrap_err()
+        .message;
+    assert!(e.contains("time") && e.contains("m, cm or mm"), "{e}");
+    let e = airplane(Topic::QualityFactor)
+        .check("1.5 m")
+        .unwrap_err()
+        .message;
+    assert!(e.contains("pure number"), "{e}");
+    let e = airplane(Topic::Phase).check("1.21 m").unwrap_err().message;
+    assert!(e.contains("angle"), "{e}");
+}
+
+#[test]
+fn near_misses_are_close_and_further_off_is_wrong() {
+    let resonant = airplane(Topic::ResonantFrequency);
+    let w_r = 7f64.sqrt();
+    for (factor, verdict) in [
+        (1.004, Verdict::Right),
+        (0.994, Verdict::Close),
+        (1.01, Verdict::Close),
+        (0.981, Verdict::Close),
+        (1.025, Verdict::Wrong),
+        (0.97, Verdict::Wrong),
+    ] {
+        let typed = format!("{:.5}", w_r * factor);
+        let m = mark(&resonant, &typed);
+        assert_eq!(m.verdict, verdict, "{typed}: {}", m.feedback);
+        if verdict == Verdict::Close {
+            assert!(
+                m.feedback
+                    .contains("close — check your rounding, give 3 significant figures")
+                    || m.feedback
+                        .contains("Close — check your rounding, give 3 significant figures"),
+                "{}",
+                m.feedback
+            );
+            assert!(!m.correct);
+            // A close answer does not give the answer away.
+            assert!(!m.feedback.contains("2.646"), "{}", m.feedback);
+        }
+    }
+}
+
+/// A first close answer is a rounding slip: not counted, and the next right answer is
+/// still right first time. A second close answer counts as a wrong try.
+#[test]
+fn a_first_close_answer_is_not_counted_wrong() {
+    use resonance::practice::{Outcome, PracticeSession};
+    let mut s = PracticeSession::new(7);
+    let off = |q: &Question, f: f64| match &q.answer {
+        Answer::Numbers(v) => v
+            .iter()
+            .enumerate()
+            .map(|(i, x)| format!("{}", if i == 0 { x * f } else { *x }))
+            .collect::<Vec<_>>()
+            .join(", "),
+        _ => panic!("seed 7 starts with a numeric question"),
+    };
+    let q = s.current().clone();
+    match s.submit(&off(&q, 1.01)) {
+        Outcome::Close { counted, feedback } => {
+            assert!(!counted, "{feedback}");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(s.score().attempted, 0);
+    assert_eq!(s.tries(), 0);
+    assert!(matches!(
+        s.submit(&off(&q, 1.0)),
+        Outcome::Correct {
+            first_try: true,
+            ..
+        }
+    ));
+    assert_eq!(s.score().right_first_time, 1);
+
+    s.next_question();
+    let q = s.current().clone();
+    if matches!(q.answer, Answer::Numbers(_)) {
+        assert!(matches!(
+            s.submit(&off(&q, 1.01)),
+            Outcome::Close { counted: false, .. }
+        ));
+        assert!(matches!(
+            s.submit(&off(&q, 1.012)),
+            Outcome::Close { counted: true, .. }
+        ));
+        assert_eq!(s.tries(), 1);
+        assert!(matches!(
+            s.submit(&off(&q, 1.0)),
+            Outcome::Correct {
+                first_try: false,
+                ..
+            }
+        ));
+        assert_eq!(s.score().right_first_time, 1);
+    }
+}
+
+/// The title of the lesson a misconception points to, read from the lesson files.
+fn lesson_title(m: Misconception) -> String {
+    let file = m.topic().lesson_file();
+    resonance::lessons::builtin()
+        .unwrap()
+        .into_iter()
+        .find(|l| l.file.contains(file))
+        .map(|l| l.title)
+        .unwrap()
+}
+
+fn assert_named(q: &Question, typed: &str, want: Misconception) {
+    let m = mark(q, typed);
+    assert_eq!(m.verdict, Verdict::Wrong, "{typed}: {}", m.feedback);
+    assert_eq!(
+        m.misconception,
+        Some(want),
+        "{typed} for {}: {}\n{}",
+        q.answer_text(),
+        m.feedback,
+        q.prompt
+    );
+    let title = lesson_title(want);
+    assert!(m.feedback.contains(&title), "{}: no '{title}'", m.feedback);
+}
+
+/// The question-specific mistakes come from the generator's traps: a trap that carries a
+/// misconception names it, with its explanation and lesson.
+#[test]
+fn a_tagged_trap_names_its_misconception_and_lesson() {
+    let w = Params::airplane_w();
+    // Written from m, b, k directly.
+    let (m, b, k) = (w.mass, w.damping, w.stiffness);
+    let w0 = (k / m).sqrt();
+    let p = b / (2.0 * m);
+    let wd = (w0 * w0 - p * p).sqrt();
+    let wr = (w0 * w0 - 2.0 * p * p).sqrt();
+    let wd_b_over_m = (w0 * w0 - (b / m).powi(2)).sqrt();
+    let modulus = ((k - m * w.omega.powi(2)).powi(2) + (b * w.omega).powi(2)).sqrt();
+    let a_without_mass = w.force / (modulus / m);
+    let tagged = |topic: Topic, value: f64, why: &str, mc: Misconception| {
+        let mut q = build(topic, &w);
+        q.traps = vec![Trap {
+            answer: Answer::Numbers(vec![value]),
+            explanation: why.to_string(),
+            misconception: Some(mc),
+        }];
+        q
+    };
+    use Misconception as M;
+    for (topic, value, mc) in [
+        (Topic::ResonantFrequency, w0, M::NaturalForResonant),
+        (Topic::ResonantFrequency, wd, M::DampedForResonant),
+        (Topic::DampedFrequency, w0, M::NaturalForDamped),
+        (Topic::NaturalFrequency, wr, M::ResonantForNatural),
+        (Topic::DampedFrequency, wd_b_over_m, M::BOverMForP),
+        (Topic::Amplitude, a_without_mass, M::ForgotMass),
+    ] {
+        let q = tagged(topic, value, "The trap's own words.", mc);
+        assert_named(&q, &format!("{value:.4}"), mc);
+        let fb = mark(&q, &format!("{value:.4}")).feedback;
+        assert!(fb.contains("The trap's own words."), "{fb}");
+    }
+}
+
+/// Questions of `topic` from many seeds.
+fn many(topic: Topic) -> Vec<Question> {
+    (0..80)
+        .map(|i| question_on(topic, &mut Rng::for_item(0x5EED, i)))
+        .collect()
+}
+
+fn near(a: f64, b: f64, rel: f64) -> bool {
+    (a - b).abs() <= rel * b.abs().max(1e-12)
+}
+
+/// φ = arg(k − mω² + i·bω) and the arctan of the same ratio, from m, b, k, ω directly.
+fn phase_parts(p: &Params) -> (f64, f64) {
+    let re = p.stiffness - p.mass * p.omega * p.omega;
+    let im = p.damping * p.omega;
+    (im.atan2(re), (im / re).atan())
+}
+
+/// The mistakes found from the expected answer alone, each from generated questions and a
+/// wrong answer worked out here the way a student would slip.
+#[test]
+fn every_generic_misconception_is_named_for_a_wrong_answer_of_its_kind() {
+    use Misconception as M;
+    let mut seen = std::collections::BTreeMap::<&str, usize>::new();
+    let mut check = |q: &Question, wrong: String, want: M| {
+        assert_named(q, &wrong, want);
+        *seen.entry(want.id()).or_default() += 1;
+    };
+    for q in many(Topic::NaturalFrequency) {
+        let w0 = (q.params.stiffness / q.params.mass).sqrt();
+        check(&q, format!("{}", -w0), M::Sign);
+        let wd = (w0 * w0 - (q.params.damping / (2.0 * q.params.mass)).powi(2)).sqrt();
+        // f = ω/2π for ω (unless that happens to be ω_d, another trap).
+        let f = w0 / (2.0 * std::f64::consts::PI);
+        if !near(f, wd, 0.02) {
+            check(&q, format!("{f}"), M::Hertz);
+        }
+        if (w0 - 1.0).abs() > 0.05 {
+            check(&q, format!("{}", w0 * w0), M::Squared);
+        }
+    }
+    for q in many(Topic::Phase) {
+        let (phi, naive) = phase_parts(&q.params);
+        if q.params.damping == 0.0 {
+            continue;
+        }
+        // 69.3 typed for 69.3°.
+        check(&q, format!("{}", phi.to_degrees()), M::DegreesRadians);
+        // 1.21 marked as degrees.
+        check(&q, format!("{}deg", phi), M::DegreesRadians);
+        if naive < 0.0 {
+            check(&q, format!("{naive}"), M::ArctanQuadrant);
+        }
+        if (phi - std::f64::consts::FRAC_PI_2).abs() > 0.05 {
+            check(&q, format!("{}", -phi), M::PhaseLead);
+        }
+    }
+    for q in many(Topic::Roots) {
+        let p = q.params.damping / (2.0 * q.params.mass);
+        if p == 0.0 {
+            continue;
+        }
+        let Answer::Numbers(v) = &q.answer else {
+            panic!()
+        };
+        // +p in place of −p.
+        let wrong = format!("{}{:+}i, {}{:+}i", -v[0], v[1], -v[2], v[3]);
+        check(&q, wrong, M::Sign);
+    }
+    for q in many(Topic::Constants) {
+        let Answer::Numbers(v) = &q.answer else {
+            panic!()
+        };
+        let (c1, c2) = (v[0], v[1]);
+        let scale = c1.abs().max(c2.abs());
+        let a_trap = |x: f64, y: f64| {
+            q.traps.iter().any(|t| match &t.answer {
+                Answer::Numbers(tv) => near(x, tv[0], 0.03) && near(y, tv[1], 0.03),
+                _ => false,
+            })
+        };
+        if (c1 - c2).abs() > 0.05 * scale && (c1 + c2).abs() > 0.05 * scale && !a_trap(c2, c1) {
+            check(&q, format!("{c2}, {c1}"), M::SwappedConstants);
+        }
+    }
+    for id in [
+        "sign",
+        "hertz",
+        "squared",
+        "degrees_radians",
+        "arctan_quadrant",
+        "phase_lead",
+        "swapped_constants",
+    ] {
+        assert!(seen.get(id).copied().unwrap_or(0) >= 5, "{id}: {seen:?}");
+    }
+}
+
+// ---- Functions of t, marked on samples.
+
+/// Airplane W's steady state from m, b, k, F0, ω: x_p = A cos(ωt − φ).
+fn airplane_xp() -> (f64, f64, f64) {
+    let p = Params::airplane_w();
+    let re = p.stiffness - p.mass * p.omega * p.omega;
+    let im = p.damping * p.omega;
+    (p.force / re.hypot(im), p.omega, im.atan2(re))
+}
+
+/// A question whose answer is a function of t, sampled over two drive periods (and the
+/// transient), with `basis` the functions its free constants multiply.
+fn function_question(
+    text: &str,
+    f: impl Fn(f64) -> f64,
+    basis: &[&dyn Fn(f64) -> f64],
+) -> Question {
+    let (_, w, _) = airplane_xp();
+    let end = 2.0 * 2.0 * std::f64::consts::PI / w;
+    let times: Vec<f64> = (0..=60).map(|i| end * i as f64 / 60.0).collect();
+    let mut q = airplane(Topic::SteadyState);
+    q.answer = Answer::Expression(ExpressionAnswer {
+        text: text.to_string(),
+        values: times.iter().map(|&t| f(t)).collect(),
+        basis: basis
+            .iter()
+            .map(|b| times.iter().map(|&t| b(t)).collect())
+            .collect(),
+        times,
+    });
+    q.traps.clear();
+    q
+}
+
+#[test]
+fn a_particular_solution_is_right_in_every_equivalent_form() {
+    let (a, w, phi) = airplane_xp();
+    let q = function_question(
+        "0.3536·cos(2.646t − 1.209)",
+        |t| a * (w * t - phi).cos(),
+        &[],
+    );
+    let (c, s) = (a * phi.cos(), a * phi.sin());
+    let theta = std::f64::consts::FRAC_PI_2 - phi;
+    for typed in [
+        "0.3536·cos(2.646t − 1.209)".to_string(),
+        "0.354cos(2.65t - 1.21)".to_string(),
+        format!("{c:.3} cos(2.646t) + {s:.3} sin(2.646t)"),
+        format!("{s:.4}sin(2.646 t) + {c:.4}cos(2.646 t)"),
+        format!("{a:.3} sin(2.646t + {theta:.3})"),
+        format!("x_p(t) = 1/sqrt(8) cos(sqrt(7) t - {phi:.4})"),
+        format!("35.36 cos(2.646t - 1.209) cm"),
+    ] {
+        let m = assert_right(&q, &typed);
+        assert!(m.feedback.starts_with("Read as x(t) = "), "{}", m.feedback);
+    }
+    // The echo is the expression as read, written back.
+    let m = mark(&q, "0.354cos(2.65t - 1.21)");
+    assert_eq!(m.read_as, "0.354cos(2.65t − 1.21)");
+    for (typed, verdict) in [
+        ("0.36cos(2.646t - 1.209)", Verdict::Close),
+        ("0.37cos(2.646t - 1.209)", Verdict::Wrong),
+        ("0.3536cos(2.75t - 1.209)", Verdict::Wrong),
+        ("0.3536cos(2.646t - 1.3)", Verdict::Wrong),
+        ("0.3536cos(2.646t + 1.209)", Verdict::Wrong),
+        ("0.3536sin(2.646t - 1.209)", Verdict::Wrong),
+        ("0.3536cos(2.828t - 1.209)", Verdict::Wrong),
+    ] {
+        assert_eq!(
+            mark(&q, typed).verdict,
+            verdict,
+            "{typed}: {}",
+            mark(&q, typed).feedback
+        );
+    }
+    let m = mark(&q, "-0.3536cos(2.646t - 1.209)");
+    assert_eq!(m.misconception, Some(Misconception::Sign), "{}", m.feedback);
+    // No free constants in a particular solution: said, not counted.
+    let e = q
+        .check("A cos(2.646t) + B sin(2.646t)")
+        .unwrap_err()
+        .message;
+    assert!(e.contains("no free constants"), "{e}");
+    // A word, or two values, is not a function of t.
+    assert!(q.check("underdamped").is_err());
+    assert!(q.check("0.35, 2.6").is_err());
+}
+
+#[test]
+fn a_general_solution_is_right_with_any_names_for_its_constants() {
+    let (a, w, phi) = airplane_xp();
+    let wd = 8f64.sqrt();
+    let e1 = move |t: f64| (-t).exp() * (wd * t).cos();
+    let e2 = move |t: f64| (-t).exp() * (wd * t).sin();
+    let q = function_question(
+        "e^(−t)(A cos(2.828t) + B sin(2.828t)) + 0.3536·cos(2.646t − 1.209)",
+        |t| a * (w * t - phi).cos(),
+        &[&e1, &e2],
+    );
+    let (c, s) = (a * phi.cos(), a * phi.sin());
+    for typed in [
+        "e^(-t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)".to_string(),
+        format!(
+            "c1 e^(-t) cos(2.828t) + c2 e^(-t) sin(2.828t) + {c:.4} cos(2.646t) + {s:.4} sin(2.646t)"
+        ),
+        "e^(-t)(B sin(sqrt 8 t) + A cos(sqrt(8) t)) + 0.3536cos(2.646t - 1.209)".to_string(),
+        // One member of the family written in: still the same family.
+        "e^(-t)((A + 0.2) cos(2.828t) + B sin(2.828t)) + 0.3536cos(2.646t - 1.209)".to_string(),
+        "exp(-t)(C1 cos(2.828t) + C2 sin(2.828t)) + 0.3536cos(2.646t - 1.209)".to_string(),
+    ] {
+        assert_right(&q, &typed);
+    }
+    let m = mark(&q, "A e^(-t) cos(2.828t) + 0.3536cos(2.646t - 1.209)");
+    assert_eq!(m.verdict, Verdict::Wrong);
+    assert!(m.feedback.contains("2 free constants"), "{}", m.feedback);
+    let m = mark(&q, "0.3536cos(2.646t - 1.209)");
+    assert_eq!(m.verdict, Verdict::Wrong);
+    assert!(m.feedback.contains("has none"), "{}", m.feedback);
+    for wrong in [
+        "e^(-2t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)",
+        "e^(-t)(A cos(3t) + B sin(3t)) + 0.354cos(2.65t - 1.21)",
+        "e^(-t)(A cos(2.83t) + B sin(2.83t)) + 0.5cos(2.65t - 1.21)",
+    ] {
+        assert_eq!(mark(&q, wrong).verdict, Verdict::Wrong, "{wrong}");
+    }
+    // Constants inside cos are not a linear family: said, not counted.
+    let e = q
+        .check("A e^(-t) cos(2.83t + B) + 0.354cos(2.65t - 1.21)")
+        .unwrap_err()
+        .message;
+    assert!(e.contains("multiplier"), "{e}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    /// Whatever the generator prints as the answer is marked right, for every topic.
+    #[test]
+    fn the_printed_answer_is_marked_right(topic in 0..Topic::ALL.len(), i in 0u64..100_000) {
+        let t = Topic::ALL[topic];
+        let q = question_on(t, &mut Rng::for_item(0xA5_5E55, i));
+        let text = q.answer_text();
+        match q.check(&text) {
+            Ok(m) => prop_assert!(m.verdict == Verdict::Right, "{}: {text:?} marked {:?}: {}", t.id(), m.verdict, m.feedback),
+            Err(e) => prop_assert!(false, "{}: {text:?} refused: {e}", t.id()),
+        }
+    }
+
+    #[test]
+    fn no_function_of_t_makes_the_parser_panic(
+        s in "[0-9 .+\\-*/^()etABcsinoqrpx=,±√t12]{0,80}"
+    ) {
+        if let Ok(Reading::Function(f)) = read(&s, Form::Function) {
+            let c = vec![0.5; f.constants.len()];
+            let _ = f.at(1.3, &c);
+            let _ = f.text();
+        }
+    }
+
+    #[test]
+    fn marking_a_function_never_panics(s in "\\PC{0,50}") {
+        let (a, w, phi) = airplane_xp();
+        let q = function_question("x", |t| a * (w * t - phi).cos(), &[]);
         let _ = q.check(&s);
     }
 }

@@ -13,8 +13,9 @@
 //!   `0.42 Hz`, `2.4 s`, `900 kg`, `8100 N/m`, `1800 N`, `0.1 m/s`; angles are radians
 //!   unless marked in degrees. Which units an answer takes is its [`UnitKind`]: a unit of
 //!   another kind (`Hz` for an angular frequency) is refused with the reason;
-//! - several values separated by `,`, `;` or spaces (`0.354 m 2.65 rad/s`, a number after
-//!   a space starts a new value), each with an optional label (`c1=-0.5 c2=-0.125`,
+//! - several values separated by `,`, `;` or spaces (`0.354 m 2.65 rad/s`: a number after
+//!   a space starts a new value, and so does `-` written against a number after a space
+//!   when there is no comma: `-0.125 -0.354`, but `2 - 1` is 1), each with an optional label (`c1=-0.5 c2=-0.125`,
 //!   `A = 0.354, ω = 2.65`); a label that names a place (c1, c2, r1, r2, A, ω) must be in
 //!   that place;
 //! - `a ± b` (also `+-`, `+/-`) for the two values a + b and a − b, also inside brackets:
@@ -275,22 +276,25 @@ impl UnitKind {
                 unit.shown
             );
         }
-        let extra = match (self, unit.dimension) {
-            (UnitKind::AngularFrequency, Dimension::Hertz) => {
-                " (Hz counts cycles per second, f = ω/2π)"
-            }
-            (UnitKind::Frequency, Dimension::AngularFrequency) => {
-                " (rad/s is an angular frequency ω = 2πf)"
-            }
-            _ => "",
-        };
-        format!(
-            "'{}' is a unit of {}, but this answer is {}{extra}: give it in {}, or as a number alone",
-            unit.shown,
-            unit.dimension.name(),
-            self.name(),
-            self.units()
-        )
+        match (self, unit.dimension) {
+            (UnitKind::AngularFrequency, Dimension::Hertz) => format!(
+                "'{}' counts cycles per second, f = ω/2π, but this answer is an angular \
+                 frequency ω: give it in rad/s or s⁻¹ (ω = 2πf), or as a number alone",
+                unit.shown
+            ),
+            (UnitKind::Frequency, Dimension::AngularFrequency) => format!(
+                "'{}' is for an angular frequency ω = 2πf, but this answer is a frequency f \
+                 in cycles per second: give it in Hz or s⁻¹, or as a number alone",
+                unit.shown
+            ),
+            _ => format!(
+                "'{}' is a unit of {}, but this answer is {}: give it in {}, or as a number alone",
+                unit.shown,
+                unit.dimension.name(),
+                self.name(),
+                self.units()
+            ),
+        }
     }
 }
 
@@ -607,11 +611,13 @@ pub fn read(input: &str, form: Form) -> Result<Reading, ParseError> {
     }
     let function = form == Form::Function;
     let tokens = lex(text, function)?;
+    let split_signs = !function && !tokens.iter().any(|t| t.t == T::Comma);
     let mut parser = Parser {
         tokens,
         pos: 0,
         depth: 0,
         function,
+        split_signs,
         constants: Vec::new(),
         uses_t: false,
     };
@@ -1206,6 +1212,8 @@ struct Parser {
     pos: usize,
     depth: usize,
     function: bool,
+    /// Values without commas: `-0.125 -0.354` is two values (see [`Parser::sign_starts_value`]).
+    split_signs: bool,
     constants: Vec<String>,
     uses_t: bool,
 }
@@ -1265,7 +1273,37 @@ impl Parser {
         self.depth = self.depth.saturating_sub(1);
     }
 
-    /// list := item ((',' | label | spaced number) item)*
+    /// In a list without commas, a minus with a space before it and none after, followed
+    /// by a real number, starts a new value: `-0.125 -0.354` is two values, `2 - 1`,
+    /// `2-1` and `(2 -1)` are one, and `-1 -2.83i` stays one complex number.
+    fn sign_starts_value(&self) -> bool {
+        let at = |k: usize| self.tokens.get(self.pos + k);
+        self.split_signs
+            && self.depth == 0
+            && matches!(
+                at(0),
+                Some(Tok {
+                    t: T::Minus,
+                    space: true
+                })
+            )
+            && matches!(
+                at(1),
+                Some(Tok {
+                    t: T::Num(_),
+                    space: false
+                })
+            )
+            && !matches!(
+                at(2),
+                Some(Tok {
+                    t: T::Name(Name::I),
+                    ..
+                })
+            )
+    }
+
+    /// list := item ((',' | label | spaced number | spaced sign) item)*
     fn list(&mut self) -> Result<Vec<Item>, ParseError> {
         let mut items = vec![self.item()?];
         loop {
@@ -1276,6 +1314,7 @@ impl Parser {
                 }
                 Some(T::Label(_)) => {}
                 Some(T::Num(_)) if self.spaced() => {}
+                Some(T::Minus) if self.sign_starts_value() => {}
                 Some(T::Close) => {
                     return Err(ParseError::new(
                         "there is a ')' without a matching '(': check the brackets",
@@ -1339,7 +1378,7 @@ impl Parser {
                     self.bump();
                     acc = Expr::Add(bx(acc), bx(self.term()?));
                 }
-                Some(T::Minus) => {
+                Some(T::Minus) if !self.sign_starts_value() => {
                     self.bump();
                     acc = Expr::Sub(bx(acc), bx(self.term()?));
                 }
