@@ -884,7 +884,7 @@ fn a_particular_solution_is_right_in_every_equivalent_form() {
         format!("{s:.4}sin(2.646 t) + {c:.4}cos(2.646 t)"),
         format!("{a:.3} sin(2.646t + {theta:.3})"),
         format!("x_p(t) = 1/sqrt(8) cos(sqrt(7) t - {phi:.4})"),
-        format!("35.36 cos(2.646t - 1.209) cm"),
+        "35.36 cos(2.646t - 1.209) cm".to_string(),
     ] {
         let m = assert_right(&q, &typed);
         assert!(m.feedback.starts_with("Read as x(t) = "), "{}", m.feedback);
