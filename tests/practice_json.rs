@@ -97,11 +97,17 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
             .keys()
             .map(String::as_str)
             .collect();
-        assert_eq!(
-            params,
-            BTreeSet::from(["mass", "stiffness", "damping", "force", "omega", "x0", "v0"])
-        );
-        assert!(q["params"].as_object().unwrap().values().all(Value::is_f64));
+        let seven = BTreeSet::from(["mass", "stiffness", "damping", "force", "omega", "x0", "v0"]);
+        let mut with_drive = seven.clone();
+        with_drive.insert("drive");
+        assert!(params == seven || params == with_drive, "{params:?}");
+        for (k, v) in q["params"].as_object().unwrap() {
+            if k == "drive" {
+                assert!(matches!(v.as_str(), Some("sin" | "constant")), "{q}");
+            } else {
+                assert!(v.is_f64(), "{q}");
+            }
+        }
         let topic = q["topic"].as_str().unwrap();
         assert!(kinds.contains(&topic), "{topic}");
         assert!(!q["prompt"].as_str().unwrap().is_empty());
@@ -188,4 +194,278 @@ fn where_prints_the_progress_file_under_xdg_data_home() {
     assert!(path.ends_with("resonance/progress.json\n"), "{path}");
     #[cfg(target_os = "linux")]
     assert_eq!(path, "/home/student/.local/share/resonance/progress.json\n");
+}
+
+/// A non-cosine drive is named in the question's params; the usual cosine adds nothing.
+#[test]
+fn a_sine_or_constant_drive_is_named_in_the_params() {
+    use resonance::practice::{Drive, Topic, build, command::json_of};
+    let mut q = build(Topic::Amplitude, &resonance::model::Params::airplane_w());
+    let plain: Vec<Value> = serde_json::from_str(&json_of(std::slice::from_ref(&q))).unwrap();
+    assert!(plain[0]["params"].get("drive").is_none(), "{}", plain[0]);
+    for (drive, id) in [(Drive::Sin, "sin"), (Drive::Constant, "constant")] {
+        q.drive = drive;
+        let text = json_of(std::slice::from_ref(&q));
+        let doc: Vec<Value> = serde_json::from_str(&text).unwrap();
+        assert_eq!(doc[0]["params"]["drive"], id, "{text}");
+        assert_eq!(doc[0]["params"]["mass"], 900.0);
+        // After the seven numbers.
+        assert!(text.find("\"v0\"").unwrap() < text.find("\"drive\"").unwrap());
+    }
+}
+
+/// What a student would type for an answer in the `--json` contract, to 6 figures.
+fn typed_answer(topic: &str, answer: &Value) -> String {
+    let n = |x: &Value| resonance::format::sig(x.as_f64().unwrap(), 6);
+    match answer {
+        Value::String(s) => s.clone(),
+        Value::Array(v) if topic == "roots" => {
+            format!("{} + {}i, {} + {}i", n(&v[0]), n(&v[1]), n(&v[2]), n(&v[3]))
+        }
+        Value::Array(v) => v.iter().map(n).collect::<Vec<_>>().join(", "),
+        other => panic!("{other}"),
+    }
+}
+
+fn mark_run(args: &[&str], answers: &str, data: &std::path::Path) -> Output {
+    let file = data.join("answers.txt");
+    std::fs::write(&file, answers).unwrap();
+    let mut all = vec!["practice", "--seed", "7", "--count", "10", "--mark"];
+    let file_arg = file.to_str().unwrap().to_string();
+    all.push(&file_arg);
+    all.extend_from_slice(args);
+    Command::new(env!("CARGO_BIN_EXE_resonance"))
+        .args(&all)
+        .env("XDG_DATA_HOME", data)
+        .output()
+        .unwrap()
+}
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("resonance-mark-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// Seed 7's ten questions answered: right, skipped, unreadable, close, a sign slip and the
+/// rest right; as the question set says (`--json`) and marked the way `--mark` promises.
+fn answers_for_seed_7() -> (Vec<Value>, Vec<String>, usize, usize) {
+    let (_, questions) = json(7, 10);
+    let mut lines: Vec<String> = questions
+        .iter()
+        .map(|q| typed_answer(q["topic"].as_str().unwrap(), &q["answer"]))
+        .collect();
+    lines[1] = String::new();
+    lines[2] = "sqrt(".to_string();
+    // The right size with the wrong sign.
+    let sign = (3..10)
+        .find(|&i| {
+            matches!(
+                questions[i]["topic"].as_str(),
+                Some("natural_frequency" | "quality_factor")
+            )
+        })
+        .unwrap();
+    let w0 = questions[sign]["answer"][0].as_f64().unwrap();
+    lines[sign] = format!("-{}", resonance::format::sig(w0, 6));
+    // A rounding slip of 1% on another one-number answer.
+    let close = (3..10)
+        .find(|&i| i != sign && q_is_one_number(&questions[i]))
+        .unwrap();
+    let x = questions[close]["answer"][0].as_f64().unwrap();
+    lines[close] = resonance::format::sig(x * 1.01, 6);
+    (questions, lines, close, sign)
+}
+
+fn q_is_one_number(q: &Value) -> bool {
+    q["answer"]
+        .as_array()
+        .is_some_and(|v| v.len() == 1 && v[0].as_f64() != Some(0.0))
+}
+
+#[test]
+fn mark_json_gives_one_object_per_question_in_the_contract_s_order() {
+    let (questions, lines, close, sign) = answers_for_seed_7();
+    let data = temp_dir("json");
+    let out = mark_run(&["--json"], &(lines.join("\n") + "\n"), &data);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    let Value::Array(marks) = serde_json::from_str(&text).unwrap() else {
+        panic!("{text}")
+    };
+    assert_eq!(marks.len(), 10);
+    for (i, m) in marks.iter().enumerate() {
+        let keys: Vec<&str> = m.as_object().unwrap().keys().map(String::as_str).collect();
+        assert_eq!(keys.len(), 8, "{m}");
+        assert_eq!(m["index"], i);
+        assert_eq!(m["topic"], questions[i]["topic"]);
+        assert_eq!(m["given"], lines[i].as_str());
+        assert_eq!(m["expected"], questions[i]["answer"], "{m}");
+        let want = match i {
+            1 => "skipped",
+            2 => "unreadable",
+            _ if i == close => "close",
+            _ if i == sign => "wrong",
+            _ => "right",
+        };
+        assert_eq!(m["verdict"], want, "{m}");
+        assert!(!m["feedback"].as_str().unwrap().is_empty());
+        match want {
+            "skipped" | "unreadable" => assert!(m["parsed"].is_null(), "{m}"),
+            _ => assert!(m["parsed"].is_string(), "{m}"),
+        }
+        let named = if i == sign {
+            Value::from("sign")
+        } else {
+            Value::Null
+        };
+        assert_eq!(m["misconception"], named, "{m}");
+    }
+    assert!(
+        marks[close]["feedback"]
+            .as_str()
+            .unwrap()
+            .contains("check your rounding")
+    );
+    // Field order as the contract spells it.
+    let first = &text[..text.find("},{").unwrap()];
+    let at = |k: &str| first.find(&format!("\"{k}\":")).unwrap();
+    let order = [
+        "index",
+        "topic",
+        "given",
+        "parsed",
+        "verdict",
+        "misconception",
+        "feedback",
+        "expected",
+    ];
+    for w in order.windows(2) {
+        assert!(at(w[0]) < at(w[1]), "{} before {}", w[0], w[1]);
+    }
+    // Nothing saved: marking leaves no progress file.
+    assert!(!data.join("resonance").exists());
+    let _ = std::fs::remove_dir_all(&data);
+}
+
+#[test]
+fn mark_sheet_shows_each_verdict_and_a_total() {
+    let (questions, lines, close, sign) = answers_for_seed_7();
+    let data = temp_dir("sheet");
+    let out = mark_run(&[], &lines.join("\n"), &data);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("seed 7"), "{text}");
+    assert!(
+        text.contains("Total: 6/10 right, 1 close, 1 wrong, 1 unreadable, 1 skipped"),
+        "{text}"
+    );
+    assert!(text.contains(&format!("{}. ", close + 1)));
+    assert!(text.contains("(sign)"), "{text}");
+    assert!(text.contains(&format!("Given: {}", lines[sign])), "{text}");
+    assert!(!text.contains('\x1b'));
+    assert_eq!(questions.len(), 10);
+    // Fewer lines than questions: the rest are skipped.
+    let out = mark_run(&[], "3\n", &data);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("9 skipped"), "{text}");
+    let _ = std::fs::remove_dir_all(&data);
+}
+
+#[test]
+fn mark_refuses_too_many_lines_and_an_unreadable_file() {
+    let data = temp_dir("errors");
+    let out = mark_run(&["--json"], &"3\n".repeat(11), &data);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("11 answer lines") && err.contains("10 questions"),
+        "{err}"
+    );
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(out.stdout.is_empty());
+    // Blank lines past the last question are harmless.
+    let out = mark_run(&["--json"], &format!("{}\n\n\n", "3\n".repeat(10)), &data);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for bad in [data.join("missing.txt"), data.clone()] {
+        let out = run(&["practice", "--count", "3", "--mark", bad.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("cannot read the answers"), "{err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+    }
+    std::fs::write(data.join("binary.txt"), [0xff, 0xfe, 0x00, 0x41]).unwrap();
+    let out = run(&[
+        "practice",
+        "--mark",
+        data.join("binary.txt").to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("UTF-8"));
+    let _ = std::fs::remove_dir_all(&data);
+}
+
+#[test]
+fn print_writes_a_numbered_worksheet_and_an_answer_key() {
+    let (_, questions) = json(7, 10);
+    let out = run(&[
+        "practice", "--seed", "7", "--count", "10", "--print", "--width", "60",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(!text.contains('\x1b'), "no escape codes");
+    for line in text.lines() {
+        assert!(line.chars().count() <= 60, "{line:?}");
+    }
+    let key = text.find("Answer key").expect("an answer key");
+    for i in 1..=10 {
+        let at = text
+            .find(&format!("Question {i} ("))
+            .unwrap_or_else(|| panic!("{i}\n{text}"));
+        assert!(at < key);
+        assert!(text[key..].contains(&format!("\n{i}. ")), "{i}");
+    }
+    // The key holds every answer, to four figures.
+    for q in &questions {
+        if let Value::Array(v) = &q["answer"] {
+            let first = resonance::format::num(v[0].as_f64().unwrap());
+            assert!(text[key..].contains(&first), "{first} not in the key");
+        }
+    }
+    let ascii = run(&[
+        "practice", "--seed", "7", "--count", "10", "--print", "--ascii",
+    ]);
+    assert!(ascii.status.success());
+    assert!(
+        ascii
+            .stdout
+            .iter()
+            .all(|&b| b == b'\n' || (32..127).contains(&b))
+    );
+    // The same seed prints the same sheet.
+    let again = run(&[
+        "practice", "--seed", "7", "--count", "10", "--print", "--width", "60",
+    ]);
+    assert_eq!(again.stdout, text.as_bytes());
+    // --ascii and --width are for text output only.
+    let out = run(&["practice", "--seed", "7", "--width", "60"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--print"));
 }
