@@ -241,3 +241,78 @@ fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
         .collect();
     assert!(odd.is_empty(), "non-ASCII {odd:?} in\n{s}");
 }
+
+/// Puts a question set by hand on the Practice screen.
+fn with_question(q: resonance::practice::Question) -> App {
+    let mut a = app();
+    a.practice.as_mut().unwrap().session.set_question(q);
+    a
+}
+
+/// A near miss is "close", said without the answer, and the answer stays to be fixed.
+#[test]
+fn a_close_answer_is_told_to_check_its_rounding() {
+    use resonance::practice::{Topic, build};
+    let mut a = with_question(build(Topic::ResonantFrequency, &Params::airplane_w()));
+    typed(&mut a, "2.63 rad/s");
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(s.contains("Read as 2.63 rad/s."), "{s}");
+    assert!(s.contains("Close — check your"), "{s}");
+    assert!(
+        s.contains("2.63 rad/s_"),
+        "the answer stays in the box:\n{s}"
+    );
+    let score = a.practice.as_ref().unwrap().session.score();
+    assert_eq!(score.attempted, 0, "a first close answer is not counted");
+    snap!("practice_close", s);
+}
+
+/// A wrong answer that shows a known mistake names it and the lesson to read.
+#[test]
+fn a_named_misconception_points_to_its_lesson() {
+    use resonance::practice::question::Trap;
+    use resonance::practice::{Answer, Misconception, Topic, build};
+    let mut q = build(Topic::ResonantFrequency, &Params::airplane_w());
+    q.traps = vec![Trap {
+        answer: Answer::Numbers(vec![3.0]),
+        explanation: "That is ω0; with damping the amplitude peaks lower, at ω_r = √(ω0² − 2p²)."
+            .to_string(),
+        misconception: Some(Misconception::NaturalForResonant),
+    }];
+    let mut a = with_question(q);
+    typed(&mut a, "3");
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(s.contains("Read as 3 s⁻¹. Not right."), "{s}");
+    assert!(s.contains("lesson 6"), "{s}");
+    snap!("practice_misconception", s);
+}
+
+/// An answer that is a function of t is echoed back as read, before the verdict.
+#[test]
+fn an_expression_answer_is_echoed_as_read() {
+    use resonance::practice::{Answer, ExpressionAnswer, Topic, build};
+    let p = Params::airplane_w();
+    let (a_, w, phi) = (1.0 / 8f64.sqrt(), p.omega, (2.0 * 7f64.sqrt()).atan2(2.0));
+    let times: Vec<f64> = (0..=40).map(|i| 0.12 * i as f64).collect();
+    let mut q = build(Topic::SteadyState, &p);
+    q.prompt = "A wing section of mass m = 900 kg on a spring of stiffness k = 8100 N/m with \
+                damping b = 1800 kg/s: 900 x'' + 1800 x' + 8100 x = 1800 cos(2.646t).\n\
+                Find its steady-state response x_p(t)."
+        .to_string();
+    q.answer = Answer::Expression(ExpressionAnswer {
+        text: "0.3536·cos(2.646t − 1.209)".to_string(),
+        values: times.iter().map(|&t| a_ * (w * t - phi).cos()).collect(),
+        basis: Vec::new(),
+        times,
+    });
+    q.traps.clear();
+    let mut a = with_question(q);
+    typed(&mut a, "0.354cos(2.65t - 1.21)");
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(s.contains("Read as x(t) = 0.354cos(2.65t − 1.21)."), "{s}");
+    assert!(s.contains("Right"), "{s}");
+    snap!("practice_expression_echo", s);
+}

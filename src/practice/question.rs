@@ -476,6 +476,20 @@ impl Question {
         }
     }
 
+    /// How to type this question's answer: its topic's form, or for a function of t the
+    /// form of an expression (with free constants where the answer has them).
+    pub fn answer_form(&self) -> &'static str {
+        match &self.answer {
+            Answer::Expression(e) if e.basis.is_empty() => {
+                "a function of t, e.g. 0.354cos(2.65t − 1.21) or 0.125cos(2.65t) + 0.331sin(2.65t)"
+            }
+            Answer::Expression(_) => {
+                "a function of t with free constants, e.g. e^(−t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t − 1.21)"
+            }
+            _ => self.topic.answer_form(),
+        }
+    }
+
     /// The expected answer as the feedback shows it: [`Question::answer_text`] with the
     /// degrees of an angle and the word for a double root.
     pub fn answer_shown(&self) -> String {
@@ -513,7 +527,7 @@ impl Question {
                 Reading::Function(f) => self.check_function(e, &f),
                 _ => Err(ParseError::new(format!(
                     "this question wants {}",
-                    self.topic.answer_form()
+                    self.answer_form()
                 ))),
             };
         }

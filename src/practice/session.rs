@@ -288,6 +288,13 @@ impl PracticeSession {
         &self.question
     }
 
+    /// Puts `question` in place of the current one, as a fresh question (a question set by
+    /// hand: a lesson's own setup, or a test's).
+    pub fn set_question(&mut self, question: Question) {
+        self.question = question;
+        self.progress = Progress::default();
+    }
+
     /// Moves on to a question on `topic` (for "practise your weakest topic").
     pub fn next_on(&mut self, topic: Topic) -> &Question {
         self.index += 1;

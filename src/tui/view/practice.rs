@@ -165,10 +165,17 @@ fn question_body(p: &Practice, q: &Question, theme: &Theme, cols: usize) -> Vec<
     // Once the question is done, the answer box has nothing more to take: its rows go to
     // the worked solution.
     if !(p.exam.is_none() && p.session.is_finished()) {
-        lines.extend(answer_line(p, theme, cols, q.topic.answer_form()));
+        lines.extend(answer_line(p, theme, cols, q.answer_form()));
     }
     feedback(p, &mut lines, theme, cols);
     lines
+}
+
+/// How many lines [`feedback`] takes.
+fn feedback_len(p: &Practice, theme: &Theme, cols: usize) -> usize {
+    let mut lines = Vec::new();
+    feedback(p, &mut lines, theme, cols);
+    lines.len()
 }
 
 fn feedback(p: &Practice, lines: &mut Vec<Line<'static>>, theme: &Theme, cols: usize) {
@@ -200,6 +207,8 @@ fn question(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     b.render(area, buf);
     let cols = usize::from(inner.width.saturating_sub(2));
     let mut lines = question_body(p, q, theme, cols);
+    // The verdict on the last answer stays in view under the question, whatever is cut.
+    let verdict = feedback_len(p, theme, cols);
     let head = lines.len();
     for (i, h) in p.session.hints_shown().iter().enumerate() {
         push_wrapped(
@@ -241,9 +250,11 @@ fn question(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     if lines.len() > h {
         // The question gets at most half the box, so the newest lines (the worked
         // solution) always have room.
-        let head = head.min(h / 2);
-        let tail = h.saturating_sub(head + 1);
-        let mut shown: Vec<Line<'static>> = lines.iter().take(head).cloned().collect();
+        let question = (head - verdict).min(h / 2);
+        let verdict = verdict.min(h.saturating_sub(question + 2));
+        let tail = h.saturating_sub(question + verdict + 1);
+        let mut shown: Vec<Line<'static>> = lines.iter().take(question).cloned().collect();
+        shown.extend(lines[head - verdict..head].iter().cloned());
         shown.push(Line::from(Span::styled(
             fit(&say(theme, " … (lines left out for room)"), cols + 2),
             theme.dim(),
