@@ -999,3 +999,78 @@ proptest! {
         let _ = q.check(&s);
     }
 }
+
+/// Every example the README gives of the answer box's forms reads.
+#[test]
+fn the_readme_examples_read() {
+    for s in [
+        "2.6458",
+        "sqrt(7)",
+        "√7",
+        "1/sqrt(8)",
+        "pi/2",
+        "2pi",
+        "3e-2",
+        "atan2(2, -2)",
+        "-1 + 2.83i, -1 - 2.83i",
+        "-1 ± 2.83i",
+        "-1 +- sqrt(-8)",
+        "(-4 ± sqrt(16-144))/4",
+        "2.65 rad/s",
+        "2.65 s^-1",
+        "2.65/s",
+        "0.354 m",
+        "35.4 cm",
+        "354 mm",
+        "69.3deg",
+        "69.3°",
+        "1.21 rad",
+        "540 kg/s",
+        "540 N s/m",
+        "0.5 J",
+        "2 W",
+        "0.42 Hz",
+        "c1 = 0.1128, c2 = -1.58",
+        "c1=-0.5 c2=-0.125",
+        "-0.125 -0.354",
+        "0.354 m 2.65 rad/s",
+        "underdamped",
+        "under",
+        "crit",
+        "light damping",
+        "heavy damping",
+        "critical damping",
+        "light",
+        "heavy",
+        "none",
+    ] {
+        assert!(
+            read(s, Form::Values).is_ok(),
+            "{s}: {:?}",
+            read(s, Form::Values)
+        );
+    }
+    for (s, n) in [
+        ("c1=-0.5 c2=-0.125", 2),
+        ("-0.125 -0.354", 2),
+        ("2 - 1", 1),
+        ("(-4 ± sqrt(16-144))/4", 2),
+    ] {
+        let Ok(Typed::Values(v)) = parse(s) else {
+            panic!("{s}")
+        };
+        assert_eq!(v.len(), n, "{s}: {v:?}");
+    }
+    for s in [
+        "0.354cos(2.65t - 1.21)",
+        "2sin t − cos t",
+        "13 sin(t − 0.395)",
+        "t sin(3t)/6",
+        "e^(-t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)",
+    ] {
+        assert!(
+            matches!(read(s, Form::Function), Ok(Reading::Function(_))),
+            "{s}"
+        );
+    }
+}
