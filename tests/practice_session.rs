@@ -66,7 +66,7 @@ fn right_first_time_is_counted_once() {
             feedback,
         } => {
             assert!(first_try);
-            assert!(feedback.starts_with("Right"), "{feedback}");
+            assert!(feedback.contains("Right:"), "{feedback}");
         }
         other => panic!("{answer}: {other:?}"),
     }
