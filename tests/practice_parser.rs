@@ -910,6 +910,27 @@ fn a_particular_solution_is_right_in_every_equivalent_form() {
     }
     let m = mark(&q, "-0.3536cos(2.646t - 1.209)");
     assert_eq!(m.misconception, Some(Misconception::Sign), "{}", m.feedback);
+    // A trap that is a function of t names its mistake: the lead for the lag.
+    let mut with_trap = q.clone();
+    let Answer::Expression(e) = &q.answer else {
+        panic!()
+    };
+    with_trap.traps = vec![Trap {
+        answer: Answer::Expression(ExpressionAnswer {
+            text: "0.3536·cos(2.646t + 1.209)".to_string(),
+            values: e.times.iter().map(|&t| a * (w * t + phi).cos()).collect(),
+            basis: Vec::new(),
+            times: e.times.clone(),
+        }),
+        explanation: "That leads the drive.".to_string(),
+        misconception: Some(Misconception::PhaseLead),
+    }];
+    assert_named(
+        &with_trap,
+        "0.354cos(2.65t + 1.21)",
+        Misconception::PhaseLead,
+    );
+    assert_right(&with_trap, "0.354cos(2.65t - 1.21)");
     // No free constants in a particular solution: said, not counted.
     let e = q
         .check("A cos(2.646t) + B sin(2.646t)")

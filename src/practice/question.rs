@@ -672,6 +672,9 @@ impl Question {
     /// in the span of the student's (so too few constants is wrong). Membership is by
     /// least squares weighted by the scale above. Equivalent forms (a·cos + b·sin,
     /// R·cos(ωt − φ), R·sin(ωt + θ), other names or orders of constants) are all right.
+    ///
+    /// A wrong answer is matched against the question's traps that are functions of t
+    /// (sampled at the same times, with their own basis), then against `−values` (`sign`).
     pub fn check_function(&self, e: &ExpressionAnswer, f: &Function) -> Result<Mark, ParseError> {
         if let Some(u) = f.unit
             && !UnitKind::Length.accepts(u.dimension)
@@ -762,16 +765,38 @@ impl Question {
                 None,
                 format!(
                     "{echo} Not right: the answer has {need} free constant{} (one for each \
-                     function of the transient), and yours {}.",
+                     function of the transient), and {}.",
                     if need == 1 { "" } else { "s" },
                     match k {
-                        0 => "has none".to_string(),
+                        0 => "yours has none".to_string(),
+                        _ if k < need => {
+                            format!("yours has only {k} ({})", f.constants.join(", "))
+                        }
                         _ => format!(
-                            "do not multiply the same functions ({})",
+                            "yours ({}) do not multiply the same functions",
                             f.constants.join(", ")
                         ),
                     }
                 ),
+            );
+        }
+        // A trap that is a function of t, sampled at the answer's times.
+        let trap = self.traps.iter().find(|t| match &t.answer {
+            Answer::Expression(te) if te.values.len() >= n && te.times.len() >= n => {
+                let d: Vec<f64> = g0.iter().zip(&te.values).map(|(g, v)| g - v).collect();
+                fit_error(times, &te.values[..n], &d, &te.basis) <= tol
+            }
+            _ => false,
+        });
+        if let Some(trap) = trap {
+            let pointer = trap
+                .misconception
+                .map(|m| format!(" See {}.", m.lesson()))
+                .unwrap_or_default();
+            return mark(
+                Verdict::Wrong,
+                trap.misconception,
+                format!("{echo} Not right. {}{pointer}", trap.explanation),
             );
         }
         if error <= tol.max(CLOSE_TOLERANCE) {
@@ -919,7 +944,10 @@ impl Question {
             ),
             Some(u) => format!("{} {}", number(v.typed), u.shown),
             None if want == UnitKind::Angle => format!("{} rad", number(v.value)),
-            None if assumed && !want.default_unit().is_empty() => {
+            None if assumed
+                && !want.default_unit().is_empty()
+                && self.topic.kind() != AnswerKind::Roots =>
+            {
                 format!("{} {}", number(v.value), want.default_unit())
             }
             None => number(v.value),
