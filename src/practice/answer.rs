@@ -36,7 +36,10 @@
 //!
 //! A topic says which units its answer takes with `Topic::units` (one [`UnitKind`] per
 //! value, the last repeated), a small match in `question.rs`; a new quantity needs a
-//! [`UnitKind`] here only if none of the existing ones fits.
+//! [`UnitKind`] here only if none of the existing ones fits (a kind is a name, the units
+//! it accepts in [`UnitKind::accepts`], and its words for messages). A topic whose
+//! questions ask for different quantities takes a kind that accepts each of them, as
+//! [`UnitKind::Coefficient`] does for b, m or k.
 
 use num_complex::Complex64;
 use serde::{Serialize, Serializer};
@@ -185,6 +188,9 @@ pub enum UnitKind {
     Power,
     /// A speed or growth rate of an amplitude: m/s.
     Velocity,
+    /// One of the equation's coefficients, whichever the question asks for (b, m or k):
+    /// kg/s (N s/m), kg or N/m.
+    Coefficient,
 }
 
 impl UnitKind {
@@ -205,6 +211,7 @@ impl UnitKind {
             UnitKind::Energy => "an energy",
             UnitKind::Power => "a power",
             UnitKind::Velocity => "a speed",
+            UnitKind::Coefficient => "a coefficient of the equation (b, m or k)",
         }
     }
 
@@ -225,6 +232,7 @@ impl UnitKind {
             UnitKind::Energy => "J",
             UnitKind::Power => "W",
             UnitKind::Velocity => "m/s",
+            UnitKind::Coefficient => "kg/s (N s/m) for b, kg for m, N/m for k",
         }
     }
 
@@ -244,6 +252,7 @@ impl UnitKind {
             UnitKind::Energy => "J",
             UnitKind::Power => "W",
             UnitKind::Velocity => "m/s",
+            UnitKind::Coefficient => "",
         }
     }
 
@@ -265,6 +274,7 @@ impl UnitKind {
             UnitKind::Energy => d == D::Energy,
             UnitKind::Power => d == D::Power,
             UnitKind::Velocity => d == D::Velocity,
+            UnitKind::Coefficient => matches!(d, D::Damping | D::Mass | D::Stiffness),
         }
     }
 
@@ -1920,6 +1930,16 @@ mod tests {
         let (v, u) = unit("69.4°");
         assert!((v - 69.4f64.to_radians()).abs() < 1e-12);
         assert_eq!(u.map(|u| u.shown), Some("°"));
+        // Which units each kind of answer takes.
+        assert!(UnitKind::AngularFrequency.accepts(Dimension::PerSecond));
+        assert!(!UnitKind::AngularFrequency.accepts(Dimension::Hertz));
+        assert!(UnitKind::Frequency.accepts(Dimension::Hertz));
+        assert!(!UnitKind::Frequency.accepts(Dimension::AngularFrequency));
+        for d in [Dimension::Damping, Dimension::Mass, Dimension::Stiffness] {
+            assert!(UnitKind::Coefficient.accepts(d));
+        }
+        assert!(!UnitKind::Coefficient.accepts(Dimension::Length));
+        assert!(!UnitKind::Number.accepts(Dimension::Length));
         // The unit must follow a value.
         assert!(parse("m").is_err());
         assert!(parse("3 meters").is_err());
