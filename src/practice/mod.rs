@@ -38,8 +38,8 @@ pub use exam::{ExamMark, ExamRefusal, ExamResult, ExamRound};
 pub use generate::{build, question_at, question_on, questions};
 pub use progress::{ProgressError, ProgressStore, Resume, default_path};
 pub use question::{
-    AnswerKind, CLOSE_NOTE, CLOSE_TOLERANCE, Drive, Given, Mark, Misconception, Question,
-    TOLERANCE, TOLERANCE_NOTE, Topic, Verdict,
+    AnswerKind, CLOSE_NOTE, CLOSE_TOLERANCE, Drive, FUNCTION_TOLERANCE_FACTOR, Given, Mark,
+    Misconception, Question, TOLERANCE, TOLERANCE_NOTE, Topic, Verdict,
 };
 pub use rng::Rng;
 pub use session::{Outcome, PracticeSession, Records, Score, TopicRecord, fresh_seed};

@@ -425,6 +425,10 @@ pub struct Mark {
     pub feedback: String,
 }
 
+/// A function of t is right within this many times the question's tolerance (see
+/// [`Question::check_function`]).
+pub const FUNCTION_TOLERANCE_FACTOR: f64 = 2.0;
+
 /// The sentence of a "close" verdict.
 pub const CLOSE_NOTE: &str = "Close — check your rounding, give 3 significant figures.";
 
@@ -662,8 +666,10 @@ impl Question {
     /// S + tᵢ·|x'(tᵢ)|, where S is the largest |x| over the samples and x' the slope
     /// between neighbouring samples: a 3-significant-figure amplitude or phase moves x by
     /// about 0.5% of S, and a 3-significant-figure frequency by about 0.5% of t·|x'|. The
-    /// answer is right when every sample is within the tolerance of that scale, close
-    /// within [`CLOSE_TOLERANCE`].
+    /// answer is right when every sample is within [`FUNCTION_TOLERANCE_FACTOR`] times the
+    /// tolerance of that scale (several rounded coefficients add up: a·cos + b·sin, each
+    /// to 3 figures, can be off by 0.7% of the amplitude), close within
+    /// [`CLOSE_TOLERANCE`].
     ///
     /// With free constants (`e.basis` not empty) the student's answer must be linear in
     /// its constants (A, B, c1 …), and its family must equal `values + span(basis)`:
@@ -745,12 +751,12 @@ impl Question {
         }
         for b in &e.basis {
             let r = fit_error(times, b, b, &columns);
-            if r > self.tolerance {
+            if r > self.tolerance * FUNCTION_TOLERANCE_FACTOR {
                 too_few = true;
             }
             error = error.max(r);
         }
-        let tol = self.tolerance;
+        let tol = self.tolerance * FUNCTION_TOLERANCE_FACTOR;
         if error <= tol {
             return mark(
                 Verdict::Right,
