@@ -469,3 +469,39 @@ fn print_writes_a_numbered_worksheet_and_an_answer_key() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--print"));
 }
+
+/// `--mark -` reads the answers from standard input.
+#[test]
+fn mark_reads_standard_input() {
+    use std::io::Write as _;
+    let (_, questions) = json(7, 2);
+    let answers = format!(
+        "{}\n{}\n",
+        typed_answer(
+            questions[0]["topic"].as_str().unwrap(),
+            &questions[0]["answer"]
+        ),
+        typed_answer(
+            questions[1]["topic"].as_str().unwrap(),
+            &questions[1]["answer"]
+        )
+    );
+    let mut child = Command::new(env!("CARGO_BIN_EXE_resonance"))
+        .args([
+            "practice", "--seed", "7", "--count", "2", "--mark", "-", "--json",
+        ])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(answers.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    assert!(out.status.success());
+    let marks: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(marks.iter().all(|m| m["verdict"] == "right"), "{marks:?}");
+}

@@ -39,7 +39,7 @@ pub struct PracticeArgs {
     /// Seed of the question set: the same seed gives the same questions [default: a fresh one, shown on screen]
     #[arg(long, value_name = "N", allow_negative_numbers = true, value_parser = parse_seed)]
     pub seed: Option<u64>,
-    /// How many questions --json prints
+    /// How many questions --json, --print and --mark take
     #[arg(long, value_name = "K", default_value_t = 10, allow_negative_numbers = true,
           value_parser = parse_count)]
     pub count: u64,
