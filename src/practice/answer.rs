@@ -2,13 +2,13 @@
 //!
 //! Accepted forms (spaces anywhere; names in any case, units as written):
 //! - numbers `2.6458`, `.5`, `3e-2`; constants `pi` (`π`), `e`, `i` (or `j`, the imaginary unit);
-//! - `+ - * / ^ ( )`, implicit products (`2pi`, `2.83i`, `2 sqrt(7)`, `2√7`), left to
+//! - `+ - * / ^ ( )` (`[ ]` and `{ }` as brackets too), implicit products (`2pi`, `2.83i`, `2 sqrt(7)`, `2√7`), left to
 //!   right, so `1/2pi` is π/2; `−`, `×`, `·` and `÷` work too;
 //! - functions `sqrt` (`√`), `atan`/`arctan`, `atan2(y, x)`, `sin`, `cos`, `tan`, `exp`,
 //!   `ln`, `abs`; `sqrt` of a negative number is imaginary, so `-1 ± sqrt(-8)` is a pair;
 //!   without brackets a function takes the product right after it: `sin 2t` is sin(2t),
 //!   `sin t cos t` is sin(t)·cos(t); likewise `e^-2t` is e^(−2t);
-//! - a unit after a value: `2.65 rad/s`, `2.65 s^-1` (`s⁻¹`, `/s`), `0.354 m`, `35.4 cm`,
+//! - a unit after a value: `2.65 rad/s`, `2.65 s^-1` (`s⁻¹`, `/s`, `1/s`), `0.354 m`, `35.4 cm`,
 //!   `354 mm`, `69.4deg` (`°`, `degrees`), `1.21 rad`, `540 kg/s` (`N s/m`), `0.5 J`, `2 W`,
 //!   `0.42 Hz`, `2.4 s`, `900 kg`, `8100 N/m`, `1800 N`, `0.1 m/s`; angles are radians
 //!   unless marked in degrees. Which units an answer takes is its [`UnitKind`]: a unit of
@@ -931,6 +931,20 @@ fn lex(text: &str, function: bool) -> Result<Vec<Tok>, ParseError> {
             i = next;
             continue;
         }
+        // `1/s` after a value is a unit, not a new value 1 divided by seconds.
+        let per_second = c == '1'
+            && chars.get(i + 1) == Some(&'/')
+            && out.last().is_some_and(|t| {
+                matches!(
+                    t.t,
+                    T::Num(_) | T::Close | T::Name(Name::Pi | Name::E | Name::I)
+                )
+            });
+        if per_second && let Some((u, next)) = unit_at(&chars, i + 1) {
+            push(&mut out, T::Unit(u), &mut space);
+            i = next;
+            continue;
+        }
         if (c.is_alphabetic() || c == '/' || c == '°')
             && let Some((u, next)) = unit_at(&chars, i)
         {
@@ -979,11 +993,11 @@ fn lex(text: &str, function: bool) -> Result<Vec<Tok>, ParseError> {
                 push(&mut out, T::Caret, &mut space);
                 i += 1;
             }
-            '(' | '[' => {
+            '(' | '[' | '{' => {
                 push(&mut out, T::Open, &mut space);
                 i += 1;
             }
-            ')' | ']' => {
+            ')' | ']' | '}' => {
                 push(&mut out, T::Close, &mut space);
                 i += 1;
             }
@@ -1801,7 +1815,12 @@ fn show(e: &Expr, names: &[String]) -> String {
             let left = wrap(a, 2);
             let right = wrap(b, 4);
             // A number against a letter or a bracket reads as a product: 2.65t, 3sin(t).
-            let tight = matches!(**a, Expr::Num(_))
+            let number = match &**a {
+                Expr::Num(_) => true,
+                Expr::Neg(inner) => matches!(**inner, Expr::Num(_)),
+                _ => false,
+            };
+            let tight = number
                 && right
                     .chars()
                     .next()
@@ -1910,6 +1929,7 @@ mod tests {
             ("2.65 s^-1", 2.65, Dimension::PerSecond),
             ("2.65 s⁻¹", 2.65, Dimension::PerSecond),
             ("2.65/s", 2.65, Dimension::PerSecond),
+            ("2.65 1/s", 2.65, Dimension::PerSecond),
             ("0.354 m", 0.354, Dimension::Length),
             ("35.4 cm", 0.354, Dimension::Length),
             ("354 mm", 0.354, Dimension::Length),
@@ -2041,6 +2061,7 @@ mod function_tests {
                 0.354 * (2.65 * t - 1.21).cos()
             }),
             ("te^(-t)", |t| t * (-t).exp()),
+            ("te^{-t}", |t| t * (-t).exp()),
             ("exp(-t)cos(2.83t)", |t| (-t).exp() * (2.83 * t).cos()),
         ];
         for &(s, want) in cases {
