@@ -670,9 +670,13 @@ fn a_first_close_answer_is_not_counted_wrong() {
     }
 }
 
-/// The title of the lesson a misconception points to, read from the lesson files.
-fn lesson_title(m: Misconception) -> String {
-    let file = m.topic().lesson_file();
+/// The title of the lesson a misconception points to, read from the lesson files: its
+/// own topic's, or for a slip any topic can show (a sign, a square) the question's.
+fn lesson_title(q: &Question, m: Misconception) -> String {
+    let file = match m {
+        Misconception::Sign | Misconception::Squared => q.topic.lesson_file(),
+        _ => m.topic().lesson_file(),
+    };
     resonance::lessons::builtin()
         .unwrap()
         .into_iter()
@@ -692,7 +696,7 @@ fn assert_named(q: &Question, typed: &str, want: Misconception) {
         m.feedback,
         q.prompt
     );
-    let title = lesson_title(want);
+    let title = lesson_title(q, want);
     assert!(m.feedback.contains(&title), "{}: no '{title}'", m.feedback);
 }
 

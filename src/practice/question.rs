@@ -480,6 +480,15 @@ impl Question {
         }
     }
 
+    /// The lesson the feedback on `m` points to: [`Misconception::lesson`], except that a
+    /// slip any topic can show (`sign`, `squared`) points to this question's own lesson.
+    pub fn lesson_for(&self, m: Misconception) -> String {
+        match m {
+            Misconception::Sign | Misconception::Squared => lesson_name(self.topic.lesson_file()),
+            _ => m.lesson(),
+        }
+    }
+
     /// How to type this question's answer: its topic's form, or for a function of t the
     /// form of an expression (with free constants where the answer has them).
     pub fn answer_form(&self) -> &'static str {
@@ -565,7 +574,7 @@ impl Question {
                 .misconception
                 .or_else(|| self.generic_misconception(given));
             let pointer = named
-                .map(|m| format!(" See {}.", m.lesson()))
+                .map(|m| format!(" See {}.", self.lesson_for(m)))
                 .unwrap_or_default();
             return Ok(mark(
                 Verdict::Wrong,
@@ -580,7 +589,11 @@ impl Question {
             return Ok(mark(
                 Verdict::Wrong,
                 Some(m),
-                format!("{echo} Not right. {} See {}.", m.explanation(), m.lesson()),
+                format!(
+                    "{echo} Not right. {} See {}.",
+                    m.explanation(),
+                    self.lesson_for(m)
+                ),
             ));
         }
         if let (AnswerKind::Angle, Given::Numbers(x)) = (self.topic.kind(), given)
@@ -797,7 +810,7 @@ impl Question {
         if let Some(trap) = trap {
             let pointer = trap
                 .misconception
-                .map(|m| format!(" See {}.", m.lesson()))
+                .map(|m| format!(" See {}.", self.lesson_for(m)))
                 .unwrap_or_default();
             return mark(
                 Verdict::Wrong,
@@ -814,7 +827,11 @@ impl Question {
             return mark(
                 Verdict::Wrong,
                 Some(m),
-                format!("{echo} Not right. {} See {}.", m.explanation(), m.lesson()),
+                format!(
+                    "{echo} Not right. {} See {}.",
+                    m.explanation(),
+                    self.lesson_for(m)
+                ),
             );
         }
         mark(Verdict::Wrong, None, format!("{echo} Not right."))
