@@ -416,7 +416,7 @@ proptest! {
 
     #[test]
     fn no_string_of_answer_symbols_makes_it_panic(
-        s in "[0-9 .+\\-*/^()eipqrstandgo°√π±,;ij²]{0,80}"
+        s in "[0-9 .+\\-*/^()eipqrstandgo°√π±,;ij²mkNJWHzcAB=_{}⁻¹]{0,80}"
     ) {
         if let Ok(Typed::Values(v)) = parse(&s) {
             for z in v {
