@@ -3,8 +3,10 @@
 //!
 //! - [`rng`]: the seeded generator (SplitMix64), so a seed means the same set everywhere.
 //! - [`generate`]: wings with round numbers in every regime, and a question per topic.
-//! - [`question`]: topics, questions, marking within 3 significant figures.
-//! - [`answer`]: the answer parser (numbers, expressions, complex roots, angles, words).
+//! - [`question`]: topics, questions, marking: right, close or wrong, with named
+//!   misconceptions.
+//! - [`answer`]: the answer parser (numbers, expressions, complex roots, units, words,
+//!   functions of t).
 //! - [`session`]: a practice session: submit, hint, reveal, next; score and records.
 //! - [`exam`]: a timed round with no hints, marked at the end.
 //! - [`progress`]: the progress file: atomic writes, corrupt files kept, merge on save.

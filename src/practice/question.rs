@@ -1,4 +1,17 @@
 //! Topics, questions and marking.
+//!
+//! A mark ([`Mark`]) has a verdict (right within the tolerance, close within 2%, wrong),
+//! the answer as read, the misconception it shows if any, and feedback that starts with
+//! the echo (`Read as 35.4 cm = 0.354 m.`). Misconceptions come from the question's
+//! traps ([`Trap::misconception`], for the mistakes only the question knows: ω0 for ω_r,
+//! b/m for p, F0 for F0/m …) and from [`Question::generic_misconception`] (sign, 2π,
+//! degrees, squares, swapped constants, phase lead, the arctan quadrant).
+//!
+//! A new topic needs: its id, label and lesson ([`Topic::id`], [`Topic::label`],
+//! [`Topic::lesson_file`]); its [`AnswerKind`] ([`Topic::kind`]; `Function` for an answer
+//! that is a function of t, with an [`Answer::Expression`]); the units of each value
+//! ([`Topic::units`]); how to type it ([`Topic::answer_form`]). Its
+//! [`Question::answer_text`] must be typable: the tests mark it for every topic.
 
 use super::answer::{
     self, Answer, Category, ExpressionAnswer, Form, Function, ParseError, Reading, UnitKind, Value,
