@@ -1099,3 +1099,56 @@ fn the_readme_examples_read() {
         );
     }
 }
+
+/// A student who works the constants exactly from the numbers the question prints (x_p
+/// and the basis to 4 figures) is right, however much the rounding moves small constants.
+#[test]
+fn constants_worked_from_the_printed_numbers_are_right() {
+    use resonance::model::Complementary;
+    let four = |x: f64| resonance::format::num(x).parse::<f64>().unwrap();
+    let mut moved = 0;
+    for i in 0..1500 {
+        let q = question_on(Topic::Constants, &mut Rng::for_item(0xC0DE, i));
+        let a = q.analysis();
+        // x_p as the question writes it, read back and differentiated numerically.
+        let xp_text = resonance::describe::particular(&a);
+        let Ok(Reading::Function(xp)) = read(&xp_text, Form::Function) else {
+            panic!("{xp_text}")
+        };
+        let h = 1e-6;
+        let x0 = xp.at(0.0, &[]).unwrap();
+        let v0 = (xp.at(h, &[]).unwrap() - xp.at(-h, &[]).unwrap()) / (2.0 * h);
+        let (y0, y1) = (q.params.x0 - x0, q.params.v0 - v0);
+        let (c1, c2) = match a.complementary {
+            Complementary::Underdamped { p, omega_d } => (y0, (y1 + four(p) * y0) / four(omega_d)),
+            Complementary::Critical { p } => (y0, y1 + four(p) * y0),
+            Complementary::Overdamped { r1, r2 } => {
+                let (r1, r2) = (four(r1), four(r2));
+                let c2 = (y1 - r1 * y0) / (r2 - r1);
+                (y0 - c2, c2)
+            }
+            Complementary::Undamped { omega0 } => (y0, y1 / four(omega0)),
+            Complementary::FreeMass => (y0, y1),
+        };
+        let Answer::Numbers(exact) = &q.answer else {
+            panic!()
+        };
+        let scale = 0.1 * exact[0].abs().max(exact[1].abs());
+        if (c1 - exact[0]).abs() > 0.005 * exact[0].abs().max(scale)
+            || (c2 - exact[1]).abs() > 0.005 * exact[1].abs().max(scale)
+        {
+            moved += 1;
+        }
+        let m = mark(&q, &format!("{c1}, {c2}"));
+        assert_eq!(
+            m.verdict,
+            Verdict::Right,
+            "{}\nworked from x_p = {xp_text}: {c1}, {c2} for {}: {}",
+            q.prompt,
+            q.answer_text(),
+            m.feedback
+        );
+    }
+    // The rounding does move some answers out of the plain tolerance.
+    assert!(moved > 10, "{moved}");
+}

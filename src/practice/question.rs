@@ -17,7 +17,7 @@ use super::answer::{
     self, Answer, Category, ExpressionAnswer, Form, Function, ParseError, Reading, UnitKind, Value,
 };
 use crate::format;
-use crate::model::{Analysis, Params};
+use crate::model::{Analysis, Complementary, Params, Particular};
 use num_complex::Complex64;
 use serde::{Serialize, Serializer};
 use std::f64::consts::PI;
@@ -493,6 +493,48 @@ impl Question {
         }
     }
 
+    /// The answer a student gets by working exactly from the rounded numbers the prompt
+    /// prints, where that can differ from the exact answer by more than the tolerance:
+    /// the constants c1, c2 from x_p written to 4 figures (its amplitude, phase and ω)
+    /// and the basis numbers p, ω_d, r1, r2 or ω0 written to 4 figures. Small constants
+    /// are differences of larger numbers, so rounding x_p can move them by several
+    /// percent.
+    pub fn printed_working(&self) -> Option<Answer> {
+        if self.topic != Topic::Constants {
+            return None;
+        }
+        let a = self.analysis();
+        let Particular::Steady {
+            amplitude, phase, ..
+        } = a.particular
+        else {
+            return None;
+        };
+        let r = |x: f64| format::num(x).parse::<f64>().unwrap_or(x);
+        let (signed, phi, omega) = (
+            r(amplitude.copysign(a.params.force)),
+            r(phase),
+            r(a.params.omega),
+        );
+        // x_p = s·cos(ωt − φ): x_p(0) = s·cos φ, x_p'(0) = s·ω·sin φ.
+        let (xp0, vp0) = (signed * phi.cos(), signed * omega * phi.sin());
+        let basis = match a.complementary {
+            Complementary::Underdamped { p, omega_d } => Complementary::Underdamped {
+                p: r(p),
+                omega_d: r(omega_d),
+            },
+            Complementary::Critical { p } => Complementary::Critical { p: r(p) },
+            Complementary::Overdamped { r1, r2 } => Complementary::Overdamped {
+                r1: r(r1),
+                r2: r(r2),
+            },
+            Complementary::Undamped { omega0 } => Complementary::Undamped { omega0: r(omega0) },
+            Complementary::FreeMass => Complementary::FreeMass,
+        };
+        let (c1, c2) = basis.constants(a.params.x0 - xp0, a.params.v0 - vp0);
+        (c1.is_finite() && c2.is_finite()).then(|| Answer::Numbers(vec![c1, c2]))
+    }
+
     /// The lesson the feedback on `m` points to: [`Misconception::lesson`], except that a
     /// slip any topic can show (`sign`, `squared`) points to this question's own lesson.
     pub fn lesson_for(&self, m: Misconception) -> String {
@@ -542,7 +584,9 @@ impl Question {
     /// numbers, in either order (a double root may be typed once); constants each
     /// |x − e|/max(|e|, a tenth of the larger constant), so a constant that is exactly 0
     /// is judged on the scale of its partner; A and ω of the steady state each relative.
-    /// Functions of t: see [`Question::check_function`].
+    /// The answer worked from the prompt's rounded numbers ([`Question::printed_working`])
+    /// is judged the same way, and the nearer of the two counts. Functions of t: see
+    /// [`Question::check_function`].
     ///
     /// A wrong answer is matched against the question's traps first, then against the
     /// mistakes any answer of its kind can show (see [`Question::generic_misconception`]);
@@ -561,7 +605,13 @@ impl Question {
         let shaped = self.shape(&reading)?;
         let given = &shaped.given;
         let tol = self.tolerance;
-        let error = self.error(&self.answer, given).unwrap_or(f64::INFINITY);
+        let exact = self.error(&self.answer, given).unwrap_or(f64::INFINITY);
+        // Working exactly from the numbers the prompt prints is right too.
+        let printed = self
+            .printed_working()
+            .and_then(|p| self.error(&p, given))
+            .unwrap_or(f64::INFINITY);
+        let error = exact.min(printed);
         let echo = format!("Read as {}.", shaped.echo);
         let mark =
             |verdict: Verdict, misconception: Option<Misconception>, feedback: String| Mark {
