@@ -1,7 +1,7 @@
 //! A timed exam round: N questions across the topics, no hints, marked at the end.
 
 use super::generate;
-use super::question::{Misconception, Question, Topic};
+use super::question::{Misconception, Question, Topic, Verdict};
 use super::rng::Rng;
 use super::schedule::Grade;
 use super::session::Records;
@@ -326,15 +326,12 @@ impl ExamRound {
                 Some(Err(e)) => format!("Not right: that could not be read ({}).", e.message),
                 None => "Not answered.".to_string(),
             };
-            // The known mistake whose explanation the marking gave.
             let misconception = match &mark {
-                Some(Ok(m)) if !m.correct => q
-                    .traps
-                    .iter()
-                    .find(|t| !t.explanation.is_empty() && m.feedback.ends_with(&t.explanation))
-                    .and_then(|t| t.misconception),
+                Some(Ok(m)) => m.misconception,
                 _ => None,
             };
+            // A close answer is not right in an exam, but the schedule knows it was a slip.
+            let close = matches!(&mark, Some(Ok(m)) if m.verdict == Verdict::Close);
             let record = self.unsaved.entry(q.topic);
             record.attempts += 1;
             if correct {
@@ -344,6 +341,8 @@ impl ExamRound {
                 q.topic,
                 if correct {
                     Grade::RightFirstTime
+                } else if close {
+                    Grade::Close
                 } else {
                     Grade::Wrong
                 },

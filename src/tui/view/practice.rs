@@ -432,7 +432,7 @@ fn question(p: &Practice, theme: &Theme, cols: usize) -> Content {
             );
         }
         body.push(Line::from(""));
-        pinned.extend(answer_lines(p, theme, cols, q.topic.answer_form()));
+        pinned.extend(answer_lines(p, theme, cols, q.answer_form()));
         feedback(p, &mut pinned, theme, cols);
     }
     let review = if p.review { " · review" } else { "" };
@@ -483,7 +483,7 @@ fn exam(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content 
         );
     }
     body.push(Line::from(""));
-    let mut pinned = answer_lines(p, theme, cols, q.topic.answer_form());
+    let mut pinned = answer_lines(p, theme, cols, q.answer_form());
     if p.abandon {
         push_wrapped(
             &mut pinned,
