@@ -2,11 +2,12 @@
 //! hand, every damping regime represented, and every answer read off the [`Analysis`].
 
 use super::answer::{Answer, Category};
-use super::question::{Drive, Question, TOLERANCE, Topic, Trap};
+use super::question::{Misconception, Question, TOLERANCE, Topic, Trap};
 use super::rng::Rng;
 use crate::describe;
 use crate::format::{self, num};
 use crate::model::{Analysis, Complementary, DampingCase, Params, Resonance};
+use std::f64::consts::PI;
 
 /// The kind of wing a question is set on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -33,42 +34,57 @@ impl Regime {
     ];
 }
 
-const MASSES: [f64; 5] = [1.0, 2.0, 4.0, 5.0, 10.0];
-const MASS_SCALES: [f64; 5] = [1.0, 1.0, 1.0, 10.0, 100.0];
-const OMEGA0S: [f64; 8] = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0];
+/// Wing sections of 100–5,000 kg, in round numbers.
+const MASSES: [f64; 18] = [
+    100.0, 120.0, 150.0, 200.0, 250.0, 300.0, 400.0, 500.0, 600.0, 800.0, 900.0, 1000.0, 1200.0,
+    1500.0, 2000.0, 2500.0, 4000.0, 5000.0,
+];
+const OMEGA0S: [f64; 10] = [2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0];
 /// ω0² for the wings whose ω0 is a square root: √2, √3, …
-const SURD_SQUARES: [f64; 8] = [2.0, 3.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0];
-const PS: [f64; 20] = [
-    0.1, 0.2, 0.25, 0.4, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0,
-    15.0, 20.0,
+const SURD_SQUARES: [f64; 10] = [3.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 20.0, 32.0, 50.0];
+/// p in s⁻¹: short decimals a student can work with.
+const PS: [f64; 32] = [
+    0.04, 0.05, 0.06, 0.08, 0.1, 0.12, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.75, 0.8, 1.0, 1.2,
+    1.25, 1.5, 1.6, 2.0, 2.4, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0,
 ];
-const FORCES_PER_MASS: [f64; 8] = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0];
-const OMEGAS: [f64; 13] = [
-    0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0,
+/// F0/m in m/s², round, from which F0 is chosen so the steady amplitude is millimetres to
+/// tens of centimetres.
+const FORCES_PER_MASS: [f64; 27] = [
+    0.001, 0.002, 0.0025, 0.004, 0.005, 0.008, 0.01, 0.02, 0.025, 0.04, 0.05, 0.08, 0.1, 0.2,
+    0.25, 0.4, 0.5, 0.8, 1.0, 2.0, 2.5, 4.0, 5.0, 8.0, 10.0, 20.0, 40.0,
 ];
-const X0S: [f64; 10] = [0.0, 0.0, 0.0, 0.0, 0.1, 0.2, 0.5, 1.0, -0.1, -0.5];
-const V0S: [f64; 8] = [0.0, 0.0, 0.0, 0.5, 1.0, -1.0, 2.0, -2.0];
+const OMEGAS: [f64; 18] = [
+    0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0, 18.0, 20.0, 25.0,
+    30.0,
+];
+const X0S: [f64; 10] = [0.0, 0.0, 0.0, 0.0, 0.01, 0.02, 0.05, 0.1, -0.02, -0.05];
+const V0S: [f64; 8] = [0.0, 0.0, 0.0, 0.05, 0.1, -0.1, 0.2, -0.2];
+
+/// Smallest and largest steady amplitude a generated wing is driven to, m.
+pub const AMPLITUDE_RANGE: (f64, f64) = (0.002, 0.3);
 
 /// Whether p (s⁻¹) on a wing with ω0² = `w0sq` falls in `regime`, with margins so that
-/// no question sits on a boundary a student's rounding could cross.
+/// no question sits on a boundary a student's rounding could cross. Underdamped wings with
+/// a peak have damping ratios ζ = p/ω0 from 0.02 to 0.55, as real wing sections do.
 fn p_fits(regime: Regime, p: f64, w0sq: f64) -> bool {
-    let p2 = p * p;
+    let z2 = p * p / w0sq;
     match regime {
         Regime::Undamped => p == 0.0,
-        Regime::Peak => p2 <= 0.45 * w0sq && p2 >= 0.0025 * w0sq,
-        Regime::Flat => p2 >= 0.55 * w0sq && p2 <= 0.9 * w0sq,
-        Regime::Critical => p2 == w0sq,
-        Regime::Over => p2 >= 1.2 * w0sq && p2 <= 16.0 * w0sq,
+        Regime::Peak => (0.0004..=0.3025).contains(&z2),
+        Regime::Flat => (0.55..=0.9).contains(&z2),
+        Regime::Critical => z2 == 1.0,
+        Regime::Over => (1.2..=12.0).contains(&z2),
     }
 }
 
-/// A wing in `regime` with round numbers: m from {1, 2, 4, 5, 10}·{1, 10, 100} kg, ω0 a
-/// whole number (or, sometimes, the square root of one), p a short decimal, F0/m a whole
-/// number, ω a round drive frequency. With `bounded`, ω ≠ ω0 on an undamped wing (so the
-/// steady response exists).
+/// A wing in `regime` with round numbers: m from 100 to 5,000 kg, ω0 a whole number (or,
+/// sometimes, the square root of one), p a short decimal, ω a round drive frequency, and
+/// F0 = m·(a round F0/m) chosen so the steady amplitude is a few millimetres to tens of
+/// centimetres. With `bounded`, ω ≠ ω0 on an undamped wing (so the steady response
+/// exists).
 pub fn wing(rng: &mut Rng, regime: Regime, bounded: bool) -> Params {
     for _ in 0..100 {
-        let m = pick(rng, &MASSES) * pick(rng, &MASS_SCALES);
+        let m = pick(rng, &MASSES);
         let surd = regime != Regime::Critical && rng.chance(3, 10);
         let (w0sq, w0) = if surd {
             let n = pick(rng, &SURD_SQUARES);
@@ -95,8 +111,8 @@ pub fn wing(rng: &mut Rng, regime: Regime, bounded: bool) -> Params {
         let near: Vec<f64> = OMEGAS
             .iter()
             .copied()
-            .filter(|&w| w >= 0.25 * w0 && w <= 3.0 * w0)
-            .filter(|&w| !(bounded && p == 0.0 && w * w == w0sq))
+            .filter(|&w| w >= 0.3 * w0 && w <= 2.5 * w0)
+            .filter(|&w| !(p == 0.0 && (w * w - w0sq).abs() <= 0.05 * w0sq))
             .collect();
         let at_omega0 = !(surd || (bounded && p == 0.0)) && rng.chance(1, 5);
         let omega = if at_omega0 {
@@ -107,10 +123,18 @@ pub fn wing(rng: &mut Rng, regime: Regime, bounded: bool) -> Params {
                 None => continue,
             }
         };
-        let force = m * pick(rng, &FORCES_PER_MASS);
+        let probe = if p == 0.0 && omega == w0 {
+            1.2 * w0
+        } else {
+            omega
+        };
+        let gain = 1.0 / crate::model::response::p_of_i_omega(p, w0sq, probe).norm();
+        let Some(fpm) = force_per_mass(rng, gain) else {
+            continue;
+        };
         let x0 = pick(rng, &X0S);
         let v0 = pick(rng, &V0S);
-        if let Ok(params) = Params::new(m, m * w0sq, 2.0 * m * p, force, omega, x0, v0) {
+        if let Ok(params) = Params::new(m, m * w0sq, 2.0 * m * p, m * fpm, omega, x0, v0) {
             return params;
         }
     }
@@ -118,30 +142,47 @@ pub fn wing(rng: &mut Rng, regime: Regime, bounded: bool) -> Params {
     Params::airplane_w()
 }
 
-fn pick(rng: &mut Rng, items: &[f64]) -> f64 {
+/// A round F0/m that drives a response of gain `gain` (s²) to an amplitude inside
+/// [`AMPLITUDE_RANGE`].
+pub(super) fn force_per_mass(rng: &mut Rng, gain: f64) -> Option<f64> {
+    let (lo, hi) = AMPLITUDE_RANGE;
+    let fits: Vec<f64> = FORCES_PER_MASS
+        .iter()
+        .copied()
+        .filter(|&f| (lo * 1.5..=hi * 0.8).contains(&(f * gain)))
+        .collect();
+    rng.pick(&fits)
+}
+
+pub(super) fn pick(rng: &mut Rng, items: &[f64]) -> f64 {
     rng.pick(items).unwrap_or(1.0)
 }
 
-/// The regimes a topic's questions are drawn from, each listed once per share.
+/// The regimes a topic's questions are drawn from, each listed once per share. Most
+/// wings are lightly damped with a resonant peak; critical, over- and undamped wings are a
+/// minority but present, and where one of them makes the answer `none` they are kept to
+/// under a quarter of the questions.
 fn regimes(topic: Topic) -> &'static [Regime] {
     use Regime::*;
     match topic {
-        // Each of the four cases a quarter of the time.
-        Topic::DampingCase => &[
-            Undamped, Peak, Flat, Critical, Over, Undamped, Critical, Over,
-        ],
-        // A peak half of the time; undamped is left out (pure resonance has no finite peak).
-        Topic::ResonantFrequency => &[Peak, Peak, Peak, Flat, Critical, Over],
-        Topic::QualityFactor => &[Peak, Peak, Flat, Critical, Over],
+        Topic::DampingCase => &[Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over],
+        // `none` (Flat, Critical, Over) one time in six.
+        Topic::ResonantFrequency => &[Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Over],
+        // `none` (Critical, Over) one time in six.
+        Topic::DampedFrequency => &[Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Undamped, Critical, Over],
+        Topic::QualityFactor => &[Peak, Peak, Peak, Peak, Flat, Critical, Over],
         // Something has to die away for a steady state to be reached.
-        Topic::SteadyState => &[Peak, Flat, Critical, Over],
-        Topic::Phase | Topic::Amplitude => &[Peak, Peak, Flat, Critical, Over, Undamped],
-        _ => &Regime::ALL,
+        Topic::SteadyState | Topic::SettlingTime => &[Peak, Peak, Peak, Flat],
+        Topic::Phase | Topic::Amplitude => &[Peak, Peak, Peak, Peak, Flat, Critical, Over, Undamped],
+        Topic::Roots | Topic::NaturalFrequency | Topic::Constants => {
+            &[Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over]
+        }
+        _ => super::papers::regimes(topic),
     }
 }
 
-/// The topic of the `index`-th question of a seed's sequence: every run of ten questions
-/// covers all ten topics, in an order shuffled by the seed.
+/// The topic of the `index`-th question of a seed's sequence: every run of
+/// `Topic::ALL.len()` questions covers every topic once, in an order shuffled by the seed.
 pub fn topic_at(seed: u64, index: u64) -> Topic {
     let mut order = Topic::ALL;
     let block = index / order.len() as u64;
@@ -159,43 +200,109 @@ pub fn questions(seed: u64, count: usize) -> Vec<Question> {
     (0..count as u64).map(|i| question_at(seed, i)).collect()
 }
 
-/// A fresh question on `topic`.
+/// How far apart two answers must be for a trap to count as a different answer: a
+/// student typing the trap is more than "close".
+pub const TRAP_MARGIN: f64 = 0.02;
+
+/// A fresh question on `topic`: a wing for the topic, a phrasing and (for topics that ask
+/// in several ways) a form, both chosen by `rng`. Wings on which a known wrong answer
+/// would come within [`TRAP_MARGIN`] of the right one are drawn again.
 pub fn question_on(topic: Topic, rng: &mut Rng) -> Question {
-    let regime = rng.pick(regimes(topic)).unwrap_or(Regime::Peak);
-    let bounded = !matches!(
-        topic,
-        Topic::NaturalFrequency
-            | Topic::DampingCase
-            | Topic::Roots
-            | Topic::DampedFrequency
-            | Topic::QualityFactor
-            | Topic::ResonantFrequency
-    );
-    let params = wing(rng, regime, bounded);
-    build(topic, &params)
+    let mut last = None;
+    for _ in 0..60 {
+        let regime = rng.pick(regimes(topic)).unwrap_or(Regime::Peak);
+        let bounded = !matches!(
+            topic,
+            Topic::NaturalFrequency
+                | Topic::DampingCase
+                | Topic::Roots
+                | Topic::DampedFrequency
+                | Topic::QualityFactor
+                | Topic::ResonantFrequency
+        );
+        let variant = rng.below(1 << 20);
+        let params = wing(rng, regime, bounded);
+        let Some(params) = super::papers::prepare(topic, variant, &params, rng) else {
+            continue;
+        };
+        let q = build_variant(topic, &params, variant);
+        if traps_clear(&q) && answer_finite(&q) {
+            return q;
+        }
+        last = Some(q);
+    }
+    last.unwrap_or_else(|| build(topic, &Params::airplane_w()))
 }
 
-/// The question on `topic` for one wing. Public so a lesson can ask about its own setup.
+fn answer_finite(q: &Question) -> bool {
+    match &q.answer {
+        Answer::Numbers(v) => v.iter().all(|x| x.is_finite()),
+        Answer::Expression(e) => e.values.iter().all(|x| x.is_finite()) && !e.values.is_empty(),
+        Answer::Category(_) => true,
+    }
+}
+
+/// Whether every trap of `q` is more than [`TRAP_MARGIN`] from its answer.
+pub fn traps_clear(q: &Question) -> bool {
+    q.traps.iter().all(|t| trap_distance(&q.answer, &t.answer) > TRAP_MARGIN)
+}
+
+/// The relative distance between an answer and a trap: the largest relative difference of
+/// their parts (roots as complex numbers in the nearer order; the parts of a pair on the
+/// scale of the larger); infinite for answers of different shapes.
+pub fn trap_distance(answer: &Answer, trap: &Answer) -> f64 {
+    match (answer, trap) {
+        (Answer::Category(a), Answer::Category(b)) if a == b => 0.0,
+        (Answer::Numbers(e), Answer::Numbers(t)) if e.len() == t.len() => {
+            if e.len() == 4 {
+                let z = |v: &[f64], i: usize| num_complex::Complex64::new(v[2 * i], v[2 * i + 1]);
+                let d = |a: num_complex::Complex64, b: num_complex::Complex64| {
+                    (a - b).norm() / b.norm().max(1e-300)
+                };
+                let straight = d(z(t, 0), z(e, 0)).max(d(z(t, 1), z(e, 1)));
+                let crossed = d(z(t, 0), z(e, 1)).max(d(z(t, 1), z(e, 0)));
+                return straight.min(crossed);
+            }
+            let floor = 0.1 * e.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            e.iter()
+                .zip(t)
+                .map(|(&e, &t)| (t - e).abs() / e.abs().max(floor).max(1e-300))
+                .fold(0.0, f64::max)
+        }
+        _ => f64::INFINITY,
+    }
+}
+
+/// The question on `topic` for one wing, in its first phrasing. Public so a lesson can ask
+/// about its own setup.
 pub fn build(topic: Topic, params: &Params) -> Question {
+    build_variant(topic, params, 0)
+}
+
+/// The question on `topic` for one wing; `variant` chooses the phrasing (and, for topics
+/// that ask in several ways, what is asked).
+pub fn build_variant(topic: Topic, params: &Params, variant: usize) -> Question {
     let a = Analysis::new(params);
     let s = Sheet::new(&a);
+    let v = variant;
     let (prompt, answer, hints, solution, traps) = match topic {
-        Topic::NaturalFrequency => natural_frequency(&s),
-        Topic::DampingCase => damping_case(&s),
-        Topic::Roots => roots(&s),
-        Topic::DampedFrequency => damped_frequency(&s),
-        Topic::ResonantFrequency => resonant_frequency(&s),
-        Topic::Amplitude => amplitude(&s),
-        Topic::Phase => phase(&s),
-        Topic::Constants => constants(&s),
-        Topic::QualityFactor => quality_factor(&s),
-        Topic::SteadyState => steady_state(&s),
+        Topic::NaturalFrequency => natural_frequency(&s, v),
+        Topic::DampingCase => damping_case(&s, v),
+        Topic::Roots => roots(&s, v),
+        Topic::DampedFrequency => damped_frequency(&s, v),
+        Topic::ResonantFrequency => resonant_frequency(&s, v),
+        Topic::Amplitude => amplitude(&s, v),
+        Topic::Phase => phase(&s, v),
+        Topic::Constants => constants(&s, v),
+        Topic::QualityFactor => quality_factor(&s, v),
+        Topic::SteadyState => steady_state(&s, v),
+        other => super::papers::parts(other, &s, v),
     };
     Question {
         topic,
         prompt,
         params: *params,
-        drive: Drive::Cos,
+        drive: super::papers::drive(topic, v),
         answer,
         tolerance: TOLERANCE,
         hints,
@@ -204,34 +311,34 @@ pub fn build(topic: Topic, params: &Params) -> Question {
     }
 }
 
-type Parts = (String, Answer, Vec<String>, String, Vec<Trap>);
+pub(super) type Parts = (String, Answer, Vec<String>, String, Vec<Trap>);
 
 /// The numbers of one wing, written once for all prompts and hints.
-struct Sheet<'a> {
-    a: &'a Analysis,
-    m: String,
-    k: String,
-    b: String,
-    f0: String,
-    w: String,
-    x0: String,
-    v0: String,
-    p: String,
-    p2: String,
-    w0: String,
-    w0sq: String,
-    fpm: String,
+pub(super) struct Sheet<'a> {
+    pub(super) a: &'a Analysis,
+    pub(super) m: String,
+    pub(super) k: String,
+    pub(super) b: String,
+    pub(super) f0: String,
+    pub(super) w: String,
+    pub(super) x0: String,
+    pub(super) v0: String,
+    pub(super) p: String,
+    pub(super) p2: String,
+    pub(super) w0: String,
+    pub(super) w0sq: String,
+    pub(super) fpm: String,
     /// p² − ω0²
-    disc: f64,
-    equation: String,
+    pub(super) disc: f64,
+    pub(super) equation: String,
 }
 
-fn exact(x: f64) -> String {
+pub(super) fn exact(x: f64) -> String {
     format::sig(x, 6)
 }
 
 impl<'a> Sheet<'a> {
-    fn new(a: &'a Analysis) -> Sheet<'a> {
+    pub(super) fn new(a: &'a Analysis) -> Sheet<'a> {
         let pr = &a.params;
         Sheet {
             a,
@@ -252,14 +359,14 @@ impl<'a> Sheet<'a> {
         }
     }
 
-    fn wing(&self) -> String {
+    pub(super) fn wing(&self) -> String {
         format!(
             "A wing section of mass m = {} kg on a spring of stiffness k = {} N/m with damping b = {} kg/s",
             self.m, self.k, self.b
         )
     }
 
-    fn p_step(&self) -> String {
+    pub(super) fn p_step(&self) -> String {
         format!(
             "p = b/(2m) = {}/(2·{}) = {} s⁻¹ and ω0² = k/m = {}/{} = {} s⁻².",
             self.b, self.m, self.p, self.k, self.m, self.w0sq
@@ -267,7 +374,7 @@ impl<'a> Sheet<'a> {
     }
 
     /// Re and Im of p(iω), and |p(iω)|.
-    fn p_of_i_omega(&self) -> (f64, f64, f64) {
+    pub(super) fn p_of_i_omega(&self) -> (f64, f64, f64) {
         let z =
             crate::model::response::p_of_i_omega(self.a.p, self.a.omega0_sq, self.a.params.omega);
         (z.re, z.im, z.norm())
@@ -275,7 +382,7 @@ impl<'a> Sheet<'a> {
 }
 
 /// `a − b` written without a double sign: `0 − 0.3448`, `0 + 0.3448`.
-fn minus(a: &str, b: f64) -> String {
+pub(super) fn minus(a: &str, b: f64) -> String {
     if b < 0.0 {
         format!("{a} + {}", num(-b))
     } else {
@@ -283,11 +390,11 @@ fn minus(a: &str, b: f64) -> String {
     }
 }
 
-fn numbers(v: &[f64]) -> Answer {
+pub(super) fn numbers(v: &[f64]) -> Answer {
     Answer::Numbers(v.to_vec())
 }
 
-fn trap(v: &[f64], why: impl Into<String>) -> Trap {
+pub(super) fn trap(v: &[f64], why: impl Into<String>) -> Trap {
     Trap {
         answer: numbers(v),
         explanation: why.into(),
@@ -295,13 +402,70 @@ fn trap(v: &[f64], why: impl Into<String>) -> Trap {
     }
 }
 
-fn natural_frequency(s: &Sheet) -> Parts {
+/// A trap naming one of the documented misconceptions.
+pub(super) fn named(v: &[f64], m: Misconception, why: impl Into<String>) -> Trap {
+    Trap {
+        answer: numbers(v),
+        explanation: why.into(),
+        misconception: Some(m),
+    }
+}
+
+/// Which of three wordings of the question itself.
+pub(super) fn ask(v: usize) -> usize {
+    v % 3
+}
+
+/// Which of `n` forms of a topic's question (what is asked).
+pub(super) fn form(v: usize, n: usize) -> usize {
+    (v / 9) % n.max(1)
+}
+
+impl Sheet<'_> {
+    /// The wing and its equation, in one of three wordings (each names m in kg).
+    pub(super) fn intro(&self, v: usize) -> String {
+        match (v / 3) % 3 {
+            0 => format!("{}: {}.", self.wing(), self.equation),
+            1 => format!(
+                "A wing section is modelled as a damped spring–mass system with m = {} kg, b = {} kg/s and k = {} N/m, so that {}.",
+                self.m, self.b, self.k, self.equation
+            ),
+            _ => format!(
+                "The vertical displacement x (m) of a wing section of mass m = {} kg satisfies {}, where b = {} kg/s and k = {} N/m.",
+                self.m, self.equation, self.b, self.k
+            ),
+        }
+    }
+
+    /// The wing without its drive, in one of three wordings.
+    pub(super) fn free_intro(&self, v: usize) -> String {
+        match (v / 3) % 3 {
+            0 => format!("{}.", self.wing()),
+            1 => format!(
+                "A wing section of mass m = {} kg is held by a structure of stiffness k = {} N/m and a damper of constant b = {} kg/s.",
+                self.m, self.k, self.b
+            ),
+            _ => format!(
+                "The free vertical motion of a wing section satisfies {}·x'' + {}·x' + {}·x = 0 (m = {} kg, b = {} kg/s, k = {} N/m).",
+                self.m, self.b, self.k, self.m, self.b, self.k
+            ),
+        }
+    }
+
+    /// p and ω0² with b/m used for p (the b_over_m_for_p slip).
+    pub(super) fn slipped_p(&self) -> f64 {
+        2.0 * self.a.p
+    }
+}
+
+fn natural_frequency(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
-    let prompt = format!(
-        "{}: {}.\nFind its natural (undamped) angular frequency ω0, in s⁻¹.",
-        s.wing(),
-        s.equation
-    );
+    let ask_text = match ask(v) {
+        0 => "Find its natural (undamped) angular frequency ω0, in s⁻¹.",
+        1 => "Show that the natural angular frequency of the undamped system is ω0 = √(k/m) and find its value in rad/s.",
+        _ => "Find the angular frequency ω0 at which the wing would oscillate if the damper were removed.",
+    };
+    let prompt = format!("{}\n{ask_text}", s.intro(v));
     let hints = vec![
         "ω0 = √(k/m): the stiffness over the mass, under a square root; the damping plays no part."
             .to_string(),
@@ -311,20 +475,35 @@ fn natural_frequency(s: &Sheet) -> Parts {
         "ω0 = √(k/m) = √({}/{}) = √{} = {} s⁻¹.",
         s.k, s.m, s.w0sq, s.w0
     );
-    let mut traps = vec![trap(
-        &[a.omega0_sq],
-        "That is ω0² = k/m: take its square root.",
-    )];
+    let mut traps = vec![
+        named(
+            &[a.omega0_sq],
+            Misconception::Squared,
+            "That is ω0² = k/m: take its square root.",
+        ),
+        named(
+            &[a.omega0 / (2.0 * PI)],
+            Misconception::Hertz,
+            "That is f = ω0/2π in Hz; ω0 itself is in rad/s.",
+        ),
+    ];
     if let Some(wd) = a.damped_frequency.filter(|_| a.p > 0.0) {
         traps.push(trap(
             &[wd],
             "That is the damped frequency ω_d = √(ω0² − p²); ω0 leaves the damping out.",
         ));
     }
+    if let Some(wr) = a.resonance.omega_r().filter(|_| a.p > 0.0) {
+        traps.push(named(
+            &[wr],
+            Misconception::ResonantForNatural,
+            "That is ω_r = √(ω0² − 2p²), where the driven amplitude peaks; ω0 = √(k/m) has no damping in it.",
+        ));
+    }
     (prompt, numbers(&[a.omega0]), hints, solution, traps)
 }
 
-fn case_sentence(s: &Sheet) -> String {
+pub(super) fn case_sentence(s: &Sheet) -> String {
     match s.a.case() {
         DampingCase::Undamped => "b = 0, so p = 0: nothing takes energy out and the free motion never dies out. The wing is undamped.".to_string(),
         case => {
@@ -344,13 +523,28 @@ fn case_sentence(s: &Sheet) -> String {
     }
 }
 
-fn damping_case(s: &Sheet) -> Parts {
+/// The damping case of p and ω0² (b > 0 when p > 0).
+fn case_of(p: f64, w0sq: f64) -> Category {
+    let d = p.mul_add(p, -w0sq);
+    if p == 0.0 {
+        Category::Undamped
+    } else if d < 0.0 {
+        Category::Underdamped
+    } else if d == 0.0 {
+        Category::CriticallyDamped
+    } else {
+        Category::Overdamped
+    }
+}
+
+fn damping_case(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
-    let prompt = format!(
-        "{}: {}.\nIs its free motion undamped, underdamped, critically damped or overdamped?",
-        s.wing(),
-        s.equation
-    );
+    let ask_text = match ask(v) {
+        0 => "Is its free motion undamped, underdamped, critically damped or overdamped?",
+        1 => "Determine whether the system is lightly damped, critically damped or heavily damped (or undamped), giving a reason.",
+        _ => "State, with a reason, the type of damping: will the wing oscillate as its free motion dies away?",
+    };
+    let prompt = format!("{}\n{ask_text}", s.intro(v));
     let hints = vec![
         format!(
             "Divide by m: {}, so 2p = b/m and ω0² = k/m.",
@@ -360,23 +554,33 @@ fn damping_case(s: &Sheet) -> Parts {
         "The roots −p ± √(p² − ω0²) are complex when p² < ω0² (underdamped), equal when p² = ω0² (critical), real when p² > ω0² (overdamped); with b = 0 the wing is undamped.".to_string(),
     ];
     let solution = format!("{}\n{}", s.p_step(), case_sentence(s));
-    (
-        prompt,
-        Answer::Category(Category::from_case(a.case())),
-        hints,
-        solution,
-        Vec::new(),
-    )
+    let right = Category::from_case(a.case());
+    let slipped = case_of(s.slipped_p(), a.omega0_sq);
+    let mut traps = Vec::new();
+    if slipped != right {
+        traps.push(Trap {
+            answer: Answer::Category(slipped),
+            explanation: format!(
+                "With p = b/m = {} you would get {}; but p = b/(2m) = {}.",
+                num(s.slipped_p()),
+                slipped.label(),
+                s.p
+            ),
+            misconception: Some(Misconception::BOverMForP),
+        });
+    }
+    (prompt, Answer::Category(right), hints, solution, traps)
 }
 
-fn roots(s: &Sheet) -> Parts {
+fn roots(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let [r1, r2] = a.roots.shown;
-    let prompt = format!(
-        "{}: {}.\nFind both roots of its characteristic equation.",
-        s.wing(),
-        s.equation
-    );
+    let ask_text = match ask(v) {
+        0 => "Find both roots of its characteristic equation.",
+        1 => "Write down the auxiliary equation of the unforced motion and solve it.",
+        _ => "Find the values of r for which x = e^(rt) solves the unforced equation.",
+    };
+    let prompt = format!("{}\n{ask_text}", s.intro(v));
     let sqrt_disc = if s.disc < 0.0 {
         format!("{}i", num((-s.disc).sqrt()))
     } else {
@@ -409,11 +613,26 @@ fn roots(s: &Sheet) -> Parts {
         format::complex(r1, 4),
         format::complex(r2, 4)
     );
-    // The sign slip: +p ± √(p² − ω0²).
-    let traps = vec![trap(
-        &[-r1.re, r1.im, -r2.re, r2.im],
-        "Check the sign: the roots of r² + 2pr + ω0² are −p ± √(p² − ω0²), and with p > 0 their real parts are negative.",
-    )];
+    let mut traps = Vec::new();
+    if a.p > 0.0 {
+        // The sign slip: +p ± √(p² − ω0²).
+        traps.push(named(
+            &[-r1.re, r1.im, -r2.re, r2.im],
+            Misconception::Sign,
+            "Check the sign: the roots of r² + 2pr + ω0² are −p ± √(p² − ω0²), and with p > 0 their real parts are negative.",
+        ));
+        let q = s.slipped_p();
+        let d = num_complex::Complex64::new(q.mul_add(q, -a.omega0_sq), 0.0).sqrt();
+        let (w1, w2) = (-q + d, -q - d);
+        traps.push(named(
+            &[w1.re, w1.im, w2.re, w2.im],
+            Misconception::BOverMForP,
+            format!(
+                "Those are the roots with p = b/m; the equation divided by m is r² + (b/m)r + k/m, so p = b/(2m) = {}.",
+                s.p
+            ),
+        ));
+    }
     (
         prompt,
         numbers(&[r1.re, r1.im, r2.re, r2.im]),
@@ -423,13 +642,14 @@ fn roots(s: &Sheet) -> Parts {
     )
 }
 
-fn damped_frequency(s: &Sheet) -> Parts {
+fn damped_frequency(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
-    let prompt = format!(
-        "{}: {}.\nFind the damped frequency ω_d of its free (transient) motion in s⁻¹, or type none if the free motion does not oscillate.",
-        s.wing(),
-        s.equation
-    );
+    let ask_text = match ask(v) {
+        0 => "Find the damped frequency ω_d of its free (transient) motion in s⁻¹, or type none if the free motion does not oscillate.",
+        1 => "The wing is displaced and released. Find the angular frequency ω_d of the resulting damped oscillations (none if it does not oscillate).",
+        _ => "Find the quasi-frequency ω_d of the transient x_c(t), in rad/s, or type none if x_c does not oscillate.",
+    };
+    let prompt = format!("{}\n{ask_text}", s.intro(v));
     let hints = vec![
         "The free motion oscillates only when the roots −p ± √(p² − ω0²) are complex; then they are −p ± iω_d with ω_d = √(ω0² − p²).".to_string(),
         s.p_step(),
@@ -465,12 +685,24 @@ fn damped_frequency(s: &Sheet) -> Parts {
     };
     let mut traps = Vec::new();
     if a.p > 0.0 {
-        traps.push(trap(
+        traps.push(named(
             &[a.omega0],
+            Misconception::NaturalForDamped,
             "That is ω0, the natural frequency; the damping slows the free oscillation to ω_d = √(ω0² − p²).",
         ));
+        let q = s.slipped_p();
+        if a.omega0_sq > q * q && a.damped_frequency.is_some() {
+            traps.push(named(
+                &[q.mul_add(-q, a.omega0_sq).sqrt()],
+                Misconception::BOverMForP,
+                format!(
+                    "That is √(ω0² − (b/m)²): p is b/(2m) = {}, half of b/m.",
+                    s.p
+                ),
+            ));
+        }
     }
-    if let Some(wr) = a.resonance.omega_r() {
+    if let Some(wr) = a.resonance.omega_r().filter(|_| a.p > 0.0) {
         traps.push(trap(
             &[wr],
             "That is ω_r = √(ω0² − 2p²), where the driven amplitude peaks; ω_d = √(ω0² − p²) is the free oscillation's.",
@@ -479,14 +711,26 @@ fn damped_frequency(s: &Sheet) -> Parts {
     (prompt, answer, hints, solution, traps)
 }
 
-fn resonant_frequency(s: &Sheet) -> Parts {
+fn resonant_frequency(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let wr_sq = (-2.0 * a.p).mul_add(a.p, a.omega0_sq);
-    let prompt = format!(
-        "{}, driven by a force of amplitude F0 = {} N.\nAt what drive frequency ω_r (s⁻¹) is the steady-state amplitude largest? Type none if A(ω) has no peak at any ω > 0.",
-        s.wing(),
-        s.f0
-    );
+    let ask_text = match ask(v) {
+        0 => "At what drive frequency ω_r (s⁻¹) is the steady-state amplitude largest? Type none if A(ω) has no peak at any ω > 0.",
+        1 => "Find the practical resonance frequency ω_r: the value of ω that maximises the amplitude of the steady-state response (none if there is no such ω > 0).",
+        _ => "The drive frequency ω can be varied. For what ω > 0 are the forced oscillations largest? Type none if the amplitude only falls as ω grows.",
+    };
+    let intro = match (v / 3) % 3 {
+        0 => format!("{}, driven by a force of amplitude F0 = {} N.", s.wing(), s.f0),
+        1 => format!(
+            "A wing section (m = {} kg, b = {} kg/s, k = {} N/m) is driven by a periodic force F0 cos(ωt) with F0 = {} N.",
+            s.m, s.b, s.k, s.f0
+        ),
+        _ => format!(
+            "The forced motion of a wing section satisfies {}·x'' + {}·x' + {}·x = {} cos(ωt) (m = {} kg).",
+            s.m, s.b, s.k, s.f0, s.m
+        ),
+    };
+    let prompt = format!("{intro}\n{ask_text}");
     let hints = vec![
         "A(ω) = (F0/m)/|p(iω)| is largest where |p(iω)|² = (ω0² − ω²)² + 4p²ω² is smallest: differentiate with respect to ω² and set the result to zero.".to_string(),
         format!(
@@ -521,29 +765,55 @@ fn resonant_frequency(s: &Sheet) -> Parts {
             ),
         ),
     };
-    let mut traps = vec![trap(
+    let mut traps = vec![named(
         &[a.omega0],
+        Misconception::NaturalForResonant,
         "That is ω0; with damping the amplitude peaks lower, at ω_r = √(ω0² − 2p²).",
     )];
     if let Some(wd) = a.damped_frequency {
-        traps.push(trap(
+        traps.push(named(
             &[wd],
+            Misconception::DampedForResonant,
             "That is the damped frequency ω_d = √(ω0² − p²) of the free motion; the driven peak is at √(ω0² − 2p²).",
+        ));
+    }
+    let q = s.slipped_p();
+    let slipped = q.mul_add(-2.0 * q, a.omega0_sq);
+    if slipped > 0.0 && a.p > 0.0 {
+        traps.push(named(
+            &[slipped.sqrt()],
+            Misconception::BOverMForP,
+            format!("That is √(ω0² − 2(b/m)²): p is b/(2m) = {}.", s.p),
         ));
     }
     (prompt, answer, hints, solution, traps)
 }
 
-fn amplitude(s: &Sheet) -> Parts {
+/// |p(iω)| with p = b/m in place of b/(2m).
+fn slipped_abs(s: &Sheet) -> f64 {
+    let a = s.a;
+    crate::model::response::p_of_i_omega(s.slipped_p(), a.omega0_sq, a.params.omega).norm()
+}
+
+fn amplitude(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let (re, im, abs) = s.p_of_i_omega();
     let amp = a.amplitude().unwrap_or(f64::NAN);
-    let prompt = format!(
-        "{}: {}.\nFind the amplitude A of its steady-state response at ω = {} s⁻¹, in m.",
-        s.wing(),
-        s.equation,
-        s.w
-    );
+    let ask_text = match ask(v) {
+        0 => format!(
+            "Find the amplitude A of its steady-state response at ω = {} s⁻¹, in m.",
+            s.w
+        ),
+        1 => format!(
+            "The particular integral has the form A cos({}t − φ). Find A, in m.",
+            s.w
+        ),
+        _ => format!(
+            "After the transient has died away the wing oscillates at ω = {} rad/s. Find the amplitude of these forced oscillations, in m.",
+            s.w
+        ),
+    };
+    let prompt = format!("{}\n{ask_text}", s.intro(v));
     let hints = vec![
         "A = (F0/m)/|p(iω)| with p(iω) = (ω0² − ω²) + i·2pω.".to_string(),
         format!(
@@ -573,23 +843,50 @@ fn amplitude(s: &Sheet) -> Parts {
         num(abs),
         num(amp)
     );
-    let traps = vec![trap(
-        &[a.params.force / abs],
-        "That is F0/|p(iω)|: divide the equation by m first, so the drive is F0/m.",
-    )];
+    let mut traps = vec![
+        named(
+            &[a.params.force / abs],
+            Misconception::ForgotMass,
+            "That is F0/|p(iω)|: divide the equation by m first, so the drive is F0/m.",
+        ),
+        named(
+            &[a.params.force / a.params.stiffness / abs],
+            Misconception::ForgotMass,
+            "That is (F0/k)/|p(iω)|: after dividing by m the drive is F0/m, not F0/k.",
+        ),
+    ];
+    if a.p > 0.0 {
+        traps.push(named(
+            &[a.force_per_mass.abs() / slipped_abs(s)],
+            Misconception::BOverMForP,
+            format!(
+                "That uses p = b/m; with p = b/(2m) = {} the imaginary part of p(iω) is 2pω = b·ω/m.",
+                s.p
+            ),
+        ));
+    }
     (prompt, numbers(&[amp]), hints, solution, traps)
 }
 
-fn phase(s: &Sheet) -> Parts {
+fn phase(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let (re, im, _) = s.p_of_i_omega();
     let phi = a.phase().unwrap_or(f64::NAN);
-    let prompt = format!(
-        "{}: {}.\nBy what angle φ does its steady-state response lag the drive at ω = {} s⁻¹?",
-        s.wing(),
-        s.equation,
-        s.w
-    );
+    let ask_text = match ask(v) {
+        0 => format!(
+            "By what angle φ does its steady-state response lag the drive at ω = {} s⁻¹?",
+            s.w
+        ),
+        1 => format!(
+            "The steady-state response is A cos({}t − φ) with 0 ≤ φ ≤ π. Find the phase lag φ.",
+            s.w
+        ),
+        _ => format!(
+            "Find the phase angle φ by which the displacement lags behind the driving force at ω = {} rad/s.",
+            s.w
+        ),
+    };
+    let prompt = format!("{}\n{ask_text}", s.intro(v));
     let quadrant = if re > 0.0 {
         "Re p(iω) > 0, so φ is in the first quadrant: φ = arctan(Im/Re)."
     } else if re < 0.0 {
@@ -623,48 +920,125 @@ fn phase(s: &Sheet) -> Parts {
     );
     let mut traps = Vec::new();
     if let Some(naive) = a.naive_arctan_phase().filter(|&x| x < 0.0) {
-        traps.push(trap(
+        traps.push(named(
             &[naive],
+            Misconception::ArctanQuadrant,
             "That is arctan(2pω/(ω0² − ω²)), which goes negative once ω passes ω0: the lag is arg p(iω), in [0, π], so add π.",
         ));
     }
-    traps.push(trap(
-        &[phi.to_degrees()],
-        "That is the right angle in degrees: write deg after it (angles without a unit are radians).",
-    ));
+    if phi > 0.0 {
+        traps.push(named(
+            &[phi.to_degrees()],
+            Misconception::DegreesRadians,
+            "That is the right angle in degrees: write deg after it (angles without a unit are radians).",
+        ));
+        traps.push(named(
+            &[-phi],
+            Misconception::PhaseLead,
+            "That is a lead: the response lags the drive, x_p = A cos(ωt − φ) with φ between 0 and π.",
+        ));
+    }
+    if a.p > 0.0 {
+        let slipped = crate::model::response::phase_at(s.slipped_p(), a.omega0_sq, a.params.omega);
+        traps.push(named(
+            &[slipped],
+            Misconception::BOverMForP,
+            format!("That uses p = b/m; 2pω = (b/m)·ω with p = b/(2m) = {}.", s.p),
+        ));
+    }
     (prompt, numbers(&[phi]), hints, solution, traps)
 }
 
-fn constants(s: &Sheet) -> Parts {
+/// Fewest significant figures (4 to 9) with which the numbers a student works from —
+/// x_p's amplitude and phase and the basis rates — give c1 and c2 within half the
+/// tolerance.
+fn constants_digits(a: &crate::model::Analysis) -> usize {
+    let r = |x: f64, d: usize| format::sig(x, d).parse::<f64>().unwrap_or(x);
+    let (amp, phi) = (a.amplitude().unwrap_or(0.0), a.phase().unwrap_or(0.0));
+    let w = a.params.omega;
+    let floor = 0.1 * a.c1.abs().max(a.c2.abs());
+    for d in 4..=9 {
+        let (ar, pr) = (r(amp, d), r(phi, d));
+        let xp0 = ar * pr.cos();
+        let vp0 = ar * w * pr.sin();
+        let (y0, y1) = (a.params.x0 - xp0, a.params.v0 - vp0);
+        let basis = match a.complementary {
+            Complementary::Underdamped { p, omega_d } => Complementary::Underdamped {
+                p: r(p, d),
+                omega_d: r(omega_d, d),
+            },
+            Complementary::Critical { p } => Complementary::Critical { p: r(p, d) },
+            Complementary::Overdamped { r1, r2 } => Complementary::Overdamped {
+                r1: r(r1, d),
+                r2: r(r2, d),
+            },
+            Complementary::Undamped { omega0 } => Complementary::Undamped {
+                omega0: r(omega0, d),
+            },
+            other => other,
+        };
+        let (c1, c2) = basis.constants(y0, y1);
+        let ok = |x: f64, e: f64| (x - e).abs() <= 0.5 * TOLERANCE * e.abs().max(floor);
+        if ok(c1, a.c1) && ok(c2, a.c2) {
+            return d;
+        }
+    }
+    9
+}
+
+fn constants(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let (xp0, vp0) = a.particular_start;
     let (y0, y1) = (a.params.x0 - xp0, a.params.v0 - vp0);
+    let d = constants_digits(a);
+    let n = |x: f64| format::sig(x, d);
     let (basis, equations) = match a.complementary {
         Complementary::Underdamped { p, omega_d } => (
-            format!("p = {} and ω_d = {}", num(p), num(omega_d)),
+            format!("p = {} and ω_d = {}", n(p), n(omega_d)),
             "x_c(0) = c1 and x_c'(0) = −p·c1 + ω_d·c2.",
         ),
-        Complementary::Critical { p } => (
-            format!("p = {}", num(p)),
-            "x_c(0) = c1 and x_c'(0) = c2 − p·c1.",
-        ),
+        Complementary::Critical { p } => {
+            (format!("p = {}", n(p)), "x_c(0) = c1 and x_c'(0) = c2 − p·c1.")
+        }
         Complementary::Overdamped { r1, r2 } => (
-            format!("r1 = {} and r2 = {}", num(r1), num(r2)),
+            format!("r1 = {} and r2 = {}", n(r1), n(r2)),
             "x_c(0) = c1 + c2 and x_c'(0) = r1·c1 + r2·c2.",
         ),
         Complementary::Undamped { omega0 } => (
-            format!("ω0 = {}", num(omega0)),
+            format!("ω0 = {}", n(omega0)),
             "x_c(0) = c1 and x_c'(0) = ω0·c2.",
         ),
         Complementary::FreeMass => (String::new(), "x_c(0) = c1 and x_c'(0) = c2."),
     };
+    let xp = match (a.amplitude(), a.phase()) {
+        (Some(amp), Some(phi)) if phi != 0.0 => {
+            format!("{} cos({}t - {})", n(amp), exact(a.params.omega), n(phi))
+        }
+        (Some(amp), _) => format!("{} cos({}t)", n(amp), exact(a.params.omega)),
+        _ => describe::particular(a),
+    };
+    let start = match ask(v) {
+        0 => format!(
+            "{} It starts from x(0) = {} m and x'(0) = {} m/s.",
+            s.intro(v),
+            s.x0,
+            s.v0
+        ),
+        1 => format!(
+            "{} Initially x = {} m and dx/dt = {} m/s.",
+            s.intro(v),
+            s.x0,
+            s.v0
+        ),
+        _ => format!(
+            "{} At t = 0 the wing is at x(0) = {} m moving with x'(0) = {} m/s.",
+            s.intro(v),
+            s.x0,
+            s.v0
+        ),
+    };
     let prompt = format!(
-        "{}: {}, starting from x(0) = {} m and x'(0) = {} m/s.\nIts particular solution is x_p = {}. Write the transient as x_c = {}, with {}. Find c1 and c2.",
-        s.wing(),
-        s.equation,
-        s.x0,
-        s.v0,
-        describe::particular(a),
+        "{start}\nIts particular solution is x_p(t) = {xp}. Write the transient as x_c = {}, with {}. Find c1 and c2.",
         describe::complementary_form(a),
         basis
     );
@@ -672,36 +1046,48 @@ fn constants(s: &Sheet) -> Parts {
         "X = x_p + x_c, so x_c(0) = x(0) − x_p(0) and x_c'(0) = x'(0) − x_p'(0).".to_string(),
         format!(
             "x_p(0) = {} and x_p'(0) = {}, so x_c(0) = {} and x_c'(0) = {}.",
-            num(xp0),
-            num(vp0),
-            num(y0),
-            num(y1)
+            n(xp0),
+            n(vp0),
+            n(y0),
+            n(y1)
         ),
         format!("In this basis {equations} Solve for c1 and c2."),
     ];
     let solution = format!(
         "x_c(0) = {} = {}, x_c'(0) = {} = {}\n{}\nc1 = {}, c2 = {}\nX(t) = {}",
         minus(&s.x0, xp0),
-        num(y0),
+        n(y0),
         minus(&s.v0, vp0),
-        num(y1),
+        n(y1),
         equations,
         num(a.c1),
         num(a.c2),
         describe::general_solution(a)
     );
     let (c0, c0v) = a.complementary.constants(a.params.x0, a.params.v0);
-    let traps = vec![trap(
-        &[c0, c0v],
-        "Those constants fit x(0) and x'(0) with x_c alone: subtract x_p(0) and x_p'(0) first, since X = x_p + x_c.",
-    )];
+    let traps = vec![
+        trap(
+            &[c0, c0v],
+            "Those constants fit x(0) and x'(0) with x_c alone: subtract x_p(0) and x_p'(0) first, since X = x_p + x_c.",
+        ),
+        named(
+            &[a.c2, a.c1],
+            Misconception::SwappedConstants,
+            "Those are c2, c1: c1 multiplies the first basis function and c2 the second.",
+        ),
+    ];
     (prompt, numbers(&[a.c1, a.c2]), hints, solution, traps)
 }
 
-fn quality_factor(s: &Sheet) -> Parts {
+fn quality_factor(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let q = a.quality_factor.unwrap_or(f64::NAN);
-    let prompt = format!("{}.\nFind its quality factor Q.", s.wing());
+    let ask_text = match ask(v) {
+        0 => "Find its quality factor Q.",
+        1 => "Find the Q factor of the system, Q = ω0/(2p), where 2p = b/m.",
+        _ => "How sharp is its resonance? Find the quality factor Q.",
+    };
+    let prompt = format!("{}\n{ask_text}", s.free_intro(v));
     let hints = vec![
         "Q = ω0/(2p) = ω0/(b/m): large Q means a sharp, tall resonance.".to_string(),
         format!(
@@ -717,14 +1103,18 @@ fn quality_factor(s: &Sheet) -> Parts {
         s.p,
         num(q)
     );
-    let traps = vec![trap(
-        &[a.omega0 / a.p],
-        "That is ω0/p: Q = ω0/(2p), with 2p = b/m.",
-    )];
+    let traps = vec![
+        trap(&[a.omega0 / a.p], "That is ω0/p: Q = ω0/(2p), with 2p = b/m."),
+        named(
+            &[a.omega0 / (2.0 * s.slipped_p())],
+            Misconception::BOverMForP,
+            format!("That uses p = b/m; p = b/(2m) = {}.", s.p),
+        ),
+    ];
     (prompt, numbers(&[q]), hints, solution, traps)
 }
 
-fn steady_state(s: &Sheet) -> Parts {
+fn steady_state(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let amp = a.amplitude().unwrap_or(f64::NAN);
     let (_, _, abs) = s.p_of_i_omega();
@@ -736,10 +1126,14 @@ fn steady_state(s: &Sheet) -> Parts {
         Complementary::Critical { .. } => format!("e^(−{}t) (times c1 + c2·t)", s.p),
         _ => format!("e^(−{}t)", s.p),
     };
+    let ask_text = match ask(v) {
+        0 => "Long after the start, which part of X(t) = x_p + x_c is left? Give the amplitude A (m) and angular frequency ω (s⁻¹) of the motion that remains, as A, ω.",
+        1 => "Describe the motion for large t: give the amplitude A (m) and angular frequency ω (s⁻¹) of the steady-state oscillation, as A, ω.",
+        _ => "What motion survives once the transient has died away? Give its amplitude A in m and its angular frequency ω in rad/s, as A, ω.",
+    };
     let prompt = format!(
-        "{}: {}, starting from x(0) = {} m and x'(0) = {} m/s.\nLong after the start, which part of X(t) = x_p + x_c is left? Give the amplitude A (m) and angular frequency ω (s⁻¹) of the motion that remains, as A, ω.",
-        s.wing(),
-        s.equation,
+        "{} It starts from x(0) = {} m and x'(0) = {} m/s.\n{ask_text}",
+        s.intro(v),
         s.x0,
         s.v0
     );
@@ -772,5 +1166,10 @@ fn steady_state(s: &Sheet) -> Parts {
             "ω_d is the frequency of the transient x_c, which dies away; the motion that remains follows the drive, at ω.",
         ));
     }
+    traps.push(named(
+        &[a.params.force / abs, omega],
+        Misconception::ForgotMass,
+        "That amplitude is F0/|p(iω)|: divide the equation by m first, so the drive is F0/m.",
+    ));
     (prompt, numbers(&[amp, omega]), hints, solution, traps)
 }

@@ -3,6 +3,8 @@
 //!
 //! - [`rng`]: the seeded generator (SplitMix64), so a seed means the same set everywhere.
 //! - [`generate`]: wings with round numbers in every regime, and a question per topic.
+//! - `papers`: the question types beyond the first ten (design, decrement, power, solutions
+//!   as functions of t, sine and constant drives).
 //! - [`question`]: topics, questions, marking within 3 significant figures.
 //! - [`answer`]: the answer parser (numbers, expressions, complex roots, angles, words).
 //! - [`session`]: a practice session: submit, hint, reveal, next; score and records.
@@ -22,6 +24,7 @@ pub mod answer;
 pub mod command;
 pub mod exam;
 pub mod generate;
+mod papers;
 pub mod progress;
 pub mod question;
 pub mod rng;

@@ -26,6 +26,22 @@ pub enum Topic {
     Constants,
     QualityFactor,
     SteadyState,
+    CriticalDamping,
+    DesignDamping,
+    Period,
+    FrequencyHz,
+    LogDecrement,
+    SettlingTime,
+    PeakAmplitude,
+    EnergyPerCycle,
+    AveragePower,
+    PureResonance,
+    GeneralSolution,
+    ParticularSolution,
+    IvpSolution,
+    SineDrive,
+    ConstantDrive,
+    RegimeFromSolution,
 }
 
 /// The shape of a topic's answer, which decides how input is read and marked.
@@ -43,10 +59,12 @@ pub enum AnswerKind {
     Pair,
     /// A damping case.
     Case,
+    /// A function of t, typed as an expression in t.
+    Expression,
 }
 
 impl Topic {
-    pub const ALL: [Topic; 10] = [
+    pub const ALL: [Topic; 26] = [
         Topic::NaturalFrequency,
         Topic::DampingCase,
         Topic::Roots,
@@ -57,6 +75,22 @@ impl Topic {
         Topic::Constants,
         Topic::QualityFactor,
         Topic::SteadyState,
+        Topic::CriticalDamping,
+        Topic::DesignDamping,
+        Topic::Period,
+        Topic::FrequencyHz,
+        Topic::LogDecrement,
+        Topic::SettlingTime,
+        Topic::PeakAmplitude,
+        Topic::EnergyPerCycle,
+        Topic::AveragePower,
+        Topic::PureResonance,
+        Topic::GeneralSolution,
+        Topic::ParticularSolution,
+        Topic::IvpSolution,
+        Topic::SineDrive,
+        Topic::ConstantDrive,
+        Topic::RegimeFromSolution,
     ];
 
     /// The machine name used in JSON and in the progress file.
@@ -72,6 +106,22 @@ impl Topic {
             Topic::Constants => "constants",
             Topic::QualityFactor => "quality_factor",
             Topic::SteadyState => "steady_state",
+            Topic::CriticalDamping => "critical_damping",
+            Topic::DesignDamping => "design_damping",
+            Topic::Period => "period",
+            Topic::FrequencyHz => "frequency_hz",
+            Topic::LogDecrement => "log_decrement",
+            Topic::SettlingTime => "settling_time",
+            Topic::PeakAmplitude => "peak_amplitude",
+            Topic::EnergyPerCycle => "energy_per_cycle",
+            Topic::AveragePower => "average_power",
+            Topic::PureResonance => "pure_resonance",
+            Topic::GeneralSolution => "general_solution",
+            Topic::ParticularSolution => "particular_solution",
+            Topic::IvpSolution => "ivp_solution",
+            Topic::SineDrive => "sine_drive",
+            Topic::ConstantDrive => "constant_drive",
+            Topic::RegimeFromSolution => "regime_from_solution",
         }
     }
 
@@ -88,6 +138,22 @@ impl Topic {
             Topic::Constants => "constants c1, c2",
             Topic::QualityFactor => "quality factor Q",
             Topic::SteadyState => "steady state",
+            Topic::CriticalDamping => "critical damping",
+            Topic::DesignDamping => "designing the damper",
+            Topic::Period => "period of the free motion",
+            Topic::FrequencyHz => "frequency in Hz",
+            Topic::LogDecrement => "logarithmic decrement",
+            Topic::SettlingTime => "settling time",
+            Topic::PeakAmplitude => "peak amplitude",
+            Topic::EnergyPerCycle => "energy lost per cycle",
+            Topic::AveragePower => "average power",
+            Topic::PureResonance => "pure resonance",
+            Topic::GeneralSolution => "general solution X(t)",
+            Topic::ParticularSolution => "particular solution x_p(t)",
+            Topic::IvpSolution => "initial-value problem X(t)",
+            Topic::SineDrive => "a sine drive",
+            Topic::ConstantDrive => "a constant force",
+            Topic::RegimeFromSolution => "damping from a solution",
         }
     }
 
@@ -95,9 +161,29 @@ impl Topic {
         Topic::ALL.into_iter().find(|t| t.id() == id)
     }
 
+    /// The shape most of this topic's answers take. A few topics ask some questions for a
+    /// number and others for a function of t; [`Question::kind`] gives one question's.
     pub fn kind(self) -> AnswerKind {
         match self {
-            Topic::NaturalFrequency | Topic::Amplitude | Topic::QualityFactor => AnswerKind::Real,
+            Topic::NaturalFrequency
+            | Topic::Amplitude
+            | Topic::QualityFactor
+            | Topic::CriticalDamping
+            | Topic::DesignDamping
+            | Topic::Period
+            | Topic::FrequencyHz
+            | Topic::LogDecrement
+            | Topic::SettlingTime
+            | Topic::PeakAmplitude
+            | Topic::EnergyPerCycle
+            | Topic::AveragePower
+            | Topic::PureResonance
+            | Topic::ConstantDrive => AnswerKind::Real,
+            Topic::GeneralSolution
+            | Topic::ParticularSolution
+            | Topic::IvpSolution
+            | Topic::SineDrive => AnswerKind::Expression,
+            Topic::RegimeFromSolution => AnswerKind::Case,
             Topic::DampedFrequency | Topic::ResonantFrequency => AnswerKind::RealOrNone,
             Topic::Phase => AnswerKind::Angle,
             Topic::Roots => AnswerKind::Roots,
@@ -127,6 +213,36 @@ impl Topic {
                 "A, ω: the amplitude (m) and angular frequency (s⁻¹) of what remains"
             }
             Topic::QualityFactor => "a number, e.g. 1.5",
+            Topic::CriticalDamping => "a number in the unit asked for (kg/s, kg or N/m)",
+            Topic::DesignDamping => "a number in kg/s (N·s/m)",
+            Topic::Period => "a number in s, e.g. 2.375 or 2pi/sqrt(7)",
+            Topic::FrequencyHz => "a number in Hz (cycles per second), e.g. 0.4211",
+            Topic::LogDecrement => "a number (a ratio, a decrement, or b in kg/s, as asked)",
+            Topic::SettlingTime => "a number in s",
+            Topic::PeakAmplitude => "a number in m, e.g. 0.0525",
+            Topic::EnergyPerCycle => "a number in J",
+            Topic::AveragePower => "a number in W, or in s⁻¹ where the question asks for ω",
+            Topic::PureResonance => {
+                "a number (m/s or s) or, where asked, an expression in t such as 0.05 t sin(3t)"
+            }
+            Topic::GeneralSolution => {
+                "an expression in t with free constants A, B (or c1, c2), e.g. e^(-t)(A cos(2.828t) + B sin(2.828t)) + 0.3536 cos(2.646t - 1.209)"
+            }
+            Topic::ParticularSolution => {
+                "an expression in t, e.g. 0.3536 cos(2.646t - 1.209) or 0.125 cos(3t) + 0.33 sin(3t)"
+            }
+            Topic::IvpSolution => {
+                "an expression in t with every constant found, e.g. 0.3536 cos(2.646t - 1.209) + e^(-t)(0.1 cos(2.828t) - 0.2 sin(2.828t))"
+            }
+            Topic::SineDrive => {
+                "an expression in t such as 0.3536 sin(2t - 1.209), or a number where the question asks for one"
+            }
+            Topic::ConstantDrive => {
+                "a number in m or, where asked, an expression in t such as 0.02 - 0.02 e^(-t)(cos(3t) + 0.33 sin(3t))"
+            }
+            Topic::RegimeFromSolution => {
+                "undamped, underdamped, critically damped or overdamped (a prefix such as crit will do)"
+            }
         }
     }
 }
@@ -142,6 +258,16 @@ impl Topic {
             Topic::Amplitude | Topic::Phase => "05-amplitude-phase",
             Topic::Constants => "08-initial-conditions",
             Topic::SteadyState => "09-steady-state",
+            Topic::CriticalDamping | Topic::RegimeFromSolution => "07-complementary",
+            Topic::Period | Topic::FrequencyHz | Topic::LogDecrement => "07-complementary",
+            Topic::DesignDamping | Topic::PeakAmplitude => "06-resonant-frequency",
+            Topic::EnergyPerCycle | Topic::AveragePower => "06-resonant-frequency",
+            Topic::SettlingTime => "09-steady-state",
+            Topic::PureResonance => "04-exponential-response",
+            Topic::ParticularSolution | Topic::SineDrive | Topic::ConstantDrive => {
+                "04-exponential-response"
+            }
+            Topic::GeneralSolution | Topic::IvpSolution => "08-initial-conditions",
         }
     }
 }
@@ -312,6 +438,16 @@ pub struct Mark {
 }
 
 impl Question {
+    /// The shape of this question's answer: the topic's, except where a topic asks some
+    /// questions for a number and others for a function of t.
+    pub fn kind(&self) -> AnswerKind {
+        match &self.answer {
+            Answer::Expression(_) => AnswerKind::Expression,
+            Answer::Numbers(_) if self.topic.kind() == AnswerKind::Expression => AnswerKind::Real,
+            _ => self.topic.kind(),
+        }
+    }
+
     pub fn analysis(&self) -> Analysis {
         Analysis::new(&self.params)
     }
@@ -373,7 +509,7 @@ impl Question {
 
     /// Puts typed input in this question's shape, or says what shape was expected.
     fn shape(&self, typed: &Typed) -> Result<Given, ParseError> {
-        let kind = self.topic.kind();
+        let kind = self.kind();
         let form = || ParseError {
             message: format!("this question wants {}", self.topic.answer_form()),
         };
@@ -404,7 +540,7 @@ impl Question {
                 .collect()
         };
         match kind {
-            AnswerKind::Case => Err(form()),
+            AnswerKind::Case | AnswerKind::Expression => Err(form()),
             AnswerKind::Real | AnswerKind::RealOrNone | AnswerKind::Angle => {
                 if values.len() != 1 {
                     return Err(ParseError {
