@@ -529,8 +529,10 @@ fn every_answer_is_finite_and_every_question_shows_its_numbers() {
             if let Answer::Numbers(v) = &q.answer {
                 assert!(v.iter().all(|x| x.is_finite()), "{}: {v:?}", q.prompt);
             }
+            // The mass is on show, unless it is what the question asks for.
+            let mass_asked = q.answer == Answer::Numbers(vec![q.params.mass]);
             assert!(
-                q.prompt.contains(&format!("m = {} kg", q.params.mass)),
+                mass_asked || q.prompt.contains(&format!("m = {} kg", q.params.mass)),
                 "{}",
                 q.prompt
             );

@@ -208,6 +208,8 @@ fn all_questions() -> Vec<Question> {
     for t in Topic::ALL {
         out.extend((0..20).map(|i| question_on(t, &mut Rng::for_item(99, i))));
     }
+    // Answers that are functions of t are marked on samples, not by this parser's values.
+    out.retain(|q| !matches!(q.answer, Answer::Expression(_)));
     out
 }
 

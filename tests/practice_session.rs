@@ -252,7 +252,7 @@ fn the_weakest_topic_is_suggested_and_practised() {
 #[test]
 fn an_exam_round_is_marked_at_the_end() {
     let t0 = Instant::now();
-    let mut exam = ExamRound::new(11, 5, Some(Duration::from_secs(600)), t0);
+    let mut exam = ExamRound::new(14, 5, Some(Duration::from_secs(600)), t0);
     assert_eq!(exam.len(), 5);
     let topics: Vec<Topic> = exam.questions().iter().map(|q| q.topic).collect();
     let mut distinct = topics.clone();

@@ -16,8 +16,9 @@ fn app() -> App {
         0,
         Look::default(),
     );
-    // A fixed seed and no file: the same questions every run, nothing written.
-    app.open_practice(7, true);
+    // A fixed seed and no file: the same questions every run, nothing written. (Seed 19
+    // opens on a roots question, and its exam round asks for numbers and words.)
+    app.open_practice(19, true);
     app
 }
 
@@ -93,7 +94,7 @@ fn x_opens_practice_from_a_lesson_and_esc_returns() {
 fn a_question_its_hint_a_wrong_answer_and_the_worked_solution() {
     let mut a = app();
     let first = screen(&a);
-    assert!(first.contains("seed 7"), "the seed is on screen:\n{first}");
+    assert!(first.contains("seed 19"), "the seed is on screen:\n{first}");
     snap!("practice_question", first);
 
     key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
@@ -144,7 +145,7 @@ fn ctrl_l_opens_the_lesson_behind_the_question_with_its_numbers() {
     key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
     assert_eq!(a.mode, Mode::Normal);
     assert_eq!(a.params, q_params);
-    assert!(a.current_lesson().unwrap().file.contains("09-steady-state"));
+    assert!(a.current_lesson().unwrap().file.contains("07-complementary"));
 }
 
 #[test]
@@ -231,7 +232,7 @@ fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
             no_color: true,
         },
     );
-    a.open_practice(7, true);
+    a.open_practice(19, true);
     key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
     key(&mut a, KeyCode::BackTab, KeyModifiers::NONE);
     let s = screen(&a);
