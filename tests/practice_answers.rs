@@ -5,7 +5,9 @@
 
 use num_complex::Complex64;
 use resonance::model::Params;
-use resonance::practice::{Answer, Category, Question, Rng, Topic, question_on, questions};
+use resonance::practice::{
+    Answer, Category, Drive, ExpressionAnswer, Question, Rng, Topic, question_on, questions,
+};
 use std::f64::consts::PI;
 
 /// Questions of one topic from many seeds, plus that topic's share of a few JSON sets.
@@ -46,6 +48,7 @@ struct Integrator {
     k: f64,
     f0: f64,
     w: f64,
+    drive: Drive,
 }
 
 impl Integrator {
@@ -56,6 +59,23 @@ impl Integrator {
             k: p.stiffness,
             f0: p.force,
             w: p.omega,
+            drive: Drive::Cos,
+        }
+    }
+
+    /// The question's own equation: its wing and its drive.
+    fn of(q: &Question) -> Integrator {
+        Integrator {
+            drive: q.drive,
+            ..Integrator::new(&q.params)
+        }
+    }
+
+    fn force(&self, t: f64) -> f64 {
+        match self.drive {
+            Drive::Cos => self.f0 * (self.w * t).cos(),
+            Drive::Sin => self.f0 * (self.w * t).sin(),
+            Drive::Constant => self.f0,
         }
     }
 
@@ -67,7 +87,7 @@ impl Integrator {
     }
 
     fn accel(&self, t: f64, x: f64, v: f64) -> f64 {
-        (self.f0 * (self.w * t).cos() - self.b * v - self.k * x) / self.m
+        (self.force(t) - self.b * v - self.k * x) / self.m
     }
 
     fn step(&self, t: f64, x: f64, v: f64, h: f64) -> (f64, f64) {
@@ -99,14 +119,41 @@ impl Integrator {
 
     /// Samples (t, x) from (x0, v0) at t = 0, h, 2h, … up to `t_end`, with step `h`.
     fn run(&self, x0: f64, v0: f64, t_end: f64, h: f64) -> Vec<(f64, f64)> {
+        self.run_v(x0, v0, t_end, h)
+            .into_iter()
+            .map(|(t, x, _)| (t, x))
+            .collect()
+    }
+
+    /// Samples (t, x, x') from (x0, v0) at t = 0, h, 2h, … up to `t_end`.
+    fn run_v(&self, x0: f64, v0: f64, t_end: f64, h: f64) -> Vec<(f64, f64, f64)> {
         let n = (t_end / h).ceil() as usize;
         let mut out = Vec::with_capacity(n + 1);
         let (mut x, mut v) = (x0, v0);
-        out.push((0.0, x));
+        out.push((0.0, x, v));
         for i in 0..n {
             let t = i as f64 * h;
             (x, v) = self.step(t, x, v, h);
-            out.push(((i + 1) as f64 * h, x));
+            out.push(((i + 1) as f64 * h, x, v));
+        }
+        out
+    }
+
+    /// (x, x') at each of `times` (increasing, from 0), stepping at most `self.h()`.
+    fn at_times(&self, x0: f64, v0: f64, times: &[f64]) -> Vec<(f64, f64)> {
+        let (mut t, mut x, mut v) = (0.0, x0, v0);
+        let mut out = Vec::with_capacity(times.len());
+        for &target in times {
+            let span = target - t;
+            if span > 0.0 {
+                let n = (span / self.h()).ceil().max(1.0);
+                let h = span / n;
+                for i in 0..n as usize {
+                    (x, v) = self.step(t + i as f64 * h, x, v, h);
+                }
+                t = target;
+            }
+            out.push((x, v));
         }
         out
     }
@@ -541,4 +588,678 @@ fn every_answer_is_finite_and_every_question_shows_its_numbers() {
             assert!(!q.solution.is_empty());
         }
     }
+}
+
+// ----- the question types beyond the first ten -----
+
+/// The number written right after `key` in `text` (the first occurrence).
+fn number_after(text: &str, key: &str) -> f64 {
+    let start = text
+        .find(key)
+        .unwrap_or_else(|| panic!("no {key:?} in {text}"))
+        + key.len();
+    let tail: String = text[start..]
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | 'e'))
+        .collect();
+    let tail = tail.trim_end_matches(['.', 'e']);
+    tail.parse()
+        .unwrap_or_else(|_| panic!("{tail:?} after {key:?} in {text}"))
+}
+
+/// The percentage a prompt states, e.g. 5 for "5%".
+fn percent_in(text: &str) -> f64 {
+    let at = text.find('%').unwrap_or_else(|| panic!("no % in {text}"));
+    let head: String = text[..at]
+        .chars()
+        .rev()
+        .take_while(|c| c.is_ascii_digit() || *c == '.')
+        .collect();
+    head.chars().rev().collect::<String>().parse().unwrap()
+}
+
+fn expression(q: &Question) -> &ExpressionAnswer {
+    match &q.answer {
+        Answer::Expression(e) => e,
+        other => panic!("{}: expected an expression, got {other:?}", q.prompt),
+    }
+}
+
+/// Least-squares residual of `y` on the span of `basis`, relative to the size of `y`.
+fn residual_off_span(y: &[f64], basis: &[Vec<f64>]) -> f64 {
+    // Normal equations, by Gram–Schmidt for stability.
+    let mut q: Vec<Vec<f64>> = Vec::new();
+    for b in basis {
+        let mut v = b.clone();
+        for u in &q {
+            let d: f64 = v.iter().zip(u).map(|(a, b)| a * b).sum();
+            v.iter_mut().zip(u).for_each(|(a, b)| *a -= d * b);
+        }
+        let n = v.iter().map(|a| a * a).sum::<f64>().sqrt();
+        if n > 1e-12 {
+            q.push(v.iter().map(|a| a / n).collect());
+        }
+    }
+    let mut r = y.to_vec();
+    for u in &q {
+        let d: f64 = r.iter().zip(u).map(|(a, b)| a * b).sum();
+        r.iter_mut().zip(u).for_each(|(a, b)| *a -= d * b);
+    }
+    let size = y.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-12);
+    r.iter().fold(0.0f64, |m, v| m.max(v.abs())) / size
+}
+
+/// The two free motions from (1, 0) and (0, 1), sampled at `times`.
+fn free_span(q: &Question, times: &[f64]) -> Vec<Vec<f64>> {
+    let free = Integrator::free(&q.params);
+    [(1.0, 0.0), (0.0, 1.0)]
+        .iter()
+        .map(|&(x0, v0)| free.at_times(x0, v0, times).iter().map(|s| s.0).collect())
+        .collect()
+}
+
+/// An expression answer that is one exact solution of the question's equation from its
+/// own initial conditions: its values match RK4 of the equation from (x0, v0).
+fn values_follow_the_equation(q: &Question, x0: f64, v0: f64) {
+    let e = expression(q);
+    assert!(e.times.len() >= 20, "{}", q.prompt);
+    let sim = Integrator::of(q).at_times(x0, v0, &e.times);
+    let scale = e.values.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-9);
+    for ((t, v), (x, _)) in e.times.iter().zip(&e.values).zip(&sim) {
+        assert!(
+            (v - x).abs() <= 1e-6 * scale,
+            "{}: at t = {t} the answer is {v}, the integration {x}",
+            q.prompt
+        );
+    }
+}
+
+/// The sampled times cover about two drive periods (or free periods) and the transient.
+fn times_cover_the_motion(q: &Question) {
+    let e = expression(q);
+    let end = e.times.last().copied().unwrap_or(0.0);
+    let w = if q.params.omega > 0.0 {
+        q.params.omega
+    } else {
+        (q.params.stiffness / q.params.mass).sqrt()
+    };
+    assert!(end >= 2.0 * 2.0 * PI / w * 0.999, "{}: only to {end}", q.prompt);
+    assert!(
+        e.times.windows(2).all(|w| w[1] > w[0]),
+        "{}: times increase",
+        q.prompt
+    );
+}
+
+#[test]
+fn critical_damping_gives_a_double_root_and_the_fastest_return_without_oscillation() {
+    let mut asked = [0; 3];
+    for q in sample(Topic::CriticalDamping) {
+        let x = numbers(&q)[0];
+        let (m, b, k) = (q.params.mass, q.params.damping, q.params.stiffness);
+        // Put the answer in place of the unknown: the discriminant of m r² + b r + k vanishes.
+        let (mm, bb, kk, i) = if q.prompt.contains("value of b") {
+            (m, x, k, 0)
+        } else if q.prompt.contains("what mass") {
+            (x, b, k, 1)
+        } else {
+            assert!(q.prompt.contains("What stiffness"), "{}", q.prompt);
+            (m, b, x, 2)
+        };
+        asked[i] += 1;
+        assert!(
+            (bb * bb - 4.0 * mm * kk).abs() <= 1e-9 * bb * bb,
+            "{}: {x}",
+            q.prompt
+        );
+        // Released from x = 1, the wing never crosses zero; with 10% less damping it does.
+        let wing = Params {
+            mass: mm,
+            damping: bb,
+            stiffness: kk,
+            ..q.params
+        };
+        let span = 12.0 * PI / (kk / mm).sqrt();
+        let sim = Integrator::free(&wing);
+        assert!(crossings(&sim.run(1.0, 0.0, span, sim.h())).is_empty());
+        let lighter = Integrator::free(&Params {
+            damping: 0.9 * bb,
+            ..wing
+        });
+        assert!(!crossings(&lighter.run(1.0, 0.0, span, lighter.h())).is_empty());
+    }
+    assert!(asked.iter().all(|&n| n > 0), "b, m and k all asked: {asked:?}");
+}
+
+/// The smallest b for which `amp(b) ≤ bound`, by bisection (amp falls as b grows).
+fn bisect_b(amp: impl Fn(f64) -> f64, bound: f64, hi: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, hi);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if amp(mid) > bound {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+#[test]
+fn design_damping_is_the_least_b_that_keeps_the_amplitude_under_the_bound() {
+    let (mut at_omega, mut at_peak) = (0, 0);
+    for q in sample(Topic::DesignDamping).into_iter().take(30) {
+        let b = numbers(&q)[0];
+        let key = if q.prompt.contains("exceeds ") { "exceeds " } else { "exceed " };
+        let bound = number_after(&q.prompt, key);
+        let p = q.params;
+        let found = if q.prompt.contains("whatever ω") {
+            at_peak += 1;
+            bisect_b(
+                |b| {
+                    let wing = Params { damping: b, ..p };
+                    amplitude_formula(&wing, golden_max(&wing))
+                },
+                bound,
+                4.0 * (p.mass * p.stiffness).sqrt(),
+            )
+        } else {
+            at_omega += 1;
+            bisect_b(
+                |b| amplitude_formula(&Params { damping: b, ..p }, p.omega),
+                bound,
+                4.0 * (p.mass * p.stiffness).sqrt() + p.force / (bound * p.omega),
+            )
+        };
+        assert!(close(b, found, 1e-6), "{}: {b} vs {found}", q.prompt);
+        // The simulated wing with that damper stays at the bound; 3% less and it exceeds it.
+        let drive = if q.prompt.contains("whatever ω") {
+            golden_max(&Params { damping: b, ..p })
+        } else {
+            p.omega
+        };
+        let (amp, _) = measured_steady_state(&Params {
+            damping: b,
+            omega: drive,
+            ..p
+        });
+        assert!(close(amp, bound, 1e-4), "{}: {amp} vs {bound}", q.prompt);
+        let (over, _) = measured_steady_state(&Params {
+            damping: 0.97 * b,
+            omega: drive,
+            ..p
+        });
+        assert!(over > bound, "{}", q.prompt);
+    }
+    assert!(at_omega > 0 && at_peak > 0, "{at_omega} at ω, {at_peak} at the peak");
+}
+
+#[test]
+fn period_is_the_time_between_crossings_of_the_free_motion() {
+    for q in sample(Topic::Period) {
+        let t = numbers(&q)[0];
+        let sim = Integrator::free(&q.params);
+        let zeros = crossings(&sim.run(1.0, 0.0, 2.5 * t, sim.h()));
+        assert!(zeros.len() >= 3, "{}", q.prompt);
+        let measured = zeros[2] - zeros[0];
+        assert!(close(t, measured, 1e-5), "{}: {t} vs {measured}", q.prompt);
+    }
+}
+
+#[test]
+fn frequency_in_hertz_counts_cycles_per_second() {
+    let (mut natural, mut damped) = (0, 0);
+    for q in sample(Topic::FrequencyHz) {
+        let f = numbers(&q)[0];
+        let undamped = q.prompt.contains("undamped")
+            || q.prompt.contains("removed")
+            || q.prompt.contains("without its damper");
+        let wing = if undamped {
+            natural += 1;
+            Params {
+                damping: 0.0,
+                ..q.params
+            }
+        } else {
+            damped += 1;
+            q.params
+        };
+        let sim = Integrator::free(&wing);
+        let zeros = crossings(&sim.run(1.0, 0.0, 2.5 / f, sim.h()));
+        let cycles_per_second = 1.0 / (zeros[2] - zeros[0]);
+        assert!(close(f, cycles_per_second, 1e-5), "{}: {f} vs {cycles_per_second}", q.prompt);
+    }
+    assert!(natural > 0 && damped > 0, "{natural} natural, {damped} damped");
+}
+
+/// Heights of the local maxima of x(t) (refined by a parabola through three samples).
+fn maxima(samples: &[(f64, f64)]) -> Vec<f64> {
+    samples
+        .windows(3)
+        .filter(|w| w[1].1 > w[0].1 && w[1].1 >= w[2].1 && w[1].1 > 0.0)
+        .map(|w| {
+            let (a, b, c) = (w[0].1, w[1].1, w[2].1);
+            let d = a - 2.0 * b + c;
+            if d == 0.0 { b } else { b - (a - c) * (a - c) / (8.0 * d) }
+        })
+        .collect()
+}
+
+#[test]
+fn log_decrement_matches_successive_peaks_of_the_free_motion() {
+    let mut forms = [0; 3];
+    for q in sample(Topic::LogDecrement) {
+        let x = numbers(&q)[0];
+        let sim = Integrator::free(&q.params);
+        let (m, b, k) = (q.params.mass, q.params.damping, q.params.stiffness);
+        let wd = (4.0 * m * k - b * b).sqrt() / (2.0 * m);
+        let peaks = maxima(&sim.run(1.0, 0.0, 3.5 * 2.0 * PI / wd, sim.h() / 4.0));
+        assert!(peaks.len() >= 3, "{}", q.prompt);
+        let ratio = peaks[2] / peaks[1];
+        if q.prompt.contains("unknown constant b") {
+            forms[2] += 1;
+            // The damper found makes each swing the stated fraction of the last.
+            let stated = if q.prompt.contains('%') {
+                percent_in(&q.prompt) / 100.0
+            } else if q.prompt.contains("x_(n+1)/x_n = ") {
+                number_after(&q.prompt, "x_(n+1)/x_n = ")
+            } else {
+                number_after(&q.prompt, "each maximum is ")
+            };
+            assert!(close(b, x, 1e-12), "{}", q.prompt);
+            assert!(close(ratio, stated, 1e-5), "{}: {ratio} vs {stated}", q.prompt);
+        } else if q.prompt.contains("decrement") {
+            forms[1] += 1;
+            assert!(close(x, (1.0 / ratio).ln(), 1e-5), "{}: {x} vs {ratio}", q.prompt);
+        } else {
+            forms[0] += 1;
+            assert!(close(x, ratio, 1e-5), "{}: {x} vs {ratio}", q.prompt);
+        }
+    }
+    assert!(forms.iter().all(|&n| n > 0), "every form asked: {forms:?}");
+}
+
+/// The envelope of a free underdamped motion from its state: with p = b/2m and
+/// ω_d² = k/m − p², x = R e^(−pt) cos(ω_d t − δ) has R e^(−pt) = √(x² + ((x' + p x)/ω_d)²).
+fn envelope_of(p: &Params, x: f64, v: f64) -> f64 {
+    let (m, b, k) = (p.mass, p.damping, p.stiffness);
+    let rate = b / (2.0 * m);
+    let wd = (k / m - rate * rate).sqrt();
+    x.hypot((v + rate * x) / wd)
+}
+
+#[test]
+fn settling_time_is_when_the_integrated_transient_envelope_falls_below_the_fraction() {
+    let (mut free, mut driven) = (0, 0);
+    for q in sample(Topic::SettlingTime).into_iter().take(40) {
+        let t = numbers(&q)[0];
+        let f = percent_in(&q.prompt) / 100.0;
+        let p = q.params;
+        let (m, b, k) = (p.mass, p.damping, p.stiffness);
+        let h = Integrator::new(&p).h();
+        let first_below = |samples: &[(f64, f64)], level: f64| {
+            samples
+                .iter()
+                .find(|&&(_, e)| e <= level)
+                .map(|&(t, _)| t)
+                .unwrap_or(f64::INFINITY)
+        };
+        let found = if q.prompt.contains("transient is x_c") {
+            driven += 1;
+            // The transient = the integrated motion minus x_p = Re[F0 e^{iωt}/(k − mω² + ibω)].
+            let denom = Complex64::new(k - m * p.omega * p.omega, b * p.omega);
+            let z = |t: f64| Complex64::new(0.0, p.omega * t).exp() * p.force / denom;
+            let sim = Integrator::new(&p).run_v(p.x0, p.v0, 1.5 * t, h);
+            let env: Vec<(f64, f64)> = sim
+                .iter()
+                .map(|&(t, x, v)| {
+                    let xp = z(t);
+                    let vp = xp * Complex64::new(0.0, p.omega);
+                    (t, envelope_of(&p, x - xp.re, v - vp.re))
+                })
+                .collect();
+            first_below(&env, f * amplitude_formula(&p, p.omega))
+        } else {
+            free += 1;
+            let sim = Integrator::free(&p).run_v(1.0, 0.0, 1.5 * t, h);
+            let start = envelope_of(&p, 1.0, 0.0);
+            let env: Vec<(f64, f64)> = sim
+                .iter()
+                .map(|&(t, x, v)| (t, envelope_of(&p, x, v)))
+                .collect();
+            first_below(&env, f * start)
+        };
+        assert!(
+            (found - t).abs() <= 2.0 * h + 1e-6 * t,
+            "{}: {t} vs scan {found}",
+            q.prompt
+        );
+    }
+    assert!(free > 0 && driven > 0, "{free} free, {driven} driven");
+}
+
+#[test]
+fn peak_amplitude_is_the_maximum_of_the_amplitude_curve() {
+    for (i, q) in sample(Topic::PeakAmplitude).into_iter().enumerate() {
+        let peak = numbers(&q)[0];
+        let found = amplitude_formula(&q.params, golden_max(&q.params));
+        assert!(close(peak, found, 1e-9), "{}: {peak} vs {found}", q.prompt);
+        if i < 8 {
+            let at = Params {
+                omega: golden_max(&q.params),
+                ..q.params
+            };
+            let (amp, _) = measured_steady_state(&at);
+            assert!(close(peak, amp, 1e-4), "{}: {peak} vs {amp}", q.prompt);
+        }
+    }
+}
+
+/// ∫ g(t, x, x') dt over one period of the integrated steady motion (trapezoid rule,
+/// spectrally accurate for a periodic integrand).
+fn steady_cycle_integral(q: &Question, g: impl Fn(f64, f64, f64) -> f64) -> f64 {
+    let p = &q.params;
+    let sim = Integrator::of(q);
+    let period = 2.0 * PI / p.omega;
+    let n = (period / sim.h()).ceil().max(400.0);
+    let h = period / n;
+    let settle = (21.0 / slowest_rate(p) / period).ceil() * period;
+    let samples = sim.run_v(p.x0, p.v0, settle + period, h);
+    let start = (settle / h).round() as usize;
+    let tail = &samples[start..(start + n as usize + 1).min(samples.len())];
+    tail.windows(2)
+        .map(|w| 0.5 * h * (g(w[0].0, w[0].1, w[0].2) + g(w[1].0, w[1].1, w[1].2)))
+        .sum()
+}
+
+#[test]
+fn energy_per_cycle_is_what_the_damper_takes_in_one_integrated_period() {
+    for q in sample(Topic::EnergyPerCycle).into_iter().take(30) {
+        let e = numbers(&q)[0];
+        let b = q.params.damping;
+        let measured = steady_cycle_integral(&q, |_, _, v| b * v * v);
+        assert!(close(e, measured, 1e-4), "{}: {e} vs {measured}", q.prompt);
+    }
+}
+
+/// The mean power the drive F0 cos ωt supplies in the integrated steady state.
+fn measured_power(q: &Question) -> f64 {
+    let (f0, w) = (q.params.force, q.params.omega);
+    steady_cycle_integral(q, |t, _, v| f0 * (w * t).cos() * v) * w / (2.0 * PI)
+}
+
+#[test]
+fn average_power_is_the_integrated_drive_power_and_peaks_at_omega0() {
+    let mut forms = [0; 3];
+    for q in sample(Topic::AveragePower).into_iter().take(36) {
+        let x = numbers(&q)[0];
+        let p = q.params;
+        let w0 = (p.stiffness / p.mass).sqrt();
+        let asks_omega = ["At what drive frequency", "For which ω", "Find the ω"]
+            .iter()
+            .any(|s| q.prompt.contains(s));
+        let asks_max = ["largest mean power", "maximum, over all", "greatest power"]
+            .iter()
+            .any(|s| q.prompt.contains(s));
+        // P(ω) = ½bω²A(ω)², searched over ω by golden section.
+        let power = |w: f64| 0.5 * p.damping * w * w * amplitude_formula(&p, w).powi(2);
+        let g = (5f64.sqrt() - 1.0) / 2.0;
+        let (mut lo, mut hi) = (0.0, 3.0 * w0);
+        for _ in 0..200 {
+            let a = hi - g * (hi - lo);
+            let b = lo + g * (hi - lo);
+            if power(a) < power(b) {
+                lo = a;
+            } else {
+                hi = b;
+            }
+        }
+        let best = 0.5 * (lo + hi);
+        let at = |w: f64| {
+            measured_power(&Question {
+                params: Params { omega: w, ..p },
+                ..q.clone()
+            })
+        };
+        if asks_omega {
+            forms[1] += 1;
+            assert!(close(x, best, 1e-6), "{}: {x} vs search {best}", q.prompt);
+            assert!(close(x, w0, 1e-9), "{}: ω0 exactly", q.prompt);
+            // Simulated, ω0 takes in more power than ω_r, where the amplitude peaks.
+            let wr = golden_max(&p);
+            assert!(at(x) > at(wr), "{}", q.prompt);
+        } else if asks_max {
+            forms[2] += 1;
+            assert!(close(x, at(best), 1e-4), "{}: {x} vs {}", q.prompt, at(best));
+        } else {
+            forms[0] += 1;
+            assert!(close(x, measured_power(&q), 1e-4), "{}", q.prompt);
+            // The drive's power is the damper's.
+            let b = p.damping;
+            let damper = steady_cycle_integral(&q, |_, _, v| b * v * v) * p.omega / (2.0 * PI);
+            assert!(close(x, damper, 1e-4), "{}", q.prompt);
+        }
+    }
+    assert!(forms.iter().all(|&n| n > 0), "every form asked: {forms:?}");
+}
+
+#[test]
+fn pure_resonance_grows_linearly_as_integrated() {
+    let mut forms = [0; 3];
+    for q in sample(Topic::PureResonance) {
+        let p = q.params;
+        assert_eq!(p.damping, 0.0);
+        let w0 = (p.stiffness / p.mass).sqrt();
+        assert!(close(p.omega, w0, 1e-12), "{}: driven at ω0", q.prompt);
+        let sim = Integrator::new(&p);
+        match &q.answer {
+            Answer::Expression(_) => {
+                forms[1] += 1;
+                // From rest the motion is x_p alone (x_p(0) = x_p'(0) = 0).
+                values_follow_the_equation(&q, 0.0, 0.0);
+                times_cover_the_motion(&q);
+                assert!(expression(&q).basis.is_empty());
+            }
+            Answer::Numbers(v) if q.prompt.contains("rate") || q.prompt.contains("grows like") => {
+                forms[0] += 1;
+                // Peaks of the motion from rest lie on the line c·t.
+                let samples = sim.run(0.0, 0.0, 20.0 * PI / w0, sim.h() / 4.0);
+                let late = samples.len() / 2;
+                let (t, x) = samples[late..]
+                    .iter()
+                    .fold((0.0, 0.0f64), |b, &(t, x)| if x.abs() > b.1.abs() { (t, x) } else { b });
+                assert!(close(v[0], x.abs() / t, 2e-3), "{}: {} vs {}", q.prompt, v[0], x.abs() / t);
+            }
+            Answer::Numbers(v) => {
+                forms[2] += 1;
+                let l = ["reach ", "swings ", "reaches "]
+                    .iter()
+                    .find(|k| q.prompt.contains(*k))
+                    .map(|k| number_after(&q.prompt, k))
+                    .unwrap_or_else(|| panic!("no distance in {}", q.prompt));
+                // The integrated swing reaches L within the last period before t.
+                let t = v[0];
+                let samples = sim.run(0.0, 0.0, t, sim.h());
+                let biggest = samples.iter().fold(0.0f64, |m, s| m.max(s.1.abs()));
+                let period = 2.0 * PI / w0;
+                assert!(
+                    biggest <= l * (1.0 + 1e-3) && biggest >= l * (1.0 - period / t) * (1.0 - 1e-3),
+                    "{}: {biggest} by t = {t}",
+                    q.prompt
+                );
+            }
+            Answer::Category(_) => panic!("{}", q.prompt),
+        }
+    }
+    assert!(forms.iter().all(|&n| n > 0), "every form asked: {forms:?}");
+}
+
+#[test]
+fn general_solution_is_a_particular_solution_plus_the_free_span() {
+    for q in sample(Topic::GeneralSolution) {
+        let e = expression(&q);
+        times_cover_the_motion(&q);
+        assert_eq!(e.basis.len(), 2, "{}", q.prompt);
+        // Each basis function solves the unforced equation: it lies in the span of the two
+        // integrated free motions.
+        let span = free_span(&q, &e.times);
+        for b in &e.basis {
+            assert!(residual_off_span(b, &span) < 1e-6, "{}", q.prompt);
+        }
+        // Values minus the integrated forced motion from rest is a free motion.
+        let sim = Integrator::of(&q).at_times(0.0, 0.0, &e.times);
+        let diff: Vec<f64> = e.values.iter().zip(&sim).map(|(v, s)| v - s.0).collect();
+        assert!(residual_off_span(&diff, &e.basis) < 1e-6, "{}", q.prompt);
+        for c in ["A", "B"] {
+            assert!(e.text.contains(c), "{}: free constants in {}", q.prompt, e.text);
+        }
+    }
+}
+
+/// x_p is the bounded steady motion: the integrated motion minus it is free, and it is a
+/// pure oscillation at the drive frequency.
+fn is_the_steady_response(q: &Question) {
+    let e = expression(q);
+    assert!(e.basis.is_empty());
+    times_cover_the_motion(q);
+    let sim = Integrator::of(q).at_times(0.0, 0.0, &e.times);
+    let diff: Vec<f64> = e.values.iter().zip(&sim).map(|(v, s)| v - s.0).collect();
+    assert!(residual_off_span(&diff, &free_span(q, &e.times)) < 1e-6, "{}", q.prompt);
+    let w = q.params.omega;
+    let waves: Vec<Vec<f64>> = vec![
+        e.times.iter().map(|t| (w * t).cos()).collect(),
+        e.times.iter().map(|t| (w * t).sin()).collect(),
+    ];
+    assert!(residual_off_span(&e.values, &waves) < 1e-9, "{}", q.prompt);
+}
+
+#[test]
+fn particular_solution_is_the_steady_response_of_the_integrated_equation() {
+    for q in sample(Topic::ParticularSolution) {
+        is_the_steady_response(&q);
+    }
+}
+
+#[test]
+fn ivp_solution_is_the_integrated_motion_from_the_initial_conditions() {
+    for q in sample(Topic::IvpSolution) {
+        let p = q.params;
+        values_follow_the_equation(&q, p.x0, p.v0);
+        times_cover_the_motion(&q);
+    }
+}
+
+#[test]
+fn sine_drive_answers_follow_the_sine_driven_equation() {
+    let mut forms = [0; 3];
+    for q in sample(Topic::SineDrive) {
+        assert_eq!(q.drive, Drive::Sin);
+        match &q.answer {
+            Answer::Expression(_) if q.prompt.contains("x(0) =") => {
+                forms[2] += 1;
+                values_follow_the_equation(&q, q.params.x0, q.params.v0);
+            }
+            Answer::Expression(_) => {
+                forms[0] += 1;
+                is_the_steady_response(&q);
+                let e = expression(&q);
+                let sim = Integrator::of(&q).at_times(0.0, 0.0, &e.times);
+                let scale = e.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                if q.params.damping > 0.0 {
+                    // A cosine-driven x_p would differ from the integrated sine motion by
+                    // more than a free motion.
+                    let cos_like: Vec<f64> = e.times.iter().map(|t| (q.params.omega * t).cos() * scale).collect();
+                    let diff: Vec<f64> = cos_like.iter().zip(&sim).map(|(v, s)| v - s.0).collect();
+                    assert!(residual_off_span(&diff, &free_span(&q, &e.times)) > 1e-3);
+                }
+            }
+            Answer::Numbers(v) => {
+                forms[1] += 1;
+                if q.params.damping > 0.0 {
+                    let e = steady_cycle_integral(&q, |_, x, _| x * x);
+                    // ⟨x²⟩ over a period is A²/2.
+                    let amp = (2.0 * e * q.params.omega / (2.0 * PI)).sqrt();
+                    assert!(close(v[0], amp, 1e-4), "{}: {} vs {amp}", q.prompt, v[0]);
+                } else {
+                    assert!(close(v[0], amplitude_formula(&q.params, q.params.omega), 1e-12));
+                }
+            }
+            Answer::Category(_) => panic!("{}", q.prompt),
+        }
+    }
+    assert!(forms.iter().all(|&n| n > 0), "every form asked: {forms:?}");
+}
+
+#[test]
+fn constant_drive_answers_follow_the_loaded_equation() {
+    let mut forms = [0; 3];
+    for q in sample(Topic::ConstantDrive) {
+        assert_eq!(q.drive, Drive::Constant);
+        let p = q.params;
+        let sim = Integrator::of(&q);
+        match &q.answer {
+            Answer::Expression(_) => {
+                forms[1] += 1;
+                values_follow_the_equation(&q, p.x0, p.v0);
+                times_cover_the_motion(&q);
+            }
+            Answer::Numbers(v) if q.prompt.contains("overshoots") || q.prompt.contains("maximum") || q.prompt.contains("dip") => {
+                forms[2] += 1;
+                let w0 = (p.stiffness / p.mass).sqrt();
+                let samples = sim.run(0.0, 0.0, 4.0 * PI / w0, sim.h() / 4.0);
+                let biggest = samples.iter().fold(0.0f64, |m, s| m.max(s.1));
+                assert!(close(v[0], biggest, 1e-5), "{}: {} vs {biggest}", q.prompt, v[0]);
+            }
+            Answer::Numbers(v) => {
+                forms[0] += 1;
+                // Long after the load goes on, the wing rests where it settled.
+                let settle = 30.0 / slowest_rate(&p);
+                let samples = sim.run(0.0, 0.0, settle, sim.h());
+                let last = samples.last().map(|s| s.1).unwrap_or(f64::NAN);
+                assert!(close(v[0], last, 1e-6), "{}: {} vs {last}", q.prompt, v[0]);
+            }
+            Answer::Category(_) => panic!("{}", q.prompt),
+        }
+    }
+    assert!(forms.iter().all(|&n| n > 0), "every form asked: {forms:?}");
+}
+
+#[test]
+fn regime_from_solution_reads_the_case_off_the_shape_of_the_solution() {
+    let mut seen = Vec::new();
+    for q in sample(Topic::RegimeFromSolution) {
+        let Answer::Category(case) = q.answer else {
+            panic!("{}", q.prompt)
+        };
+        let (m, b, k) = (q.params.mass, q.params.damping, q.params.stiffness);
+        let disc = b * b - 4.0 * m * k;
+        let by_discriminant = if b == 0.0 {
+            Category::Undamped
+        } else if disc == 0.0 {
+            Category::CriticallyDamped
+        } else if disc < 0.0 {
+            Category::Underdamped
+        } else {
+            Category::Overdamped
+        };
+        assert_eq!(case, by_discriminant, "{}", q.prompt);
+        // Read the printed solution as a student would.
+        let shown = q.prompt.split("x(t) = ").nth(1).unwrap_or("");
+        let shown = shown.split(".\n").next().unwrap_or(shown);
+        let exps = shown.matches("e^(").count();
+        let by_eye = if [" t)", "+ t)", "- t)"].iter().any(|p| shown.contains(p)) {
+            Category::CriticallyDamped
+        } else if exps >= 2 {
+            Category::Overdamped
+        } else if exps == 1 {
+            Category::Underdamped
+        } else {
+            Category::Undamped
+        };
+        assert_eq!(case, by_eye, "{}", q.prompt);
+        if !seen.contains(&case) {
+            seen.push(case);
+        }
+    }
+    assert_eq!(seen.len(), 4, "every case appears: {seen:?}");
 }
