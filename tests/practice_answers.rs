@@ -664,7 +664,11 @@ fn values_follow_the_equation(q: &Question, x0: f64, v0: f64) {
     let e = expression(q);
     assert!(e.times.len() >= 20, "{}", q.prompt);
     let sim = Integrator::of(q).at_times(x0, v0, &e.times);
-    let scale = e.values.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1e-9);
+    let scale = e
+        .values
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+        .max(1e-9);
     for ((t, v), (x, _)) in e.times.iter().zip(&e.values).zip(&sim) {
         assert!(
             (v - x).abs() <= 1e-6 * scale,
@@ -683,7 +687,11 @@ fn times_cover_the_motion(q: &Question) {
     } else {
         (q.params.stiffness / q.params.mass).sqrt()
     };
-    assert!(end >= 2.0 * 2.0 * PI / w * 0.999, "{}: only to {end}", q.prompt);
+    assert!(
+        end >= 2.0 * 2.0 * PI / w * 0.999,
+        "{}: only to {end}",
+        q.prompt
+    );
     assert!(
         e.times.windows(2).all(|w| w[1] > w[0]),
         "{}: times increase",
@@ -728,7 +736,10 @@ fn critical_damping_gives_a_double_root_and_the_fastest_return_without_oscillati
         });
         assert!(!crossings(&lighter.run(1.0, 0.0, span, lighter.h())).is_empty());
     }
-    assert!(asked.iter().all(|&n| n > 0), "b, m and k all asked: {asked:?}");
+    assert!(
+        asked.iter().all(|&n| n > 0),
+        "b, m and k all asked: {asked:?}"
+    );
 }
 
 /// The smallest b for which `amp(b) ≤ bound`, by bisection (amp falls as b grows).
@@ -750,7 +761,11 @@ fn design_damping_is_the_least_b_that_keeps_the_amplitude_under_the_bound() {
     let (mut at_omega, mut at_peak) = (0, 0);
     for q in sample(Topic::DesignDamping).into_iter().take(30) {
         let b = numbers(&q)[0];
-        let key = if q.prompt.contains("exceeds ") { "exceeds " } else { "exceed " };
+        let key = if q.prompt.contains("exceeds ") {
+            "exceeds "
+        } else {
+            "exceed "
+        };
         let bound = number_after(&q.prompt, key);
         let p = q.params;
         let found = if q.prompt.contains("whatever ω") {
@@ -791,7 +806,10 @@ fn design_damping_is_the_least_b_that_keeps_the_amplitude_under_the_bound() {
         });
         assert!(over > bound, "{}", q.prompt);
     }
-    assert!(at_omega > 0 && at_peak > 0, "{at_omega} at ω, {at_peak} at the peak");
+    assert!(
+        at_omega > 0 && at_peak > 0,
+        "{at_omega} at ω, {at_peak} at the peak"
+    );
 }
 
 #[test]
@@ -827,9 +845,16 @@ fn frequency_in_hertz_counts_cycles_per_second() {
         let sim = Integrator::free(&wing);
         let zeros = crossings(&sim.run(1.0, 0.0, 2.5 / f, sim.h()));
         let cycles_per_second = 1.0 / (zeros[2] - zeros[0]);
-        assert!(close(f, cycles_per_second, 1e-5), "{}: {f} vs {cycles_per_second}", q.prompt);
+        assert!(
+            close(f, cycles_per_second, 1e-5),
+            "{}: {f} vs {cycles_per_second}",
+            q.prompt
+        );
     }
-    assert!(natural > 0 && damped > 0, "{natural} natural, {damped} damped");
+    assert!(
+        natural > 0 && damped > 0,
+        "{natural} natural, {damped} damped"
+    );
 }
 
 /// Heights of the local maxima of x(t) (refined by a parabola through three samples).
@@ -840,7 +865,11 @@ fn maxima(samples: &[(f64, f64)]) -> Vec<f64> {
         .map(|w| {
             let (a, b, c) = (w[0].1, w[1].1, w[2].1);
             let d = a - 2.0 * b + c;
-            if d == 0.0 { b } else { b - (a - c) * (a - c) / (8.0 * d) }
+            if d == 0.0 {
+                b
+            } else {
+                b - (a - c) * (a - c) / (8.0 * d)
+            }
         })
         .collect()
 }
@@ -867,10 +896,18 @@ fn log_decrement_matches_successive_peaks_of_the_free_motion() {
                 number_after(&q.prompt, "each maximum is ")
             };
             assert!(close(b, x, 1e-12), "{}", q.prompt);
-            assert!(close(ratio, stated, 1e-5), "{}: {ratio} vs {stated}", q.prompt);
+            assert!(
+                close(ratio, stated, 1e-5),
+                "{}: {ratio} vs {stated}",
+                q.prompt
+            );
         } else if q.prompt.contains("decrement") {
             forms[1] += 1;
-            assert!(close(x, (1.0 / ratio).ln(), 1e-5), "{}: {x} vs {ratio}", q.prompt);
+            assert!(
+                close(x, (1.0 / ratio).ln(), 1e-5),
+                "{}: {x} vs {ratio}",
+                q.prompt
+            );
         } else {
             forms[0] += 1;
             assert!(close(x, ratio, 1e-5), "{}: {x} vs {ratio}", q.prompt);
@@ -1030,7 +1067,12 @@ fn average_power_is_the_integrated_drive_power_and_peaks_at_omega0() {
             assert!(at(x) > at(wr), "{}", q.prompt);
         } else if asks_max {
             forms[2] += 1;
-            assert!(close(x, at(best), 1e-4), "{}: {x} vs {}", q.prompt, at(best));
+            assert!(
+                close(x, at(best), 1e-4),
+                "{}: {x} vs {}",
+                q.prompt,
+                at(best)
+            );
         } else {
             forms[0] += 1;
             assert!(close(x, measured_power(&q), 1e-4), "{}", q.prompt);
@@ -1065,10 +1107,16 @@ fn pure_resonance_grows_linearly_as_integrated() {
                 // Peaks of the motion from rest lie on the line c·t.
                 let samples = sim.run(0.0, 0.0, 20.0 * PI / w0, sim.h() / 4.0);
                 let late = samples.len() / 2;
-                let (t, x) = samples[late..]
-                    .iter()
-                    .fold((0.0, 0.0f64), |b, &(t, x)| if x.abs() > b.1.abs() { (t, x) } else { b });
-                assert!(close(v[0], x.abs() / t, 2e-3), "{}: {} vs {}", q.prompt, v[0], x.abs() / t);
+                let (t, x) = samples[late..].iter().fold((0.0, 0.0f64), |b, &(t, x)| {
+                    if x.abs() > b.1.abs() { (t, x) } else { b }
+                });
+                assert!(
+                    close(v[0], x.abs() / t, 2e-3),
+                    "{}: {} vs {}",
+                    q.prompt,
+                    v[0],
+                    x.abs() / t
+                );
             }
             Answer::Numbers(v) => {
                 forms[2] += 1;
@@ -1111,7 +1159,12 @@ fn general_solution_is_a_particular_solution_plus_the_free_span() {
         let diff: Vec<f64> = e.values.iter().zip(&sim).map(|(v, s)| v - s.0).collect();
         assert!(residual_off_span(&diff, &e.basis) < 1e-6, "{}", q.prompt);
         for c in ["A", "B"] {
-            assert!(e.text.contains(c), "{}: free constants in {}", q.prompt, e.text);
+            assert!(
+                e.text.contains(c),
+                "{}: free constants in {}",
+                q.prompt,
+                e.text
+            );
         }
     }
 }
@@ -1124,7 +1177,11 @@ fn is_the_steady_response(q: &Question) {
     times_cover_the_motion(q);
     let sim = Integrator::of(q).at_times(0.0, 0.0, &e.times);
     let diff: Vec<f64> = e.values.iter().zip(&sim).map(|(v, s)| v - s.0).collect();
-    assert!(residual_off_span(&diff, &free_span(q, &e.times)) < 1e-6, "{}", q.prompt);
+    assert!(
+        residual_off_span(&diff, &free_span(q, &e.times)) < 1e-6,
+        "{}",
+        q.prompt
+    );
     let w = q.params.omega;
     let waves: Vec<Vec<f64>> = vec![
         e.times.iter().map(|t| (w * t).cos()).collect(),
@@ -1168,7 +1225,11 @@ fn sine_drive_answers_follow_the_sine_driven_equation() {
                 if q.params.damping > 0.0 {
                     // A cosine-driven x_p would differ from the integrated sine motion by
                     // more than a free motion.
-                    let cos_like: Vec<f64> = e.times.iter().map(|t| (q.params.omega * t).cos() * scale).collect();
+                    let cos_like: Vec<f64> = e
+                        .times
+                        .iter()
+                        .map(|t| (q.params.omega * t).cos() * scale)
+                        .collect();
                     let diff: Vec<f64> = cos_like.iter().zip(&sim).map(|(v, s)| v - s.0).collect();
                     assert!(residual_off_span(&diff, &free_span(&q, &e.times)) > 1e-3);
                 }
@@ -1181,7 +1242,11 @@ fn sine_drive_answers_follow_the_sine_driven_equation() {
                     let amp = (2.0 * e * q.params.omega / (2.0 * PI)).sqrt();
                     assert!(close(v[0], amp, 1e-4), "{}: {} vs {amp}", q.prompt, v[0]);
                 } else {
-                    assert!(close(v[0], amplitude_formula(&q.params, q.params.omega), 1e-12));
+                    assert!(close(
+                        v[0],
+                        amplitude_formula(&q.params, q.params.omega),
+                        1e-12
+                    ));
                 }
             }
             Answer::Category(_) => panic!("{}", q.prompt),
@@ -1203,12 +1268,21 @@ fn constant_drive_answers_follow_the_loaded_equation() {
                 values_follow_the_equation(&q, p.x0, p.v0);
                 times_cover_the_motion(&q);
             }
-            Answer::Numbers(v) if q.prompt.contains("overshoots") || q.prompt.contains("maximum") || q.prompt.contains("dip") => {
+            Answer::Numbers(v)
+                if q.prompt.contains("overshoots")
+                    || q.prompt.contains("maximum")
+                    || q.prompt.contains("dip") =>
+            {
                 forms[2] += 1;
                 let w0 = (p.stiffness / p.mass).sqrt();
                 let samples = sim.run(0.0, 0.0, 4.0 * PI / w0, sim.h() / 4.0);
                 let biggest = samples.iter().fold(0.0f64, |m, s| m.max(s.1));
-                assert!(close(v[0], biggest, 1e-5), "{}: {} vs {biggest}", q.prompt, v[0]);
+                assert!(
+                    close(v[0], biggest, 1e-5),
+                    "{}: {} vs {biggest}",
+                    q.prompt,
+                    v[0]
+                );
             }
             Answer::Numbers(v) => {
                 forms[0] += 1;
@@ -1262,4 +1336,234 @@ fn regime_from_solution_reads_the_case_off_the_shape_of_the_solution() {
         }
     }
     assert_eq!(seen.len(), 4, "every case appears: {seen:?}");
+}
+
+// ----- realistic wings, phrasings, traps -----
+
+/// Questions of every topic from many seeds.
+fn many() -> Vec<Question> {
+    let mut out: Vec<Question> = (0..12)
+        .flat_map(|s| questions(s, 2 * Topic::ALL.len()))
+        .collect();
+    for t in Topic::ALL {
+        out.extend((0..40).map(|i| question_on(t, &mut Rng::for_item(0xBEEF, i))));
+    }
+    out
+}
+
+/// The steady amplitude the question's wing is driven to, where it has one.
+fn driven_amplitude(q: &Question) -> Option<f64> {
+    let p = &q.params;
+    if p.force == 0.0
+        || (p.damping == 0.0
+            && (p.mass * p.omega * p.omega - p.stiffness).abs() <= 1e-9 * p.stiffness)
+    {
+        return None;
+    }
+    Some(amplitude_formula(p, p.omega))
+}
+
+#[test]
+fn wings_are_realistic() {
+    let qs = many();
+    let (mut light, mut critical, mut over, mut undamped, mut total) = (0, 0, 0, 0, 0);
+    let mut amps = Vec::new();
+    for q in &qs {
+        let p = &q.params;
+        assert!(
+            (100.0..=5000.0).contains(&p.mass),
+            "{}: m = {}",
+            q.prompt,
+            p.mass
+        );
+        let zeta = p.damping / (2.0 * (p.mass * p.stiffness).sqrt());
+        total += 1;
+        if p.damping == 0.0 {
+            undamped += 1;
+        } else if (zeta - 1.0).abs() < 1e-9 {
+            critical += 1;
+        } else if zeta > 1.0 {
+            over += 1;
+        } else if (0.02..=0.5).contains(&zeta) {
+            light += 1;
+        }
+        if let Some(a) = driven_amplitude(q) {
+            amps.push(a);
+        }
+    }
+    let share = |n: usize| n as f64 / total as f64;
+    assert!(share(light) >= 0.65, "ζ in 0.02–0.5: {light}/{total}");
+    for (name, n) in [
+        ("critical", critical),
+        ("over", over),
+        ("undamped", undamped),
+    ] {
+        assert!(n > 0, "{name} wings appear");
+        assert!(share(n) < 0.2, "{name}: {n}/{total}");
+    }
+    assert!(share(critical + over + undamped) < 0.35);
+    // Steady amplitudes of millimetres to tens of centimetres.
+    let within = amps.iter().filter(|&&a| (0.001..=0.5).contains(&a)).count();
+    assert!(
+        within as f64 >= 0.95 * amps.len() as f64,
+        "{within} of {} amplitudes in 1 mm – 50 cm",
+        amps.len()
+    );
+    assert!(amps.iter().all(|&a| a < 2.0), "no amplitude of metres");
+}
+
+#[test]
+fn none_is_the_answer_to_at_most_a_quarter_of_any_topic() {
+    for t in Topic::ALL {
+        let qs: Vec<Question> = (0..200)
+            .map(|i| question_on(t, &mut Rng::for_item(0x0D0E, i)))
+            .collect();
+        let none = qs
+            .iter()
+            .filter(|q| q.answer == Answer::Category(Category::None))
+            .count();
+        assert!(
+            none * 4 <= qs.len(),
+            "{}: none {none} of {}",
+            t.id(),
+            qs.len()
+        );
+    }
+}
+
+/// The relative distance of a trap from the answer, computed here independently: the
+/// largest relative difference of the parts (roots in the nearer order, constants on the
+/// scale of the larger).
+fn distance(q: &Question, trap: &Answer) -> f64 {
+    match (&q.answer, trap) {
+        (Answer::Category(a), Answer::Category(b)) => {
+            if a == b {
+                0.0
+            } else {
+                1.0
+            }
+        }
+        (Answer::Numbers(e), Answer::Numbers(t)) if q.topic == Topic::Roots => {
+            let z = |v: &[f64], i: usize| Complex64::new(v[2 * i], v[2 * i + 1]);
+            let d = |a: Complex64, b: Complex64| (a - b).norm() / b.norm();
+            let same = d(z(t, 0), z(e, 0)).max(d(z(t, 1), z(e, 1)));
+            let swapped = d(z(t, 0), z(e, 1)).max(d(z(t, 1), z(e, 0)));
+            same.min(swapped)
+        }
+        (Answer::Numbers(e), Answer::Numbers(t)) => {
+            assert_eq!(e.len(), t.len(), "{}", q.prompt);
+            let big = e.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            e.iter()
+                .zip(t)
+                .map(|(e, t)| (t - e).abs() / e.abs().max(0.1 * big))
+                .fold(0.0, f64::max)
+        }
+        _ => 1.0,
+    }
+}
+
+#[test]
+fn every_trap_is_more_than_two_percent_from_the_answer() {
+    let mut named = std::collections::BTreeSet::new();
+    for q in many() {
+        for t in &q.traps {
+            let d = distance(&q, &t.answer);
+            assert!(
+                d > 0.02,
+                "{}\ntrap {:?} ({}) is {d} from {:?}",
+                q.prompt,
+                t.answer,
+                t.explanation,
+                q.answer
+            );
+            assert!(!t.explanation.is_empty() && !t.explanation.contains('\n'));
+            if let Some(m) = t.misconception {
+                named.insert(m.id());
+            }
+        }
+    }
+    for id in [
+        "natural_for_resonant",
+        "damped_for_resonant",
+        "natural_for_damped",
+        "resonant_for_natural",
+        "b_over_m_for_p",
+        "forgot_mass",
+        "sign",
+        "hertz",
+        "degrees_radians",
+        "arctan_quadrant",
+        "squared",
+        "swapped_constants",
+        "phase_lead",
+    ] {
+        assert!(named.contains(id), "some trap is tagged {id}: {named:?}");
+    }
+}
+
+#[test]
+fn every_topic_is_asked_in_at_least_three_ways() {
+    for t in Topic::ALL {
+        let mut asks = std::collections::BTreeSet::new();
+        for i in 0..60 {
+            let q = question_on(t, &mut Rng::for_item(0xF00D, i));
+            // The wording, with the numbers taken out.
+            let words: String = q
+                .prompt
+                .chars()
+                .map(|c| if c.is_ascii_digit() { '#' } else { c })
+                .collect();
+            asks.insert(words.lines().last().unwrap_or("").to_string());
+        }
+        assert!(asks.len() >= 3, "{}: {asks:#?}", t.id());
+    }
+}
+
+/// The `constants` prompt's numbers, read back from its text: x_p = A cos(ωt − φ) and the
+/// basis rates. Working exactly from them gives c1, c2 within the 0.5% tolerance.
+#[test]
+fn constants_worked_from_the_printed_numbers_are_marked_right() {
+    for i in 0..600 {
+        let q = question_on(Topic::Constants, &mut Rng::for_item(0xC0C0, i));
+        let p = q.params;
+        let text = &q.prompt;
+        let xp = text
+            .split("x_p(t) = ")
+            .nth(1)
+            .unwrap_or_else(|| panic!("{text}"));
+        let amp = number_after(xp, "");
+        let w = number_after(xp, "cos(");
+        assert_eq!(w, p.omega, "{text}");
+        let phi = if xp.split(')').next().unwrap_or("").contains("t - ") {
+            number_after(xp, "t - ")
+        } else {
+            0.0
+        };
+        for v in [p.x0, p.v0] {
+            assert!(text.contains(&format!("= {v} m")), "{text}: {v}");
+        }
+        let (y0, y1) = (p.x0 - amp * phi.cos(), p.v0 - amp * w * phi.sin());
+        let (c1, c2) = if text.contains("ω_d = ") {
+            let (rate, wd) = (
+                number_after(text, "with p = "),
+                number_after(text, "ω_d = "),
+            );
+            (y0, (y1 + rate * y0) / wd)
+        } else if text.contains("r1 = ") {
+            let (r1, r2) = (number_after(text, "r1 = "), number_after(text, "r2 = "));
+            ((y1 - r2 * y0) / (r1 - r2), (r1 * y0 - y1) / (r1 - r2))
+        } else if text.contains("with p = ") {
+            (y0, y1 + number_after(text, "with p = ") * y0)
+        } else {
+            (y0, y1 / number_after(text, "with ω0 = "))
+        };
+        let e = numbers(&q);
+        let floor = 0.1 * e[0].abs().max(e[1].abs());
+        for (got, want) in [(c1, e[0]), (c2, e[1])] {
+            assert!(
+                (got - want).abs() <= 0.005 * want.abs().max(floor),
+                "{text}\nworked {c1}, {c2} vs {e:?}"
+            );
+        }
+    }
 }

@@ -145,7 +145,12 @@ fn ctrl_l_opens_the_lesson_behind_the_question_with_its_numbers() {
     key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
     assert_eq!(a.mode, Mode::Normal);
     assert_eq!(a.params, q_params);
-    assert!(a.current_lesson().unwrap().file.contains("07-complementary"));
+    assert!(
+        a.current_lesson()
+            .unwrap()
+            .file
+            .contains("07-complementary")
+    );
 }
 
 #[test]

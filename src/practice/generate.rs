@@ -50,12 +50,11 @@ const PS: [f64; 32] = [
 /// F0/m in m/s², round, from which F0 is chosen so the steady amplitude is millimetres to
 /// tens of centimetres.
 const FORCES_PER_MASS: [f64; 27] = [
-    0.001, 0.002, 0.0025, 0.004, 0.005, 0.008, 0.01, 0.02, 0.025, 0.04, 0.05, 0.08, 0.1, 0.2,
-    0.25, 0.4, 0.5, 0.8, 1.0, 2.0, 2.5, 4.0, 5.0, 8.0, 10.0, 20.0, 40.0,
+    0.001, 0.002, 0.0025, 0.004, 0.005, 0.008, 0.01, 0.02, 0.025, 0.04, 0.05, 0.08, 0.1, 0.2, 0.25,
+    0.4, 0.5, 0.8, 1.0, 2.0, 2.5, 4.0, 5.0, 8.0, 10.0, 20.0, 40.0,
 ];
 const OMEGAS: [f64; 18] = [
-    0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0, 18.0, 20.0, 25.0,
-    30.0,
+    0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0, 18.0, 20.0, 25.0, 30.0,
 ];
 const X0S: [f64; 10] = [0.0, 0.0, 0.0, 0.0, 0.01, 0.02, 0.05, 0.1, -0.02, -0.05];
 const V0S: [f64; 8] = [0.0, 0.0, 0.0, 0.05, 0.1, -0.1, 0.2, -0.2];
@@ -65,12 +64,12 @@ pub const AMPLITUDE_RANGE: (f64, f64) = (0.002, 0.3);
 
 /// Whether p (s⁻¹) on a wing with ω0² = `w0sq` falls in `regime`, with margins so that
 /// no question sits on a boundary a student's rounding could cross. Underdamped wings with
-/// a peak have damping ratios ζ = p/ω0 from 0.02 to 0.55, as real wing sections do.
+/// a peak have damping ratios ζ = p/ω0 from 0.02 to 0.5, as real wing sections do.
 fn p_fits(regime: Regime, p: f64, w0sq: f64) -> bool {
     let z2 = p * p / w0sq;
     match regime {
         Regime::Undamped => p == 0.0,
-        Regime::Peak => (0.0004..=0.3025).contains(&z2),
+        Regime::Peak => (0.0004..=0.25).contains(&z2),
         Regime::Flat => (0.55..=0.9).contains(&z2),
         Regime::Critical => z2 == 1.0,
         Regime::Over => (1.2..=12.0).contains(&z2),
@@ -165,18 +164,24 @@ pub(super) fn pick(rng: &mut Rng, items: &[f64]) -> f64 {
 fn regimes(topic: Topic) -> &'static [Regime] {
     use Regime::*;
     match topic {
-        Topic::DampingCase => &[Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over],
+        Topic::DampingCase => &[Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over],
         // `none` (Flat, Critical, Over) one time in six.
-        Topic::ResonantFrequency => &[Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Over],
+        Topic::ResonantFrequency => &[
+            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Over,
+        ],
         // `none` (Critical, Over) one time in six.
-        Topic::DampedFrequency => &[Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Undamped, Critical, Over],
-        Topic::QualityFactor => &[Peak, Peak, Peak, Peak, Flat, Critical, Over],
+        Topic::DampedFrequency => &[
+            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Undamped, Critical, Over,
+        ],
+        Topic::QualityFactor => &[Peak, Peak, Peak, Peak, Peak, Peak, Flat, Critical, Over],
         // Something has to die away for a steady state to be reached.
-        Topic::SteadyState | Topic::SettlingTime => &[Peak, Peak, Peak, Flat],
-        Topic::Phase | Topic::Amplitude => &[Peak, Peak, Peak, Peak, Flat, Critical, Over, Undamped],
-        Topic::Roots | Topic::NaturalFrequency | Topic::Constants => {
-            &[Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over]
-        }
+        Topic::SteadyState | Topic::SettlingTime => &[Peak, Peak, Peak, Peak, Peak, Peak, Flat],
+        Topic::Phase | Topic::Amplitude => &[
+            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Critical, Over, Undamped,
+        ],
+        Topic::Roots | Topic::NaturalFrequency | Topic::Constants => &[
+            Peak, Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over,
+        ],
         _ => super::papers::regimes(topic),
     }
 }
@@ -209,8 +214,9 @@ pub const TRAP_MARGIN: f64 = 0.02;
 /// would come within [`TRAP_MARGIN`] of the right one are drawn again.
 pub fn question_on(topic: Topic, rng: &mut Rng) -> Question {
     let mut last = None;
+    // The regime is drawn once, so that redrawing a wing keeps each regime's share.
+    let regime = rng.pick(regimes(topic)).unwrap_or(Regime::Peak);
     for _ in 0..60 {
-        let regime = rng.pick(regimes(topic)).unwrap_or(Regime::Peak);
         let bounded = !matches!(
             topic,
             Topic::NaturalFrequency
@@ -244,7 +250,9 @@ fn answer_finite(q: &Question) -> bool {
 
 /// Whether every trap of `q` is more than [`TRAP_MARGIN`] from its answer.
 pub fn traps_clear(q: &Question) -> bool {
-    q.traps.iter().all(|t| trap_distance(&q.answer, &t.answer) > TRAP_MARGIN)
+    q.traps
+        .iter()
+        .all(|t| trap_distance(&q.answer, &t.answer) > TRAP_MARGIN)
 }
 
 /// The relative distance between an answer and a trap: the largest relative difference of
@@ -462,8 +470,12 @@ fn natural_frequency(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let ask_text = match ask(v) {
         0 => "Find its natural (undamped) angular frequency ω0, in s⁻¹.",
-        1 => "Show that the natural angular frequency of the undamped system is ω0 = √(k/m) and find its value in rad/s.",
-        _ => "Find the angular frequency ω0 at which the wing would oscillate if the damper were removed.",
+        1 => {
+            "Show that the natural angular frequency of the undamped system is ω0 = √(k/m) and find its value in rad/s."
+        }
+        _ => {
+            "Find the angular frequency ω0 at which the wing would oscillate if the damper were removed."
+        }
     };
     let prompt = format!("{}\n{ask_text}", s.intro(v));
     let hints = vec![
@@ -541,8 +553,12 @@ fn damping_case(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let ask_text = match ask(v) {
         0 => "Is its free motion undamped, underdamped, critically damped or overdamped?",
-        1 => "Determine whether the system is lightly damped, critically damped or heavily damped (or undamped), giving a reason.",
-        _ => "State, with a reason, the type of damping: will the wing oscillate as its free motion dies away?",
+        1 => {
+            "Determine whether the system is lightly damped, critically damped or heavily damped (or undamped), giving a reason."
+        }
+        _ => {
+            "State, with a reason, the type of damping: will the wing oscillate as its free motion dies away?"
+        }
     };
     let prompt = format!("{}\n{ask_text}", s.intro(v));
     let hints = vec![
@@ -645,9 +661,15 @@ fn roots(s: &Sheet, v: usize) -> Parts {
 fn damped_frequency(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let ask_text = match ask(v) {
-        0 => "Find the damped frequency ω_d of its free (transient) motion in s⁻¹, or type none if the free motion does not oscillate.",
-        1 => "The wing is displaced and released. Find the angular frequency ω_d of the resulting damped oscillations (none if it does not oscillate).",
-        _ => "Find the quasi-frequency ω_d of the transient x_c(t), in rad/s, or type none if x_c does not oscillate.",
+        0 => {
+            "Find the damped frequency ω_d of its free (transient) motion in s⁻¹, or type none if the free motion does not oscillate."
+        }
+        1 => {
+            "The wing is displaced and released. Find the angular frequency ω_d of the resulting damped oscillations (none if it does not oscillate)."
+        }
+        _ => {
+            "Find the quasi-frequency ω_d of the transient x_c(t), in rad/s, or type none if x_c does not oscillate."
+        }
     };
     let prompt = format!("{}\n{ask_text}", s.intro(v));
     let hints = vec![
@@ -715,12 +737,22 @@ fn resonant_frequency(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let wr_sq = (-2.0 * a.p).mul_add(a.p, a.omega0_sq);
     let ask_text = match ask(v) {
-        0 => "At what drive frequency ω_r (s⁻¹) is the steady-state amplitude largest? Type none if A(ω) has no peak at any ω > 0.",
-        1 => "Find the practical resonance frequency ω_r: the value of ω that maximises the amplitude of the steady-state response (none if there is no such ω > 0).",
-        _ => "The drive frequency ω can be varied. For what ω > 0 are the forced oscillations largest? Type none if the amplitude only falls as ω grows.",
+        0 => {
+            "At what drive frequency ω_r (s⁻¹) is the steady-state amplitude largest? Type none if A(ω) has no peak at any ω > 0."
+        }
+        1 => {
+            "Find the practical resonance frequency ω_r: the value of ω that maximises the amplitude of the steady-state response (none if there is no such ω > 0)."
+        }
+        _ => {
+            "The drive frequency ω can be varied. For what ω > 0 are the forced oscillations largest? Type none if the amplitude only falls as ω grows."
+        }
     };
     let intro = match (v / 3) % 3 {
-        0 => format!("{}, driven by a force of amplitude F0 = {} N.", s.wing(), s.f0),
+        0 => format!(
+            "{}, driven by a force of amplitude F0 = {} N.",
+            s.wing(),
+            s.f0
+        ),
         1 => format!(
             "A wing section (m = {} kg, b = {} kg/s, k = {} N/m) is driven by a periodic force F0 cos(ωt) with F0 = {} N.",
             s.m, s.b, s.k, s.f0
@@ -943,7 +975,10 @@ fn phase(s: &Sheet, v: usize) -> Parts {
         traps.push(named(
             &[slipped],
             Misconception::BOverMForP,
-            format!("That uses p = b/m; 2pω = (b/m)·ω with p = b/(2m) = {}.", s.p),
+            format!(
+                "That uses p = b/m; 2pω = (b/m)·ω with p = b/(2m) = {}.",
+                s.p
+            ),
         ));
     }
     (prompt, numbers(&[phi]), hints, solution, traps)
@@ -997,9 +1032,10 @@ fn constants(s: &Sheet, v: usize) -> Parts {
             format!("p = {} and ω_d = {}", n(p), n(omega_d)),
             "x_c(0) = c1 and x_c'(0) = −p·c1 + ω_d·c2.",
         ),
-        Complementary::Critical { p } => {
-            (format!("p = {}", n(p)), "x_c(0) = c1 and x_c'(0) = c2 − p·c1.")
-        }
+        Complementary::Critical { p } => (
+            format!("p = {}", n(p)),
+            "x_c(0) = c1 and x_c'(0) = c2 − p·c1.",
+        ),
         Complementary::Overdamped { r1, r2 } => (
             format!("r1 = {} and r2 = {}", n(r1), n(r2)),
             "x_c(0) = c1 + c2 and x_c'(0) = r1·c1 + r2·c2.",
@@ -1104,7 +1140,10 @@ fn quality_factor(s: &Sheet, v: usize) -> Parts {
         num(q)
     );
     let traps = vec![
-        trap(&[a.omega0 / a.p], "That is ω0/p: Q = ω0/(2p), with 2p = b/m."),
+        trap(
+            &[a.omega0 / a.p],
+            "That is ω0/p: Q = ω0/(2p), with 2p = b/m.",
+        ),
         named(
             &[a.omega0 / (2.0 * s.slipped_p())],
             Misconception::BOverMForP,
@@ -1127,9 +1166,15 @@ fn steady_state(s: &Sheet, v: usize) -> Parts {
         _ => format!("e^(−{}t)", s.p),
     };
     let ask_text = match ask(v) {
-        0 => "Long after the start, which part of X(t) = x_p + x_c is left? Give the amplitude A (m) and angular frequency ω (s⁻¹) of the motion that remains, as A, ω.",
-        1 => "Describe the motion for large t: give the amplitude A (m) and angular frequency ω (s⁻¹) of the steady-state oscillation, as A, ω.",
-        _ => "What motion survives once the transient has died away? Give its amplitude A in m and its angular frequency ω in rad/s, as A, ω.",
+        0 => {
+            "Long after the start, which part of X(t) = x_p + x_c is left? Give the amplitude A (m) and angular frequency ω (s⁻¹) of the motion that remains, as A, ω."
+        }
+        1 => {
+            "Describe the motion for large t: give the amplitude A (m) and angular frequency ω (s⁻¹) of the steady-state oscillation, as A, ω."
+        }
+        _ => {
+            "What motion survives once the transient has died away? Give its amplitude A in m and its angular frequency ω in rad/s, as A, ω."
+        }
     };
     let prompt = format!(
         "{} It starts from x(0) = {} m and x'(0) = {} m/s.\n{ask_text}",

@@ -34,12 +34,16 @@ pub(super) fn regimes(topic: Topic) -> &'static [Regime] {
         | Topic::PeakAmplitude
         | Topic::AveragePower
         | Topic::SettlingTime => &[Peak],
-        Topic::Period | Topic::FrequencyHz => &[Peak, Peak, Peak, Peak, Peak, Flat, Undamped],
+        Topic::Period | Topic::FrequencyHz => &[
+            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Undamped,
+        ],
         Topic::PureResonance => &[Undamped],
-        Topic::EnergyPerCycle => &[Peak, Peak, Peak, Flat, Over],
+        Topic::EnergyPerCycle => &[Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Over],
         Topic::RegimeFromSolution => &[Peak, Peak, Flat, Critical, Over, Over, Undamped],
-        Topic::ConstantDrive => &[Peak, Peak, Peak, Peak, Flat, Critical, Over],
-        _ => &[Peak, Peak, Peak, Peak, Flat, Critical, Over, Undamped],
+        Topic::ConstantDrive => &[Peak, Peak, Peak, Peak, Peak, Peak, Flat, Critical, Over],
+        _ => &[
+            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Critical, Over, Undamped,
+        ],
     }
 }
 
@@ -211,7 +215,11 @@ fn n5(x: f64) -> String {
 /// `2.6458t`, or `t` when the rate is 1.
 fn rate_t(r: f64) -> String {
     let s = n5(r);
-    if s == "1" { "t".to_string() } else { format!("{s}t") }
+    if s == "1" {
+        "t".to_string()
+    } else {
+        format!("{s}t")
+    }
 }
 
 /// `a·u + b·v` with the signs folded in; terms that print as 0 left out.
@@ -296,7 +304,10 @@ fn transient_text(c: &Complementary, c1: Option<f64>, c2: Option<f64>) -> String
     let inner = |u: &str, w: &str| -> String {
         match (c1, c2) {
             (Some(x), Some(y)) => combine(&[(x, u.to_string()), (y, w.to_string())]),
-            _ => format!("A {u} + B {w}").replace("A  +", "A +").trim().to_string(),
+            _ => format!("A {u} + B {w}")
+                .replace("A  +", "A +")
+                .trim()
+                .to_string(),
         }
     };
     let wrap = |factor: String, body: String| {
@@ -363,7 +374,12 @@ fn sample_times(a: &Analysis, omega: f64) -> Vec<f64> {
     (0..64).map(|i| span * f64::from(i) / 63.0).collect()
 }
 
-fn expression(text: String, times: Vec<f64>, f: impl Fn(f64) -> f64, basis: Vec<Vec<f64>>) -> Answer {
+fn expression(
+    text: String,
+    times: Vec<f64>,
+    f: impl Fn(f64) -> f64,
+    basis: Vec<Vec<f64>>,
+) -> Answer {
     let values = times.iter().map(|&t| f(t)).collect();
     Answer::Expression(ExpressionAnswer {
         text,
@@ -406,7 +422,12 @@ impl Steady {
         if self.omega == 0.0 {
             return n5(self.amp * self.phi.cos());
         }
-        wave(self.amp, if self.sine { "sin" } else { "cos" }, self.omega, self.phi)
+        wave(
+            self.amp,
+            if self.sine { "sin" } else { "cos" },
+            self.omega,
+            self.phi,
+        )
     }
 }
 
@@ -446,7 +467,9 @@ fn critical_damping(s: &Sheet, v: usize) -> Parts {
     let (m, k, b) = (pr.mass, pr.stiffness, pr.damping);
     let asked = match ask(v) {
         0 => "critically damped",
-        1 => "critically damped, so that it returns to rest as fast as possible without oscillating",
+        1 => {
+            "critically damped, so that it returns to rest as fast as possible without oscillating"
+        }
         _ => "on the boundary between oscillating and not oscillating (critical damping)",
     };
     let (prompt, answer, hints, solution, traps) = match form(v, 3) {
@@ -540,7 +563,9 @@ fn design_damping(s: &Sheet, v: usize) -> Parts {
         1 => format!(
             "The damper is to be chosen as light as possible. Find the least b (kg/s) such that {what}."
         ),
-        _ => format!("An engineer must fit a damper. What is the minimum b (kg/s) for which {what}?"),
+        _ => {
+            format!("An engineer must fit a damper. What is the minimum b (kg/s) for which {what}?")
+        }
     };
     let wing = format!(
         "A wing section of mass m = {} kg and stiffness k = {} N/m is driven by F0 cos(ωt) with F0 = {} N",
@@ -551,7 +576,9 @@ fn design_damping(s: &Sheet, v: usize) -> Parts {
         let prompt = format!(
             "{wing} at ω = {} s⁻¹.\n{}",
             s.w,
-            design(&format!("the steady-state amplitude does not exceed {bound_text}"))
+            design(&format!(
+                "the steady-state amplitude does not exceed {bound_text}"
+            ))
         );
         let hints = vec![
             "A = F0/√((k − mω²)² + (bω)²), and it falls as b grows: set A equal to the bound and solve for b.".to_string(),
@@ -630,7 +657,9 @@ fn period(s: &Sheet, v: usize) -> Parts {
     let t = 2.0 * PI / wd;
     let ask_text = match ask(v) {
         0 => "Find the period T of its free oscillations, in s.",
-        1 => "The wing is pulled down and released. Find the time between successive maxima of its displacement, in s.",
+        1 => {
+            "The wing is pulled down and released. Find the time between successive maxima of its displacement, in s."
+        }
         _ => "Find the period of the (damped) free motion, T = 2π/ω_d, in seconds.",
     };
     let prompt = format!("{}\n{ask_text}", s.free_intro(v));
@@ -687,11 +716,19 @@ fn frequency_hz(s: &Sheet, v: usize) -> Parts {
     };
     let f = w / (2.0 * PI);
     let ask_text = match (damped, ask(v)) {
-        (false, 0) => "Find the natural frequency f0 of the undamped wing in Hz (cycles per second).",
-        (false, 1) => "Find the frequency, in hertz, at which the wing would vibrate freely if the damper were removed.",
-        (false, _) => "How many oscillations per second would the wing make without its damper? Give f0 in Hz.",
+        (false, 0) => {
+            "Find the natural frequency f0 of the undamped wing in Hz (cycles per second)."
+        }
+        (false, 1) => {
+            "Find the frequency, in hertz, at which the wing would vibrate freely if the damper were removed."
+        }
+        (false, _) => {
+            "How many oscillations per second would the wing make without its damper? Give f0 in Hz."
+        }
         (true, 0) => "Find the frequency f_d of its damped free oscillations in Hz.",
-        (true, 1) => "The wing is displaced and released. How many oscillations per second does it make? Give the frequency in Hz.",
+        (true, 1) => {
+            "The wing is displaced and released. How many oscillations per second does it make? Give the frequency in Hz."
+        }
         (true, _) => "Find, in hertz, the frequency of the transient oscillation.",
     };
     let prompt = format!("{}\n{ask_text}", s.free_intro(v));
@@ -738,12 +775,24 @@ fn log_decrement(s: &Sheet, v: usize) -> Parts {
         f @ (0 | 1) => {
             let ratio_asked = f == 0;
             let ask_text = match (ratio_asked, ask(v)) {
-                (true, 0) => "The wing is displaced and released. Find the ratio x_(n+1)/x_n of the heights of successive maxima.",
-                (true, 1) => "Each swing of the free motion is smaller than the last. By what factor does the amplitude shrink from one maximum to the next?",
-                (true, _) => "Find the ratio of successive peak displacements of the free oscillation (a number below 1).",
-                (false, 0) => "Find the logarithmic decrement δ = ln(x_n/x_(n+1)) of its free oscillation.",
-                (false, 1) => "Find the logarithmic decrement of the damped free motion, the natural log of the ratio of successive maxima.",
-                (false, _) => "The free oscillations decay. Find δ = p·T_d, the logarithmic decrement.",
+                (true, 0) => {
+                    "The wing is displaced and released. Find the ratio x_(n+1)/x_n of the heights of successive maxima."
+                }
+                (true, 1) => {
+                    "Each swing of the free motion is smaller than the last. By what factor does the amplitude shrink from one maximum to the next?"
+                }
+                (true, _) => {
+                    "Find the ratio of successive peak displacements of the free oscillation (a number below 1)."
+                }
+                (false, 0) => {
+                    "Find the logarithmic decrement δ = ln(x_n/x_(n+1)) of its free oscillation."
+                }
+                (false, 1) => {
+                    "Find the logarithmic decrement of the damped free motion, the natural log of the ratio of successive maxima."
+                }
+                (false, _) => {
+                    "The free oscillations decay. Find δ = p·T_d, the logarithmic decrement."
+                }
             };
             let prompt = format!("{}\n{ask_text}", s.free_intro(v));
             let hints = vec![
@@ -779,7 +828,10 @@ fn log_decrement(s: &Sheet, v: usize) -> Parts {
                 traps.push(named(
                     &[shape(d)],
                     Misconception::BOverMForP,
-                    format!("That uses p = b/m; the envelope is e^(−pt) with p = b/(2m) = {}.", s.p),
+                    format!(
+                        "That uses p = b/m; the envelope is e^(−pt) with p = b/(2m) = {}.",
+                        s.p
+                    ),
                 ));
             }
             if ratio_asked {
@@ -797,9 +849,17 @@ fn log_decrement(s: &Sheet, v: usize) -> Parts {
             let b = a.params.damping;
             let percent = exact(100.0 * r);
             let ask_text = match ask(v) {
-                0 => format!("Released, it oscillates and each maximum is {} of the one before. Find b (kg/s).", exact(r)),
-                1 => format!("Each swing of its free motion reaches {percent}% of the height of the previous one. Find the damping constant b in kg/s."),
-                _ => format!("Its free oscillations decay so that x_(n+1)/x_n = {}. Find the damping coefficient b (kg/s).", exact(r)),
+                0 => format!(
+                    "Released, it oscillates and each maximum is {} of the one before. Find b (kg/s).",
+                    exact(r)
+                ),
+                1 => format!(
+                    "Each swing of its free motion reaches {percent}% of the height of the previous one. Find the damping constant b in kg/s."
+                ),
+                _ => format!(
+                    "Its free oscillations decay so that x_(n+1)/x_n = {}. Find the damping coefficient b (kg/s).",
+                    exact(r)
+                ),
             };
             let prompt = format!(
                 "A wing section of mass m = {} kg has stiffness k = {} N/m and a damper of unknown constant b.\n{ask_text}",
@@ -853,9 +913,15 @@ fn settling_time(s: &Sheet, v: usize) -> Parts {
     if form(v, 2) == 0 {
         let t = (1.0 / f).ln() / a.p;
         let ask_text = match ask(v) {
-            0 => format!("The wing is displaced and released. How long (s) until the envelope of its oscillation has fallen to {pct}% of its initial size?"),
-            1 => format!("After a gust the wing oscillates freely. Find the time for the amplitude of these oscillations to decay to {pct}% of its starting value."),
-            _ => format!("The free motion is x = R e^(−pt) cos(ω_d t − δ). Find the time at which its envelope is {pct}% of R."),
+            0 => format!(
+                "The wing is displaced and released. How long (s) until the envelope of its oscillation has fallen to {pct}% of its initial size?"
+            ),
+            1 => format!(
+                "After a gust the wing oscillates freely. Find the time for the amplitude of these oscillations to decay to {pct}% of its starting value."
+            ),
+            _ => format!(
+                "The free motion is x = R e^(−pt) cos(ω_d t − δ). Find the time at which its envelope is {pct}% of R."
+            ),
         };
         let prompt = format!("{}\n{ask_text}", s.free_intro(v));
         let hints = vec![
@@ -876,7 +942,10 @@ fn settling_time(s: &Sheet, v: usize) -> Parts {
             named(
                 &[t / 2.0],
                 Misconception::BOverMForP,
-                format!("That takes p = b/m; the envelope decays as e^(−pt) with p = b/(2m) = {}.", s.p),
+                format!(
+                    "That takes p = b/m; the envelope decays as e^(−pt) with p = b/(2m) = {}.",
+                    s.p
+                ),
             ),
             trap(
                 &[(1.0 / f).log10() / a.p],
@@ -898,9 +967,15 @@ fn settling_time(s: &Sheet, v: usize) -> Parts {
         )
         .replace("+ -", "- ");
         let ask_text = match ask(v) {
-            0 => format!("How long (s) until the envelope of the transient is below {pct}% of the steady amplitude A?"),
-            1 => format!("The motion counts as settled once the transient's envelope is under {pct}% of A. When is that?"),
-            _ => format!("Find the time after which the transient's envelope stays below {pct}% of the steady-state amplitude."),
+            0 => format!(
+                "How long (s) until the envelope of the transient is below {pct}% of the steady amplitude A?"
+            ),
+            1 => format!(
+                "The motion counts as settled once the transient's envelope is under {pct}% of A. When is that?"
+            ),
+            _ => format!(
+                "Find the time after which the transient's envelope stays below {pct}% of the steady-state amplitude."
+            ),
         };
         let prompt = format!(
             "{} It starts from x(0) = {} m and x'(0) = {} m/s, and its transient is x_c = {xc}, while the steady-state amplitude is A = {} m.\n{ask_text}",
@@ -910,7 +985,8 @@ fn settling_time(s: &Sheet, v: usize) -> Parts {
             n5(amp)
         );
         let hints = vec![
-            "The envelope of e^(−pt)(c1 cos ω_d t + c2 sin ω_d t) is √(c1² + c2²)·e^(−pt).".to_string(),
+            "The envelope of e^(−pt)(c1 cos ω_d t + c2 sin ω_d t) is √(c1² + c2²)·e^(−pt)."
+                .to_string(),
             format!(
                 "√(c1² + c2²) = √({}² + {}²) = {}; solve {}·e^(−{}t) = {}·{}.",
                 n5(a.c1),
@@ -944,7 +1020,10 @@ fn settling_time(s: &Sheet, v: usize) -> Parts {
         let traps = vec![named(
             &[t / 2.0],
             Misconception::BOverMForP,
-            format!("That takes the decay rate as b/m; the envelope decays as e^(−pt) with p = b/(2m) = {}.", s.p),
+            format!(
+                "That takes the decay rate as b/m; the envelope decays as e^(−pt) with p = b/(2m) = {}.",
+                s.p
+            ),
         )];
         (prompt, numbers(&[t]), hints, solution, traps)
     }
@@ -956,8 +1035,12 @@ fn peak_amplitude(s: &Sheet, v: usize) -> Parts {
     let wr = a.resonance.omega_r().unwrap_or(f64::NAN);
     let peak = a.force_per_mass / (2.0 * a.p * wd);
     let ask_text = match ask(v) {
-        0 => "Find the largest steady-state amplitude that any drive frequency ω can produce, in m.",
-        1 => "The drive frequency is tuned to practical resonance ω_r. Find the amplitude of the forced oscillations there, in m.",
+        0 => {
+            "Find the largest steady-state amplitude that any drive frequency ω can produce, in m."
+        }
+        1 => {
+            "The drive frequency is tuned to practical resonance ω_r. Find the amplitude of the forced oscillations there, in m."
+        }
         _ => "Find the maximum value of the steady-state amplitude A(ω), in m.",
     };
     let prompt = format!(
@@ -973,7 +1056,12 @@ fn peak_amplitude(s: &Sheet, v: usize) -> Parts {
             "At ω_r, |p(iω_r)|² = 4p²(ω0² − p²), so |p(iω_r)| = 2p·ω_d with ω_d = √(ω0² − p²) = {} s⁻¹.",
             num(wd)
         ),
-        format!("A_max = (F0/m)/(2p·ω_d) = {}/(2·{}·{}).", s.fpm, s.p, num(wd)),
+        format!(
+            "A_max = (F0/m)/(2p·ω_d) = {}/(2·{}·{}).",
+            s.fpm,
+            s.p,
+            num(wd)
+        ),
     ];
     let solution = format!(
         "{}\nω_r = √(ω0² − 2p²) = {} s⁻¹ and |p(iω_r)| = 2p·√(ω0² − p²) = {}\nA_max = (F0/m)/|p(iω_r)| = {}/{} = {} m.",
@@ -1007,8 +1095,12 @@ fn energy_per_cycle(s: &Sheet, v: usize) -> Parts {
     let e = PI * b * w * amp * amp;
     let given_a = form(v, 2) == 1;
     let ask_text = match ask(v) {
-        0 => "How much energy (J) does the damper take out of the wing in each cycle of the steady-state motion?",
-        1 => "Find the work done against the damping force b·x' in one period of the steady oscillation, in J.",
+        0 => {
+            "How much energy (J) does the damper take out of the wing in each cycle of the steady-state motion?"
+        }
+        1 => {
+            "Find the work done against the damping force b·x' in one period of the steady oscillation, in J."
+        }
         _ => "In the steady state, find the energy dissipated per cycle by the damper, in joules.",
     };
     let prompt = if given_a {
@@ -1081,7 +1173,9 @@ fn average_power(s: &Sheet, v: usize) -> Parts {
             let pw = 0.5 * b * w * w * amp * amp;
             let ask_text = match ask(v) {
                 0 => "Find the mean power (W) the driving force supplies in the steady state.",
-                1 => "Find the average rate at which the drive does work on the wing over one cycle of the steady motion, in W.",
+                1 => {
+                    "Find the average rate at which the drive does work on the wing over one cycle of the steady motion, in W."
+                }
                 _ => "In the steady state, what power (W) does the drive feed in on average?",
             };
             let prompt = format!("{wing} at ω = {} s⁻¹.\n{ask_text}", s.w);
@@ -1106,13 +1200,18 @@ fn average_power(s: &Sheet, v: usize) -> Parts {
         }
         1 => {
             let ask_text = match ask(v) {
-                0 => "At what drive frequency ω (s⁻¹) is the mean power the drive supplies largest?",
-                1 => "The drive frequency can be varied. For which ω is the average power absorbed by the wing a maximum?",
+                0 => {
+                    "At what drive frequency ω (s⁻¹) is the mean power the drive supplies largest?"
+                }
+                1 => {
+                    "The drive frequency can be varied. For which ω is the average power absorbed by the wing a maximum?"
+                }
                 _ => "Find the ω that maximises the average power input ½·b·ω²·A(ω)².",
             };
             let prompt = format!("{wing}.\n{ask_text}");
             let hints = vec![
-                "½·b·ω²·A² = ½·b·F0²·ω²/((k − mω²)² + b²ω²) = ½·F0²·b/((k/ω − mω)² + b²).".to_string(),
+                "½·b·ω²·A² = ½·b·F0²·ω²/((k − mω²)² + b²ω²) = ½·F0²·b/((k/ω − mω)² + b²)."
+                    .to_string(),
                 "That is largest when k/ω − mω = 0.".to_string(),
                 format!("ω = √(k/m) = √({}/{}).", s.k, s.m),
             ];
@@ -1141,13 +1240,20 @@ fn average_power(s: &Sheet, v: usize) -> Parts {
             let pmax = f0 * f0 / (2.0 * b);
             let ask_text = match ask(v) {
                 0 => "As ω is varied, what is the largest mean power (W) the drive can supply?",
-                1 => "Find the maximum, over all drive frequencies, of the average power absorbed by the wing, in W.",
-                _ => "The drive is tuned for the greatest power transfer. Find that mean power in W.",
+                1 => {
+                    "Find the maximum, over all drive frequencies, of the average power absorbed by the wing, in W."
+                }
+                _ => {
+                    "The drive is tuned for the greatest power transfer. Find that mean power in W."
+                }
             };
             let prompt = format!("{wing}.\n{ask_text}");
             let hints = vec![
                 "P(ω) = ½·F0²·b/((k/ω − mω)² + b²).".to_string(),
-                format!("It is largest at ω0 = √(k/m) = {} s⁻¹, where k/ω − mω = 0.", s.w0),
+                format!(
+                    "It is largest at ω0 = √(k/m) = {} s⁻¹, where k/ω − mω = 0.",
+                    s.w0
+                ),
                 format!("P_max = F0²/(2b) = {}²/(2·{}).", s.f0, s.b),
             ];
             let solution = format!(
@@ -1200,7 +1306,8 @@ fn pure_resonance(s: &Sheet, v: usize) -> Parts {
             "p(iω0) = 0, so the ERF fails; the resonant case gives x_p = Re[t·(F0/m)e^(iω0 t)/p'(iω0)] with p'(iω0) = 2iω0 = {}i.",
             num(2.0 * w0)
         ),
-        "So x_p = (F0/(2mω0))·t·sin(ω0 t): an oscillation whose amplitude grows linearly with t.".to_string(),
+        "So x_p = (F0/(2mω0))·t·sin(ω0 t): an oscillation whose amplitude grows linearly with t."
+            .to_string(),
         format!(
             "F0/(2mω0) = {}/(2·{}·{}) = {} m/s.",
             s.f0,
@@ -1226,7 +1333,9 @@ fn pure_resonance(s: &Sheet, v: usize) -> Parts {
         0 => {
             let ask_text = match ask(v) {
                 0 => "The amplitude of the response grows like c·t. Find c, in m/s.",
-                1 => "Show that x_p = c·t·sin(ω0 t) and find the rate c (m/s) at which the amplitude grows.",
+                1 => {
+                    "Show that x_p = c·t·sin(ω0 t) and find the rate c (m/s) at which the amplitude grows."
+                }
                 _ => "At what rate (m per second) does the amplitude of the oscillation grow?",
             };
             let prompt = format!("{intro}\n{ask_text}");
@@ -1247,19 +1356,40 @@ fn pure_resonance(s: &Sheet, v: usize) -> Parts {
             };
             let prompt = format!("{intro}\n{ask_text}");
             let times = sample_times(a, w0);
-            let answer = expression(xp_text, times, move |t| rate * t * (w0 * t).sin(), Vec::new());
+            let answer = expression(
+                xp_text,
+                times,
+                move |t| rate * t * (w0 * t).sin(),
+                Vec::new(),
+            );
             (prompt, answer, hints, base, Vec::new())
         }
         _ => {
             let l = reach(v);
             let t = l / rate;
             let ask_text = match ask(v) {
-                0 => format!("Roughly when (s) does the amplitude of the oscillation reach {} m?", exact(l)),
-                1 => format!("The structure fails if the wing swings {} m from equilibrium. Using the growing amplitude c·t, estimate when, in s.", exact(l)),
-                _ => format!("How long (s) until the envelope (F0/(2mω0))·t of the forced response reaches {} m?", exact(l)),
+                0 => format!(
+                    "Roughly when (s) does the amplitude of the oscillation reach {} m?",
+                    exact(l)
+                ),
+                1 => format!(
+                    "The structure fails if the wing swings {} m from equilibrium. Using the growing amplitude c·t, estimate when, in s.",
+                    exact(l)
+                ),
+                _ => format!(
+                    "How long (s) until the envelope (F0/(2mω0))·t of the forced response reaches {} m?",
+                    exact(l)
+                ),
             };
             let prompt = format!("{intro}\n{ask_text}");
-            let solution = format!("{base}\nThe envelope {}·t reaches {} m at t = {}/{} = {} s.", num(rate), exact(l), exact(l), num(rate), num(t));
+            let solution = format!(
+                "{base}\nThe envelope {}·t reaches {} m at t = {}/{} = {} s.",
+                num(rate),
+                exact(l),
+                exact(l),
+                num(rate),
+                num(t)
+            );
             let traps = vec![named(
                 &[l * 2.0 * w0 / a.params.force],
                 Misconception::ForgotMass,
@@ -1275,15 +1405,24 @@ fn general_solution(s: &Sheet, v: usize) -> Parts {
     let xp = Steady::of(a, false);
     let c = a.complementary;
     let ask_text = match ask(v) {
-        0 => "Find the general solution X(t), with arbitrary constants (call them A and B, or c1 and c2).",
-        1 => "Find the general solution of the differential equation. Type it as an expression in t with two free constants.",
-        _ => "Solve the equation: give X(t) = x_p + x_c, with x_c containing two arbitrary constants.",
+        0 => {
+            "Find the general solution X(t), with arbitrary constants (call them A and B, or c1 and c2)."
+        }
+        1 => {
+            "Find the general solution of the differential equation. Type it as an expression in t with two free constants."
+        }
+        _ => {
+            "Solve the equation: give X(t) = x_p + x_c, with x_c containing two arbitrary constants."
+        }
     };
     let prompt = format!("{}\n{ask_text}", s.intro(v));
     let text = plus(&transient_text(&c, None, None), &xp.text());
     let [u, w] = basis_text(&c);
     let hints = vec![
-        format!("x_c solves the unforced equation: {}.", crate::describe::characteristic_equation(a)),
+        format!(
+            "x_c solves the unforced equation: {}.",
+            crate::describe::characteristic_equation(a)
+        ),
         format!("The roots give x_c = A·{u} + B·{w}."),
         format!("x_p = (F0/m)/|p(iω)|·cos(ωt − φ) = {}.", xp.text()),
     ];
@@ -1305,14 +1444,26 @@ fn particular_solution(s: &Sheet, v: usize) -> Parts {
     let xp = Steady::of(a, false);
     let (re, im, abs) = s.p_of_i_omega();
     let ask_text = match ask(v) {
-        0 => "Find the particular solution x_p(t) (the steady-state response), as an expression in t.",
-        1 => "Find a particular integral of the form a cos(ωt) + b sin(ωt). Type x_p(t) in any equivalent form.",
-        _ => "Using the exponential response formula, find x_p(t) in the form R cos(ωt − φ), or any equivalent form.",
+        0 => {
+            "Find the particular solution x_p(t) (the steady-state response), as an expression in t."
+        }
+        1 => {
+            "Find a particular integral of the form a cos(ωt) + b sin(ωt). Type x_p(t) in any equivalent form."
+        }
+        _ => {
+            "Using the exponential response formula, find x_p(t) in the form R cos(ωt − φ), or any equivalent form."
+        }
     };
     let prompt = format!("{}\n{ask_text}", s.intro(v));
     let hints = vec![
-        "ERF: x_p = Re[(F0/m)·e^(iωt)/p(iω)] = (F0/m)/|p(iω)|·cos(ωt − φ), φ = arg p(iω).".to_string(),
-        format!("p(iω) = (ω0² − ω²) + i·2pω = {} + {}i, |p(iω)| = {}.", num(re), num(im), num(abs)),
+        "ERF: x_p = Re[(F0/m)·e^(iωt)/p(iω)] = (F0/m)/|p(iω)|·cos(ωt − φ), φ = arg p(iω)."
+            .to_string(),
+        format!(
+            "p(iω) = (ω0² − ω²) + i·2pω = {} + {}i, |p(iω)| = {}.",
+            num(re),
+            num(im),
+            num(abs)
+        ),
         format!(
             "A = {}/{} = {} m and φ = atan2({}, {}) = {} rad.",
             s.fpm,
@@ -1345,7 +1496,10 @@ fn ivp_solution(s: &Sheet, v: usize) -> Parts {
     let start = if a.params.x0 == 0.0 && a.params.v0 == 0.0 {
         "It starts from rest at equilibrium, x(0) = 0, x'(0) = 0.".to_string()
     } else {
-        format!("It starts from x(0) = {} m with x'(0) = {} m/s.", s.x0, s.v0)
+        format!(
+            "It starts from x(0) = {} m with x'(0) = {} m/s.",
+            s.x0, s.v0
+        )
     };
     let ask_text = match ask(v) {
         0 => "Find X(t) for t ≥ 0, as an expression in t.",
@@ -1355,7 +1509,11 @@ fn ivp_solution(s: &Sheet, v: usize) -> Parts {
     let prompt = format!("{} {start}\n{ask_text}", s.intro(v));
     let xp = Steady::of(a, false);
     let hints = vec![
-        format!("X = x_p + x_c with x_p = {} and x_c = {}.", xp.text(), transient_text(&a.complementary, None, None)),
+        format!(
+            "X = x_p + x_c with x_p = {} and x_c = {}.",
+            xp.text(),
+            transient_text(&a.complementary, None, None)
+        ),
         format!(
             "x_c(0) = x(0) − x_p(0) = {} and x_c'(0) = x'(0) − x_p'(0) = {}.",
             n5(a.params.x0 - xp.at(0.0)),
@@ -1389,7 +1547,10 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
         0 => format!("{}: {}.", s.wing(), sine_equation(s)),
         1 => format!(
             "A wing section with m = {} kg, b = {} kg/s and k = {} N/m is driven by a force F0 sin(ωt): {}.",
-            s.m, s.b, s.k, sine_equation(s)
+            s.m,
+            s.b,
+            s.k,
+            sine_equation(s)
         ),
         _ => format!(
             "The vertical displacement x (m) of a wing section of mass m = {} kg satisfies {}.",
@@ -1408,7 +1569,9 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
             let ask_text = match ask(v) {
                 0 => "Find the steady-state response x_p(t), as an expression in t.",
                 1 => "Find a particular integral of the equation, in any equivalent form.",
-                _ => "Find the particular solution in the form R sin(ωt − φ) (or any equivalent form).",
+                _ => {
+                    "Find the particular solution in the form R sin(ωt − φ) (or any equivalent form)."
+                }
             };
             let prompt = format!("{intro}\n{ask_text}");
             let solution = format!(
@@ -1427,7 +1590,9 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
         1 => {
             let ask_text = match ask(v) {
                 0 => "Find the amplitude of the steady-state response, in m.",
-                1 => "After the transient has died away, how far (m) does the wing swing either side of equilibrium?",
+                1 => {
+                    "After the transient has died away, how far (m) does the wing swing either side of equilibrium?"
+                }
                 _ => "Find R in the steady-state response R sin(ωt − φ), in m.",
             };
             let prompt = format!("{intro}\n{ask_text}");
@@ -1447,9 +1612,18 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
         _ => {
             let (text, f, (c1, c2)) = full_motion(a, true);
             let ask_text = match ask(v) {
-                0 => format!("It starts from x(0) = {} m with x'(0) = {} m/s. Find X(t), as an expression in t.", s.x0, s.v0),
-                1 => format!("Solve the initial-value problem with x(0) = {} m, x'(0) = {} m/s.", s.x0, s.v0),
-                _ => format!("Given x(0) = {} m and x'(0) = {} m/s, find the displacement x(t) for t ≥ 0.", s.x0, s.v0),
+                0 => format!(
+                    "It starts from x(0) = {} m with x'(0) = {} m/s. Find X(t), as an expression in t.",
+                    s.x0, s.v0
+                ),
+                1 => format!(
+                    "Solve the initial-value problem with x(0) = {} m, x'(0) = {} m/s.",
+                    s.x0, s.v0
+                ),
+                _ => format!(
+                    "Given x(0) = {} m and x'(0) = {} m/s, find the displacement x(t) for t ≥ 0.",
+                    s.x0, s.v0
+                ),
             };
             let prompt = format!("{intro}\n{ask_text}");
             let solution = format!(
@@ -1498,7 +1672,12 @@ fn constant_drive(s: &Sheet, v: usize) -> Parts {
                 "Try a constant x_p = C: then x_p'' = x_p' = 0 and k·C = F0.".to_string(),
                 format!("C = F0/k = {}/{}.", s.f0, s.k),
             ];
-            let solution = format!("k·x_p = F0, so x_p = F0/k = {}/{} = {} m.", s.f0, s.k, num(xs));
+            let solution = format!(
+                "k·x_p = F0, so x_p = F0/k = {}/{} = {} m.",
+                s.f0,
+                s.k,
+                num(xs)
+            );
             let traps = vec![named(
                 &[f0 / pr.mass],
                 Misconception::ForgotMass,
@@ -1511,7 +1690,10 @@ fn constant_drive(s: &Sheet, v: usize) -> Parts {
             let start = if pr.x0 == 0.0 && pr.v0 == 0.0 {
                 "It starts from x(0) = 0, x'(0) = 0.".to_string()
             } else {
-                format!("It starts from x(0) = {} m with x'(0) = {} m/s.", s.x0, s.v0)
+                format!(
+                    "It starts from x(0) = {} m with x'(0) = {} m/s.",
+                    s.x0, s.v0
+                )
             };
             let ask_text = match ask(v) {
                 0 => "Find x(t) for t ≥ 0, as an expression in t.",
@@ -1544,15 +1726,31 @@ fn constant_drive(s: &Sheet, v: usize) -> Parts {
             let over = (-a.p * PI / wd).exp();
             let xmax = xs * (1.0 + over);
             let ask_text = match ask(v) {
-                0 => "The wing overshoots its new equilibrium. Find the largest displacement it reaches, in m.",
-                1 => "Find the maximum downward displacement x_max (m) of the wing after the load is attached.",
+                0 => {
+                    "The wing overshoots its new equilibrium. Find the largest displacement it reaches, in m."
+                }
+                1 => {
+                    "Find the maximum downward displacement x_max (m) of the wing after the load is attached."
+                }
                 _ => "How far (m) does the wing dip at the first maximum of its motion?",
             };
             let prompt = format!("{load}\n{ask_text}");
             let hints = vec![
-                format!("x(t) = F0/k·[1 − e^(−pt)(cos(ω_d t) + (p/ω_d) sin(ω_d t))], with F0/k = {} m.", num(xs)),
-                format!("{} ω_d = {} s⁻¹: x' = 0 first at t = π/ω_d = {} s.", s.p_step(), num(wd), num(PI / wd)),
-                format!("x_max = F0/k·(1 + e^(−pπ/ω_d)) = {}·(1 + {}).", num(xs), num(over)),
+                format!(
+                    "x(t) = F0/k·[1 − e^(−pt)(cos(ω_d t) + (p/ω_d) sin(ω_d t))], with F0/k = {} m.",
+                    num(xs)
+                ),
+                format!(
+                    "{} ω_d = {} s⁻¹: x' = 0 first at t = π/ω_d = {} s.",
+                    s.p_step(),
+                    num(wd),
+                    num(PI / wd)
+                ),
+                format!(
+                    "x_max = F0/k·(1 + e^(−pπ/ω_d)) = {}·(1 + {}).",
+                    num(xs),
+                    num(over)
+                ),
             ];
             let solution = format!(
                 "F0/k = {} m; ω_d = {} s⁻¹\nx_max = x(π/ω_d) = F0/k·(1 + e^(−pπ/ω_d)) = {}·{} = {} m.",
@@ -1563,8 +1761,14 @@ fn constant_drive(s: &Sheet, v: usize) -> Parts {
                 num(xmax)
             );
             let traps = vec![
-                trap(&[2.0 * xs], "That is 2F0/k, the undamped overshoot; the damping takes the first swing down to F0/k·(1 + e^(−pπ/ω_d))."),
-                trap(&[xs], "That is the new equilibrium F0/k; the wing overshoots it before settling."),
+                trap(
+                    &[2.0 * xs],
+                    "That is 2F0/k, the undamped overshoot; the damping takes the first swing down to F0/k·(1 + e^(−pπ/ω_d)).",
+                ),
+                trap(
+                    &[xs],
+                    "That is the new equilibrium F0/k; the wing overshoots it before settling.",
+                ),
             ];
             (prompt, numbers(&[xmax]), hints, solution, traps)
         }
@@ -1573,7 +1777,14 @@ fn constant_drive(s: &Sheet, v: usize) -> Parts {
 
 /// Whole-number constants for a free solution shown to the student.
 fn shown_constants(v: usize) -> (f64, f64) {
-    const C: [(f64, f64); 6] = [(7.0, 2.0), (3.0, -1.0), (2.0, 5.0), (-4.0, 1.0), (5.0, 3.0), (1.0, -2.0)];
+    const C: [(f64, f64); 6] = [
+        (7.0, 2.0),
+        (3.0, -1.0),
+        (2.0, 5.0),
+        (-4.0, 1.0),
+        (5.0, 3.0),
+        (1.0, -2.0),
+    ];
     C[(v / 9) % C.len()]
 }
 
@@ -1594,16 +1805,33 @@ fn regime_from_solution(s: &Sheet, v: usize) -> Parts {
         _ => "From the form of the solution alone, name the damping case.",
     };
     let intro = match (v / 3) % 3 {
-        0 => format!("A wing section of mass m = {} kg moves as x(t) = {shown}.", s.m),
-        1 => format!("The displacement of a wing section (m = {} kg) is found to be x(t) = {shown}.", s.m),
-        _ => format!("A solution of the equation of motion of a wing section of mass m = {} kg is x(t) = {shown}.", s.m),
+        0 => format!(
+            "A wing section of mass m = {} kg moves as x(t) = {shown}.",
+            s.m
+        ),
+        1 => format!(
+            "The displacement of a wing section (m = {} kg) is found to be x(t) = {shown}.",
+            s.m
+        ),
+        _ => format!(
+            "A solution of the equation of motion of a wing section of mass m = {} kg is x(t) = {shown}.",
+            s.m
+        ),
     };
     let prompt = format!("{intro}\n{ask_text}");
     let why = match a.case() {
-        DampingCase::Undamped => "The transient is cos and sin at one frequency with no decaying factor: the roots are ±iω0, so b = 0 (undamped).",
-        DampingCase::Underdamped => "The transient is e^(−pt) times cos and sin: the roots are complex, −p ± iω_d, so the wing is underdamped.",
-        DampingCase::CriticallyDamped => "The transient is (c1 + c2 t)e^(−pt): a repeated real root, so the wing is critically damped.",
-        DampingCase::Overdamped => "The transient is two different decaying exponentials: two distinct real roots, so the wing is overdamped.",
+        DampingCase::Undamped => {
+            "The transient is cos and sin at one frequency with no decaying factor: the roots are ±iω0, so b = 0 (undamped)."
+        }
+        DampingCase::Underdamped => {
+            "The transient is e^(−pt) times cos and sin: the roots are complex, −p ± iω_d, so the wing is underdamped."
+        }
+        DampingCase::CriticallyDamped => {
+            "The transient is (c1 + c2 t)e^(−pt): a repeated real root, so the wing is critically damped."
+        }
+        DampingCase::Overdamped => {
+            "The transient is two different decaying exponentials: two distinct real roots, so the wing is overdamped."
+        }
     };
     let hints = vec![
         "Look at the part that is not at the drive frequency: the free motion, x_c.".to_string(),
@@ -1639,6 +1867,9 @@ mod tests {
         let b = design_b_at(900.0, 8100.0, 1800.0, 3.0, 0.5).unwrap_or(f64::NAN);
         let amp = 1800.0 / ((8100.0 - 900.0 * 9.0f64).powi(2) + (b * 3.0).powi(2)).sqrt();
         assert!((amp - 0.5).abs() < 1e-12, "{amp}");
-        assert!(design_b_peak(900.0, 8100.0, 1800.0, 0.1).is_none(), "F0/k = 0.22 m is above the bound");
+        assert!(
+            design_b_peak(900.0, 8100.0, 1800.0, 0.1).is_none(),
+            "F0/k = 0.22 m is above the bound"
+        );
     }
 }
