@@ -75,6 +75,22 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
         "constants",
         "quality_factor",
         "steady_state",
+        "critical_damping",
+        "design_damping",
+        "period",
+        "frequency_hz",
+        "log_decrement",
+        "settling_time",
+        "peak_amplitude",
+        "energy_per_cycle",
+        "average_power",
+        "pure_resonance",
+        "general_solution",
+        "particular_solution",
+        "ivp_solution",
+        "sine_drive",
+        "constant_drive",
+        "regime_from_solution",
     ];
     let words = [
         "undamped",
@@ -121,11 +137,25 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
                 assert!(
                     matches!(
                         topic,
-                        "damping_case" | "resonant_frequency" | "damped_frequency"
+                        "damping_case"
+                            | "resonant_frequency"
+                            | "damped_frequency"
+                            | "regime_from_solution"
                     ),
                     "{q}"
                 );
-                assert_eq!(s == "none", topic != "damping_case", "{q}");
+                assert_eq!(
+                    s == "none",
+                    !matches!(topic, "damping_case" | "regime_from_solution"),
+                    "{q}"
+                );
+            }
+            // A function of t: its text and at least 20 samples (t, x) of the true function.
+            Value::Object(e) => {
+                assert!(e["expression"].is_string(), "{q}");
+                let samples = e["samples"].as_array().unwrap();
+                assert!(samples.len() >= 20, "{q}");
+                assert!(samples.iter().all(|s| s.as_array().is_some_and(|p| p.len() == 2)));
             }
             other => panic!("answer {other}"),
         }
