@@ -247,3 +247,38 @@ fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
         .collect();
     assert!(odd.is_empty(), "non-ASCII {odd:?} in\n{s}");
 }
+
+/// New kinds of question on the Practice screen: a question that designs the damper, one
+/// on the logarithmic decrement, a general solution to type as an expression in t, and a
+/// sine drive; each asked, then with its worked solution revealed.
+#[test]
+fn new_question_kinds_on_the_practice_screen() {
+    use resonance::practice::Topic;
+    for (topic, name) in [
+        (Topic::DesignDamping, "practice_design_damping"),
+        (Topic::LogDecrement, "practice_log_decrement"),
+        (Topic::GeneralSolution, "practice_general_solution"),
+        (Topic::SineDrive, "practice_sine_drive"),
+    ] {
+        let mut a = app();
+        // A different wing for each: move along the sequence first.
+        for _ in 0..name.len() % 5 {
+            update(&mut a, Action::NextQuestion);
+        }
+        let q = a
+            .practice
+            .as_mut()
+            .unwrap()
+            .session
+            .next_on(topic)
+            .clone();
+        let s = screen(&a);
+        assert!(s.contains(topic.label()), "{s}");
+        snap!(name, s);
+        key(&mut a, KeyCode::BackTab, KeyModifiers::NONE);
+        let solved = screen(&a);
+        assert!(solved.contains("Worked solution"), "{solved}");
+        assert_eq!(a.practice.as_ref().unwrap().session.current(), &q);
+        snap!(format!("{name}_solution"), solved);
+    }
+}

@@ -124,7 +124,9 @@ pub(super) fn prepare(topic: Topic, v: usize, p: &Params, rng: &mut Rng) -> Opti
             };
             with(b, p.force, p.omega, 0.0, 0.0).filter(|q| good_zeta(q) && b > 0.5 * p.damping)
         }
-        Topic::LogDecrement if f == 2 => {
+        // Successive peaks that a student could measure: ζ up to 0.3.
+        Topic::LogDecrement if f != 2 => a.zeta.filter(|&z| z <= 0.3).map(|_| *p),
+        Topic::LogDecrement => {
             let delta = (1.0 / ratio(v)).ln();
             let zeta = delta / (4.0 * PI * PI + delta * delta).sqrt();
             with(2.0 * m * a.omega0 * zeta, p.force, p.omega, p.x0, p.v0)
@@ -400,9 +402,12 @@ struct Steady {
 
 impl Steady {
     fn of(a: &Analysis, sine: bool) -> Steady {
+        let (amp, phi) = (a.amplitude().unwrap_or(f64::NAN), a.phase().unwrap_or(0.0));
+        // A lag of exactly π (undamped, above ω0) is a sign: −A·trig(ωt).
+        let (amp, phi) = if phi == PI { (-amp, 0.0) } else { (amp, phi) };
         Steady {
-            amp: a.amplitude().unwrap_or(f64::NAN),
-            phi: a.phase().unwrap_or(0.0),
+            amp,
+            phi,
             omega: a.params.omega,
             sine,
         }
@@ -819,11 +824,17 @@ fn log_decrement(s: &Sheet, v: usize) -> Parts {
                 }
             );
             let shape = |d: f64| if ratio_asked { (-d).exp() } else { d };
-            let mut traps = vec![named(
-                &[shape(a.p * 2.0 * PI / a.omega0)],
-                Misconception::NaturalForDamped,
-                "That uses the undamped period 2π/ω0; successive maxima are 2π/ω_d apart, with ω_d = √(ω0² − p²).",
-            )];
+            // With light damping 2π/ω0 is a fair estimate of the period; it is a trap only
+            // where it gives a clearly different answer.
+            let mut traps = Vec::new();
+            let estimate = shape(a.p * 2.0 * PI / a.omega0);
+            if (estimate - answer).abs() > 0.02 * answer.abs() {
+                traps.push(named(
+                    &[estimate],
+                    Misconception::NaturalForDamped,
+                    "That uses the undamped period 2π/ω0; successive maxima are 2π/ω_d apart, with ω_d = √(ω0² − p²).",
+                ));
+            }
             if let Some(d) = slipped(2.0 * a.p) {
                 traps.push(named(
                     &[shape(d)],
@@ -1427,9 +1438,9 @@ fn general_solution(s: &Sheet, v: usize) -> Parts {
         format!("x_p = (F0/m)/|p(iω)|·cos(ωt − φ) = {}.", xp.text()),
     ];
     let solution = format!(
-        "{}\n{}\nx_c = {}\nx_p = {}\nX(t) = {text}",
-        s.p_step(),
-        case_sentence(s),
+        "{}: the wing is {}, so x_c = {}\nx_p = {}\nX(t) = {text}",
+        crate::describe::characteristic_equation(a),
+        a.case().label(),
         transient_text(&c, None, None),
         xp.text()
     );
