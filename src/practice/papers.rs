@@ -1572,7 +1572,12 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
     let hints = vec![
         "F0 sin(ωt) = Im[F0 e^(iωt)]: take the imaginary part of the ERF, x_p = (F0/m)/|p(iω)|·sin(ωt − φ).".to_string(),
         format!("p(iω) = {} + {}i, |p(iω)| = {}, φ = atan2({}, {}) = {} rad.", num(re), num(im), num(abs), num(im), num(re), num(xp.phi)),
-        format!("A = (F0/m)/|p(iω)| = {}/{} = {} m.", s.fpm, num(abs), num(xp.amp)),
+        format!(
+            "A = (F0/m)/|p(iω)| = {}/{} = {} m.",
+            s.fpm,
+            num(abs),
+            num(xp.amp.abs())
+        ),
     ];
     let times = sample_times(a, xp.omega);
     match form(v, 3) {
@@ -1611,14 +1616,14 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
                 "A = (F0/m)/|p(iω)| = {}/{} = {} m, the same as for a cosine drive.",
                 s.fpm,
                 num(abs),
-                num(xp.amp)
+                num(xp.amp.abs())
             );
             let traps = vec![named(
                 &[a.params.force / abs],
                 Misconception::ForgotMass,
                 "That is F0/|p(iω)|: divide the equation by m first, so the drive is F0/m.",
             )];
-            (prompt, numbers(&[xp.amp]), hints, solution, traps)
+            (prompt, numbers(&[xp.amp.abs()]), hints, solution, traps)
         }
         _ => {
             let (text, f, (c1, c2)) = full_motion(a, true);
