@@ -1567,3 +1567,158 @@ fn constants_worked_from_the_printed_numbers_are_marked_right() {
         }
     }
 }
+
+/// A small reader for the expressions the generator writes (numbers, t, A, B, e^(…),
+/// cos, sin, + − · /, brackets, implicit products), written here so the check does not
+/// go through the program's own parser or formatter.
+struct Reader<'a> {
+    s: &'a [u8],
+    i: usize,
+    t: f64,
+    free: f64,
+}
+
+impl Reader<'_> {
+    fn eval(text: &str, t: f64, free: f64) -> f64 {
+        let mut r = Reader {
+            s: text.as_bytes(),
+            i: 0,
+            t,
+            free,
+        };
+        let v = r.sum();
+        r.space();
+        assert_eq!(r.i, r.s.len(), "unread: {:?} in {text}", &text[r.i..]);
+        v
+    }
+    fn space(&mut self) {
+        while self.s.get(self.i) == Some(&b' ') {
+            self.i += 1;
+        }
+    }
+    fn peek(&mut self) -> Option<u8> {
+        self.space();
+        self.s.get(self.i).copied()
+    }
+    fn sum(&mut self) -> f64 {
+        let mut v = self.product();
+        while let Some(c @ (b'+' | b'-')) = self.peek() {
+            self.i += 1;
+            let w = self.product();
+            v = if c == b'+' { v + w } else { v - w };
+        }
+        v
+    }
+    fn product(&mut self) -> f64 {
+        let mut v = self.unary();
+        loop {
+            match self.peek() {
+                Some(b'*') => {
+                    self.i += 1;
+                    v *= self.unary();
+                }
+                Some(b'/') => {
+                    self.i += 1;
+                    v /= self.unary();
+                }
+                Some(c) if c.is_ascii_alphanumeric() || c == b'(' || c == b'.' => v *= self.unary(),
+                _ => return v,
+            }
+        }
+    }
+    fn unary(&mut self) -> f64 {
+        if self.peek() == Some(b'-') {
+            self.i += 1;
+            return -self.unary();
+        }
+        let base = self.atom();
+        if self.peek() == Some(b'^') {
+            self.i += 1;
+            let e = self.atom();
+            return base.powf(e);
+        }
+        base
+    }
+    fn atom(&mut self) -> f64 {
+        match self.peek() {
+            Some(b'(') => {
+                self.i += 1;
+                let v = self.sum();
+                assert_eq!(self.peek(), Some(b')'));
+                self.i += 1;
+                v
+            }
+            Some(c) if c.is_ascii_digit() || c == b'.' => {
+                let start = self.i;
+                while let Some(&c) = self.s.get(self.i) {
+                    let exp_sign = matches!(c, b'-' | b'+') && self.s[self.i - 1] == b'e';
+                    if c.is_ascii_digit() || c == b'.' || c == b'e' || exp_sign {
+                        // `e` is an exponent only when a digit or sign follows.
+                        if c == b'e'
+                            && !self
+                                .s
+                                .get(self.i + 1)
+                                .is_some_and(|d| d.is_ascii_digit() || *d == b'-')
+                        {
+                            break;
+                        }
+                        self.i += 1;
+                    } else {
+                        break;
+                    }
+                }
+                std::str::from_utf8(&self.s[start..self.i])
+                    .unwrap()
+                    .parse()
+                    .unwrap()
+            }
+            _ => {
+                let start = self.i;
+                while self.s.get(self.i).is_some_and(u8::is_ascii_alphabetic) {
+                    self.i += 1;
+                }
+                match std::str::from_utf8(&self.s[start..self.i]).unwrap() {
+                    "t" => self.t,
+                    "A" | "B" => self.free,
+                    "e" => std::f64::consts::E,
+                    "cos" => self.atom().cos(),
+                    "sin" => self.atom().sin(),
+                    other => panic!("{other:?} at {start}"),
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn expression_texts_are_typable_and_give_the_sampled_values() {
+    let mut checked = 0;
+    for q in many() {
+        let Answer::Expression(e) = &q.answer else {
+            continue;
+        };
+        assert!(e.text.is_ascii(), "{}", e.text);
+        let scale = e.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (&t, &v) in e.times.iter().zip(&e.values) {
+            let x = Reader::eval(&e.text, t, 0.0);
+            assert!(
+                (x - v).abs() <= 1e-3 * scale,
+                "{}: {} at t = {t} is {x}, not {v}",
+                q.prompt,
+                e.text
+            );
+        }
+        // With free constants, other values of A and B are other members of the family.
+        if !e.basis.is_empty() {
+            let shifted: Vec<f64> = e
+                .times
+                .iter()
+                .map(|&t| Reader::eval(&e.text, t, 1.0))
+                .collect();
+            let diff: Vec<f64> = shifted.iter().zip(&e.values).map(|(a, b)| a - b).collect();
+            assert!(residual_off_span(&diff, &e.basis) < 1e-3, "{}", e.text);
+        }
+        checked += 1;
+    }
+    assert!(checked > 50, "{checked}");
+}

@@ -155,7 +155,11 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
                 assert!(e["expression"].is_string(), "{q}");
                 let samples = e["samples"].as_array().unwrap();
                 assert!(samples.len() >= 20, "{q}");
-                assert!(samples.iter().all(|s| s.as_array().is_some_and(|p| p.len() == 2)));
+                assert!(
+                    samples
+                        .iter()
+                        .all(|s| s.as_array().is_some_and(|p| p.len() == 2))
+                );
             }
             other => panic!("answer {other}"),
         }

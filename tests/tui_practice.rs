@@ -265,13 +265,7 @@ fn new_question_kinds_on_the_practice_screen() {
         for _ in 0..name.len() % 5 {
             update(&mut a, Action::NextQuestion);
         }
-        let q = a
-            .practice
-            .as_mut()
-            .unwrap()
-            .session
-            .next_on(topic)
-            .clone();
+        let q = a.practice.as_mut().unwrap().session.next_on(topic).clone();
         let s = screen(&a);
         assert!(s.contains(topic.label()), "{s}");
         snap!(name, s);
