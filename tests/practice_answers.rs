@@ -1440,13 +1440,7 @@ fn none_is_the_answer_to_at_most_a_quarter_of_any_topic() {
 /// scale of the larger).
 fn distance(q: &Question, trap: &Answer) -> f64 {
     match (&q.answer, trap) {
-        (Answer::Category(a), Answer::Category(b)) => {
-            if a == b {
-                0.0
-            } else {
-                1.0
-            }
-        }
+        (Answer::Category(a), Answer::Category(b)) if a == b => 0.0,
         (Answer::Numbers(e), Answer::Numbers(t)) if q.topic == Topic::Roots => {
             let z = |v: &[f64], i: usize| Complex64::new(v[2 * i], v[2 * i + 1]);
             let d = |a: Complex64, b: Complex64| (a - b).norm() / b.norm();
