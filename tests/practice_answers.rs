@@ -1456,6 +1456,16 @@ fn distance(q: &Question, trap: &Answer) -> f64 {
                 .map(|(e, t)| (t - e).abs() / e.abs().max(0.1 * big))
                 .fold(0.0, f64::max)
         }
+        // Functions of t: the largest difference on the samples, on the answer's scale.
+        (Answer::Expression(e), Answer::Expression(t)) => {
+            assert_eq!(e.times, t.times, "{}", q.prompt);
+            let big = e.values.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            e.values
+                .iter()
+                .zip(&t.values)
+                .map(|(a, b)| (a - b).abs() / big)
+                .fold(0.0, f64::max)
+        }
         _ => 1.0,
     }
 }
@@ -1695,6 +1705,22 @@ fn expression_texts_are_typable_and_give_the_sampled_values() {
         let Answer::Expression(e) = &q.answer else {
             continue;
         };
+        // A wrong function of t a trap names is written as faithfully as the answer.
+        for t in &q.traps {
+            let Answer::Expression(w) = &t.answer else {
+                panic!("{}: a trap of another shape", q.prompt)
+            };
+            let scale = w.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for (&tt, &v) in w.times.iter().zip(&w.values) {
+                let x = Reader::eval(&w.text, tt, 0.0);
+                assert!(
+                    (x - v).abs() <= 1e-3 * scale,
+                    "{}: trap {}",
+                    q.prompt,
+                    w.text
+                );
+            }
+        }
         assert!(e.text.is_ascii(), "{}", e.text);
         let scale = e.values.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for (&t, &v) in e.times.iter().zip(&e.values) {

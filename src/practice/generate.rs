@@ -277,6 +277,18 @@ pub fn trap_distance(answer: &Answer, trap: &Answer) -> f64 {
                 .map(|(&e, &t)| (t - e).abs() / e.abs().max(floor).max(1e-300))
                 .fold(0.0, f64::max)
         }
+        (Answer::Expression(e), Answer::Expression(t)) if e.values.len() == t.values.len() => {
+            let scale = e
+                .values
+                .iter()
+                .fold(0.0f64, |m, v| m.max(v.abs()))
+                .max(1e-300);
+            e.values
+                .iter()
+                .zip(&t.values)
+                .map(|(a, b)| (a - b).abs() / scale)
+                .fold(0.0, f64::max)
+        }
         _ => f64::INFINITY,
     }
 }

@@ -391,8 +391,55 @@ fn expression(
     })
 }
 
+/// A known wrong function of t, sampled at the answer's times.
+fn expression_trap(
+    times: &[f64],
+    text: String,
+    f: impl Fn(f64) -> f64,
+    misconception: Option<Misconception>,
+    why: &str,
+) -> Trap {
+    Trap {
+        answer: expression(text, times.to_vec(), f, Vec::new()),
+        explanation: why.to_string(),
+        misconception,
+    }
+}
+
+/// The traps of a steady response x_p = A·trig(ωt − φ): F0 not divided by m, and a lead
+/// for the lag (where it makes a visible difference).
+fn steady_traps(a: &Analysis, xp: &Steady, times: &[f64]) -> Vec<Trap> {
+    let m = a.params.mass;
+    let big = Steady {
+        amp: xp.amp * m,
+        ..*xp
+    };
+    let lead = Steady {
+        phi: -xp.phi,
+        ..*xp
+    };
+    let mut traps = vec![expression_trap(
+        times,
+        big.text(),
+        move |t| big.at(t),
+        Some(Misconception::ForgotMass),
+        "That amplitude is F0/|p(iω)|: divide the equation by m first, so the drive is F0/m.",
+    )];
+    if xp.phi.sin() > 0.05 {
+        traps.push(expression_trap(
+            times,
+            lead.text_lead(),
+            move |t| lead.at(t),
+            Some(Misconception::PhaseLead),
+            "That leads the drive: the response lags, x_p = A·cos(ωt − φ) with φ = arg p(iω) between 0 and π.",
+        ));
+    }
+    traps
+}
+
 /// The steady response to F0·trig(ωt): x_p = A·trig(ωt − φ) (trig = cos or sin), its text,
 /// and (x_p(0), x_p'(0)).
+#[derive(Debug, Clone, Copy)]
 struct Steady {
     amp: f64,
     phi: f64,
@@ -421,6 +468,15 @@ impl Steady {
     fn rate_at(&self, t: f64) -> f64 {
         let arg = self.omega * t - self.phi;
         self.amp * self.omega * if self.sine { arg.cos() } else { -arg.sin() }
+    }
+
+    /// The text of a response with a negative phase (a lead): `A cos(ωt + φ)`.
+    fn text_lead(&self) -> String {
+        let trig = if self.sine { "sin" } else { "cos" };
+        combine(&[(
+            self.amp,
+            format!("{trig}({} + {})", rate_t(self.omega), n5(-self.phi)),
+        )])
     }
 
     fn text(&self) -> String {
@@ -1367,13 +1423,21 @@ fn pure_resonance(s: &Sheet, v: usize) -> Parts {
             };
             let prompt = format!("{intro}\n{ask_text}");
             let times = sample_times(a, w0);
+            let m = a.params.mass;
+            let traps = vec![expression_trap(
+                &times,
+                combine(&[(rate * m, format!("t sin({})", rate_t(w0)))]),
+                move |t| rate * m * t * (w0 * t).sin(),
+                Some(Misconception::ForgotMass),
+                "That grows at F0/(2ω0): divide the equation by m first, so the rate is F0/(2mω0).",
+            )];
             let answer = expression(
                 xp_text,
                 times,
                 move |t| rate * t * (w0 * t).sin(),
                 Vec::new(),
             );
-            (prompt, answer, hints, base, Vec::new())
+            (prompt, answer, hints, base, traps)
         }
         _ => {
             let l = reach(v);
@@ -1497,8 +1561,9 @@ fn particular_solution(s: &Sheet, v: usize) -> Parts {
     );
     let times = sample_times(a, xp.omega);
     let text = xp.text();
+    let traps = steady_traps(a, &xp, &times);
     let answer = expression(text, times, move |t| xp.at(t), Vec::new());
-    (prompt, answer, hints, solution, Vec::new())
+    (prompt, answer, hints, solution, traps)
 }
 
 fn ivp_solution(s: &Sheet, v: usize) -> Parts {
@@ -1541,8 +1606,20 @@ fn ivp_solution(s: &Sheet, v: usize) -> Parts {
         n5(c2)
     );
     let times = sample_times(a, a.params.omega);
+    let c = a.complementary;
+    let swapped = move |t: f64| {
+        let (u, w) = basis_at(&c, t);
+        xp.at(t) + c2 * u + c1 * w
+    };
+    let traps = vec![expression_trap(
+        &times,
+        plus(&xp.text(), &transient_text(&c, Some(c2), Some(c1))),
+        swapped,
+        Some(Misconception::SwappedConstants),
+        "The constants are swapped: the first multiplies the first basis function, fitted to x(0) − x_p(0).",
+    )];
     let answer = expression(text, times, f, Vec::new());
-    (prompt, answer, hints, solution, Vec::new())
+    (prompt, answer, hints, solution, traps)
 }
 
 /// The equation with F0·sin(ωt) on the right.
@@ -1600,8 +1677,9 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
                 ])
             );
             let text = xp.text();
+            let traps = steady_traps(a, &xp, &times);
             let answer = expression(text, times, move |t| xp.at(t), Vec::new());
-            (prompt, answer, hints, solution, Vec::new())
+            (prompt, answer, hints, solution, traps)
         }
         1 => {
             let ask_text = match ask(v) {
