@@ -249,6 +249,15 @@ fn combine(terms: &[(f64, String)]) -> String {
     if out.is_empty() { "0".to_string() } else { out }
 }
 
+/// `u = v`, or `u` alone when the two forms print the same.
+fn also(u: &str, v: &str) -> String {
+    if u == v {
+        u.to_string()
+    } else {
+        format!("{u} = {v}")
+    }
+}
+
 /// `u + v` for two expressions, folding a leading minus of `v`.
 fn plus(u: &str, v: &str) -> String {
     match (u, v) {
@@ -431,7 +440,7 @@ fn steady_traps(a: &Analysis, xp: &Steady, times: &[f64]) -> Vec<Trap> {
             lead.text_lead(),
             move |t| lead.at(t),
             Some(Misconception::PhaseLead),
-            "That leads the drive: the response lags, x_p = A·cos(ωt − φ) with φ = arg p(iω) between 0 and π.",
+            "That leads the drive: the response lags it by φ = arg p(iω), between 0 and π, so the phase is ωt − φ.",
         ));
     }
     traps
@@ -531,7 +540,7 @@ fn critical_damping(s: &Sheet, v: usize) -> Parts {
         1 => {
             "critically damped, so that it returns to rest as fast as possible without oscillating"
         }
-        _ => "on the boundary between oscillating and not oscillating (critical damping)",
+        _ => "critically damped, on the boundary between oscillating and not oscillating",
     };
     let (prompt, answer, hints, solution, traps) = match form(v, 3) {
         0 => (
@@ -1056,8 +1065,8 @@ fn settling_time(s: &Sheet, v: usize) -> Parts {
                 .to_string(),
             format!(
                 "√(c1² + c2²) = √({}² + {}²) = {}; solve {}·e^(−{}t) = {}·{}.",
-                n5(a.c1),
-                n5(a.c2),
+                n5(a.c1.abs()),
+                n5(a.c2.abs()),
                 num(r),
                 num(r),
                 n5(a.p),
@@ -1551,13 +1560,15 @@ fn particular_solution(s: &Sheet, v: usize) -> Parts {
     ];
     let (ca, sb) = (xp.amp * xp.phi.cos(), xp.amp * xp.phi.sin());
     let solution = format!(
-        "{}\nx_p = {} = {}",
+        "{}\nx_p = {}",
         s.p_step(),
-        xp.text(),
-        combine(&[
-            (ca, format!("cos({})", rate_t(xp.omega))),
-            (sb, format!("sin({})", rate_t(xp.omega)))
-        ])
+        also(
+            &xp.text(),
+            &combine(&[
+                (ca, format!("cos({})", rate_t(xp.omega))),
+                (sb, format!("sin({})", rate_t(xp.omega))),
+            ])
+        )
     );
     let times = sample_times(a, xp.omega);
     let text = xp.text();
@@ -1668,13 +1679,15 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
             };
             let prompt = format!("{intro}\n{ask_text}");
             let solution = format!(
-                "{}\nx_p = Im[(F0/m)e^(iωt)/p(iω)] = {} = {}",
+                "{}\nx_p = Im[(F0/m)e^(iωt)/p(iω)] = {}",
                 s.p_step(),
-                xp.text(),
-                combine(&[
-                    (-xp.amp * xp.phi.sin(), format!("cos({})", rate_t(xp.omega))),
-                    (xp.amp * xp.phi.cos(), format!("sin({})", rate_t(xp.omega)))
-                ])
+                also(
+                    &xp.text(),
+                    &combine(&[
+                        (-xp.amp * xp.phi.sin(), format!("cos({})", rate_t(xp.omega))),
+                        (xp.amp * xp.phi.cos(), format!("sin({})", rate_t(xp.omega)))
+                    ])
+                )
             );
             let text = xp.text();
             let traps = steady_traps(a, &xp, &times);
@@ -1930,6 +1943,7 @@ fn regime_from_solution(s: &Sheet, v: usize) -> Parts {
     let hints = vec![
         "Look at the part that is not at the drive frequency: the free motion, x_c.".to_string(),
         "Complex roots give e^(−pt)·(cos, sin); a repeated root gives (A + Bt)e^(−pt); two real roots give two exponentials; b = 0 gives cos and sin alone.".to_string(),
+        format!("Here the free part is x_c = {free}: which of those forms is it?"),
     ];
     let solution = format!("x_c = {free}.\n{why}");
     let right = Category::from_case(a.case());
