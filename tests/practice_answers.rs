@@ -1746,3 +1746,46 @@ fn expression_texts_are_typable_and_give_the_sampled_values() {
     }
     assert!(checked > 50, "{checked}");
 }
+
+#[test]
+fn topics_have_distinct_ids_labels_and_lessons_that_exist() {
+    let lessons = resonance::lessons::builtin().unwrap();
+    let mut ids = std::collections::BTreeSet::new();
+    for t in Topic::ALL {
+        assert!(ids.insert(t.id()), "{} twice", t.id());
+        assert_eq!(Topic::from_id(t.id()), Some(t));
+        assert!(!t.label().is_empty() && !t.answer_form().is_empty());
+        assert!(
+            lessons.iter().any(|l| l.file.contains(t.lesson_file())),
+            "{}: no lesson {}",
+            t.id(),
+            t.lesson_file()
+        );
+    }
+    assert_eq!(ids.len(), 26);
+}
+
+/// Worked by hand: ω0² = k/m a whole number and p = b/(2m) a short decimal, except where
+/// b is what the question designs.
+#[test]
+fn hand_worked_wings_have_round_numbers() {
+    for q in many() {
+        if q.topic == Topic::DesignDamping || q.prompt.contains("unknown constant b") {
+            continue;
+        }
+        let p = &q.params;
+        let w0sq = p.stiffness / p.mass;
+        assert!(
+            (w0sq - w0sq.round()).abs() < 1e-9,
+            "{}: ω0² = {w0sq}",
+            q.prompt
+        );
+        let rate = p.damping / (2.0 * p.mass);
+        let cents = 100.0 * rate;
+        assert!(
+            (cents - cents.round()).abs() < 1e-6 || (rate - w0sq.sqrt()).abs() < 1e-9,
+            "{}: p = {rate}",
+            q.prompt
+        );
+    }
+}
