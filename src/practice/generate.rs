@@ -237,7 +237,12 @@ pub fn question_on(topic: Topic, rng: &mut Rng) -> Question {
         }
         last = Some(q);
     }
-    last.unwrap_or_else(|| build(topic, &Params::airplane_w()))
+    // Not reached with the tables above; Airplane W, set up for the topic, in any case.
+    last.unwrap_or_else(|| {
+        let w = Params::airplane_w();
+        let p = super::papers::prepare(topic, 0, &w, rng).unwrap_or(w);
+        build(topic, &p)
+    })
 }
 
 fn answer_finite(q: &Question) -> bool {
