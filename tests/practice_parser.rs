@@ -210,6 +210,8 @@ fn all_questions() -> Vec<Question> {
     for t in Topic::ALL {
         out.extend((0..20).map(|i| question_on(t, &mut Rng::for_item(99, i))));
     }
+    // Answers that are functions of t are marked on samples, not by this parser's values.
+    out.retain(|q| !matches!(q.answer, Answer::Expression(_)));
     out
 }
 
@@ -619,7 +621,8 @@ fn near_misses_are_close_and_further_off_is_wrong() {
 #[test]
 fn a_first_close_answer_is_not_counted_wrong() {
     use resonance::practice::{Outcome, PracticeSession};
-    let mut s = PracticeSession::new(7);
+    // Seed 1 opens on a period question: one number.
+    let mut s = PracticeSession::new(1);
     let off = |q: &Question, f: f64| match &q.answer {
         Answer::Numbers(v) => v
             .iter()
@@ -627,7 +630,7 @@ fn a_first_close_answer_is_not_counted_wrong() {
             .map(|(i, x)| format!("{}", if i == 0 { x * f } else { *x }))
             .collect::<Vec<_>>()
             .join(", "),
-        _ => panic!("seed 7 starts with a numeric question"),
+        _ => panic!("seed 1 starts with a numeric question"),
     };
     let q = s.current().clone();
     match s.submit(&off(&q, 1.01)) {
@@ -814,13 +817,9 @@ fn every_generic_misconception_is_named_for_a_wrong_answer_of_its_kind() {
         };
         let (c1, c2) = (v[0], v[1]);
         let scale = c1.abs().max(c2.abs());
-        let a_trap = |x: f64, y: f64| {
-            q.traps.iter().any(|t| match &t.answer {
-                Answer::Numbers(tv) => near(x, tv[0], 0.03) && near(y, tv[1], 0.03),
-                _ => false,
-            })
-        };
-        if (c1 - c2).abs() > 0.05 * scale && (c1 + c2).abs() > 0.05 * scale && !a_trap(c2, c1) {
+        // Swapped constants are named whether the marker finds them itself or the question
+        // carries them as a trap (which must then be tagged so).
+        if (c1 - c2).abs() > 0.05 * scale && (c1 + c2).abs() > 0.05 * scale {
             check(&q, format!("{c2}, {c1}"), M::SwappedConstants);
         }
     }

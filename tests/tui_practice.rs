@@ -16,8 +16,9 @@ fn app() -> App {
         0,
         Look::default(),
     );
-    // A fixed seed and no file: the same questions every run, nothing written.
-    app.open_practice(7, true);
+    // A fixed seed and no file: the same questions every run, nothing written. (Seed 19
+    // opens on a roots question, and its exam round asks for numbers and words.)
+    app.open_practice(19, true);
     app
 }
 
@@ -78,6 +79,8 @@ fn answer_text(q: &resonance::practice::question::Question) -> String {
             }
         }
         serde_json::Value::String(s) => s,
+        // A function of t: the expression the answer key gives.
+        serde_json::Value::Object(o) => o["expression"].as_str().unwrap().to_string(),
         other => panic!("{other:?}"),
     }
 }
@@ -102,7 +105,7 @@ fn x_opens_practice_from_a_lesson_and_esc_returns() {
 fn a_question_its_hint_a_wrong_answer_and_the_worked_solution() {
     let mut a = app();
     let first = screen(&a);
-    assert!(first.contains("seed 7"), "the seed is on screen:\n{first}");
+    assert!(first.contains("seed 19"), "the seed is on screen:\n{first}");
     snap!("practice_question", first);
 
     key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
@@ -153,7 +156,12 @@ fn ctrl_l_opens_the_lesson_behind_the_question_with_its_numbers() {
     key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
     assert_eq!(a.mode, Mode::Normal);
     assert_eq!(a.params, q_params);
-    assert!(a.current_lesson().unwrap().file.contains("09-steady-state"));
+    assert!(
+        a.current_lesson()
+            .unwrap()
+            .file
+            .contains("07-complementary")
+    );
 }
 
 #[test]
@@ -240,7 +248,7 @@ fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
             no_color: true,
         },
     );
-    a.open_practice(7, true);
+    a.open_practice(19, true);
     key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
     key(&mut a, KeyCode::BackTab, KeyModifiers::NONE);
     let ascii = |a: &App| {
@@ -609,7 +617,8 @@ fn the_verdict_of_a_right_answer_is_in_view_however_long_the_working() {
 #[test]
 fn below_100_columns_the_record_gives_its_room_and_ctrl_t_shows_it() {
     let mut a = app();
-    let answer = answer_text(practice(&a).session.current());
+    let first = practice(&a).session.current().clone();
+    let answer = answer_text(&first);
     typed(&mut a, &answer);
     key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
     let s = screen(&a);
@@ -617,8 +626,9 @@ fn below_100_columns_the_record_gives_its_room_and_ctrl_t_shows_it() {
     assert!(s.contains("Ctrl-T record"), "{s}");
     key(&mut a, KeyCode::Char('t'), KeyModifiers::CONTROL);
     let s = screen(&a);
+    // The topic just answered is in the record, named in full.
     assert!(
-        s.contains("Your record") && s.contains("steady state"),
+        s.contains("Your record") && s.contains(first.topic.label()),
         "{s}"
     );
     key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
@@ -875,4 +885,33 @@ fn an_expression_answer_is_echoed_as_read() {
     assert!(s.contains("Read as x(t) = 0.354cos(2.65t − 1.21)."), "{s}");
     assert!(s.contains("Right"), "{s}");
     snap!("practice_expression_echo", s);
+}
+
+/// New kinds of question on the Practice screen: a question that designs the damper, one
+/// on the logarithmic decrement, a general solution to type as an expression in t, and a
+/// sine drive; each asked, then with its worked solution revealed.
+#[test]
+fn new_question_kinds_on_the_practice_screen() {
+    use resonance::practice::Topic;
+    for (topic, name) in [
+        (Topic::DesignDamping, "practice_design_damping"),
+        (Topic::LogDecrement, "practice_log_decrement"),
+        (Topic::GeneralSolution, "practice_general_solution"),
+        (Topic::SineDrive, "practice_sine_drive"),
+    ] {
+        let mut a = app();
+        // A different wing for each: move along the sequence first.
+        for _ in 0..name.len() % 5 {
+            update(&mut a, Action::NextQuestion);
+        }
+        let q = a.practice.as_mut().unwrap().session.next_on(topic).clone();
+        let s = screen(&a);
+        assert!(s.contains(topic.label()), "{s}");
+        snap!(name, s);
+        key(&mut a, KeyCode::BackTab, KeyModifiers::NONE);
+        let solved = screen(&a);
+        assert!(solved.contains("Worked solution"), "{solved}");
+        assert_eq!(a.practice.as_ref().unwrap().session.current(), &q);
+        snap!(format!("{name}_solution"), solved);
+    }
 }

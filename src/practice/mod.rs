@@ -3,6 +3,8 @@
 //!
 //! - [`rng`]: the seeded generator (SplitMix64), so a seed means the same set everywhere.
 //! - [`generate`]: wings with round numbers in every regime, and a question per topic.
+//! - `papers`: the question types beyond the first ten (design, decrement, power, solutions
+//!   as functions of t, sine and constant drives).
 //! - [`question`]: topics, questions, marking: right, close or wrong, with named
 //!   misconceptions.
 //! - [`answer`]: the answer parser (numbers, expressions, complex roots, units, words,
@@ -27,6 +29,7 @@ pub mod answer;
 pub mod command;
 pub mod exam;
 pub mod generate;
+mod papers;
 pub mod progress;
 pub mod question;
 pub mod rng;

@@ -45,6 +45,22 @@ pub enum Topic {
     Constants,
     QualityFactor,
     SteadyState,
+    CriticalDamping,
+    DesignDamping,
+    Period,
+    FrequencyHz,
+    LogDecrement,
+    SettlingTime,
+    PeakAmplitude,
+    EnergyPerCycle,
+    AveragePower,
+    PureResonance,
+    GeneralSolution,
+    ParticularSolution,
+    IvpSolution,
+    SineDrive,
+    ConstantDrive,
+    RegimeFromSolution,
 }
 
 /// The shape of a topic's answer, which decides how input is read and marked.
@@ -68,7 +84,7 @@ pub enum AnswerKind {
 }
 
 impl Topic {
-    pub const ALL: [Topic; 10] = [
+    pub const ALL: [Topic; 26] = [
         Topic::NaturalFrequency,
         Topic::DampingCase,
         Topic::Roots,
@@ -79,6 +95,22 @@ impl Topic {
         Topic::Constants,
         Topic::QualityFactor,
         Topic::SteadyState,
+        Topic::CriticalDamping,
+        Topic::DesignDamping,
+        Topic::Period,
+        Topic::FrequencyHz,
+        Topic::LogDecrement,
+        Topic::SettlingTime,
+        Topic::PeakAmplitude,
+        Topic::EnergyPerCycle,
+        Topic::AveragePower,
+        Topic::PureResonance,
+        Topic::GeneralSolution,
+        Topic::ParticularSolution,
+        Topic::IvpSolution,
+        Topic::SineDrive,
+        Topic::ConstantDrive,
+        Topic::RegimeFromSolution,
     ];
 
     /// The machine name used in JSON and in the progress file.
@@ -94,6 +126,22 @@ impl Topic {
             Topic::Constants => "constants",
             Topic::QualityFactor => "quality_factor",
             Topic::SteadyState => "steady_state",
+            Topic::CriticalDamping => "critical_damping",
+            Topic::DesignDamping => "design_damping",
+            Topic::Period => "period",
+            Topic::FrequencyHz => "frequency_hz",
+            Topic::LogDecrement => "log_decrement",
+            Topic::SettlingTime => "settling_time",
+            Topic::PeakAmplitude => "peak_amplitude",
+            Topic::EnergyPerCycle => "energy_per_cycle",
+            Topic::AveragePower => "average_power",
+            Topic::PureResonance => "pure_resonance",
+            Topic::GeneralSolution => "general_solution",
+            Topic::ParticularSolution => "particular_solution",
+            Topic::IvpSolution => "ivp_solution",
+            Topic::SineDrive => "sine_drive",
+            Topic::ConstantDrive => "constant_drive",
+            Topic::RegimeFromSolution => "regime_from_solution",
         }
     }
 
@@ -110,6 +158,22 @@ impl Topic {
             Topic::Constants => "constants c1, c2",
             Topic::QualityFactor => "quality factor Q",
             Topic::SteadyState => "steady state",
+            Topic::CriticalDamping => "critical damping",
+            Topic::DesignDamping => "designing the damper",
+            Topic::Period => "period of the free motion",
+            Topic::FrequencyHz => "frequency in Hz",
+            Topic::LogDecrement => "logarithmic decrement",
+            Topic::SettlingTime => "settling time",
+            Topic::PeakAmplitude => "peak amplitude",
+            Topic::EnergyPerCycle => "energy lost per cycle",
+            Topic::AveragePower => "average power",
+            Topic::PureResonance => "pure resonance",
+            Topic::GeneralSolution => "general solution X(t)",
+            Topic::ParticularSolution => "particular solution x_p(t)",
+            Topic::IvpSolution => "initial-value problem X(t)",
+            Topic::SineDrive => "a sine drive",
+            Topic::ConstantDrive => "a constant force",
+            Topic::RegimeFromSolution => "damping from a solution",
         }
     }
 
@@ -117,9 +181,29 @@ impl Topic {
         Topic::ALL.into_iter().find(|t| t.id() == id)
     }
 
+    /// The shape most of this topic's answers take. A few topics ask some questions for a
+    /// number and others for a function of t; [`Question::kind`] gives one question's.
     pub fn kind(self) -> AnswerKind {
         match self {
-            Topic::NaturalFrequency | Topic::Amplitude | Topic::QualityFactor => AnswerKind::Real,
+            Topic::NaturalFrequency
+            | Topic::Amplitude
+            | Topic::QualityFactor
+            | Topic::CriticalDamping
+            | Topic::DesignDamping
+            | Topic::Period
+            | Topic::FrequencyHz
+            | Topic::LogDecrement
+            | Topic::SettlingTime
+            | Topic::PeakAmplitude
+            | Topic::EnergyPerCycle
+            | Topic::AveragePower
+            | Topic::PureResonance
+            | Topic::ConstantDrive => AnswerKind::Real,
+            Topic::GeneralSolution
+            | Topic::ParticularSolution
+            | Topic::IvpSolution
+            | Topic::SineDrive => AnswerKind::Function,
+            Topic::RegimeFromSolution => AnswerKind::Case,
             Topic::DampedFrequency | Topic::ResonantFrequency => AnswerKind::RealOrNone,
             Topic::Phase => AnswerKind::Angle,
             Topic::Roots => AnswerKind::Roots,
@@ -141,18 +225,24 @@ impl Topic {
             Topic::Phase => &[UnitKind::Angle],
             Topic::Constants => &[UnitKind::Constant, UnitKind::Constant],
             Topic::SteadyState => &[UnitKind::Length, UnitKind::AngularFrequency],
-            Topic::QualityFactor | Topic::DampingCase => &[UnitKind::Number],
+            Topic::QualityFactor
+            | Topic::DampingCase
+            | Topic::RegimeFromSolution
+            | Topic::LogDecrement => &[UnitKind::Number],
+            Topic::CriticalDamping => &[UnitKind::Coefficient],
+            Topic::DesignDamping => &[UnitKind::Damping],
+            Topic::Period | Topic::SettlingTime => &[UnitKind::Time],
+            Topic::FrequencyHz => &[UnitKind::Frequency],
+            Topic::PeakAmplitude
+            | Topic::PureResonance
+            | Topic::GeneralSolution
+            | Topic::ParticularSolution
+            | Topic::IvpSolution
+            | Topic::SineDrive
+            | Topic::ConstantDrive => &[UnitKind::Length],
+            Topic::EnergyPerCycle => &[UnitKind::Energy],
+            Topic::AveragePower => &[UnitKind::Power],
         }
-    }
-
-    /// The kind of the `i`-th value of the answer.
-    pub fn unit_of(self, i: usize) -> UnitKind {
-        let units = self.units();
-        units
-            .get(i)
-            .or(units.last())
-            .copied()
-            .unwrap_or(UnitKind::Number)
     }
 
     /// How to type this topic's answer, shown under the question.
@@ -176,6 +266,36 @@ impl Topic {
                 "A, ω: the amplitude (m) and angular frequency (s⁻¹) of what remains"
             }
             Topic::QualityFactor => "a number, e.g. 1.5",
+            Topic::CriticalDamping => "a number in the unit asked for (kg/s, kg or N/m)",
+            Topic::DesignDamping => "a number in kg/s (N·s/m)",
+            Topic::Period => "a number in s, e.g. 2.375 or 2pi/sqrt(7)",
+            Topic::FrequencyHz => "a number in Hz (cycles per second), e.g. 0.4211",
+            Topic::LogDecrement => "a number (a ratio, a decrement, or b in kg/s, as asked)",
+            Topic::SettlingTime => "a number in s",
+            Topic::PeakAmplitude => "a number in m, e.g. 0.0525",
+            Topic::EnergyPerCycle => "a number in J",
+            Topic::AveragePower => "a number in W, or in s⁻¹ where the question asks for ω",
+            Topic::PureResonance => {
+                "a number (m/s or s) or, where asked, an expression in t such as 0.05 t sin(3t)"
+            }
+            Topic::GeneralSolution => {
+                "an expression in t with free constants A, B (or c1, c2), e.g. e^(-t)(A cos(2.828t) + B sin(2.828t)) + 0.3536 cos(2.646t - 1.209)"
+            }
+            Topic::ParticularSolution => {
+                "an expression in t, e.g. 0.3536 cos(2.646t - 1.209) or 0.125 cos(3t) + 0.33 sin(3t)"
+            }
+            Topic::IvpSolution => {
+                "an expression in t with every constant found, e.g. 0.3536 cos(2.646t - 1.209) + e^(-t)(0.1 cos(2.828t) - 0.2 sin(2.828t))"
+            }
+            Topic::SineDrive => {
+                "an expression in t such as 0.3536 sin(2t - 1.209), or a number where the question asks for one"
+            }
+            Topic::ConstantDrive => {
+                "a number in m or, where asked, an expression in t such as 0.02 - 0.02 e^(-t)(cos(3t) + 0.33 sin(3t))"
+            }
+            Topic::RegimeFromSolution => {
+                "undamped, underdamped, critically damped or overdamped (a prefix such as crit will do)"
+            }
         }
     }
 }
@@ -191,6 +311,16 @@ impl Topic {
             Topic::Amplitude | Topic::Phase => "05-amplitude-phase",
             Topic::Constants => "08-initial-conditions",
             Topic::SteadyState => "09-steady-state",
+            Topic::CriticalDamping | Topic::RegimeFromSolution => "07-complementary",
+            Topic::Period | Topic::FrequencyHz | Topic::LogDecrement => "07-complementary",
+            Topic::DesignDamping | Topic::PeakAmplitude => "06-resonant-frequency",
+            Topic::EnergyPerCycle | Topic::AveragePower => "06-resonant-frequency",
+            Topic::SettlingTime => "09-steady-state",
+            Topic::PureResonance => "04-exponential-response",
+            Topic::ParticularSolution | Topic::SineDrive | Topic::ConstantDrive => {
+                "04-exponential-response"
+            }
+            Topic::GeneralSolution | Topic::IvpSolution => "08-initial-conditions",
         }
     }
 }
@@ -388,6 +518,10 @@ pub struct Question {
     /// The force's time dependence; the question JSON adds `"drive"` to `params` unless
     /// it is the usual cosine.
     pub drive: Drive,
+    /// The kind of quantity of each value of the answer (the last repeats): the topic's
+    /// ([`Topic::units`]) unless this question asks for another (the b, m or k that
+    /// makes the wing critical; a decrement or the b behind it).
+    pub units: &'static [UnitKind],
     /// In SI units and radians: roots as [re1, im1, re2, im2], constants as [c1, c2],
     /// steady_state as [A, ω] (amplitude and angular frequency of the term that survives).
     pub answer: Answer,
@@ -463,6 +597,25 @@ fn lesson_name(file: &str) -> String {
 }
 
 impl Question {
+    /// The kind of the `i`-th value of the answer.
+    pub fn unit_of(&self, i: usize) -> UnitKind {
+        self.units
+            .get(i)
+            .or(self.units.last())
+            .copied()
+            .unwrap_or(UnitKind::Number)
+    }
+
+    /// The shape of this question's answer: the topic's, except where a topic asks some
+    /// questions for a number and others for a function of t.
+    pub fn kind(&self) -> AnswerKind {
+        match &self.answer {
+            Answer::Expression(_) => AnswerKind::Function,
+            Answer::Numbers(_) if self.topic.kind() == AnswerKind::Function => AnswerKind::Real,
+            _ => self.topic.kind(),
+        }
+    }
+
     pub fn analysis(&self) -> Analysis {
         Analysis::new(&self.params)
     }
@@ -554,6 +707,16 @@ impl Question {
             Answer::Expression(_) => {
                 "a function of t with free constants, e.g. e^(−t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t − 1.21)"
             }
+            // A topic whose forms ask for different quantities names the one asked.
+            _ if self.units != self.topic.units() => match self.units.first() {
+                Some(UnitKind::Damping) => "a number in kg/s (N·s/m)",
+                Some(UnitKind::Mass) => "a number in kg",
+                Some(UnitKind::Stiffness) => "a number in N/m",
+                Some(UnitKind::AngularFrequency) => "a number in s⁻¹ (rad/s)",
+                Some(UnitKind::Velocity) => "a number in m/s",
+                Some(UnitKind::Time) => "a number in s",
+                _ => self.topic.answer_form(),
+            },
             _ => self.topic.answer_form(),
         }
     }
@@ -700,7 +863,7 @@ impl Question {
             }
             (AnswerKind::Real | AnswerKind::RealOrNone, &[x]) => {
                 if matches!(
-                    self.topic.unit_of(0),
+                    self.unit_of(0),
                     UnitKind::AngularFrequency | UnitKind::Frequency
                 ) {
                     candidates.push((M::Hertz, vec![x / (2.0 * PI)]));
@@ -713,7 +876,7 @@ impl Question {
                 candidates.push((M::Sign, vec![-x]));
             }
             (AnswerKind::Pair, &[a, b]) => {
-                if self.topic.unit_of(0) == self.topic.unit_of(1) {
+                if self.unit_of(0) == self.unit_of(1) {
                     candidates.push((M::SwappedConstants, vec![b, a]));
                 }
                 candidates.push((M::Sign, vec![-a, b]));
@@ -902,7 +1065,7 @@ impl Question {
 
     /// Puts a reading in this question's shape, or says what shape was expected.
     fn shape(&self, reading: &Reading) -> Result<Shaped, ParseError> {
-        let kind = self.topic.kind();
+        let kind = self.kind();
         let form = || ParseError {
             message: format!("this question wants {}", self.topic.answer_form()),
         };
@@ -924,7 +1087,7 @@ impl Question {
             Reading::Values(v) => v,
         };
         for (i, v) in values.iter().enumerate() {
-            let want = self.topic.unit_of(i);
+            let want = self.unit_of(i);
             if let Some(u) = v.unit
                 && !want.accepts(u.dimension)
             {
@@ -1011,7 +1174,7 @@ impl Question {
     /// One value as read, in the unit it was typed in (`35.4 cm = 0.354 m`, `69.4°`);
     /// with `assumed`, a bare number is shown in the unit it is read in (`3 s⁻¹`).
     fn echo_value(&self, i: usize, v: &Value, assumed: bool) -> String {
-        let want = self.topic.unit_of(i);
+        let want = self.unit_of(i);
         let number = |z: Complex64| {
             if z.im == 0.0 {
                 format::sig(z.re, 6)
