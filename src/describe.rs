@@ -2,7 +2,7 @@
 //! the `solve` report and the plain-text lessons share these, so they always agree.
 
 use crate::format::{num, sig};
-use crate::model::{Analysis, Complementary, NoPeak, Particular, Resonance};
+use crate::model::{Analysis, Complementary, DampingCase, NoPeak, Param, Particular, Resonance};
 
 /// `a·u + b·v` with the signs folded in: `-0.125 cos(2.828t) - 0.3536 sin(2.828t)`.
 /// Terms whose coefficient prints as zero are left out; all zero gives "0".
@@ -28,6 +28,64 @@ fn combine(terms: &[(f64, &str)], digits: usize) -> String {
         out.push_str(&body);
     }
     if out.is_empty() { "0".to_string() } else { out }
+}
+
+/// Significant figures for the numbers that decide the damping case (b, p, 2p, ζ and
+/// the coefficients of r² + 2p·r + ω0²): four, or as many more as it takes for a wing
+/// that is not critically damped not to read as if it were (ζ = 0.999998, never "1"
+/// beside "underdamped").
+pub fn case_digits(a: &Analysis) -> usize {
+    match (a.case(), a.zeta) {
+        (DampingCase::Underdamped | DampingCase::Overdamped, Some(zeta)) => {
+            let mut digits = 4;
+            while digits < 17 && sig(zeta, digits) == "1" {
+                digits += 1;
+            }
+            digits
+        }
+        _ => 4,
+    }
+}
+
+/// Significant figures for 2p² and ω0² side by side: four, or as many more as tell them
+/// apart when they are not equal (by the one rule of `tolerance`).
+pub fn peak_digits(a: &Analysis) -> usize {
+    let (two_p_sq, w0sq) = (2.0 * a.p * a.p, a.omega0_sq);
+    if crate::model::response::resonance_sq(a.p, w0sq) == 0.0 {
+        return 4;
+    }
+    let mut digits = 4;
+    while digits < 17 && sig(two_p_sq, digits) == sig(w0sq, digits) {
+        digits += 1;
+    }
+    digits
+}
+
+/// A parameter as the lesson and panel print it: b with the digits of [`case_digits`].
+pub fn param_value(a: &Analysis, param: Param) -> String {
+    let value = a.params.get(param);
+    if param == Param::Damping {
+        sig(value, case_digits(a))
+    } else {
+        num(value)
+    }
+}
+
+/// The damping case in words, saying "just below/above critical (ζ = …)" when ζ reads
+/// as 1 to four figures but the case is not critical.
+pub fn case_words(a: &Analysis) -> String {
+    let digits = case_digits(a);
+    match (a.case(), a.zeta) {
+        (DampingCase::Underdamped, Some(zeta)) if digits > 4 => format!(
+            "underdamped, just below critical (ζ = {})",
+            sig(zeta, digits)
+        ),
+        (DampingCase::Overdamped, Some(zeta)) if digits > 4 => format!(
+            "overdamped, just above critical (ζ = {})",
+            sig(zeta, digits)
+        ),
+        (case, _) => case.label().to_string(),
+    }
 }
 
 /// `(ωt)` as `2.646t`; `t` alone when the factor is 1.
@@ -56,7 +114,7 @@ pub fn equation(a: &Analysis) -> String {
         "{} = {}",
         combine(
             &[(pr.mass, "x''"), (pr.damping, "x'"), (pr.stiffness, "x")],
-            4
+            case_digits(a)
         ),
         drive(pr.force, pr.omega)
     )
@@ -66,7 +124,10 @@ pub fn equation(a: &Analysis) -> String {
 pub fn normalized_equation(a: &Analysis) -> String {
     format!(
         "{} = {}",
-        combine(&[(1.0, "x''"), (2.0 * a.p, "x'"), (a.omega0_sq, "x")], 4),
+        combine(
+            &[(1.0, "x''"), (2.0 * a.p, "x'"), (a.omega0_sq, "x")],
+            case_digits(a)
+        ),
         drive(a.force_per_mass, a.params.omega)
     )
 }
@@ -83,7 +144,10 @@ fn drive(amplitude: f64, omega: f64) -> String {
 pub fn characteristic_equation(a: &Analysis) -> String {
     format!(
         "{} = 0",
-        combine(&[(1.0, "r²"), (2.0 * a.p, "r"), (a.omega0_sq, "")], 4)
+        combine(
+            &[(1.0, "r²"), (2.0 * a.p, "r"), (a.omega0_sq, "")],
+            case_digits(a)
+        )
     )
 }
 
@@ -204,6 +268,11 @@ pub fn resonance_sentence(a: &Analysis) -> String {
             "no resonant peak: {}; A(0) = |F0|/k = {} m",
             NoPeak::HeavilyDamped.reason(),
             num(a.force_per_mass.abs() / a.omega0_sq)
+        ),
+        Resonance::None(NoPeak::Undamped) if a.omega0 > 0.0 => format!(
+            "no finite peak: with no damping A is infinite at ω = ω0 = {} s⁻¹, the pure \
+             resonance where the response grows like t",
+            num(a.omega0)
         ),
         Resonance::None(reason) => format!("no resonant peak: {}", reason.reason()),
     }

@@ -1,7 +1,7 @@
 //! The names a lesson may use: placeholders for live values, conditions, figures.
 
 use crate::describe;
-use crate::format::{complex, num};
+use crate::format::{complex, num, sig};
 use crate::model::{Analysis, Curves, DampingCase};
 use num_complex::Complex64;
 
@@ -155,22 +155,24 @@ impl Field {
         match self {
             Field::Mass => num(pr.mass),
             Field::Stiffness => num(pr.stiffness),
-            Field::Damping => num(pr.damping),
+            Field::Damping => describe::param_value(a, crate::model::Param::Damping),
             Field::Force => num(pr.force),
             Field::Omega => num(pr.omega),
             Field::X0 => num(pr.x0),
             Field::V0 => num(pr.v0),
-            Field::P => num(a.p),
-            Field::TwoP => num(2.0 * a.p),
+            Field::P => sig(a.p, describe::case_digits(a)),
+            Field::TwoP => sig(2.0 * a.p, describe::case_digits(a)),
             Field::Omega0 => num(a.omega0),
-            Field::Omega0Sq => num(a.omega0_sq),
-            Field::Zeta => opt(a.zeta),
+            Field::Omega0Sq => sig(a.omega0_sq, describe::peak_digits(a)),
+            Field::Zeta => a
+                .zeta
+                .map_or_else(|| NONE.to_string(), |z| sig(z, describe::case_digits(a))),
             Field::ForceOverMass => num(a.force_per_mass),
             Field::OmegaRatio => opt((a.omega0 > 0.0).then(|| pr.omega / a.omega0)),
-            Field::Case => a.case().label().to_string(),
-            Field::Disc => num(a.p.mul_add(a.p, -a.omega0_sq)),
-            Field::R1 => complex(a.roots.shown[0], 4),
-            Field::R2 => complex(a.roots.shown[1], 4),
+            Field::Case => describe::case_words(a),
+            Field::Disc => num(a.disc()),
+            Field::R1 => complex(a.roots.shown[0], describe::case_digits(a)),
+            Field::R2 => complex(a.roots.shown[1], describe::case_digits(a)),
             Field::OmegaD => opt(a.damped_frequency),
             Field::PRe => num(a.p_of_i_omega.re),
             Field::PIm => num(a.p_of_i_omega.im),
@@ -191,8 +193,11 @@ impl Field {
             Field::Xc => describe::complementary(a),
             Field::X => describe::general_solution(a),
             Field::OmegaR => opt(a.resonance.omega_r()),
-            Field::OmegaRSq => num((-2.0 * a.p).mul_add(a.p, a.omega0_sq)),
-            Field::TwoPSq => num(2.0 * a.p * a.p),
+            Field::OmegaRSq => sig(
+                crate::model::response::resonance_sq(a.p, a.omega0_sq),
+                describe::peak_digits(a),
+            ),
+            Field::TwoPSq => sig(2.0 * a.p * a.p, describe::peak_digits(a)),
             Field::PeakA => opt(a.resonance.peak_amplitude()),
             Field::ResonanceSentence => describe::resonance_sentence(a),
             Field::Q => opt(a.quality_factor),
@@ -286,8 +291,8 @@ impl Cond {
 
     pub fn holds(self, a: &Analysis, curves: &Curves) -> bool {
         let omega = a.params.omega;
-        // ω = ω0 up to the rounding of √(k/m).
-        let at_omega0 = (omega - a.omega0).abs() <= 4.0 * f64::EPSILON * a.omega0.max(omega);
+        // ω = ω0 by the one rule of `tolerance`, as the ERF decided it.
+        let at_omega0 = a.at_omega0();
         match self {
             Cond::Undamped => a.case() == DampingCase::Undamped,
             Cond::Damped => a.case() != DampingCase::Undamped,

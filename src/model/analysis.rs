@@ -4,9 +4,10 @@ use super::params::Params;
 use super::response::{self, HalfPower, Particular, Resonance};
 use super::roots::{DampingCase, Roots};
 use super::solution::{self, Complementary, Motion};
+use super::tolerance;
 use num_complex::Complex64;
 
-/// The transient counts as gone once its envelope is below this fraction of A.
+/// The transient counts as gone once |x_c| stays below this fraction of A.
 pub const SETTLED_FRACTION: f64 = 0.01;
 
 /// Everything the tutor shows about one set of parameters. Build it with
@@ -40,7 +41,7 @@ pub struct Analysis {
     pub c2: f64,
     /// x_p(0) and x_p'(0), which the constants have to make up.
     pub particular_start: (f64, f64),
-    /// When the transient's envelope falls under 1% of A (None if it never does).
+    /// The last time |x_c| is at least 1% of A (None if it never falls under it).
     pub settling_time: Option<f64>,
     motion: Motion,
 }
@@ -66,9 +67,14 @@ impl Analysis {
 
         let p_of_i_omega = response::p_of_i_omega(p, omega0_sq, omega);
         let i_omega = Complex64::new(0.0, omega);
-        // p(iω) = 0 needs b = 0 or ω = 0 (imaginary part) and ω = ω0 up to rounding of √(k/m).
-        let exact_zero = p_of_i_omega.im == 0.0
-            && p_of_i_omega.re.abs() <= 4.0 * f64::EPSILON * omega0_sq.max(omega * omega);
+        // ω = ω0 up to rounding (the one rule of `tolerance`): the horizontal leg is 0,
+        // exactly, so φ is exactly 90° and x_p(0) exactly 0, with no e-16 left over.
+        let p_of_i_omega = Complex64::new(
+            tolerance::snap(p_of_i_omega.re, omega0_sq.max(omega * omega)),
+            p_of_i_omega.im,
+        );
+        // p(iω) = 0 needs b = 0 or ω = 0 (imaginary part) and ω = ω0.
+        let exact_zero = p_of_i_omega.im == 0.0 && p_of_i_omega.re == 0.0;
         let particular = if !exact_zero {
             let gain = 1.0 / p_of_i_omega.norm();
             Particular::Steady {
@@ -97,10 +103,16 @@ impl Analysis {
         let complementary = Complementary::new(case, p, omega0, roots.shown);
         let particular_start =
             solution::particular_at(&particular, force_per_mass, omega, p_of_i_omega, 0.0);
-        let (c1, c2) = complementary.constants(
+        // What x_c must supply at t = 0; a difference that is only rounding is 0.
+        let y0 = tolerance::snap(
             params.x0 - particular_start.0,
-            params.v0 - particular_start.1,
+            params.x0.abs().max(particular_start.0.abs()),
         );
+        let y1 = tolerance::snap(
+            params.v0 - particular_start.1,
+            params.v0.abs().max(particular_start.1.abs()),
+        );
+        let (c1, c2) = complementary.constants(y0, y1);
 
         let motion = Motion {
             nodes: [i_omega, roots.exact[0], roots.exact[1]],
@@ -200,7 +212,8 @@ impl Analysis {
         )
     }
 
-    /// The envelope of the transient x_c at t (|x_c(t)| stays below it).
+    /// A bound on the transient x_c at t from its constants (|x_c(t)| stays below it; it
+    /// can be far above, so it is not what the figures draw).
     pub fn envelope(&self, t: f64) -> f64 {
         self.complementary.envelope(self.c1, self.c2, t)
     }
@@ -220,22 +233,98 @@ impl Analysis {
         (self.p > 0.0).then_some(2.0 * self.p)
     }
 
+    /// Whether ω = ω0 (by the one rule of `tolerance`): the horizontal leg of p(iω) is 0.
+    pub fn at_omega0(&self) -> bool {
+        self.p_of_i_omega.re == 0.0
+    }
+
+    /// p² − ω0², exactly 0 when the case is critical.
+    pub fn disc(&self) -> f64 {
+        if self.case() == DampingCase::CriticallyDamped {
+            0.0
+        } else {
+            self.p.mul_add(self.p, -self.omega0_sq)
+        }
+    }
+
+    /// The transient (x_c(t), x_c'(t)) = X − x_p, from the stable X(t): no cancellation of
+    /// large constants near critical damping, whatever the case label says.
+    pub fn transient(&self, t: f64) -> (f64, f64) {
+        let (x, v) = self.at(t);
+        let (xp, vp) = self.particular_at(t);
+        (x - xp, v - vp)
+    }
+
+    /// The last time |x_c(t)| ≥ `SETTLED_FRACTION`·A, found on |x_c| itself: the bound
+    /// [`Analysis::envelope`] only brackets it from above, then a backward scan (steps
+    /// short enough that each holds at most one extremum of x_c) finds the last step
+    /// where |x_c| reaches the target, and bisection the crossing inside it. The same
+    /// search in every case, so the time is continuous across critical damping.
     fn find_settling_time(&self) -> Option<f64> {
         let amplitude = self.amplitude()?;
         if amplitude == 0.0 || self.p == 0.0 {
             return None;
         }
         let target = SETTLED_FRACTION * amplitude;
-        if let Complementary::Underdamped { p, .. } = self.complementary {
-            let r = self.c1.hypot(self.c2);
-            return Some(if r <= target {
-                0.0
-            } else {
-                (r / target).ln() / p
-            });
+        let t_hi = self.bound_time(target)?;
+        if t_hi == 0.0 {
+            return Some(0.0);
         }
+        let size = |t: f64| self.transient(t).0.abs();
+        let rate = |t: f64| self.transient(t).1;
+        // Each step holds at most one zero of x_c' (those are π/ω_d apart when it rings,
+        // and there is at most one otherwise).
+        let mut h = t_hi / 64.0;
+        if let Some(wd) = self.damped_frequency.filter(|&w| w > 0.0) {
+            h = h.min(std::f64::consts::TAU / wd / 8.0);
+        }
+        let h = h.max(t_hi / 200_000.0);
+        let crossing = |mut lo: f64, mut hi: f64| {
+            // |x_c(lo)| ≥ target > |x_c(hi)|
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if size(mid) >= target {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            lo
+        };
+        let mut b = t_hi;
+        let mut rate_b = rate(b);
+        while b > 0.0 {
+            let a = (b - h).max(0.0);
+            if size(a) >= target {
+                return Some(crossing(a, b));
+            }
+            let rate_a = rate(a);
+            if (rate_a > 0.0) != (rate_b > 0.0) {
+                // An extremum of x_c, a peak of |x_c|, lies inside: find it.
+                let (mut lo, mut hi) = (a, b);
+                for _ in 0..60 {
+                    let mid = 0.5 * (lo + hi);
+                    if (rate(mid) > 0.0) == (rate_a > 0.0) {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                if size(lo) >= target {
+                    return Some(crossing(lo, b));
+                }
+            }
+            b = a;
+            rate_b = rate_a;
+        }
+        Some(0.0)
+    }
+
+    /// A time after which |x_c| stays under `target`, from the bound on x_c (0 when the
+    /// bound is under it from the start; None when x_c keeps a constant part that size).
+    fn bound_time(&self, target: f64) -> Option<f64> {
         let env = |t: f64| self.envelope(t);
-        // The envelope falls from t_lo on (critical: (a + bt)e^{−pt} peaks at 1/p − a/b).
+        // The bound falls from t_lo on (critical: (a + bt)e^{−pt} peaks at 1/p − a/b).
         let t_lo = match self.complementary {
             Complementary::Critical { p } if self.c2 != 0.0 => {
                 (1.0 / p - self.c1.abs() / self.c2.abs()).max(0.0)
@@ -243,7 +332,7 @@ impl Analysis {
             _ => 0.0,
         };
         if env(t_lo) <= target {
-            // The envelope's largest value is at t_lo, so it is under the target throughout.
+            // The bound's largest value is at t_lo, so it is under the target throughout.
             return Some(0.0);
         }
         // A zero root (no spring) leaves a constant c1 in x_c that never decays.
@@ -320,8 +409,8 @@ mod tests {
     }
 
     #[test]
-    fn settling_time_is_where_envelope_hits_one_percent() {
-        for b in [1800.0, 5400.0, 20000.0] {
+    fn settling_time_is_the_last_time_the_transient_reaches_one_percent() {
+        for b in [1800.0, 5399.0, 5399.99, 5400.0, 5400.01, 20000.0] {
             let params = Params {
                 damping: b,
                 ..Params::airplane_w()
@@ -329,8 +418,12 @@ mod tests {
             let a = Analysis::new(&params);
             let ts = a.settling_time.unwrap();
             let target = SETTLED_FRACTION * a.amplitude().unwrap();
-            assert!((a.envelope(ts) / target - 1.0).abs() < 1e-9, "{b}");
-            assert!(a.envelope(ts * 1.01) < target, "{b}");
+            assert!((a.transient(ts).0.abs() / target - 1.0).abs() < 1e-6, "{b}");
+            // Under the target from then on: a scan well past it.
+            for i in 1..=4000 {
+                let t = ts * (1.0 + 3.0 * i as f64 / 4000.0);
+                assert!(a.transient(t).0.abs() < target, "{b} at {t}");
+            }
         }
     }
 }

@@ -6,8 +6,26 @@ use super::analysis::Analysis;
 /// Points per curve: enough for a smooth braille line at 200 columns.
 pub const SAMPLES: usize = 241;
 
-/// Most points on the X(t) curves, for the longest windows (40 cycles).
-pub const MAX_TIME_SAMPLES: usize = 601;
+/// Most points on the X(t) curves, for the longest windows (100 cycles, a dozen a cycle).
+pub const MAX_TIME_SAMPLES: usize = 1201;
+
+/// The longest X(t) window, in cycles of the fastest vibration on show.
+pub const MAX_CYCLES: f64 = 100.0;
+
+/// What the X(t) window was chosen to show.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Window {
+    /// The transient and its dying away (or a few cycles when there is none).
+    Settling,
+    /// Undamped, off resonance: one whole beat of this length, s (or as much of it as
+    /// `MAX_CYCLES` allows, when `whole` is false).
+    Beat { beat: f64, whole: bool },
+    /// The transient outlasts `MAX_CYCLES` cycles: only the start of a slow build-up,
+    /// which takes `settling` seconds in all.
+    BuildUp { settling: f64 },
+    /// No settling: growth without bound, or free motion that never fades.
+    Other,
+}
 
 /// Everything the plots draw, sampled from one [`Analysis`].
 #[derive(Debug, Clone, PartialEq)]
@@ -18,10 +36,18 @@ pub struct Curves {
     pub displacement: Vec<(f64, f64)>,
     /// (t, x_p(t))
     pub particular: Vec<(f64, f64)>,
-    /// (t, envelope of x_c(t)); empty when the transient does not decay (undamped).
+    /// (t, envelope of x_c(t)): the largest |x_c| from t on, drawn from peak to peak of
+    /// |x_c| as an exponential, so it lies on or above |x_c| and touches it at those
+    /// peaks. Empty when the transient does not decay (undamped).
     pub envelope: Vec<(f64, f64)>,
-    /// Largest |X|, |x_p| or envelope value in the window (for the y axis), m.
+    /// Largest |X|, |x_p| or envelope value in the window (for the y axis), m: every
+    /// plotted value lies within ±x_max.
     pub x_max: f64,
+    /// The largest |X(t)| in the window and where: (t, |X|), each peak of the samples
+    /// refined by a golden-section search.
+    pub largest: Option<(f64, f64)>,
+    /// What the window shows, for the words beside the plot.
+    pub window: Window,
     /// Frequency window for A(ω) and φ(ω): 0 ≤ ω ≤ omega_end, s⁻¹.
     pub omega_end: f64,
     /// (ω, A(ω)), clipped to a_max where the curve runs off the chart.
@@ -64,12 +90,37 @@ impl Curves {
         } else {
             10.0
         };
-        let t_end = match a.settling_time {
+        // Undamped and off resonance, with a transient: X beats once every 2π/|ω − ω0|.
+        let beat = (a.p == 0.0
+            && a.omega0 > 0.0
+            && omega > 0.0
+            && !a.unbounded()
+            && !a.at_omega0()
+            && a.params.force != 0.0
+            && (a.c1 != 0.0 || a.c2 != 0.0))
+            .then(|| std::f64::consts::TAU / (omega - a.omega0).abs());
+        let longest = MAX_CYCLES * period;
+        let (t_end, window) = match (a.settling_time, beat) {
             // Room for the transient and a few cycles of the drive, but a drive far slower
             // than the decay must not squash the transient against the left edge.
-            Some(ts) if ts > 0.0 => (ts * 1.25).clamp((3.0 * period).min(4.0 * ts), 40.0 * period),
-            Some(_) => 3.0 * period,
-            None => 8.0 * period,
+            (Some(ts), _) if ts > 0.0 => {
+                let t = (ts * 1.25).clamp((3.0 * period).min(4.0 * ts), longest);
+                let window = if t < ts {
+                    Window::BuildUp { settling: ts }
+                } else {
+                    Window::Settling
+                };
+                (t, window)
+            }
+            (Some(_), _) => (3.0 * period, Window::Settling),
+            (None, Some(tb)) => (
+                tb.max(8.0 * period).min(longest),
+                Window::Beat {
+                    beat: tb,
+                    whole: tb <= longest,
+                },
+            ),
+            (None, None) => (8.0 * period, Window::Other),
         };
         let t_end = if t_end.is_finite() && t_end > 0.0 {
             t_end
@@ -87,8 +138,7 @@ impl Curves {
         };
         let mut displacement = Vec::with_capacity(n);
         let mut particular = Vec::with_capacity(n);
-        let mut envelope = Vec::new();
-        let decays = a.p > 0.0;
+        let decays = a.p > 0.0 && !a.unbounded();
         let mut x_max: f64 = 0.0;
         for i in 0..n {
             let t = t_end * i as f64 / (n - 1) as f64;
@@ -97,14 +147,43 @@ impl Curves {
             displacement.push((t, x));
             particular.push((t, xp));
             x_max = x_max.max(x.abs()).max(xp.abs());
-            if decays {
-                let e = a.envelope(t);
-                envelope.push((t, e));
-            }
         }
-        // x_p's own peak belongs on the scale even if no sample lands on it. (The envelope
-        // can start far above X, a fast decay: it does not set the scale.)
-        x_max = x_max.max(a.amplitude().unwrap_or(0.0));
+        let size = |t: f64| a.x(t).abs();
+        let largest = peaks(&displacement, &size, 0.96)
+            .into_iter()
+            .filter(|p| p.1.is_finite())
+            .max_by(|p, q| p.1.total_cmp(&q.1));
+        let envelope = if decays {
+            let transient: Vec<(f64, f64)> = displacement
+                .iter()
+                .zip(&particular)
+                .map(|(&(t, x), &(_, xp))| (t, x - xp))
+                .collect();
+            let tail = {
+                // The first peak of |x_c| past the window, if it comes within a cycle.
+                let beyond: Vec<(f64, f64)> = (0..=24)
+                    .map(|i| {
+                        let t = t_end + period.min(t_end) * i as f64 / 24.0;
+                        (t, a.transient(t).0)
+                    })
+                    .collect();
+                peaks(&beyond, &|t| a.transient(t).0.abs(), 0.0)
+                    .into_iter()
+                    .map(|p| p.1)
+                    .fold(0.0, f64::max)
+            };
+            upper_envelope(&transient, tail, &|t| a.transient(t).0.abs())
+        } else {
+            Vec::new()
+        };
+        for &(_, e) in &envelope {
+            x_max = x_max.max(e);
+        }
+        // x_p's own peak belongs on the scale even if no sample lands on it, and so does
+        // X's.
+        x_max = x_max
+            .max(a.amplitude().unwrap_or(0.0))
+            .max(largest.map_or(0.0, |p| p.1));
         if !x_max.is_finite() || x_max == 0.0 {
             x_max = 1.0;
         }
@@ -166,6 +245,8 @@ impl Curves {
             particular,
             envelope,
             x_max,
+            largest,
+            window,
             omega_end,
             amplitude,
             a_max,
@@ -174,6 +255,111 @@ impl Curves {
             relative_residual,
         }
     }
+}
+
+/// The peaks of |f| among samples (t, f(t)) whose sampled size is at least `share` of the
+/// largest, each refined by a golden-section search of `size` between its neighbours, and
+/// the two ends: (t, size).
+fn peaks(samples: &[(f64, f64)], size: &dyn Fn(f64) -> f64, share: f64) -> Vec<(f64, f64)> {
+    let n = samples.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let top = samples.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
+    let mut out = vec![
+        (samples[0].0, samples[0].1.abs()),
+        (samples[n - 1].0, samples[n - 1].1.abs()),
+    ];
+    for i in 1..n.saturating_sub(1) {
+        let (before, here, after) = (samples[i - 1].1.abs(), samples[i].1.abs(), samples[i + 1].1.abs());
+        if here >= before && here >= after && here > 0.0 && here >= share * top {
+            out.push(golden_max(size, samples[i - 1].0, samples[i + 1].0, (samples[i].0, here)));
+        }
+    }
+    out
+}
+
+/// The largest value of `size` on [lo, hi] near the sampled best point.
+fn golden_max(size: &dyn Fn(f64) -> f64, mut lo: f64, mut hi: f64, best: (f64, f64)) -> (f64, f64) {
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    let (mut m1, mut m2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+    let (mut f1, mut f2) = (size(m1), size(m2));
+    for _ in 0..40 {
+        if f1 < f2 {
+            lo = m1;
+            m1 = m2;
+            f1 = f2;
+            m2 = lo + g * (hi - lo);
+            f2 = size(m2);
+        } else {
+            hi = m2;
+            m2 = m1;
+            f2 = f1;
+            m1 = hi - g * (hi - lo);
+            f1 = size(m1);
+        }
+    }
+    let found = if f1 > f2 { (m1, f1) } else { (m2, f2) };
+    if found.1 > best.1 { found } else { best }
+}
+
+/// The least non-increasing function on or above |x_c| over the samples (the largest
+/// |x_c| from t on, with `tail` for what comes after the window), drawn between its
+/// touching points, the refined peaks of |x_c|, as exponentials: from peak to peak it
+/// falls as e^(−pt) does for a ringing wing, and it touches |x_c| at every peak that
+/// nothing later outgrows.
+fn upper_envelope(
+    transient: &[(f64, f64)],
+    tail: f64,
+    size: &dyn Fn(f64) -> f64,
+) -> Vec<(f64, f64)> {
+    let n = transient.len();
+    // Touching points (t, value), found from the right: each beats every later one.
+    let mut touch: Vec<(f64, f64)> = Vec::new();
+    let mut best = tail;
+    if let Some(&(t, x)) = transient.last() {
+        if x.abs() < tail {
+            // Past the window |x_c| rises again to `tail`: the envelope ends there.
+            touch.push((t, tail));
+        }
+    }
+    for i in (0..n).rev() {
+        let here = transient[i].1.abs();
+        let is_peak = i == 0
+            || i == n - 1
+            || (here >= transient[i - 1].1.abs() && here >= transient[i + 1].1.abs());
+        if !is_peak || here < best {
+            continue;
+        }
+        let peak = if i == 0 || i == n - 1 {
+            (transient[i].0, here)
+        } else {
+            golden_max(size, transient[i - 1].0, transient[i + 1].0, (transient[i].0, here))
+        };
+        if peak.1 >= best {
+            best = peak.1;
+            touch.push(peak);
+        }
+    }
+    touch.reverse();
+    let mut out = Vec::with_capacity(n);
+    let mut k = 0;
+    for &(t, _) in transient {
+        while k < touch.len() && touch[k].0 < t {
+            k += 1;
+        }
+        let e = match (k.checked_sub(1).map(|j| touch[j]), touch.get(k)) {
+            (Some((ta, ea)), Some(&(tb, eb))) if tb > ta && ea > 0.0 && eb > 0.0 => {
+                ea * (eb / ea).powf((t - ta) / (tb - ta))
+            }
+            (Some((ta, ea)), Some(&(tb, eb))) if tb > ta => ea + (eb - ea) * (t - ta) / (tb - ta),
+            (_, Some(&(_, eb))) => eb,
+            (Some((_, ea)), None) => ea,
+            (None, None) => tail,
+        };
+        out.push((t, e));
+    }
+    out
 }
 
 /// max |m·X'' + b·X' + k·X − F0·cos ωt| at a few times in [0, t_end], with X'' from a

@@ -9,8 +9,10 @@ pub mod response;
 pub mod roots;
 pub mod setups;
 pub mod solution;
+pub mod tolerance;
 
 pub use analysis::Analysis;
+pub use curves::Window;
 pub use curves::Curves;
 pub use params::{Param, ParamError, Params};
 pub use response::{HalfPower, NoPeak, Particular, Resonance};

@@ -318,7 +318,7 @@ impl Params {
     pub fn default_omega(mass: f64, stiffness: f64, damping: f64) -> f64 {
         let p = damping / (2.0 * mass);
         let w0sq = stiffness / mass;
-        let wr_sq = w0sq - 2.0 * p * p;
+        let wr_sq = super::response::resonance_sq(p, w0sq);
         if damping > 0.0 && wr_sq > 0.0 {
             wr_sq.sqrt()
         } else {

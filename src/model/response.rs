@@ -124,9 +124,10 @@ impl Resonance {
     }
 }
 
-/// ω_r² = ω0² − 2p², with one rounding.
-fn resonance_sq(p: f64, omega0_sq: f64) -> f64 {
-    (-2.0 * p).mul_add(p, omega0_sq)
+/// ω_r² = ω0² − 2p², with one rounding; 0 when 2p² = ω0² up to rounding (the one rule
+/// of `tolerance`), where the peak has just reached ω = 0.
+pub fn resonance_sq(p: f64, omega0_sq: f64) -> f64 {
+    super::tolerance::snap((-2.0 * p).mul_add(p, omega0_sq), omega0_sq)
 }
 
 /// The frequencies where A(ω) is its largest value over √2 (the half-power points).

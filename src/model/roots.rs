@@ -4,10 +4,11 @@ use num_complex::Complex64;
 use serde::Serialize;
 
 /// Relative tolerance that decides "critically damped": the case is critical when
-/// |p² − ω0²| ≤ `CRITICAL_TOLERANCE` · max(p², ω0²). It is small enough that the roots of
-/// a snapped case differ from −p by about one part in a million (invisible at the digits
-/// the tutor prints), and X(t) itself never uses the label, so it does not jump.
-pub const CRITICAL_TOLERANCE: f64 = 1e-12;
+/// p² and ω0² are equal by the one rule of [`super::tolerance`], |p² − ω0²| ≤
+/// `CRITICAL_TOLERANCE` · max(p², ω0²). The roots of a snapped case differ from −p by
+/// about one part in a million (invisible at the digits the tutor prints), and X(t)
+/// itself never uses the label, so it does not jump.
+pub const CRITICAL_TOLERANCE: f64 = super::tolerance::REL_TOL;
 
 /// Which of the four kinds of free motion the wing has.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]

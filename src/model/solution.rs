@@ -4,6 +4,7 @@
 use super::divided;
 use super::response::Particular;
 use super::roots::DampingCase;
+use super::tolerance;
 use num_complex::Complex64;
 
 /// The form of x_c(t) with its two constants, in the basis a student writes for the case.
@@ -39,21 +40,25 @@ impl Complementary {
     }
 
     /// c1, c2 so that x_c(0) = y0 and x_c'(0) = y1.
+    /// A sum whose terms cancel down to rounding is 0 (the one rule of `tolerance`).
     pub fn constants(&self, y0: f64, y1: f64) -> (f64, f64) {
+        let sum = |u: f64, v: f64| tolerance::snap(u + v, u.abs().max(v.abs()));
         match *self {
-            Complementary::Underdamped { p, omega_d } => (y0, (y1 + p * y0) / omega_d),
-            Complementary::Critical { p } => (y0, y1 + p * y0),
+            Complementary::Underdamped { p, omega_d } => (y0, sum(y1, p * y0) / omega_d),
+            Complementary::Critical { p } => (y0, sum(y1, p * y0)),
             Complementary::Overdamped { r1, r2 } => {
                 let d = r1 - r2;
-                ((y1 - r2 * y0) / d, (r1 * y0 - y1) / d)
+                (sum(y1, -r2 * y0) / d, sum(r1 * y0, -y1) / d)
             }
             Complementary::Undamped { omega0 } => (y0, y1 / omega0),
             Complementary::FreeMass => (y0, y1),
         }
     }
 
-    /// The size of x_c's envelope at time t: |x_c(t)| never exceeds it, and it falls
-    /// for large t in every damped case.
+    /// A bound on x_c at time t from the sizes of its constants: |x_c(t)| never exceeds
+    /// it, and it falls for large t in every damped case. It can be far above |x_c| (near
+    /// critical damping c1 and c2 are large and nearly cancel), so it only brackets the
+    /// settling time; the envelope drawn is [`crate::model::Curves::envelope`].
     pub fn envelope(&self, c1: f64, c2: f64, t: f64) -> f64 {
         match *self {
             Complementary::Underdamped { p, .. } => c1.hypot(c2) * (-p * t).exp(),

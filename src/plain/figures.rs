@@ -6,7 +6,9 @@ use super::chart::{Chart, Mark, Series};
 use crate::describe;
 use crate::format::{complex, degrees, num};
 use crate::lessons::Figure;
-use crate::model::{Analysis, Complementary, Curves, DampingCase, NoPeak, Particular, Resonance};
+use crate::model::{
+    Analysis, Complementary, Curves, DampingCase, NoPeak, Particular, Resonance, Window,
+};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Unit of frequencies in the text.
@@ -131,11 +133,11 @@ pub fn axes(fig: Figure, a: &Analysis, c: &Curves) -> Option<String> {
     let text = match fig {
         Figure::Displacement => format!(
             "Across: time t from 0 to {} s. Up: displacement from {} to {} m, the dashed line \
-             at 0 m being the rest position. The line is X(t); the dots are the steady state \
-             x_p(t) = {}.",
+             at 0 m being the rest position. The line is X(t); the dots are {} x_p(t) = {}.",
             num(c.t_end),
             num(-c.x_max),
             num(c.x_max),
+            particular_name(a),
             describe::particular(a)
         ),
         Figure::Amplitude => format!(
@@ -163,6 +165,20 @@ pub fn axes(fig: Figure, a: &Analysis, c: &Curves) -> Option<String> {
         Figure::Wing | Figure::PhaseTriangle | Figure::Roots => return None,
     };
     Some(text)
+}
+
+/// What x_p is for this wing: the steady state only where the transient dies away and
+/// x_p stays bounded.
+fn particular_name(a: &Analysis) -> &'static str {
+    if a.unbounded() {
+        "the particular solution, which grows without bound (there is no steady state),"
+    } else if a.p == 0.0 {
+        "the particular solution (not a steady state: with no damping X never settles onto it)"
+    } else if a.params.stiffness == 0.0 {
+        "the particular solution (X settles onto it shifted by a constant)"
+    } else {
+        "the steady state"
+    }
 }
 
 /// The labelled values a drawing shows, as (label, value) pairs.
@@ -297,39 +313,6 @@ fn wing(a: &Analysis) -> String {
     )
 }
 
-/// The largest |X(t)| over 0 ≤ t ≤ t_end and where it is: a dense scan (64 points a
-/// cycle of the fastest motion), then a golden-section search around the best point.
-fn largest_x(a: &Analysis, t_end: f64) -> Option<(f64, f64)> {
-    let fastest = a
-        .params
-        .omega
-        .max(a.omega0)
-        .max(a.damped_frequency.unwrap_or(0.0));
-    let cycles = t_end * fastest / std::f64::consts::TAU;
-    let n = ((64.0 * cycles) as usize).clamp(4000, 200_000);
-    let h = t_end / n as f64;
-    let size = |t: f64| a.x(t).abs();
-    let best = (0..=n)
-        .map(|i| (i as f64 * h).min(t_end))
-        .map(|t| (t, size(t)))
-        .filter(|(_, x)| x.is_finite())
-        .max_by(|p, q| p.1.total_cmp(&q.1))?;
-    // Refine inside the two steps around the best sample.
-    let (mut lo, mut hi) = ((best.0 - h).max(0.0), (best.0 + h).min(t_end));
-    let g = (5f64.sqrt() - 1.0) / 2.0;
-    for _ in 0..60 {
-        let (m1, m2) = (hi - g * (hi - lo), lo + g * (hi - lo));
-        if size(m1) < size(m2) {
-            lo = m1;
-        } else {
-            hi = m2;
-        }
-    }
-    let t = 0.5 * (lo + hi);
-    let refined = (t, size(t));
-    Some(if refined.1 > best.1 { refined } else { best })
-}
-
 fn displacement(a: &Analysis, c: &Curves) -> String {
     let pr = &a.params;
     let mut s = format!(
@@ -355,6 +338,11 @@ fn displacement(a: &Analysis, c: &Curves) -> String {
             "comes to rest at a new position, since nothing pulls it back"
         } else {
             "dies away to rest"
+        };
+        let fate = if xc == "0" {
+            "stays at rest, since nothing starts it moving"
+        } else {
+            fate
         };
         s.push_str(&format!(
             "With F0 = 0 there is no drive: X(t) is the free motion x_c(t) = {xc} alone, and \
@@ -382,10 +370,19 @@ fn displacement(a: &Analysis, c: &Curves) -> String {
              settles onto x_p(t) = {xp}: the two vibrations, at ω and at ω0, drift in and out \
              of step, and the size of the swing beats between {} m and {} m, once every \
              2π/|ω − ω0| = {} s.",
-            num((amp - c_amp).abs()),
+            num(crate::model::tolerance::snap(amp - c_amp, amp + c_amp).abs()),
             num(amp + c_amp),
             num(beat)
         ));
+        s.push_str(&match c.window {
+            Window::Beat { whole: true, .. } => " The plot shows one whole beat.".to_string(),
+            Window::Beat { beat, .. } => format!(
+                " The plot shows the first {} s, {}% of one beat.",
+                num(c.t_end),
+                crate::format::sig(100.0 * c.t_end / beat, 2)
+            ),
+            _ => String::new(),
+        });
     } else if a.p == 0.0 {
         s.push_str(&format!(
             "With neither spring nor damper the transient x_c(t) = {xc} never fades: X(t) \
@@ -418,8 +415,18 @@ fn displacement(a: &Analysis, c: &Curves) -> String {
         s.push_str(&format!(
             "The transient x_c(t) = {xc} {fate}; X(t) then {follows}."
         ));
+        if let Window::BuildUp { settling } = c.window {
+            s.push_str(&format!(
+                " The plot shows only the first {} s ({}% of the {} s the build-up takes): \
+                 the light damping lets the swing grow towards ±{} m only slowly.",
+                num(c.t_end),
+                crate::format::sig(100.0 * c.t_end / settling, 2),
+                num(settling),
+                num(amp)
+            ));
+        }
     }
-    if let Some((t, x)) = largest_x(a, c.t_end) {
+    if let Some((t, x)) = c.largest {
         s.push_str(&format!(
             " The largest |X| on the plot is {} m, at t = {} s.",
             num(x),
@@ -456,9 +463,15 @@ fn amplitude(a: &Analysis, c: &Curves) -> String {
             peak_amplitude,
         } => {
             let (wr, w0) = apart(omega_r, a.omega0);
+            let below = 1.0 - omega_r / a.omega0;
+            let how = if below < 0.01 {
+                "just below".to_string()
+            } else {
+                format!("{}% below", crate::format::sig(100.0 * below, 2))
+            };
             s.push_str(&format!(
                 "It starts at A(0) = |F0|/k = {} m, the peak is at ω = ω_r = {wr} {PER_S} where \
-                 A = {} m (a little below ω0 = {w0} {PER_S}), and it falls off beyond.",
+                 A = {} m ({how} ω0 = {w0} {PER_S}), and it falls off beyond.",
                 a0.map_or("none".to_string(), num),
                 num(peak_amplitude),
             ));
@@ -780,7 +793,7 @@ mod tests {
         let roots = description(Figure::Roots, &a, &c);
         assert!(roots.contains("-1 + 2.828i and -1 - 2.828i"), "{roots}");
         let x = description(Figure::Displacement, &a, &c);
-        assert!(x.contains("under 1% of A after 4.664 s"), "{x}");
+        assert!(x.contains("under 1% of A after 4.107 s"), "{x}");
     }
 
     #[test]

@@ -143,7 +143,7 @@ pub fn parameters_sentence(a: &Analysis) -> String {
             format!(
                 "{} = {} {unit}",
                 p.symbol(),
-                crate::format::num(a.params.get(p))
+                crate::describe::param_value(a, p)
             )
         })
         .collect();

@@ -331,7 +331,9 @@ fn phase(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let c = &app.curves;
     let omega = a.params.omega;
     // With no spring ω0 = 0, where p(iω) = 0 and the phase is undefined.
-    let lead = if a.omega0 > 0.0 {
+    let lead = if a.omega0 > 0.0 && a.p == 0.0 {
+        "φ jumps 0° → 180° at ω0; "
+    } else if a.omega0 > 0.0 {
         "φ(ω0) = 90°; "
     } else {
         ""

@@ -34,7 +34,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
                 let marker = if selected { ">" } else { " " };
                 let text = format!(
                     "{marker}{symbol:<3}{:>10} {unit}",
-                    num(app.params.get(param))
+                    crate::describe::param_value(a, param)
                 );
                 let style = if selected {
                     theme.selected()
