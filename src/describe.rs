@@ -184,6 +184,26 @@ pub fn particular(a: &Analysis) -> String {
     }
 }
 
+/// x_p = a·cos ωt + b·sin ωt by rationalising 1/p(iω): a = (F0/m)(ω0² − ω²)/N and
+/// b = (F0/m)·2pω/N with N = |p(iω)|². None where p(iω) = 0.
+pub fn rationalised(a: &Analysis) -> Option<(f64, f64)> {
+    let z = a.p_of_i_omega;
+    let n = z.norm_sqr();
+    (a.amplitude().is_some() && n > 0.0)
+        .then(|| (a.force_per_mass * z.re / n, a.force_per_mass * z.im / n))
+}
+
+/// The rationalised x_p with numbers: `0.125 cos(2.646t) + 0.3307 sin(2.646t)`.
+pub fn rationalised_form(a: &Analysis) -> String {
+    match rationalised(a) {
+        Some((c, s)) => {
+            let w = rate_t(a.params.omega);
+            combine(&[(c, &format!("cos({w})")), (s, &format!("sin({w})"))], 4)
+        }
+        None => "none".to_string(),
+    }
+}
+
 /// The complementary solution with its constants, e.g.
 /// `e^(-t)(-0.125 cos(2.828t) - 0.3536 sin(2.828t))`.
 pub fn complementary(a: &Analysis) -> String {

@@ -68,6 +68,16 @@ pub enum Field {
     BCritical,
     StaticDeflection,
     PhaseDelay,
+    PAbsSq,
+    XpCos,
+    XpSin,
+    XpRational,
+    CosPhi,
+    SinPhi,
+    DnBelow,
+    DnAbove,
+    D2nPeak,
+    Slope,
 }
 
 const FIELDS: &[(&str, Field)] = &[
@@ -131,6 +141,16 @@ const FIELDS: &[(&str, Field)] = &[
     ("b_critical", Field::BCritical),
     ("A0", Field::StaticDeflection),
     ("phase_delay", Field::PhaseDelay),
+    ("N", Field::PAbsSq),
+    ("xp_cos", Field::XpCos),
+    ("xp_sin", Field::XpSin),
+    ("xp_rational", Field::XpRational),
+    ("cos_phi", Field::CosPhi),
+    ("sin_phi", Field::SinPhi),
+    ("dN_below", Field::DnBelow),
+    ("dN_above", Field::DnAbove),
+    ("d2N_peak", Field::D2nPeak),
+    ("slope", Field::Slope),
 ];
 
 const NONE: &str = "none";
@@ -224,8 +244,28 @@ impl Field {
                 .phase()
                 .filter(|_| pr.omega > 0.0)
                 .map(|phi| phi / pr.omega)),
+            Field::PAbsSq => num(a.p_of_i_omega.norm_sqr()),
+            Field::XpCos => opt(describe::rationalised(a).map(|r| r.0)),
+            Field::XpSin => opt(describe::rationalised(a).map(|r| r.1)),
+            Field::XpRational => describe::rationalised_form(a),
+            Field::CosPhi => opt(a.phase().map(f64::cos)),
+            Field::SinPhi => opt(a.phase().map(f64::sin)),
+            Field::DnBelow => opt(a.resonance.omega_r().map(|w| dn_dw(a, 0.9 * w))),
+            Field::DnAbove => opt(a.resonance.omega_r().map(|w| dn_dw(a, 1.1 * w))),
+            // d²N/dω² = 12ω² − 4(ω0² − 2p²), which is 8ω_r² at ω_r.
+            Field::D2nPeak => opt(a.resonance.omega_r().map(|w| 8.0 * w * w)),
+            // y1 + p·y0: the critically damped c2, which the near-critical constants share.
+            Field::Slope => num(crate::model::tolerance::snap(
+                y.1 + a.p * y.0,
+                y.1.abs().max((a.p * y.0).abs()),
+            )),
         }
     }
+}
+
+/// dN/dω = 4ω(ω² − ω0² + 2p²), the slope of N = |p(iω)|² at ω.
+fn dn_dw(a: &Analysis, omega: f64) -> f64 {
+    4.0 * omega * (omega * omega - crate::model::response::resonance_sq(a.p, a.omega0_sq))
 }
 
 /// A fact about the current parameters that decides whether a paragraph shows.
@@ -253,6 +293,7 @@ pub enum Cond {
     ResidualSmall,
     NoForce,
     StaticDrive,
+    NearCritical,
 }
 
 const CONDS: &[(&str, Cond)] = &[
@@ -278,6 +319,7 @@ const CONDS: &[(&str, Cond)] = &[
     ("residual_small", Cond::ResidualSmall),
     ("no_force", Cond::NoForce),
     ("static_drive", Cond::StaticDrive),
+    ("near_critical", Cond::NearCritical),
 ];
 
 impl Cond {
@@ -320,6 +362,13 @@ impl Cond {
             Cond::NoForce => a.params.force == 0.0,
             // ω = 0: the drive is a steady push F0, not a vibration.
             Cond::StaticDrive => omega == 0.0,
+            // Not critical, but ζ within 1% of 1: the constants of x_c grow large.
+            Cond::NearCritical => {
+                matches!(
+                    a.case(),
+                    DampingCase::Underdamped | DampingCase::Overdamped
+                ) && a.zeta.is_some_and(|z| (z - 1.0).abs() < 0.01)
+            }
         }
     }
 }

@@ -47,8 +47,8 @@ pub const SETUPS: [Setup; 5] = [
         params: wing(0.0, 3.0),
     },
     Setup {
-        name: "Heavily damped (no peak)",
-        shows: "b = 4000: still oscillates, but 2p² > ω0², so A(ω) has no peak",
+        name: "Underdamped, no peak",
+        shows: "b = 4000, ζ = 0.74: still underdamped (it rings), but 2p² > ω0², so A(ω) has no peak",
         params: wing(4000.0, 3.0),
     },
 ];
