@@ -9,7 +9,8 @@ pub const SAMPLES: usize = 241;
 /// Most points on the X(t) curves, for the longest windows (100 cycles, a dozen a cycle).
 pub const MAX_TIME_SAMPLES: usize = 1201;
 
-/// The longest X(t) window, in cycles of the fastest vibration on show.
+/// The most cycles of the fastest vibration drawn one by one; a longer window (a slow
+/// build-up, a long beat) draws X(t) as the band it fills.
 pub const MAX_CYCLES: f64 = 100.0;
 
 /// What the X(t) window was chosen to show.
@@ -17,12 +18,8 @@ pub const MAX_CYCLES: f64 = 100.0;
 pub enum Window {
     /// The transient and its dying away (or a few cycles when there is none).
     Settling,
-    /// Undamped, off resonance: one whole beat of this length, s (or as much of it as
-    /// `MAX_CYCLES` allows, when `whole` is false).
-    Beat { beat: f64, whole: bool },
-    /// The transient outlasts `MAX_CYCLES` cycles: only the start of a slow build-up,
-    /// which takes `settling` seconds in all.
-    BuildUp { settling: f64 },
+    /// Undamped, off resonance: one whole beat, which lasts `beat` seconds.
+    Beat { beat: f64 },
     /// No settling: growth without bound, or free motion that never fades.
     Other,
 }
@@ -48,6 +45,10 @@ pub struct Curves {
     pub largest: Option<(f64, f64)>,
     /// What the window shows, for the words beside the plot.
     pub window: Window,
+    /// Some(cycles) when the window holds more than `MAX_CYCLES` cycles: then
+    /// `displacement` runs back and forth between the upper and lower bounds of X over
+    /// each cycle (drawn, it fills the band X(t) sweeps) and `particular` between ±A.
+    pub banded: Option<f64>,
     /// Frequency window for A(ω) and φ(ω): 0 ≤ ω ≤ omega_end, s⁻¹.
     pub omega_end: f64,
     /// (ω, A(ω)), clipped to a_max where the curve runs off the chart.
@@ -99,27 +100,15 @@ impl Curves {
             && a.params.force != 0.0
             && (a.c1 != 0.0 || a.c2 != 0.0))
             .then(|| std::f64::consts::TAU / (omega - a.omega0).abs());
-        let longest = MAX_CYCLES * period;
         let (t_end, window) = match (a.settling_time, beat) {
             // Room for the transient and a few cycles of the drive, but a drive far slower
             // than the decay must not squash the transient against the left edge.
-            (Some(ts), _) if ts > 0.0 => {
-                let t = (ts * 1.25).clamp((3.0 * period).min(4.0 * ts), longest);
-                let window = if t < ts {
-                    Window::BuildUp { settling: ts }
-                } else {
-                    Window::Settling
-                };
-                (t, window)
-            }
-            (Some(_), _) => (3.0 * period, Window::Settling),
-            (None, Some(tb)) => (
-                tb.max(8.0 * period).min(longest),
-                Window::Beat {
-                    beat: tb,
-                    whole: tb <= longest,
-                },
+            (Some(ts), _) if ts > 0.0 => (
+                (ts * 1.25).max((3.0 * period).min(4.0 * ts)),
+                Window::Settling,
             ),
+            (Some(_), _) => (3.0 * period, Window::Settling),
+            (None, Some(tb)) => (tb.max(8.0 * period), Window::Beat { beat: tb }),
             (None, None) => (8.0 * period, Window::Other),
         };
         let t_end = if t_end.is_finite() && t_end > 0.0 {
@@ -127,11 +116,14 @@ impl Curves {
         } else {
             10.0
         };
+        let cycles = t_end / period;
+        let banded = (cycles.is_finite() && cycles > MAX_CYCLES && !a.unbounded()).then_some(cycles);
 
         // A long window (a lightly damped wing) holds many cycles: keep about a dozen
         // samples a cycle there, so the plot and its scale do not alias.
-        let cycles = t_end / period;
-        let n = if cycles.is_finite() {
+        let n = if banded.is_some() {
+            MAX_TIME_SAMPLES
+        } else if cycles.is_finite() {
             ((12.0 * cycles) as usize).clamp(SAMPLES, MAX_TIME_SAMPLES)
         } else {
             SAMPLES
@@ -140,24 +132,63 @@ impl Curves {
         let mut particular = Vec::with_capacity(n);
         let decays = a.p > 0.0 && !a.unbounded();
         let mut x_max: f64 = 0.0;
+        let amp = a.amplitude().unwrap_or(0.0);
         for i in 0..n {
             let t = t_end * i as f64 / (n - 1) as f64;
-            let x = a.x(t);
-            let xp = a.particular_at(t).0;
+            let (x, xp) = if banded.is_some() {
+                let (lo, hi) = band(a, t);
+                let up = i % 2 == 0;
+                (if up { hi } else { lo }, if up { amp } else { -amp })
+            } else {
+                (a.x(t), a.particular_at(t).0)
+            };
             displacement.push((t, x));
             particular.push((t, xp));
             x_max = x_max.max(x.abs()).max(xp.abs());
         }
         let size = |t: f64| a.x(t).abs();
-        let largest = peaks(&displacement, &size, 0.96)
-            .into_iter()
-            .filter(|p| p.1.is_finite())
-            .max_by(|p, q| p.1.total_cmp(&q.1));
-        let envelope = if decays {
-            let transient: Vec<(f64, f64)> = displacement
+        let largest = if banded.is_some() {
+            // Near the widest point of the band, the largest swing of X itself.
+            displacement
                 .iter()
-                .zip(&particular)
-                .map(|(&(t, x), &(_, xp))| (t, x - xp))
+                .max_by(|p, q| p.1.abs().total_cmp(&q.1.abs()))
+                .map(|&(t, _)| {
+                    let span = 2.0 * period;
+                    let (lo, hi) = ((t - span).max(0.0), (t + span).min(t_end));
+                    let near: Vec<(f64, f64)> = (0..=64)
+                        .map(|i| {
+                            let u = lo + (hi - lo) * i as f64 / 64.0;
+                            (u, a.x(u))
+                        })
+                        .collect();
+                    peaks(&near, &size, 0.0)
+                        .into_iter()
+                        .max_by(|p, q| p.1.total_cmp(&q.1))
+                        .unwrap_or((t, size(t)))
+                })
+        } else {
+            peaks(&displacement, &size, 0.96)
+                .into_iter()
+                .filter(|p| p.1.is_finite())
+                .max_by(|p, q| p.1.total_cmp(&q.1))
+        };
+        let rings = a.damped_frequency.is_some();
+        let envelope = if !decays {
+            Vec::new()
+        } else if banded.is_some() && rings {
+            // Cycles too many to draw: e^(−pt)·√(c1² + c2²) touches |x_c| once a half cycle.
+            (0..n)
+                .map(|i| {
+                    let t = t_end * i as f64 / (n - 1) as f64;
+                    (t, a.envelope(t))
+                })
+                .collect()
+        } else {
+            let transient: Vec<(f64, f64)> = (0..n)
+                .map(|i| {
+                    let t = t_end * i as f64 / (n - 1) as f64;
+                    (t, a.transient(t).0)
+                })
                 .collect();
             let tail = {
                 // The first peak of |x_c| past the window, if it comes within a cycle.
@@ -173,8 +204,6 @@ impl Curves {
                     .fold(0.0, f64::max)
             };
             upper_envelope(&transient, tail, &|t| a.transient(t).0.abs())
-        } else {
-            Vec::new()
         };
         for &(_, e) in &envelope {
             x_max = x_max.max(e);
@@ -247,12 +276,36 @@ impl Curves {
             x_max,
             largest,
             window,
+            banded,
             omega_end,
             amplitude,
             a_max,
             phase,
             residual,
             relative_residual,
+        }
+    }
+}
+
+/// The bounds (lower, upper) of X over the cycle around t, for a window of too many
+/// cycles to draw. With x_p = Re[P·e^(iωt)] and, when the wing rings,
+/// x_c = Re[C·e^((−p + iω_d)t)] with C = c1 − i·c2, X = Re[e^(iωt)·Z(t)] where
+/// Z = P + C·e^(−pt)·e^(i(ω_d − ω)t) changes slowly, so |X| ≤ |Z| and the band is ±|Z|.
+/// When x_c does not ring it is itself slow, and the band is x_c ± A.
+fn band(a: &Analysis, t: f64) -> (f64, f64) {
+    let amp = a.amplitude().unwrap_or(0.0);
+    match (a.damped_frequency, a.gain()) {
+        (Some(wd), Some(_)) => {
+            let fm = a.force_per_mass;
+            let big_p = num_complex::Complex64::new(fm, 0.0) / a.p_of_i_omega;
+            let c = num_complex::Complex64::new(a.c1, -a.c2);
+            let turn = num_complex::Complex64::new(-a.p * t, (wd - a.params.omega) * t).exp();
+            let z = (big_p + c * turn).norm();
+            (-z, z)
+        }
+        _ => {
+            let xc = a.transient(t).0;
+            (xc - amp, xc + amp)
         }
     }
 }
@@ -303,18 +356,20 @@ fn golden_max(size: &dyn Fn(f64) -> f64, mut lo: f64, mut hi: f64, best: (f64, f
     if found.1 > best.1 { found } else { best }
 }
 
-/// The least non-increasing function on or above |x_c| over the samples (the largest
-/// |x_c| from t on, with `tail` for what comes after the window), drawn between its
-/// touching points, the refined peaks of |x_c|, as exponentials: from peak to peak it
-/// falls as e^(−pt) does for a ringing wing, and it touches |x_c| at every peak that
-/// nothing later outgrows.
+/// An upper envelope of |x_c| over the samples that touches it: the largest |x_c| from t
+/// on (with `tail` for what comes after the window), and from each peak of |x_c| to the
+/// next lower one no less than the exponential through the two, so that for a ringing
+/// wing it falls from peak to peak as e^(−pt) does. The peaks are refined between
+/// samples, so the envelope is on or above |x_c| at every sample and equal to it at every
+/// peak that nothing later outgrows (and along stretches where |x_c| itself falls).
 fn upper_envelope(
     transient: &[(f64, f64)],
     tail: f64,
     size: &dyn Fn(f64) -> f64,
 ) -> Vec<(f64, f64)> {
     let n = transient.len();
-    // Touching points (t, value), found from the right: each beats every later one.
+    // From the right: the running largest |x_c| (peaks refined), and the peaks that set it.
+    let mut running = vec![0.0; n];
     let mut touch: Vec<(f64, f64)> = Vec::new();
     let mut best = tail;
     if let Some(&(t, x)) = transient.last() {
@@ -325,39 +380,34 @@ fn upper_envelope(
     }
     for i in (0..n).rev() {
         let here = transient[i].1.abs();
-        let is_peak = i == 0
-            || i == n - 1
+        let inner = i > 0 && i + 1 < n;
+        let is_peak = !inner
             || (here >= transient[i - 1].1.abs() && here >= transient[i + 1].1.abs());
-        if !is_peak || here < best {
-            continue;
-        }
-        let peak = if i == 0 || i == n - 1 {
-            (transient[i].0, here)
-        } else {
+        let value = if is_peak && inner {
             golden_max(size, transient[i - 1].0, transient[i + 1].0, (transient[i].0, here))
+        } else {
+            (transient[i].0, here)
         };
-        if peak.1 >= best {
-            best = peak.1;
-            touch.push(peak);
+        if is_peak && value.1 >= best {
+            touch.push(value);
         }
+        best = best.max(value.1);
+        running[i] = best;
     }
     touch.reverse();
     let mut out = Vec::with_capacity(n);
     let mut k = 0;
-    for &(t, _) in transient {
+    for (i, &(t, _)) in transient.iter().enumerate() {
         while k < touch.len() && touch[k].0 < t {
             k += 1;
         }
-        let e = match (k.checked_sub(1).map(|j| touch[j]), touch.get(k)) {
+        let chord = match (k.checked_sub(1).map(|j| touch[j]), touch.get(k)) {
             (Some((ta, ea)), Some(&(tb, eb))) if tb > ta && ea > 0.0 && eb > 0.0 => {
                 ea * (eb / ea).powf((t - ta) / (tb - ta))
             }
-            (Some((ta, ea)), Some(&(tb, eb))) if tb > ta => ea + (eb - ea) * (t - ta) / (tb - ta),
-            (_, Some(&(_, eb))) => eb,
-            (Some((_, ea)), None) => ea,
-            (None, None) => tail,
+            _ => 0.0,
         };
-        out.push((t, e));
+        out.push((t, chord.max(running[i])));
     }
     out
 }

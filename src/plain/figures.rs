@@ -374,15 +374,9 @@ fn displacement(a: &Analysis, c: &Curves) -> String {
             num(amp + c_amp),
             num(beat)
         ));
-        s.push_str(&match c.window {
-            Window::Beat { whole: true, .. } => " The plot shows one whole beat.".to_string(),
-            Window::Beat { beat, .. } => format!(
-                " The plot shows the first {} s, {}% of one beat.",
-                num(c.t_end),
-                crate::format::sig(100.0 * c.t_end / beat, 2)
-            ),
-            _ => String::new(),
-        });
+        if let Window::Beat { .. } = c.window {
+            s.push_str(" The plot shows one whole beat.");
+        }
     } else if a.p == 0.0 {
         s.push_str(&format!(
             "With neither spring nor damper the transient x_c(t) = {xc} never fades: X(t) \
@@ -415,16 +409,14 @@ fn displacement(a: &Analysis, c: &Curves) -> String {
         s.push_str(&format!(
             "The transient x_c(t) = {xc} {fate}; X(t) then {follows}."
         ));
-        if let Window::BuildUp { settling } = c.window {
-            s.push_str(&format!(
-                " The plot shows only the first {} s ({}% of the {} s the build-up takes): \
-                 the light damping lets the swing grow towards ±{} m only slowly.",
-                num(c.t_end),
-                crate::format::sig(100.0 * c.t_end / settling, 2),
-                num(settling),
-                num(amp)
-            ));
-        }
+
+    }
+    if let Some(cycles) = c.banded {
+        s.push_str(&format!(
+            " The window holds {} cycles, too many to draw one by one, so X(t) is drawn as \
+             the band it sweeps out and the dots of x_p as its bounds ±A.",
+            crate::format::sig(cycles, 2)
+        ));
     }
     if let Some((t, x)) = c.largest {
         s.push_str(&format!(
