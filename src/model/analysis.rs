@@ -252,7 +252,17 @@ impl Analysis {
     pub fn transient(&self, t: f64) -> (f64, f64) {
         let (x, v) = self.at(t);
         let (xp, vp) = self.particular_at(t);
-        (x - xp, v - vp)
+        (
+            tolerance::snap(x - xp, x.abs().max(xp.abs())),
+            tolerance::snap(v - vp, v.abs().max(vp.abs())),
+        )
+    }
+
+    /// x_c(t) alone, as [`Analysis::transient`] without the work for x_c'(t).
+    pub fn transient_x(&self, t: f64) -> f64 {
+        let (x, xp) = (self.x(t), self.particular_at(t).0);
+        // What is left of X − x_p once x_c has died to rounding is 0, not noise.
+        tolerance::snap(x - xp, x.abs().max(xp.abs()))
     }
 
     /// The last time |x_c(t)| ≥ `SETTLED_FRACTION`·A, found on |x_c| itself: the bound
@@ -270,7 +280,7 @@ impl Analysis {
         if t_hi == 0.0 {
             return Some(0.0);
         }
-        let size = |t: f64| self.transient(t).0.abs();
+        let size = |t: f64| self.transient_x(t).abs();
         let rate = |t: f64| self.transient(t).1;
         // Each step holds at most one zero of x_c' (those are π/ω_d apart when it rings,
         // and there is at most one otherwise).
@@ -278,7 +288,7 @@ impl Analysis {
         if let Some(wd) = self.damped_frequency.filter(|&w| w > 0.0) {
             h = h.min(std::f64::consts::TAU / wd / 8.0);
         }
-        let h = h.max(t_hi / 200_000.0);
+        let h = h.max(t_hi / 20_000.0);
         let crossing = |mut lo: f64, mut hi: f64| {
             // |x_c(lo)| ≥ target > |x_c(hi)|
             for _ in 0..60 {

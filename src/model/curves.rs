@@ -122,7 +122,9 @@ impl Curves {
         // A long window (a lightly damped wing) holds many cycles: keep about a dozen
         // samples a cycle there, so the plot and its scale do not alias.
         let n = if banded.is_some() {
-            MAX_TIME_SAMPLES
+            // Two points (top and bottom of the band) for each of 300 steps: finer than
+            // any plot's columns.
+            601
         } else if cycles.is_finite() {
             ((12.0 * cycles) as usize).clamp(SAMPLES, MAX_TIME_SAMPLES)
         } else {
@@ -187,7 +189,7 @@ impl Curves {
             let transient: Vec<(f64, f64)> = (0..n)
                 .map(|i| {
                     let t = t_end * i as f64 / (n - 1) as f64;
-                    (t, a.transient(t).0)
+                    (t, a.transient_x(t))
                 })
                 .collect();
             let tail = {
@@ -195,15 +197,15 @@ impl Curves {
                 let beyond: Vec<(f64, f64)> = (0..=24)
                     .map(|i| {
                         let t = t_end + period.min(t_end) * i as f64 / 24.0;
-                        (t, a.transient(t).0)
+                        (t, a.transient_x(t))
                     })
                     .collect();
-                peaks(&beyond, &|t| a.transient(t).0.abs(), 0.0)
+                peaks(&beyond, &|t| a.transient_x(t).abs(), 0.0)
                     .into_iter()
                     .map(|p| p.1)
                     .fold(0.0, f64::max)
             };
-            upper_envelope(&transient, tail, &|t| a.transient(t).0.abs())
+            upper_envelope(&transient, tail, &|t| a.transient_x(t).abs())
         };
         for &(_, e) in &envelope {
             x_max = x_max.max(e);
@@ -304,7 +306,7 @@ fn band(a: &Analysis, t: f64) -> (f64, f64) {
             (-z, z)
         }
         _ => {
-            let xc = a.transient(t).0;
+            let xc = a.transient_x(t);
             (xc - amp, xc + amp)
         }
     }
@@ -325,11 +327,18 @@ fn peaks(samples: &[(f64, f64)], size: &dyn Fn(f64) -> f64, share: f64) -> Vec<(
     ];
     for i in 1..n.saturating_sub(1) {
         let (before, here, after) = (samples[i - 1].1.abs(), samples[i].1.abs(), samples[i + 1].1.abs());
-        if here >= before && here >= after && here > 0.0 && here >= share * top {
+        if here >= before && here >= after && stands_out(here, before, after) && here >= share * top
+        {
             out.push(golden_max(size, samples[i - 1].0, samples[i + 1].0, (samples[i].0, here)));
         }
     }
     out
+}
+
+/// Whether a sampled peak rises above its neighbours by more than rounding: a plateau
+/// (a transient frozen at a constant) has nothing between its samples to find.
+fn stands_out(here: f64, before: f64, after: f64) -> bool {
+    here > 0.0 && here - before.min(after) > 1e-9 * here
 }
 
 /// The largest value of `size` on [lo, hi] near the sampled best point.
@@ -337,7 +346,7 @@ fn golden_max(size: &dyn Fn(f64) -> f64, mut lo: f64, mut hi: f64, best: (f64, f
     let g = (5f64.sqrt() - 1.0) / 2.0;
     let (mut m1, mut m2) = (hi - g * (hi - lo), lo + g * (hi - lo));
     let (mut f1, mut f2) = (size(m1), size(m2));
-    for _ in 0..40 {
+    for _ in 0..24 {
         if f1 < f2 {
             lo = m1;
             m1 = m2;
@@ -378,12 +387,19 @@ fn upper_envelope(
             touch.push((t, tail));
         }
     }
+    // Peaks far below the largest are refined no further: invisible on the plot, and the
+    // samples themselves already bound |x_c| there.
+    let top = transient.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
     for i in (0..n).rev() {
         let here = transient[i].1.abs();
         let inner = i > 0 && i + 1 < n;
         let is_peak = !inner
             || (here >= transient[i - 1].1.abs() && here >= transient[i + 1].1.abs());
-        let value = if is_peak && inner {
+        let value = if is_peak
+            && inner
+            && here >= 1e-3 * top
+            && stands_out(here, transient[i - 1].1.abs(), transient[i + 1].1.abs())
+        {
             golden_max(size, transient[i - 1].0, transient[i + 1].0, (transient[i].0, here))
         } else {
             (transient[i].0, here)
