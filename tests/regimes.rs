@@ -458,3 +458,36 @@ fn the_hand_route_agrees_with_the_polar_form() {
         }
     }
 }
+
+/// Lesson 5's hand route as printed at 80 columns: from "The same answer by hand" to the
+/// paragraph after it.
+fn hand_route(params: Params) -> String {
+    let a = Analysis::new(&params);
+    let c = Curves::new(&a);
+    let ls = lessons::builtin().unwrap();
+    let layout = Layout {
+        width: 80,
+        ascii: false,
+    };
+    let text = plain::lesson(&ls, 4, &a, &c, layout).unwrap();
+    let start = text.find("The same answer by hand").unwrap();
+    let end = text[start..]
+        .find("Try this")
+        .map_or(text.len(), |i| start + i);
+    text[start..end].trim_end().to_string()
+}
+
+#[test]
+fn snapshot_the_hand_route_for_airplane_w_and_above_omega0() {
+    insta::with_settings!({
+        snapshot_path => "../snapshots",
+        prepend_module_to_snapshot => false,
+        omit_expression => true,
+    }, {
+        insta::assert_snapshot!("lesson05_hand_route_airplane_w", hand_route(Params::airplane_w()));
+        insta::assert_snapshot!(
+            "lesson05_hand_route_above_omega0",
+            hand_route(wing(|p| p.omega = 4.0))
+        );
+    });
+}

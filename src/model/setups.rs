@@ -48,7 +48,7 @@ pub const SETUPS: [Setup; 5] = [
     },
     Setup {
         name: "Underdamped, no peak",
-        shows: "b = 4000, ζ = 0.74: still underdamped (it rings), but 2p² > ω0², so A(ω) has no peak",
+        shows: "b = 4000, ζ = 0.74: it rings, but 2p² > ω0², so A(ω) has no peak",
         params: wing(4000.0, 3.0),
     },
 ];
