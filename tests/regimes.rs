@@ -348,7 +348,11 @@ fn the_windows_show_the_behaviour() {
     }));
     let c = Curves::new(&beats);
     let beat = std::f64::consts::TAU / 0.1;
-    assert!(c.t_end >= beat * (1.0 - 1e-9), "{} of a {beat} s beat", c.t_end);
+    assert!(
+        c.t_end >= beat * (1.0 - 1e-9),
+        "{} of a {beat} s beat",
+        c.t_end
+    );
     assert!(matches!(c.window, Window::Beat { .. }));
     let slow = Analysis::new(&wing(|p| {
         p.damping = 1.0;
@@ -362,7 +366,13 @@ fn the_windows_show_the_behaviour() {
     let nine = printed(&slow, &c)[8].replace('\n', " ");
     assert!(nine.contains("drawn as the band it sweeps out"), "{nine}");
     // The band reaches A by the end of the window.
-    let end = c.displacement.iter().rev().take(20).map(|p| p.1.abs()).fold(0.0, f64::max);
+    let end = c
+        .displacement
+        .iter()
+        .rev()
+        .take(20)
+        .map(|p| p.1.abs())
+        .fold(0.0, f64::max);
     assert!(end >= 0.98 * slow.amplitude().unwrap(), "{end}");
 }
 
@@ -382,7 +392,9 @@ fn no_sentence_appears_where_it_is_false() {
             a.p > 0.0 && a.params.stiffness > 0.0 && !a.unbounded()
         }),
         ("on the steady state", |a, _| a.settling_time.is_some()),
-        ("the spring already holds up", |a, _| a.params.stiffness > 0.0),
+        ("the spring already holds up", |a, _| {
+            a.params.stiffness > 0.0
+        }),
         ("Verdict: no resonant peak", |a, _| a.p > 0.0),
         ("dies away to rest", |a, _| a.c1 != 0.0 || a.c2 != 0.0),
         ("ζ = p/ω0 = 1 says", |a, _| {
@@ -412,7 +424,6 @@ fn no_sentence_appears_where_it_is_false() {
                     i + 1
                 );
             }
-
         }
     }
     let heavy = Analysis::new(&SETUPS[4].params);

@@ -249,8 +249,12 @@ impl Field {
             Field::XpSin => opt(describe::rationalised(a).map(|r| r.1)),
             Field::XpRational => describe::rationalised_form(a),
             // cos(π/2) is 6.1e-17 in floating point: only rounding beside 1.
-            Field::CosPhi => opt(a.phase().map(|phi| crate::model::tolerance::snap(phi.cos(), 1.0))),
-            Field::SinPhi => opt(a.phase().map(|phi| crate::model::tolerance::snap(phi.sin(), 1.0))),
+            Field::CosPhi => opt(a
+                .phase()
+                .map(|phi| crate::model::tolerance::snap(phi.cos(), 1.0))),
+            Field::SinPhi => opt(a
+                .phase()
+                .map(|phi| crate::model::tolerance::snap(phi.sin(), 1.0))),
             Field::DnBelow => opt(a.resonance.omega_r().map(|w| dn_dw(a, 0.9 * w))),
             Field::DnAbove => opt(a.resonance.omega_r().map(|w| dn_dw(a, 1.1 * w))),
             // d²N/dω² = 12ω² − 4(ω0² − 2p²), which is 8ω_r² at ω_r.
@@ -365,10 +369,8 @@ impl Cond {
             Cond::StaticDrive => omega == 0.0,
             // Not critical, but ζ within 1% of 1: the constants of x_c grow large.
             Cond::NearCritical => {
-                matches!(
-                    a.case(),
-                    DampingCase::Underdamped | DampingCase::Overdamped
-                ) && a.zeta.is_some_and(|z| (z - 1.0).abs() < 0.01)
+                matches!(a.case(), DampingCase::Underdamped | DampingCase::Overdamped)
+                    && a.zeta.is_some_and(|z| (z - 1.0).abs() < 0.01)
             }
         }
     }

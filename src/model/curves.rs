@@ -117,7 +117,8 @@ impl Curves {
             10.0
         };
         let cycles = t_end / period;
-        let banded = (cycles.is_finite() && cycles > MAX_CYCLES && !a.unbounded()).then_some(cycles);
+        let banded =
+            (cycles.is_finite() && cycles > MAX_CYCLES && !a.unbounded()).then_some(cycles);
 
         // A long window (a lightly damped wing) holds many cycles: keep about a dozen
         // samples a cycle there, so the plot and its scale do not alias.
@@ -326,10 +327,19 @@ fn peaks(samples: &[(f64, f64)], size: &dyn Fn(f64) -> f64, share: f64) -> Vec<(
         (samples[n - 1].0, samples[n - 1].1.abs()),
     ];
     for i in 1..n.saturating_sub(1) {
-        let (before, here, after) = (samples[i - 1].1.abs(), samples[i].1.abs(), samples[i + 1].1.abs());
+        let (before, here, after) = (
+            samples[i - 1].1.abs(),
+            samples[i].1.abs(),
+            samples[i + 1].1.abs(),
+        );
         if here >= before && here >= after && stands_out(here, before, after) && here >= share * top
         {
-            out.push(golden_max(size, samples[i - 1].0, samples[i + 1].0, (samples[i].0, here)));
+            out.push(golden_max(
+                size,
+                samples[i - 1].0,
+                samples[i + 1].0,
+                (samples[i].0, here),
+            ));
         }
     }
     out
@@ -381,11 +391,9 @@ fn upper_envelope(
     let mut running = vec![0.0; n];
     let mut touch: Vec<(f64, f64)> = Vec::new();
     let mut best = tail;
-    if let Some(&(t, x)) = transient.last() {
-        if x.abs() < tail {
-            // Past the window |x_c| rises again to `tail`: the envelope ends there.
-            touch.push((t, tail));
-        }
+    if let Some(&(t, _)) = transient.last().filter(|p| p.1.abs() < tail) {
+        // Past the window |x_c| rises again to `tail`: the envelope ends there.
+        touch.push((t, tail));
     }
     // Peaks far below the largest are refined no further: invisible on the plot, and the
     // samples themselves already bound |x_c| there.
@@ -393,14 +401,19 @@ fn upper_envelope(
     for i in (0..n).rev() {
         let here = transient[i].1.abs();
         let inner = i > 0 && i + 1 < n;
-        let is_peak = !inner
-            || (here >= transient[i - 1].1.abs() && here >= transient[i + 1].1.abs());
+        let is_peak =
+            !inner || (here >= transient[i - 1].1.abs() && here >= transient[i + 1].1.abs());
         let value = if is_peak
             && inner
             && here >= 1e-3 * top
             && stands_out(here, transient[i - 1].1.abs(), transient[i + 1].1.abs())
         {
-            golden_max(size, transient[i - 1].0, transient[i + 1].0, (transient[i].0, here))
+            golden_max(
+                size,
+                transient[i - 1].0,
+                transient[i + 1].0,
+                (transient[i].0, here),
+            )
         } else {
             (transient[i].0, here)
         };

@@ -12,8 +12,8 @@ pub mod solution;
 pub mod tolerance;
 
 pub use analysis::Analysis;
-pub use curves::Window;
 pub use curves::Curves;
+pub use curves::Window;
 pub use params::{Param, ParamError, Params};
 pub use response::{HalfPower, NoPeak, Particular, Resonance};
 pub use roots::{DampingCase, Roots};

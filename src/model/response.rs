@@ -154,7 +154,10 @@ impl HalfPower {
             Some(wd) if u_r > 0.0 => {
                 let half = 2.0 * p * wd;
                 let upper = (u_r + half).sqrt();
-                let lower = (u_r > half).then(|| ((u_r - half) / (u_r + half)).sqrt() * upper);
+                // u_r = 2p·ω_d up to rounding puts ω₋ at 0: A(0) is then exactly A_max/√2,
+                // and a lower point made of rounding would print as noise.
+                let lower = (u_r > half && !super::tolerance::equal(u_r, half))
+                    .then(|| ((u_r - half) / (u_r + half)).sqrt() * upper);
                 Some(HalfPower {
                     lower,
                     upper,

@@ -409,7 +409,6 @@ fn displacement(a: &Analysis, c: &Curves) -> String {
         s.push_str(&format!(
             "The transient x_c(t) = {xc} {fate}; X(t) then {follows}."
         ));
-
     }
     if let Some(cycles) = c.banded {
         s.push_str(&format!(

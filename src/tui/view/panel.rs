@@ -62,7 +62,11 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
             say(theme, unit)
         ))
     };
-    lines.push(derived("p", num(a.p), "s⁻¹"));
+    lines.push(derived(
+        "p",
+        crate::format::sig(a.p, crate::describe::case_digits(a)),
+        "s⁻¹",
+    ));
     lines.push(derived("ω0", num(a.omega0), "s⁻¹"));
     lines.push(derived(
         "ω_r",
