@@ -397,6 +397,12 @@ fn no_sentence_appears_where_it_is_false() {
         }),
         ("Verdict: no resonant peak", |a, _| a.p > 0.0),
         ("dies away to rest", |a, _| a.c1 != 0.0 || a.c2 != 0.0),
+        ("the free motion dies away", |a, _| {
+            a.c1 != 0.0 || a.c2 != 0.0
+        }),
+        ("carries the memory of how it started", |a, _| {
+            a.c1 != 0.0 || a.c2 != 0.0 || a.params.force != 0.0
+        }),
         ("ζ = p/ω0 = 1 says", |a, _| {
             a.case() == DampingCase::CriticallyDamped
         }),
