@@ -1,7 +1,7 @@
 //! The names a lesson may use: placeholders for live values, conditions, figures.
 
 use crate::describe;
-use crate::format::{complex, num};
+use crate::format::{complex, num, sig};
 use crate::model::{Analysis, Curves, DampingCase};
 use num_complex::Complex64;
 
@@ -68,6 +68,16 @@ pub enum Field {
     BCritical,
     StaticDeflection,
     PhaseDelay,
+    PAbsSq,
+    XpCos,
+    XpSin,
+    XpRational,
+    CosPhi,
+    SinPhi,
+    DnBelow,
+    DnAbove,
+    D2nPeak,
+    Slope,
 }
 
 const FIELDS: &[(&str, Field)] = &[
@@ -131,6 +141,16 @@ const FIELDS: &[(&str, Field)] = &[
     ("b_critical", Field::BCritical),
     ("A0", Field::StaticDeflection),
     ("phase_delay", Field::PhaseDelay),
+    ("N", Field::PAbsSq),
+    ("xp_cos", Field::XpCos),
+    ("xp_sin", Field::XpSin),
+    ("xp_rational", Field::XpRational),
+    ("cos_phi", Field::CosPhi),
+    ("sin_phi", Field::SinPhi),
+    ("dN_below", Field::DnBelow),
+    ("dN_above", Field::DnAbove),
+    ("d2N_peak", Field::D2nPeak),
+    ("slope", Field::Slope),
 ];
 
 const NONE: &str = "none";
@@ -155,22 +175,24 @@ impl Field {
         match self {
             Field::Mass => num(pr.mass),
             Field::Stiffness => num(pr.stiffness),
-            Field::Damping => num(pr.damping),
+            Field::Damping => describe::param_value(a, crate::model::Param::Damping),
             Field::Force => num(pr.force),
             Field::Omega => num(pr.omega),
             Field::X0 => num(pr.x0),
             Field::V0 => num(pr.v0),
-            Field::P => num(a.p),
-            Field::TwoP => num(2.0 * a.p),
+            Field::P => sig(a.p, describe::case_digits(a)),
+            Field::TwoP => sig(2.0 * a.p, describe::case_digits(a)),
             Field::Omega0 => num(a.omega0),
-            Field::Omega0Sq => num(a.omega0_sq),
-            Field::Zeta => opt(a.zeta),
+            Field::Omega0Sq => sig(a.omega0_sq, describe::peak_digits(a)),
+            Field::Zeta => a
+                .zeta
+                .map_or_else(|| NONE.to_string(), |z| sig(z, describe::case_digits(a))),
             Field::ForceOverMass => num(a.force_per_mass),
             Field::OmegaRatio => opt((a.omega0 > 0.0).then(|| pr.omega / a.omega0)),
-            Field::Case => a.case().label().to_string(),
-            Field::Disc => num(a.p.mul_add(a.p, -a.omega0_sq)),
-            Field::R1 => complex(a.roots.shown[0], 4),
-            Field::R2 => complex(a.roots.shown[1], 4),
+            Field::Case => describe::case_words(a),
+            Field::Disc => num(a.disc()),
+            Field::R1 => complex(a.roots.shown[0], describe::case_digits(a)),
+            Field::R2 => complex(a.roots.shown[1], describe::case_digits(a)),
             Field::OmegaD => opt(a.damped_frequency),
             Field::PRe => num(a.p_of_i_omega.re),
             Field::PIm => num(a.p_of_i_omega.im),
@@ -191,8 +213,11 @@ impl Field {
             Field::Xc => describe::complementary(a),
             Field::X => describe::general_solution(a),
             Field::OmegaR => opt(a.resonance.omega_r()),
-            Field::OmegaRSq => num((-2.0 * a.p).mul_add(a.p, a.omega0_sq)),
-            Field::TwoPSq => num(2.0 * a.p * a.p),
+            Field::OmegaRSq => sig(
+                crate::model::response::resonance_sq(a.p, a.omega0_sq),
+                describe::peak_digits(a),
+            ),
+            Field::TwoPSq => sig(2.0 * a.p * a.p, describe::peak_digits(a)),
             Field::PeakA => opt(a.resonance.peak_amplitude()),
             Field::ResonanceSentence => describe::resonance_sentence(a),
             Field::Q => opt(a.quality_factor),
@@ -219,8 +244,33 @@ impl Field {
                 .phase()
                 .filter(|_| pr.omega > 0.0)
                 .map(|phi| phi / pr.omega)),
+            Field::PAbsSq => num(a.p_of_i_omega.norm_sqr()),
+            Field::XpCos => opt(describe::rationalised(a).map(|r| r.0)),
+            Field::XpSin => opt(describe::rationalised(a).map(|r| r.1)),
+            Field::XpRational => describe::rationalised_form(a),
+            // cos(π/2) is 6.1e-17 in floating point: only rounding beside 1.
+            Field::CosPhi => opt(a
+                .phase()
+                .map(|phi| crate::model::tolerance::snap(phi.cos(), 1.0))),
+            Field::SinPhi => opt(a
+                .phase()
+                .map(|phi| crate::model::tolerance::snap(phi.sin(), 1.0))),
+            Field::DnBelow => opt(a.resonance.omega_r().map(|w| dn_dw(a, 0.9 * w))),
+            Field::DnAbove => opt(a.resonance.omega_r().map(|w| dn_dw(a, 1.1 * w))),
+            // d²N/dω² = 12ω² − 4(ω0² − 2p²), which is 8ω_r² at ω_r.
+            Field::D2nPeak => opt(a.resonance.omega_r().map(|w| 8.0 * w * w)),
+            // y1 + p·y0: the critically damped c2, which the near-critical constants share.
+            Field::Slope => num(crate::model::tolerance::snap(
+                y.1 + a.p * y.0,
+                y.1.abs().max((a.p * y.0).abs()),
+            )),
         }
     }
+}
+
+/// dN/dω = 4ω(ω² − ω0² + 2p²), the slope of N = |p(iω)|² at ω.
+fn dn_dw(a: &Analysis, omega: f64) -> f64 {
+    4.0 * omega * (omega * omega - crate::model::response::resonance_sq(a.p, a.omega0_sq))
 }
 
 /// A fact about the current parameters that decides whether a paragraph shows.
@@ -248,6 +298,7 @@ pub enum Cond {
     ResidualSmall,
     NoForce,
     StaticDrive,
+    NearCritical,
 }
 
 const CONDS: &[(&str, Cond)] = &[
@@ -273,6 +324,7 @@ const CONDS: &[(&str, Cond)] = &[
     ("residual_small", Cond::ResidualSmall),
     ("no_force", Cond::NoForce),
     ("static_drive", Cond::StaticDrive),
+    ("near_critical", Cond::NearCritical),
 ];
 
 impl Cond {
@@ -286,8 +338,8 @@ impl Cond {
 
     pub fn holds(self, a: &Analysis, curves: &Curves) -> bool {
         let omega = a.params.omega;
-        // ω = ω0 up to the rounding of √(k/m).
-        let at_omega0 = (omega - a.omega0).abs() <= 4.0 * f64::EPSILON * a.omega0.max(omega);
+        // ω = ω0 by the one rule of `tolerance`, as the ERF decided it.
+        let at_omega0 = a.at_omega0();
         match self {
             Cond::Undamped => a.case() == DampingCase::Undamped,
             Cond::Damped => a.case() != DampingCase::Undamped,
@@ -315,6 +367,11 @@ impl Cond {
             Cond::NoForce => a.params.force == 0.0,
             // ω = 0: the drive is a steady push F0, not a vibration.
             Cond::StaticDrive => omega == 0.0,
+            // Not critical, but ζ within 1% of 1: the constants of x_c grow large.
+            Cond::NearCritical => {
+                matches!(a.case(), DampingCase::Underdamped | DampingCase::Overdamped)
+                    && a.zeta.is_some_and(|z| (z - 1.0).abs() < 0.01)
+            }
         }
     }
 }

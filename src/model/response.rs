@@ -124,9 +124,10 @@ impl Resonance {
     }
 }
 
-/// ω_r² = ω0² − 2p², with one rounding.
-fn resonance_sq(p: f64, omega0_sq: f64) -> f64 {
-    (-2.0 * p).mul_add(p, omega0_sq)
+/// ω_r² = ω0² − 2p², with one rounding; 0 when 2p² = ω0² up to rounding (the one rule
+/// of `tolerance`), where the peak has just reached ω = 0.
+pub fn resonance_sq(p: f64, omega0_sq: f64) -> f64 {
+    super::tolerance::snap((-2.0 * p).mul_add(p, omega0_sq), omega0_sq)
 }
 
 /// The frequencies where A(ω) is its largest value over √2 (the half-power points).
@@ -153,7 +154,10 @@ impl HalfPower {
             Some(wd) if u_r > 0.0 => {
                 let half = 2.0 * p * wd;
                 let upper = (u_r + half).sqrt();
-                let lower = (u_r > half).then(|| ((u_r - half) / (u_r + half)).sqrt() * upper);
+                // u_r = 2p·ω_d up to rounding puts ω₋ at 0: A(0) is then exactly A_max/√2,
+                // and a lower point made of rounding would print as noise.
+                let lower = (u_r > half && !super::tolerance::equal(u_r, half))
+                    .then(|| ((u_r - half) / (u_r + half)).sqrt() * upper);
                 Some(HalfPower {
                     lower,
                     upper,

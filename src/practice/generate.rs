@@ -1210,7 +1210,7 @@ fn steady_state(s: &Sheet, v: usize) -> Parts {
     ];
     let settle = a
         .settling_time
-        .map(|t| format!(" (its envelope is under 1% of A after {} s)", num(t)))
+        .map(|t| format!(" (|x_c| stays under 1% of A after {} s)", num(t)))
         .unwrap_or_default();
     let solution = format!(
         "x_c = {} dies away{}; x_p = {} is what remains.\nA = (F0/m)/|p(iω)| = {}/{} = {} m, at ω = {} s⁻¹.",
