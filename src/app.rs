@@ -4,7 +4,6 @@ use crate::cli::{Cli, Command, TutorArgs};
 use crate::model::{Analysis, Params};
 use crate::solve;
 use crate::tui::{App, Look};
-use std::io::IsTerminal;
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -21,7 +20,9 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Exi
     match run(cli) {
         Ok(code) => code,
         Err(message) => {
-            eprintln!("error: {message}");
+            // Messages may quote file names and file text: no control characters reach
+            // the terminal.
+            eprintln!("error: {}", crate::text::sanitize(&message));
             ExitCode::from(USAGE_ERROR)
         }
     }
@@ -39,12 +40,41 @@ fn clap_error(e: clap::Error) -> ExitCode {
             ExitCode::SUCCESS
         }
         _ => {
-            let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("error: invalid arguments");
-            eprintln!("{first}");
+            eprintln!("{}", one_line(&e));
             ExitCode::from(USAGE_ERROR)
         }
     }
+}
+
+/// Longest error line written for a bad command line, in characters.
+pub const MAX_ERROR_LINE: usize = 200;
+
+/// A clap error as one line: its first paragraph joined (so "the following required
+/// arguments were not provided: <N>" keeps the argument's name), the value it quotes cut
+/// to a readable length and made safe for the terminal, and the whole line bounded.
+fn one_line(e: &clap::Error) -> String {
+    use clap::error::{ContextKind, ContextValue};
+    let text = e.render().to_string();
+    let mut line = text
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect::<Vec<_>>()
+        .join(" ");
+    if let Some(ContextValue::String(value)) = e.get(ContextKind::InvalidValue) {
+        line = line.replacen(
+            &format!("'{value}'"),
+            &format!("'{}'", crate::cli::values::cut(value)),
+            1,
+        );
+    }
+    let line = crate::text::sanitize(&line);
+    if line.chars().count() <= MAX_ERROR_LINE {
+        return line;
+    }
+    let mut short: String = line.chars().take(MAX_ERROR_LINE - 1).collect();
+    short.push('…');
+    short
 }
 
 fn print(text: &str) -> ExitCode {
@@ -58,7 +88,7 @@ fn print(text: &str) -> ExitCode {
 fn run(cli: Cli) -> Result<ExitCode, String> {
     match cli.command {
         Some(Command::Practice(args)) => {
-            crate::practice::command::run(&args, crate::tui::run_practice)
+            crate::practice::command::run(&args, crate::tui::run_practice_with)
         }
         Some(Command::Lessons(args)) => {
             crate::plain::command::lessons(args.lessons.as_deref(), args.ascii)
@@ -109,8 +139,10 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
     }
 }
 
-/// Exit status when the tutor cannot start or its terminal fails.
-pub const RUNTIME_ERROR: u8 = 1;
+/// Exit status when the tutor cannot start or its terminal fails — among them "needs a
+/// terminal" (stdin or stdout is not one, or TERM=dumb), for the tutor and the Practice
+/// screen alike.
+pub const RUNTIME_ERROR: u8 = crate::tui::RUNTIME_ERROR;
 
 /// The lessons the tutor uses: a teacher's folder, or the built-in set.
 pub fn load_lessons(tutor: &TutorArgs) -> Result<Vec<crate::lessons::Lesson>, String> {
@@ -167,12 +199,12 @@ fn tutor(
     if lesson >= lessons.len() {
         return Err(out_of_range(number, lessons.len()));
     }
-    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
-        eprintln!(
-            "error: the tutor needs a terminal; for plain text try `resonance lesson {} --print`, `resonance solve` or `resonance --help`",
-            lesson + 1
-        );
-        return Ok(ExitCode::from(RUNTIME_ERROR));
+    let instead = format!(
+        "for plain text try `resonance lesson {} --print`, `resonance solve` or `resonance --help`",
+        lesson + 1
+    );
+    if let Some(code) = crate::tui::cannot_open("the tutor", &instead) {
+        return Ok(code);
     }
     let missing = unlinked(&lessons);
     let mut app = App::new(lessons, params, lesson, look(args));
@@ -181,7 +213,7 @@ fn tutor(
         app.status = Some(note);
     }
     match crate::tui::terminal::run(app) {
-        Ok(()) => Ok(ExitCode::SUCCESS),
+        Ok(code) => Ok(code),
         Err(e) => {
             eprintln!("error: {e}");
             Ok(ExitCode::from(RUNTIME_ERROR))

@@ -11,7 +11,8 @@
 //! - [`solve`]: `resonance solve`, for people and as JSON.
 //! - [`practice`]: exam practice: generated questions, answer checking, hints, progress.
 //! - [`plain`]: `lessons`, `lesson N --print`, `plot`, completions and the man page.
-//! - [`text`]: word wrapping and ASCII transliteration for plain-text output.
+//! - [`text`]: word wrapping, ASCII transliteration and the width of plain-text output;
+//!   the rules every numeric flag's value obeys (`text::values`).
 //! - [`tui`]: the full-screen tutor: state, keys, update, view.
 //! - [`app`]: dispatching a parsed command line, mapping errors to exit codes.
 //!

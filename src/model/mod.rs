@@ -9,9 +9,11 @@ pub mod response;
 pub mod roots;
 pub mod setups;
 pub mod solution;
+pub mod tolerance;
 
 pub use analysis::Analysis;
 pub use curves::Curves;
+pub use curves::Window;
 pub use params::{Param, ParamError, Params};
 pub use response::{HalfPower, NoPeak, Particular, Resonance};
 pub use roots::{DampingCase, Roots};

@@ -6,16 +6,11 @@
 
 use super::{Layout, PlotKind};
 use crate::model::{Analysis, Curves, Params};
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::Path;
 use std::process::ExitCode;
 
-/// Narrowest and widest --width the text outputs accept.
-pub const MIN_TEXT_WIDTH: u16 = 20;
-pub const MAX_TEXT_WIDTH: u16 = 1000;
-
-/// Width of the text when stdout is not a terminal and no --width was given.
-pub const PIPE_WIDTH: usize = 80;
+pub use crate::text::{MAX_TEXT_WIDTH, MIN_TEXT_WIDTH, PIPE_WIDTH};
 
 /// The shells `resonance completions` writes scripts for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -33,17 +28,7 @@ fn print(text: &[u8]) -> ExitCode {
     ExitCode::SUCCESS
 }
 
-/// --width if given; else the terminal's width when stdout is one, else 80.
-fn width(flag: Option<u16>) -> usize {
-    let cols = match flag {
-        Some(w) => w,
-        None if std::io::stdout().is_terminal() => ratatui::crossterm::terminal::size()
-            .map_or(PIPE_WIDTH as u16, |(w, _)| w)
-            .clamp(MIN_TEXT_WIDTH, MAX_TEXT_WIDTH),
-        None => PIPE_WIDTH as u16,
-    };
-    usize::from(cols)
-}
+use crate::text::output_width as width;
 
 /// `resonance lessons [--lessons DIR] [--ascii]`
 pub fn lessons(dir: Option<&Path>, ascii: bool) -> Result<ExitCode, String> {

@@ -2,8 +2,9 @@
 //! a score, and a record per topic.
 
 use super::generate;
-use super::question::{Question, Topic};
+use super::question::{Question, Topic, Verdict};
 use super::rng::Rng;
+use super::schedule::Grade;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -116,6 +117,9 @@ pub enum Outcome {
     Correct { feedback: String, first_try: bool },
     /// Wrong; the student may try again, take a hint, or reveal the solution.
     Wrong { feedback: String, tries: u32 },
+    /// Close (a rounding slip, within 2%): the student may try again. The first close
+    /// answer to a question is not counted; a later one counts as a wrong try.
+    Close { feedback: String, counted: bool },
     /// The input could not be read as an answer of this question's form; not counted.
     Unreadable { message: String },
     /// The question is already answered or revealed; move on with `next_question`.
@@ -125,9 +129,13 @@ pub enum Outcome {
 #[derive(Debug, Clone, Default, PartialEq)]
 struct Progress {
     tries: u32,
+    /// Whether a close answer has been forgiven already.
+    close_forgiven: bool,
     hints_shown: usize,
     solved: bool,
     revealed: bool,
+    /// Whether this question's grade has gone to the scheduler.
+    graded: bool,
 }
 
 /// Salt for questions picked by topic rather than taken from the seed's sequence.
@@ -144,6 +152,8 @@ pub struct PracticeSession {
     score: Score,
     records: Records,
     unsaved: Records,
+    /// Attempts graded for the scheduler and not yet handed over.
+    grades: Vec<(Topic, Grade)>,
 }
 
 impl PracticeSession {
@@ -156,6 +166,7 @@ impl PracticeSession {
             score: Score::default(),
             records: Records::default(),
             unsaved: Records::default(),
+            grades: Vec::new(),
         }
     }
 
@@ -190,12 +201,22 @@ impl PracticeSession {
             Ok(mark) => mark,
             Err(e) => return Outcome::Unreadable { message: e.message },
         };
+        if mark.verdict == Verdict::Close && !self.progress.close_forgiven {
+            // A first close answer is a rounding slip, not a wrong try: nothing is counted.
+            self.progress.close_forgiven = true;
+            return Outcome::Close {
+                feedback: mark.feedback,
+                counted: false,
+            };
+        }
         let first = self.progress.tries == 0;
+        // Right after a hint is right, not right first time.
+        let unaided = first && self.progress.hints_shown == 0;
         self.progress.tries += 1;
         if first {
             self.count(|r| r.attempts += 1);
             self.score.attempted += 1;
-            if mark.correct {
+            if mark.correct && unaided {
                 self.count(|r| r.right_first_time += 1);
                 self.score.right_first_time += 1;
             }
@@ -203,9 +224,19 @@ impl PracticeSession {
         if mark.correct {
             self.progress.solved = true;
             self.score.solved += 1;
+            self.grade(if unaided {
+                Grade::RightFirstTime
+            } else {
+                Grade::RightAfterHelp
+            });
             Outcome::Correct {
                 feedback: mark.feedback,
                 first_try: first,
+            }
+        } else if mark.verdict == Verdict::Close {
+            Outcome::Close {
+                feedback: mark.feedback,
+                counted: true,
             }
         } else {
             Outcome::Wrong {
@@ -252,6 +283,7 @@ impl PracticeSession {
                 self.score.attempted += 1;
             }
             self.progress.revealed = true;
+            self.grade(Grade::Wrong);
         }
         &self.question.solution
     }
@@ -262,16 +294,49 @@ impl PracticeSession {
             .then_some(self.question.solution.as_str())
     }
 
+    /// Whether the current question is as it was served: no answer, hint or reveal.
+    pub fn is_untouched(&self) -> bool {
+        self.progress == Progress::default()
+    }
+
+    /// Grades a question left after wrong answers as wrong (moving on, or quitting).
+    pub fn settle(&mut self) {
+        if self.progress.tries > 0 && !self.is_finished() {
+            self.grade(Grade::Wrong);
+        }
+    }
+
+    fn grade(&mut self, grade: Grade) {
+        if !self.progress.graded {
+            self.progress.graded = true;
+            self.grades.push((self.question.topic, grade));
+        }
+    }
+
+    /// The attempts graded since the last call, to hand to the scheduler.
+    pub fn take_grades(&mut self) -> Vec<(Topic, Grade)> {
+        std::mem::take(&mut self.grades)
+    }
+
     /// Moves to the next question of the seed's sequence.
     pub fn next_question(&mut self) -> &Question {
+        self.settle();
         self.index += 1;
         self.question = generate::question_at(self.seed, self.index);
         self.progress = Progress::default();
         &self.question
     }
 
+    /// Puts `question` in place of the current one, as a fresh question (a question set by
+    /// hand: a lesson's own setup, or a test's).
+    pub fn set_question(&mut self, question: Question) {
+        self.question = question;
+        self.progress = Progress::default();
+    }
+
     /// Moves on to a question on `topic` (for "practise your weakest topic").
     pub fn next_on(&mut self, topic: Topic) -> &Question {
+        self.settle();
         self.index += 1;
         let mut rng = Rng::for_item(self.seed ^ TOPIC_SALT, self.index);
         self.question = generate::question_on(topic, &mut rng);

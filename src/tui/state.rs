@@ -81,6 +81,17 @@ pub enum Action {
     QuestionLesson,
     /// Go back to the lesson and setup saved last time.
     Resume,
+    /// Scroll a page (the Practice screen's PgUp PgDn).
+    PageUp,
+    PageDown,
+    /// Back to the previous question of an exam round.
+    PrevQuestion,
+    /// Serve the practice topics that are due for review.
+    Review,
+    /// Show or hide the record beside (or instead of) the question.
+    ToggleRecord,
+    /// Time passed with no key: the exam clock needs redrawing, or has reached 0:00.
+    Clock,
 }
 
 /// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
@@ -303,12 +314,20 @@ fn max_scroll(app: &App) -> u16 {
     )
 }
 
-/// The one place state changes.
-pub fn update(app: &mut App, action: Action) {
+/// The one place state changes. `room` gives the Practice screen's page (rows) and
+/// largest scroll at the terminal's size: the view lays that screen out, so it is handed
+/// in (see [`super::update`]) rather than reached up to from here.
+pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) {
     if let Action::Tick(dt) = action {
         if app.anim.playing {
             let t = app.anim.t + dt * app.anim.speed;
             app.anim.t = if t > app.curves.t_end { 0.0 } else { t };
+        }
+        return;
+    }
+    if action == Action::Clock {
+        if let Some(p) = app.practice.as_mut() {
+            p.tick();
         }
         return;
     }
@@ -375,15 +394,20 @@ pub fn update(app: &mut App, action: Action) {
             Action::Cancel | Action::OpenSetups => app.mode = Mode::Normal,
             _ => {}
         },
-        Mode::Practice => update_practice(app, action),
+        Mode::Practice => update_practice(app, action, room),
         Mode::Normal => update_normal(app, action),
     }
 }
 
-fn update_practice(app: &mut App, action: Action) {
-    let now = std::time::Instant::now();
+fn update_practice(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) {
+    if let Some(p) = app.practice.as_mut() {
+        // A key pressed after 0:00 finds the round already marked, its typed answer in.
+        p.tick();
+    }
     if action == Action::Cancel {
-        app.mode = Mode::Normal;
+        if app.practice.as_mut().is_none_or(|p| p.cancel()) {
+            app.mode = Mode::Normal;
+        }
         return;
     }
     if action == Action::QuestionLesson {
@@ -391,7 +415,7 @@ fn update_practice(app: &mut App, action: Action) {
         if let Some(p) = app.practice.as_mut()
             && let Some(exam) = &p.exam
         {
-            let note = if exam.result().is_some() {
+            let note = if !exam.is_running() {
                 "Enter goes back to practice first; Ctrl-L then opens a question's lesson"
             } else {
                 "no lessons during an exam round: it is marked without help"
@@ -421,13 +445,13 @@ fn update_practice(app: &mut App, action: Action) {
         }
         return;
     }
+    let (page, max) = room(app);
     let Some(p) = app.practice.as_mut() else {
         app.mode = Mode::Normal;
         return;
     };
     match action {
-        Action::Type(c) if p.input.chars().count() < MAX_ANSWER => p.input.push(c),
-        Action::Type(_) => {
+        Action::Type(c) if !p.typed(c, MAX_ANSWER) => {
             p.feedback = Some(super::practice::Feedback::Note(format!(
                 "an answer has at most {MAX_ANSWER} characters"
             )));
@@ -435,12 +459,20 @@ fn update_practice(app: &mut App, action: Action) {
         Action::Backspace => {
             p.input.pop();
         }
-        Action::Submit => p.submit(now),
+        Action::Submit => p.submit(),
         Action::Hint => p.hint(),
         Action::RevealSolution => p.reveal(),
         Action::NextQuestion => p.next(),
+        Action::PrevQuestion => p.previous(),
         Action::WeakestTopic => p.weakest(),
-        Action::StartExam => p.start_exam(now),
+        Action::StartExam => p.open_exam_setup(),
+        Action::Review => p.start_review(),
+        Action::ToggleRecord => p.show_record = !p.show_record,
+        Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, max),
+        Action::ScrollDown | Action::SelectNext => p.scroll_by(true, 1, max),
+        Action::PageUp => p.scroll_by(false, page, max),
+        Action::PageDown => p.scroll_by(true, page, max),
+        Action::Step { up, coarse } => p.step_setup(up, coarse),
         _ => {}
     }
 }
@@ -457,12 +489,18 @@ impl App {
         self.mode = Mode::Practice;
     }
 
+    /// When the screen must next be drawn with no key pressed (the exam clock), if ever.
+    pub fn wake_at(&self) -> Option<std::time::Instant> {
+        self.practice.as_ref().and_then(|p| p.wake_at())
+    }
+
     /// Records the lesson and setup on screen in the progress file, so the next start
     /// can offer to resume. A failure to save is not worth stopping a quit for.
     pub fn remember_place(&mut self) {
         let lesson = u32::try_from(self.lesson + 1).unwrap_or(1);
         match self.practice.as_mut() {
             Some(p) => {
+                p.settle();
                 p.store.set_last_lesson(lesson, &self.params);
                 let _ = p.store.save();
             }
@@ -576,20 +614,37 @@ fn update_normal(app: &mut App, action: Action) {
 }
 
 fn step(app: &mut App, up: bool, coarse: bool) {
+    step_times(app, up, coarse, 1);
+}
+
+/// `times` steps of the selected parameter as one change: the value moves step by step
+/// (each from where the last left it, stopping at the first a rule refuses), and what is
+/// derived from it is computed once. The terminal loop folds a run of queued steps (a
+/// held key over a slow link) into one call.
+pub fn step_times(app: &mut App, up: bool, coarse: bool, times: usize) {
     let param = app.selected;
-    let value = app.params.get(param);
-    let next = stepped(value, step_exponent(param, value, coarse), up);
-    // Rules with an inclusive bound clamp to it; the mass (> 0) refuses instead.
-    let next = match param {
-        Param::Stiffness | Param::Damping | Param::Omega if next < 0.0 => 0.0,
-        _ => next,
-    };
-    match app.params.with(param, next) {
-        Ok(params) => {
-            app.status = None;
-            app.set_params(params);
+    let mut params = app.params;
+    let mut error = None;
+    for _ in 0..times {
+        let value = params.get(param);
+        let next = stepped(value, step_exponent(param, value, coarse), up);
+        // Rules with an inclusive bound clamp to it; the mass (> 0) refuses instead.
+        let next = match param {
+            Param::Stiffness | Param::Damping | Param::Omega if next < 0.0 => 0.0,
+            _ => next,
+        };
+        match params.with(param, next) {
+            Ok(p) if p == params => break,
+            Ok(p) => params = p,
+            Err(e) => {
+                error = Some(e.to_string());
+                break;
+            }
         }
-        Err(e) => app.status = Some(e.to_string()),
+    }
+    app.status = error;
+    if params != app.params {
+        app.set_params(params);
     }
 }
 

@@ -24,6 +24,14 @@ pub fn text_lines(app: &App, cols: u16) -> Vec<(String, bool)> {
     super::layout::text_lines(&app.text, app.look.ascii, cols)
 }
 
+/// The Practice screen's page (rows) and largest scroll at the terminal's size.
+pub fn practice_scroll(app: &App) -> (u16, u16) {
+    match &app.practice {
+        Some(p) => practice::scroll_room(p, app.size, &Theme::new(app.look)),
+        None => (1, 0),
+    }
+}
+
 impl Widget for &App {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let theme = Theme::new(self.look);
