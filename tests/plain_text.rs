@@ -687,3 +687,55 @@ fn every_figure_quotes_the_same_numbers_on_screen_and_on_the_page() {
         }
     }
 }
+
+/// The phase key's lead follows the damping, and the screen and the page both give it:
+/// with no damping φ jumps at ω0 instead of passing 90° there.
+#[test]
+fn the_phase_key_says_how_phi_crosses_omega0_on_screen_and_page() {
+    use resonance::figures::{Figure, Moment, describe};
+    use resonance::model::{Analysis, Curves, Params};
+    use resonance::plain::{Layout, figure_text};
+    use resonance::tui::theme::Theme;
+    use resonance::tui::{Look, view::figures::draw};
+    let w = Params::airplane_w();
+    for (params, lead, not) in [
+        (
+            Params { damping: 0.0, ..w },
+            "φ jumps 0° → 180° at ω0",
+            "φ(ω0) = 90°",
+        ),
+        (w, "φ(ω0) = 90°", "φ jumps"),
+    ] {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        let d = describe(Figure::Phase, &a, &c, Moment::START);
+        let area = ratatui::layout::Rect::new(0, 0, 100, 30);
+        let mut buf = ratatui::buffer::Buffer::empty(area);
+        let theme = Theme::new(Look {
+            ascii: false,
+            no_color: true,
+        });
+        draw(&d, area, &mut buf, &theme, false);
+        let screen: String = (0..area.height)
+            .map(|y| {
+                let row: String = (0..area.width).map(|x| buf[(x, y)].symbol()).collect();
+                row + "\n"
+            })
+            .collect();
+        let page = figure_text(
+            &d,
+            Layout {
+                width: 100,
+                ascii: false,
+            },
+            12,
+        );
+        for (name, text) in [("screen", &screen), ("page", &page)] {
+            assert!(
+                text.contains(lead) && !text.contains(not),
+                "b = {}: the {name} should say {lead:?}:\n{text}",
+                params.damping
+            );
+        }
+    }
+}
