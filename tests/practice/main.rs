@@ -1,0 +1,8 @@
+//! Exam practice through its library: answers read and marked, the parser, sessions, the
+//! progress file, and the fuzz corpus replayed.
+
+mod answers;
+mod fuzz_corpus;
+mod parser;
+mod progress;
+mod session;

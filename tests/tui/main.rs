@@ -1,0 +1,9 @@
+//! The full-screen tutor through `update` and the view: keys, the Practice screen,
+//! snapshots of every lesson, random and extreme input, and the bytes sent per step.
+
+mod keys;
+mod practice;
+mod robust_extremes;
+mod robust_keys;
+mod robust_wire;
+mod snapshots;
