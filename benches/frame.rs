@@ -1,7 +1,7 @@
 //! The tutor's screen: one frame of each lesson at three sizes, and one parameter step on
 //! lesson 9 from key to terminal diff. `cargo bench --features bench --bench frame`;
 //! figures in BENCHMARKS.md. Bytes on the wire are measured (and held) by
-//! tests/robust_wire.rs.
+//! tests/tui/robust_wire.rs.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use ratatui::Terminal;

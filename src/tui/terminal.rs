@@ -112,7 +112,7 @@ pub fn run(mut app: App) -> io::Result<()> {
     result
 }
 
-/// For tests only (tests/pty.rs): in a debug build (the one `cargo test` runs) with
+/// For tests only (tests/cli/pty.rs): in a debug build (the one `cargo test` runs) with
 /// RESONANCE_TEST_PANIC=1 in the environment, the key `!` panics, so a test can check that
 /// a panic gives the terminal back. A release build never reads the variable, and without
 /// it the key does nothing; it is not in the help.

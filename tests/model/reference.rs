@@ -1,4 +1,4 @@
-//! X(t) against an independent double-double reference (tests/common), over every regime.
+//! X(t) against an independent double-double reference (tests/model/common.rs), over every regime.
 //!
 //! Error measure (see `common::scales`): |X − X_ref| / S_x and |X' − X'_ref| / S_v, where
 //! S_x = max(max_{0≤t≤T}|X_ref|, |x0|, |F0/m|/Ω²) and S_v = max(max_{0≤t≤T}|X'_ref|, |v0|,
@@ -11,7 +11,7 @@
 //! floor for any f64 evaluation): 1e-12 is asserted out to ~2000 radians and 1e-9 out to
 //! ~20000 radians.
 
-mod common;
+use crate::common;
 
 use common::{Case, Dd, Reference, Regime, SplitMix, errors, rate};
 use proptest::prelude::*;

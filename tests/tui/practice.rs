@@ -51,7 +51,7 @@ fn screen(app: &App) -> String {
 
 macro_rules! snap {
     ($name:expr, $text:expr) => {
-        insta::with_settings!({snapshot_path => "../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
+        insta::with_settings!({snapshot_path => "../../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
             insta::assert_snapshot!($name, $text);
         })
     };

@@ -43,7 +43,7 @@ fn keys(app: &mut App, codes: &[KeyCode]) {
 macro_rules! snap {
     ($name:expr, $text:expr) => {
         insta::with_settings!({
-            snapshot_path => "../snapshots",
+            snapshot_path => "../../snapshots",
             prepend_module_to_snapshot => false,
             omit_expression => true,
         }, {
