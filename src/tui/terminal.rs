@@ -363,7 +363,7 @@ pub fn run(mut app: App) -> io::Result<ExitCode> {
     }
 }
 
-/// For tests only (tests/pty.rs): in a debug build (the one `cargo test` runs) with
+/// For tests only (tests/cli/pty.rs): in a debug build (the one `cargo test` runs) with
 /// RESONANCE_TEST_PANIC=1 in the environment, the key `!` panics and `@` asks for more
 /// memory than there is, so a test can check that both give the terminal back. A release
 /// build never reads the variable, and without it the keys do nothing; they are not in

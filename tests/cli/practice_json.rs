@@ -665,7 +665,7 @@ fn due_listing_snapshot() {
     }
     store.add(&records);
     let text = listing(&store.standings(t(3, 18, 5)), t(3, 18, 5));
-    insta::with_settings!({snapshot_path => "../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
+    insta::with_settings!({snapshot_path => "../../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
         insta::assert_snapshot!("practice_due_listing", text);
     });
 }

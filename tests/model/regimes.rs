@@ -497,7 +497,7 @@ fn hand_route(params: Params) -> String {
 #[test]
 fn snapshot_the_hand_route_for_airplane_w_and_above_omega0() {
     insta::with_settings!({
-        snapshot_path => "../snapshots",
+        snapshot_path => "../../snapshots",
         prepend_module_to_snapshot => false,
         omit_expression => true,
     }, {

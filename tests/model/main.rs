@@ -1,0 +1,8 @@
+//! The mathematics, checked against independent methods: closed forms against the
+//! equation itself, X(t) against a double-double reference (`common`), and every lesson's
+//! text and plots in the edge regimes (`regimes`).
+
+mod common;
+mod model;
+mod reference;
+mod regimes;
