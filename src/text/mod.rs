@@ -1,6 +1,55 @@
-//! Plain text: word wrapping by display width, and ASCII transliteration.
+//! Plain text: word wrapping by display width, and ASCII transliteration; the width a
+//! text output wraps to; and ([`values`]) the rules every numeric flag's text obeys.
 
+pub mod values;
+
+use std::io::IsTerminal;
 use unicode_width::UnicodeWidthStr;
+
+/// Narrowest and widest --width the text outputs accept.
+pub const MIN_TEXT_WIDTH: u16 = 20;
+pub const MAX_TEXT_WIDTH: u16 = 1000;
+
+/// Width of the text when stdout is not a terminal and no --width was given.
+pub const PIPE_WIDTH: usize = 80;
+
+/// The width a text output wraps to: --width if given; else the terminal's width when
+/// stdout is one, else 80.
+pub fn output_width(flag: Option<u16>) -> usize {
+    let cols = match flag {
+        Some(w) => w,
+        None if std::io::stdout().is_terminal() => ratatui::crossterm::terminal::size()
+            .map_or(PIPE_WIDTH as u16, |(w, _)| w)
+            .clamp(MIN_TEXT_WIDTH, MAX_TEXT_WIDTH),
+        None => PIPE_WIDTH as u16,
+    };
+    usize::from(cols)
+}
+
+/// Text from a file or a command line made safe for a terminal: every control character
+/// but newline and tab (C0, DEL and the C1 range, which can start escape sequences that
+/// set the clipboard, retitle the window or hide text) is shown as a visible escape —
+/// `^[` for ESC, `^G` for BEL, `^?` for DEL, `<U+009B>` for a C1 control — as `less` and
+/// `cat -v` show them.
+pub fn sanitize(s: &str) -> String {
+    if !s.chars().any(|c| c.is_control() && c != '\n' && c != '\t') {
+        return s.to_string();
+    }
+    let mut out = String::with_capacity(s.len() + 8);
+    for c in s.chars() {
+        match c {
+            '\n' | '\t' => out.push(c),
+            '\u{0}'..='\u{1f}' => {
+                out.push('^');
+                out.push(char::from(c as u8 + 0x40));
+            }
+            '\u{7f}' => out.push_str("^?"),
+            c if c.is_control() => out.push_str(&format!("<U+{:04X}>", u32::from(c))),
+            c => out.push(c),
+        }
+    }
+    out
+}
 
 /// Display width of `s` in terminal columns.
 pub fn width(s: &str) -> usize {
@@ -175,6 +224,15 @@ mod tests {
         assert_eq!(wrap("ω0 = √(k/m)", 6), vec!["ω0 =", "√(k/m)"]);
         assert_eq!(wrap("abcdefghij", 4), vec!["abcd", "efgh", "ij"]);
         assert!(wrap("   ", 5).is_empty());
+    }
+
+    #[test]
+    fn control_characters_become_visible() {
+        assert_eq!(sanitize("a\tb\nc"), "a\tb\nc");
+        assert_eq!(
+            sanitize("\x1b]52;c;aGk=\x07 \u{9b}31m \x7f"),
+            "^[]52;c;aGk=^G <U+009B>31m ^?"
+        );
     }
 
     #[test]

@@ -1,8 +1,8 @@
 //! The full-screen tutor: state and `update` (state.rs), keys (input.rs), the screen's
-//! geometry (layout.rs), drawing (view/), and the terminal loop (terminal.rs). Inside,
-//! as for the crate (see `lib.rs`):
+//! geometry (layout.rs), drawing (view/), the terminal's bytes read into keys (tty.rs)
+//! and the terminal loop (terminal.rs). Inside, as for the crate (see `lib.rs`):
 //!
-//! Direction: `layout`, `wire`, `practice` ← `state` ← `theme`, `input` ← `view` ← `terminal`
+//! Direction: `layout`, `wire`, `tty`, `practice` ← `state` ← `theme`, `input` ← `view` ← `terminal`
 
 pub mod input;
 pub mod layout;
@@ -10,19 +10,51 @@ pub mod practice;
 pub mod state;
 pub mod terminal;
 pub mod theme;
+pub mod tty;
 pub mod view;
 pub mod wire;
 
-pub use state::{Action, App, Look, Mode, update};
+pub use state::{Action, App, Look, Mode};
+
+/// The one place state changes ([`state::update_in`]), with the Practice screen's
+/// scroll bounds as the view lays that screen out.
+pub fn update(app: &mut App, action: Action) {
+    state::update_in(app, action, view::practice_scroll);
+}
+
+/// Exit status when a full-screen screen cannot open or its terminal fails.
+pub const RUNTIME_ERROR: u8 = 1;
+
+/// When the full-screen `screen` cannot open here, says why on stderr with what to run
+/// `instead`, and returns the exit status ([`RUNTIME_ERROR`]).
+pub fn cannot_open(screen: &str, instead: &str) -> Option<std::process::ExitCode> {
+    use std::io::IsTerminal;
+    let why = if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
+        format!("{screen} needs a terminal")
+    } else if std::env::var_os("TERM").is_some_and(|t| t == "dumb") {
+        format!("{screen} needs a terminal that can move the cursor, and TERM=dumb cannot")
+    } else {
+        return None;
+    };
+    eprintln!("error: {why}; {instead}");
+    Some(std::process::ExitCode::from(RUNTIME_ERROR))
+}
 
 /// `resonance practice`: the tutor opened straight on its Practice screen.
 pub fn run_practice(seed: u64, no_save: bool) -> Result<std::process::ExitCode, String> {
-    use std::io::IsTerminal;
+    run_practice_with(seed, no_save, practice::Start::Practice)
+}
+
+/// `resonance practice` opening on `start`: a question, an exam round, or review.
+pub fn run_practice_with(
+    seed: u64,
+    no_save: bool,
+    start: practice::Start,
+) -> Result<std::process::ExitCode, String> {
     let lessons = crate::lessons::builtin().map_err(|e| format!("cannot load the lessons: {e}"))?;
-    if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
-        return Err(format!(
-            "the Practice screen needs a terminal; `resonance practice --seed {seed} --json` prints the questions instead"
-        ));
+    let instead = format!("`resonance practice --seed {seed} --json` prints the questions instead");
+    if let Some(code) = cannot_open("the Practice screen", &instead) {
+        return Ok(code);
     }
     let look = Look {
         ascii: false,
@@ -30,7 +62,8 @@ pub fn run_practice(seed: u64, no_save: bool) -> Result<std::process::ExitCode, 
     };
     let mut app = App::new(lessons, crate::model::Params::airplane_w(), 0, look);
     app.open_practice(seed, no_save);
-    terminal::run(app)
-        .map(|()| std::process::ExitCode::SUCCESS)
-        .map_err(|e| e.to_string())
+    if let Some(p) = app.practice.as_mut() {
+        p.begin(start);
+    }
+    terminal::run(app).map_err(|e| e.to_string())
 }

@@ -7,4 +7,5 @@ mod lessons;
 mod plain_text;
 mod practice_json;
 mod pty;
+mod regimes;
 mod solve;
