@@ -1,6 +1,7 @@
 //! Lessons are data: TOML files (see `lessons/README.md`) checked when loaded, then filled
 //! with live values from an [`Analysis`].
 
+pub mod checkpoint;
 pub mod fields;
 
 use crate::model::{Analysis, Curves};
@@ -98,6 +99,8 @@ pub struct Lesson {
     pub blocks: Vec<Block>,
     pub figures: Vec<Figure>,
     pub try_this: Option<Template>,
+    /// The prediction asked before the tutor changes the wing (`[checkpoint]`).
+    pub checkpoint: Option<checkpoint::Checkpoint>,
 }
 
 impl Lesson {
@@ -138,6 +141,7 @@ struct RawLesson {
     #[serde(default)]
     figures: Vec<toml::Spanned<String>>,
     try_this: Option<toml::Spanned<String>>,
+    checkpoint: Option<toml::Spanned<checkpoint::RawCheckpoint>>,
 }
 
 #[derive(Deserialize)]
@@ -237,12 +241,21 @@ pub fn parse(file: &str, source: &str) -> Result<Lesson, LessonError> {
         Some(t) => Some(template(source, &lines, &t).map_err(|(line, m)| err(Some(line), m))?),
     };
 
+    let checkpoint = match raw.checkpoint {
+        None => None,
+        Some(c) => Some(
+            checkpoint::build(source, &lines, c, blocks.len())
+                .map_err(|(line, m)| err(Some(line), format!("[checkpoint]: {m}")))?,
+        ),
+    };
+
     Ok(Lesson {
         file: file.to_string(),
         title,
         blocks,
         figures,
         try_this,
+        checkpoint,
     })
 }
 

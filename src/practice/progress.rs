@@ -111,6 +111,20 @@ pub struct ProgressData {
     /// Exam rounds marked, oldest first (at most [`MAX_EXAMS`]).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub exams: Vec<ExamEntry>,
+    /// The first answer to each lesson's checkpoint, by lesson (its file name without
+    /// `.toml`); later answers are not kept.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub checkpoints: BTreeMap<String, CheckpointAnswer>,
+}
+
+/// A checkpoint's first answer: right, or the misconception the wrong choice revealed.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct CheckpointAnswer {
+    pub at: chrono::DateTime<chrono::Utc>,
+    pub right: bool,
+    /// The misconception's id (see `lessons/README.md`), for a wrong choice.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub misconception: Option<String>,
 }
 
 impl ProgressData {
@@ -374,6 +388,35 @@ impl ProgressStore {
     /// The exam rounds kept, oldest first.
     pub fn exams(&self) -> &[ExamEntry] {
         &self.data.exams
+    }
+
+    /// Keeps a checkpoint's answer if it is the first for `lesson`; returns whether it was.
+    pub fn record_checkpoint(&mut self, lesson: &str, answer: CheckpointAnswer) -> bool {
+        if self.data.checkpoints.contains_key(lesson) {
+            return false;
+        }
+        self.data.checkpoints.insert(lesson.to_string(), answer);
+        true
+    }
+
+    /// The checkpoints' first answers, by lesson.
+    pub fn checkpoints(&self) -> &BTreeMap<String, CheckpointAnswer> {
+        &self.data.checkpoints
+    }
+
+    /// Each misconception the checkpoints' first answers revealed, with how many
+    /// checkpoints revealed it, most often first.
+    pub fn misconceptions_met(&self) -> Vec<(String, u32)> {
+        let mut counts: BTreeMap<&str, u32> = BTreeMap::new();
+        for a in self.data.checkpoints.values() {
+            if let Some(m) = &a.misconception {
+                *counts.entry(m.as_str()).or_default() += 1;
+            }
+        }
+        let mut out: Vec<(String, u32)> =
+            counts.into_iter().map(|(m, n)| (m.to_string(), n)).collect();
+        out.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
+        out
     }
 
     /// Remembers the lesson (from 1) and setup the student is on.
@@ -828,6 +871,14 @@ fn merge(disk: &ProgressData, base: &ProgressData, ours: &ProgressData) -> Progr
         }
     }
     out.exams.sort_by_key(|e| e.at);
+    // A checkpoint's first answer: ours if we gave one and the file's is later or absent.
+    for (lesson, a) in &ours.checkpoints {
+        if !base.checkpoints.contains_key(lesson)
+            && out.checkpoints.get(lesson).is_none_or(|t| t.at > a.at)
+        {
+            out.checkpoints.insert(lesson.clone(), a.clone());
+        }
+    }
     let extra = out.exams.len().saturating_sub(MAX_EXAMS);
     out.exams.drain(..extra);
     if ours.last_lesson != base.last_lesson || ours.last_setup != base.last_setup {

@@ -1,6 +1,7 @@
 //! The full-screen tutor: state and `update` (state.rs), keys (input.rs), drawing (view/),
 //! and the terminal loop (terminal.rs).
 
+pub mod checkpoint;
 pub mod input;
 pub mod practice;
 pub mod state;

@@ -33,6 +33,8 @@ pub enum Mode {
     Command,
     /// The Practice screen: typing answers to generated questions.
     Practice,
+    /// The lesson's checkpoint: a prediction, then what happened (`c`).
+    Checkpoint,
 }
 
 /// Everything a key can ask for. Keys become actions in `input`; nothing else sees keys.
@@ -93,6 +95,8 @@ pub enum Action {
     ToggleRecord,
     /// Time passed with no key: the exam clock needs redrawing, or has reached 0:00.
     Clock,
+    /// Open the lesson's checkpoint.
+    OpenCheckpoint,
 }
 
 /// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
@@ -144,6 +148,8 @@ pub struct App {
     /// A teacher's lesson folder the tutor was started with (`--lessons DIR`), so that
     /// the command line y shows opens this very screen.
     pub lessons_dir: Option<std::path::PathBuf>,
+    /// The lesson's checkpoint, while open, and where its answers are recorded.
+    pub checkpoints: super::checkpoint::Checkpoints,
     pub quit: bool,
 }
 
@@ -184,6 +190,7 @@ impl App {
             practice: None,
             resume: None,
             lessons_dir: None,
+            checkpoints: Default::default(),
             quit: false,
         };
         app.refresh_text();
@@ -243,7 +250,7 @@ impl App {
     }
 
     /// Recomputes everything derived, once, after the parameters changed.
-    fn set_params(&mut self, params: Params) {
+    pub(crate) fn set_params(&mut self, params: Params) {
         self.params = params;
         self.analysis = Analysis::new(&params);
         self.curves = Curves::new(&self.analysis);
@@ -390,6 +397,7 @@ pub fn update(app: &mut App, action: Action) {
             _ => {}
         },
         Mode::Practice => update_practice(app, action),
+        Mode::Checkpoint => super::checkpoint::update(app, action),
         Mode::Normal => update_normal(app, action),
     }
 }
@@ -588,6 +596,7 @@ fn update_normal(app: &mut App, action: Action) {
                 .min(super::view::max_scroll(app));
         }
         Action::NextFigure => app.figure = app.figure.wrapping_add(1),
+        Action::OpenCheckpoint => app.open_checkpoint(),
         Action::Cancel => app.quit = true,
         Action::OpenPractice => {
             let seed = crate::practice::session::fresh_seed();

@@ -1,6 +1,7 @@
 //! Drawing: a pure function of the `App`. Nothing here changes state or computes physics;
 //! every number is read from the `Analysis` and `Curves` the state holds.
 
+mod checkpoint;
 mod figures;
 mod overlay;
 mod panel;
@@ -163,6 +164,7 @@ impl Widget for &App {
             Mode::Contents { cursor } => overlay::contents(self, *cursor, area, buf, &theme),
             Mode::Setups { cursor } => overlay::setups(*cursor, area, buf, &theme),
             Mode::Command => overlay::command(self, area, buf, &theme),
+            Mode::Checkpoint => checkpoint::render(self, a.header, a.footer, buf, &theme),
             Mode::Normal | Mode::Edit { .. } | Mode::Practice => {}
         }
     }
@@ -318,6 +320,7 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         Mode::Edit { .. } => "type a value · Enter set · Esc cancel · Backspace delete",
         Mode::Help | Mode::Command => "Esc close · q quit",
         Mode::Practice => "Esc back to the lessons",
+        Mode::Checkpoint => checkpoint::keys(app),
         Mode::Contents { .. } | Mode::Setups { .. } => "↑↓ choose · Enter open · Esc close",
         Mode::Normal => "",
     };

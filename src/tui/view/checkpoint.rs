@@ -1,0 +1,172 @@
+//! The checkpoint box: over the panel and the lesson text, leaving the figure below it
+//! in view (as much of it as the box leaves room for), so the change can be watched.
+
+use super::{block, say};
+use crate::lessons::checkpoint::{Ask, letter, one_line, opening};
+use crate::text::wrap;
+use crate::tui::state::App;
+use crate::tui::theme::Theme;
+use ratatui::buffer::Buffer;
+use ratatui::layout::Rect;
+use ratatui::style::Style;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Clear, Paragraph, Widget};
+
+/// The footer's keys while the checkpoint is open.
+pub fn keys(app: &App) -> &'static str {
+    let Some(run) = &app.checkpoints.run else {
+        return "";
+    };
+    let number = app
+        .lessons
+        .get(run.lesson)
+        .and_then(|l| l.checkpoint.as_ref())
+        .is_some_and(|c| matches!(c.ask, Ask::Number { .. }));
+    match (&run.answered, number) {
+        (Some(d), _) if !d.undone && d.after != d.before => "r undo the change · Esc close",
+        (Some(_), _) => "Esc close",
+        (None, true) => "type a number · Enter commit · Esc close",
+        (None, false) => "a letter commits · Esc close",
+    }
+}
+
+/// The lines of the box, `cols` wide.
+pub fn lines(app: &App, cols: usize, theme: &Theme) -> Vec<Line<'static>> {
+    let mut out = Vec::new();
+    let Some(run) = &app.checkpoints.run else {
+        return out;
+    };
+    let Some(lesson) = app.lessons.get(run.lesson) else {
+        return out;
+    };
+    let Some(cp) = &lesson.checkpoint else {
+        return out;
+    };
+    let push = |out: &mut Vec<Line<'static>>, text: &str, style: Style, indent: usize| {
+        let w = cols.saturating_sub(indent).max(8);
+        for (i, l) in wrap(&say(theme, text), w).into_iter().enumerate() {
+            let pad = if i == 0 { 1 } else { indent.max(1) };
+            out.push(Line::from(Span::styled(
+                format!("{}{l}", " ".repeat(pad)),
+                style,
+            )));
+        }
+    };
+    let (a, c) = (&app.analysis, &app.curves);
+    let Some(done) = &run.answered else {
+        push(&mut out, &one_line(&cp.question.render(a, c)), theme.heading(), 1);
+        match &cp.ask {
+            Ask::Choices(choices) => {
+                for (i, ch) in choices.iter().enumerate() {
+                    let text = format!("{}) {}", letter(i), one_line(&ch.text.render(a, c)));
+                    push(&mut out, &text, theme.text(), 4);
+                }
+            }
+            Ask::Number { .. } => {
+                let cursor = if theme.look.ascii { "_" } else { "▏" };
+                push(
+                    &mut out,
+                    &format!("Your prediction: {}{cursor}", run.input),
+                    theme.accent(),
+                    1,
+                );
+            }
+        }
+        if let Some(e) = &run.error {
+            push(&mut out, e, theme.error(), 1);
+        }
+        return out;
+    };
+    let o = &done.outcome;
+    let given = match &cp.ask {
+        Ask::Choices(choices) => choices
+            .iter()
+            .enumerate()
+            .find(|(i, _)| letter(*i).to_string() == o.given)
+            .map(|(i, ch)| format!("{}) {}", letter(i), one_line(&ch.text.render(a, c))))
+            .unwrap_or_else(|| o.given.clone()),
+        Ask::Number { .. } => o.given.clone(),
+    };
+    let (mark, style) = if o.right {
+        ("right", theme.accent())
+    } else {
+        ("not what happens", theme.error())
+    };
+    push(
+        &mut out,
+        &format!("You predicted: {given}  ({mark})"),
+        style,
+        3,
+    );
+    if !o.right {
+        push(&mut out, &format!("The answer: {}", done.right_answer), theme.text(), 3);
+    }
+    if let Some(e) = &done.change_error {
+        push(&mut out, &format!("No change made: {e}"), theme.error(), 3);
+    } else if let Some(change) = &cp.change {
+        push(&mut out, &one_line(&change.render(a, c)), theme.accent(), 3);
+    } else if !done.watched.is_empty() {
+        let arrow = if theme.look.ascii { "->" } else { "→" };
+        let what: Vec<String> = done
+            .watched
+            .iter()
+            .map(|(n, b, after)| format!("{n} {b} {arrow} {after}"))
+            .collect();
+        let lead = if done.undone {
+            "Undone; it went"
+        } else {
+            "What happened"
+        };
+        push(
+            &mut out,
+            &format!("{lead}: {}", what.join(" · ")),
+            theme.text(),
+            3,
+        );
+    }
+    push(&mut out, &one_line(&cp.explain.render(a, c)), theme.text(), 1);
+    if let Some(idea) = o.idea {
+        push(
+            &mut out,
+            &format!("Misconception ({}): {}", idea.id(), idea.explanation()),
+            theme.error(),
+            3,
+        );
+    }
+    if let Some((words, shown)) = o.see.and_then(|n| opening(lesson, n, a, c).map(|w| (n, w))).map(|(n, (w, s))| (format!("paragraph {n}, “{w}”"), s)) {
+        let note = if shown { "" } else { " (not shown for this wing)" };
+        push(&mut out, &format!("See {words}{note}."), theme.dim(), 3);
+    }
+    if !done.first {
+        push(
+            &mut out,
+            "Your first answer to this checkpoint is the one kept in your record.",
+            theme.dim(),
+            1,
+        );
+    }
+    out
+}
+
+/// Draws the box from under the header down as far as its lines need, at most to the
+/// footer.
+pub fn render(app: &App, header: Rect, footer: Rect, buf: &mut Buffer, theme: &Theme) {
+    let width = header.width;
+    let lines = lines(app, usize::from(width.saturating_sub(3)), theme);
+    let room = footer.y.saturating_sub(header.bottom());
+    let h = u16::try_from(lines.len())
+        .unwrap_or(u16::MAX)
+        .saturating_add(2)
+        .min(room);
+    let rect = Rect {
+        x: header.x,
+        y: header.bottom(),
+        width,
+        height: h,
+    };
+    Clear.render(rect, buf);
+    let b = block(" Checkpoint ", theme);
+    let inner = b.inner(rect);
+    b.render(rect, buf);
+    Paragraph::new(lines).render(inner, buf);
+}
