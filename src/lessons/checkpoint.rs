@@ -31,11 +31,13 @@ pub enum Idea {
     ConstantsFromStart,
     /// With damping every motion dies away, the forced one too.
     ForcedMotionDies,
+    /// 2p and ω0² read off b and k alone, as if the equation were not divided by m.
+    NotDividedByM,
 }
 
 impl Idea {
     /// The ideas only checkpoints name, in the order `lessons/README.md` lists them.
-    pub const OWN: [Idea; 8] = [
+    pub const OWN: [Idea; 9] = [
         Idea::DampedPeakInfinite,
         Idea::SteadyAtNatural,
         Idea::PowerInPhase,
@@ -44,6 +46,7 @@ impl Idea {
         Idea::PeakRisesWithDamping,
         Idea::ConstantsFromStart,
         Idea::ForcedMotionDies,
+        Idea::NotDividedByM,
     ];
 
     /// Every id a checkpoint may use: Practice's thirteen, then the checkpoints' own.
@@ -65,6 +68,7 @@ impl Idea {
             Idea::PeakRisesWithDamping => "peak_rises_with_damping",
             Idea::ConstantsFromStart => "constants_from_start",
             Idea::ForcedMotionDies => "forced_motion_dies",
+            Idea::NotDividedByM => "not_divided_by_m",
         }
     }
 
@@ -100,6 +104,9 @@ impl Idea {
             Idea::ForcedMotionDies => {
                 "Damping kills only x_c; the drive keeps feeding x_p, which swings on at amplitude A."
             }
+            Idea::NotDividedByM => {
+                "2p = b/m and ω0² = k/m: dividing by m puts m under both, so they change with m even when b and k do not."
+            }
         }
     }
 
@@ -113,6 +120,7 @@ impl Idea {
             Idea::InstantResonance => Topic::PureResonance,
             Idea::PowerInPhase => Topic::AveragePower,
             Idea::SuperpositionBreaks => Topic::GeneralSolution,
+            Idea::NotDividedByM => Topic::NaturalFrequency,
             Idea::ConstantsFromStart => Topic::IvpSolution,
         }
     }
@@ -242,12 +250,14 @@ impl Checkpoint {
                     ));
                 };
                 let c = c.to_ascii_lowercase();
-                let i = (0..choices.len()).find(|&i| letter(i) == c).ok_or_else(|| {
-                    format!(
-                        "press a letter, a to {}",
-                        letter(choices.len().saturating_sub(1))
-                    )
-                })?;
+                let i = (0..choices.len())
+                    .find(|&i| letter(i) == c)
+                    .ok_or_else(|| {
+                        format!(
+                            "press a letter, a to {}",
+                            letter(choices.len().saturating_sub(1))
+                        )
+                    })?;
                 let ch = &choices[i];
                 Ok(Outcome {
                     right: ch.right,
@@ -413,10 +423,7 @@ pub(super) fn build(
                     }
                 };
                 if c.right && idea.is_some() {
-                    return Err((
-                        line,
-                        "the right choice has no misconception".to_string(),
-                    ));
+                    return Err((line, "the right choice has no misconception".to_string()));
                 }
                 if !c.right && (idea.is_none() || see.is_none()) {
                     return Err((
@@ -546,7 +553,12 @@ pub(super) fn build(
 
 /// The first words of the lesson's paragraph `n` (1-based `[[paragraphs]]` entry), with
 /// live values, for pointing the student to it; and whether it shows for this wing.
-pub fn opening(lesson: &super::Lesson, n: usize, a: &Analysis, c: &Curves) -> Option<(String, bool)> {
+pub fn opening(
+    lesson: &super::Lesson,
+    n: usize,
+    a: &Analysis,
+    c: &Curves,
+) -> Option<(String, bool)> {
     let block = lesson.blocks.get(n.checked_sub(1)?)?;
     let text = one_line(&block.text.render(a, c));
     let words: Vec<&str> = text.split(' ').collect();
@@ -563,4 +575,24 @@ pub fn key(lesson: &super::Lesson) -> String {
     std::path::Path::new(&lesson.file)
         .file_stem()
         .map_or_else(|| lesson.file.clone(), |s| s.to_string_lossy().into_owned())
+}
+
+/// How a watched placeholder is named on screen.
+pub fn label(name: &str) -> &str {
+    match name {
+        "two_p" => "2p",
+        "omega0_sq" => "ω0²",
+        "omega0" => "ω0",
+        "omega" => "ω",
+        "omega_r" => "ω_r",
+        "omega_d" => "ω_d",
+        "phi_deg" => "φ°",
+        "p_re" => "Re p(iω)",
+        "p_of_i_omega" => "p(iω)",
+        "p_abs" => "|p(iω)|",
+        "peak_A" => "A(ω_r)",
+        "xp" => "x_p",
+        "b_critical" => "b_crit",
+        other => other,
+    }
 }

@@ -7,6 +7,7 @@
 //! - [`command`]: the subcommands' glue: widths, completions, the man page.
 
 pub mod chart;
+pub mod checkpoint;
 pub mod command;
 pub mod figures;
 
@@ -193,6 +194,7 @@ pub fn lesson(
         out.heading(&title, '-');
         figure(&mut out, fig, a, c, LESSON_PLOT_ROWS);
     }
+    checkpoint::print(&mut out, lesson, a, c);
     Some(out.text())
 }
 

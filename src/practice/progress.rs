@@ -413,8 +413,10 @@ impl ProgressStore {
                 *counts.entry(m.as_str()).or_default() += 1;
             }
         }
-        let mut out: Vec<(String, u32)> =
-            counts.into_iter().map(|(m, n)| (m.to_string(), n)).collect();
+        let mut out: Vec<(String, u32)> = counts
+            .into_iter()
+            .map(|(m, n)| (m.to_string(), n))
+            .collect();
         out.sort_by(|a, b| b.1.cmp(&a.1).then_with(|| a.0.cmp(&b.0)));
         out
     }

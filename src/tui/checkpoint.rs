@@ -128,11 +128,7 @@ fn close(app: &mut App) {
     app.mode = Mode::Normal;
 }
 
-fn watched(
-    cp: &crate::lessons::checkpoint::Checkpoint,
-    a: &Analysis,
-    c: &Curves,
-) -> Vec<String> {
+fn watched(cp: &crate::lessons::checkpoint::Checkpoint, a: &Analysis, c: &Curves) -> Vec<String> {
     cp.watch.iter().map(|(_, f)| f.value(a, c)).collect()
 }
 

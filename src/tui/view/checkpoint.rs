@@ -2,7 +2,7 @@
 //! in view (as much of it as the box leaves room for), so the change can be watched.
 
 use super::{block, say};
-use crate::lessons::checkpoint::{Ask, letter, one_line, opening};
+use crate::lessons::checkpoint::{Ask, label, letter, one_line, opening};
 use crate::text::wrap;
 use crate::tui::state::App;
 use crate::tui::theme::Theme;
@@ -54,7 +54,12 @@ pub fn lines(app: &App, cols: usize, theme: &Theme) -> Vec<Line<'static>> {
     };
     let (a, c) = (&app.analysis, &app.curves);
     let Some(done) = &run.answered else {
-        push(&mut out, &one_line(&cp.question.render(a, c)), theme.heading(), 1);
+        push(
+            &mut out,
+            &one_line(&cp.question.render(a, c)),
+            theme.heading(),
+            1,
+        );
         match &cp.ask {
             Ask::Choices(choices) => {
                 for (i, ch) in choices.iter().enumerate() {
@@ -87,10 +92,16 @@ pub fn lines(app: &App, cols: usize, theme: &Theme) -> Vec<Line<'static>> {
             .unwrap_or_else(|| o.given.clone()),
         Ask::Number { .. } => o.given.clone(),
     };
-    let (mark, style) = if o.right {
-        ("right", theme.accent())
-    } else {
-        ("not what happens", theme.error())
+    let (mark, style) = match (&cp.ask, o.right) {
+        (_, true) => ("right".to_string(), theme.accent()),
+        (Ask::Number { tolerance, .. }, false) => (
+            format!(
+                "not within {}% of it",
+                crate::format::num(tolerance * 100.0)
+            ),
+            theme.error(),
+        ),
+        (Ask::Choices(_), false) => ("not what happens".to_string(), theme.error()),
     };
     push(
         &mut out,
@@ -99,21 +110,26 @@ pub fn lines(app: &App, cols: usize, theme: &Theme) -> Vec<Line<'static>> {
         3,
     );
     if !o.right {
-        push(&mut out, &format!("The answer: {}", done.right_answer), theme.text(), 3);
+        push(
+            &mut out,
+            &format!("The answer: {}", done.right_answer),
+            theme.text(),
+            3,
+        );
     }
     if let Some(e) = &done.change_error {
         push(&mut out, &format!("No change made: {e}"), theme.error(), 3);
-    } else if let Some(change) = &cp.change {
-        push(&mut out, &one_line(&change.render(a, c)), theme.accent(), 3);
+    } else if let Some(change) = &done.change {
+        push(&mut out, change, theme.accent(), 3);
     } else if !done.watched.is_empty() {
         let arrow = if theme.look.ascii { "->" } else { "→" };
         let what: Vec<String> = done
             .watched
             .iter()
-            .map(|(n, b, after)| format!("{n} {b} {arrow} {after}"))
+            .map(|(n, b, after)| format!("{} {b} {arrow} {after}", label(n)))
             .collect();
         let lead = if done.undone {
-            "Undone; it went"
+            "Undone with r; the change was"
         } else {
             "What happened"
         };
@@ -124,7 +140,7 @@ pub fn lines(app: &App, cols: usize, theme: &Theme) -> Vec<Line<'static>> {
             3,
         );
     }
-    push(&mut out, &one_line(&cp.explain.render(a, c)), theme.text(), 1);
+    push(&mut out, &done.explain, theme.text(), 1);
     if let Some(idea) = o.idea {
         push(
             &mut out,
@@ -133,9 +149,18 @@ pub fn lines(app: &App, cols: usize, theme: &Theme) -> Vec<Line<'static>> {
             3,
         );
     }
-    if let Some((words, shown)) = o.see.and_then(|n| opening(lesson, n, a, c).map(|w| (n, w))).map(|(n, (w, s))| (format!("paragraph {n}, “{w}”"), s)) {
-        let note = if shown { "" } else { " (not shown for this wing)" };
-        push(&mut out, &format!("See {words}{note}."), theme.dim(), 3);
+    if let Some((words, shown)) = o.see.and_then(|n| opening(lesson, n, a, c)) {
+        let note = if shown {
+            " in the lesson"
+        } else {
+            " (not shown for this wing)"
+        };
+        push(
+            &mut out,
+            &format!("See the paragraph “{words}”{note}."),
+            theme.dim(),
+            3,
+        );
     }
     if !done.first {
         push(
