@@ -798,6 +798,24 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
             theme.dim(),
         ));
     }
+    let met = p.store.misconceptions_met();
+    if !met.is_empty() {
+        let list: Vec<String> = met
+            .iter()
+            .map(|(id, n)| {
+                let name = id.replace('_', " ");
+                if *n > 1 {
+                    format!("{name} ×{n}")
+                } else {
+                    name
+                }
+            })
+            .collect();
+        notes.push((
+            format!("Misconceptions met in checkpoints: {}", list.join(", ")),
+            theme.text(),
+        ));
+    }
     notes.push((
         match p.store.path() {
             Some(path) => format!("saved to {}", path.display()),
