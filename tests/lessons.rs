@@ -319,3 +319,353 @@ fn text_that_is_not_utf8_is_refused_with_its_line() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+mod checkpoints {
+    use resonance::lessons::checkpoint::{Ask, Checkpoint, Idea};
+    use resonance::lessons::{self, Lesson};
+    use resonance::model::{Analysis, Curves, Params, SETUPS};
+
+    fn builtin() -> Vec<Lesson> {
+        lessons::builtin().unwrap()
+    }
+
+    fn checkpoint(n: usize) -> (Lesson, Checkpoint) {
+        let l = builtin().swap_remove(n - 1);
+        let c = l.checkpoint.clone().unwrap();
+        (l, c)
+    }
+
+    fn w() -> Analysis {
+        Analysis::new(&Params::airplane_w())
+    }
+
+    #[test]
+    fn every_lesson_has_a_checkpoint_tagged_from_the_documented_list() {
+        let guide = include_str!("../lessons/README.md");
+        for l in builtin() {
+            let cp = l
+                .checkpoint
+                .as_ref()
+                .unwrap_or_else(|| panic!("{} has none", l.file));
+            if let Ask::Choices(choices) = &cp.ask {
+                assert!((2..=4).contains(&choices.len()), "{}", l.file);
+                assert!(choices.iter().any(|c| c.right), "{}", l.file);
+                for c in choices.iter().filter(|c| !c.right) {
+                    let idea = c.idea.unwrap();
+                    assert!(
+                        guide.contains(&format!("| `{}` |", idea.id())),
+                        "{}: {} is not in the documented list",
+                        l.file,
+                        idea.id()
+                    );
+                    assert_eq!(Idea::from_id(idea.id()), Some(idea));
+                }
+            }
+            // The change applies to every setup that is not refused outright, and the
+            // checkpoint text fills in for all of them.
+            for s in SETUPS {
+                let a = Analysis::new(&s.params);
+                let c = Curves::new(&a);
+                assert!(!cp.question.render(&a, &c).is_empty());
+                let _ = cp.changed(&a);
+            }
+            assert!(cp.changed(&w()).is_ok(), "{}", l.file);
+        }
+        // Every documented id is one the loader accepts.
+        for id in Idea::all().map(Idea::id) {
+            assert!(guide.contains(&format!("`{id}`")), "{id} undocumented");
+        }
+    }
+
+    /// The drive's average power over one period, by summing F·x_p' (no closed form).
+    fn average_power(params: &Params) -> f64 {
+        let a = Analysis::new(params);
+        let period = 2.0 * std::f64::consts::PI / params.omega;
+        let n = 2000;
+        let dt = period / n as f64;
+        (0..n)
+            .map(|i| {
+                let t = (i as f64 + 0.5) * dt;
+                let (_, v) = a.particular_at(t);
+                params.force * (params.omega * t).cos() * v
+            })
+            .sum::<f64>()
+            / n as f64
+    }
+
+    #[test]
+    fn lesson_1_the_most_power_is_at_omega0_not_at_the_peak() {
+        let (_, cp) = checkpoint(1);
+        let a = w();
+        // A search over ω for the largest average power.
+        let best = (1..=6000)
+            .map(|i| f64::from(i) * 0.001)
+            .max_by(|&x, &y| {
+                let p =
+                    |om| average_power(&a.params.with(resonance::model::Param::Omega, om).unwrap());
+                p(x).total_cmp(&p(y))
+            })
+            .unwrap();
+        let right = cp.mark("a", &a).unwrap();
+        assert!(right.right);
+        let after = cp.changed(&a).unwrap();
+        assert!(
+            (after.omega - best).abs() < 2e-3,
+            "{} vs {best}",
+            after.omega
+        );
+        // The peak of the amplitude is elsewhere: the wrong choice b names it.
+        let omega_r = a.resonance.omega_r().unwrap();
+        assert!((best - omega_r).abs() > 0.3);
+        let wrong = cp.mark("b", &a).unwrap();
+        assert!(!wrong.right);
+        assert_eq!(wrong.idea.map(Idea::id), Some("resonant_for_natural"));
+        assert_eq!(
+            cp.mark("C", &a).unwrap().idea.map(Idea::id),
+            Some("power_in_phase")
+        );
+        assert!(cp.mark("e", &a).unwrap_err().contains("a to c"));
+    }
+
+    #[test]
+    fn lesson_2_doubling_the_mass_halves_both() {
+        let (_, cp) = checkpoint(2);
+        let a = w();
+        let after = Analysis::new(&cp.changed(&a).unwrap());
+        assert_eq!(after.params.mass, 2.0 * a.params.mass);
+        // The normalized equation's coefficients, read off the characteristic roots:
+        // r1 + r2 = −2p and r1·r2 = ω0².
+        let coeffs = |x: &Analysis| {
+            let [r1, r2] = x.roots.shown;
+            (-(r1 + r2).re, (r1 * r2).re)
+        };
+        let (tp0, w0) = coeffs(&a);
+        let (tp1, w1) = coeffs(&after);
+        assert!((tp1 / tp0 - 0.5).abs() < 1e-9 && (w1 / w0 - 0.5).abs() < 1e-9);
+        assert!(cp.mark("a", &a).unwrap().right);
+        let c = Curves::new(&after);
+        let text = cp.explain.render(&after, &c);
+        assert!(
+            text.contains("2p = b/m = 1 s⁻¹") && text.contains("ω0² = k/m = 4.5 s⁻²"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn lesson_6_more_damping_moves_the_peak_down() {
+        let (_, cp) = checkpoint(6);
+        let a = w();
+        let after = Analysis::new(&cp.changed(&a).unwrap());
+        assert_eq!(after.params.damping, 3600.0);
+        // The peak found by a search of A(ω), against the Analysis's ω_r.
+        let peak = |x: &Analysis| {
+            (1..=30000)
+                .map(|i| f64::from(i) * 1e-4)
+                .max_by(|&p, &q| {
+                    x.amplitude_at(p)
+                        .unwrap()
+                        .total_cmp(&x.amplitude_at(q).unwrap())
+                })
+                .unwrap()
+        };
+        let (before_peak, after_peak) = (peak(&a), peak(&after));
+        assert!(after_peak < before_peak && after_peak < a.omega0);
+        assert!((after.resonance.omega_r().unwrap() - after_peak).abs() < 1e-3);
+        assert_eq!(
+            cp.mark("b", &a).unwrap().idea.map(Idea::id),
+            Some("natural_for_resonant")
+        );
+        assert_eq!(
+            cp.mark("c", &a).unwrap().idea.map(Idea::id),
+            Some("peak_rises_with_damping")
+        );
+    }
+
+    #[test]
+    fn lesson_7_a_typed_damping_is_marked_against_where_the_roots_meet() {
+        let (_, cp) = checkpoint(7);
+        let a = w();
+        // Where the roots meet, by bisection on the damping case (no formula for b).
+        let under = |b: f64| {
+            let x = Analysis::new(&a.params.with(resonance::model::Param::Damping, b).unwrap());
+            x.roots.shown[0].im.abs() > 0.0
+        };
+        let (mut lo, mut hi) = (1800.0, 20000.0);
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            if under(mid) { lo = mid } else { hi = mid }
+        }
+        assert!((lo - 5400.0).abs() < 1e-6 * 5400.0, "{lo}");
+        // Typed as Practice reads answers: words, units and expressions.
+        for typed in ["5400", "5.4e3", "5400 kg/s", "2*sqrt(900*8100)", "5390"] {
+            assert!(cp.mark(typed, &a).unwrap().right, "{typed}");
+        }
+        for typed in ["3000", "5300", "-5400"] {
+            assert!(!cp.mark(typed, &a).unwrap().right, "{typed}");
+        }
+        assert!(cp.mark("lots", &a).is_err());
+        let after = Analysis::new(&cp.changed(&a).unwrap());
+        assert!((after.params.damping - lo).abs() < 1e-6 * lo);
+        assert_eq!(after.roots.shown[0], after.roots.shown[1]);
+    }
+
+    #[test]
+    fn lesson_8_a_start_on_x_p_leaves_nothing_for_x_c() {
+        let (_, cp) = checkpoint(8);
+        let a = w();
+        let after = Analysis::new(&cp.changed(&a).unwrap());
+        // X(t) and x_p(t) agree at every time: x_c is zero, so c1 = c2 = 0.
+        for i in 0..50 {
+            let t = f64::from(i) * 0.2;
+            assert!((after.x(t) - after.particular_at(t).0).abs() < 1e-12);
+        }
+        assert!(after.c1.abs() < 1e-12 && after.c2.abs() < 1e-12);
+        assert_eq!(
+            cp.mark("b", &a).unwrap().idea.map(Idea::id),
+            Some("constants_from_start")
+        );
+    }
+
+    #[test]
+    fn lesson_10_pure_resonance_grows_like_t() {
+        let (_, cp) = checkpoint(10);
+        let a = w();
+        let after = Analysis::new(&cp.changed(&a).unwrap());
+        assert!(after.unbounded());
+        // The swing's size over successive periods grows in equal steps.
+        let period = 2.0 * std::f64::consts::PI / after.omega0;
+        let peak = |k: f64| {
+            (0..400)
+                .map(|i| {
+                    after
+                        .particular_at(k * period + f64::from(i) * period / 400.0)
+                        .0
+                        .abs()
+                })
+                .fold(0.0, f64::max)
+        };
+        let (p1, p2, p3) = (peak(1.0), peak(2.0), peak(3.0));
+        assert!(
+            ((p3 - p2) - (p2 - p1)).abs() < 0.01 * (p2 - p1),
+            "{p1} {p2} {p3}"
+        );
+        assert_eq!(
+            cp.mark("b", &a).unwrap().idea.map(Idea::id),
+            Some("instant_resonance")
+        );
+    }
+
+    #[test]
+    fn a_malformed_checkpoint_is_refused_with_its_line() {
+        let head = "title = \"T\"\n[[paragraphs]]\ntext = \"x\"\n[checkpoint]\n";
+        let cases = [
+            (
+                "question = \"q\"\nchoices = [{ text = \"a\", right = true },\n  { text = \"b\", misconception = \"vibes\", see = 1 }]\nset = { damping = 0 }\nexplain = \"e\"\n",
+                7,
+                "unknown misconception",
+            ),
+            (
+                "question = \"q\"\nchoices = [{ text = \"a\", right = true }]\nset = { damping = 0 }\nexplain = \"e\"\n",
+                6,
+                "2 to 4 choices",
+            ),
+            (
+                "question = \"q\"\nchoices = [{ text = \"a\", right = true },\n  { text = \"b\", misconception = \"sign\", see = 4 }]\nset = { damping = 0 }\nexplain = \"e\"\n",
+                7,
+                "paragraphs 1 to 1",
+            ),
+            (
+                "question = \"q\"\nchoices = [{ text = \"a\", right = true },\n  { text = \"b\" }]\nset = { damping = 0 }\nexplain = \"e\"\n",
+                7,
+                "needs `misconception`",
+            ),
+            (
+                "question = \"q\"\nchoices = [{ text = \"a\", misconception = \"sign\", see = 1 },\n  { text = \"b\", misconception = \"sign\", see = 1 }]\nset = { damping = 0 }\nexplain = \"e\"\n",
+                6,
+                "right = true",
+            ),
+            (
+                "question = \"q\"\nanswer = \"b_critical\"\nset = { damping = 0 }\nexplain = \"e\"\n",
+                6,
+                "tolerance",
+            ),
+            (
+                "question = \"q\"\nanswer = \"b_critical\"\ntolerance = 2\nset = { damping = 0 }\nexplain = \"e\"\n",
+                7,
+                "relative",
+            ),
+            (
+                "question = \"q\"\nanswer = \"Q\"\ntolerance = 0.1\nset = { damping = 0 }\nexplain = \"e\"\n",
+                6,
+                "unknown answer",
+            ),
+            (
+                "question = \"q\"\nanswer = \"b\"\ntolerance = 0.1\nset = { drag = 0 }\nexplain = \"e\"\n",
+                8,
+                "unknown parameter",
+            ),
+            (
+                "question = \"q\"\nanswer = \"b\"\ntolerance = 0.1\nset = { damping = -3 }\nexplain = \"e\"\n",
+                8,
+                "",
+            ),
+            (
+                "question = \"q\"\nanswer = \"b\"\ntolerance = 0.1\nset = { damping = \"3*zeta\" }\nexplain = \"e\"\n",
+                8,
+                "cannot read",
+            ),
+            (
+                "question = \"q {omgea}\"\nanswer = \"b\"\ntolerance = 0.1\nset = { damping = 1 }\nexplain = \"e\"\n",
+                5,
+                "unknown placeholder",
+            ),
+            (
+                "question = \"q\"\nanswer = \"b\"\ntolerance = 0.1\nexplain = \"e\"\n",
+                4,
+                "`set`",
+            ),
+            (
+                "question = \"q\"\nanswer = \"b\"\ntolerance = 0.1\nchange = \"do it\"\nwatch = [\"bee\"]\nexplain = \"e\"\n",
+                9,
+                "watch",
+            ),
+            (
+                "question = \"q\"\nanswer = \"b\"\ntolerance = 0.1\nchange = \"do it\"\nexplain = \"e\"\nhint = 1\n",
+                10,
+                "hint",
+            ),
+        ];
+        for (body, line, needle) in cases {
+            let src = format!("{head}{body}");
+            let e = lessons::parse("bad.toml", &src).unwrap_err();
+            assert_eq!(e.line, Some(line), "{body:?} → {e}");
+            assert!(
+                e.to_string().starts_with(&format!("bad.toml:{line}:")),
+                "{e}"
+            );
+            assert!(e.message.contains(needle), "{e}");
+        }
+    }
+
+    #[test]
+    fn the_printed_lesson_folds_the_answer_below_the_question() {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_resonance"))
+            .args(["lesson", "6", "--print"])
+            .output()
+            .unwrap();
+        let text = String::from_utf8(out.stdout).unwrap();
+        let (top, bottom) = text
+            .split_once(resonance::plain::checkpoint::FOLD)
+            .expect("a fold line");
+        let q = top.rfind("\nCheckpoint\n").expect("headed Checkpoint");
+        let question = &top[q..];
+        assert!(question.contains("Double b") && question.contains("c) Higher, toward ω0"));
+        assert!(!question.contains("Answer:"));
+        assert!(bottom.contains("Answer: a) Lower"));
+        assert!(
+            bottom.contains("b 1800 → 3600") && bottom.contains("ω_r 2.646 → 1"),
+            "{bottom}"
+        );
+        assert!(bottom.contains("natural_for_resonant"));
+    }
+}

@@ -2,7 +2,7 @@
 //! tutors writing at once without losing records.
 
 use resonance::model::Params;
-use resonance::practice::progress::{ProgressData, write_atomic};
+use resonance::practice::progress::{CheckpointAnswer, ProgressData, write_atomic};
 use resonance::practice::{ProgressStore, Records, Topic, TopicRecord};
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -568,4 +568,59 @@ fn the_schedule_and_exam_rounds_survive_a_restart_and_two_tutors_merge() {
     let again = open(&path);
     assert_eq!(again.exams().len(), 2);
     assert_eq!(again.memories().len(), 3);
+}
+
+fn checkpoint_answer(secs: i64, misconception: Option<&str>) -> CheckpointAnswer {
+    CheckpointAnswer {
+        at: chrono::DateTime::from_timestamp(1_800_000_000 + secs, 0).unwrap(),
+        right: misconception.is_none(),
+        misconception: misconception.map(str::to_string),
+    }
+}
+
+#[test]
+fn a_checkpoints_first_answer_is_kept_across_two_tutors_and_unknown_fields() {
+    let dir = temp_dir("checkpoints");
+    let path = dir.join("progress.json");
+    // A file from a newer tutor: an unknown field inside a checkpoint answer survives.
+    fs::write(
+        &path,
+        r#"{"version": 1, "checkpoints": {"01-resonance":
+            {"at": "2027-01-15T08:00:00Z", "right": true, "confidence": 4}}}"#,
+    )
+    .unwrap();
+    let mut a = open(&path);
+    let mut b = open(&path);
+    // The same checkpoint answered again: not kept, the first stays.
+    assert!(!a.record_checkpoint("01-resonance", checkpoint_answer(0, Some("power_in_phase"))));
+    assert!(a.record_checkpoint(
+        "02-modelling",
+        checkpoint_answer(10, Some("not_divided_by_m"))
+    ));
+    // Another tutor answered lesson 2 later, and lesson 9 too.
+    assert!(b.record_checkpoint("02-modelling", checkpoint_answer(20, None)));
+    assert!(b.record_checkpoint(
+        "09-steady-state",
+        checkpoint_answer(30, Some("steady_at_natural"))
+    ));
+    b.save().unwrap();
+    a.save().unwrap();
+    let disk = on_disk(&path);
+    assert_eq!(disk.checkpoints.len(), 3, "{:?}", disk.checkpoints);
+    // a's answer to lesson 2 was first, so it is the one kept.
+    assert_eq!(
+        disk.checkpoints["02-modelling"].misconception.as_deref(),
+        Some("not_divided_by_m")
+    );
+    assert!(disk.checkpoints["01-resonance"].right);
+    let doc: serde_json::Value = serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+    assert_eq!(doc["checkpoints"]["01-resonance"]["confidence"], 4);
+    let reopened = open(&path);
+    assert_eq!(
+        reopened.misconceptions_met(),
+        vec![
+            ("not_divided_by_m".to_string(), 1),
+            ("steady_at_natural".to_string(), 1)
+        ]
+    );
 }
