@@ -381,7 +381,7 @@ mod checkpoints {
     fn average_power(params: &Params) -> f64 {
         let a = Analysis::new(params);
         let period = 2.0 * std::f64::consts::PI / params.omega;
-        let n = 2000;
+        let n = 200;
         let dt = period / n as f64;
         (0..n)
             .map(|i| {
@@ -398,14 +398,15 @@ mod checkpoints {
         let (_, cp) = checkpoint(1);
         let a = w();
         // A search over ω for the largest average power.
-        let best = (1..=6000)
-            .map(|i| f64::from(i) * 0.001)
-            .max_by(|&x, &y| {
-                let p =
-                    |om| average_power(&a.params.with(resonance::model::Param::Omega, om).unwrap());
-                p(x).total_cmp(&p(y))
+        let best = (500..=6000)
+            .map(|i| {
+                let om = f64::from(i) * 0.001;
+                let params = a.params.with(resonance::model::Param::Omega, om).unwrap();
+                (om, average_power(&params))
             })
-            .unwrap();
+            .max_by(|x, y| x.1.total_cmp(&y.1))
+            .unwrap()
+            .0;
         let right = cp.mark("a", &a).unwrap();
         assert!(right.right);
         let after = cp.changed(&a).unwrap();

@@ -212,3 +212,92 @@ fn footer_names_the_keys_of_the_moment() {
     assert!(footer.contains("+- speed"), "{footer:?}");
     assert!(footer.contains("▶ t = "), "{footer:?}");
 }
+
+/// A tutor on lesson `n` whose checkpoint answers go to a store in memory.
+fn checkpoint_app(n: usize) -> App {
+    let mut app = app_with(Params::airplane_w(), n - 1, Look::default());
+    app.checkpoints.store = Some(resonance::practice::ProgressStore::in_memory());
+    app
+}
+
+#[test]
+fn snapshot_checkpoint_open_right_and_wrong() {
+    let mut app = checkpoint_app(6);
+    keys(&mut app, &[KeyCode::Char('c')]);
+    snap!("checkpoint_open", screen(&mut app, 80, 24));
+    keys(&mut app, &[KeyCode::Char('a')]);
+    snap!("checkpoint_right", screen(&mut app, 80, 24));
+    let mut app = checkpoint_app(6);
+    keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('b')]);
+    snap!("checkpoint_wrong", screen(&mut app, 80, 24));
+}
+
+#[test]
+fn a_checkpoint_changes_the_wing_only_after_the_answer_and_r_undoes_it() {
+    let w = Params::airplane_w();
+    let mut app = checkpoint_app(6);
+    keys(&mut app, &[KeyCode::Char('c')]);
+    // Open, nothing has moved yet; Enter alone does not answer a choice.
+    keys(&mut app, &[KeyCode::Enter, KeyCode::Char('z')]);
+    assert_eq!(app.params, w);
+    assert!(screen(&mut app, 80, 24).contains("press a letter, a to c"));
+    keys(&mut app, &[KeyCode::Char('b')]);
+    assert_eq!(app.params.damping, 2.0 * w.damping);
+    let shown = screen(&mut app, 80, 24);
+    // The new peak, from a search of A(ω) in the changed wing, is what the box reports.
+    let peak = (1..=30000)
+        .map(|i| f64::from(i) * 1e-4)
+        .max_by(|&p, &q| {
+            let a = |om| app.analysis.amplitude_at(om).unwrap();
+            a(p).total_cmp(&a(q))
+        })
+        .unwrap();
+    assert!((peak - 1.0).abs() < 1e-3, "{peak}");
+    assert!(shown.contains("ω_r 2.646 → 1 "), "{shown}");
+    assert!(
+        shown.contains("Misconception (natural_for_resonant)"),
+        "{shown}"
+    );
+    assert!(
+        shown.contains("See the paragraph “Keep three frequencies apart"),
+        "{shown}"
+    );
+    keys(&mut app, &[KeyCode::Char('r')]);
+    assert_eq!(app.params, w);
+    assert!(screen(&mut app, 80, 24).contains("Undone with r"));
+    keys(&mut app, &[KeyCode::Esc]);
+    assert_eq!(app.mode, resonance::tui::Mode::Normal);
+    // A second answer, now right, is shown but the first stays recorded.
+    keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('a')]);
+    assert_eq!(app.params.damping, 2.0 * w.damping);
+    assert!(screen(&mut app, 80, 24).contains("first answer to this checkpoint is the one kept"));
+    let store = app.checkpoints.store.as_ref().unwrap();
+    let first = &store.checkpoints()["06-resonant-frequency"];
+    assert!(!first.right);
+    assert_eq!(first.misconception.as_deref(), Some("natural_for_resonant"));
+    // The topic behind it is due for review now.
+    let due = store
+        .standings(chrono::Utc::now())
+        .into_iter()
+        .find(|s| s.topic == resonance::practice::Topic::ResonantFrequency)
+        .unwrap();
+    assert!(due.is_due(chrono::Utc::now()));
+}
+
+#[test]
+fn a_typed_prediction_is_read_like_a_practice_answer() {
+    let mut app = checkpoint_app(7);
+    keys(&mut app, &[KeyCode::Char('c')]);
+    for c in "2 sqrt(900*8100)".chars() {
+        keys(&mut app, &[KeyCode::Char(c)]);
+    }
+    assert_eq!(app.params, Params::airplane_w());
+    keys(&mut app, &[KeyCode::Enter]);
+    let shown = screen(&mut app, 80, 24);
+    assert!(shown.contains("(right)"), "{shown}");
+    assert_eq!(app.params.damping, 5400.0);
+    assert!(
+        shown.contains("case underdamped → critically damped"),
+        "{shown}"
+    );
+}

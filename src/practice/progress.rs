@@ -364,6 +364,15 @@ impl ProgressStore {
         self.data.schedule.insert(id, after);
     }
 
+    /// Brings `topic` back for review at once: a misconception met outside Practice (in a
+    /// lesson checkpoint) counts as a wrong attempt at `at`, due at `at`.
+    pub fn bring_back(&mut self, topic: Topic, at: chrono::DateTime<chrono::Utc>) {
+        self.review(topic, Grade::Wrong, at);
+        if let Some(m) = self.data.schedule.get_mut(topic.id()) {
+            m.due = at;
+        }
+    }
+
     /// Each known topic's memory.
     pub fn memories(&self) -> BTreeMap<Topic, Memory> {
         self.data

@@ -5,7 +5,6 @@ use super::state::{Action, App, Mode};
 use crate::lessons::checkpoint::{Ask, Idea, Outcome, key, one_line};
 use crate::model::{Analysis, Curves, Params};
 use crate::practice::progress::{CheckpointAnswer, ProgressStore};
-use crate::practice::schedule::Grade;
 
 /// The longest number a checkpoint takes, in characters.
 pub const MAX_INPUT: usize = 48;
@@ -211,13 +210,13 @@ fn record(app: &mut App, lesson: &str, outcome: &Outcome) -> bool {
 }
 
 /// A misconception met in a checkpoint makes its topic due for review now (graded as a
-/// wrong answer, so the schedule brings it back soon after, too).
+/// wrong attempt, so the schedule brings it back sooner afterwards too).
 pub fn review_behind(
     store: &mut ProgressStore,
     idea: Option<Idea>,
     now: chrono::DateTime<chrono::Utc>,
 ) {
     if let Some(idea) = idea {
-        store.review(idea.topic(), Grade::Wrong, now);
+        store.bring_back(idea.topic(), now);
     }
 }
