@@ -95,7 +95,7 @@ fn bound_keys() -> Vec<KeyEvent> {
         shifted(Char('H')),
         shifted(Char('L')),
     ];
-    for c in "hjklHLrsnpty?[]f +=-0123456789xR".chars() {
+    for c in "hjklHLrsnpty?[]f +=-0123456789xRc".chars() {
         keys.push(key(Char(c)));
     }
     // The Practice screen's commands.
@@ -303,7 +303,7 @@ fn check_state(app: &App) -> Result<(), TestCaseError> {
 /// fingerprint matches the last one drawn would be the same frame and is not drawn again.
 fn fingerprint(app: &App) -> String {
     format!(
-        "{:?}|{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}",
+        "{:?}|{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{}|{:?}|{:?}",
         app.size,
         app.lesson,
         app.scroll,
@@ -314,7 +314,8 @@ fn fingerprint(app: &App) -> String {
         app.status,
         app.anim,
         app.setup,
-        app.look
+        app.look,
+        app.checkpoints.run
     )
 }
 
@@ -339,9 +340,10 @@ fn mode_bit(mode: &Mode) -> u8 {
         Mode::Setups { .. } => 16,
         Mode::Command => 32,
         Mode::Practice => 64,
+        Mode::Checkpoint => 128,
     }
 }
-const ALL_MODES: u8 = 127;
+const ALL_MODES: u8 = 255;
 
 fn run(
     events: &[Ev],
@@ -423,7 +425,7 @@ fn run_shard(shard: u8) {
         seen.get(),
         ALL_MODES,
         "some mode was never reached (bits: Normal 1, Edit 2, Help 4, Contents 8, Setups 16, \
-         Command 32, Practice 64)"
+         Command 32, Practice 64, Checkpoint 128)"
     );
 }
 
