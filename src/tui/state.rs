@@ -240,7 +240,13 @@ impl App {
         self.text = match self.lessons.get(self.lesson) {
             Some(lesson) => LessonText {
                 paragraphs: lesson.paragraphs(&self.analysis, &self.curves),
-                try_this: lesson.try_this(&self.analysis, &self.curves),
+                try_this: lesson.try_this(&self.analysis, &self.curves).map(|t| {
+                    if lesson.checkpoint.is_some() {
+                        format!("{t} (Press c to commit to a prediction.)")
+                    } else {
+                        t
+                    }
+                }),
             },
             None => LessonText {
                 paragraphs: Vec::new(),
