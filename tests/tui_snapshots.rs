@@ -220,15 +220,24 @@ fn checkpoint_app(n: usize) -> App {
     app
 }
 
+/// Lets a checkpoint's change glide all the way, frame by frame.
+fn settle(app: &mut App) {
+    for _ in 0..resonance::tui::checkpoint::GLIDE_STEPS {
+        update(app, Action::Clock);
+    }
+}
+
 #[test]
 fn snapshot_checkpoint_open_right_and_wrong() {
     let mut app = checkpoint_app(6);
     keys(&mut app, &[KeyCode::Char('c')]);
     snap!("checkpoint_open", screen(&mut app, 80, 24));
     keys(&mut app, &[KeyCode::Char('a')]);
+    settle(&mut app);
     snap!("checkpoint_right", screen(&mut app, 80, 24));
     let mut app = checkpoint_app(6);
     keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('b')]);
+    settle(&mut app);
     snap!("checkpoint_wrong", screen(&mut app, 80, 24));
 }
 
@@ -242,6 +251,15 @@ fn a_checkpoint_changes_the_wing_only_after_the_answer_and_r_undoes_it() {
     assert_eq!(app.params, w);
     assert!(screen(&mut app, 80, 24).contains("press a letter, a to c"));
     keys(&mut app, &[KeyCode::Char('b')]);
+    // The change glides: half way through, the damping and the peak are half way too.
+    assert_eq!(app.params, w);
+    for _ in 0..resonance::tui::checkpoint::GLIDE_STEPS / 2 {
+        update(&mut app, Action::Clock);
+    }
+    assert_eq!(app.params.damping, 1.5 * w.damping);
+    let mid = app.analysis.resonance.omega_r().unwrap();
+    assert!(1.0 < mid && mid < 2.645, "{mid}");
+    settle(&mut app);
     assert_eq!(app.params.damping, 2.0 * w.damping);
     let shown = screen(&mut app, 80, 24);
     // The new peak, from a search of A(ω) in the changed wing, is what the box reports.
@@ -269,6 +287,8 @@ fn a_checkpoint_changes_the_wing_only_after_the_answer_and_r_undoes_it() {
     assert_eq!(app.mode, resonance::tui::Mode::Normal);
     // A second answer, now right, is shown but the first stays recorded.
     keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('a')]);
+    // Any key lands a gliding change at once.
+    keys(&mut app, &[KeyCode::Char('x')]);
     assert_eq!(app.params.damping, 2.0 * w.damping);
     assert!(screen(&mut app, 80, 24).contains("first answer to this checkpoint is the one kept"));
     let store = app.checkpoints.store.as_ref().unwrap();
@@ -293,6 +313,7 @@ fn a_typed_prediction_is_read_like_a_practice_answer() {
     }
     assert_eq!(app.params, Params::airplane_w());
     keys(&mut app, &[KeyCode::Enter]);
+    settle(&mut app);
     let shown = screen(&mut app, 80, 24);
     assert!(shown.contains("(right)"), "{shown}");
     assert_eq!(app.params.damping, 5400.0);

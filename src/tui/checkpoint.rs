@@ -1,10 +1,24 @@
 //! The tutor's checkpoint: the student commits to a prediction, then the tutor makes the
-//! change (at once, not animated) and shows what happened beside what was predicted.
+//! change and shows what happened beside what was predicted. The change glides: the
+//! parameters move from before to after in [`GLIDE_STEPS`] frames, so the roots travel and
+//! the peak slides; any key finishes it at once.
 
 use super::state::{Action, App, Mode};
 use crate::lessons::checkpoint::{Ask, Idea, Outcome, key, one_line};
 use crate::model::{Analysis, Curves, Params};
 use crate::practice::progress::{CheckpointAnswer, ProgressStore};
+
+/// Frames a change takes to glide from before to after, and the time between them.
+pub const GLIDE_STEPS: u32 = 16;
+pub const GLIDE_FRAME: std::time::Duration = std::time::Duration::from_millis(50);
+
+/// A change on its way: frame `step` of [`GLIDE_STEPS`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Glide {
+    pub from: Params,
+    pub to: Params,
+    pub step: u32,
+}
 
 /// The longest number a checkpoint takes, in characters.
 pub const MAX_INPUT: usize = 48;
@@ -16,6 +30,51 @@ pub struct Checkpoints {
     /// Where answers are recorded when the Practice screen (whose store is used first)
     /// has not been opened; opened from the progress file at the first answer.
     pub store: Option<ProgressStore>,
+    /// The change gliding into place, if it is.
+    pub glide: Option<Glide>,
+}
+
+impl Checkpoints {
+    /// When the next frame of a gliding change is due.
+    pub fn next_frame(&self) -> Option<std::time::Instant> {
+        self.glide.map(|_| std::time::Instant::now() + GLIDE_FRAME)
+    }
+}
+
+/// The parameters `f` of the way from `from` to `to` (each value moved in a straight
+/// line, so every one stays within its rules); `to` itself at the end.
+fn between(from: &Params, to: &Params, f: f64) -> Params {
+    if f >= 1.0 {
+        return *to;
+    }
+    let mut p = *from;
+    for param in crate::model::Param::ALL {
+        let (a, b) = (from.get(param), to.get(param));
+        if a != b
+            && let Ok(q) = p.with(param, a + (b - a) * f)
+        {
+            p = q;
+        }
+    }
+    p
+}
+
+/// One frame of a gliding change (the wake-up clock's action).
+pub fn glide(app: &mut App) {
+    let Some(mut g) = app.checkpoints.glide else {
+        return;
+    };
+    g.step += 1;
+    let f = f64::from(g.step) / f64::from(GLIDE_STEPS);
+    app.set_params(between(&g.from, &g.to, f));
+    app.checkpoints.glide = (g.step < GLIDE_STEPS).then_some(g);
+}
+
+/// Puts a gliding change where it is going, at once.
+fn land(app: &mut App) {
+    if let Some(g) = app.checkpoints.glide.take() {
+        app.set_params(g.to);
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -68,6 +127,7 @@ impl App {
 }
 
 pub fn update(app: &mut App, action: Action) {
+    land(app);
     let Some(run) = app.checkpoints.run.clone() else {
         app.mode = Mode::Normal;
         return;
@@ -149,15 +209,18 @@ fn answer(app: &mut App, cp: &crate::lessons::checkpoint::Checkpoint, input: &st
         Ok(p) => (p, None),
         Err(e) => (before, Some(e)),
     };
+    let a2 = Analysis::new(&after);
+    let c2 = Curves::new(&a2);
+    let shown_after = watched(cp, &a2, &c2);
+    let explain = one_line(&cp.explain.render(&a2, &c2));
+    let change = cp.change.as_ref().map(|t| one_line(&t.render(&a2, &c2)));
     if after != before {
-        app.set_params(after);
+        app.checkpoints.glide = Some(Glide {
+            from: before,
+            to: after,
+            step: 0,
+        });
     }
-    let shown_after = watched(cp, &app.analysis, &app.curves);
-    let explain = one_line(&cp.explain.render(&app.analysis, &app.curves));
-    let change = cp
-        .change
-        .as_ref()
-        .map(|t| one_line(&t.render(&app.analysis, &app.curves)));
     let watched = cp
         .watch
         .iter()

@@ -337,6 +337,7 @@ pub fn update(app: &mut App, action: Action) {
         if let Some(p) = app.practice.as_mut() {
             p.tick();
         }
+        super::checkpoint::glide(app);
         return;
     }
     if action == Action::Quit {
@@ -494,7 +495,9 @@ impl App {
 
     /// When the screen must next be drawn with no key pressed (the exam clock), if ever.
     pub fn wake_at(&self) -> Option<std::time::Instant> {
-        self.practice.as_ref().and_then(|p| p.wake_at())
+        let checkpoint = self.checkpoints.next_frame();
+        let practice = self.practice.as_ref().and_then(|p| p.wake_at());
+        checkpoint.into_iter().chain(practice).min()
     }
 
     /// Records the lesson and setup on screen in the progress file, so the next start
