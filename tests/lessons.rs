@@ -370,6 +370,8 @@ mod checkpoints {
                 let _ = cp.changed(&a);
             }
             assert!(cp.changed(&w()).is_ok(), "{}", l.file);
+            let a = w();
+            assert_eq!(cp.not_for(&a, &Curves::new(&a)), None, "{}", l.file);
         }
         // Every documented id is one the loader accepts.
         for id in Idea::all().map(Idea::id) {
@@ -449,6 +451,21 @@ mod checkpoints {
         assert!(
             text.contains("2p = b/m = 1 s⁻¹") && text.contains("ω0² = k/m = 4.5 s⁻²"),
             "{text}"
+        );
+    }
+
+    #[test]
+    fn a_checkpoint_for_damped_wings_is_not_asked_of_an_undamped_one() {
+        let (_, cp) = checkpoint(4);
+        let a = Analysis::new(
+            &Params::airplane_w()
+                .with(resonance::model::Param::Damping, 0.0)
+                .unwrap(),
+        );
+        let why = cp.not_for(&a, &Curves::new(&a)).unwrap();
+        assert!(
+            why.contains("damped") && why.contains("Airplane W"),
+            "{why}"
         );
     }
 

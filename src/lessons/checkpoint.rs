@@ -210,6 +210,9 @@ pub enum Ask {
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct Checkpoint {
+    /// The wings it is asked of (`when`, as for paragraphs), and that text, for messages.
+    pub when: Vec<super::Condition>,
+    pub when_text: Option<String>,
     pub question: Template,
     pub ask: Ask,
     /// The change the tutor makes once the student has answered; empty when the
@@ -237,6 +240,17 @@ pub fn letter(i: usize) -> char {
 }
 
 impl Checkpoint {
+    /// Why the checkpoint is not asked of this wing, if it is not.
+    pub fn not_for(&self, a: &Analysis, c: &Curves) -> Option<String> {
+        if self.when.iter().all(|w| w.holds(a, c)) {
+            return None;
+        }
+        Some(format!(
+            "this checkpoint needs a wing with: {}; press s and choose Airplane W",
+            self.when_text.as_deref().unwrap_or("")
+        ))
+    }
+
     /// Marks a choice key (`a`…) or a typed number (read as Practice reads answers).
     pub fn mark(&self, input: &str, a: &Analysis) -> Result<Outcome, String> {
         let input = input.trim();
@@ -324,6 +338,7 @@ pub fn one_line(s: &str) -> String {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawCheckpoint {
+    when: Option<toml::Spanned<String>>,
     question: toml::Spanned<String>,
     #[serde(default)]
     choices: Option<toml::Spanned<Vec<toml::Spanned<RawChoice>>>>,
@@ -364,6 +379,17 @@ pub(super) fn build(
     let at = |span: std::ops::Range<usize>| lines.of(span.start);
     let table_line = at(raw.span());
     let raw = raw.into_inner();
+    let (when, when_text) = match &raw.when {
+        None => (Vec::new(), None),
+        Some(w) => (
+            w.get_ref()
+                .split(" and ")
+                .map(super::parse_condition)
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|m| (at(w.span()), m))?,
+            Some(w.get_ref().trim().to_string()),
+        ),
+    };
     let question = template(source, lines, &raw.question)?;
     let explain = template(source, lines, &raw.explain)?;
     let ask = match (raw.choices, raw.answer) {
@@ -542,6 +568,8 @@ pub(super) fn build(
         watch.push((w.get_ref().trim().to_string(), field));
     }
     Ok(Checkpoint {
+        when,
+        when_text,
         question,
         ask,
         set,

@@ -15,6 +15,14 @@ pub(super) fn print(out: &mut Out, lesson: &Lesson, a: &Analysis, c: &Curves) {
     };
     out.blank();
     out.heading("Checkpoint", '-');
+    if let Some(why) = cp.not_for(a, c) {
+        let mut why = why.replace("press s and choose Airplane W", "print it for Airplane W");
+        if let Some(first) = why.get(..1) {
+            why = first.to_uppercase() + &why[1..];
+        }
+        out.para(&format!("{why}."));
+        return;
+    }
     out.para(&one_line(&cp.question.render(a, c)));
     match &cp.ask {
         Ask::Choices(choices) => {

@@ -109,10 +109,10 @@ pub struct Answered {
 impl App {
     /// Opens the lesson's checkpoint, if it has one.
     pub fn open_checkpoint(&mut self) {
-        if self
-            .current_lesson()
-            .is_some_and(|l| l.checkpoint.is_some())
-        {
+        let cp = self.current_lesson().and_then(|l| l.checkpoint.as_ref());
+        if let Some(why) = cp.and_then(|c| c.not_for(&self.analysis, &self.curves)) {
+            self.status = Some(why);
+        } else if cp.is_some() {
             self.checkpoints.run = Some(Run {
                 lesson: self.lesson,
                 input: String::new(),
