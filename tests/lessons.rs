@@ -379,6 +379,25 @@ mod checkpoints {
         }
     }
 
+    #[test]
+    fn every_misconception_is_practices_or_explained_and_tied_to_a_topic() {
+        use resonance::practice::Misconception;
+        let practice: Vec<&str> = Misconception::ALL.iter().map(|m| m.id()).collect();
+        assert_eq!(
+            resonance::lessons::checkpoint::PRACTICE_IDS.to_vec(),
+            practice
+        );
+        for idea in Idea::all() {
+            let said = resonance::practice::checkpoint::explanation(idea);
+            assert!(said.len() > 20, "{}: {said:?}", idea.id());
+            assert!(
+                resonance::practice::checkpoint::topic(idea).is_some(),
+                "{}",
+                idea.id()
+            );
+        }
+    }
+
     /// The drive's average power over one period, by summing F·x_p' (no closed form).
     fn average_power(params: &Params) -> f64 {
         let a = Analysis::new(params);
@@ -409,7 +428,7 @@ mod checkpoints {
             .max_by(|x, y| x.1.total_cmp(&y.1))
             .unwrap()
             .0;
-        let right = cp.mark("a", &a).unwrap();
+        let right = resonance::practice::checkpoint::mark(&cp, "a", &a).unwrap();
         assert!(right.right);
         let after = cp.changed(&a).unwrap();
         assert!(
@@ -420,14 +439,21 @@ mod checkpoints {
         // The peak of the amplitude is elsewhere: the wrong choice b names it.
         let omega_r = a.resonance.omega_r().unwrap();
         assert!((best - omega_r).abs() > 0.3);
-        let wrong = cp.mark("b", &a).unwrap();
+        let wrong = resonance::practice::checkpoint::mark(&cp, "b", &a).unwrap();
         assert!(!wrong.right);
         assert_eq!(wrong.idea.map(Idea::id), Some("resonant_for_natural"));
         assert_eq!(
-            cp.mark("C", &a).unwrap().idea.map(Idea::id),
+            resonance::practice::checkpoint::mark(&cp, "C", &a)
+                .unwrap()
+                .idea
+                .map(Idea::id),
             Some("power_in_phase")
         );
-        assert!(cp.mark("e", &a).unwrap_err().contains("a to c"));
+        assert!(
+            resonance::practice::checkpoint::mark(&cp, "e", &a)
+                .unwrap_err()
+                .contains("a to c")
+        );
     }
 
     #[test]
@@ -445,7 +471,11 @@ mod checkpoints {
         let (tp0, w0) = coeffs(&a);
         let (tp1, w1) = coeffs(&after);
         assert!((tp1 / tp0 - 0.5).abs() < 1e-9 && (w1 / w0 - 0.5).abs() < 1e-9);
-        assert!(cp.mark("a", &a).unwrap().right);
+        assert!(
+            resonance::practice::checkpoint::mark(&cp, "a", &a)
+                .unwrap()
+                .right
+        );
         let c = Curves::new(&after);
         let text = cp.explain.render(&after, &c);
         assert!(
@@ -490,11 +520,17 @@ mod checkpoints {
         assert!(after_peak < before_peak && after_peak < a.omega0);
         assert!((after.resonance.omega_r().unwrap() - after_peak).abs() < 1e-3);
         assert_eq!(
-            cp.mark("b", &a).unwrap().idea.map(Idea::id),
+            resonance::practice::checkpoint::mark(&cp, "b", &a)
+                .unwrap()
+                .idea
+                .map(Idea::id),
             Some("natural_for_resonant")
         );
         assert_eq!(
-            cp.mark("c", &a).unwrap().idea.map(Idea::id),
+            resonance::practice::checkpoint::mark(&cp, "c", &a)
+                .unwrap()
+                .idea
+                .map(Idea::id),
             Some("peak_rises_with_damping")
         );
     }
@@ -516,12 +552,22 @@ mod checkpoints {
         assert!((lo - 5400.0).abs() < 1e-6 * 5400.0, "{lo}");
         // Typed as Practice reads answers: words, units and expressions.
         for typed in ["5400", "5.4e3", "5400 kg/s", "2*sqrt(900*8100)", "5390"] {
-            assert!(cp.mark(typed, &a).unwrap().right, "{typed}");
+            assert!(
+                resonance::practice::checkpoint::mark(&cp, typed, &a)
+                    .unwrap()
+                    .right,
+                "{typed}"
+            );
         }
         for typed in ["3000", "5300", "-5400"] {
-            assert!(!cp.mark(typed, &a).unwrap().right, "{typed}");
+            assert!(
+                !resonance::practice::checkpoint::mark(&cp, typed, &a)
+                    .unwrap()
+                    .right,
+                "{typed}"
+            );
         }
-        assert!(cp.mark("lots", &a).is_err());
+        assert!(resonance::practice::checkpoint::mark(&cp, "lots", &a).is_err());
         let after = Analysis::new(&cp.changed(&a).unwrap());
         assert!((after.params.damping - lo).abs() < 1e-6 * lo);
         assert_eq!(after.roots.shown[0], after.roots.shown[1]);
@@ -539,7 +585,10 @@ mod checkpoints {
         }
         assert!(after.c1.abs() < 1e-12 && after.c2.abs() < 1e-12);
         assert_eq!(
-            cp.mark("b", &a).unwrap().idea.map(Idea::id),
+            resonance::practice::checkpoint::mark(&cp, "b", &a)
+                .unwrap()
+                .idea
+                .map(Idea::id),
             Some("constants_from_start")
         );
     }
@@ -568,7 +617,10 @@ mod checkpoints {
             "{p1} {p2} {p3}"
         );
         assert_eq!(
-            cp.mark("b", &a).unwrap().idea.map(Idea::id),
+            resonance::practice::checkpoint::mark(&cp, "b", &a)
+                .unwrap()
+                .idea
+                .map(Idea::id),
             Some("instant_resonance")
         );
     }

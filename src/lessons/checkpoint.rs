@@ -3,18 +3,17 @@
 
 use super::{Lines, Template, template};
 use crate::model::{Analysis, Curves, Param, Params};
-use crate::practice::answer::{Typed, parse as parse_answer};
-use crate::practice::question::Misconception;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 
-/// A mistaken idea a wrong choice reveals: one of Practice's named misconceptions, or one
-/// of the ideas only a prediction shows. The ids are the lesson files' `misconception`
-/// values and what the progress file records.
+/// A mistaken idea a wrong choice reveals: one of Practice's named misconceptions (by id:
+/// Practice explains them, see `practice::checkpoint`), or one of the ideas only a
+/// prediction shows. The ids are the lesson files' `misconception` values and what the
+/// progress file records.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Idea {
     /// One of Practice's misconceptions (`natural_for_resonant`, `forgot_mass` …).
-    Practice(Misconception),
+    Practice(&'static str),
     /// A damped wing's peak is infinite, as if p(iω) could vanish.
     DampedPeakInfinite,
     /// The steady state swings at the natural frequency (ω0 or ω_d), not the drive's.
@@ -35,6 +34,23 @@ pub enum Idea {
     NotDividedByM,
 }
 
+/// Practice's misconception ids, in its order (a test holds them to Practice's list).
+pub const PRACTICE_IDS: [&str; 13] = [
+    "natural_for_resonant",
+    "damped_for_resonant",
+    "natural_for_damped",
+    "resonant_for_natural",
+    "sign",
+    "hertz",
+    "degrees_radians",
+    "arctan_quadrant",
+    "b_over_m_for_p",
+    "squared",
+    "forgot_mass",
+    "swapped_constants",
+    "phase_lead",
+];
+
 impl Idea {
     /// The ideas only checkpoints name, in the order `lessons/README.md` lists them.
     pub const OWN: [Idea; 9] = [
@@ -51,7 +67,7 @@ impl Idea {
 
     /// Every id a checkpoint may use: Practice's thirteen, then the checkpoints' own.
     pub fn all() -> impl Iterator<Item = Idea> {
-        Misconception::ALL
+        PRACTICE_IDS
             .into_iter()
             .map(Idea::Practice)
             .chain(Idea::OWN)
@@ -59,7 +75,7 @@ impl Idea {
 
     pub fn id(self) -> &'static str {
         match self {
-            Idea::Practice(m) => m.id(),
+            Idea::Practice(id) => id,
             Idea::DampedPeakInfinite => "damped_peak_infinite",
             Idea::SteadyAtNatural => "steady_at_natural",
             Idea::PowerInPhase => "power_in_phase",
@@ -76,10 +92,11 @@ impl Idea {
         Idea::all().find(|i| i.id() == id)
     }
 
-    /// The idea in one line, as the student is told it.
-    pub fn explanation(self) -> &'static str {
-        match self {
-            Idea::Practice(m) => m.explanation(),
+    /// The idea in one line, as the student is told it (Practice's own are explained by
+    /// Practice: None here).
+    pub fn own_explanation(self) -> Option<&'static str> {
+        Some(match self {
+            Idea::Practice(_) => return None,
             Idea::DampedPeakInfinite => {
                 "A damped peak is finite: Im p(iω) = 2pω is never 0 for b > 0, so |p(iω)| cannot vanish."
             }
@@ -107,22 +124,7 @@ impl Idea {
             Idea::NotDividedByM => {
                 "2p = b/m and ω0² = k/m: dividing by m puts m under both, so they change with m even when b and k do not."
             }
-        }
-    }
-
-    /// The Practice topic behind the idea, whose review a repeated meeting brings back.
-    pub fn topic(self) -> crate::practice::question::Topic {
-        use crate::practice::question::Topic;
-        match self {
-            Idea::Practice(m) => m.topic(),
-            Idea::DampedPeakInfinite | Idea::PeakRisesWithDamping => Topic::ResonantFrequency,
-            Idea::SteadyAtNatural | Idea::ForcedMotionDies => Topic::SteadyState,
-            Idea::InstantResonance => Topic::PureResonance,
-            Idea::PowerInPhase => Topic::AveragePower,
-            Idea::SuperpositionBreaks => Topic::GeneralSolution,
-            Idea::NotDividedByM => Topic::NaturalFrequency,
-            Idea::ConstantsFromStart => Topic::IvpSolution,
-        }
+        })
     }
 }
 
@@ -249,55 +251,6 @@ impl Checkpoint {
             "this checkpoint needs a wing with: {}; press s and choose Airplane W",
             self.when_text.as_deref().unwrap_or("")
         ))
-    }
-
-    /// Marks a choice key (`a`…) or a typed number (read as Practice reads answers).
-    pub fn mark(&self, input: &str, a: &Analysis) -> Result<Outcome, String> {
-        let input = input.trim();
-        match &self.ask {
-            Ask::Choices(choices) => {
-                let mut cs = input.chars();
-                let (Some(c), None) = (cs.next(), cs.next()) else {
-                    return Err(format!(
-                        "press a letter, a to {}",
-                        letter(choices.len().saturating_sub(1))
-                    ));
-                };
-                let c = c.to_ascii_lowercase();
-                let i = (0..choices.len())
-                    .find(|&i| letter(i) == c)
-                    .ok_or_else(|| {
-                        format!(
-                            "press a letter, a to {}",
-                            letter(choices.len().saturating_sub(1))
-                        )
-                    })?;
-                let ch = &choices[i];
-                Ok(Outcome {
-                    right: ch.right,
-                    given: c.to_string(),
-                    idea: ch.idea,
-                    see: ch.see,
-                })
-            }
-            Ask::Number { answer, tolerance } => {
-                let typed = parse_answer(input).map_err(|e| e.message)?;
-                let value = match typed {
-                    Typed::Values(v) if v.len() == 1 && v[0].im == 0.0 => v[0].re,
-                    _ => return Err("type one number".to_string()),
-                };
-                let want = quantity(answer, a).ok_or_else(|| {
-                    "this wing has no such value: the checkpoint does not apply".to_string()
-                })?;
-                let right = (value - want).abs() <= tolerance * want.abs().max(f64::MIN_POSITIVE);
-                Ok(Outcome {
-                    right,
-                    given: crate::format::num(value),
-                    idea: None,
-                    see: None,
-                })
-            }
-        }
     }
 
     /// The parameters after the change, from `params`; an error names a value the rules

@@ -26,6 +26,7 @@
 //! functions of t.
 
 pub mod answer;
+pub mod checkpoint;
 pub mod command;
 pub mod exam;
 pub mod generate;

@@ -3,8 +3,8 @@
 //! parameters move from before to after in [`GLIDE_STEPS`] frames, so the roots travel and
 //! the peak slides; any key finishes it at once.
 
-use super::state::{Action, App, Mode};
-use crate::lessons::checkpoint::{Ask, Idea, Outcome, key, one_line};
+use crate::lessons::Lesson;
+use crate::lessons::checkpoint::{Ask, Checkpoint, Idea, Outcome, key, one_line};
 use crate::model::{Analysis, Curves, Params};
 use crate::practice::progress::{CheckpointAnswer, ProgressStore};
 
@@ -59,24 +59,6 @@ fn between(from: &Params, to: &Params, f: f64) -> Params {
     p
 }
 
-/// One frame of a gliding change (the wake-up clock's action).
-pub fn glide(app: &mut App) {
-    let Some(mut g) = app.checkpoints.glide else {
-        return;
-    };
-    g.step += 1;
-    let f = f64::from(g.step) / f64::from(GLIDE_STEPS);
-    app.set_params(between(&g.from, &g.to, f));
-    app.checkpoints.glide = (g.step < GLIDE_STEPS).then_some(g);
-}
-
-/// Puts a gliding change where it is going, at once.
-fn land(app: &mut App) {
-    if let Some(g) = app.checkpoints.glide.take() {
-        app.set_params(g.to);
-    }
-}
-
 #[derive(Debug, Clone, PartialEq)]
 pub struct Run {
     pub lesson: usize,
@@ -106,163 +88,195 @@ pub struct Answered {
     pub undone: bool,
 }
 
-impl App {
-    /// Opens the lesson's checkpoint, if it has one.
-    pub fn open_checkpoint(&mut self) {
-        let cp = self.current_lesson().and_then(|l| l.checkpoint.as_ref());
-        if let Some(why) = cp.and_then(|c| c.not_for(&self.analysis, &self.curves)) {
-            self.status = Some(why);
-        } else if cp.is_some() {
-            self.checkpoints.run = Some(Run {
-                lesson: self.lesson,
-                input: String::new(),
-                error: None,
-                answered: None,
-            });
-            self.mode = Mode::Checkpoint;
-        } else {
-            self.status = Some("this lesson has no checkpoint".to_string());
-        }
-    }
+/// A key, as the checkpoint box reads it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Key {
+    Type(char),
+    Backspace,
+    Submit,
+    Cancel,
 }
 
-pub fn update(app: &mut App, action: Action) {
-    land(app);
-    let Some(run) = app.checkpoints.run.clone() else {
-        app.mode = Mode::Normal;
-        return;
-    };
-    let Some(cp) = app
-        .lessons
-        .get(run.lesson)
-        .and_then(|l| l.checkpoint.clone())
-    else {
-        close(app);
-        return;
-    };
-    if let Some(done) = &run.answered {
-        match action {
-            Action::Type('r') | Action::Reset if !done.undone && done.after != done.before => {
-                let before = done.before;
-                app.set_params(before);
-                if let Some(Run {
-                    answered: Some(d), ..
-                }) = app.checkpoints.run.as_mut()
-                {
-                    d.undone = true;
-                }
-            }
-            Action::Cancel | Action::Submit | Action::Type('q') => close(app),
-            _ => {}
+/// What the tutor must do after a key.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Effect {
+    Nothing,
+    Close,
+    /// Put these parameters on screen (an undo).
+    Params(Params),
+}
+
+impl Checkpoints {
+    /// Opens lesson `index`'s checkpoint, or says why it cannot be asked here.
+    pub fn open(
+        &mut self,
+        index: usize,
+        lesson: &Lesson,
+        a: &Analysis,
+        c: &Curves,
+    ) -> Result<(), String> {
+        let cp = lesson
+            .checkpoint
+            .as_ref()
+            .ok_or_else(|| "this lesson has no checkpoint".to_string())?;
+        if let Some(why) = cp.not_for(a, c) {
+            return Err(why);
         }
-        return;
+        self.run = Some(Run {
+            lesson: index,
+            input: String::new(),
+            error: None,
+            answered: None,
+        });
+        Ok(())
     }
-    let choices = matches!(cp.ask, Ask::Choices(_));
-    match action {
-        Action::Cancel => close(app),
-        Action::Type(c) if choices => answer(app, &cp, &c.to_string()),
-        Action::Type(c) => {
-            if let Some(r) = app.checkpoints.run.as_mut() {
-                if r.input.chars().count() < MAX_INPUT {
-                    r.input.push(c);
-                    r.error = None;
+
+    /// One frame of a gliding change: the parameters to show now.
+    pub fn glide_step(&mut self) -> Option<Params> {
+        let mut g = self.glide?;
+        g.step += 1;
+        let f = f64::from(g.step) / f64::from(GLIDE_STEPS);
+        self.glide = (g.step < GLIDE_STEPS).then_some(g);
+        Some(between(&g.from, &g.to, f))
+    }
+
+    /// Where a gliding change is going, ending the glide at once.
+    pub fn land(&mut self) -> Option<Params> {
+        self.glide.take().map(|g| g.to)
+    }
+
+    /// A key while the box is open, on `lesson` with the wing `a`. Answers are recorded
+    /// in `practice` (the Practice screen's store) when it is open, else in this one's.
+    pub fn key(
+        &mut self,
+        key: Key,
+        lesson: &Lesson,
+        a: &Analysis,
+        c: &Curves,
+        practice: Option<&mut ProgressStore>,
+    ) -> Effect {
+        let (Some(run), Some(cp)) = (self.run.as_mut(), lesson.checkpoint.as_ref()) else {
+            self.run = None;
+            return Effect::Close;
+        };
+        if let Some(done) = run.answered.as_mut() {
+            return match key {
+                Key::Type('r') if !done.undone && done.after != done.before => {
+                    done.undone = true;
+                    self.glide = None;
+                    Effect::Params(done.before)
+                }
+                Key::Cancel | Key::Submit | Key::Type('q') => {
+                    self.run = None;
+                    Effect::Close
+                }
+                _ => Effect::Nothing,
+            };
+        }
+        let choices = matches!(cp.ask, Ask::Choices(_));
+        match key {
+            Key::Cancel => {
+                self.run = None;
+                return Effect::Close;
+            }
+            Key::Type(ch) if choices => {
+                let input = ch.to_string();
+                self.answer(cp, lesson, &input, a, c, practice);
+            }
+            Key::Type(ch) => {
+                if run.input.chars().count() < MAX_INPUT {
+                    run.input.push(ch);
+                    run.error = None;
                 } else {
-                    r.error = Some(format!("a number has at most {MAX_INPUT} characters"));
+                    run.error = Some(format!("a number has at most {MAX_INPUT} characters"));
                 }
             }
-        }
-        Action::Backspace => {
-            if let Some(r) = app.checkpoints.run.as_mut() {
-                r.input.pop();
-                r.error = None;
+            Key::Backspace => {
+                run.input.pop();
+                run.error = None;
             }
+            Key::Submit if !choices => {
+                let input = run.input.clone();
+                self.answer(cp, lesson, &input, a, c, practice);
+            }
+            Key::Submit => {}
         }
-        Action::Submit if !choices => answer(app, &cp, &run.input),
-        _ => {}
+        Effect::Nothing
     }
-}
 
-fn close(app: &mut App) {
-    app.checkpoints.run = None;
-    app.mode = Mode::Normal;
-}
-
-fn watched(cp: &crate::lessons::checkpoint::Checkpoint, a: &Analysis, c: &Curves) -> Vec<String> {
-    cp.watch.iter().map(|(_, f)| f.value(a, c)).collect()
-}
-
-/// Marks `input`; a mark makes the change, records a first answer, and shows the result.
-fn answer(app: &mut App, cp: &crate::lessons::checkpoint::Checkpoint, input: &str) {
-    let outcome = match cp.mark(input, &app.analysis) {
-        Ok(o) => o,
-        Err(e) => {
-            if let Some(r) = app.checkpoints.run.as_mut() {
-                r.error = Some(e);
+    /// Marks `input`; a mark starts the change gliding, records a first answer, and
+    /// shows the result.
+    fn answer(
+        &mut self,
+        cp: &Checkpoint,
+        lesson: &Lesson,
+        input: &str,
+        a: &Analysis,
+        c: &Curves,
+        practice: Option<&mut ProgressStore>,
+    ) {
+        let outcome = match crate::practice::checkpoint::mark(cp, input, a) {
+            Ok(o) => o,
+            Err(e) => {
+                if let Some(r) = self.run.as_mut() {
+                    r.error = Some(e);
+                }
+                return;
             }
-            return;
-        }
-    };
-    let right_answer = cp.right_answer(&app.analysis, &app.curves);
-    let before = app.params;
-    let shown_before = watched(cp, &app.analysis, &app.curves);
-    let (after, change_error) = match cp.changed(&app.analysis) {
-        Ok(p) => (p, None),
-        Err(e) => (before, Some(e)),
-    };
-    let a2 = Analysis::new(&after);
-    let c2 = Curves::new(&a2);
-    let shown_after = watched(cp, &a2, &c2);
-    let explain = one_line(&cp.explain.render(&a2, &c2));
-    let change = cp.change.as_ref().map(|t| one_line(&t.render(&a2, &c2)));
-    if after != before {
-        app.checkpoints.glide = Some(Glide {
+        };
+        let right_answer = cp.right_answer(a, c);
+        let before = a.params;
+        let (after, change_error) = match cp.changed(a) {
+            Ok(p) => (p, None),
+            Err(e) => (before, Some(e)),
+        };
+        let a2 = Analysis::new(&after);
+        let c2 = Curves::new(&a2);
+        let watched = cp
+            .watch
+            .iter()
+            .map(|(name, f)| (name.clone(), f.value(a, c), f.value(&a2, &c2)))
+            .collect();
+        let explain = one_line(&cp.explain.render(&a2, &c2));
+        let change = cp.change.as_ref().map(|t| one_line(&t.render(&a2, &c2)));
+        self.glide = (after != before).then_some(Glide {
             from: before,
             to: after,
             step: 0,
         });
-    }
-    let watched = cp
-        .watch
-        .iter()
-        .zip(shown_before.into_iter().zip(shown_after))
-        .map(|((name, _), (b, a))| (name.clone(), b, a))
-        .collect();
-    let first = app
-        .current_lesson()
-        .map(key)
-        .is_some_and(|k| record(app, &k, &outcome));
-    if let Some(r) = app.checkpoints.run.as_mut() {
-        r.error = None;
-        r.answered = Some(Answered {
-            outcome,
-            right_answer,
-            before,
-            after,
-            watched,
-            change_error,
-            explain,
-            change,
-            first,
-            undone: false,
-        });
+        let store = match practice {
+            Some(s) => s,
+            None => self
+                .store
+                .get_or_insert_with(|| ProgressStore::open_default(false).0),
+        };
+        let first = record(store, &key(lesson), &outcome);
+        if let Some(r) = self.run.as_mut() {
+            r.error = None;
+            r.answered = Some(Answered {
+                outcome,
+                right_answer,
+                before,
+                after,
+                watched,
+                change_error,
+                explain,
+                change,
+                first,
+                undone: false,
+            });
+        }
     }
 }
 
 /// Records a first answer in the progress file, and brings the topic behind a revealed
 /// misconception back for review. Returns whether this was the first answer.
-fn record(app: &mut App, lesson: &str, outcome: &Outcome) -> bool {
+fn record(store: &mut ProgressStore, lesson: &str, outcome: &Outcome) -> bool {
     let now = chrono::Utc::now();
     let entry = CheckpointAnswer {
         at: now,
         right: outcome.right,
         misconception: outcome.idea.map(|i| i.id().to_string()),
-    };
-    let store = match app.practice.as_mut() {
-        Some(p) => &mut p.store,
-        None => app
-            .checkpoints
-            .store
-            .get_or_insert_with(|| ProgressStore::open_default(false).0),
     };
     let first = store.record_checkpoint(lesson, entry);
     if first {
@@ -279,7 +293,7 @@ pub fn review_behind(
     idea: Option<Idea>,
     now: chrono::DateTime<chrono::Utc>,
 ) {
-    if let Some(idea) = idea {
-        store.bring_back(idea.topic(), now);
+    if let Some(topic) = idea.and_then(crate::practice::checkpoint::topic) {
+        store.bring_back(topic, now);
     }
 }

@@ -256,7 +256,7 @@ impl App {
     }
 
     /// Recomputes everything derived, once, after the parameters changed.
-    pub(crate) fn set_params(&mut self, params: Params) {
+    fn set_params(&mut self, params: Params) {
         self.params = params;
         self.analysis = Analysis::new(&params);
         self.curves = Curves::new(&self.analysis);
@@ -337,7 +337,9 @@ pub fn update(app: &mut App, action: Action) {
         if let Some(p) = app.practice.as_mut() {
             p.tick();
         }
-        super::checkpoint::glide(app);
+        if let Some(p) = app.checkpoints.glide_step() {
+            app.set_params(p);
+        }
         return;
     }
     if action == Action::Quit {
@@ -404,7 +406,7 @@ pub fn update(app: &mut App, action: Action) {
             _ => {}
         },
         Mode::Practice => update_practice(app, action),
-        Mode::Checkpoint => super::checkpoint::update(app, action),
+        Mode::Checkpoint => update_checkpoint(app, action),
         Mode::Normal => update_normal(app, action),
     }
 }
@@ -605,7 +607,17 @@ fn update_normal(app: &mut App, action: Action) {
                 .min(super::view::max_scroll(app));
         }
         Action::NextFigure => app.figure = app.figure.wrapping_add(1),
-        Action::OpenCheckpoint => app.open_checkpoint(),
+        Action::OpenCheckpoint => {
+            if let Some(lesson) = app.lessons.get(app.lesson) {
+                let opened = app
+                    .checkpoints
+                    .open(app.lesson, lesson, &app.analysis, &app.curves);
+                match opened {
+                    Ok(()) => app.mode = Mode::Checkpoint,
+                    Err(why) => app.status = Some(why),
+                }
+            }
+        }
         Action::Cancel => app.quit = true,
         Action::OpenPractice => {
             let seed = crate::practice::session::fresh_seed();
@@ -627,6 +639,44 @@ fn update_normal(app: &mut App, action: Action) {
             }
         }
         _ => {}
+    }
+}
+
+/// Keys while the checkpoint box is open: a gliding change lands first.
+fn update_checkpoint(app: &mut App, action: Action) {
+    use super::checkpoint::{Effect, Key};
+    if let Some(p) = app.checkpoints.land() {
+        app.set_params(p);
+    }
+    let key = match action {
+        Action::Type(c) => Key::Type(c),
+        Action::Backspace => Key::Backspace,
+        Action::Submit => Key::Submit,
+        Action::Cancel => Key::Cancel,
+        _ => return,
+    };
+    let index = app
+        .checkpoints
+        .run
+        .as_ref()
+        .map_or(app.lesson, |r| r.lesson);
+    let effect = match app.lessons.get(index) {
+        Some(lesson) => app.checkpoints.key(
+            key,
+            lesson,
+            &app.analysis,
+            &app.curves,
+            app.practice.as_mut().map(|p| &mut p.store),
+        ),
+        None => Effect::Close,
+    };
+    match effect {
+        Effect::Nothing => {}
+        Effect::Close => {
+            app.checkpoints.run = None;
+            app.mode = Mode::Normal;
+        }
+        Effect::Params(p) => app.set_params(p),
     }
 }
 

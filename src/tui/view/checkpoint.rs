@@ -144,7 +144,11 @@ pub fn lines(app: &App, cols: usize, theme: &Theme) -> Vec<Line<'static>> {
     if let Some(idea) = o.idea {
         push(
             &mut out,
-            &format!("Misconception ({}): {}", idea.id(), idea.explanation()),
+            &format!(
+                "Misconception ({}): {}",
+                idea.id(),
+                crate::practice::checkpoint::explanation(idea)
+            ),
             theme.error(),
             3,
         );
