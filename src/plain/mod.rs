@@ -6,6 +6,7 @@
 //! - [`command`]: the subcommands' glue: widths, completions, the man page.
 
 pub mod chart;
+pub mod checkpoint;
 pub mod command;
 
 use crate::figures::{self, Description, Item, Moment, Pen, Picture, Plot, Show};
@@ -192,6 +193,7 @@ pub fn lesson(
         out.heading(&title, '-');
         figure(&mut out, fig, a, c, LESSON_PLOT_ROWS);
     }
+    checkpoint::print(&mut out, lesson, a, c);
     Some(out.text())
 }
 

@@ -2,8 +2,9 @@
 //! geometry (layout.rs), drawing (view/), the terminal's bytes read into keys (tty.rs)
 //! and the terminal loop (terminal.rs). Inside, as for the crate (see `lib.rs`):
 //!
-//! Direction: `layout`, `wire`, `tty`, `practice` ← `state` ← `theme`, `input` ← `view` ← `terminal`
+//! Direction: `layout`, `wire`, `tty`, `practice`, `checkpoint` ← `state` ← `theme`, `input` ← `view` ← `terminal`
 
+pub mod checkpoint;
 pub mod input;
 pub mod layout;
 pub mod practice;

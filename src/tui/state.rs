@@ -32,6 +32,8 @@ pub enum Mode {
     Command,
     /// The Practice screen: typing answers to generated questions.
     Practice,
+    /// The lesson's checkpoint: a prediction, then what happened (`c`).
+    Checkpoint,
 }
 
 /// Everything a key can ask for. Keys become actions in `input`; nothing else sees keys.
@@ -92,6 +94,8 @@ pub enum Action {
     ToggleRecord,
     /// Time passed with no key: the exam clock needs redrawing, or has reached 0:00.
     Clock,
+    /// Open the lesson's checkpoint.
+    OpenCheckpoint,
 }
 
 /// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
@@ -140,6 +144,8 @@ pub struct App {
     /// A teacher's lesson folder the tutor was started with (`--lessons DIR`), so that
     /// the command line y shows opens this very screen.
     pub lessons_dir: Option<std::path::PathBuf>,
+    /// The lesson's checkpoint, while open, and where its answers are recorded.
+    pub checkpoints: super::checkpoint::Checkpoints,
     pub quit: bool,
 }
 
@@ -177,6 +183,7 @@ impl App {
             practice: None,
             resume: None,
             lessons_dir: None,
+            checkpoints: Default::default(),
             quit: false,
         };
         app.refresh_text();
@@ -226,7 +233,13 @@ impl App {
         self.text = match self.lessons.get(self.lesson) {
             Some(lesson) => LessonText {
                 paragraphs: lesson.paragraphs(&self.analysis, &self.curves),
-                try_this: lesson.try_this(&self.analysis, &self.curves),
+                try_this: lesson.try_this(&self.analysis, &self.curves).map(|t| {
+                    if lesson.checkpoint.is_some() {
+                        format!("{t} (Press c to commit to a prediction.)")
+                    } else {
+                        t
+                    }
+                }),
             },
             None => LessonText {
                 paragraphs: Vec::new(),
@@ -329,6 +342,9 @@ pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) {
         if let Some(p) = app.practice.as_mut() {
             p.tick();
         }
+        if let Some(p) = app.checkpoints.glide_step() {
+            app.set_params(p);
+        }
         return;
     }
     if action == Action::Quit {
@@ -395,6 +411,7 @@ pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) {
             _ => {}
         },
         Mode::Practice => update_practice(app, action, room),
+        Mode::Checkpoint => update_checkpoint(app, action),
         Mode::Normal => update_normal(app, action),
     }
 }
@@ -491,7 +508,9 @@ impl App {
 
     /// When the screen must next be drawn with no key pressed (the exam clock), if ever.
     pub fn wake_at(&self) -> Option<std::time::Instant> {
-        self.practice.as_ref().and_then(|p| p.wake_at())
+        let checkpoint = self.checkpoints.next_frame();
+        let practice = self.practice.as_ref().and_then(|p| p.wake_at());
+        checkpoint.into_iter().chain(practice).min()
     }
 
     /// Records the lesson and setup on screen in the progress file, so the next start
@@ -592,6 +611,17 @@ fn update_normal(app: &mut App, action: Action) {
             app.scroll = app.scroll.saturating_add(1).min(max_scroll(app));
         }
         Action::NextFigure => app.figure = app.figure.wrapping_add(1),
+        Action::OpenCheckpoint => {
+            if let Some(lesson) = app.lessons.get(app.lesson) {
+                let opened = app
+                    .checkpoints
+                    .open(app.lesson, lesson, &app.analysis, &app.curves);
+                match opened {
+                    Ok(()) => app.mode = Mode::Checkpoint,
+                    Err(why) => app.status = Some(why),
+                }
+            }
+        }
         Action::Cancel => app.quit = true,
         Action::OpenPractice => {
             let seed = crate::practice::session::fresh_seed();
@@ -610,6 +640,44 @@ fn update_normal(app: &mut App, action: Action) {
             }
         }
         _ => {}
+    }
+}
+
+/// Keys while the checkpoint box is open: a gliding change lands first.
+fn update_checkpoint(app: &mut App, action: Action) {
+    use super::checkpoint::{Effect, Key};
+    if let Some(p) = app.checkpoints.land() {
+        app.set_params(p);
+    }
+    let key = match action {
+        Action::Type(c) => Key::Type(c),
+        Action::Backspace => Key::Backspace,
+        Action::Submit => Key::Submit,
+        Action::Cancel => Key::Cancel,
+        _ => return,
+    };
+    let index = app
+        .checkpoints
+        .run
+        .as_ref()
+        .map_or(app.lesson, |r| r.lesson);
+    let effect = match app.lessons.get(index) {
+        Some(lesson) => app.checkpoints.key(
+            key,
+            lesson,
+            &app.analysis,
+            &app.curves,
+            app.practice.as_mut().map(|p| &mut p.store),
+        ),
+        None => Effect::Close,
+    };
+    match effect {
+        Effect::Nothing => {}
+        Effect::Close => {
+            app.checkpoints.run = None;
+            app.mode = Mode::Normal;
+        }
+        Effect::Params(p) => app.set_params(p),
     }
 }
 
