@@ -573,18 +573,68 @@ fn an_arrow_split_by_a_slow_link_is_still_an_arrow() {
         });
         // Still running: the ESC was not a quit.
         assert!(t.child.try_wait().unwrap().is_none(), "the tutor quit");
-        // Alt+↑ (ESC ESC [A) moves too, and a lone Esc still quits, after its timeout.
+        // Alt+↑ (ESC ESC [A) moves too, and a lone Esc, once its timeout has passed,
+        // is the Esc key: on a lesson it does nothing (q quits).
         t.send(b"\x1b\x1b[A");
         t.wait_until("mass selected after Alt+↑", |s| {
             selected(s).as_deref() == Some("m")
         });
         t.send(b"\x1b");
+        std::thread::sleep(Duration::from_millis(400));
+        t.send(b"j");
+        t.wait_until("stiffness selected after Esc and j", |s| {
+            selected(s).as_deref() == Some("k")
+        });
+        assert!(t.child.try_wait().unwrap().is_none(), "Esc quit the tutor");
+        t.send(b"q");
         let (code, _) = t.wait_exit();
         assert_eq!(code, 0);
         assert_restored(&t);
         return;
     }
     panic!("the machine was too busy to send two writes 80 ms apart in five tries");
+}
+
+/// The first row of the lesson text (right of the parameter panel).
+fn first_text_row(screen: &vt100::Screen) -> String {
+    screen_rows(screen)
+        .get(1)
+        .map(|r| r.chars().skip(26).collect::<String>().trim().to_string())
+        .unwrap_or_default()
+}
+
+#[test]
+fn the_mouse_wheel_scrolls_the_lesson_text_and_is_given_back_on_exit() {
+    use vt100::{MouseProtocolEncoding, MouseProtocolMode};
+    let mut t = started(&[]);
+    let screen = t.screen();
+    assert_eq!(
+        screen.mouse_protocol_mode(),
+        MouseProtocolMode::PressRelease
+    );
+    assert_eq!(screen.mouse_protocol_encoding(), MouseProtocolEncoding::Sgr);
+    let rows: Vec<String> = screen_rows(&screen)
+        .iter()
+        .map(|r| r.chars().skip(26).collect::<String>().trim().to_string())
+        .collect();
+    assert!(rows[1].starts_with("Push a child"), "{rows:?}");
+    // A notch down over the text (SGR: button 65 at column 40, row 5): three lines.
+    t.send(b"\x1b[<65;40;5M");
+    let fourth = rows[4].clone();
+    t.wait_until("the text three lines down", |s| first_text_row(s) == fourth);
+    // Two notches up: back at the top, and no further.
+    t.send(b"\x1b[<64;40;5M\x1b[<64;40;5M");
+    t.wait_until("the text back at its top", |s| {
+        first_text_row(s).starts_with("Push a child")
+    });
+    // A click is no key: the lesson stays, and keys after it still work.
+    t.send(b"\x1b[<0;40;5M\x1b[<0;40;5mn");
+    t.wait_for_text("2/10 Modelling");
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+    assert_eq!(t.screen().mouse_protocol_mode(), MouseProtocolMode::None);
 }
 
 #[test]

@@ -147,7 +147,7 @@ fn a_long_value_is_refused_out_loud_at_the_limit() {
     press(&mut a, KeyCode::Enter);
     chars(&mut a, &"1".repeat(60));
     match &a.mode {
-        Mode::Edit { buffer, error } => {
+        Mode::Edit { buffer, error, .. } => {
             assert_eq!(buffer.len(), resonance::tui::state::MAX_VALUE);
             assert!(
                 error.as_deref().is_some_and(|e| e.contains("at most")),
@@ -176,7 +176,11 @@ fn invalid_text_shows_an_error_and_keeps_the_old_value() {
     press(&mut a, KeyCode::Enter);
     chars(&mut a, "lots");
     press(&mut a, KeyCode::Enter);
-    assert!(matches!(&a.mode, Mode::Edit { error: Some(e), .. } if e.contains("not a number")));
+    assert!(
+        matches!(&a.mode, Mode::Edit { error: Some(e), .. } if e.contains("damping") && e.contains("lots")),
+        "{:?}",
+        a.mode
+    );
     // q is text while typing, not quit.
     chars(&mut a, "q");
     assert!(!a.quit);
@@ -221,12 +225,16 @@ fn lesson_navigation_keys() {
     let mut a = app();
     press(&mut a, KeyCode::Char('n'));
     assert_eq!(a.lesson, 1);
+    // PgDn and PgUp scroll the text; they never change the lesson.
     press(&mut a, KeyCode::PageDown);
+    assert_eq!(a.lesson, 1);
+    press(&mut a, KeyCode::Char('n'));
     assert_eq!(a.lesson, 2);
     press(&mut a, KeyCode::Char('p'));
     assert_eq!(a.lesson, 1);
     press(&mut a, KeyCode::PageUp);
-    press(&mut a, KeyCode::PageUp);
+    press(&mut a, KeyCode::Char('p'));
+    press(&mut a, KeyCode::Char('p'));
     assert_eq!(a.lesson, 0, "no lesson before the first");
     for (key, lesson) in [('1', 0), ('5', 4), ('9', 8), ('0', 9)] {
         press(&mut a, KeyCode::Char(key));
@@ -347,7 +355,64 @@ fn scroll_and_figure_keys() {
 }
 
 #[test]
-fn q_ctrl_c_and_esc_quit() {
+fn pages_home_end_and_the_end_of_a_lesson() {
+    let mut a = app();
+    update(&mut a, resonance::tui::Action::Resize(80, 24));
+    let page = resonance::tui::view::text_page(&a);
+    assert!(page >= 14, "{page} rows of text at 80×24");
+    press(&mut a, KeyCode::PageDown);
+    assert_eq!(a.scroll, page - 1, "a page less one line of overlap");
+    press(&mut a, KeyCode::PageUp);
+    assert_eq!(a.scroll, 0);
+    press(&mut a, KeyCode::End);
+    let end = a.scroll;
+    assert!(end > 0 && end == resonance::tui::view::max_scroll(&a));
+    assert!(a.status.is_none());
+    press(&mut a, KeyCode::PageDown);
+    assert_eq!(a.scroll, end);
+    assert_eq!(a.lesson, 0, "PgDn at the end stays on the lesson");
+    assert_eq!(a.status.as_deref(), Some("end of lesson: n for the next"));
+    press(&mut a, KeyCode::Home);
+    assert_eq!(a.scroll, 0);
+    assert!(a.status.is_none(), "the note goes once the text moves back");
+}
+
+#[test]
+fn each_lesson_keeps_its_place_while_the_tutor_runs() {
+    let mut a = app();
+    update(&mut a, resonance::tui::Action::Resize(80, 24));
+    chars(&mut a, "]]]");
+    press(&mut a, KeyCode::Char('n'));
+    assert_eq!(a.scroll, 0, "a lesson not read yet starts at its top");
+    press(&mut a, KeyCode::Char(']'));
+    press(&mut a, KeyCode::Char('p'));
+    assert_eq!(a.scroll, 3, "back on lesson 1 where it was left");
+    press(&mut a, KeyCode::Char('2'));
+    assert_eq!(a.scroll, 1);
+    press(&mut a, KeyCode::Char('t'));
+    press(&mut a, KeyCode::Enter);
+    assert_eq!((a.lesson, a.scroll), (1, 1));
+}
+
+#[test]
+fn z_gives_the_figure_the_right_side_and_back() {
+    let mut a = app();
+    update(&mut a, resonance::tui::Action::Resize(80, 24));
+    let rect = ratatui::layout::Rect::new(0, 0, 80, 24);
+    let normal = resonance::tui::view::app_areas(&a, rect).unwrap();
+    press(&mut a, KeyCode::Char('z'));
+    let big = resonance::tui::view::app_areas(&a, rect).unwrap();
+    assert_eq!(big.text.height, 0);
+    assert_eq!(
+        big.figure.unwrap().height,
+        normal.text.height + normal.figure.unwrap().height
+    );
+    press(&mut a, KeyCode::Char('z'));
+    assert_eq!(resonance::tui::view::app_areas(&a, rect).unwrap(), normal);
+}
+
+#[test]
+fn q_and_ctrl_c_quit_and_esc_does_not() {
     let mut a = app();
     press(&mut a, KeyCode::Char('q'));
     assert!(a.quit);
@@ -356,7 +421,8 @@ fn q_ctrl_c_and_esc_quit() {
     assert!(a.quit);
     let mut a = app();
     press(&mut a, KeyCode::Esc);
-    assert!(a.quit);
+    assert!(!a.quit, "Esc on a lesson does nothing");
+    assert_eq!(a.mode, Mode::Normal);
     // Ctrl-C quits even while typing a value.
     let mut a = app();
     press(&mut a, KeyCode::Enter);

@@ -202,7 +202,7 @@ fn footer_names_the_keys_of_the_moment() {
     let mut app = app_with(Params::airplane_w(), 8, Look::default());
     let text = screen(&mut app, 80, 24);
     let footer = text.lines().nth(23).unwrap_or_default();
-    for key in ["?help", "q quit", "[ ] scroll", "Space play"] {
+    for key in ["?help", "q quit", "PgDn scroll", "Space play"] {
         assert!(footer.contains(key), "{key:?} missing from {footer:?}");
     }
     assert!(!footer.contains('~'), "a key cut in half: {footer:?}");
@@ -211,4 +211,74 @@ fn footer_names_the_keys_of_the_moment() {
     let footer = text.lines().nth(23).unwrap_or_default();
     assert!(footer.contains("+- speed"), "{footer:?}");
     assert!(footer.contains("▶ t = "), "{footer:?}");
+}
+
+/// The right-hand column of a rendered screen, row by row (the text pane starts at the
+/// panel's edge), trimmed.
+fn right_pane(screen: &str) -> Vec<String> {
+    screen
+        .lines()
+        .map(|l| l.chars().skip(26).collect::<String>().trim().to_string())
+        .collect()
+}
+
+/// At 80×24 every lesson shows at least 14 rows of its text at once, in order, from
+/// the row under the header.
+#[test]
+fn every_lesson_shows_fourteen_rows_of_text_at_80x24() {
+    let count = lessons::builtin().unwrap().len();
+    for lesson in 0..count {
+        let mut app = app_with(Params::airplane_w(), lesson, Look::default());
+        let shown = screen(&mut app, 80, 24);
+        let pane = right_pane(&shown);
+        let text = resonance::tui::view::text_lines(&app, 54);
+        assert!(
+            text.len() >= 14,
+            "lesson {} is long enough to test",
+            lesson + 1
+        );
+        let matching = text
+            .iter()
+            .zip(&pane[1..])
+            .take_while(|((l, _), row)| l.trim() == row.as_str())
+            .count();
+        assert!(
+            matching >= 14,
+            "lesson {}: {matching} rows of text\n{shown}",
+            lesson + 1
+        );
+    }
+}
+
+/// Lesson 1 from its top to its "Try this" with PgDn alone, in at most 4 keys, with every
+/// line of the text on screen at some point on the way (pages overlap, never skip).
+#[test]
+fn lesson_one_reads_to_its_try_this_in_four_keys() {
+    let mut app = app_with(Params::airplane_w(), 0, Look::default());
+    let text: Vec<String> = resonance::tui::view::text_lines(&app, 54)
+        .into_iter()
+        .map(|(l, _)| l.trim().to_string())
+        .collect();
+    let mut seen = vec![false; text.len()];
+    let mut keys_pressed = 0;
+    loop {
+        let shown = screen(&mut app, 80, 24);
+        let pane = right_pane(&shown);
+        let top = usize::from(app.scroll);
+        for (i, line) in text.iter().enumerate().skip(top).take(14) {
+            assert_eq!(pane[1 + i - top], *line, "line {i} at scroll {top}");
+            seen[i] = true;
+        }
+        if shown.contains("Try this") {
+            break;
+        }
+        assert!(keys_pressed < 4, "no Try this after 4 PgDn\n{shown}");
+        keys(&mut app, &[KeyCode::PageDown]);
+        keys_pressed += 1;
+    }
+    let try_at = text.iter().position(|l| l.starts_with("Try this")).unwrap();
+    assert!(
+        seen[..=try_at].iter().all(|&s| s),
+        "a line skipped: {seen:?}"
+    );
 }

@@ -17,6 +17,21 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
     if let Mode::Practice = mode {
         return practice_action(key.code, ctrl, shift);
     }
+    if let Mode::Edit { .. } = mode
+        && ctrl
+    {
+        // The line-editing keys of a shell.
+        return match key.code {
+            KeyCode::Char('u') => Some(Action::KillLine),
+            KeyCode::Char('w') => Some(Action::KillWord),
+            KeyCode::Char('a') => Some(Action::Home),
+            KeyCode::Char('e') => Some(Action::End),
+            KeyCode::Char('b') => Some(Action::CursorLeft),
+            KeyCode::Char('f') => Some(Action::CursorRight),
+            KeyCode::Char('h') => Some(Action::Backspace),
+            _ => None,
+        };
+    }
     if ctrl {
         return None;
     }
@@ -25,6 +40,10 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
             KeyCode::Enter => Some(Action::Submit),
             KeyCode::Esc => Some(Action::Cancel),
             KeyCode::Backspace => Some(Action::Backspace),
+            KeyCode::Left => Some(Action::CursorLeft),
+            KeyCode::Right => Some(Action::CursorRight),
+            KeyCode::Home => Some(Action::Home),
+            KeyCode::End => Some(Action::End),
             KeyCode::Char(c) if !c.is_control() => Some(Action::Type(c)),
             _ => None,
         },
@@ -80,8 +99,13 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
             KeyCode::Enter => Some(Action::StartEdit),
             KeyCode::Char('r') => Some(Action::Reset),
             KeyCode::Char('s') => Some(Action::OpenSetups),
-            KeyCode::Char('n') | KeyCode::PageDown => Some(Action::NextLesson),
-            KeyCode::Char('p') | KeyCode::PageUp => Some(Action::PrevLesson),
+            KeyCode::Char('n') => Some(Action::NextLesson),
+            KeyCode::Char('p') => Some(Action::PrevLesson),
+            KeyCode::PageDown => Some(Action::PageDown),
+            KeyCode::PageUp => Some(Action::PageUp),
+            KeyCode::Home => Some(Action::Home),
+            KeyCode::End => Some(Action::End),
+            KeyCode::Char('z') => Some(Action::ToggleFigureSize),
             KeyCode::Char('t') => Some(Action::OpenContents),
             KeyCode::Char(' ') => Some(Action::TogglePlay),
             KeyCode::Char('+') | KeyCode::Char('=') => Some(Action::Faster),
@@ -147,21 +171,26 @@ pub const KEYS: &[(&str, &str)] = &[
     ("↑ ↓  k j", "choose a parameter"),
     ("← →  h l", "change it a fine step"),
     ("Shift+← →  H L", "change it a coarse step"),
-    ("Enter", "type an exact value (Esc cancels)"),
+    ("Enter", "type a value (3e3, sqrt(7), 2*pi)"),
     ("r", "reset to the setup's values"),
     ("s", "choose a setup"),
-    ("n PgDn / p PgUp", "next / previous lesson"),
+    ("n / p", "next / previous lesson"),
     ("1–9, 0", "jump to lesson 1–9, 10"),
     ("t", "table of contents"),
-    ("[ ]", "scroll the lesson text"),
+    (
+        "PgDn PgUp Home End",
+        "lesson text: a page, the top, the end",
+    ),
+    ("[ ]  wheel", "scroll it a line (the wheel: 3)"),
     ("f", "next figure of this lesson"),
+    ("z", "big figure (the text hidden) / back"),
     ("Space", "play / pause the animation"),
     ("+ -", "animation faster / slower"),
     ("y", "show the command line for this setup"),
     ("x", "practice exam questions (Esc returns)"),
-    ("R", "resume the lesson you were on last time"),
+    ("R", "resume where you were last time"),
     ("?", "this help"),
-    ("q  Ctrl-C  Esc", "quit (Esc closes an overlay first)"),
+    ("q  Ctrl-C", "quit (Esc only closes a box)"),
 ];
 
 /// Keys on the Practice screen (outside an exam round).

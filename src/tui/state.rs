@@ -20,6 +20,8 @@ pub enum Mode {
     /// Typing an exact value for the selected parameter.
     Edit {
         buffer: String,
+        /// Where the cursor is, in characters from the start of `buffer`.
+        cursor: usize,
         error: Option<String>,
     },
     Help,
@@ -66,6 +68,20 @@ pub enum Action {
     ToggleHelp,
     ScrollUp,
     ScrollDown,
+    /// The mouse wheel: a few lines of the text (or of the Practice screen).
+    WheelUp,
+    WheelDown,
+    /// Home and End: the top or end of the text, or of the line in the input box.
+    Home,
+    End,
+    /// In the input box: the cursor a character left or right.
+    CursorLeft,
+    CursorRight,
+    /// In the input box: Ctrl-U clears the line before the cursor, Ctrl-W the word.
+    KillLine,
+    KillWord,
+    /// Give the figure the whole right side, or the text its share back.
+    ToggleFigureSize,
     NextFigure,
     /// Time passing while the animation plays, in seconds of wall time.
     Tick(f64),
@@ -130,6 +146,12 @@ pub struct App {
     pub mode: Mode,
     /// First line of the lesson text shown.
     pub scroll: u16,
+    /// The first line shown of each lesson left, so that coming back finds the place.
+    pub scrolls: Vec<u16>,
+    /// The figure has the whole right side (the text is hidden until toggled back).
+    pub figure_large: bool,
+    /// How the command y shows starts: the program's name as it was started.
+    pub program: String,
     pub figure: usize,
     pub anim: Animation,
     pub look: Look,
@@ -172,6 +194,9 @@ impl App {
             selected: Param::Mass,
             mode: Mode::Normal,
             scroll: 0,
+            scrolls: Vec::new(),
+            figure_large: false,
+            program: "resonance".to_string(),
             figure: 0,
             anim: Animation {
                 playing: false,
@@ -215,7 +240,8 @@ impl App {
     /// The `resonance …` command that opens this very screen.
     pub fn command_line(&self) -> String {
         let mut line = format!(
-            "resonance --lesson {} {}",
+            "{} --lesson {} {}",
+            self.program,
             self.lesson + 1,
             ParamArgs::command_line(&self.params)
         );
@@ -255,8 +281,12 @@ impl App {
 
     fn go_lesson(&mut self, index: usize) {
         if index < self.lessons.len() && index != self.lesson {
+            if self.scrolls.len() <= self.lesson.max(index) {
+                self.scrolls.resize(self.lesson.max(index) + 1, 0);
+            }
+            self.scrolls[self.lesson] = self.scroll;
             self.lesson = index;
-            self.scroll = 0;
+            self.scroll = self.scrolls[index];
             self.figure = 0;
             self.refresh_text();
         }
@@ -336,7 +366,7 @@ pub fn update(app: &mut App, action: Action) {
         return;
     }
     match app.mode.clone() {
-        Mode::Edit { buffer, .. } => update_edit(app, action, buffer),
+        Mode::Edit { buffer, cursor, .. } => update_edit(app, action, buffer, cursor),
         Mode::Help | Mode::Command => {
             if matches!(action, Action::Cancel | Action::Submit | Action::ToggleHelp) {
                 app.mode = Mode::Normal;
@@ -459,6 +489,8 @@ fn update_practice(app: &mut App, action: Action) {
         Action::ToggleRecord => p.show_record = !p.show_record,
         Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, max),
         Action::ScrollDown | Action::SelectNext => p.scroll_by(true, 1, max),
+        Action::WheelUp => p.scroll_by(false, 3, max),
+        Action::WheelDown => p.scroll_by(true, 3, max),
         Action::PageUp => p.scroll_by(false, page, max),
         Action::PageDown => p.scroll_by(true, page, max),
         Action::Step { up, coarse } => p.step_setup(up, coarse),
@@ -543,6 +575,7 @@ fn update_normal(app: &mut App, action: Action) {
         Action::StartEdit => {
             app.mode = Mode::Edit {
                 buffer: String::new(),
+                cursor: 0,
                 error: None,
             };
         }
@@ -580,15 +613,43 @@ fn update_normal(app: &mut App, action: Action) {
         }
         Action::ShowCommand => app.mode = Mode::Command,
         Action::ToggleHelp => app.mode = Mode::Help,
-        Action::ScrollUp => app.scroll = app.scroll.saturating_sub(1),
-        Action::ScrollDown => {
-            app.scroll = app
-                .scroll
-                .saturating_add(1)
-                .min(super::view::max_scroll(app));
+        Action::ScrollUp => scroll_text(app, -1),
+        Action::ScrollDown => scroll_text(app, 1),
+        Action::WheelUp => scroll_text(app, -WHEEL_LINES),
+        Action::WheelDown => scroll_text(app, WHEEL_LINES),
+        Action::PageUp | Action::PageDown => {
+            // A page less one line, as a pager does, so the last line read stays in view.
+            let page = i32::from(super::view::text_page(app).saturating_sub(1).max(1));
+            let before = app.scroll;
+            scroll_text(
+                app,
+                if action == Action::PageDown {
+                    page
+                } else {
+                    -page
+                },
+            );
+            if action == Action::PageDown && app.scroll == before {
+                app.status = Some(if app.lesson + 1 < app.lessons.len() {
+                    "end of lesson: n for the next".to_string()
+                } else {
+                    "end of the last lesson: t for the contents".to_string()
+                });
+            }
+        }
+        Action::Home => scroll_text(app, i32::MIN),
+        Action::End => scroll_text(app, i32::MAX),
+        Action::ToggleFigureSize => {
+            if app.current_figure().is_some() {
+                app.figure_large = !app.figure_large;
+                app.scroll = app.scroll.min(super::view::max_scroll(app));
+            } else {
+                app.status = Some("this lesson has no figure".to_string());
+            }
         }
         Action::NextFigure => app.figure = app.figure.wrapping_add(1),
-        Action::Cancel => app.quit = true,
+        // Esc closes boxes; on the lesson itself it does nothing (q and Ctrl-C quit).
+        Action::Cancel => {}
         Action::OpenPractice => {
             let seed = crate::practice::session::fresh_seed();
             app.open_practice(seed, false);
@@ -609,6 +670,26 @@ fn update_normal(app: &mut App, action: Action) {
             }
         }
         _ => {}
+    }
+}
+
+/// Lines the mouse wheel moves the text by, a notch at a time.
+const WHEEL_LINES: i32 = 3;
+
+/// Moves the lesson text by `lines` (negative: up), within its ends.
+fn scroll_text(app: &mut App, lines: i32) {
+    let max = i32::from(super::view::max_scroll(app));
+    let next = i32::from(app.scroll).saturating_add(lines).clamp(0, max);
+    app.scroll = u16::try_from(next).unwrap_or(0);
+    if lines < 0 || app.scroll < u16::try_from(max).unwrap_or(0) {
+        // Scrolling back up clears "end of lesson".
+        if app
+            .status
+            .as_deref()
+            .is_some_and(|s| s.starts_with("end of "))
+        {
+            app.status = None;
+        }
     }
 }
 
@@ -652,33 +733,52 @@ pub const MAX_VALUE: usize = 48;
 /// The longest answer the Practice screen takes, in characters.
 pub const MAX_ANSWER: usize = 128;
 
-fn update_edit(app: &mut App, action: Action, mut buffer: String) {
+fn update_edit(app: &mut App, action: Action, buffer: String, cursor: usize) {
+    let mut chars: Vec<char> = buffer.chars().collect();
+    let mut cursor = cursor.min(chars.len());
+    let mut error = None;
     match action {
         Action::Type(c) => {
-            let error = if buffer.chars().count() < MAX_VALUE {
-                buffer.push(c);
-                None
+            if chars.len() < MAX_VALUE {
+                chars.insert(cursor, c);
+                cursor += 1;
             } else {
-                Some(format!(
+                error = Some(format!(
                     "a value has at most {MAX_VALUE} characters: write long numbers as, say, 1e-41"
-                ))
-            };
-            app.mode = Mode::Edit { buffer, error };
+                ));
+            }
         }
-        Action::Backspace => {
-            buffer.pop();
-            app.mode = Mode::Edit {
-                buffer,
-                error: None,
-            };
+        Action::Backspace if cursor > 0 => {
+            cursor -= 1;
+            chars.remove(cursor);
         }
-        Action::Cancel => app.mode = Mode::Normal,
+        Action::CursorLeft => cursor = cursor.saturating_sub(1),
+        Action::CursorRight => cursor = (cursor + 1).min(chars.len()),
+        Action::Home => cursor = 0,
+        Action::End => cursor = chars.len(),
+        Action::KillLine => {
+            chars.drain(..cursor);
+            cursor = 0;
+        }
+        Action::KillWord => {
+            // As in a shell: the spaces before the cursor, then the word before them.
+            let mut start = cursor;
+            while start > 0 && chars[start - 1].is_whitespace() {
+                start -= 1;
+            }
+            while start > 0 && !chars[start - 1].is_whitespace() {
+                start -= 1;
+            }
+            chars.drain(start..cursor);
+            cursor = start;
+        }
+        Action::Cancel => {
+            app.mode = Mode::Normal;
+            return;
+        }
         Action::Submit => {
-            let parsed = app
-                .selected
-                .parse(&buffer)
-                .and_then(|v| app.params.with(app.selected, v));
-            match parsed {
+            let buffer: String = chars.iter().collect();
+            match edited_params(app, &buffer) {
                 Ok(params) => {
                     app.mode = Mode::Normal;
                     app.status = None;
@@ -687,13 +787,49 @@ fn update_edit(app: &mut App, action: Action, mut buffer: String) {
                 Err(e) => {
                     app.mode = Mode::Edit {
                         buffer,
-                        error: Some(e.to_string()),
+                        cursor,
+                        error: Some(e),
                     }
                 }
             }
+            return;
         }
         _ => {}
     }
+    app.mode = Mode::Edit {
+        buffer: chars.into_iter().collect(),
+        cursor,
+        error,
+    };
+}
+
+/// The value typed in the input box, read as Practice reads answers: a number (`3e3`),
+/// an expression (`sqrt(7)`, `2*pi`), a value with its unit (`900 kg`).
+pub fn typed_value(param: Param, text: &str) -> Result<f64, String> {
+    use crate::practice::answer::{Typed, parse};
+    match param.parse(text) {
+        Ok(v) => Ok(v),
+        // A plain number that a rule refuses: the rule says why.
+        Err(e) if text.trim().parse::<f64>().is_ok() => Err(e.to_string()),
+        Err(plain) => match parse(text) {
+            Ok(Typed::Values(values)) => match values[..] {
+                [z] if z.im == 0.0 => param.parse(&z.re.to_string()).map_err(|e| e.to_string()),
+                [_] => Err(format!("{} is a real number: {text} is not", param.name())),
+                _ => Err(format!("type one value for {}", param.name())),
+            },
+            Ok(Typed::Word(_)) => Err(plain.to_string()),
+            Err(e) => Err(format!(
+                "could not read {} = {}: {e}",
+                param.name(),
+                text.trim()
+            )),
+        },
+    }
+}
+
+fn edited_params(app: &App, text: &str) -> Result<Params, String> {
+    typed_value(app.selected, text)
+        .and_then(|v| app.params.with(app.selected, v).map_err(|e| e.to_string()))
 }
 
 /// `s` as one word for a POSIX shell: as it is when it is plainly safe, else in single

@@ -63,7 +63,13 @@ static TAKEN: AtomicBool = AtomicBool::new(false);
 
 /// What the emergency path writes to leave the tutor's screen: no bracketed paste, the
 /// main screen, the cursor shown.
-const LEAVE: &[u8] = b"\x1b[?2004l\x1b[?1049l\x1b[?25h";
+const LEAVE: &[u8] = b"\x1b[?1006l\x1b[?1000l\x1b[?2004l\x1b[?1049l\x1b[?25h";
+
+/// Mouse reporting for the wheel: button presses (1000) in SGR form (1006), which has
+/// no limit on the column and ends in a letter the decoder bounds. Motion (1002, 1003)
+/// is never asked for, so a moving mouse sends nothing.
+const MOUSE_ON: &[u8] = b"\x1b[?1000h\x1b[?1006h";
+const MOUSE_OFF: &[u8] = b"\x1b[?1006l\x1b[?1000l";
 
 /// The terminal's settings before raw mode, for the emergency path (which may not lock or
 /// allocate, so cannot go through crossterm).
@@ -80,6 +86,7 @@ static EMERGENCY: AtomicBool = AtomicBool::new(false);
 pub fn restore() {
     if TAKEN.swap(false, Ordering::SeqCst) {
         let _ = disable_raw_mode();
+        let _ = io::Write::write_all(&mut io::stdout(), MOUSE_OFF);
         let _ = execute!(
             io::stdout(),
             DisableBracketedPaste,
@@ -161,7 +168,10 @@ fn take() -> io::Result<()> {
         EnterAlternateScreen,
         cursor::Hide,
         EnableBracketedPaste
-    )
+    )?;
+    let mut out = io::stdout();
+    io::Write::write_all(&mut out, MOUSE_ON)?;
+    io::Write::flush(&mut out)
 }
 
 /// Restores the terminal when dropped, so an early return cannot leave it raw.
@@ -623,6 +633,17 @@ fn apply(app: &mut App, events: &mut Vec<Event>, after: &mut After) {
                     }
                     Some(action) => update(app, action),
                     None => {}
+                }
+            }
+            Event::Mouse(mouse) => {
+                use ratatui::crossterm::event::MouseEventKind;
+                let action = match mouse.kind {
+                    MouseEventKind::ScrollUp => Some(Action::WheelUp),
+                    MouseEventKind::ScrollDown => Some(Action::WheelDown),
+                    _ => None,
+                };
+                if let Some(action) = action {
+                    update(app, action);
                 }
             }
             Event::Paste(text) => {

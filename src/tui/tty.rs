@@ -155,8 +155,13 @@ fn finished(bytes: &[u8], ss3: bool, alt: bool) -> Finished {
     let Some((&last, body)) = bytes.split_last() else {
         return Finished::Nothing;
     };
-    // Only plain numeric parameters name keys; `<`, `?`, `>` mark mouse reports and
-    // replies, which the tutor never asked for.
+    // An SGR mouse report (`ESC [ < button ; column ; row M`, or `m` on release): the
+    // tutor asks for these (1000 and 1006) to read the wheel, and uses nothing else.
+    if let Some(report) = body.strip_prefix(b"<") {
+        return mouse(report, last);
+    }
+    // Only plain numeric parameters name keys; `?` and `>` mark replies, which the
+    // tutor never asked for.
     if body.iter().any(|b| !(b.is_ascii_digit() || *b == b';')) {
         return Finished::Nothing;
     }
@@ -199,6 +204,43 @@ fn finished(bytes: &[u8], ss3: bool, alt: bool) -> Finished {
         _ => return Finished::Nothing,
     };
     Finished::Key(key(code, m))
+}
+
+/// The wheel in an SGR mouse report (button 64 up, 65 down, modifier bits 4, 8, 16
+/// added), as crossterm's mouse event; clicks and drags are nothing to the tutor.
+fn mouse(report: &[u8], last: u8) -> Finished {
+    use ratatui::crossterm::event::{MouseEvent, MouseEventKind};
+    if last != b'M' {
+        return Finished::Nothing;
+    }
+    let fields: Vec<Option<u16>> = report
+        .split(|&b| b == b';')
+        .map(|p| std::str::from_utf8(p).ok().and_then(|s| s.parse().ok()))
+        .collect();
+    let [Some(button), Some(column), Some(row)] = fields[..] else {
+        return Finished::Nothing;
+    };
+    let kind = match button & !(4 | 8 | 16) {
+        64 => MouseEventKind::ScrollUp,
+        65 => MouseEventKind::ScrollDown,
+        _ => return Finished::Nothing,
+    };
+    let mut modifiers = KeyModifiers::NONE;
+    if button & 4 != 0 {
+        modifiers |= KeyModifiers::SHIFT;
+    }
+    if button & 8 != 0 {
+        modifiers |= KeyModifiers::ALT;
+    }
+    if button & 16 != 0 {
+        modifiers |= KeyModifiers::CONTROL;
+    }
+    Finished::Key(Event::Mouse(MouseEvent {
+        kind,
+        column: column.saturating_sub(1),
+        row: row.saturating_sub(1),
+        modifiers,
+    }))
 }
 
 impl Decoder {
@@ -472,6 +514,34 @@ mod tests {
                 (KeyCode::BackTab, KeyModifiers::SHIFT),
             ]
         );
+    }
+
+    #[test]
+    fn the_wheel_is_read_and_clicks_are_not() {
+        use ratatui::crossterm::event::MouseEventKind;
+        let events = decode(
+            &[b"\x1b[<65;30;5M\x1b[<0;3;4M\x1b[<0;3;4m\x1b[<64;1;1Mq"],
+            Duration::ZERO,
+        );
+        let wheel: Vec<(MouseEventKind, u16, u16)> = events
+            .iter()
+            .filter_map(|e| match e {
+                Event::Mouse(m) => Some((m.kind, m.column, m.row)),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(
+            wheel,
+            [
+                (MouseEventKind::ScrollDown, 29, 4),
+                (MouseEventKind::ScrollUp, 0, 0)
+            ]
+        );
+        assert_eq!(keys(&events), [(KeyCode::Char('q'), NONE)]);
+        // A report with a field too large or missing is nothing, and keys go on.
+        let events = decode(&[b"\x1b[<65;99999999;1M\x1b[<65;1Mj"], Duration::ZERO);
+        assert_eq!(events.len(), 1);
+        assert_eq!(keys(&events), [(KeyCode::Char('j'), NONE)]);
     }
 
     #[test]

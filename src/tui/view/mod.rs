@@ -20,6 +20,10 @@ pub const MIN_WIDTH: u16 = 64;
 pub const MIN_HEIGHT: u16 = 20;
 /// Width of the parameter panel, borders included.
 const PANEL_WIDTH: u16 = 26;
+/// Rows of lesson text at least, where the terminal has them (80×24 has).
+const MIN_TEXT_ROWS: u16 = 14;
+/// Rows the figure keeps at least beside the text.
+const MIN_FIGURE_ROWS: u16 = 8;
 
 /// Where each part of the screen goes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,7 +36,8 @@ pub struct Areas {
 }
 
 /// The layout for a terminal of `area`, or None when it is too small to be usable.
-pub fn areas(area: Rect, has_figure: bool) -> Option<Areas> {
+/// `figure_large`: the figure takes the whole right side and the text none of it.
+pub fn areas(area: Rect, has_figure: bool, figure_large: bool) -> Option<Areas> {
     if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
         return None;
     }
@@ -64,8 +69,17 @@ pub fn areas(area: Rect, has_figure: bool) -> Option<Areas> {
             footer,
         });
     }
-    // The figure takes a little over half the height; the text scrolls in the rest.
-    let fig_h = (middle_h * 11 / 20).clamp(11, middle_h.saturating_sub(6).max(11));
+    // The text comes first: at least MIN_TEXT_ROWS rows (a little under half the height
+    // on a tall terminal), and the figure the rest. The "more below" mark goes on the
+    // figure's top border, so every text row holds text.
+    let fig_h = if figure_large {
+        middle_h
+    } else {
+        let text_h = (middle_h * 9 / 20)
+            .max(MIN_TEXT_ROWS)
+            .min(middle_h.saturating_sub(MIN_FIGURE_ROWS));
+        middle_h - text_h
+    };
     let text = Rect {
         height: middle_h - fig_h,
         ..right
@@ -113,12 +127,28 @@ pub fn text_lines(app: &App, cols: u16) -> Vec<(String, bool)> {
 /// How far the text can scroll at the current terminal size.
 pub fn max_scroll(app: &App) -> u16 {
     let (w, h) = app.size;
-    let Some(a) = areas(Rect::new(0, 0, w, h), app.current_figure().is_some()) else {
+    let Some(a) = app_areas(app, Rect::new(0, 0, w, h)) else {
         return 0;
     };
     let n = text_lines(app, a.text.width).len();
-    let rows = text_rows(n, usize::from(a.text.height));
+    let rows = text_rows(n, usize::from(a.text.height), a.figure.is_some());
     u16::try_from(n.saturating_sub(rows)).unwrap_or(u16::MAX)
+}
+
+/// How many rows of lesson text are in view at the current terminal size (a page).
+pub fn text_page(app: &App) -> u16 {
+    let (w, h) = app.size;
+    let Some(a) = app_areas(app, Rect::new(0, 0, w, h)) else {
+        return 1;
+    };
+    let n = text_lines(app, a.text.width).len();
+    u16::try_from(text_rows(n, usize::from(a.text.height), a.figure.is_some())).unwrap_or(1)
+}
+
+/// The layout of `app`'s screen in `area`.
+pub fn app_areas(app: &App, area: Rect) -> Option<Areas> {
+    let has_figure = app.current_figure().is_some();
+    areas(area, has_figure, has_figure && app.figure_large)
 }
 
 /// The Practice screen's page (rows) and largest scroll at the terminal's size.
@@ -129,11 +159,11 @@ pub fn practice_scroll(app: &App) -> (u16, u16) {
     }
 }
 
-/// How many rows of a pane `height` high hold text: all of them when the text fits,
-/// otherwise all but the last, which says that there is more, so that no marker ever
-/// hides a word.
-fn text_rows(lines: usize, height: usize) -> usize {
-    if lines > height && height > 1 {
+/// How many rows of a pane `height` high hold text: all of them when the text fits or
+/// the "more" mark goes on the figure's border below (`marked_below`), otherwise all but
+/// the last, which says that there is more, so that no marker ever hides a word.
+fn text_rows(lines: usize, height: usize, marked_below: bool) -> usize {
+    if lines > height && height > 1 && !marked_below {
         height - 1
     } else {
         height
@@ -143,7 +173,7 @@ fn text_rows(lines: usize, height: usize) -> usize {
 impl Widget for &App {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let theme = Theme::new(self.look);
-        let Some(a) = areas(area, self.current_figure().is_some()) else {
+        let Some(a) = app_areas(self, area) else {
             too_small(area, buf, &theme);
             return;
         };
@@ -153,10 +183,10 @@ impl Widget for &App {
         }
         header(self, a.header, buf, &theme);
         panel::render(self, a.panel, buf, &theme);
-        lesson_text(self, a.text, buf, &theme);
         if let (Some(rect), Some(fig)) = (a.figure, self.current_figure()) {
             figures::render(self, fig, rect, buf, &theme);
         }
+        lesson_text(self, a.text, a.figure.is_some(), buf, &theme);
         footer(self, a.footer, buf, &theme);
         match &self.mode {
             Mode::Help => overlay::help(area, buf, &theme),
@@ -256,9 +286,14 @@ pub(crate) fn tail_fit(s: &str, cols: usize) -> String {
     std::iter::once('~').chain(kept.into_iter().rev()).collect()
 }
 
-fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
+/// The lesson text in `area`; with `marked_below` the "more" mark goes on the row just
+/// under it (the figure's top border) instead of the pane's last row.
+fn lesson_text(app: &App, area: Rect, marked_below: bool, buf: &mut Buffer, theme: &Theme) {
+    if area.height == 0 {
+        return;
+    }
     let lines = text_lines(app, area.width);
-    let rows = text_rows(lines.len(), usize::from(area.height));
+    let rows = text_rows(lines.len(), usize::from(area.height), marked_below);
     let max = lines.len().saturating_sub(rows);
     let top = usize::from(app.scroll).min(max);
     let shown: Vec<Line> = lines
@@ -275,47 +310,61 @@ fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         })
         .collect();
     Paragraph::new(shown).render(area, buf);
-    if rows == usize::from(area.height) {
+    if lines.len() <= rows {
         return;
     }
-    let (above, below) = if theme.look.ascii {
-        ("[ more above", "] more below")
+    let mark_row = if marked_below {
+        area.bottom()
     } else {
-        ("[ ↑ more above", "] ↓ more below")
+        area.bottom() - 1
+    };
+    let (above, below) = if theme.look.ascii {
+        ("PgUp more above", "PgDn more below")
+    } else {
+        ("PgUp ↑ more above", "PgDn ↓ more below")
     };
     let marks: Vec<&str> = [(top > 0, above), (top < max, below)]
         .into_iter()
         .filter_map(|(on, label)| on.then_some(label))
         .collect();
-    let s = format!("{} ", marks.join("   "));
+    let s = if marked_below {
+        format!(" {} ", marks.join(" · "))
+    } else {
+        format!("{} ", marks.join("   "))
+    };
     let w = u16::try_from(crate::text::width(&s)).unwrap_or(0);
-    let x = area.right().saturating_sub(w).max(area.x);
-    let room = usize::from(area.right() - x);
-    buf.set_stringn(x, area.bottom() - 1, s, room, theme.dim());
+    // On the border, the corner stays.
+    let right = area.right().saturating_sub(u16::from(marked_below) * 2);
+    let x = right.saturating_sub(w).max(area.x);
+    let room = usize::from(right.saturating_sub(x));
+    buf.set_stringn(x, mark_row, s, room, theme.dim());
 }
 
 /// The footer's keys on a lesson, most needed first (the lessons' "Try this" prompts
 /// name s and the arrows themselves).
-const NORMAL_KEYS: [&str; 13] = [
+const NORMAL_KEYS: [&str; 14] = [
     "?help",
     "q quit",
     "↑↓ param",
     "←→ step",
     "Enter type",
     "n/p lesson",
-    "[ ] scroll",
+    "PgDn scroll",
     "Space play",
     "s setup",
     "x practice",
     "t contents",
     "f figure",
+    "z big figure",
     "+- speed",
 ];
 
 fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     buf.set_style(area, theme.bar());
     let keys = match &app.mode {
-        Mode::Edit { .. } => "type a value · Enter set · Esc cancel · Backspace delete",
+        Mode::Edit { .. } => {
+            "type a value or sqrt(7), 2*pi · Enter set · Esc cancel · ←→ Home End Ctrl-U Ctrl-W"
+        }
         Mode::Help | Mode::Command => "Esc close · q quit",
         Mode::Practice => "Esc back to the lessons",
         Mode::Contents { .. } | Mode::Setups { .. } => "↑↓ choose · Enter open · Esc close",
