@@ -156,6 +156,37 @@ pub fn load_lessons(tutor: &TutorArgs) -> Result<Vec<crate::lessons::Lesson>, St
 }
 
 /// The look the environment asks for: `--ascii`, and NO_COLOR (any non-empty value).
+/// How the command y shows starts: `cargo run --` (with the profile) when the tutor was
+/// started by `cargo run`, which sets CARGO for what it runs and builds into
+/// target/<profile>/; otherwise the name the program was started by (the last part of
+/// argv[0], as a shell finds it on PATH), and `resonance` if there is none.
+fn program_name() -> String {
+    let arg0 = std::env::args_os().next().map(std::path::PathBuf::from);
+    let profile = arg0.as_ref().and_then(|p| p.parent()).and_then(|dir| {
+        let under_target = dir.parent()?.file_name()? == "target";
+        under_target.then(|| dir.file_name()?.to_str().map(str::to_string))?
+    });
+    if std::env::var_os("CARGO").is_some()
+        && let Some(profile) = profile
+    {
+        return match profile.as_str() {
+            "debug" => "cargo run --".to_string(),
+            "release" => "cargo run --release --".to_string(),
+            other => format!("cargo run --profile {other} --"),
+        };
+    }
+    arg0.as_ref()
+        .and_then(|p| p.file_name())
+        .and_then(|n| n.to_str())
+        .filter(|n| {
+            !n.is_empty()
+                && n.chars()
+                    .all(|c| c.is_ascii_alphanumeric() || "._-+".contains(c))
+        })
+        .unwrap_or("resonance")
+        .to_string()
+}
+
 pub fn look(tutor: &TutorArgs) -> Look {
     Look {
         ascii: tutor.ascii,
@@ -185,6 +216,7 @@ fn tutor(
     }
     let mut app = App::new(lessons, params, lesson, look(args));
     app.lessons_dir = args.lessons.clone();
+    app.program = program_name();
     match crate::tui::terminal::run(app) {
         Ok(code) => Ok(code),
         Err(e) => {

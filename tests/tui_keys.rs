@@ -484,3 +484,57 @@ fn a_run_of_steps_folded_into_one_lands_where_the_keys_one_by_one_do() {
         assert_eq!(folded.status, one_by_one.status, "{param:?} ×{n}");
     }
 }
+
+#[test]
+fn the_value_box_reads_expressions_and_edits_like_a_shell_line() {
+    // ω: the fifth parameter.
+    let typed = |text: &str| {
+        let mut a = app();
+        chars(&mut a, "jjjj");
+        press(&mut a, KeyCode::Enter);
+        chars(&mut a, text);
+        press(&mut a, KeyCode::Enter);
+        assert_eq!(a.mode, Mode::Normal, "{text}: {:?}", a.mode);
+        a.params.omega
+    };
+    // Checked against the values written out, not the parser's own arithmetic.
+    assert!((typed("sqrt(7)") - 2.6457513110645907).abs() < 1e-12);
+    assert!((typed("2*pi") - std::f64::consts::TAU).abs() < 1e-12);
+    assert!((typed("√7") - 2.6457513110645907).abs() < 1e-12);
+    assert_eq!(typed("3e0"), 3.0);
+    let mut a = app();
+    chars(&mut a, "jj");
+    press(&mut a, KeyCode::Enter);
+    chars(&mut a, "3e3");
+    press(&mut a, KeyCode::Enter);
+    assert_eq!(a.params.damping, 3000.0);
+
+    // ← → Home End move the cursor; typing goes in at it.
+    let mut a = app();
+    chars(&mut a, "jj");
+    press(&mut a, KeyCode::Enter);
+    chars(&mut a, "2000");
+    press(&mut a, KeyCode::Home);
+    chars(&mut a, "1");
+    press(&mut a, KeyCode::End);
+    press(&mut a, KeyCode::Left);
+    press(&mut a, KeyCode::Backspace);
+    press(&mut a, KeyCode::Right);
+    chars(&mut a, "5");
+    match &a.mode {
+        Mode::Edit { buffer, cursor, .. } => assert_eq!((buffer.as_str(), *cursor), ("12005", 5)),
+        other => panic!("{other:?}"),
+    }
+    // Ctrl-W deletes the word before the cursor, Ctrl-U the whole line before it.
+    chars(&mut a, " kg/s");
+    press_mod(&mut a, KeyCode::Char('w'), KeyModifiers::CONTROL);
+    assert!(matches!(&a.mode, Mode::Edit { buffer, .. } if buffer == "12005 "));
+    press(&mut a, KeyCode::Left);
+    press(&mut a, KeyCode::Left);
+    press(&mut a, KeyCode::Left);
+    press_mod(&mut a, KeyCode::Char('u'), KeyModifiers::CONTROL);
+    assert!(matches!(&a.mode, Mode::Edit { buffer, cursor: 0, .. } if buffer == "05 "));
+    press(&mut a, KeyCode::Enter);
+    assert_eq!(a.params.damping, 5.0);
+    assert!(!a.quit);
+}

@@ -827,6 +827,21 @@ pub fn typed_value(param: Param, text: &str) -> Result<f64, String> {
     }
 }
 
+/// The number `text` reads as, before any rule of a parameter is applied.
+pub fn reading(text: &str) -> Option<f64> {
+    use crate::practice::answer::{Typed, parse};
+    text.trim()
+        .parse::<f64>()
+        .ok()
+        .or_else(|| match parse(text) {
+            Ok(Typed::Values(values)) => match values[..] {
+                [z] if z.im == 0.0 => Some(z.re),
+                _ => None,
+            },
+            _ => None,
+        })
+}
+
 fn edited_params(app: &App, text: &str) -> Result<Params, String> {
     typed_value(app.selected, text)
         .and_then(|v| app.params.with(app.selected, v).map_err(|e| e.to_string()))

@@ -423,6 +423,15 @@ fn draw(terminal: &mut Term, app: &App) -> io::Result<()> {
             last,
         );
     })?;
+    if app.mode == Mode::Command && terminal.get_frame().area().width == w {
+        // The command line again, as one run of text the terminal wraps itself: a
+        // selection across its rows then copies as one line, not one per row.
+        let area = terminal.get_frame().area();
+        let (row, line) = crate::tui::view::command_rows(app, area);
+        let mut out = io::stdout();
+        write!(out, "\x1b[0m\x1b[{};1H{line}", row + 1)?;
+        out.flush()?;
+    }
     Ok(())
 }
 

@@ -151,6 +151,11 @@ pub fn app_areas(app: &App, area: Rect) -> Option<Areas> {
     areas(area, has_figure, has_figure && app.figure_large)
 }
 
+/// Where the command line of `y` is drawn in `area` (its first row) and the line.
+pub fn command_rows(app: &App, area: Rect) -> (u16, String) {
+    overlay::command_rows(app, area)
+}
+
 /// The Practice screen's page (rows) and largest scroll at the terminal's size.
 pub fn practice_scroll(app: &App) -> (u16, u16) {
     match &app.practice {

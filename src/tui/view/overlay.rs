@@ -109,21 +109,58 @@ pub fn setups(cursor: usize, area: Rect, buf: &mut Buffer, theme: &Theme) {
     boxed(area, buf, theme, "Choose a setup (Enter)", lines, w);
 }
 
+/// The command line's screen: the line itself from the left edge, one row after another
+/// in full (never wrapped at a word), so that a selection of it is the whole command.
+/// The terminal loop writes the same characters again as one run of text, which the
+/// terminal wraps itself and so copies as one line.
 pub fn command(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
-    let w = area.width.saturating_sub(4);
-    let cols = usize::from(w.saturating_sub(3));
+    let rect = Rect {
+        y: area.y + 1,
+        height: area.height.saturating_sub(2),
+        ..area
+    };
+    Clear.render(rect, buf);
+    let cols = usize::from(area.width.max(1));
     let mut lines: Vec<Line> = vec![Line::from(Span::styled(
-        " This command opens this screen with these values:",
-        theme.dim(),
+        fit(
+            &say(theme, " This command opens this screen with these values:"),
+            cols,
+        ),
+        theme.heading(),
     ))];
     lines.push(Line::from(""));
-    for l in wrap(&app.command_line(), cols) {
-        lines.push(Line::from(Span::styled(format!(" {l}"), theme.heading())));
+    let (_, command) = command_rows(app, area);
+    let chars: Vec<char> = command.chars().collect();
+    for chunk in chars.chunks(cols) {
+        lines.push(Line::from(chunk.iter().collect::<String>()));
     }
     lines.push(Line::from(""));
-    lines.push(Line::from(Span::styled(
-        " Select it with the mouse to copy. Esc closes.",
-        theme.dim(),
-    )));
-    boxed(area, buf, theme, "Command line", lines, w);
+    for l in wrap(
+        &say(
+            theme,
+            "Select it to copy (most terminals need Shift held while the tutor reads the \
+             mouse wheel). Esc closes.",
+        ),
+        cols.saturating_sub(1),
+    ) {
+        lines.push(Line::from(Span::styled(format!(" {l}"), theme.dim())));
+    }
+    Paragraph::new(lines).render(rect, buf);
+}
+
+/// The row the command line starts on in `area`, and the line (in the screen's
+/// alphabet, one cell a character).
+pub fn command_rows(app: &App, area: Rect) -> (u16, String) {
+    let line: String = app
+        .command_line()
+        .chars()
+        .map(|c| {
+            if crate::text::width(c.encode_utf8(&mut [0; 4])) == 1 {
+                c
+            } else {
+                '?'
+            }
+        })
+        .collect();
+    (area.y + 3, line)
 }

@@ -24,11 +24,8 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         let symbol = say(theme, param.symbol());
         let unit = say(theme, param.unit());
         let row = match (&app.mode, selected) {
-            (Mode::Edit { buffer, .. }, true) => {
-                let head = format!("{symbol:<3}= ");
-                let room = cols.saturating_sub(crate::text::width(&head));
-                let text = format!("{head}{}", super::tail_fit(&format!("{buffer}_"), room));
-                Line::from(Span::styled(pad(&text, cols), theme.selected()))
+            (Mode::Edit { buffer, cursor, .. }, true) => {
+                edit_row(&symbol, buffer, *cursor, cols, theme)
             }
             _ => {
                 let marker = if selected { ">" } else { " " };
@@ -95,15 +92,33 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     // Messages: an input error first, else the last status.
     let message = match &app.mode {
         Mode::Edit { error: Some(e), .. } => Some((format!("error: {e}"), theme.error())),
-        Mode::Edit { .. } => Some((
-            format!(
-                "{} in {}, {}",
-                app.selected.name(),
-                app.selected.unit(),
-                app.selected.rule()
-            ),
-            theme.dim(),
-        )),
+        Mode::Edit { buffer, .. } => {
+            // What Enter would set, read as it is typed.
+            let reading = if buffer.trim().is_empty() {
+                String::new()
+            } else {
+                let allowed = crate::tui::state::typed_value(app.selected, buffer).is_ok();
+                match crate::tui::state::reading(buffer) {
+                    Some(v) => format!(
+                        "reads as {} = {} {}{}; ",
+                        app.selected.symbol(),
+                        crate::format::sig(v, 4),
+                        app.selected.unit(),
+                        if allowed { "" } else { ", not allowed" }
+                    ),
+                    None => "not a value yet; ".to_string(),
+                }
+            };
+            Some((
+                format!(
+                    "{reading}{} in {}, {}",
+                    app.selected.name(),
+                    app.selected.unit(),
+                    app.selected.rule()
+                ),
+                theme.dim(),
+            ))
+        }
         _ => app.status.as_ref().map(|s| (s.clone(), theme.dim())),
     };
     if let Some((text, style)) = message {
@@ -113,6 +128,40 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         }
     }
     Paragraph::new(lines).render(inner, buf);
+}
+
+/// The row being typed in: the panel's own margin and columns, `symbol = ` and the text,
+/// with the cursor a cell of its own and the text scrolled to keep it in view.
+fn edit_row<'a>(symbol: &str, buffer: &str, cursor: usize, cols: usize, theme: &Theme) -> Line<'a> {
+    let head = format!(">{symbol:<3}= ");
+    let room = cols.saturating_sub(crate::text::width(&head)).max(1);
+    let chars: Vec<char> = buffer.chars().collect();
+    let cursor = cursor.min(chars.len());
+    // The window of `room` cells (the cursor's included) that keeps the cursor in view.
+    let start = (cursor + 1).saturating_sub(room);
+    let before: String = chars[start..cursor].iter().collect();
+    let under: String = chars.get(cursor).map_or(" ".to_string(), |c| c.to_string());
+    let after: String = chars
+        .iter()
+        .skip(cursor + 1)
+        .take(room.saturating_sub(cursor - start + 1))
+        .collect();
+    let used = crate::text::width(&head)
+        + crate::text::width(&before)
+        + crate::text::width(&under)
+        + crate::text::width(&after);
+    Line::from(vec![
+        Span::styled(head, theme.selected()),
+        Span::styled(before, theme.selected()),
+        Span::styled(
+            under,
+            theme
+                .text()
+                .add_modifier(ratatui::style::Modifier::UNDERLINED),
+        ),
+        Span::styled(after, theme.selected()),
+        Span::styled(" ".repeat(cols.saturating_sub(used)), theme.selected()),
+    ])
 }
 
 /// `s` padded with spaces to `cols` columns, so a reversed row spans the panel.
