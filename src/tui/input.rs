@@ -169,8 +169,9 @@ fn digit_lesson(c: char) -> Option<Action> {
 /// Every key the tutor knows, for the help overlay and the footer: (keys, what they do).
 pub const KEYS: &[(&str, &str)] = &[
     ("↑ ↓  k j", "choose a parameter"),
-    ("← →  h l", "change it a fine step"),
-    ("Shift+← →  H L", "change it a coarse step"),
+    ("← →  h l", "fine step (900 kg: 10 kg; 2.6: 0.1)"),
+    ("Shift+← →  H L", "coarse step: ten fine steps"),
+    ("", "a step stops on critical b, ω0 and ω_r"),
     ("Enter", "type a value (3e3, sqrt(7), 2*pi)"),
     ("r", "reset to the setup's values"),
     ("s", "choose a setup"),

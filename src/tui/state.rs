@@ -138,6 +138,9 @@ pub struct App {
     pub setup: usize,
     /// The values `r` resets to (a setup's, or those given on the command line).
     pub base: Params,
+    /// The values the step sizes come from: the base's, or a value typed since. Steps
+    /// stay the same size however far the value moves.
+    pub step_ref: Params,
     pub params: Params,
     pub analysis: Analysis,
     pub curves: Curves,
@@ -184,6 +187,7 @@ impl App {
             lesson,
             setup,
             base: params,
+            step_ref: params,
             params,
             analysis,
             curves,
@@ -296,26 +300,70 @@ impl App {
         if let Some(setup) = SETUPS.get(index) {
             self.setup = index;
             self.base = setup.params;
+            self.step_ref = setup.params;
             self.set_params(setup.params);
             self.status = Some(format!("setup: {}", setup.name));
         }
     }
 }
 
-/// The step sizes for a parameter at its current value: one digit in the second (fine) or
-/// first (coarse) significant place, so 900 moves by 10 or 100 and 2.6 by 0.1 or 1.
+/// The step sizes for a parameter, fixed by a reference value (the setup's, or one typed
+/// since): one unit in the place below (fine) or at (coarse) the reference's leading
+/// digit, so from m = 900 kg the steps are 10 kg and 100 kg whether the mass is at 900
+/// or 1000, and from ω = 2.646 s⁻¹ they are 0.1 and 1 s⁻¹. A reference of 0 takes the
+/// size the parameter has in the wing: the critical damping for b, ω0 for ω.
 /// Returned as a power of ten's exponent so stepped values stay exact decimals.
-fn step_exponent(param: Param, value: f64, coarse: bool) -> i32 {
-    let decade = if value == 0.0 {
-        match param {
-            Param::Stiffness | Param::Damping | Param::Force => 2,
-            Param::Mass => 1,
-            Param::Omega | Param::X0 | Param::V0 => -1,
-        }
+pub fn step_exponent(param: Param, reference: f64, coarse: bool) -> i32 {
+    let decade = if reference.is_finite() && reference != 0.0 {
+        reference.abs().log10().floor() as i32
     } else {
-        value.abs().log10().floor() as i32
+        match param {
+            Param::Stiffness | Param::Damping | Param::Force => 3,
+            Param::Mass => 2,
+            Param::Omega => 0,
+            Param::X0 | Param::V0 => -1,
+        }
     };
     if coarse { decade } else { decade - 1 }
+}
+
+/// The reference the steps of `param` come from in `app`.
+fn step_reference(app: &App, param: Param) -> f64 {
+    let r = app.step_ref.get(param);
+    if r != 0.0 {
+        return r;
+    }
+    let p = &app.params;
+    match param {
+        Param::Damping => 2.0 * (p.stiffness * p.mass).sqrt(),
+        Param::Omega => app.analysis.omega0,
+        _ => 0.0,
+    }
+}
+
+/// The values a step of `param` never skips in `params`: where the damping is critical
+/// (b² = 4km, for b, k and m alike), and for ω the natural frequency ω0 and the
+/// resonant frequency ω_r. Each with what it is called.
+pub fn landmarks(param: Param, params: &Params) -> Vec<(f64, &'static str)> {
+    let (m, k, b) = (params.mass, params.stiffness, params.damping);
+    let found = match param {
+        Param::Damping => vec![(2.0 * (k * m).sqrt(), "critical damping")],
+        Param::Stiffness => vec![(b * b / (4.0 * m), "critical damping")],
+        Param::Mass if k > 0.0 => vec![(b * b / (4.0 * k), "critical damping")],
+        Param::Omega => {
+            let a = Analysis::new(params);
+            let mut v = vec![(a.omega0, "ω = ω0")];
+            if let Some(r) = a.resonance.omega_r() {
+                v.push((r, "ω = ω_r, the peak"));
+            }
+            v
+        }
+        _ => Vec::new(),
+    };
+    found
+        .into_iter()
+        .filter(|(v, _)| v.is_finite() && *v > 0.0)
+        .collect()
 }
 
 /// value ± 10^e, landed on the grid of multiples of 10^e (so 2.6458 + 0.1 gives 2.7, and
@@ -456,6 +504,7 @@ fn update_practice(app: &mut App, action: Action) {
             let index = app.lessons.iter().position(|l| l.file.contains(file));
             app.mode = Mode::Normal;
             app.base = params;
+            app.step_ref = params;
             app.set_params(params);
             if let Some(i) = index {
                 app.go_lesson(i);
@@ -658,6 +707,7 @@ fn update_normal(app: &mut App, action: Action) {
             if let Some(r) = app.resume.take() {
                 if let Some(params) = r.params {
                     app.base = params;
+                    app.step_ref = params;
                     app.setup = SETUPS
                         .iter()
                         .position(|s| s.params == params)
@@ -703,11 +753,27 @@ fn step(app: &mut App, up: bool, coarse: bool) {
 /// held key over a slow link) into one call.
 pub fn step_times(app: &mut App, up: bool, coarse: bool, times: usize) {
     let param = app.selected;
+    let exponent = step_exponent(param, step_reference(app, param), coarse);
     let mut params = app.params;
     let mut error = None;
+    let mut landed = None;
     for _ in 0..times {
         let value = params.get(param);
-        let next = stepped(value, step_exponent(param, value, coarse), up);
+        let mut next = stepped(value, exponent, up);
+        // A step that crosses a landmark stops on it first.
+        landed = None;
+        for (mark, name) in landmarks(param, &params) {
+            let near = (mark - value).abs() <= 1e-9 * mark.abs();
+            let between = if up {
+                value < mark && mark < next
+            } else {
+                next < mark && mark < value
+            };
+            if between && !near {
+                next = mark;
+                landed = Some(name);
+            }
+        }
         // Rules with an inclusive bound clamp to it; the mass (> 0) refuses instead.
         let next = match param {
             Param::Stiffness | Param::Damping | Param::Omega if next < 0.0 => 0.0,
@@ -718,11 +784,21 @@ pub fn step_times(app: &mut App, up: bool, coarse: bool, times: usize) {
             Ok(p) => params = p,
             Err(e) => {
                 error = Some(e.to_string());
+                landed = None;
                 break;
             }
         }
     }
-    app.status = error;
+    app.status = error.or_else(|| {
+        landed.map(|name| {
+            format!(
+                "{} = {} {}: {name}",
+                param.symbol(),
+                crate::format::num(params.get(param)),
+                param.unit()
+            )
+        })
+    });
     if params != app.params {
         app.set_params(params);
     }
@@ -782,6 +858,11 @@ fn update_edit(app: &mut App, action: Action, buffer: String, cursor: usize) {
                 Ok(params) => {
                     app.mode = Mode::Normal;
                     app.status = None;
+                    let param = app.selected;
+                    app.step_ref = app
+                        .step_ref
+                        .with(param, params.get(param))
+                        .unwrap_or(app.step_ref);
                     app.set_params(params);
                 }
                 Err(e) => {
@@ -879,6 +960,101 @@ mod tests {
         assert_eq!(step_exponent(Param::Damping, 1800.0, false), 2);
         assert_eq!(step_exponent(Param::Damping, 1800.0, true), 3);
         assert_eq!(step_exponent(Param::Omega, 2.6, false), -1);
-        assert_eq!(step_exponent(Param::Omega, 0.0, false), -2);
+        assert_eq!(step_exponent(Param::Omega, 0.0, false), -1);
+    }
+
+    fn wing(lesson: usize) -> App {
+        let lessons = crate::lessons::builtin().unwrap_or_default();
+        App::new(lessons, Params::airplane_w(), lesson, Look::default())
+    }
+
+    /// The fine step of m stays 10 kg across 1000 kg (it used to become 100 kg there).
+    #[test]
+    fn steps_keep_their_size_as_the_value_grows() {
+        let mut app = wing(0);
+        app.selected = Param::Mass;
+        let mut seen = vec![app.params.mass];
+        for _ in 0..15 {
+            step(&mut app, true, false);
+            seen.push(app.params.mass);
+        }
+        let gaps: Vec<f64> = seen.windows(2).map(|w| w[1] - w[0]).collect();
+        // Critical damping at m = b²/4k = 100 kg lies below, so no landmark on the way.
+        assert!(gaps.iter().all(|g| (g - 10.0).abs() < 1e-9), "{seen:?}");
+        step(&mut app, true, true);
+        // The coarse step (100 kg) from 1050 goes to the next multiple of 100.
+        assert!(
+            (app.params.mass - 1100.0).abs() < 1e-9,
+            "{}",
+            app.params.mass
+        );
+    }
+
+    /// Stepping b up by its coarse step (1000 kg/s from 1800) stops at 2√(km), found here
+    /// by bisection on the sign of the discriminant p² − ω0², not by the formula.
+    #[test]
+    fn a_step_that_crosses_critical_damping_lands_on_it() {
+        let mut app = wing(0);
+        app.selected = Param::Damping;
+        let (m, k) = (app.params.mass, app.params.stiffness);
+        let disc = |b: f64| (b / (2.0 * m)).powi(2) - k / m;
+        let (mut lo, mut hi) = (0.0, 1e5);
+        for _ in 0..200 {
+            let mid = (lo + hi) / 2.0;
+            if disc(mid) < 0.0 { lo = mid } else { hi = mid }
+        }
+        let mut values = vec![app.params.damping];
+        for _ in 0..6 {
+            step(&mut app, true, true);
+            values.push(app.params.damping);
+        }
+        assert!((values[5] - lo).abs() < 1e-6, "{values:?}");
+        assert_eq!(values[..5], [1800.0, 2000.0, 3000.0, 4000.0, 5000.0]);
+        assert!((values[6] - 6000.0).abs() < 1e-9, "{values:?}");
+        // And back down, the same stop.
+        step(&mut app, false, true);
+        assert!((app.params.damping - lo).abs() < 1e-6);
+        assert!(
+            app.status
+                .as_deref()
+                .is_some_and(|s| s.contains("critical"))
+        );
+    }
+
+    /// ω stepped finely from 2 s⁻¹ stops at ω_r and at ω0, each found by a scan of the
+    /// amplitude and by where the phase passes π/2.
+    #[test]
+    fn fine_steps_of_omega_stop_at_the_peak_and_at_omega0() {
+        let mut app = wing(0);
+        app.selected = Param::Omega;
+        app.set_params(app.params.with(Param::Omega, 2.0).unwrap_or(app.params));
+        let mut values = vec![app.params.omega];
+        while app.params.omega < 3.2 {
+            step(&mut app, true, false);
+            values.push(app.params.omega);
+        }
+        let (m, k, b) = (app.params.mass, app.params.stiffness, app.params.damping);
+        let amp = |w: f64| 1.0 / ((k - m * w * w).powi(2) + (b * w).powi(2)).sqrt();
+        let peak = (0..=300_000)
+            .map(|i| 2.0 + f64::from(i) * 1e-5)
+            .max_by(|a, b| amp(*a).total_cmp(&amp(*b)))
+            .unwrap_or(0.0);
+        // The phase is π/2 where the real part k − mω² of the denominator is 0.
+        let (mut lo, mut hi) = (2.0, 4.0);
+        for _ in 0..200 {
+            let mid = (lo + hi) / 2.0;
+            if k - m * mid * mid > 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        assert!(
+            values.iter().any(|&w| (w - peak).abs() < 2e-5),
+            "{values:?}"
+        );
+        assert!(values.iter().any(|&w| (w - lo).abs() < 1e-9), "{values:?}");
+        let gaps_ok = values.windows(2).all(|w| w[1] - w[0] <= 0.1 + 1e-9);
+        assert!(gaps_ok, "{values:?}");
     }
 }
