@@ -319,3 +319,76 @@ fn text_that_is_not_utf8_is_refused_with_its_line() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Units as a reader sees them after a number, written out here independently of the
+/// wrapping code's own list.
+const UNIT_WORDS: &[&str] = &[
+    "kg", "kg/s", "N", "N/m", "m", "m/s", "m/s²", "s", "s⁻¹", "s⁻²", "s⁻³", "rad", "rad/s", "Hz",
+    "°", "m/s^2", "s^-1", "s^-2", "s^-3", "deg",
+];
+
+/// The places in `lines` where a number ends one line and its unit starts the next.
+fn split_units(lines: &[String]) -> Vec<String> {
+    lines
+        .windows(2)
+        .filter(|pair| {
+            let end = pair[0].split_whitespace().last().unwrap_or("");
+            let start = pair[1].split_whitespace().next().unwrap_or("");
+            let unit = start.trim_end_matches([',', '.', ';', ':', ')']);
+            end.trim_end_matches(')')
+                .ends_with(|c: char| c.is_ascii_digit())
+                && UNIT_WORDS.contains(&unit)
+        })
+        .map(|pair| format!("{:?} / {:?}", pair[0], pair[1]))
+        .collect()
+}
+
+/// No line break between a number and its unit, in any lesson, at any width from 40 to
+/// 200 columns, on the screen and in `lesson N --print` (Unicode and ASCII), for the
+/// Airplane W wing and the undamped one (whose numbers carry signs).
+#[test]
+fn numbers_keep_their_units_at_every_width() {
+    use resonance::plain::Layout;
+    use resonance::tui::{Action, App, Look, update};
+    let ls = lessons::builtin().unwrap();
+    let wings = [Params::airplane_w(), SETUPS[3].params];
+    let mut checked = 0;
+    for params in wings {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        for index in 0..ls.len() {
+            let mut app = App::new(ls.clone(), params, index, Look::default());
+            update(&mut app, Action::Resize(120, 40));
+            for width in 40..=200usize {
+                let pane = u16::try_from(width + 2).unwrap();
+                let screen: Vec<String> = resonance::tui::view::text_lines(&app, pane)
+                    .into_iter()
+                    .map(|(l, _)| l)
+                    .collect();
+                let bad = split_units(&screen);
+                assert!(
+                    bad.is_empty(),
+                    "screen, lesson {}, {width} columns: {bad:?}",
+                    index + 1
+                );
+                for ascii in [false, true] {
+                    if ascii && width % 7 != 0 {
+                        continue;
+                    }
+                    let text =
+                        resonance::plain::lesson(&ls, index, &a, &c, Layout { width, ascii })
+                            .unwrap();
+                    let lines: Vec<String> = text.lines().map(str::to_string).collect();
+                    let bad = split_units(&lines);
+                    assert!(
+                        bad.is_empty(),
+                        "--print, lesson {}, {width} columns, ascii {ascii}: {bad:?}",
+                        index + 1
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 3000, "{checked}");
+}

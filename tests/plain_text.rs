@@ -124,8 +124,8 @@ fn drawings_become_labelled_values() {
     assert!(says(&text, "hypotenuse |p(iω)|: 5.657 s⁻²"), "{text}");
     assert!(says(&text, "angle φ: 69.3° = 1.209 rad"), "{text}");
     let text = ok(&["lesson", "7", "--print"]);
-    assert!(says(&text, "r1: -1 + 2.828i s⁻¹"), "{text}");
-    assert!(says(&text, "r2: -1 - 2.828i s⁻¹"), "{text}");
+    assert!(says(&text, "r1: −1 + 2.828i s⁻¹"), "{text}");
+    assert!(says(&text, "r2: −1 − 2.828i s⁻¹"), "{text}");
     assert!(says(&text, "case: underdamped"), "{text}");
 }
 
@@ -276,7 +276,7 @@ fn plots_have_their_axes_in_words_and_fit_the_size_asked() {
     assert!(text.starts_with("Displacement X(t)"), "{text}");
     assert!(says(&text, "Across: time t from 0 to"), "{text}");
     assert!(says(&text, "Up: displacement from"), "{text}");
-    assert!(says(&text, "x_p(t) = 0.3536 cos(2.646t - 1.209)"), "{text}");
+    assert!(says(&text, "x_p(t) = 0.3536 cos(2.646t − 1.209)"), "{text}");
     assert_eq!(braille_rows(&text), 12);
     assert!(widest(&text) <= 70);
 

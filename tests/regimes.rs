@@ -452,7 +452,7 @@ fn the_hand_route_agrees_with_the_polar_form() {
         };
         // The first term printed is the cosine's unless its coefficient is 0.
         let form = form.split("  ").next().unwrap_or("").to_string();
-        let first = if form.starts_with(|c: char| c.is_ascii_digit() || c == '-')
+        let first = if form.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '−')
             && form.find("cos(").unwrap_or(usize::MAX) < form.find("sin(").unwrap_or(usize::MAX)
         {
             cos

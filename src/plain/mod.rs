@@ -63,11 +63,8 @@ impl Out {
 
     /// Text in the layout's alphabet.
     fn say(&self, s: &str) -> String {
-        if self.layout.ascii {
-            to_ascii(s)
-        } else {
-            s.to_string()
-        }
+        let s = crate::text::typeset(s);
+        if self.layout.ascii { to_ascii(&s) } else { s }
     }
 
     /// A paragraph, wrapped.

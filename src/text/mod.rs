@@ -32,57 +32,229 @@ pub fn width(s: &str) -> usize {
     UnicodeWidthStr::width(s)
 }
 
-/// Greedy word wrap to `cols` columns. Words longer than a line are split.
+/// The no-break space: a lesson file writes it (U+00A0) where a line must not break.
+pub const NBSP: char = '\u{a0}';
+
+/// Word wrap to `cols` display columns (textwrap, by unicode width), for the screen and
+/// for `--print` alike. A line never breaks where a reader would stumble:
+/// - at a no-break space (U+00A0) written in the text;
+/// - between a number and its unit (`9 s⁻²`, `0.3536 m`, `1800 kg/s`);
+/// - inside a short formula: around an operator (`x + y`, `p² − ω0²`, `ω0 = 3`) and
+///   inside a short bracket (`L[u + v]`), as long as the formula takes at most half a
+///   line;
+/// - inside a word (`x''`, `e^(−pt)`), unless the word alone is wider than the line.
+///
+/// Runs of whitespace (newlines too) count as one space.
 pub fn wrap(text: &str, cols: usize) -> Vec<String> {
     let cols = cols.max(1);
-    let mut lines = Vec::new();
-    let mut line = String::new();
-    let mut line_w = 0;
-    for word in text.split_whitespace() {
-        let mut word = word.to_string();
-        loop {
-            let w = width(&word);
-            let need = if line.is_empty() { w } else { line_w + 1 + w };
-            if need <= cols {
-                if !line.is_empty() {
-                    line.push(' ');
-                    line_w += 1;
+    let glued = glue(text, cols);
+    let options = textwrap::Options::new(cols)
+        .word_separator(textwrap::WordSeparator::AsciiSpace)
+        .word_splitter(textwrap::WordSplitter::NoHyphenation)
+        .break_words(true);
+    textwrap::wrap(&glued, options)
+        .into_iter()
+        .map(|l| l.replace(NBSP, " ").trim_end().to_string())
+        .filter(|l| !l.is_empty())
+        .collect()
+}
+
+/// Units a number may carry in the lessons, in Unicode and in ASCII spelling.
+const UNITS: &[&str] = &[
+    "kg", "kg/s", "N", "N/m", "m", "m/s", "m/s²", "m/s^2", "s", "s⁻¹", "s⁻²", "s⁻³", "s^-1",
+    "s^-2", "s^-3", "rad", "rad/s", "Hz", "cm", "mm", "J", "W", "%", "°", "deg", "N·s/m", "1/s",
+    "1/s²", "1/s^2",
+];
+
+/// Signs that make the words either side of them one short formula.
+const OPERATORS: &[&str] = &[
+    "=", "+", "−", "-", "±", "+/-", "·", "×", "*", "/", "≈", "~", "<", ">", "≤", "≥", "<=", ">=",
+    "≠", "!=",
+];
+
+fn is_unit(word: &str) -> bool {
+    let bare = word.trim_end_matches([',', '.', ';', ':', ')', ']', '!', '?']);
+    UNITS.contains(&bare)
+}
+
+fn ends_in_number(word: &str) -> bool {
+    word.trim_end_matches([')', ']'])
+        .chars()
+        .last()
+        .is_some_and(|c| c.is_ascii_digit())
+}
+
+/// The text with the spaces that must not break made no-break spaces.
+fn glue(text: &str, cols: usize) -> String {
+    let words: Vec<&str> = text
+        .split(|c: char| c.is_whitespace() && c != NBSP)
+        .filter(|w| !w.is_empty())
+        .collect();
+    if words.len() < 2 {
+        return words.join(" ");
+    }
+    let gaps = words.len() - 1;
+    let widths: Vec<usize> = words.iter().map(|w| width(w)).collect();
+    // Whether the space after word i is kept whole: for a unit, or for a formula.
+    let mut unit = vec![false; gaps];
+    // Joins inside a formula: tight (a function and its argument, a coefficient and
+    // what it multiplies, inside a bracket) and loose (around an operator).
+    let mut tight = vec![false; gaps];
+    let mut formula = vec![false; gaps];
+    // Of the loose joins, those before an operator (`x =`) hold longest: a long formula
+    // breaks after its operators, as in print, so no line starts with `=`.
+    let mut before_op = vec![false; gaps];
+    for i in 0..gaps {
+        let (a, b) = (words[i], words[i + 1]);
+        unit[i] = ends_in_number(a) && is_unit(b);
+        // `cos ωt`, `R·sin φ`: a function and its argument.
+        let function = ["cos", "sin", "tan", "exp", "ln", "arg"]
+            .iter()
+            .any(|f| a.ends_with(f) && !a[..a.len() - f.len()].ends_with(char::is_alphabetic));
+        // `0.3536 cos(2.646t)`: a coefficient and what it multiplies.
+        let coefficient =
+            ends_in_number(a) && ["cos", "sin", "e^", "exp"].iter().any(|f| b.starts_with(f));
+        tight[i] = function || coefficient;
+        formula[i] = OPERATORS.contains(&a);
+        before_op[i] = OPERATORS.contains(&b);
+    }
+    // A short bracket is one formula: from the word that opens it to the one that
+    // closes it.
+    let limit = (cols / 2).max(12).min(cols);
+    for start in 0..words.len() {
+        let mut depth = 0i32;
+        let mut w = 0;
+        for (end, word) in words.iter().enumerate().skip(start) {
+            for c in word.chars() {
+                match c {
+                    '(' | '[' => depth += 1,
+                    ')' | ']' => depth -= 1,
+                    _ => {}
                 }
-                line.push_str(&word);
-                line_w += w;
+            }
+            w += widths[end] + 1;
+            if end == start && depth <= 0 {
                 break;
             }
-            if !line.is_empty() {
-                lines.push(std::mem::take(&mut line));
-                line_w = 0;
-                continue;
-            }
-            // A word wider than the line: cut it at the column limit (at least one
-            // character, so a line narrower than one wide character still progresses).
-            let mut cut = word.len();
-            let mut head_w = 0;
-            for (i, c) in word.char_indices() {
-                let cw = width(c.encode_utf8(&mut [0; 4]));
-                if head_w + cw > cols && i > 0 {
-                    cut = i;
-                    break;
+            if depth <= 0 {
+                if w <= limit + 1 {
+                    tight[start..end].iter_mut().for_each(|g| *g = true);
                 }
-                head_w += cw;
-            }
-            let tail = word.split_off(cut);
-            if tail.is_empty() {
-                line = word;
-                line_w = head_w;
                 break;
             }
-            lines.push(word);
-            word = tail;
+            if w > limit + 1 {
+                break;
+            }
         }
     }
-    if !line.is_empty() {
-        lines.push(line);
+    // A formula wider than the limit breaks at its operators first, then anywhere
+    // (its units stay).
+    let keep: Vec<bool> = (0..gaps)
+        .map(|i| unit[i] || tight[i] || before_op[i])
+        .collect();
+    loosen(&widths, &mut formula, &keep, limit);
+    let keep: Vec<bool> = (0..gaps).map(|i| unit[i] || tight[i]).collect();
+    loosen(&widths, &mut before_op, &keep, limit);
+    let keep: Vec<bool> = (0..gaps)
+        .map(|i| unit[i] || formula[i] || before_op[i])
+        .collect();
+    loosen(&widths, &mut tight, &keep, limit);
+    // A run still wider than the line (a long number and unit) breaks as words do.
+    let mut joined: Vec<bool> = (0..gaps)
+        .map(|i| unit[i] || tight[i] || formula[i] || before_op[i])
+        .collect();
+    loosen(&widths, &mut joined, &vec![false; gaps], cols);
+    let mut out = String::with_capacity(text.len());
+    for (i, word) in words.iter().enumerate() {
+        if i > 0 {
+            out.push(if joined[i - 1] { NBSP } else { ' ' });
+        }
+        out.push_str(word);
     }
-    lines
+    out
+}
+
+/// Unjoins (in `joined`) every run wider than `limit`, except the joins in `keep`.
+fn loosen(widths: &[usize], joined: &mut [bool], keep: &[bool], limit: usize) {
+    let mut start = 0;
+    let mut w = widths[0];
+    for i in 0..=joined.len() {
+        let joins = i < joined.len() && (joined[i] || keep[i]);
+        if joins {
+            w += 1 + widths[i + 1];
+            continue;
+        }
+        if w > limit {
+            for g in joined.iter_mut().take(i).skip(start) {
+                *g = false;
+            }
+        }
+        start = i + 1;
+        if i + 1 < widths.len() {
+            w = widths[i + 1];
+        }
+    }
+}
+
+/// One minus sign: a hyphen-minus standing for a minus (before a number, a bracket, a
+/// root or a one-letter symbol, after a space, an opening bracket or a sign) becomes
+/// `−`, and a zero written with a sign (`−0` alone, as `-0` comes from formatting 0 with
+/// a sign in front) loses the sign. Hyphens in words (`well-kept`, `1e-5`, `--lesson`)
+/// stay. [`to_ascii`] turns `−` back into `-`.
+pub fn typeset(s: &str) -> String {
+    if !s.contains(['-', '−']) {
+        return s.to_string();
+    }
+    let chars: Vec<char> = s.chars().collect();
+    let mut out = String::with_capacity(s.len() + 8);
+    for (i, &c) in chars.iter().enumerate() {
+        let prev = i.checked_sub(1).map(|j| chars[j]);
+        let next = chars.get(i + 1).copied();
+        // What may follow a minus sign: a number, a bracket, a root, a one-letter symbol.
+        // After a bracket, `=` or `^` any symbol is an operand (`e^(-pt)`); elsewhere
+        // only a one-letter one, so that a dash before a word stays a dash.
+        let in_math = prev.is_some_and(|p| "(=^".contains(p));
+        let operand = |at: usize| {
+            let n = chars.get(at).copied();
+            let after = chars.get(at + 1).copied();
+            n.is_some_and(|n| {
+                n.is_ascii_digit()
+                    || "(√.∞".contains(n)
+                    || (n.is_alphabetic() && (in_math || !after.is_some_and(char::is_alphanumeric)))
+                    || ('α'..='ω').contains(&n)
+            })
+        };
+        let minus = match c {
+            '−' => true,
+            '-' => {
+                let opens = prev.is_none_or(|p| p.is_whitespace() || "([{=,;:±+×·/^".contains(p));
+                // `a - b` between two operands is the binary minus.
+                let binary = prev == Some(' ')
+                    && next == Some(' ')
+                    && i >= 2
+                    && (chars[i - 2].is_alphanumeric() || ")]".contains(chars[i - 2]))
+                    && operand(i + 2);
+                (opens && operand(i + 1)) || binary
+            }
+            _ => false,
+        };
+        if !minus {
+            out.push(c);
+            continue;
+        }
+        // A signed zero (−0, −0.00, not −0.5): a zero has no sign.
+        let number: Vec<char> = chars[i + 1..]
+            .iter()
+            .take_while(|d| d.is_ascii_digit() || **d == '.')
+            .copied()
+            .collect();
+        let zero = number.first() == Some(&'0') && number.iter().all(|&d| d == '0' || d == '.');
+        if zero {
+            continue;
+        }
+        out.push('−');
+    }
+    out
 }
 
 /// The text with every character outside printable ASCII spelled in ASCII: ω → w,
@@ -190,6 +362,69 @@ fn superscript(c: char) -> Option<char> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn numbers_keep_their_units_and_short_formulas_stay_whole() {
+        // The break falls before the formula, not inside it.
+        assert_eq!(
+            wrap("so that ω0² = 9 s⁻² here", 15),
+            vec!["so that", "ω0² = 9 s⁻²", "here"]
+        );
+        assert_eq!(
+            wrap("apply L[u + v] now", 10),
+            vec!["apply", "L[u + v]", "now"]
+        );
+        // Where the formula and its unit cannot stay together, the unit stays.
+        assert_eq!(
+            wrap("b = 1800 kg/s and", 12),
+            vec!["b =", "1800 kg/s", "and"]
+        );
+        assert_eq!(
+            wrap(
+                "and so, as the lesson says, x_p = 0.3536 cos(2.646t − 1.209) now",
+                54
+            ),
+            vec![
+                "and so, as the lesson says, x_p =",
+                "0.3536 cos(2.646t − 1.209) now"
+            ]
+        );
+        assert_eq!(
+            wrap("damping 1800 kg/s and", 12),
+            vec!["damping", "1800 kg/s", "and"]
+        );
+        // A no-break space written in the text holds, and is a plain space on output.
+        assert_eq!(
+            wrap("see x''\u{a0}+\u{a0}x here", 8),
+            vec!["see", "x'' + x", "here"]
+        );
+        assert_eq!(wrap("e^(−pt) e^(−pt)", 7), vec!["e^(−pt)", "e^(−pt)"]);
+        assert_eq!(
+            wrap("so R·cos φ, cosine", 10),
+            vec!["so", "R·cos φ,", "cosine"]
+        );
+        // What cannot fit still breaks: a formula wider than half the line, a word
+        // wider than the line.
+        assert_eq!(wrap("a + b + c + d", 6), vec!["a +", "b +", "c + d"]);
+    }
+
+    #[test]
+    fn one_minus_sign_and_no_signed_zero() {
+        assert_eq!(typeset("r1 = -3 and r2 = -3i"), "r1 = −3 and r2 = −3i");
+        assert_eq!(typeset("−0 ± √(-16)"), "0 ± √(−16)");
+        assert_eq!(
+            typeset("x = -0, y = -0.5, z = -0.00"),
+            "x = 0, y = −0.5, z = 0.00"
+        );
+        assert_eq!(typeset("= -p and (-k), e^(-pt)"), "= −p and (−k), e^(−pt)");
+        assert_eq!(typeset("r2: -1 - 2.828i, a - b"), "r2: −1 − 2.828i, a − b");
+        assert_eq!(typeset("- rest, a - then"), "- rest, a - then");
+        assert_eq!(
+            typeset("well-kept, 1e-5, --lesson 6, x-axis, Ctrl-C"),
+            "well-kept, 1e-5, --lesson 6, x-axis, Ctrl-C"
+        );
+        assert_eq!(to_ascii(&typeset("−0 ± √(-16)")), "0 +/- sqrt(-16)");
+    }
 
     #[test]
     fn wraps_at_word_boundaries() {

@@ -430,11 +430,21 @@ pub(crate) fn block<'a>(title: impl Into<Line<'a>>, theme: &Theme) -> Block<'a> 
         .title_style(Style::default())
 }
 
-/// Text for the screen in the theme's alphabet.
-pub(crate) fn say(theme: &Theme, s: &str) -> String {
+/// Text in the theme's alphabet, otherwise as it is (what a student typed).
+pub(crate) fn alphabet(theme: &Theme, s: &str) -> String {
     if theme.look.ascii {
         crate::text::to_ascii(s)
     } else {
         s.to_string()
+    }
+}
+
+/// Text for the screen in the theme's alphabet, with one minus sign (− or -).
+pub(crate) fn say(theme: &Theme, s: &str) -> String {
+    let s = crate::text::typeset(s);
+    if theme.look.ascii {
+        crate::text::to_ascii(&s)
+    } else {
+        s
     }
 }

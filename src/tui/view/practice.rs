@@ -355,7 +355,8 @@ fn answer_lines(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Lin
         theme.dim(),
     );
     let typed = super::tail_fit(
-        &format!("{}_", say(theme, &p.input)),
+        // What was typed, as typed (no typesetting of its minus signs).
+        &format!("{}_", super::alphabet(theme, &p.input)),
         cols.saturating_sub(3),
     );
     lines.push(Line::from(vec![
