@@ -323,17 +323,20 @@ fn lesson_text(app: &App, area: Rect, marked_below: bool, buf: &mut Buffer, them
     } else {
         area.bottom() - 1
     };
-    let (above, below) = if theme.look.ascii {
-        ("PgUp more above", "PgDn more below")
-    } else {
-        ("PgUp ↑ more above", "PgDn ↓ more below")
+    // On the figure's border the marks are short, to leave the figure's title be (the
+    // panel says which lines are in view).
+    let (above, below) = match (theme.look.ascii, marked_below) {
+        (true, true) => ("^ PgUp", "PgDn v more"),
+        (false, true) => ("↑ PgUp", "PgDn ↓ more"),
+        (true, false) => ("PgUp more above", "PgDn more below"),
+        (false, false) => ("PgUp ↑ more above", "PgDn ↓ more below"),
     };
     let marks: Vec<&str> = [(top > 0, above), (top < max, below)]
         .into_iter()
         .filter_map(|(on, label)| on.then_some(label))
         .collect();
     let s = if marked_below {
-        format!(" {} ", marks.join(" · "))
+        format!(" {} ", marks.join(" "))
     } else {
         format!("{} ", marks.join("   "))
     };

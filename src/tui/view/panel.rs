@@ -74,6 +74,16 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
             ""
         },
     ));
+    // More of what the values imply, in the rows that are free under the panel.
+    let mut extra: Vec<Line> = Vec::new();
+    if let Some(z) = a.zeta {
+        extra.push(derived("ζ", crate::format::sig(z, 4), ""));
+    }
+    if let (Some(amp), Some(phi)) = (a.amplitude(), a.phase()) {
+        extra.push(derived("A", num(amp), "m"));
+        extra.push(derived("φ", num(phi), "rad"));
+    }
+    let at = lines.len();
     lines.push(Line::from(vec![
         Span::raw(" "),
         Span::styled(a.case().label(), theme.heading()),
@@ -121,13 +131,50 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         }
         _ => app.status.as_ref().map(|s| (s.clone(), theme.dim())),
     };
+    let mut place_lines = Vec::new();
+    if let Some(place) = reading_place(app) {
+        place_lines.push(Line::from(""));
+        place_lines.push(Line::from(Span::styled(
+            format!(" {}", say(theme, &place)),
+            theme.dim(),
+        )));
+    }
+    let mut message_lines = Vec::new();
     if let Some((text, style)) = message {
-        lines.push(Line::from(""));
+        message_lines.push(Line::from(""));
         for l in wrap(&say(theme, &text), cols.saturating_sub(1)) {
-            lines.push(Line::from(Span::styled(format!(" {l}"), style)));
+            message_lines.push(Line::from(Span::styled(format!(" {l}"), style)));
         }
     }
+    // The extra rows only where the message still fits under them.
+    let room = usize::from(inner.height);
+    if lines.len() + extra.len() + place_lines.len() + message_lines.len() <= room {
+        lines.splice(at..at, extra);
+        lines.extend(place_lines);
+    } else if lines.len() + extra.len() + message_lines.len() <= room {
+        lines.splice(at..at, extra);
+    }
+    lines.extend(message_lines);
     Paragraph::new(lines).render(inner, buf);
+}
+
+/// Where the reader is in the lesson text: "text 1–14 of 39", when it does not all fit.
+fn reading_place(app: &App) -> Option<String> {
+    if app.mode != Mode::Normal {
+        return None;
+    }
+    let (w, h) = app.size;
+    let areas = super::app_areas(app, Rect::new(0, 0, w, h))?;
+    let n = super::text_lines(app, areas.text.width).len();
+    let rows = usize::from(super::text_page(app));
+    if n <= rows && !app.figure_large {
+        return None;
+    }
+    let top = usize::from(app.scroll).min(n.saturating_sub(1));
+    if app.figure_large || rows == 0 {
+        return Some(format!("text hidden (z shows it), line {} of {n}", top + 1));
+    }
+    Some(format!("text {}–{} of {n}", top + 1, (top + rows).min(n)))
 }
 
 /// The row being typed in: the panel's own margin and columns, `symbol = ` and the text,
