@@ -160,8 +160,15 @@ fn check_step(app: &App, param: Param, before: f64, what: &str) {
             app.status
         );
     } else {
+        // The one note a step leaves: that it stopped on a landmark on its way.
+        let landmark = app.status.as_deref().is_some_and(|s| {
+            s.starts_with(&format!("{} = ", param.symbol()))
+                && (s.ends_with("critical damping")
+                    || s.contains("ω = ω0")
+                    || s.contains("ω = ω_r"))
+        });
         assert!(
-            app.status.is_none(),
+            app.status.is_none() || landmark,
             "{what}: stale status {:?}",
             app.status
         );

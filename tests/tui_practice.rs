@@ -587,6 +587,8 @@ fn a_long_worked_solution_scrolls_and_the_verdict_stays_in_view() {
             .take(3)
             .collect::<Vec<_>>()
             .join(" ");
+        // As the screen sets it: one minus sign.
+        let words = resonance::text::typeset(&words);
         assert!(seen.contains(&words), "{words:?} never shown");
     }
     key(&mut a, KeyCode::Up, KeyModifiers::NONE);

@@ -371,7 +371,7 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     buf.set_style(area, theme.bar());
     let keys = match &app.mode {
         Mode::Edit { .. } => {
-            "type a value or sqrt(7), 2*pi · Enter set · Esc cancel · ←→ Home End Ctrl-U Ctrl-W"
+            "type a value (sqrt(7), 2*pi) · Enter set · Esc cancel · ←→ Home End Ctrl-U/W"
         }
         Mode::Help | Mode::Command => "Esc close · q quit",
         Mode::Practice => "Esc back to the lessons",
