@@ -115,7 +115,9 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             if args.json {
                 Ok(print(&format!("{}\n", solve::json(&analysis, &args.at))))
             } else {
-                Ok(print(&solve::human(&analysis, &args.at)))
+                Ok(print(&crate::text::typeset(&solve::human(
+                    &analysis, &args.at,
+                ))))
             }
         }
         None => {

@@ -510,8 +510,8 @@ fn human_report_shows_the_key_numbers() {
         "1.209",   // φ = arctan √7
         "69.3°",
         "= 1.5",  // Q
-        "-0.125", // c1
-        "-0.353553",
+        "−0.125", // c1, with the one minus sign
+        "−0.353553",
         "x'' + 2 x' + 9 x = 2 cos(2.646t)",
     ] {
         assert!(text.contains(needle), "missing {needle:?} in:\n{text}");
