@@ -127,7 +127,9 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
             if args.json {
                 Ok(print(&format!("{}\n", solve::json(&analysis, &args.at))))
             } else {
-                Ok(print(&solve::human(&analysis, &args.at)))
+                Ok(print(&crate::text::typeset(&solve::human(
+                    &analysis, &args.at,
+                ))))
             }
         }
         None => {
@@ -179,6 +181,37 @@ pub fn unlinked(lessons: &[crate::lessons::Lesson]) -> Option<String> {
 }
 
 /// The look the environment asks for: `--ascii`, and NO_COLOR (any non-empty value).
+/// How the command y shows starts: `cargo run --` (with the profile) when the tutor was
+/// started by `cargo run`, which sets CARGO for what it runs and builds into
+/// target/<profile>/; otherwise the name the program was started by (the last part of
+/// argv[0], as a shell finds it on PATH), and `resonance` if there is none.
+fn program_name() -> String {
+    let arg0 = std::env::args_os().next().map(std::path::PathBuf::from);
+    let profile = arg0.as_ref().and_then(|p| p.parent()).and_then(|dir| {
+        let under_target = dir.parent()?.file_name()? == "target";
+        under_target.then(|| dir.file_name()?.to_str().map(str::to_string))?
+    });
+    if std::env::var_os("CARGO").is_some()
+        && let Some(profile) = profile
+    {
+        return match profile.as_str() {
+            "debug" => "cargo run --".to_string(),
+            "release" => "cargo run --release --".to_string(),
+            other => format!("cargo run --profile {other} --"),
+        };
+    }
+    arg0.as_ref()
+        .and_then(|p| p.file_name())
+        .and_then(|n| n.to_str())
+        .filter(|n| {
+            !n.is_empty()
+                && n.chars()
+                    .all(|c| c.is_ascii_alphanumeric() || "._-+".contains(c))
+        })
+        .unwrap_or("resonance")
+        .to_string()
+}
+
 pub fn look(tutor: &TutorArgs) -> Look {
     Look {
         ascii: tutor.ascii,
@@ -212,6 +245,7 @@ fn tutor(
     if let Some(note) = missing {
         app.status = Some(note);
     }
+    app.program = program_name();
     match crate::tui::terminal::run(app) {
         Ok(code) => Ok(code),
         Err(e) => {

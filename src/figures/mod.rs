@@ -278,7 +278,7 @@ pub fn describe(fig: Figure, a: &Analysis, c: &Curves, m: Moment) -> Description
         Figure::PhaseTriangle => triangle(a),
         Figure::Roots => roots(a),
     };
-    Description {
+    typeset(Description {
         figure: fig,
         picture,
         caption: words::caption(fig, a, m),
@@ -294,7 +294,41 @@ pub fn describe(fig: Figure, a: &Analysis, c: &Curves, m: Moment) -> Description
         axes: words::axes(fig, a, c),
         values: words::values(fig, a),
         paragraph: words::description(fig, a, c),
+    })
+}
+
+/// Every string of `d` with one minus sign ([`crate::text::typeset`]), so the screen and
+/// the page write −0.4066 alike, in the words and on the axes (ASCII turns it back to -).
+fn typeset(mut d: Description) -> Description {
+    use crate::text::typeset as ts;
+    let each = |v: &mut Vec<String>| v.iter_mut().for_each(|s| *s = ts(s));
+    each(&mut d.caption);
+    d.axes = d.axes.as_deref().map(ts);
+    d.paragraph = ts(&d.paragraph);
+    for (l, v) in &mut d.values {
+        *l = ts(l);
+        *v = ts(v);
     }
+    let label = |items: &mut Vec<Item>| {
+        for item in items {
+            if let Item::Label { text, .. } = item {
+                *text = ts(text);
+            }
+        }
+    };
+    match &mut d.picture {
+        Picture::Plot(p) => {
+            for axis in [&mut p.x, &mut p.y] {
+                axis.ticks.iter_mut().for_each(|(_, l)| *l = ts(l));
+                axis.ends.iter_mut().for_each(|l| *l = ts(l));
+            }
+            p.markers.iter_mut().for_each(|(_, l)| *l = ts(l));
+            label(&mut p.items);
+        }
+        Picture::Drawing(dr) => label(&mut dr.items),
+        Picture::Note(n) => *n = ts(n),
+    }
+    d
 }
 
 /// Ticks at 0, the middle and the end of a range starting at 0.

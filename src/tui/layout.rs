@@ -2,7 +2,7 @@
 //! only, so that `update` (which clamps the scroll) and the view (which draws) share it
 //! without the state reaching up into the view.
 
-use crate::text::{to_ascii, wrap};
+use crate::text::{to_ascii, typeset, wrap};
 use ratatui::layout::Rect;
 
 /// The lesson's text as shown: its paragraphs and the "Try this" prompt.
@@ -17,6 +17,10 @@ pub const MIN_WIDTH: u16 = 64;
 pub const MIN_HEIGHT: u16 = 20;
 /// Width of the parameter panel, borders included.
 pub const PANEL_WIDTH: u16 = 26;
+/// Rows of lesson text at least, where the terminal has them (80×24 has).
+const MIN_TEXT_ROWS: u16 = 14;
+/// Rows the figure keeps at least beside the text.
+const MIN_FIGURE_ROWS: u16 = 8;
 
 /// Where each part of the screen goes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -29,7 +33,8 @@ pub struct Areas {
 }
 
 /// The layout for a terminal of `area`, or None when it is too small to be usable.
-pub fn areas(area: Rect, has_figure: bool) -> Option<Areas> {
+/// `figure_large`: the figure takes the whole right side and the text none of it.
+pub fn areas(area: Rect, has_figure: bool, figure_large: bool) -> Option<Areas> {
     if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
         return None;
     }
@@ -61,8 +66,17 @@ pub fn areas(area: Rect, has_figure: bool) -> Option<Areas> {
             footer,
         });
     }
-    // The figure takes a little over half the height; the text scrolls in the rest.
-    let fig_h = (middle_h * 11 / 20).clamp(11, middle_h.saturating_sub(6).max(11));
+    // The text comes first: at least MIN_TEXT_ROWS rows (a little under half the height
+    // on a tall terminal), and the figure the rest. The "more below" mark goes on the
+    // figure's top border, so every text row holds text.
+    let fig_h = if figure_large {
+        middle_h
+    } else {
+        let text_h = (middle_h * 9 / 20)
+            .max(MIN_TEXT_ROWS)
+            .min(middle_h.saturating_sub(MIN_FIGURE_ROWS));
+        middle_h - text_h
+    };
     let text = Rect {
         height: middle_h - fig_h,
         ..right
@@ -85,7 +99,10 @@ pub fn areas(area: Rect, has_figure: bool) -> Option<Areas> {
 /// lines, then the "Try this" prompt. The bool marks lines of the prompt.
 pub fn text_lines(text: &LessonText, ascii: bool, cols: u16) -> Vec<(String, bool)> {
     let cols = usize::from(cols.saturating_sub(2)).max(8);
-    let say = |s: &str| if ascii { to_ascii(s) } else { s.to_string() };
+    let say = |s: &str| {
+        let s = typeset(s);
+        if ascii { to_ascii(&s) } else { s }
+    };
     let mut lines = Vec::new();
     for para in &text.paragraphs {
         if !lines.is_empty() {
@@ -104,22 +121,54 @@ pub fn text_lines(text: &LessonText, ascii: bool, cols: u16) -> Vec<(String, boo
 }
 
 /// How far `text` can scroll in a terminal of `size` (columns, rows), with or without a
-/// figure beside it.
-pub fn max_scroll(size: (u16, u16), has_figure: bool, text: &LessonText, ascii: bool) -> u16 {
-    let (w, h) = size;
-    let Some(a) = areas(Rect::new(0, 0, w, h), has_figure) else {
-        return 0;
-    };
-    let n = text_lines(text, ascii, a.text.width).len();
-    let rows = text_rows(n, usize::from(a.text.height));
+/// figure beside it (`figure_large`: the figure has the whole right side).
+pub fn max_scroll(
+    size: (u16, u16),
+    has_figure: bool,
+    figure_large: bool,
+    text: &LessonText,
+    ascii: bool,
+) -> u16 {
+    let (n, rows) = fill(size, has_figure, figure_large, text, ascii);
     u16::try_from(n.saturating_sub(rows)).unwrap_or(u16::MAX)
 }
 
-/// How many rows of a pane `height` high hold text: all of them when the text fits,
-/// otherwise all but the last, which says that there is more, so that no marker ever
-/// hides a word.
-pub fn text_rows(lines: usize, height: usize) -> usize {
-    if lines > height && height > 1 {
+/// How many rows of lesson text are in view in a terminal of `size` (a page).
+pub fn text_page(
+    size: (u16, u16),
+    has_figure: bool,
+    figure_large: bool,
+    text: &LessonText,
+    ascii: bool,
+) -> u16 {
+    let (_, rows) = fill(size, has_figure, figure_large, text, ascii);
+    u16::try_from(rows).unwrap_or(1).max(1)
+}
+
+/// The lines of `text` and the rows that show them, in a terminal of `size`.
+fn fill(
+    size: (u16, u16),
+    has_figure: bool,
+    figure_large: bool,
+    text: &LessonText,
+    ascii: bool,
+) -> (usize, usize) {
+    let (w, h) = size;
+    let Some(a) = areas(Rect::new(0, 0, w, h), has_figure, figure_large) else {
+        return (0, 1);
+    };
+    let n = text_lines(text, ascii, a.text.width).len();
+    (
+        n,
+        text_rows(n, usize::from(a.text.height), a.figure.is_some()),
+    )
+}
+
+/// How many rows of a pane `height` high hold text: all of them when the text fits or
+/// the "more" mark goes on the figure's border below (`marked_below`), otherwise all but
+/// the last, which says that there is more, so that no marker ever hides a word.
+pub fn text_rows(lines: usize, height: usize, marked_below: bool) -> usize {
+    if lines > height && height > 1 && !marked_below {
         height - 1
     } else {
         height

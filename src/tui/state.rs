@@ -19,6 +19,8 @@ pub enum Mode {
     /// Typing an exact value for the selected parameter.
     Edit {
         buffer: String,
+        /// Where the cursor is, in characters from the start of `buffer`.
+        cursor: usize,
         error: Option<String>,
     },
     Help,
@@ -67,6 +69,20 @@ pub enum Action {
     ToggleHelp,
     ScrollUp,
     ScrollDown,
+    /// The mouse wheel: a few lines of the text (or of the Practice screen).
+    WheelUp,
+    WheelDown,
+    /// Home and End: the top or end of the text, or of the line in the input box.
+    Home,
+    End,
+    /// In the input box: the cursor a character left or right.
+    CursorLeft,
+    CursorRight,
+    /// In the input box: Ctrl-U clears the line before the cursor, Ctrl-W the word.
+    KillLine,
+    KillWord,
+    /// Give the figure the whole right side, or the text its share back.
+    ToggleFigureSize,
     NextFigure,
     /// Time passing while the animation plays, in seconds of wall time.
     Tick(f64),
@@ -122,6 +138,9 @@ pub struct App {
     pub setup: Option<usize>,
     /// The values `r` resets to (a setup's, or those given on the command line).
     pub base: Params,
+    /// The values the step sizes come from: the base's, or a value typed since. Steps
+    /// stay the same size however far the value moves.
+    pub step_ref: Params,
     pub params: Params,
     pub analysis: Analysis,
     pub curves: Curves,
@@ -130,6 +149,12 @@ pub struct App {
     pub mode: Mode,
     /// First line of the lesson text shown.
     pub scroll: u16,
+    /// The first line shown of each lesson left, so that coming back finds the place.
+    pub scrolls: Vec<u16>,
+    /// The figure has the whole right side (the text is hidden until toggled back).
+    pub figure_large: bool,
+    /// How the command y shows starts: the program's name as it was started.
+    pub program: String,
     pub figure: usize,
     pub anim: Animation,
     pub look: Look,
@@ -161,6 +186,7 @@ impl App {
             lesson,
             setup,
             base: params,
+            step_ref: params,
             params,
             analysis,
             curves,
@@ -171,6 +197,9 @@ impl App {
             selected: Param::Mass,
             mode: Mode::Normal,
             scroll: 0,
+            scrolls: Vec::new(),
+            figure_large: false,
+            program: "resonance".to_string(),
             figure: 0,
             anim: Animation {
                 playing: false,
@@ -215,7 +244,8 @@ impl App {
     /// The `resonance …` command that opens this very screen.
     pub fn command_line(&self) -> String {
         let mut line = format!(
-            "resonance --lesson {} {}",
+            "{} --lesson {} {}",
+            self.program,
             self.lesson + 1,
             self.params.command_line()
         );
@@ -261,8 +291,12 @@ impl App {
 
     fn go_lesson(&mut self, index: usize) {
         if index < self.lessons.len() && index != self.lesson {
+            if self.scrolls.len() <= self.lesson.max(index) {
+                self.scrolls.resize(self.lesson.max(index) + 1, 0);
+            }
+            self.scrolls[self.lesson] = self.scroll;
             self.lesson = index;
-            self.scroll = 0;
+            self.scroll = self.scrolls[index];
             self.figure = 0;
             self.refresh_text();
         }
@@ -272,26 +306,70 @@ impl App {
         if let Some(setup) = SETUPS.get(index) {
             self.setup = Some(index);
             self.base = setup.params;
+            self.step_ref = setup.params;
             self.set_params(setup.params);
             self.status = Some(format!("setup: {}", setup.name));
         }
     }
 }
 
-/// The step sizes for a parameter at its current value: one digit in the second (fine) or
-/// first (coarse) significant place, so 900 moves by 10 or 100 and 2.6 by 0.1 or 1.
+/// The step sizes for a parameter, fixed by a reference value (the setup's, or one typed
+/// since): one unit in the place below (fine) or at (coarse) the reference's leading
+/// digit, so from m = 900 kg the steps are 10 kg and 100 kg whether the mass is at 900
+/// or 1000, and from ω = 2.646 s⁻¹ they are 0.1 and 1 s⁻¹. A reference of 0 takes the
+/// size the parameter has in the wing: the critical damping for b, ω0 for ω.
 /// Returned as a power of ten's exponent so stepped values stay exact decimals.
-fn step_exponent(param: Param, value: f64, coarse: bool) -> i32 {
-    let decade = if value == 0.0 {
-        match param {
-            Param::Stiffness | Param::Damping | Param::Force => 2,
-            Param::Mass => 1,
-            Param::Omega | Param::X0 | Param::V0 => -1,
-        }
+pub fn step_exponent(param: Param, reference: f64, coarse: bool) -> i32 {
+    let decade = if reference.is_finite() && reference != 0.0 {
+        reference.abs().log10().floor() as i32
     } else {
-        value.abs().log10().floor() as i32
+        match param {
+            Param::Stiffness | Param::Damping | Param::Force => 3,
+            Param::Mass => 2,
+            Param::Omega => 0,
+            Param::X0 | Param::V0 => -1,
+        }
     };
     if coarse { decade } else { decade - 1 }
+}
+
+/// The reference the steps of `param` come from in `app`.
+fn step_reference(app: &App, param: Param) -> f64 {
+    let r = app.step_ref.get(param);
+    if r != 0.0 {
+        return r;
+    }
+    let p = &app.params;
+    match param {
+        Param::Damping => 2.0 * (p.stiffness * p.mass).sqrt(),
+        Param::Omega => app.analysis.omega0,
+        _ => 0.0,
+    }
+}
+
+/// The values a step of `param` never skips in `params`: where the damping is critical
+/// (b² = 4km, for b, k and m alike), and for ω the natural frequency ω0 and the
+/// resonant frequency ω_r. Each with what it is called.
+pub fn landmarks(param: Param, params: &Params) -> Vec<(f64, &'static str)> {
+    let (m, k, b) = (params.mass, params.stiffness, params.damping);
+    let found = match param {
+        Param::Damping => vec![(2.0 * (k * m).sqrt(), "critical damping")],
+        Param::Stiffness => vec![(b * b / (4.0 * m), "critical damping")],
+        Param::Mass if k > 0.0 => vec![(b * b / (4.0 * k), "critical damping")],
+        Param::Omega => {
+            let a = Analysis::new(params);
+            let mut v = vec![(a.omega0, "ω = ω0")];
+            if let Some(r) = a.resonance.omega_r() {
+                v.push((r, "ω = ω_r, the peak"));
+            }
+            v
+        }
+        _ => Vec::new(),
+    };
+    found
+        .into_iter()
+        .filter(|(v, _)| v.is_finite() && *v > 0.0)
+        .collect()
 }
 
 /// value ± 10^e, landed on the grid of multiples of 10^e (so 2.6458 + 0.1 gives 2.7, and
@@ -318,10 +396,24 @@ fn stepped(value: f64, exponent: i32, up: bool) -> f64 {
 }
 
 /// How far the lesson text can scroll at the current terminal size.
-fn max_scroll(app: &App) -> u16 {
+pub fn max_scroll(app: &App) -> u16 {
+    let has_figure = app.current_figure().is_some();
     super::layout::max_scroll(
         app.size,
-        app.current_figure().is_some(),
+        has_figure,
+        has_figure && app.figure_large,
+        &app.text,
+        app.look.ascii,
+    )
+}
+
+/// How many rows of lesson text are in view at the current terminal size (a page).
+pub fn text_page(app: &App) -> u16 {
+    let has_figure = app.current_figure().is_some();
+    super::layout::text_page(
+        app.size,
+        has_figure,
+        has_figure && app.figure_large,
         &app.text,
         app.look.ascii,
     )
@@ -357,7 +449,7 @@ pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) {
         return;
     }
     match app.mode.clone() {
-        Mode::Edit { buffer, .. } => update_edit(app, action, buffer),
+        Mode::Edit { buffer, cursor, .. } => update_edit(app, action, buffer, cursor),
         Mode::Help | Mode::Command => {
             if matches!(action, Action::Cancel | Action::Submit | Action::ToggleHelp) {
                 app.mode = Mode::Normal;
@@ -448,6 +540,7 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) 
             let index = app.lessons.iter().position(|l| l.id == id);
             app.mode = Mode::Normal;
             app.base = params;
+            app.step_ref = params;
             app.set_params(params);
             app.status = Some(match index {
                 Some(i) => {
@@ -487,6 +580,8 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) 
         Action::ToggleRecord => p.show_record = !p.show_record,
         Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, max),
         Action::ScrollDown | Action::SelectNext => p.scroll_by(true, 1, max),
+        Action::WheelUp => p.scroll_by(false, 3, max),
+        Action::WheelDown => p.scroll_by(true, 3, max),
         Action::PageUp => p.scroll_by(false, page, max),
         Action::PageDown => p.scroll_by(true, page, max),
         Action::Step { up, coarse } => p.step_setup(up, coarse),
@@ -573,6 +668,7 @@ fn update_normal(app: &mut App, action: Action) {
         Action::StartEdit => {
             app.mode = Mode::Edit {
                 buffer: String::new(),
+                cursor: 0,
                 error: None,
             };
         }
@@ -606,9 +702,39 @@ fn update_normal(app: &mut App, action: Action) {
         }
         Action::ShowCommand => app.mode = Mode::Command,
         Action::ToggleHelp => app.mode = Mode::Help,
-        Action::ScrollUp => app.scroll = app.scroll.saturating_sub(1),
-        Action::ScrollDown => {
-            app.scroll = app.scroll.saturating_add(1).min(max_scroll(app));
+        Action::ScrollUp => scroll_text(app, -1),
+        Action::ScrollDown => scroll_text(app, 1),
+        Action::WheelUp => scroll_text(app, -WHEEL_LINES),
+        Action::WheelDown => scroll_text(app, WHEEL_LINES),
+        Action::PageUp | Action::PageDown => {
+            // A page less one line, as a pager does, so the last line read stays in view.
+            let page = i32::from(text_page(app).saturating_sub(1).max(1));
+            let before = app.scroll;
+            scroll_text(
+                app,
+                if action == Action::PageDown {
+                    page
+                } else {
+                    -page
+                },
+            );
+            if action == Action::PageDown && app.scroll == before {
+                app.status = Some(if app.lesson + 1 < app.lessons.len() {
+                    "end of lesson: n for the next".to_string()
+                } else {
+                    "end of the last lesson: t for the contents".to_string()
+                });
+            }
+        }
+        Action::Home => scroll_text(app, i32::MIN),
+        Action::End => scroll_text(app, i32::MAX),
+        Action::ToggleFigureSize => {
+            if app.current_figure().is_some() {
+                app.figure_large = !app.figure_large;
+                app.scroll = app.scroll.min(max_scroll(app));
+            } else {
+                app.status = Some("this lesson has no figure".to_string());
+            }
         }
         Action::NextFigure => app.figure = app.figure.wrapping_add(1),
         Action::OpenCheckpoint => {
@@ -622,7 +748,8 @@ fn update_normal(app: &mut App, action: Action) {
                 }
             }
         }
-        Action::Cancel => app.quit = true,
+        // Esc closes boxes; on the lesson itself it does nothing (q and Ctrl-C quit).
+        Action::Cancel => {}
         Action::OpenPractice => {
             let seed = crate::practice::session::fresh_seed();
             app.open_practice(seed, false);
@@ -631,6 +758,7 @@ fn update_normal(app: &mut App, action: Action) {
             if let Some(r) = app.resume.take() {
                 if let Some(params) = r.params {
                     app.base = params;
+                    app.step_ref = params;
                     app.setup = SETUPS.iter().position(|s| s.params == params);
                     app.set_params(params);
                 }
@@ -681,6 +809,26 @@ fn update_checkpoint(app: &mut App, action: Action) {
     }
 }
 
+/// Lines the mouse wheel moves the text by, a notch at a time.
+const WHEEL_LINES: i32 = 3;
+
+/// Moves the lesson text by `lines` (negative: up), within its ends.
+fn scroll_text(app: &mut App, lines: i32) {
+    let max = i32::from(max_scroll(app));
+    let next = i32::from(app.scroll).saturating_add(lines).clamp(0, max);
+    app.scroll = u16::try_from(next).unwrap_or(0);
+    if lines < 0 || app.scroll < u16::try_from(max).unwrap_or(0) {
+        // Scrolling back up clears "end of lesson".
+        if app
+            .status
+            .as_deref()
+            .is_some_and(|s| s.starts_with("end of "))
+        {
+            app.status = None;
+        }
+    }
+}
+
 fn step(app: &mut App, up: bool, coarse: bool) {
     step_times(app, up, coarse, 1);
 }
@@ -691,11 +839,27 @@ fn step(app: &mut App, up: bool, coarse: bool) {
 /// held key over a slow link) into one call.
 pub fn step_times(app: &mut App, up: bool, coarse: bool, times: usize) {
     let param = app.selected;
+    let exponent = step_exponent(param, step_reference(app, param), coarse);
     let mut params = app.params;
     let mut error = None;
+    let mut landed = None;
     for _ in 0..times {
         let value = params.get(param);
-        let next = stepped(value, step_exponent(param, value, coarse), up);
+        let mut next = stepped(value, exponent, up);
+        // A step that crosses a landmark stops on it first.
+        landed = None;
+        for (mark, name) in landmarks(param, &params) {
+            let near = (mark - value).abs() <= 1e-9 * mark.abs();
+            let between = if up {
+                value < mark && mark < next
+            } else {
+                next < mark && mark < value
+            };
+            if between && !near {
+                next = mark;
+                landed = Some(name);
+            }
+        }
         // Rules with an inclusive bound clamp to it; the mass (> 0) refuses instead.
         let next = match param {
             Param::Stiffness | Param::Damping | Param::Omega if next < 0.0 => 0.0,
@@ -706,11 +870,21 @@ pub fn step_times(app: &mut App, up: bool, coarse: bool, times: usize) {
             Ok(p) => params = p,
             Err(e) => {
                 error = Some(e.to_string());
+                landed = None;
                 break;
             }
         }
     }
-    app.status = error;
+    app.status = error.or_else(|| {
+        landed.map(|name| {
+            format!(
+                "{} = {} {}: {name}",
+                param.symbol(),
+                crate::format::num(params.get(param)),
+                param.unit()
+            )
+        })
+    });
     if params != app.params {
         app.set_params(params);
     }
@@ -721,48 +895,123 @@ pub const MAX_VALUE: usize = 48;
 /// The longest answer the Practice screen takes, in characters.
 pub const MAX_ANSWER: usize = 128;
 
-fn update_edit(app: &mut App, action: Action, mut buffer: String) {
+fn update_edit(app: &mut App, action: Action, buffer: String, cursor: usize) {
+    let mut chars: Vec<char> = buffer.chars().collect();
+    let mut cursor = cursor.min(chars.len());
+    let mut error = None;
     match action {
         Action::Type(c) => {
-            let error = if buffer.chars().count() < MAX_VALUE {
-                buffer.push(c);
-                None
+            if chars.len() < MAX_VALUE {
+                chars.insert(cursor, c);
+                cursor += 1;
             } else {
-                Some(format!(
+                error = Some(format!(
                     "a value has at most {MAX_VALUE} characters: write long numbers as, say, 1e-41"
-                ))
-            };
-            app.mode = Mode::Edit { buffer, error };
+                ));
+            }
         }
-        Action::Backspace => {
-            buffer.pop();
-            app.mode = Mode::Edit {
-                buffer,
-                error: None,
-            };
+        Action::Backspace if cursor > 0 => {
+            cursor -= 1;
+            chars.remove(cursor);
         }
-        Action::Cancel => app.mode = Mode::Normal,
+        Action::CursorLeft => cursor = cursor.saturating_sub(1),
+        Action::CursorRight => cursor = (cursor + 1).min(chars.len()),
+        Action::Home => cursor = 0,
+        Action::End => cursor = chars.len(),
+        Action::KillLine => {
+            chars.drain(..cursor);
+            cursor = 0;
+        }
+        Action::KillWord => {
+            // As in a shell: the spaces before the cursor, then the word before them.
+            let mut start = cursor;
+            while start > 0 && chars[start - 1].is_whitespace() {
+                start -= 1;
+            }
+            while start > 0 && !chars[start - 1].is_whitespace() {
+                start -= 1;
+            }
+            chars.drain(start..cursor);
+            cursor = start;
+        }
+        Action::Cancel => {
+            app.mode = Mode::Normal;
+            return;
+        }
         Action::Submit => {
-            let parsed = app
-                .selected
-                .parse(&buffer)
-                .and_then(|v| app.params.with(app.selected, v));
-            match parsed {
+            let buffer: String = chars.iter().collect();
+            match edited_params(app, &buffer) {
                 Ok(params) => {
                     app.mode = Mode::Normal;
                     app.status = None;
+                    let param = app.selected;
+                    app.step_ref = app
+                        .step_ref
+                        .with(param, params.get(param))
+                        .unwrap_or(app.step_ref);
                     app.set_params(params);
                 }
                 Err(e) => {
                     app.mode = Mode::Edit {
                         buffer,
-                        error: Some(e.to_string()),
+                        cursor,
+                        error: Some(e),
                     }
                 }
             }
+            return;
         }
         _ => {}
     }
+    app.mode = Mode::Edit {
+        buffer: chars.into_iter().collect(),
+        cursor,
+        error,
+    };
+}
+
+/// The value typed in the input box, read as Practice reads answers: a number (`3e3`),
+/// an expression (`sqrt(7)`, `2*pi`), a value with its unit (`900 kg`).
+pub fn typed_value(param: Param, text: &str) -> Result<f64, String> {
+    use crate::practice::answer::{Typed, parse};
+    match param.parse(text) {
+        Ok(v) => Ok(v),
+        // A plain number that a rule refuses: the rule says why.
+        Err(e) if text.trim().parse::<f64>().is_ok() => Err(e.to_string()),
+        Err(plain) => match parse(text) {
+            Ok(Typed::Values(values)) => match values[..] {
+                [z] if z.im == 0.0 => param.parse(&z.re.to_string()).map_err(|e| e.to_string()),
+                [_] => Err(format!("{} is a real number: {text} is not", param.name())),
+                _ => Err(format!("type one value for {}", param.name())),
+            },
+            Ok(Typed::Word(_)) => Err(plain.to_string()),
+            Err(e) => Err(format!(
+                "could not read {} = {}: {e}",
+                param.name(),
+                text.trim()
+            )),
+        },
+    }
+}
+
+/// The number `text` reads as, before any rule of a parameter is applied.
+pub fn reading(text: &str) -> Option<f64> {
+    use crate::practice::answer::{Typed, parse};
+    text.trim()
+        .parse::<f64>()
+        .ok()
+        .or_else(|| match parse(text) {
+            Ok(Typed::Values(values)) => match values[..] {
+                [z] if z.im == 0.0 => Some(z.re),
+                _ => None,
+            },
+            _ => None,
+        })
+}
+
+fn edited_params(app: &App, text: &str) -> Result<Params, String> {
+    typed_value(app.selected, text)
+        .and_then(|v| app.params.with(app.selected, v).map_err(|e| e.to_string()))
 }
 
 /// `s` as one word for a POSIX shell: as it is when it is plainly safe, else in single
@@ -797,6 +1046,101 @@ mod tests {
         assert_eq!(step_exponent(Param::Damping, 1800.0, false), 2);
         assert_eq!(step_exponent(Param::Damping, 1800.0, true), 3);
         assert_eq!(step_exponent(Param::Omega, 2.6, false), -1);
-        assert_eq!(step_exponent(Param::Omega, 0.0, false), -2);
+        assert_eq!(step_exponent(Param::Omega, 0.0, false), -1);
+    }
+
+    fn wing(lesson: usize) -> App {
+        let lessons = crate::lessons::builtin().unwrap_or_default();
+        App::new(lessons, Params::airplane_w(), lesson, Look::default())
+    }
+
+    /// The fine step of m stays 10 kg across 1000 kg (it used to become 100 kg there).
+    #[test]
+    fn steps_keep_their_size_as_the_value_grows() {
+        let mut app = wing(0);
+        app.selected = Param::Mass;
+        let mut seen = vec![app.params.mass];
+        for _ in 0..15 {
+            step(&mut app, true, false);
+            seen.push(app.params.mass);
+        }
+        let gaps: Vec<f64> = seen.windows(2).map(|w| w[1] - w[0]).collect();
+        // Critical damping at m = b²/4k = 100 kg lies below, so no landmark on the way.
+        assert!(gaps.iter().all(|g| (g - 10.0).abs() < 1e-9), "{seen:?}");
+        step(&mut app, true, true);
+        // The coarse step (100 kg) from 1050 goes to the next multiple of 100.
+        assert!(
+            (app.params.mass - 1100.0).abs() < 1e-9,
+            "{}",
+            app.params.mass
+        );
+    }
+
+    /// Stepping b up by its coarse step (1000 kg/s from 1800) stops at 2√(km), found here
+    /// by bisection on the sign of the discriminant p² − ω0², not by the formula.
+    #[test]
+    fn a_step_that_crosses_critical_damping_lands_on_it() {
+        let mut app = wing(0);
+        app.selected = Param::Damping;
+        let (m, k) = (app.params.mass, app.params.stiffness);
+        let disc = |b: f64| (b / (2.0 * m)).powi(2) - k / m;
+        let (mut lo, mut hi) = (0.0, 1e5);
+        for _ in 0..200 {
+            let mid = (lo + hi) / 2.0;
+            if disc(mid) < 0.0 { lo = mid } else { hi = mid }
+        }
+        let mut values = vec![app.params.damping];
+        for _ in 0..6 {
+            step(&mut app, true, true);
+            values.push(app.params.damping);
+        }
+        assert!((values[5] - lo).abs() < 1e-6, "{values:?}");
+        assert_eq!(values[..5], [1800.0, 2000.0, 3000.0, 4000.0, 5000.0]);
+        assert!((values[6] - 6000.0).abs() < 1e-9, "{values:?}");
+        // And back down, the same stop.
+        step(&mut app, false, true);
+        assert!((app.params.damping - lo).abs() < 1e-6);
+        assert!(
+            app.status
+                .as_deref()
+                .is_some_and(|s| s.contains("critical"))
+        );
+    }
+
+    /// ω stepped finely from 2 s⁻¹ stops at ω_r and at ω0, each found by a scan of the
+    /// amplitude and by where the phase passes π/2.
+    #[test]
+    fn fine_steps_of_omega_stop_at_the_peak_and_at_omega0() {
+        let mut app = wing(0);
+        app.selected = Param::Omega;
+        app.set_params(app.params.with(Param::Omega, 2.0).unwrap_or(app.params));
+        let mut values = vec![app.params.omega];
+        while app.params.omega < 3.2 {
+            step(&mut app, true, false);
+            values.push(app.params.omega);
+        }
+        let (m, k, b) = (app.params.mass, app.params.stiffness, app.params.damping);
+        let amp = |w: f64| 1.0 / ((k - m * w * w).powi(2) + (b * w).powi(2)).sqrt();
+        let peak = (0..=300_000)
+            .map(|i| 2.0 + f64::from(i) * 1e-5)
+            .max_by(|a, b| amp(*a).total_cmp(&amp(*b)))
+            .unwrap_or(0.0);
+        // The phase is π/2 where the real part k − mω² of the denominator is 0.
+        let (mut lo, mut hi) = (2.0, 4.0);
+        for _ in 0..200 {
+            let mid = (lo + hi) / 2.0;
+            if k - m * mid * mid > 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
+        }
+        assert!(
+            values.iter().any(|&w| (w - peak).abs() < 2e-5),
+            "{values:?}"
+        );
+        assert!(values.iter().any(|&w| (w - lo).abs() < 1e-9), "{values:?}");
+        let gaps_ok = values.windows(2).all(|w| w[1] - w[0] <= 0.1 + 1e-9);
+        assert!(gaps_ok, "{values:?}");
     }
 }

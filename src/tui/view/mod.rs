@@ -18,11 +18,23 @@ use ratatui::widgets::{Block, Paragraph, Widget};
 
 use super::layout::text_rows;
 pub use super::layout::{Areas, MIN_HEIGHT, MIN_WIDTH, areas};
+pub use super::state::{max_scroll, text_page};
 
 /// The lesson text as wrapped lines for the text pane `cols` wide (see
 /// [`super::layout::text_lines`]).
 pub fn text_lines(app: &App, cols: u16) -> Vec<(String, bool)> {
     super::layout::text_lines(&app.text, app.look.ascii, cols)
+}
+
+/// The layout of `app`'s screen in `area`.
+pub fn app_areas(app: &App, area: Rect) -> Option<Areas> {
+    let has_figure = app.current_figure().is_some();
+    areas(area, has_figure, has_figure && app.figure_large)
+}
+
+/// Where the command line of `y` is drawn in `area` (its first row) and the line.
+pub fn command_rows(app: &App, area: Rect) -> (u16, String) {
+    overlay::command_rows(app, area)
 }
 
 /// The Practice screen's page (rows) and largest scroll at the terminal's size.
@@ -36,7 +48,7 @@ pub fn practice_scroll(app: &App) -> (u16, u16) {
 impl Widget for &App {
     fn render(self, area: Rect, buf: &mut Buffer) {
         let theme = Theme::new(self.look);
-        let Some(a) = areas(area, self.current_figure().is_some()) else {
+        let Some(a) = app_areas(self, area) else {
             too_small(area, buf, &theme);
             return;
         };
@@ -46,10 +58,10 @@ impl Widget for &App {
         }
         header(self, a.header, buf, &theme);
         panel::render(self, a.panel, buf, &theme);
-        lesson_text(self, a.text, buf, &theme);
         if let (Some(rect), Some(fig)) = (a.figure, self.current_figure()) {
             figures::render(self, fig, rect, buf, &theme);
         }
+        lesson_text(self, a.text, a.figure.is_some(), buf, &theme);
         footer(self, a.footer, buf, &theme);
         match &self.mode {
             Mode::Help => overlay::help(area, buf, &theme),
@@ -150,9 +162,14 @@ pub(crate) fn tail_fit(s: &str, cols: usize) -> String {
     std::iter::once('~').chain(kept.into_iter().rev()).collect()
 }
 
-fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
+/// The lesson text in `area`; with `marked_below` the "more" mark goes on the row just
+/// under it (the figure's top border) instead of the pane's last row.
+fn lesson_text(app: &App, area: Rect, marked_below: bool, buf: &mut Buffer, theme: &Theme) {
+    if area.height == 0 {
+        return;
+    }
     let lines = text_lines(app, area.width);
-    let rows = text_rows(lines.len(), usize::from(area.height));
+    let rows = text_rows(lines.len(), usize::from(area.height), marked_below);
     let max = lines.len().saturating_sub(rows);
     let top = usize::from(app.scroll).min(max);
     let shown: Vec<Line> = lines
@@ -169,47 +186,64 @@ fn lesson_text(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         })
         .collect();
     Paragraph::new(shown).render(area, buf);
-    if rows == usize::from(area.height) {
+    if lines.len() <= rows {
         return;
     }
-    let (above, below) = if theme.look.ascii {
-        ("[ more above", "] more below")
+    let mark_row = if marked_below {
+        area.bottom()
     } else {
-        ("[ ↑ more above", "] ↓ more below")
+        area.bottom() - 1
+    };
+    // On the figure's border the marks are short, to leave the figure's title be (the
+    // panel says which lines are in view).
+    let (above, below) = match (theme.look.ascii, marked_below) {
+        (true, true) => ("^ PgUp", "PgDn v more"),
+        (false, true) => ("↑ PgUp", "PgDn ↓ more"),
+        (true, false) => ("PgUp more above", "PgDn more below"),
+        (false, false) => ("PgUp ↑ more above", "PgDn ↓ more below"),
     };
     let marks: Vec<&str> = [(top > 0, above), (top < max, below)]
         .into_iter()
         .filter_map(|(on, label)| on.then_some(label))
         .collect();
-    let s = format!("{} ", marks.join("   "));
+    let s = if marked_below {
+        format!(" {} ", marks.join(" "))
+    } else {
+        format!("{} ", marks.join("   "))
+    };
     let w = u16::try_from(crate::text::width(&s)).unwrap_or(0);
-    let x = area.right().saturating_sub(w).max(area.x);
-    let room = usize::from(area.right() - x);
-    buf.set_stringn(x, area.bottom() - 1, s, room, theme.dim());
+    // On the border, the corner stays.
+    let right = area.right().saturating_sub(u16::from(marked_below) * 2);
+    let x = right.saturating_sub(w).max(area.x);
+    let room = usize::from(right.saturating_sub(x));
+    buf.set_stringn(x, mark_row, s, room, theme.dim());
 }
 
 /// The footer's keys on a lesson, most needed first (the lessons' "Try this" prompts
 /// name s and the arrows themselves).
-const NORMAL_KEYS: [&str; 13] = [
+const NORMAL_KEYS: [&str; 14] = [
     "?help",
     "q quit",
     "↑↓ param",
     "←→ step",
     "Enter type",
     "n/p lesson",
-    "[ ] scroll",
+    "PgDn scroll",
     "Space play",
     "s setup",
     "x practice",
     "t contents",
     "f figure",
+    "z big figure",
     "+- speed",
 ];
 
 fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     buf.set_style(area, theme.bar());
     let keys = match &app.mode {
-        Mode::Edit { .. } => "type a value · Enter set · Esc cancel · Backspace delete",
+        Mode::Edit { .. } => {
+            "type a value (sqrt(7), 2*pi) · Enter set · Esc cancel · ←→ Home End Ctrl-U/W"
+        }
         Mode::Help | Mode::Command => "Esc close · q quit",
         Mode::Practice => "Esc back to the lessons",
         Mode::Checkpoint => checkpoint::keys(app),
@@ -271,11 +305,21 @@ pub(crate) fn block<'a>(title: impl Into<Line<'a>>, theme: &Theme) -> Block<'a> 
         .title_style(Style::default())
 }
 
-/// Text for the screen in the theme's alphabet.
-pub(crate) fn say(theme: &Theme, s: &str) -> String {
+/// Text in the theme's alphabet, otherwise as it is (what a student typed).
+pub(crate) fn alphabet(theme: &Theme, s: &str) -> String {
     if theme.look.ascii {
         crate::text::to_ascii(s)
     } else {
         s.to_string()
+    }
+}
+
+/// Text for the screen in the theme's alphabet, with one minus sign (− or -).
+pub(crate) fn say(theme: &Theme, s: &str) -> String {
+    let s = crate::text::typeset(s);
+    if theme.look.ascii {
+        crate::text::to_ascii(&s)
+    } else {
+        s
     }
 }

@@ -24,11 +24,8 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         let symbol = say(theme, param.symbol());
         let unit = say(theme, param.unit());
         let row = match (&app.mode, selected) {
-            (Mode::Edit { buffer, .. }, true) => {
-                let head = format!("{symbol:<3}= ");
-                let room = cols.saturating_sub(crate::text::width(&head));
-                let text = format!("{head}{}", super::tail_fit(&format!("{buffer}_"), room));
-                Line::from(Span::styled(pad(&text, cols), theme.selected()))
+            (Mode::Edit { buffer, cursor, .. }, true) => {
+                edit_row(&symbol, buffer, *cursor, cols, theme)
             }
             _ => {
                 let marker = if selected { ">" } else { " " };
@@ -77,6 +74,16 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
             ""
         },
     ));
+    // More of what the values imply, in the rows that are free under the panel.
+    let mut extra: Vec<Line> = Vec::new();
+    if let Some(z) = a.zeta {
+        extra.push(derived("ζ", crate::format::sig(z, 4), ""));
+    }
+    if let (Some(amp), Some(phi)) = (a.amplitude(), a.phase()) {
+        extra.push(derived("A", num(amp), "m"));
+        extra.push(derived("φ", num(phi), "rad"));
+    }
+    let at = lines.len();
     lines.push(Line::from(vec![
         Span::raw(" "),
         Span::styled(a.case().label(), theme.heading()),
@@ -95,24 +102,113 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     // Messages: an input error first, else the last status.
     let message = match &app.mode {
         Mode::Edit { error: Some(e), .. } => Some((format!("error: {e}"), theme.error())),
-        Mode::Edit { .. } => Some((
-            format!(
-                "{} in {}, {}",
-                app.selected.name(),
-                app.selected.unit(),
-                app.selected.rule()
-            ),
-            theme.dim(),
-        )),
+        Mode::Edit { buffer, .. } => {
+            // What Enter would set, read as it is typed.
+            let reading = if buffer.trim().is_empty() {
+                String::new()
+            } else {
+                let allowed = crate::tui::state::typed_value(app.selected, buffer).is_ok();
+                match crate::tui::state::reading(buffer) {
+                    Some(v) => format!(
+                        "reads as {} = {} {}{}; ",
+                        app.selected.symbol(),
+                        crate::format::sig(v, 4),
+                        app.selected.unit(),
+                        if allowed { "" } else { ", not allowed" }
+                    ),
+                    None => "not a value yet; ".to_string(),
+                }
+            };
+            Some((
+                format!(
+                    "{reading}{} in {}, {}",
+                    app.selected.name(),
+                    app.selected.unit(),
+                    app.selected.rule()
+                ),
+                theme.dim(),
+            ))
+        }
         _ => app.status.as_ref().map(|s| (s.clone(), theme.dim())),
     };
+    let mut place_lines = Vec::new();
+    if let Some(place) = reading_place(app) {
+        place_lines.push(Line::from(""));
+        place_lines.push(Line::from(Span::styled(
+            format!(" {}", say(theme, &place)),
+            theme.dim(),
+        )));
+    }
+    let mut message_lines = Vec::new();
     if let Some((text, style)) = message {
-        lines.push(Line::from(""));
+        message_lines.push(Line::from(""));
         for l in wrap(&say(theme, &text), cols.saturating_sub(1)) {
-            lines.push(Line::from(Span::styled(format!(" {l}"), style)));
+            message_lines.push(Line::from(Span::styled(format!(" {l}"), style)));
         }
     }
+    // The extra rows only where the message still fits under them.
+    let room = usize::from(inner.height);
+    if lines.len() + extra.len() + place_lines.len() + message_lines.len() <= room {
+        lines.splice(at..at, extra);
+        lines.extend(place_lines);
+    } else if lines.len() + extra.len() + message_lines.len() <= room {
+        lines.splice(at..at, extra);
+    }
+    lines.extend(message_lines);
     Paragraph::new(lines).render(inner, buf);
+}
+
+/// Where the reader is in the lesson text: "text 1–14 of 39", when it does not all fit.
+fn reading_place(app: &App) -> Option<String> {
+    if app.mode != Mode::Normal {
+        return None;
+    }
+    let (w, h) = app.size;
+    let areas = super::app_areas(app, Rect::new(0, 0, w, h))?;
+    let n = super::text_lines(app, areas.text.width).len();
+    let rows = usize::from(super::text_page(app));
+    if n <= rows && !app.figure_large {
+        return None;
+    }
+    let top = usize::from(app.scroll).min(n.saturating_sub(1));
+    if app.figure_large || rows == 0 {
+        return Some(format!("text hidden (z shows it), line {} of {n}", top + 1));
+    }
+    Some(format!("text {}–{} of {n}", top + 1, (top + rows).min(n)))
+}
+
+/// The row being typed in: the panel's own margin and columns, `symbol = ` and the text,
+/// with the cursor a cell of its own and the text scrolled to keep it in view.
+fn edit_row<'a>(symbol: &str, buffer: &str, cursor: usize, cols: usize, theme: &Theme) -> Line<'a> {
+    let head = format!(">{symbol:<3}= ");
+    let room = cols.saturating_sub(crate::text::width(&head)).max(1);
+    let chars: Vec<char> = buffer.chars().collect();
+    let cursor = cursor.min(chars.len());
+    // The window of `room` cells (the cursor's included) that keeps the cursor in view.
+    let start = (cursor + 1).saturating_sub(room);
+    let before: String = chars[start..cursor].iter().collect();
+    let under: String = chars.get(cursor).map_or(" ".to_string(), |c| c.to_string());
+    let after: String = chars
+        .iter()
+        .skip(cursor + 1)
+        .take(room.saturating_sub(cursor - start + 1))
+        .collect();
+    let used = crate::text::width(&head)
+        + crate::text::width(&before)
+        + crate::text::width(&under)
+        + crate::text::width(&after);
+    Line::from(vec![
+        Span::styled(head, theme.selected()),
+        Span::styled(before, theme.selected()),
+        Span::styled(
+            under,
+            theme
+                .text()
+                .add_modifier(ratatui::style::Modifier::UNDERLINED),
+        ),
+        Span::styled(after, theme.selected()),
+        Span::styled(" ".repeat(cols.saturating_sub(used)), theme.selected()),
+    ])
 }
 
 /// `s` padded with spaces to `cols` columns, so a reversed row spans the panel.
