@@ -237,6 +237,21 @@ fn natural_frequency_is_the_rate_of_the_undamped_free_motion() {
     }
 }
 
+/// The damping case from m r² + b r + k = 0's discriminant b² − 4mk, in m, b, k.
+fn case_by_discriminant(p: &Params) -> Category {
+    let (m, b, k) = (p.mass, p.damping, p.stiffness);
+    let disc = b * b - 4.0 * m * k;
+    if b == 0.0 {
+        Category::Undamped
+    } else if disc == 0.0 {
+        Category::CriticallyDamped
+    } else if disc < 0.0 {
+        Category::Underdamped
+    } else {
+        Category::Overdamped
+    }
+}
+
 #[test]
 fn damping_case_matches_the_discriminant_and_the_free_motion() {
     let mut seen = Vec::new();
@@ -244,18 +259,8 @@ fn damping_case_matches_the_discriminant_and_the_free_motion() {
         let Answer::Category(case) = q.answer else {
             panic!("{}", q.prompt)
         };
-        let (m, b, k) = (q.params.mass, q.params.damping, q.params.stiffness);
-        let disc = b * b - 4.0 * m * k;
-        let expected = if b == 0.0 {
-            Category::Undamped
-        } else if disc == 0.0 {
-            Category::CriticallyDamped
-        } else if disc < 0.0 {
-            Category::Underdamped
-        } else {
-            Category::Overdamped
-        };
-        assert_eq!(case, expected, "{}", q.prompt);
+        let (m, k) = (q.params.mass, q.params.stiffness);
+        assert_eq!(case, case_by_discriminant(&q.params), "{}", q.prompt);
         // Released from x = 1: an oscillating wing crosses zero, the others never do.
         let sim = Integrator::free(&q.params);
         let span = 6.0 * PI / (k / m).sqrt();
@@ -1309,18 +1314,7 @@ fn regime_from_solution_reads_the_case_off_the_shape_of_the_solution() {
         let Answer::Category(case) = q.answer else {
             panic!("{}", q.prompt)
         };
-        let (m, b, k) = (q.params.mass, q.params.damping, q.params.stiffness);
-        let disc = b * b - 4.0 * m * k;
-        let by_discriminant = if b == 0.0 {
-            Category::Undamped
-        } else if disc == 0.0 {
-            Category::CriticallyDamped
-        } else if disc < 0.0 {
-            Category::Underdamped
-        } else {
-            Category::Overdamped
-        };
-        assert_eq!(case, by_discriminant, "{}", q.prompt);
+        assert_eq!(case, case_by_discriminant(&q.params), "{}", q.prompt);
         // Read the printed solution as a student would.
         let shown = q.prompt.split("x(t) = ").nth(1).unwrap_or("");
         let shown = shown.split(".\n").next().unwrap_or(shown);
