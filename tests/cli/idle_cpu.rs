@@ -16,6 +16,35 @@ const IDLE: Duration = Duration::from_secs(5);
 /// "Report the cursor position", which the tutor asks when it starts.
 const DSR: &[u8] = b"\x1b[6n";
 
+type Writer = Arc<Mutex<Box<dyn Write + Send>>>;
+
+/// On its own thread: feeds what the tutor writes into `parser`, counts the bytes in
+/// `bytes`, and answers the terminal's cursor-position query as a terminal would.
+fn read_screen(
+    mut reader: Box<dyn Read + Send>,
+    writer: Writer,
+    parser: Arc<Mutex<vt100::Parser>>,
+    bytes: Arc<Mutex<usize>>,
+) {
+    std::thread::spawn(move || {
+        let mut buf = [0u8; 8192];
+        while let Ok(n) = reader.read(&mut buf) {
+            if n == 0 {
+                break;
+            }
+            *bytes.lock().unwrap() += n;
+            let mut p = parser.lock().unwrap();
+            p.process(&buf[..n]);
+            if buf[..n].windows(DSR.len()).any(|w| w == DSR) {
+                let (row, col) = p.screen().cursor_position();
+                let mut w = writer.lock().unwrap();
+                let _ = write!(w, "\x1b[{};{}R", row + 1, col + 1);
+                let _ = w.flush();
+            }
+        }
+    });
+}
+
 fn nz(n: u16) -> std::num::NonZeroU16 {
     std::num::NonZeroU16::new(n).unwrap()
 }
@@ -59,30 +88,11 @@ fn idle_costs_nothing_and_the_animation_keeps_time() {
     drop(pty.slave);
     let pid = child.process_id().unwrap();
 
-    let mut reader = pty.master.try_clone_reader().unwrap();
+    let reader = pty.master.try_clone_reader().unwrap();
     let writer = Arc::new(Mutex::new(pty.master.take_writer().unwrap()));
     let parser = Arc::new(Mutex::new(vt100::Parser::new(nz(24), nz(80), 0)));
     let bytes = Arc::new(Mutex::new(0usize));
-    {
-        let (parser, writer, bytes) = (parser.clone(), writer.clone(), bytes.clone());
-        std::thread::spawn(move || {
-            let mut buf = [0u8; 8192];
-            while let Ok(n) = reader.read(&mut buf) {
-                if n == 0 {
-                    break;
-                }
-                *bytes.lock().unwrap() += n;
-                let mut p = parser.lock().unwrap();
-                p.process(&buf[..n]);
-                if buf[..n].windows(DSR.len()).any(|w| w == DSR) {
-                    let (row, col) = p.screen().cursor_position();
-                    let mut w = writer.lock().unwrap();
-                    let _ = write!(w, "\x1b[{};{}R", row + 1, col + 1);
-                    let _ = w.flush();
-                }
-            }
-        });
-    }
+    read_screen(reader, writer.clone(), parser.clone(), bytes.clone());
     let send = |b: &[u8]| {
         let mut w = writer.lock().unwrap();
         w.write_all(b).unwrap();
@@ -186,30 +196,11 @@ impl Pty {
         cmd.env("XDG_DATA_HOME", &data);
         let child = pty.slave.spawn_command(cmd).unwrap();
         drop(pty.slave);
-        let mut reader = pty.master.try_clone_reader().unwrap();
+        let reader = pty.master.try_clone_reader().unwrap();
         let writer = Arc::new(Mutex::new(pty.master.take_writer().unwrap()));
         let parser = Arc::new(Mutex::new(vt100::Parser::new(nz(24), nz(80), 0)));
         let bytes = Arc::new(Mutex::new(0usize));
-        {
-            let (parser, writer, bytes) = (parser.clone(), writer.clone(), bytes.clone());
-            std::thread::spawn(move || {
-                let mut buf = [0u8; 8192];
-                while let Ok(n) = reader.read(&mut buf) {
-                    if n == 0 {
-                        break;
-                    }
-                    *bytes.lock().unwrap() += n;
-                    let mut p = parser.lock().unwrap();
-                    p.process(&buf[..n]);
-                    if buf[..n].windows(DSR.len()).any(|w| w == DSR) {
-                        let (row, col) = p.screen().cursor_position();
-                        let mut w = writer.lock().unwrap();
-                        let _ = write!(w, "\x1b[{};{}R", row + 1, col + 1);
-                        let _ = w.flush();
-                    }
-                }
-            });
-        }
+        read_screen(reader, writer.clone(), parser.clone(), bytes.clone());
         // The master must outlive the child's use of the terminal.
         std::mem::forget(pty.master);
         Pty {
