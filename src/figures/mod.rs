@@ -331,6 +331,16 @@ fn typeset(mut d: Description) -> Description {
     d
 }
 
+/// The drive frequency from 0 to the end of the frequency plots (A(ω) and φ(ω)).
+fn omega_axis(c: &Curves) -> Axis {
+    Axis {
+        range: [0.0, c.omega_end],
+        ticks: thirds(c.omega_end),
+        name: "ω (s⁻¹)",
+        ends: ["0".to_string(), format!("{} {PER_S}", num(c.omega_end))],
+    }
+}
+
 /// Ticks at 0, the middle and the end of a range starting at 0.
 fn thirds(end: f64) -> Vec<(f64, String)> {
     vec![
@@ -489,12 +499,7 @@ fn amplitude(a: &Analysis, c: &Curves) -> Plot {
     });
     current_omega(&mut items, a.params.omega, top);
     Plot {
-        x: Axis {
-            range: [0.0, c.omega_end],
-            ticks: thirds(c.omega_end),
-            name: "ω (s⁻¹)",
-            ends: ["0".to_string(), format!("{} {PER_S}", num(c.omega_end))],
-        },
+        x: omega_axis(c),
         y: Axis {
             range: [0.0, top],
             ticks: vec![(top, num(top)), (0.0, "0 m".into())],
@@ -537,12 +542,7 @@ fn phase(a: &Analysis, c: &Curves) -> Plot {
     ];
     current_omega(&mut items, a.params.omega, PI);
     Plot {
-        x: Axis {
-            range: [0.0, c.omega_end],
-            ticks: thirds(c.omega_end),
-            name: "ω (s⁻¹)",
-            ends: ["0".to_string(), format!("{} {PER_S}", num(c.omega_end))],
-        },
+        x: omega_axis(c),
         y: Axis {
             range: [0.0, PI],
             ticks: vec![
