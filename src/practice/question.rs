@@ -1094,6 +1094,8 @@ impl Question {
                 });
             }
             Reading::Function(_) => return Err(form()),
+            // A damping case is a word: numbers (with or without a unit) get its form.
+            Reading::Values(_) if kind == AnswerKind::Case => return Err(form()),
             Reading::Values(v) => v,
         };
         for (i, v) in values.iter().enumerate() {

@@ -1151,3 +1151,18 @@ fn constants_worked_from_the_printed_numbers_are_right() {
     // The rounding does move some answers out of the plain tolerance.
     assert!(moved > 10, "{moved}");
 }
+
+/// A number with a unit for a damping case is not read as a slip of units: the student
+/// is told the answer is one of the case words.
+#[test]
+fn a_number_for_a_damping_case_asks_for_the_case_words() {
+    let q = resonance::practice::build(Topic::DampingCase, &resonance::model::Params::airplane_w());
+    for typed in ["2.65 rad/s", "3"] {
+        let e = q.check(typed).unwrap_err();
+        assert!(
+            e.message.contains("underdamped") && !e.message.contains("unit"),
+            "{typed}: {}",
+            e.message
+        );
+    }
+}
