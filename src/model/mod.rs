@@ -9,6 +9,7 @@ pub mod response;
 pub mod roots;
 pub mod setups;
 pub mod solution;
+pub mod sweep;
 pub mod tolerance;
 
 pub use analysis::Analysis;

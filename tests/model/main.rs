@@ -6,3 +6,4 @@ mod common;
 mod model;
 mod reference;
 mod regimes;
+mod sweep;
