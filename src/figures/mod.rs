@@ -24,6 +24,7 @@
 //! the canvas would have kept both layouts while changing every printed plot and the
 //! ASCII output for no line of code saved.
 
+pub mod wings;
 pub mod words;
 
 use crate::format::num;
@@ -277,6 +278,7 @@ pub fn describe(fig: Figure, a: &Analysis, c: &Curves, m: Moment) -> Description
         Figure::Phase => Picture::Plot(phase(a, c)),
         Figure::PhaseTriangle => triangle(a),
         Figure::Roots => roots(a),
+        Figure::Wings => return typeset(wings::describe(a, c, m)),
     };
     typeset(Description {
         figure: fig,

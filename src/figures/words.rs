@@ -23,6 +23,7 @@ pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
             )]
         }
         Figure::Displacement => Vec::new(),
+        Figure::Wings => super::wings::caption_for(a),
         Figure::Amplitude => {
             let mut key = vec![format!("ω0 = {}", num(a.omega0))];
             if let Some(wd) = a.damped_frequency {
@@ -154,6 +155,7 @@ pub fn axes(fig: Figure, a: &Analysis, c: &Curves) -> Option<String> {
             }
         ),
         Figure::Wing | Figure::PhaseTriangle | Figure::Roots => return None,
+        Figure::Wings => return None,
     };
     Some(text)
 }
@@ -220,6 +222,7 @@ pub fn values(fig: Figure, a: &Analysis) -> Vec<(String, String)> {
             ]
         }
         Figure::Displacement | Figure::Amplitude | Figure::Phase => Vec::new(),
+        Figure::Wings => super::wings::values_for(a),
     }
 }
 
@@ -232,6 +235,7 @@ pub fn description(fig: Figure, a: &Analysis, c: &Curves) -> String {
         Figure::Phase => phase(a, c),
         Figure::PhaseTriangle => triangle(a),
         Figure::Roots => roots(a),
+        Figure::Wings => super::wings::paragraph_for(a),
     }
 }
 

@@ -385,6 +385,8 @@ pub enum Figure {
     Phase,
     PhaseTriangle,
     Roots,
+    /// Several wings of different ω0 under one drive.
+    Wings,
 }
 
 const FIGURES: &[(&str, Figure)] = &[
@@ -394,6 +396,7 @@ const FIGURES: &[(&str, Figure)] = &[
     ("phase", Figure::Phase),
     ("phase_triangle", Figure::PhaseTriangle),
     ("roots", Figure::Roots),
+    ("wings", Figure::Wings),
 ];
 
 impl Figure {
@@ -413,6 +416,7 @@ impl Figure {
             Figure::Phase => "Phase lag φ(ω)",
             Figure::PhaseTriangle => "Phase triangle of p(iω)",
             Figure::Roots => "Roots in the complex plane",
+            Figure::Wings => "Five wings on one drive",
         }
     }
 }

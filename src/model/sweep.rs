@@ -62,13 +62,7 @@ impl Sweep {
 
     /// As [`Sweep::new`] with the step given (longer when the sweep would take more than
     /// [`MAX_STEPS`]).
-    pub fn with_step(
-        params: &Params,
-        from: f64,
-        to: f64,
-        rate: f64,
-        step: f64,
-    ) -> Option<Sweep> {
+    pub fn with_step(params: &Params, from: f64, to: f64, rate: f64, step: f64) -> Option<Sweep> {
         let ok = [from, to, rate, step].iter().all(|v| v.is_finite());
         if !ok || from < 0.0 || to <= from || rate <= 0.0 || step <= 0.0 {
             return None;

@@ -113,6 +113,7 @@ fn plot_name(kind: PlotKind) -> &'static str {
         PlotKind::Displacement => "displacement",
         PlotKind::Amplitude => "amplitude",
         PlotKind::Phase => "phase",
+        PlotKind::Wings => "wings",
     }
 }
 

@@ -23,6 +23,8 @@ pub enum PlotKind {
     Amplitude,
     /// φ(ω), with ω0 marked
     Phase,
+    /// Five wings of different ω0 on one drive: each one's amplitude and phase, in words
+    Wings,
 }
 
 impl PlotKind {
@@ -31,6 +33,7 @@ impl PlotKind {
             PlotKind::Displacement => Figure::Displacement,
             PlotKind::Amplitude => Figure::Amplitude,
             PlotKind::Phase => Figure::Phase,
+            PlotKind::Wings => Figure::Wings,
         }
     }
 }
@@ -312,7 +315,13 @@ pub fn plot(
     let fig = kind.figure();
     let d = figures::describe(fig, a, c, Moment::START);
     let Picture::Plot(plot) = &d.picture else {
-        return Err(TooNarrow { needed: 0 });
+        // A drawing (the wings) is printed as its values and what it shows.
+        let mut out = Out::new(Layout { width, ascii });
+        out.heading(fig.title(), '=');
+        out.para(&parameters_sentence(a));
+        out.blank();
+        body(&mut out, &d, rows);
+        return Ok(out.text());
     };
     let chart = chart_of(plot, ascii);
     let lines = chart.render(width, rows, ascii).ok_or(TooNarrow {

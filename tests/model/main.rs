@@ -7,3 +7,4 @@ mod model;
 mod reference;
 mod regimes;
 mod sweep;
+mod wings;

@@ -85,9 +85,15 @@ fn a_fast_sweep_peaks_later_and_lower() {
         let Some((w, a)) = s.peak() else {
             panic!("no peak")
         };
-        assert!(a <= amax * 1.001, "rate {rate}: peak {a} above A(ω_r) {amax}");
+        assert!(
+            a <= amax * 1.001,
+            "rate {rate}: peak {a} above A(ω_r) {amax}"
+        );
         if let Some((w0, a0)) = last {
-            assert!(w > w0, "rate {rate}: peak at ω = {w}, slower sweep's at {w0}");
+            assert!(
+                w > w0,
+                "rate {rate}: peak at ω = {w}, slower sweep's at {w0}"
+            );
             assert!(a < a0, "rate {rate}: peak {a}, slower sweep's {a0}");
         }
         last = Some((w, a));

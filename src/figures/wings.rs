@@ -1,0 +1,301 @@
+//! Several wings on one drive: five wings with the student's mass and damper but springs
+//! of different stiffness, all under the same force F0·cos(ωt). Each swings in its own
+//! steady state A·cos(ωt − φ); the one whose natural frequency lies nearest the drive
+//! answers most and stands out (drawn in the full line, in colour, its amplitude marked
+//! ▶). The animation moves them together.
+
+use super::{At, Coord, Description, Drawing, Figure, Ink, Item, Moment, PER_S, Pen, Picture};
+use crate::format::{degrees, num};
+use crate::model::response::{amplitude_at, phase_at};
+use crate::model::{Analysis, Curves};
+
+/// The natural frequencies of the wings, as multiples of the centre of the spread.
+pub const SPREAD: [f64; 5] = [0.5, 0.75, 1.0, 1.25, 1.5];
+
+/// One wing under the common drive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OnDrive {
+    /// Its natural frequency ω0 = √(k/m), s⁻¹.
+    pub omega0: f64,
+    /// Its spring, N/m.
+    pub stiffness: f64,
+    /// Its steady amplitude, m; None where it grows without bound (b = 0 at ω = ω0).
+    pub amplitude: Option<f64>,
+    /// Its phase lag behind the drive, rad.
+    pub phase: f64,
+    /// It is the student's own wing (the middle of a spread around its ω0).
+    pub yours: bool,
+}
+
+/// The centre of the spread: the student's ω0 when the drive falls among the wings
+/// spread around it, else the drive's ω (so it always falls among them).
+fn centre(a: &Analysis) -> (f64, bool) {
+    let (w0, w) = (a.omega0, a.params.omega);
+    let inside = w >= SPREAD[0] * w0 && w <= SPREAD[SPREAD.len() - 1] * w0;
+    if w0 > 0.0 && inside {
+        (w0, true)
+    } else if w > 0.0 {
+        (w, false)
+    } else if w0 > 0.0 {
+        (w0, true)
+    } else {
+        (1.0, false)
+    }
+}
+
+/// The wings and their steady swings under the drive of `a`.
+pub fn wings(a: &Analysis) -> Vec<OnDrive> {
+    let (c, around_yours) = centre(a);
+    let m = a.params.mass;
+    SPREAD
+        .iter()
+        .map(|&f| {
+            let omega0 = c * f;
+            let omega0_sq = omega0 * omega0;
+            OnDrive {
+                omega0,
+                stiffness: m * omega0_sq,
+                amplitude: amplitude_at(a.force_per_mass, a.p, omega0_sq, a.params.omega),
+                phase: phase_at(a.p, omega0_sq, a.params.omega),
+                yours: around_yours && f == 1.0,
+            }
+        })
+        .collect()
+}
+
+/// Which wing answers most: the largest amplitude (an unbounded one first); None when
+/// no wing moves (F0 = 0).
+pub fn loudest(ws: &[OnDrive]) -> Option<usize> {
+    let size = |w: &OnDrive| w.amplitude.unwrap_or(f64::INFINITY);
+    let (i, w) = ws
+        .iter()
+        .enumerate()
+        .max_by(|x, y| size(x.1).total_cmp(&size(y.1)))?;
+    (size(w) > 0.0).then_some(i)
+}
+
+fn amp_text(w: &OnDrive) -> String {
+    w.amplitude.map_or("∞".to_string(), num)
+}
+
+/// The figure's description (what [`super::describe`] returns for [`Figure::Wings`]).
+pub fn describe(a: &Analysis, _c: &Curves, m: Moment) -> Description {
+    let ws = wings(a);
+    let top = loudest(&ws);
+    Description {
+        figure: Figure::Wings,
+        picture: picture(a, &ws, top, m),
+        caption: caption(a, &ws, top),
+        legend: Vec::new(),
+        animated: true,
+        axes: None,
+        values: values(a, &ws, top),
+        paragraph: paragraph(a, &ws, top),
+    }
+}
+
+/// The key under the figure (for [`super::words::caption`]).
+pub fn caption_for(a: &Analysis) -> Vec<String> {
+    let ws = wings(a);
+    caption(a, &ws, loudest(&ws))
+}
+
+/// The labelled values (for [`super::words::values`]).
+pub fn values_for(a: &Analysis) -> Vec<(String, String)> {
+    let ws = wings(a);
+    values(a, &ws, loudest(&ws))
+}
+
+/// What the figure shows (for [`super::words::description`]).
+pub fn paragraph_for(a: &Analysis) -> String {
+    let ws = wings(a);
+    paragraph(a, &ws, loudest(&ws))
+}
+
+fn picture(a: &Analysis, ws: &[OnDrive], top: Option<usize>, m: Moment) -> Picture {
+    let t = m.t;
+    let w = a.params.omega;
+    // One scale for all, so the swings compare: the largest finite amplitude fills the
+    // travel; an unbounded wing swings the full travel.
+    let scale = ws.iter().filter_map(|w| w.amplitude).fold(0.0, f64::max);
+    // The support at the top, the masses swinging about the middle, the labels on the
+    // two bottom rows.
+    let (support, rest, travel) = (97.0, 53.0, 26.0);
+    let (half_w, half_h) = (6.0, 6.0);
+    let mut items = vec![Item::Segment {
+        from: (1.0, support),
+        to: (99.0, support),
+        ink: Ink::Guide,
+    }];
+    let n = ws.len() as f64;
+    for (i, wing) in ws.iter().enumerate() {
+        let x = 100.0 * (i as f64 + 0.5) / n;
+        let loud = top == Some(i);
+        let swing = match wing.amplitude {
+            Some(amp) if scale > 0.0 => amp / scale,
+            Some(_) => 0.0,
+            None => 1.0,
+        };
+        let y = rest + travel * swing * (w * t - wing.phase).cos();
+        // The spring: a zigzag from the support to the top of the mass.
+        let (from, to) = (support, y + half_h);
+        let zig: Vec<(f64, f64)> = (0..=8)
+            .map(|k| {
+                let dx = match k {
+                    0 | 8 => 0.0,
+                    k if k % 2 == 1 => -1.5,
+                    _ => 1.5,
+                };
+                (x + dx, from + (to - from) * f64::from(k) / 8.0)
+            })
+            .collect();
+        items.push(Item::Curve {
+            points: zig,
+            pen: Pen::Line,
+            ink: Ink::Companion,
+        });
+        // The mass: the loudest in the student's colour (and its label marked ▶, bold).
+        let (l, r, b, tt) = (x - half_w, x + half_w, y - half_h, y + half_h);
+        items.push(Item::Curve {
+            points: vec![(l, b), (r, b), (r, tt), (l, tt), (l, b)],
+            pen: Pen::Line,
+            ink: if loud { Ink::Current } else { Ink::Text },
+        });
+    }
+    for (i, wing) in ws.iter().enumerate() {
+        let x = 100.0 * (i as f64 + 0.5) / n;
+        let loud = top == Some(i);
+        let omega = format!("ω0={}", num(wing.omega0));
+        let amp = format!("{}A={}", if loud { "▶" } else { "" }, amp_text(wing));
+        for (text, rows) in [(omega, 1.5), (amp, 0.5)] {
+            let cols = -(crate::text::width(&text) as f64 / 2.0).floor();
+            items.push(Item::Label {
+                at: At::Nudged {
+                    x: Coord::At(x),
+                    y: Coord::Low,
+                    cols,
+                    rows,
+                },
+                text,
+                ascii: None,
+                accent: loud,
+            });
+        }
+    }
+    Picture::Drawing(Drawing {
+        x: [0.0, 100.0],
+        y: [0.0, 100.0],
+        to_scale: false,
+        items,
+    })
+}
+
+fn caption(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> Vec<String> {
+    let loud = match top.and_then(|i| ws.get(i)) {
+        Some(w) => format!(
+            "▶ ω0 = {} answers ω = {} most",
+            num(w.omega0),
+            num(a.params.omega)
+        ),
+        None => "F0 = 0: no wing moves".to_string(),
+    };
+    vec![format!("{loud}; ω0 in {PER_S}, A in m")]
+}
+
+fn values(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> Vec<(String, String)> {
+    let pr = &a.params;
+    let mut v = vec![(
+        "drive".to_string(),
+        format!(
+            "F0·cos(ωt) with F0 = {} N and ω = {} {PER_S}, on every wing (m = {} kg, b = {} kg/s)",
+            num(pr.force),
+            num(pr.omega),
+            num(pr.mass),
+            num(pr.damping)
+        ),
+    )];
+    for (i, w) in ws.iter().enumerate() {
+        let mut label = format!(
+            "wing {}: ω0 = {} {PER_S} (k = {} N/m)",
+            i + 1,
+            num(w.omega0),
+            num(w.stiffness)
+        );
+        if w.yours {
+            label.push_str(", your wing");
+        }
+        let amp = match w.amplitude {
+            Some(amp) => format!("A = {} m", num(amp)),
+            None => "A unbounded: undamped and driven at its ω0".to_string(),
+        };
+        let mut value = match w.amplitude {
+            Some(_) => format!("{amp}, φ = {} ({} rad)", degrees(w.phase), num(w.phase)),
+            None => format!("{amp}, φ undefined"),
+        };
+        if top == Some(i) {
+            value.push_str(", answers most");
+        }
+        v.push((label, value));
+    }
+    v
+}
+
+fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
+    let w = a.params.omega;
+    let (c, yours) = centre(a);
+    let spread = if yours {
+        format!("spread around your wing's ω0 = {} {PER_S}", num(c))
+    } else {
+        format!("spread around the drive's ω = {} {PER_S}", num(c))
+    };
+    let first = format!(
+        "Five wings with the same mass and damper but springs of different stiffness, their \
+         natural frequencies {spread} (from {} to {} {PER_S}), hang under one drive \
+         F0·cos(ωt) at ω = {} {PER_S}. Each settles into its own steady swing A·cos(ωt − φ), \
+         all at the drive's frequency but each with its own amplitude and lag.",
+        num(ws.first().map_or(0.0, |w| w.omega0)),
+        num(ws.last().map_or(0.0, |w| w.omega0)),
+        num(w)
+    );
+    let Some(loud) = top.and_then(|i| ws.get(i)) else {
+        return format!("{first} With F0 = 0 there is no drive, and every wing stays at rest.");
+    };
+    let answer = match loud.amplitude {
+        None => format!(
+            " The wing with ω0 = {} {PER_S} is driven exactly at its own frequency with no \
+             damping: its swing grows without bound.",
+            num(loud.omega0)
+        ),
+        Some(amp) => format!(
+            " The wing whose ω0 = {} {PER_S} lies nearest the drive answers most, A = {} m; \
+             the further a wing's ω0 is from ω, the less it swings.",
+            num(loud.omega0),
+            num(amp)
+        ),
+    };
+    let lag = if w > 0.0 && a.p == 0.0 {
+        " With no damping each swings exactly in step with the push (φ = 0) when its ω0 is \
+         above the drive, and exactly against it (φ = 180°) when below."
+    } else if w > 0.0 {
+        " Wings stiffer than the drive's match (ω0 above ω) swing nearly in step with the \
+         push (φ under 90°); softer ones (ω0 below ω) lag it by more than a quarter cycle, \
+         the softest nearly against it."
+    } else {
+        " With ω = 0 the push is steady, so each wing just sags by F0/k: the softest sags most."
+    };
+    // How sharply the drive picks its wing: compare the two largest swings.
+    let mut sizes: Vec<f64> = ws.iter().filter_map(|w| w.amplitude).collect();
+    sizes.sort_by(|x, y| y.total_cmp(x));
+    let broad = match sizes.as_slice() {
+        [first, second, ..] if loud.amplitude.is_some() && *second > 0.9 * first => {
+            format!(
+                " With this much damping (p = b/2m = {} {PER_S}) the resonance is broad, so a \
+                 neighbour swings nearly as much; less damping makes the drive pick its wing \
+                 sharply.",
+                num(a.p)
+            )
+        }
+        _ => String::new(),
+    };
+    format!("{first}{answer}{lag}{broad}")
+}
