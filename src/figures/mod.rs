@@ -24,6 +24,8 @@
 //! the canvas would have kept both layouts while changing every printed plot and the
 //! ASCII output for no line of code saved.
 
+pub mod ghost;
+pub mod sweep;
 pub mod wings;
 pub mod words;
 
@@ -127,6 +129,9 @@ pub enum Pen {
     Steady,
     /// The transient's envelope: small dots.
     Envelope,
+    /// A ghost kept to compare against (see [`ghost`]): its own character, so it is
+    /// told apart without colour.
+    Ghost,
 }
 
 /// What a mark stands for, which a renderer turns into a colour.
@@ -138,6 +143,8 @@ pub enum Ink {
     /// The student's own value (ω, the time of the animation).
     Current,
     Text,
+    /// A ghost kept to compare against: dimmed.
+    Ghost,
 }
 
 /// Where an item appears.

@@ -268,6 +268,8 @@ pub fn chart_of(plot: &Plot, ascii: bool) -> chart::Chart {
                     mark: chart::Mark::Dots,
                 }),
                 Pen::Dots | Pen::Envelope => {}
+                // No printed command keeps a ghost; a third mark would need its own.
+                Pen::Ghost => {}
             },
             Item::Guide { from, to, show, .. } if *show != Show::Screen => {
                 use figures::Coord::At;

@@ -112,6 +112,14 @@ pub enum Action {
     Clock,
     /// Open the lesson's checkpoint.
     OpenCheckpoint,
+    /// Keep the figure's curves and the panel's values as a ghost to compare (`g`).
+    KeepGhost,
+    /// Let the ghost go (`G`).
+    ClearGhost,
+    /// Start a frequency sweep, or stop the one running (`w`).
+    ToggleSweep,
+    /// The next sweep rate (`W`).
+    SweepRate,
 }
 
 /// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
@@ -125,6 +133,25 @@ pub struct Animation {
 }
 
 pub const SPEEDS: [f64; 7] = [0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0];
+
+/// The rates a sweep's ω can rise at, s⁻² (W steps through them).
+pub const SWEEP_RATES: [f64; 6] = [0.02, 0.05, 0.1, 0.2, 0.5, 1.0];
+
+/// Values kept with `g` to compare against, and what they imply.
+#[derive(Debug, Clone)]
+pub struct Ghost {
+    pub params: Params,
+    pub analysis: Analysis,
+    pub curves: Curves,
+}
+
+/// A frequency sweep on screen (`w`): it runs until it reaches its end or `w` stops
+/// it, and stays drawn until Esc, another sweep or a change to m, k, b or F0.
+#[derive(Debug, Clone)]
+pub struct SweepRun {
+    pub sweep: crate::model::sweep::Sweep,
+    pub running: bool,
+}
 
 /// The lesson text with live values filled in, kept until the parameters or lesson change.
 pub use super::layout::LessonText;
@@ -171,6 +198,12 @@ pub struct App {
     pub lessons_dir: Option<std::path::PathBuf>,
     /// The lesson's checkpoint, while open, and where its answers are recorded.
     pub checkpoints: super::checkpoint::Checkpoints,
+    /// The ghost kept with `g`, drawn under the figure until `G`.
+    pub ghost: Option<Ghost>,
+    /// The frequency sweep started with `w`, while it is shown.
+    pub sweep: Option<SweepRun>,
+    /// How fast the next sweep's ω rises, s⁻² (one of [`SWEEP_RATES`]).
+    pub sweep_rate: f64,
     pub quit: bool,
 }
 
@@ -213,6 +246,9 @@ impl App {
             resume: None,
             lessons_dir: None,
             checkpoints: Default::default(),
+            ghost: None,
+            sweep: None,
+            sweep_rate: SWEEP_RATES[2],
             quit: false,
         };
         app.refresh_text();
@@ -278,8 +314,21 @@ impl App {
         };
     }
 
-    /// Recomputes everything derived, once, after the parameters changed.
+    /// Recomputes everything derived, once, after the parameters changed. A sweep of
+    /// another wing (m, k, b or F0 changed) is put away; ω changes nothing in a sweep.
     fn set_params(&mut self, params: Params) {
+        if let Some(run) = &self.sweep {
+            let was = run.sweep.params;
+            let same = Params {
+                omega: was.omega,
+                x0: was.x0,
+                v0: was.v0,
+                ..params
+            } == was;
+            if !same {
+                self.sweep = None;
+            }
+        }
         self.params = params;
         self.analysis = Analysis::new(&params);
         self.curves = Curves::new(&self.analysis);
@@ -427,6 +476,16 @@ pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) {
         if app.anim.playing {
             let t = app.anim.t + dt * app.anim.speed;
             app.anim.t = if t > app.curves.t_end { 0.0 } else { t };
+        }
+        if let Some(run) = app.sweep.as_mut()
+            && run.running
+            && !run.sweep.advance(dt * app.anim.speed)
+        {
+            run.running = false;
+            app.status = Some(format!(
+                "{}; w sweeps again",
+                crate::figures::sweep::status(&run.sweep, &app.analysis)
+            ));
         }
         return;
     }
@@ -601,6 +660,11 @@ impl App {
         self.mode = Mode::Practice;
     }
 
+    /// Something moves on its own (the animation or a sweep), so frames are due.
+    pub fn moving(&self) -> bool {
+        self.anim.playing || self.sweep.as_ref().is_some_and(|r| r.running)
+    }
+
     /// When the screen must next be drawn with no key pressed (the exam clock), if ever.
     pub fn wake_at(&self) -> Option<std::time::Instant> {
         let checkpoint = self.checkpoints.next_frame();
@@ -748,8 +812,49 @@ fn update_normal(app: &mut App, action: Action) {
                 }
             }
         }
-        // Esc closes boxes; on the lesson itself it does nothing (q and Ctrl-C quit).
-        Action::Cancel => {}
+        // Esc closes boxes; on the lesson itself it only puts a stopped sweep away (q and
+        // Ctrl-C quit).
+        Action::Cancel => {
+            if app.sweep.as_ref().is_some_and(|r| !r.running) {
+                app.sweep = None;
+                app.status = Some("sweep put away".to_string());
+            }
+        }
+        Action::KeepGhost => {
+            app.ghost = Some(Ghost {
+                params: app.params,
+                analysis: app.analysis,
+                curves: app.curves.clone(),
+            });
+            app.status = Some("ghost kept: change a value to compare; G clears it".to_string());
+        }
+        Action::ClearGhost => {
+            if app.ghost.take().is_some() {
+                app.status = Some("ghost cleared".to_string());
+            }
+        }
+        Action::ToggleSweep => toggle_sweep(app),
+        Action::SweepRate => {
+            let i = SWEEP_RATES
+                .iter()
+                .position(|&r| r == app.sweep_rate)
+                .map_or(0, |i| (i + 1) % SWEEP_RATES.len());
+            app.sweep_rate = SWEEP_RATES[i];
+            let running = app.sweep.as_ref().is_some_and(|r| r.running);
+            if running {
+                start_sweep(app);
+            }
+            app.status = Some(format!(
+                "sweep rate {} s⁻² (W: the next of {}){}",
+                crate::format::num(app.sweep_rate),
+                SWEEP_RATES.map(crate::format::num).join(", "),
+                if running {
+                    ": the sweep starts again"
+                } else {
+                    ""
+                }
+            ));
+        }
         Action::OpenPractice => {
             let seed = crate::practice::session::fresh_seed();
             app.open_practice(seed, false);
@@ -768,6 +873,51 @@ fn update_normal(app: &mut App, action: Action) {
             }
         }
         _ => {}
+    }
+}
+
+/// `w`: stops the sweep running, else starts one at the chosen rate.
+fn toggle_sweep(app: &mut App) {
+    if let Some(run) = app.sweep.as_mut()
+        && run.running
+    {
+        run.running = false;
+        app.status = Some(format!(
+            "sweep stopped at ω = {} s⁻¹ (the panel's ω is still {} s⁻¹); w sweeps again, Esc puts it away",
+            crate::format::num(run.sweep.omega()),
+            crate::format::num(app.params.omega)
+        ));
+        return;
+    }
+    start_sweep(app);
+}
+
+fn start_sweep(app: &mut App) {
+    let (from, to) = crate::figures::sweep::span(&app.analysis, &app.curves);
+    match crate::model::sweep::Sweep::new(&app.params, from, to, app.sweep_rate) {
+        Some(sweep) => {
+            let shown = app
+                .current_figure()
+                .is_some_and(crate::figures::sweep::drawn_on);
+            app.status = Some(format!(
+                "sweeping ω from {} to {} s⁻¹ at {} s⁻² (W: rate; w stops){}",
+                crate::format::num(from),
+                crate::format::num(to),
+                crate::format::num(app.sweep_rate),
+                if shown {
+                    ""
+                } else {
+                    "; it is drawn on X(t) and A(ω)"
+                }
+            ));
+            app.sweep = Some(SweepRun {
+                sweep,
+                running: true,
+            });
+        }
+        None => {
+            app.status = Some("no sweep here: this wing has no frequencies to sweep".to_string())
+        }
     }
 }
 

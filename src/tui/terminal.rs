@@ -445,7 +445,7 @@ fn draw(terminal: &mut Term, app: &App) -> io::Result<()> {
 /// moment here.
 fn wake_at(app: &App, next_frame: Instant, decoder: &Decoder) -> Option<Instant> {
     let deadlines = [
-        app.anim.playing.then_some(next_frame),
+        app.moving().then_some(next_frame),
         app.wake_at(),
         decoder.deadline(),
     ];
@@ -556,7 +556,7 @@ fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) ->
             next = rx.try_recv().ok();
         }
         decoder.timeout(Instant::now(), &mut events);
-        let was_playing = app.anim.playing;
+        let was_playing = app.moving();
         apply(app, &mut events, &mut after);
         if let Some(exit) = after.exit {
             return Ok(exit);
@@ -576,7 +576,7 @@ fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) ->
         } else if after.resize {
             resize(terminal, app)?;
         }
-        if app.anim.playing && !was_playing {
+        if app.moving() && !was_playing {
             last_tick = Instant::now();
             next_frame = last_tick + frame;
         }
@@ -587,7 +587,7 @@ fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) ->
         // passed, and schedule the next frame from the previous deadline so the rate
         // does not drift.
         let now = Instant::now();
-        if app.anim.playing && now >= next_frame {
+        if app.moving() && now >= next_frame {
             update(app, Action::Tick((now - last_tick).as_secs_f64()));
             last_tick = now;
             next_frame += frame;

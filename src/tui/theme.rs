@@ -111,6 +111,11 @@ impl Theme {
         self.color(Color::DarkGray)
     }
 
+    /// A ghost kept to compare against: dimmed (and drawn with a character of its own).
+    pub fn ghost(&self) -> Color {
+        self.color(Color::DarkGray)
+    }
+
     /// The current ω and the animation cursor.
     pub fn current(&self) -> Color {
         self.color(Color::Magenta)

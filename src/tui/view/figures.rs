@@ -37,7 +37,19 @@ pub fn render(app: &App, fig: Figure, area: Rect, buf: &mut Buffer, theme: &Them
         t: app.anim.t,
         playing: app.anim.playing,
     };
-    let d = crate::figures::describe(fig, &app.analysis, &app.curves, moment);
+    let mut d = crate::figures::describe(fig, &app.analysis, &app.curves, moment);
+    let swept = app.sweep.as_ref().map(|r| &r.sweep);
+    if let Some(s) = swept {
+        d = crate::figures::sweep::overlay(d, s, &app.analysis);
+    }
+    // On X(t) a sweep has its own time axis: a ghost of the unswept X(t) would not match.
+    if let Some(g) = &app.ghost
+        && !(swept.is_some() && fig == Figure::Displacement)
+    {
+        let was = crate::figures::describe(fig, &g.analysis, &g.curves, moment);
+        let key = crate::figures::ghost::legend(&g.params, &app.params);
+        d = crate::figures::ghost::overlay(d, &was, key);
+    }
     draw(&d, inner, buf, theme, app.anim.playing);
 }
 
@@ -45,15 +57,24 @@ pub fn render(app: &App, fig: Figure, area: Rect, buf: &mut Buffer, theme: &Them
 /// way Space turns an animated figure.
 pub fn draw(d: &Description, area: Rect, buf: &mut Buffer, theme: &Theme, playing: bool) {
     let mut key: Vec<String> = Vec::new();
+    let mut caption = d.caption.iter();
     if !d.legend.is_empty() {
         let entries: Vec<String> = d
             .legend
             .iter()
             .map(|(pen, what)| format!("{} {what}", symbol(*pen, theme)))
             .collect();
-        key.push(entries.join(", "));
+        let mut line = entries.join(", ");
+        // An entry ending in ':' (the ghost's) is followed by its values, the first
+        // caption line.
+        if line.ends_with(':')
+            && let Some(values) = caption.next()
+        {
+            line = format!("{line} {values}");
+        }
+        key.push(line);
     }
-    key.extend(d.caption.iter().cloned());
+    key.extend(caption.cloned());
     if d.animated
         && let Some(last) = key.last_mut()
     {
@@ -115,6 +136,8 @@ fn symbol(pen: Pen, theme: &Theme) -> char {
         (Pen::Steady, true) => '.',
         (Pen::Envelope | Pen::Dots, false) => '·',
         (Pen::Envelope | Pen::Dots, true) => ':',
+        (Pen::Ghost, false) => '░',
+        (Pen::Ghost, true) => 'o',
     }
 }
 
@@ -124,6 +147,7 @@ fn marker(pen: Pen, theme: &Theme) -> Marker {
         Pen::Dots => theme.dot_marker(),
         Pen::Steady => Marker::Custom(if theme.look.ascii { '.' } else { '•' }),
         Pen::Envelope => Marker::Custom(if theme.look.ascii { ':' } else { '·' }),
+        Pen::Ghost => Marker::Custom(symbol(pen, theme)),
     }
 }
 
@@ -134,6 +158,7 @@ fn color(ink: Ink, theme: &Theme) -> Color {
         Ink::Guide => theme.guide(),
         Ink::Current => theme.current(),
         Ink::Text => theme.text_color(),
+        Ink::Ghost => theme.ghost(),
     }
 }
 

@@ -221,7 +221,7 @@ fn lesson_text(app: &App, area: Rect, marked_below: bool, buf: &mut Buffer, them
 
 /// The footer's keys on a lesson, most needed first (the lessons' "Try this" prompts
 /// name s and the arrows themselves).
-const NORMAL_KEYS: [&str; 14] = [
+const NORMAL_KEYS: [&str; 16] = [
     "?help",
     "q quit",
     "↑↓ param",
@@ -236,6 +236,8 @@ const NORMAL_KEYS: [&str; 14] = [
     "f figure",
     "z big figure",
     "+- speed",
+    "g ghost",
+    "w sweep",
 ];
 
 fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
@@ -255,7 +257,14 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     } else {
         keys.to_string()
     };
-    let play = if app.anim.playing {
+    let sweeping = app.sweep.as_ref().filter(|r| r.running);
+    let play = if let Some(r) = sweeping {
+        format!(
+            " ▶ sweep ω = {:.2} s⁻¹ ×{} (w stops) ",
+            r.sweep.omega(),
+            app.anim.speed
+        )
+    } else if app.anim.playing {
         format!(" ▶ t = {:.1} s ×{} (+- speed) ", app.anim.t, app.anim.speed)
     } else {
         String::new()

@@ -98,6 +98,33 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         format!(" {}", super::fit(app.setup_name(), cols.saturating_sub(1))),
         theme.dim(),
     )));
+    // The ghost's values where they differ, and its amplitude: what `g` kept.
+    if let Some(g) = &app.ghost {
+        let mark = if theme.look.ascii { "o" } else { "░" };
+        lines.push(Line::from(Span::styled(
+            format!(" ghost {mark} (G clears)"),
+            theme.dim(),
+        )));
+        for &param in &Param::ALL {
+            if g.params.get(param) != app.params.get(param) {
+                lines.push(Line::from(Span::styled(
+                    format!(
+                        " {:<3}{:>10} {}",
+                        say(theme, param.symbol()),
+                        num(g.params.get(param)),
+                        say(theme, param.unit())
+                    ),
+                    theme.dim(),
+                )));
+            }
+        }
+        if let Some(amp) = g.analysis.amplitude() {
+            lines.push(Line::from(Span::styled(
+                format!(" {:<3}{:>10} m", "A", num(amp)),
+                theme.dim(),
+            )));
+        }
+    }
 
     // Messages: an input error first, else the last status.
     let message = match &app.mode {

@@ -1,0 +1,242 @@
+//! A ghost to compare: the same figure described for values kept earlier, its curves
+//! laid under the current figure's in [`Pen::Ghost`] and [`Ink::Ghost`] (a character of
+//! their own and a dimmed colour), the ranges widened to hold both, and a key line
+//! naming what differs ("ghost: b = 1800 kg/s"). Any renderer that draws a
+//! [`Description`] draws the ghost with it.
+
+use super::{Axis, Coord, Description, Drawing, Figure, Ink, Item, Pen, Picture, Plot};
+use crate::format::num;
+use crate::model::{Param, Params};
+
+/// The ghost's values that differ from `now`'s, as "b = 1800 kg/s".
+pub fn differences(ghost: &Params, now: &Params) -> Vec<String> {
+    Param::ALL
+        .iter()
+        .filter(|&&p| ghost.get(p) != now.get(p))
+        .map(|&p| format!("{} = {} {}", p.symbol(), num(ghost.get(p)), p.unit()))
+        .collect()
+}
+
+/// The key line for the ghost: what differs, or that nothing does yet.
+pub fn legend(ghost: &Params, now: &Params) -> String {
+    let diff = differences(ghost, now);
+    if diff.is_empty() {
+        "ghost: the same values (change one to compare)".to_string()
+    } else {
+        format!("ghost: {}", diff.join(", "))
+    }
+}
+
+/// The figures a ghost is drawn on: the plots and the drawings to scale (the roots,
+/// the phase triangle). The wing and the wings are schematics that move: a second,
+/// still wing over them would say nothing.
+pub fn drawn_on(fig: Figure) -> bool {
+    matches!(
+        fig,
+        Figure::Displacement
+            | Figure::Amplitude
+            | Figure::Phase
+            | Figure::PhaseTriangle
+            | Figure::Roots
+    )
+}
+
+/// The ghost's marks, taken from its own description: the main curves (and, on a
+/// drawing, the triangle's sides), and each root's ×.
+fn marks(items: &[Item]) -> Vec<Item> {
+    let ghost = |points: Vec<(f64, f64)>| Item::Curve {
+        points,
+        pen: Pen::Ghost,
+        ink: Ink::Ghost,
+    };
+    items
+        .iter()
+        .filter_map(|item| match item {
+            Item::Curve {
+                points,
+                ink: Ink::Curve,
+                ..
+            } => Some(ghost(points.clone())),
+            Item::Segment {
+                from,
+                to,
+                ink: Ink::Curve | Ink::Companion,
+            } => Some(ghost(vec![*from, *to])),
+            Item::Label {
+                at:
+                    super::At::Nudged {
+                        x: Coord::At(x),
+                        y: Coord::At(y),
+                        ..
+                    },
+                text,
+                accent: true,
+                ..
+            } if text == "×" => Some(Item::Points {
+                points: vec![(*x, *y)],
+                pen: Pen::Ghost,
+                ink: Ink::Ghost,
+            }),
+            _ => None,
+        })
+        .collect()
+}
+
+fn union(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+    [a[0].min(b[0]), a[1].max(b[1])]
+}
+
+/// `axis` widened to hold `other`, with `other`'s tick and end label where it reaches
+/// further.
+fn widen(axis: &mut Axis, other: &Axis) {
+    let [lo, hi] = axis.range;
+    for (v, l) in &other.ticks {
+        if *v < lo || *v > hi {
+            axis.ticks.push((*v, l.clone()));
+        }
+    }
+    if other.range[0] < lo {
+        axis.ends[0] = other.ends[0].clone();
+    }
+    if other.range[1] > hi {
+        axis.ends[1] = other.ends[1].clone();
+    }
+    axis.range = union(axis.range, other.range);
+}
+
+/// `now` with `ghost` (the same figure described for the kept values) drawn under it,
+/// and the key naming the difference `key` (see [`legend`]).
+pub fn overlay(mut now: Description, ghost: &Description, key: String) -> Description {
+    if !drawn_on(now.figure) || ghost.figure != now.figure {
+        now.caption.insert(
+            0,
+            format!("{key} (drawn on the plots, the triangle and the roots)"),
+        );
+        return now;
+    }
+    let drawn = match (&mut now.picture, &ghost.picture) {
+        (Picture::Plot(p), Picture::Plot(g)) => {
+            let Plot { x, y, items, .. } = p;
+            widen(x, &g.x);
+            widen(y, &g.y);
+            items.splice(0..0, marks(&g.items));
+            true
+        }
+        (Picture::Drawing(d), Picture::Drawing(g)) => {
+            let Drawing { x, y, items, .. } = d;
+            *x = union(*x, g.x);
+            *y = union(*y, g.y);
+            items.splice(0..0, marks(&g.items));
+            true
+        }
+        // A triangle shrunk to a point on either side: only the words compare.
+        _ => false,
+    };
+    if drawn {
+        // The entry ends in ':', so the screen writes the key's values after it on its line.
+        now.legend.push((Pen::Ghost, "ghost:"));
+        let values = key.strip_prefix("ghost: ").unwrap_or(&key).to_string();
+        now.caption.insert(0, values);
+    } else {
+        now.caption.insert(0, key);
+    }
+    now
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::figures::{Moment, describe};
+    use crate::model::{Analysis, Curves};
+
+    fn described(fig: Figure, p: &Params) -> Description {
+        let a = Analysis::new(p);
+        describe(fig, &a, &Curves::new(&a), Moment::START)
+    }
+
+    #[test]
+    fn the_key_names_each_value_that_differs() {
+        let was = Params::airplane_w();
+        let now = Params {
+            damping: 2400.0,
+            ..was
+        };
+        assert_eq!(legend(&was, &now), "ghost: b = 1800 kg/s");
+        let both = Params {
+            force: 900.0,
+            ..now
+        };
+        assert_eq!(legend(&was, &both), "ghost: b = 1800 kg/s, F0 = 1800 N");
+        assert!(legend(&was, &was).contains("same values"));
+    }
+
+    #[test]
+    fn the_ghost_curve_is_drawn_under_and_the_range_holds_both() {
+        let was = Params::airplane_w();
+        // Less damping: a taller peak than the current curve's.
+        let now = Params {
+            damping: 3600.0,
+            ..was
+        };
+        let d = overlay(
+            described(Figure::Amplitude, &now),
+            &described(Figure::Amplitude, &was),
+            legend(&was, &now),
+        );
+        let Picture::Plot(p) = &d.picture else {
+            panic!("a plot")
+        };
+        let Some(Item::Curve { points, pen, .. }) = p.items.first() else {
+            panic!("ghost first: {:?}", p.items.first())
+        };
+        assert_eq!(*pen, Pen::Ghost);
+        let top = points.iter().map(|q| q.1).fold(0.0, f64::max);
+        assert!(
+            top <= p.y.range[1] && top > 0.35,
+            "{top} in {:?}",
+            p.y.range
+        );
+        assert!(d.legend.contains(&(Pen::Ghost, "ghost:")));
+        assert_eq!(d.caption[0], "b = 1800 kg/s");
+    }
+
+    #[test]
+    fn every_curve_figure_gets_ghost_marks() {
+        let was = Params::airplane_w();
+        let now = Params { omega: 3.5, ..was };
+        for fig in [
+            Figure::Displacement,
+            Figure::Amplitude,
+            Figure::Phase,
+            Figure::PhaseTriangle,
+            Figure::Roots,
+        ] {
+            let d = overlay(
+                described(fig, &now),
+                &described(fig, &was),
+                legend(&was, &now),
+            );
+            let items = match &d.picture {
+                Picture::Plot(p) => &p.items,
+                Picture::Drawing(dr) => &dr.items,
+                Picture::Note(_) => panic!("{fig:?}: a note"),
+            };
+            let ghosts = items
+                .iter()
+                .filter(|i| {
+                    matches!(
+                        i,
+                        Item::Curve {
+                            pen: Pen::Ghost,
+                            ..
+                        } | Item::Points {
+                            pen: Pen::Ghost,
+                            ..
+                        }
+                    )
+                })
+                .count();
+            assert!(ghosts > 0, "{fig:?}");
+        }
+    }
+}
