@@ -193,7 +193,7 @@ fn picture(a: &Analysis, ws: &[OnDrive], top: Option<usize>, m: Moment) -> Pictu
 fn caption(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> Vec<String> {
     let loud = match top.and_then(|i| ws.get(i)) {
         Some(w) => format!(
-            "▶ ω0 = {} answers ω = {} most",
+            "▶ ω0 = {}, nearest the drive ω = {}, swings most",
             num(w.omega0),
             num(a.params.omega)
         ),

@@ -348,8 +348,15 @@ fn scroll_and_figure_keys() {
     assert!(a.scroll < 100, "scrolling stops at the end of the text");
     press(&mut a, KeyCode::Char('6'));
     let first = a.current_figure();
-    press(&mut a, KeyCode::Char('f'));
-    assert_ne!(a.current_figure(), first, "lesson 6 has two figures");
+    let mut seen = vec![first];
+    for _ in 0..2 {
+        press(&mut a, KeyCode::Char('f'));
+        assert!(
+            !seen.contains(&a.current_figure()),
+            "lesson 6 has three figures"
+        );
+        seen.push(a.current_figure());
+    }
     press(&mut a, KeyCode::Char('f'));
     assert_eq!(a.current_figure(), first);
 }

@@ -392,3 +392,221 @@ fn lesson_one_reads_to_its_try_this_in_four_keys() {
         "a line skipped: {seen:?}"
     );
 }
+
+const ASCII: Look = Look {
+    ascii: true,
+    no_color: true,
+};
+
+/// Every character printable ASCII (or a line break).
+fn all_ascii(text: &str) -> bool {
+    text.chars().all(|c| c == '\n' || (' '..='~').contains(&c))
+}
+
+/// Lesson 6's third figure: five wings on one drive, the loudest marked in words and
+/// with a character, in Unicode and ASCII, at 80×24 (as it comes and with z) and 120×40.
+#[test]
+fn wings_on_one_drive() {
+    for (look, tag, mark) in [
+        (Look::default(), "", "▶A=0.3549"),
+        (ASCII, "_ascii", ">A=0.3549"),
+    ] {
+        for (w, h, big) in [(80, 24, false), (80, 24, true), (120, 40, false)] {
+            let mut app = app_with(Params::airplane_w(), 5, look);
+            keys(&mut app, &[KeyCode::Char('f'), KeyCode::Char('f')]);
+            if big {
+                keys(&mut app, &[KeyCode::Char('z')]);
+            }
+            let text = screen(&mut app, w, h);
+            assert!(text.contains("Five wings on one drive"), "{text}");
+            // One wing is marked: its label alone carries the mark.
+            assert_eq!(text.matches(mark).count(), 1, "{text}");
+            let marked = &mark[..mark.len() - "0.3549".len()];
+            assert_eq!(text.matches(marked).count(), 1, "{text}");
+            if look.ascii {
+                assert!(all_ascii(&text), "{text}");
+            }
+            let big = if big { "_big" } else { "" };
+            snap!(format!("wings{tag}_{w}x{h}{big}"), text);
+        }
+    }
+}
+
+/// g keeps A(ω) as a ghost; b raised to 3000 kg/s draws both, with a key naming the
+/// ghost's b and the ghost in a character of its own (never colour alone).
+#[test]
+fn a_ghost_of_a_with_b_raised() {
+    for (look, tag, mark) in [(Look::default(), "", '░'), (ASCII, "_ascii", 'o')] {
+        for (w, h) in [(80, 24), (120, 40)] {
+            let mut app = app_with(Params::airplane_w(), 5, look);
+            keys(
+                &mut app,
+                &[
+                    KeyCode::Char('g'),
+                    KeyCode::Char('j'),
+                    KeyCode::Char('j'),
+                    KeyCode::Char('L'),
+                    KeyCode::Char('L'),
+                ],
+            );
+            assert_eq!(app.params.damping, 3000.0);
+            let text = screen(&mut app, w, h);
+            assert!(
+                text.contains(&format!("{mark} ghost: b = 1800 kg/s")),
+                "{text}"
+            );
+            // The ghost's marks in the plot itself, not only in the key.
+            let plotted = text
+                .lines()
+                .filter(|l| !l.contains("ghost"))
+                .any(|l| l.contains(&format!("{mark}{mark}")));
+            assert!(plotted, "{text}");
+            if look.ascii {
+                assert!(all_ascii(&text), "{text}");
+            }
+            snap!(format!("ghost_amplitude{tag}_{w}x{h}"), text);
+        }
+    }
+}
+
+/// A ghost on X(t) with NO_COLOR in Unicode: drawn in its own character too.
+#[test]
+fn a_ghost_of_x_without_colour() {
+    let look = Look {
+        ascii: false,
+        no_color: true,
+    };
+    let mut app = app_with(Params::airplane_w(), 2, look);
+    keys(&mut app, &[KeyCode::Char('g')]);
+    for _ in 0..4 {
+        keys(&mut app, &[KeyCode::Char('j')]);
+    }
+    keys(
+        &mut app,
+        &[KeyCode::Char('l'), KeyCode::Char('l'), KeyCode::Char('l')],
+    );
+    let text = screen(&mut app, 120, 40);
+    assert!(text.contains("░ ghost: ω = 2.646 s⁻¹"), "{text}");
+    assert!(text.contains("░░"), "{text}");
+    snap!("ghost_displacement_no_color_120x40", text);
+}
+
+/// g, then b changed: the key names the ghost's b; G clears it, and the ghost's lines go.
+#[test]
+fn g_then_b_shows_the_ghost_key_and_capital_g_clears_it() {
+    let mut app = app_with(Params::airplane_w(), 5, Look::default());
+    keys(&mut app, &[KeyCode::Char('g')]);
+    let same = screen(&mut app, 80, 24);
+    assert!(same.contains("ghost: the same values"), "{same}");
+    keys(
+        &mut app,
+        &[KeyCode::Char('j'), KeyCode::Char('j'), KeyCode::Char('l')],
+    );
+    let text = screen(&mut app, 80, 24);
+    assert!(text.contains("ghost: b = 1800 kg/s"), "{text}");
+    assert!(
+        text.contains("ghost ░ (G clears)"),
+        "the panel keeps the values: {text}"
+    );
+    // Two values changed: both named.
+    keys(&mut app, &[KeyCode::Char('j'), KeyCode::Char('l')]);
+    let text = screen(&mut app, 120, 40);
+    assert!(text.contains("ghost: b = 1800 kg/s, F0 = 1800 N"), "{text}");
+    keys(&mut app, &[KeyCode::Char('G')]);
+    let text = screen(&mut app, 80, 24);
+    assert!(!text.contains("ghost:") && !text.contains('░'), "{text}");
+    assert!(text.contains("ghost cleared"), "{text}");
+}
+
+fn sweeping(lesson: usize, look: Look, rate_keys: usize, seconds: f64) -> App {
+    let mut app = app_with(Params::airplane_w(), lesson, look);
+    for _ in 0..rate_keys {
+        keys(&mut app, &[KeyCode::Char('W')]);
+    }
+    keys(&mut app, &[KeyCode::Char('w')]);
+    let mut t = 0.0;
+    while t < seconds {
+        update(&mut app, Action::Tick(0.25));
+        t += 0.25;
+    }
+    app
+}
+
+/// A sweep at 0.5 s⁻² half way (3 s of 6.35) on X(t) and, further on, on A(ω).
+#[test]
+fn a_sweep_in_progress() {
+    for (look, tag) in [(Look::default(), ""), (ASCII, "_ascii")] {
+        for (w, h) in [(80, 24), (120, 40)] {
+            let mut app = sweeping(2, look, 2, 3.0);
+            let text = screen(&mut app, w, h);
+            assert!(text.contains("x(t) swept"), "{text}");
+            assert!(
+                text.contains(if look.ascii {
+                    "sweep w ="
+                } else {
+                    "sweep ω ="
+                }),
+                "{text}"
+            );
+            if look.ascii {
+                assert!(all_ascii(&text), "{text}");
+            }
+            snap!(format!("sweep_displacement{tag}_{w}x{h}"), text);
+        }
+    }
+    let mut app = sweeping(5, Look::default(), 2, 4.5);
+    let text = screen(&mut app, 120, 40);
+    assert!(
+        text.contains("swept swing") && text.contains("ω(t)"),
+        "{text}"
+    );
+    snap!("sweep_amplitude_120x40", text);
+}
+
+/// w starts a sweep that moves only with time, keeps the panel's ω, stops with w, and
+/// once stopped (or at its end) asks for no more frames.
+#[test]
+fn w_sweeps_and_stops_leaving_the_panel_omega() {
+    let mut app = sweeping(2, Look::default(), 0, 0.0);
+    let omega = app.params.omega;
+    assert!(app.moving(), "a running sweep needs frames");
+    let start = app.sweep.as_ref().map(|r| r.sweep.omega());
+    update(&mut app, Action::Tick(1.0));
+    let later = app.sweep.as_ref().map(|r| r.sweep.omega());
+    assert!(later > start, "{start:?} then {later:?}");
+    keys(&mut app, &[KeyCode::Char('w')]);
+    assert!(!app.moving(), "a stopped sweep needs no frames");
+    assert_eq!(app.params.omega, omega);
+    assert!(
+        app.status
+            .as_deref()
+            .is_some_and(|s| s.contains("sweep stopped"))
+    );
+    // Esc puts it away; w then starts afresh and, run to the end, stops by itself.
+    keys(&mut app, &[KeyCode::Esc]);
+    assert!(app.sweep.is_none());
+    keys(&mut app, &[KeyCode::Char('w')]);
+    for _ in 0..400 {
+        update(&mut app, Action::Tick(0.25));
+    }
+    assert!(!app.moving());
+    assert!(app.sweep.as_ref().is_some_and(|r| r.sweep.done()));
+    assert_eq!(app.params.omega, omega);
+    // Changing b puts a sweep of the old wing away; changing ω does not.
+    keys(
+        &mut app,
+        &[
+            KeyCode::Char('k'),
+            KeyCode::Char('k'),
+            KeyCode::Char('k'),
+            KeyCode::Char('l'),
+        ],
+    );
+    assert_eq!(app.selected, resonance::model::Param::Omega);
+    assert!(app.sweep.is_some());
+    keys(
+        &mut app,
+        &[KeyCode::Char('k'), KeyCode::Char('k'), KeyCode::Char('l')],
+    );
+    assert!(app.sweep.is_none());
+}
