@@ -55,7 +55,12 @@ pub fn wings(a: &Analysis) -> Vec<OnDrive> {
             OnDrive {
                 omega0,
                 stiffness: m * omega0_sq,
-                amplitude: amplitude_at(a.force_per_mass, a.p, omega0_sq, a.params.omega),
+                // No drive, no swing: even the wing at resonance with no damping stays still.
+                amplitude: if a.params.force == 0.0 {
+                    Some(0.0)
+                } else {
+                    amplitude_at(a.force_per_mass, a.p, omega0_sq, a.params.omega)
+                },
                 phase: phase_at(a.p, omega0_sq, a.params.omega),
                 yours: around_yours && f == 1.0,
             }

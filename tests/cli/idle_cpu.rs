@@ -297,3 +297,43 @@ fn the_exam_clock_ticks_with_no_key_and_stops_costing_once_marked() {
     );
     t.send(b"\x03");
 }
+
+/// A sweep draws while it runs; stopped with w, or at its end, it costs nothing.
+#[test]
+fn a_sweep_draws_while_it_runs_and_costs_nothing_once_stopped() {
+    let mut t = Pty::start(&["--lesson", "3"]);
+    t.wait_for("3/10");
+    let pid = t.child.process_id().unwrap();
+    let quiet = |t: &Pty, what: &str| {
+        std::thread::sleep(Duration::from_millis(300));
+        let before = cpu_ms(pid);
+        let out_before = *t.bytes.lock().unwrap();
+        std::thread::sleep(Duration::from_secs(2));
+        let cpu = cpu_ms(pid) - before;
+        let bytes = *t.bytes.lock().unwrap() - out_before;
+        eprintln!("{what}: 2 s used {cpu:.0} ms CPU, {bytes} bytes out");
+        assert!(cpu <= 10.0, "{what}: 2 s used {cpu} ms of CPU");
+        assert_eq!(bytes, 0, "{what}: the tutor kept drawing");
+    };
+    t.send(b"w");
+    t.wait_for("sweep ω =");
+    let out_before = *t.bytes.lock().unwrap();
+    std::thread::sleep(Duration::from_secs(1));
+    assert!(
+        *t.bytes.lock().unwrap() > out_before,
+        "a running sweep drew nothing"
+    );
+    t.send(b"w");
+    t.wait_for("sweep stopped at");
+    quiet(&t, "stopped with w");
+    // The fastest rate (three W from 0.1 s⁻²: 0.2, 0.5, 1) at ×16: over in a moment.
+    t.send(b"WWW++++w");
+    t.wait_for("sweep ω =");
+    let start = Instant::now();
+    while t.text().contains("▶ sweep ω") {
+        assert!(start.elapsed() < DEADLINE, "the sweep never ended");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    quiet(&t, "at its end");
+    t.send(b"\x03");
+}

@@ -741,3 +741,27 @@ fn the_phase_key_says_how_phi_crosses_omega0_on_screen_and_page() {
         }
     }
 }
+
+/// `plot wings` (and lesson 6's third figure) say each wing's ω0, amplitude and phase in
+/// words, the loudest named once; the amplitude is the one worked here from the equation.
+#[test]
+fn plot_wings_names_each_wing_and_the_one_that_answers() {
+    let text = ok(&["plot", "wings", "--width", "70"]);
+    assert!(text.starts_with("Five wings on one drive"), "{text}");
+    assert!(widest(&text) <= 70, "{text}");
+    // Wing 2 has ω0 = 0.75·3 s⁻¹, so k = 900·2.25² N/m; the drive is √7 s⁻¹.
+    let (m, b, f0, w) = (900.0, 1800.0, 1800.0, 7f64.sqrt());
+    let k = m * 2.25f64.powi(2);
+    let want = f0 / ((k - m * w * w).powi(2) + (b * w).powi(2)).sqrt();
+    let quoted = number_after(&text, "wing 2: ω0 = 2.25 s⁻¹ (k = 4556 N/m): A =");
+    assert!((quoted - want).abs() <= 5e-4 * want, "{quoted} vs {want}");
+    let flat = text.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert_eq!(flat.matches("rad), answers most").count(), 1, "{text}");
+    assert!(says(&text, "A = 0.3549 m, φ = 110.1° (1.922 rad), answers most"), "{text}");
+    let ascii = ok(&["plot", "wings", "--ascii", "--damping", "600"]);
+    assert!(printable_ascii(&ascii), "{ascii}");
+    assert!(says(&ascii, "wing 3: w0 = 3 s^-1 (k = 8100 N/m), your wing"), "{ascii}");
+    let lesson = ok(&["lesson", "6", "--print"]);
+    assert!(says(&lesson, "Figure 3 of 3: Five wings on one drive"), "{lesson}");
+    assert!(says(&lesson, "answers most"), "{lesson}");
+}

@@ -801,3 +801,28 @@ fn term_dumb_gets_a_message_pointing_at_the_plain_text() {
         );
     }
 }
+
+/// In a real terminal: g keeps a ghost, a changed b is named in the figure's key, G
+/// clears it; w starts a sweep (the footer follows its ω) and w stops it.
+#[test]
+fn g_keeps_a_ghost_capital_g_clears_it_and_w_sweeps() {
+    let mut t = Tutor::start(80, 24, &["--lesson", "6"], &[]);
+    t.wait_for_text("6/10 The resonant frequency");
+    t.send(b"g");
+    t.wait_for_text("ghost: the same values");
+    t.send(b"jjl");
+    t.wait_for_text("ghost: b = 1800 kg/s");
+    t.wait_for_text("ghost ░ (G clears)");
+    t.send(b"G");
+    t.wait_for_text("ghost cleared");
+    assert!(!t.text().contains("ghost:"), "{}", t.text());
+    t.send(b"w");
+    t.wait_for_text("▶ sweep ω =");
+    t.send(b"w");
+    t.wait_for_text("sweep stopped at");
+    assert!(!t.text().contains("▶ sweep ω"), "{}", t.text());
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+}

@@ -131,3 +131,17 @@ fn with_no_drive_no_wing_stands_out() {
         d.paragraph
     );
 }
+
+#[test]
+fn with_no_drive_and_no_damping_at_resonance_nothing_grows() {
+    let params = Params {
+        force: 0.0,
+        damping: 0.0,
+        omega: 3.0,
+        ..Params::airplane_w()
+    };
+    let a = Analysis::new(&params);
+    assert!(wings(&a).iter().all(|w| w.amplitude == Some(0.0)));
+    let d = describe(Figure::Wings, &a, &Curves::new(&a), Moment::START);
+    assert!(!d.paragraph.contains("without bound"), "{}", d.paragraph);
+}
