@@ -335,3 +335,53 @@ fn a_terminal_emulator_shows_exactly_what_the_app_drew() {
     }
     assert_eq!(frames, 2 * 10 * script(true).len());
 }
+
+/// A frame of a sweep (1/30 s of it) on X(t) and on A(ω), with a ghost kept and b
+/// changed, sends at most a quarter of a repaint, as a step does.
+#[test]
+fn a_sweep_frame_with_a_ghost_sends_at_most_a_quarter_of_a_repaint() {
+    for lesson in [2, 5] {
+        let mut app = App::new(
+            lessons::builtin().unwrap(),
+            Params::airplane_w(),
+            lesson,
+            Look::default(),
+        );
+        update(&mut app, Action::Resize(80, 24));
+        update(&mut app, Action::KeepGhost);
+        update(&mut app, Action::SelectNext);
+        update(&mut app, Action::SelectNext);
+        update(
+            &mut app,
+            Action::Step {
+                up: true,
+                coarse: true,
+            },
+        );
+        update(&mut app, Action::ToggleSweep);
+        let (mut term, count) = terminal(80, 24);
+        term.draw(|f| f.render_widget(&app, f.area())).unwrap();
+        count.take();
+        let mut frames = Vec::new();
+        for _ in 0..60 {
+            update(&mut app, Action::Tick(1.0 / 30.0));
+            term.draw(|f| f.render_widget(&app, f.area())).unwrap();
+            frames.push(count.take());
+        }
+        let (mut fresh, fresh_count) = terminal(80, 24);
+        fresh.draw(|f| f.render_widget(&app, f.area())).unwrap();
+        let full = fresh_count.take();
+        let med = median(&frames);
+        eprintln!(
+            "lesson {}, sweep frames with a ghost at 80x24: repaint {full} B; median {med} B ({:.1}%), largest {} B",
+            lesson + 1,
+            100.0 * med as f64 / full as f64,
+            frames.iter().max().unwrap_or(&0)
+        );
+        assert!(
+            med * 4 <= full,
+            "lesson {}: a sweep frame sent {med} bytes (median), over 25% of a {full}-byte repaint",
+            lesson + 1
+        );
+    }
+}
