@@ -757,11 +757,20 @@ fn plot_wings_names_each_wing_and_the_one_that_answers() {
     assert!((quoted - want).abs() <= 5e-4 * want, "{quoted} vs {want}");
     let flat = text.split_whitespace().collect::<Vec<_>>().join(" ");
     assert_eq!(flat.matches("rad), answers most").count(), 1, "{text}");
-    assert!(says(&text, "A = 0.3549 m, φ = 110.1° (1.922 rad), answers most"), "{text}");
+    assert!(
+        says(&text, "A = 0.3549 m, φ = 110.1° (1.922 rad), answers most"),
+        "{text}"
+    );
     let ascii = ok(&["plot", "wings", "--ascii", "--damping", "600"]);
     assert!(printable_ascii(&ascii), "{ascii}");
-    assert!(says(&ascii, "wing 3: w0 = 3 s^-1 (k = 8100 N/m), your wing"), "{ascii}");
+    assert!(
+        says(&ascii, "wing 3: w0 = 3 s^-1 (k = 8100 N/m), your wing"),
+        "{ascii}"
+    );
     let lesson = ok(&["lesson", "6", "--print"]);
-    assert!(says(&lesson, "Figure 3 of 3: Five wings on one drive"), "{lesson}");
+    assert!(
+        says(&lesson, "Figure 3 of 3: Five wings on one drive"),
+        "{lesson}"
+    );
     assert!(says(&lesson, "answers most"), "{lesson}");
 }
