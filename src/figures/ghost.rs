@@ -42,8 +42,17 @@ pub fn drawn_on(fig: Figure) -> bool {
 }
 
 /// The ghost's marks, taken from its own description: the main curves (and, on a
-/// drawing, the triangle's sides), and each root's ×.
-fn marks(items: &[Item]) -> Vec<Item> {
+/// drawing, the triangle's sides), and each root's ×; a mark the current figure draws
+/// exactly the same is left out (in its own character it would land a cell beside the
+/// current curve and look like a difference).
+fn marks(items: &[Item], now: &[Item]) -> Vec<Item> {
+    let same = |points: &Vec<(f64, f64)>| {
+        now.iter().any(|i| match i {
+            Item::Curve { points: p, .. } | Item::Points { points: p, .. } => p == points,
+            Item::Segment { from, to, .. } => *points == vec![*from, *to],
+            _ => false,
+        })
+    };
     let ghost = |points: Vec<(f64, f64)>| Item::Curve {
         points,
         pen: Pen::Ghost,
@@ -78,6 +87,10 @@ fn marks(items: &[Item]) -> Vec<Item> {
                 ink: Ink::Ghost,
             }),
             _ => None,
+        })
+        .filter(|m| match m {
+            Item::Curve { points, .. } => !same(points),
+            _ => true,
         })
         .collect()
 }
@@ -119,14 +132,16 @@ pub fn overlay(mut now: Description, ghost: &Description, key: String) -> Descri
             let Plot { x, y, items, .. } = p;
             widen(x, &g.x);
             widen(y, &g.y);
-            items.splice(0..0, marks(&g.items));
+            let ghost = marks(&g.items, items);
+            items.splice(0..0, ghost);
             true
         }
         (Picture::Drawing(d), Picture::Drawing(g)) => {
             let Drawing { x, y, items, .. } = d;
             *x = union(*x, g.x);
             *y = union(*y, g.y);
-            items.splice(0..0, marks(&g.items));
+            let ghost = marks(&g.items, items);
+            items.splice(0..0, ghost);
             true
         }
         // A triangle shrunk to a point on either side: only the words compare.
@@ -200,10 +215,45 @@ mod tests {
         assert_eq!(d.caption[0], "b = 1800 kg/s");
     }
 
+    /// The phase curve does not depend on ω: a ghost kept before ω changed matches it
+    /// and draws nothing over it (the key still says what differs).
+    #[test]
+    fn a_ghost_the_same_as_the_curve_is_not_drawn() {
+        let was = Params::airplane_w();
+        let now = Params { omega: 3.5, ..was };
+        let d = overlay(
+            described(Figure::Phase, &now),
+            &described(Figure::Phase, &was),
+            legend(&was, &now),
+        );
+        let Picture::Plot(p) = &d.picture else {
+            panic!("a plot")
+        };
+        let ghosts = p
+            .items
+            .iter()
+            .filter(|i| {
+                matches!(
+                    i,
+                    Item::Curve {
+                        pen: Pen::Ghost,
+                        ..
+                    }
+                )
+            })
+            .count();
+        assert_eq!(ghosts, 0);
+        assert!(d.caption[0].contains("ω = 2.646"), "{:?}", d.caption);
+    }
+
     #[test]
     fn every_curve_figure_gets_ghost_marks() {
         let was = Params::airplane_w();
-        let now = Params { omega: 3.5, ..was };
+        let now = Params {
+            damping: 1200.0,
+            omega: 3.5,
+            ..was
+        };
         for fig in [
             Figure::Displacement,
             Figure::Amplitude,

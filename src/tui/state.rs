@@ -814,12 +814,11 @@ fn update_normal(app: &mut App, action: Action) {
         }
         // Esc closes boxes; on the lesson itself it only puts a stopped sweep away (q and
         // Ctrl-C quit).
-        Action::Cancel => {
-            if app.sweep.as_ref().is_some_and(|r| !r.running) {
-                app.sweep = None;
-                app.status = Some("sweep put away".to_string());
-            }
+        Action::Cancel if app.sweep.as_ref().is_some_and(|r| !r.running) => {
+            app.sweep = None;
+            app.status = Some("sweep put away".to_string());
         }
+        Action::Cancel => {}
         Action::KeepGhost => {
             app.ghost = Some(Ghost {
                 params: app.params,
@@ -828,10 +827,9 @@ fn update_normal(app: &mut App, action: Action) {
             });
             app.status = Some("ghost kept: change a value to compare; G clears it".to_string());
         }
-        Action::ClearGhost => {
-            if app.ghost.take().is_some() {
-                app.status = Some("ghost cleared".to_string());
-            }
+        Action::ClearGhost if app.ghost.is_some() => {
+            app.ghost = None;
+            app.status = Some("ghost cleared".to_string());
         }
         Action::ToggleSweep => toggle_sweep(app),
         Action::SweepRate => {
