@@ -197,10 +197,9 @@ fn picture(a: &Analysis, ws: &[OnDrive], top: Option<usize>, m: Moment) -> Pictu
 
 fn caption(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> Vec<String> {
     let loud = match top.and_then(|i| ws.get(i)) {
-        Some(w) => format!(
-            "▶ ω0 = {}, nearest the drive ω = {}, swings most",
-            num(w.omega0),
-            num(a.params.omega)
+        Some(_) => format!(
+            "▶ swings most: k nearest mω² = {} N/m",
+            num(a.params.mass * a.params.omega * a.params.omega)
         ),
         None => "F0 = 0: no wing moves".to_string(),
     };
@@ -257,7 +256,8 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
         "Five wings with the same mass and damper but springs of different stiffness, their \
          natural frequencies {spread} (from {} to {} {PER_S}), hang under one drive \
          F0·cos(ωt) at ω = {} {PER_S}. Each settles into its own steady swing A·cos(ωt − φ), \
-         all at the drive's frequency but each with its own amplitude and lag.",
+         all at the drive's frequency but each with its own amplitude and lag (the figure \
+         shows these steady swings; how each wing starts is left out).",
         num(ws.first().map_or(0.0, |w| w.omega0)),
         num(ws.last().map_or(0.0, |w| w.omega0)),
         num(w)
@@ -272,10 +272,14 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
             num(loud.omega0)
         ),
         Some(amp) => format!(
-            " The wing whose ω0 = {} {PER_S} lies nearest the drive answers most, A = {} m; \
-             the further a wing's ω0 is from ω, the less it swings.",
+            " The wing with ω0 = {} {PER_S} answers most, A = {} m: its spring k = {} N/m \
+             comes nearest to mω² = {} N/m, the stiffness that would put its ω0 exactly on \
+             the drive (A depends on how far ω0² is from ω², not ω0 from ω). The further a \
+             wing's k is from mω², the less it swings.",
             num(loud.omega0),
-            num(amp)
+            num(amp),
+            num(loud.stiffness),
+            num(a.params.mass * w * w)
         ),
     };
     let lag = if w > 0.0 && a.p == 0.0 {
