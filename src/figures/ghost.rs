@@ -215,6 +215,28 @@ mod tests {
         assert_eq!(d.caption[0], "b = 1800 kg/s");
     }
 
+    /// On the moving drawings the ghost is not drawn, and the key says where it is.
+    #[test]
+    fn the_wing_drawings_say_where_the_ghost_is_drawn() {
+        let was = Params::airplane_w();
+        let now = Params {
+            damping: 2400.0,
+            ..was
+        };
+        for fig in [Figure::Wing, Figure::Wings] {
+            let d = overlay(
+                described(fig, &now),
+                &described(fig, &was),
+                legend(&was, &now),
+            );
+            assert_eq!(
+                d.caption[0],
+                "ghost: b = 1800 kg/s (drawn on the plots, the triangle and the roots)"
+            );
+            assert!(d.legend.iter().all(|(p, _)| *p != Pen::Ghost));
+        }
+    }
+
     /// The phase curve does not depend on ω: a ghost kept before ω changed matches it
     /// and draws nothing over it (the key still says what differs).
     #[test]
