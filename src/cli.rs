@@ -171,7 +171,8 @@ pub struct LessonArgs {
 
 #[derive(Debug, Clone, Args)]
 pub struct PlotArgs {
-    /// Which plot: X(t) with x_p, A(ω) with ω_r marked, or φ(ω)
+    /// Which plot: X(t) with x_p, A(ω) with ω_r marked, φ(ω), the Bode plots (gain in dB and
+    /// phase against log ω), or the mean power P(ω)
     #[arg(value_name = "PLOT")]
     pub kind: crate::plain::PlotKind,
     /// Columns of the whole plot, labels included [default: the terminal's width, or 80]

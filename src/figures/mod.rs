@@ -24,6 +24,8 @@
 //! the canvas would have kept both layouts while changing every printed plot and the
 //! ASCII output for no line of code saved.
 
+pub mod bode;
+pub mod energy;
 pub mod words;
 
 use crate::format::num;
@@ -270,6 +272,14 @@ impl Item {
 
 /// `fig` for the parameters `a` and their curves `c`, at the animation's moment `m`.
 pub fn describe(fig: Figure, a: &Analysis, c: &Curves, m: Moment) -> Description {
+    // The energy and Bode figures are described whole in their own modules.
+    match fig {
+        Figure::Energy => return typeset(energy::energy_figure(a, c, m)),
+        Figure::Power => return typeset(energy::power_figure(a, c)),
+        Figure::Bode => return typeset(bode::gain_figure(a)),
+        Figure::BodePhase => return typeset(bode::phase_figure(a)),
+        _ => {}
+    }
     let picture = match fig {
         Figure::Wing => wing(a, c, m),
         Figure::Displacement => Picture::Plot(displacement(a, c, m)),
@@ -277,6 +287,9 @@ pub fn describe(fig: Figure, a: &Analysis, c: &Curves, m: Moment) -> Description
         Figure::Phase => Picture::Plot(phase(a, c)),
         Figure::PhaseTriangle => triangle(a),
         Figure::Roots => roots(a),
+        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => {
+            Picture::Note(String::new())
+        }
     };
     typeset(Description {
         figure: fig,

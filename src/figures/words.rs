@@ -82,6 +82,8 @@ pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
             }
             key
         }
+        // Described whole in `energy` and `bode`, which `describe` calls instead.
+        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => Vec::new(),
         Figure::Roots => {
             let [r1, r2] = a.roots.shown;
             vec![
@@ -154,6 +156,7 @@ pub fn axes(fig: Figure, a: &Analysis, c: &Curves) -> Option<String> {
             }
         ),
         Figure::Wing | Figure::PhaseTriangle | Figure::Roots => return None,
+        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => return None,
     };
     Some(text)
 }
@@ -220,6 +223,7 @@ pub fn values(fig: Figure, a: &Analysis) -> Vec<(String, String)> {
             ]
         }
         Figure::Displacement | Figure::Amplitude | Figure::Phase => Vec::new(),
+        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => Vec::new(),
     }
 }
 
@@ -232,6 +236,7 @@ pub fn description(fig: Figure, a: &Analysis, c: &Curves) -> String {
         Figure::Phase => phase(a, c),
         Figure::PhaseTriangle => triangle(a),
         Figure::Roots => roots(a),
+        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => String::new(),
     }
 }
 
@@ -498,7 +503,7 @@ fn amplitude(a: &Analysis, c: &Curves) -> String {
 
 /// Two values that differ, each written with as few significant figures (from 4) as
 /// tell them apart: ω_r = 2.9999999 and ω0 = 3, not both "3".
-fn apart(x: f64, y: f64) -> (String, String) {
+pub(super) fn apart(x: f64, y: f64) -> (String, String) {
     let mut digits = 4;
     while digits < 17 && crate::format::sig(x, digits) == crate::format::sig(y, digits) {
         digits += 1;

@@ -385,6 +385,10 @@ pub enum Figure {
     Phase,
     PhaseTriangle,
     Roots,
+    Energy,
+    Power,
+    Bode,
+    BodePhase,
 }
 
 const FIGURES: &[(&str, Figure)] = &[
@@ -394,6 +398,10 @@ const FIGURES: &[(&str, Figure)] = &[
     ("phase", Figure::Phase),
     ("phase_triangle", Figure::PhaseTriangle),
     ("roots", Figure::Roots),
+    ("energy", Figure::Energy),
+    ("power", Figure::Power),
+    ("bode", Figure::Bode),
+    ("bode_phase", Figure::BodePhase),
 ];
 
 impl Figure {
@@ -413,6 +421,10 @@ impl Figure {
             Figure::Phase => "Phase lag φ(ω)",
             Figure::PhaseTriangle => "Phase triangle of p(iω)",
             Figure::Roots => "Roots in the complex plane",
+            Figure::Energy => "Energy along X(t)",
+            Figure::Power => "Mean power P(ω)",
+            Figure::Bode => "Bode plot: gain in dB",
+            Figure::BodePhase => "Bode plot: phase lag",
         }
     }
 }

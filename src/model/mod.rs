@@ -4,6 +4,7 @@
 pub mod analysis;
 pub mod curves;
 pub mod divided;
+pub mod energy;
 pub mod params;
 pub mod response;
 pub mod roots;

@@ -113,6 +113,8 @@ fn plot_name(kind: PlotKind) -> &'static str {
         PlotKind::Displacement => "displacement",
         PlotKind::Amplitude => "amplitude",
         PlotKind::Phase => "phase",
+        PlotKind::Bode => "bode",
+        PlotKind::Power => "power",
     }
 }
 

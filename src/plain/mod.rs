@@ -23,14 +23,26 @@ pub enum PlotKind {
     Amplitude,
     /// φ(ω), with ω0 marked
     Phase,
+    /// Bode plots: the gain in dB and the phase lag against log ω, two decades around ω0
+    Bode,
+    /// P(ω), the steady state's mean power, with ω0, ω_r and the half-power points marked
+    Power,
 }
 
 impl PlotKind {
+    /// The figure it prints first.
     pub fn figure(self) -> Figure {
+        self.figures()[0]
+    }
+
+    /// The figures it prints, one under another (the Bode plot is two).
+    pub fn figures(self) -> &'static [Figure] {
         match self {
-            PlotKind::Displacement => Figure::Displacement,
-            PlotKind::Amplitude => Figure::Amplitude,
-            PlotKind::Phase => Figure::Phase,
+            PlotKind::Displacement => &[Figure::Displacement],
+            PlotKind::Amplitude => &[Figure::Amplitude],
+            PlotKind::Phase => &[Figure::Phase],
+            PlotKind::Bode => &[Figure::Bode, Figure::BodePhase],
+            PlotKind::Power => &[Figure::Power],
         }
     }
 }
@@ -300,7 +312,9 @@ pub struct TooNarrow {
 }
 
 /// `resonance plot KIND`: the plot `width` columns wide with `rows` rows of plot area, the
-/// axes and marks in words above it.
+/// axes and marks in words above it (each plot in turn, when the kind has several). A
+/// figure that cannot be drawn for these parameters (no damping, no power) is said in
+/// words.
 pub fn plot(
     kind: PlotKind,
     a: &Analysis,
@@ -309,22 +323,31 @@ pub fn plot(
     rows: usize,
     ascii: bool,
 ) -> Result<String, TooNarrow> {
-    let fig = kind.figure();
-    let d = figures::describe(fig, a, c, Moment::START);
-    let Picture::Plot(plot) = &d.picture else {
-        return Err(TooNarrow { needed: 0 });
-    };
-    let chart = chart_of(plot, ascii);
-    let lines = chart.render(width, rows, ascii).ok_or(TooNarrow {
-        needed: chart.min_width(),
-    })?;
     let mut out = Out::new(Layout { width, ascii });
-    out.heading(fig.title(), '=');
-    out.para(&parameters_sentence(a));
-    if let Some(axes) = &d.axes {
-        out.para(axes);
+    for (i, &fig) in kind.figures().iter().enumerate() {
+        let d = figures::describe(fig, a, c, Moment::START);
+        if i > 0 {
+            out.blank();
+        }
+        out.heading(fig.title(), '=');
+        if i == 0 {
+            out.para(&parameters_sentence(a));
+        }
+        match &d.picture {
+            Picture::Plot(plot) => {
+                let chart = chart_of(plot, ascii);
+                let lines = chart.render(width, rows, ascii).ok_or(TooNarrow {
+                    needed: chart.min_width(),
+                })?;
+                if let Some(axes) = &d.axes {
+                    out.para(axes);
+                }
+                out.blank();
+                out.lines.extend(lines);
+            }
+            Picture::Note(note) => out.para(note),
+            Picture::Drawing(_) => return Err(TooNarrow { needed: 0 }),
+        }
     }
-    out.blank();
-    out.lines.extend(lines);
     Ok(out.text())
 }

@@ -1,0 +1,438 @@
+//! The energy figures, described whole (picture and words): the energy account along
+//! X(t), and the mean power P(ω) against the drive frequency.
+
+use super::{
+    At, Axis, Coord, Description, HEADROOM, Ink, Item, Moment, PER_S, Pen, Picture, Plot, Show,
+    thirds,
+};
+use crate::format::num;
+use crate::lessons::Figure;
+use crate::model::energy::{self, Ledger};
+use crate::model::{Analysis, Curves};
+
+/// Steps of the ledger the figure draws.
+const STEPS: usize = 200;
+
+/// The ledger at time t, read between the figure's samples (kinetic and potential
+/// energy exactly, the two works by straight lines between steps).
+fn at(ledger: &[Ledger], a: &Analysis, t: f64) -> Ledger {
+    let (kinetic, potential) = energy::held(a, t);
+    let i = ledger.partition_point(|l| l.t <= t).clamp(1, ledger.len().max(2) - 1);
+    let (lo, hi) = match (ledger.get(i - 1), ledger.get(i)) {
+        (Some(lo), Some(hi)) => (*lo, *hi),
+        _ => {
+            return Ledger {
+                t,
+                kinetic,
+                potential,
+                dissipated: 0.0,
+                supplied: 0.0,
+            };
+        }
+    };
+    let f = if hi.t > lo.t {
+        ((t - lo.t) / (hi.t - lo.t)).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    Ledger {
+        t,
+        kinetic,
+        potential,
+        dissipated: lo.dissipated + f * (hi.dissipated - lo.dissipated),
+        supplied: lo.supplied + f * (hi.supplied - lo.supplied),
+    }
+}
+
+/// The energy figure: KE, PE and the damper's work over the window of X(t), with the
+/// animation's time as a cursor.
+pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
+    let ledger = energy::ledger(a, c.t_end, STEPS);
+    let largest = ledger
+        .iter()
+        .map(|l| l.kinetic.max(l.potential).max(l.dissipated))
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    let now = at(&ledger, a, m.t.clamp(0.0, c.t_end));
+    let last = ledger.last().copied().unwrap_or(now);
+    let caption = vec![format!(
+        "t = {} s: KE {} J, PE {} J, damper has taken {} J, drive has given {} J",
+        num(now.t),
+        num(now.kinetic),
+        num(now.potential),
+        num(now.dissipated),
+        num(now.supplied)
+    )];
+    let paragraph = energy_words(a, c, &ledger, last);
+    if largest <= 0.0 {
+        return Description {
+            figure: Figure::Energy,
+            picture: Picture::Note(
+                "Nothing moves, so there is no energy to draw: the wing rests at x = 0 with \
+                 no drive."
+                    .to_string(),
+            ),
+            caption,
+            legend: Vec::new(),
+            animated: true,
+            axes: None,
+            values: Vec::new(),
+            paragraph,
+        };
+    }
+    let top = largest * HEADROOM;
+    let series = |f: fn(&Ledger) -> f64| -> Vec<(f64, f64)> {
+        ledger.iter().map(|l| (l.t, f(l).min(top))).collect()
+    };
+    let mut items = vec![
+        Item::Curve {
+            points: series(|l| l.dissipated),
+            pen: Pen::Line,
+            ink: Ink::Text,
+        },
+        Item::Points {
+            points: series(|l| l.potential),
+            pen: Pen::Steady,
+            ink: Ink::Companion,
+        },
+        Item::Curve {
+            points: series(|l| l.kinetic),
+            pen: Pen::Line,
+            ink: Ink::Curve,
+        },
+    ];
+    if last.dissipated > 0.0 {
+        items.push(Item::Label {
+            at: At::Nudged {
+                x: Coord::At(c.t_end),
+                y: Coord::At(last.dissipated.min(top)),
+                cols: -7.0,
+                rows: 0.6,
+            },
+            text: "damper".to_string(),
+            ascii: None,
+            accent: false,
+        });
+    }
+    if m.playing || m.t > 0.0 {
+        items.push(Item::Segment {
+            from: (now.t, 0.0),
+            to: (now.t, top),
+            ink: Ink::Current,
+        });
+    }
+    let plot = Plot {
+        x: Axis {
+            range: [0.0, c.t_end],
+            ticks: thirds(c.t_end),
+            name: "t (s)",
+            ends: ["0 s".to_string(), format!("{} s", num(c.t_end))],
+        },
+        y: Axis {
+            range: [0.0, top],
+            ticks: vec![(top, format!("{} J", num(top))), (0.0, "0 J".into())],
+            name: "",
+            ends: ["0 J".to_string(), format!("{} J", num(top))],
+        },
+        items,
+        markers: Vec::new(),
+    };
+    let axes = format!(
+        "Across: time t from 0 to {} s, the window of X(t). Up: energy from 0 to {} J. The \
+         line that climbs from 0 is the work the damper has taken, ∫b·x'² dt; the line that \
+         swings down to 0 twice a cycle is the kinetic energy ½m·x'²; the dots are the \
+         potential energy ½k·x².",
+        num(c.t_end),
+        num(top)
+    );
+    Description {
+        figure: Figure::Energy,
+        picture: Picture::Plot(plot),
+        caption,
+        legend: vec![(Pen::Line, "KE ½mx'²"), (Pen::Steady, "PE ½kx²")],
+        animated: true,
+        axes: Some(axes),
+        values: Vec::new(),
+        paragraph,
+    }
+}
+
+fn energy_words(a: &Analysis, c: &Curves, ledger: &[Ledger], last: Ledger) -> String {
+    let pr = &a.params;
+    let start = ledger.first().map_or(0.0, Ledger::stored);
+    let mut s = format!(
+        "Along X(t) the wing holds kinetic energy ½m·x'² and potential energy ½k·x², the \
+         damper turns ∫b·x'² dt into heat, and the drive does work ∫F0·cos(ωt)·x' dt. Over \
+         the first {} s the drive does {} J of work; at the end the wing holds {} J (it \
+         started with {} J) and the damper has taken {} J, so the work in equals what is \
+         held now, less the start, plus what the damper took.",
+        num(c.t_end),
+        num(last.supplied),
+        num(last.stored()),
+        num(start),
+        num(last.dissipated)
+    );
+    if pr.force == 0.0 {
+        s.push_str(if pr.damping > 0.0 {
+            " With F0 = 0 nothing is put in: the energy the wing starts with drains into the \
+             damper."
+        } else {
+            " With F0 = 0 and no damping nothing goes in or out: the wing keeps the energy \
+             it started with."
+        });
+        return s;
+    }
+    if a.unbounded() {
+        s.push_str(
+            " With p(iω) = 0 the drive keeps pace with the motion and feeds it every cycle: \
+             the stored energy grows without bound, like t².",
+        );
+        return s;
+    }
+    if pr.damping == 0.0 {
+        s.push_str(
+            " With no damping nothing is taken out: the damper's line stays at 0, and the \
+             drive's work only moves energy in and out of the swing, 0 on average over a \
+             long run.",
+        );
+        return s;
+    }
+    if let Some(st) = energy::steady(a) {
+        s.push_str(&format!(
+            " In the steady state the damper takes π·b·ω·A² = {} J each cycle, and the drive \
+             supplies it at the mean power ½·b·ω²·A² = {} W over the period 2π/ω = {} s: \
+             they balance, and the swing keeps its size.",
+            num(st.per_cycle),
+            num(st.mean_power),
+            num(std::f64::consts::TAU / pr.omega)
+        ));
+    } else if pr.omega == 0.0 {
+        s.push_str(
+            " A steady push does no work once the wing has stopped moving: in the long run \
+             nothing goes in and nothing is taken.",
+        );
+    }
+    s
+}
+
+/// Samples of P(ω) over the frequency axis of A(ω), with ω0 among them.
+fn power_curve(a: &Analysis, end: f64) -> Vec<(f64, f64)> {
+    let n = 240;
+    let mut ws: Vec<f64> = (0..=n).map(|i| end * i as f64 / n as f64).collect();
+    if a.omega0 > 0.0 && a.omega0 < end {
+        ws.push(a.omega0);
+        ws.sort_by(f64::total_cmp);
+    }
+    ws.into_iter()
+        .filter_map(|w| energy::mean_power_at(a, w).map(|p| (w, p)))
+        .filter(|(_, p)| p.is_finite())
+        .collect()
+}
+
+/// The power figure: P(ω) = ½·b·ω²·A(ω)², peaking at ω0, with ω_r and the half-power
+/// points marked.
+pub fn power_figure(a: &Analysis, c: &Curves) -> Description {
+    let pr = &a.params;
+    let paragraph = power_words(a, c);
+    let Some((w_peak, p_max)) = energy::power_peak(a).filter(|(_, p)| p.is_finite()) else {
+        let why = if pr.force == 0.0 {
+            "With F0 = 0 there is no drive, so no power goes in at any ω.".to_string()
+        } else {
+            format!(
+                "With no damping nothing takes energy out, so in the steady state the drive \
+                 supplies no power on average at any ω ≠ ω0; at ω0 = {} {PER_S} the swing \
+                 grows without bound and so does the power.",
+                num(a.omega0)
+            )
+        };
+        return Description {
+            figure: Figure::Power,
+            picture: Picture::Note(why),
+            caption: Vec::new(),
+            legend: Vec::new(),
+            animated: false,
+            axes: None,
+            values: Vec::new(),
+            paragraph,
+        };
+    };
+    let end = c.omega_end;
+    let top = p_max * HEADROOM;
+    let mut items = Vec::new();
+    let mut markers = Vec::new();
+    let inside = |w: f64| w > 0.0 && w < end;
+    let mut row = 1.0;
+    if inside(w_peak) {
+        items.push(Item::guide(
+            (w_peak, 0.0),
+            (w_peak, top),
+            24,
+            Ink::Guide,
+            Show::Both,
+        ));
+        items.push(Item::label(At::UnderTop { x: w_peak, rows: row }, "ω0"));
+        row += 1.0;
+        markers.push((
+            w_peak,
+            format!(
+                "ω0 = {} {PER_S}: the peak, P = F0²/(2b) = {} W",
+                num(w_peak),
+                num(p_max)
+            ),
+        ));
+    } else {
+        markers.push((
+            0.0,
+            format!("ω → 0: P rises to F0²/(2b) = {} W", num(p_max)),
+        ));
+    }
+    if let Some(wr) = a.resonance.omega_r().filter(|&w| inside(w)) {
+        items.push(Item::guide((wr, 0.0), (wr, top), 24, Ink::Guide, Show::Screen));
+        items.push(Item::label(At::UnderTop { x: wr, rows: row }, "ωr"));
+    }
+    if let Some((lower, upper)) = energy::power_half_points(a) {
+        let half = p_max / 2.0;
+        let from = lower.unwrap_or(0.0);
+        items.push(Item::guide(
+            (from, half),
+            (upper.min(end), half),
+            30,
+            Ink::Companion,
+            Show::Screen,
+        ));
+        for w in lower.into_iter().chain([upper]).filter(|&w| inside(w)) {
+            markers.push((
+                w,
+                format!("ω = {} {PER_S}: half power, {} W", num(w), num(half)),
+            ));
+        }
+    }
+    items.push(Item::Curve {
+        points: power_curve(a, end)
+            .into_iter()
+            .map(|(w, p)| (w, p.min(top)))
+            .collect(),
+        pen: Pen::Line,
+        ink: Ink::Curve,
+    });
+    super::current_omega(&mut items, pr.omega, top);
+    let plot = Plot {
+        x: super::omega_axis(c),
+        y: Axis {
+            range: [0.0, top],
+            ticks: vec![(top, format!("{} W", num(top))), (0.0, "0 W".into())],
+            name: "",
+            ends: ["0 W".to_string(), format!("{} W", num(top))],
+        },
+        items,
+        markers,
+    };
+    let mut key = vec![format!("P(ω0) = {} W", num(p_max))];
+    if let Some(wr) = a.resonance.omega_r()
+        && let Some(p) = energy::mean_power_at(a, wr)
+    {
+        key.push(format!("P(ω_r) = {} W", num(p)));
+    }
+    key.push(format!(
+        "ω = {}: P = {}",
+        num(pr.omega),
+        energy::mean_power_at(a, pr.omega).map_or("unbounded".to_string(), |p| format!(
+            "{} W",
+            num(p)
+        ))
+    ));
+    let axes = format!(
+        "Across: drive frequency ω from 0 to {} {PER_S}. Up: mean power P from 0 to {} W, \
+         the power the drive supplies in the steady state; the dotted line marks ω0.",
+        num(end),
+        num(top)
+    );
+    Description {
+        figure: Figure::Power,
+        picture: Picture::Plot(plot),
+        caption: vec![key.join(", ")],
+        legend: Vec::new(),
+        animated: false,
+        axes: Some(axes),
+        values: Vec::new(),
+        paragraph,
+    }
+}
+
+fn power_words(a: &Analysis, c: &Curves) -> String {
+    let pr = &a.params;
+    let mut s = format!(
+        "P(ω) = ½·b·ω²·A(ω)² is the mean power the drive supplies in the steady state (and \
+         the damper takes), for drive frequencies from 0 to {} {PER_S}. ",
+        num(c.omega_end)
+    );
+    let Some((w_peak, p_max)) = energy::power_peak(a) else {
+        if pr.force == 0.0 {
+            s.push_str("With F0 = 0 there is no drive, so P = 0 at every ω.");
+        } else {
+            s.push_str(&format!(
+                "With no damping nothing takes energy out: P = 0 on average at every \
+                 ω ≠ ω0, and at ω0 = {} {PER_S} the swing, and the power it takes in, grow \
+                 without bound.",
+                num(a.omega0)
+            ));
+        }
+        return s;
+    };
+    if w_peak > 0.0 {
+        s.push_str(&format!(
+            "Written as ½·F0²·b/((k/ω − mω)² + b²) it is largest where k/ω = mω, at \
+             ω0 = {} {PER_S} exactly, with P = F0²/(2b) = {} W: there φ = 90°, so the force \
+             is in phase with the velocity x' and pushes the wing the way it is moving all \
+             cycle long.",
+            num(w_peak),
+            num(p_max)
+        ));
+    } else {
+        s.push_str(&format!(
+            "With no spring ω0 = 0: P falls from F0²/(2b) = {} W as ω → 0.",
+            num(p_max)
+        ));
+    }
+    if let Some(wr) = a.resonance.omega_r()
+        && let Some(p) = energy::mean_power_at(a, wr)
+    {
+        let (wr_s, w0_s) = super::words::apart(wr, a.omega0);
+        s.push_str(&format!(
+            " At ω_r = {wr_s} {PER_S}, where the amplitude peaks, it is only {} W: A is \
+             larger there than at ω0 = {w0_s}, but the force is partly in phase with the \
+             displacement, and that part does no work over a cycle.",
+            num(p)
+        ));
+    }
+    if let Some((lower, upper)) = energy::power_half_points(a) {
+        match lower {
+            Some(lo) => s.push_str(&format!(
+                " P falls to half its peak, {} W, at ω = {} and {} {PER_S}, the half-power \
+                 points: the width between them is {} {PER_S} = 2p = ω0/Q exactly, which is \
+                 why the bandwidth is called half-power.",
+                num(p_max / 2.0),
+                num(lo),
+                num(upper),
+                num(upper - lo)
+            )),
+            None => s.push_str(&format!(
+                " P falls to half, {} W, at ω = 2p = {} {PER_S}.",
+                num(p_max / 2.0),
+                num(upper)
+            )),
+        }
+    }
+    match energy::mean_power_at(a, pr.omega) {
+        Some(p) => s.push_str(&format!(
+            " Your drive, ω = {} {PER_S}, gets P = {} W.",
+            num(pr.omega),
+            num(p)
+        )),
+        None => s.push_str(&format!(
+            " Your drive, ω = {} {PER_S}, is where p(iω) = 0: no steady state.",
+            num(pr.omega)
+        )),
+    }
+    s
+}
