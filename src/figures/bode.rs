@@ -62,7 +62,7 @@ fn samples(a: &Analysis) -> impl Iterator<Item = f64> {
 /// What the gain is measured against, for the words.
 fn reference(a: &Analysis) -> &'static str {
     if a.params.stiffness > 0.0 {
-        "20·log10(A/A(0)), A(0) = F0/k the static deflection"
+        "20·log10(A/A(0)), with A(0) = F0/k the static deflection"
     } else {
         "20·log10(1/|p(iω)|) in dB relative to 1 s² (A per unit of F0/m), since with no \
          spring there is no static deflection A(0) to compare with"

@@ -35,7 +35,7 @@ pub enum Idea {
 }
 
 /// Practice's misconception ids, in its order (a test holds them to Practice's list).
-pub const PRACTICE_IDS: [&str; 13] = [
+pub const PRACTICE_IDS: [&str; 14] = [
     "natural_for_resonant",
     "damped_for_resonant",
     "natural_for_damped",
@@ -49,6 +49,7 @@ pub const PRACTICE_IDS: [&str; 13] = [
     "forgot_mass",
     "swapped_constants",
     "phase_lead",
+    "power_at_resonant",
 ];
 
 impl Idea {
@@ -65,7 +66,7 @@ impl Idea {
         Idea::NotDividedByM,
     ];
 
-    /// Every id a checkpoint may use: Practice's thirteen, then the checkpoints' own.
+    /// Every id a checkpoint may use: Practice's fourteen, then the checkpoints' own.
     pub fn all() -> impl Iterator<Item = Idea> {
         PRACTICE_IDS
             .into_iter()
@@ -572,6 +573,7 @@ pub fn label(name: &str) -> &str {
         "peak_A" => "A(ω_r)",
         "xp" => "x_p",
         "b_critical" => "b_crit",
+        "mean_power" => "P (W)",
         other => other,
     }
 }

@@ -78,6 +78,23 @@ pub enum Field {
     DnAbove,
     D2nPeak,
     Slope,
+    EnergyPerCycle,
+    MeanPower,
+    PowerMax,
+    PowerAtOmegaR,
+    KineticMax,
+    PotentialMax,
+    Period,
+    AmplitudeAtOmega0,
+    StoredAtOmega0,
+    LossAtOmega0,
+    QEnergy,
+    PowerLower,
+    PowerUpper,
+    PowerBandwidth,
+    GainDb,
+    PeakDb,
+    GainDbOmega0,
 }
 
 const FIELDS: &[(&str, Field)] = &[
@@ -151,6 +168,23 @@ const FIELDS: &[(&str, Field)] = &[
     ("dN_above", Field::DnAbove),
     ("d2N_peak", Field::D2nPeak),
     ("slope", Field::Slope),
+    ("energy_per_cycle", Field::EnergyPerCycle),
+    ("mean_power", Field::MeanPower),
+    ("power_max", Field::PowerMax),
+    ("power_at_omega_r", Field::PowerAtOmegaR),
+    ("KE_max", Field::KineticMax),
+    ("PE_max", Field::PotentialMax),
+    ("period", Field::Period),
+    ("A_omega0", Field::AmplitudeAtOmega0),
+    ("stored_omega0", Field::StoredAtOmega0),
+    ("loss_omega0", Field::LossAtOmega0),
+    ("Q_energy", Field::QEnergy),
+    ("power_lower", Field::PowerLower),
+    ("power_upper", Field::PowerUpper),
+    ("power_bandwidth", Field::PowerBandwidth),
+    ("gain_dB", Field::GainDb),
+    ("peak_dB", Field::PeakDb),
+    ("gain_dB_omega0", Field::GainDbOmega0),
 ];
 
 const NONE: &str = "none";
@@ -264,7 +298,41 @@ impl Field {
                 y.1 + a.p * y.0,
                 y.1.abs().max((a.p * y.0).abs()),
             )),
+            _ => opt(energy_value(self, a)),
         }
+    }
+}
+
+/// The energy and power placeholders (`model::energy`), None where a value does not exist.
+fn energy_value(f: Field, a: &Analysis) -> Option<f64> {
+    use crate::model::energy;
+    let pr = &a.params;
+    let steady = energy::steady(a);
+    let half = energy::power_half_points(a);
+    let q = energy::q_energies(a);
+    match f {
+        Field::EnergyPerCycle => steady.map(|s| s.per_cycle),
+        Field::MeanPower => steady.map(|s| s.mean_power),
+        Field::PowerMax => energy::power_peak(a).map(|p| p.1),
+        Field::PowerAtOmegaR => a
+            .resonance
+            .omega_r()
+            .and_then(|w| energy::mean_power_at(a, w)),
+        Field::KineticMax => steady.map(|s| s.kinetic_peak),
+        Field::PotentialMax => steady.map(|s| s.potential_peak),
+        Field::Period => (pr.omega > 0.0).then(|| std::f64::consts::TAU / pr.omega),
+        Field::AmplitudeAtOmega0 => q.and_then(|_| a.amplitude_at(a.omega0)),
+        Field::StoredAtOmega0 => q.map(|q| q.0),
+        Field::LossAtOmega0 => q.map(|q| q.1),
+        Field::QEnergy => q.map(|(stored, lost)| std::f64::consts::TAU * stored / lost),
+        Field::PowerLower => half.and_then(|h| h.0),
+        Field::PowerUpper => half.map(|h| h.1),
+        // ω₊ − ω₋ = 2p exactly (the points are √(ω0² + p²) ± p).
+        Field::PowerBandwidth => half.and_then(|(lo, _)| lo.map(|_| 2.0 * a.p)),
+        Field::GainDb => energy::gain_db(a, pr.omega),
+        Field::PeakDb => a.resonance.omega_r().and_then(|w| energy::gain_db(a, w)),
+        Field::GainDbOmega0 => energy::gain_db(a, a.omega0),
+        _ => None,
     }
 }
 

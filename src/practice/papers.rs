@@ -1317,7 +1317,7 @@ fn average_power(s: &Sheet, v: usize) -> Parts {
             if let Some(wr) = a.resonance.omega_r() {
                 traps.push(named(
                     &[wr],
-                    Misconception::ResonantForNatural,
+                    Misconception::PowerAtResonant,
                     "That is ω_r, where the amplitude peaks; the power ½·b·ω²·A² peaks at ω0 = √(k/m) exactly.",
                 ));
             }

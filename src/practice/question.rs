@@ -322,13 +322,14 @@ impl Topic {
             Topic::CriticalDamping | Topic::RegimeFromSolution => "complementary",
             Topic::Period | Topic::FrequencyHz | Topic::LogDecrement => "complementary",
             Topic::DesignDamping | Topic::PeakAmplitude => "resonant-frequency",
-            Topic::EnergyPerCycle | Topic::AveragePower => "resonant-frequency",
+            Topic::EnergyPerCycle | Topic::AveragePower => "energy-power",
             Topic::SettlingTime => "steady-state",
             Topic::PureResonance => "exponential-response",
             Topic::ParticularSolution | Topic::SineDrive | Topic::ConstantDrive => {
                 "exponential-response"
             }
-            Topic::GeneralSolution | Topic::IvpSolution => "initial-conditions",
+            Topic::GeneralSolution => "general-solution",
+            Topic::IvpSolution => "initial-conditions",
         }
     }
 }
@@ -378,10 +379,13 @@ pub enum Misconception {
     SwappedConstants,
     /// A phase lead given instead of a lag.
     PhaseLead,
+    /// ω_r given where the drive's power peaks (at ω0): power in phase with the
+    /// displacement rather than the velocity.
+    PowerAtResonant,
 }
 
 impl Misconception {
-    pub const ALL: [Misconception; 13] = [
+    pub const ALL: [Misconception; 14] = [
         Misconception::NaturalForResonant,
         Misconception::DampedForResonant,
         Misconception::NaturalForDamped,
@@ -395,6 +399,7 @@ impl Misconception {
         Misconception::ForgotMass,
         Misconception::SwappedConstants,
         Misconception::PhaseLead,
+        Misconception::PowerAtResonant,
     ];
 
     /// The machine name, as `--mark --json` reports it.
@@ -413,6 +418,7 @@ impl Misconception {
             Misconception::ForgotMass => "forgot_mass",
             Misconception::SwappedConstants => "swapped_constants",
             Misconception::PhaseLead => "phase_lead",
+            Misconception::PowerAtResonant => "power_at_resonant",
         }
     }
 
@@ -460,6 +466,9 @@ impl Misconception {
             Misconception::PhaseLead => {
                 "That is a lead, not a lag: the response lags the drive by φ = arg p(iω), between 0 and π."
             }
+            Misconception::PowerAtResonant => {
+                "That is ω_r, where the amplitude peaks; power is force times velocity, largest with F in phase with x' (φ = 90°), at ω0 exactly."
+            }
         }
     }
 
@@ -483,6 +492,7 @@ impl Misconception {
             | Misconception::PhaseLead => Topic::Phase,
             Misconception::ForgotMass => Topic::Amplitude,
             Misconception::SwappedConstants => Topic::Constants,
+            Misconception::PowerAtResonant => Topic::AveragePower,
         }
     }
 }

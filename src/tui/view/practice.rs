@@ -567,6 +567,7 @@ pub fn misconception_words(m: Misconception) -> &'static str {
         Misconception::ForgotMass => "F0/k and F0/m confused",
         Misconception::SwappedConstants => "c1 and c2 swapped",
         Misconception::PhaseLead => "a phase lead given for a lag",
+        Misconception::PowerAtResonant => "ω_r given where the power peaks (at ω0)",
     }
 }
 
