@@ -201,18 +201,18 @@ fn ascii_is_every_byte_printable_ascii() {
 
 #[test]
 fn bad_lesson_numbers_and_flags_name_what_was_wrong() {
-    let err = usage_error(&["lesson", "11", "--print"]);
-    assert!(err.contains("'11'") && err.contains("<N>"), "{err}");
-    assert!(err.contains("10 lessons"), "{err}");
+    let err = usage_error(&["lesson", "13", "--print"]);
+    assert!(err.contains("'13'") && err.contains("<N>"), "{err}");
+    assert!(err.contains("12 lessons"), "{err}");
     let err = usage_error(&["lesson", "0", "--print"]);
     assert!(err.contains("'0'") && err.contains("<N>"), "{err}");
     assert!(err.contains("numbered from 1"), "{err}");
     // Without --print the number opens the tutor, and the error still names <N>.
-    let err = usage_error(&["lesson", "11"]);
-    assert!(err.contains("'11'") && err.contains("<N>"), "{err}");
+    let err = usage_error(&["lesson", "13"]);
+    assert!(err.contains("'13'") && err.contains("<N>"), "{err}");
     assert!(!err.contains("--lesson"), "{err}");
-    let err = usage_error(&["--lesson", "11"]);
-    assert!(err.contains("'11'") && err.contains("--lesson"), "{err}");
+    let err = usage_error(&["--lesson", "13"]);
+    assert!(err.contains("'13'") && err.contains("--lesson"), "{err}");
     let err = usage_error(&["lesson", "six", "--print"]);
     assert!(err.contains("whole number"), "{err}");
     let err = usage_error(&["lesson", "2", "--print", "--mass", "-1"]);
@@ -314,7 +314,7 @@ fn plot_flags_change_the_plot() {
 
 #[test]
 fn ascii_plots_use_ascii_characters() {
-    for kind in ["displacement", "amplitude", "phase"] {
+    for kind in ["displacement", "amplitude", "phase", "power"] {
         let text = ok(&["plot", kind, "--ascii", "--width", "60", "--height", "10"]);
         assert!(printable_ascii(&text), "{kind}");
         assert!(text.contains('*'), "{kind}: {text}");
@@ -602,6 +602,10 @@ fn every_figure_quotes_the_same_numbers_on_screen_and_on_the_page() {
         Figure::Phase,
         Figure::PhaseTriangle,
         Figure::Roots,
+        Figure::Energy,
+        Figure::Power,
+        Figure::Bode,
+        Figure::BodePhase,
     ];
     for params in regimes {
         let a = Analysis::new(&params);

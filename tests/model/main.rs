@@ -3,6 +3,7 @@
 //! text and plots in the edge regimes (`regimes`).
 
 mod common;
+mod energy;
 mod model;
 mod reference;
 mod regimes;
