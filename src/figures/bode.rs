@@ -145,7 +145,7 @@ pub fn gain_figure(a: &Analysis) -> Description {
     }
     if let Some((wr, g)) = peak {
         items.push(Item::accent(
-            At::nudged(wr.log10(), g.min(top), -2.0, 1.0),
+            At::nudged(wr.log10(), g.min(top), -6.0, 1.0),
             "peak",
         ));
         markers.push((

@@ -2,7 +2,7 @@
 //! X(t), and the mean power P(ω) against the drive frequency.
 
 use super::{
-    At, Axis, Coord, Description, HEADROOM, Ink, Item, Moment, PER_S, Pen, Picture, Plot, Show,
+    At, Axis, Description, HEADROOM, Ink, Item, Moment, PER_S, Pen, Picture, Plot, Show,
     thirds,
 };
 use crate::format::num;
@@ -56,7 +56,7 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
     let now = at(&ledger, a, m.t.clamp(0.0, c.t_end));
     let last = ledger.last().copied().unwrap_or(now);
     let caption = vec![format!(
-        "t = {} s: KE {} J, PE {} J, damper has taken {} J, drive has given {} J",
+        "t = {} s: KE {} J, PE {} J, damper took {} J, drive gave {} J",
         num(now.t),
         num(now.kinetic),
         num(now.potential),
@@ -101,19 +101,6 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
             ink: Ink::Curve,
         },
     ];
-    if last.dissipated > 0.0 {
-        items.push(Item::Label {
-            at: At::Nudged {
-                x: Coord::At(c.t_end),
-                y: Coord::At(last.dissipated.min(top)),
-                cols: -7.0,
-                rows: 0.6,
-            },
-            text: "damper".to_string(),
-            ascii: None,
-            accent: false,
-        });
-    }
     if m.playing || m.t > 0.0 {
         items.push(Item::Segment {
             from: (now.t, 0.0),
@@ -149,7 +136,11 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
         figure: Figure::Energy,
         picture: Picture::Plot(plot),
         caption,
-        legend: vec![(Pen::Line, "KE ½mx'²"), (Pen::Steady, "PE ½kx²")],
+        legend: vec![
+            (Pen::Line, "KE ½mx'²"),
+            (Pen::Steady, "PE ½kx²"),
+            (Pen::Line, "damper ∫bx'²dt (rising)"),
+        ],
         animated: true,
         axes: Some(axes),
         values: Vec::new(),
