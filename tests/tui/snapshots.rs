@@ -66,7 +66,9 @@ fn slug(name: &str) -> String {
 
 #[test]
 fn every_lesson_with_airplane_w() {
-    for lesson in 0..10 {
+    let count = lessons::builtin().unwrap().len();
+    assert_eq!(count, 12);
+    for lesson in 0..count {
         for (w, h) in [(80, 24), (120, 40)] {
             let mut app = app_with(Params::airplane_w(), lesson, Look::default());
             snap!(
@@ -78,9 +80,9 @@ fn every_lesson_with_airplane_w() {
 }
 
 #[test]
-fn lessons_4_to_9_under_each_other_setup() {
+fn lessons_4_to_11_under_each_other_setup() {
     for setup in &SETUPS[1..] {
-        for lesson in 3..9 {
+        for lesson in 3..11 {
             let mut app = app_with(setup.params, lesson, Look::default());
             snap!(
                 format!("lesson{:02}_{}_80x24", lesson + 1, slug(setup.name)),
@@ -106,6 +108,66 @@ fn ascii_lessons_5_to_7() {
         assert!(odd.is_empty(), "non-ASCII {odd:?} on lesson {}", lesson + 1);
         snap!(format!("lesson{:02}_ascii_80x24", lesson + 1), text);
     }
+}
+
+/// Lesson 11's four figures one after another (f), in Unicode and in ASCII without
+/// colour, at both sizes; at 80×24 also given the whole right side (z).
+#[test]
+fn lesson_11_energy_power_and_bode_figures() {
+    let figures = [
+        ("energy", "Energy along X(t)"),
+        ("power", "Mean power P(ω)"),
+        ("bode", "Bode plot: gain in dB"),
+        ("bode_phase", "Bode plot: phase lag"),
+    ];
+    let ascii = Look {
+        ascii: true,
+        no_color: true,
+    };
+    for (look, tag) in [(Look::default(), ""), (ascii, "_ascii")] {
+        for (w, h, zoom) in [(80, 24, false), (120, 40, false), (80, 24, true)] {
+            if zoom && look.ascii {
+                continue;
+            }
+            let mut app = app_with(Params::airplane_w(), 10, look);
+            if zoom {
+                keys(&mut app, &[KeyCode::Char('z')]);
+            }
+            for (i, (name, title)) in figures.iter().enumerate() {
+                if i > 0 {
+                    keys(&mut app, &[KeyCode::Char('f')]);
+                }
+                let text = screen(&mut app, w, h);
+                let title = if look.ascii {
+                    resonance::text::to_ascii(title)
+                } else {
+                    title.to_string()
+                };
+                assert!(text.contains(&title), "{name}:\n{text}");
+                if look.ascii {
+                    let odd: String = text
+                        .chars()
+                        .filter(|&c| c != '\n' && !(' '..='~').contains(&c))
+                        .collect();
+                    assert!(odd.is_empty(), "non-ASCII {odd:?} on {name}");
+                }
+                let size = if zoom { "zoom_80x24".to_string() } else { format!("{w}x{h}") };
+                snap!(format!("lesson11_{name}{tag}_{size}"), text);
+            }
+        }
+    }
+}
+
+/// The energy figure half way through its window, playing: the cursor stands at t and
+/// the key gives the account at that moment.
+#[test]
+fn the_energy_cursor_moves_through_the_account() {
+    let mut app = app_with(Params::airplane_w(), 10, Look::default());
+    keys(&mut app, &[KeyCode::Char('z')]);
+    app.anim.t = 3.0;
+    let text = screen(&mut app, 80, 24);
+    assert!(text.contains("t = 3 s: KE"), "{text}");
+    snap!("lesson11_energy_cursor_at_3s_zoom_80x24", text);
 }
 
 #[test]
