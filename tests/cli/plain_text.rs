@@ -390,7 +390,7 @@ fn lessons_tell_the_truth_without_a_spring() {
     let seven = lesson("7", &damped);
     assert!(!says(&seven, "x_c → 0"), "{seven}");
     assert!(says(&seven, "x_c = c1 + c2·e^(−2pt)"), "{seven}");
-    let nine = lesson("9", &damped);
+    let nine = lesson("10", &damped);
     assert!(
         !says(&nine, "each term of x_c carries a decaying"),
         "{nine}"
@@ -470,7 +470,7 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
         ok(&args)
     };
     // Undamped, ω = 2.8 near ω0 = 3: beats between A − C and A + C, never settling.
-    let beats = lesson("9", &["--damping", "0", "--omega", "2.8", "--x0", "0.1"]);
+    let beats = lesson("10", &["--damping", "0", "--omega", "2.8", "--x0", "0.1"]);
     assert!(says(&beats, "never settles onto x_p"), "{beats}");
     assert!(
         !says(&beats, "X(t) then follows the steady state"),
@@ -483,7 +483,7 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
         "A + C = {high}, integrated max {want}"
     );
     // Very light damping over 40 cycles: the quoted largest |X| is the true maximum.
-    let light = lesson("9", &["--damping", "1", "--omega", "3"]);
+    let light = lesson("10", &["--damping", "1", "--omega", "3"]);
     let t_end = number_after(&light, "over the first");
     let quoted = number_after(&light, "The largest |X| on the plot is");
     let (want, _) = rk4_max([900.0, 1.0, 8100.0, 1800.0, 3.0, 0.0, 0.0], t_end);
@@ -492,7 +492,7 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
         "quoted {quoted}, integrated {want}"
     );
     // A steady push deflects the wing to F0/k; nothing swings.
-    let push = lesson("9", &["--omega", "0", "--x0", "0.1"]);
+    let push = lesson("10", &["--omega", "0", "--x0", "0.1"]);
     assert!(says(&push, "static deflection F0/k = 0.2222 m"), "{push}");
     assert!(!says(&push, "swings with amplitude"), "{push}");
     assert!(!says(&push, "moves at the drive's frequency"), "{push}");
@@ -503,10 +503,10 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
     assert!(says(&six, "with F0 = 0 there is no drive"), "{six}");
     assert!(!says(&six, "the amplitude peaks at"), "{six}");
     assert!(!says(&six, "from 0 to 2.225e-308"), "{six}");
-    let nine = lesson("9", &["--force", "0", "--x0", "0.1"]);
+    let nine = lesson("10", &["--force", "0", "--x0", "0.1"]);
     assert!(says(&nine, "comes back to rest at x = 0"), "{nine}");
     assert!(!says(&nine, "swinging between ±0 m"), "{nine}");
-    for n in ["4", "5", "6", "9"] {
+    for n in ["4", "5", "6", "9", "10", "11"] {
         let text = lesson(n, &["--damping", "0", "--omega", "3", "--force", "0"]);
         assert!(!says(&text, "grows without bound"), "lesson {n}: {text}");
         assert!(!says(&text, "grows like t"), "lesson {n}: {text}");
@@ -526,7 +526,7 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
     );
     assert!(!says(&free, "grows like t²"), "{free}");
     // A steady push on an undamped wing: one vibration about F0/k, not beats.
-    let push = lesson("9", &["--damping", "0", "--omega", "0", "--x0", "0.1"]);
+    let push = lesson("10", &["--damping", "0", "--omega", "0", "--x0", "0.1"]);
     assert!(!says(&push, "beats"), "{push}");
     assert!(says(&push, "about the static deflection"), "{push}");
 }
@@ -743,5 +743,109 @@ fn the_phase_key_says_how_phi_crosses_omega0_on_screen_and_page() {
                 params.damping
             );
         }
+    }
+}
+
+macro_rules! snap {
+    ($name:expr, $text:expr) => {
+        insta::with_settings!({
+            snapshot_path => "../../snapshots",
+            prepend_module_to_snapshot => false,
+            omit_expression => true,
+        }, {
+            insta::assert_snapshot!($name, $text);
+        })
+    };
+}
+
+/// `lesson 11 --print`, `plot bode` and `plot power` as a user pipes them, at the two
+/// sizes the screen snapshots use, in Unicode and in ASCII.
+#[test]
+fn snapshots_of_lesson_11_and_the_bode_and_power_plots() {
+    for (w, h) in [(80, 24), (120, 40)] {
+        for ascii in [false, true] {
+            let tag = if ascii { "_ascii" } else { "" };
+            let (ws, hs) = (w.to_string(), (h - 8).to_string());
+            let mut args = vec!["lesson", "11", "--print", "--width", &ws];
+            if ascii {
+                args.push("--ascii");
+            }
+            let text = ok(&args);
+            assert!(widest(&text) <= w);
+            if ascii {
+                assert!(printable_ascii(&text));
+            }
+            snap!(format!("print_lesson11{tag}_{w}"), text);
+            for kind in ["bode", "power"] {
+                let mut args = vec!["plot", kind, "--width", &ws, "--height", &hs];
+                if ascii {
+                    args.push("--ascii");
+                }
+                let text = ok(&args);
+                assert!(widest(&text) <= w, "{kind}");
+                if ascii {
+                    assert!(printable_ascii(&text), "{kind}");
+                }
+                snap!(format!("plot_{kind}{tag}_{w}x{hs}"), text);
+            }
+        }
+    }
+}
+
+/// Airplane W's power and Bode numbers, each worked here by a second route: P(ω0) =
+/// F0²/(2b), P(ω_r) from A(ω_r) = 1/√8, the half-power points √10 ∓ 1, the peak gain
+/// 20·log10(A(ω_r)/A(0)) with A(0) = 2/9 m.
+#[test]
+fn plot_power_and_plot_bode_mark_the_right_frequencies() {
+    let text = ok(&["plot", "power"]);
+    assert!(text.starts_with("Mean power P(ω)"), "{text}");
+    assert!(says(&text, "ω0 = 3 s⁻¹: the peak, P = F0²/(2b) = 900 W"), "{text}");
+    let lo = 10f64.sqrt() - 1.0;
+    let hi = 10f64.sqrt() + 1.0;
+    for w in [lo, hi] {
+        let want = format!("ω = {}", resonance::format::num(w));
+        assert!(says(&text, &format!("{want} s⁻¹: half power, 450 W")), "{want}: {text}");
+    }
+    let text = ok(&["plot", "bode", "--width", "100"]);
+    assert!(text.starts_with("Bode plot: gain in dB"), "{text}");
+    assert!(says(&text, "Bode plot: phase lag"), "{text}");
+    assert!(says(&text, "from 0.3 to 30 s⁻¹, two decades"), "{text}");
+    assert!(says(&text, "the −40 dB/decade asymptote"), "{text}");
+    let peak = 20.0 * ((1.0 / 8f64.sqrt()) / (2.0 / 9.0)).log10();
+    let want = format!("ω_r = 2.646 s⁻¹: the peak, {} dB", resonance::format::sig(peak, 3));
+    assert!(says(&text, &want), "{want}: {text}");
+    // At ω0 the gain is 20·log10 Q, Q = 1.5.
+    let at_w0 = format!("the gain here is {} dB", resonance::format::sig(20.0 * 1.5f64.log10(), 3));
+    assert!(says(&text, &at_w0), "{at_w0}: {text}");
+    assert!(says(&text, "^ ω0 = 3 s⁻¹, where φ = 90°"), "{text}");
+}
+
+/// Where power or gain changes its nature the plots say so, never draw nonsense: no
+/// damping, no drive, no spring.
+#[test]
+fn power_and_bode_in_the_edge_regimes() {
+    let text = ok(&["plot", "power", "--damping", "0"]);
+    assert!(says(&text, "With no damping nothing takes energy out"), "{text}");
+    assert!(!text.contains('⠁'), "no plot is drawn: {text}");
+    let text = ok(&["plot", "power", "--force", "0"]);
+    assert!(says(&text, "With F0 = 0 there is no drive"), "{text}");
+    let text = ok(&["plot", "power", "--stiffness", "0", "--omega", "1"]);
+    assert!(says(&text, "ω → 0: P rises to F0²/(2b) = 900 W"), "{text}");
+    let text = ok(&["plot", "bode", "--stiffness", "0", "--omega", "1"]);
+    assert!(says(&text, "relative to 1 s²"), "{text}");
+    let text = ok(&["plot", "bode", "--damping", "0", "--omega", "2"]);
+    assert!(says(&text, "no damping, the gain is infinite"), "{text}");
+    assert!(says(&text, "where φ jumps from 0 to 180°"), "{text}");
+    let text = ok(&["lesson", "11", "--print", "--damping", "0", "--omega", "3"]);
+    assert!(says(&text, "the swing x_p = 0.3333 t sin(3t) grows without bound"), "{text}");
+    let text = ok(&["lesson", "11", "--print"]);
+    for phrase in [
+        "P = F0²/(2b) = 900 W",
+        "P is only 787.5 W",
+        "2π × 450 J / 1885 J = 1.5",
+        "Δω = 2 s⁻¹ = 2p = ω0/Q exactly",
+        "π·b·ω·A² = 1870 J",
+    ] {
+        assert!(says(&text, phrase), "{phrase}: {text}");
     }
 }
