@@ -118,7 +118,13 @@ pub fn gain_figure(a: &Analysis) -> Description {
     let mut markers = Vec::new();
     if a.omega0 > 0.0 {
         let l0 = a.omega0.log10();
-        items.push(Item::guide((l0, bottom), (l0, top), 20, Ink::Guide, Show::Both));
+        items.push(Item::guide(
+            (l0, bottom),
+            (l0, top),
+            20,
+            Ink::Guide,
+            Show::Both,
+        ));
         items.push(Item::label(
             At::Nudged {
                 x: Coord::At(l0),
@@ -171,11 +177,7 @@ pub fn gain_figure(a: &Analysis) -> Description {
         x: log_axis(a),
         y: Axis {
             range: [bottom, top],
-            ticks: vec![
-                (top, db(top)),
-                (0.0, "0 dB".into()),
-                (bottom, db(bottom)),
-            ],
+            ticks: vec![(top, db(top)), (0.0, "0 dB".into()), (bottom, db(bottom))],
             name: "",
             ends: [db(bottom), db(top)],
         },
@@ -275,9 +277,7 @@ fn gain_words(a: &Analysis, peak: Option<(f64, f64)>) -> String {
 /// The phase figure: φ against log10 ω, 90° at ω0.
 pub fn phase_figure(a: &Analysis) -> Description {
     let [lo, hi] = span(a);
-    let curve: Vec<(f64, f64)> = samples(a)
-        .map(|l| (l, a.phase_at(10f64.powf(l))))
-        .collect();
+    let curve: Vec<(f64, f64)> = samples(a).map(|l| (l, a.phase_at(10f64.powf(l)))).collect();
     let mut items = vec![
         Item::guide((lo, FRAC_PI_2), (hi, FRAC_PI_2), 40, Ink::Guide, Show::Both),
         Item::Curve {
@@ -289,14 +289,20 @@ pub fn phase_figure(a: &Analysis) -> Description {
     let mut markers = Vec::new();
     if a.omega0 > 0.0 {
         let l0 = a.omega0.log10();
-        items.insert(1, Item::guide((l0, 0.0), (l0, PI), 20, Ink::Guide, Show::Both));
+        items.insert(
+            1,
+            Item::guide((l0, 0.0), (l0, PI), 20, Ink::Guide, Show::Both),
+        );
         items.insert(2, Item::label(At::point(l0, PI * 0.08), "ω0"));
         markers.push((
             l0,
             if a.params.damping > 0.0 {
                 format!("ω0 = {} {PER_S}, where φ = 90°", num(a.omega0))
             } else {
-                format!("ω0 = {} {PER_S}, where φ jumps from 0 to 180°", num(a.omega0))
+                format!(
+                    "ω0 = {} {PER_S}, where φ jumps from 0 to 180°",
+                    num(a.omega0)
+                )
             },
         ));
     }

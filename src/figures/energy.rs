@@ -2,8 +2,7 @@
 //! X(t), and the mean power P(ω) against the drive frequency.
 
 use super::{
-    At, Axis, Description, HEADROOM, Ink, Item, Moment, PER_S, Pen, Picture, Plot, Show,
-    thirds,
+    At, Axis, Description, HEADROOM, Ink, Item, Moment, PER_S, Pen, Picture, Plot, Show, thirds,
 };
 use crate::format::num;
 use crate::lessons::Figure;
@@ -17,7 +16,9 @@ const STEPS: usize = 200;
 /// energy exactly, the two works by straight lines between steps).
 fn at(ledger: &[Ledger], a: &Analysis, t: f64) -> Ledger {
     let (kinetic, potential) = energy::held(a, t);
-    let i = ledger.partition_point(|l| l.t <= t).clamp(1, ledger.len().max(2) - 1);
+    let i = ledger
+        .partition_point(|l| l.t <= t)
+        .clamp(1, ledger.len().max(2) - 1);
     let (lo, hi) = match (ledger.get(i - 1), ledger.get(i)) {
         (Some(lo), Some(hi)) => (*lo, *hi),
         _ => {
@@ -261,7 +262,13 @@ pub fn power_figure(a: &Analysis, c: &Curves) -> Description {
             Ink::Guide,
             Show::Both,
         ));
-        items.push(Item::label(At::UnderTop { x: w_peak, rows: row }, "ω0"));
+        items.push(Item::label(
+            At::UnderTop {
+                x: w_peak,
+                rows: row,
+            },
+            "ω0",
+        ));
         row += 1.0;
         markers.push((
             w_peak,
@@ -278,7 +285,13 @@ pub fn power_figure(a: &Analysis, c: &Curves) -> Description {
         ));
     }
     if let Some(wr) = a.resonance.omega_r().filter(|&w| inside(w)) {
-        items.push(Item::guide((wr, 0.0), (wr, top), 24, Ink::Guide, Show::Screen));
+        items.push(Item::guide(
+            (wr, 0.0),
+            (wr, top),
+            24,
+            Ink::Guide,
+            Show::Screen,
+        ));
         items.push(Item::label(At::UnderTop { x: wr, rows: row }, "ωr"));
     }
     if let Some((lower, upper)) = energy::power_half_points(a) {
@@ -327,10 +340,8 @@ pub fn power_figure(a: &Analysis, c: &Curves) -> Description {
     key.push(format!(
         "ω = {}: P = {}",
         num(pr.omega),
-        energy::mean_power_at(a, pr.omega).map_or("unbounded".to_string(), |p| format!(
-            "{} W",
-            num(p)
-        ))
+        energy::mean_power_at(a, pr.omega)
+            .map_or("unbounded".to_string(), |p| format!("{} W", num(p)))
     ));
     let axes = format!(
         "Across: drive frequency ω from 0 to {} {PER_S}. Up: mean power P from 0 to {} W, \

@@ -6,10 +6,10 @@ use resonance::model::{Analysis, Curves, Params, SETUPS};
 use std::process::Command;
 
 #[test]
-fn the_ten_stages_load_in_order() {
+fn the_twelve_stages_load_in_order() {
     let ls = lessons::builtin().unwrap();
     let titles: Vec<&str> = ls.iter().map(|l| l.title.as_str()).collect();
-    assert_eq!(titles.len(), 10, "{titles:?}");
+    assert_eq!(titles.len(), 12, "{titles:?}");
     for (i, word) in [
         "Resonance",
         "Modelling",
@@ -19,7 +19,9 @@ fn the_ten_stages_load_in_order() {
         "resonant frequency",
         "complementary",
         "Initial conditions",
+        "general solution",
         "steady state",
+        "Energy and power",
         "Summary",
     ]
     .iter()
@@ -159,7 +161,7 @@ fn a_malformed_teacher_file_is_refused_with_file_and_line() {
 #[test]
 fn lesson_number_out_of_range_is_refused() {
     let out = Command::new(env!("CARGO_BIN_EXE_resonance"))
-        .args(["--lesson", "11"])
+        .args(["--lesson", "13"])
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
@@ -594,8 +596,74 @@ mod checkpoints {
     }
 
     #[test]
-    fn lesson_10_pure_resonance_grows_like_t() {
-        let (_, cp) = checkpoint(10);
+    fn lesson_9_a_new_start_changes_only_the_constants() {
+        let (_, cp) = checkpoint(9);
+        let a = w();
+        let after = Analysis::new(&cp.changed(&a).unwrap());
+        assert_eq!(after.params.x0, 0.1);
+        // x_p is the drive's alone: the same at every t.
+        for t in [0.0, 0.7, 2.1] {
+            assert_eq!(a.particular_at(t), after.particular_at(t));
+        }
+        // The new X starts where it was put, and the constants moved.
+        assert!((after.x(0.0) - 0.1).abs() < 1e-12);
+        assert!(
+            (after.c1 - a.c1 - 0.1).abs() < 1e-12,
+            "c1 takes the whole new x0"
+        );
+        let idea = |k: &str| {
+            resonance::practice::checkpoint::mark(&cp, k, &a)
+                .unwrap()
+                .idea
+                .map(Idea::id)
+        };
+        assert!(
+            resonance::practice::checkpoint::mark(&cp, "a", &a)
+                .unwrap()
+                .right
+        );
+        assert_eq!(idea("b"), Some("superposition_breaks"));
+        assert_eq!(idea("c"), Some("constants_from_start"));
+    }
+
+    #[test]
+    fn lesson_11_the_drive_gives_most_power_at_omega0() {
+        use resonance::model::energy;
+        let (_, cp) = checkpoint(11);
+        let a = w();
+        let after = Analysis::new(&cp.changed(&a).unwrap());
+        assert_eq!(after.params.omega, a.omega0);
+        // A scan of P(ω) for the wing finds its largest value where the change lands.
+        let best = (1..=60000)
+            .map(|i| f64::from(i) * 1e-4)
+            .max_by(|&p, &q| {
+                energy::mean_power_at(&a, p)
+                    .unwrap()
+                    .total_cmp(&energy::mean_power_at(&a, q).unwrap())
+            })
+            .unwrap();
+        assert!((best - after.params.omega).abs() <= 1e-4, "{best}");
+        let before = energy::steady(&a).unwrap().mean_power;
+        let now = energy::steady(&after).unwrap().mean_power;
+        assert!(now > before, "{now} W at ω0 against {before} W at ω_r");
+        let idea = |k: &str| {
+            resonance::practice::checkpoint::mark(&cp, k, &a)
+                .unwrap()
+                .idea
+                .map(Idea::id)
+        };
+        assert!(
+            resonance::practice::checkpoint::mark(&cp, "a", &a)
+                .unwrap()
+                .right
+        );
+        assert_eq!(idea("b"), Some("power_at_resonant"));
+        assert_eq!(idea("c"), Some("power_in_phase"));
+    }
+
+    #[test]
+    fn lesson_12_pure_resonance_grows_like_t() {
+        let (_, cp) = checkpoint(12);
         let a = w();
         let after = Analysis::new(&cp.changed(&a).unwrap());
         assert!(after.unbounded());

@@ -799,12 +799,18 @@ fn snapshots_of_lesson_11_and_the_bode_and_power_plots() {
 fn plot_power_and_plot_bode_mark_the_right_frequencies() {
     let text = ok(&["plot", "power"]);
     assert!(text.starts_with("Mean power P(ω)"), "{text}");
-    assert!(says(&text, "ω0 = 3 s⁻¹: the peak, P = F0²/(2b) = 900 W"), "{text}");
+    assert!(
+        says(&text, "ω0 = 3 s⁻¹: the peak, P = F0²/(2b) = 900 W"),
+        "{text}"
+    );
     let lo = 10f64.sqrt() - 1.0;
     let hi = 10f64.sqrt() + 1.0;
     for w in [lo, hi] {
         let want = format!("ω = {}", resonance::format::num(w));
-        assert!(says(&text, &format!("{want} s⁻¹: half power, 450 W")), "{want}: {text}");
+        assert!(
+            says(&text, &format!("{want} s⁻¹: half power, 450 W")),
+            "{want}: {text}"
+        );
     }
     let text = ok(&["plot", "bode", "--width", "100"]);
     assert!(text.starts_with("Bode plot: gain in dB"), "{text}");
@@ -812,10 +818,16 @@ fn plot_power_and_plot_bode_mark_the_right_frequencies() {
     assert!(says(&text, "from 0.3 to 30 s⁻¹, two decades"), "{text}");
     assert!(says(&text, "the −40 dB/decade asymptote"), "{text}");
     let peak = 20.0 * ((1.0 / 8f64.sqrt()) / (2.0 / 9.0)).log10();
-    let want = format!("ω_r = 2.646 s⁻¹: the peak, {} dB", resonance::format::sig(peak, 3));
+    let want = format!(
+        "ω_r = 2.646 s⁻¹: the peak, {} dB",
+        resonance::format::sig(peak, 3)
+    );
     assert!(says(&text, &want), "{want}: {text}");
     // At ω0 the gain is 20·log10 Q, Q = 1.5.
-    let at_w0 = format!("the gain here is {} dB", resonance::format::sig(20.0 * 1.5f64.log10(), 3));
+    let at_w0 = format!(
+        "the gain here is {} dB",
+        resonance::format::sig(20.0 * 1.5f64.log10(), 3)
+    );
     assert!(says(&text, &at_w0), "{at_w0}: {text}");
     assert!(says(&text, "^ ω0 = 3 s⁻¹, where φ = 90°"), "{text}");
 }
@@ -825,7 +837,10 @@ fn plot_power_and_plot_bode_mark_the_right_frequencies() {
 #[test]
 fn power_and_bode_in_the_edge_regimes() {
     let text = ok(&["plot", "power", "--damping", "0"]);
-    assert!(says(&text, "With no damping nothing takes energy out"), "{text}");
+    assert!(
+        says(&text, "With no damping nothing takes energy out"),
+        "{text}"
+    );
     assert!(!text.contains('⠁'), "no plot is drawn: {text}");
     let text = ok(&["plot", "power", "--force", "0"]);
     assert!(says(&text, "With F0 = 0 there is no drive"), "{text}");
@@ -837,7 +852,13 @@ fn power_and_bode_in_the_edge_regimes() {
     assert!(says(&text, "no damping, the gain is infinite"), "{text}");
     assert!(says(&text, "where φ jumps from 0 to 180°"), "{text}");
     let text = ok(&["lesson", "11", "--print", "--damping", "0", "--omega", "3"]);
-    assert!(says(&text, "the swing x_p = 0.3333 t sin(3t) grows without bound"), "{text}");
+    assert!(
+        says(
+            &text,
+            "the swing x_p = 0.3333 t sin(3t) grows without bound"
+        ),
+        "{text}"
+    );
     let text = ok(&["lesson", "11", "--print"]);
     for phrase in [
         "P = F0²/(2b) = 900 W",

@@ -98,18 +98,25 @@ fn the_energy_account_balances_and_matches_an_independent_integration() {
         let e0 = held(&p, start);
         let mut s = start;
         for (i, want) in ledger.iter().enumerate().skip(1) {
-            s = rk4(&p, (i - 1) as f64 * t_end / steps as f64, s, h, sub, |_, _| {});
-            let (ke, pe) = (
-                0.5 * p.mass * s[1] * s[1],
-                0.5 * p.stiffness * s[0] * s[0],
+            s = rk4(
+                &p,
+                (i - 1) as f64 * t_end / steps as f64,
+                s,
+                h,
+                sub,
+                |_, _| {},
             );
+            let (ke, pe) = (0.5 * p.mass * s[1] * s[1], 0.5 * p.stiffness * s[0] * s[0]);
             let scale = [s[2].abs(), s[3].abs(), e0, ke + pe]
                 .into_iter()
                 .fold(f64::MIN_POSITIVE, f64::max);
             let case = format!("{p:?} at t = {}", want.t);
             // The integration's own balance.
             let gap = s[3] - (ke + pe - e0) - s[2];
-            assert!(gap.abs() <= 1e-9 * scale, "{case}: RK4 balance off by {gap:e}");
+            assert!(
+                gap.abs() <= 1e-9 * scale,
+                "{case}: RK4 balance off by {gap:e}"
+            );
             // The model's ledger against it, term by term.
             for (name, got, rk) in [
                 ("kinetic", want.kinetic, ke),
@@ -123,7 +130,10 @@ fn the_energy_account_balances_and_matches_an_independent_integration() {
                 );
             }
             let gap = want.supplied - (want.stored() - e0) - want.dissipated;
-            assert!(gap.abs() <= 1e-9 * scale, "{case}: ledger balance off by {gap:e}");
+            assert!(
+                gap.abs() <= 1e-9 * scale,
+                "{case}: ledger balance off by {gap:e}"
+            );
         }
     }
 }
@@ -173,10 +183,22 @@ fn steady_state_energy_per_cycle_and_mean_power_match_the_integration() {
         let st = energy::steady(&a).unwrap();
         let (damper, drive, ..) = settled_cycle(&p);
         let rel = |x: f64, y: f64| (x - y).abs() / y.abs();
-        assert!(rel(st.per_cycle, damper) < 1e-9, "{p:?}: {} vs {damper}", st.per_cycle);
-        assert!(rel(st.per_cycle, drive) < 1e-9, "{p:?}: {} vs {drive}", st.per_cycle);
+        assert!(
+            rel(st.per_cycle, damper) < 1e-9,
+            "{p:?}: {} vs {damper}",
+            st.per_cycle
+        );
+        assert!(
+            rel(st.per_cycle, drive) < 1e-9,
+            "{p:?}: {} vs {drive}",
+            st.per_cycle
+        );
         let mean = drive / (TAU / p.omega);
-        assert!(rel(st.mean_power, mean) < 1e-9, "{p:?}: {} vs {mean}", st.mean_power);
+        assert!(
+            rel(st.mean_power, mean) < 1e-9,
+            "{p:?}: {} vs {mean}",
+            st.mean_power
+        );
         // And P(ω) at this ω is that same mean power.
         let pw = energy::mean_power_at(&a, p.omega).unwrap();
         assert!(rel(pw, mean) < 1e-9, "{p:?}");
@@ -192,7 +214,10 @@ fn airplane_w_power_at_omega0_and_omega_r_and_q_as_energy() {
     let (_, drive, _, swing, stored) = settled_cycle(&at_w0);
     assert!((drive / (TAU / 3.0) - 900.0).abs() < 1e-6, "{drive}");
     let (_, drive_r, ..) = settled_cycle(&w);
-    assert!((drive_r / (TAU / 7f64.sqrt()) - 787.5).abs() < 1e-6, "{drive_r}");
+    assert!(
+        (drive_r / (TAU / 7f64.sqrt()) - 787.5).abs() < 1e-6,
+        "{drive_r}"
+    );
     // At ω0 the wing holds ½kA² all cycle: what it holds varies by rounding only.
     assert!((stored - 450.0).abs() < 1e-6, "{stored}");
     assert!(swing < 1e-6 * stored, "{swing}");
@@ -272,7 +297,10 @@ fn bode_gain_is_the_integrated_amplitude_in_decibels() {
         let (_, _, amp, ..) = settled_cycle(&p);
         let want = 20.0 * (amp / (p.force / p.stiffness)).log10();
         let got = energy::gain_db(&a, om).unwrap();
-        assert!((got - want).abs() < 1e-4, "ω = {om}: {got} dB against {want} dB");
+        assert!(
+            (got - want).abs() < 1e-4,
+            "ω = {om}: {got} dB against {want} dB"
+        );
     }
     let a = Analysis::new(&w);
     let drop = energy::gain_db(&a, 300.0).unwrap() - energy::gain_db(&a, 3000.0).unwrap();

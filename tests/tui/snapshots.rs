@@ -151,7 +151,11 @@ fn lesson_11_energy_power_and_bode_figures() {
                         .collect();
                     assert!(odd.is_empty(), "non-ASCII {odd:?} on {name}");
                 }
-                let size = if zoom { "zoom_80x24".to_string() } else { format!("{w}x{h}") };
+                let size = if zoom {
+                    "zoom_80x24".to_string()
+                } else {
+                    format!("{w}x{h}")
+                };
                 snap!(format!("lesson11_{name}{tag}_{size}"), text);
             }
         }
