@@ -125,7 +125,7 @@ pub struct Steady {
 pub fn steady(a: &Analysis) -> Option<Steady> {
     let pr = &a.params;
     let amp = a.amplitude()?;
-    (pr.omega > 0.0).then(|| Steady {
+    (pr.omega > 0.0).then_some(Steady {
         per_cycle: PI * pr.damping * pr.omega * amp * amp,
         mean_power: 0.5 * pr.damping * pr.omega * pr.omega * amp * amp,
         kinetic_peak: 0.5 * pr.mass * pr.omega * pr.omega * amp * amp,
