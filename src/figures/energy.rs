@@ -54,8 +54,30 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
         .map(|l| l.kinetic.max(l.potential).max(l.dissipated))
         .filter(|v| v.is_finite())
         .fold(0.0, f64::max);
-    let now = at(&ledger, a, m.t.clamp(0.0, c.t_end));
-    let last = ledger.last().copied().unwrap_or(now);
+    // What is only rounding beside the largest energy in the window is 0 (an undamped
+    // wing back at rest after a whole beat holds 1e-23 J, not a value worth printing).
+    let scale = ledger
+        .iter()
+        .map(|l| {
+            l.kinetic
+                .max(l.potential)
+                .max(l.dissipated)
+                .max(l.supplied.abs())
+        })
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    let tidy = |l: Ledger| {
+        let snap = |x: f64| crate::model::tolerance::snap(x, scale);
+        Ledger {
+            t: l.t,
+            kinetic: snap(l.kinetic),
+            potential: snap(l.potential),
+            dissipated: snap(l.dissipated),
+            supplied: snap(l.supplied),
+        }
+    };
+    let now = tidy(at(&ledger, a, m.t.clamp(0.0, c.t_end)));
+    let last = tidy(ledger.last().copied().unwrap_or(now));
     let caption = vec![format!(
         "t = {} s: KE {} J, PE {} J, damper took {} J, drive gave {} J",
         num(now.t),

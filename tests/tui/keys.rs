@@ -240,8 +240,12 @@ fn lesson_navigation_keys() {
         press(&mut a, KeyCode::Char(key));
         assert_eq!(a.lesson, lesson, "key {key}");
     }
+    // 0 is lesson 10; the last two are reached with n.
     press(&mut a, KeyCode::Char('n'));
-    assert_eq!(a.lesson, 9, "no lesson after the last");
+    press(&mut a, KeyCode::Char('n'));
+    assert_eq!(a.lesson, 11);
+    press(&mut a, KeyCode::Char('n'));
+    assert_eq!(a.lesson, 11, "no lesson after the last");
 }
 
 #[test]
