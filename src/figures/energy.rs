@@ -149,7 +149,7 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
     };
     let axes = format!(
         "Across: time t from 0 to {} s, the window of X(t). Up: energy from 0 to {} J. The \
-         line that climbs from 0 is the work the damper has taken, ∫b·x'² dt; the line that \
+         line that climbs from 0 is the work the damper has taken, ∫b·x'²dt; the line that \
          swings down to 0 twice a cycle is the kinetic energy ½m·x'²; the dots are the \
          potential energy ½k·x².",
         num(c.t_end),
@@ -367,9 +367,14 @@ pub fn power_figure(a: &Analysis, c: &Curves) -> Description {
     ));
     let axes = format!(
         "Across: drive frequency ω from 0 to {} {PER_S}. Up: mean power P from 0 to {} W, \
-         the power the drive supplies in the steady state; the dotted line marks ω0.",
+         the power the drive supplies in the steady state{}.",
         num(end),
-        num(top)
+        num(top),
+        if inside(w_peak) {
+            "; the dotted line marks ω0"
+        } else {
+            ""
+        }
     );
     Description {
         figure: Figure::Power,
