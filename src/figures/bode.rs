@@ -326,15 +326,24 @@ pub fn phase_figure(a: &Analysis) -> Description {
         markers,
     };
     let at = |f: f64| degrees(a.phase_at(f * centre(a)));
-    let key = format!(
-        "φ = {} a decade below, {} at {}, {} a decade above; ω = {}: {}",
-        at(0.1),
-        at(1.0),
-        if a.omega0 > 0.0 { "ω0" } else { "2p" },
-        at(10.0),
-        num(w),
-        a.phase().map_or("undefined".to_string(), degrees)
-    );
+    let here = match a.phase() {
+        Some(phi) => format!("ω = {}: {}", num(w), degrees(phi)),
+        None => format!("ω = {} = ω0, where φ jumps", num(w)),
+    };
+    let key = if a.omega0 > 0.0 && a.params.damping == 0.0 {
+        format!(
+            "φ = 0° below ω0 = {}, 180° above: a jump; {here}",
+            num(a.omega0)
+        )
+    } else {
+        format!(
+            "φ = {} a decade below, {} at {}, {} a decade above; {here}",
+            at(0.1),
+            at(1.0),
+            if a.omega0 > 0.0 { "ω0" } else { "2p" },
+            at(10.0),
+        )
+    };
     let axes = format!(
         "Across: drive frequency ω on a log scale from {} to {} {PER_S}. Up: phase lag φ \
          from 0° to 180°, the dashed line at 90°{}.",
@@ -377,5 +386,102 @@ pub fn phase_figure(a: &Analysis) -> Description {
         axes: Some(axes),
         values: Vec::new(),
         paragraph,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::figures::{Figure, Item, Moment, Picture, describe};
+    use crate::model::{Analysis, Curves, Params, SETUPS};
+
+    /// Every regime, including the extreme scales: the energy, power and Bode figures
+    /// have words without broken numbers, and every point they draw is finite and inside
+    /// the plot's range.
+    #[test]
+    fn the_new_figures_in_every_regime_draw_finite_points_and_read_clean() {
+        let w = Params::airplane_w();
+        let mut all: Vec<Params> = SETUPS.iter().map(|s| s.params).collect();
+        all.extend([
+            Params {
+                stiffness: 0.0,
+                omega: 1.0,
+                ..w
+            },
+            Params {
+                stiffness: 0.0,
+                damping: 0.0,
+                omega: 2.0,
+                ..w
+            },
+            Params {
+                force: 0.0,
+                x0: 0.1,
+                ..w
+            },
+            Params { force: 0.0, ..w },
+            Params { omega: 0.0, ..w },
+            Params {
+                damping: 0.0,
+                omega: 2.0,
+                ..w
+            },
+            Params {
+                mass: 1e40,
+                stiffness: 1e45,
+                damping: 1e42,
+                force: 1e40,
+                ..w
+            },
+            Params {
+                mass: 1e-40,
+                stiffness: 1e-38,
+                damping: 1e-41,
+                omega: 10.0,
+                ..w
+            },
+        ]);
+        for p in all {
+            let a = Analysis::new(&p);
+            let c = Curves::new(&a);
+            for fig in [
+                Figure::Energy,
+                Figure::Power,
+                Figure::Bode,
+                Figure::BodePhase,
+            ] {
+                let d = describe(
+                    fig,
+                    &a,
+                    &c,
+                    Moment {
+                        t: 1.0,
+                        playing: true,
+                    },
+                );
+                let words = format!(
+                    "{} {:?} {}",
+                    d.paragraph,
+                    d.caption,
+                    d.axes.clone().unwrap_or_default()
+                );
+                for bad in ["NaN", "inf ", "inf,", "undefined", "none"] {
+                    assert!(!words.contains(bad), "{fig:?} {p:?}: {bad} in {words}");
+                }
+                assert!(d.paragraph.len() > 60, "{fig:?} {p:?}");
+                if let Picture::Plot(plot) = &d.picture {
+                    let [x0, x1] = plot.x.range;
+                    let [y0, y1] = plot.y.range;
+                    assert!(x0 < x1 && y0 < y1, "{fig:?} {p:?}: {:?}", plot.y.range);
+                    for item in &plot.items {
+                        if let Item::Curve { points, .. } | Item::Points { points, .. } = item {
+                            for &(x, y) in points {
+                                assert!(x.is_finite() && y.is_finite(), "{fig:?} {p:?}");
+                                assert!(y <= y1 + 1e-9 * y1.abs(), "{fig:?} {p:?}: {y} > {y1}");
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 }
