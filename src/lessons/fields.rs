@@ -298,7 +298,23 @@ impl Field {
                 y.1 + a.p * y.0,
                 y.1.abs().max((a.p * y.0).abs()),
             )),
-            _ => opt(energy_value(self, a)),
+            Field::EnergyPerCycle
+            | Field::MeanPower
+            | Field::PowerMax
+            | Field::PowerAtOmegaR
+            | Field::KineticMax
+            | Field::PotentialMax
+            | Field::Period
+            | Field::AmplitudeAtOmega0
+            | Field::StoredAtOmega0
+            | Field::LossAtOmega0
+            | Field::QEnergy
+            | Field::PowerLower
+            | Field::PowerUpper
+            | Field::PowerBandwidth
+            | Field::GainDb
+            | Field::PeakDb
+            | Field::GainDbOmega0 => opt(energy_value(self, a)),
         }
     }
 }
