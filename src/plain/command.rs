@@ -114,6 +114,8 @@ fn plot_name(kind: PlotKind) -> &'static str {
         PlotKind::Amplitude => "amplitude",
         PlotKind::Phase => "phase",
         PlotKind::Wings => "wings",
+        PlotKind::Bode => "bode",
+        PlotKind::Power => "power",
     }
 }
 

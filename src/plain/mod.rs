@@ -25,15 +25,27 @@ pub enum PlotKind {
     Phase,
     /// Five wings of different ω0 on one drive: each one's amplitude and phase, in words
     Wings,
+    /// Bode plots: the gain in dB and the phase lag against log ω, two decades around ω0
+    Bode,
+    /// P(ω), the steady state's mean power, with ω0, ω_r and the half-power points marked
+    Power,
 }
 
 impl PlotKind {
+    /// The figure it prints first.
     pub fn figure(self) -> Figure {
+        self.figures()[0]
+    }
+
+    /// The figures it prints, one under another (the Bode plot is two).
+    pub fn figures(self) -> &'static [Figure] {
         match self {
-            PlotKind::Displacement => Figure::Displacement,
-            PlotKind::Amplitude => Figure::Amplitude,
-            PlotKind::Phase => Figure::Phase,
-            PlotKind::Wings => Figure::Wings,
+            PlotKind::Displacement => &[Figure::Displacement],
+            PlotKind::Amplitude => &[Figure::Amplitude],
+            PlotKind::Phase => &[Figure::Phase],
+            PlotKind::Bode => &[Figure::Bode, Figure::BodePhase],
+            PlotKind::Power => &[Figure::Power],
+            PlotKind::Wings => &[Figure::Wings],
         }
     }
 }
@@ -305,7 +317,9 @@ pub struct TooNarrow {
 }
 
 /// `resonance plot KIND`: the plot `width` columns wide with `rows` rows of plot area, the
-/// axes and marks in words above it.
+/// axes and marks in words above it (each plot in turn, when the kind has several). A
+/// figure that cannot be drawn for these parameters (no damping, no power) is said in
+/// words.
 pub fn plot(
     kind: PlotKind,
     a: &Analysis,
@@ -314,28 +328,35 @@ pub fn plot(
     rows: usize,
     ascii: bool,
 ) -> Result<String, TooNarrow> {
-    let fig = kind.figure();
-    let d = figures::describe(fig, a, c, Moment::START);
-    let Picture::Plot(plot) = &d.picture else {
-        // A drawing (the wings) is printed as its values and what it shows.
-        let mut out = Out::new(Layout { width, ascii });
-        out.heading(fig.title(), '=');
-        out.para(&parameters_sentence(a));
-        out.blank();
-        body(&mut out, &d, rows);
-        return Ok(out.text());
-    };
-    let chart = chart_of(plot, ascii);
-    let lines = chart.render(width, rows, ascii).ok_or(TooNarrow {
-        needed: chart.min_width(),
-    })?;
     let mut out = Out::new(Layout { width, ascii });
-    out.heading(fig.title(), '=');
-    out.para(&parameters_sentence(a));
-    if let Some(axes) = &d.axes {
-        out.para(axes);
+    for (i, &fig) in kind.figures().iter().enumerate() {
+        let d = figures::describe(fig, a, c, Moment::START);
+        if i > 0 {
+            out.blank();
+        }
+        out.heading(fig.title(), '=');
+        if i == 0 {
+            out.para(&parameters_sentence(a));
+        }
+        match &d.picture {
+            Picture::Plot(plot) => {
+                let chart = chart_of(plot, ascii);
+                let lines = chart.render(width, rows, ascii).ok_or(TooNarrow {
+                    needed: chart.min_width(),
+                })?;
+                if let Some(axes) = &d.axes {
+                    out.para(axes);
+                }
+                out.blank();
+                out.lines.extend(lines);
+            }
+            Picture::Note(note) => out.para(note),
+            Picture::Drawing(_) => {
+                // A drawing (the wings) is printed as its values and what it shows.
+                out.blank();
+                body(&mut out, &d, rows);
+            }
+        }
     }
-    out.blank();
-    out.lines.extend(lines);
     Ok(out.text())
 }
