@@ -24,6 +24,7 @@
 //! the canvas would have kept both layouts while changing every printed plot and the
 //! ASCII output for no line of code saved.
 
+pub mod place;
 pub mod words;
 
 use crate::format::num;
@@ -167,8 +168,23 @@ pub enum At {
         cols: f64,
         rows: f64,
     },
-    /// `rows` rows under the top of a plot, at x.
+    /// Beside a vertical line at x, from `rows` rows under the top of a plot (or, when
+    /// negative, −`rows` rows above its bottom) down the line (then up it), on whichever
+    /// side of it is free and touches no other mark: else it is left out, and the key
+    /// names the lines in order.
     UnderTop { x: f64, rows: f64 },
+    /// Beside the point (x, y) on the side (right, up), each −1, 0 or 1 (0: centred on
+    /// it or on its row); moved further out on that side, never across, when taken.
+    Beside {
+        x: Coord,
+        y: Coord,
+        right: i8,
+        up: i8,
+    },
+    /// Exactly on the point (x, y), over any guide there: a root's ×. A point off an
+    /// axis (x ≠ 0 or y ≠ 0) never lands on the axis's column or row, so a decaying
+    /// root never reads as one on the imaginary axis.
+    Mark { x: f64, y: f64 },
 }
 
 impl At {
@@ -178,6 +194,15 @@ impl At {
             y: Coord::At(y),
             cols: 0.0,
             rows: 0.0,
+        }
+    }
+
+    pub fn beside(x: f64, y: f64, right: i8, up: i8) -> At {
+        At::Beside {
+            x: Coord::At(x),
+            y: Coord::At(y),
+            right,
+            up,
         }
     }
 
@@ -428,7 +453,13 @@ fn current_omega(items: &mut Vec<Item>, omega: f64, top: f64) {
         to: (omega, top),
         ink: Ink::Current,
     });
-    items.push(Item::accent(At::point(omega, top), "ω"));
+    items.push(Item::accent(
+        At::UnderTop {
+            x: omega,
+            rows: 1.0,
+        },
+        "ω",
+    ));
 }
 
 fn amplitude(a: &Analysis, c: &Curves) -> Plot {
@@ -533,7 +564,13 @@ fn phase(a: &Analysis, c: &Curves) -> Plot {
             Ink::Guide,
             if inside { Show::Both } else { Show::Screen },
         ),
-        Item::label(At::point(a.omega0, PI * 0.08), "ω0"),
+        Item::label(
+            At::UnderTop {
+                x: a.omega0,
+                rows: -1.0,
+            },
+            "ω0",
+        ),
         Item::Curve {
             points: c.phase.clone(),
             pen: Pen::Line,
@@ -611,21 +648,25 @@ fn triangle(a: &Analysis) -> Picture {
             to: (z.re, z.im),
             ink: Ink::Curve,
         },
-        Item::label(At::nudged(z.re / 2.0, 0.0, 0.0, -1.2), "ω0²−ω²"),
+        // Inside its arc, in the angle it names (the nearest free cell, above the real
+        // axis first).
+        Item::accent(
+            At::point(
+                0.12 * size * (phi / 2.0).cos(),
+                0.12 * size * (phi / 2.0).sin(),
+            ),
+            "φ",
+        ),
+        // Under the horizontal leg; beside the vertical one, away from the origin; above
+        // the hypotenuse, on the side away from the vertical leg.
+        Item::label(At::beside(z.re / 2.0, 0.0, 0, -1), "ω0²−ω²"),
         Item::label(
-            At::nudged(z.re, z.im / 2.0, if acute { 2.0 } else { -5.0 }, 0.0),
+            At::beside(z.re, z.im / 2.0, if acute { 1 } else { -1 }, 0),
             "2pω",
         ),
         Item::label(
-            At::nudged(z.re / 2.0, z.im / 2.0, if acute { -9.0 } else { 2.0 }, 0.0),
+            At::beside(z.re / 2.0, z.im / 2.0, if acute { -1 } else { 1 }, 1),
             "|p(iω)|",
-        ),
-        Item::accent(
-            At::point(
-                0.25 * size * (phi / 2.0).cos(),
-                0.25 * size * (phi / 2.0).sin(),
-            ),
-            "φ",
         ),
     ];
     Picture::Drawing(Drawing {
@@ -636,16 +677,34 @@ fn triangle(a: &Analysis) -> Picture {
     })
 }
 
+/// The largest of 1, 2 and 5 times a power of ten that is at most `v` (> 0).
+fn round_below(v: f64) -> f64 {
+    let p = 10f64.powf(v.log10().floor());
+    [5.0, 2.0, 1.0]
+        .into_iter()
+        .map(|m| m * p)
+        .find(|&t| t <= v * (1.0 + 1e-9))
+        .unwrap_or(p)
+}
+
+/// The roots in the complex plane. Across and up have their own scales, chosen so that
+/// roots far apart on the real axis stay apart (−0.41 and −21.8 land in their own
+/// cells, in order), each stated by a tick on its axis.
 fn roots(a: &Analysis) -> Picture {
     let [r1, r2] = a.roots.shown;
-    let reach = [r1.re.abs(), r2.re.abs(), r1.im.abs(), r2.im.abs(), a.omega0]
-        .into_iter()
-        .fold(0.0, f64::max);
-    let reach = if reach > 0.0 { reach * 1.25 } else { 1.0 };
-    let left = r1.re.min(r2.re).min(0.0) - 0.2 * reach;
-    let right = (0.35 * reach).max(r1.re.max(r2.re) + 0.2 * reach);
     let circle =
         matches!(a.case(), DampingCase::Underdamped | DampingCase::Undamped) && a.omega0 > 0.0;
+    let radius = if circle { a.omega0 } else { 0.0 };
+    let re_min = r1.re.min(r2.re).min(0.0).min(-radius);
+    let im = r1.im.abs().max(r2.im.abs()).max(radius);
+    let span = [-re_min, im, radius]
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    let span = if span > 0.0 { span } else { 1.0 };
+    let left = re_min - 0.25 * span;
+    let right = radius + 0.25 * span;
+    let top = if im > 0.0 { 1.3 * im } else { 0.5 * span };
     let mut items = vec![
         Item::Guide {
             from: (Coord::Low, Coord::At(0.0)),
@@ -672,42 +731,73 @@ fn roots(a: &Analysis) -> Picture {
             ink: Ink::Guide,
         });
     }
-    items.push(Item::label(
-        At::Nudged {
-            x: Coord::High,
-            y: Coord::At(0.0),
-            cols: -3.0,
-            rows: 0.0,
-        },
-        "Re",
-    ));
-    items.push(Item::label(
-        At::Nudged {
-            x: Coord::At(0.0),
-            y: Coord::Low,
-            cols: 1.0,
-            rows: 1.0,
-        },
-        "Im",
-    ));
-    // Labels land on the row below their point's; half a row down puts a root at y = 0
-    // on the real axis even when rounding falls just short.
-    for (r, name) in [(r1, "r1"), (r2, "r2")] {
+    // Each root exactly on its point: on an axis when it is on it, off it when not.
+    for r in [r1, r2] {
         items.push(Item::Label {
-            at: At::nudged(r.re, r.im, 0.0, -0.5),
+            at: At::Mark { x: r.re, y: r.im },
             text: "×".to_string(),
             ascii: Some("x"),
             accent: true,
         });
-        if r1 != r2 || name == "r1" {
-            let label = if r1 == r2 { "r1 = r2" } else { name };
-            items.push(Item::label(At::nudged(r.re, r.im, 2.0, -0.5), label));
+    }
+    // Names beside the roots: right of a complex pair, above real roots.
+    let real = r1.im == 0.0 && r2.im == 0.0;
+    let (right_of, up) = if real { (0, 1) } else { (1, 0) };
+    if r1 == r2 {
+        items.push(Item::label(
+            At::beside(r1.re, r1.im, right_of, up),
+            "r1 = r2",
+        ));
+    } else {
+        for (r, name) in [(r1, "r1"), (r2, "r2")] {
+            items.push(Item::label(At::beside(r.re, r.im, right_of, up), name));
         }
+    }
+    // The axes' names, each on its own side: Re above the real axis at its right end,
+    // Im right of the imaginary axis at its top.
+    items.push(Item::label(
+        At::Beside {
+            x: Coord::High,
+            y: Coord::At(0.0),
+            right: -1,
+            up: 1,
+        },
+        "Re",
+    ));
+    items.push(Item::label(
+        At::Beside {
+            x: Coord::At(0.0),
+            y: Coord::High,
+            right: 1,
+            up: 0,
+        },
+        "Im",
+    ));
+    // The scales: a tick under the real axis (at −ω0 where the circle is drawn), one
+    // beside the imaginary axis where a root is off the real one; both in s⁻¹.
+    items.push(Item::label(At::beside(0.0, 0.0, 1, -1), "0"));
+    let tick = if circle {
+        a.omega0
+    } else {
+        round_below(-re_min.min(-f64::MIN_POSITIVE))
+    };
+    if tick.is_finite() && tick > 0.0 {
+        items.push(Item::label(
+            At::beside(-tick, 0.0, 0, -1),
+            &format!("−{}", num(tick)),
+        ));
+    }
+    if im > 0.0 {
+        let up_tick = if circle { a.omega0 } else { round_below(im) };
+        items.push(Item::label(
+            At::beside(0.0, up_tick, 1, 0),
+            &format!("{}i", num(up_tick)),
+        ));
     }
     Picture::Drawing(Drawing {
         x: [left, right],
-        y: [-reach, reach],
-        to_scale: true,
+        y: [-top, top],
+        to_scale: false,
         items,
     })
 }

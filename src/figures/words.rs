@@ -24,32 +24,50 @@ pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
         }
         Figure::Displacement => Vec::new(),
         Figure::Amplitude => {
-            let mut key = vec![format!("ω0 = {}", num(a.omega0))];
+            // The dotted lines named in the order they stand, so each can be told even
+            // where the plot has no room for its label.
+            let mut lines = vec![(a.omega0, "ω0")];
             if let Some(wd) = a.damped_frequency {
-                key.push(format!("ω_d = {}", num(wd)));
+                lines.push((wd, "ω_d"));
             }
-            match a.resonance.omega_r() {
-                Some(wr) => key.push(format!("ω_r = {}", num(wr))),
-                None => key.push("no peak".to_string()),
+            if let Some(wr) = a.resonance.omega_r() {
+                lines.push((wr, "ω_r"));
             }
-            key.push(format!(
-                "ω = {} (A = {})",
-                num(a.params.omega),
-                a.amplitude().map_or("unbounded".to_string(), num)
-            ));
-            vec![key.join(", ")]
-        }
-        Figure::Phase => {
-            // With no spring ω0 = 0, where p(iω) = 0 and the phase is undefined.
-            let lead = if a.omega0 > 0.0 && a.p == 0.0 {
-                "φ jumps 0° → 180° at ω0; "
-            } else if a.omega0 > 0.0 {
-                "φ(ω0) = 90°; "
+            lines.sort_by(|x, y| x.0.total_cmp(&y.0));
+            let named: Vec<String> = lines
+                .iter()
+                .map(|(w, name)| format!("{name} = {}", num(*w)))
+                .collect();
+            let peak = if a.resonance.omega_r().is_none() {
+                " (no peak)"
             } else {
                 ""
             };
+            let order = if lines.len() > 1 {
+                "dotted, left to right: "
+            } else {
+                "dotted: "
+            };
             vec![format!(
-                "{lead}at ω = {}: φ = {}",
+                "{order}{} {PER_S}{peak}; solid: ω = {} {PER_S}, A = {}",
+                named.join(", "),
+                num(a.params.omega),
+                a.amplitude()
+                    .map_or("unbounded".to_string(), |v| format!("{} m", num(v)))
+            )]
+        }
+        Figure::Phase => {
+            // With no spring ω0 = 0, where p(iω) = 0 and the phase is undefined.
+            let w0 = num(a.omega0);
+            let lead = if a.omega0 > 0.0 && a.p == 0.0 {
+                format!("φ jumps 0° → 180° at ω0 = {w0} {PER_S}; ")
+            } else if a.omega0 > 0.0 {
+                format!("φ(ω0) = 90° at ω0 = {w0} {PER_S}; ")
+            } else {
+                String::new()
+            };
+            vec![format!(
+                "{lead}at ω = {} {PER_S}: φ = {}",
                 num(a.params.omega),
                 a.phase().map_or_else(
                     || if a.unbounded() {
@@ -67,7 +85,7 @@ pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
                 return Vec::new();
             };
             let mut key = vec![format!(
-                "ω0²−ω² = {}, 2pω = {}, |p(iω)| = {}, φ = {}",
+                "ω0²−ω² = {} s⁻², 2pω = {} s⁻², |p(iω)| = {} s⁻², φ = {}",
                 num(z.re),
                 num(z.im),
                 num(z.norm()),
@@ -86,7 +104,7 @@ pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
             let [r1, r2] = a.roots.shown;
             vec![
                 format!(
-                    "r1 = {}, r2 = {} ({})",
+                    "r1 = {} {PER_S}, r2 = {} {PER_S} ({})",
                     complex(r1, 4),
                     complex(r2, 4),
                     a.case().label()
@@ -103,7 +121,7 @@ pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
                         "on the imaginary axis: oscillation that never decays".to_string()
                     }
                     DampingCase::Underdamped => format!(
-                        "complex pair on the circle |r| = ω0 = {}: decaying oscillation",
+                        "complex pair on the circle |r| = ω0 = {} {PER_S}: decaying oscillation",
                         num(a.omega0)
                     ),
                     DampingCase::CriticallyDamped => {

@@ -3,13 +3,14 @@
 //! canvas with the theme's colours and marks.
 
 use super::{block, say};
+use crate::figures::place::{self, Grid, Taken};
 use crate::figures::{At, Coord, Description, Ink, Item, Moment, Pen, Picture, Show};
 use crate::lessons::Figure;
 use crate::tui::state::App;
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
-use ratatui::style::Color;
+use ratatui::style::{Color, Style};
 use ratatui::symbols::Marker;
 use ratatui::text::{Line as TextLine, Span};
 use ratatui::widgets::canvas::{Canvas, Circle, Context, Line, Points};
@@ -27,7 +28,14 @@ pub fn render(app: &App, fig: Figure, area: Rect, buf: &mut Buffer, theme: &Them
     } else {
         format!(" {} ", fig.title())
     };
-    let b = block(say(theme, &title), theme);
+    // The key that trades the text for a larger figure, named where it acts.
+    let resize = if app.figure_large {
+        " z: text back "
+    } else {
+        " z: larger "
+    };
+    let b = block(say(theme, &title), theme)
+        .title_bottom(TextLine::from(say(theme, resize)).right_aligned());
     let inner = b.inner(area);
     b.render(area, buf);
     if inner.width < 10 || inner.height < 4 {
@@ -149,34 +157,185 @@ fn pen_of(item: &Item) -> Option<Pen> {
     }
 }
 
+/// Whether an item is a guide (a dotted line or circle to read values against), which a
+/// label may cover when nothing better is free, rather than a mark it must never cover.
+fn is_guide(item: &Item) -> bool {
+    match item {
+        Item::Guide { .. } => true,
+        Item::Curve { ink, .. }
+        | Item::Points { ink, .. }
+        | Item::Segment { ink, .. }
+        | Item::Circle { ink, .. } => *ink == Ink::Guide,
+        Item::Label { .. } => false,
+    }
+}
+
 /// The items on a canvas with bounds `xb`, `yb` filling `rect`. A new pen starts a new
-/// layer, drawn over the ones before; labels go on top.
+/// layer, drawn over the ones before; labels go on top, each placed where it covers no
+/// mark and no other label (`figures::place`), or left out when there is no such place.
 fn paint(items: &[Item], xb: [f64; 2], yb: [f64; 2], rect: Rect, buf: &mut Buffer, theme: &Theme) {
-    let dx = (xb[1] - xb[0]) / f64::from(rect.width.max(2));
-    let dy = (yb[1] - yb[0]) / f64::from(rect.height.max(2));
-    let row = if rect.height > 1 {
-        (yb[1] - yb[0]) / f64::from(rect.height - 1)
-    } else {
-        yb[1] - yb[0]
+    if rect.width == 0 || rect.height == 0 {
+        return;
+    }
+    // The marks, twice: all of them, and those no label may cover.
+    let marks: Vec<&Item> = items
+        .iter()
+        .filter(|i| !matches!(i, Item::Label { .. }))
+        .collect();
+    let hard: Vec<&Item> = marks.iter().copied().filter(|i| !is_guide(i)).collect();
+    let scratch = Rect { x: 0, y: 0, ..rect };
+    let mut all_buf = Buffer::empty(scratch);
+    let mut hard_buf = Buffer::empty(scratch);
+    canvas(&marks, xb, yb, scratch, &mut all_buf, theme);
+    canvas(&hard, xb, yb, scratch, &mut hard_buf, theme);
+    let mut grid = Grid::new(rect.width, rect.height);
+    for row in 0..rect.height {
+        for col in 0..rect.width {
+            let cell = &all_buf[(col, row)];
+            if hard_buf[(col, row)].symbol() != " " {
+                grid.take(i32::from(col), i32::from(row), Taken::Hard);
+            } else if cell.symbol() != " " {
+                grid.take(i32::from(col), i32::from(row), Taken::Soft);
+            }
+            if cell.symbol() != " " {
+                buf[(rect.x + col, rect.y + row)] = cell.clone();
+            }
+        }
+    }
+    // Continuous cell coordinates of a point (column right, row down).
+    let (cols, rows) = (f64::from(rect.width - 1), f64::from(rect.height - 1));
+    let fx = |x: f64| (x - xb[0]) / (xb[1] - xb[0]) * cols;
+    let fy = |y: f64| (yb[1] - y) / (yb[1] - yb[0]) * rows;
+    let cell = |v: f64| {
+        if v.is_finite() {
+            v.round().clamp(-1e6, 1e6) as i32
+        } else {
+            -1
+        }
     };
     let coord = |c: Coord, range: [f64; 2]| match c {
         Coord::At(v) => v,
         Coord::Low => range[0],
         Coord::High => range[1],
     };
-    let first = items.iter().find_map(pen_of).unwrap_or(Pen::Line);
+    let mut texts = Vec::new();
+    let mut wants = Vec::new();
+    for item in items {
+        let Item::Label {
+            at,
+            text,
+            ascii,
+            accent,
+        } = item
+        else {
+            continue;
+        };
+        let text = match (ascii, theme.look.ascii) {
+            (Some(a), true) => (*a).to_string(),
+            _ => say(theme, text),
+        };
+        let width = u16::try_from(crate::text::width(&text)).unwrap_or(u16::MAX);
+        let mut line = None;
+        let (candidates, fixed) = match *at {
+            At::Nudged {
+                x,
+                y,
+                cols: dc,
+                rows: dr,
+            } => (
+                place::around(cell(fx(coord(x, xb)) + dc), cell(fy(coord(y, yb)) - dr)),
+                false,
+            ),
+            At::UnderTop { x, rows: r } => {
+                line = Some(cell(fx(x)));
+                (
+                    place::along_column(
+                        cell(fx(x)),
+                        if r < 0.0 {
+                            i32::from(rect.height) + cell(r)
+                        } else {
+                            cell(r - 1.0)
+                        }
+                        .clamp(0, i32::from(rect.height) - 1),
+                        rect.height,
+                        width,
+                    ),
+                    false,
+                )
+            }
+            At::Beside { x, y, right, up } => (
+                place::beside(
+                    cell(fx(coord(x, xb))),
+                    cell(fy(coord(y, yb))),
+                    width,
+                    right,
+                    up,
+                ),
+                false,
+            ),
+            At::Mark { x, y } => {
+                // Off an axis, never on its cell: one cell to the point's side.
+                let off = |v: f64, f: &dyn Fn(f64) -> f64, range: [f64; 2], flip: i32| {
+                    let c = cell(f(v));
+                    let zero = cell(f(0.0));
+                    if v != 0.0 && range[0] < 0.0 && range[1] > 0.0 && c == zero {
+                        c + if v < 0.0 { -flip } else { flip }
+                    } else {
+                        c
+                    }
+                };
+                let c = off(x, &fx, xb, 1) - (i32::from(width) - 1) / 2;
+                (vec![(c, off(y, &fy, yb, -1))], true)
+            }
+        };
+        let style = if *accent {
+            theme.accent()
+        } else {
+            Style::default()
+        };
+        texts.push((text, style));
+        wants.push(place::Want {
+            width,
+            candidates,
+            fixed,
+            line,
+        });
+    }
+    for ((text, style), at) in texts.iter().zip(place::place(&mut grid, &wants)) {
+        if let Some((c, r)) = at {
+            buf.set_string(rect.x + c, rect.y + r, text, *style);
+        }
+    }
+}
+
+/// The marks `items` drawn on a canvas filling `rect`.
+fn canvas(
+    items: &[&Item],
+    xb: [f64; 2],
+    yb: [f64; 2],
+    rect: Rect,
+    buf: &mut Buffer,
+    theme: &Theme,
+) {
+    let coord = |c: Coord, range: [f64; 2]| match c {
+        Coord::At(v) => v,
+        Coord::Low => range[0],
+        Coord::High => range[1],
+    };
+    let first = items.iter().find_map(|i| pen_of(i)).unwrap_or(Pen::Line);
     Canvas::default()
         .x_bounds(xb)
         .y_bounds(yb)
         .marker(marker(first, theme))
         .paint(|ctx| {
-            let mut pen = first;
+            // None after an ASCII segment's own marker.
+            let mut pen = Some(first);
             for item in items {
                 if let Some(p) = pen_of(item)
-                    && p != pen
+                    && Some(p) != pen
                 {
                     ctx.marker(marker(p, theme));
-                    pen = p;
+                    pen = Some(p);
                 }
                 match item {
                     Item::Guide {
@@ -213,13 +372,21 @@ fn paint(items: &[Item], xb: [f64; 2], yb: [f64; 2], rect: Rect, buf: &mut Buffe
                         coords: points,
                         color: color(*ink, theme),
                     }),
-                    Item::Segment { from, to, ink } => ctx.draw(&Line {
-                        x1: from.0,
-                        y1: from.1,
-                        x2: to.0,
-                        y2: to.1,
-                        color: color(*ink, theme),
-                    }),
+                    Item::Segment { from, to, ink } => {
+                        if theme.look.ascii {
+                            // A line in the character its slope looks like, so a spring
+                            // reads /\/\ and a box +--+, not a block of stars.
+                            ctx.marker(Marker::Custom(slope_char(*from, *to, xb, yb, rect)));
+                            pen = None;
+                        }
+                        ctx.draw(&Line {
+                            x1: from.0,
+                            y1: from.1,
+                            x2: to.0,
+                            y2: to.1,
+                            color: color(*ink, theme),
+                        });
+                    }
                     Item::Circle {
                         centre,
                         radius,
@@ -231,32 +398,27 @@ fn paint(items: &[Item], xb: [f64; 2], yb: [f64; 2], rect: Rect, buf: &mut Buffe
                         radius: *radius,
                         color: color(*ink, theme),
                     }),
-                    Item::Label {
-                        at,
-                        text,
-                        ascii,
-                        accent,
-                    } => {
-                        let (x, y) = match *at {
-                            At::Nudged { x, y, cols, rows } => {
-                                (coord(x, xb) + cols * dx, coord(y, yb) + rows * dy)
-                            }
-                            At::UnderTop { x, rows } => (x, yb[1] - row * rows),
-                        };
-                        let text = match (ascii, theme.look.ascii) {
-                            (Some(a), true) => (*a).to_string(),
-                            _ => say(theme, text),
-                        };
-                        if *accent {
-                            ctx.print(x, y, Span::styled(text, theme.accent()));
-                        } else {
-                            ctx.print(x, y, text);
-                        }
-                    }
+                    Item::Label { .. } => {}
                 }
             }
         })
         .render(rect, buf);
+}
+
+/// The ASCII character a straight line from `a` to `b` looks like on a canvas with
+/// bounds `xb`, `yb` filling `rect` (a cell is about twice as tall as wide).
+fn slope_char(a: (f64, f64), b: (f64, f64), xb: [f64; 2], yb: [f64; 2], rect: Rect) -> char {
+    let across = (b.0 - a.0) / (xb[1] - xb[0]) * f64::from(rect.width);
+    let up = (b.1 - a.1) / (yb[1] - yb[0]) * f64::from(rect.height) * 2.0;
+    if up.abs() < 0.25 * across.abs() {
+        '-'
+    } else if across.abs() < 0.4 * up.abs() {
+        '|'
+    } else if (across > 0.0) == (up > 0.0) {
+        '/'
+    } else {
+        '\\'
+    }
 }
 
 /// Key lines under a figure, wrapped so no value is cut off (at most a third of the
