@@ -648,15 +648,6 @@ fn triangle(a: &Analysis) -> Picture {
             to: (z.re, z.im),
             ink: Ink::Curve,
         },
-        // Inside its arc, in the angle it names (the nearest free cell, above the real
-        // axis first).
-        Item::accent(
-            At::point(
-                0.12 * size * (phi / 2.0).cos(),
-                0.12 * size * (phi / 2.0).sin(),
-            ),
-            "φ",
-        ),
         // Under the horizontal leg; beside the vertical one, away from the origin; above
         // the hypotenuse, on the side away from the vertical leg.
         Item::label(At::beside(z.re / 2.0, 0.0, 0, -1), "ω0²−ω²"),
@@ -668,10 +659,13 @@ fn triangle(a: &Analysis) -> Picture {
             At::beside(z.re / 2.0, z.im / 2.0, if acute { -1 } else { 1 }, 1),
             "|p(iω)|",
         ),
+        // Last, by its arc: above the real axis like the angle it names.
+        Item::accent(At::beside(0.2 * size * (phi / 2.0).cos(), 0.0, 0, 1), "φ"),
     ];
     Picture::Drawing(Drawing {
         x: [z.re.min(0.0) - margin, z.re.max(0.0) + margin],
-        y: [-0.15 * size, z.im.max(0.0) + 0.2 * size],
+        // Room under the real axis for the horizontal leg's label.
+        y: [-0.3 * size, z.im.max(0.0) + 0.2 * size],
         to_scale: true,
         items,
     })

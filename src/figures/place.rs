@@ -166,7 +166,7 @@ pub fn beside(col: i32, row: i32, width: u16, right: i8, up: i8) -> Vec<(i32, i3
         // Above or below: each row out, slid along it.
         (0, _) => {
             for d in 1..=4 {
-                for shift in [0, 1, -1, 2, -2, 3, -3] {
+                for shift in [0, 1, -1, 2, -2, 3, -3, 4, -4, 5, -5] {
                     out.push((x_at(0) + shift, y_at(d)));
                 }
             }
@@ -181,7 +181,7 @@ pub fn beside(col: i32, row: i32, width: u16, right: i8, up: i8) -> Vec<(i32, i3
         }
         // A corner: nearest first.
         _ => {
-            for reach in 2..=7 {
+            for reach in 2..=16 {
                 for dx in 1..reach {
                     let dy = reach - dx;
                     if dy <= 3 {

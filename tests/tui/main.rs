@@ -1,6 +1,7 @@
 //! The full-screen tutor through `update` and the view: keys, the Practice screen,
 //! snapshots of every lesson, random and extreme input, and the bytes sent per step.
 
+mod figure_labels;
 mod keys;
 mod practice;
 mod robust_extremes;
