@@ -767,9 +767,9 @@ fn roots(a: &Analysis) -> Picture {
         },
         "Im",
     ));
-    // The scales: a tick under the real axis (at −ω0 where the circle is drawn), one
-    // beside the imaginary axis where a root is off the real one; both in s⁻¹.
-    items.push(Item::label(At::beside(0.0, 0.0, 1, -1), "0"));
+    // The scales, counted from the axes' crossing at 0: a tick under the real axis (at
+    // −ω0 where the circle is drawn), one beside the imaginary axis where a root is off
+    // the real one; both in s⁻¹.
     let tick = if circle {
         a.omega0
     } else {

@@ -174,7 +174,8 @@ pub fn beside(col: i32, row: i32, width: u16, right: i8, up: i8) -> Vec<(i32, i3
         // Left or right: out along the point's row, then along the rows by it.
         (_, 0) => {
             for shift in [0, -1, 1] {
-                for d in 1..=6 {
+                let reach = if shift == 0 { 12 } else { 6 };
+                for d in 1..=reach {
                     out.push((x_at(d), row + shift));
                 }
             }

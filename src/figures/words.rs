@@ -84,21 +84,26 @@ pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
             let Some(phi) = a.phase() else {
                 return Vec::new();
             };
-            let mut key = vec![format!(
-                "ω0²−ω² = {} s⁻², 2pω = {} s⁻², |p(iω)| = {} s⁻², φ = {}",
+            let sides = format!(
+                "ω0²−ω² = {} s⁻², 2pω = {} s⁻², |p(iω)| = {} s⁻²",
                 num(z.re),
                 num(z.im),
                 num(z.norm()),
-                degrees(phi)
-            )];
+            );
+            // Past ω0 the warning first: where the key has room for one line, it is that.
             if z.re < 0.0 {
-                key.push(format!(
-                    "past ω0, φ > 90°; arctan would wrongly give {}",
-                    a.naive_arctan_phase()
-                        .map_or("undefined".to_string(), degrees)
-                ));
+                vec![
+                    format!(
+                        "past ω0, φ > 90°: φ = {}; arctan would wrongly give {}",
+                        degrees(phi),
+                        a.naive_arctan_phase()
+                            .map_or("undefined".to_string(), degrees)
+                    ),
+                    sides,
+                ]
+            } else {
+                vec![format!("φ = {}; {sides}", degrees(phi))]
             }
-            key
         }
         Figure::Roots => {
             let [r1, r2] = a.roots.shown;

@@ -392,3 +392,86 @@ fn lesson_one_reads_to_its_try_this_in_four_keys() {
         "a line skipped: {seen:?}"
     );
 }
+
+/// The airplane wing with `damping` and the drive at the new ω_r (or ω0 with no peak), as
+/// `--damping` starts the tutor.
+fn with_damping(damping: f64) -> Params {
+    let params = Params {
+        damping,
+        ..Params::airplane_w()
+    };
+    let a = resonance::model::Analysis::new(&params);
+    Params {
+        omega: a.resonance.omega_r().unwrap_or(a.omega0),
+        ..params
+    }
+}
+
+/// The figures of the audit at both sizes: lesson 6's A(ω) near the damping where its
+/// marks crowd, lesson 7's roots on the axes, double, far apart and at 0, the flat and
+/// obtuse phase triangles, and the ASCII wing (also enlarged with z at 80×24).
+#[test]
+fn figures_that_never_mislead() {
+    let w = Params::airplane_w();
+    let mut cases: Vec<(String, Params, usize)> = Vec::new();
+    for b in [1800, 1900, 3000] {
+        cases.push((format!("lesson06_b{b}"), with_damping(f64::from(b)), 5));
+    }
+    for b in [0, 5400, 9000] {
+        cases.push((format!("lesson07_b{b}"), with_damping(f64::from(b)), 6));
+    }
+    cases.push((
+        "lesson07_k0".to_string(),
+        Params {
+            stiffness: 0.0,
+            omega: 1.0,
+            ..w
+        },
+        6,
+    ));
+    cases.push((
+        "lesson05_triangle_flat_b100".to_string(),
+        Params {
+            damping: 100.0,
+            ..w
+        },
+        4,
+    ));
+    cases.push((
+        "lesson05_triangle_flat_near_omega0".to_string(),
+        Params { omega: 2.99, ..w },
+        4,
+    ));
+    cases.push((
+        "lesson05_triangle_obtuse".to_string(),
+        Params { omega: 4.0, ..w },
+        4,
+    ));
+    for (name, params, lesson) in cases {
+        for (cols, rows) in [(80, 24), (120, 40)] {
+            let mut app = app_with(params, lesson, Look::default());
+            snap!(
+                format!("{name}_{cols}x{rows}"),
+                screen(&mut app, cols, rows)
+            );
+        }
+    }
+    let ascii = Look {
+        ascii: true,
+        no_color: true,
+    };
+    for (cols, rows) in [(80, 24), (120, 40)] {
+        let mut app = app_with(w, 1, ascii);
+        snap!(
+            format!("lesson02_ascii_wing_{cols}x{rows}"),
+            screen(&mut app, cols, rows)
+        );
+    }
+    let mut app = app_with(w, 1, ascii);
+    keys(&mut app, &[KeyCode::Char('z')]);
+    let text = screen(&mut app, 80, 24);
+    // The spring's coils, the damper's walls and the mass's box, in ASCII.
+    assert!(text.contains("\\\\") && text.contains("//"), "{text}");
+    assert!(text.contains("|   ") && text.contains("|----"), "{text}");
+    snap!("lesson02_ascii_wing_80x24_enlarged", text);
+}
