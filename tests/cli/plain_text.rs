@@ -653,7 +653,11 @@ fn every_figure_quotes_the_same_numbers_on_screen_and_on_the_page() {
                         quoted_both.extend(p.y.ends.iter().cloned());
                     }
                     Picture::Note(text) => given.push(text.clone()),
-                    Picture::Drawing(_) => {}
+                    // A drawing's labels (the roots plot's scale ticks) are its own.
+                    Picture::Drawing(dr) => given.extend(dr.items.iter().filter_map(|i| match i {
+                        resonance::figures::Item::Label { text, .. } => Some(text.clone()),
+                        _ => None,
+                    })),
                 }
                 let allowed = numbers(&say(&given.join("\n")));
                 for (name, text) in [("screen", &screen), ("page", &page)] {
