@@ -337,9 +337,14 @@ pub struct TextLayout {
     pub ascii: bool,
 }
 
-/// `text` (in ASCII if asked for) wrapped to the width, every line indented by `indent`
-/// spaces.
+/// `text` typeset as the lessons are (one minus sign), in ASCII if asked for, wrapped to
+/// the width, every line indented by `indent` spaces.
 fn indented(out: &mut String, text: &str, indent: usize, layout: TextLayout) {
+    as_typed(out, &crate::text::typeset(text), indent, layout);
+}
+
+/// [`indented`] without typesetting: what a student typed, as they typed it.
+fn as_typed(out: &mut String, text: &str, indent: usize, layout: TextLayout) {
     let width = layout.width;
     let pad = " ".repeat(indent);
     let text = if layout.ascii {
@@ -391,7 +396,7 @@ pub fn mark_sheet(
             layout,
         );
         if !m.given.is_empty() {
-            indented(&mut out, &format!("Given: {}", m.given), 4, layout);
+            as_typed(&mut out, &format!("Given: {}", m.given), 4, layout);
         }
         if m.verdict != "skipped" {
             indented(&mut out, &m.feedback, 4, layout);

@@ -745,3 +745,32 @@ fn the_phase_key_says_how_phi_crosses_omega0_on_screen_and_page() {
         }
     }
 }
+
+/// Whether `text` writes a minus as a hyphen: `-` before a digit or a bracket, after a
+/// space, a bracket or `=` (a hyphen in a word or a flag, `1e-5`, `--seed`, stays).
+fn hyphen_minus(text: &str) -> Option<String> {
+    let chars: Vec<char> = text.chars().collect();
+    chars.windows(3).find_map(|w| {
+        (" (=^".contains(w[0]) && w[1] == '-' && (w[2].is_ascii_digit() || w[2] == '('))
+            .then(|| w.iter().collect())
+    })
+}
+
+/// The practice worksheet and its answer key are typeset as the lessons are: one minus
+/// sign (−), and `-` only under --ascii.
+#[test]
+fn practice_worksheet_writes_one_minus_sign() {
+    for seed in ["1", "7"] {
+        let text = ok(&[
+            "practice", "--seed", seed, "--count", "10", "--print", "--width", "70",
+        ]);
+        assert!(text.contains('−'), "{text}");
+        if let Some(bad) = hyphen_minus(&text) {
+            panic!("seed {seed}: {bad:?} in\n{text}");
+        }
+        let ascii = ok(&[
+            "practice", "--seed", seed, "--count", "10", "--print", "--ascii",
+        ]);
+        assert!(printable_ascii(&ascii) && ascii.contains(" -"), "{ascii}");
+    }
+}

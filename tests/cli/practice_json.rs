@@ -481,7 +481,8 @@ fn print_writes_a_numbered_worksheet_and_an_answer_key() {
     // The key holds every answer, to four figures.
     for q in &questions {
         if let Value::Array(v) = &q["answer"] {
-            let first = resonance::format::num(v[0].as_f64().unwrap());
+            // Typeset as the lessons are: one minus sign.
+            let first = resonance::text::typeset(&resonance::format::num(v[0].as_f64().unwrap()));
             assert!(text[key..].contains(&first), "{first} not in the key");
         }
     }
