@@ -109,8 +109,9 @@ impl Chart {
             let caret = " ".repeat(col);
             if col + 2 + label_w <= total {
                 lines.push(format!("{caret}^ {label}"));
-            } else if label_w + 2 <= col {
-                let start = col - label_w - 2;
+            } else if label_w + 1 <= col {
+                // The label, a space, and the caret in the marker's own column.
+                let start = col - label_w - 1;
                 lines.push(format!("{}{label} ^", " ".repeat(start)));
             } else {
                 // Neither side has room: the caret alone, the label wrapped under it.

@@ -774,3 +774,104 @@ fn practice_worksheet_writes_one_minus_sign() {
         assert!(printable_ascii(&ascii) && ascii.contains(" -"), "{ascii}");
     }
 }
+
+/// The printed plots in the audit's regimes: each marked value's sentence is written
+/// whole, with its caret under the dotted guide it names, in ASCII (where the guide is a
+/// column of `:`) and braille alike, at the widths a page is printed at.
+#[test]
+fn printed_plots_keep_each_marker_whole_and_under_its_guide() {
+    use resonance::figures::{Figure, Moment, Picture, describe};
+    use resonance::model::{Analysis, Curves, Params};
+    use resonance::plain::chart_of;
+    let w = Params::airplane_w();
+    let regimes = [
+        w,
+        Params {
+            damping: 0.0,
+            omega: 3.0,
+            ..w
+        },
+        Params {
+            damping: 100.0,
+            ..w
+        },
+        Params {
+            damping: 1900.0,
+            ..w
+        },
+        Params {
+            damping: 5400.0,
+            omega: 3.0,
+            ..w
+        },
+        Params {
+            damping: 20000.0,
+            omega: 3.0,
+            ..w
+        },
+        Params {
+            stiffness: 0.0,
+            omega: 1.0,
+            ..w
+        },
+        Params { omega: 0.0, ..w },
+        Params { omega: 20.0, ..w },
+        Params {
+            mass: 1e-40,
+            stiffness: 1e-38,
+            damping: 1e-41,
+            omega: 10.0,
+            ..w
+        },
+    ];
+    let mut marked = 0;
+    for params in regimes {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        for fig in [Figure::Displacement, Figure::Amplitude, Figure::Phase] {
+            let d = describe(fig, &a, &c, Moment::START);
+            let Picture::Plot(plot) = &d.picture else {
+                panic!("{fig:?} is a plot");
+            };
+            for ascii in [false, true] {
+                let chart = chart_of(plot, ascii);
+                for total in [60, 80, 120] {
+                    let lines = chart.render(total, 12, ascii).unwrap();
+                    let rows = &lines[..12];
+                    for (_, label) in &chart.markers {
+                        let at = lines
+                            .iter()
+                            .enumerate()
+                            .position(|(i, l)| {
+                                l.trim_start().starts_with(&format!("^ {label}"))
+                                    || l.trim_end().ends_with(&format!("{label} ^"))
+                                    // No room beside the caret: the label wrapped under it.
+                                    || (l.trim() == "^"
+                                        && lines[i + 1..].join(" ").starts_with(label.as_str()))
+                            })
+                            .unwrap_or_else(|| {
+                                panic!("{fig:?} {params:?}: {label:?} not whole\n{lines:#?}")
+                            });
+                        marked += 1;
+                        if !ascii {
+                            continue;
+                        }
+                        // The caret's column holds the guide's dots in the plot (on every
+                        // other row), or the curve where it runs along the guide.
+                        let caret = lines[at].find('^').unwrap();
+                        let dots = rows
+                            .iter()
+                            .filter(|r| matches!(r.as_bytes().get(caret), Some(b':' | b'*')))
+                            .count();
+                        assert!(
+                            dots >= 6,
+                            "{fig:?} {params:?} at {total}: caret at {caret} under no guide\n{}",
+                            lines.join("\n")
+                        );
+                    }
+                }
+            }
+        }
+    }
+    assert!(marked > 30, "{marked} markers checked");
+}
