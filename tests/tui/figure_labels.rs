@@ -449,3 +449,44 @@ fn labels_keep_to_their_side_of_the_real_axis() {
         }
     }
 }
+
+/// The phase triangle stands on the real axis: its lowest line is drawn on the row of the
+/// dotted axis, not on the row under it.
+#[test]
+fn the_phase_triangle_stands_on_the_real_axis() {
+    let w = Params::airplane_w();
+    for (cols, rows) in SIZES {
+        for params in [
+            w,
+            Params { omega: 4.0, ..w },
+            Params { omega: 2.99, ..w },
+            Params {
+                damping: 100.0,
+                ..w
+            },
+        ] {
+            let mut d = describe(Figure::PhaseTriangle, &params);
+            if let Some(items) = items_mut(&mut d) {
+                items.retain(|i| !matches!(i, Item::Label { .. }));
+            }
+            let screen = render(&d, cols, rows, Look::default());
+            let braille = |s: &String| s.chars().any(|c| ('\u{2801}'..='\u{28ff}').contains(&c));
+            let lowest = (0..screen.len())
+                .rev()
+                .find(|&y| screen[y].iter().any(braille))
+                .unwrap();
+            let (_, axis) = axes_of_roots(&d, cols, rows);
+            assert_eq!(
+                lowest,
+                axis,
+                "ω = {}, {cols}×{rows}:\n{}",
+                params.omega,
+                screen
+                    .iter()
+                    .map(|r| r.concat())
+                    .collect::<Vec<_>>()
+                    .join("\n")
+            );
+        }
+    }
+}

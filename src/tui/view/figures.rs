@@ -109,6 +109,7 @@ pub fn draw(d: &Description, area: Rect, buf: &mut Buffer, theme: &Theme, playin
             } else {
                 (drawing.x, drawing.y)
             };
+            let (xb, yb) = on_cells(xb, yb, area);
             paint(&drawing.items, xb, yb, area, buf, theme);
         }
     }
@@ -536,6 +537,25 @@ fn polyline(ctx: &mut Context, pts: &[(f64, f64)], color: Color) {
             color,
         });
     }
+}
+
+/// Bounds moved (by under a cell) so that x = 0 and y = 0 fall on the middle of a cell:
+/// there the dotted axes (one mark a cell) and the fine lines (braille, several dots a
+/// cell) agree on which cell holds 0, so a leg lying on the real axis is drawn on it and
+/// not on the row under it.
+fn on_cells(x: [f64; 2], y: [f64; 2], area: Rect) -> ([f64; 2], [f64; 2]) {
+    let shift = |b: [f64; 2], cells: u16, from_top: bool| {
+        let span = b[1] - b[0];
+        let n = f64::from(cells.saturating_sub(1));
+        if !(b[0] < 0.0 && b[1] > 0.0 && span.is_finite() && n > 0.0) {
+            return b;
+        }
+        let f = if from_top { b[1] } else { -b[0] } / span * n;
+        let s = (f.round() - f) * span / n;
+        let s = if from_top { s } else { -s };
+        [b[0] + s, b[1] + s]
+    };
+    (shift(x, area.width, false), shift(y, area.height, true))
 }
 
 /// Bounds for a drawing to scale: a terminal cell is about twice as tall as wide, so one
