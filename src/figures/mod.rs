@@ -522,6 +522,9 @@ fn amplitude(a: &Analysis, c: &Curves) -> Plot {
             Ink::Companion,
             Show::Screen,
         ));
+        // The half-power points, named as the lesson names them, each beyond its end.
+        items.push(Item::label(At::beside(lo, y, -1, 0), "ω₋"));
+        items.push(Item::label(At::beside(hp.upper, y, 1, 0), "ω₊"));
     }
     items.push(Item::Curve {
         points: c.amplitude.clone(),
