@@ -11,8 +11,11 @@
 //! axes, values, paragraph); every match on `Figure` is exhaustive, so the compiler names
 //! each place, and both renderers draw the new figure without a change. Adding a
 //! labelled mark: push an [`Item::Label`] (drawn on screen) or a [`Plot::markers`] entry
-//! (a caret and a sentence under the printed plot) in the figure's builder; labels that
-//! must not collide can be placed there, once, for both.
+//! (a caret and a sentence under the printed plot) in the figure's builder. The label's
+//! [`At`] says where it wants to be and on which side; [`place`] turns that into the cell
+//! it gets, so that no label covers a curve, a line or another label, with the same rules
+//! for every figure (a label of a vertical guide with no room is left out: the key names
+//! the guides in order).
 //!
 //! The printed plots keep `textplots` (braille) and a small ASCII grid
 //! (`plain::chart`) rather than drawing the screen's ratatui canvas into a buffer. What

@@ -12,7 +12,7 @@
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Taken {
     Free,
-    /// A guide's dot: a label may cover it when nothing better is free.
+    /// A guide's dot: a label may cover it (a label of a vertical line never does).
     Soft,
     /// A curve, a line of a drawing, a point: never covered.
     Hard,
@@ -55,31 +55,17 @@ impl Grid {
         }
     }
 
-    /// The cost of writing `width` cells from (col, row): None when it would cover a
-    /// mark or a label, or touch a label on its row; else the guide dots it covers.
-    fn cost(&self, col: i32, row: i32, width: i32) -> Option<usize> {
-        if width <= 0 {
-            return None;
-        }
-        let mut soft = 0;
-        for c in col..col + width {
-            match self.get(c, row) {
-                Taken::Free => {}
-                Taken::Soft => soft += 1,
-                Taken::Hard | Taken::Label => return None,
-            }
-        }
-        // One blank column between two labels, so "ωd" and "ω0" never read as "ωdω0".
-        for c in [col - 1, col + width] {
-            if self.index(c, row).is_some() && self.get(c, row) == Taken::Label {
-                return None;
-            }
-        }
-        Some(soft)
+    /// Whether `width` cells from (col, row) can take a label: inside the grid, over no
+    /// mark and no label (guide dots may be covered), and not touching a label on its row.
+    fn fits(&self, col: i32, row: i32, width: i32) -> bool {
+        width > 0
+            && (col..col + width).all(|c| matches!(self.get(c, row), Taken::Free | Taken::Soft))
+            // One blank column between two labels, so "ωd" and "ω0" never read as "ωdω0".
+            && [col - 1, col + width]
+                .iter()
+                .all(|&c| self.index(c, row).is_none() || self.get(c, row) != Taken::Label)
     }
-}
 
-impl Grid {
     /// Whether `width` cells from (col, row) are free and the cells either side are free
     /// or on the column `own`.
     fn tidy(&self, col: i32, row: i32, width: i32, own: i32) -> bool {
@@ -130,7 +116,7 @@ pub fn place(grid: &mut Grid, wants: &[Want]) -> Vec<Option<(u16, u16)>> {
                 .copied()
                 .find(|&(c, r)| match want.line {
                     Some(own) => grid.tidy(c, r, width, own),
-                    None => grid.cost(c, r, width).is_some(),
+                    None => grid.fits(c, r, width),
                 })
         };
         if let Some((c, r)) = chosen {

@@ -109,7 +109,7 @@ impl Chart {
             let caret = " ".repeat(col);
             if col + 2 + label_w <= total {
                 lines.push(format!("{caret}^ {label}"));
-            } else if label_w + 1 <= col {
+            } else if label_w < col {
                 // The label, a space, and the caret in the marker's own column.
                 let start = col - label_w - 1;
                 lines.push(format!("{}{label} ^", " ".repeat(start)));
