@@ -432,7 +432,7 @@ fn displacement(a: &Analysis, c: &Curves, m: Moment) -> Plot {
         },
         y: Axis {
             range: [-ym, ym],
-            ticks: vec![(ym, num(ym)), (0.0, "0".into()), (-ym, num(-ym))],
+            ticks: vec![(ym, num(ym)), (0.0, "0 m".into()), (-ym, num(-ym))],
             name: "",
             ends: [format!("{} m", num(-ym)), format!("{} m", num(ym))],
         },
