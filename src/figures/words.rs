@@ -34,23 +34,26 @@ pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
                 lines.push((wr, "ω_r"));
             }
             lines.sort_by(|x, y| x.0.total_cmp(&y.0));
-            let named: Vec<String> = lines
-                .iter()
-                .map(|(w, name)| format!("{name} = {}", num(*w)))
-                .collect();
+            // In order along ω, "<" between two that stand apart, so each guide can be told
+            // on the screen where it has no room for its label.
+            let mut order = String::new();
+            for (k, (w, name)) in lines.iter().enumerate() {
+                if k > 0 {
+                    order.push_str(if num(lines[k - 1].0) == num(*w) {
+                        ", "
+                    } else {
+                        " < "
+                    });
+                }
+                order.push_str(&format!("{name} = {}", num(*w)));
+            }
             let peak = if a.resonance.omega_r().is_none() {
                 " (no peak)"
             } else {
                 ""
             };
-            let order = if lines.len() > 1 {
-                "dotted, left to right: "
-            } else {
-                "dotted: "
-            };
             vec![format!(
-                "{order}{} {PER_S}{peak}; solid: ω = {} {PER_S}, A = {}",
-                named.join(", "),
+                "{order} {PER_S}{peak}; ω = {} {PER_S}, A = {}",
                 num(a.params.omega),
                 a.amplitude()
                     .map_or("unbounded".to_string(), |v| format!("{} m", num(v)))
