@@ -490,3 +490,25 @@ fn the_phase_triangle_stands_on_the_real_axis() {
         }
     }
 }
+
+/// Every line of every figure's key that gives a value gives its unit, in every regime.
+#[test]
+fn every_caption_carries_units() {
+    let units = ["s⁻¹", "s⁻²", " m", " s", " N", "°"];
+    for (name, params) in regimes() {
+        for fig in ALL {
+            for line in describe(fig, &params).caption {
+                let chars: Vec<char> = line.chars().collect();
+                let gives_value = chars
+                    .windows(3)
+                    .any(|w| w[0] == '=' && w[1] == ' ' && (w[2].is_ascii_digit() || w[2] == '−'));
+                if gives_value {
+                    assert!(
+                        units.iter().any(|u| line.contains(u)),
+                        "{fig:?}, {name}: {line:?} gives no unit"
+                    );
+                }
+            }
+        }
+    }
+}
