@@ -183,6 +183,11 @@ fn paint(items: &[Item], xb: [f64; 2], yb: [f64; 2], rect: Rect, buf: &mut Buffe
         .iter()
         .filter(|i| !matches!(i, Item::Label { .. }))
         .collect();
+    if marks.len() == items.len() {
+        // Nothing to place: the marks straight onto the screen.
+        canvas(&marks, xb, yb, rect, buf, theme);
+        return;
+    }
     let hard: Vec<&Item> = marks.iter().copied().filter(|i| !is_guide(i)).collect();
     let scratch = Rect { x: 0, y: 0, ..rect };
     let mut all_buf = Buffer::empty(scratch);
