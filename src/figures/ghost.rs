@@ -4,7 +4,7 @@
 //! naming what differs ("ghost: b = 1800 kg/s"). Any renderer that draws a
 //! [`Description`] draws the ghost with it.
 
-use super::{Axis, Coord, Description, Drawing, Figure, Ink, Item, Pen, Picture, Plot};
+use super::{Axis, Description, Drawing, Figure, Ink, Item, Pen, Picture, Plot};
 use crate::format::num;
 use crate::model::{Param, Params};
 
@@ -72,12 +72,7 @@ fn marks(items: &[Item], now: &[Item]) -> Vec<Item> {
                 ink: Ink::Curve | Ink::Companion,
             } => Some(ghost(vec![*from, *to])),
             Item::Label {
-                at:
-                    super::At::Nudged {
-                        x: Coord::At(x),
-                        y: Coord::At(y),
-                        ..
-                    },
+                at: super::At::Mark { x, y },
                 text,
                 accent: true,
                 ..

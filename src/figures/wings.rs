@@ -79,10 +79,6 @@ pub fn loudest(ws: &[OnDrive]) -> Option<usize> {
     (size(w) > 0.0).then_some(i)
 }
 
-fn amp_text(w: &OnDrive) -> String {
-    w.amplitude.map_or("∞".to_string(), num)
-}
-
 /// The figure's description (what [`super::describe`] returns for [`Figure::Wings`]).
 pub fn describe(a: &Analysis, _c: &Curves, m: Moment) -> Description {
     let ws = wings(a);
@@ -123,10 +119,11 @@ fn picture(a: &Analysis, ws: &[OnDrive], top: Option<usize>, m: Moment) -> Pictu
     // One scale for all, so the swings compare: the largest finite amplitude fills the
     // travel; an unbounded wing swings the full travel.
     let scale = ws.iter().filter_map(|w| w.amplitude).fold(0.0, f64::max);
-    // The support at the top, the masses swinging about the middle, the labels on the
-    // two bottom rows.
-    let (support, rest, travel) = (97.0, 53.0, 26.0);
-    let (half_w, half_h) = (6.0, 6.0);
+    // The support at the top, the masses swinging in the upper half (51.5 to 94.5 of
+    // 100), the labels on the two rows just under it: even in a figure four rows high
+    // no mass reaches the labels' rows, so no label has to give way.
+    let (support, rest, travel) = (97.0, 73.0, 16.5);
+    let (half_w, half_h) = (6.0, 5.0);
     let mut items = vec![Item::Segment {
         from: (1.0, support),
         to: (99.0, support),
@@ -171,13 +168,18 @@ fn picture(a: &Analysis, ws: &[OnDrive], top: Option<usize>, m: Moment) -> Pictu
         let x = 100.0 * (i as f64 + 0.5) / n;
         let loud = top == Some(i);
         let omega = format!("ω0={}", num(wing.omega0));
-        let amp = format!("{}A={}", if loud { "▶" } else { "" }, amp_text(wing));
-        for (text, rows) in [(omega, 1.5), (amp, 0.5)] {
+        // Three figures on the drawing, so five labels fit side by side in 52 columns
+        // (the values and the page give four).
+        let short = wing
+            .amplitude
+            .map_or("∞".to_string(), |amp| crate::format::sig(amp, 3));
+        let amp = format!("{}A={}", if loud { "▶" } else { "" }, short);
+        for (text, rows) in [(omega, -0.5), (amp, -1.5)] {
             let cols = -(crate::text::width(&text) as f64 / 2.0).floor();
             items.push(Item::Label {
                 at: At::Nudged {
                     x: Coord::At(x),
-                    y: Coord::Low,
+                    y: Coord::At(48.0),
                     cols,
                     rows,
                 },

@@ -500,6 +500,11 @@ impl Figure {
         FIGURES.iter().map(|(n, _)| *n)
     }
 
+    /// Every figure, in the order of their names.
+    pub fn all() -> impl Iterator<Item = Figure> {
+        FIGURES.iter().map(|&(_, f)| f)
+    }
+
     pub fn title(self) -> &'static str {
         match self {
             Figure::Wing => "The wing: mass, spring, damper",

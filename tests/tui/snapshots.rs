@@ -474,8 +474,8 @@ fn all_ascii(text: &str) -> bool {
 #[test]
 fn wings_on_one_drive() {
     for (look, tag, mark) in [
-        (Look::default(), "", "▶A=0.3549"),
-        (ASCII, "_ascii", ">A=0.3549"),
+        (Look::default(), "", "▶A=0.355"),
+        (ASCII, "_ascii", ">A=0.355"),
     ] {
         for (w, h, big) in [(80, 24, false), (80, 24, true), (120, 40, false)] {
             let mut app = app_with(Params::airplane_w(), 5, look);
@@ -487,7 +487,7 @@ fn wings_on_one_drive() {
             assert!(text.contains("Five wings on one drive"), "{text}");
             // One wing is marked: its label alone carries the mark.
             assert_eq!(text.matches(mark).count(), 1, "{text}");
-            let marked = &mark[..mark.len() - "0.3549".len()];
+            let marked = &mark[..mark.len() - "0.355".len()];
             assert_eq!(text.matches(marked).count(), 1, "{text}");
             if look.ascii {
                 assert!(all_ascii(&text), "{text}");
@@ -675,4 +675,87 @@ fn w_sweeps_and_stops_leaving_the_panel_omega() {
         &[KeyCode::Char('k'), KeyCode::Char('k'), KeyCode::Char('l')],
     );
     assert!(app.sweep.is_none());
+}
+
+/// The airplane wing with `damping` and the drive at the new ω_r (or ω0 with no peak), as
+/// `--damping` starts the tutor.
+fn with_damping(damping: f64) -> Params {
+    let params = Params {
+        damping,
+        ..Params::airplane_w()
+    };
+    let a = resonance::model::Analysis::new(&params);
+    Params {
+        omega: a.resonance.omega_r().unwrap_or(a.omega0),
+        ..params
+    }
+}
+
+/// The figures of the audit at both sizes: lesson 6's A(ω) near the damping where its
+/// marks crowd, lesson 7's roots on the axes, double, far apart and at 0, the flat and
+/// obtuse phase triangles, and the ASCII wing (also enlarged with z at 80×24).
+#[test]
+fn figures_that_never_mislead() {
+    let w = Params::airplane_w();
+    let mut cases: Vec<(String, Params, usize)> = Vec::new();
+    for b in [1800, 1900, 3000] {
+        cases.push((format!("lesson06_b{b}"), with_damping(f64::from(b)), 5));
+    }
+    for b in [0, 5400, 9000] {
+        cases.push((format!("lesson07_b{b}"), with_damping(f64::from(b)), 6));
+    }
+    cases.push((
+        "lesson07_k0".to_string(),
+        Params {
+            stiffness: 0.0,
+            omega: 1.0,
+            ..w
+        },
+        6,
+    ));
+    cases.push((
+        "lesson05_triangle_flat_b100".to_string(),
+        Params {
+            damping: 100.0,
+            ..w
+        },
+        4,
+    ));
+    cases.push((
+        "lesson05_triangle_flat_near_omega0".to_string(),
+        Params { omega: 2.99, ..w },
+        4,
+    ));
+    cases.push((
+        "lesson05_triangle_obtuse".to_string(),
+        Params { omega: 4.0, ..w },
+        4,
+    ));
+    for (name, params, lesson) in cases {
+        for (cols, rows) in [(80, 24), (120, 40)] {
+            let mut app = app_with(params, lesson, Look::default());
+            snap!(
+                format!("{name}_{cols}x{rows}"),
+                screen(&mut app, cols, rows)
+            );
+        }
+    }
+    let ascii = Look {
+        ascii: true,
+        no_color: true,
+    };
+    for (cols, rows) in [(80, 24), (120, 40)] {
+        let mut app = app_with(w, 1, ascii);
+        snap!(
+            format!("lesson02_ascii_wing_{cols}x{rows}"),
+            screen(&mut app, cols, rows)
+        );
+    }
+    let mut app = app_with(w, 1, ascii);
+    keys(&mut app, &[KeyCode::Char('z')]);
+    let text = screen(&mut app, 80, 24);
+    // The spring's coils, the damper's walls and the mass's box, in ASCII.
+    assert!(text.contains("\\\\") && text.contains("//"), "{text}");
+    assert!(text.contains("|   ") && text.contains("|----"), "{text}");
+    snap!("lesson02_ascii_wing_80x24_enlarged", text);
 }
