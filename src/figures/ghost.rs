@@ -27,9 +27,10 @@ pub fn legend(ghost: &Params, now: &Params) -> String {
     }
 }
 
-/// The figures a ghost is drawn on: the plots and the drawings to scale (the roots,
-/// the phase triangle). The wing and the wings are schematics that move: a second,
-/// still wing over them would say nothing.
+/// The figures a ghost is drawn on: the plots of X(t) and against ω, and the drawings to
+/// scale (the roots, the phase triangle). Not the energy account, whose three curves
+/// share one scale with the damper's growing total, and not the wing and the wings:
+/// schematics that move, where a second, still wing would say nothing.
 pub fn drawn_on(fig: Figure) -> bool {
     matches!(
         fig,
@@ -38,6 +39,9 @@ pub fn drawn_on(fig: Figure) -> bool {
             | Figure::Phase
             | Figure::PhaseTriangle
             | Figure::Roots
+            | Figure::Power
+            | Figure::Bode
+            | Figure::BodePhase
     )
 }
 
@@ -118,7 +122,7 @@ pub fn overlay(mut now: Description, ghost: &Description, key: String) -> Descri
     if !drawn_on(now.figure) || ghost.figure != now.figure {
         now.caption.insert(
             0,
-            format!("{key} (drawn on the plots, the triangle and the roots)"),
+            format!("{key} (drawn on X(t), A(ω), φ(ω), P(ω), Bode, triangle, roots)"),
         );
         return now;
     }
@@ -226,7 +230,7 @@ mod tests {
             );
             assert_eq!(
                 d.caption[0],
-                "ghost: b = 1800 kg/s (drawn on the plots, the triangle and the roots)"
+                "ghost: b = 1800 kg/s (drawn on X(t), A(ω), φ(ω), P(ω), Bode, triangle, roots)"
             );
             assert!(d.legend.iter().all(|(p, _)| *p != Pen::Ghost));
         }
@@ -277,6 +281,9 @@ mod tests {
             Figure::Phase,
             Figure::PhaseTriangle,
             Figure::Roots,
+            Figure::Power,
+            Figure::Bode,
+            Figure::BodePhase,
         ] {
             let d = overlay(
                 described(fig, &now),

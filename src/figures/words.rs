@@ -720,14 +720,10 @@ mod tests {
         (a, c)
     }
 
-    const ALL: [Figure; 6] = [
-        Figure::Wing,
-        Figure::Displacement,
-        Figure::Amplitude,
-        Figure::Phase,
-        Figure::PhaseTriangle,
-        Figure::Roots,
-    ];
+    /// Every figure, so a new one is checked as soon as it exists.
+    fn all() -> Vec<Figure> {
+        Figure::all().collect()
+    }
 
     /// Every regime the tutor can reach, including the edges.
     fn regimes() -> Vec<Params> {
@@ -865,8 +861,10 @@ mod tests {
     fn every_figure_in_every_regime_has_words_and_no_broken_numbers() {
         for params in regimes() {
             let (a, c) = analysed(params);
-            for fig in ALL {
-                let text = description(fig, &a, &c);
+            for fig in all() {
+                // What the figure says, whichever module builds it.
+                let d = crate::figures::describe(fig, &a, &c, crate::figures::Moment::START);
+                let text = d.paragraph.clone();
                 assert!(text.len() > 80, "{fig:?} {params:?}: {text}");
                 for bad in [
                     "NaN",
@@ -877,7 +875,7 @@ mod tests {
                 ] {
                     assert!(!text.contains(bad), "{fig:?} {params:?}: {text}");
                 }
-                for (label, value) in values(fig, &a) {
+                for (label, value) in &d.values {
                     assert!(!label.is_empty() && !value.is_empty());
                     assert!(!value.contains("NaN"), "{fig:?} {params:?}: {value}");
                 }

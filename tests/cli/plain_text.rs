@@ -595,22 +595,12 @@ fn every_figure_quotes_the_same_numbers_on_screen_and_on_the_page() {
         },
         Params { omega: 0.0, ..w },
     ]);
-    let figures = [
-        Figure::Wing,
-        Figure::Displacement,
-        Figure::Amplitude,
-        Figure::Phase,
-        Figure::PhaseTriangle,
-        Figure::Roots,
-        Figure::Energy,
-        Figure::Power,
-        Figure::Bode,
-        Figure::BodePhase,
-    ];
+    // Every figure, so a new one is checked as soon as it exists.
+    let figures: Vec<Figure> = Figure::all().collect();
     for params in regimes {
         let a = Analysis::new(&params);
         let c = Curves::new(&a);
-        for fig in figures {
+        for &fig in &figures {
             let d = describe(fig, &a, &c, Moment::START);
             for ascii in [false, true] {
                 // As both renderers write text: one minus sign, then ASCII if asked.

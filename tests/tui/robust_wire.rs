@@ -130,7 +130,7 @@ fn an_omega_step_sends_at_most_a_quarter_of_a_repaint() {
 fn bytes_per_step_across_lessons_and_parameters() {
     // Reported, not held to 25%: a step that reflows the text or rescales a figure
     // redraws much of the pane.
-    for lesson in 0..10 {
+    for lesson in 0..lessons::builtin().unwrap().len() {
         for down in [0, 2, 4] {
             let (steps, full) = measure(lesson, down, (80, 24), 3);
             let med = median(&steps);
@@ -197,7 +197,7 @@ fn the_frugal_backend_shows_exactly_what_the_app_drew() {
     for (round, &(w, h)) in sizes.iter().enumerate() {
         term.backend_mut().inner_mut().resize(w, h);
         update(&mut app, Action::Resize(w, h));
-        for lesson in 0..10 {
+        for lesson in 0..app.lessons.len() {
             update(&mut app, Action::GoLesson(lesson));
             for (i, action) in script(round % 2 == 0).into_iter().enumerate() {
                 update(&mut app, action);
@@ -224,7 +224,7 @@ fn the_frugal_backend_shows_exactly_what_the_app_drew() {
             }
         }
     }
-    assert_eq!(checked, 4 * 10 * script(true).len());
+    assert_eq!(checked, 4 * app.lessons.len() * script(true).len());
 }
 
 /// ratatui's colours as a terminal emulator reports them.
@@ -292,7 +292,7 @@ fn a_terminal_emulator_shows_exactly_what_the_app_drew() {
         let mut term = Terminal::with_options(backend, options).unwrap();
         let nz = |n: u16| std::num::NonZeroU16::new(n).unwrap();
         let mut screen = vt100::Parser::new(nz(h), nz(w), 0);
-        for lesson in 0..10 {
+        for lesson in 0..app.lessons.len() {
             update(&mut app, Action::GoLesson(lesson));
             for (i, action) in script(true).into_iter().enumerate() {
                 update(&mut app, action);
@@ -333,7 +333,10 @@ fn a_terminal_emulator_shows_exactly_what_the_app_drew() {
             }
         }
     }
-    assert_eq!(frames, 2 * 10 * script(true).len());
+    assert_eq!(
+        frames,
+        2 * lessons::builtin().unwrap().len() * script(true).len()
+    );
 }
 
 /// A frame of a sweep (1/30 s of it) on X(t) and on A(ω), with a ghost kept and b

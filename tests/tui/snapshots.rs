@@ -535,6 +535,54 @@ fn a_ghost_of_a_with_b_raised() {
     }
 }
 
+/// Lesson 11's plots against ω with a ghost: b raised from 1800 to 3000 kg/s lowers the
+/// power peak and the Bode gain, and the old curves stay under the new, named in the key.
+#[test]
+fn a_ghost_on_the_power_and_bode_plots() {
+    for (look, tag, mark) in [(Look::default(), "", '░'), (ASCII, "_ascii", 'o')] {
+        // The Bode plot keeps three rows at 80×24, too few to set two curves 3 dB apart
+        // over 60 dB: there it is shown enlarged (z), as a student would look at it.
+        for (fig, flips, zoom_at_80) in [("power", 1, false), ("bode", 2, true)] {
+            for (w, h) in [(80, 24), (120, 40)] {
+                let mut app = app_with(Params::airplane_w(), 10, look);
+                for _ in 0..flips {
+                    keys(&mut app, &[KeyCode::Char('f')]);
+                }
+                let zoom = zoom_at_80 && w == 80;
+                if zoom {
+                    keys(&mut app, &[KeyCode::Char('z')]);
+                }
+                keys(
+                    &mut app,
+                    &[
+                        KeyCode::Char('g'),
+                        KeyCode::Char('j'),
+                        KeyCode::Char('j'),
+                        KeyCode::Char('L'),
+                        KeyCode::Char('L'),
+                    ],
+                );
+                assert_eq!(app.params.damping, 3000.0);
+                let text = screen(&mut app, w, h);
+                assert!(
+                    text.contains(&format!("{mark} ghost: b = 1800 kg/s")),
+                    "{text}"
+                );
+                let plotted = text
+                    .lines()
+                    .filter(|l| !l.contains("ghost"))
+                    .any(|l| l.contains(&format!("{mark}{mark}")));
+                assert!(plotted, "{text}");
+                if look.ascii {
+                    assert!(all_ascii(&text), "{text}");
+                }
+                let zoom = if zoom { "_zoom" } else { "" };
+                snap!(format!("ghost_{fig}{tag}_{w}x{h}{zoom}"), text);
+            }
+        }
+    }
+}
+
 /// A ghost on X(t) with NO_COLOR in Unicode: drawn in its own character too.
 #[test]
 fn a_ghost_of_x_without_colour() {
