@@ -41,12 +41,8 @@ pub fn cannot_open(screen: &str, instead: &str) -> Option<std::process::ExitCode
     Some(std::process::ExitCode::from(RUNTIME_ERROR))
 }
 
-/// `resonance practice`: the tutor opened straight on its Practice screen.
-pub fn run_practice(seed: u64, no_save: bool) -> Result<std::process::ExitCode, String> {
-    run_practice_with(seed, no_save, practice::Start::Practice)
-}
-
-/// `resonance practice` opening on `start`: a question, an exam round, or review.
+/// `resonance practice`: the tutor opened straight on its Practice screen, on `start`:
+/// a question, an exam round, or review.
 pub fn run_practice_with(
     seed: u64,
     no_save: bool,

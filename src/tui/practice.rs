@@ -92,6 +92,27 @@ pub struct Sheet {
     pub open: bool,
 }
 
+/// Where the question box's scrolling part stands: at a line, or at the newest part
+/// (the newest hint, the solution, the verdict), wherever the layout puts it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scroll {
+    /// The first line shown.
+    Line(u16),
+    /// The newest part in view: its first line, as far as the box can scroll.
+    Newest,
+}
+
+/// What the question box can scroll, as the layout of the screen has it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Room {
+    /// Lines a page moves.
+    pub page: u16,
+    /// The last first line (0: everything fits).
+    pub max: u16,
+    /// The first line of the newest part ([`Scroll::Newest`]).
+    pub newest: u16,
+}
+
 #[derive(Debug, Clone)]
 pub struct Practice {
     pub session: PracticeSession,
@@ -109,8 +130,8 @@ pub struct Practice {
     /// Asking "abandon the round? y/n".
     pub abandon: bool,
     pub sheet: Sheet,
-    /// First line shown of the question box's scrolling part.
-    pub scroll: u16,
+    /// Where the question box's scrolling part stands.
+    pub scroll: Scroll,
     /// Below the width where the record sits beside the question, whether it is shown
     /// instead of the question.
     pub show_record: bool,
@@ -136,7 +157,7 @@ impl Practice {
             last_setup: ExamSetup::default(),
             abandon: false,
             sheet: Sheet::default(),
-            scroll: 0,
+            scroll: Scroll::Line(0),
             show_record: false,
             review: false,
             rounds: 0,
@@ -239,7 +260,7 @@ impl Practice {
         self.input.clear();
         self.abandon = false;
         self.sheet = Sheet::default();
-        self.scroll = 0;
+        self.scroll = Scroll::Line(0);
         self.feedback = None;
         self.last_exam = Some(result.summary());
         self.store.add_exam(ExamEntry {
@@ -278,7 +299,7 @@ impl Practice {
                     match next {
                         Some(i) => {
                             exam.go_to(i);
-                            self.scroll = 0;
+                            self.scroll = Scroll::Line(0);
                             self.note("answer taken");
                         }
                         None => self.end_round(None, Ended::Finished),
@@ -302,7 +323,7 @@ impl Practice {
             Outcome::Correct { feedback, .. } => {
                 self.feedback = Some(Feedback::Right(feedback));
                 self.save();
-                self.scroll = u16::MAX;
+                self.scroll = Scroll::Newest;
             }
             Outcome::Wrong { feedback, .. } => {
                 self.feedback = Some(Feedback::Wrong(feedback));
@@ -338,7 +359,7 @@ impl Practice {
             self.note("no more hints: Shift+Tab shows the worked solution");
         } else {
             // The newest hint in view.
-            self.scroll = u16::MAX;
+            self.scroll = Scroll::Newest;
         }
     }
 
@@ -353,12 +374,12 @@ impl Practice {
         }
         self.session.reveal();
         self.save();
-        self.scroll = u16::MAX;
+        self.scroll = Scroll::Newest;
     }
 
     fn toggle_sheet_solution(&mut self) {
         self.sheet.open = !self.sheet.open;
-        self.scroll = 0;
+        self.scroll = Scroll::Line(0);
     }
 
     /// From the mark sheet to practice: the question left for the round if it was never
@@ -368,7 +389,7 @@ impl Practice {
         self.sheet = Sheet::default();
         self.input.clear();
         self.feedback = None;
-        self.scroll = 0;
+        self.scroll = Scroll::Line(0);
         if !self.session.is_untouched() {
             self.session.next_question();
             self.save();
@@ -381,7 +402,7 @@ impl Practice {
             self.back_to_practice();
             return;
         }
-        self.scroll = 0;
+        self.scroll = Scroll::Line(0);
         self.input.clear();
         self.feedback = None;
         if let Some(exam) = &mut self.exam {
@@ -402,7 +423,7 @@ impl Practice {
     pub fn previous(&mut self) {
         if let Some(exam) = self.exam.as_mut().filter(|e| e.is_running()) {
             exam.previous_question();
-            self.scroll = 0;
+            self.scroll = Scroll::Line(0);
             self.input.clear();
             self.feedback = None;
         }
@@ -418,7 +439,7 @@ impl Practice {
         self.session.next_on(topic);
         self.save();
         self.input.clear();
-        self.scroll = 0;
+        self.scroll = Scroll::Line(0);
         let text = if start {
             format!("a first question on {}", topic.label())
         } else {
@@ -455,7 +476,7 @@ impl Practice {
         let now = self.clock.wall();
         let standings = self.store.standings(now);
         let order = schedule::review_order(&standings, now, Some(self.session.current().topic));
-        self.scroll = 0;
+        self.scroll = Scroll::Line(0);
         self.input.clear();
         match order.first() {
             Some(&topic) => {
@@ -527,7 +548,7 @@ impl Practice {
         ));
         self.input.clear();
         self.feedback = None;
-        self.scroll = 0;
+        self.scroll = Scroll::Line(0);
     }
 
     /// The default round, as Ctrl-E then Enter starts it.
@@ -574,7 +595,7 @@ impl Practice {
         }
         if self.on_sheet() && self.sheet.open {
             self.sheet.open = false;
-            self.scroll = 0;
+            self.scroll = Scroll::Line(0);
             return false;
         }
         if self.show_record {
@@ -611,7 +632,7 @@ impl Practice {
 
     /// ↑↓ (by one) and PgUp PgDn (by `page`): on the mark sheet they choose a question,
     /// in the exam setup ↑↓ choose between its two values; elsewhere they scroll.
-    pub fn scroll_by(&mut self, down: bool, page: u16, max: u16) {
+    pub fn scroll_by(&mut self, down: bool, page: u16, room: Room) {
         if let Some(s) = &mut self.setup {
             s.on_minutes = down;
             return;
@@ -626,11 +647,15 @@ impl Practice {
             };
             return;
         }
-        let from = self.scroll.min(max);
-        self.scroll = if down {
-            from.saturating_add(page).min(max)
+        let from = match self.scroll {
+            Scroll::Line(line) => line,
+            Scroll::Newest => room.newest,
+        }
+        .min(room.max);
+        self.scroll = Scroll::Line(if down {
+            from.saturating_add(page).min(room.max)
         } else {
             from.saturating_sub(page)
-        };
+        });
     }
 }

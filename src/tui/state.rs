@@ -471,7 +471,7 @@ pub fn text_page(app: &App) -> u16 {
 /// The one place state changes. `room` gives the Practice screen's page (rows) and
 /// largest scroll at the terminal's size: the view lays that screen out, so it is handed
 /// in (see [`super::update`]) rather than reached up to from here.
-pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) {
+pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
     if let Action::Tick(dt) = action {
         if app.anim.playing {
             let t = app.anim.t + dt * app.anim.speed;
@@ -567,7 +567,7 @@ pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) {
     }
 }
 
-fn update_practice(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) {
+fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
     if let Some(p) = app.practice.as_mut() {
         // A key pressed after 0:00 finds the round already marked, its typed answer in.
         p.tick();
@@ -614,7 +614,8 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) 
         }
         return;
     }
-    let (page, max) = room(app);
+    let room = room(app);
+    let page = room.page;
     let Some(p) = app.practice.as_mut() else {
         app.mode = Mode::Normal;
         return;
@@ -637,12 +638,12 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> (u16, u16)) 
         Action::StartExam => p.open_exam_setup(),
         Action::Review => p.start_review(),
         Action::ToggleRecord => p.show_record = !p.show_record,
-        Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, max),
-        Action::ScrollDown | Action::SelectNext => p.scroll_by(true, 1, max),
-        Action::WheelUp => p.scroll_by(false, 3, max),
-        Action::WheelDown => p.scroll_by(true, 3, max),
-        Action::PageUp => p.scroll_by(false, page, max),
-        Action::PageDown => p.scroll_by(true, page, max),
+        Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, room),
+        Action::ScrollDown | Action::SelectNext => p.scroll_by(true, 1, room),
+        Action::WheelUp => p.scroll_by(false, 3, room),
+        Action::WheelDown => p.scroll_by(true, 3, room),
+        Action::PageUp => p.scroll_by(false, page, room),
+        Action::PageDown => p.scroll_by(true, page, room),
         Action::Step { up, coarse } => p.step_setup(up, coarse),
         _ => {}
     }

@@ -951,3 +951,41 @@ fn new_question_kinds_on_the_practice_screen() {
         snap!(format!("{name}_solution"), solved);
     }
 }
+
+/// The first line shown of the question box, read from its "(lines A–B of C)" footer.
+fn first_line_shown(s: &str) -> Option<usize> {
+    let at = s.find("(lines ")? + "(lines ".len();
+    s[at..].split('–').next()?.parse().ok()
+}
+
+/// With hints and the worked solution open at 64×20 the box scrolls to the solution;
+/// ↑ then moves one line up from where it was put, and ↓ one line back down.
+#[test]
+fn arrows_move_from_where_the_newest_part_was_put() {
+    let (w, h) = (64, 20);
+    let mut a = app();
+    update(&mut a, Action::Resize(w, h));
+    for _ in 0..3 {
+        key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+    }
+    key(&mut a, KeyCode::BackTab, KeyModifiers::NONE);
+    let shown = |a: &App| {
+        let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
+        t.draw(|f| f.render_widget(a, f.area())).unwrap();
+        let buf = t.backend().buffer();
+        (0..h)
+            .map(|y| (0..w).map(|x| buf[(x, y)].symbol()).collect::<String>() + "\n")
+            .collect::<String>()
+    };
+    let solved = shown(&a);
+    assert!(solved.contains("Worked solution"), "{solved}");
+    let Some(at) = first_line_shown(&solved) else {
+        panic!("the box scrolls at {w}×{h}: {solved}")
+    };
+    assert!(at > 2, "the solution is below the question: {solved}");
+    key(&mut a, KeyCode::Up, KeyModifiers::NONE);
+    let up = shown(&a);
+    assert_eq!(first_line_shown(&up), Some(at - 1), "{up}");
+    key(&mut a, KeyCode::Down, KeyModifiers::NONE);
+    assert_eq!(first_line_shown(&shown(&a)), Some(at), "{solved}");
+}

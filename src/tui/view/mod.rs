@@ -7,6 +7,7 @@ mod overlay;
 mod panel;
 mod practice;
 
+use super::practice::Room;
 use super::state::{App, Mode};
 use super::theme::Theme;
 use crate::text::wrap;
@@ -38,10 +39,14 @@ pub fn command_rows(app: &App, area: Rect) -> (u16, String) {
 }
 
 /// The Practice screen's page (rows) and largest scroll at the terminal's size.
-pub fn practice_scroll(app: &App) -> (u16, u16) {
+pub fn practice_scroll(app: &App) -> Room {
     match &app.practice {
         Some(p) => practice::scroll_room(p, app.size, &Theme::new(app.look)),
-        None => (1, 0),
+        None => Room {
+            page: 1,
+            max: 0,
+            newest: 0,
+        },
     }
 }
 

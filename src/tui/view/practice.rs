@@ -9,7 +9,7 @@ use crate::practice::question::Misconception;
 use crate::practice::schedule;
 use crate::text::wrap;
 use crate::tui::input::PRACTICE_KEYS;
-use crate::tui::practice::{Feedback, Practice};
+use crate::tui::practice::{Feedback, Practice, Room, Scroll};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -220,7 +220,7 @@ fn rows_and_room(content: &Content, height: usize) -> (usize, usize) {
 
 /// The page size and largest scroll of the question box at `size`, so keys scroll no
 /// further than there is to see.
-pub fn scroll_room(p: &Practice, size: (u16, u16), theme: &Theme) -> (u16, u16) {
+pub fn scroll_room(p: &Practice, size: (u16, u16), theme: &Theme) -> Room {
     let area = Rect::new(0, 0, size.0, size.1);
     let l = layout(p, area, theme);
     let inner = block("", theme).inner(l.main);
@@ -228,7 +228,11 @@ pub fn scroll_room(p: &Practice, size: (u16, u16), theme: &Theme) -> (u16, u16) 
     let c = content(p, theme, cols);
     let (rows, room) = rows_and_room(&c, usize::from(inner.height));
     let cap = |x: usize| u16::try_from(x).unwrap_or(u16::MAX);
-    (cap(rows.saturating_sub(1).max(1)), cap(room))
+    Room {
+        page: cap(rows.saturating_sub(1).max(1)),
+        max: cap(room),
+        newest: cap(c.anchor.unwrap_or(room).min(room)),
+    }
 }
 
 pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
@@ -307,8 +311,10 @@ fn question_box(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let (rows, room) = rows_and_room(&c, h);
     let scroll = match c.focus {
         Some((start, end)) => end.saturating_sub(rows).min(start).min(room),
-        None if p.scroll == u16::MAX => c.anchor.unwrap_or(room).min(room),
-        None => usize::from(p.scroll).min(room),
+        None => match p.scroll {
+            Scroll::Newest => c.anchor.unwrap_or(room).min(room),
+            Scroll::Line(line) => usize::from(line).min(room),
+        },
     };
     let mut lines: Vec<Line<'static>> = c.body.iter().skip(scroll).take(rows).cloned().collect();
     if room > 0 {
