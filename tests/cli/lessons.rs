@@ -341,6 +341,23 @@ mod checkpoints {
         Analysis::new(&Params::airplane_w())
     }
 
+    /// A class that learns "it is always a)" learns nothing from the checkpoints: the
+    /// right choice stands at different letters, none holding it in more than half of
+    /// the lessons.
+    #[test]
+    fn the_right_choice_is_not_always_the_same_letter() {
+        let mut at = [0usize; 4];
+        for l in builtin() {
+            if let Some(Ask::Choices(choices)) = l.checkpoint.as_ref().map(|cp| &cp.ask) {
+                let i = choices.iter().position(|c| c.right).unwrap();
+                at[i] += 1;
+            }
+        }
+        let asked: usize = at.iter().sum();
+        assert!(at.iter().filter(|&&n| n > 0).count() >= 3, "{at:?}");
+        assert!(at.iter().all(|&n| 2 * n <= asked), "{at:?}");
+    }
+
     #[test]
     fn every_lesson_has_a_checkpoint_tagged_from_the_documented_list() {
         let guide = include_str!("../../lessons/README.md");
@@ -430,7 +447,7 @@ mod checkpoints {
             .max_by(|x, y| x.1.total_cmp(&y.1))
             .unwrap()
             .0;
-        let right = resonance::practice::checkpoint::mark(&cp, "a", &a).unwrap();
+        let right = resonance::practice::checkpoint::mark(&cp, "b", &a).unwrap();
         assert!(right.right);
         let after = cp.changed(&a).unwrap();
         assert!(
@@ -438,10 +455,10 @@ mod checkpoints {
             "{} vs {best}",
             after.omega
         );
-        // The peak of the amplitude is elsewhere: the wrong choice b names it.
+        // The peak of the amplitude is elsewhere: the wrong choice a names it.
         let omega_r = a.resonance.omega_r().unwrap();
         assert!((best - omega_r).abs() > 0.3);
-        let wrong = resonance::practice::checkpoint::mark(&cp, "b", &a).unwrap();
+        let wrong = resonance::practice::checkpoint::mark(&cp, "a", &a).unwrap();
         assert!(!wrong.right);
         assert_eq!(wrong.idea.map(Idea::id), Some("resonant_for_natural"));
         assert_eq!(
@@ -474,7 +491,7 @@ mod checkpoints {
         let (tp1, w1) = coeffs(&after);
         assert!((tp1 / tp0 - 0.5).abs() < 1e-9 && (w1 / w0 - 0.5).abs() < 1e-9);
         assert!(
-            resonance::practice::checkpoint::mark(&cp, "a", &a)
+            resonance::practice::checkpoint::mark(&cp, "c", &a)
                 .unwrap()
                 .right
         );
@@ -522,7 +539,7 @@ mod checkpoints {
         assert!(after_peak < before_peak && after_peak < a.omega0);
         assert!((after.resonance.omega_r().unwrap() - after_peak).abs() < 1e-3);
         assert_eq!(
-            resonance::practice::checkpoint::mark(&cp, "b", &a)
+            resonance::practice::checkpoint::mark(&cp, "a", &a)
                 .unwrap()
                 .idea
                 .map(Idea::id),
@@ -799,7 +816,7 @@ mod checkpoints {
         let question = &top[q..];
         assert!(question.contains("Double b") && question.contains("c) Higher, toward ω0"));
         assert!(!question.contains("Answer:"));
-        assert!(bottom.contains("Answer: a) Lower"));
+        assert!(bottom.contains("Answer: b) Lower"));
         assert!(
             bottom.contains("b 1800 → 3600") && bottom.contains("ω_r 2.646 → 1"),
             "{bottom}"

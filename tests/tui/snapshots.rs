@@ -298,11 +298,11 @@ fn snapshot_checkpoint_open_right_and_wrong() {
     let mut app = checkpoint_app(6);
     keys(&mut app, &[KeyCode::Char('c')]);
     snap!("checkpoint_open", screen(&mut app, 80, 24));
-    keys(&mut app, &[KeyCode::Char('a')]);
+    keys(&mut app, &[KeyCode::Char('b')]);
     settle(&mut app);
     snap!("checkpoint_right", screen(&mut app, 80, 24));
     let mut app = checkpoint_app(6);
-    keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('b')]);
+    keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('a')]);
     settle(&mut app);
     snap!("checkpoint_wrong", screen(&mut app, 80, 24));
 }
@@ -316,7 +316,7 @@ fn a_checkpoint_changes_the_wing_only_after_the_answer_and_r_undoes_it() {
     keys(&mut app, &[KeyCode::Enter, KeyCode::Char('z')]);
     assert_eq!(app.params, w);
     assert!(screen(&mut app, 80, 24).contains("press a letter, a to c"));
-    keys(&mut app, &[KeyCode::Char('b')]);
+    keys(&mut app, &[KeyCode::Char('a')]);
     // The change glides: half way through, the damping and the peak are half way too.
     assert_eq!(app.params, w);
     for _ in 0..resonance::tui::checkpoint::GLIDE_STEPS / 2 {
@@ -352,7 +352,7 @@ fn a_checkpoint_changes_the_wing_only_after_the_answer_and_r_undoes_it() {
     keys(&mut app, &[KeyCode::Esc]);
     assert_eq!(app.mode, resonance::tui::Mode::Normal);
     // A second answer, now right, is shown but the first stays recorded.
-    keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('a')]);
+    keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('b')]);
     // Any key lands a gliding change at once.
     keys(&mut app, &[KeyCode::Char('x')]);
     assert_eq!(app.params.damping, 2.0 * w.damping);
