@@ -124,6 +124,8 @@ pub struct ExamRound {
     result: Option<ExamResult>,
     unsaved: Records,
     grades: Vec<(Topic, Grade)>,
+    /// Misconceptions the marking met and not yet handed over.
+    misconceptions: Vec<Misconception>,
 }
 
 /// `count` topics for a round: every run through the topics in an order shuffled by the
@@ -164,6 +166,7 @@ impl ExamRound {
             result: None,
             unsaved: Records::default(),
             grades: Vec::new(),
+            misconceptions: Vec::new(),
         }
     }
 
@@ -347,6 +350,9 @@ impl ExamRound {
                     Grade::Wrong
                 },
             ));
+            if !correct {
+                self.misconceptions.extend(misconception);
+            }
             marks.push(ExamMark {
                 topic: q.topic,
                 given: given.clone(),
@@ -382,5 +388,11 @@ impl ExamRound {
     /// The marked questions graded for the scheduler (once).
     pub fn take_grades(&mut self) -> Vec<(Topic, Grade)> {
         std::mem::take(&mut self.grades)
+    }
+
+    /// The misconceptions the marking met since the last call, to hand to the progress
+    /// store.
+    pub fn take_misconceptions(&mut self) -> Vec<Misconception> {
+        std::mem::take(&mut self.misconceptions)
     }
 }

@@ -115,7 +115,15 @@ pub struct ProgressData {
     /// kept.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub checkpoints: BTreeMap<String, CheckpointAnswer>,
+    /// How many questions Practice (and exam rounds) marked with each misconception, by
+    /// its id; the checkpoints' are counted from `checkpoints`.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub misconceptions: BTreeMap<String, u32>,
 }
+
+/// A misconception met this many times (in checkpoints and Practice's marks together)
+/// brings its topic back for review: once may be a slip, twice is a habit.
+pub const REPEATED: u32 = 2;
 
 /// A checkpoint's first answer: right, or the misconception the wrong choice revealed.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -254,7 +262,7 @@ struct Saved {
 enum Read {
     Missing,
     /// The known fields, and the whole document.
-    Parsed(ProgressData, Value),
+    Parsed(Box<ProgressData>, Value),
     /// Unparseable and moved aside; the warning says where.
     MovedAside(String),
 }
@@ -286,7 +294,7 @@ impl ProgressStore {
             Read::Parsed(mut d, raw) => {
                 store.newer = newer(&d);
                 d.upgrade(chrono::Utc::now());
-                store.data = d;
+                store.data = *d;
                 store.raw = raw;
             }
             Read::MovedAside(w) => warnings.push(w),
@@ -413,8 +421,40 @@ impl ProgressStore {
         &self.data.checkpoints
     }
 
-    /// Each misconception the checkpoints' first answers revealed, with how many
-    /// checkpoints revealed it, most often first.
+    /// Counts a question Practice marked with misconception `id`; returns how many times
+    /// it has now been met, checkpoints included.
+    pub fn record_misconception(&mut self, id: &str) -> u32 {
+        let n = self.data.misconceptions.entry(id.to_string()).or_default();
+        *n = n.saturating_add(1);
+        self.times_met(id)
+    }
+
+    /// How many times misconception `id` was met: checkpoints' first answers that revealed
+    /// it, and questions Practice marked with it.
+    pub fn times_met(&self, id: &str) -> u32 {
+        let checkpoints = self
+            .data
+            .checkpoints
+            .values()
+            .filter(|a| a.misconception.as_deref() == Some(id))
+            .count();
+        let practice = self.data.misconceptions.get(id).copied().unwrap_or(0);
+        u32::try_from(checkpoints)
+            .unwrap_or(u32::MAX)
+            .saturating_add(practice)
+    }
+
+    /// Makes `topic` due for review at `at` without grading an attempt (one already
+    /// graded brought it here).
+    pub fn due_now(&mut self, topic: Topic, at: chrono::DateTime<chrono::Utc>) {
+        match self.data.schedule.get_mut(topic.id()) {
+            Some(m) => m.due = m.due.min(at),
+            None => self.bring_back(topic, at),
+        }
+    }
+
+    /// Each misconception met, in the checkpoints' first answers and in Practice's marks,
+    /// with how many times, most often first.
     pub fn misconceptions_met(&self) -> Vec<(String, u32)> {
         let mut counts: BTreeMap<&str, u32> = BTreeMap::new();
         for a in self.data.checkpoints.values() {
@@ -422,6 +462,11 @@ impl ProgressStore {
                 *counts.entry(m.as_str()).or_default() += 1;
             }
         }
+        for (m, n) in &self.data.misconceptions {
+            let c = counts.entry(m.as_str()).or_default();
+            *c = c.saturating_add(*n);
+        }
+        counts.retain(|_, n| *n > 0);
         let mut out: Vec<(String, u32)> = counts
             .into_iter()
             .map(|(m, n)| (m.to_string(), n))
@@ -689,7 +734,7 @@ fn save_locked(
             ProgressData::default(),
             Value::Object(serde_json::Map::new()),
         ),
-        Read::Parsed(d, raw) => (d, raw),
+        Read::Parsed(d, raw) => (*d, raw),
         Read::MovedAside(w) => {
             warnings.push(w);
             // What this store last knew of the file stands in for it.
@@ -890,6 +935,14 @@ fn merge(disk: &ProgressData, base: &ProgressData, ours: &ProgressData) -> Progr
             out.checkpoints.insert(lesson.clone(), a.clone());
         }
     }
+    // Counters: what we added to the file's.
+    for (id, n) in &ours.misconceptions {
+        let delta = n.saturating_sub(base.misconceptions.get(id).copied().unwrap_or(0));
+        if delta > 0 {
+            let c = out.misconceptions.entry(id.clone()).or_default();
+            *c = c.saturating_add(delta);
+        }
+    }
     let extra = out.exams.len().saturating_sub(MAX_EXAMS);
     out.exams.drain(..extra);
     if ours.last_lesson != base.last_lesson || ours.last_setup != base.last_setup {
@@ -975,7 +1028,7 @@ fn read(path: &Path) -> Result<Read, ProgressError> {
         Err(e) => format!("it is not UTF-8 text ({e})"),
         Ok(text) => match serde_json::from_str::<Value>(text) {
             Ok(doc) => match ProgressData::deserialize(&doc) {
-                Ok(d) if doc.is_object() => return Ok(Read::Parsed(d, doc)),
+                Ok(d) if doc.is_object() => return Ok(Read::Parsed(Box::new(d), doc)),
                 Ok(_) => "it is not a progress file (not a JSON object)".to_string(),
                 Err(e) => format!("it is not a progress file ({e})"),
             },

@@ -2,7 +2,7 @@
 //! a score, and a record per topic.
 
 use super::generate;
-use super::question::{Question, Topic, Verdict};
+use super::question::{Misconception, Question, Topic, Verdict};
 use super::rng::Rng;
 use super::schedule::Grade;
 use serde::{Deserialize, Serialize};
@@ -136,6 +136,8 @@ struct Progress {
     revealed: bool,
     /// Whether this question's grade has gone to the scheduler.
     graded: bool,
+    /// The misconceptions its wrong answers showed (each counted once per question).
+    met: Vec<Misconception>,
 }
 
 /// Salt for questions picked by topic rather than taken from the seed's sequence.
@@ -154,6 +156,8 @@ pub struct PracticeSession {
     unsaved: Records,
     /// Attempts graded for the scheduler and not yet handed over.
     grades: Vec<(Topic, Grade)>,
+    /// Misconceptions the marking met and not yet handed over.
+    misconceptions: Vec<Misconception>,
 }
 
 impl PracticeSession {
@@ -167,6 +171,7 @@ impl PracticeSession {
             records: Records::default(),
             unsaved: Records::default(),
             grades: Vec::new(),
+            misconceptions: Vec::new(),
         }
     }
 
@@ -220,6 +225,13 @@ impl PracticeSession {
                 self.count(|r| r.right_first_time += 1);
                 self.score.right_first_time += 1;
             }
+        }
+        if !mark.correct
+            && let Some(m) = mark.misconception
+            && !self.progress.met.contains(&m)
+        {
+            self.progress.met.push(m);
+            self.misconceptions.push(m);
         }
         if mark.correct {
             self.progress.solved = true;
@@ -316,6 +328,12 @@ impl PracticeSession {
     /// The attempts graded since the last call, to hand to the scheduler.
     pub fn take_grades(&mut self) -> Vec<(Topic, Grade)> {
         std::mem::take(&mut self.grades)
+    }
+
+    /// The misconceptions the marking met since the last call (each once per question),
+    /// to hand to the progress store.
+    pub fn take_misconceptions(&mut self) -> Vec<Misconception> {
+        std::mem::take(&mut self.misconceptions)
     }
 
     /// Moves to the next question of the seed's sequence.

@@ -6,7 +6,7 @@
 use crate::lessons::Lesson;
 use crate::lessons::checkpoint::{Ask, Checkpoint, Idea, Outcome, key, one_line};
 use crate::model::{Analysis, Curves, Params};
-use crate::practice::progress::{CheckpointAnswer, ProgressStore};
+use crate::practice::progress::{CheckpointAnswer, ProgressStore, REPEATED};
 
 /// Frames a change takes to glide from before to after, and the time between them.
 pub const GLIDE_STEPS: u32 = 16;
@@ -270,7 +270,8 @@ impl Checkpoints {
 }
 
 /// Records a first answer in the progress file, and brings the topic behind a revealed
-/// misconception back for review. Returns whether this was the first answer.
+/// misconception back for review when it has been met repeatedly. Returns whether this
+/// was the first answer.
 fn record(store: &mut ProgressStore, lesson: &str, outcome: &Outcome) -> bool {
     let now = chrono::Utc::now();
     let entry = CheckpointAnswer {
@@ -286,14 +287,20 @@ fn record(store: &mut ProgressStore, lesson: &str, outcome: &Outcome) -> bool {
     first
 }
 
-/// A misconception met in a checkpoint makes its topic due for review now (graded as a
-/// wrong attempt, so the schedule brings it back sooner afterwards too).
+/// A misconception met in a checkpoint, and met before (in another checkpoint or in
+/// Practice's marks: [`REPEATED`] times in all), makes its topic due for review now
+/// (graded as a wrong attempt, so the schedule brings it back sooner afterwards too).
+/// Call it after the answer is recorded.
 pub fn review_behind(
     store: &mut ProgressStore,
     idea: Option<Idea>,
     now: chrono::DateTime<chrono::Utc>,
 ) {
-    if let Some(topic) = idea.and_then(crate::practice::checkpoint::topic) {
+    let Some(idea) = idea else { return };
+    if store.times_met(idea.id()) < REPEATED {
+        return;
+    }
+    if let Some(topic) = crate::practice::checkpoint::topic(idea) {
         store.bring_back(topic, now);
     }
 }

@@ -192,7 +192,7 @@ pub const KEYS: &[(&str, &str)] = &[
     ),
     ("[ ]  wheel", "scroll it a line (the wheel: 3)"),
     ("f", "next figure of this lesson"),
-    ("c", "checkpoint: predict, then watch it"),
+    ("c", "checkpoint (or Enter on Try this)"),
     ("z", "big figure (the text hidden) / back"),
     ("Space", "play / pause the animation"),
     ("+ -", "animation faster / slower"),

@@ -133,6 +133,25 @@ pub fn max_scroll(
     u16::try_from(n.saturating_sub(rows)).unwrap_or(u16::MAX)
 }
 
+/// Whether a line of the "Try this" prompt is in view with the text scrolled to `scroll`.
+pub fn prompt_in_view(
+    size: (u16, u16),
+    has_figure: bool,
+    figure_large: bool,
+    text: &LessonText,
+    ascii: bool,
+    scroll: u16,
+) -> bool {
+    let (w, h) = size;
+    let Some(a) = areas(Rect::new(0, 0, w, h), has_figure, figure_large) else {
+        return false;
+    };
+    let lines = text_lines(text, ascii, a.text.width);
+    let rows = text_rows(lines.len(), usize::from(a.text.height), a.figure.is_some());
+    let top = usize::from(scroll).min(lines.len().saturating_sub(rows));
+    lines.iter().skip(top).take(rows).any(|(_, prompt)| *prompt)
+}
+
 /// How many rows of lesson text are in view in a terminal of `size` (a page).
 pub fn text_page(
     size: (u16, u16),

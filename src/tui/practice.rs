@@ -3,7 +3,8 @@
 //! every answer is saved to.
 
 use crate::practice::exam::{self, Ended, ExamRound};
-use crate::practice::progress::{ExamEntry, ProgressStore};
+use crate::practice::progress::{ExamEntry, ProgressStore, REPEATED};
+use crate::practice::question::Misconception;
 use crate::practice::schedule;
 use crate::practice::session::{Outcome, PracticeSession};
 use chrono::{DateTime, Utc};
@@ -178,18 +179,32 @@ impl Practice {
         }
         let unsaved = self.session.take_unsaved();
         self.store.add(&unsaved);
+        let mut met = self.session.take_misconceptions();
         if let Some(exam) = &mut self.exam {
             for (topic, grade) in exam.take_grades() {
                 self.store.review(topic, grade, at);
             }
             let marked = exam.take_unsaved();
             self.store.add(&marked);
+            met.extend(exam.take_misconceptions());
         }
+        // After the reviews, so that a topic made due now stays due.
+        self.met(&met, at);
         match self.store.save() {
             Ok(w) => self.warnings.extend(w),
             Err(e) => self
                 .warnings
                 .push(format!("{e}; your records stay in memory")),
+        }
+    }
+
+    /// Counts misconceptions the marking met; the topic behind one met repeatedly (here or
+    /// in checkpoints) is due for review at once.
+    fn met(&mut self, met: &[Misconception], at: chrono::DateTime<chrono::Utc>) {
+        for m in met {
+            if self.store.record_misconception(m.id()) >= REPEATED {
+                self.store.due_now(m.topic(), at);
+            }
         }
     }
 

@@ -149,6 +149,10 @@ pub struct App {
     pub mode: Mode,
     /// First line of the lesson text shown.
     pub scroll: u16,
+    /// The student is reading the lesson text: it was last scrolled (PgDn, End, ] …)
+    /// since a parameter was chosen or stepped. With the "Try this" prompt in view, Enter
+    /// then opens the checkpoint (see [`App::try_this_ready`]).
+    pub reading: bool,
     /// The first line shown of each lesson left, so that coming back finds the place.
     pub scrolls: Vec<u16>,
     /// The figure has the whole right side (the text is hidden until toggled back).
@@ -197,6 +201,7 @@ impl App {
             selected: Param::Mass,
             mode: Mode::Normal,
             scroll: 0,
+            reading: false,
             scrolls: Vec::new(),
             figure_large: false,
             program: "resonance".to_string(),
@@ -289,8 +294,30 @@ impl App {
         self.refresh_text();
     }
 
+    /// Whether Enter opens the checkpoint: the student is reading the text (see
+    /// [`App::reading`]), the lesson has a checkpoint, and a line of its "Try this" prompt
+    /// is in view. The view then marks the prompt and the footer says so.
+    pub fn try_this_ready(&self) -> bool {
+        if !self.reading
+            || self.mode != Mode::Normal
+            || self.current_lesson().is_none_or(|l| l.checkpoint.is_none())
+        {
+            return false;
+        }
+        let has_figure = self.current_figure().is_some();
+        super::layout::prompt_in_view(
+            self.size,
+            has_figure,
+            has_figure && self.figure_large,
+            &self.text,
+            self.look.ascii,
+            self.scroll,
+        )
+    }
+
     fn go_lesson(&mut self, index: usize) {
         if index < self.lessons.len() && index != self.lesson {
+            self.reading = false;
             if self.scrolls.len() <= self.lesson.max(index) {
                 self.scrolls.resize(self.lesson.max(index) + 1, 0);
             }
@@ -656,6 +683,20 @@ impl App {
 fn update_normal(app: &mut App, action: Action) {
     let index = |p: Param| Param::ALL.iter().position(|&q| q == p).unwrap_or(0);
     match action {
+        Action::ScrollUp
+        | Action::ScrollDown
+        | Action::WheelUp
+        | Action::WheelDown
+        | Action::PageUp
+        | Action::PageDown
+        | Action::Home
+        | Action::End => app.reading = true,
+        Action::SelectPrev | Action::SelectNext | Action::Step { .. } | Action::Reset => {
+            app.reading = false
+        }
+        _ => {}
+    }
+    match action {
         Action::SelectPrev => {
             let i = index(app.selected);
             app.selected = Param::ALL[(i + Param::ALL.len() - 1) % Param::ALL.len()];
@@ -665,7 +706,9 @@ fn update_normal(app: &mut App, action: Action) {
             app.selected = Param::ALL[(i + 1) % Param::ALL.len()];
         }
         Action::Step { up, coarse } => step(app, up, coarse),
+        Action::StartEdit if app.try_this_ready() => update_normal(app, Action::OpenCheckpoint),
         Action::StartEdit => {
+            app.reading = false;
             app.mode = Mode::Edit {
                 buffer: String::new(),
                 cursor: 0,

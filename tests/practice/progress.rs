@@ -624,3 +624,34 @@ fn a_checkpoints_first_answer_is_kept_across_two_tutors_and_unknown_fields() {
         ]
     );
 }
+
+#[test]
+fn misconceptions_met_count_checkpoints_and_practice_marks_across_two_tutors() {
+    let dir = temp_dir("misconceptions");
+    let path = dir.join("progress.json");
+    let mut a = open(&path);
+    let mut b = open(&path);
+    assert_eq!(a.record_misconception("natural_for_resonant"), 1);
+    assert!(a.record_checkpoint(
+        "resonant-frequency",
+        checkpoint_answer(0, Some("natural_for_resonant"))
+    ));
+    assert_eq!(a.times_met("natural_for_resonant"), 2, "both kinds count");
+    assert_eq!(b.record_misconception("natural_for_resonant"), 1);
+    assert_eq!(b.record_misconception("sign"), 1);
+    a.save().unwrap();
+    b.save().unwrap();
+    // Counters add up: a's two and b's one, not the last saver's.
+    let merged = open(&path);
+    assert_eq!(
+        merged.misconceptions_met(),
+        vec![
+            ("natural_for_resonant".to_string(), 3),
+            ("sign".to_string(), 1)
+        ]
+    );
+    assert_eq!(on_disk(&path).misconceptions["natural_for_resonant"], 2);
+    // A second save by a adds nothing twice.
+    a.save().unwrap();
+    assert_eq!(open(&path).times_met("natural_for_resonant"), 3);
+}

@@ -538,3 +538,75 @@ fn the_value_box_reads_expressions_and_edits_like_a_shell_line() {
     assert_eq!(a.params.damping, 5.0);
     assert!(!a.quit);
 }
+
+/// The screen at 80×24, row by row.
+fn screen_80x24(app: &mut App) -> String {
+    use ratatui::Terminal;
+    use ratatui::backend::TestBackend;
+    update(app, resonance::tui::Action::Resize(80, 24));
+    let mut t = Terminal::new(TestBackend::new(80, 24)).unwrap();
+    t.draw(|f| f.render_widget(&*app, f.area())).unwrap();
+    let buf = t.backend().buffer();
+    (0..24)
+        .map(|y| (0..80).map(|x| buf[(x, y)].symbol()).collect::<String>() + "\n")
+        .collect()
+}
+
+/// Enter on the "Try this" line opens the checkpoint, as c does: once the student has
+/// scrolled the text and the line is in view (marked, and the footer says so). Choosing
+/// or stepping a parameter gives Enter back to typing a value.
+#[test]
+fn enter_on_the_try_this_line_opens_the_checkpoint_and_types_a_value_elsewhere() {
+    let mut a = app();
+    let top = screen_80x24(&mut a);
+    assert!(
+        !top.contains("Try this"),
+        "lesson 1 opens above its prompt:\n{top}"
+    );
+    assert!(top.contains("Enter type"), "{top}");
+    // Scrolled to the top: still reading, but the prompt is not in view: Enter types.
+    press(&mut a, KeyCode::Home);
+    press(&mut a, KeyCode::Enter);
+    assert!(matches!(a.mode, Mode::Edit { .. }), "{:?}", a.mode);
+    press(&mut a, KeyCode::Esc);
+    // At the end the prompt is in view, marked, and the footer names Enter's new job.
+    press(&mut a, KeyCode::End);
+    let end = screen_80x24(&mut a);
+    assert!(end.contains("Try this"), "{end}");
+    assert!(end.contains("Enter checkpoint"), "{end}");
+    assert!(!end.contains("Enter type"), "{end}");
+    press(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Checkpoint);
+    assert!(screen_80x24(&mut a).contains("Checkpoint"));
+    assert_eq!(
+        a.params,
+        Params::airplane_w(),
+        "nothing moved before an answer"
+    );
+    press(&mut a, KeyCode::Esc);
+    assert_eq!(a.mode, Mode::Normal);
+    // Choosing a parameter: the prompt stays in view, Enter types a value again.
+    press(&mut a, KeyCode::Down);
+    let chosen = screen_80x24(&mut a);
+    assert!(
+        chosen.contains("Try this") && chosen.contains("Enter type"),
+        "{chosen}"
+    );
+    press(&mut a, KeyCode::Enter);
+    assert!(matches!(a.mode, Mode::Edit { .. }), "{:?}", a.mode);
+    press(&mut a, KeyCode::Esc);
+    // Stepping does the same; a line scrolled (] at the end) makes it the prompt's again.
+    press(&mut a, KeyCode::Char(']'));
+    press(&mut a, KeyCode::Right);
+    press(&mut a, KeyCode::Enter);
+    assert!(matches!(a.mode, Mode::Edit { .. }), "{:?}", a.mode);
+    press(&mut a, KeyCode::Esc);
+    press(&mut a, KeyCode::Char(']'));
+    press(&mut a, KeyCode::Enter);
+    assert_eq!(a.mode, Mode::Checkpoint);
+    press(&mut a, KeyCode::Esc);
+    // A new lesson starts with Enter typing values.
+    press(&mut a, KeyCode::Char('n'));
+    press(&mut a, KeyCode::Enter);
+    assert!(matches!(a.mode, Mode::Edit { .. }), "{:?}", a.mode);
+}

@@ -951,3 +951,60 @@ fn new_question_kinds_on_the_practice_screen() {
         snap!(format!("{name}_solution"), solved);
     }
 }
+
+/// A resonant-frequency question whose trap for ω0 names the misconception.
+fn omega0_trap_question() -> (resonance::practice::Question, f64) {
+    use resonance::practice::question::{Misconception, Trap};
+    use resonance::practice::{Answer, Topic, build};
+    let mut q = build(Topic::ResonantFrequency, &Params::airplane_w());
+    let w0 = q.analysis().omega0;
+    q.traps.insert(
+        0,
+        Trap {
+            answer: Answer::Numbers(vec![w0]),
+            explanation: "That is ω0: the peak of A(ω) sits below it.".to_string(),
+            misconception: Some(Misconception::NaturalForResonant),
+        },
+    );
+    (q, w0)
+}
+
+/// Practice's marks count the misconceptions they name (once per question, however many
+/// tries), the record lists them with the count, and the second meeting brings the topic
+/// back at once where the first left it to the schedule.
+#[test]
+fn a_misconception_met_twice_in_practice_is_counted_and_brings_its_topic_back() {
+    use resonance::practice::Topic;
+    let mut a = clocked();
+    let t0 = practice(&a).clock.wall();
+    let (q, w0) = omega0_trap_question();
+    practice_mut(&mut a).session.set_question(q.clone());
+    // The same trap twice on one question is one meeting.
+    for _ in 0..2 {
+        typed(&mut a, &w0.to_string());
+        key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+        assert!(screen(&a).contains("ω0"));
+        for _ in 0..w0.to_string().chars().count() {
+            key(&mut a, KeyCode::Backspace, KeyModifiers::NONE);
+        }
+    }
+    assert_eq!(practice(&a).store.times_met("natural_for_resonant"), 1);
+    // Moving on grades the question wrong: FSRS brings it back in a minute, not now.
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    let due = practice(&a).store.memories()[&Topic::ResonantFrequency].due;
+    assert_eq!((due - t0).num_minutes(), 1);
+    // Met again on another question: due now.
+    practice_mut(&mut a).session.set_question(q);
+    typed(&mut a, &w0.to_string());
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let store = &practice(&a).store;
+    assert_eq!(store.times_met("natural_for_resonant"), 2);
+    assert_eq!(store.memories()[&Topic::ResonantFrequency].due, t0);
+    assert_eq!(
+        store.misconceptions_met(),
+        vec![("natural_for_resonant".to_string(), 2)]
+    );
+    key(&mut a, KeyCode::Char('t'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    assert!(s.contains("Misconceptions met: ω0 given for ω_r ×2"), "{s}");
+}

@@ -303,10 +303,11 @@ fn check_state(app: &App) -> Result<(), TestCaseError> {
 /// fingerprint matches the last one drawn would be the same frame and is not drawn again.
 fn fingerprint(app: &App) -> String {
     format!(
-        "{:?}|{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
+        "{:?}|{}|{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}|{:?}",
         app.size,
         app.lesson,
         app.scroll,
+        app.reading,
         app.figure,
         app.mode,
         app.params,

@@ -295,13 +295,12 @@ fn a_checkpoint_changes_the_wing_only_after_the_answer_and_r_undoes_it() {
     let first = &store.checkpoints()["resonant-frequency"];
     assert!(!first.right);
     assert_eq!(first.misconception.as_deref(), Some("natural_for_resonant"));
-    // The topic behind it is due for review now.
-    let due = store
-        .standings(chrono::Utc::now())
-        .into_iter()
-        .find(|s| s.topic == resonance::practice::Topic::ResonantFrequency)
-        .unwrap();
-    assert!(due.is_due(chrono::Utc::now()));
+    // Met once, it is not yet a reason to review (see the next test).
+    assert!(
+        !store
+            .memories()
+            .contains_key(&resonance::practice::Topic::ResonantFrequency)
+    );
 }
 
 #[test]
@@ -391,4 +390,45 @@ fn lesson_one_reads_to_its_try_this_in_four_keys() {
         seen[..=try_at].iter().all(|&s| s),
         "a line skipped: {seen:?}"
     );
+}
+
+/// A misconception a checkpoint reveals for the first time is recorded, not yet a reason
+/// to review; met a second time (here: once before in Practice's marks) it brings its
+/// topic back for review at once, however far off the schedule had put it.
+#[test]
+fn a_checkpoint_brings_a_topic_back_when_its_misconception_repeats() {
+    use resonance::practice::Topic;
+    use resonance::practice::schedule::Grade;
+    let now = chrono::Utc::now();
+    let topic = Topic::ResonantFrequency;
+    // Once: recorded, and the topic's schedule is left alone.
+    let mut app = checkpoint_app(6);
+    keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('b')]);
+    settle(&mut app);
+    let store = app.checkpoints.store.as_ref().unwrap();
+    assert_eq!(store.times_met("natural_for_resonant"), 1);
+    assert!(
+        !store.memories().contains_key(&topic),
+        "reviewed after one meeting"
+    );
+    // Twice: a topic known well (next due weeks away) is due now.
+    let mut app = checkpoint_app(6);
+    let store = app.checkpoints.store.as_mut().unwrap();
+    for days in [60, 50, 30] {
+        store.review(
+            topic,
+            Grade::RightFirstTime,
+            now - chrono::Duration::days(days),
+        );
+    }
+    let before = store.memories()[&topic];
+    assert!(before.due > now + chrono::Duration::days(7), "{before:?}");
+    store.record_misconception("natural_for_resonant");
+    keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('b')]);
+    settle(&mut app);
+    let store = app.checkpoints.store.as_ref().unwrap();
+    assert_eq!(store.times_met("natural_for_resonant"), 2);
+    let after = store.memories()[&topic];
+    assert!(after.due <= chrono::Utc::now(), "{after:?}");
+    assert_eq!(after.lapses, before.lapses + 1, "graded as a wrong attempt");
 }

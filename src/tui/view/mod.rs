@@ -172,16 +172,20 @@ fn lesson_text(app: &App, area: Rect, marked_below: bool, buf: &mut Buffer, them
     let rows = text_rows(lines.len(), usize::from(area.height), marked_below);
     let max = lines.len().saturating_sub(rows);
     let top = usize::from(app.scroll).min(max);
+    // Marked when Enter opens the checkpoint from it.
+    let prompt_style = if app.try_this_ready() {
+        theme
+            .accent()
+            .add_modifier(ratatui::style::Modifier::REVERSED)
+    } else {
+        theme.accent()
+    };
     let shown: Vec<Line> = lines
         .iter()
         .skip(top)
         .take(rows)
         .map(|(l, prompt)| {
-            let style = if *prompt {
-                theme.accent()
-            } else {
-                theme.text()
-            };
+            let style = if *prompt { prompt_style } else { theme.text() };
             Line::from(Span::styled(format!(" {l}"), style))
         })
         .collect();
@@ -273,6 +277,8 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         for key in NORMAL_KEYS {
             let key = if app.anim.playing && key == "Space play" {
                 "Space pause"
+            } else if key == "Enter type" && app.try_this_ready() {
+                "Enter checkpoint"
             } else {
                 key
             };

@@ -807,7 +807,10 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
         let list: Vec<String> = met
             .iter()
             .map(|(id, n)| {
-                let name = id.replace('_', " ");
+                let name = match Misconception::from_id(id) {
+                    Some(m) => misconception_words(m).to_string(),
+                    None => id.replace('_', " "),
+                };
                 if *n > 1 {
                     format!("{name} ×{n}")
                 } else {
@@ -816,7 +819,7 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
             })
             .collect();
         notes.push((
-            format!("Misconceptions met in checkpoints: {}", list.join(", ")),
+            format!("Misconceptions met: {}", list.join(", ")),
             theme.text(),
         ));
     }
