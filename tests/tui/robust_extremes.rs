@@ -175,23 +175,31 @@ fn check_step(app: &App, param: Param, before: f64, what: &str) {
     }
 }
 
-#[test]
-fn steps_from_every_boundary_keep_every_number_finite() {
+/// Steps from every boundary of the starting points `bases` (an index range of
+/// [`bases`]); returns how many screens were drawn and checked. A state identical to the
+/// one just checked (a step refused again, with the same message) is the same screen (the
+/// view is a pure function of the App) and is not drawn twice.
+fn steps_from_boundaries(which: std::ops::Range<usize>) -> usize {
     let lessons = lessons::builtin().unwrap();
     let mut screens = 0;
     for (b, base) in bases().into_iter().enumerate() {
+        if !which.contains(&b) {
+            continue;
+        }
         for param in Param::ALL {
             for value in extremes(param) {
                 let Ok(start) = base.with(param, value) else {
                     continue;
                 };
                 // Spread the lessons (and so the figures) over the starting points.
-                let lesson = screens % lessons.len();
+                let lesson = (screens + b) % lessons.len();
+                let mut first = new_app(&lessons, start, lesson);
+                select(&mut first, param);
+                check(&first, &format!("base {b}, {param} = {value:e}"));
                 for (up, coarse) in [(true, false), (false, false), (true, true), (false, true)] {
-                    let mut app = new_app(&lessons, start, lesson);
-                    select(&mut app, param);
+                    let mut app = first.clone();
                     let what = format!("base {b}, {param} = {value:e}, up {up}, coarse {coarse}");
-                    check(&app, &what);
+                    let mut last = (app.params, app.status.clone(), (80, 24));
                     for i in 0..STEPS {
                         let before = app.params.get(param);
                         update(&mut app, Action::Step { up, coarse });
@@ -203,12 +211,17 @@ fn steps_from_every_boundary_keep_every_number_finite() {
                         } else {
                             (80, 24)
                         };
+                        let now = (app.params, app.status.clone(), size);
+                        if now == last {
+                            continue;
+                        }
                         check_at(&app, &what, size);
+                        last = now;
                         screens += 1;
                     }
                 }
                 // The other parameters, stepped while this one sits at its extreme.
-                let mut app = new_app(&lessons, start, lesson);
+                let mut app = first;
                 for other in Param::ALL {
                     select(&mut app, other);
                     let before = app.params.get(other);
@@ -226,7 +239,20 @@ fn steps_from_every_boundary_keep_every_number_finite() {
             }
         }
     }
-    assert!(screens > 1000, "{screens}");
+    screens
+}
+
+// In two halves, which the harness runs in parallel.
+#[test]
+fn steps_from_every_boundary_keep_every_number_finite_1() {
+    let screens = steps_from_boundaries(0..3);
+    assert!(screens > 500, "{screens}");
+}
+
+#[test]
+fn steps_from_every_boundary_keep_every_number_finite_2() {
+    let screens = steps_from_boundaries(3..5);
+    assert!(screens > 500, "{screens}");
 }
 
 #[test]

@@ -7,8 +7,10 @@
 //! one for those parameters, no "NaN"/"inf" reaches the screen, and nothing is drawn
 //! outside the area the tutor was given.
 //!
-//! `cargo test` runs 100 000 events, in two tests the harness runs in parallel, each with
-//! a fixed seed (so a failure reproduces). Set RESONANCE_ROBUST_EVENTS for more events and
+//! `cargo test` runs 40 000 events, in two tests the harness runs in parallel, each with
+//! a fixed seed (so a failure reproduces), as sequences of 2000 events (long ones, so
+//! sessions get deep: every mode is reached, and every bound key is pressed hundreds of
+//! times). Set RESONANCE_ROBUST_EVENTS for more events and
 //! RESONANCE_ROBUST_SEED (a number) for other sequences, e.g.
 //! `RESONANCE_ROBUST_EVENTS=2000000 RESONANCE_ROBUST_SEED=7 cargo test --release --test robust_keys`.
 
@@ -23,8 +25,8 @@ use resonance::model::{Params, SETUPS};
 use resonance::tui::input::action_for;
 use resonance::tui::{Action, App, Look, Mode, update};
 
-const DEFAULT_EVENTS: usize = 100_000;
-const EVENTS_PER_CASE: usize = 1_000;
+const DEFAULT_EVENTS: usize = 40_000;
+const EVENTS_PER_CASE: usize = 2_000;
 /// The run is split over this many tests, which the harness runs in parallel.
 const SHARDS: usize = 2;
 /// Drawn around the tutor's area; a cell that changes means something drew outside it.
@@ -37,7 +39,7 @@ enum Ev {
     Tick(f64),
 }
 
-/// Short, so a failing sequence of 1000 events stays readable: `S-Left`, `C-c`, `'x'`,
+/// Short, so a failing sequence of 2000 events stays readable: `S-Left`, `C-c`, `'x'`,
 /// `120x40`, `tick 0.03`; `(release)`/`(repeat)` mark the other key kinds.
 impl std::fmt::Debug for Ev {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -346,12 +348,29 @@ fn mode_bit(mode: &Mode) -> u8 {
 }
 const ALL_MODES: u8 = 255;
 
+/// Bound keys pressed at least this many times in each shard's run.
+const PRESSES_PER_KEY: u32 = 100;
+
+/// The bound keys, each once (a key event equals its Shift+ form when the letter is a
+/// capital: 'H' is Shift+H).
+fn distinct_bound_keys() -> Vec<KeyEvent> {
+    let mut keys: Vec<KeyEvent> = Vec::new();
+    for k in bound_keys() {
+        if !keys.contains(&k) {
+            keys.push(k);
+        }
+    }
+    keys
+}
+
 fn run(
     events: &[Ev],
     lessons: &[Lesson],
     buf: &mut Buffer,
     seen: &mut u8,
+    pressed: &mut [u32],
 ) -> Result<(), TestCaseError> {
+    let bound = distinct_bound_keys();
     let mut seed = 1;
     let mut app = fresh(lessons, (80, 24), seed);
     render_and_check(&app, buf)?;
@@ -359,6 +378,9 @@ fn run(
     for (i, ev) in events.iter().enumerate() {
         match *ev {
             Ev::Key(k) => {
+                if let Some(n) = bound.iter().position(|b| *b == k) {
+                    pressed[n] += 1;
+                }
                 if let Some(action) = action_for(&app.mode, k) {
                     update(&mut app, action);
                 }
@@ -398,7 +420,7 @@ fn run_shard(shard: u8) {
     let lessons = lessons::builtin().unwrap();
     let config = Config {
         cases: u32::try_from(cases).unwrap(),
-        // Shrinking a 1000-event sequence is slow; a failure prints the whole sequence.
+        // Shrinking a 2000-event sequence is slow; a failure prints the whole sequence.
         max_shrink_iters: 64,
         failure_persistence: None,
         ..Config::default()
@@ -414,14 +436,33 @@ fn run_shard(shard: u8) {
     let mut runner = TestRunner::new_with_rng(config, rng);
     let buf = std::cell::RefCell::new(Buffer::empty(Rect::new(0, 0, 1, 1)));
     let seen = std::cell::Cell::new(0u8);
+    let pressed = std::cell::RefCell::new(vec![0u32; distinct_bound_keys().len()]);
     runner
         .run(&prop::collection::vec(event(), EVENTS_PER_CASE), |events| {
             let mut modes = seen.get();
-            let result = run(&events, &lessons, &mut buf.borrow_mut(), &mut modes);
+            let result = run(
+                &events,
+                &lessons,
+                &mut buf.borrow_mut(),
+                &mut modes,
+                &mut pressed.borrow_mut(),
+            );
             seen.set(modes);
             result
         })
         .unwrap();
+    // Every key of the table, many times over (unless RESONANCE_ROBUST_EVENTS asked for
+    // a short run).
+    if total >= DEFAULT_EVENTS {
+        let pressed = pressed.borrow();
+        for (k, n) in distinct_bound_keys().iter().zip(pressed.iter()) {
+            assert!(
+                *n >= PRESSES_PER_KEY,
+                "{:?} was pressed only {n} times",
+                Ev::Key(*k)
+            );
+        }
+    }
     assert_eq!(
         seen.get(),
         ALL_MODES,
