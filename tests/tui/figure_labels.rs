@@ -508,3 +508,47 @@ fn every_caption_carries_units() {
         }
     }
 }
+
+/// Every plot's far end is read on screen as on the page, with its unit ("6 s⁻¹", not
+/// only the axis name), at each size and in both alphabets.
+#[test]
+fn the_far_end_of_every_plot_is_labelled_with_its_unit() {
+    for (name, params) in regimes() {
+        for fig in all() {
+            let d = describe(fig, &params);
+            let Picture::Plot(plot) = &d.picture else {
+                continue;
+            };
+            for (w, h) in SIZES {
+                for ascii in [false, true] {
+                    let look = Look {
+                        ascii,
+                        no_color: true,
+                    };
+                    let rows: Vec<String> = render(&d, w, h, look)
+                        .into_iter()
+                        .map(|r| r.concat())
+                        .collect();
+                    let end = resonance::text::typeset(&plot.x.ends[1]);
+                    let end = if ascii {
+                        resonance::text::to_ascii(&end)
+                    } else {
+                        end
+                    };
+                    // The number at the right end of the axis row, its unit on that row
+                    // (after the number, or in the axis name under the y labels).
+                    let (number, unit) = end.split_once(' ').unwrap_or((&end, ""));
+                    let labelled = |r: &String| {
+                        let r = r.trim_end();
+                        r.ends_with(&end) || (r.ends_with(number) && r.contains(unit))
+                    };
+                    assert!(
+                        rows.iter().any(labelled),
+                        "{fig:?}, {name}, {w}×{h}, ascii {ascii}: no {end:?}\n{}",
+                        rows.join("\n")
+                    );
+                }
+            }
+        }
+    }
+}

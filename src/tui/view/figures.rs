@@ -119,6 +119,7 @@ pub fn draw(d: &Description, area: Rect, buf: &mut Buffer, theme: &Theme, playin
                     .map(|(v, l)| (*v, say(theme, l)))
                     .collect(),
                 x_name: plot.x.name,
+                x_end: say(theme, &plot.x.ends[1]),
             };
             let rect = axes.draw(area, buf, theme);
             paint(&plot.items, axes.x, axes.y, rect, buf, theme);
@@ -487,6 +488,8 @@ struct Axes {
     x_ticks: Vec<(f64, String)>,
     y_ticks: Vec<(f64, String)>,
     x_name: &'static str,
+    /// The label of the range's far end, with its unit (as the page gives it).
+    x_end: String,
 }
 
 impl Axes {
@@ -530,17 +533,39 @@ impl Axes {
                     .round()
                     .clamp(0.0, f64::from(plot.width - 1)) as u16
         };
-        // The axis name sits under the y labels when it fits there, else at the far right.
-        let x_name = say(theme, self.x_name);
-        let name_w = u16::try_from(crate::text::width(&x_name)).unwrap_or(0);
-        let (name_x, right_limit) = if name_w < label_w {
-            (area.x, area.right())
-        } else {
-            let x = area.right().saturating_sub(name_w);
-            (x, x)
-        };
-        let mut next_free = if name_w < label_w { plot.x } else { area.x };
-        for (x, label) in &self.x_ticks {
+        // The axis name sits under the y labels when it fits there. When it does not,
+        // its symbol alone goes there ("ω" of "ω (s⁻¹)") and the far end of the range
+        // is labelled at the right with its unit, as the page labels it, unless a tick
+        // already stands at that end.
+        let width_of = |s: &str| u16::try_from(crate::text::width(s)).unwrap_or(u16::MAX);
+        let mut x_name = say(theme, self.x_name);
+        let mut right_limit = area.right();
+        let mut ticks = self.x_ticks.clone();
+        if width_of(&x_name) >= label_w {
+            let bare = x_name.split(" (").next().unwrap_or_default().to_string();
+            x_name = if width_of(&bare) < label_w {
+                bare
+            } else {
+                String::new()
+            };
+            // A tick at the far end gives way to the end's label with its unit.
+            if ticks
+                .last()
+                .is_some_and(|(x, _)| col_of(*x) == col_of(self.x[1]))
+            {
+                ticks.pop();
+            }
+            let end_w = width_of(&self.x_end);
+            if end_w < plot.width / 2 {
+                let x = area.right().saturating_sub(end_w);
+                buf.set_string(x, bottom, &self.x_end, theme.dim());
+                right_limit = x.saturating_sub(1);
+            }
+        }
+        let name_w = width_of(&x_name);
+        let name_x = area.x;
+        let mut next_free = if name_w > 0 { plot.x } else { area.x };
+        for (x, label) in &ticks {
             let w = u16::try_from(crate::text::width(label)).unwrap_or(0);
             let cx = col_of(*x)
                 .saturating_sub(w / 2)
