@@ -328,7 +328,9 @@ fn energy_value(f: Field, a: &Analysis) -> Option<f64> {
     let q = energy::q_energies(a);
     match f {
         Field::EnergyPerCycle => steady.map(|s| s.per_cycle),
-        Field::MeanPower => steady.map(|s| s.mean_power),
+        // ½·b·ω²·A²: 0 under a steady push (nothing moves in the steady state), None only
+        // where the response is unbounded.
+        Field::MeanPower => energy::mean_power_at(a, pr.omega),
         Field::PowerMax => energy::power_peak(a).map(|p| p.1),
         Field::PowerAtOmegaR => a
             .resonance
