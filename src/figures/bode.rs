@@ -245,11 +245,16 @@ fn gain_words(a: &Analysis, peak: Option<(f64, f64)>) -> String {
              asymptote at −40 dB per decade, which meets 0 dB at ω0.",
             num(a.omega0)
         ));
-    } else {
+    } else if a.p > 0.0 {
         s.push_str(
             "With no spring the gain falls from the start: like 1/ω (−20 dB a decade) below \
              2p, where the damper takes the force, and like 1/ω² (−40 dB a decade) above, \
              where the mass does.",
+        );
+    } else {
+        s.push_str(
+            "With neither spring nor damper only the mass takes the force: the gain is 1/ω², \
+             a straight line falling 40 dB a decade at every ω.",
         );
     }
     match (peak, a.params.damping > 0.0, gain_db(a, a.omega0)) {
@@ -328,13 +333,22 @@ pub fn phase_figure(a: &Analysis) -> Description {
     let at = |f: f64| degrees(a.phase_at(f * centre(a)));
     let here = match a.phase() {
         Some(phi) => format!("ω = {}: {}", num(w), degrees(phi)),
-        None => format!("ω = {} = ω0, where φ jumps", num(w)),
+        // p(iω) = 0: b = 0 at ω0 > 0, where φ jumps; or k = 0 at ω = 0, where φ is not
+        // defined (with a damper it tends to 90° as ω → 0).
+        None if a.omega0 > 0.0 => format!("ω = {} = ω0, where φ jumps", num(w)),
+        None if a.p > 0.0 => format!(
+            "ω = {}: p(iω) = 0, φ undefined (it tends to 90° as ω → 0)",
+            num(w)
+        ),
+        None => format!("ω = {}: p(iω) = 0, φ undefined", num(w)),
     };
     let key = if a.omega0 > 0.0 && a.params.damping == 0.0 {
         format!(
             "φ = 0° below ω0 = {}, 180° above: a jump; {here}",
             num(a.omega0)
         )
+    } else if a.omega0 == 0.0 && a.p == 0.0 {
+        format!("φ = 180° at every ω > 0; {here}")
     } else {
         format!(
             "φ = {} a decade below, {} at {}, {} a decade above; {here}",
@@ -372,9 +386,13 @@ pub fn phase_figure(a: &Analysis) -> Description {
              is a jump.",
             num(a.omega0)
         )
+    } else if a.p > 0.0 {
+        "With no spring ω0 = 0: the lag is over 90° at every ω > 0, 135° at 2p, rising \
+         towards 180° above it."
+            .to_string()
     } else {
-        "With no spring ω0 = 0: the lag is over 90° at every ω > 0, rising towards 180° \
-         above 2p."
+        "With neither spring nor damper ω0 = 0 and p = 0: only the mass takes the force, and \
+         the wing moves exactly against the drive, φ = 180° at every ω > 0."
             .to_string()
     };
     Description {

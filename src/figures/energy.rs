@@ -147,13 +147,24 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
         items,
         markers: Vec::new(),
     };
+    let damped = a.params.damping > 0.0;
     let axes = format!(
-        "Across: time t from 0 to {} s, the window of X(t). Up: energy from 0 to {} J. The \
-         line that climbs from 0 is the work the damper has taken, ∫b·x'²dt; the line that \
-         swings down to 0 twice a cycle is the kinetic energy ½m·x'²; the dots are the \
-         potential energy ½k·x².",
+        "Across: time t from 0 to {} s, the window of X(t). Up: energy from 0 to {} J. {}; \
+         the line that falls to 0 whenever the wing stops for an instant is the kinetic \
+         energy ½m·x'²; the dots are the potential energy ½k·x²{}.",
         num(c.t_end),
-        num(top)
+        num(top),
+        if damped {
+            "The line that climbs from 0 is the work the damper has taken, ∫b·x'²dt"
+        } else {
+            "The line along 0 is the work the damper has taken, ∫b·x'²dt, which stays 0 \
+             with no damper"
+        },
+        if a.params.stiffness > 0.0 {
+            ""
+        } else {
+            ", 0 throughout with no spring"
+        }
     );
     Description {
         figure: Figure::Energy,
@@ -162,7 +173,14 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
         legend: vec![
             (Pen::Line, "KE ½mx'²"),
             (Pen::Steady, "PE ½kx²"),
-            (Pen::Line, "damper ∫bx'²dt (rising)"),
+            (
+                Pen::Line,
+                if damped {
+                    "damper ∫bx'²dt (rising)"
+                } else {
+                    "damper ∫bx'²dt (b = 0)"
+                },
+            ),
         ],
         animated: true,
         axes: Some(axes),
@@ -186,6 +204,13 @@ fn energy_words(a: &Analysis, c: &Curves, ledger: &[Ledger], last: Ledger) -> St
         num(start),
         num(last.dissipated)
     );
+    if pr.force == 0.0 && start == 0.0 {
+        s.push_str(
+            " With F0 = 0 and a start at rest in equilibrium nothing ever moves: there is no \
+             energy to hold, take or give.",
+        );
+        return s;
+    }
     if pr.force == 0.0 {
         s.push_str(if pr.damping > 0.0 {
             " With F0 = 0 nothing is put in: the energy the wing starts with drains into the \
@@ -197,17 +222,27 @@ fn energy_words(a: &Analysis, c: &Curves, ledger: &[Ledger], last: Ledger) -> St
         return s;
     }
     if a.unbounded() {
-        s.push_str(
+        // p(iω) = 0 happens three ways: b = 0 at ω = ω0 > 0; k = 0 at ω = 0 with a damper
+        // (a drift at F0/b); k = b = ω = 0 (a free mass pushed steadily).
+        s.push_str(if pr.omega > 0.0 {
             " With p(iω) = 0 the drive keeps pace with the motion and feeds it every cycle: \
-             the stored energy grows without bound, like t².",
-        );
+             the stored energy grows without bound, like t²."
+        } else if pr.damping > 0.0 {
+            " With no spring the steady push drives the wing along at the constant speed \
+             F0/b: the kinetic energy settles at ½m·(F0/b)², and from then on every joule \
+             the drive gives, at the rate F0²/b, goes into the damper."
+        } else {
+            " With neither spring nor damper the steady push speeds the wing up for ever: \
+             all the drive's work goes into kinetic energy, which grows without bound, like \
+             t²."
+        });
         return s;
     }
     if pr.damping == 0.0 {
         s.push_str(
             " With no damping nothing is taken out: the damper's line stays at 0, and the \
-             drive's work only moves energy in and out of the swing, 0 on average over a \
-             long run.",
+             drive only moves energy in and out of the swing: its work stays bounded, so \
+             over a long run its mean power is 0.",
         );
         return s;
     }
@@ -251,13 +286,18 @@ pub fn power_figure(a: &Analysis, c: &Curves) -> Description {
     let Some((w_peak, p_max)) = energy::power_peak(a).filter(|(_, p)| p.is_finite()) else {
         let why = if pr.force == 0.0 {
             "With F0 = 0 there is no drive, so no power goes in at any ω.".to_string()
-        } else {
+        } else if a.omega0 > 0.0 {
             format!(
                 "With no damping nothing takes energy out, so in the steady state the drive \
                  supplies no power on average at any ω ≠ ω0; at ω0 = {} {PER_S} the swing \
                  grows without bound and so does the power.",
                 num(a.omega0)
             )
+        } else {
+            "With neither spring nor damper nothing takes energy out, so the drive supplies \
+             no power on average at any ω > 0; at ω = 0 the steady push speeds the wing up \
+             without bound, and the power with it."
+                .to_string()
         };
         return Description {
             figure: Figure::Power,
@@ -353,17 +393,28 @@ pub fn power_figure(a: &Analysis, c: &Curves) -> Description {
         items,
         markers,
     };
-    let mut key = vec![format!("P(ω0) = {} W", num(p_max))];
+    let mut key = vec![if w_peak > 0.0 {
+        format!("P(ω0) = {} W", num(p_max))
+    } else {
+        format!("P → {} W as ω → 0", num(p_max))
+    }];
     if let Some(wr) = a.resonance.omega_r()
         && let Some(p) = energy::mean_power_at(a, wr)
     {
         key.push(format!("P(ω_r) = {} W", num(p)));
     }
     key.push(format!(
-        "ω = {}: P = {}",
+        "ω = {}: {}",
         num(pr.omega),
-        energy::mean_power_at(a, pr.omega)
-            .map_or("unbounded".to_string(), |p| format!("{} W", num(p)))
+        match energy::mean_power_at(a, pr.omega) {
+            Some(p) => format!("P = {} W", num(p)),
+            // With a damper p(iω) = 0 only for k = 0 at ω = 0: a drift at F0/b, not a swing.
+            None if pr.damping > 0.0 => format!(
+                "a steady drift, P = F0²/b = {} W",
+                num(pr.force * pr.force / pr.damping)
+            ),
+            None => "P unbounded".to_string(),
+        }
     ));
     let axes = format!(
         "Across: drive frequency ω from 0 to {} {PER_S}. Up: mean power P from 0 to {} W, \
@@ -398,13 +449,19 @@ fn power_words(a: &Analysis, c: &Curves) -> String {
     let Some((w_peak, p_max)) = energy::power_peak(a) else {
         if pr.force == 0.0 {
             s.push_str("With F0 = 0 there is no drive, so P = 0 at every ω.");
-        } else {
+        } else if a.omega0 > 0.0 {
             s.push_str(&format!(
                 "With no damping nothing takes energy out: P = 0 on average at every \
                  ω ≠ ω0, and at ω0 = {} {PER_S} the swing, and the power it takes in, grow \
                  without bound.",
                 num(a.omega0)
             ));
+        } else {
+            s.push_str(
+                "With neither spring nor damper nothing takes energy out: P = 0 on average at \
+                 every ω > 0, and at ω = 0 the steady push speeds the wing up without bound, \
+                 and the power with it.",
+            );
         }
         return s;
     };
@@ -419,7 +476,8 @@ fn power_words(a: &Analysis, c: &Curves) -> String {
         ));
     } else {
         s.push_str(&format!(
-            "With no spring ω0 = 0: P falls from F0²/(2b) = {} W as ω → 0.",
+            "With no spring ω0 = 0: P is largest as ω → 0, where it tends to F0²/(2b) = {} W, \
+             and falls as ω rises.",
             num(p_max)
         ));
     }
@@ -459,8 +517,11 @@ fn power_words(a: &Analysis, c: &Curves) -> String {
             num(p)
         )),
         None => s.push_str(&format!(
-            " Your drive, ω = {} {PER_S}, is where p(iω) = 0: no steady state.",
-            num(pr.omega)
+            " Your drive, ω = {} {PER_S}, is where p(iω) = 0: no steady swing, but a drift at \
+             the constant speed F0/b, with the drive giving F0²/b = {} W and the damper taking \
+             it all.",
+            num(pr.omega),
+            num(pr.force * pr.force / pr.damping)
         )),
     }
     s

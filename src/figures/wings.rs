@@ -251,15 +251,25 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
     let (c, yours) = centre(a);
     let spread = if yours {
         format!("spread around your wing's ω0 = {} {PER_S}", num(c))
-    } else {
+    } else if c == w {
         format!("spread around the drive's ω = {} {PER_S}", num(c))
+    } else {
+        // No spring and a steady push: neither ω0 nor ω gives a scale.
+        format!("spread around {} {PER_S}", num(c))
+    };
+    let settle = if w > 0.0 {
+        "Each settles into its own steady swing A·cos(ωt − φ), all at the drive's frequency \
+         but each with its own amplitude and lag (the figure shows these steady swings; how \
+         each wing starts is left out)."
+    } else {
+        "With ω = 0 the drive is a steady push, so the steady state of each is a rest at its \
+         own deflection, A = |F0|/k, with no swing (the figure shows these steady states; how \
+         each wing starts is left out)."
     };
     let first = format!(
         "Five wings with the same mass and damper but springs of different stiffness, their \
          natural frequencies {spread} (from {} to {} {PER_S}), hang under one drive \
-         F0·cos(ωt) at ω = {} {PER_S}. Each settles into its own steady swing A·cos(ωt − φ), \
-         all at the drive's frequency but each with its own amplitude and lag (the figure \
-         shows these steady swings; how each wing starts is left out).",
+         F0·cos(ωt) at ω = {} {PER_S}. {settle}",
         num(ws.first().map_or(0.0, |w| w.omega0)),
         num(ws.last().map_or(0.0, |w| w.omega0)),
         num(w)
@@ -268,6 +278,12 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
         return format!("{first} With F0 = 0 there is no drive, and every wing stays at rest.");
     };
     let answer = match loud.amplitude {
+        Some(amp) if w == 0.0 => format!(
+            " The softest, ω0 = {} {PER_S} (k = {} N/m), sags most, A = {} m.",
+            num(loud.omega0),
+            num(loud.stiffness),
+            num(amp)
+        ),
         None => format!(
             " The wing with ω0 = {} {PER_S} is driven exactly at its own frequency with no \
              damping: its swing grows without bound.",
@@ -292,7 +308,7 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
          push (φ under 90°); softer ones (ω0 below ω) lag it by more than a quarter cycle, \
          the softest nearly against it."
     } else {
-        " With ω = 0 the push is steady, so each wing just sags by F0/k: the softest sags most."
+        " The stiffer the spring, the less it gives under the push."
     };
     // How sharply the drive picks its wing: compare the two largest swings.
     let mut sizes: Vec<f64> = ws.iter().filter_map(|w| w.amplitude).collect();
