@@ -1027,3 +1027,124 @@ fn printed_plots_keep_each_marker_whole_and_under_its_guide() {
     }
     assert!(marked > 30, "{marked} markers checked");
 }
+
+/// The lesson as printed at 200 columns, with parameter flags.
+fn print_lesson(n: &str, extra: &[&str]) -> String {
+    let mut args = vec!["lesson", n, "--print", "--width", "200"];
+    args.extend_from_slice(extra);
+    ok(&args)
+}
+
+/// Lessons 9 to 12 in every setup and edge regime: no value prints as "none" (a gain,
+/// a peak power or a mean power that does not exist there), and no sentence claims what
+/// the regime rules out.
+#[test]
+fn the_last_four_lessons_read_true_in_every_regime() {
+    let regimes: &[&[&str]] = &[
+        &[],
+        &["--damping", "5400", "--omega", "3"],
+        &["--damping", "20000", "--omega", "3"],
+        &["--damping", "0", "--omega", "3"],
+        &["--damping", "4000", "--omega", "3"],
+        &["--damping", "9000"],
+        &["--stiffness", "0"],
+        &["--stiffness", "0", "--damping", "0"],
+        &["--stiffness", "0", "--damping", "0", "--omega", "1"],
+        &["--force", "0"],
+        &["--force", "0", "--x0", "0.1"],
+        &["--force", "0", "--damping", "0", "--x0", "0.1"],
+        &["--omega", "0"],
+        &["--omega", "0", "--damping", "0"],
+        &["--omega", "10"],
+        &["--damping", "0", "--omega", "1"],
+        &["--mass", "1e-6"],
+        &["--mass", "1e9"],
+    ];
+    for extra in regimes {
+        for n in ["9", "10", "11", "12"] {
+            let text = print_lesson(n, extra);
+            let flat = text.split_whitespace().collect::<Vec<_>>();
+            assert!(
+                !flat
+                    .iter()
+                    .any(|w| w.trim_matches(|c: char| !c.is_alphanumeric()) == "none"),
+                "lesson {n} {extra:?}: a value printed as none\n{text}"
+            );
+            if extra.contains(&"--force") {
+                assert!(
+                    !says(&text, "It grows like t, without bound"),
+                    "{n} {extra:?}"
+                );
+            }
+        }
+    }
+
+    // A steady push is bounded with a spring: the mean power is 0, not missing.
+    let push = print_lesson("11", &["--omega", "0"]);
+    assert!(says(&push, "now P = 0 W"), "{push}");
+    // Undamped under a steady push: the wing never stops, and it does not beat.
+    let push = print_lesson("11", &["--omega", "0", "--damping", "0"]);
+    assert!(!says(&push, "once the wing has stopped moving"), "{push}");
+    assert!(!says(&push, "which beats"), "{push}");
+    assert!(says(&push, "swings about the static deflection"), "{push}");
+    assert!(!says(&push, "0 on average over a long run"), "{push}");
+    // No damper: its line in the energy figure stays at 0, it does not climb.
+    assert!(!says(&push, "The line that climbs from 0"), "{push}");
+
+    // No spring, a damper and a steady push: a drift at F0/b, the kinetic energy
+    // steady, the drive's power F0·v, all of it taken by the damper. The speed is read
+    // off an integration of the equation, not the formula.
+    let drift = print_lesson("11", &["--stiffness", "0", "--omega", "0"]);
+    assert!(!says(&drift, "grows without bound, like t²"), "{drift}");
+    assert!(!says(&drift, "once the wing has stopped moving"), "{drift}");
+    assert!(!says(&drift, "P = unbounded"), "{drift}");
+    let (x5, _) = rk4_max([900.0, 1800.0, 0.0, 1800.0, 0.0, 0.0, 0.0], 5.0);
+    let (x4, _) = rk4_max([900.0, 1800.0, 0.0, 1800.0, 0.0, 0.0, 0.0], 4.0);
+    let power = 1800.0 * (x5 - x4);
+    let quoted = number_after(&drift, "a steady drift, P = F0²/b =");
+    assert!(
+        (quoted - power).abs() <= 1e-3 * power,
+        "quoted {quoted} W, integrated F0·v = {power} W"
+    );
+    assert!(says(&drift, "P is largest as ω → 0"), "{drift}");
+    assert!(!says(&drift, "P falls from F0²/(2b)"), "{drift}");
+    assert!(!says(&drift, "= ω0, where φ jumps"), "{drift}");
+
+    // Neither spring nor damper: the gain is 1/ω² and the lag 180° at every ω, there is
+    // no 2p to bend at.
+    let free = print_lesson(
+        "11",
+        &["--stiffness", "0", "--damping", "0", "--omega", "1"],
+    );
+    assert!(!says(&free, "below 2p"), "{free}");
+    assert!(!says(&free, "at 2p"), "{free}");
+    assert!(says(&free, "φ = 180° at every ω > 0"), "{free}");
+
+    // No peak of A: the summary cannot say the power peaks "not at ω_r".
+    let heavy = print_lesson("12", &["--damping", "4000", "--omega", "3"]);
+    assert!(!says(&heavy, "not at ω_r"), "{heavy}");
+
+    // Lesson 10's checkpoint at ω = ω0: the right answer and "a swing at ω0" must not
+    // name the same frequency, and ω_d (none when critically damped) is not quoted.
+    let crit = print_lesson("10", &["--damping", "5400", "--omega", "3"]);
+    let after = number_after(&crit, "x_p swings on at the drive's ω =");
+    assert!((after - 1.5).abs() < 1e-9, "{crit}");
+    assert!(!says(&crit, "ω_d ="), "{crit}");
+
+    // Lesson 9's checkpoint at ω = ω0: x_p(0) = A·cos 90° = 0, so c1 does become
+    // x0 = 0.1 m; no wrong choice may say just that.
+    let nine = print_lesson("9", &["--damping", "5400", "--omega", "3"]);
+    assert!(says(&nine, "c1 0 → 0.1;"), "{nine}");
+    assert!(!says(&nine, "c1 becomes x0"), "{nine}");
+}
+
+/// The wings on one drive, with no spring and a steady push: the spread is not said to
+/// be around a drive frequency the drive does not have, and nothing swings.
+#[test]
+fn plot_wings_under_a_steady_push_says_what_it_drew() {
+    let text = ok(&["plot", "wings", "--stiffness", "0", "--omega", "0"]);
+    assert!(!says(&text, "the drive's ω = 1"), "{text}");
+    assert!(!says(&text, "steady swing A·cos(ωt − φ)"), "{text}");
+    // The softest wing, ω0 = 0.5 s⁻¹ (k = m·ω0² = 225 N/m), sags F0/k = 8 m.
+    assert!(says(&text, "sags most, A = 8 m"), "{text}");
+}
