@@ -146,6 +146,24 @@ pub fn overlay(mut now: Description, ghost: &Description, key: String) -> Descri
         // A triangle shrunk to a point on either side: only the words compare.
         _ => false,
     };
+    // A Bode gain is in dB re A(0) with a spring and re 1 s² without: when the two differ
+    // the curves are not on one scale, and the key says what the ghost's is.
+    let reference = |d: &Description| {
+        d.caption
+            .last()
+            .and_then(|c| c.rfind("dB re").map(|i| c[i..].to_string()))
+    };
+    let key = match (now.figure, reference(&now), reference(ghost)) {
+        (Figure::Bode, Some(mine), Some(its)) if mine != its => {
+            let short = if its.contains("A(0)") {
+                "re A(0)"
+            } else {
+                "re 1 s²"
+            };
+            format!("{key} (its dB {short})")
+        }
+        _ => key,
+    };
     if drawn {
         // The entry ends in ':', so the screen writes the key's values after it on its line.
         now.legend.push((Pen::Ghost, "ghost:"));
@@ -265,6 +283,46 @@ mod tests {
             .count();
         assert_eq!(ghosts, 0);
         assert!(d.caption[0].contains("ω = 2.646"), "{:?}", d.caption);
+    }
+
+    /// A ghost kept with a spring on the Bode gain of a wing without one: the two gains
+    /// have different references, and the key says so.
+    #[test]
+    fn a_bode_ghost_on_another_reference_says_which() {
+        let was = Params::airplane_w();
+        let now = Params {
+            stiffness: 0.0,
+            omega: 1.0,
+            ..was
+        };
+        let d = overlay(
+            described(Figure::Bode, &now),
+            &described(Figure::Bode, &was),
+            legend(&was, &now),
+        );
+        assert!(
+            d.caption[0] == "k = 8100 N/m, ω = 2.646 s⁻¹ (its dB re A(0))",
+            "{:?}",
+            d.caption
+        );
+        let same = overlay(
+            described(
+                Figure::Bode,
+                &Params {
+                    damping: 900.0,
+                    ..was
+                },
+            ),
+            &described(Figure::Bode, &was),
+            legend(
+                &was,
+                &Params {
+                    damping: 900.0,
+                    ..was
+                },
+            ),
+        );
+        assert_eq!(same.caption[0], "b = 1800 kg/s");
     }
 
     #[test]
