@@ -257,7 +257,9 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
         // No spring and a steady push: neither ω0 nor ω gives a scale.
         format!("spread around {} {PER_S}", num(c))
     };
-    let settle = if w > 0.0 {
+    let settle = if a.params.force == 0.0 {
+        "With F0 = 0 there is no drive, and every wing stays at rest."
+    } else if w > 0.0 {
         "Each settles into its own steady swing A·cos(ωt − φ), all at the drive's frequency \
          but each with its own amplitude and lag (the figure shows these steady swings; how \
          each wing starts is left out)."
@@ -275,7 +277,7 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
         num(w)
     );
     let Some(loud) = top.and_then(|i| ws.get(i)) else {
-        return format!("{first} With F0 = 0 there is no drive, and every wing stays at rest.");
+        return first;
     };
     let answer = match loud.amplitude {
         Some(amp) if w == 0.0 => format!(

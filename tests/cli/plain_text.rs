@@ -1147,4 +1147,8 @@ fn plot_wings_under_a_steady_push_says_what_it_drew() {
     assert!(!says(&text, "steady swing A·cos(ωt − φ)"), "{text}");
     // The softest wing, ω0 = 0.5 s⁻¹ (k = m·ω0² = 225 N/m), sags F0/k = 8 m.
     assert!(says(&text, "sags most, A = 8 m"), "{text}");
+    // No drive: no wing is said to settle into a swing.
+    let text = ok(&["plot", "wings", "--force", "0"]);
+    assert!(!says(&text, "settles into its own steady swing"), "{text}");
+    assert!(says(&text, "every wing stays at rest"), "{text}");
 }
