@@ -635,11 +635,11 @@ mod checkpoints {
                 .map(Idea::id)
         };
         assert!(
-            resonance::practice::checkpoint::mark(&cp, "a", &a)
+            resonance::practice::checkpoint::mark(&cp, "b", &a)
                 .unwrap()
                 .right
         );
-        assert_eq!(idea("b"), Some("superposition_breaks"));
+        assert_eq!(idea("a"), Some("superposition_breaks"));
         assert_eq!(idea("c"), Some("constants_from_start"));
     }
 
@@ -670,12 +670,12 @@ mod checkpoints {
                 .map(Idea::id)
         };
         assert!(
-            resonance::practice::checkpoint::mark(&cp, "a", &a)
+            resonance::practice::checkpoint::mark(&cp, "c", &a)
                 .unwrap()
                 .right
         );
-        assert_eq!(idea("b"), Some("power_at_resonant"));
-        assert_eq!(idea("c"), Some("power_in_phase"));
+        assert_eq!(idea("a"), Some("power_at_resonant"));
+        assert_eq!(idea("b"), Some("power_in_phase"));
     }
 
     #[test]
@@ -702,7 +702,7 @@ mod checkpoints {
             "{p1} {p2} {p3}"
         );
         assert_eq!(
-            resonance::practice::checkpoint::mark(&cp, "b", &a)
+            resonance::practice::checkpoint::mark(&cp, "a", &a)
                 .unwrap()
                 .idea
                 .map(Idea::id),
