@@ -337,10 +337,10 @@ pub fn phase_figure(a: &Analysis) -> Description {
         // defined (with a damper it tends to 90° as ω → 0).
         None if a.omega0 > 0.0 => format!("ω = {} = ω0, where φ jumps", num(w)),
         None if a.p > 0.0 => format!(
-            "ω = {}: p(iω) = 0, φ undefined (it tends to 90° as ω → 0)",
+            "ω = {}: p(iω) = 0, so φ has no value (it tends to 90° as ω → 0)",
             num(w)
         ),
-        None => format!("ω = {}: p(iω) = 0, φ undefined", num(w)),
+        None => format!("ω = {}: p(iω) = 0, so φ has no value", num(w)),
     };
     let key = if a.omega0 > 0.0 && a.params.damping == 0.0 {
         format!(
@@ -410,54 +410,17 @@ pub fn phase_figure(a: &Analysis) -> Description {
 #[cfg(test)]
 mod tests {
     use crate::figures::{Figure, Item, Moment, Picture, describe};
-    use crate::model::{Analysis, Curves, Params, SETUPS};
+    use crate::model::{Analysis, Curves, Params};
 
     /// Every regime, including the extreme scales: the energy, power and Bode figures
     /// have words without broken numbers, and every point they draw is finite and inside
     /// the plot's range.
     #[test]
     fn the_new_figures_in_every_regime_draw_finite_points_and_read_clean() {
-        let w = Params::airplane_w();
-        let mut all: Vec<Params> = SETUPS.iter().map(|s| s.params).collect();
-        all.extend([
-            Params {
-                stiffness: 0.0,
-                omega: 1.0,
-                ..w
-            },
-            Params {
-                stiffness: 0.0,
-                damping: 0.0,
-                omega: 2.0,
-                ..w
-            },
-            Params {
-                force: 0.0,
-                x0: 0.1,
-                ..w
-            },
-            Params { force: 0.0, ..w },
-            Params { omega: 0.0, ..w },
-            Params {
-                damping: 0.0,
-                omega: 2.0,
-                ..w
-            },
-            Params {
-                mass: 1e40,
-                stiffness: 1e45,
-                damping: 1e42,
-                force: 1e40,
-                ..w
-            },
-            Params {
-                mass: 1e-40,
-                stiffness: 1e-38,
-                damping: 1e-41,
-                omega: 10.0,
-                ..w
-            },
-        ]);
+        let all: Vec<Params> = crate::model::regimes::audit()
+            .into_iter()
+            .map(|(_, p)| p)
+            .collect();
         for p in all {
             let a = Analysis::new(&p);
             let c = Curves::new(&a);

@@ -236,7 +236,7 @@ fn values(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> Vec<(String, Stri
         };
         let mut value = match w.amplitude {
             Some(_) => format!("{amp}, φ = {} ({} rad)", degrees(w.phase), num(w.phase)),
-            None => format!("{amp}, φ undefined"),
+            None => format!("{amp}, φ has no value"),
         };
         if top == Some(i) {
             value.push_str(", answers most");

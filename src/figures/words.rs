@@ -712,7 +712,7 @@ fn capitalize(s: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Params, SETUPS};
+    use crate::model::Params;
 
     fn analysed(params: Params) -> (Analysis, Curves) {
         let a = Analysis::new(&params);
@@ -725,64 +725,12 @@ mod tests {
         Figure::all().collect()
     }
 
-    /// Every regime the tutor can reach, including the edges.
+    /// Every regime of the audit ([`crate::model::regimes`]).
     fn regimes() -> Vec<Params> {
-        let w = Params::airplane_w();
-        let mut v: Vec<Params> = SETUPS.iter().map(|s| s.params).collect();
-        v.extend([
-            Params {
-                stiffness: 0.0,
-                omega: 1.0,
-                ..w
-            },
-            Params {
-                stiffness: 0.0,
-                damping: 0.0,
-                omega: 0.0,
-                ..w
-            },
-            Params {
-                stiffness: 0.0,
-                damping: 0.0,
-                omega: 2.0,
-                ..w
-            },
-            Params {
-                force: 0.0,
-                x0: 0.1,
-                ..w
-            },
-            Params {
-                force: -1800.0,
-                ..w
-            },
-            Params {
-                omega: 5.0,
-                x0: 0.2,
-                v0: -1.0,
-                ..w
-            },
-            Params {
-                damping: 0.0,
-                omega: 2.0,
-                ..w
-            },
-            Params {
-                mass: 1e40,
-                stiffness: 1e45,
-                damping: 1e42,
-                force: 1e40,
-                ..w
-            },
-            Params {
-                mass: 1e-40,
-                stiffness: 1e-38,
-                damping: 1e-41,
-                omega: 10.0,
-                ..w
-            },
-        ]);
-        v
+        crate::model::regimes::audit()
+            .into_iter()
+            .map(|(_, p)| p)
+            .collect()
     }
 
     #[test]

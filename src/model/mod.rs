@@ -6,6 +6,7 @@ pub mod curves;
 pub mod divided;
 pub mod energy;
 pub mod params;
+pub mod regimes;
 pub mod response;
 pub mod roots;
 pub mod setups;

@@ -575,26 +575,14 @@ fn numbers(text: &str) -> std::collections::BTreeSet<String> {
 #[test]
 fn every_figure_quotes_the_same_numbers_on_screen_and_on_the_page() {
     use resonance::figures::{Figure, Moment, Picture, describe};
-    use resonance::model::{Analysis, Curves, Params, SETUPS};
+    use resonance::model::{Analysis, Curves};
     use resonance::plain::{Layout, figure_text};
     use resonance::tui::theme::Theme;
     use resonance::tui::{Look, view::figures::draw};
-    let w = Params::airplane_w();
-    let mut regimes: Vec<Params> = SETUPS.iter().map(|s| s.params).collect();
-    regimes.extend([
-        Params { omega: 4.0, ..w },
-        Params {
-            force: 0.0,
-            x0: 0.1,
-            ..w
-        },
-        Params {
-            stiffness: 0.0,
-            omega: 1.0,
-            ..w
-        },
-        Params { omega: 0.0, ..w },
-    ]);
+    // Every regime of the audit.
+    let regimes = resonance::model::regimes::audit()
+        .into_iter()
+        .map(|(_, p)| p);
     // Every figure, so a new one is checked as soon as it exists.
     let figures: Vec<Figure> = Figure::all().collect();
     for params in regimes {

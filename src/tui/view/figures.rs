@@ -186,14 +186,15 @@ fn pen_of(item: &Item) -> Option<Pen> {
 
 /// Whether an item is a guide (a dotted line or circle to read values against), which a
 /// label may cover when nothing better is free, rather than a mark it must never cover.
+/// A solid line in the guide's colour (the wing's support bar and its hatching) is a
+/// mark: a label over it would cut it.
 fn is_guide(item: &Item) -> bool {
     match item {
         Item::Guide { .. } => true,
-        Item::Curve { ink, .. }
-        | Item::Points { ink, .. }
-        | Item::Segment { ink, .. }
-        | Item::Circle { ink, .. } => *ink == Ink::Guide,
-        Item::Label { .. } => false,
+        Item::Circle { ink, .. } => *ink == Ink::Guide,
+        Item::Curve { .. } | Item::Points { .. } | Item::Segment { .. } | Item::Label { .. } => {
+            false
+        }
     }
 }
 
