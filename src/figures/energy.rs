@@ -9,9 +9,6 @@ use crate::lessons::Figure;
 use crate::model::energy::{self, Ledger};
 use crate::model::{Analysis, Curves};
 
-/// Steps of the ledger the figure draws.
-const STEPS: usize = 200;
-
 /// The ledger at time t, read between the figure's samples (kinetic and potential
 /// energy exactly, the two works by straight lines between steps).
 fn at(ledger: &[Ledger], a: &Analysis, t: f64) -> Ledger {
@@ -48,7 +45,7 @@ fn at(ledger: &[Ledger], a: &Analysis, t: f64) -> Ledger {
 /// The energy figure: KE, PE and the damper's work over the window of X(t), with the
 /// animation's time as a cursor.
 pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
-    let ledger = energy::ledger(a, c.t_end, STEPS);
+    let ledger = c.ledger(a);
     let largest = ledger
         .iter()
         .map(|l| l.kinetic.max(l.potential).max(l.dissipated))
@@ -76,7 +73,7 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
             supplied: snap(l.supplied),
         }
     };
-    let now = tidy(at(&ledger, a, m.t.clamp(0.0, c.t_end)));
+    let now = tidy(at(ledger, a, m.t.clamp(0.0, c.t_end)));
     let last = tidy(ledger.last().copied().unwrap_or(now));
     let caption = vec![format!(
         "t = {} s: KE {} J, PE {} J, damper took {} J, drive gave {} J",
@@ -86,7 +83,7 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
         num(now.dissipated),
         num(now.supplied)
     )];
-    let paragraph = energy_words(a, c, &ledger, last);
+    let paragraph = energy_words(a, c, ledger, last);
     if largest <= 0.0 {
         return Description {
             figure: Figure::Energy,

@@ -2,6 +2,8 @@
 //! of parameters (never per frame).
 
 use super::analysis::Analysis;
+use super::energy::Ledger;
+use std::cell::OnceCell;
 
 /// Points per curve: enough for a smooth braille line at 200 columns.
 pub const SAMPLES: usize = 241;
@@ -62,6 +64,10 @@ pub struct Curves {
     pub residual: f64,
     /// The same residual relative to the largest of the terms m·X'', b·X', k·X and F0.
     pub relative_residual: f64,
+    /// The energy account over the window, worked out the first time a figure asks
+    /// ([`Curves::ledger`]): only the energy figure needs it, and every frame of it
+    /// would otherwise integrate it again.
+    ledger: OnceCell<Vec<Ledger>>,
 }
 
 impl Curves {
@@ -286,9 +292,20 @@ impl Curves {
             phase,
             residual,
             relative_residual,
+            ledger: OnceCell::new(),
         }
     }
+
+    /// The energy account at `LEDGER_STEPS` + 1 times over the window of X(t), for the
+    /// Analysis these curves were sampled from; worked out once, then kept.
+    pub fn ledger(&self, a: &Analysis) -> &[Ledger] {
+        self.ledger
+            .get_or_init(|| super::energy::ledger(a, self.t_end, LEDGER_STEPS))
+    }
 }
+
+/// Steps of the energy account over the window (the energy figure's resolution).
+pub const LEDGER_STEPS: usize = 200;
 
 /// The bounds (lower, upper) of X over the cycle around t, for a window of too many
 /// cycles to draw. With x_p = Re[P·e^(iωt)] and, when the wing rings,
