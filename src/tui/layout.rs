@@ -95,9 +95,42 @@ pub fn areas(area: Rect, has_figure: bool, figure_large: bool) -> Option<Areas> 
     })
 }
 
+/// One wrapping: the text, the alphabet, the pane's width and the lines.
+type Wrapped = (LessonText, bool, u16, Vec<(String, bool)>);
+
+thread_local! {
+    /// The last few wrappings asked for. One frame and one update ask for the same one
+    /// several times (the text pane, the panel's "text 1–14 of N", the scroll limits),
+    /// and the text only changes with the lesson, the parameters or the width, while
+    /// wrapping with the no-break rules is the largest part of drawing a frame.
+    static WRAPPED: std::cell::RefCell<Vec<Wrapped>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// How many wrappings [`WRAPPED`] keeps (a lesson at two widths, in both alphabets).
+const KEPT: usize = 4;
+
 /// The lesson text as wrapped lines for a pane `cols` wide: paragraphs separated by blank
 /// lines, then the "Try this" prompt. The bool marks lines of the prompt.
 pub fn text_lines(text: &LessonText, ascii: bool, cols: u16) -> Vec<(String, bool)> {
+    let kept = WRAPPED.with_borrow(|kept| {
+        kept.iter()
+            .find(|(t, a, w, _)| *a == ascii && *w == cols && t == text)
+            .map(|(.., lines)| lines.clone())
+    });
+    if let Some(lines) = kept {
+        return lines;
+    }
+    let lines = wrap_text(text, ascii, cols);
+    WRAPPED.with_borrow_mut(|kept| {
+        if kept.len() >= KEPT {
+            kept.remove(0);
+        }
+        kept.push((text.clone(), ascii, cols, lines.clone()));
+    });
+    lines
+}
+
+fn wrap_text(text: &LessonText, ascii: bool, cols: u16) -> Vec<(String, bool)> {
     let cols = usize::from(cols.saturating_sub(2)).max(8);
     let say = |s: &str| {
         let s = typeset(s);
@@ -191,5 +224,36 @@ pub fn text_rows(lines: usize, height: usize, marked_below: bool) -> usize {
         height - 1
     } else {
         height
+    }
+}
+
+#[cfg(test)]
+mod kept_wrapping {
+    use super::*;
+
+    /// What the kept wrappings hand back is always the wrapping of the text asked for:
+    /// a changed word, width or alphabet is wrapped anew, and an old one comes back whole.
+    #[test]
+    fn a_kept_wrapping_is_never_served_for_another_text() {
+        let text = |word: &str| LessonText {
+            paragraphs: vec![format!(
+                "The amplitude {word} is A = 0.3536 m at ω = 2.646 s⁻¹, which is ω_r."
+            )],
+            try_this: Some("Predict where the peak moves, then change b.".to_string()),
+        };
+        let (a, b) = (text("here"), text("there"));
+        let asks = [
+            (&a, false, 30),
+            (&b, false, 30),
+            (&a, true, 30),
+            (&a, false, 44),
+            (&a, false, 30),
+        ];
+        for _ in 0..2 {
+            for &(t, ascii, cols) in &asks {
+                assert_eq!(text_lines(t, ascii, cols), wrap_text(t, ascii, cols));
+            }
+        }
+        assert_ne!(text_lines(&a, false, 30), text_lines(&b, false, 30));
     }
 }
