@@ -317,16 +317,7 @@ pub fn phase_figure(a: &Analysis) -> Description {
     }
     let plot = Plot {
         x: log_axis(a),
-        y: Axis {
-            range: [0.0, PI],
-            ticks: vec![
-                (PI, "180°".into()),
-                (FRAC_PI_2, "90°".into()),
-                (0.0, "0°".into()),
-            ],
-            name: "",
-            ends: ["0°".to_string(), "180°".to_string()],
-        },
+        y: super::lag_axis(),
         items,
         markers,
     };

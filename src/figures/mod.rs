@@ -391,6 +391,21 @@ fn omega_axis(c: &Curves) -> Axis {
     }
 }
 
+/// The phase lag's axis, 0° to 180° with 90° marked: φ(ω) and the Bode phase plot share
+/// it.
+fn lag_axis() -> Axis {
+    Axis {
+        range: [0.0, PI],
+        ticks: vec![
+            (PI, "180°".into()),
+            (FRAC_PI_2, "90°".into()),
+            (0.0, "0°".into()),
+        ],
+        name: "",
+        ends: ["0°".to_string(), "180°".to_string()],
+    }
+}
+
 /// Ticks at 0, the middle and the end of a range starting at 0.
 fn thirds(end: f64) -> Vec<(f64, String)> {
     vec![
@@ -608,16 +623,7 @@ fn phase(a: &Analysis, c: &Curves) -> Plot {
     current_omega(&mut items, a.params.omega, PI);
     Plot {
         x: omega_axis(c),
-        y: Axis {
-            range: [0.0, PI],
-            ticks: vec![
-                (PI, "180°".into()),
-                (FRAC_PI_2, "90°".into()),
-                (0.0, "0°".into()),
-            ],
-            name: "",
-            ends: ["0°".to_string(), "180°".to_string()],
-        },
+        y: lag_axis(),
         items,
         markers: inside
             .then(|| {

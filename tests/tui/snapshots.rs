@@ -497,38 +497,44 @@ fn wings_on_one_drive() {
     }
 }
 
-/// g keeps A(ω) as a ghost; b raised to 3000 kg/s draws both, with a key naming the
-/// ghost's b and the ghost in a character of its own (never colour alone).
+/// Keeps a ghost (g), raises b from 1800 to 3000 kg/s and returns the screen, checked: the
+/// key names the ghost's b in the ghost's own character (never colour alone), the ghost's
+/// marks stand in the plot itself, not only in the key, and ASCII stays ASCII.
+fn ghost_with_b_raised(app: &mut App, look: Look, mark: char, w: u16, h: u16) -> String {
+    keys(
+        app,
+        &[
+            KeyCode::Char('g'),
+            KeyCode::Char('j'),
+            KeyCode::Char('j'),
+            KeyCode::Char('L'),
+            KeyCode::Char('L'),
+        ],
+    );
+    assert_eq!(app.params.damping, 3000.0);
+    let text = screen(app, w, h);
+    assert!(
+        text.contains(&format!("{mark} ghost: b = 1800 kg/s")),
+        "{text}"
+    );
+    let plotted = text
+        .lines()
+        .filter(|l| !l.contains("ghost"))
+        .any(|l| l.contains(&format!("{mark}{mark}")));
+    assert!(plotted, "{text}");
+    if look.ascii {
+        assert!(all_ascii(&text), "{text}");
+    }
+    text
+}
+
+/// g keeps A(ω) as a ghost; b raised to 3000 kg/s draws both.
 #[test]
 fn a_ghost_of_a_with_b_raised() {
     for (look, tag, mark) in [(Look::default(), "", '░'), (ASCII, "_ascii", 'o')] {
         for (w, h) in [(80, 24), (120, 40)] {
             let mut app = app_with(Params::airplane_w(), 5, look);
-            keys(
-                &mut app,
-                &[
-                    KeyCode::Char('g'),
-                    KeyCode::Char('j'),
-                    KeyCode::Char('j'),
-                    KeyCode::Char('L'),
-                    KeyCode::Char('L'),
-                ],
-            );
-            assert_eq!(app.params.damping, 3000.0);
-            let text = screen(&mut app, w, h);
-            assert!(
-                text.contains(&format!("{mark} ghost: b = 1800 kg/s")),
-                "{text}"
-            );
-            // The ghost's marks in the plot itself, not only in the key.
-            let plotted = text
-                .lines()
-                .filter(|l| !l.contains("ghost"))
-                .any(|l| l.contains(&format!("{mark}{mark}")));
-            assert!(plotted, "{text}");
-            if look.ascii {
-                assert!(all_ascii(&text), "{text}");
-            }
+            let text = ghost_with_b_raised(&mut app, look, mark, w, h);
             snap!(format!("ghost_amplitude{tag}_{w}x{h}"), text);
         }
     }
@@ -551,30 +557,7 @@ fn a_ghost_on_the_power_and_bode_plots() {
                 if zoom {
                     keys(&mut app, &[KeyCode::Char('z')]);
                 }
-                keys(
-                    &mut app,
-                    &[
-                        KeyCode::Char('g'),
-                        KeyCode::Char('j'),
-                        KeyCode::Char('j'),
-                        KeyCode::Char('L'),
-                        KeyCode::Char('L'),
-                    ],
-                );
-                assert_eq!(app.params.damping, 3000.0);
-                let text = screen(&mut app, w, h);
-                assert!(
-                    text.contains(&format!("{mark} ghost: b = 1800 kg/s")),
-                    "{text}"
-                );
-                let plotted = text
-                    .lines()
-                    .filter(|l| !l.contains("ghost"))
-                    .any(|l| l.contains(&format!("{mark}{mark}")));
-                assert!(plotted, "{text}");
-                if look.ascii {
-                    assert!(all_ascii(&text), "{text}");
-                }
+                let text = ghost_with_b_raised(&mut app, look, mark, w, h);
                 let zoom = if zoom { "_zoom" } else { "" };
                 snap!(format!("ghost_{fig}{tag}_{w}x{h}{zoom}"), text);
             }
