@@ -1,9 +1,7 @@
 //! The Bode plots, described whole (picture and words): the gain in decibels and the
 //! phase lag, both against log10 ω over two decades around ω0.
 
-use super::{
-    At, Axis, Coord, Description, Ink, Item, PER_S, Pen, Picture, Plot, Show, current_omega,
-};
+use super::{At, Axis, Coord, Description, Ink, Item, PER_S, Pen, Plot, Show, current_omega};
 use crate::format::{degrees, num, sig};
 use crate::lessons::Figure;
 use crate::model::Analysis;
@@ -220,16 +218,13 @@ pub fn gain_figure(a: &Analysis) -> Description {
             ""
         }
     );
-    Description {
-        figure: Figure::Bode,
-        picture: Picture::Plot(plot),
-        caption: vec![key.join(", ")],
-        legend: Vec::new(),
-        animated: false,
-        axes: Some(axes),
-        values: Vec::new(),
-        paragraph: gain_words(a, peak),
-    }
+    Description::still_plot(
+        Figure::Bode,
+        plot,
+        vec![key.join(", ")],
+        axes,
+        gain_words(a, peak),
+    )
 }
 
 fn gain_words(a: &Analysis, peak: Option<(f64, f64)>) -> String {
@@ -386,16 +381,7 @@ pub fn phase_figure(a: &Analysis) -> Description {
          the wing moves exactly against the drive, φ = 180° at every ω > 0."
             .to_string()
     };
-    Description {
-        figure: Figure::BodePhase,
-        picture: Picture::Plot(plot),
-        caption: vec![key],
-        legend: Vec::new(),
-        animated: false,
-        axes: Some(axes),
-        values: Vec::new(),
-        paragraph,
-    }
+    Description::still_plot(Figure::BodePhase, plot, vec![key], axes, paragraph)
 }
 
 #[cfg(test)]

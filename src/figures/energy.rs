@@ -424,16 +424,7 @@ pub fn power_figure(a: &Analysis, c: &Curves) -> Description {
             ""
         }
     );
-    Description {
-        figure: Figure::Power,
-        picture: Picture::Plot(plot),
-        caption: vec![key.join(", ")],
-        legend: Vec::new(),
-        animated: false,
-        axes: Some(axes),
-        values: Vec::new(),
-        paragraph,
-    }
+    Description::still_plot(Figure::Power, plot, vec![key.join(", ")], axes, paragraph)
 }
 
 fn power_words(a: &Analysis, c: &Curves) -> String {

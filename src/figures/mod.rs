@@ -82,6 +82,29 @@ pub struct Description {
     pub paragraph: String,
 }
 
+impl Description {
+    /// A still plot with a key line, its axes in words and its paragraph: no legend and
+    /// no labelled values (the energy, power and Bode figures).
+    pub fn still_plot(
+        figure: Figure,
+        plot: Plot,
+        caption: Vec<String>,
+        axes: String,
+        paragraph: String,
+    ) -> Description {
+        Description {
+            figure,
+            picture: Picture::Plot(plot),
+            caption,
+            legend: Vec::new(),
+            animated: false,
+            axes: Some(axes),
+            values: Vec::new(),
+            paragraph,
+        }
+    }
+}
+
 /// What is drawn.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Picture {
