@@ -341,6 +341,21 @@ mod checkpoints {
         Analysis::new(&Params::airplane_w())
     }
 
+    /// Whether answering `key` to `cp` for the wing `a` is marked right.
+    fn is_right(cp: &Checkpoint, key: &str, a: &Analysis) -> bool {
+        resonance::practice::checkpoint::mark(cp, key, a)
+            .unwrap()
+            .right
+    }
+
+    /// The misconception answering `key` to `cp` for the wing `a` reveals, by its id.
+    fn idea_of(cp: &Checkpoint, key: &str, a: &Analysis) -> Option<&'static str> {
+        resonance::practice::checkpoint::mark(cp, key, a)
+            .unwrap()
+            .idea
+            .map(Idea::id)
+    }
+
     /// A class that learns "it is always a)" learns nothing from the checkpoints: the
     /// right choice stands at different letters, none holding it in more than half of
     /// the lessons.
@@ -461,13 +476,7 @@ mod checkpoints {
         let wrong = resonance::practice::checkpoint::mark(&cp, "a", &a).unwrap();
         assert!(!wrong.right);
         assert_eq!(wrong.idea.map(Idea::id), Some("resonant_for_natural"));
-        assert_eq!(
-            resonance::practice::checkpoint::mark(&cp, "C", &a)
-                .unwrap()
-                .idea
-                .map(Idea::id),
-            Some("power_in_phase")
-        );
+        assert_eq!(idea_of(&cp, "C", &a), Some("power_in_phase"));
         assert!(
             resonance::practice::checkpoint::mark(&cp, "e", &a)
                 .unwrap_err()
@@ -490,11 +499,7 @@ mod checkpoints {
         let (tp0, w0) = coeffs(&a);
         let (tp1, w1) = coeffs(&after);
         assert!((tp1 / tp0 - 0.5).abs() < 1e-9 && (w1 / w0 - 0.5).abs() < 1e-9);
-        assert!(
-            resonance::practice::checkpoint::mark(&cp, "c", &a)
-                .unwrap()
-                .right
-        );
+        assert!(is_right(&cp, "c", &a));
         let c = Curves::new(&after);
         let text = cp.explain.render(&after, &c);
         assert!(
@@ -538,20 +543,8 @@ mod checkpoints {
         let (before_peak, after_peak) = (peak(&a), peak(&after));
         assert!(after_peak < before_peak && after_peak < a.omega0);
         assert!((after.resonance.omega_r().unwrap() - after_peak).abs() < 1e-3);
-        assert_eq!(
-            resonance::practice::checkpoint::mark(&cp, "a", &a)
-                .unwrap()
-                .idea
-                .map(Idea::id),
-            Some("natural_for_resonant")
-        );
-        assert_eq!(
-            resonance::practice::checkpoint::mark(&cp, "c", &a)
-                .unwrap()
-                .idea
-                .map(Idea::id),
-            Some("peak_rises_with_damping")
-        );
+        assert_eq!(idea_of(&cp, "a", &a), Some("natural_for_resonant"));
+        assert_eq!(idea_of(&cp, "c", &a), Some("peak_rises_with_damping"));
     }
 
     #[test]
@@ -571,20 +564,10 @@ mod checkpoints {
         assert!((lo - 5400.0).abs() < 1e-6 * 5400.0, "{lo}");
         // Typed as Practice reads answers: words, units and expressions.
         for typed in ["5400", "5.4e3", "5400 kg/s", "2*sqrt(900*8100)", "5390"] {
-            assert!(
-                resonance::practice::checkpoint::mark(&cp, typed, &a)
-                    .unwrap()
-                    .right,
-                "{typed}"
-            );
+            assert!(is_right(&cp, typed, &a), "{typed}");
         }
         for typed in ["3000", "5300", "-5400"] {
-            assert!(
-                !resonance::practice::checkpoint::mark(&cp, typed, &a)
-                    .unwrap()
-                    .right,
-                "{typed}"
-            );
+            assert!(!is_right(&cp, typed, &a), "{typed}");
         }
         assert!(resonance::practice::checkpoint::mark(&cp, "lots", &a).is_err());
         let after = Analysis::new(&cp.changed(&a).unwrap());
@@ -603,13 +586,7 @@ mod checkpoints {
             assert!((after.x(t) - after.particular_at(t).0).abs() < 1e-12);
         }
         assert!(after.c1.abs() < 1e-12 && after.c2.abs() < 1e-12);
-        assert_eq!(
-            resonance::practice::checkpoint::mark(&cp, "b", &a)
-                .unwrap()
-                .idea
-                .map(Idea::id),
-            Some("constants_from_start")
-        );
+        assert_eq!(idea_of(&cp, "b", &a), Some("constants_from_start"));
     }
 
     #[test]
@@ -628,19 +605,9 @@ mod checkpoints {
             (after.c1 - a.c1 - 0.1).abs() < 1e-12,
             "c1 takes the whole new x0"
         );
-        let idea = |k: &str| {
-            resonance::practice::checkpoint::mark(&cp, k, &a)
-                .unwrap()
-                .idea
-                .map(Idea::id)
-        };
-        assert!(
-            resonance::practice::checkpoint::mark(&cp, "b", &a)
-                .unwrap()
-                .right
-        );
-        assert_eq!(idea("a"), Some("superposition_breaks"));
-        assert_eq!(idea("c"), Some("constants_from_start"));
+        assert!(is_right(&cp, "b", &a));
+        assert_eq!(idea_of(&cp, "a", &a), Some("superposition_breaks"));
+        assert_eq!(idea_of(&cp, "c", &a), Some("constants_from_start"));
     }
 
     #[test]
@@ -663,19 +630,9 @@ mod checkpoints {
         let before = energy::steady(&a).unwrap().mean_power;
         let now = energy::steady(&after).unwrap().mean_power;
         assert!(now > before, "{now} W at ω0 against {before} W at ω_r");
-        let idea = |k: &str| {
-            resonance::practice::checkpoint::mark(&cp, k, &a)
-                .unwrap()
-                .idea
-                .map(Idea::id)
-        };
-        assert!(
-            resonance::practice::checkpoint::mark(&cp, "c", &a)
-                .unwrap()
-                .right
-        );
-        assert_eq!(idea("a"), Some("power_at_resonant"));
-        assert_eq!(idea("b"), Some("power_in_phase"));
+        assert!(is_right(&cp, "c", &a));
+        assert_eq!(idea_of(&cp, "a", &a), Some("power_at_resonant"));
+        assert_eq!(idea_of(&cp, "b", &a), Some("power_in_phase"));
     }
 
     #[test]
@@ -701,13 +658,7 @@ mod checkpoints {
             ((p3 - p2) - (p2 - p1)).abs() < 0.01 * (p2 - p1),
             "{p1} {p2} {p3}"
         );
-        assert_eq!(
-            resonance::practice::checkpoint::mark(&cp, "a", &a)
-                .unwrap()
-                .idea
-                .map(Idea::id),
-            Some("instant_resonance")
-        );
+        assert_eq!(idea_of(&cp, "a", &a), Some("instant_resonance"));
     }
 
     #[test]
