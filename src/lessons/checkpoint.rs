@@ -7,7 +7,7 @@ use serde::Deserialize;
 use std::collections::BTreeMap;
 
 /// A mistaken idea a wrong choice reveals: one of Practice's named misconceptions (by id:
-/// Practice explains them, see `practice::checkpoint`), or one of the ideas only a
+/// Practice explains them, see `practice::marking::checkpoint`), or one of the ideas only a
 /// prediction shows. The ids are the lesson files' `misconception` values and what the
 /// progress file records.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]

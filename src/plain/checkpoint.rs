@@ -75,7 +75,7 @@ pub(super) fn print(out: &mut Out, lesson: &Lesson, a: &Analysis, c: &Curves) {
                         "  {}) {}: {}{see}",
                         letter(i),
                         idea.id(),
-                        crate::practice::checkpoint::explanation(idea)
+                        crate::practice::marking::checkpoint::explanation(idea)
                     ),
                     5,
                 );

@@ -1,9 +1,10 @@
 //! `resonance practice`: the question set as JSON, a file of answers marked (`--mark`),
 //! a printable worksheet (`--print`), the progress file's path, or the Practice screen.
 
-use super::generate;
-use super::progress::default_path;
-use super::question::{Drive, Misconception, Question, TOLERANCE_NOTE, Verdict};
+use super::families::generate;
+use super::marking::Verdict;
+use super::question::{Drive, Misconception, Question, TOLERANCE_NOTE};
+use super::records::progress::default_path;
 use super::session::fresh_seed;
 use super::{Answer, Topic};
 use crate::model::Params;
@@ -144,16 +145,16 @@ pub fn run(
         };
     }
     if args.due {
-        let (store, warnings) = super::progress::ProgressStore::open_default(args.no_save);
+        let (store, warnings) = super::records::progress::ProgressStore::open_default(args.no_save);
         for w in warnings {
             eprintln!("resonance: {w}");
         }
         let now = chrono::Utc::now();
         let standings = store.standings(now);
         let text = if args.json {
-            format!("{}\n", super::schedule::listing_json(&standings))
+            format!("{}\n", super::records::schedule::listing_json(&standings))
         } else {
-            super::schedule::listing(&standings, now)
+            super::records::schedule::listing(&standings, now)
         };
         return Ok(print(&text));
     }

@@ -1,10 +1,11 @@
 //! A timed exam round: N questions across the topics, no hints, marked at the end.
 
-use super::generate;
-use super::question::{Misconception, Question, Topic, Verdict};
+use super::families::generate;
+use super::marking::Verdict;
+use super::question::{Misconception, Question, Topic};
+use super::records::Records;
+use super::records::schedule::Grade;
 use super::rng::Rng;
-use super::schedule::Grade;
-use super::session::Records;
 use std::time::{Duration, Instant};
 
 /// Questions in a round and its time limit unless the student chooses others.

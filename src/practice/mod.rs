@@ -2,17 +2,17 @@
 //! hints, a score and a record per topic, a timed exam round, and progress kept on disk.
 //!
 //! - [`rng`]: the seeded generator (SplitMix64), so a seed means the same set everywhere.
-//! - [`generate`]: wings with round numbers in every regime, and a question per topic.
-//! - `papers`: the question types beyond the first ten (design, decrement, power, solutions
-//!   as functions of t, sine and constant drives).
-//! - [`question`]: topics, questions, marking: right, close or wrong, with named
-//!   misconceptions.
-//! - [`answer`]: the answer parser (numbers, expressions, complex roots, units, words,
-//!   functions of t).
+//! - [`answer`]: reading what a student types (numbers, expressions, complex roots, units,
+//!   words, functions of t) and what an expected answer is.
+//! - [`question`]: topics, questions, their traps and the misconceptions they name.
+//! - [`marking`]: right, close or wrong, with the misconception shown; functions of t on
+//!   samples; lesson checkpoints.
+//! - [`families`]: the question families: wings for every regime and a generator per
+//!   topic.
+//! - [`records`]: a record per topic, spaced review with FSRS, and the progress file
+//!   (atomic writes, corrupt files kept, merge on save).
 //! - [`session`]: a practice session: submit, hint, reveal, next; score and records.
 //! - [`exam`]: a timed round with no hints, marked at the end.
-//! - [`schedule`]: spaced review with FSRS: mastery and next due per topic.
-//! - [`progress`]: the progress file: atomic writes, corrupt files kept, merge on save.
 //! - [`command`]: `resonance practice` (`--json`, `--mark`, `--print`, `--where`, and the
 //!   screen).
 //!
@@ -24,17 +24,17 @@
 //! `overdamped` or `none`. Marking accepts a relative error of 0.5% (3 significant
 //! figures), "close" within 2%; see [`question::Question::check`] for zeros, roots and
 //! functions of t.
+//!
+//! Direction: `rng`, `answer` ← `question` ← `marking`, `families`, `records` ← `session`, `exam` ← `command`
 
 pub mod answer;
-pub mod checkpoint;
 pub mod command;
 pub mod exam;
-pub mod generate;
-mod papers;
-pub mod progress;
+pub mod families;
+pub mod marking;
 pub mod question;
+pub mod records;
 pub mod rng;
-pub mod schedule;
 pub mod session;
 
 pub use answer::{
@@ -43,11 +43,11 @@ pub use answer::{
 };
 pub use command::PracticeArgs;
 pub use exam::{Ended, ExamMark, ExamRefusal, ExamResult, ExamRound};
-pub use generate::{build, question_at, question_on, questions};
-pub use progress::{ProgressError, ProgressStore, Resume, default_path};
+pub use families::{build, question_at, question_on, questions};
+pub use marking::{CLOSE_NOTE, FUNCTION_TOLERANCE_FACTOR, Given, Mark, Verdict};
 pub use question::{
-    AnswerKind, CLOSE_NOTE, CLOSE_TOLERANCE, Drive, FUNCTION_TOLERANCE_FACTOR, Given, Mark,
-    Misconception, Question, TOLERANCE, TOLERANCE_NOTE, Topic, Verdict,
+    AnswerKind, CLOSE_TOLERANCE, Drive, Misconception, Question, TOLERANCE, TOLERANCE_NOTE, Topic,
 };
+pub use records::{ProgressError, ProgressStore, Records, Resume, TopicRecord, default_path};
 pub use rng::Rng;
-pub use session::{Outcome, PracticeSession, Records, Score, TopicRecord, fresh_seed};
+pub use session::{Outcome, PracticeSession, Score, fresh_seed};

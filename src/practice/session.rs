@@ -1,89 +1,12 @@
 //! A practice session: one question at a time, answers marked at once, hints on request,
 //! a score, and a record per topic.
 
-use super::generate;
-use super::question::{Misconception, Question, Topic, Verdict};
+use super::families::generate;
+use super::marking::Verdict;
+use super::question::{Misconception, Question, Topic};
+use super::records::schedule::Grade;
+use super::records::{Records, TopicRecord};
 use super::rng::Rng;
-use super::schedule::Grade;
-use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
-
-/// One topic's record.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct TopicRecord {
-    /// Questions attempted: answered at least once, or given up.
-    pub attempts: u32,
-    /// Questions whose first answer was right.
-    pub right_first_time: u32,
-    /// Hints taken.
-    pub hints_used: u32,
-}
-
-impl TopicRecord {
-    /// How well the topic is known, in (0, 1): the share right first time, with each hint
-    /// counting as half a miss, starting from one right and one wrong (so an untried topic
-    /// stands at 1/2 and one lucky answer does not make a topic "known").
-    pub fn mastery(&self) -> f64 {
-        (self.right_first_time as f64 + 1.0)
-            / (self.attempts as f64 + 2.0 + 0.5 * self.hints_used as f64)
-    }
-
-    pub fn add(&mut self, other: &TopicRecord) {
-        self.attempts = self.attempts.saturating_add(other.attempts);
-        self.right_first_time = self.right_first_time.saturating_add(other.right_first_time);
-        self.hints_used = self.hints_used.saturating_add(other.hints_used);
-    }
-
-    pub fn is_empty(&self) -> bool {
-        *self == TopicRecord::default()
-    }
-}
-
-/// A record for each topic.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
-pub struct Records {
-    by_topic: BTreeMap<Topic, TopicRecord>,
-}
-
-impl Records {
-    pub fn get(&self, topic: Topic) -> TopicRecord {
-        self.by_topic.get(&topic).copied().unwrap_or_default()
-    }
-
-    pub fn entry(&mut self, topic: Topic) -> &mut TopicRecord {
-        self.by_topic.entry(topic).or_default()
-    }
-
-    pub fn add(&mut self, other: &Records) {
-        for (&topic, record) in &other.by_topic {
-            self.entry(topic).add(record);
-        }
-    }
-
-    /// Every topic with its record, in topic order (untried topics included).
-    pub fn all(&self) -> Vec<(Topic, TopicRecord)> {
-        Topic::ALL.iter().map(|&t| (t, self.get(t))).collect()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.by_topic.values().all(TopicRecord::is_empty)
-    }
-
-    /// The topic to practise next: the lowest [`TopicRecord::mastery`]; on a tie the one
-    /// tried least, then the earlier topic.
-    pub fn weakest(&self) -> Topic {
-        let mut best = Topic::ALL[0];
-        let mut best_key = (f64::INFINITY, u32::MAX);
-        for (topic, r) in self.all() {
-            let key = (r.mastery(), r.attempts);
-            if key.0 < best_key.0 || (key.0 == best_key.0 && key.1 < best_key.1) {
-                best = topic;
-                best_key = key;
-            }
-        }
-        best
-    }
-}
 
 /// The session's score.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]

@@ -6,7 +6,7 @@
 use crate::lessons::Lesson;
 use crate::lessons::checkpoint::{Ask, Checkpoint, Idea, Outcome, key, one_line};
 use crate::model::{Analysis, Curves, Params};
-use crate::practice::progress::{CheckpointAnswer, ProgressStore, REPEATED};
+use crate::practice::records::progress::{CheckpointAnswer, ProgressStore, REPEATED};
 
 /// Frames a change takes to glide from before to after, and the time between them.
 pub const GLIDE_STEPS: u32 = 16;
@@ -215,7 +215,7 @@ impl Checkpoints {
         c: &Curves,
         practice: Option<&mut ProgressStore>,
     ) {
-        let outcome = match crate::practice::checkpoint::mark(cp, input, a) {
+        let outcome = match crate::practice::marking::checkpoint::mark(cp, input, a) {
             Ok(o) => o,
             Err(e) => {
                 if let Some(r) = self.run.as_mut() {
@@ -300,7 +300,7 @@ pub fn review_behind(
     if store.times_met(idea.id()) < REPEATED {
         return;
     }
-    if let Some(topic) = crate::practice::checkpoint::topic(idea) {
+    if let Some(topic) = crate::practice::marking::checkpoint::topic(idea) {
         store.bring_back(topic, now);
     }
 }

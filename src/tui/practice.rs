@@ -3,9 +3,9 @@
 //! every answer is saved to.
 
 use crate::practice::exam::{self, Ended, ExamRound};
-use crate::practice::progress::{ExamEntry, ProgressStore, REPEATED};
 use crate::practice::question::Misconception;
-use crate::practice::schedule;
+use crate::practice::records::progress::{ExamEntry, ProgressStore, REPEATED};
+use crate::practice::records::schedule;
 use crate::practice::session::{Outcome, PracticeSession};
 use chrono::{DateTime, Utc};
 use std::time::{Duration, Instant};

@@ -196,7 +196,7 @@ pub struct App {
     /// The Practice screen's session, once opened.
     pub practice: Option<Box<super::practice::Practice>>,
     /// Where the student left off last time, offered with R.
-    pub resume: Option<crate::practice::progress::Resume>,
+    pub resume: Option<crate::practice::records::progress::Resume>,
     /// A teacher's lesson folder the tutor was started with (`--lessons DIR`), so that
     /// the command line y shows opens this very screen.
     pub lessons_dir: Option<std::path::PathBuf>,
@@ -680,7 +680,8 @@ impl App {
     /// Opens the Practice screen, starting a session with `seed` the first time.
     pub fn open_practice(&mut self, seed: u64, no_save: bool) {
         if self.practice.is_none() {
-            let (store, warnings) = crate::practice::progress::ProgressStore::open_default(no_save);
+            let (store, warnings) =
+                crate::practice::records::progress::ProgressStore::open_default(no_save);
             self.practice = Some(Box::new(super::practice::Practice::new(
                 seed, store, warnings,
             )));
@@ -711,7 +712,8 @@ impl App {
                 let _ = p.store.save();
             }
             None => {
-                let (mut store, _) = crate::practice::progress::ProgressStore::open_default(false);
+                let (mut store, _) =
+                    crate::practice::records::progress::ProgressStore::open_default(false);
                 store.set_last_lesson(lesson, &self.params);
                 let _ = store.save();
             }
@@ -720,7 +722,8 @@ impl App {
 
     /// On a plain start, offers (with R) the lesson and setup saved last time.
     pub fn offer_resume(&mut self) {
-        let (store, warnings) = crate::practice::progress::ProgressStore::open_default(false);
+        let (store, warnings) =
+            crate::practice::records::progress::ProgressStore::open_default(false);
         if !warnings.is_empty() {
             // A corrupt file was moved aside, or the data directory is missing: say so.
             self.status = Some(warnings.join("; "));
@@ -728,7 +731,7 @@ impl App {
         }
         // A lesson this set does not have (another set of lessons, or an edited file)
         // is not offered.
-        let known = |r: &crate::practice::progress::Resume| {
+        let known = |r: &crate::practice::records::progress::Resume| {
             usize::try_from(r.lesson).is_ok_and(|l| (1..=self.lessons.len()).contains(&l))
         };
         if let Some(r) = store.resume().filter(known) {

@@ -343,14 +343,14 @@ mod checkpoints {
 
     /// Whether answering `key` to `cp` for the wing `a` is marked right.
     fn is_right(cp: &Checkpoint, key: &str, a: &Analysis) -> bool {
-        resonance::practice::checkpoint::mark(cp, key, a)
+        resonance::practice::marking::checkpoint::mark(cp, key, a)
             .unwrap()
             .right
     }
 
     /// The misconception answering `key` to `cp` for the wing `a` reveals, by its id.
     fn idea_of(cp: &Checkpoint, key: &str, a: &Analysis) -> Option<&'static str> {
-        resonance::practice::checkpoint::mark(cp, key, a)
+        resonance::practice::marking::checkpoint::mark(cp, key, a)
             .unwrap()
             .idea
             .map(Idea::id)
@@ -422,10 +422,10 @@ mod checkpoints {
             practice
         );
         for idea in Idea::all() {
-            let said = resonance::practice::checkpoint::explanation(idea);
+            let said = resonance::practice::marking::checkpoint::explanation(idea);
             assert!(said.len() > 20, "{}: {said:?}", idea.id());
             assert!(
-                resonance::practice::checkpoint::topic(idea).is_some(),
+                resonance::practice::marking::checkpoint::topic(idea).is_some(),
                 "{}",
                 idea.id()
             );
@@ -462,7 +462,7 @@ mod checkpoints {
             .max_by(|x, y| x.1.total_cmp(&y.1))
             .unwrap()
             .0;
-        let right = resonance::practice::checkpoint::mark(&cp, "b", &a).unwrap();
+        let right = resonance::practice::marking::checkpoint::mark(&cp, "b", &a).unwrap();
         assert!(right.right);
         let after = cp.changed(&a).unwrap();
         assert!(
@@ -473,12 +473,12 @@ mod checkpoints {
         // The peak of the amplitude is elsewhere: the wrong choice a names it.
         let omega_r = a.resonance.omega_r().unwrap();
         assert!((best - omega_r).abs() > 0.3);
-        let wrong = resonance::practice::checkpoint::mark(&cp, "a", &a).unwrap();
+        let wrong = resonance::practice::marking::checkpoint::mark(&cp, "a", &a).unwrap();
         assert!(!wrong.right);
         assert_eq!(wrong.idea.map(Idea::id), Some("resonant_for_natural"));
         assert_eq!(idea_of(&cp, "C", &a), Some("power_in_phase"));
         assert!(
-            resonance::practice::checkpoint::mark(&cp, "e", &a)
+            resonance::practice::marking::checkpoint::mark(&cp, "e", &a)
                 .unwrap_err()
                 .contains("a to c")
         );
@@ -569,7 +569,7 @@ mod checkpoints {
         for typed in ["3000", "5300", "-5400"] {
             assert!(!is_right(&cp, typed, &a), "{typed}");
         }
-        assert!(resonance::practice::checkpoint::mark(&cp, "lots", &a).is_err());
+        assert!(resonance::practice::marking::checkpoint::mark(&cp, "lots", &a).is_err());
         let after = Analysis::new(&cp.changed(&a).unwrap());
         assert!((after.params.damping - lo).abs() < 1e-6 * lo);
         assert_eq!(after.roots.shown[0], after.roots.shown[1]);

@@ -640,7 +640,7 @@ fn exam_flags_are_checked() {
 #[test]
 fn due_listing_snapshot() {
     use chrono::TimeZone;
-    use resonance::practice::schedule::{Grade, listing};
+    use resonance::practice::records::schedule::{Grade, listing};
     use resonance::practice::{ProgressStore, Records, Topic};
     let t = |d, h, m| {
         chrono::Utc

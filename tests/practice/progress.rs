@@ -2,7 +2,7 @@
 //! tutors writing at once without losing records.
 
 use resonance::model::Params;
-use resonance::practice::progress::{CheckpointAnswer, ProgressData, write_atomic};
+use resonance::practice::records::progress::{CheckpointAnswer, ProgressData, write_atomic};
 use resonance::practice::{ProgressStore, Records, Topic, TopicRecord};
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -479,8 +479,8 @@ fn the_same_failure_is_one_warning_naming_the_file_and_the_reason() {
 // ---- The review schedule and exam rounds in the file ----
 
 use chrono::TimeZone;
-use resonance::practice::progress::ExamEntry;
-use resonance::practice::schedule::Grade;
+use resonance::practice::records::progress::ExamEntry;
+use resonance::practice::records::schedule::Grade;
 
 fn day(d: u32) -> chrono::DateTime<chrono::Utc> {
     chrono::Utc

@@ -317,7 +317,7 @@ fn when_time_runs_out_answers_are_refused_and_the_round_is_marked() {
 
 use chrono::TimeZone;
 use resonance::practice::ProgressStore;
-use resonance::practice::schedule::{self, Grade};
+use resonance::practice::records::schedule::{self, Grade};
 
 #[test]
 fn an_exam_round_never_asks_two_of_one_topic_in_a_row() {

@@ -453,7 +453,7 @@ fn key_releases_are_ignored() {
 fn capital_r_resumes_the_saved_lesson_and_setup() {
     let mut a = app();
     let saved = SETUPS[2].params;
-    a.resume = Some(resonance::practice::progress::Resume {
+    a.resume = Some(resonance::practice::records::progress::Resume {
         lesson: 7,
         params: Some(saved),
     });

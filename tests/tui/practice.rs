@@ -716,7 +716,7 @@ fn the_exam_setup_chooses_length_and_time() {
 #[test]
 fn ctrl_r_serves_what_is_due_weakest_first_and_says_when_nothing_is() {
     use resonance::practice::Topic;
-    use resonance::practice::schedule::Grade;
+    use resonance::practice::records::schedule::Grade;
     let mut a = clocked();
     let t0 = practice(&a).clock.wall();
     // Everything known but phase, answered wrong; roots answered right after help.

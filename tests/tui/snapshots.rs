@@ -796,7 +796,7 @@ fn figures_that_never_mislead() {
 #[test]
 fn a_checkpoint_brings_a_topic_back_when_its_misconception_repeats() {
     use resonance::practice::Topic;
-    use resonance::practice::schedule::Grade;
+    use resonance::practice::records::schedule::Grade;
     let now = chrono::Utc::now();
     let topic = Topic::ResonantFrequency;
     // Once: recorded, and the topic's schedule is left alone.

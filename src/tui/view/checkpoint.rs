@@ -147,7 +147,7 @@ pub fn lines(app: &App, cols: usize, theme: &Theme) -> Vec<Line<'static>> {
             &format!(
                 "Misconception ({}): {}",
                 idea.id(),
-                crate::practice::checkpoint::explanation(idea)
+                crate::practice::marking::checkpoint::explanation(idea)
             ),
             theme.error(),
             3,

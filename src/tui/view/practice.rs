@@ -6,7 +6,7 @@
 use super::{block, fit, say};
 use crate::practice::exam::ExamRound;
 use crate::practice::question::Misconception;
-use crate::practice::schedule;
+use crate::practice::records::schedule;
 use crate::text::wrap;
 use crate::tui::input::PRACTICE_KEYS;
 use crate::tui::practice::{Feedback, Practice, Room, Scroll};

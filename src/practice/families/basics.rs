@@ -1,490 +1,15 @@
-//! Question generators: random but sensible wings with numbers a student can work by
-//! hand, every damping regime represented, and every answer read off the [`Analysis`].
+//! The first ten topics: ω0, the damping case, the roots, ω_d, ω_r, the amplitude, the
+//! phase, the constants of x_c, Q and the steady state.
 
-use super::answer::{Answer, Category};
-use super::question::{Misconception, Question, TOLERANCE, Topic, Trap};
-use super::rng::Rng;
+use super::sheet::{Parts, Sheet, ask, case_sentence, exact, minus, named, numbers, trap};
 use crate::describe;
 use crate::format::{self, num};
-use crate::model::{Analysis, Complementary, DampingCase, Params, Resonance};
+use crate::model::{Complementary, Resonance};
+use crate::practice::answer::{Answer, Category};
+use crate::practice::question::{Misconception, TOLERANCE, Trap};
 use std::f64::consts::PI;
 
-/// The kind of wing a question is set on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Regime {
-    /// b = 0.
-    Undamped,
-    /// Underdamped with a resonant peak: 2p² < ω0².
-    Peak,
-    /// Underdamped without a peak: ω0²/2 < p² < ω0².
-    Flat,
-    /// p = ω0.
-    Critical,
-    /// p > ω0.
-    Over,
-}
-
-impl Regime {
-    pub const ALL: [Regime; 5] = [
-        Regime::Undamped,
-        Regime::Peak,
-        Regime::Flat,
-        Regime::Critical,
-        Regime::Over,
-    ];
-}
-
-/// Wing sections of 100–5,000 kg, in round numbers.
-const MASSES: [f64; 18] = [
-    100.0, 120.0, 150.0, 200.0, 250.0, 300.0, 400.0, 500.0, 600.0, 800.0, 900.0, 1000.0, 1200.0,
-    1500.0, 2000.0, 2500.0, 4000.0, 5000.0,
-];
-const OMEGA0S: [f64; 10] = [2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0];
-/// ω0² for the wings whose ω0 is a square root: √2, √3, …
-const SURD_SQUARES: [f64; 10] = [3.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 20.0, 32.0, 50.0];
-/// p in s⁻¹: short decimals a student can work with.
-const PS: [f64; 32] = [
-    0.04, 0.05, 0.06, 0.08, 0.1, 0.12, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.75, 0.8, 1.0, 1.2,
-    1.25, 1.5, 1.6, 2.0, 2.4, 2.5, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0, 20.0,
-];
-/// F0/m in m/s², round, from which F0 is chosen so the steady amplitude is millimetres to
-/// tens of centimetres.
-const FORCES_PER_MASS: [f64; 27] = [
-    0.001, 0.002, 0.0025, 0.004, 0.005, 0.008, 0.01, 0.02, 0.025, 0.04, 0.05, 0.08, 0.1, 0.2, 0.25,
-    0.4, 0.5, 0.8, 1.0, 2.0, 2.5, 4.0, 5.0, 8.0, 10.0, 20.0, 40.0,
-];
-const OMEGAS: [f64; 18] = [
-    0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0, 18.0, 20.0, 25.0, 30.0,
-];
-const X0S: [f64; 10] = [0.0, 0.0, 0.0, 0.0, 0.01, 0.02, 0.05, 0.1, -0.02, -0.05];
-const V0S: [f64; 8] = [0.0, 0.0, 0.0, 0.05, 0.1, -0.1, 0.2, -0.2];
-
-/// Smallest and largest steady amplitude a generated wing is driven to, m.
-pub const AMPLITUDE_RANGE: (f64, f64) = (0.002, 0.3);
-
-/// Whether p (s⁻¹) on a wing with ω0² = `w0sq` falls in `regime`, with margins so that
-/// no question sits on a boundary a student's rounding could cross. Underdamped wings with
-/// a peak have damping ratios ζ = p/ω0 from 0.02 to 0.5, as real wing sections do.
-fn p_fits(regime: Regime, p: f64, w0sq: f64) -> bool {
-    let z2 = p * p / w0sq;
-    match regime {
-        Regime::Undamped => p == 0.0,
-        Regime::Peak => (0.0004..=0.25).contains(&z2),
-        Regime::Flat => (0.55..=0.9).contains(&z2),
-        Regime::Critical => z2 == 1.0,
-        Regime::Over => (1.2..=12.0).contains(&z2),
-    }
-}
-
-/// A wing in `regime` with round numbers: m from 100 to 5,000 kg, ω0 a whole number (or,
-/// sometimes, the square root of one), p a short decimal, ω a round drive frequency, and
-/// F0 = m·(a round F0/m) chosen so the steady amplitude is a few millimetres to tens of
-/// centimetres. With `bounded`, ω ≠ ω0 on an undamped wing (so the steady response
-/// exists).
-pub fn wing(rng: &mut Rng, regime: Regime, bounded: bool) -> Params {
-    for _ in 0..100 {
-        let m = pick(rng, &MASSES);
-        let surd = regime != Regime::Critical && rng.chance(3, 10);
-        let (w0sq, w0) = if surd {
-            let n = pick(rng, &SURD_SQUARES);
-            (n, n.sqrt())
-        } else {
-            let w = pick(rng, &OMEGA0S);
-            (w * w, w)
-        };
-        let p = match regime {
-            Regime::Undamped => 0.0,
-            Regime::Critical => w0,
-            _ => {
-                let fits: Vec<f64> = PS
-                    .iter()
-                    .copied()
-                    .filter(|&p| p_fits(regime, p, w0sq))
-                    .collect();
-                match rng.pick(&fits) {
-                    Some(p) => p,
-                    None => continue,
-                }
-            }
-        };
-        let near: Vec<f64> = OMEGAS
-            .iter()
-            .copied()
-            .filter(|&w| w >= 0.3 * w0 && w <= 2.5 * w0)
-            .filter(|&w| !(p == 0.0 && (w * w - w0sq).abs() <= 0.05 * w0sq))
-            .collect();
-        let at_omega0 = !(surd || (bounded && p == 0.0)) && rng.chance(1, 5);
-        let omega = if at_omega0 {
-            w0
-        } else {
-            match rng.pick(&near) {
-                Some(w) => w,
-                None => continue,
-            }
-        };
-        let probe = if p == 0.0 && omega == w0 {
-            1.2 * w0
-        } else {
-            omega
-        };
-        let gain = 1.0 / crate::model::response::p_of_i_omega(p, w0sq, probe).norm();
-        let Some(fpm) = force_per_mass(rng, gain) else {
-            continue;
-        };
-        let x0 = pick(rng, &X0S);
-        let v0 = pick(rng, &V0S);
-        if let Ok(params) = Params::new(m, m * w0sq, 2.0 * m * p, m * fpm, omega, x0, v0) {
-            return params;
-        }
-    }
-    // Unreachable with the tables above; Airplane W is a sensible wing in any case.
-    Params::airplane_w()
-}
-
-/// A round F0/m that drives a response of gain `gain` (s²) to an amplitude inside
-/// [`AMPLITUDE_RANGE`].
-pub(super) fn force_per_mass(rng: &mut Rng, gain: f64) -> Option<f64> {
-    let (lo, hi) = AMPLITUDE_RANGE;
-    let fits: Vec<f64> = FORCES_PER_MASS
-        .iter()
-        .copied()
-        .filter(|&f| (lo * 1.5..=hi * 0.8).contains(&(f * gain)))
-        .collect();
-    rng.pick(&fits)
-}
-
-pub(super) fn pick(rng: &mut Rng, items: &[f64]) -> f64 {
-    rng.pick(items).unwrap_or(1.0)
-}
-
-/// The regimes a topic's questions are drawn from, each listed once per share. Most
-/// wings are lightly damped with a resonant peak; critical, over- and undamped wings are a
-/// minority but present, and where one of them makes the answer `none` they are kept to
-/// under a quarter of the questions.
-fn regimes(topic: Topic) -> &'static [Regime] {
-    use Regime::*;
-    match topic {
-        Topic::DampingCase => &[Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over],
-        // `none` (Flat, Critical, Over) one time in six.
-        Topic::ResonantFrequency => &[
-            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Over,
-        ],
-        // `none` (Critical, Over) one time in six.
-        Topic::DampedFrequency => &[
-            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Undamped, Critical, Over,
-        ],
-        Topic::QualityFactor => &[Peak, Peak, Peak, Peak, Peak, Peak, Flat, Critical, Over],
-        // Something has to die away for a steady state to be reached.
-        Topic::SteadyState | Topic::SettlingTime => &[Peak, Peak, Peak, Peak, Peak, Peak, Flat],
-        Topic::Phase | Topic::Amplitude => &[
-            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Critical, Over, Undamped,
-        ],
-        Topic::Roots | Topic::NaturalFrequency | Topic::Constants => &[
-            Peak, Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over,
-        ],
-        _ => super::papers::regimes(topic),
-    }
-}
-
-/// The topic of the `index`-th question of a seed's sequence: every run of
-/// `Topic::ALL.len()` questions covers every topic once, in an order shuffled by the seed.
-pub fn topic_at(seed: u64, index: u64) -> Topic {
-    let mut order = Topic::ALL;
-    let block = index / order.len() as u64;
-    Rng::for_item(seed, block | (1 << 63)).shuffle(&mut order);
-    order[(index % order.len() as u64) as usize]
-}
-
-/// The `index`-th question of the sequence for `seed`.
-pub fn question_at(seed: u64, index: u64) -> Question {
-    question_on(topic_at(seed, index), &mut Rng::for_item(seed, index))
-}
-
-/// The first `count` questions for `seed`.
-pub fn questions(seed: u64, count: usize) -> Vec<Question> {
-    (0..count as u64).map(|i| question_at(seed, i)).collect()
-}
-
-/// How far apart two answers must be for a trap to count as a different answer: a
-/// student typing the trap is more than "close".
-pub const TRAP_MARGIN: f64 = 0.02;
-
-/// A fresh question on `topic`: a wing for the topic, a phrasing and (for topics that ask
-/// in several ways) a form, both chosen by `rng`. Wings on which a known wrong answer
-/// would come within [`TRAP_MARGIN`] of the right one are drawn again.
-pub fn question_on(topic: Topic, rng: &mut Rng) -> Question {
-    let mut last = None;
-    // The regime is drawn once, so that redrawing a wing keeps each regime's share.
-    let regime = rng.pick(regimes(topic)).unwrap_or(Regime::Peak);
-    for _ in 0..60 {
-        let bounded = !matches!(
-            topic,
-            Topic::NaturalFrequency
-                | Topic::DampingCase
-                | Topic::Roots
-                | Topic::DampedFrequency
-                | Topic::QualityFactor
-                | Topic::ResonantFrequency
-        );
-        let variant = rng.below(1 << 20);
-        let params = wing(rng, regime, bounded);
-        let Some(params) = super::papers::prepare(topic, variant, &params, rng) else {
-            continue;
-        };
-        let q = build_variant(topic, &params, variant);
-        if traps_clear(&q) && answer_finite(&q) {
-            return q;
-        }
-        last = Some(q);
-    }
-    // Not reached with the tables above; Airplane W, set up for the topic, in any case.
-    last.unwrap_or_else(|| {
-        let w = Params::airplane_w();
-        let p = super::papers::prepare(topic, 0, &w, rng).unwrap_or(w);
-        build(topic, &p)
-    })
-}
-
-fn answer_finite(q: &Question) -> bool {
-    match &q.answer {
-        Answer::Numbers(v) => v.iter().all(|x| x.is_finite()),
-        Answer::Expression(e) => e.values.iter().all(|x| x.is_finite()) && !e.values.is_empty(),
-        Answer::Category(_) => true,
-    }
-}
-
-/// Whether every trap of `q` is more than [`TRAP_MARGIN`] from its answer.
-pub fn traps_clear(q: &Question) -> bool {
-    q.traps
-        .iter()
-        .all(|t| trap_distance(&q.answer, &t.answer) > TRAP_MARGIN)
-}
-
-/// The relative distance between an answer and a trap: the largest relative difference of
-/// their parts (roots as complex numbers in the nearer order; the parts of a pair on the
-/// scale of the larger); infinite for answers of different shapes.
-pub fn trap_distance(answer: &Answer, trap: &Answer) -> f64 {
-    match (answer, trap) {
-        (Answer::Category(a), Answer::Category(b)) if a == b => 0.0,
-        (Answer::Numbers(e), Answer::Numbers(t)) if e.len() == t.len() => {
-            if e.len() == 4 {
-                let z = |v: &[f64], i: usize| num_complex::Complex64::new(v[2 * i], v[2 * i + 1]);
-                let d = |a: num_complex::Complex64, b: num_complex::Complex64| {
-                    (a - b).norm() / b.norm().max(1e-300)
-                };
-                let straight = d(z(t, 0), z(e, 0)).max(d(z(t, 1), z(e, 1)));
-                let crossed = d(z(t, 0), z(e, 1)).max(d(z(t, 1), z(e, 0)));
-                return straight.min(crossed);
-            }
-            let floor = 0.1 * e.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            e.iter()
-                .zip(t)
-                .map(|(&e, &t)| (t - e).abs() / e.abs().max(floor).max(1e-300))
-                .fold(0.0, f64::max)
-        }
-        (Answer::Expression(e), Answer::Expression(t)) if e.values.len() == t.values.len() => {
-            let scale = e
-                .values
-                .iter()
-                .fold(0.0f64, |m, v| m.max(v.abs()))
-                .max(1e-300);
-            e.values
-                .iter()
-                .zip(&t.values)
-                .map(|(a, b)| (a - b).abs() / scale)
-                .fold(0.0, f64::max)
-        }
-        _ => f64::INFINITY,
-    }
-}
-
-/// The question on `topic` for one wing, in its first phrasing. Public so a lesson can ask
-/// about its own setup.
-pub fn build(topic: Topic, params: &Params) -> Question {
-    build_variant(topic, params, 0)
-}
-
-/// The question on `topic` for one wing; `variant` chooses the phrasing (and, for topics
-/// that ask in several ways, what is asked).
-pub fn build_variant(topic: Topic, params: &Params, variant: usize) -> Question {
-    let a = Analysis::new(params);
-    let s = Sheet::new(&a);
-    let v = variant;
-    let (prompt, answer, hints, solution, traps) = match topic {
-        Topic::NaturalFrequency => natural_frequency(&s, v),
-        Topic::DampingCase => damping_case(&s, v),
-        Topic::Roots => roots(&s, v),
-        Topic::DampedFrequency => damped_frequency(&s, v),
-        Topic::ResonantFrequency => resonant_frequency(&s, v),
-        Topic::Amplitude => amplitude(&s, v),
-        Topic::Phase => phase(&s, v),
-        Topic::Constants => constants(&s, v),
-        Topic::QualityFactor => quality_factor(&s, v),
-        Topic::SteadyState => steady_state(&s, v),
-        other => super::papers::parts(other, &s, v),
-    };
-    Question {
-        topic,
-        prompt,
-        params: *params,
-        drive: super::papers::drive(topic, v),
-        units: super::papers::units(topic, v).unwrap_or_else(|| topic.units()),
-        answer,
-        tolerance: TOLERANCE,
-        hints,
-        solution,
-        traps,
-    }
-}
-
-pub(super) type Parts = (String, Answer, Vec<String>, String, Vec<Trap>);
-
-/// The numbers of one wing, written once for all prompts and hints.
-pub(super) struct Sheet<'a> {
-    pub(super) a: &'a Analysis,
-    pub(super) m: String,
-    pub(super) k: String,
-    pub(super) b: String,
-    pub(super) f0: String,
-    pub(super) w: String,
-    pub(super) x0: String,
-    pub(super) v0: String,
-    pub(super) p: String,
-    pub(super) p2: String,
-    pub(super) w0: String,
-    pub(super) w0sq: String,
-    pub(super) fpm: String,
-    /// p² − ω0²
-    pub(super) disc: f64,
-    pub(super) equation: String,
-}
-
-pub(super) fn exact(x: f64) -> String {
-    format::sig(x, 6)
-}
-
-impl<'a> Sheet<'a> {
-    pub(super) fn new(a: &'a Analysis) -> Sheet<'a> {
-        let pr = &a.params;
-        Sheet {
-            a,
-            m: exact(pr.mass),
-            k: exact(pr.stiffness),
-            b: exact(pr.damping),
-            f0: exact(pr.force),
-            w: exact(pr.omega),
-            x0: exact(pr.x0),
-            v0: exact(pr.v0),
-            p: num(a.p),
-            p2: num(a.p * a.p),
-            w0: num(a.omega0),
-            w0sq: num(a.omega0_sq),
-            fpm: num(a.force_per_mass),
-            disc: a.p.mul_add(a.p, -a.omega0_sq),
-            equation: describe::equation(a),
-        }
-    }
-
-    pub(super) fn wing(&self) -> String {
-        format!(
-            "A wing section of mass m = {} kg on a spring of stiffness k = {} N/m with damping b = {} kg/s",
-            self.m, self.k, self.b
-        )
-    }
-
-    pub(super) fn p_step(&self) -> String {
-        format!(
-            "p = b/(2m) = {}/(2·{}) = {} s⁻¹ and ω0² = k/m = {}/{} = {} s⁻².",
-            self.b, self.m, self.p, self.k, self.m, self.w0sq
-        )
-    }
-
-    /// Re and Im of p(iω), and |p(iω)|.
-    pub(super) fn p_of_i_omega(&self) -> (f64, f64, f64) {
-        let z =
-            crate::model::response::p_of_i_omega(self.a.p, self.a.omega0_sq, self.a.params.omega);
-        (z.re, z.im, z.norm())
-    }
-}
-
-/// `a − b` written without a double sign: `0 − 0.3448`, `0 + 0.3448`.
-pub(super) fn minus(a: &str, b: f64) -> String {
-    if b < 0.0 {
-        format!("{a} + {}", num(-b))
-    } else {
-        format!("{a} − {}", num(b))
-    }
-}
-
-pub(super) fn numbers(v: &[f64]) -> Answer {
-    Answer::Numbers(v.to_vec())
-}
-
-pub(super) fn trap(v: &[f64], why: impl Into<String>) -> Trap {
-    Trap {
-        answer: numbers(v),
-        explanation: why.into(),
-        misconception: None,
-    }
-}
-
-/// A trap naming one of the documented misconceptions.
-pub(super) fn named(v: &[f64], m: Misconception, why: impl Into<String>) -> Trap {
-    Trap {
-        answer: numbers(v),
-        explanation: why.into(),
-        misconception: Some(m),
-    }
-}
-
-/// Which of three wordings of the question itself.
-pub(super) fn ask(v: usize) -> usize {
-    v % 3
-}
-
-/// Which of `n` forms of a topic's question (what is asked).
-pub(super) fn form(v: usize, n: usize) -> usize {
-    (v / 9) % n.max(1)
-}
-
-impl Sheet<'_> {
-    /// The wing and its equation, in one of three wordings (each names m in kg).
-    pub(super) fn intro(&self, v: usize) -> String {
-        match (v / 3) % 3 {
-            0 => format!("{}: {}.", self.wing(), self.equation),
-            1 => format!(
-                "A wing section is modelled as a damped spring–mass system with m = {} kg, b = {} kg/s and k = {} N/m, so that {}.",
-                self.m, self.b, self.k, self.equation
-            ),
-            _ => format!(
-                "The vertical displacement x (m) of a wing section of mass m = {} kg satisfies {}, where b = {} kg/s and k = {} N/m.",
-                self.m, self.equation, self.b, self.k
-            ),
-        }
-    }
-
-    /// The wing without its drive, in one of three wordings.
-    pub(super) fn free_intro(&self, v: usize) -> String {
-        match (v / 3) % 3 {
-            0 => format!("{}.", self.wing()),
-            1 => format!(
-                "A wing section of mass m = {} kg is held by a structure of stiffness k = {} N/m and a damper of constant b = {} kg/s.",
-                self.m, self.k, self.b
-            ),
-            _ => format!(
-                "The free vertical motion of a wing section satisfies {}·x'' + {}·x' + {}·x = 0 (m = {} kg, b = {} kg/s, k = {} N/m).",
-                self.m, self.b, self.k, self.m, self.b, self.k
-            ),
-        }
-    }
-
-    /// p and ω0² with b/m used for p (the b_over_m_for_p slip).
-    pub(super) fn slipped_p(&self) -> f64 {
-        2.0 * self.a.p
-    }
-}
-
-fn natural_frequency(s: &Sheet, v: usize) -> Parts {
+pub(super) fn natural_frequency(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let ask_text = match ask(v) {
         0 => "Find its natural (undamped) angular frequency ω0, in s⁻¹.",
@@ -533,26 +58,6 @@ fn natural_frequency(s: &Sheet, v: usize) -> Parts {
     (prompt, numbers(&[a.omega0]), hints, solution, traps)
 }
 
-pub(super) fn case_sentence(s: &Sheet) -> String {
-    match s.a.case() {
-        DampingCase::Undamped => "b = 0, so p = 0: nothing takes energy out and the free motion never dies out. The wing is undamped.".to_string(),
-        case => {
-            let rel = match case {
-                DampingCase::Underdamped => "<",
-                DampingCase::CriticallyDamped => "=",
-                _ => ">",
-            };
-            format!(
-                "p² − ω0² = {} − {} = {} {rel} 0, so the wing is {}.",
-                s.p2,
-                s.w0sq,
-                num(s.disc),
-                case.label()
-            )
-        }
-    }
-}
-
 /// The damping case of p and ω0² (b > 0 when p > 0).
 fn case_of(p: f64, w0sq: f64) -> Category {
     let d = p.mul_add(p, -w0sq);
@@ -567,7 +72,7 @@ fn case_of(p: f64, w0sq: f64) -> Category {
     }
 }
 
-fn damping_case(s: &Sheet, v: usize) -> Parts {
+pub(super) fn damping_case(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let ask_text = match ask(v) {
         0 => "Is its free motion undamped, underdamped, critically damped or overdamped?",
@@ -606,7 +111,7 @@ fn damping_case(s: &Sheet, v: usize) -> Parts {
     (prompt, Answer::Category(right), hints, solution, traps)
 }
 
-fn roots(s: &Sheet, v: usize) -> Parts {
+pub(super) fn roots(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let [r1, r2] = a.roots.shown;
     let ask_text = match ask(v) {
@@ -676,7 +181,7 @@ fn roots(s: &Sheet, v: usize) -> Parts {
     )
 }
 
-fn damped_frequency(s: &Sheet, v: usize) -> Parts {
+pub(super) fn damped_frequency(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let ask_text = match ask(v) {
         0 => {
@@ -751,7 +256,7 @@ fn damped_frequency(s: &Sheet, v: usize) -> Parts {
     (prompt, answer, hints, solution, traps)
 }
 
-fn resonant_frequency(s: &Sheet, v: usize) -> Parts {
+pub(super) fn resonant_frequency(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let wr_sq = (-2.0 * a.p).mul_add(a.p, a.omega0_sq);
     let ask_text = match ask(v) {
@@ -845,7 +350,7 @@ fn slipped_abs(s: &Sheet) -> f64 {
     crate::model::response::p_of_i_omega(s.slipped_p(), a.omega0_sq, a.params.omega).norm()
 }
 
-fn amplitude(s: &Sheet, v: usize) -> Parts {
+pub(super) fn amplitude(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let (re, im, abs) = s.p_of_i_omega();
     let amp = a.amplitude().unwrap_or(f64::NAN);
@@ -918,7 +423,7 @@ fn amplitude(s: &Sheet, v: usize) -> Parts {
     (prompt, numbers(&[amp]), hints, solution, traps)
 }
 
-fn phase(s: &Sheet, v: usize) -> Parts {
+pub(super) fn phase(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let (re, im, _) = s.p_of_i_omega();
     let phi = a.phase().unwrap_or(f64::NAN);
@@ -1039,7 +544,7 @@ fn constants_digits(a: &crate::model::Analysis) -> usize {
     9
 }
 
-fn constants(s: &Sheet, v: usize) -> Parts {
+pub(super) fn constants(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let (xp0, vp0) = a.particular_start;
     let (y0, y1) = (a.params.x0 - xp0, a.params.v0 - vp0);
@@ -1133,7 +638,7 @@ fn constants(s: &Sheet, v: usize) -> Parts {
     (prompt, numbers(&[a.c1, a.c2]), hints, solution, traps)
 }
 
-fn quality_factor(s: &Sheet, v: usize) -> Parts {
+pub(super) fn quality_factor(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let q = a.quality_factor.unwrap_or(f64::NAN);
     let ask_text = match ask(v) {
@@ -1171,7 +676,7 @@ fn quality_factor(s: &Sheet, v: usize) -> Parts {
     (prompt, numbers(&[q]), hints, solution, traps)
 }
 
-fn steady_state(s: &Sheet, v: usize) -> Parts {
+pub(super) fn steady_state(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let amp = a.amplitude().unwrap_or(f64::NAN);
     let (_, _, abs) = s.p_of_i_omega();

@@ -26,10 +26,10 @@
 //! - a failure like the last one is not reported again: a full disk is one warning
 //!   naming the file and the reason, not one per answer.
 
-use super::question::Topic;
+use super::record::{Records, TopicRecord};
 use super::schedule::{self, Grade, Memory, Standing};
-use super::session::{Records, TopicRecord};
 use crate::model::Params;
+use crate::practice::question::Topic;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::collections::BTreeMap;

@@ -3,14 +3,13 @@
 //! power, pure resonance, solutions typed as functions of t, sine and constant drives, and
 //! reading the damping off a solution.
 
-use super::answer::{Answer, Category, ExpressionAnswer, UnitKind};
-use super::generate::{
-    Parts, Regime, Sheet, ask, case_sentence, exact, force_per_mass, form, named, numbers, trap,
-};
-use super::question::{Drive, Misconception, Topic, Trap};
-use super::rng::Rng;
+use super::sheet::{Parts, Sheet, ask, case_sentence, exact, form, named, numbers, trap};
+use super::wing::{Regime, force_per_mass};
 use crate::format::{self, num};
 use crate::model::{Analysis, Complementary, DampingCase, Params};
+use crate::practice::answer::{Answer, Category, ExpressionAnswer, UnitKind};
+use crate::practice::question::{Drive, Misconception, Topic, Trap};
+use crate::practice::rng::Rng;
 use std::f64::consts::PI;
 
 /// How many forms (what is asked) each topic has; the phrasing is chosen separately.

@@ -16,8 +16,8 @@
 //! back after a minute and one answered right after ten; from then on each right answer
 //! pushes the next review out by days, and a wrong one brings it back within minutes.
 
-use super::question::Topic;
-use super::session::Records;
+use super::record::Records;
+use crate::practice::question::Topic;
 use chrono::{DateTime, Utc};
 use rs_fsrs::{Card, FSRS, Parameters, Rating, State};
 use serde::{Deserialize, Serialize};
@@ -224,7 +224,7 @@ pub fn standings(
 
 /// A memory for a topic with a record and no memory: its right-first-time answers and
 /// misses replayed as reviews a day apart, ending at `now`.
-pub fn upgraded(r: super::session::TopicRecord, now: DateTime<Utc>) -> Option<Memory> {
+pub fn upgraded(r: super::record::TopicRecord, now: DateTime<Utc>) -> Option<Memory> {
     if r.attempts == 0 {
         return None;
     }

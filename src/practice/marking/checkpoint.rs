@@ -2,10 +2,10 @@
 //! answer reader, and each misconception explained and tied to the Practice topic whose
 //! review it brings back.
 
-use super::answer::{Typed, parse as parse_answer};
-use super::question::{Misconception, Topic};
 use crate::lessons::checkpoint::{Ask, Checkpoint, Idea, Outcome, letter, quantity};
 use crate::model::Analysis;
+use crate::practice::answer::{Typed, parse as parse_answer};
+use crate::practice::question::{Misconception, Topic};
 
 /// The idea in one line, as the student is told it.
 pub fn explanation(idea: Idea) -> &'static str {

@@ -1,0 +1,191 @@
+//! Question generators: a topic per question in a seeded order, a wing for the topic,
+//! and a question built from its [`Analysis`], with wings redrawn until no known wrong
+//! answer comes close to the right one.
+
+use super::basics;
+use super::sheet::Sheet;
+use super::wing::{Regime, wing};
+use crate::model::{Analysis, Params};
+use crate::practice::answer::Answer;
+use crate::practice::question::{Question, TOLERANCE, Topic};
+use crate::practice::rng::Rng;
+
+/// The regimes a topic's questions are drawn from, each listed once per share. Most
+/// wings are lightly damped with a resonant peak; critical, over- and undamped wings are a
+/// minority but present, and where one of them makes the answer `none` they are kept to
+/// under a quarter of the questions.
+fn regimes(topic: Topic) -> &'static [Regime] {
+    use Regime::*;
+    match topic {
+        Topic::DampingCase => &[Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over],
+        // `none` (Flat, Critical, Over) one time in six.
+        Topic::ResonantFrequency => &[
+            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Over,
+        ],
+        // `none` (Critical, Over) one time in six.
+        Topic::DampedFrequency => &[
+            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Undamped, Critical, Over,
+        ],
+        Topic::QualityFactor => &[Peak, Peak, Peak, Peak, Peak, Peak, Flat, Critical, Over],
+        // Something has to die away for a steady state to be reached.
+        Topic::SteadyState | Topic::SettlingTime => &[Peak, Peak, Peak, Peak, Peak, Peak, Flat],
+        Topic::Phase | Topic::Amplitude => &[
+            Peak, Peak, Peak, Peak, Peak, Peak, Peak, Flat, Critical, Over, Undamped,
+        ],
+        Topic::Roots | Topic::NaturalFrequency | Topic::Constants => &[
+            Peak, Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over,
+        ],
+        _ => super::papers::regimes(topic),
+    }
+}
+
+/// The topic of the `index`-th question of a seed's sequence: every run of
+/// `Topic::ALL.len()` questions covers every topic once, in an order shuffled by the seed.
+pub fn topic_at(seed: u64, index: u64) -> Topic {
+    let mut order = Topic::ALL;
+    let block = index / order.len() as u64;
+    Rng::for_item(seed, block | (1 << 63)).shuffle(&mut order);
+    order[(index % order.len() as u64) as usize]
+}
+
+/// The `index`-th question of the sequence for `seed`.
+pub fn question_at(seed: u64, index: u64) -> Question {
+    question_on(topic_at(seed, index), &mut Rng::for_item(seed, index))
+}
+
+/// The first `count` questions for `seed`.
+pub fn questions(seed: u64, count: usize) -> Vec<Question> {
+    (0..count as u64).map(|i| question_at(seed, i)).collect()
+}
+
+/// How far apart two answers must be for a trap to count as a different answer: a
+/// student typing the trap is more than "close".
+pub const TRAP_MARGIN: f64 = 0.02;
+
+/// A fresh question on `topic`: a wing for the topic, a phrasing and (for topics that ask
+/// in several ways) a form, both chosen by `rng`. Wings on which a known wrong answer
+/// would come within [`TRAP_MARGIN`] of the right one are drawn again.
+pub fn question_on(topic: Topic, rng: &mut Rng) -> Question {
+    let mut last = None;
+    // The regime is drawn once, so that redrawing a wing keeps each regime's share.
+    let regime = rng.pick(regimes(topic)).unwrap_or(Regime::Peak);
+    for _ in 0..60 {
+        let bounded = !matches!(
+            topic,
+            Topic::NaturalFrequency
+                | Topic::DampingCase
+                | Topic::Roots
+                | Topic::DampedFrequency
+                | Topic::QualityFactor
+                | Topic::ResonantFrequency
+        );
+        let variant = rng.below(1 << 20);
+        let params = wing(rng, regime, bounded);
+        let Some(params) = super::papers::prepare(topic, variant, &params, rng) else {
+            continue;
+        };
+        let q = build_variant(topic, &params, variant);
+        if traps_clear(&q) && answer_finite(&q) {
+            return q;
+        }
+        last = Some(q);
+    }
+    // Not reached with the tables above; Airplane W, set up for the topic, in any case.
+    last.unwrap_or_else(|| {
+        let w = Params::airplane_w();
+        let p = super::papers::prepare(topic, 0, &w, rng).unwrap_or(w);
+        build(topic, &p)
+    })
+}
+
+fn answer_finite(q: &Question) -> bool {
+    match &q.answer {
+        Answer::Numbers(v) => v.iter().all(|x| x.is_finite()),
+        Answer::Expression(e) => e.values.iter().all(|x| x.is_finite()) && !e.values.is_empty(),
+        Answer::Category(_) => true,
+    }
+}
+
+/// Whether every trap of `q` is more than [`TRAP_MARGIN`] from its answer.
+pub fn traps_clear(q: &Question) -> bool {
+    q.traps
+        .iter()
+        .all(|t| trap_distance(&q.answer, &t.answer) > TRAP_MARGIN)
+}
+
+/// The relative distance between an answer and a trap: the largest relative difference of
+/// their parts (roots as complex numbers in the nearer order; the parts of a pair on the
+/// scale of the larger); infinite for answers of different shapes.
+pub fn trap_distance(answer: &Answer, trap: &Answer) -> f64 {
+    match (answer, trap) {
+        (Answer::Category(a), Answer::Category(b)) if a == b => 0.0,
+        (Answer::Numbers(e), Answer::Numbers(t)) if e.len() == t.len() => {
+            if e.len() == 4 {
+                let z = |v: &[f64], i: usize| num_complex::Complex64::new(v[2 * i], v[2 * i + 1]);
+                let d = |a: num_complex::Complex64, b: num_complex::Complex64| {
+                    (a - b).norm() / b.norm().max(1e-300)
+                };
+                let straight = d(z(t, 0), z(e, 0)).max(d(z(t, 1), z(e, 1)));
+                let crossed = d(z(t, 0), z(e, 1)).max(d(z(t, 1), z(e, 0)));
+                return straight.min(crossed);
+            }
+            let floor = 0.1 * e.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            e.iter()
+                .zip(t)
+                .map(|(&e, &t)| (t - e).abs() / e.abs().max(floor).max(1e-300))
+                .fold(0.0, f64::max)
+        }
+        (Answer::Expression(e), Answer::Expression(t)) if e.values.len() == t.values.len() => {
+            let scale = e
+                .values
+                .iter()
+                .fold(0.0f64, |m, v| m.max(v.abs()))
+                .max(1e-300);
+            e.values
+                .iter()
+                .zip(&t.values)
+                .map(|(a, b)| (a - b).abs() / scale)
+                .fold(0.0, f64::max)
+        }
+        _ => f64::INFINITY,
+    }
+}
+
+/// The question on `topic` for one wing, in its first phrasing. Public so a lesson can ask
+/// about its own setup.
+pub fn build(topic: Topic, params: &Params) -> Question {
+    build_variant(topic, params, 0)
+}
+
+/// The question on `topic` for one wing; `variant` chooses the phrasing (and, for topics
+/// that ask in several ways, what is asked).
+pub fn build_variant(topic: Topic, params: &Params, variant: usize) -> Question {
+    let a = Analysis::new(params);
+    let s = Sheet::new(&a);
+    let v = variant;
+    let (prompt, answer, hints, solution, traps) = match topic {
+        Topic::NaturalFrequency => basics::natural_frequency(&s, v),
+        Topic::DampingCase => basics::damping_case(&s, v),
+        Topic::Roots => basics::roots(&s, v),
+        Topic::DampedFrequency => basics::damped_frequency(&s, v),
+        Topic::ResonantFrequency => basics::resonant_frequency(&s, v),
+        Topic::Amplitude => basics::amplitude(&s, v),
+        Topic::Phase => basics::phase(&s, v),
+        Topic::Constants => basics::constants(&s, v),
+        Topic::QualityFactor => basics::quality_factor(&s, v),
+        Topic::SteadyState => basics::steady_state(&s, v),
+        other => super::papers::parts(other, &s, v),
+    };
+    Question {
+        topic,
+        prompt,
+        params: *params,
+        drive: super::papers::drive(topic, v),
+        units: super::papers::units(topic, v).unwrap_or_else(|| topic.units()),
+        answer,
+        tolerance: TOLERANCE,
+        hints,
+        solution,
+        traps,
+    }
+}

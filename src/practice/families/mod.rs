@@ -1,0 +1,19 @@
+//! Question families: the wings questions are set on, and a generator per topic, each
+//! with its phrasings, hints, worked solution and the known wrong answers it marks.
+//!
+//! - [`wing`]: wings with round numbers in every regime.
+//! - [`sheet`]: one wing's numbers written once, and the pieces every family uses.
+//! - `basics`: the first ten topics.
+//! - `papers`: the question types beyond them (design, decrement, power, solutions as
+//!   functions of t, sine and constant drives).
+//! - [`generate`]: which topic comes next, and a question on it.
+//!
+//! Direction: `wing`, `sheet` ← `basics`, `papers` ← `generate`
+
+mod basics;
+pub mod generate;
+mod papers;
+pub mod sheet;
+pub mod wing;
+
+pub use generate::{build, question_at, question_on, questions};
