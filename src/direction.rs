@@ -189,6 +189,52 @@ fn modules_point_one_way() {
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
 }
 
+/// Every folder of two or more modules states the order of its children, so that no
+/// folder's files can point at each other in a circle unseen.
+#[test]
+fn every_folder_states_its_direction() {
+    fn folders(dir: &Path, out: &mut Vec<PathBuf>) {
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            return;
+        };
+        for entry in entries.flatten() {
+            let path = entry.path();
+            if path.is_dir() {
+                out.push(path.clone());
+                folders(&path, out);
+            }
+        }
+    }
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let mut all = Vec::new();
+    folders(&src, &mut all);
+    let mut silent = Vec::new();
+    for dir in all {
+        let children = std::fs::read_dir(&dir)
+            .map(|entries| {
+                entries
+                    .flatten()
+                    .filter(|e| {
+                        let p = e.path();
+                        (p.extension().is_some_and(|x| x == "rs")
+                            && p.file_name().is_some_and(|n| n != "mod.rs"))
+                            || p.join("mod.rs").exists()
+                    })
+                    .count()
+            })
+            .unwrap_or(0);
+        let states = std::fs::read_to_string(dir.join("mod.rs"))
+            .is_ok_and(|t| t.lines().any(|l| l.starts_with("//! Direction:")));
+        if children >= 2 && !states {
+            silent.push(dir.strip_prefix(&src).unwrap_or(&dir).display().to_string());
+        }
+    }
+    assert!(
+        silent.is_empty(),
+        "these folders state no `//! Direction:` line in their mod.rs: {silent:?}"
+    );
+}
+
 /// Whether `name` is a module file or folder inside the folder of `scope`.
 fn is_module(src: &Path, scope: &[String], name: &str) -> bool {
     let dir = scope.iter().fold(src.to_path_buf(), |d, s| d.join(s));

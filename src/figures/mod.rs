@@ -26,6 +26,8 @@
 //! and a caret with a sentence under each marked value), and drawing the page through
 //! the canvas would have kept both layouts while changing every printed plot and the
 //! ASCII output for no line of code saved.
+//!
+//! Direction: `bode`, `ghost`, `place`, `sweep`, `wings` ← `words` ← `energy`
 
 pub mod bode;
 pub mod energy;

@@ -1,5 +1,7 @@
 //! Lessons are data: TOML files (see `lessons/README.md`) checked when loaded, then filled
 //! with live values from an [`Analysis`].
+//!
+//! Direction: `checkpoint`, `fields`
 
 pub mod checkpoint;
 pub mod fields;

@@ -1,5 +1,7 @@
 //! The mathematics of the forced, damped oscillator. No terminal, no files: pure functions
 //! of [`Params`], gathered once into an [`Analysis`].
+//!
+//! Direction: `tolerance`, `divided`, `regimes` ← `roots`, `response` ← `params`, `energy` ← `solution`, `setups`, `sweep` ← `analysis` ← `curves`
 
 pub mod analysis;
 pub mod curves;

@@ -4,6 +4,8 @@
 //!
 //! - [`chart`]: a plot as lines of text, in braille (textplots) or ASCII.
 //! - [`command`]: the subcommands' glue: widths, completions, the man page.
+//!
+//! Direction: `chart`, `checkpoint`, `command`
 
 pub mod chart;
 pub mod checkpoint;

@@ -1,5 +1,7 @@
 //! Drawing: a pure function of the `App`. Nothing here changes state or computes physics;
 //! every number is read from the `Analysis` and `Curves` the state holds.
+//!
+//! Direction: `checkpoint`, `figures`, `overlay`, `panel`, `practice`
 
 mod checkpoint;
 pub mod figures;
