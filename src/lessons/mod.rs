@@ -287,7 +287,7 @@ pub fn parse(file: &str, source: &str) -> Result<Lesson, LessonError> {
 }
 
 /// The id a file without `id = "…"` gets: its name without the folder, the `.toml` and a
-/// leading number (`07-complementary.toml` is `complementary`).
+/// leading number (`08-complementary.toml` is `complementary`).
 fn id_from_file(file: &str) -> String {
     let name = file.rsplit(['/', '\\']).next().unwrap_or(file);
     let stem = name.strip_suffix(".toml").unwrap_or(name);
