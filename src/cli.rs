@@ -172,7 +172,8 @@ pub struct LessonArgs {
 #[derive(Debug, Clone, Args)]
 pub struct PlotArgs {
     /// Which plot: X(t) with x_p, A(ω) with ω_r marked, φ(ω), the Bode plots (gain in dB and
-    /// phase against log ω), the mean power P(ω), or the wings on one drive
+    /// phase against log ω), the mean power P(ω), the wings on one drive, or the phase
+    /// plane (x against x') with Euler's points
     #[arg(value_name = "PLOT")]
     pub kind: crate::plain::PlotKind,
     /// Columns of the whole plot, labels included [default: the terminal's width, or 80]

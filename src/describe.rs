@@ -298,28 +298,29 @@ pub fn resonance_sentence(a: &Analysis) -> String {
     }
 }
 
-/// One sentence on the half-power bandwidth.
+/// One sentence on the 3 dB points of A(ω), where A = A_max/√2, and their bandwidth
+/// (the half-power points are P(ω)'s: see `model::energy::power_half_points`).
 pub fn bandwidth_sentence(a: &Analysis) -> String {
     match a.half_power {
         Some(hp) => match (hp.lower, hp.width()) {
             (Some(lo), Some(w)) => format!(
-                "half-power points ω₋ = {} and ω₊ = {} s⁻¹, so Δω = {} s⁻¹",
+                "3 dB points (A = A_max/√2) ω₋ = {} and ω₊ = {} s⁻¹, so the 3 dB bandwidth is Δω = {} s⁻¹",
                 num(lo),
                 num(hp.upper),
                 num(w)
             ),
             _ if a.resonance.omega_r().is_none() => format!(
-                "only one half-power point, ω₊ = {} s⁻¹: A is largest at ω = 0, so there is \
-                 no lower one and no bandwidth",
+                "only one 3 dB point (A = A_max/√2), ω₊ = {} s⁻¹: A is largest at ω = 0, so \
+                 there is no lower one and no 3 dB bandwidth",
                 num(hp.upper)
             ),
             _ => format!(
-                "only one half-power point, ω₊ = {} s⁻¹: A never falls to A_max/√2 below the \
-                 peak, so there is no bandwidth",
+                "only one 3 dB point (A = A_max/√2), ω₊ = {} s⁻¹: A never falls to A_max/√2 \
+                 below the peak, so there is no 3 dB bandwidth",
                 num(hp.upper)
             ),
         },
-        None => "no half-power bandwidth: the amplitude has no finite maximum".to_string(),
+        None => "no 3 dB bandwidth: the amplitude has no finite maximum".to_string(),
     }
 }
 

@@ -366,7 +366,11 @@ pub fn power_figure(a: &Analysis, c: &Curves) -> Description {
         for w in lower.into_iter().chain([upper]).filter(|&w| inside(w)) {
             markers.push((
                 w,
-                format!("ω = {} {PER_S}: half power, {} W", num(w), num(half)),
+                format!(
+                    "ω = {} {PER_S}: a half-power point, P = {} W",
+                    num(w),
+                    num(half)
+                ),
             ));
         }
     }
@@ -483,16 +487,18 @@ fn power_words(a: &Analysis, c: &Curves) -> String {
     if let Some((lower, upper)) = energy::power_half_points(a) {
         match lower {
             Some(lo) => s.push_str(&format!(
-                " P falls to half its peak, {} W, at ω = {} and {} {PER_S}, the half-power \
-                 points: the width between them is {} {PER_S} = 2p = ω0/Q exactly, which is \
-                 why the bandwidth is called half-power.",
+                " P falls to half its peak, {} W, at the half-power points ω₁ = {} and \
+                 ω₂ = {} {PER_S}: the half-power bandwidth between them is {} {PER_S} = 2p = \
+                 ω0/Q exactly. (The 3 dB points of A(ω), where A = A_max/√2, are another \
+                 pair: P carries an extra ω², so the two agree only when the damping is \
+                 light.)",
                 num(p_max / 2.0),
                 num(lo),
                 num(upper),
                 num(upper - lo)
             )),
             None => s.push_str(&format!(
-                " P falls to half, {} W, at ω = 2p = {} {PER_S}.",
+                " P falls to half, {} W, at one half-power point only, ω = 2p = {} {PER_S}.",
                 num(p_max / 2.0),
                 num(upper)
             )),

@@ -42,6 +42,7 @@ pub fn drawn_on(fig: Figure) -> bool {
             | Figure::Power
             | Figure::Bode
             | Figure::BodePhase
+            | Figure::PhasePlane
     )
 }
 
@@ -122,7 +123,7 @@ pub fn overlay(mut now: Description, ghost: &Description, key: String) -> Descri
     if !drawn_on(now.figure) || ghost.figure != now.figure {
         now.caption.insert(
             0,
-            format!("{key} (drawn on X(t), A(ω), φ(ω), P(ω), Bode, triangle, roots)"),
+            format!("{key} (drawn on X(t), A(ω), φ(ω), P(ω), Bode, triangle, roots, phase plane)"),
         );
         return now;
     }
@@ -248,7 +249,7 @@ mod tests {
             );
             assert_eq!(
                 d.caption[0],
-                "ghost: b = 1800 kg/s (drawn on X(t), A(ω), φ(ω), P(ω), Bode, triangle, roots)"
+                "ghost: b = 1800 kg/s (drawn on X(t), A(ω), φ(ω), P(ω), Bode, triangle, roots, phase plane)"
             );
             assert!(d.legend.iter().all(|(p, _)| *p != Pen::Ghost));
         }

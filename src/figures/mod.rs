@@ -27,11 +27,12 @@
 //! the canvas would have kept both layouts while changing every printed plot and the
 //! ASCII output for no line of code saved.
 //!
-//! Direction: `bode`, `ghost`, `place`, `sweep`, `wings` ← `words` ← `energy`
+//! Direction: `bode`, `ghost`, `phase_plane`, `place`, `sweep`, `wings` ← `words` ← `energy`
 
 pub mod bode;
 pub mod energy;
 pub mod ghost;
+pub mod phase_plane;
 pub mod place;
 pub mod sweep;
 pub mod wings;
@@ -339,6 +340,7 @@ pub fn describe(fig: Figure, a: &Analysis, c: &Curves, m: Moment) -> Description
         Figure::Power => return typeset(energy::power_figure(a, c)),
         Figure::Bode => return typeset(bode::gain_figure(a)),
         Figure::BodePhase => return typeset(bode::phase_figure(a)),
+        Figure::PhasePlane => return typeset(phase_plane::figure(a, c)),
         _ => {}
     }
     let picture = match fig {
@@ -349,7 +351,7 @@ pub fn describe(fig: Figure, a: &Analysis, c: &Curves, m: Moment) -> Description
         Figure::PhaseTriangle => triangle(a),
         Figure::Roots => roots(a),
         Figure::Wings => return typeset(wings::describe(a, c, m)),
-        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => {
+        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase | Figure::PhasePlane => {
             Picture::Note(String::new())
         }
     };
@@ -587,7 +589,7 @@ fn amplitude(a: &Analysis, c: &Curves) -> Plot {
             Ink::Companion,
             Show::Screen,
         ));
-        // The half-power points, named as the lesson names them, each beyond its end.
+        // The 3 dB points, named as the lesson names them, each beyond its end.
         items.push(Item::label(At::beside(lo, y, -1, 0), "ω₋"));
         items.push(Item::label(At::beside(hp.upper, y, 1, 0), "ω₊"));
     }

@@ -110,7 +110,9 @@ pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
             }
         }
         // Described whole in `energy` and `bode`, which `describe` calls instead.
-        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => Vec::new(),
+        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase | Figure::PhasePlane => {
+            Vec::new()
+        }
         Figure::Roots => {
             let [r1, r2] = a.roots.shown;
             vec![
@@ -184,7 +186,9 @@ pub fn axes(fig: Figure, a: &Analysis, c: &Curves) -> Option<String> {
         ),
         Figure::Wing | Figure::PhaseTriangle | Figure::Roots => return None,
         Figure::Wings => return None,
-        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => return None,
+        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase | Figure::PhasePlane => {
+            return None;
+        }
     };
     Some(text)
 }
@@ -252,7 +256,9 @@ pub fn values(fig: Figure, a: &Analysis) -> Vec<(String, String)> {
         }
         Figure::Displacement | Figure::Amplitude | Figure::Phase => Vec::new(),
         Figure::Wings => super::wings::values_for(a),
-        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => Vec::new(),
+        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase | Figure::PhasePlane => {
+            Vec::new()
+        }
     }
 }
 
@@ -266,7 +272,9 @@ pub fn description(fig: Figure, a: &Analysis, c: &Curves) -> String {
         Figure::PhaseTriangle => triangle(a),
         Figure::Roots => roots(a),
         Figure::Wings => super::wings::paragraph_for(a),
-        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => String::new(),
+        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase | Figure::PhasePlane => {
+            String::new()
+        }
     }
 }
 

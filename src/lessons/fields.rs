@@ -95,6 +95,47 @@ pub enum Field {
     GainDb,
     PeakDb,
     GainDbOmega0,
+    OmegaSq,
+    ResonantD,
+    ConstantK,
+    SineC,
+    SineD,
+    Matrix,
+    Eigen1,
+    Eigen2,
+    Portrait,
+    PortraitPaths,
+    EulerH,
+    EulerT,
+    EulerN,
+    EulerX,
+    EulerV,
+    ExactX,
+    ExactV,
+    EulerError,
+    EulerX1,
+    EulerV1,
+    EulerGain,
+    EulerPeriodGain,
+    EulerFactor,
+    ExactFactor,
+    EulerStableH,
+    FreePeriod,
+    FreqD,
+    Freq0,
+    LogDec,
+    LogDecApprox,
+    PeakRatio,
+    HalfLife,
+    FirstRest,
+    FirstZero,
+    BPeak,
+    FourOverP,
+    Envelope2Pct,
+    OmegaDSq,
+    EnergyRate,
+    CycleLoss,
+    TwoPiOverQ,
 }
 
 const FIELDS: &[(&str, Field)] = &[
@@ -185,6 +226,47 @@ const FIELDS: &[(&str, Field)] = &[
     ("gain_dB", Field::GainDb),
     ("peak_dB", Field::PeakDb),
     ("gain_dB_omega0", Field::GainDbOmega0),
+    ("omega_sq", Field::OmegaSq),
+    ("resonant_D", Field::ResonantD),
+    ("constant_K", Field::ConstantK),
+    ("sine_C", Field::SineC),
+    ("sine_D", Field::SineD),
+    ("matrix", Field::Matrix),
+    ("eigen1", Field::Eigen1),
+    ("eigen2", Field::Eigen2),
+    ("portrait", Field::Portrait),
+    ("portrait_paths", Field::PortraitPaths),
+    ("euler_h", Field::EulerH),
+    ("euler_t", Field::EulerT),
+    ("euler_n", Field::EulerN),
+    ("euler_x", Field::EulerX),
+    ("euler_v", Field::EulerV),
+    ("exact_x", Field::ExactX),
+    ("exact_v", Field::ExactV),
+    ("euler_error", Field::EulerError),
+    ("euler_x1", Field::EulerX1),
+    ("euler_v1", Field::EulerV1),
+    ("euler_gain", Field::EulerGain),
+    ("euler_period_gain", Field::EulerPeriodGain),
+    ("euler_factor", Field::EulerFactor),
+    ("exact_factor", Field::ExactFactor),
+    ("euler_stable_h", Field::EulerStableH),
+    ("free_period", Field::FreePeriod),
+    ("freq_d", Field::FreqD),
+    ("freq0", Field::Freq0),
+    ("log_dec", Field::LogDec),
+    ("log_dec_approx", Field::LogDecApprox),
+    ("peak_ratio", Field::PeakRatio),
+    ("half_life", Field::HalfLife),
+    ("first_rest", Field::FirstRest),
+    ("first_zero", Field::FirstZero),
+    ("b_peak", Field::BPeak),
+    ("four_over_p", Field::FourOverP),
+    ("envelope_2pct", Field::Envelope2Pct),
+    ("omega_d_sq", Field::OmegaDSq),
+    ("energy_rate", Field::EnergyRate),
+    ("cycle_loss", Field::CycleLoss),
+    ("two_pi_over_Q", Field::TwoPiOverQ),
 ];
 
 const NONE: &str = "none";
@@ -315,7 +397,83 @@ impl Field {
             | Field::GainDb
             | Field::PeakDb
             | Field::GainDbOmega0 => opt(energy_value(self, a)),
+            _ => route_value(self, a, curves),
         }
+    }
+}
+
+/// The placeholders of the other routes to x_p (the trial function, the first-order
+/// system and Euler's method) and of the free motion's timing and decay.
+fn route_value(f: Field, a: &Analysis, curves: &Curves) -> String {
+    use crate::model::system::{self, Portrait};
+    use std::f64::consts::{LN_2, PI, TAU};
+    let pr = &a.params;
+    let n2 = a.p_of_i_omega.norm_sqr();
+    let wd = a.damped_frequency;
+    // The free motion's decrement, where it rings and decays.
+    let decrement = wd.filter(|_| a.p > 0.0).map(|w| TAU * a.p / w);
+    let euler = || curves.euler(a);
+    let eigen = || system::eigenvalues(system::matrix(pr));
+    match f {
+        Field::OmegaSq => num(pr.omega * pr.omega),
+        Field::ResonantD => opt((a.omega0 > 0.0).then(|| a.force_per_mass / (2.0 * a.omega0))),
+        Field::ConstantK => opt((pr.stiffness > 0.0).then(|| pr.force / pr.stiffness)),
+        // F0·sin ωt: (ω0² − ω²)C + 2pωD = 0 and −2pωC + (ω0² − ω²)D = F0/m.
+        Field::SineC => opt((n2 > 0.0).then(|| -a.force_per_mass * a.p_of_i_omega.im / n2)),
+        Field::SineD => opt((n2 > 0.0).then(|| a.force_per_mass * a.p_of_i_omega.re / n2)),
+        Field::Matrix => {
+            let m = system::matrix(pr);
+            let e = |x: f64| num(x + 0.0);
+            format!(
+                "[[{}, {}], [{}, {}]]",
+                e(m[0][0]),
+                e(m[0][1]),
+                e(m[1][0]),
+                e(m[1][1])
+            )
+        }
+        Field::Eigen1 => complex(eigen()[0], describe::case_digits(a)),
+        Field::Eigen2 => complex(eigen()[1], describe::case_digits(a)),
+        Field::Portrait => Portrait::of(a).name().to_string(),
+        Field::PortraitPaths => Portrait::of(a).paths().to_string(),
+        Field::EulerH => num(euler().h),
+        Field::EulerT => num(euler().t_check),
+        Field::EulerN => euler().steps_to_check.to_string(),
+        Field::EulerX => num(euler().euler_at_check.0),
+        Field::EulerV => num(euler().euler_at_check.1),
+        Field::ExactX => num(euler().exact_at_check.0),
+        Field::ExactV => num(euler().exact_at_check.1),
+        Field::EulerError => opt(euler().percent_error(a)),
+        Field::EulerX1 => num(euler().first().0),
+        Field::EulerV1 => num(euler().first().1),
+        Field::EulerGain => sig(system::energy_gain(a, euler().h), 5),
+        // The amplitude over one free period of 2π/ω0: √(1 + ω0²h²) per step.
+        Field::EulerPeriodGain => opt((a.omega0 > 0.0).then(|| {
+            let h = euler().h;
+            system::energy_gain(a, h).powf(PI / (a.omega0 * h))
+        })),
+        Field::EulerFactor => sig(system::step_factor(a, euler().h).0, 5),
+        Field::ExactFactor => sig(system::step_factor(a, euler().h).1, 5),
+        Field::EulerStableH => opt(system::stable_step(a)),
+        Field::FreePeriod => opt(wd.map(|w| TAU / w)),
+        Field::FreqD => opt(wd.map(|w| w / TAU)),
+        Field::Freq0 => num(a.omega0 / TAU),
+        Field::LogDec => opt(decrement),
+        Field::LogDecApprox => opt(decrement.map(|_| TAU * a.p / a.omega0)),
+        Field::PeakRatio => opt(decrement.map(|d| (-d).exp())),
+        Field::HalfLife => opt((a.p > 0.0).then(|| LN_2 / a.p)),
+        Field::FirstRest => opt(wd.map(|w| PI / w)),
+        // Released from rest: x = x0·e^(−pt)(cos ω_d t + (p/ω_d)·sin ω_d t) = 0 first at
+        // ω_d·t = π − arctan(ω_d/p).
+        Field::FirstZero => opt(wd.map(|w| (PI - w.atan2(a.p)) / w)),
+        Field::BPeak => num((2.0 * pr.mass * pr.stiffness).sqrt()),
+        Field::FourOverP => opt((a.p > 0.0).then(|| 4.0 / a.p)),
+        Field::Envelope2Pct => opt((a.p > 0.0).then(|| 50f64.ln() / a.p)),
+        Field::OmegaDSq => opt(wd.map(|w| w * w)),
+        Field::EnergyRate => num(2.0 * a.p),
+        Field::CycleLoss => opt(decrement.map(|d| 1.0 - (-2.0 * d).exp())),
+        Field::TwoPiOverQ => opt(a.quality_factor.map(|q| TAU / q)),
+        _ => String::new(),
     }
 }
 
@@ -385,6 +543,10 @@ pub enum Cond {
     NoForce,
     StaticDrive,
     NearCritical,
+    Oscillates,
+    Still,
+    EulerPercent,
+    EulerGrows,
 }
 
 const CONDS: &[(&str, Cond)] = &[
@@ -411,6 +573,10 @@ const CONDS: &[(&str, Cond)] = &[
     ("no_force", Cond::NoForce),
     ("static_drive", Cond::StaticDrive),
     ("near_critical", Cond::NearCritical),
+    ("oscillates", Cond::Oscillates),
+    ("still", Cond::Still),
+    ("euler_percent", Cond::EulerPercent),
+    ("euler_grows", Cond::EulerGrows),
 ];
 
 impl Cond {
@@ -458,6 +624,15 @@ impl Cond {
                 matches!(a.case(), DampingCase::Underdamped | DampingCase::Overdamped)
                     && a.zeta.is_some_and(|z| (z - 1.0).abs() < 0.01)
             }
+            // The free motion rings: under- or undamped, with a spring.
+            Cond::Oscillates => a.damped_frequency.is_some(),
+            // Nothing ever moves: no drive, and a start at rest in equilibrium.
+            Cond::Still => a.params.force == 0.0 && a.params.x0 == 0.0 && a.params.v0 == 0.0,
+            Cond::EulerPercent => curves.euler(a).percent_error(a).is_some(),
+            // Euler's free motion grows along its slower eigenvalue: |1 + hλ| > 1.
+            Cond::EulerGrows => {
+                crate::model::system::step_factor(a, curves.euler(a).h).0 > 1.0 + 1e-12
+            }
         }
     }
 }
@@ -477,6 +652,8 @@ pub enum Figure {
     Power,
     Bode,
     BodePhase,
+    /// The phase plane (x, x'): the wing's path, the free motion and Euler's points.
+    PhasePlane,
 }
 
 const FIGURES: &[(&str, Figure)] = &[
@@ -491,6 +668,7 @@ const FIGURES: &[(&str, Figure)] = &[
     ("power", Figure::Power),
     ("bode", Figure::Bode),
     ("bode_phase", Figure::BodePhase),
+    ("phase_plane", Figure::PhasePlane),
 ];
 
 impl Figure {
@@ -520,6 +698,7 @@ impl Figure {
             Figure::Power => "Mean power P(ω)",
             Figure::Bode => "Bode plot: gain in dB",
             Figure::BodePhase => "Bode plot: phase lag",
+            Figure::PhasePlane => "Phase plane (x, x')",
         }
     }
 }

@@ -228,7 +228,8 @@ impl Analysis {
         response::phase_at(self.p, self.omega0_sq, omega)
     }
 
-    /// The light-damping estimate of the half-power bandwidth, Δω ≈ 2p = ω0/Q.
+    /// The light-damping estimate of the 3 dB bandwidth, Δω ≈ 2p = ω0/Q (which is the
+    /// half-power bandwidth of P(ω) exactly).
     pub fn approximate_bandwidth(&self) -> Option<f64> {
         (self.p > 0.0).then_some(2.0 * self.p)
     }

@@ -64,6 +64,16 @@ pub struct Curves {
     pub residual: f64,
     /// The same residual relative to the largest of the terms m·X'', b·X', k·X and F0.
     pub relative_residual: f64,
+    /// The phase plane's window, 0 ≤ t ≤ phase_end (at most eight periods of the X(t)
+    /// window's start), s.
+    pub phase_end: f64,
+    /// The step of the wing's Euler ladder chosen ([`Curves::with_euler_step`]).
+    pub euler_step: usize,
+    /// The paths of the phase plane and Euler's run, worked out on first use (only the
+    /// phase plane and the lesson on the system need them): [`Curves::phase_paths`],
+    /// [`Curves::euler`].
+    paths: OnceCell<PhasePaths>,
+    euler: OnceCell<super::system::EulerRun>,
     /// The energy account over the window, worked out the first time a figure asks
     /// ([`Curves::ledger`]): only the energy figure needs it, and every frame of it
     /// would otherwise integrate it again.
@@ -277,6 +287,7 @@ impl Curves {
         }
 
         let (residual, relative_residual) = residual(a, t_end);
+        let phase_end = phase_window(a, t_end);
         Curves {
             t_end,
             displacement,
@@ -292,8 +303,42 @@ impl Curves {
             phase,
             residual,
             relative_residual,
+            phase_end,
+            euler_step: super::system::DEFAULT_STEP,
+            paths: OnceCell::new(),
+            euler: OnceCell::new(),
             ledger: OnceCell::new(),
         }
+    }
+
+    /// These curves with Euler's method at step `index` of the wing's ladder
+    /// ([`super::system::ladder`]; 0 is the largest, clamped to the last).
+    pub fn with_euler_step(mut self, index: usize) -> Curves {
+        self.set_euler_step(index);
+        self
+    }
+
+    /// Euler's method at step `index` of the ladder from now on (see
+    /// [`Curves::with_euler_step`]).
+    pub fn set_euler_step(&mut self, index: usize) {
+        let index = index.min(super::system::LADDER - 1);
+        if index != self.euler_step {
+            self.euler_step = index;
+            self.euler = OnceCell::new();
+        }
+    }
+
+    /// (X, X') and (x_c, x_c') over the phase plane's window, for the Analysis these
+    /// curves were sampled from: the wing's path in the phase plane and the free motion
+    /// its transient is.
+    pub fn phase_paths(&self, a: &Analysis) -> &PhasePaths {
+        self.paths.get_or_init(|| phase_paths(a, self.phase_end))
+    }
+
+    /// Euler's method on the wing at the chosen step, over the phase plane's window.
+    pub fn euler(&self, a: &Analysis) -> &super::system::EulerRun {
+        self.euler
+            .get_or_init(|| super::system::EulerRun::new(a, self.euler_step, self.phase_end))
     }
 
     /// The energy account at `LEDGER_STEPS` + 1 times over the window of X(t), for the
@@ -302,6 +347,39 @@ impl Curves {
         self.ledger
             .get_or_init(|| super::energy::ledger(a, self.t_end, LEDGER_STEPS))
     }
+}
+
+/// Samples along each path of the phase plane.
+pub const PHASE_SAMPLES: usize = 601;
+
+/// The phase plane's window: the X(t) window, cut to eight periods of the wing's time
+/// scale (a path drawn over a hundred turns fills its ring and says nothing more), and
+/// never shorter than the time Euler is checked at.
+fn phase_window(a: &Analysis, t_end: f64) -> f64 {
+    let check = super::system::check_time(a);
+    let scale = 8.0 * check;
+    t_end.min(scale).max(check)
+}
+
+/// Two paths in the phase plane over the same times.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PhasePaths {
+    /// (X(t), X'(t)): the wing's own path.
+    pub whole: Vec<(f64, f64)>,
+    /// (x_c(t), x_c'(t)): the free motion its transient is.
+    pub free: Vec<(f64, f64)>,
+}
+
+/// (X, X') and (x_c, x_c') at [`PHASE_SAMPLES`] times over [0, end].
+fn phase_paths(a: &Analysis, end: f64) -> PhasePaths {
+    let n = PHASE_SAMPLES;
+    let (whole, free) = (0..n)
+        .map(|i| {
+            let t = end * i as f64 / (n - 1) as f64;
+            (a.at(t), a.transient(t))
+        })
+        .unzip();
+    PhasePaths { whole, free }
 }
 
 /// Steps of the energy account over the window (the energy figure's resolution).

@@ -1,7 +1,7 @@
 //! The mathematics of the forced, damped oscillator. No terminal, no files: pure functions
 //! of [`Params`], gathered once into an [`Analysis`].
 //!
-//! Direction: `tolerance`, `divided`, `regimes` ← `roots`, `response` ← `params`, `energy` ← `solution`, `setups`, `sweep` ← `analysis` ← `curves`
+//! Direction: `tolerance`, `divided`, `regimes` ← `roots`, `response` ← `params`, `energy` ← `solution`, `setups`, `sweep` ← `analysis` ← `system` ← `curves`
 
 pub mod analysis;
 pub mod curves;
@@ -14,6 +14,7 @@ pub mod roots;
 pub mod setups;
 pub mod solution;
 pub mod sweep;
+pub mod system;
 pub mod tolerance;
 
 pub use analysis::Analysis;

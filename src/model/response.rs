@@ -1,5 +1,5 @@
 //! The driven response: the exponential response formula, amplitude and phase, and the
-//! resonance curve with its peak, quality factor and half-power bandwidth.
+//! resonance curve with its peak, quality factor and 3 dB bandwidth.
 
 use num_complex::Complex64;
 
@@ -130,10 +130,12 @@ pub fn resonance_sq(p: f64, omega0_sq: f64) -> f64 {
     super::tolerance::snap((-2.0 * p).mul_add(p, omega0_sq), omega0_sq)
 }
 
-/// The frequencies where A(ω) is its largest value over √2 (the half-power points).
+/// The frequencies where A(ω) is its largest value over √2: the 3 dB points (the
+/// half-power points, where the mean power P(ω) is half its peak, are another pair:
+/// `energy::power_half_points`). The type keeps its old name.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HalfPower {
-    /// The half-power point below the peak; `None` when A(0) is already above A_max/√2.
+    /// The 3 dB point below the peak; `None` when A(0) is already above A_max/√2.
     pub lower: Option<f64>,
     pub upper: f64,
     /// ω₊² − ω₋² = 4p·ω_d, kept so the width needs no subtraction of close numbers.
@@ -141,7 +143,7 @@ pub struct HalfPower {
 }
 
 impl HalfPower {
-    /// Exact half-power points, with u = ω²: |p(iω)|² = (u − u_r)² + D_min, where
+    /// Exact 3 dB points, with u = ω²: |p(iω)|² = (u − u_r)² + D_min, where
     /// u_r = ω0² − 2p² and D_min = (2p·ω_d)², so A = A_max/√2 at u = u_r ± 2p·ω_d.
     /// With no peak (u_r ≤ 0, k > 0) the largest value is A(0) and only the upper point
     /// exists, at u = u_r + √(u_r² + ω0⁴).
@@ -208,7 +210,7 @@ mod tests {
     }
 
     #[test]
-    fn half_power_points_halve_the_power() {
+    fn the_3_db_points_are_where_a_falls_to_a_max_over_root_2() {
         let (fm, p, w0sq): (f64, f64, f64) = (2.0, 0.4, 9.0);
         let wd = (w0sq - p * p).sqrt();
         let peak = Resonance::new(fm, p, w0sq, Some(wd))

@@ -116,6 +116,7 @@ fn plot_name(kind: PlotKind) -> &'static str {
         PlotKind::Wings => "wings",
         PlotKind::Bode => "bode",
         PlotKind::Power => "power",
+        PlotKind::PhasePlane => "phase-plane",
     }
 }
 

@@ -31,6 +31,8 @@ pub enum PlotKind {
     Bode,
     /// P(ω), the steady state's mean power, with ω0, ω_r and the half-power points marked
     Power,
+    /// The phase plane: the path (X, X') from the start, with Euler's points beside it
+    PhasePlane,
 }
 
 impl PlotKind {
@@ -48,6 +50,7 @@ impl PlotKind {
             PlotKind::Bode => &[Figure::Bode, Figure::BodePhase],
             PlotKind::Power => &[Figure::Power],
             PlotKind::Wings => &[Figure::Wings],
+            PlotKind::PhasePlane => &[Figure::PhasePlane],
         }
     }
 }

@@ -231,7 +231,8 @@ impl Checkpoints {
             Err(e) => (before, Some(e)),
         };
         let a2 = Analysis::new(&after);
-        let c2 = Curves::new(&a2);
+        // With the student's Euler step, as the lesson text has it.
+        let c2 = Curves::new(&a2).with_euler_step(c.euler_step);
         let watched = cp
             .watch
             .iter()

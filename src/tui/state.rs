@@ -120,6 +120,8 @@ pub enum Action {
     ToggleSweep,
     /// The next sweep rate (`W`).
     SweepRate,
+    /// The next, smaller step of Euler's method (`e`), round to the largest again.
+    EulerStep,
 }
 
 /// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
@@ -336,7 +338,7 @@ impl App {
         }
         self.params = params;
         self.analysis = Analysis::new(&params);
-        self.curves = Curves::new(&self.analysis);
+        self.curves = Curves::new(&self.analysis).with_euler_step(self.curves.euler_step);
         if self.anim.t > self.curves.t_end {
             self.anim.t = 0.0;
         }
@@ -898,6 +900,17 @@ fn update_normal(app: &mut App, action: Action) {
                 } else {
                     ""
                 }
+            ));
+        }
+        Action::EulerStep => {
+            let i = (app.curves.euler_step + 1) % crate::model::system::LADDER;
+            app.curves.set_euler_step(i);
+            app.refresh_text();
+            let ladder = crate::model::system::ladder(&app.analysis);
+            app.status = Some(format!(
+                "Euler's step h = {} s (e: the next of {} s)",
+                crate::format::num(ladder[i]),
+                ladder.map(crate::format::num).join(", ")
             ));
         }
         Action::OpenPractice => {
