@@ -30,12 +30,12 @@ pub enum Idea {
     ConstantsFromStart,
     /// With damping every motion dies away, the forced one too.
     ForcedMotionDies,
-    /// 2p and ω0² read off b and k alone, as if the equation were not divided by m.
-    NotDividedByM,
+    /// Euler's points keep the energy of the exact path (or lose it) with no damper.
+    EulerKeepsEnergy,
 }
 
 /// Practice's misconception ids, in its order (a test holds them to Practice's list).
-pub const PRACTICE_IDS: [&str; 14] = [
+pub const PRACTICE_IDS: [&str; 25] = [
     "natural_for_resonant",
     "damped_for_resonant",
     "natural_for_damped",
@@ -50,6 +50,17 @@ pub const PRACTICE_IDS: [&str; 14] = [
     "swapped_constants",
     "phase_lead",
     "power_at_resonant",
+    "not_divided_by_m",
+    "one_trial_term",
+    "no_t_factor",
+    "euler_new_slope",
+    "euler_step_count",
+    "error_of_estimate",
+    "peak_for_critical",
+    "bandwidth_definition",
+    "energy_at_amplitude_rate",
+    "damped_for_natural",
+    "quarter_period",
 ];
 
 impl Idea {
@@ -63,10 +74,10 @@ impl Idea {
         Idea::PeakRisesWithDamping,
         Idea::ConstantsFromStart,
         Idea::ForcedMotionDies,
-        Idea::NotDividedByM,
+        Idea::EulerKeepsEnergy,
     ];
 
-    /// Every id a checkpoint may use: Practice's fourteen, then the checkpoints' own.
+    /// Every id a checkpoint may use: Practice's, then the checkpoints' own.
     pub fn all() -> impl Iterator<Item = Idea> {
         PRACTICE_IDS
             .into_iter()
@@ -85,7 +96,7 @@ impl Idea {
             Idea::PeakRisesWithDamping => "peak_rises_with_damping",
             Idea::ConstantsFromStart => "constants_from_start",
             Idea::ForcedMotionDies => "forced_motion_dies",
-            Idea::NotDividedByM => "not_divided_by_m",
+            Idea::EulerKeepsEnergy => "euler_keeps_energy",
         }
     }
 
@@ -122,8 +133,8 @@ impl Idea {
             Idea::ForcedMotionDies => {
                 "Damping kills only x_c; the drive keeps feeding x_p, which swings on at amplitude A."
             }
-            Idea::NotDividedByM => {
-                "2p = b/m and ω0² = k/m: dividing by m puts m under both, so they change with m even when b and k do not."
+            Idea::EulerKeepsEnergy => {
+                "With no damper each Euler step multiplies the energy ½m·v² + ½k·x² by 1 + ω0²h²: its points spiral out from the exact ellipse."
             }
         })
     }

@@ -59,6 +59,14 @@ pub enum Topic {
     SineDrive,
     ConstantDrive,
     RegimeFromSolution,
+    TrialCoefficients,
+    FirstOrderSystem,
+    EulerStep,
+    TimeOfEvent,
+    ParameterRange,
+    InverseProblem,
+    Bandwidth,
+    EnergyDecayQ,
 }
 
 /// The shape of a topic's answer, which decides how input is read and marked.
@@ -82,7 +90,7 @@ pub enum AnswerKind {
 }
 
 impl Topic {
-    pub const ALL: [Topic; 26] = [
+    pub const ALL: [Topic; 34] = [
         Topic::NaturalFrequency,
         Topic::DampingCase,
         Topic::Roots,
@@ -109,6 +117,14 @@ impl Topic {
         Topic::SineDrive,
         Topic::ConstantDrive,
         Topic::RegimeFromSolution,
+        Topic::TrialCoefficients,
+        Topic::FirstOrderSystem,
+        Topic::EulerStep,
+        Topic::TimeOfEvent,
+        Topic::ParameterRange,
+        Topic::InverseProblem,
+        Topic::Bandwidth,
+        Topic::EnergyDecayQ,
     ];
 
     /// The machine name used in JSON and in the progress file.
@@ -140,6 +156,14 @@ impl Topic {
             Topic::SineDrive => "sine_drive",
             Topic::ConstantDrive => "constant_drive",
             Topic::RegimeFromSolution => "regime_from_solution",
+            Topic::TrialCoefficients => "trial_coefficients",
+            Topic::FirstOrderSystem => "first_order_system",
+            Topic::EulerStep => "euler_step",
+            Topic::TimeOfEvent => "time_of_event",
+            Topic::ParameterRange => "parameter_range",
+            Topic::InverseProblem => "inverse_problem",
+            Topic::Bandwidth => "bandwidth",
+            Topic::EnergyDecayQ => "energy_decay_q",
         }
     }
 
@@ -172,6 +196,14 @@ impl Topic {
             Topic::SineDrive => "a sine drive",
             Topic::ConstantDrive => "a constant force",
             Topic::RegimeFromSolution => "damping from a solution",
+            Topic::TrialCoefficients => "trial function coefficients C, D",
+            Topic::FirstOrderSystem => "first-order system: matrix, eigenvalues",
+            Topic::EulerStep => "Euler's method",
+            Topic::TimeOfEvent => "time of an event",
+            Topic::ParameterRange => "range of a parameter",
+            Topic::InverseProblem => "parameters from a solution",
+            Topic::Bandwidth => "bandwidth and half-power points",
+            Topic::EnergyDecayQ => "Q from energy decay",
         }
     }
 
@@ -196,7 +228,13 @@ impl Topic {
             | Topic::EnergyPerCycle
             | Topic::AveragePower
             | Topic::PureResonance
-            | Topic::ConstantDrive => AnswerKind::Real,
+            | Topic::ConstantDrive
+            | Topic::EulerStep
+            | Topic::TimeOfEvent
+            | Topic::ParameterRange
+            | Topic::InverseProblem
+            | Topic::Bandwidth
+            | Topic::EnergyDecayQ => AnswerKind::Real,
             Topic::GeneralSolution
             | Topic::ParticularSolution
             | Topic::IvpSolution
@@ -205,7 +243,10 @@ impl Topic {
             Topic::DampedFrequency | Topic::ResonantFrequency => AnswerKind::RealOrNone,
             Topic::Phase => AnswerKind::Angle,
             Topic::Roots => AnswerKind::Roots,
-            Topic::Constants | Topic::SteadyState => AnswerKind::Pair,
+            Topic::Constants | Topic::SteadyState | Topic::TrialCoefficients => AnswerKind::Pair,
+            // The matrix's two free entries; its eigenvalues are asked as roots (four
+            // numbers, see `Question::kind`).
+            Topic::FirstOrderSystem => AnswerKind::Pair,
             Topic::DampingCase => AnswerKind::Case,
         }
     }
@@ -240,6 +281,13 @@ impl Topic {
             | Topic::ConstantDrive => &[UnitKind::Length],
             Topic::EnergyPerCycle => &[UnitKind::Energy],
             Topic::AveragePower => &[UnitKind::Power],
+            Topic::TrialCoefficients => &[UnitKind::Length, UnitKind::Length],
+            // −k/m in s⁻² and −b/m in s⁻¹: numbers here, so no unit of one is refused.
+            Topic::FirstOrderSystem => &[UnitKind::Number, UnitKind::Number],
+            Topic::EulerStep | Topic::InverseProblem | Topic::ParameterRange => &[UnitKind::Number],
+            Topic::TimeOfEvent => &[UnitKind::Time],
+            Topic::Bandwidth => &[UnitKind::AngularFrequency],
+            Topic::EnergyDecayQ => &[UnitKind::Number],
         }
     }
 
@@ -294,6 +342,16 @@ impl Topic {
             Topic::RegimeFromSolution => {
                 "undamped, underdamped, critically damped or overdamped (a prefix such as crit will do)"
             }
+            Topic::TrialCoefficients => "C, D (two numbers separated by a comma), in m",
+            Topic::FirstOrderSystem => {
+                "the two entries of the bottom row, e.g. -9, -2; or both eigenvalues, e.g. -1 ± 2.83i"
+            }
+            Topic::EulerStep => "a number (m, m/s, or a percentage without the % sign), as asked",
+            Topic::TimeOfEvent => "a number in s",
+            Topic::ParameterRange => "a number in the unit asked for (kg/s, N/m or kg)",
+            Topic::InverseProblem => "a number in the unit asked for (kg/s, N/m or kg)",
+            Topic::Bandwidth => "a number in s⁻¹ (rad/s)",
+            Topic::EnergyDecayQ => "a number (Q), or b in kg/s where the question asks for it",
         }
     }
 }
@@ -320,6 +378,11 @@ impl Topic {
             }
             Topic::GeneralSolution => "general-solution",
             Topic::IvpSolution => "initial-conditions",
+            Topic::TrialCoefficients => "trial-function",
+            Topic::FirstOrderSystem | Topic::EulerStep => "first-order-system",
+            Topic::TimeOfEvent | Topic::ParameterRange | Topic::InverseProblem => "complementary",
+            Topic::Bandwidth => "resonant-frequency",
+            Topic::EnergyDecayQ => "energy-power",
         }
     }
 }
@@ -372,10 +435,32 @@ pub enum Misconception {
     /// ω_r given where the drive's power peaks (at ω0): power in phase with the
     /// displacement rather than the velocity.
     PowerAtResonant,
+    /// 2p and ω0² (or the matrix's entries) read off b and k, not b/m and k/m.
+    NotDividedByM,
+    /// A trial with one term only (C cos ωt without D sin ωt).
+    OneTrialTerm,
+    /// No factor t where the trial is already in the complementary function.
+    NoTFactor,
+    /// Euler's x updated with the new v instead of the one at the start of the step.
+    EulerNewSlope,
+    /// One Euler step too few or too many.
+    EulerStepCount,
+    /// A percentage error measured against the estimate, not the exact value.
+    ErrorOfEstimate,
+    /// √(2mk), where the peak goes, and 2√(mk), where oscillation ends, confused.
+    PeakForCritical,
+    /// The 3 dB points of A and the half-power points of P confused.
+    BandwidthDefinition,
+    /// Energy taken to fall at the amplitude's rate p rather than 2p.
+    EnergyAtAmplitudeRate,
+    /// ω_d taken for ω0 when reading k off a solution.
+    DampedForNatural,
+    /// The first zero of a released wing put at a quarter period.
+    QuarterPeriod,
 }
 
 impl Misconception {
-    pub const ALL: [Misconception; 14] = [
+    pub const ALL: [Misconception; 25] = [
         Misconception::NaturalForResonant,
         Misconception::DampedForResonant,
         Misconception::NaturalForDamped,
@@ -390,6 +475,17 @@ impl Misconception {
         Misconception::SwappedConstants,
         Misconception::PhaseLead,
         Misconception::PowerAtResonant,
+        Misconception::NotDividedByM,
+        Misconception::OneTrialTerm,
+        Misconception::NoTFactor,
+        Misconception::EulerNewSlope,
+        Misconception::EulerStepCount,
+        Misconception::ErrorOfEstimate,
+        Misconception::PeakForCritical,
+        Misconception::BandwidthDefinition,
+        Misconception::EnergyAtAmplitudeRate,
+        Misconception::DampedForNatural,
+        Misconception::QuarterPeriod,
     ];
 
     /// The machine name, as `--mark --json` reports it.
@@ -409,6 +505,17 @@ impl Misconception {
             Misconception::SwappedConstants => "swapped_constants",
             Misconception::PhaseLead => "phase_lead",
             Misconception::PowerAtResonant => "power_at_resonant",
+            Misconception::NotDividedByM => "not_divided_by_m",
+            Misconception::OneTrialTerm => "one_trial_term",
+            Misconception::NoTFactor => "no_t_factor",
+            Misconception::EulerNewSlope => "euler_new_slope",
+            Misconception::EulerStepCount => "euler_step_count",
+            Misconception::ErrorOfEstimate => "error_of_estimate",
+            Misconception::PeakForCritical => "peak_for_critical",
+            Misconception::BandwidthDefinition => "bandwidth_definition",
+            Misconception::EnergyAtAmplitudeRate => "energy_at_amplitude_rate",
+            Misconception::DampedForNatural => "damped_for_natural",
+            Misconception::QuarterPeriod => "quarter_period",
         }
     }
 
@@ -459,6 +566,39 @@ impl Misconception {
             Misconception::PowerAtResonant => {
                 "That is ω_r, where the amplitude peaks; power is force times velocity, largest with F in phase with x' (φ = 90°), at ω0 exactly."
             }
+            Misconception::NotDividedByM => {
+                "2p = b/m and ω0² = k/m: dividing by m puts m under both, so they change with m even when b and k do not."
+            }
+            Misconception::OneTrialTerm => {
+                "A trial needs two unknowns, C cos ωt + D sin ωt: the damper makes part of the response a sine, which C cos ωt alone cannot match."
+            }
+            Misconception::NoTFactor => {
+                "Where the trial is already in the complementary function it gives 0 = F0/m: multiply it by t, x = t(C cos ω0t + D sin ω0t)."
+            }
+            Misconception::EulerNewSlope => {
+                "Euler's method takes each step with the slopes at its start: x(n+1) = x(n) + h·v(n) with the old v(n), not the new one."
+            }
+            Misconception::EulerStepCount => {
+                "Count the steps: from t = 0 to t = n·h takes exactly n steps of size h."
+            }
+            Misconception::ErrorOfEstimate => {
+                "A percentage error is measured against the exact value: 100·|estimate − exact|/|exact|."
+            }
+            Misconception::PeakForCritical => {
+                "Two bounds, √2 apart: the wing oscillates while b < 2√(mk) (p < ω0), but A(ω) has a peak only while b < √(2mk) (2p² < ω0²)."
+            }
+            Misconception::BandwidthDefinition => {
+                "That is the other pair: the 3 dB points are where A = A_max/√2, the half-power points where the mean power P is half its peak, and P carries an extra ω²."
+            }
+            Misconception::EnergyAtAmplitudeRate => {
+                "Energy goes as the amplitude squared: an envelope e^(−pt) makes the energy fall like e^(−2pt), twice as fast."
+            }
+            Misconception::DampedForNatural => {
+                "That takes ω_d, the free oscillation's frequency, for ω0: the spring sets ω0² = k/m = ω_d² + p²."
+            }
+            Misconception::QuarterPeriod => {
+                "x = 0 a quarter period in holds only for a pure cosine: released from rest, x = x0·e^(−pt)(cos ω_d t + (p/ω_d)·sin ω_d t) first vanishes at ω_d·t = π − arctan(ω_d/p)."
+            }
         }
     }
 
@@ -483,6 +623,16 @@ impl Misconception {
             Misconception::ForgotMass => Topic::Amplitude,
             Misconception::SwappedConstants => Topic::Constants,
             Misconception::PowerAtResonant => Topic::AveragePower,
+            Misconception::NotDividedByM => Topic::NaturalFrequency,
+            Misconception::OneTrialTerm | Misconception::NoTFactor => Topic::TrialCoefficients,
+            Misconception::EulerNewSlope
+            | Misconception::EulerStepCount
+            | Misconception::ErrorOfEstimate => Topic::EulerStep,
+            Misconception::PeakForCritical => Topic::ParameterRange,
+            Misconception::BandwidthDefinition => Topic::Bandwidth,
+            Misconception::EnergyAtAmplitudeRate => Topic::EnergyDecayQ,
+            Misconception::DampedForNatural => Topic::InverseProblem,
+            Misconception::QuarterPeriod => Topic::TimeOfEvent,
         }
     }
 }
@@ -578,6 +728,8 @@ impl Question {
         match &self.answer {
             Answer::Expression(_) => AnswerKind::Function,
             Answer::Numbers(_) if self.topic.kind() == AnswerKind::Function => AnswerKind::Real,
+            // Two roots are four numbers (the eigenvalues of a first-order system too).
+            Answer::Numbers(v) if v.len() == 4 => AnswerKind::Roots,
             _ => self.topic.kind(),
         }
     }
@@ -593,7 +745,7 @@ impl Question {
             Answer::Category(c) => c.label().to_string(),
             Answer::Expression(e) => e.text.clone(),
             Answer::Numbers(v) => match (self.topic, v.as_slice()) {
-                (Topic::Roots, [a, b, c, d]) => {
+                (_, [a, b, c, d]) => {
                     let (r1, r2) = (Complex64::new(*a, *b), Complex64::new(*c, *d));
                     if r1.im != 0.0 && (r1.conj() - r2).norm() == 0.0 {
                         format!("{} ± {}i", n(r1.re), n(r1.im.abs()))
@@ -691,7 +843,7 @@ impl Question {
     /// degrees of an angle and the word for a double root.
     pub fn answer_shown(&self) -> String {
         let text = self.answer_text();
-        match (&self.answer, self.topic.kind()) {
+        match (&self.answer, self.kind()) {
             (Answer::Numbers(v), AnswerKind::Angle) if v.len() == 1 => {
                 format!("{text} ({})", format::degrees(v[0]))
             }

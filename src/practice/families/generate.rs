@@ -5,6 +5,7 @@
 use super::basics;
 use super::sheet::Sheet;
 use super::wing::{Regime, wing};
+use super::{events, papers, routes, widths};
 use crate::model::{Analysis, Params};
 use crate::practice::answer::Answer;
 use crate::practice::question::{Question, TOLERANCE, Topic};
@@ -35,7 +36,62 @@ fn regimes(topic: Topic) -> &'static [Regime] {
         Topic::Roots | Topic::NaturalFrequency | Topic::Constants => &[
             Peak, Peak, Peak, Peak, Peak, Peak, Flat, Undamped, Critical, Over,
         ],
-        _ => super::papers::regimes(topic),
+        _ => match Family::of(topic) {
+            Family::Routes => routes::regimes(topic),
+            Family::Events => events::regimes(topic),
+            Family::Widths => widths::regimes(topic),
+            Family::Papers => papers::regimes(topic),
+        },
+    }
+}
+
+/// The module a topic's questions come from (the first ten topics' are `basics`, and
+/// pass through `papers` for their set-up).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Family {
+    Papers,
+    Routes,
+    Events,
+    Widths,
+}
+
+impl Family {
+    fn of(topic: Topic) -> Family {
+        match topic {
+            Topic::TrialCoefficients | Topic::FirstOrderSystem | Topic::EulerStep => Family::Routes,
+            Topic::TimeOfEvent | Topic::ParameterRange | Topic::InverseProblem => Family::Events,
+            Topic::Bandwidth | Topic::EnergyDecayQ => Family::Widths,
+            _ => Family::Papers,
+        }
+    }
+}
+
+/// The wing set up for `topic` and `variant` (a designed b, a drive at ω0, a release…),
+/// or None to draw another.
+fn prepare(topic: Topic, variant: usize, params: &Params, rng: &mut Rng) -> Option<Params> {
+    match Family::of(topic) {
+        Family::Routes => routes::prepare(topic, variant, params, rng),
+        Family::Events => events::prepare(topic, variant, params, rng),
+        Family::Widths => widths::prepare(topic, variant, params, rng),
+        Family::Papers => papers::prepare(topic, variant, params, rng),
+    }
+}
+
+/// The force's time dependence for a question.
+fn drive(topic: Topic, variant: usize) -> crate::practice::question::Drive {
+    match Family::of(topic) {
+        Family::Routes => routes::drive(topic, variant),
+        _ => papers::drive(topic, variant),
+    }
+}
+
+/// The kind of each value asked, where a form asks for another than the topic's own.
+fn units(topic: Topic, variant: usize) -> Option<&'static [crate::practice::answer::UnitKind]> {
+    match Family::of(topic) {
+        Family::Routes => routes::units(topic, variant),
+        Family::Events => events::units(topic, variant),
+        Family::Widths => widths::units(topic, variant),
+        Family::Papers => papers::units(topic, variant),
     }
 }
 
@@ -81,7 +137,7 @@ pub fn question_on(topic: Topic, rng: &mut Rng) -> Question {
         );
         let variant = rng.below(1 << 20);
         let params = wing(rng, regime, bounded);
-        let Some(params) = super::papers::prepare(topic, variant, &params, rng) else {
+        let Some(params) = prepare(topic, variant, &params, rng) else {
             continue;
         };
         let q = build_variant(topic, &params, variant);
@@ -93,7 +149,7 @@ pub fn question_on(topic: Topic, rng: &mut Rng) -> Question {
     // Not reached with the tables above; Airplane W, set up for the topic, in any case.
     last.unwrap_or_else(|| {
         let w = Params::airplane_w();
-        let p = super::papers::prepare(topic, 0, &w, rng).unwrap_or(w);
+        let p = prepare(topic, 0, &w, rng).unwrap_or(w);
         build(topic, &p)
     })
 }
@@ -174,14 +230,19 @@ pub fn build_variant(topic: Topic, params: &Params, variant: usize) -> Question 
         Topic::Constants => basics::constants(&s, v),
         Topic::QualityFactor => basics::quality_factor(&s, v),
         Topic::SteadyState => basics::steady_state(&s, v),
-        other => super::papers::parts(other, &s, v),
+        other => match Family::of(other) {
+            Family::Routes => routes::parts(other, &s, v),
+            Family::Events => events::parts(other, &s, v),
+            Family::Widths => widths::parts(other, &s, v),
+            Family::Papers => papers::parts(other, &s, v),
+        },
     };
     Question {
         topic,
         prompt,
         params: *params,
-        drive: super::papers::drive(topic, v),
-        units: super::papers::units(topic, v).unwrap_or_else(|| topic.units()),
+        drive: drive(topic, v),
+        units: units(topic, v).unwrap_or_else(|| topic.units()),
         answer,
         tolerance: TOLERANCE,
         hints,

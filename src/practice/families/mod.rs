@@ -6,14 +6,21 @@
 //! - `basics`: the first ten topics.
 //! - `papers`: the question types beyond them (design, decrement, power, solutions as
 //!   functions of t, sine and constant drives).
+//! - `routes`: the other courses' routes: the trial function's C and D, the first-order
+//!   system's matrix and eigenvalues, Euler's method.
+//! - `events`: times and bounds of the free motion, and parameters read back from it.
+//! - `widths`: the 3 dB and half-power points and bandwidths, Q from energy decay.
 //! - [`generate`]: which topic comes next, and a question on it.
 //!
-//! Direction: `wing`, `sheet` ← `basics`, `papers` ← `generate`
+//! Direction: `wing`, `sheet` ← `basics`, `papers`, `routes`, `events`, `widths` ← `generate`
 
 mod basics;
+mod events;
 pub mod generate;
 mod papers;
+mod routes;
 pub mod sheet;
+mod widths;
 pub mod wing;
 
 pub use generate::{build, question_at, question_on, questions};

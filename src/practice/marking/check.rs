@@ -104,7 +104,7 @@ impl Question {
                 ),
             ));
         }
-        if let (AnswerKind::Angle, Given::Numbers(x)) = (self.topic.kind(), given)
+        if let (AnswerKind::Angle, Given::Numbers(x)) = (self.kind(), given)
             && !shaped.units_typed
             && x.first().is_some_and(|&x| x > PI * (1.0 + TOLERANCE))
         {
@@ -135,7 +135,7 @@ impl Question {
         };
         use Misconception as M;
         let mut candidates: Vec<(Misconception, Vec<f64>)> = Vec::new();
-        match (self.topic.kind(), e.as_slice()) {
+        match (self.kind(), e.as_slice()) {
             (AnswerKind::Angle, &[phi]) => {
                 candidates.push((M::DegreesRadians, vec![phi.to_degrees()]));
                 candidates.push((M::DegreesRadians, vec![phi.to_radians()]));
@@ -315,7 +315,7 @@ impl Question {
             None if want == UnitKind::Angle => format!("{} rad", number(v.value)),
             None if assumed
                 && !want.default_unit().is_empty()
-                && self.topic.kind() != AnswerKind::Roots =>
+                && self.kind() != AnswerKind::Roots =>
             {
                 format!("{} {}", number(v.value), want.default_unit())
             }
@@ -351,7 +351,9 @@ impl Question {
                 Some(straight.min(crossed))
             }
             (Answer::Numbers(e), Given::Numbers(x)) if e.len() == x.len() => {
-                let floor = if self.topic == Topic::Constants {
+                // A constant (or a trial's coefficient) that is exactly 0 is judged on the
+                // scale of its partner.
+                let floor = if matches!(self.topic, Topic::Constants | Topic::TrialCoefficients) {
                     0.1 * e.iter().fold(0.0f64, |m, v| m.max(v.abs()))
                 } else {
                     0.0

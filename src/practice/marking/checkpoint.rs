@@ -25,7 +25,7 @@ pub fn topic(idea: Idea) -> Option<Topic> {
         Idea::PowerInPhase => Topic::AveragePower,
         Idea::SuperpositionBreaks => Topic::GeneralSolution,
         Idea::ConstantsFromStart => Topic::IvpSolution,
-        Idea::NotDividedByM => Topic::NaturalFrequency,
+        Idea::EulerKeepsEnergy => Topic::EulerStep,
     })
 }
 

@@ -574,6 +574,17 @@ pub fn misconception_words(m: Misconception) -> &'static str {
         Misconception::SwappedConstants => "c1 and c2 swapped",
         Misconception::PhaseLead => "a phase lead given for a lag",
         Misconception::PowerAtResonant => "ω_r given where the power peaks (at ω0)",
+        Misconception::NotDividedByM => "b and k used where b/m and k/m belong",
+        Misconception::OneTrialTerm => "a trial with one term only",
+        Misconception::NoTFactor => "no factor t at resonance",
+        Misconception::EulerNewSlope => "Euler's x stepped with the new v",
+        Misconception::EulerStepCount => "one Euler step too few or too many",
+        Misconception::ErrorOfEstimate => "the error taken against the estimate",
+        Misconception::PeakForCritical => "√(2mk) and 2√(mk) confused",
+        Misconception::BandwidthDefinition => "3 dB points and half-power points confused",
+        Misconception::EnergyAtAmplitudeRate => "energy taken to fall at the amplitude's rate",
+        Misconception::DampedForNatural => "ω_d given for ω0",
+        Misconception::QuarterPeriod => "the first zero put at a quarter period",
     }
 }
 
