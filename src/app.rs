@@ -262,7 +262,7 @@ mod tests {
     #[test]
     fn every_topic_links_to_a_built_in_lesson_and_a_partial_folder_is_named() {
         let lessons = crate::lessons::builtin().unwrap_or_default();
-        assert_eq!(lessons.len(), 12);
+        assert_eq!(lessons.len(), 14);
         assert_eq!(unlinked(&lessons), None);
         let partial: Vec<_> = lessons
             .into_iter()
