@@ -10,6 +10,9 @@ use crate::lessons::Figure;
 use crate::model::system::{self, EulerRun, Portrait};
 use crate::model::{Analysis, Curves, DampingCase};
 
+/// Most of Euler's points drawn: past it every second (third, …) one is.
+const MAX_DOTS: usize = 60;
+
 /// The largest |first| and |second| over paths of points.
 fn extent<'a>(paths: impl Iterator<Item = &'a [(f64, f64)]>) -> (f64, f64) {
     paths
@@ -60,7 +63,8 @@ pub fn figure(a: &Analysis, c: &Curves) -> Description {
                  stays at the origin (0, 0) of the phase plane, and so do Euler's points."
                     .to_string(),
             ),
-            caption,
+            // Nothing to compare: Euler's points sit at the origin too.
+            caption: Vec::new(),
             legend: Vec::new(),
             animated: false,
             axes: None,
@@ -86,9 +90,12 @@ pub fn figure(a: &Analysis, c: &Curves) -> Description {
         pen: Pen::Line,
         ink: Ink::Curve,
     });
+    // Every `every`-th point, so the dots stay dots at any h.
+    let every = run.points.len().div_ceil(MAX_DOTS).max(1);
     let dots: Vec<(f64, f64)> = run
         .points
         .iter()
+        .step_by(every)
         .map(|&(_, x, v)| (x, v))
         .take_while(|p| p.0.is_finite() && p.1.is_finite())
         .filter(inside)
@@ -103,7 +110,7 @@ pub fn figure(a: &Analysis, c: &Curves) -> Description {
     let axes = format!(
         "Across: displacement x from {} to {}. Up: velocity x' from {} to {}. The line is \
          the wing's path (X(t), X'(t)) from its start (x0, v0) = ({} m, {} m/s) over the \
-         first {} s{}; the dots are Euler's points with the step h = {} s.",
+         first {} s{}; the dots are Euler's points with the step h = {} s{}.",
         x_axis.ends[0],
         x_axis.ends[1],
         v_axis.ends[0],
@@ -117,11 +124,17 @@ pub fn figure(a: &Analysis, c: &Curves) -> Description {
         } else {
             ""
         },
-        num(run.h)
+        num(run.h),
+        match every {
+            1 => String::new(),
+            2 => ", every second one drawn".to_string(),
+            3 => ", every third one drawn".to_string(),
+            n => format!(", one in {n} drawn"),
+        }
     );
-    let mut legend = vec![(Pen::Line, "(X, X') path"), (Pen::Steady, "Euler's points")];
+    let mut legend = vec![(Pen::Line, "(X, X')"), (Pen::Steady, "Euler")];
     if transient {
-        legend.push((Pen::Envelope, "(x_c, x_c') free motion"));
+        legend.push((Pen::Envelope, "x_c (free)"));
     }
     Description {
         figure: Figure::PhasePlane,
@@ -149,11 +162,13 @@ fn caption(a: &Analysis, run: &EulerRun) -> Vec<String> {
     let [l1, l2] = system::eigenvalues(system::matrix(&a.params));
     let digits = describe::case_digits(a);
     let eigen = if l1 == l2.conj() && l1.im != 0.0 {
-        format!(
-            "{} ± {}i",
-            crate::format::sig(l1.re, digits),
-            crate::format::sig(l1.im.abs(), digits)
-        )
+        let re = crate::format::sig(l1.re, digits);
+        let im = crate::format::sig(l1.im.abs(), digits);
+        if re == "0" {
+            format!("±{im}i")
+        } else {
+            format!("{re} ± {im}i")
+        }
     } else if l1 == l2 {
         format!("{} (twice)", complex(l1, digits))
     } else {

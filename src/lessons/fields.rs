@@ -276,8 +276,16 @@ fn opt(v: Option<f64>) -> String {
 }
 
 impl Field {
+    /// The placeholder called `name`, looked up in a table built once: a lesson folder
+    /// may hold a hundred thousand of them.
     pub fn from_name(name: &str) -> Option<Field> {
-        FIELDS.iter().find(|(n, _)| *n == name).map(|&(_, f)| f)
+        use std::collections::HashMap;
+        use std::sync::OnceLock;
+        static BY_NAME: OnceLock<HashMap<&'static str, Field>> = OnceLock::new();
+        BY_NAME
+            .get_or_init(|| FIELDS.iter().copied().collect())
+            .get(name)
+            .copied()
     }
 
     pub fn names() -> impl Iterator<Item = &'static str> {

@@ -122,7 +122,7 @@ pub const LADDER: usize = 5;
 /// The step a wing starts with: the second largest of its ladder.
 pub const DEFAULT_STEP: usize = 1;
 /// Most Euler steps kept for a figure: past it the points are not drawn further.
-pub const MAX_STEPS: usize = 20_000;
+pub const MAX_STEPS: usize = 5_000;
 
 /// The largest of 1, 2 and 5 times a power of ten that is at most `v` (> 0).
 fn one_two_five_below(v: f64) -> f64 {
@@ -181,7 +181,7 @@ pub fn ladder(a: &Analysis) -> [f64; LADDER] {
         .map(|r| r.norm())
         .fold(a.params.omega, f64::max);
     let mut top = check_time(a) / 20.0;
-    if fastest > 0.0 && fastest.is_finite() {
+    if fastest > 0.0 && fastest.is_finite() && 0.2 / fastest > 0.0 {
         top = top.min(0.2 / fastest);
     }
     let mut h = one_two_five_below(top);
@@ -234,13 +234,23 @@ impl EulerRun {
     /// Step `index` of the wing's ladder (clamped), run over the window [0, `t_end`].
     pub fn new(a: &Analysis, index: usize, t_end: f64) -> EulerRun {
         let index = index.min(LADDER - 1);
-        let h = ladder(a)[index];
         let t_check = check_time(a);
-        let steps_to_check = (t_check / h).round().max(1.0) as usize;
-        let window = t_end.max(t_check);
-        let steps = ((window / h).ceil() as usize)
-            .max(steps_to_check)
-            .min(MAX_STEPS.max(steps_to_check));
+        let h = Some(ladder(a)[index])
+            .filter(|h| h.is_finite() && *h > 0.0)
+            .unwrap_or(t_check / 20.0);
+        // Whole steps, never more than MAX_STEPS (a NaN ratio counts as one step).
+        let count = |span: f64, round: fn(f64) -> f64| {
+            let n = round(span / h);
+            if n.is_finite() && n >= 1.0 {
+                n.min(MAX_STEPS as f64) as usize
+            } else if n.is_nan() || n < 1.0 {
+                1
+            } else {
+                MAX_STEPS
+            }
+        };
+        let steps_to_check = count(t_check, f64::round);
+        let steps = count(t_end.max(t_check), f64::ceil).max(steps_to_check);
         let points = euler(&a.params, h, steps);
         let euler_at_check = points
             .get(steps_to_check)

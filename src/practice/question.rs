@@ -342,7 +342,7 @@ impl Topic {
             Topic::RegimeFromSolution => {
                 "undamped, underdamped, critically damped or overdamped (a prefix such as crit will do)"
             }
-            Topic::TrialCoefficients => "C, D (two numbers separated by a comma), in m",
+            Topic::TrialCoefficients => "C, D (two numbers separated by a comma)",
             Topic::FirstOrderSystem => {
                 "the two entries of the bottom row, e.g. -9, -2; or both eigenvalues, e.g. -1 ± 2.83i"
             }
@@ -826,15 +826,17 @@ impl Question {
                 "a function of t with free constants, e.g. e^(−t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t − 1.21)"
             }
             // A topic whose forms ask for different quantities names the one asked.
-            _ if self.units != self.topic.units() => match self.units.first() {
-                Some(UnitKind::Damping) => "a number in kg/s (N·s/m)",
-                Some(UnitKind::Mass) => "a number in kg",
-                Some(UnitKind::Stiffness) => "a number in N/m",
-                Some(UnitKind::AngularFrequency) => "a number in s⁻¹ (rad/s)",
-                Some(UnitKind::Velocity) => "a number in m/s",
-                Some(UnitKind::Time) => "a number in s",
-                _ => self.topic.answer_form(),
-            },
+            Answer::Numbers(v) if v.len() == 1 && self.units != self.topic.units() => {
+                match self.units.first() {
+                    Some(UnitKind::Damping) => "a number in kg/s (N·s/m)",
+                    Some(UnitKind::Mass) => "a number in kg",
+                    Some(UnitKind::Stiffness) => "a number in N/m",
+                    Some(UnitKind::AngularFrequency) => "a number in s⁻¹ (rad/s)",
+                    Some(UnitKind::Velocity) => "a number in m/s",
+                    Some(UnitKind::Time) => "a number in s",
+                    _ => self.topic.answer_form(),
+                }
+            }
             _ => self.topic.answer_form(),
         }
     }

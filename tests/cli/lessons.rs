@@ -6,20 +6,22 @@ use resonance::model::{Analysis, Curves, Params, SETUPS};
 use std::process::Command;
 
 #[test]
-fn the_twelve_stages_load_in_order() {
+fn the_fourteen_stages_load_in_order() {
     let ls = lessons::builtin().unwrap();
     let titles: Vec<&str> = ls.iter().map(|l| l.title.as_str()).collect();
-    assert_eq!(titles.len(), 12, "{titles:?}");
+    assert_eq!(titles.len(), 14, "{titles:?}");
     for (i, word) in [
         "Resonance",
         "Modelling",
         "linear operator",
         "exponential response",
+        "trial function",
         "Amplitude and phase",
         "resonant frequency",
         "complementary",
         "Initial conditions",
         "general solution",
+        "first-order system",
         "steady state",
         "Energy and power",
         "Summary",
@@ -92,12 +94,12 @@ fn live_values_reach_the_text() {
     let ls = lessons::builtin().unwrap();
     let a = Analysis::new(&Params::airplane_w());
     let c = Curves::new(&a);
-    let six = ls[5].paragraphs(&a, &c).join(" ");
-    assert!(six.contains("2.646"), "{six}");
+    let seven = ls[6].paragraphs(&a, &c).join(" ");
+    assert!(seven.contains("2.646"), "{seven}");
     let heavy = Analysis::new(&SETUPS[4].params);
     let hc = Curves::new(&heavy);
-    let six_heavy = ls[5].paragraphs(&heavy, &hc).join(" ");
-    assert!(!six_heavy.contains("peaks at ω_r"), "{six_heavy}");
+    let seven_heavy = ls[6].paragraphs(&heavy, &hc).join(" ");
+    assert!(!seven_heavy.contains("peaks at ω_r"), "{seven_heavy}");
 }
 
 fn bad_dir(name: &str, body: &str) -> std::path::PathBuf {
@@ -161,7 +163,7 @@ fn a_malformed_teacher_file_is_refused_with_file_and_line() {
 #[test]
 fn lesson_number_out_of_range_is_refused() {
     let out = Command::new(env!("CARGO_BIN_EXE_resonance"))
-        .args(["--lesson", "13"])
+        .args(["--lesson", "15"])
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
@@ -524,8 +526,8 @@ mod checkpoints {
     }
 
     #[test]
-    fn lesson_6_more_damping_moves_the_peak_down() {
-        let (_, cp) = checkpoint(6);
+    fn lesson_7_more_damping_moves_the_peak_down() {
+        let (_, cp) = checkpoint(7);
         let a = w();
         let after = Analysis::new(&cp.changed(&a).unwrap());
         assert_eq!(after.params.damping, 3600.0);
@@ -548,8 +550,8 @@ mod checkpoints {
     }
 
     #[test]
-    fn lesson_7_a_typed_damping_is_marked_against_where_the_roots_meet() {
-        let (_, cp) = checkpoint(7);
+    fn lesson_8_a_typed_damping_is_marked_against_where_the_roots_meet() {
+        let (_, cp) = checkpoint(8);
         let a = w();
         // Where the roots meet, by bisection on the damping case (no formula for b).
         let under = |b: f64| {
@@ -576,8 +578,8 @@ mod checkpoints {
     }
 
     #[test]
-    fn lesson_8_a_start_on_x_p_leaves_nothing_for_x_c() {
-        let (_, cp) = checkpoint(8);
+    fn lesson_9_a_start_on_x_p_leaves_nothing_for_x_c() {
+        let (_, cp) = checkpoint(9);
         let a = w();
         let after = Analysis::new(&cp.changed(&a).unwrap());
         // X(t) and x_p(t) agree at every time: x_c is zero, so c1 = c2 = 0.
@@ -590,8 +592,8 @@ mod checkpoints {
     }
 
     #[test]
-    fn lesson_9_a_new_start_changes_only_the_constants() {
-        let (_, cp) = checkpoint(9);
+    fn lesson_10_a_new_start_changes_only_the_constants() {
+        let (_, cp) = checkpoint(10);
         let a = w();
         let after = Analysis::new(&cp.changed(&a).unwrap());
         assert_eq!(after.params.x0, 0.1);
@@ -611,9 +613,9 @@ mod checkpoints {
     }
 
     #[test]
-    fn lesson_11_the_drive_gives_most_power_at_omega0() {
+    fn lesson_13_the_drive_gives_most_power_at_omega0() {
         use resonance::model::energy;
-        let (_, cp) = checkpoint(11);
+        let (_, cp) = checkpoint(13);
         let a = w();
         let after = Analysis::new(&cp.changed(&a).unwrap());
         assert_eq!(after.params.omega, a.omega0);
@@ -636,8 +638,8 @@ mod checkpoints {
     }
 
     #[test]
-    fn lesson_12_pure_resonance_grows_like_t() {
-        let (_, cp) = checkpoint(12);
+    fn lesson_14_pure_resonance_grows_like_t() {
+        let (_, cp) = checkpoint(14);
         let a = w();
         let after = Analysis::new(&cp.changed(&a).unwrap());
         assert!(after.unbounded());
@@ -659,6 +661,71 @@ mod checkpoints {
             "{p1} {p2} {p3}"
         );
         assert_eq!(idea_of(&cp, "a", &a), Some("instant_resonance"));
+    }
+
+    /// m·x'' + b·x' + k·x − F0·cos(ωt) for x(t), with x'' and x' by central differences.
+    fn residual(a: &Analysis, x: impl Fn(f64) -> f64, t: f64) -> f64 {
+        let p = &a.params;
+        let h = 1e-4;
+        let (x0, xp, xm) = (x(t), x(t + h), x(t - h));
+        let v = (xp - xm) / (2.0 * h);
+        let acc = (xp - 2.0 * x0 + xm) / (h * h);
+        p.mass * acc + p.damping * v + p.stiffness * x0 - p.force * (p.omega * t).cos()
+    }
+
+    #[test]
+    fn lesson_5_at_resonance_only_the_trial_times_t_solves_the_equation() {
+        let (_, cp) = checkpoint(5);
+        let a = w();
+        let after = Analysis::new(&cp.changed(&a).unwrap());
+        assert!(after.unbounded() && after.params.damping == 0.0);
+        let (m, w0, f0) = (after.params.mass, after.omega0, after.params.force);
+        // The plain trial C cos ω0t + D sin ω0t gives L[x] = 0 for any C, D: never F0.
+        for (c, d) in [(1.0, 0.0), (0.0, 1.0), (0.3, -0.2)] {
+            let plain = |t: f64| c * (w0 * t).cos() + d * (w0 * t).sin();
+            for t in [0.3, 1.1, 2.0] {
+                let lhs = residual(&after, plain, t) + f0 * (w0 * t).cos();
+                assert!(lhs.abs() < 1e-3 * f0, "L[x] = {lhs} at {t}");
+            }
+        }
+        // The trial times t with D = F0/(2mω0) solves it, found by differencing.
+        let d = f0 / (2.0 * m * w0);
+        let times_t = |t: f64| d * t * (w0 * t).sin();
+        for t in [0.3, 1.1, 2.0, 5.0] {
+            assert!(residual(&after, times_t, t).abs() < 1e-3 * f0, "{t}");
+        }
+        let c = Curves::new(&after);
+        assert!(
+            cp.explain
+                .render(&after, &c)
+                .contains(&resonance::format::num(d))
+        );
+        assert!(is_right(&cp, "c", &a));
+        assert_eq!(idea_of(&cp, "a", &a), Some("no_t_factor"));
+        assert_eq!(idea_of(&cp, "b", &a), Some("one_trial_term"));
+    }
+
+    #[test]
+    fn lesson_11_euler_adds_energy_every_step_with_no_damper() {
+        let (_, cp) = checkpoint(11);
+        let a = w();
+        let params = cp.changed(&a).unwrap();
+        assert_eq!((params.damping, params.force), (0.0, 0.0));
+        let after = Analysis::new(&params);
+        let c = Curves::new(&after);
+        let run = c.euler(&after);
+        let energy = |x: f64, v: f64| 0.5 * params.mass * v * v + 0.5 * params.stiffness * x * x;
+        let e0 = energy(params.x0, params.v0);
+        // The exact motion keeps its energy; Euler's grows at every step.
+        for t in [0.5, 1.0, 2.0] {
+            let (x, v) = after.at(t);
+            assert!((energy(x, v) / e0 - 1.0).abs() < 1e-9);
+        }
+        for w in run.points.windows(2).take(200) {
+            assert!(energy(w[1].1, w[1].2) > energy(w[0].1, w[0].2));
+        }
+        assert!(is_right(&cp, "c", &a));
+        assert_eq!(idea_of(&cp, "a", &a), Some("euler_keeps_energy"));
     }
 
     #[test]
@@ -756,7 +823,7 @@ mod checkpoints {
     #[test]
     fn the_printed_lesson_folds_the_answer_below_the_question() {
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_resonance"))
-            .args(["lesson", "6", "--print"])
+            .args(["lesson", "7", "--print"])
             .output()
             .unwrap();
         let text = String::from_utf8(out.stdout).unwrap();

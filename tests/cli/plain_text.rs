@@ -98,8 +98,8 @@ fn every_lesson_prints_its_text_try_this_and_figures() {
 }
 
 #[test]
-fn lesson_6_shows_the_live_resonance_and_its_plots() {
-    let text = ok(&["lesson", "6", "--print"]);
+fn lesson_7_shows_the_live_resonance_and_its_plots() {
+    let text = ok(&["lesson", "7", "--print"]);
     assert!(
         says(&text, "Verdict: the amplitude peaks at ω_r = 2.646 s⁻¹"),
         "{text}"
@@ -119,11 +119,11 @@ fn lesson_6_shows_the_live_resonance_and_its_plots() {
 
 #[test]
 fn drawings_become_labelled_values() {
-    let text = ok(&["lesson", "5", "--print"]);
+    let text = ok(&["lesson", "6", "--print"]);
     assert!(says(&text, "horizontal leg ω0² − ω²: 2 s⁻²"), "{text}");
     assert!(says(&text, "hypotenuse |p(iω)|: 5.657 s⁻²"), "{text}");
     assert!(says(&text, "angle φ: 69.3° = 1.209 rad"), "{text}");
-    let text = ok(&["lesson", "7", "--print"]);
+    let text = ok(&["lesson", "8", "--print"]);
     assert!(says(&text, "r1: −1 + 2.828i s⁻¹"), "{text}");
     assert!(says(&text, "r2: −1 − 2.828i s⁻¹"), "{text}");
     assert!(says(&text, "case: underdamped"), "{text}");
@@ -131,14 +131,14 @@ fn drawings_become_labelled_values() {
 
 #[test]
 fn parameter_flags_change_the_numbers() {
-    let text = ok(&["lesson", "6", "--print", "--damping", "2000"]);
+    let text = ok(&["lesson", "7", "--print", "--damping", "2000"]);
     // p = 10/9, ω_r = √(9 − 2p²) ≈ 2.556.
     assert!(says(&text, "peaks at ω_r = 2.556 s⁻¹"), "{text}");
     assert!(says(&text, "b = 2000 kg/s"), "{text}");
-    let text = ok(&["lesson", "6", "--print", "--damping", "6000"]);
+    let text = ok(&["lesson", "7", "--print", "--damping", "6000"]);
     assert!(says(&text, "Verdict: no resonant peak"), "{text}");
     assert!(says(&text, "It has no peak"), "{text}");
-    let text = ok(&["lesson", "7", "--print", "--damping", "5400"]);
+    let text = ok(&["lesson", "8", "--print", "--damping", "5400"]);
     assert!(says(&text, "case: critically damped"), "{text}");
 }
 
@@ -165,14 +165,14 @@ fn width_is_honoured_for_every_lesson() {
 
 #[test]
 fn piped_output_defaults_to_80_columns() {
-    let text = ok(&["lesson", "6", "--print"]);
+    let text = ok(&["lesson", "7", "--print"]);
     let widest = widest(&text);
     assert!((72..=80).contains(&widest), "{widest}");
 }
 
 #[test]
 fn narrow_lessons_say_how_to_see_the_plot() {
-    let text = ok(&["lesson", "6", "--print", "--width", "24"]);
+    let text = ok(&["lesson", "7", "--print", "--width", "24"]);
     assert!(says(&text, "(The plot needs at least"), "{text}");
     // The description is there all the same.
     assert!(says(&text, "past ω0 the phase lag exceeds 90°"), "{text}");
@@ -190,7 +190,7 @@ fn ascii_is_every_byte_printable_ascii() {
         let text = ok(&["lesson", &n, "--print", "--ascii"]);
         assert!(printable_ascii(&text), "lesson {n}");
     }
-    let text = ok(&["lesson", "6", "--print", "--ascii"]);
+    let text = ok(&["lesson", "7", "--print", "--ascii"]);
     assert!(says(&text, "w_r = 2.646 s^-1"), "{text}");
     assert!(
         text.contains('*'),
@@ -201,18 +201,18 @@ fn ascii_is_every_byte_printable_ascii() {
 
 #[test]
 fn bad_lesson_numbers_and_flags_name_what_was_wrong() {
-    let err = usage_error(&["lesson", "13", "--print"]);
-    assert!(err.contains("'13'") && err.contains("<N>"), "{err}");
-    assert!(err.contains("12 lessons"), "{err}");
+    let err = usage_error(&["lesson", "15", "--print"]);
+    assert!(err.contains("'15'") && err.contains("<N>"), "{err}");
+    assert!(err.contains("14 lessons"), "{err}");
     let err = usage_error(&["lesson", "0", "--print"]);
     assert!(err.contains("'0'") && err.contains("<N>"), "{err}");
     assert!(err.contains("numbered from 1"), "{err}");
     // Without --print the number opens the tutor, and the error still names <N>.
-    let err = usage_error(&["lesson", "13"]);
-    assert!(err.contains("'13'") && err.contains("<N>"), "{err}");
+    let err = usage_error(&["lesson", "15"]);
+    assert!(err.contains("'15'") && err.contains("<N>"), "{err}");
     assert!(!err.contains("--lesson"), "{err}");
-    let err = usage_error(&["--lesson", "13"]);
-    assert!(err.contains("'13'") && err.contains("--lesson"), "{err}");
+    let err = usage_error(&["--lesson", "15"]);
+    assert!(err.contains("'15'") && err.contains("--lesson"), "{err}");
     let err = usage_error(&["lesson", "six", "--print"]);
     assert!(err.contains("whole number"), "{err}");
     let err = usage_error(&["lesson", "2", "--print", "--mass", "-1"]);
@@ -387,16 +387,16 @@ fn lessons_tell_the_truth_without_a_spring() {
         args.extend_from_slice(extra);
         ok(&args)
     };
-    let seven = lesson("7", &damped);
+    let seven = lesson("8", &damped);
     assert!(!says(&seven, "x_c → 0"), "{seven}");
     assert!(says(&seven, "x_c = c1 + c2·e^(−2pt)"), "{seven}");
-    let nine = lesson("10", &damped);
+    let nine = lesson("12", &damped);
     assert!(
         !says(&nine, "each term of x_c carries a decaying"),
         "{nine}"
     );
     assert!(says(&nine, "comes ever closer to x_p + c1"), "{nine}");
-    let six = lesson("6", &damped);
+    let six = lesson("7", &damped);
     assert!(!says(&six, "A(0) = |F0|/k"), "{six}");
 
     // A steady push on a free mass: p(0) = p'(0) = 0, so x_p grows like t², not t.
@@ -404,7 +404,7 @@ fn lessons_tell_the_truth_without_a_spring() {
     let four = lesson("4", &free);
     assert!(says(&four, "x_p = t²"), "{four}");
     assert!(!says(&four, "grow linearly"), "{four}");
-    let five = lesson("5", &free);
+    let five = lesson("6", &free);
     assert!(says(&five, "grows like t² instead"), "{five}");
 
     // Damped but springless under a steady push: a drift at F0/b, not swings.
@@ -470,7 +470,7 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
         ok(&args)
     };
     // Undamped, ω = 2.8 near ω0 = 3: beats between A − C and A + C, never settling.
-    let beats = lesson("10", &["--damping", "0", "--omega", "2.8", "--x0", "0.1"]);
+    let beats = lesson("12", &["--damping", "0", "--omega", "2.8", "--x0", "0.1"]);
     assert!(says(&beats, "never settles onto x_p"), "{beats}");
     assert!(
         !says(&beats, "X(t) then follows the steady state"),
@@ -483,7 +483,7 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
         "A + C = {high}, integrated max {want}"
     );
     // Very light damping over 40 cycles: the quoted largest |X| is the true maximum.
-    let light = lesson("10", &["--damping", "1", "--omega", "3"]);
+    let light = lesson("12", &["--damping", "1", "--omega", "3"]);
     let t_end = number_after(&light, "over the first");
     let quoted = number_after(&light, "The largest |X| on the plot is");
     let (want, _) = rk4_max([900.0, 1.0, 8100.0, 1800.0, 3.0, 0.0, 0.0], t_end);
@@ -492,21 +492,21 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
         "quoted {quoted}, integrated {want}"
     );
     // A steady push deflects the wing to F0/k; nothing swings.
-    let push = lesson("10", &["--omega", "0", "--x0", "0.1"]);
+    let push = lesson("12", &["--omega", "0", "--x0", "0.1"]);
     assert!(says(&push, "static deflection F0/k = 0.2222 m"), "{push}");
     assert!(!says(&push, "swings with amplitude"), "{push}");
     assert!(!says(&push, "moves at the drive's frequency"), "{push}");
-    let five = lesson("5", &["--omega", "0"]);
+    let five = lesson("6", &["--omega", "0"]);
     assert!(!says(&five, "φ/ω seconds"), "{five}");
     // No drive: no peak of A, no swing, no growth.
-    let six = lesson("6", &["--force", "0"]);
+    let six = lesson("7", &["--force", "0"]);
     assert!(says(&six, "with F0 = 0 there is no drive"), "{six}");
     assert!(!says(&six, "the amplitude peaks at"), "{six}");
     assert!(!says(&six, "from 0 to 2.225e-308"), "{six}");
-    let nine = lesson("10", &["--force", "0", "--x0", "0.1"]);
+    let nine = lesson("12", &["--force", "0", "--x0", "0.1"]);
     assert!(says(&nine, "comes back to rest at x = 0"), "{nine}");
     assert!(!says(&nine, "swinging between ±0 m"), "{nine}");
-    for n in ["4", "5", "6", "9", "10", "11"] {
+    for n in ["4", "5", "6", "7", "10", "11", "12", "13"] {
         let text = lesson(n, &["--damping", "0", "--omega", "3", "--force", "0"]);
         assert!(!says(&text, "grows without bound"), "lesson {n}: {text}");
         assert!(!says(&text, "grows like t"), "lesson {n}: {text}");
@@ -526,7 +526,7 @@ fn edge_regimes_read_true_and_the_largest_swing_is_right() {
     );
     assert!(!says(&free, "grows like t²"), "{free}");
     // A steady push on an undamped wing: one vibration about F0/k, not beats.
-    let push = lesson("10", &["--damping", "0", "--omega", "0", "--x0", "0.1"]);
+    let push = lesson("12", &["--damping", "0", "--omega", "0", "--x0", "0.1"]);
     assert!(!says(&push, "beats"), "{push}");
     assert!(says(&push, "about the static deflection"), "{push}");
 }
@@ -728,7 +728,7 @@ fn the_phase_key_says_how_phi_crosses_omega0_on_screen_and_page() {
     }
 }
 
-/// `plot wings` (and lesson 6's third figure) say each wing's ω0, amplitude and phase in
+/// `plot wings` (and lesson 7's third figure) say each wing's ω0, amplitude and phase in
 /// words, the loudest named once; the amplitude is the one worked here from the equation.
 #[test]
 fn plot_wings_names_each_wing_and_the_one_that_answers() {
@@ -753,7 +753,7 @@ fn plot_wings_names_each_wing_and_the_one_that_answers() {
         says(&ascii, "wing 3: w0 = 3 s^-1 (k = 8100 N/m), your wing"),
         "{ascii}"
     );
-    let lesson = ok(&["lesson", "6", "--print"]);
+    let lesson = ok(&["lesson", "7", "--print"]);
     assert!(
         says(&lesson, "Figure 3 of 3: Five wings on one drive"),
         "{lesson}"
@@ -773,15 +773,15 @@ macro_rules! snap {
     };
 }
 
-/// `lesson 11 --print`, `plot bode` and `plot power` as a user pipes them, at the two
+/// `lesson 13 --print`, `plot bode` and `plot power` as a user pipes them, at the two
 /// sizes the screen snapshots use, in Unicode and in ASCII.
 #[test]
-fn snapshots_of_lesson_11_and_the_bode_and_power_plots() {
+fn snapshots_of_lesson_13_and_the_bode_and_power_plots() {
     for (w, h) in [(80, 24), (120, 40)] {
         for ascii in [false, true] {
             let tag = if ascii { "_ascii" } else { "" };
             let (ws, hs) = (w.to_string(), (h - 8).to_string());
-            let mut args = vec!["lesson", "11", "--print", "--width", &ws];
+            let mut args = vec!["lesson", "13", "--print", "--width", &ws];
             if ascii {
                 args.push("--ascii");
             }
@@ -790,7 +790,7 @@ fn snapshots_of_lesson_11_and_the_bode_and_power_plots() {
             if ascii {
                 assert!(printable_ascii(&text));
             }
-            snap!(format!("print_lesson11{tag}_{w}"), text);
+            snap!(format!("print_lesson13{tag}_{w}"), text);
             for kind in ["bode", "power"] {
                 let mut args = vec!["plot", kind, "--width", &ws, "--height", &hs];
                 if ascii {
@@ -823,7 +823,7 @@ fn plot_power_and_plot_bode_mark_the_right_frequencies() {
     for w in [lo, hi] {
         let want = format!("ω = {}", resonance::format::num(w));
         assert!(
-            says(&text, &format!("{want} s⁻¹: half power, 450 W")),
+            says(&text, &format!("{want} s⁻¹: a half-power point, P = 450 W")),
             "{want}: {text}"
         );
     }
@@ -866,7 +866,7 @@ fn power_and_bode_in_the_edge_regimes() {
     let text = ok(&["plot", "bode", "--damping", "0", "--omega", "2"]);
     assert!(says(&text, "no damping, the gain is infinite"), "{text}");
     assert!(says(&text, "where φ jumps from 0 to 180°"), "{text}");
-    let text = ok(&["lesson", "11", "--print", "--damping", "0", "--omega", "3"]);
+    let text = ok(&["lesson", "13", "--print", "--damping", "0", "--omega", "3"]);
     assert!(
         says(
             &text,
@@ -874,7 +874,7 @@ fn power_and_bode_in_the_edge_regimes() {
         ),
         "{text}"
     );
-    let text = ok(&["lesson", "11", "--print"]);
+    let text = ok(&["lesson", "13", "--print"]);
     for phrase in [
         "P = F0²/(2b) = 900 W",
         "P is only 787.5 W",
@@ -1023,11 +1023,12 @@ fn print_lesson(n: &str, extra: &[&str]) -> String {
     ok(&args)
 }
 
-/// Lessons 9 to 12 in every setup and edge regime: no value prints as "none" (a gain,
+/// Lessons 10 to 14 (and the trial function and the complementary solution) in every
+/// setup and edge regime: no value prints as "none" (a gain,
 /// a peak power or a mean power that does not exist there), and no sentence claims what
 /// the regime rules out.
 #[test]
-fn the_last_four_lessons_read_true_in_every_regime() {
+fn the_late_lessons_read_true_in_every_regime() {
     let regimes: &[&[&str]] = &[
         &[],
         &["--damping", "5400", "--omega", "3"],
@@ -1049,7 +1050,7 @@ fn the_last_four_lessons_read_true_in_every_regime() {
         &["--mass", "1e9"],
     ];
     for extra in regimes {
-        for n in ["9", "10", "11", "12"] {
+        for n in ["5", "8", "10", "11", "12", "13", "14"] {
             let text = print_lesson(n, extra);
             let flat = text.split_whitespace().collect::<Vec<_>>();
             assert!(
@@ -1068,10 +1069,10 @@ fn the_last_four_lessons_read_true_in_every_regime() {
     }
 
     // A steady push is bounded with a spring: the mean power is 0, not missing.
-    let push = print_lesson("11", &["--omega", "0"]);
+    let push = print_lesson("13", &["--omega", "0"]);
     assert!(says(&push, "now P = 0 W"), "{push}");
     // Undamped under a steady push: the wing never stops, and it does not beat.
-    let push = print_lesson("11", &["--omega", "0", "--damping", "0"]);
+    let push = print_lesson("13", &["--omega", "0", "--damping", "0"]);
     assert!(!says(&push, "once the wing has stopped moving"), "{push}");
     assert!(!says(&push, "which beats"), "{push}");
     assert!(says(&push, "swings about the static deflection"), "{push}");
@@ -1082,7 +1083,7 @@ fn the_last_four_lessons_read_true_in_every_regime() {
     // No spring, a damper and a steady push: a drift at F0/b, the kinetic energy
     // steady, the drive's power F0·v, all of it taken by the damper. The speed is read
     // off an integration of the equation, not the formula.
-    let drift = print_lesson("11", &["--stiffness", "0", "--omega", "0"]);
+    let drift = print_lesson("13", &["--stiffness", "0", "--omega", "0"]);
     assert!(!says(&drift, "grows without bound, like t²"), "{drift}");
     assert!(!says(&drift, "once the wing has stopped moving"), "{drift}");
     assert!(!says(&drift, "P = unbounded"), "{drift}");
@@ -1101,7 +1102,7 @@ fn the_last_four_lessons_read_true_in_every_regime() {
     // Neither spring nor damper: the gain is 1/ω² and the lag 180° at every ω, there is
     // no 2p to bend at.
     let free = print_lesson(
-        "11",
+        "13",
         &["--stiffness", "0", "--damping", "0", "--omega", "1"],
     );
     assert!(!says(&free, "below 2p"), "{free}");
@@ -1109,19 +1110,19 @@ fn the_last_four_lessons_read_true_in_every_regime() {
     assert!(says(&free, "φ = 180° at every ω > 0"), "{free}");
 
     // No peak of A: the summary cannot say the power peaks "not at ω_r".
-    let heavy = print_lesson("12", &["--damping", "4000", "--omega", "3"]);
+    let heavy = print_lesson("14", &["--damping", "4000", "--omega", "3"]);
     assert!(!says(&heavy, "not at ω_r"), "{heavy}");
 
-    // Lesson 10's checkpoint at ω = ω0: the right answer and "a swing at ω0" must not
+    // Lesson 12's checkpoint at ω = ω0: the right answer and "a swing at ω0" must not
     // name the same frequency, and ω_d (none when critically damped) is not quoted.
-    let crit = print_lesson("10", &["--damping", "5400", "--omega", "3"]);
+    let crit = print_lesson("12", &["--damping", "5400", "--omega", "3"]);
     let after = number_after(&crit, "x_p swings on at the drive's ω =");
     assert!((after - 1.5).abs() < 1e-9, "{crit}");
     assert!(!says(&crit, "ω_d ="), "{crit}");
 
-    // Lesson 9's checkpoint at ω = ω0: x_p(0) = A·cos 90° = 0, so c1 does become
+    // Lesson 10's checkpoint at ω = ω0: x_p(0) = A·cos 90° = 0, so c1 does become
     // x0 = 0.1 m; no wrong choice may say just that.
-    let nine = print_lesson("9", &["--damping", "5400", "--omega", "3"]);
+    let nine = print_lesson("10", &["--damping", "5400", "--omega", "3"]);
     assert!(says(&nine, "c1 0 → 0.1;"), "{nine}");
     assert!(!says(&nine, "c1 becomes x0"), "{nine}");
 }

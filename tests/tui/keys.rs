@@ -240,12 +240,13 @@ fn lesson_navigation_keys() {
         press(&mut a, KeyCode::Char(key));
         assert_eq!(a.lesson, lesson, "key {key}");
     }
-    // 0 is lesson 10; the last two are reached with n.
+    // 0 is lesson 10; the last four are reached with n (or the contents).
+    for _ in 0..4 {
+        press(&mut a, KeyCode::Char('n'));
+    }
+    assert_eq!(a.lesson, 13);
     press(&mut a, KeyCode::Char('n'));
-    press(&mut a, KeyCode::Char('n'));
-    assert_eq!(a.lesson, 11);
-    press(&mut a, KeyCode::Char('n'));
-    assert_eq!(a.lesson, 11, "no lesson after the last");
+    assert_eq!(a.lesson, 13, "no lesson after the last");
 }
 
 #[test]
@@ -350,14 +351,14 @@ fn scroll_and_figure_keys() {
         press(&mut a, KeyCode::Char(']'));
     }
     assert!(a.scroll < 100, "scrolling stops at the end of the text");
-    press(&mut a, KeyCode::Char('6'));
+    press(&mut a, KeyCode::Char('7'));
     let first = a.current_figure();
     let mut seen = vec![first];
     for _ in 0..2 {
         press(&mut a, KeyCode::Char('f'));
         assert!(
             !seen.contains(&a.current_figure()),
-            "lesson 6 has three figures"
+            "lesson 7 has three figures"
         );
         seen.push(a.current_figure());
     }

@@ -16,9 +16,9 @@ fn app() -> App {
         0,
         Look::default(),
     );
-    // A fixed seed and no file: the same questions every run, nothing written. (Seed 19
+    // A fixed seed and no file: the same questions every run, nothing written. (Seed 65
     // opens on a roots question, and its exam round asks for numbers and words.)
-    app.open_practice(19, true);
+    app.open_practice(65, true);
     app
 }
 
@@ -105,7 +105,7 @@ fn x_opens_practice_from_a_lesson_and_esc_returns() {
 fn a_question_its_hint_a_wrong_answer_and_the_worked_solution() {
     let mut a = app();
     let first = screen(&a);
-    assert!(first.contains("seed 19"), "the seed is on screen:\n{first}");
+    assert!(first.contains("seed 65"), "the seed is on screen:\n{first}");
     snap!("practice_question", first);
 
     key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
@@ -160,7 +160,7 @@ fn ctrl_l_opens_the_lesson_behind_the_question_with_its_numbers() {
         a.current_lesson()
             .unwrap()
             .file
-            .contains("07-complementary")
+            .contains("08-complementary")
     );
 }
 
@@ -173,7 +173,7 @@ fn ctrl_l_finds_the_lesson_by_its_id_and_says_so_when_there_is_none() {
         l.file = format!("mine/{i}.toml");
     }
     let mut a = App::new(renamed, Params::airplane_w(), 0, Look::default());
-    a.open_practice(7, true);
+    a.open_practice(65, true);
     let topic = a.practice.as_ref().unwrap().session.current().topic;
     key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
     assert_eq!(a.current_lesson().unwrap().id, topic.lesson_id());
@@ -186,7 +186,7 @@ fn ctrl_l_finds_the_lesson_by_its_id_and_says_so_when_there_is_none() {
     .unwrap();
     assert_eq!(own.id, "wing");
     let mut a = App::new(vec![own], Params::airplane_w(), 0, Look::default());
-    a.open_practice(7, true);
+    a.open_practice(65, true);
     let q = a.practice.as_ref().unwrap().session.current().clone();
     key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
     assert_eq!(a.mode, Mode::Normal);
@@ -282,7 +282,7 @@ fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
             no_color: true,
         },
     );
-    a.open_practice(19, true);
+    a.open_practice(65, true);
     key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
     key(&mut a, KeyCode::BackTab, KeyModifiers::NONE);
     let ascii = |a: &App| {
@@ -891,7 +891,7 @@ fn a_named_misconception_points_to_its_lesson() {
     key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
     let s = screen(&a);
     assert!(s.contains("Read as 3 s⁻¹. Not right."), "{s}");
-    assert!(s.contains("lesson 6"), "{s}");
+    assert!(s.contains("lesson 7"), "{s}");
     snap!("practice_misconception", s);
 }
 
@@ -924,8 +924,9 @@ fn an_expression_answer_is_echoed_as_read() {
 }
 
 /// New kinds of question on the Practice screen: a question that designs the damper, one
-/// on the logarithmic decrement, a general solution to type as an expression in t, and a
-/// sine drive; each asked, then with its worked solution revealed.
+/// on the logarithmic decrement, a general solution to type as an expression in t, a
+/// sine drive, the trial function's C and D, and Euler's method; each asked, then with
+/// its worked solution revealed.
 #[test]
 fn new_question_kinds_on_the_practice_screen() {
     use resonance::practice::Topic;
@@ -934,6 +935,8 @@ fn new_question_kinds_on_the_practice_screen() {
         (Topic::LogDecrement, "practice_log_decrement"),
         (Topic::GeneralSolution, "practice_general_solution"),
         (Topic::SineDrive, "practice_sine_drive"),
+        (Topic::TrialCoefficients, "practice_trial_coefficients"),
+        (Topic::EulerStep, "practice_euler_step"),
     ] {
         let mut a = app();
         // A different wing for each: move along the sequence first.

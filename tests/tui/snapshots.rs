@@ -67,7 +67,7 @@ fn slug(name: &str) -> String {
 #[test]
 fn every_lesson_with_airplane_w() {
     let count = lessons::builtin().unwrap().len();
-    assert_eq!(count, 12);
+    assert_eq!(count, 14);
     for lesson in 0..count {
         for (w, h) in [(80, 24), (120, 40)] {
             let mut app = app_with(Params::airplane_w(), lesson, Look::default());
@@ -80,9 +80,9 @@ fn every_lesson_with_airplane_w() {
 }
 
 #[test]
-fn lessons_4_to_11_under_each_other_setup() {
+fn lessons_4_to_13_under_each_other_setup() {
     for setup in &SETUPS[1..] {
-        for lesson in 3..11 {
+        for lesson in 3..13 {
             let mut app = app_with(setup.params, lesson, Look::default());
             snap!(
                 format!("lesson{:02}_{}_80x24", lesson + 1, slug(setup.name)),
@@ -93,12 +93,12 @@ fn lessons_4_to_11_under_each_other_setup() {
 }
 
 #[test]
-fn ascii_lessons_5_to_7() {
+fn ascii_lessons_5_to_8_and_11() {
     let look = Look {
         ascii: true,
         no_color: true,
     };
-    for lesson in 4..7 {
+    for lesson in [4, 5, 6, 7, 10] {
         let mut app = app_with(Params::airplane_w(), lesson, look);
         let text = screen(&mut app, 80, 24);
         let odd: String = text
@@ -110,10 +110,10 @@ fn ascii_lessons_5_to_7() {
     }
 }
 
-/// Lesson 11's four figures one after another (f), in Unicode and in ASCII without
+/// Lesson 13's four figures one after another (f), in Unicode and in ASCII without
 /// colour, at both sizes; at 80×24 also given the whole right side (z).
 #[test]
-fn lesson_11_energy_power_and_bode_figures() {
+fn lesson_13_energy_power_and_bode_figures() {
     let figures = [
         ("energy", "Energy along X(t)"),
         ("power", "Mean power P(ω)"),
@@ -129,7 +129,7 @@ fn lesson_11_energy_power_and_bode_figures() {
             if zoom && look.ascii {
                 continue;
             }
-            let mut app = app_with(Params::airplane_w(), 10, look);
+            let mut app = app_with(Params::airplane_w(), 12, look);
             if zoom {
                 keys(&mut app, &[KeyCode::Char('z')]);
             }
@@ -156,22 +156,101 @@ fn lesson_11_energy_power_and_bode_figures() {
                 } else {
                     format!("{w}x{h}")
                 };
-                snap!(format!("lesson11_{name}{tag}_{size}"), text);
+                snap!(format!("lesson13_{name}{tag}_{size}"), text);
             }
         }
     }
+}
+
+/// Lesson 11's phase plane, in Unicode and in ASCII without colour, at both sizes and
+/// given the whole right side at 80×24; then an undamped free wing, where Euler's points
+/// spiral out from the closed ellipse of the exact path.
+#[test]
+fn lesson_11_phase_plane() {
+    let ascii = Look {
+        ascii: true,
+        no_color: true,
+    };
+    for (look, tag) in [(Look::default(), ""), (ascii, "_ascii")] {
+        for (w, h, zoom) in [(80, 24, false), (120, 40, false), (80, 24, true)] {
+            let mut app = app_with(Params::airplane_w(), 10, look);
+            if zoom {
+                keys(&mut app, &[KeyCode::Char('z')]);
+            }
+            let text = screen(&mut app, w, h);
+            assert!(text.contains("Phase plane (x, x')"), "{text}");
+            assert!(text.contains("Euler h = 0.02 s"), "{text}");
+            if look.ascii {
+                assert!(all_ascii(&text), "{text}");
+            }
+            let size = if zoom {
+                "zoom_80x24".to_string()
+            } else {
+                format!("{w}x{h}")
+            };
+            snap!(format!("lesson11_phase_plane{tag}_{size}"), text);
+        }
+    }
+    let free = Params {
+        damping: 0.0,
+        force: 0.0,
+        x0: 0.1,
+        ..Params::airplane_w()
+    };
+    let mut app = app_with(free, 10, Look::default());
+    keys(&mut app, &[KeyCode::Char('z')]);
+    let text = screen(&mut app, 120, 40);
+    assert!(text.contains("a centre"), "{text}");
+    snap!("lesson11_phase_plane_undamped_free_120x40", text);
+}
+
+/// e takes the next, smaller Euler step (round to the largest again): the lesson text,
+/// the figure's key and the status line all follow on the same keypress.
+#[test]
+fn e_steps_through_the_euler_ladder() {
+    let mut app = app_with(Params::airplane_w(), 10, Look::default());
+    let before = screen(&mut app, 120, 40);
+    assert!(before.contains("h = 0.02 s"), "{before}");
+    keys(&mut app, &[KeyCode::Char('e')]);
+    let after = screen(&mut app, 120, 40);
+    assert!(after.contains("Euler h = 0.01 s"), "{after}");
+    assert!(
+        app.status
+            .as_deref()
+            .is_some_and(|s| s.contains("h = 0.01 s") && s.contains("0.05, 0.02")),
+        "{:?}",
+        app.status
+    );
+    assert!(
+        app.text
+            .paragraphs
+            .iter()
+            .any(|p| p.contains("Here h = 0.01 s")),
+        "{:?}",
+        app.text.paragraphs
+    );
+    for _ in 0..3 {
+        keys(&mut app, &[KeyCode::Char('e')]);
+    }
+    assert_eq!(app.curves.euler(&app.analysis).h, 0.05);
+    // A change of the wing keeps the step chosen.
+    keys(
+        &mut app,
+        &[KeyCode::Char('j'), KeyCode::Char('j'), KeyCode::Right],
+    );
+    assert_eq!(app.curves.euler_step, 0);
 }
 
 /// The energy figure half way through its window, playing: the cursor stands at t and
 /// the key gives the account at that moment.
 #[test]
 fn the_energy_cursor_moves_through_the_account() {
-    let mut app = app_with(Params::airplane_w(), 10, Look::default());
+    let mut app = app_with(Params::airplane_w(), 12, Look::default());
     keys(&mut app, &[KeyCode::Char('z')]);
     app.anim.t = 3.0;
     let text = screen(&mut app, 80, 24);
     assert!(text.contains("t = 3 s: KE"), "{text}");
-    snap!("lesson11_energy_cursor_at_3s_zoom_80x24", text);
+    snap!("lesson13_energy_cursor_at_3s_zoom_80x24", text);
 }
 
 #[test]
@@ -180,7 +259,7 @@ fn phase_triangle_turns_obtuse_above_omega0() {
         omega: 4.0,
         ..Params::airplane_w()
     };
-    let mut app = app_with(params, 4, Look::default());
+    let mut app = app_with(params, 5, Look::default());
     let text = screen(&mut app, 80, 24);
     assert!(text.contains("φ > 90°"), "{text}");
     snap!("flow_phase_triangle_obtuse_80x24", text);
@@ -188,7 +267,7 @@ fn phase_triangle_turns_obtuse_above_omega0() {
 
 #[test]
 fn flow_stepping_damping_across_critical() {
-    let mut app = app_with(Params::airplane_w(), 6, Look::default());
+    let mut app = app_with(Params::airplane_w(), 7, Look::default());
     keys(&mut app, &[KeyCode::Char('j'), KeyCode::Char('j')]);
     for _ in 0..35 {
         keys(&mut app, &[KeyCode::Right]);
@@ -247,7 +326,7 @@ fn flow_terminal_too_small() {
 
 #[test]
 fn tiny_and_odd_sizes_never_panic() {
-    let mut app = app_with(Params::airplane_w(), 5, Look::default());
+    let mut app = app_with(Params::airplane_w(), 6, Look::default());
     for (w, h) in [
         (1, 1),
         (2, 1),
@@ -265,7 +344,7 @@ fn tiny_and_odd_sizes_never_panic() {
 /// a lesson, the speed keys while the animation plays.
 #[test]
 fn footer_names_the_keys_of_the_moment() {
-    let mut app = app_with(Params::airplane_w(), 8, Look::default());
+    let mut app = app_with(Params::airplane_w(), 9, Look::default());
     let text = screen(&mut app, 80, 24);
     let footer = text.lines().nth(23).unwrap_or_default();
     for key in ["?help", "q quit", "PgDn scroll", "Space play"] {
@@ -295,13 +374,13 @@ fn settle(app: &mut App) {
 
 #[test]
 fn snapshot_checkpoint_open_right_and_wrong() {
-    let mut app = checkpoint_app(6);
+    let mut app = checkpoint_app(7);
     keys(&mut app, &[KeyCode::Char('c')]);
     snap!("checkpoint_open", screen(&mut app, 80, 24));
     keys(&mut app, &[KeyCode::Char('b')]);
     settle(&mut app);
     snap!("checkpoint_right", screen(&mut app, 80, 24));
-    let mut app = checkpoint_app(6);
+    let mut app = checkpoint_app(7);
     keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('a')]);
     settle(&mut app);
     snap!("checkpoint_wrong", screen(&mut app, 80, 24));
@@ -310,7 +389,7 @@ fn snapshot_checkpoint_open_right_and_wrong() {
 #[test]
 fn a_checkpoint_changes_the_wing_only_after_the_answer_and_r_undoes_it() {
     let w = Params::airplane_w();
-    let mut app = checkpoint_app(6);
+    let mut app = checkpoint_app(7);
     keys(&mut app, &[KeyCode::Char('c')]);
     // Open, nothing has moved yet; Enter alone does not answer a choice.
     keys(&mut app, &[KeyCode::Enter, KeyCode::Char('z')]);
@@ -371,7 +450,7 @@ fn a_checkpoint_changes_the_wing_only_after_the_answer_and_r_undoes_it() {
 
 #[test]
 fn a_typed_prediction_is_read_like_a_practice_answer() {
-    let mut app = checkpoint_app(7);
+    let mut app = checkpoint_app(8);
     keys(&mut app, &[KeyCode::Char('c')]);
     for c in "2 sqrt(900*8100)".chars() {
         keys(&mut app, &[KeyCode::Char(c)]);
@@ -468,7 +547,7 @@ fn all_ascii(text: &str) -> bool {
     text.chars().all(|c| c == '\n' || (' '..='~').contains(&c))
 }
 
-/// Lesson 6's third figure: five wings on one drive, the loudest marked in words and
+/// Lesson 7's third figure: five wings on one drive, the loudest marked in words and
 /// with a character, in Unicode and ASCII, at 80×24 (as it comes and with z) and 120×40.
 #[test]
 fn wings_on_one_drive() {
@@ -477,7 +556,7 @@ fn wings_on_one_drive() {
         (ASCII, "_ascii", ">A=0.355"),
     ] {
         for (w, h, big) in [(80, 24, false), (80, 24, true), (120, 40, false)] {
-            let mut app = app_with(Params::airplane_w(), 5, look);
+            let mut app = app_with(Params::airplane_w(), 6, look);
             keys(&mut app, &[KeyCode::Char('f'), KeyCode::Char('f')]);
             if big {
                 keys(&mut app, &[KeyCode::Char('z')]);
@@ -533,14 +612,14 @@ fn ghost_with_b_raised(app: &mut App, look: Look, mark: char, w: u16, h: u16) ->
 fn a_ghost_of_a_with_b_raised() {
     for (look, tag, mark) in [(Look::default(), "", '░'), (ASCII, "_ascii", 'o')] {
         for (w, h) in [(80, 24), (120, 40)] {
-            let mut app = app_with(Params::airplane_w(), 5, look);
+            let mut app = app_with(Params::airplane_w(), 6, look);
             let text = ghost_with_b_raised(&mut app, look, mark, w, h);
             snap!(format!("ghost_amplitude{tag}_{w}x{h}"), text);
         }
     }
 }
 
-/// Lesson 11's plots against ω with a ghost: b raised from 1800 to 3000 kg/s lowers the
+/// Lesson 13's plots against ω with a ghost: b raised from 1800 to 3000 kg/s lowers the
 /// power peak and the Bode gain, and the old curves stay under the new, named in the key.
 #[test]
 fn a_ghost_on_the_power_and_bode_plots() {
@@ -549,7 +628,7 @@ fn a_ghost_on_the_power_and_bode_plots() {
         // over 60 dB: there it is shown enlarged (z), as a student would look at it.
         for (fig, flips, zoom_at_80) in [("power", 1, false), ("bode", 2, true)] {
             for (w, h) in [(80, 24), (120, 40)] {
-                let mut app = app_with(Params::airplane_w(), 10, look);
+                let mut app = app_with(Params::airplane_w(), 12, look);
                 for _ in 0..flips {
                     keys(&mut app, &[KeyCode::Char('f')]);
                 }
@@ -590,7 +669,7 @@ fn a_ghost_of_x_without_colour() {
 /// g, then b changed: the key names the ghost's b; G clears it, and the ghost's lines go.
 #[test]
 fn g_then_b_shows_the_ghost_key_and_capital_g_clears_it() {
-    let mut app = app_with(Params::airplane_w(), 5, Look::default());
+    let mut app = app_with(Params::airplane_w(), 6, Look::default());
     keys(&mut app, &[KeyCode::Char('g')]);
     let same = screen(&mut app, 80, 24);
     assert!(same.contains("ghost: the same values"), "{same}");
@@ -650,7 +729,7 @@ fn a_sweep_in_progress() {
             snap!(format!("sweep_displacement{tag}_{w}x{h}"), text);
         }
     }
-    let mut app = sweeping(5, Look::default(), 2, 4.5);
+    let mut app = sweeping(6, Look::default(), 2, 4.5);
     let text = screen(&mut app, 120, 40);
     assert!(
         text.contains("swept swing") && text.contains("ω(t)"),
@@ -721,45 +800,45 @@ fn with_damping(damping: f64) -> Params {
     }
 }
 
-/// The figures of the audit at both sizes: lesson 6's A(ω) near the damping where its
-/// marks crowd, lesson 7's roots on the axes, double, far apart and at 0, the flat and
+/// The figures of the audit at both sizes: lesson 7's A(ω) near the damping where its
+/// marks crowd, lesson 8's roots on the axes, double, far apart and at 0, the flat and
 /// obtuse phase triangles, and the ASCII wing (also enlarged with z at 80×24).
 #[test]
 fn figures_that_never_mislead() {
     let w = Params::airplane_w();
     let mut cases: Vec<(String, Params, usize)> = Vec::new();
     for b in [1800, 1900, 3000] {
-        cases.push((format!("lesson06_b{b}"), with_damping(f64::from(b)), 5));
-    }
-    for b in [0, 5400, 9000] {
         cases.push((format!("lesson07_b{b}"), with_damping(f64::from(b)), 6));
     }
+    for b in [0, 5400, 9000] {
+        cases.push((format!("lesson08_b{b}"), with_damping(f64::from(b)), 7));
+    }
     cases.push((
-        "lesson07_k0".to_string(),
+        "lesson08_k0".to_string(),
         Params {
             stiffness: 0.0,
             omega: 1.0,
             ..w
         },
-        6,
+        7,
     ));
     cases.push((
-        "lesson05_triangle_flat_b100".to_string(),
+        "lesson06_triangle_flat_b100".to_string(),
         Params {
             damping: 100.0,
             ..w
         },
-        4,
+        5,
     ));
     cases.push((
-        "lesson05_triangle_flat_near_omega0".to_string(),
+        "lesson06_triangle_flat_near_omega0".to_string(),
         Params { omega: 2.99, ..w },
-        4,
+        5,
     ));
     cases.push((
-        "lesson05_triangle_obtuse".to_string(),
+        "lesson06_triangle_obtuse".to_string(),
         Params { omega: 4.0, ..w },
-        4,
+        5,
     ));
     for (name, params, lesson) in cases {
         for (cols, rows) in [(80, 24), (120, 40)] {
@@ -800,7 +879,7 @@ fn a_checkpoint_brings_a_topic_back_when_its_misconception_repeats() {
     let now = chrono::Utc::now();
     let topic = Topic::ResonantFrequency;
     // Once: recorded, and the topic's schedule is left alone.
-    let mut app = checkpoint_app(6);
+    let mut app = checkpoint_app(7);
     keys(&mut app, &[KeyCode::Char('c'), KeyCode::Char('a')]);
     settle(&mut app);
     let store = app.checkpoints.store.as_ref().unwrap();
@@ -810,7 +889,7 @@ fn a_checkpoint_brings_a_topic_back_when_its_misconception_repeats() {
         "reviewed after one meeting"
     );
     // Twice: a topic known well (next due weeks away) is due now.
-    let mut app = checkpoint_app(6);
+    let mut app = checkpoint_app(7);
     let store = app.checkpoints.store.as_mut().unwrap();
     for days in [60, 50, 30] {
         store.review(

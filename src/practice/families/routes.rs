@@ -185,14 +185,16 @@ fn trial_coefficients(s: &Sheet, v: usize) -> Parts {
                 "With x = t(C cos ω0t + D sin ω0t), x'' + ω0²x = 2ω0(D cos ω0t − C sin ω0t): equate with {} cos({w0}t).",
                 s.fpm
             ),
-            format!("So C = 0 and 2ω0·D = F0/m: D = {}/(2·{w0}).", s.fpm),
+            format!("So C = 0 and 2ω0·D = F0/m: D = {}/(2·{}).", s.fpm, s.w0),
         ];
         let solution = format!(
-            "The trial is in the CF (b = 0, ω = ω0 = {w0} s⁻¹), so x = t(C cos ω0t + D sin ω0t).\n\
+            "The trial is in the CF (b = 0, ω = ω0 = {} s⁻¹), so x = t(C cos ω0t + D sin ω0t).\n\
              x'' + ω0²x = 2ω0(D cos ω0t − C sin ω0t) = {} cos ω0t\n\
-             C = 0, D = F0/(2mω0) = {}/(2·{w0}) = {} m/s: x_p = {}·t·sin({w0}t).",
+             C = 0, D = (F0/m)/(2ω0) = {}/(2·{}) = {} m/s: x_p = {}·t·sin({w0}t).",
+            s.w0,
             s.fpm,
             s.fpm,
+            s.w0,
             num(d),
             num(d)
         );

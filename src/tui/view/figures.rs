@@ -18,13 +18,17 @@ use ratatui::widgets::{Paragraph, Widget};
 
 pub fn render(app: &App, fig: Figure, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let count = app.current_lesson().map_or(0, |l| l.figures.len());
+    // The text pane's "PgDn ↓ more" may stand at the right of the same border: a long
+    // title drops its ", f: next" rather than run into it (the footer names f).
+    let room = usize::from(area.width).saturating_sub(17);
     let title = if count > 1 {
-        format!(
-            " {} ({}/{}, f: next) ",
-            fig.title(),
-            app.figure % count + 1,
-            count
-        )
+        let which = format!("{}/{}", app.figure % count + 1, count);
+        let long = format!(" {} ({which}, f: next) ", fig.title());
+        if crate::text::width(&long) <= room {
+            long
+        } else {
+            format!(" {} ({which}) ", fig.title())
+        }
     } else {
         format!(" {} ", fig.title())
     };
