@@ -196,13 +196,13 @@ impl Topic {
             Topic::SineDrive => "a sine drive",
             Topic::ConstantDrive => "a constant force",
             Topic::RegimeFromSolution => "damping from a solution",
-            Topic::TrialCoefficients => "trial function coefficients C, D",
-            Topic::FirstOrderSystem => "first-order system: matrix, eigenvalues",
+            Topic::TrialCoefficients => "trial function C, D",
+            Topic::FirstOrderSystem => "first-order system",
             Topic::EulerStep => "Euler's method",
             Topic::TimeOfEvent => "time of an event",
             Topic::ParameterRange => "range of a parameter",
             Topic::InverseProblem => "parameters from a solution",
-            Topic::Bandwidth => "bandwidth and half-power points",
+            Topic::Bandwidth => "3 dB and half-power points",
             Topic::EnergyDecayQ => "Q from energy decay",
         }
     }
@@ -373,9 +373,9 @@ impl Topic {
             Topic::EnergyPerCycle | Topic::AveragePower => "energy-power",
             Topic::SettlingTime => "steady-state",
             Topic::PureResonance => "exponential-response",
-            Topic::ParticularSolution | Topic::SineDrive | Topic::ConstantDrive => {
-                "exponential-response"
-            }
+            Topic::ParticularSolution => "exponential-response",
+            // The trial function's lesson works the sine drive and the constant force.
+            Topic::SineDrive | Topic::ConstantDrive => "trial-function",
             Topic::GeneralSolution => "general-solution",
             Topic::IvpSolution => "initial-conditions",
             Topic::TrialCoefficients => "trial-function",

@@ -302,7 +302,7 @@ fn the_exam_clock_ticks_with_no_key_and_stops_costing_once_marked() {
 #[test]
 fn a_sweep_draws_while_it_runs_and_costs_nothing_once_stopped() {
     let mut t = Pty::start(&["--lesson", "3"]);
-    t.wait_for("3/12");
+    t.wait_for("3/14");
     let pid = t.child.process_id().unwrap();
     let quiet = |t: &Pty, what: &str| {
         std::thread::sleep(Duration::from_millis(300));

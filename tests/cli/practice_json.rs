@@ -91,6 +91,14 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
         "sine_drive",
         "constant_drive",
         "regime_from_solution",
+        "trial_coefficients",
+        "first_order_system",
+        "euler_step",
+        "time_of_event",
+        "parameter_range",
+        "inverse_problem",
+        "bandwidth",
+        "energy_decay_q",
     ];
     let words = [
         "undamped",
@@ -131,12 +139,15 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
         match &q["answer"] {
             Value::Array(v) => {
                 assert!(v.iter().all(Value::is_f64), "{q}");
-                let want = match topic {
-                    "roots" => 4,
-                    "constants" | "steady_state" => 2,
-                    _ => 1,
+                // The first-order system gives its matrix's bottom row or its
+                // eigenvalues.
+                let want: &[usize] = match topic {
+                    "roots" => &[4],
+                    "constants" | "steady_state" | "trial_coefficients" => &[2],
+                    "first_order_system" => &[2, 4],
+                    _ => &[1],
                 };
-                assert_eq!(v.len(), want, "{q}");
+                assert!(want.contains(&v.len()), "{q}");
             }
             Value::String(s) => {
                 assert!(words.contains(&s.as_str()), "{q}");
@@ -249,11 +260,12 @@ fn a_sine_or_constant_drive_is_named_in_the_params() {
 }
 
 /// What a student would type for an answer in the `--json` contract, to 6 figures.
-fn typed_answer(topic: &str, answer: &Value) -> String {
+fn typed_answer(answer: &Value) -> String {
     let n = |x: &Value| resonance::format::sig(x.as_f64().unwrap(), 6);
     match answer {
         Value::String(s) => s.clone(),
-        Value::Array(v) if topic == "roots" => {
+        // Two roots, or a first-order system's two eigenvalues: complex numbers.
+        Value::Array(v) if v.len() == 4 => {
             format!("{} + {}i, {} + {}i", n(&v[0]), n(&v[1]), n(&v[2]), n(&v[3]))
         }
         Value::Array(v) => v.iter().map(n).collect::<Vec<_>>().join(", "),
@@ -290,7 +302,7 @@ fn answers_for_seed_7() -> (Vec<Value>, Vec<String>, usize, usize) {
     let (_, questions) = json(7, 10);
     let mut lines: Vec<String> = questions
         .iter()
-        .map(|q| typed_answer(q["topic"].as_str().unwrap(), &q["answer"]))
+        .map(|q| typed_answer(&q["answer"]))
         .collect();
     lines[1] = String::new();
     lines[2] = "sqrt(".to_string();
@@ -299,7 +311,7 @@ fn answers_for_seed_7() -> (Vec<Value>, Vec<String>, usize, usize) {
         .find(|&i| {
             matches!(
                 questions[i]["topic"].as_str(),
-                Some("natural_frequency" | "quality_factor")
+                Some("natural_frequency" | "quality_factor" | "settling_time" | "period")
             )
         })
         .unwrap();
@@ -514,14 +526,8 @@ fn mark_reads_standard_input() {
     let (_, questions) = json(7, 2);
     let answers = format!(
         "{}\n{}\n",
-        typed_answer(
-            questions[0]["topic"].as_str().unwrap(),
-            &questions[0]["answer"]
-        ),
-        typed_answer(
-            questions[1]["topic"].as_str().unwrap(),
-            &questions[1]["answer"]
-        )
+        typed_answer(&questions[0]["answer"]),
+        typed_answer(&questions[1]["answer"])
     );
     let mut child = Command::new(env!("CARGO_BIN_EXE_resonance"))
         .args([

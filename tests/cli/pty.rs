@@ -344,7 +344,7 @@ fn assert_restored(tutor: &Tutor) {
 /// the "raw mode off" checks afterwards mean something.
 fn started(env: &[(&str, &str)]) -> Tutor {
     let tutor = Tutor::start(80, 24, &[], env);
-    tutor.wait_for_text("1/12 Resonance and the wing");
+    tutor.wait_for_text("1/14 Resonance and the wing");
     let screen = tutor.screen();
     assert!(
         screen.alternate_screen(),
@@ -365,14 +365,14 @@ fn lessons_keys_resize_and_the_minimum_size() {
     let mut t = Tutor::start(80, 24, &[], &[]);
     // Lesson 1, exactly as the library draws it at 80×24.
     wait_for_screen(&t, &[], 80, 24);
-    assert!(t.text().contains("1/12 Resonance and the wing"));
+    assert!(t.text().contains("1/14 Resonance and the wing"));
     assert!(!t.text().contains("ω_r = 2.646"));
 
     t.send(b"n");
-    t.wait_for_text("2/12 Modelling");
+    t.wait_for_text("2/14 Modelling");
 
-    t.send(b"6");
-    t.wait_for_text("6/12 The resonant frequency");
+    t.send(b"7");
+    t.wait_for_text("7/14 The resonant frequency");
     t.wait_for_text("ω_r = 2.646");
 
     // mass → stiffness → damping, then one fine step up each way the keys allow.
@@ -393,7 +393,7 @@ fn lessons_keys_resize_and_the_minimum_size() {
 
     let keys = [
         Action::NextLesson,
-        Action::GoLesson(5),
+        Action::GoLesson(6),
         Action::SelectNext,
         Action::SelectNext,
         Action::Step {
@@ -483,7 +483,7 @@ fn a_fifo_in_place_of_the_progress_file_is_named_and_never_blocks() {
     let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
     assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o644) }, 0);
     let mut t = Tutor::start(100, 30, &[], &[("XDG_DATA_HOME", data.to_str().unwrap())]);
-    t.wait_for_text("1/12 Resonance and the wing");
+    t.wait_for_text("1/14 Resonance and the wing");
     t.wait_for_text("FIFO");
     t.send(b"q");
     let (code, _) = t.wait_exit();
@@ -533,7 +533,7 @@ fn the_panic_key_does_nothing_without_the_variable() {
     let mut t = started(&[]);
     t.send(b"!n");
     // The key after it is still handled: the tutor did not die on `!`.
-    t.wait_for_text("2/12 Modelling");
+    t.wait_for_text("2/14 Modelling");
     t.send(b"q");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
@@ -629,7 +629,7 @@ fn the_mouse_wheel_scrolls_the_lesson_text_and_is_given_back_on_exit() {
     });
     // A click is no key: the lesson stays, and keys after it still work.
     t.send(b"\x1b[<0;40;5M\x1b[<0;40;5mn");
-    t.wait_for_text("2/12 Modelling");
+    t.wait_for_text("2/14 Modelling");
     t.send(b"q");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
@@ -644,7 +644,7 @@ fn a_paste_or_report_that_never_ends_does_not_swallow_the_keys_after_it() {
     t.send(b"\x1b[<0;10");
     std::thread::sleep(Duration::from_millis(300));
     t.send(b"n");
-    t.wait_for_text("2/12 Modelling");
+    t.wait_for_text("2/14 Modelling");
     // A paste that never ends: after its silence, q quits.
     t.send(b"\x1b[200~");
     std::thread::sleep(Duration::from_millis(1000));
@@ -703,7 +703,7 @@ fn ctrl_z_and_sigtstp_stop_with_the_terminal_restored_and_sigcont_redraws() {
         // Raw again, on the alternate screen, and drawn anew there (entering the
         // alternate screen blanks it).
         t.wait_until(&format!("{how}: the tutor redrawn after SIGCONT"), |s| {
-            s.alternate_screen() && s.contents().contains("1/12 Resonance and the wing")
+            s.alternate_screen() && s.contents().contains("1/14 Resonance and the wing")
         });
         let start = Instant::now();
         while t.cooked() {
@@ -715,9 +715,9 @@ fn ctrl_z_and_sigtstp_stop_with_the_terminal_restored_and_sigcont_redraws() {
         }
         // Keys act at once again.
         t.send(b"n");
-        t.wait_for_text("2/12 Modelling");
+        t.wait_for_text("2/14 Modelling");
         t.send(b"p");
-        t.wait_for_text("1/12 Resonance and the wing");
+        t.wait_for_text("1/14 Resonance and the wing");
     }
     t.send(b"q");
     let (code, _) = t.wait_exit();
@@ -806,8 +806,8 @@ fn term_dumb_gets_a_message_pointing_at_the_plain_text() {
 /// clears it; w starts a sweep (the footer follows its ω) and w stops it.
 #[test]
 fn g_keeps_a_ghost_capital_g_clears_it_and_w_sweeps() {
-    let mut t = Tutor::start(80, 24, &["--lesson", "6"], &[]);
-    t.wait_for_text("6/12 The resonant frequency");
+    let mut t = Tutor::start(80, 24, &["--lesson", "7"], &[]);
+    t.wait_for_text("7/14 The resonant frequency");
     t.send(b"g");
     t.wait_for_text("ghost: the same values");
     t.send(b"jjl");

@@ -439,16 +439,16 @@ fn no_sentence_appears_where_it_is_false() {
 
 #[test]
 fn the_hand_route_agrees_with_the_polar_form() {
-    // x_p = a·cos ωt + b·sin ωt read back from lesson 5's own numbers, against x_p(t).
+    // x_p = a·cos ωt + b·sin ωt read back from lesson 6's own numbers, against x_p(t).
     for (name, params) in regimes() {
         let a = Analysis::new(&params);
         let c = Curves::new(&a);
-        let five = printed(&a, &c)[4].replace('\n', " ");
+        let five = printed(&a, &c)[5].replace('\n', " ");
         let Some(form) = after(&five, "/N = ") else {
             continue;
         };
         let Some((cos, sin)) = resonance::describe::rationalised(&a) else {
-            panic!("{name}: lesson 5 shows a hand route without a bounded x_p");
+            panic!("{name}: lesson 6 shows a hand route without a bounded x_p");
         };
         // The first term printed is the cosine's unless its coefficient is 0.
         let form = form.split("  ").next().unwrap_or("").to_string();
@@ -476,7 +476,49 @@ fn the_hand_route_agrees_with_the_polar_form() {
     }
 }
 
-/// Lesson 5's hand route as printed at 80 columns: from "The same answer by hand" to the
+/// The trial function's C and D as lesson 5 prints them ("so C = 0.125 m and D = 0.3307
+/// m"), put back into the equation: m·x'' + b·x' + k·x − F0·cos ωt, with the derivatives
+/// by central differences, is rounding only; and √(C² + D²) is the polar form's A.
+#[test]
+fn the_trial_lesson_s_c_and_d_solve_the_equation() {
+    let mut checked = 0;
+    for (name, params) in regimes() {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        let text = printed(&a, &c)[4].replace('\n', " ");
+        let (Some(cc), Some(dd)) = (after(&text, "so C = "), after(&text, "m and D = ")) else {
+            continue;
+        };
+        let (cc, dd) = (numbers(&cc)[0], numbers(&dd)[0]);
+        let sign = |s: &str, v: f64| if s.starts_with('−') { -v } else { v };
+        let cc = sign(&after(&text, "so C = ").unwrap_or_default(), cc);
+        let dd = sign(&after(&text, "m and D = ").unwrap_or_default(), dd);
+        let w = params.omega;
+        let x = |t: f64| cc * (w * t).cos() + dd * (w * t).sin();
+        let h = 1e-4 / w.max(1.0);
+        let scale = params.force.abs();
+        for t in [0.2, 1.1, 3.7] {
+            let v = (x(t + h) - x(t - h)) / (2.0 * h);
+            let acc = (x(t + h) - 2.0 * x(t) + x(t - h)) / (h * h);
+            let r = params.mass * acc + params.damping * v + params.stiffness * x(t)
+                - params.force * (w * t).cos();
+            // Four printed figures: the residual is a few parts in 10⁴ of F0.
+            assert!(
+                r.abs() <= 2e-3 * scale,
+                "{name}: C = {cc}, D = {dd}: {r} at {t}"
+            );
+        }
+        let amp = a.amplitude().unwrap();
+        assert!(
+            (cc.hypot(dd) / amp - 1.0).abs() < 2e-3,
+            "{name}: {cc}, {dd}, A = {amp}"
+        );
+        checked += 1;
+    }
+    assert!(checked > 10, "{checked}");
+}
+
+/// Lesson 6's hand route as printed at 80 columns: from "The same answer by hand" to the
 /// paragraph after it.
 fn hand_route(params: Params) -> String {
     let a = Analysis::new(&params);
@@ -486,7 +528,7 @@ fn hand_route(params: Params) -> String {
         width: 80,
         ascii: false,
     };
-    let text = plain::lesson(&ls, 4, &a, &c, layout).unwrap();
+    let text = plain::lesson(&ls, 5, &a, &c, layout).unwrap();
     let start = text.find("The same answer by hand").unwrap();
     let end = text[start..]
         .find("Try this")
@@ -501,9 +543,9 @@ fn snapshot_the_hand_route_for_airplane_w_and_above_omega0() {
         prepend_module_to_snapshot => false,
         omit_expression => true,
     }, {
-        insta::assert_snapshot!("lesson05_hand_route_airplane_w", hand_route(Params::airplane_w()));
+        insta::assert_snapshot!("lesson06_hand_route_airplane_w", hand_route(Params::airplane_w()));
         insta::assert_snapshot!(
-            "lesson05_hand_route_above_omega0",
+            "lesson06_hand_route_above_omega0",
             hand_route(wing(|p| p.omega = 4.0))
         );
     });

@@ -11,7 +11,7 @@ use resonance::practice::{
 use std::f64::consts::PI;
 
 /// Questions of one topic from many seeds, plus that topic's share of a few JSON sets.
-fn sample(topic: Topic) -> Vec<Question> {
+pub(crate) fn sample(topic: Topic) -> Vec<Question> {
     let mut out: Vec<Question> = (0..60)
         .map(|i| question_on(topic, &mut Rng::for_item(0xA11CE, i)))
         .collect();
@@ -21,20 +21,20 @@ fn sample(topic: Topic) -> Vec<Question> {
     out
 }
 
-fn numbers(q: &Question) -> &[f64] {
+pub(crate) fn numbers(q: &Question) -> &[f64] {
     match &q.answer {
         Answer::Numbers(v) => v,
         other => panic!("{}: expected numbers, got {other:?}", q.prompt),
     }
 }
 
-fn close(a: f64, b: f64, rel: f64) -> bool {
+pub(crate) fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * b.abs().max(1e-12)
 }
 
 /// The two roots of m r² + b r + k = 0 by the quadratic formula in m, b, k, the faster
 /// (more negative, or −i) one second.
-fn quadratic_roots(p: &Params) -> [Complex64; 2] {
+pub(crate) fn quadratic_roots(p: &Params) -> [Complex64; 2] {
     let (m, b, k) = (p.mass, p.damping, p.stiffness);
     let disc = b * b - 4.0 * m * k;
     let s = Complex64::new(disc, 0.0).sqrt();
@@ -42,17 +42,17 @@ fn quadratic_roots(p: &Params) -> [Complex64; 2] {
 }
 
 /// The free/forced motion by classical RK4 with a fixed step.
-struct Integrator {
-    m: f64,
-    b: f64,
-    k: f64,
-    f0: f64,
-    w: f64,
-    drive: Drive,
+pub(crate) struct Integrator {
+    pub(crate) m: f64,
+    pub(crate) b: f64,
+    pub(crate) k: f64,
+    pub(crate) f0: f64,
+    pub(crate) w: f64,
+    pub(crate) drive: Drive,
 }
 
 impl Integrator {
-    fn new(p: &Params) -> Integrator {
+    pub(crate) fn new(p: &Params) -> Integrator {
         Integrator {
             m: p.mass,
             b: p.damping,
@@ -64,7 +64,7 @@ impl Integrator {
     }
 
     /// The question's own equation: its wing and its drive.
-    fn of(q: &Question) -> Integrator {
+    pub(crate) fn of(q: &Question) -> Integrator {
         Integrator {
             drive: q.drive,
             ..Integrator::new(&q.params)
@@ -79,7 +79,7 @@ impl Integrator {
         }
     }
 
-    fn free(p: &Params) -> Integrator {
+    pub(crate) fn free(p: &Params) -> Integrator {
         Integrator {
             f0: 0.0,
             ..Integrator::new(p)
@@ -90,7 +90,7 @@ impl Integrator {
         (self.force(t) - self.b * v - self.k * x) / self.m
     }
 
-    fn step(&self, t: f64, x: f64, v: f64, h: f64) -> (f64, f64) {
+    pub(crate) fn step(&self, t: f64, x: f64, v: f64, h: f64) -> (f64, f64) {
         let (k1x, k1v) = (v, self.accel(t, x, v));
         let (k2x, k2v) = (
             v + 0.5 * h * k1v,
@@ -108,7 +108,7 @@ impl Integrator {
     }
 
     /// A step small against every rate in the problem.
-    fn h(&self) -> f64 {
+    pub(crate) fn h(&self) -> f64 {
         let fastest = (self.k / self.m)
             .sqrt()
             .max(self.b / self.m)
@@ -118,7 +118,7 @@ impl Integrator {
     }
 
     /// Samples (t, x) from (x0, v0) at t = 0, h, 2h, … up to `t_end`, with step `h`.
-    fn run(&self, x0: f64, v0: f64, t_end: f64, h: f64) -> Vec<(f64, f64)> {
+    pub(crate) fn run(&self, x0: f64, v0: f64, t_end: f64, h: f64) -> Vec<(f64, f64)> {
         self.run_v(x0, v0, t_end, h)
             .into_iter()
             .map(|(t, x, _)| (t, x))
@@ -126,7 +126,7 @@ impl Integrator {
     }
 
     /// Samples (t, x, x') from (x0, v0) at t = 0, h, 2h, … up to `t_end`.
-    fn run_v(&self, x0: f64, v0: f64, t_end: f64, h: f64) -> Vec<(f64, f64, f64)> {
+    pub(crate) fn run_v(&self, x0: f64, v0: f64, t_end: f64, h: f64) -> Vec<(f64, f64, f64)> {
         let n = (t_end / h).ceil() as usize;
         let mut out = Vec::with_capacity(n + 1);
         let (mut x, mut v) = (x0, v0);
@@ -140,7 +140,7 @@ impl Integrator {
     }
 
     /// (x, x') at each of `times` (increasing, from 0), stepping at most `self.h()`.
-    fn at_times(&self, x0: f64, v0: f64, times: &[f64]) -> Vec<(f64, f64)> {
+    pub(crate) fn at_times(&self, x0: f64, v0: f64, times: &[f64]) -> Vec<(f64, f64)> {
         let (mut t, mut x, mut v) = (0.0, x0, v0);
         let mut out = Vec::with_capacity(times.len());
         for &target in times {
@@ -160,7 +160,7 @@ impl Integrator {
 }
 
 /// Zero crossings (linearly interpolated) of sampled x(t).
-fn crossings(samples: &[(f64, f64)]) -> Vec<f64> {
+pub(crate) fn crossings(samples: &[(f64, f64)]) -> Vec<f64> {
     samples
         .windows(2)
         .filter(|w| (w[0].1 > 0.0) != (w[1].1 > 0.0) && w[1].1 != 0.0)
@@ -210,7 +210,7 @@ fn measured_steady_state(p: &Params) -> (f64, f64) {
 }
 
 /// A(ω) = F0 / √((k − mω²)² + (bω)²), from m, b, k.
-fn amplitude_formula(p: &Params, w: f64) -> f64 {
+pub(crate) fn amplitude_formula(p: &Params, w: f64) -> f64 {
     let (m, b, k) = (p.mass, p.damping, p.stiffness);
     p.force.abs() / ((k - m * w * w).powi(2) + (b * w).powi(2)).sqrt()
 }
@@ -602,7 +602,7 @@ fn every_answer_is_finite_and_every_question_shows_its_numbers() {
 // ----- the question types beyond the first ten -----
 
 /// The number written right after `key` in `text` (the first occurrence).
-fn number_after(text: &str, key: &str) -> f64 {
+pub(crate) fn number_after(text: &str, key: &str) -> f64 {
     let start = text
         .find(key)
         .unwrap_or_else(|| panic!("no {key:?} in {text}"))
@@ -617,7 +617,7 @@ fn number_after(text: &str, key: &str) -> f64 {
 }
 
 /// The percentage a prompt states, e.g. 5 for "5%".
-fn percent_in(text: &str) -> f64 {
+pub(crate) fn percent_in(text: &str) -> f64 {
     let at = text.find('%').unwrap_or_else(|| panic!("no % in {text}"));
     let head: String = text[..at]
         .chars()
@@ -867,7 +867,7 @@ fn frequency_in_hertz_counts_cycles_per_second() {
 }
 
 /// Heights of the local maxima of x(t) (refined by a parabola through three samples).
-fn maxima(samples: &[(f64, f64)]) -> Vec<f64> {
+pub(crate) fn maxima(samples: &[(f64, f64)]) -> Vec<f64> {
     samples
         .windows(3)
         .filter(|w| w[1].1 > w[0].1 && w[1].1 >= w[2].1 && w[1].1 > 0.0)
@@ -1366,7 +1366,9 @@ fn wings_are_realistic() {
     let qs = many();
     let (mut light, mut critical, mut over, mut undamped, mut total) = (0, 0, 0, 0, 0);
     let mut amps = Vec::new();
-    for q in &qs {
+    // A range question's wing stands on the boundary it asks for (critical damping, or
+    // the last b with a peak), not a wing a student would meet.
+    for q in qs.iter().filter(|q| q.topic != Topic::ParameterRange) {
         let p = &q.params;
         assert!(
             (100.0..=5000.0).contains(&p.mass),
@@ -1741,6 +1743,66 @@ fn expression_texts_are_typable_and_give_the_sampled_values() {
     assert!(checked > 50, "{checked}");
 }
 
+/// The lesson a topic's feedback names teaches what the topic asks: its text, for the
+/// Airplane W wing, holds the words of the topic's question.
+#[test]
+fn the_lesson_a_topic_names_teaches_it() {
+    use resonance::model::{Analysis, Curves};
+    let lessons = resonance::lessons::builtin().unwrap();
+    let a = Analysis::new(&Params::airplane_w());
+    let c = Curves::new(&a);
+    let said = |id: &str| {
+        let l = lessons.iter().find(|l| l.id == id).unwrap();
+        l.paragraphs(&a, &c).join(" ")
+    };
+    let mut missing = Vec::new();
+    for t in Topic::ALL {
+        let words: &[&str] = match t {
+            Topic::NaturalFrequency => &["ω0² = k/m", "natural frequency"],
+            Topic::DampingCase | Topic::RegimeFromSolution => &["underdamped", "overdamped"],
+            Topic::Roots => &["r1 = ", "r2 = "],
+            Topic::DampedFrequency => &["ω_d = √(ω0² − p²)"],
+            Topic::ResonantFrequency | Topic::PeakAmplitude => &["ω_r = √(ω0² − 2p²)"],
+            Topic::QualityFactor => &["Q = ω0/(2p)"],
+            Topic::DesignDamping => &["A_max"],
+            Topic::Amplitude | Topic::Phase => &["A = |F0|/(m·|p(iω)|)", "lags"],
+            Topic::Constants | Topic::IvpSolution => &["c1", "c2", "x_p(0)"],
+            Topic::SteadyState => &["steady state"],
+            Topic::CriticalDamping => &["2√(mk)"],
+            Topic::Period => &["period", "2π/ω_d"],
+            Topic::FrequencyHz => &["Hz", "ω_d/2π"],
+            Topic::LogDecrement => &["logarithmic decrement", "2πζ"],
+            Topic::SettlingTime => &["4/p", "ln 50/p", "1% of A"],
+            Topic::EnergyPerCycle => &["π·b·ω0·A(ω0)²"],
+            Topic::AveragePower => &["P = "],
+            Topic::PureResonance => &["pure resonance"],
+            Topic::GeneralSolution => &["general solution"],
+            Topic::ParticularSolution => &["x_p = "],
+            Topic::SineDrive => &["sine drive"],
+            Topic::ConstantDrive => &["constant trial", "F0/k"],
+            Topic::TrialCoefficients => &["C cos ωt + D sin ωt", "equating coefficients"],
+            Topic::FirstOrderSystem => &["eigenvalues", "[[0, 1], [−k/m, −b/m]]"],
+            Topic::EulerStep => &["Euler", "percentage error"],
+            Topic::TimeOfEvent => &["π/ω_d", "arctan(ω_d/p)", "ln 2/p"],
+            Topic::ParameterRange => &["√(2mk)", "2√(mk)"],
+            Topic::InverseProblem => &["b = 2mp", "ω0² = ω_d² + p²"],
+            Topic::Bandwidth => &["3 dB points", "half-power points"],
+            Topic::EnergyDecayQ => &["e^(−2pt)", "Q = 1/(2ζ)"],
+        };
+        let text = said(t.lesson_id());
+        for w in words {
+            if !text.contains(w) {
+                missing.push(format!(
+                    "{} links to {}, which never says {w:?}",
+                    t.id(),
+                    t.lesson_id()
+                ));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "{missing:#?}");
+}
+
 #[test]
 fn topics_have_distinct_ids_labels_and_lessons_that_exist() {
     let lessons = resonance::lessons::builtin().unwrap();
@@ -1756,7 +1818,7 @@ fn topics_have_distinct_ids_labels_and_lessons_that_exist() {
             t.lesson_id()
         );
     }
-    assert_eq!(ids.len(), 26);
+    assert_eq!(ids.len(), 34);
 }
 
 /// Worked by hand: ω0² = k/m a whole number and p = b/(2m) a short decimal, except where
@@ -1764,7 +1826,10 @@ fn topics_have_distinct_ids_labels_and_lessons_that_exist() {
 #[test]
 fn hand_worked_wings_have_round_numbers() {
     for q in many() {
-        if q.topic == Topic::DesignDamping || q.prompt.contains("unknown constant b") {
+        // A designed b, or a wing set on the boundary a range question asks for.
+        if matches!(q.topic, Topic::DesignDamping | Topic::ParameterRange)
+            || q.prompt.contains("unknown constant b")
+        {
             continue;
         }
         let p = &q.params;

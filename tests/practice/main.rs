@@ -5,4 +5,5 @@ mod answers;
 mod fuzz_corpus;
 mod parser;
 mod progress;
+mod routes;
 mod session;

@@ -197,7 +197,8 @@ fn typed(q: &Question, digits: usize, scale: f64) -> String {
         Answer::Category(c) => c.label().to_string(),
         Answer::Expression(e) => e.text.clone(),
         Answer::Numbers(v) => match (q.topic, v.as_slice()) {
-            (Topic::Roots, [a, b, c, d]) => {
+            // Two roots (or a system's two eigenvalues), as complex numbers.
+            (_, [a, b, c, d]) => {
                 format!("{} + {}i, {} + {}i", f(*a), f(*b), f(*c), f(*d))
             }
             (_, vs) => vs.iter().map(|&x| f(x)).collect::<Vec<_>>().join(", "),

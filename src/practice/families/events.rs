@@ -334,7 +334,8 @@ fn parameter_range(s: &Sheet, v: usize) -> Parts {
             "the largest",
         ),
     };
-    let answer = boundary(c);
+    // The wing stands on the boundary (see `prepare`): the answer is its own b, k or m.
+    let answer = [b, k, m][unknown(v)];
     let ask_text = match ask(v) {
         0 => format!(
             "A wing section has {given}. It {property} only for a range of {what}: find the boundary value of that range."
