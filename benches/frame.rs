@@ -1,5 +1,5 @@
 //! The tutor's screen: one frame of each lesson at three sizes, and one parameter step on
-//! lesson 9 from key to terminal diff. `cargo bench --features bench --bench frame`;
+//! lesson 10 (the general solution) from key to terminal diff. `cargo bench --features bench --bench frame`;
 //! figures in BENCHMARKS.md. Bytes on the wire are measured (and held) by
 //! tests/tui/robust_wire.rs.
 
@@ -41,19 +41,20 @@ fn frames(c: &mut Criterion) {
     }
 }
 
-/// One fine step of the selected parameter (the mass, 900 ⇄ 910 kg) on lesson 9: update,
+/// One fine step of the selected parameter (the mass, 900 ⇄ 910 kg) on lesson 10, the general
+/// solution (lesson 9 before the trial function's lesson came in): update,
 /// which recomputes the Analysis, the Curves and the lesson text, then a draw, which
 /// renders and diffs against the previous frame, through the tutor's own backend wrapper
 /// (`Frugal`) into a test backend.
 fn keypress(c: &mut Criterion) {
-    let mut app = app(8, (120, 40));
+    let mut app = app(9, (120, 40));
     let mut terminal =
         Terminal::new(Frugal::new(TestBackend::new(120, 40))).expect("a test terminal");
     terminal
         .draw(|f| f.render_widget(&app, f.area()))
         .expect("draw");
     let mut up = true;
-    c.bench_function("keypress/step on lesson 9, 120x40", |b| {
+    c.bench_function("keypress/step on lesson 10, 120x40", |b| {
         b.iter(|| {
             update(&mut app, Action::Step { up, coarse: false });
             up = !up;
