@@ -14,8 +14,9 @@
 //!   bytes is skipped to its end, and one that stops arriving for [`ESC_TIMEOUT`] is
 //!   dropped, so the keys after it are keys again (`ESC[<0;10` then, later, `q` quits);
 //! - a bracketed paste (`ESC[200~ … ESC[201~`) is one event holding at most
-//!   [`MAX_PASTE`] bytes; one whose end never comes is closed after [`PASTE_TIMEOUT`] of
-//!   silence, and what follows is keys again.
+//!   [`MAX_PASTE`] bytes of text. It ends only at its end marker, or once [`MAX_PASTE_RUN`]
+//!   bytes have come: a paste that stalls on a slow link (a second, a minute) and then
+//!   goes on is still pasted text, never commands, so a pasted `q` cannot quit.
 //!
 //! The decoder does no I/O and keeps no clock of its own: the loop hands it bytes and the
 //! time they came, asks [`Decoder::deadline`] how long it may sleep, and calls
@@ -28,12 +29,13 @@ use std::time::{Duration, Instant};
 
 /// How long an `ESC` (or any unfinished sequence) waits for the rest of it.
 pub const ESC_TIMEOUT: Duration = Duration::from_millis(100);
-/// How long an unfinished paste waits for more of it before it is closed.
-pub const PASTE_TIMEOUT: Duration = Duration::from_millis(500);
 /// Longest control sequence kept; the rest of a longer one is skipped.
 pub const MAX_SEQUENCE: usize = 64;
 /// Most bytes of one paste kept; the rest is dropped.
 pub const MAX_PASTE: usize = 64 * 1024;
+/// Most bytes one paste may run to before it is ended without its end marker (a
+/// terminal that never sends it): what comes after that is keys again.
+pub const MAX_PASTE_RUN: usize = 1 << 20;
 
 const ESC: u8 = 0x1b;
 const PASTE_END: &[u8] = b"\x1b[201~";
@@ -59,10 +61,12 @@ enum State {
         bytes: Vec<u8>,
         need: usize,
     },
-    /// Inside a bracketed paste; `matched` bytes of its end marker seen.
+    /// Inside a bracketed paste; `matched` bytes of its end marker seen, `run` bytes
+    /// taken in all.
     Paste {
         text: Vec<u8>,
         matched: usize,
+        run: usize,
     },
 }
 
@@ -260,8 +264,8 @@ impl Decoder {
     /// until then, and must call [`Decoder::timeout`] if nothing came by that time.
     pub fn deadline(&self) -> Option<Instant> {
         match self.state {
-            State::Ground => None,
-            State::Paste { .. } => Some(self.last + PASTE_TIMEOUT),
+            // A paste waits for its end however long the link stalls.
+            State::Ground | State::Paste { .. } => None,
             _ => Some(self.last + ESC_TIMEOUT),
         }
     }
@@ -274,16 +278,14 @@ impl Decoder {
         self.last = now;
     }
 
-    /// Nothing came by [`Decoder::deadline`]: a lone `ESC` is the Esc key, a partial
-    /// sequence is dropped, and an unfinished paste is closed with what it holds.
+    /// Nothing came by [`Decoder::deadline`]: a lone `ESC` is the Esc key, and a partial
+    /// sequence is dropped. (A paste has no deadline.)
     pub fn timeout(&mut self, now: Instant, out: &mut Vec<Event>) {
         if self.deadline().is_none_or(|d| now < d) {
             return;
         }
-        match std::mem::replace(&mut self.state, State::Ground) {
-            State::Escape { alt } => out.push(key(KeyCode::Esc, alt_if(alt))),
-            State::Paste { text, .. } => out.push(paste(&text)),
-            _ => {}
+        if let State::Escape { alt } = std::mem::replace(&mut self.state, State::Ground) {
+            out.push(key(KeyCode::Esc, alt_if(alt)));
         }
     }
 
@@ -354,6 +356,7 @@ impl Decoder {
                                 self.state = State::Paste {
                                     text: Vec::new(),
                                     matched: 0,
+                                    run: 0,
                                 }
                             }
                             Finished::Nothing => {}
@@ -392,7 +395,9 @@ impl Decoder {
             State::Paste {
                 mut text,
                 mut matched,
+                run,
             } => {
+                let run = run + 1;
                 if b == PASTE_END[matched] {
                     matched += 1;
                     if matched == PASTE_END.len() {
@@ -408,7 +413,13 @@ impl Decoder {
                     }
                     matched = start;
                 }
-                self.state = State::Paste { text, matched };
+                if run >= MAX_PASTE_RUN {
+                    // The end marker never came: what is held is the paste.
+                    push_bounded(&mut text, &PASTE_END[..matched]);
+                    out.push(paste(&text));
+                    return;
+                }
+                self.state = State::Paste { text, matched, run };
             }
         }
     }
@@ -471,7 +482,7 @@ mod tests {
             d.feed(chunk, now, &mut out);
             now += gap;
         }
-        d.timeout(now + PASTE_TIMEOUT, &mut out);
+        d.timeout(now + ESC_TIMEOUT, &mut out);
         out
     }
 
@@ -546,7 +557,7 @@ mod tests {
 
     #[test]
     fn cut_off_reports_and_pastes_give_the_keys_back() {
-        let late = PASTE_TIMEOUT + Duration::from_millis(1);
+        let late = ESC_TIMEOUT + Duration::from_millis(1);
         // A mouse report cut off, then q after a pause.
         assert_eq!(
             keys(&decode(&[b"\x1b[<0;10", b"q"], late)),
@@ -557,14 +568,46 @@ mod tests {
             keys(&decode(&[b"\x1b[<0;10\x03"], Duration::ZERO)),
             [(KeyCode::Char('c'), KeyModifiers::CONTROL)]
         );
-        // A paste with no end: closed after the silence, then q is a key.
-        let events = decode(&[b"\x1b[200~abc", b"q"], late);
-        assert_eq!(events[0], Event::Paste("abc".into()));
-        assert_eq!(keys(&events), [(KeyCode::Char('q'), NONE)]);
         // A whole paste is one event, and its keys are not keys.
         let events = decode(&[b"\x1b[200~q\x1b[A\x1b[201~j"], Duration::ZERO);
         assert_eq!(events[0], Event::Paste("q\x1b[A".into()));
         assert_eq!(keys(&events), [(KeyCode::Char('j'), NONE)]);
+    }
+
+    #[test]
+    fn a_paste_that_stalls_is_still_pasted_text() {
+        // Its parts a second, then a minute apart (a slow link): one paste, no keys.
+        for gap in [Duration::from_secs(1), Duration::from_secs(60)] {
+            let events = decode(&[b"\x1b[200~abc", b"qnnn", b"\x1b[20", b"1~j"], gap);
+            assert_eq!(events[0], Event::Paste("abcqnnn".into()), "{gap:?}");
+            assert_eq!(keys(&events), [(KeyCode::Char('j'), NONE)], "{gap:?}");
+        }
+        // Waiting for the rest of a paste, the loop may sleep until input comes.
+        let mut d = Decoder::new();
+        d.feed(b"\x1b[200~ab", Instant::now(), &mut Vec::new());
+        assert_eq!(d.deadline(), None);
+        assert!(d.is_partial());
+    }
+
+    #[test]
+    fn a_paste_whose_end_never_comes_ends_at_its_bound() {
+        let mut run = b"\x1b[200~".to_vec();
+        run.extend(std::iter::repeat_n(b'x', MAX_PASTE_RUN - 1));
+        // The last byte of the run holds the start of an end marker: kept as text.
+        run.push(0x1b);
+        run.extend_from_slice(b"q");
+        let events = decode(&[&run], Duration::ZERO);
+        match &events[0] {
+            Event::Paste(s) => assert_eq!(s.len(), MAX_PASTE),
+            other => panic!("{other:?}"),
+        }
+        // What comes after the bound is keys again.
+        assert_eq!(keys(&events), [(KeyCode::Char('q'), NONE)]);
+        // One byte short of the bound, q is still pasted text.
+        let mut short = b"\x1b[200~".to_vec();
+        short.extend(std::iter::repeat_n(b'x', MAX_PASTE_RUN - 2));
+        short.extend_from_slice(b"q");
+        assert_eq!(keys(&decode(&[&short], Duration::ZERO)), []);
     }
 
     #[test]
