@@ -609,6 +609,16 @@ pub fn read(input: &str, form: Form) -> Result<Reading, ParseError> {
             "that answer is longer than {MAX_INPUT_CHARS} characters: {forms}"
         )));
     }
+    if let Some(c) = text.chars().find(|&c| crate::text::acts(c)) {
+        // Shown, not dropped: a pasted escape sequence or a right-to-left override is
+        // named, so the student sees why the answer reads other than it looks.
+        return Err(ParseError::new(format!(
+            "'{}' holds the control character {}, which no answer uses: type the answer \
+             again without it",
+            crate::text::values::cut(text),
+            crate::text::shown(c)
+        )));
+    }
     match word(text) {
         WordMatch::One(c) => return Ok(Reading::Word(c)),
         WordMatch::Ambiguous(names) => {

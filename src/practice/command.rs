@@ -136,7 +136,10 @@ pub fn run(
 ) -> Result<ExitCode, String> {
     if args.where_ {
         return match default_path() {
-            Some(path) => Ok(print(&format!("{}\n", path.display()))),
+            Some(path) => Ok(print(&format!(
+                "{}\n",
+                crate::text::sanitize(&path.display().to_string())
+            ))),
             None => Err(
                 "no data directory for the progress file: set XDG_DATA_HOME to an absolute path"
                     .to_string(),
@@ -146,7 +149,11 @@ pub fn run(
     if args.due {
         let (store, warnings) = super::progress::ProgressStore::open_default(args.no_save);
         for w in warnings {
-            eprintln!("resonance: {w}");
+            let _ = writeln!(
+                std::io::stderr(),
+                "resonance: {}",
+                crate::text::sanitize(&w)
+            );
         }
         let now = chrono::Utc::now();
         let standings = store.standings(now);
@@ -251,7 +258,7 @@ fn read_answers(file: &std::path::Path, count: u64) -> Result<Vec<String>, Strin
 /// One question's mark in `--mark`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MarkedAnswer {
-    /// The line as given (trimmed).
+    /// The line as given (trimmed), its control characters shown as escapes.
     pub given: String,
     /// The answer as read, if it could be.
     pub parsed: Option<String>,
@@ -261,13 +268,16 @@ pub struct MarkedAnswer {
     pub feedback: String,
 }
 
-/// Marks `answers[i]` against `questions[i]`; a missing or blank answer is skipped.
+/// Marks `answers[i]` against `questions[i]`; a missing or blank answer is skipped. What
+/// was given is kept with its control characters shown as escapes (it is printed and
+/// put in JSON), and an answer holding one is refused, naming it.
 pub fn mark_all(questions: &[Question], answers: &[String]) -> Vec<MarkedAnswer> {
     questions
         .iter()
         .enumerate()
         .map(|(i, q)| {
-            let given = answers.get(i).map_or("", |a| a.trim()).to_string();
+            let raw = answers.get(i).map_or("", |a| a.trim());
+            let given = crate::text::sanitize(raw);
             if given.is_empty() {
                 return MarkedAnswer {
                     given,
@@ -277,7 +287,7 @@ pub fn mark_all(questions: &[Question], answers: &[String]) -> Vec<MarkedAnswer>
                     feedback: "Not answered.".to_string(),
                 };
             }
-            match q.check(&given) {
+            match q.check(raw) {
                 Ok(m) => MarkedAnswer {
                     given,
                     parsed: Some(m.read_as),
@@ -377,7 +387,7 @@ pub fn mark_sheet(
             "Mark sheet: seed {seed}, {} question{}, answers from {}",
             questions.len(),
             if questions.len() == 1 { "" } else { "s" },
-            file.display()
+            crate::text::sanitize(&file.display().to_string())
         ),
         0,
         layout,

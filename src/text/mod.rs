@@ -26,29 +26,51 @@ pub fn output_width(flag: Option<u16>) -> usize {
     usize::from(cols)
 }
 
-/// Text from a file or a command line made safe for a terminal: every control character
-/// but newline and tab (C0, DEL and the C1 range, which can start escape sequences that
-/// set the clipboard, retitle the window or hide text) is shown as a visible escape —
-/// `^[` for ESC, `^G` for BEL, `^?` for DEL, `<U+009B>` for a C1 control — as `less` and
-/// `cat -v` show them.
+/// Text from outside the program (a file, a path, an answer, an error message) made safe
+/// for a terminal, a page or JSON: every character that could act instead of being read
+/// is shown as a visible escape, as `less` and `cat -v` show them. That is every control
+/// character but newline and tab (C0, DEL and the C1 range, which can start escape
+/// sequences that set the clipboard, retitle the window or hide text) — `^[` for ESC, `^G`
+/// for BEL, `^?` for DEL, `<U+009B>` for a C1 control — and the bidirectional embeddings,
+/// overrides and isolates (U+202A–U+202E, U+2066–U+2069), which reorder the text around
+/// them so that it reads other than it is: `<U+202E>`.
+///
+/// The one sanitiser: every string from outside goes through it on its way out.
 pub fn sanitize(s: &str) -> String {
-    if !s.chars().any(|c| c.is_control() && c != '\n' && c != '\t') {
+    if !s.chars().any(acts) {
         return s.to_string();
     }
     let mut out = String::with_capacity(s.len() + 8);
     for c in s.chars() {
-        match c {
-            '\n' | '\t' => out.push(c),
-            '\u{0}'..='\u{1f}' => {
-                out.push('^');
-                out.push(char::from(c as u8 + 0x40));
-            }
-            '\u{7f}' => out.push_str("^?"),
-            c if c.is_control() => out.push_str(&format!("<U+{:04X}>", u32::from(c))),
-            c => out.push(c),
+        if acts(c) {
+            out.push_str(&shown(c));
+        } else {
+            out.push(c);
         }
     }
     out
+}
+
+/// Whether [`sanitize`] shows `c` as an escape: a control character other than newline
+/// and tab, or a bidirectional control.
+pub fn acts(c: char) -> bool {
+    (c.is_control() && c != '\n' && c != '\t') || is_bidi_control(c)
+}
+
+/// The bidirectional embeddings and overrides (U+202A–U+202E) and isolates
+/// (U+2066–U+2069).
+pub fn is_bidi_control(c: char) -> bool {
+    matches!(c, '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}')
+}
+
+/// How [`sanitize`] shows one character that [`acts`]: `^[`, `^?`, `<U+202E>`.
+pub fn shown(c: char) -> String {
+    match c {
+        '\u{0}'..='\u{1f}' => format!("^{}", char::from(c as u8 + 0x40)),
+        '\u{7f}' => "^?".to_string(),
+        c if acts(c) => format!("<U+{:04X}>", u32::from(c)),
+        c => c.to_string(),
+    }
 }
 
 /// Display width of `s` in terminal columns.
@@ -470,6 +492,14 @@ mod tests {
             sanitize("\x1b]52;c;aGk=\x07 \u{9b}31m \x7f"),
             "^[]52;c;aGk=^G <U+009B>31m ^?"
         );
+        // Text that reads backwards after U+202E, and an isolate: shown, not obeyed.
+        assert_eq!(
+            sanitize("ok \u{202e}txt.exe\u{202c} \u{2066}x\u{2069}"),
+            "ok <U+202E>txt.exe<U+202C> <U+2066>x<U+2069>"
+        );
+        // Their neighbours are text: a left-to-right mark and a no-break space stay.
+        assert_eq!(sanitize("a\u{200e}\u{a0}b"), "a\u{200e}\u{a0}b");
+        assert!(!acts('\u{2029}') && acts('\u{2068}') && acts('\u{85}'));
     }
 
     #[test]

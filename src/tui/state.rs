@@ -292,7 +292,9 @@ impl App {
         );
         if let Some(dir) = &self.lessons_dir {
             line.push_str(" --lessons ");
-            line.push_str(&shell_quote(&dir.to_string_lossy()));
+            // The folder's name is shown, never obeyed: a control character in it is
+            // written as its escape (`^[`), as everywhere else.
+            line.push_str(&crate::text::sanitize(&shell_quote(&dir.to_string_lossy())));
         }
         if self.look.ascii {
             line.push_str(" --ascii");
@@ -1173,14 +1175,18 @@ pub fn typed_value(param: Param, text: &str) -> Result<f64, String> {
         Err(plain) => match parse(text) {
             Ok(Typed::Values(values)) => match values[..] {
                 [z] if z.im == 0.0 => param.parse(&z.re.to_string()).map_err(|e| e.to_string()),
-                [_] => Err(format!("{} is a real number: {text} is not", param.name())),
+                [_] => Err(format!(
+                    "{} is a real number: {} is not",
+                    param.name(),
+                    crate::text::sanitize(text.trim())
+                )),
                 _ => Err(format!("type one value for {}", param.name())),
             },
             Ok(Typed::Word(_)) => Err(plain.to_string()),
             Err(e) => Err(format!(
                 "could not read {} = {}: {e}",
                 param.name(),
-                text.trim()
+                crate::text::sanitize(text.trim())
             )),
         },
     }

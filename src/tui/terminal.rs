@@ -660,9 +660,17 @@ fn apply(app: &mut App, events: &mut Vec<Event>, after: &mut After) {
             }
             Event::Paste(text) => {
                 // Pasted text is typed into the box that has the keyboard; anywhere else a
-                // paste does nothing (its letters are not commands).
+                // paste does nothing (its letters are not commands). Line breaks and tabs
+                // are spaces; any other control character is typed as it came, so the box
+                // shows it (`^[`) and the answer is refused naming it, never altered
+                // silently.
                 if matches!(app.mode, Mode::Edit { .. } | Mode::Practice) {
-                    for c in text.chars().filter(|c| !c.is_control()) {
+                    for c in text.chars() {
+                        let c = if matches!(c, '\n' | '\r' | '\t') {
+                            ' '
+                        } else {
+                            c
+                        };
                         update(app, Action::Type(c));
                     }
                 }

@@ -325,18 +325,22 @@ pub(crate) fn block<'a>(title: impl Into<Line<'a>>, theme: &Theme) -> Block<'a> 
         .title_style(Style::default())
 }
 
-/// Text in the theme's alphabet, otherwise as it is (what a student typed).
+/// Text in the theme's alphabet, otherwise as it is (what a student typed), with any
+/// control character shown as an escape ([`crate::text::sanitize`]).
 pub(crate) fn alphabet(theme: &Theme, s: &str) -> String {
+    let s = crate::text::sanitize(s);
     if theme.look.ascii {
-        crate::text::to_ascii(s)
+        crate::text::to_ascii(&s)
     } else {
-        s.to_string()
+        s
     }
 }
 
-/// Text for the screen in the theme's alphabet, with one minus sign (− or -).
+/// Text for the screen in the theme's alphabet, with one minus sign (− or -). Every
+/// message the screen shows comes through here, so what it quotes from outside (a path,
+/// an answer, an error) shows its control characters as escapes.
 pub(crate) fn say(theme: &Theme, s: &str) -> String {
-    let s = crate::text::typeset(s);
+    let s = crate::text::typeset(&crate::text::sanitize(s));
     if theme.look.ascii {
         crate::text::to_ascii(&s)
     } else {

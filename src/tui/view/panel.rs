@@ -213,12 +213,15 @@ fn edit_row<'a>(symbol: &str, buffer: &str, cursor: usize, cols: usize, theme: &
     let cursor = cursor.min(chars.len());
     // The window of `room` cells (the cursor's included) that keeps the cursor in view.
     let start = (cursor + 1).saturating_sub(room);
-    let before: String = chars[start..cursor].iter().collect();
-    let under: String = chars.get(cursor).map_or(" ".to_string(), |c| c.to_string());
+    // A pasted control character is shown as its escape (`^[`), never sent raw.
+    let shown = |c: &char| crate::text::shown(*c);
+    let before: String = chars[start..cursor].iter().map(shown).collect();
+    let under: String = chars.get(cursor).map_or(" ".to_string(), shown);
     let after: String = chars
         .iter()
         .skip(cursor + 1)
         .take(room.saturating_sub(cursor - start + 1))
+        .map(shown)
         .collect();
     let used = crate::text::width(&head)
         + crate::text::width(&before)
