@@ -15,14 +15,23 @@
 //!   too. What is known is written as this version holds it (so a map entry it removed
 //!   stays removed). A file of a newer format than [`FORMAT_VERSION`] is never written:
 //!   the session's progress stays in memory, with one warning;
-//! - a symlinked file is followed: its target is replaced atomically (the link stays a
-//!   link), and a file's permissions are kept;
+//! - nothing is written where it should not be, as on a shared machine `less`, `vim` and
+//!   `tmux` take care: a link is followed only when it and the file it names belong to
+//!   the user running the tutor and that file is a regular file (its target is then
+//!   replaced atomically and the link stays a link); a link to nothing is never created
+//!   through; a folder or file of another user is never written; no folder is made
+//!   except the data folder and the file's own folder in it. Otherwise the store says
+//!   why, naming the path, and keeps the session in memory. A read-only file is read
+//!   and never written (said once). Files are made 0600 in a 0700 folder, and a file
+//!   replaced keeps its permissions;
 //! - only a regular file is read (a FIFO or device is refused, never opened for a read
 //!   that could block), of at most [`MAX_FILE`] bytes;
 //! - temporary files left by a process that died mid-save are removed at the next save;
-//! - a lock held by another tutor is waited for in the background, never by the caller:
-//!   [`ProgressStore::save`] then returns at once, and the save completes on its own
-//!   thread (dropping the store waits for it, and saves what is still unsaved);
+//! - a lock held by another tutor is waited for in the background, never by the caller,
+//!   for as long as it is held: [`ProgressStore::save`] then returns at once, and the save
+//!   completes on its own thread. At the end of a session ([`ProgressStore::finish`], or
+//!   dropping the store) the lock is waited for [`EXIT_WAIT`] at most; then the session
+//!   goes to a recovery file beside the progress file, merged in at the next start;
 //! - a failure like the last one is not reported again: a full disk is one warning
 //!   naming the file and the reason, not one per answer.
 
@@ -43,8 +52,11 @@ use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
 
 /// Version written into new files.
 pub const FORMAT_VERSION: u32 = 1;
-/// How long a save waits for another tutor holding the lock (in the background).
-pub const LOCK_WAIT: Duration = Duration::from_secs(10);
+/// How long the end of a session waits for another tutor's lock before it keeps the
+/// session in a recovery file instead (see [`ProgressStore::finish`]).
+pub const EXIT_WAIT: Duration = Duration::from_secs(3);
+/// How often a save waiting for the lock tries it again.
+const LOCK_POLL: Duration = Duration::from_millis(25);
 /// Largest progress file read, in bytes.
 pub const MAX_FILE: u64 = 16 << 20;
 /// A temporary file this old is left over whoever wrote it (a live save takes
@@ -225,6 +237,9 @@ pub fn path_from(xdg_data_home: Option<OsString>, platform: Option<PathBuf>) -> 
 #[derive(Debug, Clone)]
 pub struct ProgressStore {
     path: Option<PathBuf>,
+    /// The data folder (`$XDG_DATA_HOME`) that the file's own folder is made in: a save
+    /// may make both. None: only the file's own folder may be made.
+    data_dir: Option<PathBuf>,
     /// What the file held when last read or written by this store.
     base: ProgressData,
     /// `base` with this store's changes.
@@ -234,6 +249,9 @@ pub struct ProgressStore {
     raw: Value,
     /// The format of a file newer than this version, which is never written.
     newer: Option<u32>,
+    /// Why this store never writes its file, said once when it was opened: a link it may
+    /// not follow, a folder or file of another user, a read-only file, or no file at all.
+    refused: Option<String>,
     /// A save running in the background (waiting for another tutor's lock).
     pending: Option<Pending>,
     /// A save was asked for and has not been done yet (it waits for the pending one).
@@ -242,12 +260,21 @@ pub struct ProgressStore {
     last_failure: Option<String>,
 }
 
-/// A save on its own thread: what the store held when it started, and where its
-/// outcome lands.
+/// A save on its own thread: what the store held when it started, where its outcome
+/// lands, and what it shares with the store while it waits for the lock.
 #[derive(Debug, Clone)]
 struct Pending {
     snapshot: ProgressData,
     outcome: Arc<Mutex<Option<Result<Saved, ProgressError>>>>,
+    control: Arc<Mutex<Control>>,
+}
+
+/// Between a background save and its store: the store gave up on it (the session ended
+/// while the lock stayed held), or it took the lock and is writing.
+#[derive(Debug, Default)]
+struct Control {
+    cancelled: bool,
+    started: bool,
 }
 
 /// What a finished save wrote.
@@ -267,29 +294,81 @@ enum Read {
     MovedAside(String),
 }
 
+/// How a session's progress ended up ([`ProgressStore::finish`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum End {
+    /// On disk, or nothing was left to save, or the store is in memory by choice.
+    Saved,
+    /// Another tutor held the lock past the wait: the session is in this recovery file
+    /// beside the progress file, and is merged into it at the next start.
+    Recovered(PathBuf),
+    /// Not saved, and why.
+    NotSaved(String),
+}
+
 impl ProgressStore {
     /// A store that is never written (`--no-save`).
     pub fn in_memory() -> ProgressStore {
         ProgressStore {
             path: None,
+            data_dir: None,
             base: ProgressData::default(),
             data: ProgressData::default(),
             raw: Value::Object(serde_json::Map::new()),
             newer: None,
+            refused: None,
             pending: None,
             wanted: false,
             last_failure: None,
         }
     }
 
+    /// A store that cannot save, for this reason (said as the warning, and again when
+    /// the session ends unsaved).
+    fn refusing(path: Option<PathBuf>, why: String) -> (ProgressStore, Vec<String>) {
+        let mut store = ProgressStore::in_memory();
+        store.path = path;
+        store.refused = Some(why.clone());
+        (store, vec![why])
+    }
+
     /// Loads `path` (a missing file is an empty record). An unparseable file is moved aside
     /// and reported in the warnings. An error means the file exists but cannot be read
     /// (permissions, a directory in the way); nothing was changed on disk.
+    ///
+    /// A file this store may not write (see [`inspect`]) is not read either: the store
+    /// keeps the session in memory, and the warning names the path and why. A read-only
+    /// file is read and never written. Sessions kept in recovery files beside the file
+    /// (see [`ProgressStore::finish`]) are merged into it, when no other tutor is saving.
     pub fn open(path: impl Into<PathBuf>) -> Result<(ProgressStore, Vec<String>), ProgressError> {
-        let path = path.into();
+        ProgressStore::open_in(path.into(), None)
+    }
+
+    fn open_in(
+        path: PathBuf,
+        data_dir: Option<PathBuf>,
+    ) -> Result<(ProgressStore, Vec<String>), ProgressError> {
         let mut warnings = Vec::new();
+        let mut read_only = false;
+        let folder_ok = match check_folder(&path, data_dir.as_deref(), false) {
+            Err(Folder::Refused(why)) => {
+                return Ok(ProgressStore::refusing(Some(path), kept_in_memory(&why)));
+            }
+            Err(Folder::Io(_)) => false,
+            Ok(()) => true,
+        };
+        if folder_ok {
+            match inspect(&path) {
+                Err(Refusal::Refused(why)) => {
+                    return Ok(ProgressStore::refusing(Some(path), kept_in_memory(&why)));
+                }
+                Err(Refusal::ReadOnly) => read_only = true,
+                Ok(_) => {}
+            }
+        }
         let mut store = ProgressStore::in_memory();
-        match read(&path)? {
+        store.data_dir = data_dir;
+        match read(&path, !read_only)? {
             Read::Missing => {}
             Read::Parsed(mut d, raw) => {
                 store.newer = newer(&d);
@@ -299,11 +378,18 @@ impl ProgressStore {
             }
             Read::MovedAside(w) => warnings.push(w),
         }
-        if let Some(v) = store.newer {
+        if read_only {
+            let why = read_only_warning(&path);
+            warnings.push(why.clone());
+            store.refused = Some(why);
+        } else if let Some(v) = store.newer {
             warnings.push(newer_warning(&path, v));
         }
         store.base = store.data.clone();
         store.path = Some(path);
+        if store.refused.is_none() && store.newer.is_none() {
+            warnings.extend(store.take_in_recoveries());
+        }
         Ok((store, warnings))
     }
 
@@ -314,21 +400,33 @@ impl ProgressStore {
             return (ProgressStore::in_memory(), Vec::new());
         }
         let Some(path) = default_path() else {
-            return (
-                ProgressStore::in_memory(),
-                vec![
-                    "no data directory found (set XDG_DATA_HOME): progress is kept for this session only"
-                        .to_string(),
-                ],
+            return ProgressStore::refusing(
+                None,
+                "no data directory found (set XDG_DATA_HOME): progress is kept for this session only"
+                    .to_string(),
             );
         };
-        match ProgressStore::open(path) {
+        let data_dir = path.parent().and_then(Path::parent).map(Path::to_path_buf);
+        match ProgressStore::open_in(path, data_dir) {
             Ok(opened) => opened,
-            Err(e) => (
-                ProgressStore::in_memory(),
-                vec![format!("{e}; progress is kept for this session only")],
+            Err(e) => ProgressStore::refusing(
+                None,
+                format!("{e}; progress is kept for this session only"),
             ),
         }
+    }
+
+    /// Why this session's progress is not all on disk, if it is not: what the store said
+    /// when it was opened (a link it may not follow, a read-only file, a newer file), or
+    /// the last save's failure. None while saves succeed, or wait for another tutor.
+    pub fn problem(&self) -> Option<String> {
+        if let Some(why) = &self.refused {
+            return Some(why.clone());
+        }
+        if let (Some(path), Some(v)) = (&self.path, self.newer) {
+            return Some(newer_warning(path, v));
+        }
+        self.last_failure.clone()
     }
 
     /// The file saved to, or None in memory.
@@ -497,18 +595,23 @@ impl ProgressStore {
     /// Writes the progress: under the lock, re-reads the file, adds this store's changes
     /// since it was loaded to what another tutor may have saved meanwhile, and replaces
     /// the file atomically. Returns warnings (a file found corrupt and moved aside). In
-    /// memory it does nothing.
+    /// memory, or when the store refused the file on opening, it does nothing.
     ///
     /// Never waits for another tutor: when the lock is held, the save goes on in the
-    /// background and this returns at once; its outcome (and anything changed
-    /// meanwhile) is taken up by the next call, or by dropping the store. A failure just
-    /// like the last one reported is not reported again.
+    /// background, waiting for as long as the lock is held, and this returns at once; its
+    /// outcome (and anything changed meanwhile) is taken up by the next call, or by
+    /// [`ProgressStore::finish`]. A failure just like the last one reported is not
+    /// reported again.
     pub fn save(&mut self) -> Result<Vec<String>, ProgressError> {
         let Some(path) = self.path.clone() else {
             return Ok(Vec::new());
         };
+        if self.refused.is_some() {
+            // Said once, when the file was opened; it is never written.
+            return Ok(Vec::new());
+        }
         self.wanted = true;
-        let mut warnings = match self.collect(false) {
+        let mut warnings = match self.collect(None) {
             Some(Ok(w)) => w,
             Some(Err(e)) => return self.report(e),
             // Still running: this save's changes go in when it is done.
@@ -520,29 +623,25 @@ impl ProgressStore {
             self.wanted = false;
             return Ok(warnings);
         }
-        let target = resolve(&path);
-        let fail = |action: &'static str| {
-            let path = path.clone();
-            move |source: io::Error| ProgressError {
-                path,
-                action,
-                source,
-            }
+        let place = match place(&path, self.data_dir.as_deref()) {
+            Ok(p) => p,
+            Err(e) => return self.report(e),
         };
-        if let Some(dir) = target.parent().filter(|d| !d.as_os_str().is_empty())
-            && let Err(e) = fs::create_dir_all(dir).map_err(fail("create the folder of"))
-        {
-            return self.report(e);
-        }
-        let lock = match try_lock(&target) {
+        let lock = match try_lock(&path) {
             Ok(Some(lock)) => lock,
             Ok(None) => {
-                self.in_background(path, target);
+                self.in_background(path);
                 return Ok(warnings);
             }
-            Err(e) => return self.report(fail("lock")(e)),
+            Err(source) => {
+                return self.report(ProgressError {
+                    path,
+                    action: "lock",
+                    source,
+                });
+            }
         };
-        let outcome = save_locked(&path, &target, &self.base, &self.data, &self.raw);
+        let outcome = save_locked(&path, &place, &self.base, &self.data, &self.raw);
         drop(lock);
         match outcome {
             Ok(saved) => {
@@ -553,58 +652,129 @@ impl ProgressStore {
         }
     }
 
-    /// Waits for a save running in the background, then saves what is still unsaved,
-    /// waiting for the lock (up to [`LOCK_WAIT`]) if another tutor holds it. For the end
-    /// of a session; dropping the store does the same.
-    pub fn flush(&mut self) -> Result<Vec<String>, ProgressError> {
-        let mut warnings = match self.collect(true) {
-            Some(Ok(w)) => w,
-            Some(Err(e)) => {
-                self.wanted = false;
-                return Err(e);
+    /// Ends the session's saving: a save waiting in the background for another tutor's
+    /// lock is given until `wait` has passed, and what is still unsaved is saved, waiting
+    /// for the lock until then too. `waiting` is called (once, with the lock file) when
+    /// that wait begins, so that the caller can say why it pauses. If the lock is still
+    /// held after `wait`, the session is written to a recovery file beside the progress
+    /// file, which the next start merges in: nothing is lost to a lock.
+    pub fn finish(&mut self, wait: Duration, mut waiting: impl FnMut(&Path)) -> End {
+        let deadline = Instant::now() + wait;
+        let mut told = false;
+        let mut tell = |path: &Path| {
+            if !told {
+                told = true;
+                waiting(&lock_path(path));
             }
-            None => Vec::new(),
         };
-        if !self.wanted {
-            return Ok(warnings);
+        let mut failure = None;
+        if let (Some(pending), Some(path)) = (&self.pending, &self.path) {
+            if !pending.done() {
+                tell(path);
+            }
+            if let Some(Err(e)) = self.collect(Some(deadline)) {
+                failure = Some(e.to_string());
+            }
+        }
+        self.wanted = false;
+        if !self.is_dirty() {
+            return failure.map_or(End::Saved, End::NotSaved);
+        }
+        if let Some(why) = &self.refused {
+            return End::NotSaved(why.clone());
         }
         let Some(path) = self.path.clone() else {
-            return Ok(warnings);
+            // In memory by choice (--no-save).
+            return End::Saved;
         };
-        self.wanted = false;
-        if self.newer.is_some() {
-            return Ok(warnings);
+        if let Some(v) = self.newer {
+            return End::NotSaved(newer_warning(&path, v));
         }
-        let target = resolve(&path);
-        let lock = lock(&target).map_err(|source| ProgressError {
-            path: path.clone(),
-            action: "lock",
-            source,
-        })?;
-        let saved = save_locked(&path, &target, &self.base, &self.data, &self.raw)?;
+        let place = match place(&path, self.data_dir.as_deref()) {
+            Ok(p) => p,
+            Err(e) => return End::NotSaved(e.to_string()),
+        };
+        let lock = loop {
+            match try_lock(&path) {
+                Ok(Some(lock)) => break lock,
+                Ok(None) if Instant::now() < deadline => {
+                    tell(&path);
+                    std::thread::sleep(LOCK_POLL);
+                }
+                Ok(None) => return self.recover(&path),
+                Err(source) => {
+                    let e = ProgressError {
+                        path,
+                        action: "lock",
+                        source,
+                    };
+                    return End::NotSaved(e.to_string());
+                }
+            }
+        };
+        let outcome = save_locked(&path, &place, &self.base, &self.data, &self.raw);
         drop(lock);
-        warnings.extend(self.apply(saved, None));
-        Ok(warnings)
+        match outcome {
+            Ok(saved) => {
+                self.apply(saved, None);
+                End::Saved
+            }
+            Err(e) => End::NotSaved(e.to_string()),
+        }
     }
 
-    /// Takes up a finished background save (waiting for it if `wait`): Some(outcome)
-    /// when one finished, None when none ran or it is still running.
-    fn collect(&mut self, wait: bool) -> Option<Result<Vec<String>, ProgressError>> {
+    /// The session written to a recovery file beside `path`, which stayed locked.
+    fn recover(&mut self, path: &Path) -> End {
+        match write_recovery(path, &self.base, &self.data) {
+            Ok(file) => {
+                // Kept there: this store has nothing left to save.
+                self.base = self.data.clone();
+                End::Recovered(file)
+            }
+            Err(e) => End::NotSaved(format!(
+                "{} stayed locked by another resonance, and the session could not be kept \
+                 beside it either: {e}",
+                path.display()
+            )),
+        }
+    }
+
+    /// Takes up a finished background save: Some(outcome) when one finished, None when
+    /// none ran or it is still running. With `until`, waits for it until then; one still
+    /// waiting for the lock at that moment is given up on (its changes stay unsaved in
+    /// this store), and one already writing is waited for.
+    fn collect(&mut self, until: Option<Instant>) -> Option<Result<Vec<String>, ProgressError>> {
         let pending = self.pending.as_ref()?;
-        let start = Instant::now();
+        let mut until = until;
+        let mut writing = false;
         let outcome = loop {
             if let Ok(mut slot) = pending.outcome.lock()
                 && let Some(outcome) = slot.take()
             {
                 break outcome;
             }
-            // The thread gives up on the lock after LOCK_WAIT; this only guards
-            // against a thread that died.
-            if !wait || start.elapsed() > LOCK_WAIT * 2 {
-                if wait {
-                    self.pending = None;
+            match until {
+                None => return None,
+                Some(t) if Instant::now() >= t => {
+                    if writing {
+                        // A thread that died while writing: nothing more will come.
+                        self.pending = None;
+                        return None;
+                    }
+                    writing = pending.control.lock().is_ok_and(|mut c| {
+                        if !c.started {
+                            c.cancelled = true;
+                        }
+                        c.started
+                    });
+                    if !writing {
+                        self.pending = None;
+                        return None;
+                    }
+                    // It holds the lock: its write takes moments.
+                    until = Some(Instant::now() + Duration::from_secs(10));
                 }
-                return None;
+                Some(_) => {}
             }
             std::thread::sleep(Duration::from_millis(5));
         };
@@ -640,23 +810,44 @@ impl ProgressStore {
         warnings
     }
 
-    /// Starts the save on its own thread, which waits for the lock.
-    fn in_background(&mut self, path: PathBuf, target: PathBuf) {
+    /// Starts the save on its own thread, which waits for the lock for as long as another
+    /// tutor holds it (or until [`ProgressStore::finish`] gives up on it).
+    fn in_background(&mut self, path: PathBuf) {
         let outcome = Arc::new(Mutex::new(None));
-        let slot = Arc::clone(&outcome);
+        let control = Arc::new(Mutex::new(Control::default()));
+        let (slot, shared) = (Arc::clone(&outcome), Arc::clone(&control));
         let (base, data, raw) = (self.base.clone(), self.data.clone(), self.raw.clone());
+        let data_dir = self.data_dir.clone();
         let work = move || {
-            let result = lock(&target)
-                .map_err(|source| ProgressError {
-                    path: path.clone(),
-                    action: "lock",
-                    source,
-                })
-                .and_then(|lock| {
-                    let saved = save_locked(&path, &target, &base, &data, &raw);
-                    drop(lock);
-                    saved
-                });
+            let result = loop {
+                if shared.lock().map_or(true, |c| c.cancelled) {
+                    return;
+                }
+                match try_lock(&path) {
+                    Ok(Some(lock)) => {
+                        let go = shared.lock().is_ok_and(|mut c| {
+                            c.started = !c.cancelled;
+                            c.started
+                        });
+                        if !go {
+                            return;
+                        }
+                        // Checked again: the file may have changed while the lock was held.
+                        let saved = place(&path, data_dir.as_deref())
+                            .and_then(|place| save_locked(&path, &place, &base, &data, &raw));
+                        drop(lock);
+                        break saved;
+                    }
+                    Ok(None) => std::thread::sleep(LOCK_POLL),
+                    Err(source) => {
+                        break Err(ProgressError {
+                            path: path.clone(),
+                            action: "lock",
+                            source,
+                        });
+                    }
+                }
+            };
             if let Ok(mut slot) = slot.lock() {
                 *slot = Some(result);
             }
@@ -670,7 +861,36 @@ impl ProgressStore {
             self.pending = Some(Pending {
                 snapshot: self.data.clone(),
                 outcome,
+                control,
             });
+        }
+    }
+
+    /// Sessions kept in recovery files beside the file, merged in now if no other tutor
+    /// holds the lock (else whoever saves next takes them in).
+    fn take_in_recoveries(&mut self) -> Vec<String> {
+        let Some(path) = self.path.clone() else {
+            return Vec::new();
+        };
+        if recoveries(&path).is_empty() {
+            return Vec::new();
+        }
+        let Ok(place) = place(&path, self.data_dir.as_deref()) else {
+            return Vec::new();
+        };
+        let Ok(Some(lock)) = try_lock(&path) else {
+            return Vec::new();
+        };
+        let outcome = save_locked(&path, &place, &self.base, &self.data, &self.raw);
+        drop(lock);
+        match outcome {
+            Ok(saved) => self.apply(saved, None),
+            Err(e) => self
+                .report(e)
+                .err()
+                .map(|e| e.to_string())
+                .into_iter()
+                .collect(),
         }
     }
 
@@ -685,12 +905,20 @@ impl ProgressStore {
     }
 }
 
+impl Pending {
+    /// Whether its outcome is in.
+    fn done(&self) -> bool {
+        self.outcome.lock().is_ok_and(|o| o.is_some())
+    }
+}
+
 impl Drop for ProgressStore {
     /// A save that was asked for is done before the store goes: a background one is
-    /// waited for, and changes made after it are saved.
+    /// waited for (up to [`EXIT_WAIT`]), changes made after it are saved, and a lock
+    /// still held then leaves them in a recovery file.
     fn drop(&mut self) {
         if self.wanted || self.pending.is_some() {
-            let _ = self.flush();
+            let _ = self.finish(EXIT_WAIT, |_| {});
         }
     }
 }
@@ -708,11 +936,24 @@ fn newer_warning(path: &Path, version: u32) -> String {
     )
 }
 
-/// Under the lock: reads the file again, merges, writes the known fields over the whole
-/// document (keeping what this version does not know), and replaces the file.
+fn read_only_warning(path: &Path) -> String {
+    format!(
+        "{} is read-only: it is left as it is, and this session's progress is kept in memory only",
+        path.display()
+    )
+}
+
+/// A refusal, and what the store does instead.
+fn kept_in_memory(why: &str) -> String {
+    format!("{why}: progress is kept in memory for this session")
+}
+
+/// Under the lock: reads the file again, takes in the sessions kept in recovery files,
+/// merges, writes the known fields over the whole document (keeping what this version
+/// does not know), and replaces the file; then the recovery files taken in are removed.
 fn save_locked(
     path: &Path,
-    target: &Path,
+    place: &Place,
     base: &ProgressData,
     data: &ProgressData,
     raw: &Value,
@@ -724,9 +965,10 @@ fn save_locked(
             source,
         }
     };
+    let target = place.file.as_path();
     remove_stale_temps(target);
     let mut warnings = Vec::new();
-    let (on_disk, mut doc) = match read(target).map_err(|e| ProgressError {
+    let (on_disk, mut doc) = match read(target, true).map_err(|e| ProgressError {
         path: path.to_path_buf(),
         ..e
     })? {
@@ -750,16 +992,23 @@ fn save_locked(
             newer: Some(v),
         });
     }
-    let merged = merge(&on_disk, base, data);
     let encode =
         |d: &ProgressData| serde_json::to_value(d).map_err(|e| fail("encode")(io::Error::other(e)));
     let unknown = Unknown::of(&doc, &encode(&on_disk)?);
+    let (with_recovered, taken) = take_recoveries(path, on_disk, &mut warnings);
+    let merged = merge(&with_recovered, base, data);
     doc = encode(&merged)?;
     unknown.add_to(&mut doc);
     let mut text =
         serde_json::to_string_pretty(&doc).map_err(|e| fail("encode")(io::Error::other(e)))?;
     text.push('\n');
-    write_atomic(target, text.as_bytes()).map_err(fail("write"))?;
+    write_replacing(target, text.as_bytes(), place.mode).map_err(fail("write"))?;
+    for file in &taken {
+        let _ = fs::remove_file(file);
+    }
+    if !taken.is_empty() {
+        sync_parent(path);
+    }
     Ok(Saved {
         merged,
         raw: doc,
@@ -824,24 +1073,375 @@ impl Unknown {
     }
 }
 
-/// The file a path names, symlinks followed (relative ones from the link's folder), so
-/// that a save replaces the target and the link stays. A dangling link names the file it
-/// would create.
-fn resolve(path: &Path) -> PathBuf {
-    let mut p = path.to_path_buf();
+/// What a save may replace: checked at every save, since links and files can change while
+/// the tutor runs.
+#[derive(Debug, Clone)]
+struct Place {
+    /// The regular file a save replaces: the path itself, or the file its links name; the
+    /// path itself when there is no file yet.
+    file: PathBuf,
+    /// The permission bits of the file replaced, which the new one keeps; None for a new
+    /// file (made 0600).
+    mode: Option<u32>,
+}
+
+/// Why a progress file is not written.
+#[derive(Debug, Clone, PartialEq)]
+enum Refusal {
+    /// The file's own permissions say so: it is read, never written.
+    ReadOnly,
+    /// A link that may not be followed, or a file of another user; why, naming the path.
+    Refused(String),
+}
+
+/// The folder of a progress file could not be used.
+enum Folder {
+    /// Another user's, or a link that may not be followed; why, naming it.
+    Refused(String),
+    /// It could not be read or made.
+    Io(io::Error),
+}
+
+/// The folder `path` is in (`.` for a bare file name).
+fn folder_of(path: &Path) -> PathBuf {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+/// The user id of the owner of `m` when that is another user than the one running the
+/// tutor (its effective id, as the kernel judges access); None when it is ours.
+fn others(m: &fs::Metadata) -> Option<u32> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        // SAFETY: geteuid has no preconditions and cannot fail.
+        let me = unsafe { libc::geteuid() };
+        (m.uid() != me).then_some(m.uid())
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = m;
+        None
+    }
+}
+
+/// The permission bits of a file, and whether they let its owner write it.
+fn mode_of(m: &fs::Metadata) -> (u32, bool) {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let mode = m.permissions().mode() & 0o7777;
+        (mode, mode & 0o200 != 0)
+    }
+    #[cfg(not(unix))]
+    {
+        (0o600, !m.permissions().readonly())
+    }
+}
+
+/// Whether a save may write `path`, and what it then replaces. As `less`, `vim` and
+/// `tmux` treat files on a shared machine, a link is followed only when every link on
+/// the way and the file it ends at belong to the user running the tutor, and that file is
+/// a regular file; a link to nothing is never created through; a file of another user is
+/// never written; a read-only file is never overwritten.
+fn inspect(path: &Path) -> Result<Place, Refusal> {
+    let shown = |p: &Path| p.display().to_string();
+    let mut at = path.to_path_buf();
     for _ in 0..40 {
-        match fs::symlink_metadata(&p) {
-            Ok(m) if m.file_type().is_symlink() => match fs::read_link(&p) {
-                Ok(t) if t.is_absolute() => p = t,
-                Ok(t) => {
-                    p = p.parent().map_or_else(|| t.clone(), |d| d.join(&t));
-                }
-                Err(_) => break,
+        let linked = at != path;
+        let meta = match fs::symlink_metadata(&at) {
+            Ok(m) => m,
+            Err(e) if e.kind() == io::ErrorKind::NotFound && !linked => {
+                return Ok(Place {
+                    file: at,
+                    mode: None,
+                });
+            }
+            Err(e) if e.kind() == io::ErrorKind::NotFound => {
+                return Err(Refusal::Refused(format!(
+                    "{} is a link to {}, which does not exist (nothing is created through a link)",
+                    shown(path),
+                    shown(&at)
+                )));
+            }
+            // The read or the write says what is wrong with the path itself.
+            Err(_) if !linked => {
+                return Ok(Place {
+                    file: at,
+                    mode: None,
+                });
+            }
+            Err(e) => {
+                return Err(Refusal::Refused(format!(
+                    "{} is a link to {}, which cannot be reached ({e})",
+                    shown(path),
+                    shown(&at)
+                )));
+            }
+        };
+        let kind = meta.file_type();
+        if kind.is_symlink() {
+            if let Some(uid) = others(&meta) {
+                return Err(Refusal::Refused(if linked {
+                    format!(
+                        "{} leads through {}, a link of another user (uid {uid})",
+                        shown(path),
+                        shown(&at)
+                    )
+                } else {
+                    format!("{} is a link of another user (uid {uid})", shown(path))
+                }));
+            }
+            let to = fs::read_link(&at).map_err(|e| {
+                Refusal::Refused(format!(
+                    "{} is a link that cannot be read ({e})",
+                    shown(&at)
+                ))
+            })?;
+            at = if to.is_absolute() {
+                to
+            } else {
+                folder_of(&at).join(to)
+            };
+            continue;
+        }
+        if !kind.is_file() {
+            if linked {
+                return Err(Refusal::Refused(format!(
+                    "{} is a link to {}, which is not a regular file",
+                    shown(path),
+                    shown(&at)
+                )));
+            }
+            // A folder or a FIFO in its place: the read names it.
+            return Ok(Place {
+                file: at,
+                mode: None,
+            });
+        }
+        if let Some(uid) = others(&meta) {
+            return Err(Refusal::Refused(if linked {
+                format!(
+                    "{} is a link to {}, which belongs to another user (uid {uid})",
+                    shown(path),
+                    shown(&at)
+                )
+            } else {
+                format!("{} belongs to another user (uid {uid})", shown(path))
+            }));
+        }
+        let (mode, writable) = mode_of(&meta);
+        if !writable {
+            return Err(Refusal::ReadOnly);
+        }
+        return Ok(Place {
+            file: at,
+            mode: Some(mode),
+        });
+    }
+    Err(Refusal::Refused(format!(
+        "{} is a chain of more than 40 links, or a loop",
+        shown(path)
+    )))
+}
+
+/// Makes a folder private to its user (0700), one level: its parent must exist.
+fn make_folder(folder: &Path, recursive: bool) -> io::Result<()> {
+    let mut builder = fs::DirBuilder::new();
+    builder.recursive(recursive);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::DirBuilderExt;
+        builder.mode(0o700);
+    }
+    builder.create(folder)
+}
+
+/// Checks the folder the progress file `path` is in (and the data folder that is in,
+/// when known): each must be the running user's, a folder of theirs or their link to one.
+/// With `make`, a missing one is made, private (0700): the data folder with its parents,
+/// as the XDG specification asks, and the file's folder inside it — never a folder
+/// anywhere else, and never through a link.
+fn check_folder(path: &Path, data_dir: Option<&Path>, make: bool) -> Result<(), Folder> {
+    let shown = |p: &Path| p.display().to_string();
+    let refused = |what: &str, dir: &Path, why: String| {
+        Folder::Refused(format!("{} is in {what}{}, {why}", shown(path), shown(dir)))
+    };
+    let mine = |dir: &Path, what: &str| -> Result<bool, Folder> {
+        let link = match fs::symlink_metadata(dir) {
+            Ok(m) => m,
+            Err(e) if e.kind() == io::ErrorKind::NotFound => return Ok(false),
+            Err(e) => return Err(Folder::Io(e)),
+        };
+        if link.file_type().is_symlink()
+            && let Some(uid) = others(&link)
+        {
+            return Err(refused(
+                what,
+                dir,
+                format!("a link of another user (uid {uid})"),
+            ));
+        }
+        match fs::metadata(dir) {
+            Ok(m) if m.is_dir() => match others(&m) {
+                Some(uid) => Err(refused(
+                    what,
+                    dir,
+                    format!("a folder of another user (uid {uid})"),
+                )),
+                None => Ok(true),
             },
-            _ => break,
+            Ok(_) => Err(Folder::Io(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                format!("{} is not a folder", shown(dir)),
+            ))),
+            Err(e) if e.kind() == io::ErrorKind::NotFound => Err(refused(
+                what,
+                dir,
+                "a link to a folder that does not exist (nothing is created through a link)"
+                    .to_string(),
+            )),
+            Err(e) => Err(Folder::Io(e)),
+        }
+    };
+    if let Some(data) = data_dir
+        && !mine(data, "the data folder ")?
+        && make
+    {
+        make_folder(data, true).map_err(Folder::Io)?;
+    }
+    let folder = folder_of(path);
+    if !mine(&folder, "")? && make {
+        make_folder(&folder, false).map_err(Folder::Io)?;
+    }
+    Ok(())
+}
+
+/// What a save of `path` may replace, its folder made first if it is missing; a
+/// refusal is an error naming the path and why.
+fn place(path: &Path, data_dir: Option<&Path>) -> Result<Place, ProgressError> {
+    let error = |action, source| ProgressError {
+        path: path.to_path_buf(),
+        action,
+        source,
+    };
+    match check_folder(path, data_dir, true) {
+        Ok(()) => {}
+        Err(Folder::Refused(why)) => {
+            return Err(error(
+                "write",
+                io::Error::new(io::ErrorKind::PermissionDenied, why),
+            ));
+        }
+        Err(Folder::Io(e)) => return Err(error("create the folder of", e)),
+    }
+    inspect(path).map_err(|r| {
+        let why = match r {
+            Refusal::ReadOnly => "it is read-only, so it is left as it is".to_string(),
+            Refusal::Refused(why) => why,
+        };
+        error(
+            "write",
+            io::Error::new(io::ErrorKind::PermissionDenied, why),
+        )
+    })
+}
+
+/// A session that could not be saved (the lock stayed held), kept beside the progress
+/// file until a tutor merges it in.
+#[derive(Debug, Serialize, Deserialize)]
+struct Recovery {
+    /// What the session's store last knew of the file.
+    base: ProgressData,
+    /// `base` with the session's changes.
+    data: ProgressData,
+}
+
+/// The start of a recovery file's name for the progress file `path`.
+fn recovery_prefix(path: &Path) -> String {
+    let name = path
+        .file_name()
+        .map_or_else(|| "progress.json".into(), |n| n.to_string_lossy());
+    format!("{name}.recovery-")
+}
+
+/// The recovery files beside `path`, oldest first: regular files of this user only.
+fn recoveries(path: &Path) -> Vec<PathBuf> {
+    let prefix = recovery_prefix(path);
+    let Ok(entries) = fs::read_dir(folder_of(path)) else {
+        return Vec::new();
+    };
+    let mut out: Vec<PathBuf> = entries
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().starts_with(&prefix))
+        .filter(|e| {
+            fs::symlink_metadata(e.path())
+                .is_ok_and(|m| m.file_type().is_file() && others(&m).is_none())
+        })
+        .map(|e| e.path())
+        .collect();
+    out.sort();
+    out
+}
+
+/// `disk` with every readable recovery file beside `path` merged in, and those files;
+/// one that cannot be read is left where it is, with a warning.
+fn take_recoveries(
+    path: &Path,
+    disk: ProgressData,
+    warnings: &mut Vec<String>,
+) -> (ProgressData, Vec<PathBuf>) {
+    let mut out = disk;
+    let mut taken = Vec::new();
+    for file in recoveries(path) {
+        let kept = read_regular(&file)
+            .ok()
+            .flatten()
+            .and_then(|bytes| serde_json::from_slice::<Recovery>(&bytes).ok());
+        match kept {
+            Some(r) => {
+                out = merge(&out, &r.base, &r.data);
+                warnings.push(format!(
+                    "the session kept in {} (saved while another resonance held the lock) \
+                     is now in {}",
+                    file.display(),
+                    path.display()
+                ));
+                taken.push(file);
+            }
+            None => warnings.push(format!(
+                "{} is not a recovery file this resonance can read: it is left as it is",
+                file.display()
+            )),
         }
     }
-    p
+    (out, taken)
+}
+
+/// Writes a session to a new recovery file beside `path` (private, atomically).
+fn write_recovery(path: &Path, base: &ProgressData, data: &ProgressData) -> io::Result<PathBuf> {
+    let kept = Recovery {
+        base: base.clone(),
+        data: data.clone(),
+    };
+    let mut text = serde_json::to_string_pretty(&kept).map_err(io::Error::other)?;
+    text.push('\n');
+    let stamp = SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map(|d| d.as_secs())
+        .unwrap_or(0);
+    let folder = folder_of(path);
+    let stem = format!("{}{stamp}-{}", recovery_prefix(path), std::process::id());
+    let mut file = folder.join(&stem);
+    let mut n = 1;
+    while fs::symlink_metadata(&file).is_ok() {
+        n += 1;
+        file = folder.join(format!("{stem}-{n}"));
+    }
+    write_replacing(&file, text.as_bytes(), None)?;
+    Ok(file)
 }
 
 /// Removes `.progress.json.tmp-<pid>-<n>` files beside `target` whose process is gone
@@ -1012,7 +1612,9 @@ fn read_regular(path: &Path) -> io::Result<Option<Vec<u8>>> {
     Ok(Some(bytes))
 }
 
-fn read(path: &Path) -> Result<Read, ProgressError> {
+/// Reads the progress file at `path`; one that cannot be parsed is moved aside if
+/// `may_move` (a read-only file is not: it is an error naming the problem).
+fn read(path: &Path, may_move: bool) -> Result<Read, ProgressError> {
     let bytes = match read_regular(path) {
         Ok(Some(b)) => b,
         Ok(None) => return Ok(Read::Missing),
@@ -1035,6 +1637,13 @@ fn read(path: &Path) -> Result<Read, ProgressError> {
             Err(e) => format!("it is not a progress file ({e})"),
         },
     };
+    if !may_move {
+        return Err(ProgressError {
+            path: path.to_path_buf(),
+            action: "read",
+            source: io::Error::new(io::ErrorKind::InvalidData, problem),
+        });
+    }
     let aside = move_aside(path).map_err(|source| ProgressError {
         path: path.to_path_buf(),
         action: "move aside the unreadable",
@@ -1079,14 +1688,37 @@ fn move_aside(path: &Path) -> io::Result<PathBuf> {
     Ok(target)
 }
 
-fn open_lock(path: &Path) -> io::Result<File> {
+/// The lock file of the progress file `path`: beside it (beside the link, when it is
+/// one), in the folder the tutor checked.
+fn lock_path(path: &Path) -> PathBuf {
     let mut name = path.as_os_str().to_os_string();
     name.push(".lock");
-    OpenOptions::new()
-        .create(true)
-        .truncate(false)
-        .write(true)
-        .open(PathBuf::from(name))
+    PathBuf::from(name)
+}
+
+/// Opens (or makes, 0600) the lock file, never through a link.
+fn open_lock(path: &Path) -> io::Result<File> {
+    let lock = lock_path(path);
+    let mut options = OpenOptions::new();
+    options.create(true).truncate(false).write(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.mode(0o600).custom_flags(libc::O_NOFOLLOW);
+    }
+    options.open(&lock).map_err(|e| {
+        #[cfg(unix)]
+        if e.raw_os_error() == Some(libc::ELOOP) {
+            return io::Error::new(
+                io::ErrorKind::PermissionDenied,
+                format!(
+                    "{} is a link, and no lock is taken through one",
+                    lock.display()
+                ),
+            );
+        }
+        e
+    })
 }
 
 /// The lock if it is free now; None if another tutor holds it.
@@ -1099,38 +1731,22 @@ fn try_lock(path: &Path) -> io::Result<Option<File>> {
     }
 }
 
-/// An exclusive advisory lock on `path.lock`, held until the file is dropped; waits up
-/// to [`LOCK_WAIT`] for another tutor holding it.
-fn lock(path: &Path) -> io::Result<File> {
-    let file = open_lock(path)?;
-    let start = Instant::now();
-    loop {
-        match file.try_lock() {
-            Ok(()) => return Ok(file),
-            Err(fs::TryLockError::WouldBlock) if start.elapsed() < LOCK_WAIT => {
-                std::thread::sleep(Duration::from_millis(10));
-            }
-            Err(fs::TryLockError::WouldBlock) => {
-                return Err(io::Error::new(
-                    io::ErrorKind::TimedOut,
-                    format!(
-                        "another resonance has held the lock for over {} s",
-                        LOCK_WAIT.as_secs()
-                    ),
-                ));
-            }
-            Err(fs::TryLockError::Error(e)) => return Err(e),
-        }
-    }
+/// Writes `bytes` to `path` atomically: a temporary file beside it, fsync, rename, fsync
+/// of the directory. A file already there keeps its permissions (a 0600 file stays
+/// private); a new one is made 0600.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    let mode = fs::metadata(path)
+        .ok()
+        .filter(fs::Metadata::is_file)
+        .map(|m| mode_of(&m).0);
+    write_replacing(path, bytes, mode)
 }
 
-/// Writes `bytes` to `path` atomically: a temporary file beside it, fsync, rename, fsync
-/// of the directory.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
+/// [`write_atomic`] with the permissions given: `mode` (those of the file replaced), or
+/// 0600 for a new file. The temporary file is made new (never opened through a link or
+/// over another file) and private from its first byte.
+fn write_replacing(path: &Path, bytes: &[u8], mode: Option<u32>) -> io::Result<()> {
+    let dir = folder_of(path);
     let file_name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
@@ -1138,16 +1754,26 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> io::Result<()> {
     let mut attempt = 0u32;
     let (tmp, mut file) = loop {
         let tmp = dir.join(format!(".{file_name}.tmp-{}-{attempt}", std::process::id()));
-        match OpenOptions::new().write(true).create_new(true).open(&tmp) {
+        let mut options = OpenOptions::new();
+        options.write(true).create_new(true);
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::OpenOptionsExt;
+            options.mode(0o600).custom_flags(libc::O_NOFOLLOW);
+        }
+        match options.open(&tmp) {
             Ok(f) => break (tmp, f),
             Err(e) if e.kind() == io::ErrorKind::AlreadyExists && attempt < 1000 => attempt += 1,
             Err(e) => return Err(e),
         }
     };
-    // The file keeps its permissions (a 0600 file stays private).
-    let kept = match fs::metadata(path) {
-        Ok(m) => file.set_permissions(m.permissions()),
-        Err(_) => Ok(()),
+    let kept = match mode {
+        #[cfg(unix)]
+        Some(mode) => {
+            use std::os::unix::fs::PermissionsExt;
+            file.set_permissions(fs::Permissions::from_mode(mode))
+        }
+        _ => Ok(()),
     };
     let written = kept
         .and_then(|()| file.write_all(bytes))

@@ -2,7 +2,7 @@
 //! tutors writing at once without losing records.
 
 use resonance::model::Params;
-use resonance::practice::progress::{CheckpointAnswer, ProgressData, write_atomic};
+use resonance::practice::progress::{CheckpointAnswer, End, ProgressData, write_atomic};
 use resonance::practice::{ProgressStore, Records, Topic, TopicRecord};
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -386,6 +386,422 @@ fn a_symlinked_file_stays_a_link_and_a_private_file_stays_private() {
     assert!(leftovers(&dir.join("real")).is_empty());
 }
 
+// ---- Links, owners and permissions on a shared machine ----
+
+#[cfg(unix)]
+fn mode(path: &Path) -> u32 {
+    use std::os::unix::fs::PermissionsExt;
+    fs::symlink_metadata(path).unwrap().permissions().mode() & 0o777
+}
+
+#[cfg(unix)]
+fn set_mode(path: &Path, mode: u32) {
+    use std::os::unix::fs::PermissionsExt;
+    fs::set_permissions(path, fs::Permissions::from_mode(mode)).unwrap();
+}
+
+/// Everything in `dir`, with its folders' contents, by path relative to it.
+fn tree(dir: &Path) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut todo = vec![dir.to_path_buf()];
+    while let Some(d) = todo.pop() {
+        for e in fs::read_dir(&d).unwrap() {
+            let p = e.unwrap().path();
+            out.push(p.strip_prefix(dir).unwrap().display().to_string());
+            if fs::symlink_metadata(&p).unwrap().is_dir() {
+                todo.push(p);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// A store refused by `open`: it warns once, naming the path and what it saw, keeps the
+/// session in memory, writes nothing on save or at its end, and says so at its end.
+fn assert_refused(path: &Path, saw: &str) {
+    let dir = path.parent().unwrap().parent().unwrap();
+    let before = tree(dir);
+    let (mut store, warnings) = ProgressStore::open(path).unwrap();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    let w = &warnings[0];
+    assert!(
+        w.contains(&path.display().to_string()) && w.contains(saw),
+        "the warning should name {} and say {saw:?}: {w}",
+        path.display()
+    );
+    assert!(w.contains("kept in memory"), "{w}");
+    assert!(store.records().is_empty(), "another's file was read");
+    store.add(&records(Topic::Roots, 2, 1, 0));
+    assert_eq!(
+        store.records().get(Topic::Roots).attempts,
+        2,
+        "kept in memory"
+    );
+    assert!(store.save().unwrap().is_empty(), "said once, when opened");
+    assert_eq!(store.problem().as_deref(), Some(w.as_str()));
+    let end = store.finish(std::time::Duration::ZERO, |_| {});
+    assert_eq!(end, End::NotSaved(w.clone()));
+    drop(store);
+    assert_eq!(tree(dir), before, "something was written");
+}
+
+#[cfg(unix)]
+#[test]
+fn a_link_to_nothing_is_never_created_through_and_no_folder_is_made_outside() {
+    let dir = temp_dir("dangling");
+    fs::create_dir_all(dir.join("data")).unwrap();
+    let path = dir.join("data").join("progress.json");
+    // As in a shared XDG_DATA_HOME: a link to a file (and folders) that do not exist yet.
+    let target = dir
+        .join("home")
+        .join("newdir")
+        .join("deep")
+        .join(".profile");
+    std::os::unix::fs::symlink(&target, &path).unwrap();
+    assert_refused(&path, "does not exist");
+    assert!(
+        !dir.join("home").exists(),
+        "a folder was made through the link"
+    );
+    // A link to a link to nothing: the same.
+    fs::remove_file(&path).unwrap();
+    std::os::unix::fs::symlink("second", &path).unwrap();
+    std::os::unix::fs::symlink(&target, dir.join("data").join("second")).unwrap();
+    assert_refused(&path, &target.display().to_string());
+
+    // No folder is made above the file's own: its parent must be there.
+    let deep = dir.join("not").join("there").join("progress.json");
+    let (mut store, _) = ProgressStore::open(&deep).unwrap();
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    let e = store.save().unwrap_err().to_string();
+    assert!(e.contains(&deep.display().to_string()), "{e}");
+    assert_eq!(
+        store.finish(std::time::Duration::ZERO, |_| {}),
+        End::NotSaved(e)
+    );
+    assert!(!dir.join("not").exists(), "a folder was made outside");
+}
+
+#[cfg(unix)]
+#[test]
+fn a_link_to_a_folder_or_a_fifo_is_refused() {
+    let dir = temp_dir("link-kinds");
+    fs::create_dir_all(dir.join("data")).unwrap();
+    fs::create_dir_all(dir.join("somewhere")).unwrap();
+    let path = dir.join("data").join("progress.json");
+    std::os::unix::fs::symlink(dir.join("somewhere"), &path).unwrap();
+    assert_refused(&path, "not a regular file");
+    fs::remove_file(&path).unwrap();
+    let fifo = dir.join("pipe");
+    let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+    assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+    std::os::unix::fs::symlink(&fifo, &path).unwrap();
+    assert_refused(&path, "not a regular file");
+}
+
+/// A user id that is not the one running the tests.
+#[cfg(unix)]
+const SOMEONE_ELSE: u32 = 4242;
+
+/// Whether this process may give files to another user (it runs as root); when it may
+/// not, the test says so and checks only what it can.
+#[cfg(unix)]
+fn can_chown(test: &str, instead: &str) -> bool {
+    let root = unsafe { libc::geteuid() } == 0;
+    if !root {
+        eprintln!("{test}: not root, so no file of another user can be made: {instead}");
+    }
+    root
+}
+
+#[cfg(unix)]
+#[test]
+fn a_link_or_a_file_of_another_user_is_never_written() {
+    use std::os::unix::fs::{chown, lchown};
+    let dir = temp_dir("owners");
+    fs::create_dir_all(dir.join("data")).unwrap();
+    let path = dir.join("data").join("progress.json");
+    let target = dir.join("theirs.json");
+    let theirs = "{\"version\": 1, \"topics\": {\"phase\": {\"attempts\": 9, \"right_first_time\": 9, \"hints_used\": 0}}}";
+    fs::write(&target, theirs).unwrap();
+    std::os::unix::fs::symlink(&target, &path).unwrap();
+    if !can_chown(
+        "a_link_or_a_file_of_another_user_is_never_written",
+        "only a link to a file of root's is checked",
+    ) {
+        // What an unprivileged run can check: a link to a file of root's.
+        fs::remove_file(&path).unwrap();
+        std::os::unix::fs::symlink("/etc/hostname", &path).unwrap();
+        assert_refused(&path, "belongs to another user (uid 0)");
+        return;
+    }
+    // The link is ours, the file it names another user's.
+    chown(&target, Some(SOMEONE_ELSE), Some(SOMEONE_ELSE)).unwrap();
+    assert_refused(&path, "belongs to another user (uid 4242)");
+    // The link is another user's, the file ours.
+    chown(&target, Some(0), Some(0)).unwrap();
+    lchown(&path, Some(SOMEONE_ELSE), Some(SOMEONE_ELSE)).unwrap();
+    assert_refused(&path, "a link of another user (uid 4242)");
+    // Not a link: a file of another user in the folder.
+    fs::remove_file(&path).unwrap();
+    fs::write(&path, theirs).unwrap();
+    chown(&path, Some(SOMEONE_ELSE), None).unwrap();
+    assert_refused(&path, "belongs to another user (uid 4242)");
+    assert_eq!(fs::read_to_string(&target).unwrap(), theirs);
+    assert_eq!(fs::read_to_string(&path).unwrap(), theirs);
+}
+
+#[cfg(unix)]
+#[test]
+fn a_folder_of_another_user_is_never_written_in() {
+    use std::os::unix::fs::chown;
+    if !can_chown("a_folder_of_another_user_is_never_written_in", "skipped") {
+        return;
+    }
+    // As with `sudo` keeping HOME: the folder belongs to the user, the tutor runs as root.
+    let dir = temp_dir("their-folder");
+    let folder = dir.join("data");
+    fs::create_dir_all(&folder).unwrap();
+    chown(&folder, Some(SOMEONE_ELSE), Some(SOMEONE_ELSE)).unwrap();
+    let path = folder.join("progress.json");
+    assert_refused(&path, "a folder of another user (uid 4242)");
+    assert!(!folder.join("progress.json.lock").exists());
+    // Their link to a folder: the same.
+    let link = dir.join("linked");
+    std::os::unix::fs::symlink(&folder, &link).unwrap();
+    assert_refused(
+        &link.join("progress.json"),
+        "a folder of another user (uid 4242)",
+    );
+}
+
+#[cfg(unix)]
+#[test]
+fn a_read_only_file_is_read_and_never_overwritten() {
+    let dir = temp_dir("read-only");
+    let path = dir.join("progress.json");
+    let text = "{\"version\": 1, \"topics\": {\"roots\": {\"attempts\": 3, \"right_first_time\": 2, \"hints_used\": 0}}}";
+    fs::write(&path, text).unwrap();
+    set_mode(&path, 0o444);
+    let (mut store, warnings) = ProgressStore::open(&path).unwrap();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(
+        warnings[0].contains(&path.display().to_string()) && warnings[0].contains("read-only"),
+        "{warnings:?}"
+    );
+    // Its records count in this session, which stays in memory.
+    assert_eq!(store.records().get(Topic::Roots).attempts, 3);
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    store.set_last_lesson(4, &Params::airplane_w());
+    for _ in 0..3 {
+        assert!(store.save().unwrap().is_empty(), "said once, when opened");
+    }
+    assert_eq!(store.records().get(Topic::Roots).attempts, 4);
+    assert_eq!(
+        store.finish(std::time::Duration::ZERO, |_| {}),
+        End::NotSaved(warnings[0].clone())
+    );
+    drop(store);
+    assert_eq!(fs::read_to_string(&path).unwrap(), text);
+    assert_eq!(mode(&path), 0o444);
+    assert_eq!(
+        tree(&dir),
+        ["progress.json"],
+        "a lock or a temporary was left"
+    );
+    // Made read-only while the tutor runs: refused at the save, the file left as it is.
+    set_mode(&path, 0o644);
+    let mut store = open(&path);
+    set_mode(&path, 0o444);
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    let e = store.save().unwrap_err().to_string();
+    assert!(e.contains("read-only"), "{e}");
+    drop(store);
+    assert_eq!(fs::read_to_string(&path).unwrap(), text);
+}
+
+#[cfg(unix)]
+#[test]
+fn new_files_are_private_and_a_replaced_file_keeps_its_mode() {
+    let dir = temp_dir("modes");
+    let path = dir.join("resonance").join("progress.json");
+    let mut store = open(&path);
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    store.save().unwrap();
+    assert_eq!(mode(&dir.join("resonance")), 0o700, "the folder made");
+    assert_eq!(mode(&path), 0o600, "the file made");
+    assert_eq!(
+        mode(&dir.join("resonance").join("progress.json.lock")),
+        0o600
+    );
+    // A file the student opened to their group stays so.
+    set_mode(&path, 0o640);
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    store.save().unwrap();
+    assert_eq!(mode(&path), 0o640);
+    // A private file found corrupt is moved aside, and its replacement is private too.
+    set_mode(&path, 0o600);
+    fs::write(&path, "{ not json").unwrap();
+    store.add(&records(Topic::Roots, 1, 1, 0));
+    assert_eq!(
+        store.save().unwrap().len(),
+        1,
+        "the file kept aside is named"
+    );
+    assert_eq!(mode(&path), 0o600);
+    assert_eq!(on_disk(&path).topics["roots"].attempts, 3);
+}
+
+#[cfg(unix)]
+#[test]
+fn a_followed_link_keeps_its_lock_beside_the_link() {
+    let dir = temp_dir("link-lock");
+    fs::create_dir_all(dir.join("data")).unwrap();
+    fs::create_dir_all(dir.join("elsewhere")).unwrap();
+    let target = dir.join("elsewhere").join("mine.json");
+    fs::write(&target, "{\"version\": 1}").unwrap();
+    let path = dir.join("data").join("progress.json");
+    std::os::unix::fs::symlink(&target, &path).unwrap();
+    let mut store = open(&path);
+    store.add(&records(Topic::Roots, 2, 1, 0));
+    store.save().unwrap();
+    assert_eq!(on_disk(&target).topics["roots"].attempts, 2);
+    assert_eq!(
+        tree(&dir.join("elsewhere")),
+        ["mine.json"],
+        "left beside the target"
+    );
+    assert!(dir.join("data").join("progress.json.lock").exists());
+}
+
+// ---- A lock held when the session ends ----
+
+#[test]
+fn a_lock_held_at_the_end_keeps_the_session_in_a_recovery_file_merged_at_the_next_start() {
+    let dir = temp_dir("recovery");
+    let path = dir.join("progress.json");
+    let mut first = open(&path);
+    first.add(&records(Topic::Roots, 1, 1, 0));
+    first.save().unwrap();
+    // Another tutor holds the lock from now on.
+    let lock = fs::OpenOptions::new()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(dir.join("progress.json.lock"))
+        .unwrap();
+    lock.lock().unwrap();
+    let mut store = open(&path);
+    store.add(&records(Topic::Roots, 3, 2, 1));
+    store.add_exam(ExamEntry {
+        at: day(3),
+        right: 2,
+        total: 5,
+        seconds: 300,
+        ended: "abandoned".to_string(),
+    });
+    store.save().unwrap();
+    store.add(&records(Topic::Phase, 1, 0, 0));
+    store.save().unwrap();
+    let mut waited_for = Vec::new();
+    let end = store.finish(std::time::Duration::from_millis(300), |lock| {
+        waited_for.push(lock.to_path_buf())
+    });
+    assert_eq!(waited_for, [dir.join("progress.json.lock")], "said once");
+    let End::Recovered(kept) = end else {
+        panic!("{end:?}")
+    };
+    assert_eq!(
+        kept.parent(),
+        Some(dir.as_path()),
+        "beside the progress file"
+    );
+    assert!(
+        kept.file_name()
+            .unwrap()
+            .to_string_lossy()
+            .starts_with("progress.json.recovery-"),
+        "{kept:?}"
+    );
+    #[cfg(unix)]
+    assert_eq!(mode(&kept), 0o600);
+    drop(store);
+    assert_eq!(
+        on_disk(&path).topics["roots"].attempts,
+        1,
+        "written under the lock"
+    );
+    assert!(kept.exists(), "the store wrote the session twice");
+    // Opened while the lock is still held: the recovery waits for whoever saves next.
+    let mut waiting = open(&path);
+    assert!(kept.exists());
+    drop(lock);
+    // The first tutor saves next, and takes the session in.
+    first.add(&records(Topic::Period, 1, 1, 0));
+    let warnings = first.save().unwrap();
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.contains(&kept.display().to_string())),
+        "{warnings:?}"
+    );
+    let disk = on_disk(&path);
+    assert_eq!(disk.topics["roots"].attempts, 4);
+    assert_eq!(disk.topics["phase"].attempts, 1);
+    assert_eq!(disk.topics["period"].attempts, 1);
+    assert_eq!(disk.exams.len(), 1);
+    assert!(
+        !kept.exists(),
+        "the recovery file was left to be merged again"
+    );
+    // The tutor opened meanwhile adds its own without counting the session twice.
+    waiting.add(&records(Topic::Roots, 1, 0, 0));
+    waiting.save().unwrap();
+    assert_eq!(on_disk(&path).topics["roots"].attempts, 5);
+}
+
+#[test]
+fn a_recovery_file_is_merged_when_the_next_tutor_starts() {
+    let dir = temp_dir("recovery-start");
+    let path = dir.join("progress.json");
+    let lock = fs::OpenOptions::new()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(dir.join("progress.json.lock"))
+        .unwrap();
+    lock.lock().unwrap();
+    let mut store = open(&path);
+    store.add(&records(Topic::Roots, 2, 1, 0));
+    store.set_last_lesson(7, &Params::airplane_w());
+    store.save().unwrap();
+    // The session ends with the lock still held: kept aside.
+    let end = store.finish(std::time::Duration::from_millis(100), |_| {});
+    assert!(matches!(end, End::Recovered(_)), "{end:?}");
+    drop(store);
+    drop(lock);
+    let (next, warnings) = ProgressStore::open(&path).unwrap();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert_eq!(next.records().get(Topic::Roots).attempts, 2);
+    assert_eq!(next.resume().map(|r| r.lesson), Some(7));
+    assert_eq!(
+        on_disk(&path).topics["roots"].attempts,
+        2,
+        "and now on disk"
+    );
+    assert!(!next.is_dirty());
+    assert!(
+        fs::read_dir(&dir).unwrap().all(|e| !e
+            .unwrap()
+            .file_name()
+            .to_string_lossy()
+            .contains("recovery")),
+        "{:?}",
+        tree(&dir)
+    );
+}
+
 #[cfg(unix)]
 #[test]
 fn a_fifo_in_place_of_the_file_is_refused_without_blocking() {
@@ -446,7 +862,7 @@ fn a_held_lock_never_blocks_a_save_and_the_save_still_happens() {
         .unwrap();
     lock.lock().unwrap();
     store.add(&records(Topic::Roots, 3, 1, 0));
-    // Returns at once (waiting would end in a timeout error after 10 s).
+    // Returns at once: the save waits in the background for as long as the lock is held.
     assert!(store.save().unwrap().is_empty());
     store.add(&records(Topic::Roots, 1, 1, 0));
     assert!(store.save().unwrap().is_empty());
