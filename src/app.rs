@@ -22,7 +22,7 @@ pub fn main_with_args(args: impl IntoIterator<Item = std::ffi::OsString>) -> Exi
         Err(message) => {
             // Messages may quote file names and file text: no control characters reach
             // the terminal.
-            eprintln!("error: {}", crate::text::sanitize(&message));
+            say(&format!("error: {message}"));
             ExitCode::from(USAGE_ERROR)
         }
     }
@@ -40,7 +40,7 @@ fn clap_error(e: clap::Error) -> ExitCode {
             ExitCode::SUCCESS
         }
         _ => {
-            eprintln!("{}", one_line(&e));
+            say(&one_line(&e));
             ExitCode::from(USAGE_ERROR)
         }
     }
@@ -75,6 +75,12 @@ fn one_line(e: &clap::Error) -> String {
     let mut short: String = line.chars().take(MAX_ERROR_LINE - 1).collect();
     short.push('…');
     short
+}
+
+/// A line on stderr, its control characters shown as escapes; a closed stderr is not
+/// worth a panic.
+fn say(line: &str) {
+    let _ = writeln!(std::io::stderr(), "{}", crate::text::sanitize(line));
 }
 
 fn print(text: &str) -> ExitCode {
@@ -249,7 +255,7 @@ fn tutor(
     match crate::tui::terminal::run(app) {
         Ok(code) => Ok(code),
         Err(e) => {
-            eprintln!("error: {e}");
+            say(&format!("error: {e}"));
             Ok(ExitCode::from(RUNTIME_ERROR))
         }
     }

@@ -37,7 +37,10 @@ pub fn cannot_open(screen: &str, instead: &str) -> Option<std::process::ExitCode
     } else {
         return None;
     };
-    eprintln!("error: {why}; {instead}");
+    let _ = std::io::Write::write_all(
+        &mut std::io::stderr(),
+        format!("error: {why}; {instead}\n").as_bytes(),
+    );
     Some(std::process::ExitCode::from(RUNTIME_ERROR))
 }
 
@@ -62,5 +65,15 @@ pub fn run_practice_with(
     if let Some(p) = app.practice.as_mut() {
         p.begin(start);
     }
-    terminal::run(app).map_err(|e| e.to_string())
+    match terminal::run(app) {
+        Ok(code) => Ok(code),
+        // The terminal could not be taken: a runtime failure, not a bad command line.
+        Err(e) => {
+            let _ = std::io::Write::write_all(
+                &mut std::io::stderr(),
+                crate::text::sanitize(&format!("error: {e}\n")).as_bytes(),
+            );
+            Ok(std::process::ExitCode::from(RUNTIME_ERROR))
+        }
+    }
 }

@@ -120,6 +120,8 @@ pub enum Action {
     ToggleSweep,
     /// The next sweep rate (`W`).
     SweepRate,
+    /// Ctrl-Z with no job-control shell to continue the tutor: said, and nothing stops.
+    CannotSuspend,
 }
 
 /// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
@@ -208,6 +210,11 @@ pub struct App {
     pub sweep: Option<SweepRun>,
     /// How fast the next sweep's ω rises, s⁻² (one of [`SWEEP_RATES`]).
     pub sweep_rate: f64,
+    /// A message over the bottom rows of the screen in every mode until the next key: a
+    /// failure to save, or a Ctrl-Z with no shell to return to.
+    pub alert: Option<String>,
+    /// The save problems alerted so far, each shown once.
+    pub save_problems: Vec<String>,
     pub quit: bool,
 }
 
@@ -254,6 +261,8 @@ impl App {
             ghost: None,
             sweep: None,
             sweep_rate: SWEEP_RATES[2],
+            alert: None,
+            save_problems: Vec::new(),
             quit: false,
         };
         app.refresh_text();
@@ -501,6 +510,18 @@ pub fn text_page(app: &App) -> u16 {
 /// largest scroll at the terminal's size: the view lays that screen out, so it is handed
 /// in (see [`super::update`]) rather than reached up to from here.
 pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
+    if matches!(action, Action::Tick(_)) {
+        return update_action(app, action, room);
+    }
+    // A key clears the alert (and still does what it does).
+    if !matches!(action, Action::Clock | Action::Resize(..)) {
+        app.alert = None;
+    }
+    update_action(app, action, room);
+    app.notice_save_problems();
+}
+
+fn update_action(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
     if let Action::Tick(dt) = action {
         if app.anim.playing {
             let t = app.anim.t + dt * app.anim.speed;
@@ -529,6 +550,10 @@ pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> super::practic
     }
     if action == Action::Quit {
         app.quit = true;
+        return;
+    }
+    if action == Action::CannotSuspend {
+        app.alert = Some("cannot suspend: no shell to return to".to_string());
         return;
     }
     if let Action::Resize(w, h) = action {
@@ -704,22 +729,83 @@ impl App {
     }
 
     /// Records the lesson and setup on screen in the progress file, so the next start
-    /// can offer to resume. A failure to save is not worth stopping a quit for.
+    /// can offer to resume, with a question left half done and an exam round still
+    /// running marked as they stand. A failure to save is not worth stopping a quit for.
     pub fn remember_place(&mut self) {
+        let _ = self.save_at_exit(crate::practice::records::progress::EXIT_WAIT, |_| {});
+    }
+
+    /// The end of the session for the progress file: everything is saved (see
+    /// [`App::remember_place`]); a save still waiting for another tutor's lock is given
+    /// `wait` (`waiting` is called with the lock file when that wait begins), then the
+    /// session is kept in a recovery file. Returns what the restored terminal should say:
+    /// where the session was kept, or why it was not saved; nothing when all is saved.
+    pub fn save_at_exit(
+        &mut self,
+        wait: std::time::Duration,
+        mut waiting: impl FnMut(&std::path::Path),
+    ) -> Vec<String> {
+        use crate::practice::records::progress::{End, ProgressStore};
         let lesson = u32::try_from(self.lesson + 1).unwrap_or(1);
-        match self.practice.as_mut() {
-            Some(p) => {
-                p.settle();
-                p.store.set_last_lesson(lesson, &self.params);
-                let _ = p.store.save();
-            }
-            None => {
-                let (mut store, _) =
-                    crate::practice::records::progress::ProgressStore::open_default(false);
-                store.set_last_lesson(lesson, &self.params);
-                let _ = store.save();
+        let mut opened = None;
+        let mut stores: Vec<&mut ProgressStore> = Vec::new();
+        if let Some(p) = self.practice.as_mut() {
+            p.settle();
+            stores.push(&mut p.store);
+        }
+        if let Some(s) = self.checkpoints.store.as_mut() {
+            stores.push(s);
+        }
+        if stores.is_empty() {
+            stores.push(opened.insert(ProgressStore::open_default(false).0));
+        }
+        if let Some(first) = stores.first_mut() {
+            first.set_last_lesson(lesson, &self.params);
+        }
+        let mut notes = Vec::new();
+        for store in stores {
+            let _ = store.save();
+            let note = match store.finish(wait, &mut waiting) {
+                End::Saved => continue,
+                End::Recovered(file) => format!(
+                    "another resonance held the lock on the progress file, so this session \
+                     was kept in {}; it is merged in at the next start",
+                    file.display()
+                ),
+                End::NotSaved(why) => format!("this session's progress was not saved: {why}"),
+            };
+            if !notes.contains(&note) {
+                notes.push(note);
             }
         }
+        notes
+    }
+
+    /// Shows a save failure not shown before over the bottom of the screen, in every
+    /// mode: the Practice screen's, the checkpoint's and the one the lessons use.
+    fn notice_save_problems(&mut self) {
+        let problems = [
+            self.practice.as_ref().and_then(|p| p.store.problem()),
+            self.checkpoints.store.as_ref().and_then(|s| s.problem()),
+        ];
+        for problem in problems.into_iter().flatten() {
+            if !self.save_problems.contains(&problem) {
+                self.alert = Some(format!("not saved: {problem}"));
+                self.save_problems.push(problem);
+            }
+        }
+    }
+
+    /// Whether a store this session writes to has failed (or refused) to save.
+    pub fn unsaved(&self) -> bool {
+        self.practice
+            .as_ref()
+            .is_some_and(|p| p.store.problem().is_some())
+            || self
+                .checkpoints
+                .store
+                .as_ref()
+                .is_some_and(|s| s.problem().is_some())
     }
 
     /// On a plain start, offers (with R) the lesson and setup saved last time.

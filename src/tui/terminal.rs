@@ -15,11 +15,20 @@
 //! Signals (through signal-hook's iterator, on a thread of their own):
 //! - SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGALRM, SIGUSR1, SIGUSR2: the terminal is given back
 //!   and the process exits with 128 + the signal's number, as a shell reports a process
-//!   the signal ended. SIGPIPE stays ignored (Rust's default): a write to a closed
-//!   terminal is an error that ends the loop, which gives the terminal back too.
+//!   the signal ended.
 //! - SIGTSTP, or Ctrl-Z (which raw mode delivers as a byte): the terminal is given back
-//!   and the process stops; SIGCONT takes the terminal again and redraws everything.
+//!   and the process stops; SIGCONT takes the terminal again and redraws everything. Only
+//!   when a job-control shell can continue it ([`can_suspend`]); otherwise the tutor says
+//!   "cannot suspend: no shell to return to" and carries on.
 //! - SIGWINCH: the screen is laid out again for the new size.
+//!
+//! A hangup (the SSH link drops, the window is closed: the terminal's master side goes)
+//! is a clean exit, as in `less`, `vim` and `tmux`: an end of file or an error reading the
+//! terminal, a failed write to it, or a SIGHUP with the terminal gone stops the drawing;
+//! everything is saved as on a quit (an exam round marked as it stands, the lesson and
+//! setup being read) and the process exits with 129, writing nothing more to the
+//! terminal that went. SIGPIPE stays ignored (Rust's default), so a write to a closed
+//! terminal is an error, never a death.
 //!
 //! The drawing area is at most [`MAX_COLS`]×[`MAX_ROWS`] cells, whatever size the terminal
 //! reports: beyond that the tutor draws in the top-left corner and says so on its last
@@ -31,6 +40,7 @@ use super::state::{Action, App, Mode};
 use super::tty::Decoder;
 use super::update;
 use super::wire::{Frugal, Op, Sink};
+use crate::practice::records::progress::EXIT_WAIT;
 use ratatui::Terminal;
 use ratatui::backend::{Backend, ClearType, CrosstermBackend, WindowSize};
 use ratatui::buffer::Cell;
@@ -263,8 +273,8 @@ enum Input {
     /// Bytes from the terminal, and when they were read.
     Bytes(Vec<u8>, Instant),
     Signal(i32),
-    /// Reading the terminal failed or it closed; the message says why.
-    Failed(String),
+    /// The terminal closed (end of file) or cannot be read: it hung up.
+    HungUp,
 }
 
 /// How the loop ended.
@@ -272,7 +282,12 @@ enum Exit {
     Quit,
     /// A signal asked the tutor to stop: exit with 128 + its number.
     Signal(i32),
+    /// The terminal went: exit with 129 (as after SIGHUP), writing nothing to it.
+    HungUp,
 }
+
+/// Exit status after a hangup: 128 + SIGHUP, as a shell reports a process a hangup ended.
+pub const HANGUP_STATUS: u8 = 129;
 
 fn install_panic_hook() {
     let previous = std::panic::take_hook();
@@ -305,13 +320,15 @@ fn spawn_readers(tx: mpsc::SyncSender<Input>) -> io::Result<()> {
             let mut stdin = io::stdin().lock();
             let mut buf = [0u8; 4096];
             loop {
+                // Raw mode reads Ctrl-D as a byte: an end of file is the terminal
+                // going (a hung-up terminal reads as one), and EIO too.
                 let msg = match stdin.read(&mut buf) {
-                    Ok(0) => Input::Failed("the terminal closed".to_string()),
+                    Ok(0) => Input::HungUp,
                     Ok(n) => Input::Bytes(buf[..n].to_vec(), Instant::now()),
                     Err(e) if e.kind() == io::ErrorKind::Interrupted => continue,
-                    Err(e) => Input::Failed(format!("cannot read the terminal: {e}")),
+                    Err(_) => Input::HungUp,
                 };
-                let failed = matches!(msg, Input::Failed(_));
+                let failed = matches!(msg, Input::HungUp);
                 if keys.send(msg).is_err() || failed {
                     break;
                 }
@@ -361,16 +378,115 @@ pub fn run(mut app: App) -> io::Result<ExitCode> {
 
     let (tx, rx) = mpsc::sync_channel(64);
     spawn_readers(tx)?;
-    let result = event_loop(&mut terminal, &mut app, &rx);
+    // Once the loop runs, a failure of the terminal (a write, its size) is the terminal
+    // going: the session ends as on a hangup.
+    let exit = event_loop(&mut terminal, &mut app, &rx).unwrap_or(Exit::HungUp);
+    #[cfg(unix)]
+    let exit = match exit {
+        Exit::Signal(libc::SIGHUP) if terminal_gone() => Exit::HungUp,
+        other => other,
+    };
+    let gone = matches!(exit, Exit::HungUp);
     // The screen goes first, so a save that waits for another tutor's lock does not
-    // leave a frozen screen behind.
-    drop(terminal);
-    restore();
-    app.remember_place();
-    match result? {
-        Exit::Quit => Ok(ExitCode::SUCCESS),
-        Exit::Signal(n) => Ok(ExitCode::from(u8::try_from(128 + n).unwrap_or(1))),
+    // leave a frozen screen behind. Not through ratatui's own drop: it shows the cursor,
+    // and when that fails it prints to stderr, which panics when stderr is the terminal
+    // that went. `restore` shows the cursor instead, and a gone terminal is left alone.
+    std::mem::forget(terminal);
+    if gone {
+        TAKEN.store(false, Ordering::SeqCst);
+    } else {
+        restore();
     }
+    let waiting = |lock: &std::path::Path| {
+        if !gone {
+            say(&format!(
+                "waiting for another resonance to let go of {} (at most {} s)…",
+                lock.display(),
+                EXIT_WAIT.as_secs()
+            ));
+        }
+    };
+    let notes = app.save_at_exit(EXIT_WAIT, waiting);
+    if !gone {
+        for note in notes {
+            say(&note);
+        }
+    }
+    Ok(match exit {
+        Exit::Quit => ExitCode::SUCCESS,
+        Exit::Signal(n) => ExitCode::from(u8::try_from(128 + n).unwrap_or(1)),
+        Exit::HungUp => ExitCode::from(HANGUP_STATUS),
+    })
+}
+
+/// A line on the restored terminal (stderr), its control characters shown as escapes;
+/// a terminal that cannot take it is not worth a panic.
+fn say(line: &str) {
+    let _ = writeln!(io::stderr(), "resonance: {}", crate::text::sanitize(line));
+}
+
+/// Whether the terminal has hung up (its other side closed): stdin polls as hung up.
+#[cfg(unix)]
+fn terminal_gone() -> bool {
+    let mut fd = libc::pollfd {
+        fd: 0,
+        events: libc::POLLIN,
+        revents: 0,
+    };
+    // SAFETY: one pollfd, a zero timeout: poll only reports.
+    let n = unsafe { libc::poll(&mut fd, 1, 0) };
+    n == 1 && fd.revents & (libc::POLLHUP | libc::POLLERR | libc::POLLNVAL) != 0
+}
+
+/// Whether a stop (Ctrl-Z) would be undone: a job-control shell is waiting to continue
+/// the tutor with `fg`. That shell made the tutor's process group a job of its own: some
+/// process in the group has a parent in another group of the same session (the group is
+/// not orphaned, and that parent handles job control). With none — the tutor as the
+/// terminal's own command (`ssh -t host resonance`, `xterm -e resonance`), or under a
+/// shell without job control — nothing would ever continue it, and the kernel discards a
+/// stop sent to an orphaned group anyway. The ancestors in the tutor's group are walked up
+/// through /proc, so `cargo run` (the tutor in cargo's group) counts as the shell's job.
+#[cfg(unix)]
+pub fn can_suspend() -> bool {
+    // SAFETY: these calls only read the process table; a pid that is gone gives -1.
+    unsafe {
+        let group = libc::getpgrp();
+        let session = libc::getsid(0);
+        let mut parent = libc::getppid();
+        for _ in 0..64 {
+            if parent <= 1 {
+                return false;
+            }
+            let (their_group, their_session) = (libc::getpgid(parent), libc::getsid(parent));
+            if their_group < 0 || their_session != session {
+                return false;
+            }
+            if their_group != group {
+                return true;
+            }
+            match parent_of(parent) {
+                Some(p) => parent = p,
+                // No way to look further up (not Linux): a parent in the same group
+                // and session is taken to be under the shell's job control.
+                None => return true,
+            }
+        }
+        false
+    }
+}
+
+/// The parent of process `pid`, from /proc (Linux); None where there is no /proc.
+#[cfg(unix)]
+fn parent_of(pid: libc::pid_t) -> Option<libc::pid_t> {
+    let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    // After the command name (in parentheses, which may hold anything): state, ppid.
+    let rest = &stat[stat.rfind(')')? + 1..];
+    rest.split_whitespace().nth(1)?.parse().ok()
+}
+
+#[cfg(not(unix))]
+pub fn can_suspend() -> bool {
+    false
 }
 
 /// For tests only (tests/cli/pty.rs): in a debug build (the one `cargo test` runs) with
@@ -457,7 +573,29 @@ fn wake_at(app: &App, next_frame: Instant, decoder: &Decoder) -> Option<Instant>
 fn suspend() {
     restore();
     #[cfg(unix)]
-    let _ = signal_hook::low_level::emulate_default_handler(libc::SIGTSTP);
+    stop_self();
+}
+
+/// Stops the process with SIGTSTP, as `less` and `vim` do (so the shell reports it
+/// "Stopped", as for any job stopped from the keyboard): its default action for a
+/// moment, raised, and the tutor's handler back once SIGCONT has continued it.
+#[cfg(unix)]
+fn stop_self() {
+    // SAFETY: sigaction reads and writes the structs given; the zeroed struct with
+    // SIG_DFL and an empty mask is the default action. The old action is put back as it
+    // was, flags and all.
+    unsafe {
+        let mut default: libc::sigaction = std::mem::zeroed();
+        default.sa_sigaction = libc::SIG_DFL;
+        libc::sigemptyset(&mut default.sa_mask);
+        let mut old: libc::sigaction = std::mem::zeroed();
+        if libc::sigaction(libc::SIGTSTP, &default, &mut old) == 0 {
+            libc::raise(libc::SIGTSTP);
+            libc::sigaction(libc::SIGTSTP, &old, std::ptr::null_mut());
+        } else {
+            let _ = signal_hook::low_level::emulate_default_handler(libc::SIGTSTP);
+        }
+    }
 }
 
 /// Takes the terminal again after a stop (or after the emergency path gave it back), and
@@ -545,7 +683,7 @@ fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) ->
                     decoder.timeout(at, &mut events);
                     decoder.feed(&bytes, at, &mut events);
                 }
-                Input::Failed(msg) => return Err(io::Error::other(msg)),
+                Input::HungUp => return Ok(Exit::HungUp),
                 #[cfg(unix)]
                 Input::Signal(libc::SIGCONT) if cont_expected => cont_expected = false,
                 Input::Signal(signal) => on_signal(signal, &mut after),
@@ -564,7 +702,9 @@ fn event_loop(terminal: &mut Term, app: &mut App, rx: &mpsc::Receiver<Input>) ->
         if app.quit {
             continue;
         }
-        if after.suspend {
+        if after.suspend && !can_suspend() {
+            update(app, Action::CannotSuspend);
+        } else if after.suspend {
             // Returns when the process is continued. (A SIGCONT after a SIGSTOP this
             // process never saw takes the terminal again too.)
             suspend();

@@ -11,9 +11,11 @@ use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use resonance::model::Params;
 use resonance::tui::{Action, App, Look, update};
+use std::fs::File;
 use std::io::{Read, Write};
+use std::os::fd::{FromRawFd, OwnedFd};
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -32,18 +34,46 @@ fn nz(n: u16) -> std::num::NonZeroU16 {
 }
 
 struct Tutor {
-    master: Box<dyn MasterPty + Send>,
+    master: Option<Box<dyn MasterPty + Send>>,
     child: Box<dyn Child + Send + Sync>,
-    writer: Arc<Mutex<Box<dyn Write + Send>>>,
+    /// The master side, written to (a descriptor of the test's own: portable-pty's
+    /// writer sends an end of file when dropped, which the tutor would read as keys).
+    writer: Arc<Mutex<Option<File>>>,
     parser: Arc<Mutex<vt100::Parser>>,
     /// Every byte the tutor wrote, in order.
     output: Arc<Mutex<Vec<u8>>>,
+    /// Tells the reader to close its descriptor of the master side and stop.
+    stop: Arc<AtomicBool>,
+    reader: Option<std::thread::JoinHandle<()>>,
     /// The tutor's XDG_DATA_HOME, removed with it.
     data: PathBuf,
 }
 
+/// A descriptor of its own for the master side `fd`.
+fn dup(fd: std::os::fd::RawFd) -> File {
+    let new = unsafe { libc::fcntl(fd, libc::F_DUPFD_CLOEXEC, 0) };
+    assert!(new >= 0, "dup: {}", std::io::Error::last_os_error());
+    File::from(unsafe { OwnedFd::from_raw_fd(new) })
+}
+
+/// Whether `fd` has bytes to read (or has hung up) within 50 ms.
+fn readable(fd: &File) -> bool {
+    use std::os::fd::AsRawFd;
+    let mut p = libc::pollfd {
+        fd: fd.as_raw_fd(),
+        events: libc::POLLIN,
+        revents: 0,
+    };
+    unsafe { libc::poll(&mut p, 1, 50) == 1 }
+}
+
 impl Tutor {
     fn start(cols: u16, rows: u16, args: &[&str], env: &[(&str, &str)]) -> Tutor {
+        Tutor::run(env!("CARGO_BIN_EXE_resonance"), cols, rows, args, env)
+    }
+
+    /// `program` (the tutor, or a shell that runs it) as the terminal's own command.
+    fn run(program: &str, cols: u16, rows: u16, args: &[&str], env: &[(&str, &str)]) -> Tutor {
         let pty = native_pty_system()
             .openpty(PtySize {
                 rows,
@@ -52,7 +82,7 @@ impl Tutor {
                 pixel_height: 0,
             })
             .unwrap();
-        let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_resonance"));
+        let mut cmd = CommandBuilder::new(program);
         cmd.args(args);
         cmd.env("TERM", "xterm-256color");
         cmd.env_remove("NO_COLOR");
@@ -77,19 +107,30 @@ impl Tutor {
         drop(pty.slave);
         let parser = Arc::new(Mutex::new(vt100::Parser::new(nz(rows), nz(cols), 0)));
         let output = Arc::new(Mutex::new(Vec::new()));
-        let mut reader = pty.master.try_clone_reader().unwrap();
-        let writer = Arc::new(Mutex::new(pty.master.take_writer().unwrap()));
-        let (p, o, w) = (
+        let fd = pty.master.as_raw_fd().unwrap();
+        let mut reader = dup(fd);
+        let writer = Arc::new(Mutex::new(Some(dup(fd))));
+        let stop = Arc::new(AtomicBool::new(false));
+        let (p, o, w, halt) = (
             Arc::clone(&parser),
             Arc::clone(&output),
             Arc::clone(&writer),
+            Arc::clone(&stop),
         );
-        std::thread::spawn(move || {
+        let reader = std::thread::spawn(move || {
             let mut buf = [0u8; 8192];
-            while let Ok(n) = reader.read(&mut buf) {
-                if n == 0 {
-                    break;
+            loop {
+                if halt.load(Ordering::SeqCst) {
+                    // Dropping `reader` closes this descriptor of the master side.
+                    return;
                 }
+                if !readable(&reader) {
+                    continue;
+                }
+                let n = match reader.read(&mut buf) {
+                    Ok(0) | Err(_) => break,
+                    Ok(n) => n,
+                };
                 let mut parser = p.lock().unwrap();
                 let mut out = o.lock().unwrap();
                 let seen = out.len();
@@ -105,19 +146,21 @@ impl Tutor {
                     done = end;
                     let (row, col) = parser.screen().cursor_position();
                     let reply = format!("\x1b[{};{}R", row + 1, col + 1);
-                    let mut w = w.lock().unwrap();
-                    let _ = w.write_all(reply.as_bytes());
-                    let _ = w.flush();
+                    if let Some(w) = w.lock().unwrap().as_mut() {
+                        let _ = w.write_all(reply.as_bytes());
+                    }
                 }
                 parser.process(&out[done..]);
             }
         });
         Tutor {
-            master: pty.master,
+            master: Some(pty.master),
             child,
             writer,
             parser,
             output,
+            stop,
+            reader: Some(reader),
             data,
         }
     }
@@ -156,8 +199,25 @@ impl Tutor {
 
     fn send(&mut self, bytes: &[u8]) {
         let mut w = self.writer.lock().unwrap();
-        w.write_all(bytes).unwrap();
-        w.flush().unwrap();
+        w.as_mut()
+            .expect("the terminal was closed")
+            .write_all(bytes)
+            .unwrap();
+    }
+
+    /// Closes the terminal's master side, every descriptor of it, as when an SSH link
+    /// drops or the terminal window is closed: the tutor's terminal hangs up.
+    fn hang_up(&mut self) {
+        self.stop.store(true, Ordering::SeqCst);
+        if let Some(reader) = self.reader.take() {
+            reader.join().unwrap();
+        }
+        self.writer.lock().unwrap().take();
+        self.master.take();
+    }
+
+    fn master(&self) -> &(dyn MasterPty + Send) {
+        self.master.as_deref().expect("the terminal was closed")
     }
 
     fn resize(&self, cols: u16, rows: u16) {
@@ -167,7 +227,7 @@ impl Tutor {
             .unwrap()
             .screen_mut()
             .set_size(nz(rows), nz(cols));
-        self.master
+        self.master()
             .resize(PtySize {
                 rows,
                 cols,
@@ -216,7 +276,7 @@ impl Tutor {
 
     /// The terminal's line discipline, read through the master side.
     fn termios(&self) -> libc::termios {
-        let fd = self.master.as_raw_fd().unwrap();
+        let fd = self.master().as_raw_fd().unwrap();
         let mut t: libc::termios = unsafe { std::mem::zeroed() };
         let rc = unsafe { libc::tcgetattr(fd, &mut t) };
         assert_eq!(rc, 0, "tcgetattr: {}", std::io::Error::last_os_error());
@@ -232,7 +292,7 @@ impl Tutor {
     /// What `stty -a` says of the terminal's line settings (icanon, echo, isig), as a user
     /// would check; None where there is no stty to ask.
     fn stty_cooked(&self) -> Option<bool> {
-        let tty = self.master.tty_name()?;
+        let tty = self.master().tty_name()?;
         let out = std::process::Command::new("stty")
             .arg("-a")
             .stdin(std::fs::File::open(tty).ok()?)
@@ -638,20 +698,83 @@ fn the_mouse_wheel_scrolls_the_lesson_text_and_is_given_back_on_exit() {
 }
 
 #[test]
-fn a_paste_or_report_that_never_ends_does_not_swallow_the_keys_after_it() {
+fn a_cut_off_report_gives_the_keys_back_and_a_stalled_paste_stays_text() {
     let mut t = started(&[]);
     // A mouse report cut off; after a pause, n is a key again.
     t.send(b"\x1b[<0;10");
     std::thread::sleep(Duration::from_millis(300));
     t.send(b"n");
     t.wait_for_text("2/12 Modelling");
-    // A paste that never ends: after its silence, q quits.
+    // A paste that stalls (a slow link) for longer than any key sequence waits, then
+    // goes on: its q and n are pasted text, never keys, on a lesson as anywhere.
     t.send(b"\x1b[200~");
     std::thread::sleep(Duration::from_millis(1000));
+    t.send(b"nnnq");
+    std::thread::sleep(Duration::from_millis(1000));
+    t.send(b"\x1b[201~n");
+    t.wait_for_text("3/12 ");
+    assert!(t.child.try_wait().unwrap().is_none(), "a pasted q quit");
     t.send(b"q");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
     assert_restored(&t);
+}
+
+#[test]
+fn a_pasted_escape_sequence_is_shown_in_the_answer_and_refused_naming_it() {
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "3"], &[]);
+    t.wait_for_text("Question 1");
+    let seen = t.output.lock().unwrap().len();
+    // A paste that would retitle the window, with a right-to-left override in it.
+    t.send("\x1b[200~1.2\x1b]0;owned\x07\u{202e}5\x1b[201~".as_bytes());
+    t.wait_for_text("> 1.2^[]0;owned^G<U+202E>5");
+    t.send(b"\r");
+    t.wait_for_text("holds the control character ^[");
+    let out = t.output.lock().unwrap()[seen..].to_vec();
+    assert!(
+        find(&out, b"\x1b]0;").is_none() && find(&out, "\u{202e}".as_bytes()).is_none(),
+        "the pasted sequence reached the terminal"
+    );
+    // Not counted: still question 1, nothing marked.
+    assert!(t.text().contains("Can't read that"), "{}", t.text());
+    t.send(b"\x03");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+}
+
+#[test]
+fn y_shows_a_lessons_folder_named_with_escapes_without_obeying_them() {
+    // A folder whose name sets the clipboard (OSC 52) and reverses the text after it.
+    let dir = std::env::temp_dir().join(format!(
+        "resonance-pty-osc-{}-\x1b]52;c;aGk=\x07-\u{202e}x",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/lessons")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            std::fs::copy(&path, dir.join(path.file_name().unwrap())).unwrap();
+        }
+    }
+    let mut t = Tutor::start(100, 30, &["--lessons", dir.to_str().unwrap()], &[]);
+    t.wait_for_text("1/12 Resonance and the wing");
+    let seen = t.output.lock().unwrap().len();
+    t.send(b"y");
+    t.wait_for_text("^[]52;c;aGk=^G-<U+202E>x");
+    let out = t.output.lock().unwrap()[seen..].to_vec();
+    assert!(
+        find(&out, b"\x1b]52").is_none(),
+        "OSC 52 reached the terminal"
+    );
+    assert!(
+        find(&out, "\u{202e}".as_bytes()).is_none(),
+        "U+202E reached the terminal"
+    );
+    t.send(b"\x1bq");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -684,25 +807,70 @@ fn stopped(pid: libc::pid_t) -> bool {
         .unwrap_or(false)
 }
 
+/// The tutor run as a job of a job-control shell (`sh` with `set -m`, as an interactive
+/// shell runs it): when it stops, the shell says so and, at a line typed, continues it
+/// with `fg` — as a student types `fg` at the prompt.
+const JOB_SHELL: &str = r#"set -m
+"$0" "$@"
+status=$?
+while [ "$status" -eq 148 ]; do
+  echo "stopped; fg continues"
+  read -r line
+  fg >/dev/null
+  status=$?
+done
+exit "$status""#;
+
+/// The process whose parent is `parent` (the tutor under the shell), once there is one.
+fn child_of(parent: libc::pid_t) -> libc::pid_t {
+    let start = Instant::now();
+    loop {
+        for entry in std::fs::read_dir("/proc").unwrap().flatten() {
+            let Ok(pid) = entry.file_name().to_string_lossy().parse::<libc::pid_t>() else {
+                continue;
+            };
+            let stat = std::fs::read_to_string(entry.path().join("stat")).unwrap_or_default();
+            let ppid = stat
+                .rsplit_once(')')
+                .and_then(|(_, rest)| rest.split_whitespace().nth(1)?.parse().ok());
+            if ppid == Some(parent) {
+                return pid;
+            }
+        }
+        assert!(start.elapsed() < DEADLINE, "no tutor under the shell");
+        std::thread::sleep(POLL);
+    }
+}
+
 #[test]
-fn ctrl_z_and_sigtstp_stop_with_the_terminal_restored_and_sigcont_redraws() {
-    let mut t = started(&[]);
+fn under_a_job_control_shell_ctrl_z_and_sigtstp_stop_and_fg_redraws() {
+    let mut t = Tutor::run(
+        "/bin/sh",
+        80,
+        24,
+        &["-c", JOB_SHELL, env!("CARGO_BIN_EXE_resonance")],
+        &[],
+    );
+    t.wait_for_text("1/12 Resonance and the wing");
+    let tutor = child_of(t.pid());
     for how in ["Ctrl-Z", "SIGTSTP"] {
         if how == "Ctrl-Z" {
             t.send(b"\x1a");
         } else {
-            assert_eq!(unsafe { libc::kill(t.pid(), libc::SIGTSTP) }, 0);
+            assert_eq!(unsafe { libc::kill(tutor, libc::SIGTSTP) }, 0);
         }
         let start = Instant::now();
-        while !stopped(t.pid()) {
+        while !stopped(tutor) {
             assert!(start.elapsed() < DEADLINE, "{how}: the tutor did not stop");
             std::thread::sleep(POLL);
         }
+        // The shell has the terminal, given back: main screen, cursor, cooked.
+        t.wait_for_text("stopped; fg continues");
         assert_restored(&t);
-        assert_eq!(unsafe { libc::kill(t.pid(), libc::SIGCONT) }, 0);
+        t.send(b"\n");
         // Raw again, on the alternate screen, and drawn anew there (entering the
         // alternate screen blanks it).
-        t.wait_until(&format!("{how}: the tutor redrawn after SIGCONT"), |s| {
+        t.wait_until(&format!("{how}: the tutor redrawn after fg"), |s| {
             s.alternate_screen() && s.contents().contains("1/12 Resonance and the wing")
         });
         let start = Instant::now();
@@ -716,6 +884,32 @@ fn ctrl_z_and_sigtstp_stop_with_the_terminal_restored_and_sigcont_redraws() {
         // Keys act at once again.
         t.send(b"n");
         t.wait_for_text("2/12 Modelling");
+        t.send(b"p");
+        t.wait_for_text("1/12 Resonance and the wing");
+    }
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0, "the shell's status is the tutor's");
+    assert_restored(&t);
+}
+
+#[test]
+fn with_no_shell_to_return_to_ctrl_z_says_so_and_carries_on() {
+    // The tutor is the terminal's own command (as `ssh -t host resonance` runs it): no
+    // job-control shell would ever continue it.
+    let mut t = started(&[]);
+    for how in ["Ctrl-Z", "SIGTSTP"] {
+        if how == "Ctrl-Z" {
+            t.send(b"\x1a");
+        } else {
+            assert_eq!(unsafe { libc::kill(t.pid(), libc::SIGTSTP) }, 0);
+        }
+        t.wait_for_text("cannot suspend: no shell to return to");
+        assert!(!stopped(t.pid()), "{how}: the tutor stopped itself");
+        // It carries on: the next key acts, and clears the message.
+        t.send(b"n");
+        t.wait_for_text("2/12 Modelling");
+        assert!(!t.text().contains("cannot suspend"), "{}", t.text());
         t.send(b"p");
         t.wait_for_text("1/12 Resonance and the wing");
     }
@@ -739,7 +933,7 @@ fn a_huge_reported_size_is_drawn_clamped_in_bounded_memory() {
     let seen = t.output.lock().unwrap().len();
     // Only the terminal's size changes: the emulator stays 80×24 (it would need the
     // memory this test says the tutor must not take).
-    t.master
+    t.master()
         .resize(PtySize {
             rows: 65535,
             cols: 65535,
@@ -825,4 +1019,97 @@ fn g_keeps_a_ghost_capital_g_clears_it_and_w_sweeps() {
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
     assert_restored(&t);
+}
+
+// ---- A hangup: the terminal's master side closed ----
+
+/// The progress file the tutor saved, as JSON.
+fn saved(t: &Tutor) -> serde_json::Value {
+    let path = t.data.join("resonance").join("progress.json");
+    let text = std::fs::read_to_string(&path)
+        .unwrap_or_else(|e| panic!("no progress file at {}: {e}", path.display()));
+    serde_json::from_str(&text).unwrap()
+}
+
+/// Closes the terminal under the tutor and checks that it ended as on a hangup: status
+/// 129 (no panic's 101, no error's 1), within the deadline; returns what it saved.
+fn hung_up(t: &mut Tutor, mode: &str) -> serde_json::Value {
+    t.hang_up();
+    let (code, took) = t.wait_exit();
+    assert_eq!(code, 129, "{mode}: exit status after the hangup");
+    assert!(took < DEADLINE, "{mode}: took {took:?}");
+    saved(t)
+}
+
+#[test]
+fn a_hangup_on_a_lesson_or_in_the_value_box_saves_the_place_and_exits_129() {
+    let mut t = started(&[]);
+    t.send(b"3");
+    t.wait_for_text("3/12 ");
+    let file = hung_up(&mut t, "lessons");
+    assert_eq!(file["last_lesson"], 3, "{file}");
+
+    // In the value box, with a value typed and not entered: the setup on screen is kept.
+    let mut t = Tutor::start(80, 24, &["--lesson", "6"], &[]);
+    t.wait_for_text("6/12 The resonant frequency");
+    t.send(b"jjl");
+    t.wait_until("b = 1900", |s| {
+        damping_row(s).is_some_and(|r| r.contains("1900 kg/s"))
+    });
+    t.send(b"\r25");
+    t.wait_until("the value box open", |s| {
+        damping_row(s).is_some_and(|r| r.contains("= 25"))
+    });
+    let file = hung_up(&mut t, "the value box");
+    assert_eq!(file["last_lesson"], 6, "{file}");
+    assert_eq!(file["last_setup"]["damping"], 1900.0, "{file}");
+}
+
+#[test]
+fn a_hangup_in_a_checkpoint_keeps_its_answer_and_the_lesson() {
+    let mut t = started(&[]);
+    t.send(b"c");
+    t.wait_for_text("most power");
+    t.send(b"b");
+    t.wait_until("the checkpoint answered", |s| {
+        !s.contents().contains("a letter commits")
+    });
+    let file = hung_up(&mut t, "a checkpoint");
+    assert_eq!(file["checkpoints"]["resonance"]["right"], true, "{file}");
+    assert_eq!(file["last_lesson"], 1, "{file}");
+}
+
+#[test]
+fn a_hangup_in_practice_keeps_the_answers_and_an_exam_round_marked_as_it_stands() {
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "3"], &[]);
+    t.wait_for_text("Question 1");
+    t.send(b"1\r");
+    t.wait_until("the answer marked", |s| !s.contents().contains("> 1_"));
+    // Half typed when the link drops.
+    t.send(b"\x0e2");
+    let file = hung_up(&mut t, "practice");
+    let attempts: u64 = file["topics"]
+        .as_object()
+        .unwrap()
+        .values()
+        .map(|r| r["attempts"].as_u64().unwrap())
+        .sum();
+    assert!(attempts >= 1, "the answer given is lost: {file}");
+    assert!(file["last_lesson"].is_u64(), "{file}");
+
+    // An exam round under way is marked as it stands, as on quitting.
+    let mut t = Tutor::start(
+        80,
+        24,
+        &["practice", "--seed", "3", "--exam", "2", "--minutes", "5"],
+        &[],
+    );
+    t.wait_for_text(" left");
+    t.send(b"4");
+    t.wait_for_text("> 4");
+    let file = hung_up(&mut t, "an exam round");
+    let exams = file["exams"].as_array().unwrap();
+    assert_eq!(exams.len(), 1, "{file}");
+    assert_eq!(exams[0]["ended"], "abandoned", "{file}");
+    assert_eq!(exams[0]["total"], 2, "{file}");
 }

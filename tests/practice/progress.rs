@@ -440,8 +440,13 @@ fn assert_refused(path: &Path, saw: &str) {
     );
     assert!(store.save().unwrap().is_empty(), "said once, when opened");
     assert_eq!(store.problem().as_deref(), Some(w.as_str()));
-    let end = store.finish(std::time::Duration::ZERO, |_| {});
-    assert_eq!(end, End::NotSaved(w.clone()));
+    let End::NotSaved(why) = store.finish(std::time::Duration::ZERO, |_| {}) else {
+        panic!("a refused store ended saved")
+    };
+    assert!(
+        why.contains(&path.display().to_string()) && why.contains(saw),
+        "{why}"
+    );
     drop(store);
     assert_eq!(tree(dir), before, "something was written");
 }
@@ -600,7 +605,10 @@ fn a_read_only_file_is_read_and_never_overwritten() {
     assert_eq!(store.records().get(Topic::Roots).attempts, 4);
     assert_eq!(
         store.finish(std::time::Duration::ZERO, |_| {}),
-        End::NotSaved(warnings[0].clone())
+        End::NotSaved(format!(
+            "{} is read-only, so it was left as it is",
+            path.display()
+        ))
     );
     drop(store);
     assert_eq!(fs::read_to_string(&path).unwrap(), text);

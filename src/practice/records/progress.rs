@@ -251,7 +251,7 @@ pub struct ProgressStore {
     newer: Option<u32>,
     /// Why this store never writes its file, said once when it was opened: a link it may
     /// not follow, a folder or file of another user, a read-only file, or no file at all.
-    refused: Option<String>,
+    refused: Option<Refused>,
     /// A save running in the background (waiting for another tutor's lock).
     pending: Option<Pending>,
     /// A save was asked for and has not been done yet (it waits for the pending one).
@@ -325,11 +325,12 @@ impl ProgressStore {
 
     /// A store that cannot save, for this reason (said as the warning, and again when
     /// the session ends unsaved).
-    fn refusing(path: Option<PathBuf>, why: String) -> (ProgressStore, Vec<String>) {
+    fn refusing(path: Option<PathBuf>, refused: Refused) -> (ProgressStore, Vec<String>) {
         let mut store = ProgressStore::in_memory();
         store.path = path;
-        store.refused = Some(why.clone());
-        (store, vec![why])
+        let said = refused.said.clone();
+        store.refused = Some(refused);
+        (store, vec![said])
     }
 
     /// Loads `path` (a missing file is an empty record). An unparseable file is moved aside
@@ -352,7 +353,7 @@ impl ProgressStore {
         let mut read_only = false;
         let folder_ok = match check_folder(&path, data_dir.as_deref(), false) {
             Err(Folder::Refused(why)) => {
-                return Ok(ProgressStore::refusing(Some(path), kept_in_memory(&why)));
+                return Ok(ProgressStore::refusing(Some(path), Refused::kept(why)));
             }
             Err(Folder::Io(_)) => false,
             Ok(()) => true,
@@ -360,7 +361,7 @@ impl ProgressStore {
         if folder_ok {
             match inspect(&path) {
                 Err(Refusal::Refused(why)) => {
-                    return Ok(ProgressStore::refusing(Some(path), kept_in_memory(&why)));
+                    return Ok(ProgressStore::refusing(Some(path), Refused::kept(why)));
                 }
                 Err(Refusal::ReadOnly) => read_only = true,
                 Ok(_) => {}
@@ -379,9 +380,12 @@ impl ProgressStore {
             Read::MovedAside(w) => warnings.push(w),
         }
         if read_only {
-            let why = read_only_warning(&path);
-            warnings.push(why.clone());
-            store.refused = Some(why);
+            let refused = Refused {
+                said: read_only_warning(&path),
+                why: format!("{} is read-only, so it was left as it is", path.display()),
+            };
+            warnings.push(refused.said.clone());
+            store.refused = Some(refused);
         } else if let Some(v) = store.newer {
             warnings.push(newer_warning(&path, v));
         }
@@ -400,10 +404,13 @@ impl ProgressStore {
             return (ProgressStore::in_memory(), Vec::new());
         }
         let Some(path) = default_path() else {
+            let why = "no data directory was found (set XDG_DATA_HOME)";
             return ProgressStore::refusing(
                 None,
-                "no data directory found (set XDG_DATA_HOME): progress is kept for this session only"
-                    .to_string(),
+                Refused {
+                    said: format!("{why}: progress is kept for this session only"),
+                    why: why.to_string(),
+                },
             );
         };
         let data_dir = path.parent().and_then(Path::parent).map(Path::to_path_buf);
@@ -411,7 +418,10 @@ impl ProgressStore {
             Ok(opened) => opened,
             Err(e) => ProgressStore::refusing(
                 None,
-                format!("{e}; progress is kept for this session only"),
+                Refused {
+                    said: format!("{e}; progress is kept for this session only"),
+                    why: e.to_string(),
+                },
             ),
         }
     }
@@ -420,8 +430,8 @@ impl ProgressStore {
     /// when it was opened (a link it may not follow, a read-only file, a newer file), or
     /// the last save's failure. None while saves succeed, or wait for another tutor.
     pub fn problem(&self) -> Option<String> {
-        if let Some(why) = &self.refused {
-            return Some(why.clone());
+        if let Some(refused) = &self.refused {
+            return Some(refused.said.clone());
         }
         if let (Some(path), Some(v)) = (&self.path, self.newer) {
             return Some(newer_warning(path, v));
@@ -680,15 +690,18 @@ impl ProgressStore {
         if !self.is_dirty() {
             return failure.map_or(End::Saved, End::NotSaved);
         }
-        if let Some(why) = &self.refused {
-            return End::NotSaved(why.clone());
+        if let Some(refused) = &self.refused {
+            return End::NotSaved(refused.why.clone());
         }
         let Some(path) = self.path.clone() else {
             // In memory by choice (--no-save).
             return End::Saved;
         };
         if let Some(v) = self.newer {
-            return End::NotSaved(newer_warning(&path, v));
+            return End::NotSaved(format!(
+                "{} was written by a newer resonance (format {v}), so it was left as it is",
+                path.display()
+            ));
         }
         let place = match place(&path, self.data_dir.as_deref()) {
             Ok(p) => p,
@@ -943,9 +956,22 @@ fn read_only_warning(path: &Path) -> String {
     )
 }
 
-/// A refusal, and what the store does instead.
-fn kept_in_memory(why: &str) -> String {
-    format!("{why}: progress is kept in memory for this session")
+/// Why a store never writes its file: as said when it was opened, and the reason alone
+/// (for the end of the session, when "kept in memory" is past).
+#[derive(Debug, Clone)]
+struct Refused {
+    said: String,
+    why: String,
+}
+
+impl Refused {
+    /// A refusal, and what the store does instead.
+    fn kept(why: String) -> Refused {
+        Refused {
+            said: format!("{why}: progress is kept in memory for this session"),
+            why,
+        }
+    }
 }
 
 /// Under the lock: reads the file again, takes in the sessions kept in recovery files,

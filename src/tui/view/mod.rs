@@ -61,6 +61,7 @@ impl Widget for &App {
         };
         if let (Mode::Practice, Some(p)) = (&self.mode, &self.practice) {
             practice::render(p, area, buf, &theme);
+            alert(self, area, buf, &theme);
             return;
         }
         header(self, a.header, buf, &theme);
@@ -77,6 +78,48 @@ impl Widget for &App {
             Mode::Command => overlay::command(self, area, buf, &theme),
             Mode::Checkpoint => checkpoint::render(self, a.header, a.footer, buf, &theme),
             Mode::Normal | Mode::Edit { .. } | Mode::Practice => {}
+        }
+        alert(self, area, buf, &theme);
+    }
+}
+
+/// Most rows the alert takes at the bottom of the screen.
+const ALERT_ROWS: usize = 3;
+
+/// Where the student is looking, whatever the mode: the alert (a failure to save, a
+/// Ctrl-Z with no shell to return to) over the bottom rows until the next key; after it,
+/// while the session's progress is not being saved, "not saved" at the right of the top
+/// row.
+fn alert(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let style = theme
+        .error()
+        .add_modifier(ratatui::style::Modifier::REVERSED);
+    let cols = usize::from(area.width);
+    if let Some(text) = &app.alert {
+        let mut lines = wrap(&say(theme, text), cols.saturating_sub(2).max(1));
+        if lines.len() > ALERT_ROWS {
+            lines.truncate(ALERT_ROWS);
+            if let Some(last) = lines.last_mut() {
+                *last = fit(&format!("{last} and more"), cols.saturating_sub(2));
+            }
+        }
+        let rows = u16::try_from(lines.len()).unwrap_or(0).min(area.height);
+        for (i, line) in lines.iter().take(usize::from(rows)).enumerate() {
+            let y = area.bottom() - rows + u16::try_from(i).unwrap_or(0);
+            let pad = cols.saturating_sub(1 + crate::text::width(line));
+            buf.set_stringn(
+                area.x,
+                y,
+                format!(" {line}{}", " ".repeat(pad)),
+                cols,
+                style,
+            );
+        }
+    } else if app.unsaved() {
+        let mark = " not saved ";
+        let w = u16::try_from(crate::text::width(mark)).unwrap_or(0);
+        if area.width > w {
+            buf.set_string(area.right() - w, area.y, mark, style);
         }
     }
 }

@@ -831,9 +831,11 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
         ));
     }
     notes.push((
-        match p.store.path() {
-            Some(path) => format!("saved to {}", path.display()),
-            None => "not saved (this session only)".to_string(),
+        match (p.store.path(), p.store.problem()) {
+            // Why follows, among the warnings.
+            (_, Some(_)) => "not saved: this session's progress is kept in memory".to_string(),
+            (Some(path), None) => format!("saved to {}", path.display()),
+            (None, None) => "not saved (this session only)".to_string(),
         },
         theme.dim(),
     ));
