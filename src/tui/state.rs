@@ -812,11 +812,10 @@ impl App {
     pub fn offer_resume(&mut self) {
         let (store, warnings) =
             crate::practice::records::progress::ProgressStore::open_default(false);
-        if !warnings.is_empty() {
-            // A corrupt file was moved aside, or the data directory is missing: say so.
-            self.status = Some(warnings.join("; "));
-            return;
-        }
+        // The offer first (the panel's rows are few), then what the store said: a
+        // corrupt file moved aside, a file that is not written, no data directory, a
+        // session kept aside merged in.
+        let mut said = Vec::new();
         // A lesson this set does not have (another set of lessons, or an edited file)
         // is not offered.
         let known = |r: &crate::practice::records::progress::Resume| {
@@ -826,12 +825,16 @@ impl App {
             let same = usize::try_from(r.lesson).is_ok_and(|l| l == self.lesson + 1)
                 && r.params.is_none_or(|p| p == self.params);
             if !same {
-                self.status = Some(format!(
+                said.push(format!(
                     "last time you were on lesson {}: press R to go back there",
                     r.lesson
                 ));
                 self.resume = Some(r);
             }
+        }
+        said.extend(warnings);
+        if !said.is_empty() {
+            self.status = Some(said.join("; "));
         }
     }
 }

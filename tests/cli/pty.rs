@@ -1113,3 +1113,120 @@ fn a_hangup_in_practice_keeps_the_answers_and_an_exam_round_marked_as_it_stands(
     assert_eq!(exams[0]["ended"], "abandoned", "{file}");
     assert_eq!(exams[0]["total"], 2, "{file}");
 }
+
+// ---- The progress file: a held lock and a failure to save ----
+
+/// Holds the progress file's lock in `data` as another tutor would, until dropped.
+fn hold_lock(data: &std::path::Path) -> File {
+    std::fs::create_dir_all(data.join("resonance")).unwrap();
+    let lock = std::fs::OpenOptions::new()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(data.join("resonance").join("progress.json.lock"))
+        .unwrap();
+    lock.lock().unwrap();
+    lock
+}
+
+/// The recovery files in `data`'s progress folder.
+fn recovery_files(data: &std::path::Path) -> Vec<PathBuf> {
+    std::fs::read_dir(data.join("resonance"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.to_string_lossy().contains(".recovery-"))
+        .collect()
+}
+
+#[test]
+fn a_lock_held_at_quit_is_waited_for_with_a_message_then_the_session_is_kept_aside() {
+    let mut t = started(&[]);
+    let lock = hold_lock(&t.data);
+    t.send(b"4");
+    t.wait_for_text("4/12 ");
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+    t.drain();
+    let text = t.text();
+    assert!(
+        text.contains("waiting for another resonance to let go of"),
+        "{text}"
+    );
+    assert!(text.contains("merged in at the next start"), "{text}");
+    let kept = recovery_files(&t.data);
+    assert_eq!(kept.len(), 1, "{text}");
+    drop(lock);
+    // The next start takes the session in: it offers lesson 4 back.
+    let data = t.data.to_string_lossy().into_owned();
+    let mut next = Tutor::start(80, 24, &[], &[("XDG_DATA_HOME", &data)]);
+    next.wait_for_text("kept aside is merged in");
+    assert!(
+        recovery_files(&t.data).is_empty(),
+        "the recovery file stayed"
+    );
+    next.send(b"R");
+    next.wait_for_text("4/12 ");
+    next.send(b"q");
+    assert_eq!(next.wait_exit().0, 0);
+}
+
+#[test]
+fn a_hangup_with_the_lock_held_keeps_the_exam_round_aside() {
+    let mut t = Tutor::start(
+        80,
+        24,
+        &["practice", "--seed", "3", "--exam", "2", "--minutes", "5"],
+        &[],
+    );
+    t.wait_for_text(" left");
+    let lock = hold_lock(&t.data);
+    t.send(b"4");
+    t.wait_for_text("> 4");
+    t.hang_up();
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 129);
+    let kept = recovery_files(&t.data);
+    assert_eq!(kept.len(), 1);
+    let text = std::fs::read_to_string(&kept[0]).unwrap();
+    assert!(text.contains("\"abandoned\""), "{text}");
+    drop(lock);
+}
+
+#[test]
+fn a_progress_file_that_cannot_be_written_is_said_on_the_practice_screen_and_at_exit() {
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "3"], &[]);
+    t.wait_for_text("Question 1");
+    // The folder becomes read-only for the tutor: a file in the way of its save.
+    let folder = t.data.join("resonance");
+    let _ = std::fs::remove_dir_all(&folder);
+    std::fs::write(&folder, "not a folder").unwrap();
+    t.send(b"1\r");
+    // At 80×24 the record is hidden: the failure is over the bottom rows.
+    t.wait_for_text("not saved: cannot create the folder of progress file");
+    let rows = screen_rows(&t.screen());
+    assert!(
+        rows[20..].iter().any(|r| r.contains("not saved")),
+        "{rows:#?}"
+    );
+    // A key clears it; "not saved" stays in the title bar.
+    t.send(b"\x0e");
+    t.wait_until("the alert cleared", |s| {
+        !s.contents().contains("cannot create the folder")
+    });
+    assert!(
+        screen_rows(&t.screen())[0].ends_with("not saved"),
+        "{}",
+        t.text()
+    );
+    t.send(b"\x03");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    t.drain();
+    let text = t.text();
+    assert!(
+        text.contains("resonance: this session's progress was not saved: cannot create"),
+        "{text}"
+    );
+}

@@ -751,7 +751,7 @@ fn a_lock_held_at_the_end_keeps_the_session_in_a_recovery_file_merged_at_the_nex
     assert!(
         warnings
             .iter()
-            .any(|w| w.contains(&kept.display().to_string())),
+            .any(|w| w.contains("the session kept aside is merged in")),
         "{warnings:?}"
     );
     let disk = on_disk(&path);

@@ -1429,12 +1429,8 @@ fn take_recoveries(
         match kept {
             Some(r) => {
                 out = merge(&out, &r.base, &r.data);
-                warnings.push(format!(
-                    "the session kept in {} (saved while another resonance held the lock) \
-                     is now in {}",
-                    file.display(),
-                    path.display()
-                ));
+                // Short: it shares the panel's few rows with the offer to resume.
+                warnings.push("the session kept aside is merged in".to_string());
                 taken.push(file);
             }
             None => warnings.push(format!(
