@@ -670,3 +670,80 @@ fn due_listing_snapshot() {
         insta::assert_snapshot!("practice_due_listing", text);
     });
 }
+
+/// Every pair of `practice` flags that cannot be combined is refused, naming both (two
+/// things to do at once, or a flag the other would ignore); every other pair is taken.
+#[test]
+fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
+    let dir = due_dir("pairs");
+    let answers = dir.join("answers.txt");
+    std::fs::write(&answers, "1\n").unwrap();
+    let answers = answers.to_str().unwrap();
+    let flags: [(&str, &[&str]); 13] = [
+        ("--seed", &["--seed", "3"]),
+        ("--count", &["--count", "2"]),
+        ("--json", &["--json"]),
+        ("--where", &["--where"]),
+        ("--no-save", &["--no-save"]),
+        ("--exam", &["--exam", "2"]),
+        ("--minutes", &["--minutes", "3"]),
+        ("--review", &["--review"]),
+        ("--due", &["--due"]),
+        ("--mark", &["--mark", answers]),
+        ("--print", &["--print"]),
+        ("--ascii", &["--ascii"]),
+        ("--width", &["--width", "60"]),
+    ];
+    // What each flag does with the others: the pairs that go together.
+    let together = [
+        "--seed --count",
+        "--seed --json",
+        "--seed --no-save",
+        "--seed --exam",
+        "--seed --minutes",
+        "--seed --review",
+        "--seed --mark",
+        "--seed --print",
+        "--seed --ascii",
+        "--seed --width",
+        "--count --json",
+        "--count --no-save",
+        "--count --mark",
+        "--count --print",
+        "--count --ascii",
+        "--count --width",
+        "--json --due",
+        "--json --mark",
+        "--no-save --exam",
+        "--no-save --minutes",
+        "--no-save --review",
+        "--exam --minutes",
+        "--mark --ascii",
+        "--mark --width",
+        "--print --ascii",
+        "--print --width",
+        "--ascii --width",
+    ];
+    let mut refused = 0;
+    for (i, (a, a_args)) in flags.iter().enumerate() {
+        for (b, b_args) in &flags[i + 1..] {
+            let mut args = vec!["practice"];
+            args.extend_from_slice(a_args);
+            args.extend_from_slice(b_args);
+            let out = run_in(&dir, &args);
+            let err = String::from_utf8_lossy(&out.stderr);
+            if together.contains(&format!("{a} {b}").as_str()) {
+                assert!(!err.contains("cannot be used with"), "{args:?}: {err}");
+            } else {
+                refused += 1;
+                assert_eq!(out.status.code(), Some(2), "{args:?} was taken: {err}");
+                assert!(
+                    err.contains(&format!("'{a}")) && err.contains(&format!("'{b}")),
+                    "{args:?}: the message should name both flags: {err}"
+                );
+            }
+        }
+    }
+    assert_eq!(refused, 78 - together.len());
+    let _ = std::fs::remove_dir_all(&dir);
+}
