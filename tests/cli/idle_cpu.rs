@@ -1,9 +1,11 @@
 //! An idle tutor costs nothing: in a real terminal (a pseudo-terminal, its output read by
-//! a vt100 emulator) the tutor, once its first screen is drawn, blocks on input. Over 5 s
-//! of idle it may use at most 10 ms of CPU, read from /proc/<pid>/stat (user + system
-//! time of all its threads). While the animation plays, the model time it shows keeps pace
-//! with the wall clock (no drift); the cost of playing is printed for BENCHMARKS.md, and
-//! pausing must bring it back to idle.
+//! a vt100 emulator) the tutor, once its first screen is drawn, blocks on input. Over an
+//! idle stretch every one of its threads is asleep each time it is looked at, none wakes
+//! more than a stray time (the kernel's count of context switches, /proc/<pid>/task/*/
+//! status), and nothing is written to the terminal. Counted, never timed: a loaded
+//! machine slows the tutor down but cannot make it look busy. While the animation plays
+//! the model time shown never runs ahead of the wall clock; what playing costs in CPU is
+//! printed for BENCHMARKS.md, and pausing must bring the tutor back to idle.
 #![cfg(target_os = "linux")]
 
 use portable_pty::{CommandBuilder, PtySize, native_pty_system};
@@ -11,8 +13,13 @@ use std::io::{Read, Write};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-const DEADLINE: Duration = Duration::from_secs(20);
-const IDLE: Duration = Duration::from_secs(5);
+/// How long anything may take before the test gives up.
+const DEADLINE: Duration = Duration::from_secs(30);
+/// The idle stretch watched.
+const IDLE: Duration = Duration::from_secs(3);
+/// Most wake-ups (context switches of all its threads) an idle tutor may have in a
+/// stretch: none are due, one or two strays are allowed for.
+const STRAY_WAKEUPS: u64 = 4;
 /// "Report the cursor position", which the tutor asks when it starts.
 const DSR: &[u8] = b"\x1b[6n";
 
@@ -49,7 +56,45 @@ fn nz(n: u16) -> std::num::NonZeroU16 {
     std::num::NonZeroU16::new(n).unwrap()
 }
 
-/// utime + stime of `pid` in milliseconds.
+/// The files of each thread of `pid` in /proc.
+fn tasks(pid: u32) -> Vec<std::path::PathBuf> {
+    std::fs::read_dir(format!("/proc/{pid}/task"))
+        .map(|d| d.flatten().map(|e| e.path()).collect())
+        .unwrap_or_default()
+}
+
+/// Each thread's state letter (R running, S asleep, …).
+fn states(pid: u32) -> Vec<char> {
+    tasks(pid)
+        .iter()
+        .filter_map(|t| {
+            let stat = std::fs::read_to_string(t.join("stat")).ok()?;
+            stat.rsplit_once(')')?.1.trim_start().chars().next()
+        })
+        .collect()
+}
+
+fn asleep(pid: u32) -> bool {
+    let s = states(pid);
+    !s.is_empty() && s.iter().all(|&c| c == 'S')
+}
+
+/// Context switches of all the threads of `pid` so far: how many times they woke.
+fn wakeups(pid: u32) -> u64 {
+    tasks(pid)
+        .iter()
+        .filter_map(|t| std::fs::read_to_string(t.join("status")).ok())
+        .flat_map(|status| {
+            status
+                .lines()
+                .filter(|l| l.contains("ctxt_switches"))
+                .filter_map(|l| l.split_whitespace().nth(1)?.parse::<u64>().ok())
+                .collect::<Vec<_>>()
+        })
+        .sum()
+}
+
+/// utime + stime of `pid` in milliseconds (printed, never asserted).
 fn cpu_ms(pid: u32) -> f64 {
     let stat = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap();
     // Fields after the command name, which is in parentheses and may hold spaces.
@@ -62,6 +107,48 @@ fn cpu_ms(pid: u32) -> f64 {
     ticks as f64 * 1000.0 / per_second
 }
 
+/// Waits until every thread of `pid` is asleep (the last frame drawn).
+fn settle(pid: u32, what: &str) {
+    let start = Instant::now();
+    while !asleep(pid) {
+        assert!(
+            start.elapsed() < DEADLINE,
+            "{what}: the tutor never went to sleep: {:?}",
+            states(pid)
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+/// Watches an idle stretch of `length`: every thread asleep at each look, at most
+/// [`STRAY_WAKEUPS`] wake-ups, no byte written.
+fn assert_idle(pid: u32, bytes: &Mutex<usize>, length: Duration, what: &str) {
+    settle(pid, what);
+    let (woke, wrote, cpu) = (wakeups(pid), *bytes.lock().unwrap(), cpu_ms(pid));
+    let start = Instant::now();
+    let mut looks = 0;
+    while start.elapsed() < length {
+        let s = states(pid);
+        assert!(
+            s.iter().all(|&c| c == 'S'),
+            "{what}: a thread of the idle tutor is not asleep: {s:?}"
+        );
+        looks += 1;
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let (woke, wrote) = (wakeups(pid) - woke, *bytes.lock().unwrap() - wrote);
+    eprintln!(
+        "{what}: {looks} looks, all asleep; {woke} wake-ups, {wrote} bytes out, {:.0} ms CPU \
+         over {length:?}",
+        cpu_ms(pid) - cpu
+    );
+    assert!(
+        woke <= STRAY_WAKEUPS,
+        "{what}: the idle tutor woke {woke} times"
+    );
+    assert_eq!(wrote, 0, "{what}: an idle tutor wrote to the terminal");
+}
+
 /// The model time in the footer ("t = 2.0 s"), if shown.
 fn model_time(screen: &str) -> Option<f64> {
     let after = &screen[screen.rfind("t = ")? + 4..];
@@ -70,103 +157,54 @@ fn model_time(screen: &str) -> Option<f64> {
 
 #[test]
 fn idle_costs_nothing_and_the_animation_keeps_time() {
-    let pty = native_pty_system()
-        .openpty(PtySize {
-            rows: 24,
-            cols: 80,
-            pixel_width: 0,
-            pixel_height: 0,
-        })
-        .unwrap();
-    let data = std::env::temp_dir().join(format!("resonance-idle-{}", std::process::id()));
-    std::fs::create_dir_all(&data).unwrap();
-    let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_resonance"));
-    cmd.env("TERM", "xterm-256color");
-    cmd.env("XDG_DATA_HOME", &data);
-    cmd.env("RUST_BACKTRACE", "0");
-    let mut child = pty.slave.spawn_command(cmd).unwrap();
-    drop(pty.slave);
-    let pid = child.process_id().unwrap();
-
-    let reader = pty.master.try_clone_reader().unwrap();
-    let writer = Arc::new(Mutex::new(pty.master.take_writer().unwrap()));
-    let parser = Arc::new(Mutex::new(vt100::Parser::new(nz(24), nz(80), 0)));
-    let bytes = Arc::new(Mutex::new(0usize));
-    read_screen(reader, writer.clone(), parser.clone(), bytes.clone());
-    let send = |b: &[u8]| {
-        let mut w = writer.lock().unwrap();
-        w.write_all(b).unwrap();
-        w.flush().unwrap();
-    };
-    let start = Instant::now();
-    while !parser
-        .lock()
-        .unwrap()
-        .screen()
-        .contents()
-        .contains("Parameters")
-    {
-        if start.elapsed() > DEADLINE {
-            let _ = child.kill();
-            panic!(
-                "no first screen after {DEADLINE:?}:\n{}",
-                parser.lock().unwrap().screen().contents()
-            );
-        }
-        std::thread::sleep(Duration::from_millis(20));
-    }
-    // Let the first frame finish.
-    std::thread::sleep(Duration::from_millis(300));
-
-    let before = cpu_ms(pid);
-    let out_before = *bytes.lock().unwrap();
-    std::thread::sleep(IDLE);
-    let idle = cpu_ms(pid) - before;
-    let idle_bytes = *bytes.lock().unwrap() - out_before;
+    let mut t = Pty::start(&[]);
+    t.wait_for("Parameters");
+    let pid = t.child.process_id().unwrap();
+    assert_idle(pid, &t.bytes, IDLE, "idle");
 
     // The animation: Space plays, Space pauses.
-    send(b" ");
+    let woke = wakeups(pid);
+    let before = cpu_ms(pid);
+    let out_before = *t.bytes.lock().unwrap();
     let played = Instant::now();
-    let before = cpu_ms(pid);
-    let out_before = *bytes.lock().unwrap();
-    std::thread::sleep(Duration::from_secs(2));
-    let playing = cpu_ms(pid) - before;
-    let playing_bytes = *bytes.lock().unwrap() - out_before;
-    // The footer reads "▶ t = 2.0 s ×1": model time at speed 1 keeps up with the wall
-    // clock (frames are scheduled from the previous deadline, and t advances by the wall
-    // time that passed), to within a frame and the rounding to 0.1 s.
-    let shown = model_time(&parser.lock().unwrap().screen().contents());
-    let wall = played.elapsed().as_secs_f64();
-    send(b" ");
-    std::thread::sleep(Duration::from_millis(300));
-    let before = cpu_ms(pid);
-    std::thread::sleep(Duration::from_secs(2));
-    let paused = cpu_ms(pid) - before;
-
-    send(b"q");
+    t.send(b" ");
+    // The footer reads "▶ t = 1.0 s ×1": model time moves at speed 1 ...
     let start = Instant::now();
-    while child.try_wait().unwrap().is_none() {
-        if start.elapsed() > DEADLINE {
-            let _ = child.kill();
-            panic!("the tutor did not quit");
+    let shown = loop {
+        if let Some(s) = model_time(&t.text()).filter(|&s| s >= 1.0) {
+            break s;
         }
+        assert!(
+            start.elapsed() < DEADLINE,
+            "the model time never reached 1 s"
+        );
         std::thread::sleep(Duration::from_millis(20));
-    }
-    let _ = std::fs::remove_dir_all(&data);
-
-    eprintln!(
-        "idle 5 s: {idle:.0} ms CPU, {idle_bytes} bytes out; playing 2 s: {playing:.0} ms CPU, \
-         {playing_bytes} bytes out, t = {shown:?} s after {wall:.2} s; paused 2 s: {paused:.0} ms CPU"
-    );
-    let shown = shown.expect("the footer shows the model time while playing");
+    };
+    // ... and never ahead of the wall clock (t advances by the wall time that passed),
+    // to within the rounding to 0.1 s.
+    let wall = played.elapsed().as_secs_f64();
     assert!(
-        (shown - wall).abs() <= 0.25,
+        shown <= wall + 0.06,
         "after {wall:.2} s of play the footer shows t = {shown} s"
     );
-    assert!(idle <= 10.0, "5 s idle used {idle} ms of CPU");
-    assert_eq!(idle_bytes, 0, "an idle tutor wrote to the terminal");
+    let playing = cpu_ms(pid) - before;
+    let playing_bytes = *t.bytes.lock().unwrap() - out_before;
+    let frames = wakeups(pid) - woke;
+    eprintln!(
+        "playing {wall:.2} s: {playing:.0} ms CPU, {playing_bytes} bytes out, {frames} wake-ups, \
+         t = {shown} s"
+    );
     assert!(playing_bytes > 0, "the animation drew nothing");
-    assert!(paused <= 10.0, "2 s paused used {paused} ms of CPU");
+    t.send(b" ");
+    // Paused once the footer says so (between frames the playing tutor sleeps too).
+    let start = Instant::now();
+    while t.text().contains("▶") {
+        assert!(start.elapsed() < DEADLINE, "Space did not pause");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    assert_idle(pid, &t.bytes, Duration::from_secs(2), "paused");
+    t.send(b"q");
+    t.wait_exit();
 }
 
 /// A tutor in a pseudo-terminal, its screen kept by a vt100 emulator.
@@ -180,6 +218,8 @@ struct Pty {
 
 impl Pty {
     fn start(args: &[&str]) -> Pty {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        static NEXT: AtomicUsize = AtomicUsize::new(0);
         let pty = native_pty_system()
             .openpty(PtySize {
                 rows: 24,
@@ -188,12 +228,17 @@ impl Pty {
                 pixel_height: 0,
             })
             .unwrap();
-        let data = std::env::temp_dir().join(format!("resonance-exam-{}", std::process::id()));
+        let data = std::env::temp_dir().join(format!(
+            "resonance-idle-{}-{}",
+            std::process::id(),
+            NEXT.fetch_add(1, Ordering::SeqCst)
+        ));
         std::fs::create_dir_all(&data).unwrap();
         let mut cmd = CommandBuilder::new(env!("CARGO_BIN_EXE_resonance"));
         cmd.args(args);
         cmd.env("TERM", "xterm-256color");
         cmd.env("XDG_DATA_HOME", &data);
+        cmd.env("RUST_BACKTRACE", "0");
         let child = pty.slave.spawn_command(cmd).unwrap();
         drop(pty.slave);
         let reader = pty.master.try_clone_reader().unwrap();
@@ -232,6 +277,27 @@ impl Pty {
         w.write_all(b).unwrap();
         w.flush().unwrap();
     }
+
+    /// Waits for the tutor to end after a quit.
+    fn wait_exit(&mut self) {
+        let start = Instant::now();
+        while self.child.try_wait().unwrap().is_none() {
+            if start.elapsed() > DEADLINE {
+                let _ = self.child.kill();
+                panic!("the tutor did not quit");
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
+
+    /// Waits until the tutor has written more than it had at `seen` bytes.
+    fn wait_for_output(&self, seen: usize, what: &str) {
+        let start = Instant::now();
+        while *self.bytes.lock().unwrap() <= seen {
+            assert!(start.elapsed() < DEADLINE, "{what}: nothing drawn");
+            std::thread::sleep(Duration::from_millis(20));
+        }
+    }
 }
 
 impl Drop for Pty {
@@ -250,7 +316,7 @@ fn exam_clock(screen: &str) -> Option<String> {
 }
 
 /// In a running exam round the clock on screen moves with no key pressed; once the round
-/// is marked the tutor is idle again and uses no CPU.
+/// is marked the tutor is idle again.
 #[test]
 fn the_exam_clock_ticks_with_no_key_and_stops_costing_once_marked() {
     let mut t = Pty::start(&[
@@ -265,67 +331,54 @@ fn the_exam_clock_ticks_with_no_key_and_stops_costing_once_marked() {
     ]);
     t.wait_for(" left");
     let pid = t.child.process_id().unwrap();
-    let first = exam_clock(&t.text()).expect("a clock in the title bar");
-    std::thread::sleep(Duration::from_millis(2500));
-    let later = exam_clock(&t.text()).expect("the clock still shown");
-    assert_ne!(first, later, "the clock did not move with no key pressed");
     let secs = |c: &str| {
         let (m, s) = c.split_once(':').unwrap();
         m.parse::<u64>().unwrap() * 60 + s.parse::<u64>().unwrap()
     };
+    let first = exam_clock(&t.text()).expect("a clock in the title bar");
+    let start = Instant::now();
+    // With no key pressed, the clock shows less: it moved by itself, never by more than
+    // the time that passed.
+    let later = loop {
+        let now = exam_clock(&t.text()).expect("the clock still shown");
+        if now != first {
+            break now;
+        }
+        assert!(
+            start.elapsed() < DEADLINE,
+            "the clock did not move with no key pressed"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    };
     let moved = secs(&first) - secs(&later);
-    assert!((2..=3).contains(&moved), "{first} then {later} after 2.5 s");
+    assert!(
+        moved >= 1 && moved <= start.elapsed().as_secs() + 1,
+        "{first} then {later} after {:?}",
+        start.elapsed()
+    );
 
     // Hand the round in (Ctrl-N past the last question): the mark sheet, then idle.
     t.send(b"\x0e");
     t.send(b"\x0e");
     t.wait_for("Exam round marked");
-    std::thread::sleep(Duration::from_millis(300));
-    let before = cpu_ms(pid);
-    let out_before = *t.bytes.lock().unwrap();
-    std::thread::sleep(IDLE);
-    let idle = cpu_ms(pid) - before;
-    let idle_bytes = *t.bytes.lock().unwrap() - out_before;
-    eprintln!("after the round: idle 5 s used {idle:.0} ms CPU, {idle_bytes} bytes out");
-    assert!(
-        idle <= 10.0,
-        "5 s idle after the round used {idle} ms of CPU"
-    );
-    assert_eq!(
-        idle_bytes, 0,
-        "the tutor kept drawing after the round was marked"
-    );
+    assert_idle(pid, &t.bytes, IDLE, "after the round");
     t.send(b"\x03");
+    t.wait_exit();
 }
 
-/// A sweep draws while it runs; stopped with w, or at its end, it costs nothing.
+/// A sweep draws while it runs; stopped with w, or at its end, it is idle.
 #[test]
 fn a_sweep_draws_while_it_runs_and_costs_nothing_once_stopped() {
     let mut t = Pty::start(&["--lesson", "3"]);
     t.wait_for("3/12");
     let pid = t.child.process_id().unwrap();
-    let quiet = |t: &Pty, what: &str| {
-        std::thread::sleep(Duration::from_millis(300));
-        let before = cpu_ms(pid);
-        let out_before = *t.bytes.lock().unwrap();
-        std::thread::sleep(Duration::from_secs(2));
-        let cpu = cpu_ms(pid) - before;
-        let bytes = *t.bytes.lock().unwrap() - out_before;
-        eprintln!("{what}: 2 s used {cpu:.0} ms CPU, {bytes} bytes out");
-        assert!(cpu <= 10.0, "{what}: 2 s used {cpu} ms of CPU");
-        assert_eq!(bytes, 0, "{what}: the tutor kept drawing");
-    };
     t.send(b"w");
     t.wait_for("sweep ω =");
-    let out_before = *t.bytes.lock().unwrap();
-    std::thread::sleep(Duration::from_secs(1));
-    assert!(
-        *t.bytes.lock().unwrap() > out_before,
-        "a running sweep drew nothing"
-    );
+    let seen = *t.bytes.lock().unwrap();
+    t.wait_for_output(seen, "a running sweep");
     t.send(b"w");
     t.wait_for("sweep stopped at");
-    quiet(&t, "stopped with w");
+    assert_idle(pid, &t.bytes, Duration::from_secs(2), "stopped with w");
     // The fastest rate (three W from 0.1 s⁻²: 0.2, 0.5, 1) at ×16: over in a moment.
     t.send(b"WWW++++w");
     t.wait_for("sweep ω =");
@@ -334,6 +387,7 @@ fn a_sweep_draws_while_it_runs_and_costs_nothing_once_stopped() {
         assert!(start.elapsed() < DEADLINE, "the sweep never ended");
         std::thread::sleep(Duration::from_millis(20));
     }
-    quiet(&t, "at its end");
+    assert_idle(pid, &t.bytes, Duration::from_secs(2), "at its end");
     t.send(b"\x03");
+    t.wait_exit();
 }

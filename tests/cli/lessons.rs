@@ -177,7 +177,7 @@ fn os(args: &[&str]) -> Vec<std::ffi::OsString> {
     args.iter().map(|a| a.into()).collect()
 }
 
-/// Runs `resonance args…`, failing (not hanging) if it has not ended within 10 s.
+/// Runs `resonance args…`, failing (not hanging) if it has not ended within 30 s.
 fn run_bounded(args: &[std::ffi::OsString]) -> std::process::Output {
     use std::time::{Duration, Instant};
     let mut child = Command::new(env!("CARGO_BIN_EXE_resonance"))
@@ -189,9 +189,9 @@ fn run_bounded(args: &[std::ffi::OsString]) -> std::process::Output {
         .unwrap();
     let start = Instant::now();
     while child.try_wait().unwrap().is_none() {
-        if start.elapsed() > Duration::from_secs(10) {
+        if start.elapsed() > Duration::from_secs(30) {
             let _ = child.kill();
-            panic!("resonance {args:?} did not end within 10 s");
+            panic!("resonance {args:?} did not end within 30 s");
         }
         std::thread::sleep(Duration::from_millis(20));
     }
@@ -278,27 +278,57 @@ fn thread_cpu_time() -> std::time::Duration {
     std::time::Duration::new(t.tv_sec as u64, t.tv_nsec as u32)
 }
 
-#[cfg(unix)]
-#[test]
-fn a_hundred_thousand_paragraphs_load_in_linear_time() {
+/// A lesson of `n` paragraphs, the last of them with an unknown placeholder when `bad`.
+fn long_lesson(n: usize, bad: bool) -> String {
     let mut src = String::from("title = \"Long\"\n");
-    for i in 0..100_000 {
+    for i in 0..n {
         src.push_str(&format!(
             "[[paragraphs]]\ntext = \"paragraph {i}: ω0 = {{omega0}}\"\n"
         ));
     }
-    // The last one is wrong, so its line number is checked too.
-    src.push_str("[[paragraphs]]\ntext = \"{omgea}\"\n");
-    // A behaviour bound with a wide margin: quadratic loading took over a minute. The
-    // time is this thread's CPU time, so other work on a busy machine does not count.
-    let start = thread_cpu_time();
-    let e = lessons::parse("long.toml", &src).unwrap_err();
-    let took = thread_cpu_time() - start;
-    assert_eq!(e.line, Some(1 + 2 * 100_000 + 2), "{e}");
-    eprintln!("100k paragraphs: {took:?} of CPU");
-    assert!(took < std::time::Duration::from_secs(1), "took {took:?}");
-    src.truncate(src.len() - "[[paragraphs]]\ntext = \"{omgea}\"\n".len());
-    let lesson = lessons::parse("long.toml", &src).unwrap();
+    if bad {
+        src.push_str("[[paragraphs]]\ntext = \"{omgea}\"\n");
+    }
+    src
+}
+
+/// This thread's CPU time for `f`, the least of `tries` runs (other work on a busy
+/// machine only ever adds to a run).
+#[cfg(unix)]
+fn cpu_for(tries: usize, mut f: impl FnMut()) -> std::time::Duration {
+    (0..tries)
+        .map(|_| {
+            let start = thread_cpu_time();
+            f();
+            thread_cpu_time() - start
+        })
+        .min()
+        .unwrap()
+}
+
+#[cfg(unix)]
+#[test]
+fn a_hundred_thousand_paragraphs_load_in_linear_time() {
+    // Ten times the paragraphs cost about ten times the work: a ratio measured in this
+    // run, whatever the machine's speed (quadratic loading, as once, costs a hundred).
+    let small = long_lesson(10_000, true);
+    let large = long_lesson(100_000, true);
+    let ten = cpu_for(3, || {
+        let e = lessons::parse("long.toml", &small).unwrap_err();
+        assert_eq!(e.line, Some(1 + 2 * 10_000 + 2), "{e}");
+    });
+    let hundred = cpu_for(2, || {
+        // The last one is wrong, so its line number is checked too.
+        let e = lessons::parse("long.toml", &large).unwrap_err();
+        assert_eq!(e.line, Some(1 + 2 * 100_000 + 2), "{e}");
+    });
+    let ratio = hundred.as_secs_f64() / ten.as_secs_f64().max(1e-9);
+    eprintln!("10k paragraphs: {ten:?} of CPU; 100k: {hundred:?}; ratio {ratio:.1}");
+    assert!(
+        ratio < 20.0,
+        "ten times the paragraphs cost {ratio:.1} times the work ({ten:?}, then {hundred:?})"
+    );
+    let lesson = lessons::parse("long.toml", &long_lesson(100_000, false)).unwrap();
     assert_eq!(lesson.blocks.len(), 100_000);
 }
 

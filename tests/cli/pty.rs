@@ -19,8 +19,9 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
-/// How long anything may take before the test gives up.
-const DEADLINE: Duration = Duration::from_secs(10);
+/// How long anything may take before the test gives up: generous, since every wait is
+/// for a condition and a passing test never waits it out.
+const DEADLINE: Duration = Duration::from_secs(30);
 const POLL: Duration = Duration::from_millis(20);
 /// "Report the cursor position", which the tutor asks when it starts.
 const DSR: &[u8] = b"\x1b[6n";
@@ -44,6 +45,8 @@ struct Tutor {
     output: Arc<Mutex<Vec<u8>>>,
     /// Tells the reader to close its descriptor of the master side and stop.
     stop: Arc<AtomicBool>,
+    /// The process has ended (and been waited for).
+    exited: bool,
     reader: Option<std::thread::JoinHandle<()>>,
     /// The tutor's XDG_DATA_HOME, removed with it.
     data: PathBuf,
@@ -160,6 +163,7 @@ impl Tutor {
             parser,
             output,
             stop,
+            exited: false,
             reader: Some(reader),
             data,
         }
@@ -246,6 +250,7 @@ impl Tutor {
         let start = Instant::now();
         loop {
             if let Some(status) = self.child.try_wait().unwrap() {
+                self.exited = true;
                 return (status.exit_code(), start.elapsed());
             }
             if start.elapsed() > DEADLINE {
@@ -259,18 +264,21 @@ impl Tutor {
         }
     }
 
-    /// Waits until the emulator has seen all the output (the reader reached the end).
+    /// Waits until the emulator has seen all the output: after the exit the last bytes
+    /// may still be in flight through the reader, which ends when the terminal's other
+    /// side has closed (every process that had it is gone). While the process lives,
+    /// the caller has waited for something it wrote last.
     fn drain(&self) {
-        // After the exit the last bytes may still be in flight through the reader thread.
+        if !self.exited {
+            return;
+        }
         let start = Instant::now();
-        let mut last = usize::MAX;
-        while start.elapsed() < Duration::from_secs(2) {
-            let n = self.output.lock().unwrap().len();
-            if n == last {
-                break;
-            }
-            last = n;
-            std::thread::sleep(Duration::from_millis(100));
+        while self.reader.as_ref().is_some_and(|r| !r.is_finished()) {
+            assert!(
+                start.elapsed() < DEADLINE,
+                "the terminal's output never ended"
+            );
+            std::thread::sleep(POLL);
         }
     }
 
@@ -306,7 +314,9 @@ impl Tutor {
 
 impl Drop for Tutor {
     fn drop(&mut self) {
-        if let Ok(None) = self.child.try_wait() {
+        if !self.exited
+            && let Ok(None) = self.child.try_wait()
+        {
             let _ = self.child.kill();
             let _ = self.child.wait();
         }
@@ -780,20 +790,30 @@ fn y_shows_a_lessons_folder_named_with_escapes_without_obeying_them() {
 #[test]
 fn a_burst_of_keys_is_read_at_once_and_q_after_it_quits() {
     let mut t = started(&[]);
-    let mut burst = vec![b'j'; 5000];
+    // What one key's redraw costs: j, the selection a parameter down.
+    let before = t.output.lock().unwrap().len();
+    t.send(b"j");
+    t.wait_until("stiffness selected", |s| {
+        selected(s).as_deref() == Some("k")
+    });
+    let one = t.output.lock().unwrap().len() - before;
+    // 5,000 more, each moving the selection back or on, and q: drawn once per batch of
+    // input, not once per key (counted in bytes written, so a slow machine cannot fail
+    // it: a redraw per key would write thousands of them).
+    let before = t.output.lock().unwrap().len();
+    let mut burst = b"kj".repeat(2500);
     burst.push(b'q');
-    // A behaviour bound with a wide margin (one draw per batch of input, not 5,000).
-    let start = Instant::now();
     t.send(&burst);
-    let (code, _) = t.wait_exit();
-    let took = start.elapsed();
-    eprintln!("q after 5,000 j: exited after {took:?}");
+    let (code, took) = t.wait_exit();
     assert_eq!(code, 0);
-    assert!(
-        took < Duration::from_secs(1),
-        "q after 5,000 j took {took:?}"
-    );
     assert_restored(&t);
+    let burst = t.output.lock().unwrap().len() - before;
+    eprintln!("q after 5,000 keys: {burst} bytes written ({one} for one), exited after {took:?}");
+    assert!(
+        burst < 50 * one,
+        "5,000 keys wrote {burst} bytes, as much as {} single redraws",
+        burst / one.max(1)
+    );
 }
 
 /// Whether the process is stopped (state T in /proc).

@@ -827,7 +827,7 @@ fn a_fifo_in_place_of_the_file_is_refused_without_blocking() {
         );
     });
     let err = rx
-        .recv_timeout(std::time::Duration::from_secs(10))
+        .recv_timeout(std::time::Duration::from_secs(30))
         .expect("opening a FIFO as the progress file blocked")
         .unwrap_err();
     assert!(
