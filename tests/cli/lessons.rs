@@ -226,9 +226,10 @@ fn a_fifo_in_the_lesson_folder_is_refused_by_name_without_blocking() {
 
 #[test]
 fn escape_sequences_in_a_lesson_file_never_reach_the_terminal() {
-    // OSC 52 (set the clipboard), a window title, a colour, a C1 CSI and BEL.
-    let body = r#"title = "Clip\u001b]52;c;aGVsbG8=\u0007board"
-try_this = "Try \u001b]0;owned\u0007 this"
+    // OSC 52 (set the clipboard), a window title, a colour, a C1 CSI, BEL, and the
+    // bidirectional override and isolate that make text read backwards.
+    let body = r#"title = "Clip\u001b]52;c;aGVsbG8=\u0007board \u202etxt.exe"
+try_this = "Try \u001b]0;owned\u0007 this \u2067x\u2069"
 [[paragraphs]]
 text = "red \u001b[31m text \u009b2J and a bell \u0007."
 "#;
@@ -247,8 +248,15 @@ text = "red \u001b[31m text \u009b2J and a bell \u0007."
                 .any(|c| c.is_control() && c != '\n' && c != '\t'),
             "{args:?}: a control character reached stdout: {text:?}"
         );
+        assert!(
+            !text.chars().any(resonance::text::is_bidi_control),
+            "{args:?}: a bidirectional control reached stdout: {text:?}"
+        );
         // Shown, not hidden: the reader sees that the file had something odd in it.
-        assert!(text.contains("Clip^[]52;c;aGVsbG8=^Gboard"), "{text}");
+        assert!(
+            text.contains("Clip^[]52;c;aGVsbG8=^Gboard <U+202E>txt.exe"),
+            "{text}"
+        );
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -747,3 +747,47 @@ fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
     assert_eq!(refused, 78 - together.len());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Answers holding a control character (an escape sequence, a C1 CSI, a right-to-left
+/// override) are refused, naming the character; on the mark sheet and in JSON what was
+/// given is shown with it as an escape, never raw.
+#[test]
+fn answers_holding_control_characters_are_refused_and_shown_never_raw() {
+    let dir = due_dir("controls");
+    let file = dir.join("answers.txt");
+    std::fs::write(&file, "2.6\u{1b}]0;owned\u{7}\n\u{9b}2J1\n\u{202e}3.1\n").unwrap();
+    let file = file.to_str().unwrap();
+    for json in [false, true] {
+        let mut args = vec!["practice", "--seed", "7", "--count", "3", "--mark", file];
+        if json {
+            args.push("--json");
+        }
+        let out = run_in(&dir, &args);
+        assert!(out.status.success(), "{args:?}: {out:?}");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(
+            !text.chars().any(|c| resonance::text::acts(c) && c != '\n'),
+            "{args:?}: a control character reached stdout: {text:?}"
+        );
+        for (given, shown) in [
+            ("2.6^[]0;owned^G", "^["),
+            ("<U+009B>2J1", "<U+009B>"),
+            ("<U+202E>3.1", "<U+202E>"),
+        ] {
+            let named = format!("holds the control character {shown}");
+            if json {
+                let marks: Vec<Value> = serde_json::from_str(&text).unwrap();
+                let m = marks
+                    .iter()
+                    .find(|m| m["given"] == given)
+                    .unwrap_or_else(|| panic!("no mark with given {given:?}: {marks:?}"));
+                assert_eq!(m["verdict"], "unreadable", "{m}");
+                assert!(m["feedback"].as_str().unwrap().contains(&named), "{m}");
+            } else {
+                assert!(text.contains(&format!("Given: {given}")), "{text}");
+                assert!(text.contains(&named), "{text}");
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
