@@ -243,15 +243,32 @@ pub fn letter(i: usize) -> char {
 }
 
 impl Checkpoint {
-    /// Why the checkpoint is not asked of this wing, if it is not.
+    /// Why the checkpoint is not asked of this wing, if it is not: "this checkpoint needs
+    /// a wing with: …" (the caller says how to get one: every lesson's checkpoint holds
+    /// for Airplane W).
     pub fn not_for(&self, a: &Analysis, c: &Curves) -> Option<String> {
         if self.when.iter().all(|w| w.holds(a, c)) {
             return None;
         }
         Some(format!(
-            "this checkpoint needs a wing with: {}; press s and choose Airplane W",
+            "this checkpoint needs a wing with: {}",
             self.when_text.as_deref().unwrap_or("")
         ))
+    }
+
+    /// The question and, for a choice, each choice as "a) …", with the wing's values
+    /// filled in, as every front end asks it.
+    pub fn asked(&self, a: &Analysis, c: &Curves) -> (String, Vec<String>) {
+        let question = one_line(&self.question.render(a, c));
+        let choices = match &self.ask {
+            Ask::Choices(choices) => choices
+                .iter()
+                .enumerate()
+                .map(|(i, ch)| format!("{}) {}", letter(i), one_line(&ch.text.render(a, c))))
+                .collect(),
+            Ask::Number { .. } => Vec::new(),
+        };
+        (question, choices)
     }
 
     /// The parameters after the change, from `params`; an error names a value the rules
@@ -542,12 +559,7 @@ pub fn opening(
     c: &Curves,
 ) -> Option<(String, bool)> {
     let block = lesson.blocks.get(n.checked_sub(1)?)?;
-    let text = one_line(&block.text.render(a, c));
-    let words: Vec<&str> = text.split(' ').collect();
-    let mut out = words.iter().take(8).copied().collect::<Vec<_>>().join(" ");
-    if words.len() > 8 {
-        out.push('…');
-    }
+    let out = super::first_words(&block.text.render(a, c), super::OPENING_WORDS);
     Some((out, block.when.iter().all(|w| w.holds(a, c))))
 }
 

@@ -523,3 +523,154 @@ impl Figure {
         }
     }
 }
+
+impl Field {
+    /// What the value is called where the tutor reports it changing ("A", "ω_r",
+    /// "damping case"), in the lesson's own symbols.
+    pub fn label(self) -> &'static str {
+        match self {
+            Field::Mass => "m",
+            Field::Stiffness => "k",
+            Field::Damping => "b",
+            Field::Force => "F0",
+            Field::Omega => "ω",
+            Field::X0 => "x0",
+            Field::V0 => "v0",
+            Field::P => "p",
+            Field::TwoP => "2p",
+            Field::Omega0 => "ω0",
+            Field::Omega0Sq => "ω0²",
+            Field::Zeta => "ζ",
+            Field::ForceOverMass => "F0/m",
+            Field::OmegaRatio => "ω/ω0",
+            Field::Case => "damping case",
+            Field::Disc => "p² − ω0²",
+            Field::R1 => "r1",
+            Field::R2 => "r2",
+            Field::OmegaD => "ω_d",
+            Field::PRe => "ω0² − ω²",
+            Field::PIm => "2pω",
+            Field::POfIOmega => "p(iω)",
+            Field::PAbs => "|p(iω)|",
+            Field::PPrime => "p'(iω)",
+            Field::Gain => "1/|p(iω)|",
+            Field::Amplitude => "A",
+            Field::Phi => "φ",
+            Field::PhiDeg => "φ in degrees",
+            Field::ArctanPhi => "arctan(2pω/(ω0² − ω²))",
+            Field::ArctanPhiDeg => "arctan(2pω/(ω0² − ω²)) in degrees",
+            Field::Equation => "the equation",
+            Field::NormalizedEquation => "the equation divided by m",
+            Field::CharEquation => "the characteristic equation",
+            Field::Xp => "x_p(t)",
+            Field::XcForm => "the form of x_c",
+            Field::Xc => "x_c(t)",
+            Field::X => "X(t)",
+            Field::OmegaR => "ω_r",
+            Field::OmegaRSq => "ω0² − 2p²",
+            Field::TwoPSq => "2p²",
+            Field::PeakA => "A(ω_r)",
+            Field::ResonanceSentence => "the peak",
+            Field::Q => "Q",
+            Field::Bandwidth => "Δω",
+            Field::BandwidthApprox => "Δω ≈ 2p",
+            Field::OmegaLower => "ω₋",
+            Field::OmegaUpper => "ω₊",
+            Field::BandwidthSentence => "the half-power points",
+            Field::Xp0 => "x_p(0)",
+            Field::Vp0 => "x_p'(0)",
+            Field::Y0 => "x0 − x_p(0)",
+            Field::Y1 => "v0 − x_p'(0)",
+            Field::C1 => "c1",
+            Field::C2 => "c2",
+            Field::SettlingTime => "settling time",
+            Field::Residual => "residual",
+            Field::RelativeResidual => "relative residual",
+            Field::BCritical => "critical b",
+            Field::StaticDeflection => "A0 = |F0|/k",
+            Field::PhaseDelay => "time lag φ/ω",
+            Field::PAbsSq => "N = |p(iω)|²",
+            Field::XpCos => "the cos ωt coefficient of x_p",
+            Field::XpSin => "the sin ωt coefficient of x_p",
+            Field::XpRational => "x_p as a·cos ωt + b·sin ωt",
+            Field::CosPhi => "cos φ",
+            Field::SinPhi => "sin φ",
+            Field::DnBelow => "dN/dω at 0.9·ω_r",
+            Field::DnAbove => "dN/dω at 1.1·ω_r",
+            Field::D2nPeak => "d²N/dω² at ω_r",
+            Field::Slope => "y1 + p·y0",
+            Field::EnergyPerCycle => "energy lost per cycle",
+            Field::MeanPower => "mean power",
+            Field::PowerMax => "largest mean power",
+            Field::PowerAtOmegaR => "mean power at ω_r",
+            Field::KineticMax => "largest kinetic energy",
+            Field::PotentialMax => "largest potential energy",
+            Field::Period => "period 2π/ω",
+            Field::AmplitudeAtOmega0 => "A(ω0)",
+            Field::StoredAtOmega0 => "energy held at ω0",
+            Field::LossAtOmega0 => "energy lost per cycle at ω0",
+            Field::QEnergy => "2π × held / lost",
+            Field::PowerLower => "lower half-power frequency of P",
+            Field::PowerUpper => "upper half-power frequency of P",
+            Field::PowerBandwidth => "width of the power peak",
+            Field::GainDb => "gain",
+            Field::PeakDb => "gain at the peak",
+            Field::GainDbOmega0 => "gain at ω0",
+        }
+    }
+
+    /// The unit the lesson writes after the value, "" for none (a pure number, words or
+    /// a formula).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Field::Mass => "kg",
+            Field::Stiffness => "N/m",
+            Field::Damping | Field::BCritical => "kg/s",
+            Field::Force => "N",
+            Field::Omega
+            | Field::P
+            | Field::TwoP
+            | Field::Omega0
+            | Field::OmegaD
+            | Field::OmegaR
+            | Field::Bandwidth
+            | Field::BandwidthApprox
+            | Field::OmegaLower
+            | Field::OmegaUpper
+            | Field::PowerLower
+            | Field::PowerUpper
+            | Field::PowerBandwidth => "s⁻¹",
+            Field::Omega0Sq
+            | Field::Disc
+            | Field::PRe
+            | Field::PIm
+            | Field::OmegaRSq
+            | Field::TwoPSq
+            | Field::PAbs => "s⁻²",
+            Field::ForceOverMass => "N/kg",
+            Field::Gain => "s²",
+            Field::X0
+            | Field::Amplitude
+            | Field::PeakA
+            | Field::Xp0
+            | Field::Y0
+            | Field::StaticDeflection
+            | Field::XpCos
+            | Field::XpSin
+            | Field::AmplitudeAtOmega0 => "m",
+            Field::V0 | Field::Vp0 | Field::Y1 | Field::Slope => "m/s",
+            Field::Phi | Field::ArctanPhi => "rad",
+            Field::PhiDeg | Field::ArctanPhiDeg => "°",
+            Field::SettlingTime | Field::Period | Field::PhaseDelay => "s",
+            Field::EnergyPerCycle
+            | Field::KineticMax
+            | Field::PotentialMax
+            | Field::StoredAtOmega0
+            | Field::LossAtOmega0 => "J",
+            Field::MeanPower | Field::PowerMax | Field::PowerAtOmegaR => "W",
+            Field::GainDb | Field::PeakDb | Field::GainDbOmega0 => "dB",
+            Field::Residual => "N",
+            _ => "",
+        }
+    }
+}

@@ -68,9 +68,52 @@ impl Template {
         }
         out
     }
+
+    /// The live values it writes, in order (a value written twice is named twice).
+    pub fn fields(&self) -> impl Iterator<Item = Field> + '_ {
+        self.parts.iter().filter_map(|part| match part {
+            Part::Field(f) => Some(*f),
+            Part::Text(_) => None,
+        })
+    }
 }
 
-/// A paragraph condition, possibly negated with `not `.
+/// A block's text as its paragraphs: a blank line separates them, single newlines are
+/// folded into spaces.
+fn split_paragraphs(text: &str) -> impl Iterator<Item = String> + '_ {
+    text.split("\n\n")
+        .map(|p| p.split_whitespace().collect::<Vec<_>>().join(" "))
+        .filter(|p| !p.is_empty())
+}
+
+/// The first `n` words of `text` (its whitespace folded), with … when there are more:
+/// enough to recognise a paragraph by.
+pub fn first_words(text: &str, n: usize) -> String {
+    let words: Vec<&str> = text.split_whitespace().collect();
+    let mut out = words.iter().take(n).copied().collect::<Vec<_>>().join(" ");
+    if words.len() > n {
+        out.push('…');
+    }
+    out
+}
+
+/// What a change of the parameters changed in a lesson, as the student reads it: each
+/// live value whose printed form changed, and the paragraphs that came or went.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Changes {
+    /// Each value that reads differently: the placeholder, before, after.
+    pub values: Vec<(Field, String, String)>,
+    /// Paragraphs shown now that were not before, filled in with the new values.
+    pub shown: Vec<String>,
+    /// The first words of each paragraph no longer shown (with the old values).
+    pub hidden: Vec<String>,
+}
+
+/// Words a gone paragraph is recognised by, in [`Changes::hidden`].
+pub const OPENING_WORDS: usize = 8;
+
+/// A parameter set and its curves, before or after a change.
+pub type Wing<'a> = (&'a Analysis, &'a Curves);
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Condition {
     pub negated: bool,
@@ -115,15 +158,50 @@ impl Lesson {
             if !block.when.iter().all(|c| c.holds(a, curves)) {
                 continue;
             }
-            let text = block.text.render(a, curves);
-            for para in text.split("\n\n") {
-                let joined = para.split_whitespace().collect::<Vec<_>>().join(" ");
-                if !joined.is_empty() {
-                    out.push(joined);
-                }
-            }
+            out.extend(split_paragraphs(&block.text.render(a, curves)));
         }
         out
+    }
+
+    /// What changes between `before` and `after`: the values in `first` (in their
+    /// order), then every other value the lesson writes in the paragraphs shown either
+    /// side and in its "Try this" (in the order it writes them), each once; and the
+    /// paragraphs that appear or go.
+    pub fn changes(&self, before: Wing, after: Wing, first: &[Field]) -> Changes {
+        let shows = |b: &Block, (a, c): Wing| b.when.iter().all(|w| w.holds(a, c));
+        let mut fields: Vec<Field> = Vec::new();
+        let written = self
+            .blocks
+            .iter()
+            .filter(|b| shows(b, before) || shows(b, after))
+            .flat_map(|b| b.text.fields())
+            .chain(self.try_this.iter().flat_map(Template::fields));
+        for f in first.iter().copied().chain(written) {
+            if !fields.contains(&f) {
+                fields.push(f);
+            }
+        }
+        let mut changes = Changes::default();
+        for f in fields {
+            let (old, new) = (f.value(before.0, before.1), f.value(after.0, after.1));
+            if old != new {
+                changes.values.push((f, old, new));
+            }
+        }
+        for block in &self.blocks {
+            match (shows(block, before), shows(block, after)) {
+                (false, true) => {
+                    let text = block.text.render(after.0, after.1);
+                    changes.shown.extend(split_paragraphs(&text));
+                }
+                (true, false) => changes.hidden.push(first_words(
+                    &block.text.render(before.0, before.1),
+                    OPENING_WORDS,
+                )),
+                _ => {}
+            }
+        }
+        changes
     }
 
     pub fn try_this(&self, a: &Analysis, curves: &Curves) -> Option<String> {

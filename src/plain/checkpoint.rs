@@ -16,22 +16,20 @@ pub(super) fn print(out: &mut Out, lesson: &Lesson, a: &Analysis, c: &Curves) {
     out.blank();
     out.heading("Checkpoint", '-');
     if let Some(why) = cp.not_for(a, c) {
-        let mut why = why.replace("press s and choose Airplane W", "print it for Airplane W");
+        let mut why = format!("{why}; print it for Airplane W");
         if let Some(first) = why.get(..1) {
             why = first.to_uppercase() + &why[1..];
         }
         out.para(&format!("{why}."));
         return;
     }
-    out.para(&one_line(&cp.question.render(a, c)));
-    match &cp.ask {
-        Ask::Choices(choices) => {
-            for (i, ch) in choices.iter().enumerate() {
-                let text = format!("  {}) {}", letter(i), one_line(&ch.text.render(a, c)));
-                out.hanging(&text, 5);
-            }
-        }
-        Ask::Number { .. } => out.para("  Your prediction (a number): ______"),
+    let (question, choices) = cp.asked(a, c);
+    out.para(&question);
+    for choice in &choices {
+        out.hanging(&format!("  {choice}"), 5);
+    }
+    if let Ask::Number { .. } = cp.ask {
+        out.para("  Your prediction (a number): ______");
     }
     out.blank();
     out.para(FOLD);

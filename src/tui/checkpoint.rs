@@ -3,6 +3,7 @@
 //! parameters move from before to after in [`GLIDE_STEPS`] frames, so the roots travel and
 //! the peak slides; any key finishes it at once.
 
+use super::front::{Do, Front};
 use crate::lessons::Lesson;
 use crate::lessons::checkpoint::{Ask, Checkpoint, Idea, Outcome, key, one_line};
 use crate::model::{Analysis, Curves, Params};
@@ -107,20 +108,21 @@ pub enum Effect {
 }
 
 impl Checkpoints {
-    /// Opens lesson `index`'s checkpoint, or says why it cannot be asked here.
+    /// Opens lesson `index`'s checkpoint, or says why it cannot be asked here (and, in
+    /// the words of the front end in use, how to get a wing it can be asked of).
     pub fn open(
         &mut self,
         index: usize,
         lesson: &Lesson,
-        a: &Analysis,
-        c: &Curves,
+        (a, c): (&Analysis, &Curves),
+        front: Front,
     ) -> Result<(), String> {
         let cp = lesson
             .checkpoint
             .as_ref()
             .ok_or_else(|| "this lesson has no checkpoint".to_string())?;
         if let Some(why) = cp.not_for(a, c) {
-            return Err(why);
+            return Err(format!("{why}; {}", front.how(Do::AirplaneW)));
         }
         self.run = Some(Run {
             lesson: index,

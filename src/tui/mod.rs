@@ -2,9 +2,10 @@
 //! geometry (layout.rs), drawing (view/), the terminal's bytes read into keys (tty.rs)
 //! and the terminal loop (terminal.rs). Inside, as for the crate (see `lib.rs`):
 //!
-//! Direction: `layout`, `wire`, `tty`, `practice`, `checkpoint` ← `state` ← `theme`, `input` ← `view` ← `terminal`
+//! Direction: `front` ← `layout`, `wire`, `tty`, `practice`, `checkpoint` ← `state`, `words` ← `theme`, `input` ← `view` ← `terminal`
 
 pub mod checkpoint;
+pub mod front;
 pub mod input;
 pub mod layout;
 pub mod practice;
@@ -14,6 +15,7 @@ pub mod theme;
 pub mod tty;
 pub mod view;
 pub mod wire;
+pub mod words;
 
 pub use state::{Action, App, Look, Mode};
 

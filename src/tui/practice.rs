@@ -2,6 +2,7 @@
 //! that are due, an optional timed exam round with its mark sheet, and the progress store
 //! every answer is saved to.
 
+use super::front::{Do, Front};
 use crate::practice::exam::{self, Ended, ExamRound};
 use crate::practice::progress::{ExamEntry, ProgressStore, REPEATED};
 use crate::practice::question::Misconception;
@@ -142,6 +143,8 @@ pub struct Practice {
     pub rounds: u64,
     /// The last marked round's score this session, for the title bar.
     pub last_exam: Option<String>,
+    /// The front end in use, whose keys or commands the notes name.
+    pub front: Front,
 }
 
 impl Practice {
@@ -163,6 +166,7 @@ impl Practice {
             review: false,
             rounds: 0,
             last_exam: None,
+            front: Front::Screen,
         }
     }
 
@@ -371,7 +375,7 @@ impl Practice {
             return;
         }
         if self.session.hint().is_none() {
-            self.note("no more hints: Shift+Tab shows the worked solution");
+            self.note(&format!("no more hints: {}", self.front.how(Do::Solution)));
         } else {
             // The newest hint in view.
             self.scroll = Scroll::Newest;
@@ -446,7 +450,10 @@ impl Practice {
 
     pub fn weakest(&mut self) {
         if self.exam.is_some() {
-            self.note("the round comes first: Ctrl-W works in practice");
+            self.note(&format!(
+                "the round comes first: {}",
+                self.front.how(Do::Weakest)
+            ));
             return;
         }
         let (topic, start) = self.suggestion();
@@ -480,7 +487,10 @@ impl Practice {
     /// Ctrl-R: serve the topics that are due, weakest first.
     pub fn start_review(&mut self) {
         if self.exam.is_some() {
-            self.note("the round comes first: Ctrl-R works in practice");
+            self.note(&format!(
+                "the round comes first: {}",
+                self.front.how(Do::Review)
+            ));
             return;
         }
         self.review = true;
@@ -522,9 +532,10 @@ impl Practice {
     /// Ctrl-E: choose a round's length and time (refused while a round runs).
     pub fn open_exam_setup(&mut self) {
         if self.in_round() {
-            self.note(
-                "a round is running and cannot be restarted: finish it, or Esc to abandon it (it is then marked)",
-            );
+            self.note(&format!(
+                "a round is running and cannot be restarted: finish it, or {} (it is then marked)",
+                self.front.how(Do::Abandon)
+            ));
             return;
         }
         self.setup = Some(ExamSetup {

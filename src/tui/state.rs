@@ -44,6 +44,8 @@ pub enum Action {
     Quit,
     SelectPrev,
     SelectNext,
+    /// Choose this parameter (the line mode names it; the keys move through them).
+    Select(Param),
     /// Change the selected parameter by one step: `up` or down, fine or `coarse`.
     Step {
         up: bool,
@@ -95,6 +97,12 @@ pub enum Action {
     NextQuestion,
     WeakestTopic,
     StartExam,
+    /// Start an exam round of this many questions and minutes at once (the line mode's
+    /// `exam 3 10`; the keys choose them in the round's setup first).
+    ExamRound {
+        questions: usize,
+        minutes: u64,
+    },
     /// Open the lesson behind the current question, with its parameters loaded.
     QuestionLesson,
     /// Go back to the lesson and setup saved last time.
@@ -208,6 +216,8 @@ pub struct App {
     pub sweep: Option<SweepRun>,
     /// How fast the next sweep's ω rises, s⁻² (one of [`SWEEP_RATES`]).
     pub sweep_rate: f64,
+    /// The front end in use, whose keys or commands the messages name.
+    pub front: super::front::Front,
     pub quit: bool,
 }
 
@@ -254,6 +264,7 @@ impl App {
             ghost: None,
             sweep: None,
             sweep_rate: SWEEP_RATES[2],
+            front: super::front::Front::Screen,
             quit: false,
         };
         app.refresh_text();
@@ -611,7 +622,7 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
             && let Some(exam) = &p.exam
         {
             let note = if !exam.is_running() {
-                "Enter goes back to practice first; Ctrl-L then opens a question's lesson"
+                p.front.how(super::front::Do::SheetThenLesson)
             } else {
                 "no lessons during an exam round: it is marked without help"
             };
@@ -628,14 +639,15 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
             app.base = params;
             app.step_ref = params;
             app.set_params(params);
+            let back = app.front.how(super::front::Do::BackToPractice);
             app.status = Some(match index {
                 Some(i) => {
                     app.go_lesson(i);
-                    "the question's wing is loaded; x returns to practice".to_string()
+                    format!("the question's wing is loaded; {back}")
                 }
                 // A teacher's folder without the lesson: say so rather than open another.
                 None => format!(
-                    "the question's wing is loaded, but these lessons have none with id \"{id}\"; x returns to practice"
+                    "the question's wing is loaded, but these lessons have none with id \"{id}\"; {back}"
                 ),
             });
         }
@@ -663,6 +675,7 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
         Action::PrevQuestion => p.previous(),
         Action::WeakestTopic => p.weakest(),
         Action::StartExam => p.open_exam_setup(),
+        Action::ExamRound { questions, minutes } => p.start_exam_with(questions, minutes),
         Action::Review => p.start_review(),
         Action::ToggleRecord => p.show_record = !p.show_record,
         Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, room),
@@ -681,9 +694,9 @@ impl App {
     pub fn open_practice(&mut self, seed: u64, no_save: bool) {
         if self.practice.is_none() {
             let (store, warnings) = crate::practice::progress::ProgressStore::open_default(no_save);
-            self.practice = Some(Box::new(super::practice::Practice::new(
-                seed, store, warnings,
-            )));
+            let mut practice = super::practice::Practice::new(seed, store, warnings);
+            practice.front = self.front;
+            self.practice = Some(Box::new(practice));
         }
         self.mode = Mode::Practice;
     }
@@ -736,8 +749,9 @@ impl App {
                 && r.params.is_none_or(|p| p == self.params);
             if !same {
                 self.status = Some(format!(
-                    "last time you were on lesson {}: press R to go back there",
-                    r.lesson
+                    "last time you were on lesson {}: {}",
+                    r.lesson,
+                    self.front.how(super::front::Do::Resume)
                 ));
                 self.resume = Some(r);
             }
@@ -756,9 +770,11 @@ fn update_normal(app: &mut App, action: Action) {
         | Action::PageDown
         | Action::Home
         | Action::End => app.reading = true,
-        Action::SelectPrev | Action::SelectNext | Action::Step { .. } | Action::Reset => {
-            app.reading = false
-        }
+        Action::SelectPrev
+        | Action::SelectNext
+        | Action::Select(_)
+        | Action::Step { .. }
+        | Action::Reset => app.reading = false,
         _ => {}
     }
     match action {
@@ -770,6 +786,7 @@ fn update_normal(app: &mut App, action: Action) {
             let i = index(app.selected);
             app.selected = Param::ALL[(i + 1) % Param::ALL.len()];
         }
+        Action::Select(param) => app.selected = param,
         Action::Step { up, coarse } => step(app, up, coarse),
         Action::StartEdit if app.try_this_ready() => update_normal(app, Action::OpenCheckpoint),
         Action::StartEdit => {
@@ -847,9 +864,12 @@ fn update_normal(app: &mut App, action: Action) {
         Action::NextFigure => app.figure = app.figure.wrapping_add(1),
         Action::OpenCheckpoint => {
             if let Some(lesson) = app.lessons.get(app.lesson) {
-                let opened = app
-                    .checkpoints
-                    .open(app.lesson, lesson, &app.analysis, &app.curves);
+                let opened = app.checkpoints.open(
+                    app.lesson,
+                    lesson,
+                    (&app.analysis, &app.curves),
+                    app.front,
+                );
                 match opened {
                     Ok(()) => app.mode = Mode::Checkpoint,
                     Err(why) => app.status = Some(why),

@@ -517,10 +517,7 @@ mod checkpoints {
                 .unwrap(),
         );
         let why = cp.not_for(&a, &Curves::new(&a)).unwrap();
-        assert!(
-            why.contains("damped") && why.contains("Airplane W"),
-            "{why}"
-        );
+        assert!(why.contains("a wing with: damped"), "{why}");
     }
 
     #[test]

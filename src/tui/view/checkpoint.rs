@@ -2,10 +2,11 @@
 //! in view (as much of it as the box leaves room for), so the change can be watched.
 
 use super::{block, say};
-use crate::lessons::checkpoint::{Ask, label, letter, one_line, opening};
+use crate::lessons::checkpoint::Ask;
 use crate::text::wrap;
 use crate::tui::state::App;
 use crate::tui::theme::Theme;
+use crate::tui::words::{self, Happened};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -54,125 +55,69 @@ pub fn lines(app: &App, cols: usize, theme: &Theme) -> Vec<Line<'static>> {
     };
     let (a, c) = (&app.analysis, &app.curves);
     let Some(done) = &run.answered else {
-        push(
-            &mut out,
-            &one_line(&cp.question.render(a, c)),
-            theme.heading(),
-            1,
-        );
-        match &cp.ask {
-            Ask::Choices(choices) => {
-                for (i, ch) in choices.iter().enumerate() {
-                    let text = format!("{}) {}", letter(i), one_line(&ch.text.render(a, c)));
-                    push(&mut out, &text, theme.text(), 4);
-                }
-            }
-            Ask::Number { .. } => {
-                let cursor = if theme.look.ascii { "_" } else { "▏" };
-                push(
-                    &mut out,
-                    &format!("Your prediction: {}{cursor}", run.input),
-                    theme.accent(),
-                    1,
-                );
-            }
+        let (question, choices) = cp.asked(a, c);
+        push(&mut out, &question, theme.heading(), 1);
+        for choice in &choices {
+            push(&mut out, choice, theme.text(), 4);
+        }
+        if let Ask::Number { .. } = &cp.ask {
+            let cursor = if theme.look.ascii { "_" } else { "▏" };
+            push(
+                &mut out,
+                &format!("Your prediction: {}{cursor}", run.input),
+                theme.accent(),
+                1,
+            );
         }
         if let Some(e) = &run.error {
             push(&mut out, e, theme.error(), 1);
         }
         return out;
     };
-    let o = &done.outcome;
-    let given = match &cp.ask {
-        Ask::Choices(choices) => choices
-            .iter()
-            .enumerate()
-            .find(|(i, _)| letter(*i).to_string() == o.given)
-            .map(|(i, ch)| format!("{}) {}", letter(i), one_line(&ch.text.render(a, c))))
-            .unwrap_or_else(|| o.given.clone()),
-        Ask::Number { .. } => o.given.clone(),
+    let Some(w) = words::checkpoint_words(lesson, done, a, c) else {
+        return out;
     };
-    let (mark, style) = match (&cp.ask, o.right) {
-        (_, true) => ("right".to_string(), theme.accent()),
-        (Ask::Number { tolerance, .. }, false) => (
-            format!(
-                "not within {}% of it",
-                crate::format::num(tolerance * 100.0)
-            ),
-            theme.error(),
-        ),
-        (Ask::Choices(_), false) => ("not what happens".to_string(), theme.error()),
+    let style = if w.right {
+        theme.accent()
+    } else {
+        theme.error()
     };
     push(
         &mut out,
-        &format!("You predicted: {given}  ({mark})"),
+        &format!("You predicted: {}  ({})", w.given, w.mark),
         style,
         3,
     );
-    if !o.right {
-        push(
-            &mut out,
-            &format!("The answer: {}", done.right_answer),
-            theme.text(),
-            3,
-        );
+    if let Some(answer) = &w.answer {
+        push(&mut out, &format!("The answer: {answer}"), theme.text(), 3);
     }
-    if let Some(e) = &done.change_error {
-        push(&mut out, &format!("No change made: {e}"), theme.error(), 3);
-    } else if let Some(change) = &done.change {
-        push(&mut out, change, theme.accent(), 3);
-    } else if !done.watched.is_empty() {
-        let arrow = if theme.look.ascii { "->" } else { "→" };
-        let what: Vec<String> = done
-            .watched
-            .iter()
-            .map(|(n, b, after)| format!("{} {b} {arrow} {after}", label(n)))
-            .collect();
-        let lead = if done.undone {
-            "Undone with r; the change was"
-        } else {
-            "What happened"
-        };
-        push(
-            &mut out,
-            &format!("{lead}: {}", what.join(" · ")),
-            theme.text(),
-            3,
-        );
+    match &w.happened {
+        Happened::Refused(e) => push(&mut out, &format!("No change made: {e}"), theme.error(), 3),
+        Happened::Told(change) => push(&mut out, change, theme.accent(), 3),
+        Happened::Watched(what) => {
+            let lead = if done.undone {
+                "Undone with r; the change was"
+            } else {
+                "What happened"
+            };
+            push(
+                &mut out,
+                &format!("{lead}: {}", what.join(" · ")),
+                theme.text(),
+                3,
+            );
+        }
+        Happened::Nothing => {}
     }
-    push(&mut out, &done.explain, theme.text(), 1);
-    if let Some(idea) = o.idea {
-        push(
-            &mut out,
-            &format!(
-                "Misconception ({}): {}",
-                idea.id(),
-                crate::practice::checkpoint::explanation(idea)
-            ),
-            theme.error(),
-            3,
-        );
+    push(&mut out, &w.explain, theme.text(), 1);
+    if let Some(m) = &w.misconception {
+        push(&mut out, m, theme.error(), 3);
     }
-    if let Some((words, shown)) = o.see.and_then(|n| opening(lesson, n, a, c)) {
-        let note = if shown {
-            " in the lesson"
-        } else {
-            " (not shown for this wing)"
-        };
-        push(
-            &mut out,
-            &format!("See the paragraph “{words}”{note}."),
-            theme.dim(),
-            3,
-        );
+    if let Some(see) = &w.see {
+        push(&mut out, see, theme.dim(), 3);
     }
-    if !done.first {
-        push(
-            &mut out,
-            "Your first answer to this checkpoint is the one kept in your record.",
-            theme.dim(),
-            1,
-        );
+    if !w.first {
+        push(&mut out, words::FIRST_ANSWER_KEPT, theme.dim(), 1);
     }
     out
 }

@@ -5,18 +5,16 @@
 
 use super::{block, fit, say};
 use crate::practice::exam::ExamRound;
-use crate::practice::question::Misconception;
-use crate::practice::schedule;
 use crate::text::wrap;
 use crate::tui::input::PRACTICE_KEYS;
 use crate::tui::practice::{Feedback, Practice, Room, Scroll};
 use crate::tui::theme::Theme;
+use crate::tui::words::{self, Tone};
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Paragraph, Widget};
-use std::time::Duration;
 
 const RECORD_WIDTH: u16 = 30;
 /// From this width the record sits beside the question; below it Ctrl-T shows it instead.
@@ -49,15 +47,6 @@ fn push_indented(
     }
 }
 
-/// What the marking said beyond "Not right (you gave …).", if anything.
-fn explanation(feedback: &str) -> Option<&str> {
-    let rest = match feedback.strip_prefix("Not right (you gave ") {
-        Some(r) => r.split_once(").").map(|(_, rest)| rest.trim())?,
-        None => feedback.trim(),
-    };
-    (!rest.is_empty()).then_some(rest)
-}
-
 /// Items laid out on lines `cols` wide, joined by " · ", as few lines as they take.
 fn key_lines(items: &[String], cols: usize) -> Vec<String> {
     let mut lines: Vec<String> = Vec::new();
@@ -79,13 +68,6 @@ fn key_lines(items: &[String], cols: usize) -> Vec<String> {
         lines.push(line);
     }
     lines
-}
-
-/// "4:59": the time left, counting a started second as whole, so 0:00 is shown only
-/// once time is up.
-pub fn clock(left: Duration) -> String {
-    let secs = left.as_secs() + u64::from(left.subsec_nanos() > 0);
-    format!("{}:{:02}", secs / 60, secs % 60)
 }
 
 fn footer_items(p: &Practice, record_hidden: bool) -> Vec<String> {
@@ -243,7 +225,7 @@ pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let now = p.clock.now();
     let title = match p.exam.as_ref().filter(|e| e.is_running()) {
         Some(e) => {
-            let left = e.remaining(now).map(clock).unwrap_or_default();
+            let left = e.remaining(now).map(words::clock).unwrap_or_default();
             vec![
                 format!(" resonance · Exam round · {left} left · seed {seed}"),
                 format!(" resonance · Exam · {left} left"),
@@ -463,23 +445,15 @@ fn exam(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content 
     let now = p.clock.now();
     let left = round
         .remaining(now)
-        .map_or(String::new(), |d| format!(" · {} left", clock(d)));
+        .map_or(String::new(), |d| format!(" · {} left", words::clock(d)));
     let q = round.current();
     let mut body = Vec::new();
     push_wrapped(&mut body, theme, &q.prompt, cols, theme.text());
     body.push(Line::from(""));
-    let minutes = round.limit().map_or(0, |l| l.as_secs() / 60);
     push_wrapped(
         &mut body,
         theme,
-        &format!(
-            "Answered {} of {}. {} question{}, {minutes} minute{}, no hints or lessons; marked at the end, or when time is up.",
-            round.answered(),
-            round.len(),
-            round.len(),
-            if round.len() == 1 { "" } else { "s" },
-            if minutes == 1 { "" } else { "s" }
-        ),
+        &words::round_terms(round),
         cols,
         theme.dim(),
     );
@@ -557,26 +531,6 @@ fn setup(p: &Practice, theme: &Theme, cols: usize) -> Content {
     }
 }
 
-/// A named mistake in words.
-pub fn misconception_words(m: Misconception) -> &'static str {
-    match m {
-        Misconception::NaturalForResonant => "ω0 given for ω_r",
-        Misconception::DampedForResonant => "ω_d given for ω_r",
-        Misconception::NaturalForDamped => "ω0 given for ω_d",
-        Misconception::ResonantForNatural => "ω_r given for ω0",
-        Misconception::Sign => "the right size with the wrong sign",
-        Misconception::Hertz => "f = ω/2π and ω confused",
-        Misconception::DegreesRadians => "degrees and radians confused",
-        Misconception::ArctanQuadrant => "arctan without the +π past ω0",
-        Misconception::BOverMForP => "b/m used where p = b/(2m)",
-        Misconception::Squared => "a square given for its root",
-        Misconception::ForgotMass => "F0/k and F0/m confused",
-        Misconception::SwappedConstants => "c1 and c2 swapped",
-        Misconception::PhaseLead => "a phase lead given for a lag",
-        Misconception::PowerAtResonant => "ω_r given where the power peaks (at ω0)",
-    }
-}
-
 fn marked_title(round: &ExamRound) -> String {
     round
         .result()
@@ -592,7 +546,8 @@ fn sheet(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content
     for (i, m) in marks.iter().enumerate() {
         let start = body.len();
         let on = i == selected;
-        let verdict = if m.correct { "right" } else { "wrong" };
+        let w = words::mark_words(m);
+        let verdict = w.verdict;
         let style = match (on, m.correct) {
             (true, _) => theme.selected(),
             (false, true) => theme.accent(),
@@ -612,29 +567,22 @@ fn sheet(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content
                 style,
             )));
         }
-        let given = match m.given.as_deref() {
-            Some(g) => format!("You gave {g}"),
-            None => "No answer".to_string(),
-        };
         push_indented(
             &mut body,
             theme,
-            &format!("{given}; the answer is {}.", m.answer),
+            &format!(
+                "{}; the answer is {}.",
+                words::capitalised(&w.given),
+                m.answer
+            ),
             cols,
             theme.text(),
             3,
         );
-        if let Some(mc) = m.misconception {
-            push_indented(
-                &mut body,
-                theme,
-                &format!("Misconception: {}.", misconception_words(mc)),
-                cols,
-                theme.error(),
-                3,
-            );
+        if let Some(mc) = &w.misconception {
+            push_indented(&mut body, theme, mc, cols, theme.error(), 3);
         }
-        if let Some(why) = explanation(&m.feedback).filter(|_| !m.correct && m.given.is_some()) {
+        if let Some(why) = &w.why {
             push_indented(&mut body, theme, why, cols, theme.dim(), 3);
         }
         if on {
@@ -667,27 +615,19 @@ fn sheet_solution(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -
     let Some(m) = marks.get(i) else {
         return sheet(p, round, theme, cols);
     };
+    let w = words::mark_words(m);
     let mut body = Vec::new();
     push_wrapped(&mut body, theme, &m.prompt, cols, theme.text());
     body.push(Line::from(""));
-    if let Some(mc) = m.misconception {
-        push_wrapped(
-            &mut body,
-            theme,
-            &format!("Misconception: {}.", misconception_words(mc)),
-            cols,
-            theme.error(),
-        );
+    if let Some(mc) = &w.misconception {
+        push_wrapped(&mut body, theme, mc, cols, theme.error());
     }
-    if let Some(why) = explanation(&m.feedback).filter(|_| !m.correct && m.given.is_some()) {
+    if let Some(why) = &w.why {
         push_wrapped(&mut body, theme, why, cols, theme.dim());
         body.push(Line::from(""));
     }
     solution_lines(&mut body, theme, cols, &m.solution);
-    let given = match m.given.as_deref() {
-        Some(g) => format!("you gave {g}"),
-        None => "no answer".to_string(),
-    };
+    let given = w.given;
     let mut pinned = Vec::new();
     let (verdict, style) = if m.correct {
         ("Right", theme.accent())
@@ -764,82 +704,18 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
         }
     }
     lines.push(Line::from(""));
-    let mut notes: Vec<(String, Style)> = Vec::new();
-    if let Some(e) = p.store.exams().last() {
-        notes.push((
-            format!(
-                "Last exam: {}/{} in {}:{:02}{}",
-                e.right,
-                e.total,
-                e.seconds / 60,
-                e.seconds % 60,
-                match e.ended.as_str() {
-                    "time_up" => ", time ran out",
-                    "abandoned" => ", abandoned",
-                    _ => "",
-                }
-            ),
-            theme.text(),
-        ));
-    }
-    let (topic, start) = p.suggestion();
-    notes.push((
-        if start {
-            format!("Start with {} (Ctrl-W)", topic.label())
-        } else {
-            format!("Weakest: {} (Ctrl-W)", topic.label())
-        },
-        theme.accent(),
-    ));
-    let due = standings
-        .iter()
-        .filter(|s| s.tried && s.is_due(now))
-        .count();
-    if due > 0 {
-        notes.push((
-            format!(
-                "{due} topic{} due for review (Ctrl-R)",
-                if due == 1 { "" } else { "s" }
-            ),
-            theme.accent(),
-        ));
-    } else if let Some((t, at)) = schedule::next_due(&standings, now) {
-        notes.push((
-            format!("Next review: {} {}", t.label(), schedule::when(at, now)),
-            theme.dim(),
-        ));
-    }
-    let met = p.store.misconceptions_met();
-    if !met.is_empty() {
-        let list: Vec<String> = met
-            .iter()
-            .map(|(id, n)| {
-                let name = match Misconception::from_id(id) {
-                    Some(m) => misconception_words(m).to_string(),
-                    None => id.replace('_', " "),
-                };
-                if *n > 1 {
-                    format!("{name} ×{n}")
-                } else {
-                    name
-                }
-            })
-            .collect();
-        notes.push((
-            format!("Misconceptions met: {}", list.join(", ")),
-            theme.text(),
-        ));
-    }
-    notes.push((
-        match p.store.path() {
-            Some(path) => format!("saved to {}", path.display()),
-            None => "not saved (this session only)".to_string(),
-        },
-        theme.dim(),
-    ));
-    for w in &p.warnings {
-        notes.push((w.clone(), theme.error()));
-    }
+    let notes: Vec<(String, Style)> = words::record_notes(p)
+        .into_iter()
+        .map(|(tone, text)| {
+            let style = match tone {
+                Tone::Text => theme.text(),
+                Tone::Suggestion => theme.accent(),
+                Tone::Aside => theme.dim(),
+                Tone::Problem => theme.error(),
+            };
+            (text, style)
+        })
+        .collect();
     for (text, style) in notes {
         for l in wrap(&say(theme, &text), w) {
             lines.push(Line::from(Span::styled(format!(" {l}"), style)));
