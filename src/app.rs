@@ -88,7 +88,15 @@ fn print(text: &str) -> ExitCode {
 fn run(cli: Cli) -> Result<ExitCode, String> {
     match cli.command {
         Some(Command::Practice(args)) => {
-            crate::practice::command::run(&args, crate::tui::run_practice_with)
+            crate::practice::command::run(&args, |seed, no_save, start| {
+                if crate::tui::term_is_dumb() {
+                    // A terminal that cannot move the cursor gets the tutor in lines.
+                    let front = crate::tui::front::Front::Line;
+                    let app = crate::tui::practice_app(seed, no_save, start, front)?;
+                    return line(app);
+                }
+                crate::tui::run_practice_with(seed, no_save, start)
+            })
         }
         Some(Command::Lessons(args)) => {
             crate::plain::command::lessons(args.lessons.as_deref(), args.ascii)
@@ -109,6 +117,7 @@ fn run(cli: Cli) -> Result<ExitCode, String> {
                 lesson: Some(args.number),
                 lessons: args.tutor.lessons.clone(),
                 ascii: args.tutor.ascii,
+                line: args.line,
             };
             tutor(&tutor_args, params, crate::plain::command::out_of_range)
         }
@@ -232,11 +241,12 @@ fn tutor(
     if lesson >= lessons.len() {
         return Err(out_of_range(number, lessons.len()));
     }
+    let in_lines = args.line || crate::tui::term_is_dumb();
     let instead = format!(
-        "for plain text try `resonance lesson {} --print`, `resonance solve` or `resonance --help`",
+        "`resonance --line` talks in plain lines; for plain text try `resonance lesson {} --print`, `resonance solve` or `resonance --help`",
         lesson + 1
     );
-    if let Some(code) = crate::tui::cannot_open("the tutor", &instead) {
+    if !in_lines && let Some(code) = crate::tui::cannot_open("the tutor", &instead) {
         return Ok(code);
     }
     let missing = unlinked(&lessons);
@@ -246,7 +256,23 @@ fn tutor(
         app.status = Some(note);
     }
     app.program = program_name();
+    if in_lines {
+        app.front = crate::tui::front::Front::Line;
+        app.start();
+        return line(app);
+    }
     match crate::tui::terminal::run(app) {
+        Ok(code) => Ok(code),
+        Err(e) => {
+            eprintln!("error: {e}");
+            Ok(ExitCode::from(RUNTIME_ERROR))
+        }
+    }
+}
+
+/// The tutor on `app` in plain lines, over stdin and stdout.
+fn line(app: App) -> Result<ExitCode, String> {
+    match crate::line::run(app) {
         Ok(code) => Ok(code),
         Err(e) => {
             eprintln!("error: {e}");

@@ -37,6 +37,10 @@ pub struct TutorArgs {
     /// ASCII only: no braille or box-drawing characters, for terminals without Unicode
     #[arg(long)]
     pub ascii: bool,
+    /// The tutor as plain lines, for a screen reader, a braille display or a script: one
+    /// command a line from stdin, `help` lists them (also whenever TERM=dumb)
+    #[arg(long, visible_alias = "screen-reader")]
+    pub line: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -159,6 +163,9 @@ pub struct LessonArgs {
     /// Write the lesson as plain text on stdout instead of opening the tutor
     #[arg(long)]
     pub print: bool,
+    /// Open the tutor on lesson N as plain lines (see `resonance --line`)
+    #[arg(long, visible_alias = "screen-reader", conflicts_with = "print")]
+    pub line: bool,
     /// With --print: wrap to W columns [default: the terminal's width, or 80 when not a terminal]
     #[arg(long, value_name = "W", allow_hyphen_values = true,
           value_parser = values::whole("the width", MIN_TEXT_WIDTH, MAX_TEXT_WIDTH))]

@@ -210,3 +210,43 @@ fn an_upward_reference_is_caught() {
     assert_eq!(up.len(), 2, "{refs:?}");
     assert_eq!(rule.layer.get("model"), Some(&0));
 }
+
+/// The line mode is a second front end over the tutor's state: it may use `tui`'s state,
+/// its update, Practice, the checkpoint and the shared words, but nothing that draws the
+/// full screen or reads its keys — so nothing of the screen is written twice to build
+/// it, and nothing of it can leak escape codes into the lines.
+#[test]
+fn the_line_mode_reaches_no_drawing_code() {
+    const SCREEN_ONLY: [&str; 8] = [
+        "view", "terminal", "input", "theme", "wire", "tty", "layout", "update",
+    ];
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("src")
+        .join("line");
+    let mut all = Vec::new();
+    files(&dir, &mut all);
+    assert!(!all.is_empty(), "no src/line/");
+    let mut wrong = Vec::new();
+    for path in &all {
+        let text = std::fs::read_to_string(path).unwrap_or_default();
+        let rel = path
+            .strip_prefix(Path::new(env!("CARGO_MANIFEST_DIR")).join("src"))
+            .unwrap_or(path);
+        let code = code(&text);
+        for target in references(&code, &module_of(rel)) {
+            if target.first().is_some_and(|t| t == "tui")
+                && target
+                    .get(1)
+                    .is_some_and(|m| SCREEN_ONLY.contains(&m.as_str()))
+            {
+                wrong.push(format!("{}: {}", rel.display(), target.join("::")));
+            }
+        }
+        for lib in ["ratatui", "crossterm"] {
+            if code.contains(lib) {
+                wrong.push(format!("{}: {lib}", rel.display()));
+            }
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}

@@ -14,12 +14,14 @@
 //! - [`text`]: word wrapping, ASCII transliteration and the width of plain-text output;
 //!   the rules every numeric flag's value obeys (`text::values`).
 //! - [`tui`]: the full-screen tutor: state, keys, update, view.
+//! - [`line`]: the line mode, the second front end over `tui`'s state and update: the
+//!   tutor as plain lines for a screen reader, a braille display or a script.
 //! - [`app`]: dispatching a parsed command line, mapping errors to exit codes.
 //!
 //! Modules point one way: each uses only those to its left, and those between commas do
 //! not use each other (`cargo test` checks it, see `direction.rs`):
 //!
-//! Direction: `model` ← `format`, `text` ← `describe` ← `lessons` ← `figures`, `practice` ← `solve`, `plain`, `tui` ← `cli` ← `app`
+//! Direction: `model` ← `format`, `text` ← `describe` ← `lessons` ← `figures`, `practice` ← `solve`, `plain`, `tui` ← `cli`, `line` ← `app`
 #![deny(clippy::unwrap_used, clippy::expect_used)]
 
 #[cfg(test)]
@@ -31,6 +33,7 @@ pub mod describe;
 pub mod figures;
 pub mod format;
 pub mod lessons;
+pub mod line;
 pub mod model;
 pub mod plain;
 pub mod practice;

@@ -670,6 +670,9 @@ impl Field {
             Field::MeanPower | Field::PowerMax | Field::PowerAtOmegaR => "W",
             Field::GainDb | Field::PeakDb | Field::GainDbOmega0 => "dB",
             Field::Residual => "N",
+            Field::DnBelow | Field::DnAbove => "s⁻³",
+            Field::D2nPeak => "s⁻²",
+            Field::PAbsSq => "s⁻⁴",
             _ => "",
         }
     }

@@ -103,8 +103,9 @@ pub fn first_words(text: &str, n: usize) -> String {
 pub struct Changes {
     /// Each value that reads differently: the placeholder, before, after.
     pub values: Vec<(Field, String, String)>,
-    /// Paragraphs shown now that were not before, filled in with the new values.
-    pub shown: Vec<String>,
+    /// Paragraphs shown now that were not before, filled in with the new values (those
+    /// of one `[[paragraphs]]` entry together).
+    pub shown: Vec<Vec<String>>,
     /// The first words of each paragraph no longer shown (with the old values).
     pub hidden: Vec<String>,
 }
@@ -192,7 +193,7 @@ impl Lesson {
             match (shows(block, before), shows(block, after)) {
                 (false, true) => {
                     let text = block.text.render(after.0, after.1);
-                    changes.shown.extend(split_paragraphs(&text));
+                    changes.shown.push(split_paragraphs(&text).collect());
                 }
                 (true, false) => changes.hidden.push(first_words(
                     &block.text.render(before.0, before.1),

@@ -166,6 +166,18 @@ pub fn parameters_sentence(a: &Analysis) -> String {
     format!("Parameters ({setup}): {}.", values.join(", "))
 }
 
+/// How a lesson is printed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Form {
+    /// A handout (`lesson N --print`): headings underlined, each plot drawn, and the
+    /// checkpoint with its answer below a fold line.
+    Page,
+    /// To be heard or read line by line (the line mode): headings on a line of their
+    /// own, each figure in words alone (its axes, where its marks are, its values, its
+    /// key and what it shows) and no checkpoint, which is asked, not printed.
+    Words,
+}
+
 /// `resonance lesson N --print`: lesson `index` (0-based) of `lessons` as plain text.
 pub fn lesson(
     lessons: &[Lesson],
@@ -174,9 +186,26 @@ pub fn lesson(
     c: &Curves,
     layout: Layout,
 ) -> Option<String> {
+    lesson_in(lessons, index, a, c, layout, Form::Page)
+}
+
+/// Lesson `index` (0-based) of `lessons` as plain text in `form`.
+pub fn lesson_in(
+    lessons: &[Lesson],
+    index: usize,
+    a: &Analysis,
+    c: &Curves,
+    layout: Layout,
+    form: Form,
+) -> Option<String> {
     let lesson = lessons.get(index)?;
     let mut out = Out::new(layout);
-    out.heading(
+    let underline = |out: &mut Out, text: &str, mark: char| match form {
+        Form::Page => out.heading(text, mark),
+        Form::Words => out.para(text),
+    };
+    underline(
+        &mut out,
         &format!(
             "Lesson {} of {}: {}",
             index + 1,
@@ -202,40 +231,66 @@ pub fn lesson(
         } else {
             format!("Figure: {}", fig.title())
         };
-        out.heading(&title, '-');
-        figure(&mut out, fig, a, c, LESSON_PLOT_ROWS);
+        underline(&mut out, &title, '-');
+        let d = figures::describe(fig, a, c, Moment::START);
+        match form {
+            Form::Page => body(&mut out, &d, Draw::Page(LESSON_PLOT_ROWS)),
+            Form::Words => body(&mut out, &d, Draw::Words),
+        }
     }
-    checkpoint::print(&mut out, lesson, a, c);
+    if form == Form::Page {
+        checkpoint::print(&mut out, lesson, a, c);
+    }
     Some(out.text())
 }
 
-/// A figure's body: the plot with its axes in words, or the labelled values; the key;
-/// then what it shows.
-fn figure(out: &mut Out, fig: Figure, a: &Analysis, c: &Curves, rows: usize) {
-    let d = figures::describe(fig, a, c, Moment::START);
-    body(out, &d, rows);
+/// How a figure's plot is given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Draw {
+    /// Drawn this many rows high, in the layout's characters (braille, or ASCII).
+    Page(usize),
+    /// Drawn this many rows high in ASCII characters whatever the layout's alphabet (a
+    /// reader or a braille display reads them as text, where braille dots are noise).
+    Ascii(usize),
+    /// Not drawn: the marks it would carry are said in words.
+    Words,
 }
 
-/// A figure's description as text under `out`'s layout, plots `rows` high.
-fn body(out: &mut Out, d: &Description, rows: usize) {
+/// A figure's description as text under `out`'s layout: the plot (see [`Draw`]) with
+/// its axes in words, or the labelled values; the key; then what it shows.
+fn body(out: &mut Out, d: &Description, draw: Draw) {
     if let Some(axes) = &d.axes {
         out.para(axes);
     }
-    if let Picture::Plot(plot) = &d.picture {
-        let chart = chart_of(plot, out.layout.ascii);
-        match chart.render(out.layout.width, rows, out.layout.ascii) {
-            Some(lines) => {
-                out.blank();
-                out.lines.extend(lines);
-            }
-            None => {
-                out.para(&format!(
-                    "(The plot needs at least {} columns; --width {} shows it.)",
-                    chart.min_width(),
-                    chart.min_width()
-                ));
+    let (rows, glyphs_ascii) = match draw {
+        Draw::Page(rows) => (rows, out.layout.ascii),
+        Draw::Ascii(rows) => (rows, true),
+        Draw::Words => (0, true),
+    };
+    match (&d.picture, draw) {
+        (Picture::Plot(plot), Draw::Words) => {
+            for (_, mark) in &plot.markers {
+                out.para(&format!("Marked on the plot: {mark}."));
             }
         }
+        (Picture::Plot(plot), _) => {
+            let chart = chart_of(plot, out.layout.ascii);
+            match chart.render(out.layout.width, rows, glyphs_ascii) {
+                Some(lines) => {
+                    out.blank();
+                    out.lines.extend(lines);
+                }
+                None => {
+                    out.para(&format!(
+                        "(The plot needs at least {} columns; --width {} shows it.)",
+                        chart.min_width(),
+                        chart.min_width()
+                    ));
+                }
+            }
+        }
+        (Picture::Note(note), Draw::Ascii(_)) => out.para(note),
+        _ => {}
     }
     if !d.values.is_empty() {
         out.blank();
@@ -255,7 +310,18 @@ fn body(out: &mut Out, d: &Description, rows: usize) {
 /// A figure's description as plain text `width` columns wide (plots `rows` high).
 pub fn figure_text(d: &Description, layout: Layout, rows: usize) -> String {
     let mut out = Out::new(layout);
-    body(&mut out, d, rows);
+    body(&mut out, d, Draw::Page(rows));
+    out.text()
+}
+
+/// One figure for the line mode's `figure NAME`: its title, then the plot drawn in
+/// ASCII characters `rows` high with the words in the layout's alphabet, its axes,
+/// marks, values, key and paragraph. A drawing (the wing, the triangle, the roots, the
+/// wings) is its words alone.
+pub fn figure_drawn(d: &Description, layout: Layout, rows: usize) -> String {
+    let mut out = Out::new(layout);
+    out.para(d.figure.title());
+    body(&mut out, d, Draw::Ascii(rows));
     out.text()
 }
 
@@ -354,7 +420,7 @@ pub fn plot(
             Picture::Drawing(_) => {
                 // A drawing (the wings) is printed as its values and what it shows.
                 out.blank();
-                body(&mut out, &d, rows);
+                body(&mut out, &d, Draw::Page(rows));
             }
         }
     }

@@ -49,9 +49,9 @@ impl Front {
             (Front::Screen, Do::Solution) => "Shift+Tab",
             (Front::Line, Do::Solution) => "solution",
             (Front::Screen, Do::Weakest) => "Ctrl-W",
-            (Front::Line, Do::Weakest) => "weakest",
+            (Front::Line, Do::Weakest) => "type weakest",
             (Front::Screen, Do::Review) => "Ctrl-R",
-            (Front::Line, Do::Review) => "review",
+            (Front::Line, Do::Review) => "type review",
             (Front::Screen, Do::Abandon) => "Esc",
             (Front::Line, Do::Abandon) => "abandon",
         }

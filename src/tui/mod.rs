@@ -1,6 +1,8 @@
 //! The full-screen tutor: state and `update` (state.rs), keys (input.rs), the screen's
 //! geometry (layout.rs), drawing (view/), the terminal's bytes read into keys (tty.rs)
-//! and the terminal loop (terminal.rs). Inside, as for the crate (see `lib.rs`):
+//! and the terminal loop (terminal.rs). The state is shared with the line mode
+//! (`crate::line`), as are the words of answers and records (words.rs) and the naming of
+//! keys or commands in messages (front.rs). Inside, as for the crate (see `lib.rs`):
 //!
 //! Direction: `front` ← `layout`, `wire`, `tty`, `practice`, `checkpoint` ← `state`, `words` ← `theme`, `input` ← `view` ← `terminal`
 
@@ -28,13 +30,19 @@ pub fn update(app: &mut App, action: Action) {
 /// Exit status when a full-screen screen cannot open or its terminal fails.
 pub const RUNTIME_ERROR: u8 = 1;
 
+/// Whether TERM says the terminal cannot move the cursor (`dumb`): the tutor then
+/// talks in lines (see `crate::line`) instead of drawing a screen.
+pub fn term_is_dumb() -> bool {
+    std::env::var_os("TERM").is_some_and(|t| t == "dumb")
+}
+
 /// When the full-screen `screen` cannot open here, says why on stderr with what to run
 /// `instead`, and returns the exit status ([`RUNTIME_ERROR`]).
 pub fn cannot_open(screen: &str, instead: &str) -> Option<std::process::ExitCode> {
     use std::io::IsTerminal;
     let why = if !std::io::stdout().is_terminal() || !std::io::stdin().is_terminal() {
         format!("{screen} needs a terminal")
-    } else if std::env::var_os("TERM").is_some_and(|t| t == "dumb") {
+    } else if term_is_dumb() {
         format!("{screen} needs a terminal that can move the cursor, and TERM=dumb cannot")
     } else {
         return None;
@@ -43,26 +51,38 @@ pub fn cannot_open(screen: &str, instead: &str) -> Option<std::process::ExitCode
     Some(std::process::ExitCode::from(RUNTIME_ERROR))
 }
 
-/// `resonance practice`: the tutor opened straight on its Practice screen, on `start`:
-/// a question, an exam round, or review.
-pub fn run_practice_with(
+/// The tutor opened straight on its Practice screen, on `start`: a question, an exam
+/// round, or review (`resonance practice`, on the screen or in lines).
+pub fn practice_app(
     seed: u64,
     no_save: bool,
     start: practice::Start,
-) -> Result<std::process::ExitCode, String> {
+    front: front::Front,
+) -> Result<App, String> {
     let lessons = crate::lessons::builtin().map_err(|e| format!("cannot load the lessons: {e}"))?;
-    let instead = format!("`resonance practice --seed {seed} --json` prints the questions instead");
-    if let Some(code) = cannot_open("the Practice screen", &instead) {
-        return Ok(code);
-    }
     let look = Look {
         ascii: false,
         no_color: std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty()),
     };
     let mut app = App::new(lessons, crate::model::Params::airplane_w(), 0, look);
+    app.front = front;
     app.open_practice(seed, no_save);
     if let Some(p) = app.practice.as_mut() {
         p.begin(start);
     }
+    Ok(app)
+}
+
+/// `resonance practice` on the full screen.
+pub fn run_practice_with(
+    seed: u64,
+    no_save: bool,
+    start: practice::Start,
+) -> Result<std::process::ExitCode, String> {
+    let instead = format!("`resonance practice --seed {seed} --json` prints the questions instead");
+    if let Some(code) = cannot_open("the Practice screen", &instead) {
+        return Ok(code);
+    }
+    let app = practice_app(seed, no_save, start, front::Front::Screen)?;
     terminal::run(app).map_err(|e| e.to_string())
 }

@@ -731,6 +731,14 @@ impl App {
         }
     }
 
+    /// As the tutor opens: on a plain start (the first lesson, Airplane W, no Practice),
+    /// offers the lesson and setup saved last time.
+    pub fn start(&mut self) {
+        if self.lesson == 0 && self.params == Params::airplane_w() && self.practice.is_none() {
+            self.offer_resume();
+        }
+    }
+
     /// On a plain start, offers (with R) the lesson and setup saved last time.
     pub fn offer_resume(&mut self) {
         let (store, warnings) = crate::practice::progress::ProgressStore::open_default(false);

@@ -354,10 +354,7 @@ pub fn run(mut app: App) -> io::Result<ExitCode> {
     terminal.clear()?;
     resize(&mut terminal, &mut app)?;
 
-    if app.lesson == 0 && app.params == crate::model::Params::airplane_w() && app.practice.is_none()
-    {
-        app.offer_resume();
-    }
+    app.start();
 
     let (tx, rx) = mpsc::sync_channel(64);
     spawn_readers(tx)?;

@@ -188,14 +188,12 @@ pub fn capitalised(s: &str) -> String {
     }
 }
 
-/// A round's terms and where it stands: "Answered 1 of 3. 3 questions, 10 minutes, no
-/// hints or lessons; marked at the end, or when time is up."
+/// A round's terms: "3 questions, 10 minutes, no hints or lessons; marked at the end,
+/// or when time is up."
 pub fn round_terms(round: &ExamRound) -> String {
     let minutes = round.limit().map_or(0, |l| l.as_secs() / 60);
     format!(
-        "Answered {} of {}. {} question{}, {minutes} minute{}, no hints or lessons; marked at the end, or when time is up.",
-        round.answered(),
-        round.len(),
+        "{} question{}, {minutes} minute{}, no hints or lessons; marked at the end, or when time is up.",
         round.len(),
         if round.len() == 1 { "" } else { "s" },
         if minutes == 1 { "" } else { "s" }

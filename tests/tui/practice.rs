@@ -68,7 +68,7 @@ macro_rules! snap {
 }
 
 /// The expected answer typed the way a student would.
-fn answer_text(q: &resonance::practice::question::Question) -> String {
+pub(crate) fn answer_text(q: &resonance::practice::question::Question) -> String {
     match serde_json::to_value(&q.answer).unwrap() {
         serde_json::Value::Array(v) => {
             let n: Vec<f64> = v.iter().map(|x| x.as_f64().unwrap()).collect();

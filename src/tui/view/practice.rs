@@ -453,7 +453,12 @@ fn exam(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content 
     push_wrapped(
         &mut body,
         theme,
-        &words::round_terms(round),
+        &format!(
+            "Answered {} of {}. {}",
+            round.answered(),
+            round.len(),
+            words::round_terms(round)
+        ),
         cols,
         theme.dim(),
     );

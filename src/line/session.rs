@@ -1,0 +1,1325 @@
+//! One line-mode session: a typed command becomes the actions a key would send, the
+//! shared `update` changes the state, and what changed is said in lines.
+
+use super::command::{self, Command, Parsed};
+use crate::figures::{Figure, Moment};
+use crate::lessons::{Field, checkpoint::Ask};
+use crate::model::{Analysis, Curves, Param};
+use crate::plain::{Form, Layout};
+use crate::tui::practice::{Feedback, Room};
+use crate::tui::state;
+use crate::tui::words::{self, Happened};
+use crate::tui::{Action, App, Mode};
+use std::io::Write;
+use std::time::Instant;
+
+/// Rows of a plot that `figure NAME` draws.
+pub const FIGURE_ROWS: usize = 16;
+
+/// The values reported after every change, whatever the lesson writes: the parameters
+/// and what they decide first (the damping case, the frequencies, the response).
+const HEADLINE: &[Field] = &[
+    Field::Mass,
+    Field::Stiffness,
+    Field::Damping,
+    Field::Force,
+    Field::Omega,
+    Field::X0,
+    Field::V0,
+    Field::Case,
+    Field::P,
+    Field::Omega0,
+    Field::OmegaR,
+    Field::Zeta,
+    Field::Amplitude,
+    Field::Phi,
+];
+
+/// A value longer than this is reported as its new form only, not old → new.
+const SHORT_VALUE: usize = 24;
+
+/// The line mode has no scrolling: every part of the Practice screen is printed whole.
+fn no_room(_: &App) -> Room {
+    Room {
+        page: 1,
+        max: 0,
+        newest: 0,
+    }
+}
+
+/// Where the Practice screen stands, as far as what is printed depends on it.
+#[derive(Debug, Clone, PartialEq)]
+struct PracticeSeen {
+    /// Which question is asked: its number, review, the exam round's question and
+    /// whether the round runs, and whether the mark sheet is up.
+    item: (u64, bool, Option<(usize, bool)>, bool),
+    hints: usize,
+    solution: bool,
+    abandon: bool,
+}
+
+/// What the student has seen, taken before a command to say what it changed.
+struct Seen {
+    lesson: usize,
+    analysis: Analysis,
+    curves: Curves,
+    mode: Mode,
+    /// The checkpoint open, and whether it is answered.
+    checkpoint: Option<bool>,
+    practice: Option<PracticeSeen>,
+}
+
+impl Seen {
+    fn of(app: &App) -> Seen {
+        Seen {
+            lesson: app.lesson,
+            analysis: app.analysis,
+            curves: app.curves.clone(),
+            mode: app.mode.clone(),
+            checkpoint: checkpoint_seen(app),
+            practice: practice_seen(app),
+        }
+    }
+}
+
+fn checkpoint_seen(app: &App) -> Option<bool> {
+    if app.mode != Mode::Checkpoint {
+        return None;
+    }
+    app.checkpoints.run.as_ref().map(|r| r.answered.is_some())
+}
+
+fn answered(app: &App) -> bool {
+    app.checkpoints
+        .run
+        .as_ref()
+        .is_some_and(|r| r.answered.is_some())
+}
+
+fn practice_seen(app: &App) -> Option<PracticeSeen> {
+    let p = app.practice.as_ref()?;
+    Some(PracticeSeen {
+        item: (
+            p.session.number(),
+            p.review,
+            p.exam.as_ref().map(|e| (e.position(), e.is_running())),
+            p.on_sheet(),
+        ),
+        hints: p.session.hints_shown().len(),
+        solution: p.session.solution().is_some(),
+        abandon: p.abandon,
+    })
+}
+
+/// A session of the line mode over `out`.
+pub struct Session<W: Write> {
+    pub app: App,
+    out: W,
+    layout: Layout,
+    /// The exam round (its number this session) and the minutes left last said of it.
+    announced: (u64, u64),
+    /// Writing failed (the reader went away): the session ends.
+    pub broken: bool,
+    /// The last answer given in practice could not be read as one.
+    unreadable: bool,
+    /// The prompt is written and nothing after it yet.
+    prompting: bool,
+}
+
+impl<W: Write> Session<W> {
+    /// A session on `app`, its lines at most `width` columns wide.
+    pub fn new(mut app: App, out: W, width: usize) -> Session<W> {
+        app.front = crate::tui::front::Front::Line;
+        if let Some(p) = app.practice.as_mut() {
+            p.front = app.front;
+        }
+        let layout = Layout {
+            width,
+            ascii: app.look.ascii,
+        };
+        Session {
+            app,
+            out,
+            layout,
+            announced: (0, 0),
+            broken: false,
+            unreadable: false,
+            prompting: false,
+        }
+    }
+
+    /// The shared `update`, without the screen's scrolling.
+    fn act(&mut self, action: Action) {
+        state::update_in(&mut self.app, action, no_room);
+    }
+
+    pub fn out(&mut self) -> &mut W {
+        &mut self.out
+    }
+
+    /// Writes `text` as it is, on a line of its own when the prompt waits.
+    pub fn raw(&mut self, text: &str) {
+        if self.prompting {
+            self.prompting = false;
+            self.write("\n");
+        }
+        self.write(text);
+    }
+
+    fn write(&mut self, text: &str) {
+        if self.out.write_all(text.as_bytes()).is_err() || self.out.flush().is_err() {
+            self.broken = true;
+        }
+    }
+
+    /// Writes the prompt and waits on it.
+    pub fn prompt(&mut self) {
+        self.write("> ");
+        self.prompting = true;
+    }
+
+    /// Whether the prompt waits with nothing written after it.
+    pub fn prompting(&self) -> bool {
+        self.prompting
+    }
+
+    /// A line was typed after the prompt: `echo` writes it there (a terminal has echoed
+    /// it already), made safe to show.
+    pub fn typed(&mut self, echo: Option<&str>) {
+        if self.prompting {
+            self.prompting = false;
+            if let Some(line) = echo {
+                let line = crate::text::sanitize(line);
+                self.write(&format!("{line}\n"));
+            }
+        }
+    }
+
+    /// Text for the reader: one minus sign, in the session's alphabet.
+    fn spelled(&self, s: &str) -> String {
+        let s = crate::text::typeset(s);
+        if self.layout.ascii {
+            crate::text::to_ascii(&s)
+        } else {
+            s
+        }
+    }
+
+    /// A paragraph, wrapped.
+    fn say(&mut self, text: &str) {
+        let lines = crate::text::wrap(&self.spelled(text), self.layout.width);
+        let mut s = lines.join("\n");
+        s.push('\n');
+        self.raw(&s);
+    }
+
+    /// A paragraph that starts with a label the reader announces: "Mark: right".
+    fn labelled(&mut self, label: &str, text: &str) {
+        self.say(&format!("{label}: {text}"));
+    }
+
+    /// The opening: what this is, the lesson, and any message from the start (an offer to
+    /// resume, a warning about the progress file).
+    pub fn open(&mut self) {
+        self.say(
+            "resonance, line mode: the tutor in plain lines. Type a command at the prompt; \
+             help lists them, quit (or the end of the input) saves and leaves.",
+        );
+        self.raw("\n");
+        if self.app.mode == Mode::Practice {
+            self.print_practice_opening();
+        } else {
+            self.print_lesson();
+        }
+        self.status();
+    }
+
+    /// Saves where the student is, as the full screen does on quitting.
+    pub fn close(&mut self) {
+        self.app.remember_place();
+    }
+
+    pub fn quit(&self) -> bool {
+        self.app.quit
+    }
+
+    /// One typed line.
+    pub fn line(&mut self, text: &str) {
+        let before = Seen::of(&self.app);
+        self.unreadable = false;
+        let in_practice = self.app.mode == Mode::Practice;
+        let (cmd, unknown) = match self.read(text) {
+            Ok(cmd) => (cmd, None),
+            // In practice, a line that is no command is an answer; if it cannot be read
+            // as one either, a command near its first word is named.
+            Err(Parsed::Wrong(_)) if in_practice => (Command::Answer(text.trim().into()), None),
+            Err(Parsed::Unknown { message, near }) if in_practice => {
+                (Command::Answer(text.trim().into()), near.then_some(message))
+            }
+            Err(Parsed::Wrong(m) | Parsed::Unknown { message: m, .. }) => return self.say(&m),
+            Err(Parsed::Nothing | Parsed::Command(_)) => return,
+        };
+        self.run(cmd);
+        self.report(&before);
+        if let Some(m) = unknown.filter(|_| self.unreadable) {
+            self.say(&format!("If you meant a command: {m}"));
+        }
+    }
+
+    /// What a typed line asks for here: an answer where one is awaited (a letter of the
+    /// checkpoint's choices, a number it asks for, yes or no to abandoning a round),
+    /// else a command.
+    fn read(&self, text: &str) -> Result<Command, Parsed> {
+        let t = text.trim();
+        if let Some(ask) = self.open_checkpoint() {
+            match ask {
+                Ask::Choices(choices) => {
+                    let letter = t.trim_end_matches([')', '.']);
+                    let mut cs = letter.chars();
+                    if let (Some(c), None) = (cs.next(), cs.next())
+                        && (0..choices.len()).any(|i| {
+                            crate::lessons::checkpoint::letter(i) == c.to_ascii_lowercase()
+                        })
+                    {
+                        return Ok(Command::Answer(c.to_string()));
+                    }
+                }
+                Ask::Number { .. } => {
+                    if state::reading(t).is_some() {
+                        return Ok(Command::Answer(t.to_string()));
+                    }
+                }
+            }
+        }
+        if self.app.practice.as_ref().is_some_and(|p| p.abandon) && self.app.mode == Mode::Practice
+        {
+            match t.to_lowercase().as_str() {
+                "y" | "yes" => return Ok(Command::Yes),
+                "n" | "no" => return Ok(Command::No),
+                _ => {}
+            }
+        }
+        match command::parse(t) {
+            Parsed::Command(c) => Ok(c),
+            other => Err(other),
+        }
+    }
+
+    /// The open checkpoint's kind of question, while it waits for an answer.
+    fn open_checkpoint(&self) -> Option<&Ask> {
+        if self.app.mode != Mode::Checkpoint {
+            return None;
+        }
+        let run = self.app.checkpoints.run.as_ref()?;
+        if run.answered.is_some() {
+            return None;
+        }
+        let cp = self.app.lessons.get(run.lesson)?.checkpoint.as_ref()?;
+        Some(&cp.ask)
+    }
+
+    fn in_practice(&self) -> bool {
+        self.app.mode == Mode::Practice
+    }
+
+    fn in_round(&self) -> bool {
+        self.app.practice.as_ref().is_some_and(|p| p.in_round())
+    }
+
+    /// Runs a command: the actions its key would send, or a printout.
+    fn run(&mut self, cmd: Command) {
+        use Command as C;
+        match cmd {
+            C::Help => {
+                for line in command::help(self.in_practice()) {
+                    self.say(&line);
+                }
+            }
+            C::Quit => self.act(Action::Quit),
+            C::Practice if self.in_practice() => self.print_item(),
+            C::Practice => self.act(Action::OpenPractice),
+            C::Exam(q, m) => self.exam(q.as_deref(), m.as_deref()),
+            C::Review => {
+                self.enter_practice();
+                self.act(Action::Review);
+            }
+            C::Record => self.record(),
+            C::Time => self.time(),
+            C::Figures => self.figures(),
+            C::Figure(name) => self.figure(&name),
+            C::Contents => self.contents(),
+            cmd if self.in_practice() => self.practice_command(cmd),
+            cmd => self.lesson_command(cmd),
+        }
+    }
+
+    /// Opens the Practice screen, if it is not open.
+    fn enter_practice(&mut self) {
+        if !self.in_practice() {
+            self.leave_checkpoint();
+            self.act(Action::OpenPractice);
+        }
+    }
+
+    fn leave_checkpoint(&mut self) {
+        if self.app.mode == Mode::Checkpoint {
+            self.act(Action::Cancel);
+        }
+    }
+
+    fn exam(&mut self, q: Option<&str>, m: Option<&str>) {
+        use crate::practice::exam::{MAX_MINUTES, MAX_QUESTIONS};
+        let last = self
+            .app
+            .practice
+            .as_ref()
+            .map(|p| p.last_setup)
+            .unwrap_or_default();
+        let questions = match q {
+            Some(q) => crate::text::values::whole(
+                "the number of questions",
+                1,
+                u32::try_from(MAX_QUESTIONS).unwrap_or(u32::MAX),
+            )(q)
+            .map(|n| usize::try_from(n).unwrap_or(1)),
+            None => Ok(last.questions),
+        };
+        let minutes = match m {
+            Some(m) => crate::text::values::whole("the minutes", 1, MAX_MINUTES)(m),
+            None => Ok(last.minutes),
+        };
+        match (questions, minutes) {
+            (Ok(questions), Ok(minutes)) => {
+                self.enter_practice();
+                self.act(Action::ExamRound { questions, minutes });
+            }
+            (Err(e), _) | (_, Err(e)) => {
+                self.say(&format!("exam: {e} (exam 3 10: 3 questions, 10 minutes)"))
+            }
+        }
+    }
+
+    /// Commands on the Practice screen.
+    fn practice_command(&mut self, cmd: Command) {
+        use Command as C;
+        match cmd {
+            C::Next => self.act(Action::NextQuestion),
+            C::Back if self.in_round() => self.act(Action::PrevQuestion),
+            C::Back => self.say(
+                "back goes to the previous question of an exam round; lessons goes back to the lessons.",
+            ),
+            C::Hint => self.act(Action::Hint),
+            C::Solution(Some(n)) => self.sheet_solution(&n),
+            C::Solution(None) => self.act(Action::RevealSolution),
+            C::Weakest => self.act(Action::WeakestTopic),
+            C::Answer(text) => self.practice_answer(&text),
+            C::Abandon if self.in_round() => self.act(Action::Cancel),
+            C::Abandon => self.say("No exam round is running."),
+            C::Yes | C::No if !self.app.practice.as_ref().is_some_and(|p| p.abandon) => {
+                self.say("Nothing is asked of you to say yes or no to.")
+            }
+            C::Yes => self.act(Action::Type('y')),
+            C::No => self.act(Action::Type('n')),
+            C::Lessons => self.act(Action::Cancel),
+            C::Lesson(None) => self.act(Action::QuestionLesson),
+            C::Lesson(Some(n)) => {
+                self.act(Action::Cancel);
+                if !self.in_practice() {
+                    self.lesson_command(C::Lesson(Some(n)));
+                }
+            }
+            C::Read => self.print_item(),
+            _ => self.say(
+                "That works in the lessons: lessons goes back to them (practice stays as you left it).",
+            ),
+        }
+    }
+
+    /// Types `text` into the answer box, as the keys would, and hands it in.
+    fn practice_answer(&mut self, text: &str) {
+        let typed = self
+            .app
+            .practice
+            .as_ref()
+            .map_or(0, |p| p.input.chars().count());
+        for _ in 0..typed {
+            self.act(Action::Backspace);
+        }
+        for c in text.chars().filter(|c| !c.is_control()) {
+            self.act(Action::Type(c));
+        }
+        if self.app.practice.as_ref().is_some_and(|p| {
+            matches!(p.feedback, Some(Feedback::Note(_)))
+                && p.input.chars().count() < text.chars().count()
+        }) {
+            // Too long to type: the note says so, and nothing is handed in.
+            return;
+        }
+        self.act(Action::Submit);
+    }
+
+    /// `solution N` on a marked round: question N's worked solution.
+    fn sheet_solution(&mut self, n: &str) {
+        let Some(round) = self
+            .app
+            .practice
+            .as_ref()
+            .and_then(|p| p.exam.as_ref())
+            .filter(|e| !e.is_running())
+        else {
+            return self.say(
+                "solution N works on a marked exam round; solution alone gives this question's.",
+            );
+        };
+        let count = round.len();
+        let i =
+            match crate::text::values::whole("the question", 1, u32::try_from(count).unwrap_or(1))(
+                n,
+            ) {
+                Ok(i) => usize::try_from(i).unwrap_or(1) - 1,
+                Err(e) => return self.say(&format!("solution: {e}")),
+            };
+        let Some(p) = self.app.practice.as_ref() else {
+            return;
+        };
+        let Some(m) = p
+            .exam
+            .as_ref()
+            .and_then(|e| e.result())
+            .and_then(|r| r.marks.get(i))
+            .cloned()
+        else {
+            return;
+        };
+        let w = words::mark_words(&m);
+        self.labelled(
+            &format!("Question {} of {count} ({})", i + 1, m.topic.label()),
+            &m.prompt,
+        );
+        self.labelled(
+            "Mark",
+            &format!(
+                "{}. {}; the answer is {}.",
+                w.verdict,
+                words::capitalised(&w.given),
+                m.answer
+            ),
+        );
+        if let Some(mc) = &w.misconception {
+            self.say(mc);
+        }
+        if let Some(why) = &w.why {
+            self.say(why);
+        }
+        self.solution_text(&m.solution);
+    }
+
+    fn solution_text(&mut self, solution: &str) {
+        let mut steps = solution.split('\n');
+        if let Some(first) = steps.next() {
+            self.labelled("Solution", first);
+        }
+        for step in steps {
+            self.say(step);
+        }
+    }
+
+    /// Commands on the lessons (the checkpoint, while it is open, closes first).
+    fn lesson_command(&mut self, cmd: Command) {
+        use Command as C;
+        if !matches!(cmd, C::Answer(_) | C::Undo) {
+            self.leave_checkpoint();
+        }
+        match cmd {
+            C::Next | C::Back => {
+                let (was, next) = (self.app.lesson, cmd == C::Next);
+                self.act(if next {
+                    Action::NextLesson
+                } else {
+                    Action::PrevLesson
+                });
+                if self.app.lesson == was {
+                    self.say(if next {
+                        "This is the last lesson (contents lists them all)."
+                    } else {
+                        "This is the first lesson."
+                    });
+                }
+            }
+            C::Lesson(None) => self.say("lesson needs a number: lesson 3 (contents lists them)."),
+            C::Lesson(Some(n)) => {
+                let count = u16::try_from(self.app.lessons.len()).unwrap_or(u16::MAX);
+                match crate::text::values::whole("a lesson number", 1, count)(&n) {
+                    Ok(n) if usize::from(n) == self.app.lesson + 1 => self.print_lesson(),
+                    Ok(n) => self.act(Action::GoLesson(usize::from(n) - 1)),
+                    Err(e) => self.say(&format!("lesson: {e}")),
+                }
+            }
+            C::Read => self.print_lesson(),
+            C::Set(param, value) => self.set(param, &value),
+            C::Step { param, up, coarse } => {
+                let was = self.app.params;
+                self.act(Action::Select(param));
+                self.act(Action::Step { up, coarse });
+                if self.app.params == was && self.app.status.is_none() {
+                    self.say(&format!(
+                        "{} stays {} {}.",
+                        param.symbol(),
+                        crate::describe::param_value(&self.app.analysis, param),
+                        param.unit()
+                    ));
+                }
+            }
+            C::Setup(i) => {
+                self.act(Action::OpenSetups);
+                self.act(Action::GoLesson(i));
+            }
+            C::Reset => self.act(Action::Reset),
+            C::Checkpoint => self.act(Action::OpenCheckpoint),
+            C::Answer(text) => self.checkpoint_answer(&text),
+            C::Undo => {
+                let undoable = self
+                    .app
+                    .checkpoints
+                    .run
+                    .as_ref()
+                    .and_then(|r| r.answered.as_ref())
+                    .is_some_and(|d| !d.undone && d.after != d.before);
+                if undoable {
+                    self.act(Action::Type('r'));
+                } else {
+                    self.say("Nothing to undo: undo puts back what a checkpoint's answer changed.");
+                }
+            }
+            C::Resume if self.app.resume.is_none() => {
+                self.say("There is no earlier place to go back to.")
+            }
+            C::Resume => self.act(Action::Resume),
+            C::Hint | C::Solution(_) | C::Weakest | C::Abandon | C::Yes | C::No => {
+                self.say("That works in practice: practice opens it.")
+            }
+            C::Lessons => self.say("You are in the lessons."),
+            _ => {}
+        }
+    }
+
+    /// Types `value` into the value box for `param` and hands it in; an error is said
+    /// and the box closed, the value kept.
+    fn set(&mut self, param: Param, value: &str) {
+        self.act(Action::Select(param));
+        self.act(Action::StartEdit);
+        for c in value.chars().filter(|c| !c.is_control()) {
+            self.act(Action::Type(c));
+        }
+        if !matches!(self.app.mode, Mode::Edit { error: Some(_), .. }) {
+            self.act(Action::Submit);
+        }
+        if let Mode::Edit { error: Some(e), .. } = &self.app.mode {
+            let e = e.clone();
+            self.act(Action::Cancel);
+            self.say(&format!(
+                "{} stays {} {}: {e}",
+                param.symbol(),
+                crate::describe::param_value(&self.app.analysis, param),
+                param.unit()
+            ));
+        }
+    }
+
+    /// An answer to the lesson's checkpoint (opened first if it is not open).
+    fn checkpoint_answer(&mut self, text: &str) {
+        if answered(&self.app) {
+            return self.say("This checkpoint is answered: checkpoint asks it again.");
+        }
+        if self.app.mode != Mode::Checkpoint {
+            self.act(Action::OpenCheckpoint);
+            if self.app.mode != Mode::Checkpoint {
+                return;
+            }
+        }
+        match self.open_checkpoint() {
+            Some(Ask::Choices(_)) => {
+                let t = text.trim().trim_end_matches([')', '.']);
+                let mut cs = t.chars();
+                match (cs.next(), cs.next()) {
+                    (Some(c), None) => self.act(Action::Type(c)),
+                    _ => self.say("Answer with one letter: answer b."),
+                }
+            }
+            Some(Ask::Number { .. }) => {
+                let typed = self
+                    .app
+                    .checkpoints
+                    .run
+                    .as_ref()
+                    .map_or(0, |r| r.input.chars().count());
+                for _ in 0..typed {
+                    self.act(Action::Backspace);
+                }
+                for c in text.trim().chars().filter(|c| !c.is_control()) {
+                    self.act(Action::Type(c));
+                }
+                let refused = self
+                    .app
+                    .checkpoints
+                    .run
+                    .as_ref()
+                    .is_some_and(|r| r.error.is_some());
+                if !refused {
+                    self.act(Action::Submit);
+                }
+            }
+            None => {}
+        }
+    }
+
+    fn contents(&mut self) {
+        let here = self.app.lesson;
+        let lines: Vec<String> = self
+            .app
+            .lessons
+            .iter()
+            .enumerate()
+            .map(|(i, l)| {
+                format!(
+                    "Lesson {}: {}{}",
+                    i + 1,
+                    l.title,
+                    if i == here { " (you are here)" } else { "" }
+                )
+            })
+            .collect();
+        for line in lines {
+            self.say(&line);
+        }
+    }
+
+    fn figures(&mut self) {
+        let Some(lesson) = self.app.current_lesson() else {
+            return;
+        };
+        let list: Vec<String> = lesson
+            .figures
+            .iter()
+            .enumerate()
+            .map(|(i, f)| format!("{} {} ({})", i + 1, figure_name(*f), f.title()))
+            .collect();
+        if list.is_empty() {
+            self.say("This lesson has no figure.");
+        } else {
+            self.say(&format!("This lesson's figures: {}.", list.join("; ")));
+        }
+        self.say(&format!(
+            "figure NAME (or its number) draws one as text; every figure: {}.",
+            Figure::names().collect::<Vec<_>>().join(", ")
+        ));
+    }
+
+    fn figure(&mut self, name: &str) {
+        let wanted = name.trim().to_lowercase().replace([' ', '-'], "_");
+        let in_lesson = self
+            .app
+            .current_lesson()
+            .map(|l| l.figures.clone())
+            .unwrap_or_default();
+        let fig = match wanted.parse::<usize>() {
+            Ok(n) => in_lesson.get(n.wrapping_sub(1)).copied(),
+            Err(_) => Figure::from_name(&wanted),
+        };
+        let Some(fig) = fig else {
+            let shown = crate::text::sanitize(&crate::text::values::cut(name));
+            return self.say(&format!(
+                "No figure \"{shown}\": the figures are {} (or a number of this lesson's).",
+                Figure::names().collect::<Vec<_>>().join(", ")
+            ));
+        };
+        let d = crate::figures::describe(fig, &self.app.analysis, &self.app.curves, Moment::START);
+        let text = crate::plain::figure_drawn(&d, self.layout, FIGURE_ROWS);
+        self.raw(&text);
+    }
+
+    fn record(&mut self) {
+        let was = self.app.mode.clone();
+        self.enter_practice();
+        let Some(p) = self.app.practice.as_ref() else {
+            return;
+        };
+        let standings = p.store.standings(p.clock.wall());
+        let rows: Vec<String> = standings
+            .iter()
+            .filter(|s| s.tried)
+            .map(|s| {
+                format!(
+                    "{}: {} tried, {} right first time, mastery {} of 100.",
+                    s.topic.label(),
+                    s.attempts,
+                    s.right_first_time,
+                    s.mastery
+                )
+            })
+            .collect();
+        let notes = words::record_notes(p);
+        self.say("Your record:");
+        if rows.is_empty() {
+            self.say("Nothing tried yet.");
+        }
+        for row in rows {
+            self.say(&row);
+        }
+        for (_, note) in notes {
+            self.say(&format!("{note}."));
+        }
+        if was != Mode::Practice {
+            self.act(Action::Cancel);
+        }
+    }
+
+    fn time(&mut self) {
+        let Some(p) = self.app.practice.as_ref() else {
+            return self.say("No exam round is running: exam 3 10 starts one.");
+        };
+        match p.exam.as_ref().filter(|e| e.is_running()) {
+            Some(e) => {
+                let left = e
+                    .remaining(p.clock.now())
+                    .map(words::clock)
+                    .unwrap_or_default();
+                let text = format!(
+                    "{left} left; question {} of {}, {} answered.",
+                    e.position() + 1,
+                    e.len(),
+                    e.answered()
+                );
+                self.labelled("Time", &text);
+            }
+            None => self.say("No exam round is running: exam 3 10 starts one."),
+        }
+    }
+
+    /// The lesson as `lesson N --print` writes it, its figures in words, then how to see
+    /// its figures and answer its checkpoint here.
+    fn print_lesson(&mut self) {
+        let app = &self.app;
+        let Some(text) = crate::plain::lesson_in(
+            &app.lessons,
+            app.lesson,
+            &app.analysis,
+            &app.curves,
+            self.layout,
+            Form::Words,
+        ) else {
+            return;
+        };
+        // The figures that are plots, which `figure NAME` draws; a drawing's words are all
+        // there is to it here.
+        let plots: Vec<&str> = app
+            .current_lesson()
+            .map(|l| {
+                l.figures
+                    .iter()
+                    .filter(|&&f| {
+                        let d =
+                            crate::figures::describe(f, &app.analysis, &app.curves, Moment::START);
+                        matches!(d.picture, crate::figures::Picture::Plot(_))
+                    })
+                    .map(|&f| figure_name(f))
+                    .collect()
+            })
+            .unwrap_or_default();
+        let checkpoint = app.current_lesson().is_some_and(|l| l.checkpoint.is_some());
+        self.raw(&text);
+        match &plots[..] {
+            [] => {}
+            [one] => self.say(&format!("figure {one} draws its plot as text.")),
+            [first, ..] => self.say(&format!(
+                "figure {first} draws its plot as text (so does figure {}).",
+                plots[1..].join(", figure ")
+            )),
+        }
+        if checkpoint {
+            self.say("This lesson has a checkpoint: checkpoint asks it.");
+        }
+    }
+
+    /// A message the state left for the student, said once.
+    fn status(&mut self) {
+        if let Some(s) = self.app.status.take() {
+            self.say(&s);
+        }
+    }
+
+    /// Says what the command changed, from what was seen before it.
+    fn report(&mut self, before: &Seen) {
+        let now_mode = self.app.mode.clone();
+        let left_practice = before.mode == Mode::Practice && now_mode != Mode::Practice;
+        if left_practice {
+            let title = self
+                .app
+                .current_lesson()
+                .map(|l| l.title.clone())
+                .unwrap_or_default();
+            if self.app.lesson == before.lesson {
+                self.say(&format!(
+                    "Back to the lessons: lesson {}, {title} (read prints it).",
+                    self.app.lesson + 1
+                ));
+            }
+        }
+        if self.app.lesson != before.lesson {
+            self.print_lesson();
+        }
+        // The checkpoint first: its answer starts a change that lands at once here.
+        let checkpoint = checkpoint_seen(&self.app);
+        if checkpoint == Some(true) && before.checkpoint != Some(true) {
+            self.print_checkpoint_result();
+            self.act(Action::Backspace);
+            self.print_changes(before, false);
+            self.status();
+        } else {
+            self.status();
+            if self.app.lesson == before.lesson
+                && self.app.analysis.params != before.analysis.params
+            {
+                self.print_changes(before, true);
+            }
+            if checkpoint == Some(false) && before.checkpoint != Some(false) {
+                self.print_checkpoint_question();
+            }
+            self.checkpoint_error();
+        }
+        if now_mode == Mode::Practice {
+            if before.mode != Mode::Practice {
+                self.print_practice_opening();
+                self.take_feedback();
+            } else {
+                self.print_practice_changes(before.practice.as_ref());
+            }
+        }
+    }
+
+    fn print_changes(&mut self, before: &Seen, values: bool) {
+        let Some(lesson) = self.app.current_lesson() else {
+            return;
+        };
+        let changes = lesson.changes(
+            (&before.analysis, &before.curves),
+            (&self.app.analysis, &self.app.curves),
+            HEADLINE,
+        );
+        if values {
+            for (field, old, new) in &changes.values {
+                let line = change_line(*field, old, new);
+                self.say(&line);
+            }
+        }
+        for block in &changes.shown {
+            for (i, para) in block.iter().enumerate() {
+                if i == 0 {
+                    self.labelled("Now in the lesson", para);
+                } else {
+                    self.say(para);
+                }
+            }
+        }
+        for words in &changes.hidden {
+            self.say(&format!(
+                "No longer in the lesson: the paragraph “{words}”."
+            ));
+        }
+    }
+
+    /// A prediction the checkpoint could not read: said, and the box emptied for the
+    /// next one.
+    fn checkpoint_error(&mut self) {
+        let Some(run) = self
+            .app
+            .checkpoints
+            .run
+            .as_ref()
+            .filter(|r| r.answered.is_none())
+        else {
+            return;
+        };
+        let Some(e) = run.error.clone() else {
+            return;
+        };
+        let typed = run.input.chars().count();
+        for _ in 0..typed {
+            self.act(Action::Backspace);
+        }
+        self.labelled("Can't read that", &e);
+    }
+
+    fn print_checkpoint_question(&mut self) {
+        let Some(run) = &self.app.checkpoints.run else {
+            return;
+        };
+        let Some(cp) = self
+            .app
+            .lessons
+            .get(run.lesson)
+            .and_then(|l| l.checkpoint.as_ref())
+        else {
+            return;
+        };
+        let (question, choices) = cp.asked(&self.app.analysis, &self.app.curves);
+        let how = match &cp.ask {
+            Ask::Choices(_) => format!(
+                "Answer with a letter, a to {}: answer b, or the letter alone.",
+                crate::lessons::checkpoint::letter(choices.len().saturating_sub(1))
+            ),
+            Ask::Number { .. } => {
+                "Answer with a number (read as Practice reads answers): answer 0.33, or the number alone."
+                    .to_string()
+            }
+        };
+        self.labelled("Checkpoint", &question);
+        for choice in choices {
+            self.say(&choice);
+        }
+        self.say(&how);
+    }
+
+    fn print_checkpoint_result(&mut self) {
+        let app = &self.app;
+        let Some(run) = &app.checkpoints.run else {
+            return;
+        };
+        let (Some(lesson), Some(done)) = (app.lessons.get(run.lesson), &run.answered) else {
+            return;
+        };
+        let Some(w) = words::checkpoint_words(lesson, done, &app.analysis, &app.curves) else {
+            return;
+        };
+        let undoable = done.after != done.before;
+        self.labelled("You predicted", &w.given);
+        self.labelled("Mark", &w.mark);
+        if let Some(answer) = &w.answer {
+            self.labelled("The answer", answer);
+        }
+        match &w.happened {
+            Happened::Refused(e) => self.labelled("No change made", e),
+            Happened::Told(change) => self.say(change),
+            Happened::Watched(what) => {
+                self.labelled("What happened", &format!("{}.", what.join("; ")))
+            }
+            Happened::Nothing => {}
+        }
+        self.say(&w.explain);
+        if let Some(m) = &w.misconception {
+            self.say(m);
+        }
+        if let Some(see) = &w.see {
+            self.say(see);
+        }
+        if !w.first {
+            self.say(words::FIRST_ANSWER_KEPT);
+        }
+        if undoable {
+            self.say("undo puts the values back as they were.");
+        }
+    }
+
+    /// On opening Practice: what it is, then the question (or round) on it.
+    fn print_practice_opening(&mut self) {
+        let Some(p) = self.app.practice.as_ref() else {
+            return;
+        };
+        let seed = p.session.seed();
+        let saved = match p.store.path() {
+            Some(path) => format!("answers are saved to {}", path.display()),
+            None => "answers are kept for this session only".to_string(),
+        };
+        self.say(&format!(
+            "Practice: exam questions on fresh numbers (seed {seed}: resonance practice --seed {seed} asks them again); {saved}. help lists what you can type, lessons goes back."
+        ));
+        self.take_feedback();
+        self.print_item();
+    }
+
+    /// The question asked now, the exam round's, or the mark sheet.
+    fn print_item(&mut self) {
+        let Some(p) = self.app.practice.as_ref() else {
+            return;
+        };
+        let mut lines: Vec<(Option<String>, String)> = Vec::new();
+        let answer_as = |form: &str| {
+            format!(
+                "type {form}. {}",
+                crate::practice::question::tolerance_sentence()
+            )
+        };
+        match &p.exam {
+            Some(round) if round.is_running() => {
+                let q = round.current();
+                if round.answered() == 0 && round.position() == 0 {
+                    lines.push((
+                        None,
+                        format!(
+                            "Exam round: {} The clock runs: time says how long is left, and each whole minute left is said.",
+                            words::round_terms(round)
+                        ),
+                    ));
+                }
+                lines.push((
+                    Some(format!(
+                        "Question {} of {} ({})",
+                        round.position() + 1,
+                        round.len(),
+                        q.topic.label()
+                    )),
+                    q.prompt.clone(),
+                ));
+                if let Some(given) = round.answer_at(round.position()) {
+                    lines.push((
+                        None,
+                        format!("Your answer so far: {given} (a new answer replaces it)."),
+                    ));
+                }
+                lines.push((Some("Answer".into()), answer_as(q.answer_form())));
+            }
+            Some(round) => {
+                if let Some(result) = round.result() {
+                    lines.push((
+                        Some("Exam round marked".into()),
+                        format!("{}.", result.summary()),
+                    ));
+                    let n = result.marks.len();
+                    for (i, m) in result.marks.iter().enumerate() {
+                        let w = words::mark_words(m);
+                        lines.push((
+                            Some(format!("Question {} of {n} ({})", i + 1, m.topic.label())),
+                            String::new(),
+                        ));
+                        lines.push((
+                            Some("Mark".into()),
+                            format!(
+                                "{}. {}; the answer is {}.",
+                                w.verdict,
+                                words::capitalised(&w.given),
+                                m.answer
+                            ),
+                        ));
+                        if let Some(mc) = w.misconception {
+                            lines.push((None, mc));
+                        }
+                        if let Some(why) = w.why {
+                            lines.push((None, why));
+                        }
+                    }
+                    lines.push((
+                        None,
+                        "solution N gives question N's worked solution; next goes back to practice.".into(),
+                    ));
+                }
+            }
+            None => {
+                let q = p.session.current();
+                let review = if p.review { ", review" } else { "" };
+                lines.push((
+                    Some(format!(
+                        "Question {} ({}{review})",
+                        p.session.number(),
+                        q.topic.label()
+                    )),
+                    q.prompt.clone(),
+                ));
+                for (i, h) in p.session.hints_shown().iter().enumerate() {
+                    lines.push((Some(format!("Hint {}", i + 1)), h.clone()));
+                }
+                if p.session.solution().is_none() {
+                    lines.push((Some("Answer".into()), answer_as(q.answer_form())));
+                    if p.session.hints_left() > 0 {
+                        lines.push((
+                            None,
+                            format!("Stuck? hint gives one ({} left).", p.session.hints_left()),
+                        ));
+                    }
+                }
+            }
+        }
+        for (label, text) in lines {
+            match (label, text.is_empty()) {
+                (Some(l), true) => self.say(&format!("{l}:")),
+                (Some(l), false) => self.labelled(&l, &text),
+                (None, _) => self.say(&text),
+            }
+        }
+    }
+
+    /// The marking's words (or a note), said once.
+    fn take_feedback(&mut self) {
+        let Some(f) = self.app.practice.as_mut().and_then(|p| p.feedback.take()) else {
+            return;
+        };
+        match f {
+            Feedback::Right(s) => self.labelled("Mark", &format!("right. {s}")),
+            Feedback::Wrong(s) => self.labelled("Mark", &format!("wrong. {s}")),
+            Feedback::Unreadable(s) => {
+                self.unreadable = true;
+                self.labelled("Can't read that (not counted)", &s)
+            }
+            Feedback::Note(s) => self.labelled("Note", &s),
+        }
+    }
+
+    fn print_practice_changes(&mut self, before: Option<&PracticeSeen>) {
+        let Some(now) = practice_seen(&self.app) else {
+            return;
+        };
+        let was_running = before.is_some_and(|b| matches!(b.item.2, Some((_, true))));
+        let ended = was_running && !self.in_round();
+        if ended
+            && let Some(r) = self
+                .app
+                .practice
+                .as_ref()
+                .and_then(|p| p.exam.as_ref())
+                .and_then(|e| e.result())
+            && r.timed_out
+        {
+            self.say("Time is up: the round is marked as it stands.");
+        }
+        self.take_feedback();
+        if let Some(b) = before
+            && now.item == b.item
+        {
+            if now.hints > b.hints
+                && let Some(p) = self.app.practice.as_ref()
+            {
+                let total = now.hints + p.session.hints_left();
+                let new: Vec<(usize, String)> = p.session.hints_shown()[b.hints..]
+                    .iter()
+                    .enumerate()
+                    .map(|(i, h)| (b.hints + i + 1, h.clone()))
+                    .collect();
+                for (i, h) in new {
+                    self.labelled(&format!("Hint {i} of {total}"), &h);
+                }
+            }
+            if now.solution
+                && !b.solution
+                && let Some(sol) = self
+                    .app
+                    .practice
+                    .as_ref()
+                    .and_then(|p| p.session.solution())
+                    .map(str::to_string)
+            {
+                self.solution_text(&sol);
+                self.say("next gives the next question; lesson opens this question's lesson.");
+            }
+            if now.abandon && !b.abandon {
+                self.say("Abandon the round? It is marked as it stands, unanswered questions wrong. Type yes or no.");
+            }
+            if b.abandon && !now.abandon {
+                self.say("The round goes on (time says how long is left).");
+            }
+            return;
+        }
+        self.print_item();
+    }
+
+    /// When the session next needs the time, with no line typed: the next whole minute
+    /// left in a running exam round, or its end.
+    pub fn wake_at(&self) -> Option<Instant> {
+        let p = self.app.practice.as_ref()?;
+        let round = p.exam.as_ref().filter(|e| e.is_running())?;
+        let now = p.clock.now();
+        let left = round.remaining(now)?;
+        let minutes = minutes_left(left);
+        let to_next = left.saturating_sub(std::time::Duration::from_secs(
+            60 * minutes.saturating_sub(1),
+        ));
+        Some(now + to_next)
+    }
+
+    /// Time passed: at each whole minute left in a round it is said, and at 0:00 the
+    /// round is marked by itself.
+    pub fn tick(&mut self) {
+        let before = Seen::of(&self.app);
+        let Some((round, limit, left)) = self.app.practice.as_ref().and_then(|p| {
+            let e = p.exam.as_ref().filter(|e| e.is_running())?;
+            Some((p.rounds, e.limit()?, e.remaining(p.clock.now())?))
+        }) else {
+            return;
+        };
+        if left.is_zero() {
+            self.act(Action::Clock);
+            self.report(&before);
+            return;
+        }
+        if self.announced.0 != round {
+            self.announced = (round, minutes_left(limit));
+        }
+        let minutes = minutes_left(left);
+        if minutes < self.announced.1 {
+            self.announced.1 = minutes;
+            self.labelled(
+                "Time",
+                &format!(
+                    "{minutes} minute{} left.",
+                    if minutes == 1 { "" } else { "s" }
+                ),
+            );
+        }
+    }
+
+    /// Moves a fixed clock on by `by` (a test's clock), stopping at each moment the
+    /// session wakes for, as real time would.
+    pub fn elapse(&mut self, by: std::time::Duration) {
+        let Some(start) = self.app.practice.as_ref().map(|p| p.clock.now()) else {
+            return;
+        };
+        let end = start + by;
+        loop {
+            let now = self.app.practice.as_ref().map_or(end, |p| p.clock.now());
+            match self.wake_at() {
+                Some(at) if at <= end => {
+                    if let Some(p) = self.app.practice.as_mut() {
+                        p.clock.advance(at.saturating_duration_since(now));
+                    }
+                    self.tick();
+                }
+                _ => {
+                    if let Some(p) = self.app.practice.as_mut() {
+                        p.clock.advance(end.saturating_duration_since(now));
+                    }
+                    return;
+                }
+            }
+        }
+    }
+}
+
+/// Whole minutes left, counting a started minute (as the clock counts a started
+/// second): 4:37 is 5, 4:00 is 4.
+fn minutes_left(left: std::time::Duration) -> u64 {
+    (left.as_secs() + u64::from(left.subsec_nanos() > 0)).div_ceil(60)
+}
+
+/// A figure's name as `figure NAME` takes it.
+fn figure_name(f: Figure) -> &'static str {
+    Figure::names()
+        .find(|n| Figure::from_name(n) == Some(f))
+        .unwrap_or("")
+}
+
+/// "A: 0.3536 → 0.3333 m", "ω_r: 2.646 s⁻¹ → none", "damping case: underdamped →
+/// critically damped"; a long value (a formula) as its new form only.
+fn change_line(field: Field, old: &str, new: &str) -> String {
+    let unit = field.unit();
+    let with = |v: &str| match unit {
+        _ if unit.is_empty() || v == "none" => v.to_string(),
+        "°" => format!("{v}°"),
+        _ => format!("{v} {unit}"),
+    };
+    if old.chars().count() > SHORT_VALUE || new.chars().count() > SHORT_VALUE {
+        return format!("{}, now: {}", field.label(), with(new));
+    }
+    if old != "none" && new != "none" {
+        format!("{}: {old} → {}", field.label(), with(new))
+    } else {
+        format!("{}: {} → {}", field.label(), with(old), with(new))
+    }
+}

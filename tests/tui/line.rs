@@ -1,0 +1,205 @@
+//! The line mode as a script drives it: each transcript is made by piping a script of
+//! commands, a line each, through the reader standard input goes through, into a
+//! session over the tutor's own state, on a Practice clock standing still until the
+//! script says time passes (`@wait M:SS`). Every transcript is snapshotted (each read
+//! by eye before it was accepted), and all of them are checked for what a screen
+//! reader or a braille display must never be sent.
+
+use chrono::TimeZone;
+use resonance::line::{self, Event, Session, Source};
+use resonance::model::Params;
+use resonance::tui::practice::Clock;
+use resonance::tui::{App, Look, Mode};
+use std::io::BufRead;
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+/// A script, read line by line as standard input is: `@wait M:SS` moves the clock on.
+struct Script<R: BufRead> {
+    input: R,
+}
+
+impl<R: BufRead> Source for Script<R> {
+    fn next(&mut self, _until: Option<Instant>) -> Option<Event> {
+        Some(match line::read_line(&mut self.input).unwrap() {
+            None => Event::End,
+            Some(l) => match l.strip_prefix("@wait ") {
+                Some(t) => {
+                    let (m, s) = t.split_once(':').unwrap();
+                    let secs = m.parse::<u64>().unwrap() * 60 + s.parse::<u64>().unwrap();
+                    Event::Elapsed(Duration::from_secs(secs))
+                }
+                None => Event::Line(l),
+            },
+        })
+    }
+}
+
+/// The tutor on lesson `lesson` (0-based) with Airplane W, its Practice session of seed
+/// 19 kept in memory (nothing is written), on a clock standing still at 9:00 on 1 March
+/// 2026.
+fn app(lesson: usize, look: Look) -> App {
+    let mut app = App::new(
+        resonance::lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        lesson,
+        look,
+    );
+    app.open_practice(19, true);
+    app.mode = Mode::Normal;
+    let t0 = chrono::Utc
+        .with_ymd_and_hms(2026, 3, 1, 9, 0, 0)
+        .single()
+        .unwrap();
+    app.practice.as_mut().unwrap().clock = Clock::fixed(t0);
+    app
+}
+
+/// The output of a session on `app` fed `script`, each command echoed after its prompt.
+fn transcript(app: App, script: &str) -> String {
+    let mut session = Session::new(app, Vec::new(), line::WIDTH);
+    let mut source = Script {
+        input: script.as_bytes(),
+    };
+    line::converse(&mut session, &mut source, true);
+    String::from_utf8(session.out().clone()).unwrap()
+}
+
+/// The right answer to the first questions of the round `exam Q M` starts in the
+/// session of [`app`], found by starting the same round in a twin of it.
+fn exam_answers(questions: usize, minutes: u64) -> Vec<String> {
+    let mut twin = app(0, Look::default());
+    let p = twin.practice.as_mut().unwrap();
+    p.start_exam_with(questions, minutes);
+    p.exam
+        .as_ref()
+        .unwrap()
+        .questions()
+        .iter()
+        .map(crate::practice::answer_text)
+        .collect()
+}
+
+/// Every transcript, by name: each lesson (however many there are) opened and its
+/// damping made critical; a checkpoint answered wrong, undone, then answered right; a
+/// typed prediction; a practice question; an exam round on the fixed clock, marked by
+/// itself at 0:00; help and typos; a lesson in ASCII.
+fn transcripts() -> &'static [(String, String)] {
+    static ALL: OnceLock<Vec<(String, String)>> = OnceLock::new();
+    ALL.get_or_init(|| {
+        let mut all = Vec::new();
+        let count = resonance::lessons::builtin().unwrap().len();
+        for i in 0..count {
+            all.push((
+                format!("line_lesson{:02}", i + 1),
+                transcript(app(i, Look::default()), "set b 5400\n"),
+            ));
+        }
+        all.push((
+            "line_checkpoint_wrong_then_right".into(),
+            transcript(
+                app(5, Look::default()),
+                "checkpoint\na\nundo\nchekpoint\ncheckpoint\nanswer b\nnext\n",
+            ),
+        ));
+        all.push((
+            "line_checkpoint_number".into(),
+            transcript(
+                app(6, Look::default()),
+                "c\nanswer about 5000\nanswer 2*sqrt(900*8100)\n",
+            ),
+        ));
+        let q1 = {
+            let twin = app(0, Look::default());
+            crate::practice::answer_text(twin.practice.as_ref().unwrap().session.current())
+        };
+        all.push((
+            "line_practice_question".into(),
+            transcript(
+                app(0, Look::default()),
+                &format!("practice\n0.5, 5\nhint\nhnit\n{q1}\nnext\nrecord\nlessons\n"),
+            ),
+        ));
+        let answers = exam_answers(3, 10);
+        all.push((
+            "line_exam_round".into(),
+            transcript(
+                app(0, Look::default()),
+                &format!(
+                    "exam 3 10\ntime\n{}\n@wait 2:30\ntime\n800\nback\n@wait 6:00\nabandon\nno\n@wait 1:30\nsolution 1\nnext\n",
+                    answers[0]
+                ),
+            ),
+        ));
+        all.push((
+            "line_help_and_typos".into(),
+            transcript(
+                app(0, Look::default()),
+                "help\nnxet\nset q 3\nset b lots\nb 1e99\nsetup\nsetup damped\nlesson 40\nback\nfigure nonsense\nfigure 1\nhint\npractice\nhelp\nquit\nnext\n",
+            ),
+        ));
+        all.push((
+            "line_ascii_lesson06".into(),
+            transcript(
+                app(5, Look {
+                    ascii: true,
+                    no_color: false,
+                }),
+                "figure amplitude\nset omega sqrt(7)+0.5\n",
+            ),
+        ));
+        all
+    })
+}
+
+macro_rules! snap {
+    ($name:expr, $text:expr) => {
+        insta::with_settings!({snapshot_path => "../../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
+            insta::assert_snapshot!($name, $text);
+        })
+    };
+}
+
+#[test]
+fn transcripts_read_as_they_were_reviewed() {
+    for (name, text) in transcripts() {
+        snap!(name.as_str(), text.as_str());
+    }
+}
+
+/// Box drawing (U+2500–U+257F), block elements (U+2580–U+259F), the geometric shapes a
+/// screen draws with (U+25A0–U+25FF) and braille (U+2800–U+28FF): a screen reader spells
+/// each out, a braille display shows dots that mean nothing.
+fn drawn(c: char) -> bool {
+    matches!(u32::from(c), 0x2500..=0x25FF | 0x2800..=0x28FF)
+}
+
+#[test]
+fn no_transcript_holds_an_escape_a_drawing_character_or_a_line_over_80_columns() {
+    let all = transcripts();
+    assert!(all.len() > 12, "{}", all.len());
+    for (name, text) in all {
+        assert!(!text.is_empty(), "{name}");
+        for (i, line) in text.lines().enumerate() {
+            let at = format!("{name}, line {}: {line:?}", i + 1);
+            assert!(
+                !line.chars().any(|c| c.is_control() && c != '\t'),
+                "a control character (an escape sequence starts with one): {at}"
+            );
+            assert!(!line.chars().any(drawn), "a drawing character: {at}");
+            let w = resonance::text::width(line);
+            let one_token = !line.trim().contains(' ');
+            assert!(w <= 80 || one_token, "{w} columns: {at}");
+        }
+        assert!(
+            !text.contains('\r'),
+            "{name}: a carriage return moves the cursor"
+        );
+    }
+    let ascii = &all
+        .iter()
+        .find(|(n, _)| n == "line_ascii_lesson06")
+        .unwrap()
+        .1;
+    assert!(ascii.is_ascii(), "{ascii}");
+}
