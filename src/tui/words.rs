@@ -11,7 +11,7 @@ use crate::lessons::checkpoint::{Ask, label, letter, one_line, opening};
 use crate::model::{Analysis, Curves};
 use crate::practice::exam::{ExamMark, ExamRound};
 use crate::practice::question::Misconception;
-use crate::practice::schedule;
+use crate::practice::records::schedule;
 
 /// What the change a checkpoint made did, in words.
 #[derive(Debug, Clone, PartialEq)]
@@ -90,7 +90,7 @@ pub fn checkpoint_words(
         format!(
             "Misconception ({}): {}",
             idea.id(),
-            crate::practice::checkpoint::explanation(idea)
+            crate::practice::marking::checkpoint::explanation(idea)
         )
     });
     let see = o
