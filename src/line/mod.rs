@@ -42,7 +42,14 @@ pub enum Event {
     Elapsed(Duration),
     /// The end of the input.
     End,
+    /// A signal asked the tutor to stop (SIGINT, SIGTERM, SIGHUP when an SSH link
+    /// drops): it saves, then exits with 128 + its number.
+    Signal(i32),
 }
+
+/// Signals that end the line mode, after it saves.
+#[cfg(unix)]
+const STOPPING: [i32; 3] = [libc::SIGINT, libc::SIGTERM, libc::SIGHUP];
 
 /// Where the lines come from.
 pub trait Source {
@@ -89,7 +96,7 @@ pub fn read_line(input: &mut impl BufRead) -> io::Result<Option<String>> {
 }
 
 /// Standard input, read on a thread of its own so that the exam clock can speak while
-/// a line is awaited.
+/// a line is awaited, and the stopping signals, which arrive the same way.
 pub struct Stdin {
     rx: std::sync::mpsc::Receiver<Event>,
 }
@@ -97,6 +104,20 @@ pub struct Stdin {
 impl Stdin {
     pub fn spawn() -> io::Result<Stdin> {
         let (tx, rx) = std::sync::mpsc::sync_channel(16);
+        #[cfg(unix)]
+        {
+            let mut signals = signal_hook::iterator::Signals::new(STOPPING)?;
+            let tx = tx.clone();
+            std::thread::Builder::new()
+                .name("line signals".into())
+                .spawn(move || {
+                    for signal in signals.forever() {
+                        if tx.send(Event::Signal(signal)).is_err() {
+                            break;
+                        }
+                    }
+                })?;
+        }
         std::thread::Builder::new()
             .name("line input".into())
             .spawn(move || {
@@ -134,10 +155,21 @@ impl Source for Stdin {
     }
 }
 
-/// Runs `session` on `source` until a quit or the end of the input, then saves. With
+/// How a conversation ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ended {
+    /// A quit, the end of the input, or a reader gone away.
+    Quit,
+    /// A stopping signal, by number.
+    Signal(i32),
+}
+
+/// Runs `session` on `source` until a quit, the end of the input or a stopping signal,
+/// then saves (a round under way is marked as abandoned, as on the full screen). With
 /// `echo`, each line read is written after its prompt (input from a pipe, which no
 /// terminal echoes), so the output reads as the conversation it was.
-pub fn converse<W: Write>(session: &mut Session<W>, source: &mut dyn Source, echo: bool) {
+pub fn converse<W: Write>(session: &mut Session<W>, source: &mut dyn Source, echo: bool) -> Ended {
+    let mut ended = Ended::Quit;
     session.open();
     while !session.quit() && !session.broken {
         session.prompt();
@@ -168,9 +200,15 @@ pub fn converse<W: Write>(session: &mut Session<W>, source: &mut dyn Source, ech
                 session.typed(Some(""));
                 break;
             }
+            Event::Signal(n) => {
+                session.typed(Some(""));
+                ended = Ended::Signal(n);
+                break;
+            }
         }
     }
     session.close();
+    ended
 }
 
 /// The width of the lines: the terminal's when stdout is a narrower one, else [`WIDTH`].
@@ -183,6 +221,8 @@ pub fn run(app: crate::tui::App) -> io::Result<std::process::ExitCode> {
     let mut source = Stdin::spawn()?;
     let echo = !io::stdin().is_terminal();
     let mut session = Session::new(app, io::stdout(), width());
-    converse(&mut session, &mut source, echo);
-    Ok(std::process::ExitCode::SUCCESS)
+    Ok(match converse(&mut session, &mut source, echo) {
+        Ended::Quit => std::process::ExitCode::SUCCESS,
+        Ended::Signal(n) => std::process::ExitCode::from(u8::try_from(128 + n).unwrap_or(1)),
+    })
 }

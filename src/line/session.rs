@@ -851,32 +851,37 @@ impl<W: Write> Session<W> {
     /// Says what the command changed, from what was seen before it.
     fn report(&mut self, before: &Seen) {
         let now_mode = self.app.mode.clone();
-        let left_practice = before.mode == Mode::Practice && now_mode != Mode::Practice;
-        if left_practice {
+        let checkpoint = checkpoint_seen(&self.app);
+        let answered_now = checkpoint == Some(true) && before.checkpoint != Some(true);
+        // A message first (where the student now is, why nothing happened), unless a
+        // checkpoint was just answered: its result comes first then.
+        if !answered_now {
+            self.status();
+        }
+        if before.mode == Mode::Practice
+            && now_mode != Mode::Practice
+            && self.app.lesson == before.lesson
+        {
             let title = self
                 .app
                 .current_lesson()
                 .map(|l| l.title.clone())
                 .unwrap_or_default();
-            if self.app.lesson == before.lesson {
-                self.say(&format!(
-                    "Back to the lessons: lesson {}, {title} (read prints it).",
-                    self.app.lesson + 1
-                ));
-            }
+            self.say(&format!(
+                "Back to the lessons: lesson {}, {title} (read prints it).",
+                self.app.lesson + 1
+            ));
         }
         if self.app.lesson != before.lesson {
             self.print_lesson();
         }
-        // The checkpoint first: its answer starts a change that lands at once here.
-        let checkpoint = checkpoint_seen(&self.app);
-        if checkpoint == Some(true) && before.checkpoint != Some(true) {
+        if answered_now {
             self.print_checkpoint_result();
+            // Any key lands the change a checkpoint glides in: the wing is final now.
             self.act(Action::Backspace);
             self.print_changes(before, false);
             self.status();
         } else {
-            self.status();
             if self.app.lesson == before.lesson
                 && self.app.analysis.params != before.analysis.params
             {

@@ -4,6 +4,7 @@
 
 mod idle_cpu;
 mod lessons;
+mod line;
 mod plain_text;
 mod practice_json;
 mod pty;

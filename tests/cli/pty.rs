@@ -782,24 +782,80 @@ fn an_allocation_failure_restores_the_terminal_then_prints_its_message() {
     );
 }
 
-#[test]
-fn term_dumb_gets_a_message_pointing_at_the_plain_text() {
-    for args in [&[][..], &["practice", "--seed", "4"][..]] {
-        let mut t = Tutor::start(80, 24, args, &[("TERM", "dumb")]);
-        let (code, _) = t.wait_exit();
-        assert_eq!(code, 1, "{args:?}: the status for 'needs a terminal'");
-        t.drain();
-        let text = t.text();
-        assert!(text.contains("TERM=dumb"), "{args:?}:\n{text}");
-        assert!(
-            text.contains("--print") || text.contains("--json"),
-            "{args:?}:\n{text}"
-        );
-        assert!(
-            !t.screen().alternate_screen(),
-            "{args:?}: the full screen was opened"
-        );
+impl Tutor {
+    /// Waits until the tutor has written `needle` (anywhere in its output, however far
+    /// it has scrolled); fails with the output shown if it never does.
+    fn wait_for_output(&self, needle: &str) {
+        let start = Instant::now();
+        loop {
+            let out = String::from_utf8_lossy(&self.output.lock().unwrap()).into_owned();
+            if out.contains(needle) {
+                return;
+            }
+            if start.elapsed() > DEADLINE {
+                panic!("waited {DEADLINE:?} for {needle:?}; the tutor wrote:\n{out}");
+            }
+            std::thread::sleep(POLL);
+        }
     }
+}
+
+/// TERM=dumb (a terminal that cannot move the cursor, as Emacs' shell and some screen
+/// reader setups declare) opens the tutor in lines: the lesson as text, a prompt, one
+/// command a line; never the full screen, never an escape code. The Practice screen
+/// too.
+#[test]
+fn term_dumb_opens_the_line_mode() {
+    let mut t = Tutor::start(80, 24, &[], &[("TERM", "dumb")]);
+    t.wait_for_output("Lesson 1 of 12: Resonance and the wing");
+    t.wait_for_output("\n> ");
+    t.send(b"next\n");
+    t.wait_for_output("Lesson 2 of 12: Modelling");
+    t.send(b"set b 5400\n");
+    t.wait_for_output("damping case: underdamped → critically damped");
+    t.send(b"quit\n");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0, "a quit in the line mode exits 0");
+    t.drain();
+    let out = t.output.lock().unwrap().clone();
+    assert!(
+        !out.contains(&0x1b),
+        "an escape byte was written:\n{}",
+        String::from_utf8_lossy(&out)
+    );
+    assert!(!t.screen().alternate_screen(), "the full screen was opened");
+    assert!(t.cooked(), "the terminal was left raw");
+
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "4"], &[("TERM", "dumb")]);
+    t.wait_for_output("Practice: exam questions on fresh numbers (seed 4");
+    t.wait_for_output("Question 1 (");
+    t.send(b"hint\n");
+    t.wait_for_output("Hint 1 of");
+    t.send(b"quit\n");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    t.drain();
+    assert!(!t.output.lock().unwrap().contains(&0x1b));
+    assert!(!t.screen().alternate_screen());
+}
+
+/// A hangup (an SSH link dropping) in the line mode saves before the tutor goes, as the
+/// full screen does: the round under way is recorded as abandoned, and the status is
+/// 128 + SIGHUP.
+#[test]
+fn a_hangup_in_the_line_mode_saves_the_round_it_interrupts() {
+    let mut t = Tutor::start(80, 24, &["--line"], &[]);
+    t.wait_for_output("\n> ");
+    t.send(b"exam 2 10\n");
+    t.wait_for_output("Question 1 of 2 (");
+    unsafe { libc::kill(t.pid(), libc::SIGHUP) };
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 128 + libc::SIGHUP as u32);
+    let file = t.data.join("resonance").join("progress.json");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let p: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(p["exams"][0]["ended"], "abandoned", "{p}");
+    assert_eq!(p["exams"][0]["total"], 2, "{p}");
 }
 
 /// In a real terminal: g keeps a ghost, a changed b is named in the figure's key, G
