@@ -527,24 +527,27 @@ fn distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
-/// "No command “nxet”: the nearest is next (n); help lists them all.", and whether a
-/// command was near enough to name.
+/// "No command "nxet": the nearest is next (n); help lists them all.", and whether that
+/// command is near (a typo of it) rather than merely the least far.
 fn unknown(word: &str) -> (String, bool) {
     let w = word.to_lowercase();
     let shown: String = crate::text::sanitize(&crate::text::values::cut(word));
     let nearest = COMMANDS
         .iter()
-        .map(|e| (distance(&w, e.long), e))
+        .map(|e| (distance(&w, e.long).min(distance(&w, e.short)), e))
         .min_by_key(|(d, _)| *d);
     match nearest {
-        Some((d, e)) if d <= (w.chars().count() / 2).max(2) => (
-            format!(
-                "No command \"{shown}\": the nearest is {} ({}); help lists them all.",
-                e.long, e.short
-            ),
-            true,
-        ),
-        _ => (
+        Some((d, e)) => {
+            let near = d <= (w.chars().count() / 2).max(2);
+            (
+                format!(
+                    "No command \"{shown}\": the nearest is {} ({}); help lists them all.",
+                    e.long, e.short
+                ),
+                near,
+            )
+        }
+        None => (
             format!("No command \"{shown}\"; help lists the commands."),
             false,
         ),
@@ -606,7 +609,7 @@ mod tests {
         let (m, _) = message("chekpoint");
         assert!(m.contains("checkpoint (c)"), "{m}");
         let (m, near) = message("zzzzzzzz");
-        assert!(m.contains("help lists the commands") && !near, "{m}");
+        assert!(m.contains("the nearest is") && !near, "{m}");
         assert!(!m.contains('\n'));
     }
 

@@ -16,9 +16,10 @@
 //!   command to a typo.
 //! - [`session`]: one session: commands to actions, and what is said of the result.
 //!
-//! Direction: `command` ← `session`
+//! Direction: `command`, `say` ← `session`
 
 pub mod command;
+pub mod say;
 pub mod session;
 
 pub use session::Session;

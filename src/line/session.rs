@@ -2,41 +2,19 @@
 //! shared `update` changes the state, and what changed is said in lines.
 
 use super::command::{self, Command, Parsed};
+use super::say;
 use crate::figures::{Figure, Moment};
-use crate::lessons::{Field, checkpoint::Ask};
+use crate::lessons::checkpoint::Ask;
 use crate::model::{Analysis, Curves, Param};
-use crate::plain::{Form, Layout};
+use crate::plain::Layout;
 use crate::tui::practice::{Feedback, Room};
 use crate::tui::state;
-use crate::tui::words::{self, Happened};
 use crate::tui::{Action, App, Mode};
 use std::io::Write;
 use std::time::Instant;
 
 /// Rows of a plot that `figure NAME` draws.
 pub const FIGURE_ROWS: usize = 16;
-
-/// The values reported after every change, whatever the lesson writes: the parameters
-/// and what they decide first (the damping case, the frequencies, the response).
-const HEADLINE: &[Field] = &[
-    Field::Mass,
-    Field::Stiffness,
-    Field::Damping,
-    Field::Force,
-    Field::Omega,
-    Field::X0,
-    Field::V0,
-    Field::Case,
-    Field::P,
-    Field::Omega0,
-    Field::OmegaR,
-    Field::Zeta,
-    Field::Amplitude,
-    Field::Phi,
-];
-
-/// A value longer than this is reported as its new form only, not old → new.
-const SHORT_VALUE: usize = 24;
 
 /// The line mode has no scrolling: every part of the Practice screen is printed whole.
 fn no_room(_: &App) -> Room {
@@ -216,6 +194,13 @@ impl<W: Write> Session<W> {
     /// A paragraph that starts with a label the reader announces: "Mark: right".
     fn labelled(&mut self, label: &str, text: &str) {
         self.say(&format!("{label}: {text}"));
+    }
+
+    /// Paragraphs, each wrapped.
+    fn paragraphs(&mut self, lines: Vec<String>) {
+        for line in lines {
+            self.say(&line);
+        }
     }
 
     /// The opening: what this is, the lesson, and any message from the start (an offer to
@@ -491,37 +476,11 @@ impl<W: Write> Session<W> {
         else {
             return;
         };
-        let w = words::mark_words(&m);
-        self.labelled(
-            &format!("Question {} of {count} ({})", i + 1, m.topic.label()),
-            &m.prompt,
-        );
-        self.labelled(
-            "Mark",
-            &format!(
-                "{}. {}; the answer is {}.",
-                w.verdict,
-                words::capitalised(&w.given),
-                m.answer
-            ),
-        );
-        if let Some(mc) = &w.misconception {
-            self.say(mc);
-        }
-        if let Some(why) = &w.why {
-            self.say(why);
-        }
-        self.solution_text(&m.solution);
+        self.paragraphs(say::sheet_solution(&m, i, count));
     }
 
     fn solution_text(&mut self, solution: &str) {
-        let mut steps = solution.split('\n');
-        if let Some(first) = steps.next() {
-            self.labelled("Solution", first);
-        }
-        for step in steps {
-            self.say(step);
-        }
+        self.paragraphs(say::solution(solution));
     }
 
     /// Commands on the lessons (the checkpoint, while it is open, closes first).
@@ -674,45 +633,13 @@ impl<W: Write> Session<W> {
     }
 
     fn contents(&mut self) {
-        let here = self.app.lesson;
-        let lines: Vec<String> = self
-            .app
-            .lessons
-            .iter()
-            .enumerate()
-            .map(|(i, l)| {
-                format!(
-                    "Lesson {}: {}{}",
-                    i + 1,
-                    l.title,
-                    if i == here { " (you are here)" } else { "" }
-                )
-            })
-            .collect();
-        for line in lines {
-            self.say(&line);
-        }
+        let lines = say::contents(&self.app);
+        self.paragraphs(lines);
     }
 
     fn figures(&mut self) {
-        let Some(lesson) = self.app.current_lesson() else {
-            return;
-        };
-        let list: Vec<String> = lesson
-            .figures
-            .iter()
-            .enumerate()
-            .map(|(i, f)| format!("{} {} ({})", i + 1, figure_name(*f), f.title()))
-            .collect();
-        if list.is_empty() {
-            self.say("This lesson has no figure.");
-        } else {
-            self.say(&format!("This lesson's figures: {}.", list.join("; ")));
-        }
-        self.say(&format!(
-            "figure NAME (or its number) draws one as text; every figure: {}.",
-            Figure::names().collect::<Vec<_>>().join(", ")
-        ));
+        let lines = say::figures(&self.app);
+        self.paragraphs(lines);
     }
 
     fn figure(&mut self, name: &str) {
@@ -738,36 +665,13 @@ impl<W: Write> Session<W> {
         self.raw(&text);
     }
 
+    /// The record, which lives on the Practice screen: opened for it, and left again
+    /// when it was not open.
     fn record(&mut self) {
         let was = self.app.mode.clone();
         self.enter_practice();
-        let Some(p) = self.app.practice.as_ref() else {
-            return;
-        };
-        let standings = p.store.standings(p.clock.wall());
-        let rows: Vec<String> = standings
-            .iter()
-            .filter(|s| s.tried)
-            .map(|s| {
-                format!(
-                    "{}: {} tried, {} right first time, mastery {} of 100.",
-                    s.topic.label(),
-                    s.attempts,
-                    s.right_first_time,
-                    s.mastery
-                )
-            })
-            .collect();
-        let notes = words::record_notes(p);
-        self.say("Your record:");
-        if rows.is_empty() {
-            self.say("Nothing tried yet.");
-        }
-        for row in rows {
-            self.say(&row);
-        }
-        for (_, note) in notes {
-            self.say(&format!("{note}."));
+        if let Some(lines) = self.app.practice.as_deref().map(say::record) {
+            self.paragraphs(lines);
         }
         if was != Mode::Practice {
             self.act(Action::Cancel);
@@ -775,69 +679,18 @@ impl<W: Write> Session<W> {
     }
 
     fn time(&mut self) {
-        let Some(p) = self.app.practice.as_ref() else {
-            return self.say("No exam round is running: exam 3 10 starts one.");
-        };
-        match p.exam.as_ref().filter(|e| e.is_running()) {
-            Some(e) => {
-                let left = e
-                    .remaining(p.clock.now())
-                    .map(words::clock)
-                    .unwrap_or_default();
-                let text = format!(
-                    "{left} left; question {} of {}, {} answered.",
-                    e.position() + 1,
-                    e.len(),
-                    e.answered()
-                );
-                self.labelled("Time", &text);
-            }
+        match self.app.practice.as_deref().and_then(say::time) {
+            Some(line) => self.say(&line),
             None => self.say("No exam round is running: exam 3 10 starts one."),
         }
     }
 
     /// The lesson as `lesson N --print` writes it, its figures in words, then how to see
-    /// its figures and answer its checkpoint here.
+    /// its plots and answer its checkpoint here.
     fn print_lesson(&mut self) {
-        let app = &self.app;
-        let Some(text) = crate::plain::lesson_in(
-            &app.lessons,
-            app.lesson,
-            &app.analysis,
-            &app.curves,
-            self.layout,
-            Form::Words,
-        ) else {
-            return;
-        };
-        // The figures that are plots, which `figure NAME` draws; a drawing's words are all
-        // there is to it here.
-        let plots: Vec<&str> = app
-            .current_lesson()
-            .map(|l| {
-                l.figures
-                    .iter()
-                    .filter(|&&f| {
-                        let d =
-                            crate::figures::describe(f, &app.analysis, &app.curves, Moment::START);
-                        matches!(d.picture, crate::figures::Picture::Plot(_))
-                    })
-                    .map(|&f| figure_name(f))
-                    .collect()
-            })
-            .unwrap_or_default();
-        let checkpoint = app.current_lesson().is_some_and(|l| l.checkpoint.is_some());
-        self.raw(&text);
-        match &plots[..] {
-            [] => {}
-            [one] => self.say(&format!("figure {one} draws its plot as text.")),
-            [first, ..] => self.say(&format!(
-                "figure {first} draws its plot as text (so does figure {}).",
-                plots[1..].join(", figure ")
-            )),
-        }
-        if checkpoint {
-            self.say("This lesson has a checkpoint: checkpoint asks it.");
+        if let Some((text, after)) = say::lesson(&self.app, self.layout) {
+            self.raw(&text);
+            self.paragraphs(after);
         }
     }
 
@@ -902,6 +755,8 @@ impl<W: Write> Session<W> {
         }
     }
 
+    /// What the last change of the wing changed in the lesson: its values (with
+    /// `values`) and its paragraphs.
     fn print_changes(&mut self, before: &Seen, values: bool) {
         let Some(lesson) = self.app.current_lesson() else {
             return;
@@ -909,28 +764,9 @@ impl<W: Write> Session<W> {
         let changes = lesson.changes(
             (&before.analysis, &before.curves),
             (&self.app.analysis, &self.app.curves),
-            HEADLINE,
+            say::HEADLINE,
         );
-        if values {
-            for (field, old, new) in &changes.values {
-                let line = change_line(*field, old, new);
-                self.say(&line);
-            }
-        }
-        for block in &changes.shown {
-            for (i, para) in block.iter().enumerate() {
-                if i == 0 {
-                    self.labelled("Now in the lesson", para);
-                } else {
-                    self.say(para);
-                }
-            }
-        }
-        for words in &changes.hidden {
-            self.say(&format!(
-                "No longer in the lesson: the paragraph “{words}”."
-            ));
-        }
+        self.paragraphs(say::changes(&changes, values));
     }
 
     /// A prediction the checkpoint could not read: said, and the box emptied for the
@@ -956,215 +792,37 @@ impl<W: Write> Session<W> {
     }
 
     fn print_checkpoint_question(&mut self) {
-        let Some(run) = &self.app.checkpoints.run else {
-            return;
-        };
-        let Some(cp) = self
-            .app
-            .lessons
-            .get(run.lesson)
-            .and_then(|l| l.checkpoint.as_ref())
-        else {
-            return;
-        };
-        let (question, choices) = cp.asked(&self.app.analysis, &self.app.curves);
-        let how = match &cp.ask {
-            Ask::Choices(_) => format!(
-                "Answer with a letter, a to {}: answer b, or the letter alone.",
-                crate::lessons::checkpoint::letter(choices.len().saturating_sub(1))
-            ),
-            Ask::Number { .. } => {
-                "Answer with a number (read as Practice reads answers): answer 0.33, or the number alone."
-                    .to_string()
-            }
-        };
-        self.labelled("Checkpoint", &question);
-        for choice in choices {
-            self.say(&choice);
-        }
-        self.say(&how);
+        let lines = say::checkpoint_question(&self.app);
+        self.paragraphs(lines);
     }
 
     fn print_checkpoint_result(&mut self) {
-        let app = &self.app;
-        let Some(run) = &app.checkpoints.run else {
-            return;
-        };
-        let (Some(lesson), Some(done)) = (app.lessons.get(run.lesson), &run.answered) else {
-            return;
-        };
-        let Some(w) = words::checkpoint_words(lesson, done, &app.analysis, &app.curves) else {
-            return;
-        };
-        let undoable = done.after != done.before;
-        self.labelled("You predicted", &w.given);
-        self.labelled("Mark", &w.mark);
-        if let Some(answer) = &w.answer {
-            self.labelled("The answer", answer);
-        }
-        match &w.happened {
-            Happened::Refused(e) => self.labelled("No change made", e),
-            Happened::Told(change) => self.say(change),
-            Happened::Watched(what) => {
-                self.labelled("What happened", &format!("{}.", what.join("; ")))
-            }
-            Happened::Nothing => {}
-        }
-        self.say(&w.explain);
-        if let Some(m) = &w.misconception {
-            self.say(m);
-        }
-        if let Some(see) = &w.see {
-            self.say(see);
-        }
-        if !w.first {
-            self.say(words::FIRST_ANSWER_KEPT);
-        }
-        if undoable {
-            self.say("undo puts the values back as they were.");
-        }
+        let lines = say::checkpoint_result(&self.app);
+        self.paragraphs(lines);
     }
 
     /// On opening Practice: what it is, then the question (or round) on it.
     fn print_practice_opening(&mut self) {
-        let Some(p) = self.app.practice.as_ref() else {
-            return;
-        };
-        let seed = p.session.seed();
-        let saved = match p.store.path() {
-            Some(path) => format!("answers are saved to {}", path.display()),
-            None => "answers are kept for this session only".to_string(),
-        };
-        self.say(&format!(
-            "Practice: exam questions on fresh numbers (seed {seed}: resonance practice --seed {seed} asks them again); {saved}. help lists what you can type, lessons goes back."
-        ));
+        if let Some(opening) = self.app.practice.as_deref().map(say::practice_opening) {
+            self.say(&opening);
+        }
         self.take_feedback();
         self.print_item();
     }
 
     /// The question asked now, the exam round's, or the mark sheet.
     fn print_item(&mut self) {
-        let Some(p) = self.app.practice.as_ref() else {
-            return;
-        };
-        let mut lines: Vec<(Option<String>, String)> = Vec::new();
-        let answer_as = |form: &str| {
-            format!(
-                "type {form}. {}",
-                crate::practice::question::tolerance_sentence()
-            )
-        };
-        match &p.exam {
-            Some(round) if round.is_running() => {
-                let q = round.current();
-                if round.answered() == 0 && round.position() == 0 {
-                    lines.push((
-                        None,
-                        format!(
-                            "Exam round: {} The clock runs: time says how long is left, and each whole minute left is said.",
-                            words::round_terms(round)
-                        ),
-                    ));
-                }
-                lines.push((
-                    Some(format!(
-                        "Question {} of {} ({})",
-                        round.position() + 1,
-                        round.len(),
-                        q.topic.label()
-                    )),
-                    q.prompt.clone(),
-                ));
-                if let Some(given) = round.answer_at(round.position()) {
-                    lines.push((
-                        None,
-                        format!("Your answer so far: {given} (a new answer replaces it)."),
-                    ));
-                }
-                lines.push((Some("Answer".into()), answer_as(q.answer_form())));
-            }
-            Some(round) => {
-                if let Some(result) = round.result() {
-                    lines.push((
-                        Some("Exam round marked".into()),
-                        format!("{}.", result.summary()),
-                    ));
-                    let n = result.marks.len();
-                    for (i, m) in result.marks.iter().enumerate() {
-                        let w = words::mark_words(m);
-                        lines.push((
-                            Some(format!("Question {} of {n} ({})", i + 1, m.topic.label())),
-                            String::new(),
-                        ));
-                        lines.push((
-                            Some("Mark".into()),
-                            format!(
-                                "{}. {}; the answer is {}.",
-                                w.verdict,
-                                words::capitalised(&w.given),
-                                m.answer
-                            ),
-                        ));
-                        if let Some(mc) = w.misconception {
-                            lines.push((None, mc));
-                        }
-                        if let Some(why) = w.why {
-                            lines.push((None, why));
-                        }
-                    }
-                    lines.push((
-                        None,
-                        "solution N gives question N's worked solution; next goes back to practice.".into(),
-                    ));
-                }
-            }
-            None => {
-                let q = p.session.current();
-                let review = if p.review { ", review" } else { "" };
-                lines.push((
-                    Some(format!(
-                        "Question {} ({}{review})",
-                        p.session.number(),
-                        q.topic.label()
-                    )),
-                    q.prompt.clone(),
-                ));
-                for (i, h) in p.session.hints_shown().iter().enumerate() {
-                    lines.push((Some(format!("Hint {}", i + 1)), h.clone()));
-                }
-                if p.session.solution().is_none() {
-                    lines.push((Some("Answer".into()), answer_as(q.answer_form())));
-                    if p.session.hints_left() > 0 {
-                        lines.push((
-                            None,
-                            format!("Stuck? hint gives one ({} left).", p.session.hints_left()),
-                        ));
-                    }
-                }
-            }
-        }
-        for (label, text) in lines {
-            match (label, text.is_empty()) {
-                (Some(l), true) => self.say(&format!("{l}:")),
-                (Some(l), false) => self.labelled(&l, &text),
-                (None, _) => self.say(&text),
-            }
+        if let Some(lines) = self.app.practice.as_deref().map(say::practice_item) {
+            self.paragraphs(lines);
         }
     }
 
     /// The marking's words (or a note), said once.
     fn take_feedback(&mut self) {
-        let Some(f) = self.app.practice.as_mut().and_then(|p| p.feedback.take()) else {
-            return;
-        };
-        match f {
-            Feedback::Right(s) => self.labelled("Mark", &format!("right. {s}")),
-            Feedback::Wrong(s) => self.labelled("Mark", &format!("wrong. {s}")),
-            Feedback::Unreadable(s) => {
-                self.unreadable = true;
-                self.labelled("Can't read that (not counted)", &s)
-            }
-            Feedback::Note(s) => self.labelled("Note", &s),
+        if let Some(f) = self.app.practice.as_mut().and_then(|p| p.feedback.take()) {
+            let (line, unreadable) = say::feedback(&f);
+            self.unreadable |= unreadable;
+            self.say(&line);
         }
     }
 
@@ -1301,30 +959,4 @@ impl<W: Write> Session<W> {
 /// second): 4:37 is 5, 4:00 is 4.
 fn minutes_left(left: std::time::Duration) -> u64 {
     (left.as_secs() + u64::from(left.subsec_nanos() > 0)).div_ceil(60)
-}
-
-/// A figure's name as `figure NAME` takes it.
-fn figure_name(f: Figure) -> &'static str {
-    Figure::names()
-        .find(|n| Figure::from_name(n) == Some(f))
-        .unwrap_or("")
-}
-
-/// "A: 0.3536 → 0.3333 m", "ω_r: 2.646 s⁻¹ → none", "damping case: underdamped →
-/// critically damped"; a long value (a formula) as its new form only.
-fn change_line(field: Field, old: &str, new: &str) -> String {
-    let unit = field.unit();
-    let with = |v: &str| match unit {
-        _ if unit.is_empty() || v == "none" => v.to_string(),
-        "°" => format!("{v}°"),
-        _ => format!("{v} {unit}"),
-    };
-    if old.chars().count() > SHORT_VALUE || new.chars().count() > SHORT_VALUE {
-        return format!("{}, now: {}", field.label(), with(new));
-    }
-    if old != "none" && new != "none" {
-        format!("{}: {old} → {}", field.label(), with(new))
-    } else {
-        format!("{}: {} → {}", field.label(), with(old), with(new))
-    }
 }

@@ -203,3 +203,46 @@ fn no_transcript_holds_an_escape_a_drawing_character_or_a_line_over_80_columns()
         .1;
     assert!(ascii.is_ascii(), "{ascii}");
 }
+
+/// The new value after `set` is the wing's own: A read from "A: old → new m" agrees
+/// with |F0|/√((k − mω²)² + (bω)²) worked out here, and the damping case named agrees
+/// with the sign of b² − 4mk, for dampers either side of critical and on it.
+#[test]
+fn what_set_reports_agrees_with_the_equation_worked_by_hand() {
+    let (m, k, f0, w) = (900.0_f64, 8100.0_f64, 1800.0_f64, 7f64.sqrt());
+    for b in [600.0, 2500.0, 5400.0, 9000.0] {
+        let t = transcript(app(0, Look::default()), &format!("set b {b}\n"));
+        let after = t.split("> set b").nth(1).unwrap();
+        let a_line = after
+            .lines()
+            .find(|l| l.starts_with("A: "))
+            .unwrap_or_else(|| panic!("{after}"));
+        let new: f64 = a_line
+            .split('→')
+            .nth(1)
+            .unwrap()
+            .trim()
+            .trim_end_matches(" m")
+            .parse()
+            .unwrap();
+        let want = f0 / ((k - m * w * w).powi(2) + (b * w).powi(2)).sqrt();
+        assert!(
+            (new - want).abs() <= 5e-4 * want,
+            "b = {b}: {new} against {want}"
+        );
+        let disc = b * b - 4.0 * m * k;
+        let case = if disc.abs() < 1e-9 {
+            "critically damped"
+        } else if disc < 0.0 {
+            "underdamped"
+        } else {
+            "overdamped"
+        };
+        let case_line = after.lines().find(|l| l.starts_with("damping case: "));
+        match case_line {
+            Some(l) => assert!(l.ends_with(case), "b = {b}: {l}"),
+            // Airplane W is underdamped: no line when it stays so.
+            None => assert_eq!(case, "underdamped", "b = {b}:\n{after}"),
+        }
+    }
+}
