@@ -310,8 +310,10 @@ pub fn practice_item(p: &Practice) -> Vec<String> {
                 q.topic.label(),
                 q.prompt
             ));
-            for (i, h) in p.session.hints_shown().iter().enumerate() {
-                out.push(format!("Hint {}: {h}", i + 1));
+            let shown = p.session.hints_shown();
+            let total = shown.len() + p.session.hints_left();
+            for (i, h) in shown.iter().enumerate() {
+                out.push(hint(h, i + 1, total));
             }
             if p.session.solution().is_none() {
                 out.push(answer_as(q.answer_form()));
@@ -339,6 +341,11 @@ pub fn sheet_solution(m: &ExamMark, i: usize, n: usize) -> Vec<String> {
     );
     out.extend(solution(&m.solution));
     out
+}
+
+/// Hint `i` of `total`: "Hint: … (1 of 3)".
+pub fn hint(text: &str, i: usize, total: usize) -> String {
+    format!("Hint: {text} ({i} of {total})")
 }
 
 /// A worked solution, a step a line, the first labelled.

@@ -857,7 +857,7 @@ impl<W: Write> Session<W> {
                     .map(|(i, h)| (b.hints + i + 1, h.clone()))
                     .collect();
                 for (i, h) in new {
-                    self.labelled(&format!("Hint {i} of {total}"), &h);
+                    self.say(&say::hint(&h, i, total));
                 }
             }
             if now.solution
