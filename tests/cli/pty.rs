@@ -830,7 +830,7 @@ fn term_dumb_opens_the_line_mode() {
     t.wait_for_output("Practice: exam questions on fresh numbers (seed 4");
     t.wait_for_output("Question 1 (");
     t.send(b"hint\n");
-    t.wait_for_output("Hint 1 of");
+    t.wait_for_output("Hint: ");
     t.send(b"quit\n");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
