@@ -330,9 +330,9 @@ impl<W: Write> Session<W> {
             }
             C::Record => self.record(),
             C::Time => self.time(),
-            C::Figures => self.figures(),
+            C::Figures => self.paragraphs(say::figures(&self.app)),
             C::Figure(name) => self.figure(&name),
-            C::Contents => self.contents(),
+            C::Contents => self.paragraphs(say::contents(&self.app)),
             cmd if self.in_practice() => self.practice_command(cmd),
             cmd => self.lesson_command(cmd),
         }
@@ -420,6 +420,17 @@ impl<W: Write> Session<W> {
         }
     }
 
+    /// Empties the box that has the keyboard of its `typed` characters and types `text`
+    /// into it, as the keys would.
+    fn retype(&mut self, typed: usize, text: &str) {
+        for _ in 0..typed {
+            self.act(Action::Backspace);
+        }
+        for c in text.chars().filter(|c| !c.is_control()) {
+            self.act(Action::Type(c));
+        }
+    }
+
     /// Types `text` into the answer box, as the keys would, and hands it in.
     fn practice_answer(&mut self, text: &str) {
         let typed = self
@@ -427,12 +438,7 @@ impl<W: Write> Session<W> {
             .practice
             .as_ref()
             .map_or(0, |p| p.input.chars().count());
-        for _ in 0..typed {
-            self.act(Action::Backspace);
-        }
-        for c in text.chars().filter(|c| !c.is_control()) {
-            self.act(Action::Type(c));
-        }
+        self.retype(typed, text);
         if self.app.practice.as_ref().is_some_and(|p| {
             matches!(p.feedback, Some(Feedback::Note(_)))
                 && p.input.chars().count() < text.chars().count()
@@ -567,9 +573,7 @@ impl<W: Write> Session<W> {
     fn set(&mut self, param: Param, value: &str) {
         self.act(Action::Select(param));
         self.act(Action::StartEdit);
-        for c in value.chars().filter(|c| !c.is_control()) {
-            self.act(Action::Type(c));
-        }
+        self.retype(0, value);
         if !matches!(self.app.mode, Mode::Edit { error: Some(_), .. }) {
             self.act(Action::Submit);
         }
@@ -612,12 +616,7 @@ impl<W: Write> Session<W> {
                     .run
                     .as_ref()
                     .map_or(0, |r| r.input.chars().count());
-                for _ in 0..typed {
-                    self.act(Action::Backspace);
-                }
-                for c in text.trim().chars().filter(|c| !c.is_control()) {
-                    self.act(Action::Type(c));
-                }
+                self.retype(typed, text.trim());
                 let refused = self
                     .app
                     .checkpoints
@@ -630,16 +629,6 @@ impl<W: Write> Session<W> {
             }
             None => {}
         }
-    }
-
-    fn contents(&mut self) {
-        let lines = say::contents(&self.app);
-        self.paragraphs(lines);
-    }
-
-    fn figures(&mut self) {
-        let lines = say::figures(&self.app);
-        self.paragraphs(lines);
     }
 
     fn figure(&mut self, name: &str) {
@@ -729,7 +718,7 @@ impl<W: Write> Session<W> {
             self.print_lesson();
         }
         if answered_now {
-            self.print_checkpoint_result();
+            self.paragraphs(say::checkpoint_result(&self.app));
             // Any key lands the change a checkpoint glides in: the wing is final now.
             self.act(Action::Backspace);
             self.print_changes(before, false);
@@ -741,7 +730,7 @@ impl<W: Write> Session<W> {
                 self.print_changes(before, true);
             }
             if checkpoint == Some(false) && before.checkpoint != Some(false) {
-                self.print_checkpoint_question();
+                self.paragraphs(say::checkpoint_question(&self.app));
             }
             self.checkpoint_error();
         }
@@ -785,20 +774,8 @@ impl<W: Write> Session<W> {
             return;
         };
         let typed = run.input.chars().count();
-        for _ in 0..typed {
-            self.act(Action::Backspace);
-        }
+        self.retype(typed, "");
         self.labelled("Can't read that", &e);
-    }
-
-    fn print_checkpoint_question(&mut self) {
-        let lines = say::checkpoint_question(&self.app);
-        self.paragraphs(lines);
-    }
-
-    fn print_checkpoint_result(&mut self) {
-        let lines = say::checkpoint_result(&self.app);
-        self.paragraphs(lines);
     }
 
     /// On opening Practice: what it is, then the question (or round) on it.
