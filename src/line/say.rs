@@ -71,6 +71,13 @@ pub fn lesson(app: &App, layout: Layout) -> Option<(String, Vec<String>)> {
             rest.join(", figure ")
         )),
     }
+    if lesson.try_this.is_some() {
+        // "Try this" is written for the keys of the full screen.
+        after.push(
+            "To try it here, the keys are commands: set P V or step P + change a value,              setup NAME chooses a wing, figure NAME draws a plot."
+                .to_string(),
+        );
+    }
     if lesson.checkpoint.is_some() {
         after.push("This lesson has a checkpoint: checkpoint asks it.".to_string());
     }

@@ -131,17 +131,21 @@ impl<W: Write> Session<W> {
         state::update_in(&mut self.app, action, no_room);
     }
 
+    /// What has been written (a test reads its transcript here).
     pub fn out(&mut self) -> &mut W {
         &mut self.out
     }
 
-    /// Writes `text` as it is, on a line of its own when the prompt waits.
-    pub fn raw(&mut self, text: &str) {
+    /// Writes `text` on a line of its own when the prompt waits, any control character
+    /// in it but the newline shown as a visible escape (a path or a teacher's lesson
+    /// file cannot send the reader an escape sequence).
+    fn raw(&mut self, text: &str) {
         if self.prompting {
             self.prompting = false;
             self.write("\n");
         }
-        self.write(text);
+        let text = crate::text::sanitize(text);
+        self.write(&text);
     }
 
     fn write(&mut self, text: &str) {
