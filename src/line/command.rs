@@ -527,11 +527,21 @@ fn distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
+/// The most of an unknown word the message repeats, in characters.
+const SHOWN: usize = 12;
+
 /// "No command "nxet": the nearest is next (n); help lists them all.", and whether that
 /// command is near (a typo of it) rather than merely the least far.
 fn unknown(word: &str) -> (String, bool) {
     let w = word.to_lowercase();
-    let shown: String = crate::text::sanitize(&crate::text::values::cut(word));
+    // Short enough that the message stays one line of 80 columns.
+    let shown: String = if word.chars().count() > SHOWN {
+        let head: String = word.chars().take(SHOWN - 1).collect();
+        format!("{head}…")
+    } else {
+        word.to_string()
+    };
+    let shown = crate::text::sanitize(&shown);
     let nearest = COMMANDS
         .iter()
         .map(|e| (distance(&w, e.long).min(distance(&w, e.short)), e))
@@ -611,6 +621,17 @@ mod tests {
         let (m, near) = message("zzzzzzzz");
         assert!(m.contains("the nearest is") && !near, "{m}");
         assert!(!m.contains('\n'));
+        // However long the word, the message fits one line of 80 columns.
+        let mut words = vec!["x".repeat(500), "supercalifragilisticexpialidocious".into()];
+        words.extend(
+            COMMANDS
+                .iter()
+                .map(|e| format!("{}qqqqqqqqqqqqqqqq", e.long)),
+        );
+        for word in &words {
+            let (m, _) = message(word);
+            assert!(crate::text::width(&m) <= 80, "{m}");
+        }
     }
 
     #[test]
