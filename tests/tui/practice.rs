@@ -1046,3 +1046,73 @@ fn a_misconception_met_twice_in_practice_is_counted_and_brings_its_topic_back() 
     let s = screen(&a);
     assert!(s.contains("Misconceptions met: ω0 given for ω_r ×2"), "{s}");
 }
+
+/// A failure to save is shown over the bottom rows of the screen, whatever it shows, until
+/// the next key; after it, "not saved" stays at the right of the top row.
+#[test]
+fn a_failure_to_save_is_shown_where_the_student_looks_in_every_mode() {
+    use resonance::practice::ProgressStore;
+    let dir = std::env::temp_dir().join(format!("resonance-tui-unsaved-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let (store, warnings) =
+        ProgressStore::open(dir.join("resonance").join("progress.json")).unwrap();
+    // Then a file where the progress folder should be: every save fails.
+    std::fs::write(dir.join("resonance"), "not a folder").unwrap();
+    let mut a = App::new(
+        lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        0,
+        Look::default(),
+    );
+    a.practice = Some(Box::new(resonance::tui::practice::Practice::new(
+        19, store, warnings,
+    )));
+    a.mode = Mode::Practice;
+    update(&mut a, Action::Resize(80, 24));
+    let q = a.practice.as_ref().unwrap().session.current().clone();
+    typed(&mut a, &answer_text(&q));
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let rows: Vec<String> = screen(&a).lines().map(str::to_string).collect();
+    let bottom = rows[21..].join(" ");
+    assert!(
+        bottom.contains("not saved: cannot create the folder of progress file"),
+        "{}",
+        rows.join("\n")
+    );
+    // The next key clears it; the title bar keeps saying so.
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    assert!(!s.contains("cannot create the folder"), "{s}");
+    assert!(s.lines().next().unwrap().ends_with("not saved"), "{s}");
+    // The same failure again is not alerted again.
+    let q = a.practice.as_ref().unwrap().session.current().clone();
+    typed(&mut a, &answer_text(&q));
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    assert!(!screen(&a).contains("cannot create the folder"));
+
+    // Over the lessons, the value box, the checkpoint and the help alike.
+    let alert = "not saved: the disk is full";
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    for (how, keys) in [
+        ("a lesson", &[][..]),
+        ("the value box", &[KeyCode::Enter][..]),
+        ("the checkpoint", &[KeyCode::Esc, KeyCode::Char('c')][..]),
+        (
+            "the help",
+            &[KeyCode::Esc, KeyCode::Esc, KeyCode::Char('?')][..],
+        ),
+    ] {
+        for &k in keys {
+            key(&mut a, k, KeyModifiers::NONE);
+        }
+        a.alert = Some(alert.to_string());
+        let rows: Vec<String> = screen(&a).lines().map(str::to_string).collect();
+        assert!(
+            rows[21..].iter().any(|r| r.contains(alert)),
+            "{how}:\n{}",
+            rows.join("\n")
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
