@@ -41,6 +41,18 @@ fn on_disk(path: &Path) -> ProgressData {
     serde_json::from_str(&fs::read_to_string(path).unwrap()).unwrap()
 }
 
+/// The lock of the progress file in `dir`, held as another tutor holds it while saving.
+fn hold_lock(dir: &Path) -> fs::File {
+    let lock = fs::OpenOptions::new()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(dir.join("progress.json.lock"))
+        .unwrap();
+    lock.lock().unwrap();
+    lock
+}
+
 fn leftovers(dir: &Path) -> Vec<String> {
     fs::read_dir(dir)
         .unwrap()
@@ -693,13 +705,7 @@ fn a_lock_held_at_the_end_keeps_the_session_in_a_recovery_file_merged_at_the_nex
     first.add(&records(Topic::Roots, 1, 1, 0));
     first.save().unwrap();
     // Another tutor holds the lock from now on.
-    let lock = fs::OpenOptions::new()
-        .create(true)
-        .truncate(false)
-        .write(true)
-        .open(dir.join("progress.json.lock"))
-        .unwrap();
-    lock.lock().unwrap();
+    let lock = hold_lock(&dir);
     let mut store = open(&path);
     store.add(&records(Topic::Roots, 3, 2, 1));
     store.add_exam(ExamEntry {
@@ -773,13 +779,7 @@ fn a_lock_held_at_the_end_keeps_the_session_in_a_recovery_file_merged_at_the_nex
 fn a_recovery_file_is_merged_when_the_next_tutor_starts() {
     let dir = temp_dir("recovery-start");
     let path = dir.join("progress.json");
-    let lock = fs::OpenOptions::new()
-        .create(true)
-        .truncate(false)
-        .write(true)
-        .open(dir.join("progress.json.lock"))
-        .unwrap();
-    lock.lock().unwrap();
+    let lock = hold_lock(&dir);
     let mut store = open(&path);
     store.add(&records(Topic::Roots, 2, 1, 0));
     store.set_last_lesson(7, &Params::airplane_w());
@@ -862,13 +862,7 @@ fn a_held_lock_never_blocks_a_save_and_the_save_still_happens() {
     let path = dir.join("progress.json");
     let mut store = open(&path);
     // Another tutor holds the lock.
-    let lock = fs::OpenOptions::new()
-        .create(true)
-        .truncate(false)
-        .write(true)
-        .open(dir.join("progress.json.lock"))
-        .unwrap();
-    lock.lock().unwrap();
+    let lock = hold_lock(&dir);
     store.add(&records(Topic::Roots, 3, 1, 0));
     // Returns at once: the save waits in the background for as long as the lock is held.
     assert!(store.save().unwrap().is_empty());
