@@ -44,6 +44,8 @@ pub enum Action {
     Quit,
     SelectPrev,
     SelectNext,
+    /// Choose this parameter (the line mode names it; the keys move through them).
+    Select(Param),
     /// Change the selected parameter by one step: `up` or down, fine or `coarse`.
     Step {
         up: bool,
@@ -95,6 +97,12 @@ pub enum Action {
     NextQuestion,
     WeakestTopic,
     StartExam,
+    /// Start an exam round of this many questions and minutes at once (the line mode's
+    /// `exam 3 10`; the keys choose them in the round's setup first).
+    ExamRound {
+        questions: usize,
+        minutes: u64,
+    },
     /// Open the lesson behind the current question, with its parameters loaded.
     QuestionLesson,
     /// Go back to the lesson and setup saved last time.
@@ -122,6 +130,8 @@ pub enum Action {
     SweepRate,
     /// The next, smaller step of Euler's method (`e`), round to the largest again.
     EulerStep,
+    /// Ctrl-Z with no job-control shell to continue the tutor: said, and nothing stops.
+    CannotSuspend,
 }
 
 /// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
@@ -210,6 +220,13 @@ pub struct App {
     pub sweep: Option<SweepRun>,
     /// How fast the next sweep's ω rises, s⁻² (one of [`SWEEP_RATES`]).
     pub sweep_rate: f64,
+    /// A message over the bottom rows of the screen in every mode until the next key: a
+    /// failure to save, or a Ctrl-Z with no shell to return to.
+    pub alert: Option<String>,
+    /// The save problems alerted so far, each shown once.
+    pub save_problems: Vec<String>,
+    /// The front end in use, whose keys or commands the messages name.
+    pub front: super::front::Front,
     pub quit: bool,
 }
 
@@ -256,6 +273,9 @@ impl App {
             ghost: None,
             sweep: None,
             sweep_rate: SWEEP_RATES[2],
+            alert: None,
+            save_problems: Vec::new(),
+            front: super::front::Front::Screen,
             quit: false,
         };
         app.refresh_text();
@@ -294,7 +314,9 @@ impl App {
         );
         if let Some(dir) = &self.lessons_dir {
             line.push_str(" --lessons ");
-            line.push_str(&shell_quote(&dir.to_string_lossy()));
+            // The folder's name is shown, never obeyed: a control character in it is
+            // written as its escape (`^[`), as everywhere else.
+            line.push_str(&crate::text::sanitize(&shell_quote(&dir.to_string_lossy())));
         }
         if self.look.ascii {
             line.push_str(" --ascii");
@@ -501,6 +523,18 @@ pub fn text_page(app: &App) -> u16 {
 /// largest scroll at the terminal's size: the view lays that screen out, so it is handed
 /// in (see [`super::update`]) rather than reached up to from here.
 pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
+    if matches!(action, Action::Tick(_)) {
+        return update_action(app, action, room);
+    }
+    // A key clears the alert (and still does what it does).
+    if !matches!(action, Action::Clock | Action::Resize(..)) {
+        app.alert = None;
+    }
+    update_action(app, action, room);
+    app.notice_save_problems();
+}
+
+fn update_action(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
     if let Action::Tick(dt) = action {
         if app.anim.playing {
             let t = app.anim.t + dt * app.anim.speed;
@@ -529,6 +563,10 @@ pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> super::practic
     }
     if action == Action::Quit {
         app.quit = true;
+        return;
+    }
+    if action == Action::CannotSuspend {
+        app.alert = Some("cannot suspend: no shell to return to".to_string());
         return;
     }
     if let Action::Resize(w, h) = action {
@@ -613,7 +651,7 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
             && let Some(exam) = &p.exam
         {
             let note = if !exam.is_running() {
-                "Enter goes back to practice first; Ctrl-L then opens a question's lesson"
+                p.front.how(super::front::Do::SheetThenLesson)
             } else {
                 "no lessons during an exam round: it is marked without help"
             };
@@ -630,14 +668,15 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
             app.base = params;
             app.step_ref = params;
             app.set_params(params);
+            let back = app.front.how(super::front::Do::BackToPractice);
             app.status = Some(match index {
                 Some(i) => {
                     app.go_lesson(i);
-                    "the question's wing is loaded; x returns to practice".to_string()
+                    format!("the question's wing is loaded; {back}")
                 }
                 // A teacher's folder without the lesson: say so rather than open another.
                 None => format!(
-                    "the question's wing is loaded, but these lessons have none with id \"{id}\"; x returns to practice"
+                    "the question's wing is loaded, but these lessons have none with id \"{id}\"; {back}"
                 ),
             });
         }
@@ -665,6 +704,7 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
         Action::PrevQuestion => p.previous(),
         Action::WeakestTopic => p.weakest(),
         Action::StartExam => p.open_exam_setup(),
+        Action::ExamRound { questions, minutes } => p.start_exam_with(questions, minutes),
         Action::Review => p.start_review(),
         Action::ToggleRecord => p.show_record = !p.show_record,
         Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, room),
@@ -684,9 +724,9 @@ impl App {
         if self.practice.is_none() {
             let (store, warnings) =
                 crate::practice::records::progress::ProgressStore::open_default(no_save);
-            self.practice = Some(Box::new(super::practice::Practice::new(
-                seed, store, warnings,
-            )));
+            let mut practice = super::practice::Practice::new(seed, store, warnings);
+            practice.front = self.front;
+            self.practice = Some(Box::new(practice));
         }
         self.mode = Mode::Practice;
     }
@@ -704,21 +744,90 @@ impl App {
     }
 
     /// Records the lesson and setup on screen in the progress file, so the next start
-    /// can offer to resume. A failure to save is not worth stopping a quit for.
+    /// can offer to resume, with a question left half done and an exam round still
+    /// running marked as they stand. A failure to save is not worth stopping a quit for.
     pub fn remember_place(&mut self) {
+        let _ = self.save_at_exit(crate::practice::records::progress::EXIT_WAIT, |_| {});
+    }
+
+    /// The end of the session for the progress file: everything is saved (see
+    /// [`App::remember_place`]); a save still waiting for another tutor's lock is given
+    /// `wait` (`waiting` is called with the lock file when that wait begins), then the
+    /// session is kept in a recovery file. Returns what the restored terminal should say:
+    /// where the session was kept, or why it was not saved; nothing when all is saved.
+    pub fn save_at_exit(
+        &mut self,
+        wait: std::time::Duration,
+        mut waiting: impl FnMut(&std::path::Path),
+    ) -> Vec<String> {
+        use crate::practice::records::progress::{End, ProgressStore};
         let lesson = u32::try_from(self.lesson + 1).unwrap_or(1);
-        match self.practice.as_mut() {
-            Some(p) => {
-                p.settle();
-                p.store.set_last_lesson(lesson, &self.params);
-                let _ = p.store.save();
+        let mut opened = None;
+        let mut stores: Vec<&mut ProgressStore> = Vec::new();
+        if let Some(p) = self.practice.as_mut() {
+            p.settle();
+            stores.push(&mut p.store);
+        }
+        if let Some(s) = self.checkpoints.store.as_mut() {
+            stores.push(s);
+        }
+        if stores.is_empty() {
+            stores.push(opened.insert(ProgressStore::open_default(false).0));
+        }
+        if let Some(first) = stores.first_mut() {
+            first.set_last_lesson(lesson, &self.params);
+        }
+        let mut notes = Vec::new();
+        for store in stores {
+            let _ = store.save();
+            let note = match store.finish(wait, &mut waiting) {
+                End::Saved => continue,
+                End::Recovered(file) => format!(
+                    "another resonance held the lock on the progress file, so this session \
+                     was kept in {}; it is merged in at the next start",
+                    file.display()
+                ),
+                End::NotSaved(why) => format!("this session's progress was not saved: {why}"),
+            };
+            if !notes.contains(&note) {
+                notes.push(note);
             }
-            None => {
-                let (mut store, _) =
-                    crate::practice::records::progress::ProgressStore::open_default(false);
-                store.set_last_lesson(lesson, &self.params);
-                let _ = store.save();
+        }
+        notes
+    }
+
+    /// Shows a save failure not shown before over the bottom of the screen, in every
+    /// mode: the Practice screen's, the checkpoint's and the one the lessons use.
+    fn notice_save_problems(&mut self) {
+        let problems = [
+            self.practice.as_ref().and_then(|p| p.store.problem()),
+            self.checkpoints.store.as_ref().and_then(|s| s.problem()),
+        ];
+        for problem in problems.into_iter().flatten() {
+            if !self.save_problems.contains(&problem) {
+                self.alert = Some(format!("not saved: {problem}"));
+                self.save_problems.push(problem);
             }
+        }
+    }
+
+    /// Whether a store this session writes to has failed (or refused) to save.
+    pub fn unsaved(&self) -> bool {
+        self.practice
+            .as_ref()
+            .is_some_and(|p| p.store.problem().is_some())
+            || self
+                .checkpoints
+                .store
+                .as_ref()
+                .is_some_and(|s| s.problem().is_some())
+    }
+
+    /// As the tutor opens: on a plain start (the first lesson, Airplane W, no Practice),
+    /// offers the lesson and setup saved last time.
+    pub fn start(&mut self) {
+        if self.lesson == 0 && self.params == Params::airplane_w() && self.practice.is_none() {
+            self.offer_resume();
         }
     }
 
@@ -726,11 +835,10 @@ impl App {
     pub fn offer_resume(&mut self) {
         let (store, warnings) =
             crate::practice::records::progress::ProgressStore::open_default(false);
-        if !warnings.is_empty() {
-            // A corrupt file was moved aside, or the data directory is missing: say so.
-            self.status = Some(warnings.join("; "));
-            return;
-        }
+        // The offer first (the panel's rows are few), then what the store said: a
+        // corrupt file moved aside, a file that is not written, no data directory, a
+        // session kept aside merged in.
+        let mut said = Vec::new();
         // A lesson this set does not have (another set of lessons, or an edited file)
         // is not offered.
         let known = |r: &crate::practice::records::progress::Resume| {
@@ -740,12 +848,17 @@ impl App {
             let same = usize::try_from(r.lesson).is_ok_and(|l| l == self.lesson + 1)
                 && r.params.is_none_or(|p| p == self.params);
             if !same {
-                self.status = Some(format!(
-                    "last time you were on lesson {}: press R to go back there",
-                    r.lesson
+                said.push(format!(
+                    "last time you were on lesson {}: {}",
+                    r.lesson,
+                    self.front.how(super::front::Do::Resume)
                 ));
                 self.resume = Some(r);
             }
+        }
+        said.extend(warnings);
+        if !said.is_empty() {
+            self.status = Some(said.join("; "));
         }
     }
 }
@@ -761,9 +874,11 @@ fn update_normal(app: &mut App, action: Action) {
         | Action::PageDown
         | Action::Home
         | Action::End => app.reading = true,
-        Action::SelectPrev | Action::SelectNext | Action::Step { .. } | Action::Reset => {
-            app.reading = false
-        }
+        Action::SelectPrev
+        | Action::SelectNext
+        | Action::Select(_)
+        | Action::Step { .. }
+        | Action::Reset => app.reading = false,
         _ => {}
     }
     match action {
@@ -775,6 +890,7 @@ fn update_normal(app: &mut App, action: Action) {
             let i = index(app.selected);
             app.selected = Param::ALL[(i + 1) % Param::ALL.len()];
         }
+        Action::Select(param) => app.selected = param,
         Action::Step { up, coarse } => step(app, up, coarse),
         Action::StartEdit if app.try_this_ready() => update_normal(app, Action::OpenCheckpoint),
         Action::StartEdit => {
@@ -852,9 +968,12 @@ fn update_normal(app: &mut App, action: Action) {
         Action::NextFigure => app.figure = app.figure.wrapping_add(1),
         Action::OpenCheckpoint => {
             if let Some(lesson) = app.lessons.get(app.lesson) {
-                let opened = app
-                    .checkpoints
-                    .open(app.lesson, lesson, &app.analysis, &app.curves);
+                let opened = app.checkpoints.open(
+                    app.lesson,
+                    lesson,
+                    (&app.analysis, &app.curves),
+                    app.front,
+                );
                 match opened {
                     Ok(()) => app.mode = Mode::Checkpoint,
                     Err(why) => app.status = Some(why),
@@ -1189,14 +1308,18 @@ pub fn typed_value(param: Param, text: &str) -> Result<f64, String> {
         Err(plain) => match parse(text) {
             Ok(Typed::Values(values)) => match values[..] {
                 [z] if z.im == 0.0 => param.parse(&z.re.to_string()).map_err(|e| e.to_string()),
-                [_] => Err(format!("{} is a real number: {text} is not", param.name())),
+                [_] => Err(format!(
+                    "{} is a real number: {} is not",
+                    param.name(),
+                    crate::text::sanitize(text.trim())
+                )),
                 _ => Err(format!("type one value for {}", param.name())),
             },
             Ok(Typed::Word(_)) => Err(plain.to_string()),
             Err(e) => Err(format!(
                 "could not read {} = {}: {e}",
                 param.name(),
-                text.trim()
+                crate::text::sanitize(text.trim())
             )),
         },
     }
