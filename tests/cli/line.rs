@@ -68,7 +68,7 @@ fn a_piped_script_runs_to_the_end_of_its_input_and_exits_0() {
             String::from_utf8_lossy(&out.stderr)
         );
         let t = text(&out);
-        assert!(t.contains("> next\nLesson 2 of 12: Modelling"), "{t}");
+        assert!(t.contains("> next\nLesson 2 of 14: Modelling"), "{t}");
         assert!(
             t.contains("> set omega sqrt(7)+1\nω: 2.646 → 3.646 s⁻¹"),
             "{t}"
@@ -77,8 +77,8 @@ fn a_piped_script_runs_to_the_end_of_its_input_and_exits_0() {
         assert!(!t.contains('\x1b'), "{t}");
     }
     // `lesson N --line` opens on lesson N.
-    let out = piped(&["lesson", "7", "--line"], "", &data.0);
-    assert!(text(&out).contains("Lesson 7 of 12: The complementary solution"));
+    let out = piped(&["lesson", "8", "--line"], "", &data.0);
+    assert!(text(&out).contains("Lesson 8 of 14: The complementary solution"));
     assert_eq!(out.status.code(), Some(0));
 }
 
@@ -118,5 +118,5 @@ fn the_progress_file_is_shared_with_the_full_screen() {
         "{t}"
     );
     assert!(t.contains("> resume\nback where you left off"), "{t}");
-    assert!(t.contains("Lesson 4 of 12"), "{t}");
+    assert!(t.contains("Lesson 4 of 14"), "{t}");
 }

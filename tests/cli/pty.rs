@@ -1021,10 +1021,10 @@ impl Tutor {
 #[test]
 fn term_dumb_opens_the_line_mode() {
     let mut t = Tutor::start(80, 24, &[], &[("TERM", "dumb")]);
-    t.wait_for_output("Lesson 1 of 12: Resonance and the wing");
+    t.wait_for_output("Lesson 1 of 14: Resonance and the wing");
     t.wait_for_output("\n> ");
     t.send(b"next\n");
-    t.wait_for_output("Lesson 2 of 12: Modelling");
+    t.wait_for_output("Lesson 2 of 14: Modelling");
     t.send(b"set b 5400\n");
     t.wait_for_output("damping case: underdamped → critically damped");
     t.send(b"quit\n");

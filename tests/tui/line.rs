@@ -36,7 +36,7 @@ impl<R: BufRead> Source for Script<R> {
 }
 
 /// The tutor on lesson `lesson` (0-based) with Airplane W, its Practice session of seed
-/// 19 kept in memory (nothing is written), on a clock standing still at 9:00 on 1 March
+/// 65 (which opens on a roots question) kept in memory (nothing is written), on a clock standing still at 9:00 on 1 March
 /// 2026.
 fn app(lesson: usize, look: Look) -> App {
     let mut app = App::new(
@@ -45,7 +45,7 @@ fn app(lesson: usize, look: Look) -> App {
         lesson,
         look,
     );
-    app.open_practice(19, true);
+    app.open_practice(65, true);
     app.mode = Mode::Normal;
     let t0 = chrono::Utc
         .with_ymd_and_hms(2026, 3, 1, 9, 0, 0)
@@ -98,14 +98,14 @@ fn transcripts() -> &'static [(String, String)] {
         all.push((
             "line_checkpoint_wrong_then_right".into(),
             transcript(
-                app(5, Look::default()),
+                app(6, Look::default()),
                 "checkpoint\na\nundo\nchekpoint\ncheckpoint\nanswer b\nnext\n",
             ),
         ));
         all.push((
             "line_checkpoint_number".into(),
             transcript(
-                app(6, Look::default()),
+                app(7, Look::default()),
                 "c\nanswer about 5000\nanswer 2*sqrt(900*8100)\n",
             ),
         ));
@@ -139,9 +139,9 @@ fn transcripts() -> &'static [(String, String)] {
             ),
         ));
         all.push((
-            "line_ascii_lesson06".into(),
+            "line_ascii_lesson07".into(),
             transcript(
-                app(5, Look {
+                app(6, Look {
                     ascii: true,
                     no_color: false,
                 }),
@@ -198,7 +198,7 @@ fn no_transcript_holds_an_escape_a_drawing_character_or_a_line_over_80_columns()
     }
     let ascii = &all
         .iter()
-        .find(|(n, _)| n == "line_ascii_lesson06")
+        .find(|(n, _)| n == "line_ascii_lesson07")
         .unwrap()
         .1;
     assert!(ascii.is_ascii(), "{ascii}");
