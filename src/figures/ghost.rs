@@ -132,6 +132,9 @@ pub fn overlay(mut now: Description, ghost: &Description, key: String) -> Descri
             let Plot { x, y, items, .. } = p;
             widen(x, &g.x);
             widen(y, &g.y);
+            // Across, ticks are laid out left to right: one the ghost adds on the left
+            // (a phase plane reaches below 0) goes first.
+            x.ticks.sort_by(|a, b| a.0.total_cmp(&b.0));
             let ghost = marks(&g.items, items);
             items.splice(0..0, ghost);
             true

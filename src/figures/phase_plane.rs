@@ -23,15 +23,21 @@ fn extent<'a>(paths: impl Iterator<Item = &'a [(f64, f64)]>) -> (f64, f64) {
         })
 }
 
-/// A symmetric axis ±`top` in `unit`, 0 in the middle.
-fn axis(top: f64, name: &'static str, unit: &str) -> Axis {
-    Axis {
-        range: [-top, top],
-        ticks: vec![
+/// A symmetric axis ±`top` in `unit`, 0 in the middle: across (ticks left to right, the
+/// unit in the name) or up (ticks top to bottom, the unit on the 0).
+fn axis(top: f64, name: &'static str, unit: &str, across: bool) -> Axis {
+    let ticks = if across {
+        vec![(-top, num(-top)), (0.0, "0".to_string()), (top, num(top))]
+    } else {
+        vec![
             (top, num(top)),
             (0.0, format!("0 {unit}")),
             (-top, num(-top)),
-        ],
+        ]
+    };
+    Axis {
+        range: [-top, top],
+        ticks,
         name,
         ends: [
             format!("{} {unit}", num(-top)),
@@ -105,8 +111,8 @@ pub fn figure(a: &Analysis, c: &Curves) -> Description {
         pen: Pen::Steady,
         ink: Ink::Current,
     });
-    let x_axis = axis(x_top, "x (m)", "m");
-    let v_axis = axis(v_top, "", "m/s");
+    let x_axis = axis(x_top, "x (m)", "m", true);
+    let v_axis = axis(v_top, "", "m/s", false);
     let axes = format!(
         "Across: displacement x from {} to {}. Up: velocity x' from {} to {}. The line is \
          the wing's path (X(t), X'(t)) from its start (x0, v0) = ({} m, {} m/s) over the \
@@ -134,7 +140,7 @@ pub fn figure(a: &Analysis, c: &Curves) -> Description {
     );
     let mut legend = vec![(Pen::Line, "(X, X')"), (Pen::Steady, "Euler")];
     if transient {
-        legend.push((Pen::Envelope, "x_c (free)"));
+        legend.push((Pen::Envelope, "x_c"));
     }
     Description {
         figure: Figure::PhasePlane,

@@ -420,6 +420,14 @@ pub fn plot(
                 }
                 out.blank();
                 out.lines.extend(lines);
+                // The phase plane's key is its result, Euler against the exact motion:
+                // it is printed under the plot, with what the plot shows.
+                if fig == Figure::PhasePlane {
+                    out.blank();
+                    out.para(&format!("Key: {}.", d.caption.join("; ")));
+                    out.blank();
+                    out.para(&d.paragraph);
+                }
             }
             Picture::Note(note) => out.para(note),
             Picture::Drawing(_) => {

@@ -89,6 +89,44 @@ fn every_lesson_reads_cleanly_in_every_regime() {
     }
 }
 
+/// Every lesson in every regime of the audit (`model::regimes`): no broken value, and the
+/// trial function's and the first-order system's lessons never print a value as "none"
+/// (each paragraph that needs one is kept to the wings that have it). Their figures are
+/// audited with the others (tests/tui/figure_labels.rs, tests/cli/plain_text.rs).
+#[test]
+fn every_lesson_reads_cleanly_in_every_audit_regime() {
+    let ls = lessons::builtin().unwrap();
+    for (name, params) in resonance::model::regimes::audit() {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        for l in &ls {
+            let mut text =
+                l.paragraphs(&a, &c).join("\n") + &l.try_this(&a, &c).unwrap_or_default();
+            // A checkpoint is asked only of the wings its `when` names.
+            if let Some(cp) = l
+                .checkpoint
+                .as_ref()
+                .filter(|cp| cp.not_for(&a, &c).is_none())
+            {
+                text.push_str(&cp.question.render(&a, &c));
+            }
+            for bad in ["NaN", "undefined", "inf ", "{", "}"] {
+                assert!(
+                    !text.contains(bad),
+                    "{} in {name} shows {bad:?}:\n{text}",
+                    l.file
+                );
+            }
+            if matches!(l.id.as_str(), "trial-function" | "first-order-system") {
+                let none = text
+                    .split_whitespace()
+                    .any(|w| w.trim_matches(|c: char| !c.is_alphanumeric()) == "none");
+                assert!(!none, "{} in {name} prints none:\n{text}", l.file);
+            }
+        }
+    }
+}
+
 #[test]
 fn live_values_reach_the_text() {
     let ls = lessons::builtin().unwrap();

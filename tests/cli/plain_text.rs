@@ -728,6 +728,66 @@ fn the_phase_key_says_how_phi_crosses_omega0_on_screen_and_page() {
     }
 }
 
+/// `plot phase-plane` draws the path (x, x') with Euler's points and says how far Euler is
+/// off at the time it checks, the exact value there being the integrated motion's; `plot
+/// phase` stays φ(ω).
+#[test]
+fn plot_phase_plane_is_the_phase_plane_and_plot_phase_stays_the_lag() {
+    let text = ok(&["plot", "phase-plane", "--x0", "0.1", "--width", "90"]);
+    assert!(text.starts_with("Phase plane (x, x')"), "{text}");
+    assert!(widest(&text) <= 90, "{text}");
+    assert!(text.chars().any(|c| ('\u{2801}'..='\u{28ff}').contains(&c)));
+    assert!(
+        says(&text, "Euler's points with the step h = 0.02 s"),
+        "{text}"
+    );
+    assert!(says(&text, "a stable spiral"), "{text}");
+    // "… reaches t = 2 s in 100 steps with x = … m, where the exact value is X m".
+    let exact = number_after(&text.replace('−', "-"), "where the exact value is");
+    let (x2, _) = rk4_at([900.0, 1800.0, 8100.0, 1800.0, 7f64.sqrt(), 0.1, 0.0], 2.0);
+    assert!((exact - x2).abs() <= 5e-4 * x2.abs(), "{exact} vs {x2}");
+    let ascii = ok(&[
+        "plot",
+        "phase-plane",
+        "--ascii",
+        "--damping",
+        "0",
+        "--force",
+        "0",
+        "--x0",
+        "0.1",
+    ]);
+    assert!(printable_ascii(&ascii), "{ascii}");
+    assert!(says(&ascii, "a centre"), "{ascii}");
+    assert!(says(&ascii, "spiral outward"), "{ascii}");
+    let phase = ok(&["plot", "phase"]);
+    assert!(phase.starts_with("Phase lag φ(ω)"), "{phase}");
+}
+
+/// (x, x') at `t` by RK4 from the start, for m, b, k, F0, ω, x0, v0.
+fn rk4_at([m, b, k, f0, w, x0, v0]: [f64; 7], t: f64) -> (f64, f64) {
+    let acc = |t: f64, x: f64, v: f64| (f0 * (w * t).cos() - b * v - k * x) / m;
+    let n = (t / 1e-4).ceil() as usize;
+    let h = t / n as f64;
+    let (mut x, mut v) = (x0, v0);
+    for i in 0..n {
+        let s = i as f64 * h;
+        let (k1x, k1v) = (v, acc(s, x, v));
+        let (k2x, k2v) = (
+            v + 0.5 * h * k1v,
+            acc(s + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v),
+        );
+        let (k3x, k3v) = (
+            v + 0.5 * h * k2v,
+            acc(s + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v),
+        );
+        let (k4x, k4v) = (v + h * k3v, acc(s + h, x + h * k3x, v + h * k3v));
+        x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+        v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+    }
+    (x, v)
+}
+
 /// `plot wings` (and lesson 7's third figure) say each wing's ω0, amplitude and phase in
 /// words, the loudest named once; the amplitude is the one worked here from the equation.
 #[test]

@@ -162,6 +162,24 @@ fn lesson_13_energy_power_and_bode_figures() {
     }
 }
 
+/// Lesson 11's phase plane with a ghost: b raised from 1800 to 3000 kg/s draws a tighter
+/// path inside the old one, which stays in the ghost's own character, named in the key;
+/// given the whole right side at 80×24, as its three rows there are too few to compare.
+#[test]
+fn a_ghost_on_the_phase_plane() {
+    for (look, tag, mark) in [(Look::default(), "", '░'), (ASCII, "_ascii", 'o')] {
+        for (w, h) in [(80, 24), (120, 40)] {
+            let mut app = app_with(Params::airplane_w(), 10, look);
+            if w == 80 {
+                keys(&mut app, &[KeyCode::Char('z')]);
+            }
+            let text = ghost_with_b_raised(&mut app, look, mark, w, h);
+            assert!(text.contains("Phase plane"), "{text}");
+            snap!(format!("ghost_phase_plane{tag}_{w}x{h}"), text);
+        }
+    }
+}
+
 /// Lesson 11's phase plane, in Unicode and in ASCII without colour, at both sizes and
 /// given the whole right side at 80×24; then an undamped free wing, where Euler's points
 /// spiral out from the closed ellipse of the exact path.
