@@ -1027,9 +1027,10 @@ fn update_normal(app: &mut App, action: Action) {
             app.refresh_text();
             let ladder = crate::model::system::ladder(&app.analysis);
             app.status = Some(format!(
-                "Euler's step h = {} s (e: the next of {} s)",
+                "Euler's h = {} s ({} of {}; e: next)",
                 crate::format::num(ladder[i]),
-                ladder.map(crate::format::num).join(", ")
+                i + 1,
+                ladder.len()
             ));
         }
         Action::OpenPractice => {

@@ -235,7 +235,7 @@ fn e_steps_through_the_euler_ladder() {
     assert!(
         app.status
             .as_deref()
-            .is_some_and(|s| s.contains("h = 0.01 s") && s.contains("0.05, 0.02")),
+            .is_some_and(|s| s.contains("h = 0.01 s") && s.contains("3 of 5")),
         "{:?}",
         app.status
     );
