@@ -20,17 +20,7 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
     if let Mode::Edit { .. } = mode
         && ctrl
     {
-        // The line-editing keys of a shell.
-        return match key.code {
-            KeyCode::Char('u') => Some(Action::KillLine),
-            KeyCode::Char('w') => Some(Action::KillWord),
-            KeyCode::Char('a') => Some(Action::Home),
-            KeyCode::Char('e') => Some(Action::End),
-            KeyCode::Char('b') => Some(Action::CursorLeft),
-            KeyCode::Char('f') => Some(Action::CursorRight),
-            KeyCode::Char('h') => Some(Action::Backspace),
-            _ => None,
-        };
+        return edit_ctrl(key.code);
     }
     if ctrl {
         return None;
@@ -39,13 +29,7 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
         Mode::Edit { .. } => match key.code {
             KeyCode::Enter => Some(Action::Submit),
             KeyCode::Esc => Some(Action::Cancel),
-            KeyCode::Backspace => Some(Action::Backspace),
-            KeyCode::Left => Some(Action::CursorLeft),
-            KeyCode::Right => Some(Action::CursorRight),
-            KeyCode::Home => Some(Action::Home),
-            KeyCode::End => Some(Action::End),
-            KeyCode::Char(c) if !c.is_control() => Some(Action::Type(c)),
-            _ => None,
+            code => edit_plain(code),
         },
         Mode::Checkpoint => match key.code {
             KeyCode::Enter => Some(Action::Submit),
@@ -135,37 +119,69 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
     }
 }
 
-/// Keys on the Practice screen: letters are answer text, so commands use Enter, Tab,
-/// PgDn, Esc and Ctrl.
+/// The line-editing keys of a shell, with Ctrl held: the same in the value box and the
+/// Practice answer line.
+fn edit_ctrl(code: KeyCode) -> Option<Action> {
+    match code {
+        KeyCode::Char('u') => Some(Action::KillLine),
+        KeyCode::Char('k') => Some(Action::KillToEnd),
+        KeyCode::Char('w') => Some(Action::KillWord),
+        KeyCode::Char('a') => Some(Action::Home),
+        KeyCode::Char('e') => Some(Action::End),
+        KeyCode::Char('b') => Some(Action::CursorLeft),
+        KeyCode::Char('f') => Some(Action::CursorRight),
+        KeyCode::Char('h') => Some(Action::Backspace),
+        KeyCode::Char('d') => Some(Action::Delete),
+        _ => None,
+    }
+}
+
+/// The line-editing keys without Ctrl, and text: the same in both boxes.
+fn edit_plain(code: KeyCode) -> Option<Action> {
+    match code {
+        KeyCode::Backspace => Some(Action::Backspace),
+        KeyCode::Delete => Some(Action::Delete),
+        KeyCode::Left => Some(Action::CursorLeft),
+        KeyCode::Right => Some(Action::CursorRight),
+        KeyCode::Home => Some(Action::Home),
+        KeyCode::End => Some(Action::End),
+        KeyCode::Char(c) if !c.is_control() => Some(Action::Type(c)),
+        _ => None,
+    }
+}
+
+/// Keys on the Practice screen: letters are answer text and the answer line edits as the
+/// value box does, so commands use Enter, Tab, PgDn, Esc and the Ctrl keys no shell
+/// edits with (Ctrl-N, P, R, L: a shell's history and screen; Ctrl-G, O, X).
 fn practice_action(code: KeyCode, ctrl: bool, shift: bool) -> Option<Action> {
     if ctrl {
         return match code {
-            KeyCode::Char('e') => Some(Action::StartExam),
-            KeyCode::Char('w') => Some(Action::WeakestTopic),
+            KeyCode::Char('x') => Some(Action::StartExam),
+            KeyCode::Char('g') => Some(Action::WeakestTopic),
             KeyCode::Char('l') => Some(Action::QuestionLesson),
             KeyCode::Char('n') => Some(Action::NextQuestion),
             KeyCode::Char('p') => Some(Action::PrevQuestion),
             KeyCode::Char('r') => Some(Action::Review),
-            KeyCode::Char('t') => Some(Action::ToggleRecord),
-            _ => None,
+            KeyCode::Char('o') => Some(Action::ToggleRecord),
+            code => edit_ctrl(code),
         };
     }
     match code {
         KeyCode::Enter => Some(Action::Submit),
         KeyCode::Esc => Some(Action::Cancel),
-        KeyCode::Backspace => Some(Action::Backspace),
         KeyCode::Tab => Some(Action::Hint),
         KeyCode::BackTab => Some(Action::RevealSolution),
         KeyCode::Up => Some(Action::ScrollUp),
         KeyCode::Down => Some(Action::ScrollDown),
         KeyCode::PageUp => Some(Action::PageUp),
         KeyCode::PageDown => Some(Action::PageDown),
-        KeyCode::Left | KeyCode::Right => Some(Action::Step {
+        // In the exam setup ← → change a value (Shift: by 5); in the answer line they
+        // move the cursor, with Shift as without.
+        KeyCode::Left | KeyCode::Right if shift => Some(Action::Step {
             up: code == KeyCode::Right,
-            coarse: shift,
+            coarse: true,
         }),
-        KeyCode::Char(c) if !c.is_control() => Some(Action::Type(c)),
-        _ => None,
+        code => edit_plain(code),
     }
 }
 
@@ -214,10 +230,10 @@ pub const PRACTICE_KEYS: &[(&str, &str)] = &[
     ("Shift+Tab", "solution (worked)"),
     ("↑↓ PgUp PgDn", "scroll"),
     ("Ctrl-N", "next question"),
-    ("Ctrl-W", "weakest topic next"),
+    ("Ctrl-G", "weakest topic next"),
     ("Ctrl-R", "review what is due"),
-    ("Ctrl-E", "exam (timed, no hints)"),
+    ("Ctrl-X", "exam (timed, no hints)"),
     ("Ctrl-L", "lesson behind this question"),
-    ("Ctrl-T", "record (shown or hidden)"),
+    ("Ctrl-O", "record (shown or hidden)"),
     ("Esc", "lessons"),
 ];

@@ -1,10 +1,12 @@
-//! The full-screen tutor: state and `update` (state.rs), keys (input.rs), the screen's
+//! The full-screen tutor: state and `update` (state.rs), keys (input.rs), the one line
+//! editor of the value box and the answer line (edit.rs), the screen's
 //! geometry (layout.rs), drawing (view/), the terminal's bytes read into keys (tty.rs)
 //! and the terminal loop (terminal.rs). Inside, as for the crate (see `lib.rs`):
 //!
-//! Direction: `layout`, `wire`, `tty`, `practice`, `checkpoint` ← `state` ← `theme`, `input` ← `view` ← `terminal`
+//! Direction: `edit` ← `layout`, `wire`, `tty`, `practice`, `checkpoint` ← `state` ← `theme`, `input` ← `view` ← `terminal`
 
 pub mod checkpoint;
+pub mod edit;
 pub mod input;
 pub mod layout;
 pub mod practice;

@@ -2,6 +2,7 @@
 //! that are due, an optional timed exam round with its mark sheet, and the progress store
 //! every answer is saved to.
 
+use super::edit::{EditKey, LineEdit};
 use crate::practice::exam::{self, Ended, ExamRound};
 use crate::practice::question::Misconception;
 use crate::practice::records::progress::{ExamEntry, ProgressStore, REPEATED};
@@ -118,13 +119,14 @@ pub struct Room {
 pub struct Practice {
     pub session: PracticeSession,
     pub store: ProgressStore,
-    pub input: String,
+    /// The answer line: an editor, as the value box is.
+    pub input: LineEdit,
     pub feedback: Option<Feedback>,
     /// Problems with the progress file (a corrupt file moved aside, a failed save …).
     pub warnings: Vec<String>,
     pub exam: Option<ExamRound>,
     pub clock: Clock,
-    /// The exam round being set up (Ctrl-E), before it starts.
+    /// The exam round being set up (Ctrl-X), before it starts.
     pub setup: Option<ExamSetup>,
     /// The length and time of the last round, offered for the next.
     pub last_setup: ExamSetup,
@@ -149,7 +151,7 @@ impl Practice {
         Practice {
             session: PracticeSession::new(seed),
             store,
-            input: String::new(),
+            input: LineEdit::new(),
             feedback: None,
             warnings,
             exam: None,
@@ -234,7 +236,7 @@ impl Practice {
     pub fn settle(&mut self) {
         self.session.settle();
         if self.in_round() {
-            let input = std::mem::take(&mut self.input);
+            let input = self.input.take();
             self.end_round(Some(&input), Ended::Abandoned);
         } else {
             self.save();
@@ -246,7 +248,7 @@ impl Practice {
     pub fn tick(&mut self) {
         let now = self.clock.now();
         if self.in_round() && self.exam.as_ref().is_some_and(|e| e.is_time_up(now)) {
-            let input = std::mem::take(&mut self.input);
+            let input = self.input.take();
             self.end_round(Some(&input), Ended::TimeUp);
         }
     }
@@ -301,10 +303,12 @@ impl Practice {
             self.back_to_practice();
             return;
         }
-        let input = std::mem::take(&mut self.input);
+        // The text stays in the line, its cursor where it was, until an answer is taken.
+        let input = self.input.text();
         if let Some(exam) = &mut self.exam {
             match exam.answer(&input, now) {
                 Ok(()) => {
+                    self.input.clear();
                     // On to the next question without an answer, after this one first.
                     let n = exam.len();
                     let from = exam.position();
@@ -322,7 +326,6 @@ impl Practice {
                 }
                 Err(refusal) => {
                     self.feedback = Some(Feedback::Unreadable(refusal.to_string()));
-                    self.input = input;
                     self.tick();
                 }
             }
@@ -336,28 +339,30 @@ impl Practice {
         }
         match self.session.submit(&input) {
             Outcome::Correct { feedback, .. } => {
+                self.input.clear();
                 self.feedback = Some(Feedback::Right(feedback));
                 self.save();
                 self.scroll = Scroll::Newest;
             }
+            // Wrong: the answer stays in the line, to be edited in place.
             Outcome::Wrong { feedback, .. } => {
                 self.feedback = Some(Feedback::Wrong(feedback));
-                self.input = input;
                 self.save();
             }
             // Close: the answer stays in the box to be corrected.
             Outcome::Close { feedback, counted } => {
                 self.feedback = Some(Feedback::Note(feedback));
-                self.input = input;
                 if counted {
                     self.save();
                 }
             }
             Outcome::Unreadable { message } => {
                 self.feedback = Some(Feedback::Unreadable(message));
-                self.input = input;
             }
-            Outcome::Finished => self.next(),
+            Outcome::Finished => {
+                self.input.clear();
+                self.next()
+            }
         }
     }
 
@@ -446,7 +451,7 @@ impl Practice {
 
     pub fn weakest(&mut self) {
         if self.exam.is_some() {
-            self.note("the round comes first: Ctrl-W works in practice");
+            self.note("the round comes first: Ctrl-G works in practice");
             return;
         }
         let (topic, start) = self.suggestion();
@@ -519,7 +524,7 @@ impl Practice {
         }
     }
 
-    /// Ctrl-E: choose a round's length and time (refused while a round runs).
+    /// Ctrl-X: choose a round's length and time (refused while a round runs).
     pub fn open_exam_setup(&mut self) {
         if self.in_round() {
             self.note(
@@ -566,7 +571,7 @@ impl Practice {
         self.scroll = Scroll::Line(0);
     }
 
-    /// The default round, as Ctrl-E then Enter starts it.
+    /// The default round, as Ctrl-X then Enter starts it.
     pub fn start_exam(&mut self) {
         self.start_exam_with(EXAM_QUESTIONS, EXAM_MINUTES);
     }
@@ -626,7 +631,7 @@ impl Practice {
         if self.abandon {
             match c {
                 'y' | 'Y' => {
-                    let input = std::mem::take(&mut self.input);
+                    let input = self.input.take();
                     self.end_round(Some(&input), Ended::Abandoned);
                 }
                 'n' | 'N' => self.abandon = false,
@@ -637,12 +642,17 @@ impl Practice {
         if self.setup.is_some() || self.on_sheet() {
             return true;
         }
-        if self.input.chars().count() < max {
-            self.input.push(c);
-            true
-        } else {
-            false
+        self.input.apply(EditKey::Insert(c), max).is_ok()
+    }
+
+    /// An edit of the answer line (← → Home End, Backspace Delete, Ctrl-U Ctrl-K Ctrl-W);
+    /// nothing while the exam setup, the abandon prompt or the mark sheet has the keys.
+    pub fn edit(&mut self, key: EditKey) {
+        if self.abandon || self.setup.is_some() || self.on_sheet() {
+            return;
         }
+        // Only a character can fill the line, and `typed` takes those.
+        let _ = self.input.apply(key, usize::MAX);
     }
 
     /// ↑↓ (by one) and PgUp PgDn (by `page`): on the mark sheet they choose a question,

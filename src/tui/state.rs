@@ -1,5 +1,6 @@
 //! The tutor's state, the actions that change it, and `update`: the only place state changes.
 
+use super::edit::{EditKey, LineEdit};
 use crate::lessons::{Figure, Lesson};
 use crate::model::{Analysis, Curves, Param, Params, SETUPS};
 
@@ -18,9 +19,7 @@ pub enum Mode {
     Normal,
     /// Typing an exact value for the selected parameter.
     Edit {
-        buffer: String,
-        /// Where the cursor is, in characters from the start of `buffer`.
-        cursor: usize,
+        line: LineEdit,
         error: Option<String>,
     },
     Help,
@@ -78,8 +77,12 @@ pub enum Action {
     /// In the input box: the cursor a character left or right.
     CursorLeft,
     CursorRight,
-    /// In the input box: Ctrl-U clears the line before the cursor, Ctrl-W the word.
+    /// In an input line: Delete (or Ctrl-D) the character under the cursor.
+    Delete,
+    /// In an input line: Ctrl-U clears the line before the cursor, Ctrl-K the line from
+    /// it on, Ctrl-W the word before it.
     KillLine,
+    KillToEnd,
     KillWord,
     /// Give the figure the whole right side, or the text its share back.
     ToggleFigureSize,
@@ -535,7 +538,7 @@ pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> super::practic
         return;
     }
     match app.mode.clone() {
-        Mode::Edit { buffer, cursor, .. } => update_edit(app, action, buffer, cursor),
+        Mode::Edit { line, .. } => update_edit(app, action, line),
         Mode::Help | Mode::Command => {
             if matches!(action, Action::Cancel | Action::Submit | Action::ToggleHelp) {
                 app.mode = Mode::Normal;
@@ -653,9 +656,14 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
                 "an answer has at most {MAX_ANSWER} characters"
             )));
         }
-        Action::Backspace => {
-            p.input.pop();
+        // ← → change a value in the exam setup, and move the cursor in the answer line.
+        Action::CursorLeft | Action::CursorRight if p.setup.is_some() => {
+            p.step_setup(action == Action::CursorRight, false)
         }
+        Action::Step { up, .. } if p.setup.is_none() => {
+            p.edit(if up { EditKey::Right } else { EditKey::Left });
+        }
+        Action::Type(_) => {}
         Action::Submit => p.submit(),
         Action::Hint => p.hint(),
         Action::RevealSolution => p.reveal(),
@@ -672,7 +680,11 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
         Action::PageUp => p.scroll_by(false, page, room),
         Action::PageDown => p.scroll_by(true, page, room),
         Action::Step { up, coarse } => p.step_setup(up, coarse),
-        _ => {}
+        action => {
+            if let Some(key) = edit_key(action) {
+                p.edit(key);
+            }
+        }
     }
 }
 
@@ -778,8 +790,7 @@ fn update_normal(app: &mut App, action: Action) {
         Action::StartEdit => {
             app.reading = false;
             app.mode = Mode::Edit {
-                buffer: String::new(),
-                cursor: 0,
+                line: LineEdit::new(),
                 error: None,
             };
         }
@@ -1090,52 +1101,32 @@ pub const MAX_VALUE: usize = 48;
 /// The longest answer the Practice screen takes, in characters.
 pub const MAX_ANSWER: usize = 128;
 
-fn update_edit(app: &mut App, action: Action, buffer: String, cursor: usize) {
-    let mut chars: Vec<char> = buffer.chars().collect();
-    let mut cursor = cursor.min(chars.len());
+/// The edit an action makes in an input line (the value box, the Practice answer line).
+pub fn edit_key(action: Action) -> Option<EditKey> {
+    Some(match action {
+        Action::Type(c) => EditKey::Insert(c),
+        Action::Backspace => EditKey::Backspace,
+        Action::Delete => EditKey::Delete,
+        Action::CursorLeft => EditKey::Left,
+        Action::CursorRight => EditKey::Right,
+        Action::Home => EditKey::Home,
+        Action::End => EditKey::End,
+        Action::KillLine => EditKey::KillToStart,
+        Action::KillToEnd => EditKey::KillToEnd,
+        Action::KillWord => EditKey::KillWord,
+        _ => return None,
+    })
+}
+
+fn update_edit(app: &mut App, action: Action, mut line: LineEdit) {
     let mut error = None;
     match action {
-        Action::Type(c) => {
-            if chars.len() < MAX_VALUE {
-                chars.insert(cursor, c);
-                cursor += 1;
-            } else {
-                error = Some(format!(
-                    "a value has at most {MAX_VALUE} characters: write long numbers as, say, 1e-41"
-                ));
-            }
-        }
-        Action::Backspace if cursor > 0 => {
-            cursor -= 1;
-            chars.remove(cursor);
-        }
-        Action::CursorLeft => cursor = cursor.saturating_sub(1),
-        Action::CursorRight => cursor = (cursor + 1).min(chars.len()),
-        Action::Home => cursor = 0,
-        Action::End => cursor = chars.len(),
-        Action::KillLine => {
-            chars.drain(..cursor);
-            cursor = 0;
-        }
-        Action::KillWord => {
-            // As in a shell: the spaces before the cursor, then the word before them.
-            let mut start = cursor;
-            while start > 0 && chars[start - 1].is_whitespace() {
-                start -= 1;
-            }
-            while start > 0 && !chars[start - 1].is_whitespace() {
-                start -= 1;
-            }
-            chars.drain(start..cursor);
-            cursor = start;
-        }
         Action::Cancel => {
             app.mode = Mode::Normal;
             return;
         }
         Action::Submit => {
-            let buffer: String = chars.iter().collect();
-            match edited_params(app, &buffer) {
+            match edited_params(app, &line.text()) {
                 Ok(params) => {
                     app.mode = Mode::Normal;
                     app.status = None;
@@ -1148,21 +1139,24 @@ fn update_edit(app: &mut App, action: Action, buffer: String, cursor: usize) {
                 }
                 Err(e) => {
                     app.mode = Mode::Edit {
-                        buffer,
-                        cursor,
+                        line,
                         error: Some(e),
                     }
                 }
             }
             return;
         }
-        _ => {}
+        action => {
+            if let Some(key) = edit_key(action)
+                && line.apply(key, MAX_VALUE).is_err()
+            {
+                error = Some(format!(
+                    "a value has at most {MAX_VALUE} characters: write long numbers as, say, 1e-41"
+                ));
+            }
+        }
     }
-    app.mode = Mode::Edit {
-        buffer: chars.into_iter().collect(),
-        cursor,
-        error,
-    };
+    app.mode = Mode::Edit { line, error };
 }
 
 /// The value typed in the input box, read as Practice reads answers: a number (`3e3`),

@@ -826,3 +826,79 @@ fn g_keeps_a_ghost_capital_g_clears_it_and_w_sweeps() {
     assert_eq!(code, 0);
     assert_restored(&t);
 }
+
+/// The Practice answer line in a real terminal: its text and where the cursor (the one
+/// underlined cell) stands, as (text, cursor column within the text).
+fn answer_line(screen: &vt100::Screen) -> Option<(String, usize)> {
+    let (rows, cols) = screen.size();
+    let (rows, cols) = (rows.get(), cols.get());
+    (0..rows).find_map(|r| {
+        let row: String = (0..cols)
+            .map(|c| {
+                screen
+                    .cell(r, c)
+                    .map_or(" ".to_string(), |x| x.contents().to_string())
+            })
+            .map(|s| if s.is_empty() { " ".to_string() } else { s })
+            .collect();
+        let start = row.find("│ > ")?;
+        let text_col = row[..start].chars().count() + 4;
+        let under = (0..cols).find(|&c| screen.cell(r, c).is_some_and(|x| x.underline()))?;
+        let text: String = row.chars().skip(text_col).collect();
+        let text = text.trim_end_matches(['│', ' ']).to_string();
+        Some((text, usize::from(under).checked_sub(text_col)?))
+    })
+}
+
+/// The answer line edits as a shell's does: ← moves the cursor and typing goes in there,
+/// Ctrl-W deletes the word before the cursor, Ctrl-U the line before it, and none of them
+/// changes the question.
+#[test]
+fn the_practice_answer_line_edits_with_arrows_and_ctrl_w_and_keeps_its_question() {
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "4", "--no-save"], &[]);
+    t.wait_for_text("Question 1 ·");
+    let question = |s: &vt100::Screen| {
+        s.contents()
+            .lines()
+            .skip_while(|l| !l.contains("Question 1 ·"))
+            .take(3)
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    let before = question(&t.screen());
+    t.send(b"1.5 2.5");
+    t.wait_until("the answer typed", |s| {
+        answer_line(s) == Some(("1.5 2.5".into(), 7))
+    });
+    // Three to the left, then a 9 typed before the 2.
+    t.send(b"\x1b[D\x1b[D\x1b[D9");
+    t.wait_until("9 typed at the cursor", |s| {
+        answer_line(s) == Some(("1.5 92.5".into(), 5))
+    });
+    // Ctrl-W: the word before the cursor; again: the space and the word before that.
+    t.send(b"\x17");
+    t.wait_until("the word before the cursor deleted", |s| {
+        answer_line(s) == Some(("1.5 2.5".into(), 4))
+    });
+    t.send(b"\x17");
+    t.wait_until("the next word deleted", |s| {
+        answer_line(s) == Some(("2.5".into(), 0))
+    });
+    assert_eq!(question(&t.screen()), before, "Ctrl-W changed the question");
+    // End, then Ctrl-U: the whole line.
+    t.send(b"\x1b[F\x15");
+    t.wait_until("the line cleared", |s| {
+        answer_line(s) == Some((String::new(), 0))
+    });
+    assert_eq!(
+        question(&t.screen()),
+        before,
+        "an edit changed the question"
+    );
+    t.send(b"\x1b");
+    t.wait_for_text("1/12 Resonance and the wing");
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+}

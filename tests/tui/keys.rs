@@ -147,8 +147,8 @@ fn a_long_value_is_refused_out_loud_at_the_limit() {
     press(&mut a, KeyCode::Enter);
     chars(&mut a, &"1".repeat(60));
     match &a.mode {
-        Mode::Edit { buffer, error, .. } => {
-            assert_eq!(buffer.len(), resonance::tui::state::MAX_VALUE);
+        Mode::Edit { line, error, .. } => {
+            assert_eq!(line.len(), resonance::tui::state::MAX_VALUE);
             assert!(
                 error.as_deref().is_some_and(|e| e.contains("at most")),
                 "{error:?}"
@@ -533,18 +533,20 @@ fn the_value_box_reads_expressions_and_edits_like_a_shell_line() {
     press(&mut a, KeyCode::Right);
     chars(&mut a, "5");
     match &a.mode {
-        Mode::Edit { buffer, cursor, .. } => assert_eq!((buffer.as_str(), *cursor), ("12005", 5)),
+        Mode::Edit { line, .. } => assert_eq!((line.text().as_str(), line.cursor()), ("12005", 5)),
         other => panic!("{other:?}"),
     }
     // Ctrl-W deletes the word before the cursor, Ctrl-U the whole line before it.
     chars(&mut a, " kg/s");
     press_mod(&mut a, KeyCode::Char('w'), KeyModifiers::CONTROL);
-    assert!(matches!(&a.mode, Mode::Edit { buffer, .. } if buffer == "12005 "));
+    assert!(matches!(&a.mode, Mode::Edit { line, .. } if line.text() == "12005 "));
     press(&mut a, KeyCode::Left);
     press(&mut a, KeyCode::Left);
     press(&mut a, KeyCode::Left);
     press_mod(&mut a, KeyCode::Char('u'), KeyModifiers::CONTROL);
-    assert!(matches!(&a.mode, Mode::Edit { buffer, cursor: 0, .. } if buffer == "05 "));
+    assert!(
+        matches!(&a.mode, Mode::Edit { line, .. } if line.text() == "05 " && line.cursor() == 0)
+    );
     press(&mut a, KeyCode::Enter);
     assert_eq!(a.params.damping, 5.0);
     assert!(!a.quit);

@@ -50,9 +50,9 @@ fn screen(app: &App) -> String {
         .collect()
 }
 
-/// Ctrl-E opens the round's setup; Enter starts it with the length and time shown.
+/// Ctrl-X opens the round's setup; Enter starts it with the length and time shown.
 fn start_exam(app: &mut App) {
-    key(app, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    key(app, KeyCode::Char('x'), KeyModifiers::CONTROL);
     let s = screen(app);
     assert!(s.contains("Questions") && s.contains("Minutes"), "{s}");
     key(app, KeyCode::Enter, KeyModifiers::NONE);
@@ -259,10 +259,15 @@ fn a_long_answer_shows_its_end_and_the_limit_is_announced() {
     let long = format!("{}7", "1+".repeat(40));
     typed(&mut a, &long);
     let s = screen(&a);
-    assert!(s.contains("1+1+7_"), "{s}");
+    // Its end in view, the start cut with ~.
+    assert!(
+        s.lines()
+            .any(|l| l.contains("> ~1+1") && l.trim_end_matches(['│', ' ']).ends_with("1+7")),
+        "{s}"
+    );
     typed(&mut a, &"9".repeat(200));
     let p = a.practice.as_ref().unwrap();
-    assert_eq!(p.input.chars().count(), resonance::tui::state::MAX_ANSWER);
+    assert_eq!(p.input.len(), resonance::tui::state::MAX_ANSWER);
     assert!(
         screen(&a).contains("at most 128 characters"),
         "{}",
@@ -295,7 +300,7 @@ fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
     };
     ascii(&a);
     // The exam round's setup, the round, the abandon prompt, the sheet and a solution.
-    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    key(&mut a, KeyCode::Char('x'), KeyModifiers::CONTROL);
     ascii(&a);
     key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
     ascii(&a);
@@ -306,7 +311,7 @@ fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
     key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
     ascii(&a);
     key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
-    key(&mut a, KeyCode::Char('t'), KeyModifiers::CONTROL);
+    key(&mut a, KeyCode::Char('o'), KeyModifiers::CONTROL);
     ascii(&a);
 }
 
@@ -457,13 +462,13 @@ fn a_key_pressed_after_zero_finds_the_round_marked_with_what_was_typed() {
 }
 
 #[test]
-fn ctrl_e_during_a_round_is_refused_and_the_clock_goes_on() {
+fn ctrl_x_during_a_round_is_refused_and_the_clock_goes_on() {
     let mut a = clocked();
     start_exam(&mut a);
     let first = current_exam_question(&a);
     update(&mut a, Action::NextQuestion);
     wait(&mut a, 30);
-    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    key(&mut a, KeyCode::Char('x'), KeyModifiers::CONTROL);
     let s = screen(&a);
     assert!(s.contains("cannot be restarted"), "{s}");
     assert!(practice(&a).setup.is_none(), "no new round to set up");
@@ -483,7 +488,7 @@ fn during_a_round_help_and_the_lessons_are_out_of_reach() {
         (KeyCode::BackTab, KeyModifiers::SHIFT, "no worked solutions"),
         (KeyCode::Char('l'), KeyModifiers::CONTROL, "no lessons"),
         (
-            KeyCode::Char('w'),
+            KeyCode::Char('g'),
             KeyModifiers::CONTROL,
             "the round comes first",
         ),
@@ -518,7 +523,7 @@ fn esc_asks_to_abandon_n_carries_on_and_y_marks_the_round() {
     // n: back to the round, the typed answer kept, the clock still running.
     key(&mut a, KeyCode::Char('n'), KeyModifiers::NONE);
     assert!(practice(&a).in_round());
-    assert_eq!(practice(&a).input, "2");
+    assert_eq!(practice(&a).input.text(), "2");
     assert!(!screen(&a).contains("Abandon the round?"));
     // Esc again, then y: marked as it stands.
     wait(&mut a, 65);
@@ -651,7 +656,7 @@ fn the_verdict_of_a_right_answer_is_in_view_however_long_the_working() {
 }
 
 #[test]
-fn below_100_columns_the_record_gives_its_room_and_ctrl_t_shows_it() {
+fn below_100_columns_the_record_gives_its_room_and_ctrl_o_shows_it() {
     let mut a = app();
     let first = practice(&a).session.current().clone();
     let answer = answer_text(&first);
@@ -659,8 +664,8 @@ fn below_100_columns_the_record_gives_its_room_and_ctrl_t_shows_it() {
     key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
     let s = screen(&a);
     assert!(!s.contains("Your record"), "{s}");
-    assert!(s.contains("Ctrl-T record"), "{s}");
-    key(&mut a, KeyCode::Char('t'), KeyModifiers::CONTROL);
+    assert!(s.contains("Ctrl-O record"), "{s}");
+    key(&mut a, KeyCode::Char('o'), KeyModifiers::CONTROL);
     let s = screen(&a);
     // The topic just answered is in the record, named in full.
     assert!(
@@ -696,7 +701,7 @@ fn a_fresh_record_suggests_where_to_start() {
 #[test]
 fn the_exam_setup_chooses_length_and_time() {
     let mut a = clocked();
-    key(&mut a, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    key(&mut a, KeyCode::Char('x'), KeyModifiers::CONTROL);
     key(&mut a, KeyCode::Right, KeyModifiers::NONE);
     key(&mut a, KeyCode::Right, KeyModifiers::NONE);
     key(&mut a, KeyCode::Down, KeyModifiers::NONE);
@@ -708,7 +713,7 @@ fn the_exam_setup_chooses_length_and_time() {
     assert!(title(&a).contains("20:00 left"), "{}", title(&a));
     // Esc in the setup cancels without a round.
     let mut b = clocked();
-    key(&mut b, KeyCode::Char('e'), KeyModifiers::CONTROL);
+    key(&mut b, KeyCode::Char('x'), KeyModifiers::CONTROL);
     key(&mut b, KeyCode::Esc, KeyModifiers::NONE);
     assert!(practice(&b).exam.is_none() && b.mode == Mode::Practice);
 }
@@ -866,7 +871,7 @@ fn a_close_answer_is_told_to_check_its_rounding() {
     assert!(s.contains("Read as 2.63 rad/s."), "{s}");
     assert!(s.contains("Close — check your"), "{s}");
     assert!(
-        s.contains("2.63 rad/s_"),
+        s.contains("> 2.63 rad/s "),
         "the answer stays in the box:\n{s}"
     );
     let score = a.practice.as_ref().unwrap().session.score();
@@ -1042,7 +1047,119 @@ fn a_misconception_met_twice_in_practice_is_counted_and_brings_its_topic_back() 
         store.misconceptions_met(),
         vec![("natural_for_resonant".to_string(), 2)]
     );
-    key(&mut a, KeyCode::Char('t'), KeyModifiers::CONTROL);
+    key(&mut a, KeyCode::Char('o'), KeyModifiers::CONTROL);
     let s = screen(&a);
     assert!(s.contains("Misconceptions met: ω0 given for ω_r ×2"), "{s}");
+}
+
+// ---- The answer line is the value box's editor ----
+
+/// Every editing key, in a sequence a student might press: the answer line ends with
+/// the same text and cursor as the parameter value box given the same keys.
+#[test]
+fn the_answer_line_edits_exactly_as_the_value_box_does() {
+    use KeyCode::*;
+    let c = KeyModifiers::CONTROL;
+    let n = KeyModifiers::NONE;
+    let presses: Vec<(KeyCode, KeyModifiers)> = ["c1 = 0.1128, c2 = -1.58"]
+        .iter()
+        .flat_map(|s| s.chars().map(|ch| (Char(ch), n)))
+        .chain([
+            (Left, n),
+            (Left, n),
+            (Backspace, n),
+            (Char('7'), n),
+            (Home, n),
+            (Delete, n),
+            (Char('C'), n),
+            (Char('e'), c),
+            (Char('w'), c),
+            (Char('b'), c),
+            (Char('a'), c),
+            (Char('f'), c),
+            (Char('f'), c),
+            (Char('d'), c),
+            (Char('h'), c),
+            (Char('k'), c),
+            (Char('x'), n),
+            (End, n),
+            (Right, n),
+        ])
+        .collect();
+    let mut value = App::new(
+        lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        0,
+        Look::default(),
+    );
+    key(&mut value, Enter, n);
+    let mut answer = app();
+    let question = practice(&answer).session.current().prompt.clone();
+    for &(code, m) in &presses {
+        key(&mut value, code, m);
+        key(&mut answer, code, m);
+        let Mode::Edit { line, .. } = &value.mode else {
+            panic!("the value box closed: {:?}", value.mode)
+        };
+        assert_eq!(&practice(&answer).input, line, "after {code:?} {m:?}");
+    }
+    assert_eq!(practice(&answer).input.text(), "Cx");
+    assert_eq!(practice(&answer).session.current().prompt, question);
+    // Ctrl-U from the end clears both.
+    key(&mut answer, Char('u'), c);
+    assert!(practice(&answer).input.is_empty());
+}
+
+/// After a wrong answer the text stays, its cursor where it was, and is fixed in place:
+/// ← to the sign, one key, Enter.
+#[test]
+fn a_wrong_answer_stays_in_the_line_to_be_edited_in_place() {
+    use resonance::practice::{Topic, build};
+    let q = build(Topic::ResonantFrequency, &Params::airplane_w());
+    let resonance::practice::Answer::Numbers(v) = &q.answer else {
+        panic!("{:?}", q.answer)
+    };
+    let right = v[0];
+    let mut a = with_question(q);
+    // The right size with the wrong sign, and a unit after it.
+    typed(&mut a, &format!("-{right:.4} rad/s"));
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    assert!(screen(&a).contains("Not right"), "{}", screen(&a));
+    assert_eq!(practice(&a).input.text(), format!("-{right:.4} rad/s"));
+    key(&mut a, KeyCode::Home, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Delete, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(s.contains("Right"), "{s}");
+}
+
+/// The Practice commands sit on keys no shell edits with: Ctrl-G gives the weakest
+/// topic, Ctrl-X the exam setup, Ctrl-O the record, and Ctrl-W only ever deletes.
+#[test]
+fn practice_commands_moved_off_the_editing_keys() {
+    let mut a = app();
+    let number = practice(&a).session.number();
+    for _ in 0..3 {
+        key(&mut a, KeyCode::Char('w'), KeyModifiers::CONTROL);
+    }
+    assert_eq!(
+        practice(&a).session.number(),
+        number,
+        "Ctrl-W loaded a question"
+    );
+    key(&mut a, KeyCode::Char('g'), KeyModifiers::CONTROL);
+    assert!(screen(&a).contains("a first question on"), "{}", screen(&a));
+    key(&mut a, KeyCode::Char('o'), KeyModifiers::CONTROL);
+    assert!(screen(&a).contains("Your record"), "{}", screen(&a));
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Char('x'), KeyModifiers::CONTROL);
+    assert!(practice(&a).setup.is_some());
+    // In the setup ← → change the length; Esc puts it away, and ← moves the cursor again.
+    key(&mut a, KeyCode::Right, KeyModifiers::NONE);
+    assert_eq!(practice(&a).setup.unwrap().questions, 6);
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    typed(&mut a, "12");
+    key(&mut a, KeyCode::Left, KeyModifiers::NONE);
+    typed(&mut a, "3");
+    assert_eq!(practice(&a).input.text(), "132");
 }

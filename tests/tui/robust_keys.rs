@@ -100,9 +100,9 @@ fn bound_keys() -> Vec<KeyEvent> {
     for c in "hjklHLrsnpty?[]f +=-0123456789xRc".chars() {
         keys.push(key(Char(c)));
     }
-    // The Practice screen's commands.
-    keys.extend([key(Tab), shifted(BackTab)]);
-    for c in "ewlnprt".chars() {
+    // The Practice screen's commands, and the line-editing keys of both input lines.
+    keys.extend([key(Tab), shifted(BackTab), key(Home), key(End), key(Delete)]);
+    for c in "xglnpro".chars().chain("uwkabefhd".chars()) {
         keys.push(KeyEvent::new(Char(c), KeyModifiers::CONTROL));
     }
     keys
@@ -125,14 +125,11 @@ fn unbound_keys() -> Vec<KeyEvent> {
     let mut repeat = key(Right);
     repeat.kind = KeyEventKind::Repeat;
     vec![
-        key(Home),
-        key(End),
-        key(Delete),
         key(Insert),
         key(F(1)),
         key(F(12)),
         key(Null),
-        KeyEvent::new(Char('x'), KeyModifiers::CONTROL),
+        KeyEvent::new(Char('y'), KeyModifiers::CONTROL),
         KeyEvent::new(Char('l'), KeyModifiers::ALT),
         KeyEvent::new(Enter, KeyModifiers::CONTROL),
         release,
@@ -165,7 +162,7 @@ fn size() -> impl Strategy<Value = (u16, u16)> {
 
 fn event() -> impl Strategy<Value = Ev> {
     prop_oneof![
-        30 => prop::sample::select(bound_keys()).prop_map(Ev::Key),
+        38 => prop::sample::select(bound_keys()).prop_map(Ev::Key),
         3 => prop::sample::select(leaving_keys()).prop_map(Ev::Key),
         2 => prop::sample::select(unbound_keys()).prop_map(Ev::Key),
         20 => typed_char().prop_map(|c| Ev::Key(key(KeyCode::Char(c)))),
@@ -286,9 +283,9 @@ fn check_state(app: &App) -> Result<(), TestCaseError> {
     prop_assert!(app.lesson < app.lessons.len());
     prop_assert!(app.anim.t.is_finite() && app.anim.t >= 0.0);
     prop_assert!(app.anim.t <= app.curves.t_end);
-    if let Mode::Edit { buffer, .. } = &app.mode {
+    if let Mode::Edit { line, .. } = &app.mode {
         prop_assert!(
-            buffer.chars().count() <= resonance::tui::state::MAX_VALUE,
+            line.len() <= resonance::tui::state::MAX_VALUE,
             "the value box grew without bound"
         );
     }

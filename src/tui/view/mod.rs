@@ -131,6 +131,44 @@ fn header(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     }
 }
 
+/// An input line (the value box, the Practice answer line) drawn in `cols` columns: the
+/// text reversed, the cell under the cursor plain and underlined, scrolled so that the
+/// cursor stays in view (~ where the text is cut), and padded to `cols` when `pad`.
+pub(crate) fn edit_spans(
+    line: &super::edit::LineEdit,
+    cols: usize,
+    pad: bool,
+    theme: &Theme,
+) -> Vec<Span<'static>> {
+    let (before, under, after) = line.split();
+    let text = |cs: &[char]| alphabet(theme, &cs.iter().collect::<String>());
+    let under = under.map_or(" ".to_string(), |c| alphabet(theme, &c.to_string()));
+    let (before, after) = (text(before), text(after));
+    let room = cols.saturating_sub(crate::text::width(&under));
+    let after_w = crate::text::width(&after);
+    // The text before the cursor keeps at least two thirds of the room, so some of what
+    // follows the cursor shows too.
+    let before_room = room.saturating_sub(after_w).max(room * 2 / 3);
+    let before = tail_fit(&before, before_room);
+    let after = fit(&after, room.saturating_sub(crate::text::width(&before)));
+    let used =
+        crate::text::width(&before) + crate::text::width(&under) + crate::text::width(&after);
+    let mut spans = vec![
+        Span::styled(before, theme.selected()),
+        Span::styled(
+            under,
+            theme
+                .text()
+                .add_modifier(ratatui::style::Modifier::UNDERLINED),
+        ),
+        Span::styled(after, theme.selected()),
+    ];
+    if pad && used < cols {
+        spans.push(Span::styled(" ".repeat(cols - used), theme.selected()));
+    }
+    spans
+}
+
 /// `s` cut to `cols` display columns, with ~ when cut (ASCII, so it suits every look).
 pub(crate) fn fit(s: &str, cols: usize) -> String {
     if crate::text::width(s) <= cols {

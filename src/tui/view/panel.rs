@@ -4,6 +4,7 @@ use super::{block, say};
 use crate::format::num;
 use crate::model::Param;
 use crate::text::wrap;
+use crate::tui::edit::LineEdit;
 use crate::tui::state::{App, Mode};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
@@ -24,9 +25,7 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
         let symbol = say(theme, param.symbol());
         let unit = say(theme, param.unit());
         let row = match (&app.mode, selected) {
-            (Mode::Edit { buffer, cursor, .. }, true) => {
-                edit_row(&symbol, buffer, *cursor, cols, theme)
-            }
+            (Mode::Edit { line, .. }, true) => edit_row(&symbol, line, cols, theme),
             _ => {
                 let marker = if selected { ">" } else { " " };
                 let text = format!(
@@ -129,7 +128,8 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     // Messages: an input error first, else the last status.
     let message = match &app.mode {
         Mode::Edit { error: Some(e), .. } => Some((format!("error: {e}"), theme.error())),
-        Mode::Edit { buffer, .. } => {
+        Mode::Edit { line, .. } => {
+            let buffer = &line.text();
             // What Enter would set, read as it is typed.
             let reading = if buffer.trim().is_empty() {
                 String::new()
@@ -206,36 +206,12 @@ fn reading_place(app: &App) -> Option<String> {
 
 /// The row being typed in: the panel's own margin and columns, `symbol = ` and the text,
 /// with the cursor a cell of its own and the text scrolled to keep it in view.
-fn edit_row<'a>(symbol: &str, buffer: &str, cursor: usize, cols: usize, theme: &Theme) -> Line<'a> {
+fn edit_row<'a>(symbol: &str, line: &LineEdit, cols: usize, theme: &Theme) -> Line<'a> {
     let head = format!(">{symbol:<3}= ");
     let room = cols.saturating_sub(crate::text::width(&head)).max(1);
-    let chars: Vec<char> = buffer.chars().collect();
-    let cursor = cursor.min(chars.len());
-    // The window of `room` cells (the cursor's included) that keeps the cursor in view.
-    let start = (cursor + 1).saturating_sub(room);
-    let before: String = chars[start..cursor].iter().collect();
-    let under: String = chars.get(cursor).map_or(" ".to_string(), |c| c.to_string());
-    let after: String = chars
-        .iter()
-        .skip(cursor + 1)
-        .take(room.saturating_sub(cursor - start + 1))
-        .collect();
-    let used = crate::text::width(&head)
-        + crate::text::width(&before)
-        + crate::text::width(&under)
-        + crate::text::width(&after);
-    Line::from(vec![
-        Span::styled(head, theme.selected()),
-        Span::styled(before, theme.selected()),
-        Span::styled(
-            under,
-            theme
-                .text()
-                .add_modifier(ratatui::style::Modifier::UNDERLINED),
-        ),
-        Span::styled(after, theme.selected()),
-        Span::styled(" ".repeat(cols.saturating_sub(used)), theme.selected()),
-    ])
+    let mut spans = vec![Span::styled(head, theme.selected())];
+    spans.extend(super::edit_spans(line, room, true, theme));
+    Line::from(spans)
 }
 
 /// `s` padded with spaces to `cols` columns, so a reversed row spans the panel.

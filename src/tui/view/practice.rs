@@ -19,7 +19,7 @@ use ratatui::widgets::{Paragraph, Widget};
 use std::time::Duration;
 
 const RECORD_WIDTH: u16 = 30;
-/// From this width the record sits beside the question; below it Ctrl-T shows it instead.
+/// From this width the record sits beside the question; below it Ctrl-O shows it instead.
 pub const RECORD_BESIDE_FROM: u16 = 100;
 
 fn push_wrapped(
@@ -121,12 +121,12 @@ fn footer_items(p: &Practice, record_hidden: bool) -> Vec<String> {
         ]);
     }
     if p.show_record && record_hidden {
-        return v(&["Ctrl-T or Esc back to the question"]);
+        return v(&["Ctrl-O or Esc back to the question"]);
     }
     let done = p.session.is_finished();
     PRACTICE_KEYS
         .iter()
-        .filter(|(k, _)| *k != "Ctrl-T" || record_hidden)
+        .filter(|(k, _)| *k != "Ctrl-O" || record_hidden)
         .map(|(k, w)| {
             let what = if *k == "Enter" && done {
                 "next"
@@ -143,7 +143,7 @@ struct Layout {
     header: Rect,
     footer: Rect,
     footer_lines: Vec<String>,
-    /// The question box (or the record, when Ctrl-T shows it instead).
+    /// The question box (or the record, when Ctrl-O shows it instead).
     main: Rect,
     record: Option<Rect>,
 }
@@ -363,15 +363,15 @@ fn answer_lines(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Lin
         cols,
         theme.dim(),
     );
-    let typed = super::tail_fit(
-        // What was typed, as typed (no typesetting of its minus signs).
-        &format!("{}_", super::alphabet(theme, &p.input)),
+    // What was typed, as typed (no typesetting of its minus signs), with its cursor.
+    let mut spans = vec![Span::styled(" > ", theme.heading())];
+    spans.extend(super::edit_spans(
+        &p.input,
         cols.saturating_sub(3),
-    );
-    lines.push(Line::from(vec![
-        Span::styled(" > ", theme.heading()),
-        Span::styled(typed, theme.selected()),
-    ]));
+        false,
+        theme,
+    ));
+    lines.push(Line::from(spans));
     lines
 }
 
@@ -785,9 +785,9 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let (topic, start) = p.suggestion();
     notes.push((
         if start {
-            format!("Start with {} (Ctrl-W)", topic.label())
+            format!("Start with {} (Ctrl-G)", topic.label())
         } else {
-            format!("Weakest: {} (Ctrl-W)", topic.label())
+            format!("Weakest: {} (Ctrl-G)", topic.label())
         },
         theme.accent(),
     ));
