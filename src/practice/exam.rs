@@ -1,5 +1,6 @@
 //! A timed exam round: N questions across the topics, no hints, marked at the end.
 
+use super::answer::{Answer, Form, read};
 use super::families::generate;
 use super::marking::Verdict;
 use super::question::{Misconception, Question, Topic};
@@ -269,8 +270,11 @@ impl ExamRound {
         self.remaining(now) == Some(Duration::ZERO)
     }
 
-    /// Records (or replaces) the answer to the current question without marking it. Input
-    /// that cannot be read is refused with the expected form, and nothing is recorded.
+    /// Records (or replaces) the answer to the current question without marking it: an
+    /// answer is taken as typed (a unit of the wrong kind, a word for a number), and
+    /// marked with everything else at the end. Only input that cannot be read at all is
+    /// refused, with a neutral message that says so and nothing more ("not read as a
+    /// number in s⁻¹"): a round gives no feedback before its mark sheet.
     pub fn answer(&mut self, input: &str, now: Instant) -> Result<(), ExamRefusal> {
         if self.result.is_some() {
             return Err(ExamRefusal::Marked);
@@ -279,9 +283,17 @@ impl ExamRound {
             self.finish(now);
             return Err(ExamRefusal::TimeUp);
         }
-        self.current()
-            .check(input)
-            .map_err(|e| ExamRefusal::Unreadable(e.message))?;
+        let q = self.current();
+        let form = match q.answer {
+            Answer::Expression(_) => Form::Function,
+            _ => Form::Values,
+        };
+        if read(input, form).is_err() {
+            return Err(ExamRefusal::Unreadable(format!(
+                "not read as {}",
+                q.answer_shape()
+            )));
+        }
         let i = self.position.min(self.answers.len() - 1);
         self.answers[i] = Some(input.trim().to_string());
         Ok(())
@@ -327,7 +339,7 @@ impl ExamRound {
             let correct = matches!(&mark, Some(Ok(m)) if m.correct);
             let feedback = match &mark {
                 Some(Ok(m)) => m.feedback.clone(),
-                Some(Err(e)) => format!("Not right: that could not be read ({}).", e.message),
+                Some(Err(e)) => format!("Not right: {}.", e.message.trim_end_matches('.')),
                 None => "Not answered.".to_string(),
             };
             let misconception = match &mark {

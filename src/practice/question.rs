@@ -687,6 +687,26 @@ impl Question {
         }
     }
 
+    /// What this question's answer is, in a few neutral words, for a message that must
+    /// not teach (an exam round's): "a number in s⁻¹", "both roots", "a damping case".
+    pub fn answer_shape(&self) -> String {
+        let unit = self.unit_of(0).default_unit();
+        let number = if unit.is_empty() || self.unit_of(0) == UnitKind::Coefficient {
+            "a number".to_string()
+        } else {
+            format!("a number in {unit}")
+        };
+        match self.kind() {
+            AnswerKind::Real => number,
+            AnswerKind::RealOrNone => format!("{number}, or none"),
+            AnswerKind::Angle => "an angle".to_string(),
+            AnswerKind::Roots => "two roots".to_string(),
+            AnswerKind::Pair => "two numbers".to_string(),
+            AnswerKind::Case => "a damping case".to_string(),
+            AnswerKind::Function => "a function of t".to_string(),
+        }
+    }
+
     /// The expected answer as the feedback shows it: [`Question::answer_text`] with the
     /// degrees of an angle and the word for a double root.
     pub fn answer_shown(&self) -> String {

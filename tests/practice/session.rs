@@ -440,3 +440,38 @@ fn a_fresh_record_is_all_due_and_mastery_zero() {
         Topic::ALL.to_vec()
     );
 }
+
+/// An exam round takes an answer as typed and teaches nothing before the mark sheet: a
+/// unit of the wrong kind is taken (and marked wrong at the end, with the reason), and
+/// text that cannot be read gets a neutral message that only says so.
+#[test]
+fn an_exam_round_takes_answers_as_typed_and_refuses_only_the_unreadable_neutrally() {
+    let t0 = Instant::now();
+    let q = build(Topic::DampedFrequency, &Params::airplane_w());
+    let wd = 8f64.sqrt();
+    let mut exam =
+        ExamRound::from_questions(5, vec![q.clone(), q.clone()], None, t0).expect("a round");
+    // ω_d in Hz: taken, not taught.
+    exam.answer(&format!("{wd:.3} Hz"), t0).unwrap();
+    assert_eq!(exam.answered(), 1);
+    exam.go_to(1);
+    for unreadable in ["sqrt(", "2.83 rad/s)", "banana"] {
+        assert_eq!(
+            exam.answer(unreadable, t0),
+            Err(ExamRefusal::Unreadable(
+                "not read as a number in s⁻¹, or none".to_string()
+            )),
+            "{unreadable}"
+        );
+    }
+    exam.answer(&format!("{wd:.4}"), t0).unwrap();
+    let result = exam.finish(t0 + Duration::from_secs(10)).clone();
+    assert!(!result.marks[0].correct);
+    // The mark sheet says why: Hz counts cycles, ω is in rad/s.
+    assert!(
+        result.marks[0].feedback.contains("2π"),
+        "{}",
+        result.marks[0].feedback
+    );
+    assert!(result.marks[1].correct, "{}", result.marks[1].feedback);
+}

@@ -379,6 +379,14 @@ fn feedback(p: &Practice, lines: &mut Vec<Line<'static>>, theme: &Theme, cols: u
     match &p.feedback {
         Some(Feedback::Right(s)) => push_wrapped(lines, theme, s, cols, theme.accent()),
         Some(Feedback::Wrong(s)) => push_wrapped(lines, theme, s, cols, theme.error()),
+        // In a round the message is neutral and says only that nothing was taken.
+        Some(Feedback::Unreadable(s)) if p.in_round() => push_wrapped(
+            lines,
+            theme,
+            &format!("{}; nothing was taken.", capital(s)),
+            cols,
+            theme.error(),
+        ),
         Some(Feedback::Unreadable(s)) => push_wrapped(
             lines,
             theme,
@@ -389,6 +397,14 @@ fn feedback(p: &Practice, lines: &mut Vec<Line<'static>>, theme: &Theme, cols: u
         Some(Feedback::Note(s)) => push_wrapped(lines, theme, s, cols, theme.dim()),
         None => {}
     }
+}
+
+/// `s` with its first letter a capital.
+fn capital(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map(|f| f.to_uppercase().chain(c).collect())
+        .unwrap_or_default()
 }
 
 fn solution_lines(lines: &mut Vec<Line<'static>>, theme: &Theme, cols: usize, solution: &str) {
