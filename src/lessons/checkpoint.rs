@@ -35,7 +35,7 @@ pub enum Idea {
 }
 
 /// Practice's misconception ids, in its order (a test holds them to Practice's list).
-pub const PRACTICE_IDS: [&str; 14] = [
+pub const PRACTICE_IDS: [&str; 21] = [
     "natural_for_resonant",
     "damped_for_resonant",
     "natural_for_damped",
@@ -50,6 +50,13 @@ pub const PRACTICE_IDS: [&str; 14] = [
     "swapped_constants",
     "phase_lead",
     "power_at_resonant",
+    "initial_conditions_on_cf",
+    "transient_dropped",
+    "missing_half",
+    "static_for_amplitude",
+    "energy_for_power",
+    "rule_of_thumb",
+    "rounded_intermediate",
 ];
 
 impl Idea {

@@ -372,10 +372,25 @@ pub enum Misconception {
     /// ω_r given where the drive's power peaks (at ω0): power in phase with the
     /// displacement rather than the velocity.
     PowerAtResonant,
+    /// The initial conditions fitted to the complementary function alone, before x_p was
+    /// added (x_c(0) = x(0) instead of x(0) − x_p(0)).
+    InitialConditionsOnCf,
+    /// The transient left out of a general solution or an initial-value solution.
+    TransientDropped,
+    /// The ½ left out of an energy or a mean power (the mean of sin² over a cycle).
+    MissingHalf,
+    /// The static deflection F0/k given as the amplitude of the forced oscillation.
+    StaticForAmplitude,
+    /// An energy (per cycle) given for a power, or the reverse.
+    EnergyForPower,
+    /// The rule of thumb 4/p given for a settling time that can be worked exactly.
+    RuleOfThumb,
+    /// An intermediate value rounded (to 2 or 3 figures) and carried into a later step.
+    RoundedIntermediate,
 }
 
 impl Misconception {
-    pub const ALL: [Misconception; 14] = [
+    pub const ALL: [Misconception; 21] = [
         Misconception::NaturalForResonant,
         Misconception::DampedForResonant,
         Misconception::NaturalForDamped,
@@ -390,7 +405,41 @@ impl Misconception {
         Misconception::SwappedConstants,
         Misconception::PhaseLead,
         Misconception::PowerAtResonant,
+        Misconception::InitialConditionsOnCf,
+        Misconception::TransientDropped,
+        Misconception::MissingHalf,
+        Misconception::StaticForAmplitude,
+        Misconception::EnergyForPower,
+        Misconception::RuleOfThumb,
+        Misconception::RoundedIntermediate,
     ];
+
+    /// The mistake in a few words, for the record and the mark sheet.
+    pub fn short(self) -> &'static str {
+        match self {
+            Misconception::NaturalForResonant => "ω0 given for ω_r",
+            Misconception::DampedForResonant => "ω_d given for ω_r",
+            Misconception::NaturalForDamped => "ω0 given for ω_d",
+            Misconception::ResonantForNatural => "ω_r given for ω0",
+            Misconception::Sign => "the right size with the wrong sign",
+            Misconception::Hertz => "f = ω/2π and ω confused",
+            Misconception::DegreesRadians => "degrees and radians confused",
+            Misconception::ArctanQuadrant => "arctan without the +π past ω0",
+            Misconception::BOverMForP => "b/m used where p = b/(2m)",
+            Misconception::Squared => "a square given for its root",
+            Misconception::ForgotMass => "F0/k and F0/m confused",
+            Misconception::SwappedConstants => "c1 and c2 swapped",
+            Misconception::PhaseLead => "a phase lead given for a lag",
+            Misconception::PowerAtResonant => "ω_r given where the power peaks (at ω0)",
+            Misconception::InitialConditionsOnCf => "initial conditions fitted to x_c alone",
+            Misconception::TransientDropped => "the transient left out",
+            Misconception::MissingHalf => "the ½ of a mean left out",
+            Misconception::StaticForAmplitude => "F0/k given as the amplitude",
+            Misconception::EnergyForPower => "energy and power confused",
+            Misconception::RuleOfThumb => "the 4/p rule of thumb for an exact time",
+            Misconception::RoundedIntermediate => "an intermediate value rounded",
+        }
+    }
 
     /// The machine name, as `--mark --json` reports it.
     pub fn id(self) -> &'static str {
@@ -409,6 +458,13 @@ impl Misconception {
             Misconception::SwappedConstants => "swapped_constants",
             Misconception::PhaseLead => "phase_lead",
             Misconception::PowerAtResonant => "power_at_resonant",
+            Misconception::InitialConditionsOnCf => "initial_conditions_on_cf",
+            Misconception::TransientDropped => "transient_dropped",
+            Misconception::MissingHalf => "missing_half",
+            Misconception::StaticForAmplitude => "static_for_amplitude",
+            Misconception::EnergyForPower => "energy_for_power",
+            Misconception::RuleOfThumb => "rule_of_thumb",
+            Misconception::RoundedIntermediate => "rounded_intermediate",
         }
     }
 
@@ -459,6 +515,27 @@ impl Misconception {
             Misconception::PowerAtResonant => {
                 "That is ω_r, where the amplitude peaks; power is force times velocity, largest with F in phase with x' (φ = 90°), at ω0 exactly."
             }
+            Misconception::InitialConditionsOnCf => {
+                "Those constants fit x(0) and x'(0) with x_c alone: X = x_p + x_c, so x_c(0) = x(0) − x_p(0) and x_c'(0) = x'(0) − x_p'(0)."
+            }
+            Misconception::TransientDropped => {
+                "That is x_p alone: the full solution is X = x_p + x_c, and the transient x_c is there until it dies away."
+            }
+            Misconception::MissingHalf => {
+                "That is twice the answer: over a cycle the mean of sin² (or cos²) is ½, so the mean power is ½·b·ω²·A² and the energy per cycle π·b·ω·A²."
+            }
+            Misconception::StaticForAmplitude => {
+                "That is F0/k, the static deflection under a steady force F0; the forced amplitude is (F0/m)/|p(iω)|, which depends on ω."
+            }
+            Misconception::EnergyForPower => {
+                "That confuses energy and power: the energy per cycle (J) is the mean power (W) times the period 2π/ω."
+            }
+            Misconception::RuleOfThumb => {
+                "That is the rule of thumb 4/p; the envelope e^(−pt) reaches the fraction f exactly at t = ln(1/f)/p."
+            }
+            Misconception::RoundedIntermediate => {
+                "That is what a value rounded part-way through gives: keep 4 or more figures in intermediate steps and round only the answer."
+            }
         }
     }
 
@@ -483,6 +560,12 @@ impl Misconception {
             Misconception::ForgotMass => Topic::Amplitude,
             Misconception::SwappedConstants => Topic::Constants,
             Misconception::PowerAtResonant => Topic::AveragePower,
+            Misconception::InitialConditionsOnCf => Topic::Constants,
+            Misconception::TransientDropped => Topic::GeneralSolution,
+            Misconception::MissingHalf | Misconception::EnergyForPower => Topic::EnergyPerCycle,
+            Misconception::StaticForAmplitude => Topic::Amplitude,
+            Misconception::RuleOfThumb => Topic::SettlingTime,
+            Misconception::RoundedIntermediate => Topic::NaturalFrequency,
         }
     }
 }
@@ -658,7 +741,9 @@ impl Question {
     /// slip any topic can show (`sign`, `squared`) points to this question's own lesson.
     pub fn lesson_for(&self, m: Misconception) -> String {
         match m {
-            Misconception::Sign | Misconception::Squared => lesson_name(self.topic.lesson_id()),
+            Misconception::Sign | Misconception::Squared | Misconception::RoundedIntermediate => {
+                lesson_name(self.topic.lesson_id())
+            }
             _ => m.lesson(),
         }
     }

@@ -2,6 +2,7 @@
 //! progress file, and the fuzz corpus replayed.
 
 mod answers;
+mod forms;
 mod fuzz_corpus;
 mod parser;
 mod progress;

@@ -166,7 +166,7 @@ fn garbage_is_refused_with_the_expected_form() {
         "x = y = 3",
         "= 3",
         "c",
-        "3 meters",
+        "3 meterz",
         "inf",
         "NaN",
         "1e999",
@@ -339,6 +339,7 @@ fn wrong_forms_are_refused_and_say_what_is_wanted() {
             .message
             .contains("one value")
     );
+    // A comma that decides the mark, thousands or decimals, is asked about.
     assert!(
         resonant
             .check("2,646")
@@ -601,11 +602,10 @@ fn near_misses_are_close_and_further_off_is_wrong() {
         let m = mark(&resonant, &typed);
         assert_eq!(m.verdict, verdict, "{typed}: {}", m.feedback);
         if verdict == Verdict::Close {
+            // Typed to six figures: never told to give three.
             assert!(
-                m.feedback
-                    .contains("close — check your rounding, give 3 significant figures")
-                    || m.feedback
-                        .contains("Close — check your rounding, give 3 significant figures"),
+                m.feedback.contains("Close, but not right")
+                    && !m.feedback.contains("give 3 significant figures"),
                 "{}",
                 m.feedback
             );
@@ -614,6 +614,15 @@ fn near_misses_are_close_and_further_off_is_wrong() {
             assert!(!m.feedback.contains("2.646"), "{}", m.feedback);
         }
     }
+    // Rounded to two figures, the right answer is a rounding slip: close, give three.
+    let m = mark(&resonant, "2.6");
+    assert_eq!(m.verdict, Verdict::Close, "{}", m.feedback);
+    assert!(
+        m.feedback
+            .contains("Close — check your rounding, give 3 significant figures"),
+        "{}",
+        m.feedback
+    );
 }
 
 /// A first close answer is a rounding slip: not counted, and the next right answer is
@@ -972,9 +981,15 @@ fn a_general_solution_is_right_with_any_names_for_its_constants() {
     let m = mark(&q, "A e^(-t) cos(2.828t) + 0.3536cos(2.646t - 1.209)");
     assert_eq!(m.verdict, Verdict::Wrong);
     assert!(m.feedback.contains("2 free constants"), "{}", m.feedback);
+    // x_p alone: the transient dropped, and named.
     let m = mark(&q, "0.3536cos(2.646t - 1.209)");
     assert_eq!(m.verdict, Verdict::Wrong);
-    assert!(m.feedback.contains("has none"), "{}", m.feedback);
+    assert_eq!(
+        m.misconception,
+        Some(resonance::practice::Misconception::TransientDropped),
+        "{}",
+        m.feedback
+    );
     for wrong in [
         "e^(-2t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)",
         "e^(-t)(A cos(3t) + B sin(3t)) + 0.354cos(2.65t - 1.21)",
@@ -982,12 +997,8 @@ fn a_general_solution_is_right_with_any_names_for_its_constants() {
     ] {
         assert_eq!(mark(&q, wrong).verdict, Verdict::Wrong, "{wrong}");
     }
-    // Constants inside cos are not a linear family: said, not counted.
-    let e = q
-        .check("A e^(-t) cos(2.83t + B) + 0.354cos(2.65t - 1.21)")
-        .unwrap_err()
-        .message;
-    assert!(e.contains("multiplier"), "{e}");
+    // A constant inside cos is an amplitude–phase form: the same family.
+    assert_right(&q, "A e^(-t) cos(2.83t + B) + 0.354cos(2.65t - 1.21)");
 }
 
 proptest! {

@@ -39,6 +39,9 @@ pub(super) struct Item {
     pub(super) expr: Expr,
     pub(super) unit: Option<Unit>,
     pub(super) plus_minus: usize,
+    /// The significant figures of a value typed as one number (`-2.63`), else None (an
+    /// expression such as sqrt(7) is exact).
+    pub(super) figures: Option<u8>,
 }
 
 pub(super) struct Parser {
@@ -118,14 +121,16 @@ impl Parser {
                 at(0),
                 Some(Tok {
                     t: T::Minus,
-                    space: true
+                    space: true,
+                    ..
                 })
             )
             && matches!(
                 at(1),
                 Some(Tok {
                     t: T::Num(_),
-                    space: false
+                    space: false,
+                    ..
                 })
             )
             && !matches!(
@@ -135,6 +140,18 @@ impl Parser {
                     ..
                 })
             )
+    }
+
+    /// One expression and nothing after it.
+    pub(super) fn whole(&mut self) -> Result<Expr, ParseError> {
+        let e = self.expr()?;
+        if self.pos < self.tokens.len() {
+            return Err(ParseError::new(format!(
+                "could not read the end of that: {}",
+                self.forms()
+            )));
+        }
+        Ok(e)
     }
 
     /// list := item ((',' | label | spaced number | spaced sign) item)*
@@ -185,7 +202,18 @@ impl Parser {
             }
             _ => None,
         };
+        let from = self.pos;
         let expr = self.expr()?;
+        // One number, with its sign and an angle's unit (`-2.63`, `69.4°`).
+        let core: Vec<&Tok> = self.tokens[from..self.pos]
+            .iter()
+            .skip_while(|t| matches!(t.t, T::Minus | T::Plus))
+            .filter(|t| !matches!(t.t, T::Unit(_)))
+            .collect();
+        let figures = match core.as_slice() {
+            [n] if matches!(n.t, T::Num(_)) => n.figures,
+            _ => None,
+        };
         let unit = match self.peek() {
             Some(T::Unit(u)) => {
                 let u = *u;
@@ -200,6 +228,7 @@ impl Parser {
             expr,
             unit,
             plus_minus,
+            figures,
         })
     }
 
@@ -459,18 +488,41 @@ fn real(x: f64) -> Complex64 {
     Complex64::new(x, 0.0)
 }
 
+/// Where an expression is evaluated with complex constants (`A e^((−1 + 2.83i)t)`).
+pub(super) struct ComplexEnv<'a> {
+    pub(super) t: f64,
+    pub(super) constants: &'a [Complex64],
+}
+
 pub(super) fn eval(e: &Expr, env: &Env) -> Result<Complex64, ParseError> {
+    let constant = |i: usize| real(env.constants.get(i).copied().unwrap_or(0.0));
+    eval_with(e, env.t, env.pm, &constant)
+}
+
+pub(super) fn eval_complex(e: &Expr, env: &ComplexEnv) -> Result<Complex64, ParseError> {
+    let constant = |i: usize| env.constants.get(i).copied().unwrap_or_default();
+    eval_with(e, env.t, 1.0, &constant)
+}
+
+fn eval_with(
+    e: &Expr,
+    t: f64,
+    pm: f64,
+    constant: &dyn Fn(usize) -> Complex64,
+) -> Result<Complex64, ParseError> {
+    let eval = |e: &Expr, _: &()| eval_with(e, t, pm, constant);
+    let env = &();
     Ok(match e {
         Expr::Num(v) => real(*v),
         Expr::Pi => real(PI),
         Expr::E => real(std::f64::consts::E),
         Expr::I => Complex64::new(0.0, 1.0),
-        Expr::T => real(env.t),
-        Expr::Const(i) => real(env.constants.get(*i).copied().unwrap_or(0.0)),
+        Expr::T => real(t),
+        Expr::Const(i) => constant(*i),
         Expr::Neg(a) => -eval(a, env)?,
         Expr::Add(a, b) => eval(a, env)? + eval(b, env)?,
         Expr::Sub(a, b) => eval(a, env)? - eval(b, env)?,
-        Expr::PlusMinus(a, b) => eval(a, env)? + eval(b, env)? * env.pm,
+        Expr::PlusMinus(a, b) => eval(a, env)? + eval(b, env)? * pm,
         Expr::Mul(a, b) => {
             let (x, y) = (eval(a, env)?, eval(b, env)?);
             if x.im == 0.0 && y.im == 0.0 {
@@ -519,6 +571,8 @@ pub(super) fn eval(e: &Expr, env: &Env) -> Result<Complex64, ParseError> {
                     }
                 }
                 Func::Abs => real(arg.norm()),
+                Func::Re => real(arg.re),
+                Func::Im => real(arg.im),
                 Func::Atan2 => real(f64::NAN),
             }
         }

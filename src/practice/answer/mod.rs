@@ -42,17 +42,19 @@
 //! [`UnitKind::Coefficient`] does for b, m or k.
 
 //!
-//! Direction: `key`, `units`, `error` ← `words`, `lex` ← `expr` ← `read`
+//! Direction: `key`, `units`, `error` ← `words`, `lex` ← `expr` ← `reason` ← `read`
 
 mod error;
 mod expr;
 mod key;
 mod lex;
 mod read;
+mod reason;
 mod units;
 mod words;
 
 pub use error::ParseError;
 pub use key::{Answer, Category, ExpressionAnswer};
-pub use read::{Form, Function, MAX_INPUT_CHARS, Reading, Typed, Value, parse, read};
+pub use read::{Form, Function, MAX_INPUT_CHARS, Reading, Typed, Value, parse, read, read_grouped};
+pub use reason::{Claim, Fact, Reason, Rel, Side, read_reason};
 pub use units::{Dimension, Unit, UnitKind};

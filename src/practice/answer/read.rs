@@ -1,9 +1,10 @@
 //! Reading a whole answer: values with units and labels, a case, or a function of t.
 
 use super::error::{FORMS, FUNCTION_FORMS, ParseError};
-use super::expr::{Env, Expr, Item, Parser, eval, show};
+use super::expr::{ComplexEnv, Env, Expr, Item, Parser, eval, eval_complex, show};
 use super::key::Category;
-use super::lex::{T, lex};
+use super::lex::{Lexing, T, lex};
+use super::reason::{Reason, verdict_with_reason};
 use super::units::Unit;
 use super::words::{WordMatch, word};
 use num_complex::Complex64;
@@ -38,12 +39,17 @@ pub struct Value {
     pub typed: Complex64,
     pub unit: Option<Unit>,
     pub label: Option<String>,
+    /// Its significant figures, where it was typed as one number (`2.63`: 3); None for an
+    /// expression (`sqrt(7)` is exact).
+    pub figures: Option<u8>,
 }
 
 /// An answer read in full.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Reading {
     Word(Category),
+    /// A case (or `none`) with the reason given for it: `underdamped, since b² < 4mk`.
+    Reasoned(Category, Reason),
     Values(Vec<Value>),
     Function(Function),
 }
@@ -61,6 +67,21 @@ pub struct Function {
 }
 
 impl Function {
+    /// The value at time `t` with complex constants, in SI units; `Err` where it has no
+    /// finite value. A complex value is allowed (`A e^((−1 + 2.83i)t)` with A complex).
+    pub fn at_complex(&self, t: f64, constants: &[Complex64]) -> Result<Complex64, ParseError> {
+        let env = ComplexEnv { t, constants };
+        let z = eval_complex(&self.expr, &env)? * self.unit.map_or(1.0, |u| u.factor);
+        if z.re.is_finite() && z.im.is_finite() {
+            Ok(z)
+        } else {
+            Err(ParseError::new(format!(
+                "your expression has no finite value at t = {} s",
+                crate::format::sig(t, 4)
+            )))
+        }
+    }
+
     /// The value at time `t` with the free constants set to `constants` (missing ones are
     /// 0), in SI units; `Err` where the expression has no finite real value.
     pub fn at(&self, t: f64, constants: &[f64]) -> Result<f64, ParseError> {
@@ -101,7 +122,7 @@ impl Function {
 /// Reads an answer as values or a word. Never panics.
 pub fn parse(input: &str) -> Result<Typed, ParseError> {
     match read(input, Form::Values)? {
-        Reading::Word(c) => Ok(Typed::Word(c)),
+        Reading::Word(c) | Reading::Reasoned(c, _) => Ok(Typed::Word(c)),
         Reading::Values(v) => Ok(Typed::Values(v.into_iter().map(|v| v.value).collect())),
         Reading::Function(_) => Err(ParseError::new(format!(
             "could not read that answer: {FORMS}"
@@ -111,6 +132,19 @@ pub fn parse(input: &str) -> Result<Typed, ParseError> {
 
 /// Reads an answer in `form`. Never panics.
 pub fn read(input: &str, form: Form) -> Result<Reading, ParseError> {
+    read_as(input, form, false).map(|(r, _)| r)
+}
+
+/// Reads an answer with a comma or a space between groups of three digits taken as a
+/// thousands separator (`3,600`, `3 600`): the reading, and the numbers so grouped as
+/// typed. None when no number was grouped, or the text cannot be read that way.
+pub fn read_grouped(input: &str, form: Form) -> Option<(Reading, Vec<String>)> {
+    read_as(input, form, true)
+        .ok()
+        .filter(|(_, grouped)| !grouped.is_empty())
+}
+
+fn read_as(input: &str, form: Form, thousands: bool) -> Result<(Reading, Vec<String>), ParseError> {
     let forms = match form {
         Form::Values => FORMS,
         Form::Function => FUNCTION_FORMS,
@@ -125,7 +159,7 @@ pub fn read(input: &str, form: Form) -> Result<Reading, ParseError> {
         )));
     }
     match word(text) {
-        WordMatch::One(c) => return Ok(Reading::Word(c)),
+        WordMatch::One(c) => return Ok((Reading::Word(c), Vec::new())),
         WordMatch::Ambiguous(names) => {
             return Err(ParseError::new(format!(
                 "'{text}' could mean {}: type a few more letters",
@@ -134,8 +168,23 @@ pub fn read(input: &str, form: Form) -> Result<Reading, ParseError> {
         }
         WordMatch::NoWord => {}
     }
+    // A case with its reason, before or after it.
+    if form == Form::Values
+        && let Some((c, reason)) = verdict_with_reason(text)
+    {
+        return Ok((Reading::Reasoned(c, reason), Vec::new()));
+    }
     let function = form == Form::Function;
-    let tokens = lex(text, function)?;
+    let lexed = lex(
+        text,
+        Lexing {
+            function,
+            thousands,
+            ..Lexing::default()
+        },
+    )?;
+    let grouped = lexed.grouped;
+    let tokens = lexed.tokens;
     let split_signs = !function && !tokens.iter().any(|t| t.t == T::Comma);
     let mut parser = Parser {
         tokens,
@@ -166,9 +215,9 @@ pub fn read(input: &str, form: Form) -> Result<Reading, ParseError> {
             unit: item.unit,
         };
         // Read once at a typical time so that a slip (1/0, ln 0) is named at once.
-        let ones = vec![1.0; f.constants.len()];
-        f.at(0.7, &ones)?;
-        return Ok(Reading::Function(f));
+        let ones = vec![Complex64::new(1.0, 0.0); f.constants.len()];
+        f.at_complex(0.7, &ones)?;
+        return Ok((Reading::Function(f), grouped));
     }
     check_places(&items)?;
     let mut values = Vec::new();
@@ -206,10 +255,11 @@ pub fn read(input: &str, form: Form) -> Result<Reading, ParseError> {
                 typed,
                 unit,
                 label: item.label.clone(),
+                figures: item.figures,
             });
         }
     }
-    Ok(Reading::Values(values))
+    Ok((Reading::Values(values), grouped))
 }
 
 /// The angle unit of a value typed as `69.4°` or `1.21 rad`: the unit of its outermost
@@ -375,9 +425,11 @@ mod tests {
         }
         assert!(!UnitKind::Coefficient.accepts(Dimension::Length));
         assert!(!UnitKind::Number.accepts(Dimension::Length));
-        // The unit must follow a value.
+        // The unit must follow a value; spelt out, it is the same unit.
         assert!(parse("m").is_err());
-        assert!(parse("3 meters").is_err());
+        assert!(parse("metres").is_err());
+        assert_eq!(unit("3 meters").1.map(|u| u.shown), Some("m"));
+        assert_eq!(unit("14.8º").1.map(|u| u.shown), Some("°"));
     }
 
     #[test]

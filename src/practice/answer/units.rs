@@ -232,63 +232,189 @@ const fn sp(text: &'static str, any_case: bool, unit: Unit) -> Spelling {
     }
 }
 
-/// Every unit spelling, longest first where one is the start of another.
+const HZ: Unit = unit("Hz", Dimension::Hertz, 1.0);
+const N_M: Unit = unit("N/m", Dimension::Stiffness, 1.0);
+const KG: Unit = unit("kg", Dimension::Mass, 1.0);
+const M_S: Unit = unit("m/s", Dimension::Velocity, 1.0);
+const M: Unit = unit("m", Dimension::Length, 1.0);
+const CM: Unit = unit("cm", Dimension::Length, 0.01);
+const MM: Unit = unit("mm", Dimension::Length, 0.001);
+const S: Unit = unit("s", Dimension::Time, 1.0);
+const MS: Unit = unit("ms", Dimension::Time, 0.001);
+const NEWTON: Unit = unit("N", Dimension::Force, 1.0);
+const JOULE: Unit = unit("J", Dimension::Energy, 1.0);
+const KJ: Unit = unit("kJ", Dimension::Energy, 1e3);
+const MJ: Unit = unit("mJ", Dimension::Energy, 1e-3);
+const WATT: Unit = unit("W", Dimension::Power, 1.0);
+const KW: Unit = unit("kW", Dimension::Power, 1e3);
+const MW: Unit = unit("mW", Dimension::Power, 1e-3);
+
+/// Every unit spelling: symbols as printed (case as written), and words in any case,
+/// singular or plural, British or American (`metres`, `meters`, `sec`, `joules`). The
+/// longest spelling that fits is taken, so `m/s` is a speed and not metres then `/s`.
 const SPELLINGS: &[Spelling] = &[
+    // Angular frequency.
     sp("rad s^-1", true, RAD_S),
+    sp("rad s^(-1)", true, RAD_S),
+    sp("rad s-1", true, RAD_S),
     sp("rad s⁻¹", true, RAD_S),
     sp("rad/s", true, RAD_S),
+    sp("rad/sec", true, RAD_S),
+    sp("rad/second", true, RAD_S),
+    sp("rad per s", true, RAD_S),
+    sp("rad per sec", true, RAD_S),
+    sp("rad per second", true, RAD_S),
+    sp("radians/s", true, RAD_S),
+    sp("radians/sec", true, RAD_S),
+    sp("radians/second", true, RAD_S),
+    sp("radians per s", true, RAD_S),
+    sp("radians per sec", true, RAD_S),
+    sp("radians per second", true, RAD_S),
+    sp("radian per second", true, RAD_S),
+    // Per second: an angular frequency or a frequency, as the question asks.
+    sp("s^-1", false, PER_S),
+    sp("s^(-1)", false, PER_S),
+    sp("s-1", false, PER_S),
+    sp("s⁻¹", false, PER_S),
+    sp("sec^-1", true, PER_S),
+    sp("sec⁻¹", true, PER_S),
+    sp("/s", false, PER_S),
+    sp("/sec", true, PER_S),
+    sp("/second", true, PER_S),
+    sp("per s", true, PER_S),
+    sp("per sec", true, PER_S),
+    sp("per second", true, PER_S),
+    // Frequency.
+    sp("Hz", true, HZ),
+    sp("hertz", true, HZ),
+    sp("cycles per second", true, HZ),
+    sp("cycles/s", true, HZ),
+    // Angles.
     sp("radians", true, RAD),
     sp("radian", true, RAD),
+    sp("rad", true, RAD),
+    sp("rads", true, RAD),
     sp("degrees", true, DEG),
     sp("degree", true, DEG),
+    sp("degs", true, DEG),
     sp("deg", true, DEG),
-    sp("rad", true, RAD),
     sp("°", false, DEG),
+    // The ordinal sign many keyboards give for °, and the ring above.
+    sp("º", false, DEG),
+    sp("˚", false, DEG),
+    // Damping.
     sp("kg s^-1", false, KG_S),
+    sp("kg s^(-1)", false, KG_S),
+    sp("kg s-1", false, KG_S),
     sp("kg s⁻¹", false, KG_S),
     sp("kg/s", false, KG_S),
+    sp("kg/sec", false, KG_S),
+    sp("kg per s", true, KG_S),
+    sp("kg per sec", true, KG_S),
+    sp("kg per second", true, KG_S),
+    sp("kilograms per second", true, KG_S),
+    sp("kilogram per second", true, KG_S),
     sp("N s/m", false, KG_S),
     sp("N s m^-1", false, KG_S),
+    sp("N s m-1", false, KG_S),
     sp("N s m⁻¹", false, KG_S),
-    sp("N/m", false, unit("N/m", Dimension::Stiffness, 1.0)),
-    sp("N m^-1", false, unit("N/m", Dimension::Stiffness, 1.0)),
-    sp("N m⁻¹", false, unit("N/m", Dimension::Stiffness, 1.0)),
-    sp("kg", false, unit("kg", Dimension::Mass, 1.0)),
-    sp("kJ", false, unit("kJ", Dimension::Energy, 1e3)),
-    sp("mJ", false, unit("mJ", Dimension::Energy, 1e-3)),
-    sp("kW", false, unit("kW", Dimension::Power, 1e3)),
-    sp("mW", false, unit("mW", Dimension::Power, 1e-3)),
-    sp("m/s", false, unit("m/s", Dimension::Velocity, 1.0)),
-    sp("m s^-1", false, unit("m/s", Dimension::Velocity, 1.0)),
-    sp("m s⁻¹", false, unit("m/s", Dimension::Velocity, 1.0)),
-    sp("cm", false, unit("cm", Dimension::Length, 0.01)),
-    sp("mm", false, unit("mm", Dimension::Length, 0.001)),
-    sp("ms", false, unit("ms", Dimension::Time, 0.001)),
-    sp("Hz", true, unit("Hz", Dimension::Hertz, 1.0)),
-    sp("s^-1", false, PER_S),
-    sp("s⁻¹", false, PER_S),
-    sp("/s", false, PER_S),
-    sp("m", false, unit("m", Dimension::Length, 1.0)),
-    sp("s", false, unit("s", Dimension::Time, 1.0)),
-    sp("N", false, unit("N", Dimension::Force, 1.0)),
-    sp("J", false, unit("J", Dimension::Energy, 1.0)),
-    sp("W", false, unit("W", Dimension::Power, 1.0)),
+    sp("newton seconds per metre", true, KG_S),
+    sp("newton seconds per meter", true, KG_S),
+    // Stiffness.
+    sp("N/m", false, N_M),
+    sp("N m^-1", false, N_M),
+    sp("N m-1", false, N_M),
+    sp("N m⁻¹", false, N_M),
+    sp("N per m", true, N_M),
+    sp("newtons per metre", true, N_M),
+    sp("newtons per meter", true, N_M),
+    sp("newton per metre", true, N_M),
+    sp("newton per meter", true, N_M),
+    // Mass.
+    sp("kg", false, KG),
+    sp("kgs", false, KG),
+    sp("kilograms", true, KG),
+    sp("kilogram", true, KG),
+    sp("kilogrammes", true, KG),
+    // Speed.
+    sp("m/s", false, M_S),
+    sp("m/sec", false, M_S),
+    sp("m s^-1", false, M_S),
+    sp("m s^(-1)", false, M_S),
+    sp("m s-1", false, M_S),
+    sp("m s⁻¹", false, M_S),
+    sp("m per s", true, M_S),
+    sp("metres per second", true, M_S),
+    sp("meters per second", true, M_S),
+    sp("metre per second", true, M_S),
+    sp("meter per second", true, M_S),
+    // Length.
+    sp("m", false, M),
+    sp("metres", true, M),
+    sp("meters", true, M),
+    sp("metre", true, M),
+    sp("meter", true, M),
+    sp("cm", false, CM),
+    sp("centimetres", true, CM),
+    sp("centimeters", true, CM),
+    sp("centimetre", true, CM),
+    sp("centimeter", true, CM),
+    sp("mm", false, MM),
+    sp("millimetres", true, MM),
+    sp("millimeters", true, MM),
+    sp("millimetre", true, MM),
+    sp("millimeter", true, MM),
+    // Time.
+    sp("s", false, S),
+    sp("sec", true, S),
+    sp("secs", true, S),
+    sp("second", true, S),
+    sp("seconds", true, S),
+    sp("ms", false, MS),
+    sp("msec", false, MS),
+    sp("millisecond", true, MS),
+    sp("milliseconds", true, MS),
+    // Force, energy, power.
+    sp("N", false, NEWTON),
+    sp("newtons", true, NEWTON),
+    sp("newton", true, NEWTON),
+    sp("J", false, JOULE),
+    sp("joules", true, JOULE),
+    sp("joule", true, JOULE),
+    sp("kJ", false, KJ),
+    sp("kilojoules", true, KJ),
+    sp("kilojoule", true, KJ),
+    sp("mJ", false, MJ),
+    sp("millijoules", true, MJ),
+    sp("millijoule", true, MJ),
+    sp("W", false, WATT),
+    sp("watts", true, WATT),
+    sp("watt", true, WATT),
+    sp("kW", false, KW),
+    sp("kilowatts", true, KW),
+    sp("kilowatt", true, KW),
+    sp("mW", false, MW),
+    sp("milliwatts", true, MW),
+    sp("milliwatt", true, MW),
 ];
 
 /// The unit spelled at `chars[i..]`, and where it ends, if one is (followed by neither a
 /// letter nor a digit).
 pub(super) fn unit_at(chars: &[char], i: usize) -> Option<(Unit, usize)> {
+    let mut best: Option<(Unit, usize)> = None;
     for s in SPELLINGS {
         if let Some(end) = spelled(chars, i, s) {
             let boundary = chars
                 .get(end)
                 .is_none_or(|c| !(c.is_alphanumeric() || *c == '_'));
-            if boundary {
-                return Some((s.unit, end));
+            // A space inside a spelling may match no space at all, but never the space
+            // after a value: "3 s 2" is not "3 s2".
+            if boundary && best.is_none_or(|(_, e)| end > e) {
+                best = Some((s.unit, end));
             }
         }
     }
-    None
+    best
 }
 
 fn spelled(chars: &[char], start: usize, s: &Spelling) -> Option<usize> {

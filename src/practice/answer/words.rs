@@ -28,6 +28,23 @@ const WORDS: &[(&str, Category)] = &[
     ("doesnotexist", Category::None),
 ];
 
+/// Phrases matched whole, never by a prefix (so that `no` stays `none`): b = 0 in the
+/// words of a mechanics course.
+const PHRASES: &[(&str, Category)] = &[
+    ("nodamping", Category::Undamped),
+    ("zerodamping", Category::Undamped),
+    ("notdamped", Category::Undamped),
+    ("simpleharmonic", Category::Undamped),
+    ("simpleharmonicmotion", Category::Undamped),
+    ("simpleharmonicoscillation", Category::Undamped),
+    ("simpleharmonicoscillations", Category::Undamped),
+    ("shm", Category::Undamped),
+    ("itisundamped", Category::Undamped),
+    ("itisunderdamped", Category::Underdamped),
+    ("itisoverdamped", Category::Overdamped),
+    ("itiscriticallydamped", Category::CriticallyDamped),
+];
+
 pub(super) fn word(text: &str) -> WordMatch {
     let squashed: String = text
         .chars()
@@ -37,7 +54,7 @@ pub(super) fn word(text: &str) -> WordMatch {
     if squashed.is_empty() || !squashed.chars().all(|c| c.is_ascii_lowercase()) {
         return WordMatch::NoWord;
     }
-    if let Some(&(_, c)) = WORDS.iter().find(|(w, _)| *w == squashed) {
+    if let Some(&(_, c)) = WORDS.iter().chain(PHRASES).find(|(w, _)| *w == squashed) {
         return WordMatch::One(c);
     }
     if squashed.len() < 2 {

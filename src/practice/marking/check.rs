@@ -9,8 +9,11 @@
 //! degrees, squares, swapped constants, phase lead, the arctan quadrant).
 
 use super::mark::{CLOSE_NOTE, Mark, Verdict};
+use super::reason::Judged;
 use crate::format;
-use crate::practice::answer::{self, Answer, Category, Form, ParseError, Reading, UnitKind, Value};
+use crate::practice::answer::{
+    self, Answer, Category, Form, ParseError, Reading, Reason, UnitKind, Value,
+};
 use crate::practice::question::{
     AnswerKind, CLOSE_TOLERANCE, Misconception, Question, TOLERANCE, Topic,
 };
@@ -38,15 +41,25 @@ impl Question {
     /// the first match names the misconception.
     pub fn check(&self, input: &str) -> Result<Mark, ParseError> {
         if let Answer::Expression(e) = &self.answer {
-            return match answer::read(input, Form::Function)? {
-                Reading::Function(f) => self.check_function(e, &f),
+            let (reading, note) = match answer::read(input, Form::Function) {
+                Ok(r) => (r, None),
+                Err(err) => match answer::read_grouped(input, Form::Function) {
+                    Some((r, grouped)) => (r, Some(grouped_note(&grouped, true))),
+                    None => return Err(err),
+                },
+            };
+            return match reading {
+                Reading::Function(f) => self.check_function(e, &f).map(|m| with_note(m, note)),
                 _ => Err(ParseError::new(format!(
                     "this question wants {}",
                     self.answer_form()
                 ))),
             };
         }
-        let reading = answer::read(input, Form::Values)?;
+        let (reading, note, comma) = self.read_values(input)?;
+        if let Reading::Reasoned(c, reason) = &reading {
+            return self.check_reasoned(*c, reason);
+        }
         let shaped = self.shape(&reading)?;
         let given = &shaped.given;
         let tol = self.tolerance;
@@ -57,7 +70,10 @@ impl Question {
             .and_then(|p| self.error(&p, given))
             .unwrap_or(f64::INFINITY);
         let error = exact.min(printed);
-        let echo = format!("Read as {}.", shaped.echo);
+        let echo = match &note {
+            Some(n) => format!("Read as {} ({n}).", shaped.echo),
+            None => format!("Read as {}.", shaped.echo),
+        };
         let mark =
             |verdict: Verdict, misconception: Option<Misconception>, feedback: String| Mark {
                 verdict,
@@ -73,36 +89,66 @@ impl Question {
                 format!("{echo} Right: {}.", self.answer_shown()),
             ));
         }
-        if let Some(trap) = self
-            .traps
-            .iter()
-            .find(|t| self.error(&t.answer, given).is_some_and(|e| e <= tol))
+        let close = error <= tol.max(CLOSE_TOLERANCE);
+        // `2,646` read as 2646 is wrong where 2.646, a decimal comma, would be right:
+        // the reading decides the mark, so ask rather than choose.
+        if comma
+            && !close
+            && let Ok((Reading::Values(v), _, _)) = self.read_values(&input.replace(',', "."))
+            && let [one] = v.as_slice()
+            && self
+                .error(&self.answer, &Given::Numbers(vec![one.value.re]))
+                .is_some_and(|e| e <= tol.max(CLOSE_TOLERANCE))
         {
-            let named = trap
-                .misconception
-                .or_else(|| self.generic_misconception(given));
+            return Err(ParseError::new(format!(
+                "{} could be one number with a thousands separator or a decimal comma: use a point for decimals ({})",
+                input.trim(),
+                input.trim().replace(',', ".")
+            )));
+        }
+        // The answer rounded to fewer figures than asked is a rounding, whatever else it
+        // might also be: that reading comes first, and nothing is named.
+        if self.is_coarse_rounding(&shaped) {
+            return Ok(mark(Verdict::Close, None, format!("{echo} {CLOSE_NOTE}")));
+        }
+        let readings = self.readings(given);
+        if let Some((named, why)) = one_reading(&readings) {
             let pointer = named
                 .map(|m| format!(" See {}.", self.lesson_for(m)))
                 .unwrap_or_default();
+            // A rounded intermediate is a rounding: close when it is near enough.
+            if named == Some(Misconception::RoundedIntermediate) && close {
+                return Ok(mark(
+                    Verdict::Close,
+                    named,
+                    format!("{echo} Close, but not right: {why}{pointer}"),
+                ));
+            }
             return Ok(mark(
                 Verdict::Wrong,
                 named,
-                format!("{echo} Not right. {}{pointer}", trap.explanation),
+                format!("{echo} Not right. {why}{pointer}"),
             ));
         }
-        if error <= tol.max(CLOSE_TOLERANCE) {
-            return Ok(mark(Verdict::Close, None, format!("{echo} {CLOSE_NOTE}")));
-        }
-        if let Some(m) = self.generic_misconception(given) {
+        if readings.len() > 1 {
+            let list: Vec<&str> = readings.iter().map(|(_, why)| why.as_str()).collect();
             return Ok(mark(
                 Verdict::Wrong,
-                Some(m),
+                None,
                 format!(
-                    "{echo} Not right. {} See {}.",
-                    m.explanation(),
-                    self.lesson_for(m)
+                    "{echo} Not right. It fits more than one mistake, so none is named: {}",
+                    list.join(" Or: ")
                 ),
             ));
+        }
+        if close {
+            // Never "give 3 significant figures" to an answer that has them.
+            let note = if shaped.figures.iter().any(|f| f.is_some_and(|f| f < 3)) {
+                "Close, but not right even to the figures you gave: check your working, and give 3 significant figures."
+            } else {
+                "Close, but not right: the difference is more than rounding to 3 significant figures; check your working, and carry more figures through the intermediate steps."
+            };
+            return Ok(mark(Verdict::Close, None, format!("{echo} {note}")));
         }
         if let (AnswerKind::Angle, Given::Numbers(x)) = (self.topic.kind(), given)
             && !shaped.units_typed
@@ -115,6 +161,185 @@ impl Question {
             )));
         }
         Ok(mark(Verdict::Wrong, None, format!("{echo} Not right.")))
+    }
+
+    /// Reads typed values, with a thousands separator where one value is wanted and the
+    /// text reads as one only that way (`3,600`, `3 600`); where a comma could be either,
+    /// the note says how it was read.
+    fn read_values(&self, input: &str) -> Result<(Reading, Option<String>, bool), ParseError> {
+        let wanted = match self.kind() {
+            AnswerKind::Real | AnswerKind::RealOrNone | AnswerKind::Angle => 1,
+            AnswerKind::Pair | AnswerKind::Roots => 2,
+            AnswerKind::Case | AnswerKind::Function => 0,
+        };
+        let count = |r: &Reading| match r {
+            Reading::Values(v) => v.len(),
+            _ => 0,
+        };
+        let plain = answer::read(input, Form::Values);
+        let grouped = answer::read_grouped(input, Form::Values);
+        let comma = |groups: &[String]| groups.iter().any(|g| g.contains(','));
+        match (plain, grouped) {
+            (Ok(r), Some((g, groups))) if count(&r) != wanted && count(&g) == wanted => {
+                let c = comma(&groups);
+                Ok((g, Some(grouped_note(&groups, true)), c))
+            }
+            (Ok(r), Some((g, groups)))
+                if count(&r) == wanted && count(&g) != wanted && comma(&groups) =>
+            {
+                Ok((r, Some(grouped_note(&groups, false)), false))
+            }
+            (Ok(r), _) => Ok((r, None, false)),
+            (Err(_), Some((g, groups))) if count(&g) == wanted => {
+                let c = comma(&groups);
+                Ok((g, Some(grouped_note(&groups, true)), c))
+            }
+            (Err(e), _) => Err(e),
+        }
+    }
+
+    /// Whether every value is either right or the right value rounded to the two
+    /// figures it was typed with (`2.6` for 2.646).
+    fn is_coarse_rounding(&self, shaped: &Shaped) -> bool {
+        let (Answer::Numbers(e), Given::Numbers(x)) = (&self.answer, &shaped.given) else {
+            return false;
+        };
+        if e.len() != x.len() || self.topic.kind() == AnswerKind::Roots {
+            return false;
+        }
+        let mut coarse = false;
+        for ((&e, &x), f) in e.iter().zip(x).zip(&shaped.figures) {
+            if (x - e).abs() <= self.tolerance * e.abs() {
+                continue;
+            }
+            match f {
+                // Two figures: one is no attempt at three, and `3` may be exact.
+                Some(2) if x != 0.0 => {
+                    let f = &2u8;
+                    let place = 10f64.powi(x.abs().log10().floor() as i32 + 1 - i32::from(*f));
+                    if (x - e).abs() > 0.5 * place * (1.0 + 1e-9) {
+                        return false;
+                    }
+                    coarse = true;
+                }
+                _ => return false,
+            }
+        }
+        coarse
+    }
+
+    /// Every known mistake `given` matches: the question's traps (a trap with no name of
+    /// its own takes the generic one its answer shows), else the generic mistakes of its
+    /// kind. Each reading is the misconception and the sentence that explains it.
+    fn readings(&self, given: &Given) -> Vec<(Option<Misconception>, String)> {
+        let tol = self.tolerance;
+        let mut out: Vec<(Option<Misconception>, String)> = Vec::new();
+        for trap in &self.traps {
+            if self.error(&trap.answer, given).is_some_and(|e| e <= tol) {
+                let named = trap
+                    .misconception
+                    .or_else(|| self.generic_misconception(given));
+                let reading = (named, trap.explanation.clone());
+                // The same mistake found twice (two roundings, say) is one reading.
+                if !out
+                    .iter()
+                    .any(|(m, why)| *m == named && (m.is_some() || *why == reading.1))
+                {
+                    out.push(reading);
+                }
+            }
+        }
+        if out.is_empty()
+            && let Some(m) = self.generic_misconception(given)
+        {
+            out.push((Some(m), m.explanation().to_string()));
+        }
+        out
+    }
+
+    /// A verdict with its reason: the verdict marked as a word, the reason judged against
+    /// the wing, and a reason that is false, or rules the verdict out, named.
+    fn check_reasoned(&self, c: Category, reason: &Reason) -> Result<Mark, ParseError> {
+        let reading = Reading::Word(c);
+        let shaped = self.shape(&reading)?;
+        let given = &shaped.given;
+        let right = self.error(&self.answer, given) == Some(0.0);
+        let echo = format!("Read as {}, since {}.", shaped.echo, reason.text);
+        let read_as = format!("{}, since {}", shaped.read_as, reason.text);
+        let mark = |verdict: Verdict, misconception: Option<Misconception>, feedback: String| {
+            Ok(Mark {
+                verdict,
+                correct: verdict == Verdict::Right,
+                misconception,
+                read_as: read_as.clone(),
+                feedback,
+            })
+        };
+        let judged = self.judge_reason(c, reason);
+        let answer = self.answer_shown();
+        if right {
+            return match judged {
+                Judged::Holds { shown } => mark(
+                    Verdict::Right,
+                    None,
+                    if shown.is_empty() {
+                        format!("{echo} Right: {answer}, and the reason holds.")
+                    } else {
+                        format!("{echo} Right: {answer}, and the reason holds ({shown}).")
+                    },
+                ),
+                Judged::Irrelevant => mark(
+                    Verdict::Right,
+                    None,
+                    format!(
+                        "{echo} Right: {answer}. Your reason is true but does not decide it: compare b² with 4mk (p with ω0)."
+                    ),
+                ),
+                Judged::Unread(text) => mark(
+                    Verdict::Right,
+                    None,
+                    format!(
+                        "{echo} Right: {answer}. Your reason (\"{text}\") was not read, so it is not marked: write it as b² < 4mk, or in words such as complex roots."
+                    ),
+                ),
+                Judged::False { detail, .. } => mark(
+                    Verdict::Wrong,
+                    None,
+                    format!(
+                        "{echo} Not right: {answer} is right, but the reason is not: {detail}."
+                    ),
+                ),
+                Judged::RulesOut { claim, means } => mark(
+                    Verdict::Wrong,
+                    None,
+                    format!(
+                        "{echo} Not right: {answer} is right, but your reason ({claim}) would make it {means}."
+                    ),
+                ),
+            };
+        }
+        // A wrong verdict: its own mistake first, then what the reason says about it.
+        let readings = self.readings(given);
+        let (named, why) = match one_reading(&readings) {
+            Some((m, why)) => (m, format!(" {why}")),
+            None => (None, String::new()),
+        };
+        let about_reason = match judged {
+            Judged::False { detail, .. } => format!(" The reason is false too: {detail}."),
+            Judged::RulesOut { claim, means } => format!(
+                " Your reason ({claim}) is right, and it makes it {means}, not {}.",
+                shaped.echo
+            ),
+            Judged::Holds { .. } | Judged::Irrelevant | Judged::Unread(_) => String::new(),
+        };
+        let pointer = named
+            .map(|m| format!(" See {}.", self.lesson_for(m)))
+            .unwrap_or_default();
+        mark(
+            Verdict::Wrong,
+            named,
+            format!("{echo} Not right.{why}{about_reason}{pointer}"),
+        )
     }
 
     /// Mistakes any answer of this kind can show, found from the expected answer alone
@@ -188,7 +413,7 @@ impl Question {
             message: format!("this question wants {}", self.topic.answer_form()),
         };
         let values = match reading {
-            Reading::Word(c) => {
+            Reading::Word(c) | Reading::Reasoned(c, _) => {
                 let given = match (kind, c) {
                     (AnswerKind::Case, c) if c.is_case() => Given::Word(*c),
                     (AnswerKind::RealOrNone, Category::None) => Given::Word(Category::None),
@@ -199,6 +424,7 @@ impl Question {
                     read_as: c.label().to_string(),
                     echo: c.label().to_string(),
                     units_typed: false,
+                    figures: Vec::new(),
                 });
             }
             Reading::Function(_) => return Err(form()),
@@ -288,6 +514,7 @@ impl Question {
             read_as,
             echo,
             units_typed,
+            figures: values.iter().map(|v| v.figures).collect(),
         })
     }
 
@@ -376,6 +603,49 @@ struct Shaped {
     /// As read, a bare number with the unit it is read in (the feedback's first sentence).
     echo: String,
     units_typed: bool,
+    /// Each value's significant figures as typed (None for an expression).
+    figures: Vec<Option<u8>>,
+}
+
+/// The one reading of a wrong answer, where its readings agree on it: the misconception
+/// and why. None when there is none, or more than one (then nothing is named: a
+/// mistake is named only when the answer shows it and no other).
+fn one_reading(
+    readings: &[(Option<Misconception>, String)],
+) -> Option<(Option<Misconception>, String)> {
+    let (first, rest) = readings.split_first()?;
+    rest.iter()
+        .all(|(m, _)| m.is_some() && *m == first.0)
+        .then(|| first.clone())
+}
+
+/// How numbers with a thousands separator were read: as one number each (`taken`), or
+/// (a comma that could be either) as the separator between two values.
+fn grouped_note(grouped: &[String], taken: bool) -> String {
+    let list = grouped.join(", ");
+    let one: String = grouped
+        .first()
+        .map(|g| {
+            g.chars()
+                .filter(|c| c.is_ascii_digit() || *c == '.')
+                .collect()
+        })
+        .unwrap_or_default();
+    if taken {
+        format!("{list} read as one number, {one}: the separator between groups of three digits")
+    } else {
+        format!("{list} read as two values, the comma between them; for one number write {one}")
+    }
+}
+
+/// A mark with a note on how its numbers were read, after the echo's first sentence.
+fn with_note(mut m: Mark, note: Option<String>) -> Mark {
+    if let Some(n) = note
+        && let Some(i) = m.feedback.find(". ")
+    {
+        m.feedback.insert_str(i, &format!(" ({n})"));
+    }
+    m
 }
 
 /// Typed input in a question's shape.

@@ -1,8 +1,30 @@
-//! Marking a function of t on its samples, with free constants fitted by least squares.
+//! Marking a function of t on its samples, with free constants in any form (see
+//! [`super::family`]).
 
-use super::mark::{CLOSE_NOTE, FUNCTION_TOLERANCE_FACTOR, Mark, Verdict};
+use super::family::{
+    Constants, Fit, complex_fit, fit_error, is_linear, linear_fit, nonlinear_fit, real_samples,
+};
+use super::mark::{FUNCTION_TOLERANCE_FACTOR, Mark, Verdict};
 use crate::practice::answer::{Answer, ExpressionAnswer, Function, ParseError, UnitKind};
 use crate::practice::question::{CLOSE_TOLERANCE, Misconception, Question};
+use num_complex::Complex64;
+
+/// The sentence of a function that is close: never "give 3 significant figures" (an
+/// expression has many numbers, and they may all have three).
+const CLOSE_FUNCTION: &str = "Close, but not right: a number in it is off by more than rounding to 3 significant figures allows; carry more figures through the working.";
+
+/// A student's family of functions, once its constants are understood.
+enum Family {
+    /// Linear in real parameters: the value with them 0, and what each multiplies.
+    Linear {
+        g0: Vec<f64>,
+        columns: Vec<Vec<f64>>,
+    },
+    /// Judged by [`nonlinear_fit`] (no value at zero constants to compare traps with).
+    Nonlinear(Fit),
+    /// Linear in complex constants.
+    Complex(Fit),
+}
 
 impl Question {
     /// Marks a function of t against `e` on its samples.
@@ -16,16 +38,14 @@ impl Question {
     /// to 3 figures, can be off by 0.7% of the amplitude), close within
     /// [`CLOSE_TOLERANCE`].
     ///
-    /// With free constants (`e.basis` not empty) the student's answer must be linear in
-    /// its constants (A, B, c1 …), and its family must equal `values + span(basis)`:
-    /// its value with every constant 0 differs from `values` by a member of the span,
-    /// each function its constants multiply is in the span, and each basis function is
-    /// in the span of the student's (so too few constants is wrong). Membership is by
-    /// least squares weighted by the scale above. Equivalent forms (a·cos + b·sin,
-    /// R·cos(ωt − φ), R·sin(ωt + θ), other names or orders of constants) are all right.
+    /// With free constants (`e.basis` not empty) the student's family must equal
+    /// `values + span(basis)`, whatever the form of its constants: linear (A, B, c1, …),
+    /// amplitude and phase (R, δ), or complex (A e^(λt) + B e^(λ̄t), Re(A e^(λt)) with A
+    /// complex); see [`super::family`]. Too few constants is wrong.
     ///
     /// A wrong answer is matched against the question's traps that are functions of t
-    /// (sampled at the same times, with their own basis), then against `−values` (`sign`).
+    /// (sampled at the same times, with their own basis), then against `−values` (`sign`);
+    /// a general solution that is x_p alone has its transient dropped.
     pub fn check_function(&self, e: &ExpressionAnswer, f: &Function) -> Result<Mark, ParseError> {
         if let Some(u) = f.unit
             && !UnitKind::Length.accepts(u.dimension)
@@ -43,40 +63,7 @@ impl Question {
                 f.constants.join(", ")
             )));
         }
-        let sample = |c: &[f64]| -> Result<Vec<f64>, ParseError> {
-            times.iter().map(|&t| f.at(t, c)).collect()
-        };
-        let zeros = vec![0.0; k];
-        let g0 = sample(&zeros)?;
-        let mut columns = Vec::with_capacity(k);
-        for j in 0..k {
-            let mut c = zeros.clone();
-            c[j] = 1.0;
-            let gj = sample(&c)?;
-            columns.push(gj.iter().zip(&g0).map(|(a, b)| a - b).collect::<Vec<f64>>());
-        }
-        // Linear in its constants: two other choices of them agree with g0 + Σ c·h.
-        for trial in [0.7, -2.3] {
-            let c: Vec<f64> = (0..k).map(|j| trial * (1.0 + 0.37 * j as f64)).collect();
-            let got = sample(&c)?;
-            let scale = got.iter().chain(&g0).fold(0.0f64, |m, x| m.max(x.abs()))
-                + columns
-                    .iter()
-                    .zip(&c)
-                    .map(|(h, cj)| cj.abs() * h.iter().fold(0.0f64, |m, x| m.max(x.abs())))
-                    .sum::<f64>();
-            let linear = got.iter().enumerate().all(|(i, g)| {
-                let want = g0[i] + columns.iter().zip(&c).map(|(h, cj)| cj * h[i]).sum::<f64>();
-                (g - want).abs() <= 1e-7 * scale.max(1e-300)
-            });
-            if !linear {
-                return Err(ParseError::new(
-                    "write each free constant as a multiplier, as in \
-                     e^(−t)(A cos(2.83t) + B sin(2.83t)): the constants must not sit inside \
-                     cos, sin or a power",
-                ));
-            }
-        }
+        let tol = self.tolerance * FUNCTION_TOLERANCE_FACTOR;
         let read_as = f.text();
         let echo = format!("Read as x(t) = {read_as}.");
         let mark = |verdict: Verdict, misconception: Option<Misconception>, feedback: String| {
@@ -88,29 +75,51 @@ impl Question {
                 feedback,
             })
         };
-        let diff: Vec<f64> = g0.iter().zip(values).map(|(g, v)| g - v).collect();
-        let mut error = fit_error(times, values, &diff, &e.basis);
-        let mut too_few = false;
-        for h in &columns {
-            error = error.max(fit_error(times, h, h, &e.basis));
-        }
-        for b in &e.basis {
-            let r = fit_error(times, b, b, &columns);
-            if r > self.tolerance * FUNCTION_TOLERANCE_FACTOR {
-                too_few = true;
-            }
-            error = error.max(r);
-        }
-        let tol = self.tolerance * FUNCTION_TOLERANCE_FACTOR;
-        if error <= tol {
-            return mark(
+        let right = || {
+            mark(
                 Verdict::Right,
                 None,
                 format!("{echo} Right: x(t) = {}.", e.text),
-            );
+            )
+        };
+        // The forms its constants may take, in turn; the first that fits is right, else
+        // the first that applies is marked.
+        let mut first: Option<(Family, Fit)> = None;
+        for family in self.families(f, e, times, values, tol)? {
+            let fit = match &family {
+                Family::Linear { g0, columns } => {
+                    linear_fit(times, values, &e.basis, g0, columns, tol)
+                }
+                Family::Nonlinear(fit) | Family::Complex(fit) => *fit,
+            };
+            if fit.error <= tol {
+                return right();
+            }
+            if first.is_none() {
+                first = Some((family, fit));
+            }
         }
-        if too_few {
+        let Some((family, fit)) = first else {
+            return Err(self.unreal(f, times, values, tol));
+        };
+        if fit.too_few {
             let need = e.basis.len();
+            // x_p alone, where the transient belongs: the transient dropped.
+            if let Family::Linear { g0, columns } = &family
+                && columns.is_empty()
+                && linear_fit(times, values, &[], g0, &[], tol).error <= tol
+            {
+                let m = Misconception::TransientDropped;
+                return mark(
+                    Verdict::Wrong,
+                    Some(m),
+                    format!(
+                        "{echo} Not right. {} See {}.",
+                        m.explanation(),
+                        self.lesson_for(m)
+                    ),
+                );
+            }
             return mark(
                 Verdict::Wrong,
                 None,
@@ -131,118 +140,171 @@ impl Question {
                 ),
             );
         }
-        // A trap that is a function of t, sampled at the answer's times.
-        let trap = self.traps.iter().find(|t| match &t.answer {
-            Answer::Expression(te) if te.values.len() >= n && te.times.len() >= n => {
-                let d: Vec<f64> = g0.iter().zip(&te.values).map(|(g, v)| g - v).collect();
-                fit_error(times, &te.values[..n], &d, &te.basis) <= tol
+        if let Family::Linear { g0, columns } = &family {
+            // A trap that is a function of t, sampled at the answer's times: the same
+            // family as the trap's.
+            let trap = self.traps.iter().find(|t| match &t.answer {
+                Answer::Expression(te) if te.values.len() >= n && te.times.len() >= n => {
+                    let basis: Vec<Vec<f64>> = te
+                        .basis
+                        .iter()
+                        .map(|b| b[..n.min(b.len())].to_vec())
+                        .collect();
+                    linear_fit(times, &te.values[..n], &basis, g0, columns, tol).error <= tol
+                }
+                _ => false,
+            });
+            if let Some(trap) = trap {
+                let pointer = trap
+                    .misconception
+                    .map(|m| format!(" See {}.", self.lesson_for(m)))
+                    .unwrap_or_default();
+                return mark(
+                    Verdict::Wrong,
+                    trap.misconception,
+                    format!("{echo} Not right. {}{pointer}", trap.explanation),
+                );
             }
-            _ => false,
-        });
-        if let Some(trap) = trap {
-            let pointer = trap
-                .misconception
-                .map(|m| format!(" See {}.", self.lesson_for(m)))
-                .unwrap_or_default();
-            return mark(
-                Verdict::Wrong,
-                trap.misconception,
-                format!("{echo} Not right. {}{pointer}", trap.explanation),
-            );
         }
-        if error <= tol.max(CLOSE_TOLERANCE) {
-            return mark(Verdict::Close, None, format!("{echo} {CLOSE_NOTE}"));
+        if fit.error <= tol.max(CLOSE_TOLERANCE) {
+            return mark(Verdict::Close, None, format!("{echo} {CLOSE_FUNCTION}"));
         }
-        let negated: Vec<f64> = g0.iter().zip(values).map(|(g, v)| -g - v).collect();
-        if fit_error(times, values, &negated, &e.basis) <= tol {
-            let m = Misconception::Sign;
-            return mark(
-                Verdict::Wrong,
-                Some(m),
-                format!(
-                    "{echo} Not right. {} See {}.",
-                    m.explanation(),
-                    self.lesson_for(m)
-                ),
-            );
+        if let Family::Linear { g0, columns } = &family {
+            let negated: Vec<f64> = g0.iter().map(|g| -g).collect();
+            let flipped: Vec<Vec<f64>> = columns
+                .iter()
+                .map(|h| h.iter().map(|x| -x).collect())
+                .collect();
+            if linear_fit(times, values, &e.basis, &negated, &flipped, tol).error <= tol {
+                let m = Misconception::Sign;
+                return mark(
+                    Verdict::Wrong,
+                    Some(m),
+                    format!(
+                        "{echo} Not right. {} See {}.",
+                        m.explanation(),
+                        self.lesson_for(m)
+                    ),
+                );
+            }
         }
         mark(Verdict::Wrong, None, format!("{echo} Not right."))
     }
-}
 
-/// The scale a function's samples are judged on at each time: S + t·|x'(t)| (see
-/// [`Question::check_function`]).
-fn scales(times: &[f64], y: &[f64]) -> Vec<f64> {
-    let size = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let slope = |i: usize, j: usize| {
-        let dt = times[j] - times[i];
-        if dt.abs() > 0.0 {
-            ((y[j] - y[i]) / dt).abs()
+    /// The ways the student's constants may be read, each as a family: real constants,
+    /// then constants with real and imaginary parts (where the expression stays real),
+    /// then complex constants in a complex expression.
+    fn families(
+        &self,
+        f: &Function,
+        e: &ExpressionAnswer,
+        times: &[f64],
+        values: &[f64],
+        tol: f64,
+    ) -> Result<Vec<Family>, ParseError> {
+        let k = f.constants.len();
+        let mut out = Vec::new();
+        let modes: &[Constants] = if k == 0 {
+            &[Constants::Real]
         } else {
-            0.0
+            &[Constants::Real, Constants::Complex]
+        };
+        for &how in modes {
+            let params = how.count(k);
+            let sample = |c: &[f64]| real_samples(f, times, how, c);
+            let zeros = vec![0.0; params];
+            // Real at the trials (not only at 0, where A e^(λt) vanishes).
+            let real =
+                (0..2).all(|i| matches!(sample(&super::family::trial(i, params)), Ok(Some(_))));
+            let Some(g0) = sample(&zeros)? else { continue };
+            if !real && params > 0 {
+                continue;
+            }
+            let mut columns = Vec::with_capacity(params);
+            let mut all_real = true;
+            for j in 0..params {
+                let mut c = zeros.clone();
+                c[j] = 1.0;
+                match sample(&c)? {
+                    Some(gj) => columns.push(gj.iter().zip(&g0).map(|(a, b)| a - b).collect()),
+                    None => all_real = false,
+                }
+            }
+            if all_real && is_linear(&sample, &g0, &columns)? {
+                out.push(Family::Linear { g0, columns });
+            } else if let Some(fit) = nonlinear_fit(times, values, &e.basis, &sample, params, tol)?
+            {
+                out.push(Family::Nonlinear(fit));
+            }
         }
-    };
-    (0..y.len())
-        .map(|i| {
-            let left = if i > 0 { slope(i - 1, i) } else { 0.0 };
-            let right = if i + 1 < y.len() {
-                slope(i, i + 1)
-            } else {
-                0.0
+        // Complex constants in a complex expression, linear in them.
+        if k > 0 {
+            let at = |c: &[Complex64]| -> Result<Vec<Complex64>, ParseError> {
+                times.iter().map(|&t| f.at_complex(t, c)).collect()
             };
-            size + times[i].abs() * left.max(right)
-        })
-        .collect()
-}
+            let zero = vec![Complex64::new(0.0, 0.0); k];
+            let g0 = at(&zero)?;
+            let mut columns = Vec::with_capacity(k);
+            for j in 0..k {
+                let mut c = zero.clone();
+                c[j] = Complex64::new(1.0, 0.0);
+                columns.push(
+                    at(&c)?
+                        .iter()
+                        .zip(&g0)
+                        .map(|(a, b)| a - b)
+                        .collect::<Vec<_>>(),
+                );
+            }
+            let trial: Vec<Complex64> = (0..k)
+                .map(|j| Complex64::new(0.7 + 0.3 * j as f64, -1.1 + 0.4 * j as f64))
+                .collect();
+            let got = at(&trial)?;
+            let scale = got
+                .iter()
+                .chain(&g0)
+                .fold(0.0f64, |m, z| m.max(z.norm()))
+                .max(1e-300);
+            let linear = got.iter().enumerate().all(|(i, z)| {
+                let want = g0[i]
+                    + columns
+                        .iter()
+                        .zip(&trial)
+                        .map(|(h, c)| h[i] * c)
+                        .sum::<Complex64>();
+                (z - want).norm() <= 1e-7 * scale
+            });
+            let complex = g0
+                .iter()
+                .chain(&got)
+                .any(|z| z.im.abs() > 1e-9 * z.re.abs().max(1e-12));
+            if linear && complex {
+                out.push(Family::Complex(complex_fit(
+                    times, values, &e.basis, &g0, &columns, tol,
+                )));
+            }
+        }
+        Ok(out)
+    }
 
-/// How far `target` is from the span of `columns`, on the scale of `reference`: the
-/// largest |residual|/scale over the samples after a least-squares fit weighted by
-/// 1/scale. 0 for a perfect fit; infinite when the reference is zero and the target not.
-fn fit_error(times: &[f64], reference: &[f64], target: &[f64], columns: &[Vec<f64>]) -> f64 {
-    let scale = scales(times, reference);
-    let n = target.len().min(scale.len());
-    let floor = scale.iter().fold(0.0f64, |m, s| m.max(*s)) * 1e-12;
-    let w: Vec<f64> = scale[..n]
-        .iter()
-        .map(|s| if *s > floor && *s > 0.0 { 1.0 / s } else { 0.0 })
-        .collect();
-    // Weighted residual r = W·target − projection onto span(W·columns), by modified
-    // Gram–Schmidt (columns that add nothing new are skipped).
-    let mut r: Vec<f64> = (0..n).map(|i| target[i] * w[i]).collect();
-    let mut basis: Vec<Vec<f64>> = Vec::new();
-    let norm_of = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
-    for c in columns {
-        let mut q: Vec<f64> = (0..n)
-            .map(|i| c.get(i).copied().unwrap_or(0.0) * w[i])
+    /// Why a function of t with no real reading is refused: a complex x_p whose real part
+    /// is the answer wants its Re(…), anything else is not a real function of t.
+    fn unreal(&self, f: &Function, times: &[f64], values: &[f64], tol: f64) -> ParseError {
+        let zeros = vec![Complex64::new(0.0, 0.0); f.constants.len()];
+        let re: Option<Vec<f64>> = times
+            .iter()
+            .map(|&t| f.at_complex(t, &zeros).ok().map(|z| z.re))
             .collect();
-        let original = norm_of(&q);
-        for b in &basis {
-            let dot: f64 = q.iter().zip(b).map(|(x, y)| x * y).sum();
-            for (x, y) in q.iter_mut().zip(b) {
-                *x -= dot * y;
+        if let Some(re) = re {
+            let diff: Vec<f64> = re.iter().zip(values).map(|(a, b)| a - b).collect();
+            if f.constants.is_empty() && fit_error(times, values, &diff, &[]) <= tol {
+                return ParseError::new(
+                    "that is complex, and its real part is right: x_p is the real part, so write Re(…) around it",
+                );
             }
         }
-        let left = norm_of(&q);
-        if original > 0.0 && left > 1e-9 * original {
-            for x in &mut q {
-                *x /= left;
-            }
-            basis.push(q);
-        }
+        ParseError::new(
+            "your expression is not a real function of t (it has an i in it): take its real part, Re(…), or write it with cos and sin",
+        )
     }
-    for b in &basis {
-        let dot: f64 = r.iter().zip(b).map(|(x, y)| x * y).sum();
-        for (x, y) in r.iter_mut().zip(b) {
-            *x -= dot * y;
-        }
-    }
-    let mut worst = 0.0f64;
-    for i in 0..n {
-        if w[i] > 0.0 {
-            worst = worst.max(r[i].abs());
-        } else if target[i].abs() > 0.0 && scale[i] == 0.0 {
-            return f64::INFINITY;
-        }
-    }
-    worst
 }

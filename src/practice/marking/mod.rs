@@ -2,12 +2,14 @@
 //! the misconception a wrong answer shows; functions of t judged on samples; a lesson's
 //! checkpoint marked.
 //!
-//! Direction: `mark` ← `check`, `function`, `checkpoint`
+//! Direction: `mark`, `family` ← `reason` ← `check`, `function`, `checkpoint`
 
 pub mod check;
 pub mod checkpoint;
+mod family;
 mod function;
 pub mod mark;
+mod reason;
 
 pub use check::Given;
 pub use mark::{CLOSE_NOTE, FUNCTION_TOLERANCE_FACTOR, Mark, Verdict};

@@ -575,22 +575,7 @@ fn setup(p: &Practice, theme: &Theme, cols: usize) -> Content {
 
 /// A named mistake in words.
 pub fn misconception_words(m: Misconception) -> &'static str {
-    match m {
-        Misconception::NaturalForResonant => "ω0 given for ω_r",
-        Misconception::DampedForResonant => "ω_d given for ω_r",
-        Misconception::NaturalForDamped => "ω0 given for ω_d",
-        Misconception::ResonantForNatural => "ω_r given for ω0",
-        Misconception::Sign => "the right size with the wrong sign",
-        Misconception::Hertz => "f = ω/2π and ω confused",
-        Misconception::DegreesRadians => "degrees and radians confused",
-        Misconception::ArctanQuadrant => "arctan without the +π past ω0",
-        Misconception::BOverMForP => "b/m used where p = b/(2m)",
-        Misconception::Squared => "a square given for its root",
-        Misconception::ForgotMass => "F0/k and F0/m confused",
-        Misconception::SwappedConstants => "c1 and c2 swapped",
-        Misconception::PhaseLead => "a phase lead given for a lag",
-        Misconception::PowerAtResonant => "ω_r given where the power peaks (at ω0)",
-    }
+    m.short()
 }
 
 fn marked_title(round: &ExamRound) -> String {
