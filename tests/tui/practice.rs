@@ -860,18 +860,19 @@ fn with_question(q: resonance::practice::Question) -> App {
     a
 }
 
-/// A near miss is "close", said without the answer, and the answer stays to be fixed.
+/// A near miss rounded to two figures is "close", said without the answer, and the
+/// answer stays to be fixed.
 #[test]
 fn a_close_answer_is_told_to_check_its_rounding() {
     use resonance::practice::{Topic, build};
     let mut a = with_question(build(Topic::ResonantFrequency, &Params::airplane_w()));
-    typed(&mut a, "2.63 rad/s");
+    typed(&mut a, "2.6 rad/s");
     key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
     let s = screen(&a);
-    assert!(s.contains("Read as 2.63 rad/s."), "{s}");
+    assert!(s.contains("Read as 2.6 rad/s."), "{s}");
     assert!(s.contains("Close — check your"), "{s}");
     assert!(
-        s.contains("> 2.63 rad/s "),
+        s.contains("> 2.6 rad/s "),
         "the answer stays in the box:\n{s}"
     );
     let score = a.practice.as_ref().unwrap().session.score();
