@@ -441,15 +441,10 @@ impl<W: Write> Session<W> {
 
     /// Types `text` into the answer box, as the keys would, and hands it in.
     fn practice_answer(&mut self, text: &str) {
-        let typed = self
-            .app
-            .practice
-            .as_ref()
-            .map_or(0, |p| p.input.len());
+        let typed = self.app.practice.as_ref().map_or(0, |p| p.input.len());
         self.retype(typed, text);
         if self.app.practice.as_ref().is_some_and(|p| {
-            matches!(p.feedback, Some(Feedback::Note(_)))
-                && p.input.len() < text.chars().count()
+            matches!(p.feedback, Some(Feedback::Note(_))) && p.input.len() < text.chars().count()
         }) {
             // Too long to type: the note says so, and nothing is handed in.
             return;

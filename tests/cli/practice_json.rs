@@ -362,11 +362,11 @@ fn mark_json_gives_one_object_per_question_in_the_contract_s_order() {
         };
         assert_eq!(m["misconception"], named, "{m}");
     }
+    // Typed to six figures, 1% off: close, and never told to give three figures.
+    let feedback = marks[close]["feedback"].as_str().unwrap();
     assert!(
-        marks[close]["feedback"]
-            .as_str()
-            .unwrap()
-            .contains("check your rounding")
+        feedback.contains("Close, but not right") && !feedback.contains("give 3 significant"),
+        "{feedback}"
     );
     // Field order as the contract spells it.
     let first = &text[..text.find("},{").unwrap()];

@@ -1444,34 +1444,62 @@ fn distance(q: &Question, trap: &Answer) -> f64 {
         }
         (Answer::Numbers(e), Answer::Numbers(t)) => {
             assert_eq!(e.len(), t.len(), "{}", q.prompt);
-            let big = e.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            // The constants of x_c on the scale of the larger; A and ω each on its own.
+            let big = if q.topic == Topic::Constants {
+                e.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+            } else {
+                0.0
+            };
             e.iter()
                 .zip(t)
                 .map(|(e, t)| (t - e).abs() / e.abs().max(0.1 * big))
                 .fold(0.0, f64::max)
         }
-        // Functions of t: the largest difference on the samples, on the answer's scale.
+        // Functions of t: the largest difference on the samples, on the answer's scale;
+        // for a family, of its free functions too (each on its own scale).
         (Answer::Expression(e), Answer::Expression(t)) => {
             assert_eq!(e.times, t.times, "{}", q.prompt);
             let big = e.values.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            e.values
+            let values = e
+                .values
                 .iter()
                 .zip(&t.values)
                 .map(|(a, b)| (a - b).abs() / big)
-                .fold(0.0, f64::max)
+                .fold(0.0, f64::max);
+            let free = e
+                .basis
+                .iter()
+                .zip(&t.basis)
+                .map(|(u, w)| {
+                    let s = u.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                    u.iter()
+                        .zip(w)
+                        .map(|(a, b)| (a - b).abs() / s)
+                        .fold(0.0, f64::max)
+                })
+                .fold(0.0, f64::max);
+            values.max(free)
         }
         _ => 1.0,
     }
 }
 
 #[test]
-fn every_trap_is_more_than_two_percent_from_the_answer() {
+fn every_trap_is_clear_of_the_answer() {
     let mut named = std::collections::BTreeSet::new();
     for q in many() {
         for t in &q.traps {
             let d = distance(&q, &t.answer);
+            // A rounded intermediate is a rounding: near the answer is where it is.
+            if t.misconception == Some(resonance::practice::Misconception::RoundedIntermediate) {
+                assert!(d > 0.0, "{}: {}", q.prompt, t.explanation);
+                named.insert("rounded_intermediate");
+                continue;
+            }
+            // A family's own traps are more than 2% away (the wing is redrawn until they
+            // are); the common slips more than twice the tolerance.
             assert!(
-                d > 0.02,
+                d > 0.01,
                 "{}\ntrap {:?} ({}) is {d} from {:?}",
                 q.prompt,
                 t.answer,
@@ -1498,6 +1526,13 @@ fn every_trap_is_more_than_two_percent_from_the_answer() {
         "squared",
         "swapped_constants",
         "phase_lead",
+        "initial_conditions_on_cf",
+        "transient_dropped",
+        "missing_half",
+        "static_for_amplitude",
+        "energy_for_power",
+        "rule_of_thumb",
+        "rounded_intermediate",
     ] {
         assert!(named.contains(id), "some trap is tagged {id}: {named:?}");
     }

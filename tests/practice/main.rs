@@ -7,3 +7,4 @@ mod fuzz_corpus;
 mod parser;
 mod progress;
 mod session;
+mod slips;

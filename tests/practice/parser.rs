@@ -828,7 +828,14 @@ fn every_generic_misconception_is_named_for_a_wrong_answer_of_its_kind() {
         let scale = c1.abs().max(c2.abs());
         // Swapped constants are named whether the marker finds them itself or the question
         // carries them as a trap (which must then be tagged so).
-        if (c1 - c2).abs() > 0.05 * scale && (c1 + c2).abs() > 0.05 * scale {
+        // Named only where it is the one reading: not where the constants of x_c alone
+        // (another slip) happen to be the same two numbers swapped.
+        let another = q.traps.iter().any(|t| {
+            t.misconception != Some(M::SwappedConstants)
+                && matches!(&t.answer, Answer::Numbers(w)
+                    if (w[0] - c2).abs() <= 0.005 * scale && (w[1] - c1).abs() <= 0.005 * scale)
+        });
+        if (c1 - c2).abs() > 0.05 * scale && (c1 + c2).abs() > 0.05 * scale && !another {
             check(&q, format!("{c2}, {c1}"), M::SwappedConstants);
         }
     }

@@ -625,8 +625,9 @@ pub(super) fn constants(s: &Sheet, v: usize) -> Parts {
     );
     let (c0, c0v) = a.complementary.constants(a.params.x0, a.params.v0);
     let traps = vec![
-        trap(
+        named(
             &[c0, c0v],
+            Misconception::InitialConditionsOnCf,
             "Those constants fit x(0) and x'(0) with x_c alone: subtract x_p(0) and x_p'(0) first, since X = x_p + x_c.",
         ),
         named(

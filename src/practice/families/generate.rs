@@ -4,6 +4,7 @@
 
 use super::basics;
 use super::sheet::Sheet;
+pub use super::sheet::{TRAP_MARGIN, trap_distance};
 use super::wing::{Regime, wing};
 use crate::model::{Analysis, Params};
 use crate::practice::answer::Answer;
@@ -58,10 +59,6 @@ pub fn questions(seed: u64, count: usize) -> Vec<Question> {
     (0..count as u64).map(|i| question_at(seed, i)).collect()
 }
 
-/// How far apart two answers must be for a trap to count as a different answer: a
-/// student typing the trap is more than "close".
-pub const TRAP_MARGIN: f64 = 0.02;
-
 /// A fresh question on `topic`: a wing for the topic, a phrasing and (for topics that ask
 /// in several ways) a form, both chosen by `rng`. Wings on which a known wrong answer
 /// would come within [`TRAP_MARGIN`] of the right one are drawn again.
@@ -84,8 +81,10 @@ pub fn question_on(topic: Topic, rng: &mut Rng) -> Question {
         let Some(params) = super::papers::prepare(topic, variant, &params, rng) else {
             continue;
         };
-        let q = build_variant(topic, &params, variant);
+        let mut q = build_bare(topic, &params, variant);
         if traps_clear(&q) && answer_finite(&q) {
+            // The common slips join once the wing is chosen: they never send it back.
+            super::slips::add(&mut q, variant, &|w| build_bare(topic, w, variant));
             return q;
         }
         last = Some(q);
@@ -113,44 +112,6 @@ pub fn traps_clear(q: &Question) -> bool {
         .all(|t| trap_distance(&q.answer, &t.answer) > TRAP_MARGIN)
 }
 
-/// The relative distance between an answer and a trap: the largest relative difference of
-/// their parts (roots as complex numbers in the nearer order; the parts of a pair on the
-/// scale of the larger); infinite for answers of different shapes.
-pub fn trap_distance(answer: &Answer, trap: &Answer) -> f64 {
-    match (answer, trap) {
-        (Answer::Category(a), Answer::Category(b)) if a == b => 0.0,
-        (Answer::Numbers(e), Answer::Numbers(t)) if e.len() == t.len() => {
-            if e.len() == 4 {
-                let z = |v: &[f64], i: usize| num_complex::Complex64::new(v[2 * i], v[2 * i + 1]);
-                let d = |a: num_complex::Complex64, b: num_complex::Complex64| {
-                    (a - b).norm() / b.norm().max(1e-300)
-                };
-                let straight = d(z(t, 0), z(e, 0)).max(d(z(t, 1), z(e, 1)));
-                let crossed = d(z(t, 0), z(e, 1)).max(d(z(t, 1), z(e, 0)));
-                return straight.min(crossed);
-            }
-            let floor = 0.1 * e.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            e.iter()
-                .zip(t)
-                .map(|(&e, &t)| (t - e).abs() / e.abs().max(floor).max(1e-300))
-                .fold(0.0, f64::max)
-        }
-        (Answer::Expression(e), Answer::Expression(t)) if e.values.len() == t.values.len() => {
-            let scale = e
-                .values
-                .iter()
-                .fold(0.0f64, |m, v| m.max(v.abs()))
-                .max(1e-300);
-            e.values
-                .iter()
-                .zip(&t.values)
-                .map(|(a, b)| (a - b).abs() / scale)
-                .fold(0.0, f64::max)
-        }
-        _ => f64::INFINITY,
-    }
-}
-
 /// The question on `topic` for one wing, in its first phrasing. Public so a lesson can ask
 /// about its own setup.
 pub fn build(topic: Topic, params: &Params) -> Question {
@@ -158,8 +119,15 @@ pub fn build(topic: Topic, params: &Params) -> Question {
 }
 
 /// The question on `topic` for one wing; `variant` chooses the phrasing (and, for topics
-/// that ask in several ways, what is asked).
+/// that ask in several ways, what is asked). Its traps include the common slips.
 pub fn build_variant(topic: Topic, params: &Params, variant: usize) -> Question {
+    let mut q = build_bare(topic, params, variant);
+    super::slips::add(&mut q, variant, &|w| build_bare(topic, w, variant));
+    q
+}
+
+/// The question with its family's own traps only.
+fn build_bare(topic: Topic, params: &Params, variant: usize) -> Question {
     let a = Analysis::new(params);
     let s = Sheet::new(&a);
     let v = variant;

@@ -6,14 +6,17 @@
 //! - `basics`: the first ten topics.
 //! - `papers`: the question types beyond them (design, decrement, power, solutions as
 //!   functions of t, sine and constant drives).
+//! - `slips`: the common slips every topic where they can occur marks (p = b/m, F0/k for
+//!   A, ω0 for ω_d, a lead for the lag, the transient dropped …), once its wing is chosen.
 //! - [`generate`]: which topic comes next, and a question on it.
 //!
-//! Direction: `wing`, `sheet` ← `basics`, `papers` ← `generate`
+//! Direction: `wing`, `sheet` ← `basics`, `papers` ← `slips` ← `generate`
 
 mod basics;
 pub mod generate;
 mod papers;
 pub mod sheet;
+mod slips;
 pub mod wing;
 
 pub use generate::{build, question_at, question_on, questions};

@@ -13,7 +13,7 @@ use crate::practice::rng::Rng;
 use std::f64::consts::PI;
 
 /// How many forms (what is asked) each topic has; the phrasing is chosen separately.
-fn forms(topic: Topic) -> usize {
+pub(super) fn forms(topic: Topic) -> usize {
     match topic {
         Topic::CriticalDamping | Topic::LogDecrement | Topic::AveragePower => 3,
         Topic::PureResonance | Topic::SineDrive | Topic::ConstantDrive => 3,
@@ -275,7 +275,7 @@ fn also(u: &str, v: &str) -> String {
 }
 
 /// `u + v` for two expressions, folding a leading minus of `v`.
-fn plus(u: &str, v: &str) -> String {
+pub(super) fn plus(u: &str, v: &str) -> String {
     match (u, v) {
         ("0", _) => v.to_string(),
         (_, "0") => u.to_string(),
@@ -327,7 +327,7 @@ fn decay_text(rate: f64) -> String {
 }
 
 /// x_c with constants (numbers, or the letters A and B), written as a student would.
-fn transient_text(c: &Complementary, c1: Option<f64>, c2: Option<f64>) -> String {
+pub(super) fn transient_text(c: &Complementary, c1: Option<f64>, c2: Option<f64>) -> String {
     let inner = |u: &str, w: &str| -> String {
         match (c1, c2) {
             (Some(x), Some(y)) => combine(&[(x, u.to_string()), (y, w.to_string())]),
@@ -368,7 +368,7 @@ fn transient_text(c: &Complementary, c1: Option<f64>, c2: Option<f64>) -> String
 }
 
 /// The basis functions of x_c at t.
-fn basis_at(c: &Complementary, t: f64) -> (f64, f64) {
+pub(super) fn basis_at(c: &Complementary, t: f64) -> (f64, f64) {
     match *c {
         Complementary::Underdamped { p, omega_d } => {
             let e = (-p * t).exp();
@@ -385,7 +385,7 @@ fn basis_at(c: &Complementary, t: f64) -> (f64, f64) {
 }
 
 /// 64 times over about two drive periods and the transient.
-fn sample_times(a: &Analysis, omega: f64) -> Vec<f64> {
+pub(super) fn sample_times(a: &Analysis, omega: f64) -> Vec<f64> {
     let free = a.damped_frequency.unwrap_or(0.0).max(a.omega0).max(1e-3);
     let mut span = 2.0 * 2.0 * PI / free;
     if omega > 0.0 {
@@ -401,7 +401,7 @@ fn sample_times(a: &Analysis, omega: f64) -> Vec<f64> {
     (0..64).map(|i| span * f64::from(i) / 63.0).collect()
 }
 
-fn expression(
+pub(super) fn expression(
     text: String,
     times: Vec<f64>,
     f: impl Fn(f64) -> f64,
@@ -465,15 +465,15 @@ fn steady_traps(a: &Analysis, xp: &Steady, times: &[f64]) -> Vec<Trap> {
 /// The steady response to F0·trig(ωt): x_p = A·trig(ωt − φ) (trig = cos or sin), its text,
 /// and (x_p(0), x_p'(0)).
 #[derive(Debug, Clone, Copy)]
-struct Steady {
-    amp: f64,
-    phi: f64,
-    omega: f64,
-    sine: bool,
+pub(super) struct Steady {
+    pub(super) amp: f64,
+    pub(super) phi: f64,
+    pub(super) omega: f64,
+    pub(super) sine: bool,
 }
 
 impl Steady {
-    fn of(a: &Analysis, sine: bool) -> Steady {
+    pub(super) fn of(a: &Analysis, sine: bool) -> Steady {
         let (amp, phi) = (a.amplitude().unwrap_or(f64::NAN), a.phase().unwrap_or(0.0));
         // A lag of exactly π (undamped, above ω0) is a sign: −A·trig(ωt).
         let (amp, phi) = if phi == PI { (-amp, 0.0) } else { (amp, phi) };
@@ -485,18 +485,18 @@ impl Steady {
         }
     }
 
-    fn at(&self, t: f64) -> f64 {
+    pub(super) fn at(&self, t: f64) -> f64 {
         let arg = self.omega * t - self.phi;
         self.amp * if self.sine { arg.sin() } else { arg.cos() }
     }
 
-    fn rate_at(&self, t: f64) -> f64 {
+    pub(super) fn rate_at(&self, t: f64) -> f64 {
         let arg = self.omega * t - self.phi;
         self.amp * self.omega * if self.sine { arg.cos() } else { -arg.sin() }
     }
 
     /// The text of a response with a negative phase (a lead): `A cos(ωt + φ)`.
-    fn text_lead(&self) -> String {
+    pub(super) fn text_lead(&self) -> String {
         let trig = if self.sine { "sin" } else { "cos" };
         combine(&[(
             self.amp,
@@ -504,7 +504,7 @@ impl Steady {
         )])
     }
 
-    fn text(&self) -> String {
+    pub(super) fn text(&self) -> String {
         if self.omega == 0.0 {
             return n5(self.amp * self.phi.cos());
         }
@@ -538,7 +538,7 @@ fn full_motion(a: &Analysis, sine: bool) -> (String, Curve, (f64, f64)) {
     (text, f, (c1, c2))
 }
 
-fn basis_samples(c: &Complementary, times: &[f64]) -> Vec<Vec<f64>> {
+pub(super) fn basis_samples(c: &Complementary, times: &[f64]) -> Vec<Vec<f64>> {
     vec![
         times.iter().map(|&t| basis_at(c, t).0).collect(),
         times.iter().map(|&t| basis_at(c, t).1).collect(),
@@ -1237,8 +1237,9 @@ fn energy_per_cycle(s: &Sheet, v: usize) -> Parts {
         num(e)
     );
     let traps = vec![
-        trap(
+        named(
             &[2.0 * e],
+            Misconception::MissingHalf,
             "That is 2π·b·ω·A²: the mean of sin² over a cycle is ½, so the energy is π·b·ω·A².",
         ),
         trap(
@@ -1284,8 +1285,9 @@ fn average_power(s: &Sheet, v: usize) -> Parts {
                 n5(amp),
                 num(pw)
             );
-            let traps = vec![trap(
+            let traps = vec![named(
                 &[b * w * w * amp * amp],
+                Misconception::MissingHalf,
                 "That is b·ω²·A², the peak power of the damper; over a cycle the mean of sin² is ½.",
             )];
             (prompt, numbers(&[pw]), hints, solution, traps)
@@ -1359,8 +1361,9 @@ fn average_power(s: &Sheet, v: usize) -> Parts {
                 let ar = a.amplitude_at(wr).unwrap_or(0.0);
                 0.5 * b * wr * wr * ar * ar
             });
-            let mut traps = vec![trap(
+            let mut traps = vec![named(
                 &[f0 * f0 / b],
+                Misconception::MissingHalf,
                 "That is F0²/b; the mean of cos² over a cycle is ½, so P_max = F0²/(2b).",
             )];
             if let Some(pr) = at_wr {

@@ -173,3 +173,45 @@ pub(super) fn case_sentence(s: &Sheet) -> String {
         }
     }
 }
+
+/// How far apart two answers must be for a trap to count as a different answer: a
+/// student typing the trap is more than "close".
+pub const TRAP_MARGIN: f64 = 0.02;
+
+/// The relative distance between an answer and a trap: the largest relative difference of
+/// their parts (roots as complex numbers in the nearer order; the parts of a pair on the
+/// scale of the larger); infinite for answers of different shapes.
+pub fn trap_distance(answer: &Answer, trap: &Answer) -> f64 {
+    match (answer, trap) {
+        (Answer::Category(a), Answer::Category(b)) if a == b => 0.0,
+        (Answer::Numbers(e), Answer::Numbers(t)) if e.len() == t.len() => {
+            if e.len() == 4 {
+                let z = |v: &[f64], i: usize| num_complex::Complex64::new(v[2 * i], v[2 * i + 1]);
+                let d = |a: num_complex::Complex64, b: num_complex::Complex64| {
+                    (a - b).norm() / b.norm().max(1e-300)
+                };
+                let straight = d(z(t, 0), z(e, 0)).max(d(z(t, 1), z(e, 1)));
+                let crossed = d(z(t, 0), z(e, 1)).max(d(z(t, 1), z(e, 0)));
+                return straight.min(crossed);
+            }
+            let floor = 0.1 * e.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            e.iter()
+                .zip(t)
+                .map(|(&e, &t)| (t - e).abs() / e.abs().max(floor).max(1e-300))
+                .fold(0.0, f64::max)
+        }
+        (Answer::Expression(e), Answer::Expression(t)) if e.values.len() == t.values.len() => {
+            let scale = e
+                .values
+                .iter()
+                .fold(0.0f64, |m, v| m.max(v.abs()))
+                .max(1e-300);
+            e.values
+                .iter()
+                .zip(&t.values)
+                .map(|(a, b)| (a - b).abs() / scale)
+                .fold(0.0, f64::max)
+        }
+        _ => f64::INFINITY,
+    }
+}

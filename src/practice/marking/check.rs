@@ -121,7 +121,7 @@ impl Question {
                 return Ok(mark(
                     Verdict::Close,
                     named,
-                    format!("{echo} Close, but not right: {why}{pointer}"),
+                    format!("{echo} Close, but not right. {why}{pointer}"),
                 ));
             }
             return Ok(mark(
@@ -353,7 +353,7 @@ impl Question {
     /// - two numbers of one kind (constants): `swapped_constants` (e2, e1), then `sign`
     ///   (either or both negated); roots: `sign` (the real parts negated).
     ///
-    /// A candidate that is itself within the tolerance of the answer is skipped.
+    /// A candidate within 2% of the answer is skipped: there it could be a rounding.
     pub fn generic_misconception(&self, given: &Given) -> Option<Misconception> {
         let Answer::Numbers(e) = &self.answer else {
             return None;
@@ -396,11 +396,14 @@ impl Question {
             _ => {}
         }
         let tol = self.tolerance;
+        // Found from the answer alone, a candidate is a reading only where it lies clear
+        // of the answer (near 1, a square is the answer within rounding).
+        let margin = tol.max(CLOSE_TOLERANCE);
         candidates.into_iter().find_map(|(m, cand)| {
             let differs = cand
                 .iter()
                 .zip(e)
-                .any(|(c, e)| (c - e).abs() > tol * e.abs().max(1e-300));
+                .any(|(c, e)| (c - e).abs() > margin * e.abs().max(1e-300));
             let candidate = Answer::Numbers(cand);
             (differs && self.error(&candidate, given).is_some_and(|r| r <= tol)).then_some(m)
         })
@@ -578,8 +581,14 @@ impl Question {
                 Some(straight.min(crossed))
             }
             (Answer::Numbers(e), Given::Numbers(x)) if e.len() == x.len() => {
+                // On the scale of the question's own constants, so that a trap of zeros
+                // (x(0) = x'(0) = 0 fitted to x_c alone) is not near every small answer.
                 let floor = if self.topic == Topic::Constants {
-                    0.1 * e.iter().fold(0.0f64, |m, v| m.max(v.abs()))
+                    let own = match &self.answer {
+                        Answer::Numbers(a) if a.len() == e.len() => a,
+                        _ => e,
+                    };
+                    0.1 * own.iter().chain(e).fold(0.0f64, |m, v| m.max(v.abs()))
                 } else {
                     0.0
                 };

@@ -102,6 +102,50 @@ impl Question {
         let Some((family, fit)) = first else {
             return Err(self.unreal(f, times, values, tol));
         };
+        // The traps that are functions of t, sampled at the answer's times: the same
+        // family as the trap's. A mistake is named only when it is the one reading.
+        if let Family::Linear { g0, columns } = &family {
+            let found: Vec<&crate::practice::question::Trap> = self
+                .traps
+                .iter()
+                .filter(|t| match &t.answer {
+                    Answer::Expression(te) if te.values.len() >= n && te.times.len() >= n => {
+                        let basis: Vec<Vec<f64>> = te
+                            .basis
+                            .iter()
+                            .map(|b| b[..n.min(b.len())].to_vec())
+                            .collect();
+                        linear_fit(times, &te.values[..n], &basis, g0, columns, tol).error <= tol
+                    }
+                    _ => false,
+                })
+                .collect();
+            if let Some(first) = found.first() {
+                let agree = found
+                    .iter()
+                    .all(|t| t.misconception.is_some() && t.misconception == first.misconception);
+                if agree {
+                    let pointer = first
+                        .misconception
+                        .map(|m| format!(" See {}.", self.lesson_for(m)))
+                        .unwrap_or_default();
+                    return mark(
+                        Verdict::Wrong,
+                        first.misconception,
+                        format!("{echo} Not right. {}{pointer}", first.explanation),
+                    );
+                }
+                let list: Vec<&str> = found.iter().map(|t| t.explanation.as_str()).collect();
+                return mark(
+                    Verdict::Wrong,
+                    None,
+                    format!(
+                        "{echo} Not right. It fits more than one mistake, so none is named: {}",
+                        list.join(" Or: ")
+                    ),
+                );
+            }
+        }
         if fit.too_few {
             let need = e.basis.len();
             // x_p alone, where the transient belongs: the transient dropped.
@@ -139,32 +183,6 @@ impl Question {
                     }
                 ),
             );
-        }
-        if let Family::Linear { g0, columns } = &family {
-            // A trap that is a function of t, sampled at the answer's times: the same
-            // family as the trap's.
-            let trap = self.traps.iter().find(|t| match &t.answer {
-                Answer::Expression(te) if te.values.len() >= n && te.times.len() >= n => {
-                    let basis: Vec<Vec<f64>> = te
-                        .basis
-                        .iter()
-                        .map(|b| b[..n.min(b.len())].to_vec())
-                        .collect();
-                    linear_fit(times, &te.values[..n], &basis, g0, columns, tol).error <= tol
-                }
-                _ => false,
-            });
-            if let Some(trap) = trap {
-                let pointer = trap
-                    .misconception
-                    .map(|m| format!(" See {}.", self.lesson_for(m)))
-                    .unwrap_or_default();
-                return mark(
-                    Verdict::Wrong,
-                    trap.misconception,
-                    format!("{echo} Not right. {}{pointer}", trap.explanation),
-                );
-            }
         }
         if fit.error <= tol.max(CLOSE_TOLERANCE) {
             return mark(Verdict::Close, None, format!("{echo} {CLOSE_FUNCTION}"));

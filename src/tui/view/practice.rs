@@ -347,7 +347,12 @@ fn answer_lines(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Lin
     );
     // What was typed, as typed (no typesetting of its minus signs), with its cursor.
     let mut spans = vec![Span::styled(" > ", theme.heading())];
-    spans.extend(super::edit_spans(&p.input, cols.saturating_sub(3), false, theme));
+    spans.extend(super::edit_spans(
+        &p.input,
+        cols.saturating_sub(3),
+        false,
+        theme,
+    ));
     lines.push(Line::from(spans));
     lines
 }
