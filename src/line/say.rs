@@ -389,18 +389,21 @@ pub fn record(p: &Practice) -> Vec<String> {
         .filter(|s| s.tried)
         .map(|s| {
             format!(
-                "{}: {} tried, {} right first time, mastery {} of 100.",
+                "{}: {} tried, {} right first time, mastery {} of 100 ({}).",
                 s.topic.label(),
                 s.attempts,
                 s.right_first_time,
-                s.mastery
+                s.mastery,
+                s.level()
             )
         })
         .collect();
     if tried.is_empty() {
         out.push("Nothing tried yet.".to_string());
+    } else {
+        out.extend(tried);
+        out.push(crate::practice::records::schedule::SCALE.to_string());
     }
-    out.extend(tried);
     out.extend(
         words::record_notes(p)
             .into_iter()

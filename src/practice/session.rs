@@ -275,10 +275,14 @@ impl PracticeSession {
         self.progress = Progress::default();
     }
 
-    /// Moves on to a question on `topic` (for "practise your weakest topic").
+    /// Moves on to a question on `topic` (for "practise your weakest topic", or review):
+    /// in place of the current question where it was never touched, so that the first
+    /// question of a review is question 1.
     pub fn next_on(&mut self, topic: Topic) -> &Question {
         self.settle();
-        self.index += 1;
+        if !self.is_untouched() {
+            self.index += 1;
+        }
         let mut rng = Rng::for_item(self.seed ^ TOPIC_SALT, self.index);
         self.question = generate::question_on(topic, &mut rng);
         self.progress = Progress::default();

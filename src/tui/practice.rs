@@ -631,6 +631,7 @@ impl Practice {
         }
         if self.show_record {
             self.show_record = false;
+            self.scroll = Scroll::Line(0);
             return false;
         }
         true

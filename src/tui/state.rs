@@ -685,7 +685,11 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
         Action::StartExam => p.open_exam_setup(),
         Action::ExamRound { questions, minutes } => p.start_exam_with(questions, minutes),
         Action::Review => p.start_review(),
-        Action::ToggleRecord => p.show_record = !p.show_record,
+        Action::ToggleRecord => {
+            // The record and the question each open at their top.
+            p.show_record = !p.show_record;
+            p.scroll = super::practice::Scroll::Line(0);
+        }
         Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, room),
         Action::ScrollDown | Action::SelectNext => p.scroll_by(true, 1, room),
         Action::WheelUp => p.scroll_by(false, 3, room),

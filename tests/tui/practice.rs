@@ -1164,3 +1164,91 @@ fn practice_commands_moved_off_the_editing_keys() {
     typed(&mut a, "3");
     assert_eq!(practice(&a).input.text(), "132");
 }
+
+// ---- The record explains itself ----
+
+/// A review counts its questions from 1, as practice does.
+#[test]
+fn a_review_starts_at_question_1_and_counts_on() {
+    use resonance::practice::Topic;
+    use resonance::practice::records::schedule::Grade;
+    let mut a = clocked();
+    let t0 = practice(&a).clock.wall();
+    for &t in Topic::ALL.iter() {
+        practice_mut(&mut a).store.review(t, Grade::Wrong, t0);
+    }
+    practice_mut(&mut a).clock.advance(Duration::from_secs(600));
+    key(&mut a, KeyCode::Char('r'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    assert!(s.contains("Question 1 ·") && s.contains("· review"), "{s}");
+    let answer = answer_text(practice(&a).session.current());
+    typed(&mut a, &answer);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    assert!(screen(&a).contains("Question 2 ·"), "{}", screen(&a));
+}
+
+/// One right answer: the record gives the level in words beside its number and says
+/// what the scale means and how a topic rises on it.
+#[test]
+fn the_record_says_what_its_mastery_means() {
+    let mut a = clocked();
+    let answer = answer_text(practice(&a).session.current());
+    typed(&mut a, &answer);
+    key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Char('o'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    let standing = practice(&a)
+        .store
+        .standings(practice(&a).clock.wall())
+        .into_iter()
+        .find(|s| s.tried)
+        .unwrap();
+    assert!(
+        s.contains(&format!("{} {}", standing.mastery, standing.level())),
+        "{s}"
+    );
+    assert!(
+        s.contains("weak under 25") && s.contains("One right answer only starts a"),
+        "{s}"
+    );
+    snap!("practice_record_explained", s);
+}
+
+/// At 80×24 a long record scrolls, saying what is above and below, and every line of it
+/// can be brought into view.
+#[test]
+fn a_long_record_scrolls_at_80_by_24() {
+    use resonance::practice::Topic;
+    use resonance::practice::records::schedule::Grade;
+    let mut a = clocked();
+    let t0 = practice(&a).clock.wall();
+    for &t in Topic::ALL.iter() {
+        practice_mut(&mut a)
+            .store
+            .review(t, Grade::RightFirstTime, t0);
+    }
+    key(&mut a, KeyCode::Char('o'), KeyModifiers::CONTROL);
+    let top = screen(&a);
+    assert!(top.contains("↓ PgDn: more below"), "{top}");
+    assert!(top.contains("natural frequency"), "{top}");
+    // Paging down reaches the end: the notes under the table.
+    for _ in 0..20 {
+        key(&mut a, KeyCode::PageDown, KeyModifiers::NONE);
+    }
+    let end = screen(&a);
+    assert!(end.contains("↑ PgUp: more above"), "{end}");
+    assert!(end.contains("not saved"), "{end}");
+    // The table's head has scrolled out of view.
+    assert!(!end.contains("tried 1st know"), "{end}");
+    assert!(top.contains("tried 1st know"), "{top}");
+    // Back to the top, and the question keeps its own place.
+    key(&mut a, KeyCode::Up, KeyModifiers::NONE);
+    assert!(
+        screen(&a).contains("more above and below"),
+        "{}",
+        screen(&a)
+    );
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    assert!(screen(&a).contains("Question 1 ·"), "{}", screen(&a));
+}

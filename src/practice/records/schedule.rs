@@ -158,6 +158,10 @@ pub fn mastery(memory: Option<&Memory>, now: DateTime<Utc>) -> u8 {
     }
 }
 
+/// The mastery scale in words, for the record: what each level means and how a topic
+/// moves up it.
+pub const SCALE: &str = "Mastery, 0–100, is how well you would remember a topic now: weak under 25, shaky under 50, good under 75, strong from 75. One right answer only starts a memory, so a new topic begins weak or shaky; each right answer on a later day, when it comes up for review, raises it, and time and wrong answers lower it.";
+
 /// A mastery level in words.
 pub fn level(mastery: u8, tried: bool) -> &'static str {
     match mastery {
@@ -334,7 +338,10 @@ pub fn listing(standings: &[Standing], now: DateTime<Utc>) -> String {
     }
     out.push_str(
         "1st: right first time, with no hints. Mastery 0-100: the chance of recalling a\n\
-         topic now times how long the memory would last (100 at 30 days).\n",
+         topic now times how long the memory would last (100 at 30 days): weak under 25,\n\
+         shaky under 50, good under 75, strong from 75. One right answer only starts a\n\
+         memory; each right answer on a later day, when the topic is due, raises it, and\n\
+         time and wrong answers lower it.\n",
     );
     out
 }

@@ -5,6 +5,7 @@
 
 use super::{block, fit, say};
 use crate::practice::exam::ExamRound;
+use crate::practice::records::schedule;
 use crate::text::wrap;
 use crate::tui::input::PRACTICE_KEYS;
 use crate::tui::practice::{Feedback, Practice, Room, Scroll};
@@ -103,7 +104,7 @@ fn footer_items(p: &Practice, record_hidden: bool) -> Vec<String> {
         ]);
     }
     if p.show_record && record_hidden {
-        return v(&["Ctrl-O or Esc back to the question"]);
+        return v(&["↑↓ PgUp PgDn scroll", "Ctrl-O or Esc back to the question"]);
     }
     let done = p.session.is_finished();
     PRACTICE_KEYS
@@ -205,6 +206,9 @@ fn rows_and_room(content: &Content, height: usize) -> (usize, usize) {
 pub fn scroll_room(p: &Practice, size: (u16, u16), theme: &Theme) -> Room {
     let area = Rect::new(0, 0, size.0, size.1);
     let l = layout(p, area, theme);
+    if p.show_record && l.record.is_none() {
+        return record_room(p, l.main, theme);
+    }
     let inner = block("", theme).inner(l.main);
     let cols = usize::from(inner.width.saturating_sub(2)).max(8);
     let c = content(p, theme, cols);
@@ -273,12 +277,12 @@ pub fn render(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
         buf.set_string(l.footer.x, y, fit(&say(theme, line), cols), theme.bar());
     }
     if p.show_record && l.record.is_none() {
-        record(p, l.main, buf, theme);
+        record(p, l.main, buf, theme, true);
         return;
     }
     question_box(p, l.main, buf, theme);
     if let Some(r) = l.record {
-        record(p, r, buf, theme);
+        record(p, r, buf, theme, false);
     }
 }
 
@@ -669,20 +673,19 @@ fn sheet_solution(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -
     }
 }
 
-fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
-    let b = block(" Your record ", theme);
-    let inner = b.inner(area);
-    b.render(area, buf);
-    let w = usize::from(inner.width.saturating_sub(1));
+/// The record's lines for `w` columns: each topic tried with its attempts, right first
+/// time and mastery (its number and level), the scale explained, then the notes.
+fn record_lines(p: &Practice, w: usize, theme: &Theme) -> Vec<Line<'static>> {
     let now = p.clock.wall();
     // Every answer is added to the store as it is given, so the store holds this
     // session's work too.
     let standings = p.store.standings(now);
-    let stats_w = 14;
+    // tried (5), 1st (4), a space and know (10: "100 strong").
+    let stats_w = 20;
     let name_w = w.saturating_sub(stats_w).max(8);
     let mut lines = vec![Line::from(Span::styled(
         format!(
-            " {:<name_w$}{:>5}{:>4}{:>5}",
+            " {:<name_w$}{:>5}{:>4} {:<10}",
             "topic", "tried", "1st", "know"
         ),
         theme.heading(),
@@ -694,12 +697,12 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
         for (k, part) in name.iter().enumerate() {
             let pad = name_w.saturating_sub(crate::text::width(part));
             if k == 0 {
+                let know = format!("{:>3} {}", s.mastery, s.level());
                 lines.push(Line::from(format!(
-                    " {part}{}{:>5}{:>4}{:>5}",
+                    " {part}{}{:>5}{:>4} {know:<10}",
                     " ".repeat(pad),
                     s.attempts,
                     s.right_first_time,
-                    s.mastery
                 )));
             } else {
                 lines.push(Line::from(format!("  {part}")));
@@ -709,10 +712,11 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     if tried.is_empty() {
         lines.push(Line::from(Span::styled(" nothing yet", theme.dim())));
     } else {
-        for l in wrap(
-            &say(theme, "1st: right first time; know: mastery, 0–100"),
-            w,
-        ) {
+        let legend = format!(
+            "tried: answers; 1st: right first time, no hints; know: mastery. {}",
+            schedule::SCALE
+        );
+        for l in wrap(&say(theme, &legend), w.saturating_sub(1)) {
             lines.push(Line::from(Span::styled(format!(" {l}"), theme.dim())));
         }
     }
@@ -730,9 +734,68 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
         })
         .collect();
     for (text, style) in notes {
-        for l in wrap(&say(theme, &text), w) {
+        for l in wrap(&say(theme, &text), w.saturating_sub(1)) {
             lines.push(Line::from(Span::styled(format!(" {l}"), style)));
         }
     }
-    Paragraph::new(lines).render(inner, buf);
+    lines
+}
+
+/// The record in `area`; where it stands in for the question (`scrolls`), it scrolls as
+/// the question does, with a line saying what is above and below.
+fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme, scrolls: bool) {
+    let b = block(" Your record ", theme);
+    let inner = b.inner(area);
+    b.render(area, buf);
+    let w = usize::from(inner.width.saturating_sub(1));
+    let lines = record_lines(p, w, theme);
+    let h = usize::from(inner.height);
+    if !scrolls || lines.len() <= h {
+        Paragraph::new(lines).render(inner, buf);
+        return;
+    }
+    let rows = h.saturating_sub(1).max(1);
+    let room = lines.len().saturating_sub(rows);
+    let top = match p.scroll {
+        Scroll::Line(line) => usize::from(line).min(room),
+        Scroll::Newest => 0,
+    };
+    let last = (top + rows).min(lines.len());
+    let more = match (top > 0, last < lines.len()) {
+        (true, true) => "↑↓ PgUp PgDn: more above and below",
+        (true, false) => "↑ PgUp: more above",
+        _ => "↓ PgDn: more below",
+    };
+    let mut shown: Vec<Line<'static>> = lines.iter().skip(top).take(rows).cloned().collect();
+    shown.push(Line::from(Span::styled(
+        fit(
+            &say(
+                theme,
+                &format!(" {more} (lines {}–{last} of {})", top + 1, lines.len()),
+            ),
+            w + 1,
+        ),
+        theme.dim(),
+    )));
+    Paragraph::new(shown).render(inner, buf);
+}
+
+/// The page size and largest scroll of the record where it stands in for the question.
+fn record_room(p: &Practice, area: Rect, theme: &Theme) -> Room {
+    let inner = block("", theme).inner(area);
+    let w = usize::from(inner.width.saturating_sub(1));
+    let n = record_lines(p, w, theme).len();
+    let h = usize::from(inner.height);
+    let (rows, room) = if n > h {
+        let rows = h.saturating_sub(1).max(1);
+        (rows, n - rows)
+    } else {
+        (n, 0)
+    };
+    let cap = |x: usize| u16::try_from(x).unwrap_or(u16::MAX);
+    Room {
+        page: cap(rows.saturating_sub(1).max(1)),
+        max: cap(room),
+        newest: 0,
+    }
 }
