@@ -1818,3 +1818,78 @@ fn hand_worked_wings_have_round_numbers() {
         );
     }
 }
+
+/// The number that follows `key` in `line` (up to a space, comma or unit).
+fn value_after(line: &str, key: &str) -> Option<f64> {
+    let rest = &line[line.rfind(key)? + key.len()..];
+    let text: String = rest
+        .trim_start()
+        .chars()
+        .take_while(|c| c.is_ascii_digit() || matches!(c, '.' | '-' | 'e'))
+        .collect();
+    text.parse().ok()
+}
+
+/// Worked solutions for x_p show each step a mark scheme credits, in order and with the
+/// wing's numbers: p(iω), then |p(iω)| and its argument φ, then A — each checked here
+/// against k − mω², bω and F0 directly.
+#[test]
+fn worked_solutions_give_p_of_i_omega_its_size_and_angle_then_the_amplitude() {
+    let mut checked = 0;
+    for topic in [
+        Topic::ParticularSolution,
+        Topic::GeneralSolution,
+        Topic::IvpSolution,
+        Topic::SineDrive,
+    ] {
+        for q in sample(topic) {
+            let p = &q.params;
+            if !matches!(q.answer, Answer::Expression(_)) || p.omega == 0.0 {
+                continue;
+            }
+            let re = p.stiffness / p.mass - p.omega * p.omega;
+            let im = p.damping * p.omega / p.mass;
+            let lines: Vec<&str> = q.solution.lines().collect();
+            let at = |key: &str| lines.iter().position(|l| l.contains(key));
+            let (Some(i), Some(j), Some(k)) =
+                (at("p(iω) = (ω0²"), at("|p(iω)| ="), at("A = (F0/m)"))
+            else {
+                panic!("{topic:?} lacks a step:\n{}", q.solution)
+            };
+            assert!(
+                i < j && j <= k,
+                "{topic:?}: steps out of order\n{}",
+                q.solution
+            );
+            // p(iω) = Re + Im·i, its real part as printed.
+            let z = lines[i].rsplit(" = ").next().unwrap_or("").trim();
+            let shown_re = if let Some((r, _)) = z.split_once(" + ").or(z.split_once(" - ")) {
+                r.trim().parse::<f64>().unwrap_or(f64::NAN)
+            } else if z.ends_with('i') {
+                0.0
+            } else {
+                z.parse::<f64>().unwrap_or(f64::NAN)
+            };
+            assert!(
+                close(shown_re, re, 2e-3) || (re.abs() < 1e-9 && shown_re.abs() < 1e-6),
+                "{}: Re p(iω) {shown_re} vs {re}",
+                lines[i]
+            );
+            let size = value_after(lines[j], "²) = ").unwrap_or(f64::NAN);
+            assert!(close(size, re.hypot(im), 2e-3), "{}", lines[j]);
+            let phi = value_after(lines[j], ") = ").unwrap_or(f64::NAN);
+            assert!(close(phi, im.atan2(re), 2e-3), "{}: φ", lines[j]);
+            let amp =
+                p.force / (p.stiffness - p.mass * p.omega * p.omega).hypot(p.damping * p.omega);
+            let shown = lines[k]
+                .split(" m, so")
+                .next()
+                .and_then(|l| l.rsplit(" = ").next())
+                .and_then(|x| x.trim().parse::<f64>().ok())
+                .unwrap_or(f64::NAN);
+            assert!(close(shown, amp.abs(), 2e-3), "{}: A vs {amp}", lines[k]);
+            checked += 1;
+        }
+    }
+    assert!(checked > 40, "{checked}");
+}

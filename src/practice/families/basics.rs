@@ -718,11 +718,15 @@ pub(super) fn steady_state(s: &Sheet, v: usize) -> Parts {
         .settling_time
         .map(|t| format!(" (|x_c| stays under 1% of A after {} s)", num(t)))
         .unwrap_or_default();
+    let (re, im, _) = s.p_of_i_omega();
     let solution = format!(
-        "x_c = {} dies away{}; x_p = {} is what remains.\nA = (F0/m)/|p(iω)| = {}/{} = {} m, at ω = {} s⁻¹.",
+        "x_c = {} dies away{}; x_p = {} is what remains.\n{}\np(iω) = (ω0² − ω²) + i·2pω = {}, |p(iω)| = {}\nA = (F0/m)/|p(iω)| = {}/{} = {} m, at ω = {} s⁻¹.",
         describe::complementary(a),
         settle,
         describe::particular(a),
+        s.p_step(),
+        format::complex(num_complex::Complex64::new(re, im), 4),
+        num(abs),
         s.fpm,
         num(abs),
         num(amp),

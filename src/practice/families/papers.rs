@@ -1530,11 +1530,12 @@ fn general_solution(s: &Sheet, v: usize) -> Parts {
         format!("x_p = (F0/m)/|p(iω)|·cos(ωt − φ) = {}.", xp.text()),
     ];
     let solution = format!(
-        "{}: the wing is {}, so x_c = {}\nx_p = {}\nX(t) = {text}",
+        "{}: the wing is {}, so x_c = {}\n{}\n{}\nX(t) = {text}",
         crate::describe::characteristic_equation(a),
         a.case().label(),
         transient_text(&c, None, None),
-        xp.text()
+        s.p_step(),
+        s.erf_steps(&xp.text())
     );
     let times = sample_times(a, a.params.omega);
     let basis = basis_samples(&c, &times);
@@ -1579,15 +1580,15 @@ fn particular_solution(s: &Sheet, v: usize) -> Parts {
     ];
     let (ca, sb) = (xp.amp * xp.phi.cos(), xp.amp * xp.phi.sin());
     let solution = format!(
-        "{}\nx_p = {}",
+        "{}\n{}",
         s.p_step(),
-        also(
+        s.erf_steps(&also(
             &xp.text(),
             &combine(&[
                 (ca, format!("cos({})", rate_t(xp.omega))),
                 (sb, format!("sin({})", rate_t(xp.omega))),
             ])
-        )
+        ))
     );
     let times = sample_times(a, xp.omega);
     let text = xp.text();
@@ -1628,8 +1629,9 @@ fn ivp_solution(s: &Sheet, v: usize) -> Parts {
         "Solve the two equations for the constants A and B.".to_string(),
     ];
     let solution = format!(
-        "x_p = {}\nx_c(0) = {}, x_c'(0) = {}, so the constants are {} and {}\nX(t) = {text}",
-        xp.text(),
+        "{}\n{}\nx_c(0) = {}, x_c'(0) = {}, so the constants are {} and {}\nX(t) = {text}",
+        s.p_step(),
+        s.erf_steps(&xp.text()),
         n5(a.params.x0 - xp.at(0.0)),
         n5(a.params.v0 - xp.rate_at(0.0)),
         n5(c1),
@@ -1698,15 +1700,18 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
             };
             let prompt = format!("{intro}\n{ask_text}");
             let solution = format!(
-                "{}\nx_p = Im[(F0/m)e^(iωt)/p(iω)] = {}",
+                "{}\n{}",
                 s.p_step(),
-                also(
-                    &xp.text(),
-                    &combine(&[
-                        (-xp.amp * xp.phi.sin(), format!("cos({})", rate_t(xp.omega))),
-                        (xp.amp * xp.phi.cos(), format!("sin({})", rate_t(xp.omega)))
-                    ])
-                )
+                s.erf_steps(&format!(
+                    "Im[(F0/m)e^(iωt)/p(iω)] = {}",
+                    also(
+                        &xp.text(),
+                        &combine(&[
+                            (-xp.amp * xp.phi.sin(), format!("cos({})", rate_t(xp.omega))),
+                            (xp.amp * xp.phi.cos(), format!("sin({})", rate_t(xp.omega)))
+                        ])
+                    )
+                ))
             );
             let text = xp.text();
             let traps = steady_traps(a, &xp, &times);
@@ -1753,8 +1758,9 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
             };
             let prompt = format!("{intro}\n{ask_text}");
             let solution = format!(
-                "x_p = {}, x_p(0) = {}, x_p'(0) = {}\nx_c = {} with constants {} and {}\nX(t) = {text}",
-                xp.text(),
+                "{}\n{}, x_p(0) = {}, x_p'(0) = {}\nx_c = {} with constants {} and {}\nX(t) = {text}",
+                s.p_step(),
+                s.erf_steps(&xp.text()),
                 n5(xp.at(0.0)),
                 n5(xp.rate_at(0.0)),
                 transient_text(&a.complementary, None, None),

@@ -69,6 +69,35 @@ impl<'a> Sheet<'a> {
         )
     }
 
+    /// The steps of the exponential response formula a mark scheme credits, with this
+    /// wing's numbers: p(iω), then |p(iω)| and its argument, then A and φ (`then` is the
+    /// response's form: `A cos(ωt − φ)`, or `A sin(ωt − φ)` for a sine drive).
+    pub(super) fn erf_steps(&self, then: &str) -> String {
+        let (re, im, abs) = self.p_of_i_omega();
+        let phi = self.a.phase().unwrap_or(0.0);
+        let amp = self.a.amplitude().unwrap_or(f64::NAN);
+        format!(
+            "p(iω) = (ω0² − ω²) + i·2pω = ({} − {}²) + i·2·{}·{} = {}\n\
+             |p(iω)| = √(({})² + ({})²) = {}, φ = arg p(iω) = atan2({}, {}) = {} rad ({})\n\
+             A = (F0/m)/|p(iω)| = {}/{} = {} m, so x_p = {then}",
+            self.w0sq,
+            self.w,
+            self.p,
+            self.w,
+            format::complex(num_complex::Complex64::new(re, im), 4),
+            num(re),
+            num(im),
+            num(abs),
+            num(im),
+            num(re),
+            num(phi),
+            format::degrees(phi),
+            self.fpm,
+            num(abs),
+            num(amp),
+        )
+    }
+
     /// Re and Im of p(iω), and |p(iω)|.
     pub(super) fn p_of_i_omega(&self) -> (f64, f64, f64) {
         let z =
