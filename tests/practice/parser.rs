@@ -1085,11 +1085,35 @@ fn the_readme_examples_read() {
         "light",
         "heavy",
         "none",
+        "2.65 rad/sec",
+        "2.65 radians per second",
+        "0.354 metres",
+        "3.34 sec",
+        "3.34 seconds",
+        "69.3º",
+        "69.3 degrees",
+        "900 kilograms",
+        "8100 newtons per metre",
+        "0.5 joules",
+        "75 watts",
+        "no damping",
+        "simple harmonic motion",
+        "underdamped, since b^2 < 4mk",
+        "underdamped because the roots are complex",
+        "b² = 3.24e6 < 4mk = 2.92e7, so underdamped",
+        "none (it does not oscillate)",
+        "none, since ζ > 1/sqrt(2)",
     ] {
         assert!(
             read(s, Form::Values).is_ok(),
             "{s}: {:?}",
             read(s, Form::Values)
+        );
+    }
+    for s in ["3,600 kg/s", "3 600 kg/s"] {
+        assert!(
+            matches!(resonance::practice::answer::read_grouped(s, Form::Values), Some((Reading::Values(v), _)) if v.len() == 1),
+            "{s}"
         );
     }
     for (s, n) in [
@@ -1109,6 +1133,9 @@ fn the_readme_examples_read() {
         "13 sin(t − 0.395)",
         "t sin(3t)/6",
         "e^(-t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)",
+        "Re((0.125 − 0.331i) e^(2.65it))",
+        "R e^(−t) cos(2.83t − δ) + 0.354cos(2.65t - 1.21)",
+        "A e^((−1 + 2.83i)t) + B e^((−1 − 2.83i)t) + 0.354cos(2.65t - 1.21)",
     ] {
         assert!(
             matches!(read(s, Form::Function), Ok(Reading::Function(_))),

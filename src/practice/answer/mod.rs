@@ -9,9 +9,11 @@
 //!   without brackets a function takes the product right after it: `sin 2t` is sin(2t),
 //!   `sin t cos t` is sin(t)·cos(t); likewise `e^-2t` is e^(−2t);
 //! - a unit after a value: `2.65 rad/s`, `2.65 s^-1` (`s⁻¹`, `/s`, `1/s`), `0.354 m`, `35.4 cm`,
-//!   `354 mm`, `69.4deg` (`°`, `degrees`), `1.21 rad`, `540 kg/s` (`N s/m`), `0.5 J`, `2 W`,
-//!   `0.42 Hz`, `2.4 s`, `900 kg`, `8100 N/m`, `1800 N`, `0.1 m/s`; angles are radians
-//!   unless marked in degrees. Which units an answer takes is its [`UnitKind`]: a unit of
+//!   `354 mm`, `69.4deg` (`°`, `º`, `degrees`), `1.21 rad`, `540 kg/s` (`N s/m`), `0.5 J`,
+//!   `2 W`, `0.42 Hz`, `2.4 s`, `900 kg`, `8100 N/m`, `1800 N`, `0.1 m/s`, or spelt out,
+//!   singular or plural (`metres`, `meters`, `sec`, `seconds`, `joules`, `watts`,
+//!   `newtons`, `kilograms`, `radians per second`); angles are radians unless marked in
+//!   degrees. Which units an answer takes is its [`UnitKind`]: a unit of
 //!   another kind (`Hz` for an angular frequency) is refused with the reason;
 //! - several values separated by `,`, `;` or spaces (`0.354 m 2.65 rad/s`: a number after
 //!   a space starts a new value, and so does `-` written against a number after a space
@@ -23,12 +25,17 @@
 //! - a damping case by name or by a prefix of at least two letters that fits only one name
 //!   (`under`, `crit`, `over`, `unda`; `un` and `und` are ambiguous and refused), in the
 //!   A-level wording too (`light damping`, `heavy damping`, `critical damping`, `light`,
-//!   `heavy`), and `none` (or `no`, `no peak`) where a quantity does not exist;
+//!   `heavy`), `no damping` and `simple harmonic motion` for b = 0, and `none` (or `no`,
+//!   `no peak`) where a quantity does not exist; a verdict with its reason before or
+//!   after it (`underdamped, since b² < 4mk`, `none (it does not oscillate)`): the reason
+//!   read into claims (`reason`) for the marker to judge;
+//! - with [`read_grouped`], a thousands separator in a number (`3,600`, `3 600`);
 //! - for an answer that is a function of t ([`Form::Function`]): one expression in `t`,
 //!   optionally labelled (`x(t) =`, `x_p =`), e.g. `2sin t − cos t`, `13 sin(t − 0.395)`,
-//!   `t sin(3t)/6`, `e^(-t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)`, with
-//!   free constants `A`–`D`, `c1`, `c2`, `C1`, `C2`, `k1`, `k2` (a letter, with digits
-//!   for c and k) where the question allows them.
+//!   `t sin(3t)/6`, `e^(-t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)`,
+//!   `Re((0.125 − 0.331i) e^(2.65it))`, with free constants `A`–`D`, `R`, `K`, `d`, `δ`,
+//!   `φ` (`phi`), `θ`, `c1`, `c2`, `C1`, `C2`, `k1`, `k2` (c and k with digits) where the
+//!   question allows them, real or complex.
 //!
 //! Parsing never panics and is bounded: at most [`MAX_INPUT_CHARS`] characters and a
 //! nesting depth of 128; anything it cannot read comes back as a [`ParseError`] that says

@@ -18,7 +18,7 @@ use crate::practice::answer::{Function, ParseError};
 use num_complex::Complex64;
 
 /// The scale a function's samples are judged on at each time: S + t·|x'(t)| (see
-/// [`crate::practice::question::Question::check_function`]).
+/// `Question::check_function`).
 pub(super) fn scales(times: &[f64], y: &[f64]) -> Vec<f64> {
     let size = y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let slope = |i: usize, j: usize| {

@@ -1,5 +1,5 @@
 //! Marking a function of t on its samples, with free constants in any form (see
-//! [`super::family`]).
+//! `family`).
 
 use super::family::{
     Constants, Fit, complex_fit, fit_error, is_linear, linear_fit, nonlinear_fit, real_samples,
@@ -41,7 +41,7 @@ impl Question {
     /// With free constants (`e.basis` not empty) the student's family must equal
     /// `values + span(basis)`, whatever the form of its constants: linear (A, B, c1, …),
     /// amplitude and phase (R, δ), or complex (A e^(λt) + B e^(λ̄t), Re(A e^(λt)) with A
-    /// complex); see [`super::family`]. Too few constants is wrong.
+    /// complex); see `marking::family`. Too few constants is wrong.
     ///
     /// A wrong answer is matched against the question's traps that are functions of t
     /// (sampled at the same times, with their own basis), then against `−values` (`sign`);
