@@ -19,8 +19,14 @@ pub enum EditKey {
     KillToStart,
     /// Ctrl-K: everything from the cursor on.
     KillToEnd,
-    /// Ctrl-W: the word before the cursor, and the spaces after it.
+    /// Ctrl-W (Alt-Backspace): the word before the cursor, and the spaces after it.
     KillWord,
+    /// Alt-D: the word after the cursor.
+    KillWordForward,
+    /// Alt-B Alt-F (Ctrl-← Ctrl-→): the cursor to the start of this or the last word, or
+    /// to the end of this or the next.
+    WordLeft,
+    WordRight,
 }
 
 /// A line of text and a cursor in it, counted in characters.
@@ -130,6 +136,12 @@ impl LineEdit {
                 chars.drain(start..*cursor);
                 *cursor = start;
             }
+            EditKey::KillWordForward => {
+                let end = word_end(chars, *cursor);
+                chars.drain(*cursor..end);
+            }
+            EditKey::WordLeft => *cursor = word_start(chars, *cursor),
+            EditKey::WordRight => *cursor = word_end(chars, *cursor),
         }
         Ok(())
     }
@@ -142,6 +154,30 @@ impl LineEdit {
         }
         Ok(())
     }
+}
+
+/// Where the word at or before `at` starts (past any spaces before `at`).
+fn word_start(chars: &[char], at: usize) -> usize {
+    let mut i = at.min(chars.len());
+    while i > 0 && !chars[i - 1].is_alphanumeric() {
+        i -= 1;
+    }
+    while i > 0 && chars[i - 1].is_alphanumeric() {
+        i -= 1;
+    }
+    i
+}
+
+/// Where the word at or after `at` ends (past any spaces after `at`).
+fn word_end(chars: &[char], at: usize) -> usize {
+    let mut i = at.min(chars.len());
+    while i < chars.len() && !chars[i].is_alphanumeric() {
+        i += 1;
+    }
+    while i < chars.len() && chars[i].is_alphanumeric() {
+        i += 1;
+    }
+    i
 }
 
 #[cfg(test)]
@@ -206,6 +242,20 @@ mod tests {
         assert_eq!(l.apply(EditKey::Insert('c'), 2), Err(Full));
         assert_eq!(l.insert_str("xyz", 3), Err(Full));
         assert_eq!(l.text(), "abx");
+    }
+
+    #[test]
+    fn words_are_jumped_and_deleted_forward_as_in_a_shell() {
+        let mut l = line("0.354 cos(2.65t - 1.21)", 23);
+        l.apply(EditKey::WordLeft, 128).unwrap();
+        assert_eq!(l.cursor(), 20);
+        l.apply(EditKey::WordLeft, 128).unwrap();
+        assert_eq!(l.cursor(), 18);
+        l.apply(EditKey::Home, 128).unwrap();
+        l.apply(EditKey::WordRight, 128).unwrap();
+        assert_eq!(l.cursor(), 1);
+        l.apply(EditKey::KillWordForward, 128).unwrap();
+        assert_eq!(l.text(), "0 cos(2.65t - 1.21)");
     }
 
     #[test]

@@ -11,8 +11,13 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
     }
     let ctrl = key.modifiers.contains(KeyModifiers::CONTROL);
     let shift = key.modifiers.contains(KeyModifiers::SHIFT);
+    let alt = key.modifiers.contains(KeyModifiers::ALT);
     if ctrl && matches!(key.code, KeyCode::Char('c') | KeyCode::Char('C')) {
         return Some(Action::Quit);
+    }
+    // A shell's Alt keys edit in both input lines, and type nothing.
+    if alt && matches!(mode, Mode::Practice | Mode::Edit { .. }) {
+        return edit_alt(key.code);
     }
     if let Mode::Practice = mode {
         return practice_action(key.code, ctrl, shift);
@@ -132,6 +137,19 @@ fn edit_ctrl(code: KeyCode) -> Option<Action> {
         KeyCode::Char('f') => Some(Action::CursorRight),
         KeyCode::Char('h') => Some(Action::Backspace),
         KeyCode::Char('d') => Some(Action::Delete),
+        KeyCode::Left => Some(Action::WordLeft),
+        KeyCode::Right => Some(Action::WordRight),
+        _ => None,
+    }
+}
+
+/// The line-editing keys of a shell, with Alt held.
+fn edit_alt(code: KeyCode) -> Option<Action> {
+    match code {
+        KeyCode::Char('b') => Some(Action::WordLeft),
+        KeyCode::Char('f') => Some(Action::WordRight),
+        KeyCode::Char('d') => Some(Action::KillWordForward),
+        KeyCode::Backspace => Some(Action::KillWord),
         _ => None,
     }
 }

@@ -86,6 +86,11 @@ pub enum Action {
     KillLine,
     KillToEnd,
     KillWord,
+    /// In an input line: Alt-D deletes the word after the cursor; Alt-B Alt-F (Ctrl-←
+    /// Ctrl-→) move a word.
+    KillWordForward,
+    WordLeft,
+    WordRight,
     /// Give the figure the whole right side, or the text its share back.
     ToggleFigureSize,
     NextFigure,
@@ -1146,6 +1151,9 @@ pub fn edit_key(action: Action) -> Option<EditKey> {
         Action::KillLine => EditKey::KillToStart,
         Action::KillToEnd => EditKey::KillToEnd,
         Action::KillWord => EditKey::KillWord,
+        Action::KillWordForward => EditKey::KillWordForward,
+        Action::WordLeft => EditKey::WordLeft,
+        Action::WordRight => EditKey::WordRight,
         _ => return None,
     })
 }

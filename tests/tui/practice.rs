@@ -1086,6 +1086,18 @@ fn the_answer_line_edits_exactly_as_the_value_box_does() {
             (End, n),
             (Right, n),
         ])
+        // A word at a time: Alt-B, Ctrl-←, Alt-F, Ctrl-→, Alt-D, Alt-Backspace.
+        .chain(" 2.65t - 1.21".chars().map(|ch| (Char(ch), n)))
+        .chain([
+            (Char('b'), KeyModifiers::ALT),
+            (Left, c),
+            (Char('f'), KeyModifiers::ALT),
+            (Right, c),
+            (Home, n),
+            (Char('d'), KeyModifiers::ALT),
+            (End, n),
+            (Backspace, KeyModifiers::ALT),
+        ])
         .collect();
     let mut value = App::new(
         lessons::builtin().unwrap(),
@@ -1104,7 +1116,7 @@ fn the_answer_line_edits_exactly_as_the_value_box_does() {
         };
         assert_eq!(&practice(&answer).input, line, "after {code:?} {m:?}");
     }
-    assert_eq!(practice(&answer).input.text(), "Cx");
+    assert_eq!(practice(&answer).input.text(), " 2.65t - ");
     assert_eq!(practice(&answer).session.current().prompt, question);
     // Ctrl-U from the end clears both.
     key(&mut answer, Char('u'), c);
