@@ -223,9 +223,21 @@ impl<W: Write> Session<W> {
         self.status();
     }
 
-    /// Saves where the student is, as the full screen does on quitting.
+    /// Saves where the student is, as the full screen does on quitting, and says where
+    /// the session was kept or why it was not saved, if it was not.
     pub fn close(&mut self) {
-        self.app.remember_place();
+        use crate::practice::records::progress::EXIT_WAIT;
+        let notes = self.app.save_at_exit(EXIT_WAIT, |lock| {
+            let _ = writeln!(
+                std::io::stderr(),
+                "resonance: waiting for another resonance to let go of {} (at most {} s)…",
+                crate::text::sanitize(&lock.display().to_string()),
+                EXIT_WAIT.as_secs()
+            );
+        });
+        for note in notes {
+            self.say(&note);
+        }
     }
 
     pub fn quit(&self) -> bool {
@@ -434,8 +446,10 @@ impl<W: Write> Session<W> {
         for _ in 0..typed {
             self.act(Action::Backspace);
         }
-        for c in text.chars().filter(|c| !c.is_control()) {
-            self.act(Action::Type(c));
+        // A control character is typed as it came (a tab as a space), so the answer is
+        // refused naming it rather than changed in silence.
+        for c in text.chars() {
+            self.act(Action::Type(if c == '\t' { ' ' } else { c }));
         }
     }
 
@@ -690,6 +704,10 @@ impl<W: Write> Session<W> {
     fn status(&mut self) {
         if let Some(s) = self.app.status.take() {
             self.say(&s);
+        }
+        // A failure to save, said where the student reads, as the screen shows it.
+        if let Some(a) = self.app.alert.take() {
+            self.say(&a);
         }
     }
 

@@ -670,3 +670,124 @@ fn due_listing_snapshot() {
         insta::assert_snapshot!("practice_due_listing", text);
     });
 }
+
+/// Every pair of `practice` flags that cannot be combined is refused, naming both (two
+/// things to do at once, or a flag the other would ignore); every other pair is taken.
+#[test]
+fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
+    let dir = due_dir("pairs");
+    let answers = dir.join("answers.txt");
+    std::fs::write(&answers, "1\n").unwrap();
+    let answers = answers.to_str().unwrap();
+    let flags: [(&str, &[&str]); 13] = [
+        ("--seed", &["--seed", "3"]),
+        ("--count", &["--count", "2"]),
+        ("--json", &["--json"]),
+        ("--where", &["--where"]),
+        ("--no-save", &["--no-save"]),
+        ("--exam", &["--exam", "2"]),
+        ("--minutes", &["--minutes", "3"]),
+        ("--review", &["--review"]),
+        ("--due", &["--due"]),
+        ("--mark", &["--mark", answers]),
+        ("--print", &["--print"]),
+        ("--ascii", &["--ascii"]),
+        ("--width", &["--width", "60"]),
+    ];
+    // What each flag does with the others: the pairs that go together.
+    let together = [
+        "--seed --count",
+        "--seed --json",
+        "--seed --no-save",
+        "--seed --exam",
+        "--seed --minutes",
+        "--seed --review",
+        "--seed --mark",
+        "--seed --print",
+        "--seed --ascii",
+        "--seed --width",
+        "--count --json",
+        "--count --no-save",
+        "--count --mark",
+        "--count --print",
+        "--count --ascii",
+        "--count --width",
+        "--json --due",
+        "--json --mark",
+        "--no-save --exam",
+        "--no-save --minutes",
+        "--no-save --review",
+        "--exam --minutes",
+        "--mark --ascii",
+        "--mark --width",
+        "--print --ascii",
+        "--print --width",
+        "--ascii --width",
+    ];
+    let mut refused = 0;
+    for (i, (a, a_args)) in flags.iter().enumerate() {
+        for (b, b_args) in &flags[i + 1..] {
+            let mut args = vec!["practice"];
+            args.extend_from_slice(a_args);
+            args.extend_from_slice(b_args);
+            let out = run_in(&dir, &args);
+            let err = String::from_utf8_lossy(&out.stderr);
+            if together.contains(&format!("{a} {b}").as_str()) {
+                assert!(!err.contains("cannot be used with"), "{args:?}: {err}");
+            } else {
+                refused += 1;
+                assert_eq!(out.status.code(), Some(2), "{args:?} was taken: {err}");
+                assert!(
+                    err.contains(&format!("'{a}")) && err.contains(&format!("'{b}")),
+                    "{args:?}: the message should name both flags: {err}"
+                );
+            }
+        }
+    }
+    assert_eq!(refused, 78 - together.len());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Answers holding a control character (an escape sequence, a C1 CSI, a right-to-left
+/// override) are refused, naming the character; on the mark sheet and in JSON what was
+/// given is shown with it as an escape, never raw.
+#[test]
+fn answers_holding_control_characters_are_refused_and_shown_never_raw() {
+    let dir = due_dir("controls");
+    let file = dir.join("answers.txt");
+    std::fs::write(&file, "2.6\u{1b}]0;owned\u{7}\n\u{9b}2J1\n\u{202e}3.1\n").unwrap();
+    let file = file.to_str().unwrap();
+    for json in [false, true] {
+        let mut args = vec!["practice", "--seed", "7", "--count", "3", "--mark", file];
+        if json {
+            args.push("--json");
+        }
+        let out = run_in(&dir, &args);
+        assert!(out.status.success(), "{args:?}: {out:?}");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(
+            !text.chars().any(|c| resonance::text::acts(c) && c != '\n'),
+            "{args:?}: a control character reached stdout: {text:?}"
+        );
+        for (given, shown) in [
+            ("2.6^[]0;owned^G", "^["),
+            ("<U+009B>2J1", "<U+009B>"),
+            ("<U+202E>3.1", "<U+202E>"),
+        ] {
+            let named = format!("holds the control character {shown}");
+            if json {
+                let marks: Vec<Value> = serde_json::from_str(&text).unwrap();
+                let m = marks
+                    .iter()
+                    .find(|m| m["given"] == given)
+                    .unwrap_or_else(|| panic!("no mark with given {given:?}: {marks:?}"));
+                assert_eq!(m["verdict"], "unreadable", "{m}");
+                assert!(m["feedback"].as_str().unwrap().contains(&named), "{m}");
+            } else {
+                assert!(text.contains(&format!("Given: {given}")), "{text}");
+                assert!(text.contains(&named), "{text}");
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

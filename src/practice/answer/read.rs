@@ -158,6 +158,16 @@ fn read_as(input: &str, form: Form, thousands: bool) -> Result<(Reading, Vec<Str
             "that answer is longer than {MAX_INPUT_CHARS} characters: {forms}"
         )));
     }
+    if let Some(c) = text.chars().find(|&c| crate::text::acts(c)) {
+        // Shown, not dropped: a pasted escape sequence or a right-to-left override is
+        // named, so the student sees why the answer reads other than it looks.
+        return Err(ParseError::new(format!(
+            "'{}' holds the control character {}, which no answer uses: type the answer \
+             again without it",
+            crate::text::values::cut(text),
+            crate::text::shown(c)
+        )));
+    }
     match word(text) {
         WordMatch::One(c) => return Ok((Reading::Word(c), Vec::new())),
         WordMatch::Ambiguous(names) => {

@@ -61,6 +61,7 @@ impl Widget for &App {
         };
         if let (Mode::Practice, Some(p)) = (&self.mode, &self.practice) {
             practice::render(p, area, buf, &theme);
+            alert(self, area, buf, &theme);
             return;
         }
         header(self, a.header, buf, &theme);
@@ -77,6 +78,48 @@ impl Widget for &App {
             Mode::Command => overlay::command(self, area, buf, &theme),
             Mode::Checkpoint => checkpoint::render(self, a.header, a.footer, buf, &theme),
             Mode::Normal | Mode::Edit { .. } | Mode::Practice => {}
+        }
+        alert(self, area, buf, &theme);
+    }
+}
+
+/// Most rows the alert takes at the bottom of the screen.
+const ALERT_ROWS: usize = 3;
+
+/// Where the student is looking, whatever the mode: the alert (a failure to save, a
+/// Ctrl-Z with no shell to return to) over the bottom rows until the next key; after it,
+/// while the session's progress is not being saved, "not saved" at the right of the top
+/// row.
+fn alert(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let style = theme
+        .error()
+        .add_modifier(ratatui::style::Modifier::REVERSED);
+    let cols = usize::from(area.width);
+    if let Some(text) = &app.alert {
+        let mut lines = wrap(&say(theme, text), cols.saturating_sub(2).max(1));
+        if lines.len() > ALERT_ROWS {
+            lines.truncate(ALERT_ROWS);
+            if let Some(last) = lines.last_mut() {
+                *last = fit(&format!("{last} and more"), cols.saturating_sub(2));
+            }
+        }
+        let rows = u16::try_from(lines.len()).unwrap_or(0).min(area.height);
+        for (i, line) in lines.iter().take(usize::from(rows)).enumerate() {
+            let y = area.bottom() - rows + u16::try_from(i).unwrap_or(0);
+            let pad = cols.saturating_sub(1 + crate::text::width(line));
+            buf.set_stringn(
+                area.x,
+                y,
+                format!(" {line}{}", " ".repeat(pad)),
+                cols,
+                style,
+            );
+        }
+    } else if app.unsaved() {
+        let mark = " not saved ";
+        let w = u16::try_from(crate::text::width(mark)).unwrap_or(0);
+        if area.width > w {
+            buf.set_string(area.right() - w, area.y, mark, style);
         }
     }
 }
@@ -141,8 +184,14 @@ pub(crate) fn edit_spans(
     theme: &Theme,
 ) -> Vec<Span<'static>> {
     let (before, under, after) = line.split();
-    let text = |cs: &[char]| alphabet(theme, &cs.iter().collect::<String>());
-    let under = under.map_or(" ".to_string(), |c| alphabet(theme, &c.to_string()));
+    // A pasted control character is shown as its escape (`^[`), never sent raw.
+    let shown = |cs: &[char]| {
+        cs.iter()
+            .map(|c| crate::text::shown(*c))
+            .collect::<String>()
+    };
+    let text = |cs: &[char]| alphabet(theme, &shown(cs));
+    let under = under.map_or(" ".to_string(), |c| alphabet(theme, &shown(&[c])));
     let (before, after) = (text(before), text(after));
     let room = cols.saturating_sub(crate::text::width(&under));
     let after_w = crate::text::width(&after);
@@ -365,18 +414,22 @@ pub(crate) fn block<'a>(title: impl Into<Line<'a>>, theme: &Theme) -> Block<'a> 
         .title_style(Style::default())
 }
 
-/// Text in the theme's alphabet, otherwise as it is (what a student typed).
+/// Text in the theme's alphabet, otherwise as it is (what a student typed), with any
+/// control character shown as an escape ([`crate::text::sanitize`]).
 pub(crate) fn alphabet(theme: &Theme, s: &str) -> String {
+    let s = crate::text::sanitize(s);
     if theme.look.ascii {
-        crate::text::to_ascii(s)
+        crate::text::to_ascii(&s)
     } else {
-        s.to_string()
+        s
     }
 }
 
-/// Text for the screen in the theme's alphabet, with one minus sign (− or -).
+/// Text for the screen in the theme's alphabet, with one minus sign (− or -). Every
+/// message the screen shows comes through here, so what it quotes from outside (a path,
+/// an answer, an error) shows its control characters as escapes.
 pub(crate) fn say(theme: &Theme, s: &str) -> String {
-    let s = crate::text::typeset(s);
+    let s = crate::text::typeset(&crate::text::sanitize(s));
     if theme.look.ascii {
         crate::text::to_ascii(&s)
     } else {
