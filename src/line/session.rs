@@ -439,6 +439,10 @@ impl<W: Write> Session<W> {
     /// Empties the box that has the keyboard of its `typed` characters and types `text`
     /// into it, as the keys would.
     fn retype(&mut self, typed: usize, text: &str) {
+        // From the end of the line (an editor's cursor may stand anywhere in it).
+        if typed > 0 {
+            self.act(Action::End);
+        }
         for _ in 0..typed {
             self.act(Action::Backspace);
         }
@@ -451,15 +455,10 @@ impl<W: Write> Session<W> {
 
     /// Types `text` into the answer box, as the keys would, and hands it in.
     fn practice_answer(&mut self, text: &str) {
-        let typed = self
-            .app
-            .practice
-            .as_ref()
-            .map_or(0, |p| p.input.chars().count());
+        let typed = self.app.practice.as_ref().map_or(0, |p| p.input.len());
         self.retype(typed, text);
         if self.app.practice.as_ref().is_some_and(|p| {
-            matches!(p.feedback, Some(Feedback::Note(_)))
-                && p.input.chars().count() < text.chars().count()
+            matches!(p.feedback, Some(Feedback::Note(_))) && p.input.len() < text.chars().count()
         }) {
             // Too long to type: the note says so, and nothing is handed in.
             return;

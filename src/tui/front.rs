@@ -35,7 +35,7 @@ pub enum Do {
 }
 
 impl Front {
-    /// The key, or the command, that does `what`: "Ctrl-W", "weakest".
+    /// The key, or the command, that does `what`: "Ctrl-G", "weakest".
     pub fn key(self, what: Do) -> &'static str {
         match (self, what) {
             (Front::Screen, Do::Resume) => "R",
@@ -48,7 +48,7 @@ impl Front {
             (Front::Line, Do::SheetThenLesson) => "next",
             (Front::Screen, Do::Solution) => "Shift+Tab",
             (Front::Line, Do::Solution) => "solution",
-            (Front::Screen, Do::Weakest) => "Ctrl-W",
+            (Front::Screen, Do::Weakest) => "Ctrl-G",
             (Front::Line, Do::Weakest) => "type weakest",
             (Front::Screen, Do::Review) => "Ctrl-R",
             (Front::Line, Do::Review) => "type review",
@@ -75,7 +75,7 @@ impl Front {
             }
             (Front::Screen, Do::Solution) => "Shift+Tab shows the worked solution",
             (Front::Line, Do::Solution) => "type solution for the worked solution",
-            (Front::Screen, Do::Weakest) => "Ctrl-W works in practice",
+            (Front::Screen, Do::Weakest) => "Ctrl-G works in practice",
             (Front::Line, Do::Weakest) => "the weakest command works in practice",
             (Front::Screen, Do::Review) => "Ctrl-R works in practice",
             (Front::Line, Do::Review) => "the review command works in practice",

@@ -1,12 +1,14 @@
-//! The full-screen tutor: state and `update` (state.rs), keys (input.rs), the screen's
+//! The full-screen tutor: state and `update` (state.rs), keys (input.rs), the one line
+//! editor of the value box and the answer line (edit.rs), the screen's
 //! geometry (layout.rs), drawing (view/), the terminal's bytes read into keys (tty.rs)
 //! and the terminal loop (terminal.rs). The state is shared with the line mode
 //! (`crate::line`), as are the words of answers and records (words.rs) and the naming of
 //! keys or commands in messages (front.rs). Inside, as for the crate (see `lib.rs`):
 //!
-//! Direction: `front` ← `layout`, `wire`, `tty`, `practice`, `checkpoint` ← `state`, `words` ← `theme`, `input` ← `view` ← `terminal`
+//! Direction: `edit`, `front` ← `layout`, `wire`, `tty`, `practice`, `checkpoint` ← `state`, `words` ← `theme`, `input` ← `view` ← `terminal`
 
 pub mod checkpoint;
+pub mod edit;
 pub mod front;
 pub mod input;
 pub mod layout;

@@ -123,33 +123,7 @@ pub const FIRST_ANSWER_KEPT: &str =
 
 /// A named mistake in words.
 pub fn misconception_words(m: Misconception) -> &'static str {
-    match m {
-        Misconception::NaturalForResonant => "ω0 given for ω_r",
-        Misconception::DampedForResonant => "ω_d given for ω_r",
-        Misconception::NaturalForDamped => "ω0 given for ω_d",
-        Misconception::ResonantForNatural => "ω_r given for ω0",
-        Misconception::Sign => "the right size with the wrong sign",
-        Misconception::Hertz => "f = ω/2π and ω confused",
-        Misconception::DegreesRadians => "degrees and radians confused",
-        Misconception::ArctanQuadrant => "arctan without the +π past ω0",
-        Misconception::BOverMForP => "b/m used where p = b/(2m)",
-        Misconception::Squared => "a square given for its root",
-        Misconception::ForgotMass => "F0/k and F0/m confused",
-        Misconception::SwappedConstants => "c1 and c2 swapped",
-        Misconception::PhaseLead => "a phase lead given for a lag",
-        Misconception::PowerAtResonant => "ω_r given where the power peaks (at ω0)",
-        Misconception::NotDividedByM => "b and k used where b/m and k/m belong",
-        Misconception::OneTrialTerm => "a trial with one term only",
-        Misconception::NoTFactor => "no factor t at resonance",
-        Misconception::EulerNewSlope => "Euler's x stepped with the new v",
-        Misconception::EulerStepCount => "one Euler step too few or too many",
-        Misconception::ErrorOfEstimate => "the error taken against the estimate",
-        Misconception::PeakForCritical => "√(2mk) and 2√(mk) confused",
-        Misconception::BandwidthDefinition => "3 dB points and half-power points confused",
-        Misconception::EnergyAtAmplitudeRate => "energy taken to fall at the amplitude's rate",
-        Misconception::DampedForNatural => "ω_d given for ω0",
-        Misconception::QuarterPeriod => "the first zero put at a quarter period",
-    }
+    m.short()
 }
 
 /// What the marking said beyond "Not right (you gave …).", if anything.

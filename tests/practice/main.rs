@@ -2,8 +2,10 @@
 //! progress file, and the fuzz corpus replayed.
 
 mod answers;
+mod forms;
 mod fuzz_corpus;
 mod parser;
 mod progress;
 mod routes;
 mod session;
+mod slips;

@@ -166,7 +166,7 @@ fn garbage_is_refused_with_the_expected_form() {
         "x = y = 3",
         "= 3",
         "c",
-        "3 meters",
+        "3 meterz",
         "inf",
         "NaN",
         "1e999",
@@ -340,6 +340,7 @@ fn wrong_forms_are_refused_and_say_what_is_wanted() {
             .message
             .contains("one value")
     );
+    // A comma that decides the mark, thousands or decimals, is asked about.
     assert!(
         resonant
             .check("2,646")
@@ -602,11 +603,10 @@ fn near_misses_are_close_and_further_off_is_wrong() {
         let m = mark(&resonant, &typed);
         assert_eq!(m.verdict, verdict, "{typed}: {}", m.feedback);
         if verdict == Verdict::Close {
+            // Typed to six figures: never told to give three.
             assert!(
-                m.feedback
-                    .contains("close — check your rounding, give 3 significant figures")
-                    || m.feedback
-                        .contains("Close — check your rounding, give 3 significant figures"),
+                m.feedback.contains("Close, but not right")
+                    && !m.feedback.contains("give 3 significant figures"),
                 "{}",
                 m.feedback
             );
@@ -615,6 +615,15 @@ fn near_misses_are_close_and_further_off_is_wrong() {
             assert!(!m.feedback.contains("2.646"), "{}", m.feedback);
         }
     }
+    // Rounded to two figures, the right answer is a rounding slip: close, give three.
+    let m = mark(&resonant, "2.6");
+    assert_eq!(m.verdict, Verdict::Close, "{}", m.feedback);
+    assert!(
+        m.feedback
+            .contains("Close — check your rounding, give 3 significant figures"),
+        "{}",
+        m.feedback
+    );
 }
 
 /// A first close answer is a rounding slip: not counted, and the next right answer is
@@ -820,7 +829,14 @@ fn every_generic_misconception_is_named_for_a_wrong_answer_of_its_kind() {
         let scale = c1.abs().max(c2.abs());
         // Swapped constants are named whether the marker finds them itself or the question
         // carries them as a trap (which must then be tagged so).
-        if (c1 - c2).abs() > 0.05 * scale && (c1 + c2).abs() > 0.05 * scale {
+        // Named only where it is the one reading: not where the constants of x_c alone
+        // (another slip) happen to be the same two numbers swapped.
+        let another = q.traps.iter().any(|t| {
+            t.misconception != Some(M::SwappedConstants)
+                && matches!(&t.answer, Answer::Numbers(w)
+                    if (w[0] - c2).abs() <= 0.005 * scale && (w[1] - c1).abs() <= 0.005 * scale)
+        });
+        if (c1 - c2).abs() > 0.05 * scale && (c1 + c2).abs() > 0.05 * scale && !another {
             check(&q, format!("{c2}, {c1}"), M::SwappedConstants);
         }
     }
@@ -973,9 +989,15 @@ fn a_general_solution_is_right_with_any_names_for_its_constants() {
     let m = mark(&q, "A e^(-t) cos(2.828t) + 0.3536cos(2.646t - 1.209)");
     assert_eq!(m.verdict, Verdict::Wrong);
     assert!(m.feedback.contains("2 free constants"), "{}", m.feedback);
+    // x_p alone: the transient dropped, and named.
     let m = mark(&q, "0.3536cos(2.646t - 1.209)");
     assert_eq!(m.verdict, Verdict::Wrong);
-    assert!(m.feedback.contains("has none"), "{}", m.feedback);
+    assert_eq!(
+        m.misconception,
+        Some(resonance::practice::Misconception::TransientDropped),
+        "{}",
+        m.feedback
+    );
     for wrong in [
         "e^(-2t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)",
         "e^(-t)(A cos(3t) + B sin(3t)) + 0.354cos(2.65t - 1.21)",
@@ -983,12 +1005,8 @@ fn a_general_solution_is_right_with_any_names_for_its_constants() {
     ] {
         assert_eq!(mark(&q, wrong).verdict, Verdict::Wrong, "{wrong}");
     }
-    // Constants inside cos are not a linear family: said, not counted.
-    let e = q
-        .check("A e^(-t) cos(2.83t + B) + 0.354cos(2.65t - 1.21)")
-        .unwrap_err()
-        .message;
-    assert!(e.contains("multiplier"), "{e}");
+    // A constant inside cos is an amplitude–phase form: the same family.
+    assert_right(&q, "A e^(-t) cos(2.83t + B) + 0.354cos(2.65t - 1.21)");
 }
 
 proptest! {
@@ -1068,11 +1086,35 @@ fn the_readme_examples_read() {
         "light",
         "heavy",
         "none",
+        "2.65 rad/sec",
+        "2.65 radians per second",
+        "0.354 metres",
+        "3.34 sec",
+        "3.34 seconds",
+        "69.3º",
+        "69.3 degrees",
+        "900 kilograms",
+        "8100 newtons per metre",
+        "0.5 joules",
+        "75 watts",
+        "no damping",
+        "simple harmonic motion",
+        "underdamped, since b^2 < 4mk",
+        "underdamped because the roots are complex",
+        "b² = 3.24e6 < 4mk = 2.92e7, so underdamped",
+        "none (it does not oscillate)",
+        "none, since ζ > 1/sqrt(2)",
     ] {
         assert!(
             read(s, Form::Values).is_ok(),
             "{s}: {:?}",
             read(s, Form::Values)
+        );
+    }
+    for s in ["3,600 kg/s", "3 600 kg/s"] {
+        assert!(
+            matches!(resonance::practice::answer::read_grouped(s, Form::Values), Some((Reading::Values(v), _)) if v.len() == 1),
+            "{s}"
         );
     }
     for (s, n) in [
@@ -1092,6 +1134,9 @@ fn the_readme_examples_read() {
         "13 sin(t − 0.395)",
         "t sin(3t)/6",
         "e^(-t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t - 1.21)",
+        "Re((0.125 − 0.331i) e^(2.65it))",
+        "R e^(−t) cos(2.83t − δ) + 0.354cos(2.65t - 1.21)",
+        "A e^((−1 + 2.83i)t) + B e^((−1 − 2.83i)t) + 0.354cos(2.65t - 1.21)",
     ] {
         assert!(
             matches!(read(s, Form::Function), Ok(Reading::Function(_))),

@@ -10,9 +10,11 @@
 //!   system's matrix and eigenvalues, Euler's method.
 //! - `events`: times and bounds of the free motion, and parameters read back from it.
 //! - `widths`: the 3 dB and half-power points and bandwidths, Q from energy decay.
+//! - `slips`: the common slips every topic where they can occur marks (p = b/m, F0/k for
+//!   A, ω0 for ω_d, a lead for the lag, the transient dropped …), once its wing is chosen.
 //! - [`generate`]: which topic comes next, and a question on it.
 //!
-//! Direction: `wing`, `sheet` ← `basics`, `papers`, `routes`, `events`, `widths` ← `generate`
+//! Direction: `wing`, `sheet` ← `basics`, `papers`, `routes`, `events`, `widths` ← `slips` ← `generate`
 
 mod basics;
 mod events;
@@ -20,6 +22,7 @@ pub mod generate;
 mod papers;
 mod routes;
 pub mod sheet;
+mod slips;
 mod widths;
 pub mod wing;
 
