@@ -5,6 +5,11 @@ use num_complex::Complex64;
 /// `x` to `digits` significant figures, trailing zeros dropped; scientific notation for
 /// very large or very small sizes. Non-finite values print as "undefined" rather than
 /// leaking "NaN" onto a screen.
+///
+/// A half rounds away from zero, as a student rounds by hand: 393.75 J is 393.8 J, and
+/// 2.5 to one figure is 3. A value within the model's tolerance of a half counts as the
+/// half (the 393.75 J of ½·m·ω²·A² comes out of floating point as 393.74999999999994),
+/// so the rounding follows the number the working gives, not its last binary digit.
 pub fn sig(x: f64, digits: usize) -> String {
     if !x.is_finite() {
         return "undefined".to_string();
@@ -12,6 +17,9 @@ pub fn sig(x: f64, digits: usize) -> String {
     if x == 0.0 {
         return "0".to_string();
     }
+    // Formatting rounds the exact binary value half to even; nudged away from zero by
+    // the tolerance, a half (or rounding just short of one) lands above it instead.
+    let x = x * (1.0 + crate::model::tolerance::REL_TOL);
     let digits = digits.max(1);
     let mag = x.abs().log10().floor() as i32;
     if !(-4..9).contains(&mag) {
@@ -80,6 +88,22 @@ mod tests {
         assert_eq!(sig(f64::NAN, 4), "undefined");
         assert_eq!(sig(-0.0, 4), "0");
         assert_eq!(sig(-0.00004, 1), "-4e-5");
+    }
+
+    /// Halves round away from zero, also where floating point leaves them a hair short.
+    #[test]
+    fn halves_round_away_from_zero() {
+        assert_eq!(sig(393.75, 4), "393.8");
+        assert_eq!(sig(0.5 * 900.0 * 7.0 * 0.125, 4), "393.8");
+        assert_eq!(sig(393.749_999_999_999_94, 4), "393.8");
+        assert_eq!(sig(-393.75, 4), "-393.8");
+        assert_eq!(sig(2.5, 1), "3");
+        assert_eq!(sig(0.125, 2), "0.13");
+        assert_eq!(sig(0.25, 1), "0.3");
+        assert_eq!(sig(1.25e-7, 2), "1.3e-7");
+        // A value plainly below the half still rounds down.
+        assert_eq!(sig(393.7499, 4), "393.7");
+        assert_eq!(sig(0.35, 1), "0.4");
     }
 
     #[test]
