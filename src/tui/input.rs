@@ -70,6 +70,11 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
                 Some(Action::OpenContents)
             }
             KeyCode::Char('s') if matches!(mode, Mode::Setups { .. }) => Some(Action::OpenSetups),
+            // In the contents digits spell a lesson's number, Enter opens it.
+            KeyCode::Char(c) if c.is_ascii_digit() && matches!(mode, Mode::Contents { .. }) => {
+                Some(Action::Type(c))
+            }
+            KeyCode::Backspace if matches!(mode, Mode::Contents { .. }) => Some(Action::Backspace),
             KeyCode::Char(c) => digit_lesson(c),
             _ => None,
         },
@@ -178,33 +183,42 @@ fn digit_lesson(c: char) -> Option<Action> {
     }
 }
 
-/// Every key the tutor knows, for the help overlay and the footer: (keys, what they do).
+/// Every key the tutor knows, for the help overlay: (keys, what they do). Short enough
+/// that the whole list fits an 80×24 terminal, one key a row.
 pub const KEYS: &[(&str, &str)] = &[
     ("↑ ↓  k j", "choose a parameter"),
-    ("← →  h l", "fine step (900 kg: 10 kg; 2.6: 0.1)"),
-    ("Shift+← →  H L", "coarse step: ten fine steps"),
-    ("", "a step stops on critical b, ω0 and ω_r"),
+    (
+        "← →  h l",
+        "a fine step (from 900 kg: 10 kg; from 2.646: 0.1)",
+    ),
+    (
+        "Shift+← →  H L",
+        "a coarse step (ten fine); steps stop on b_crit, ω0, ω_r",
+    ),
     ("Enter", "type a value (3e3, sqrt(7), 2*pi)"),
-    ("r", "reset to the setup's values"),
-    ("s", "choose a setup"),
-    ("n / p", "next / previous lesson"),
-    ("1–9, 0  t", "jump to lesson 1–9, 10; t the contents"),
+    ("r  s", "reset to the setup's values; choose a setup"),
+    ("n  p", "next, previous lesson"),
+    (
+        "1–9  0  t",
+        "lessons 1–9 and 10; t the contents (a number, Enter)",
+    ),
     (
         "PgDn PgUp Home End",
         "lesson text: a page, the top, the end",
     ),
     ("[ ]  wheel", "scroll it a line (the wheel: 3)"),
-    ("f", "next figure of this lesson"),
-    ("c", "checkpoint (or Enter on Try this)"),
-    ("z", "big figure (the text hidden) / back"),
-    ("Space  + -", "play / pause; + - faster, slower"),
-    ("g  G", "keep a ghost to compare / clear it"),
-    ("w  W", "sweep ω through ω_r, again stops; rate"),
-    ("y", "show the command line for this setup"),
-    ("x", "practice exam questions (Esc returns)"),
+    ("f  z", "next figure; z the figure large, or the text back"),
+    ("c", "checkpoint: predict, then see (or Enter on Try this)"),
+    (
+        "Space  + -",
+        "play / pause the animation; + - faster, slower",
+    ),
+    ("g  G", "keep a ghost to compare; G clears it"),
+    ("w  W", "sweep ω through ω_r (w again stops); W its rate"),
+    ("y", "the command line that opens this screen"),
+    ("x", "exam practice (Esc returns)"),
     ("R", "resume where you were last time"),
-    ("?", "this help"),
-    ("q  Ctrl-C", "quit (Esc only closes a box)"),
+    ("?  q  Ctrl-C", "this help; quit (Esc only closes a box)"),
 ];
 
 /// Keys on the Practice screen (outside an exam round).

@@ -191,6 +191,13 @@ pub struct App {
     pub look: Look,
     /// A one-line message under the panel (a refused step, a reset …).
     pub status: Option<String>,
+    /// The lesson and values the status message was given for: it says something about
+    /// them ("reset to the setup's values", "press R to go back there"), so it goes once
+    /// either moves on (see [`update_in`]).
+    pub status_for: Option<(usize, Params)>,
+    /// The lesson number being typed in the contents (`t`, then digits), so that any
+    /// lesson, the eleventh and on too, is a number and Enter away.
+    pub typed_lesson: String,
     /// Terminal size in columns and rows, for scrolling limits.
     pub size: (u16, u16),
     /// The Practice screen's session, once opened.
@@ -246,6 +253,8 @@ impl App {
             },
             look,
             status: None,
+            status_for: None,
+            typed_lesson: String::new(),
             size: (80, 24),
             practice: None,
             resume: None,
@@ -317,6 +326,9 @@ impl App {
                 try_this: None,
             },
         };
+        // Text that shrank (a paragraph that no longer applies) leaves the scroll where
+        // its new end is, so the place shown and PgUp agree with the lines on screen.
+        self.scroll = self.scroll.min(max_scroll(self));
     }
 
     /// Recomputes everything derived, once, after the parameters changed. A sweep of
@@ -471,6 +483,30 @@ fn stepped(value: f64, exponent: i32, up: bool) -> f64 {
     }
 }
 
+/// A digit typed in the contents after `typed`, among `count` lessons: the number typed
+/// so far and the lesson (0-based) it names, when it names one. A digit that would make
+/// too large a number starts a new one ("1" then "5" among 14 is lesson 5), and a lone 0
+/// is lesson 10, as on the lesson screen.
+pub fn typed_lesson(typed: &str, digit: char, count: usize) -> Option<(String, usize)> {
+    if !digit.is_ascii_digit() {
+        return None;
+    }
+    let names = |s: &str| {
+        s.parse::<usize>()
+            .ok()
+            .filter(|&n| (1..=count).contains(&n))
+    };
+    let longer = format!("{typed}{digit}");
+    if let Some(n) = names(&longer) {
+        return Some((longer, n - 1));
+    }
+    if digit == '0' {
+        return names("10").map(|n| ("10".to_string(), n - 1));
+    }
+    let alone = digit.to_string();
+    names(&alone).map(|n| (alone, n - 1))
+}
+
 /// How far the lesson text can scroll at the current terminal size.
 pub fn max_scroll(app: &App) -> u16 {
     let has_figure = app.current_figure().is_some();
@@ -499,6 +535,23 @@ pub fn text_page(app: &App) -> u16 {
 /// largest scroll at the terminal's size: the view lays that screen out, so it is handed
 /// in (see [`super::update`]) rather than reached up to from here.
 pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
+    let here = |app: &App| (app.lesson, app.params);
+    if app.status.is_some() && app.status_for.is_none() {
+        // A message given before the first key (the offer to resume).
+        app.status_for = Some(here(app));
+    }
+    let before = app.status.clone();
+    update_any(app, action, room);
+    if app.status != before {
+        app.status_for = app.status.as_ref().map(|_| here(app));
+    } else if app.status_for.is_some_and(|was| was != here(app)) {
+        // The lesson or the values moved on: what the message said is about the past.
+        app.status = None;
+        app.status_for = None;
+    }
+}
+
+fn update_any(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
     if let Action::Tick(dt) = action {
         if app.anim.playing {
             let t = app.anim.t + dt * app.anim.speed;
@@ -545,24 +598,43 @@ pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> super::practic
             let n = app.lessons.len();
             match action {
                 Action::CursorUp => {
+                    app.typed_lesson.clear();
                     app.mode = Mode::Contents {
                         cursor: cursor.saturating_sub(1),
                     }
                 }
                 Action::CursorDown => {
+                    app.typed_lesson.clear();
                     app.mode = Mode::Contents {
                         cursor: (cursor + 1).min(n.saturating_sub(1)),
                     }
                 }
+                Action::Type(c) => {
+                    if let Some((typed, i)) = typed_lesson(&app.typed_lesson, c, n) {
+                        app.typed_lesson = typed;
+                        app.mode = Mode::Contents { cursor: i };
+                    }
+                }
+                Action::Backspace => {
+                    app.typed_lesson.pop();
+                    if let Some(i) = app.typed_lesson.parse::<usize>().ok().filter(|&i| i >= 1) {
+                        app.mode = Mode::Contents { cursor: i - 1 };
+                    }
+                }
                 Action::Submit => {
+                    app.typed_lesson.clear();
                     app.mode = Mode::Normal;
                     app.go_lesson(cursor);
                 }
                 Action::GoLesson(i) => {
+                    app.typed_lesson.clear();
                     app.mode = Mode::Normal;
                     app.go_lesson(i);
                 }
-                Action::Cancel | Action::OpenContents => app.mode = Mode::Normal,
+                Action::Cancel | Action::OpenContents => {
+                    app.typed_lesson.clear();
+                    app.mode = Mode::Normal
+                }
                 _ => {}
             }
         }
@@ -782,6 +854,8 @@ fn update_normal(app: &mut App, action: Action) {
         }
         Action::Reset => {
             let base = app.base;
+            // A value typed since the setup no longer sets the step sizes.
+            app.step_ref = base;
             app.set_params(base);
             app.status = Some("reset to the setup's values".to_string());
         }

@@ -621,3 +621,148 @@ fn enter_on_the_try_this_line_opens_the_checkpoint_and_types_a_value_elsewhere()
     press(&mut a, KeyCode::Enter);
     assert!(matches!(a.mode, Mode::Edit { .. }), "{:?}", a.mode);
 }
+
+/// A value typed for b once sets the step sizes only until `r`: after the reset a coarse
+/// step from 1800 kg/s is the setup's 1000 kg/s again (it went straight to 5400, the
+/// critical damping, from steps of 10 000 fixed by a typed 2e4).
+#[test]
+fn a_typed_value_no_longer_sets_the_steps_after_r() {
+    let mut a = app();
+    chars(&mut a, "jj");
+    press(&mut a, KeyCode::Enter);
+    chars(&mut a, "2e4");
+    press(&mut a, KeyCode::Enter);
+    assert_eq!(a.params.damping, 20000.0);
+    press_mod(&mut a, KeyCode::Right, KeyModifiers::SHIFT);
+    assert_eq!(a.params.damping, 30000.0, "a typed value's own step");
+    press(&mut a, KeyCode::Char('r'));
+    assert_eq!(a.params.damping, 1800.0);
+    press_mod(&mut a, KeyCode::Right, KeyModifiers::SHIFT);
+    assert_eq!(a.params.damping, 2000.0, "the setup's step again");
+    press(&mut a, KeyCode::Right);
+    assert_eq!(a.params.damping, 2100.0);
+}
+
+/// A message says something about the lesson and the values it was given for; once
+/// either moves on it is gone, and until then it stays.
+#[test]
+fn a_status_message_goes_once_it_is_no_longer_true() {
+    let mut a = app();
+    chars(&mut a, "jjl");
+    press(&mut a, KeyCode::Char('r'));
+    assert_eq!(a.status.as_deref(), Some("reset to the setup's values"));
+    press(&mut a, KeyCode::PageDown);
+    assert!(a.status.is_some(), "still true after scrolling");
+    press(&mut a, KeyCode::Char('l'));
+    assert_eq!(a.status, None, "the values have moved on from the reset");
+
+    let mut a = app();
+    a.status = Some("last time you were on lesson 7: press R to go back there".into());
+    press(&mut a, KeyCode::Char(']'));
+    assert!(a.status.is_some());
+    press(&mut a, KeyCode::Char('n'));
+    assert_eq!(a.status, None, "another lesson: the offer is old news");
+
+    // A checkpoint's "needs a wing with" goes when the wing is changed.
+    let mut a = app();
+    chars(&mut a, "jj");
+    press(&mut a, KeyCode::Enter);
+    chars(&mut a, "0");
+    press(&mut a, KeyCode::Enter);
+    chars(&mut a, "4c");
+    assert!(
+        a.status.as_deref().is_some_and(|s| s.contains("needs")),
+        "{:?}",
+        a.status
+    );
+    press(&mut a, KeyCode::Char('n'));
+    assert_eq!(a.status, None, "lesson 5's checkpoint is not lesson 4's");
+}
+
+/// After the text shrinks under the scroll (a paragraph stops applying), the place the
+/// panel gives is the lines on screen, and PgUp moves the text at the first press.
+#[test]
+fn the_place_in_the_text_matches_the_lines_shown_after_the_text_shrinks() {
+    let mut a = app();
+    chars(&mut a, "6");
+    update(&mut a, resonance::tui::Action::Resize(80, 24));
+    press(&mut a, KeyCode::End);
+    let long = resonance::tui::view::max_scroll(&a);
+    assert_eq!(a.scroll, long);
+    // b = 0: lesson 6 loses its peak paragraphs and its Q.
+    chars(&mut a, "jj");
+    press(&mut a, KeyCode::Enter);
+    chars(&mut a, "0");
+    press(&mut a, KeyCode::Enter);
+    let short = resonance::tui::view::max_scroll(&a);
+    assert!(short < long, "{short} < {long}");
+    assert_eq!(a.scroll, short, "the scroll follows the end in");
+    let shown = screen_80x24(&mut a);
+    let page = usize::from(resonance::tui::view::text_page(&a));
+    let n = resonance::tui::view::text_lines(&a, 54).len();
+    let place = format!("text {}–{} of {n}", n - page + 1, n);
+    assert!(shown.contains(&place), "{place}\n{shown}");
+    press(&mut a, KeyCode::PageUp);
+    assert!(a.scroll < short, "PgUp moves at once");
+}
+
+/// Any lesson is a few keys away: 1–9 and 0 directly, and in the contents its number
+/// and Enter (the eleventh and twelfth too, and any later one).
+#[test]
+fn a_number_typed_in_the_contents_opens_any_lesson() {
+    let mut a = app();
+    let last = a.lessons.len();
+    for (typed, want) in [
+        ("12", 12),
+        ("11", 11),
+        ("10", 10),
+        ("0", 10),
+        ("7", 7),
+        ("15", 5),
+    ] {
+        press(&mut a, KeyCode::Char('t'));
+        chars(&mut a, typed);
+        if let Mode::Contents { cursor } = a.mode {
+            assert_eq!(cursor + 1, want.min(last), "{typed}: the cursor on it");
+        } else {
+            panic!("{typed}: the contents closed early");
+        }
+        press(&mut a, KeyCode::Enter);
+        assert_eq!(a.lesson + 1, want.min(last), "{typed}");
+    }
+    // A digit mistyped is taken back with Backspace.
+    press(&mut a, KeyCode::Char('t'));
+    chars(&mut a, "12");
+    press(&mut a, KeyCode::Backspace);
+    press(&mut a, KeyCode::Enter);
+    assert_eq!(a.lesson, 0);
+}
+
+/// `?` at 80×24 shows every key of the table, each on a row, inside the screen.
+#[test]
+fn the_key_list_fits_80x24() {
+    let mut a = app();
+    press(&mut a, KeyCode::Char('?'));
+    let shown = screen_80x24(&mut a);
+    for (_, what) in resonance::tui::input::KEYS {
+        assert!(shown.contains(what), "{what} missing:\n{shown}");
+    }
+    let rows: Vec<&str> = shown.lines().collect();
+    let top = rows.iter().position(|r| r.contains("Keys · Esc")).unwrap();
+    let bottom = rows
+        .iter()
+        .rposition(|r| r.contains('╰') && r.contains('╯'));
+    assert!(
+        bottom.is_some_and(|b| b > top),
+        "the box closes on screen:\n{shown}"
+    );
+    // Every key the lesson screen answers to is named in it.
+    for key in ["c", "x", "R", "f", "z", "g", "w", "y", "t", "r", "s"] {
+        assert!(
+            resonance::tui::input::KEYS
+                .iter()
+                .any(|(k, _)| k.split_whitespace().any(|w| w == key)),
+            "{key}"
+        );
+    }
+}

@@ -38,27 +38,38 @@ fn boxed(area: Rect, buf: &mut Buffer, theme: &Theme, title: &str, lines: Vec<Li
 pub fn help(area: Rect, buf: &mut Buffer, theme: &Theme) {
     let key_w = KEYS
         .iter()
-        .map(|(k, _)| crate::text::width(k))
+        .map(|(k, _)| crate::text::width(&say(theme, k)))
         .max()
         .unwrap_or(0);
-    let mut lines: Vec<Line> = KEYS
+    let what_w = KEYS
         .iter()
-        .map(|(k, what)| {
-            let k = say(theme, k);
-            let pad = key_w.saturating_sub(crate::text::width(&k));
-            Line::from(vec![
-                Span::styled(format!(" {k}{} ", " ".repeat(pad)), theme.heading()),
-                Span::raw(say(theme, what)),
-            ])
-        })
-        .collect();
-    lines.push(Line::from(""));
-    lines.push(Line::from(Span::styled(
-        " Esc or ? closes this help",
-        theme.dim(),
-    )));
-    // The way out is in the title too, so it shows when the list is cut short.
-    boxed(area, buf, theme, "Keys · Esc or ? closes", lines, 60);
+        .map(|(_, w)| crate::text::width(&say(theme, w)))
+        .max()
+        .unwrap_or(0);
+    // The box as wide as its longest row, or the screen; a row too long for a narrow
+    // screen wraps under its description rather than being cut.
+    let w = u16::try_from(key_w + what_w + 5)
+        .unwrap_or(u16::MAX)
+        .min(area.width);
+    let room = usize::from(w).saturating_sub(key_w + 5).max(8);
+    let mut lines: Vec<Line> = Vec::new();
+    for (k, what) in KEYS {
+        let k = say(theme, k);
+        let pad = key_w.saturating_sub(crate::text::width(&k));
+        for (i, part) in wrap(&say(theme, what), room).into_iter().enumerate() {
+            let head = if i == 0 {
+                format!(" {k}{} ", " ".repeat(pad))
+            } else {
+                " ".repeat(key_w + 2)
+            };
+            lines.push(Line::from(vec![
+                Span::styled(head, theme.heading()),
+                Span::raw(part),
+            ]));
+        }
+    }
+    // The way out is in the title, so it shows however short the screen.
+    boxed(area, buf, theme, "Keys · Esc or ? closes", lines, w);
 }
 
 pub fn contents(app: &App, cursor: usize, area: Rect, buf: &mut Buffer, theme: &Theme) {
@@ -84,7 +95,14 @@ pub fn contents(app: &App, cursor: usize, area: Rect, buf: &mut Buffer, theme: &
             Line::from(Span::styled(text, style))
         })
         .collect();
-    boxed(area, buf, theme, "Contents (Enter opens)", lines, w);
+    boxed(
+        area,
+        buf,
+        theme,
+        "Contents · a number or ↑↓, Enter opens",
+        lines,
+        w,
+    );
 }
 
 pub fn setups(cursor: usize, area: Rect, buf: &mut Buffer, theme: &Theme) {

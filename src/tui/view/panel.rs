@@ -161,10 +161,9 @@ pub fn render(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let mut place_lines = Vec::new();
     if let Some(place) = reading_place(app) {
         place_lines.push(Line::from(""));
-        place_lines.push(Line::from(Span::styled(
-            format!(" {}", say(theme, &place)),
-            theme.dim(),
-        )));
+        for l in wrap(&say(theme, &place), cols.saturating_sub(1)) {
+            place_lines.push(Line::from(Span::styled(format!(" {l}"), theme.dim())));
+        }
     }
     let mut message_lines = Vec::new();
     if let Some((text, style)) = message {
@@ -197,7 +196,10 @@ fn reading_place(app: &App) -> Option<String> {
     if n <= rows && !app.figure_large {
         return None;
     }
-    let top = usize::from(app.scroll).min(n.saturating_sub(1));
+    // The first line the text pane shows: the scroll, within its end (as drawn).
+    let top = usize::from(app.scroll)
+        .min(n.saturating_sub(rows))
+        .min(n.saturating_sub(1));
     if app.figure_large || rows == 0 {
         return Some(format!("text hidden (z shows it), line {} of {n}", top + 1));
     }
