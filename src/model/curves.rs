@@ -142,10 +142,16 @@ impl Curves {
         let decays = a.p > 0.0 && !a.unbounded();
         let mut x_max: f64 = 0.0;
         let amp = a.amplitude().unwrap_or(0.0);
+        // Where the band is widest: the time its bound is largest at, between samples.
+        let mut widest = (0.0, f64::NEG_INFINITY);
         for i in 0..n {
             let t = t_end * i as f64 / (n - 1) as f64;
             let (x, xp) = if banded.is_some() {
-                let (lo, hi) = band(a, t);
+                let half = 0.5 * t_end / (n - 1) as f64;
+                let (lo, hi, at) = band_over(a, (t - half).max(0.0), (t + half).min(t_end), period);
+                if hi > widest.1 {
+                    widest = (at, hi);
+                }
                 let up = i % 2 == 0;
                 (if up { hi } else { lo }, if up { amp } else { -amp })
             } else {
@@ -158,10 +164,9 @@ impl Curves {
         let size = |t: f64| a.x(t).abs();
         let largest = if banded.is_some() {
             // Near the widest point of the band, the largest swing of X itself.
-            displacement
-                .iter()
-                .max_by(|p, q| p.1.abs().total_cmp(&q.1.abs()))
-                .map(|&(t, _)| {
+            (widest.1 > f64::NEG_INFINITY)
+                .then_some(widest)
+                .map(|(t, _)| {
                     let span = 2.0 * period;
                     let (lo, hi) = ((t - span).max(0.0), (t + span).min(t_end));
                     let near: Vec<(f64, f64)> = (0..=64)
@@ -312,6 +317,30 @@ pub const LEDGER_STEPS: usize = 200;
 /// x_c = Re[C·e^((−p + iω_d)t)] with C = c1 − i·c2, X = Re[e^(iωt)·Z(t)] where
 /// Z = P + C·e^(−pt)·e^(i(ω_d − ω)t) changes slowly, so |X| ≤ |Z| and the band is ±|Z|.
 /// When x_c does not ring it is itself slow, and the band is x_c ± A.
+/// The band X(t) sweeps out over [t0, t1]: its bounds there (the widest of
+/// [`band`] at times close enough to follow it, a few to each cycle of the fastest
+/// motion, so a band that changes between the plot's samples is not missed), and the
+/// time the upper bound is largest at.
+fn band_over(a: &Analysis, t0: f64, t1: f64, period: f64) -> (f64, f64, f64) {
+    let step = period / 8.0;
+    let n = if step > 0.0 && step.is_finite() {
+        ((t1 - t0) / step).ceil().clamp(1.0, 400.0) as usize
+    } else {
+        1
+    };
+    let mut out = (f64::INFINITY, f64::NEG_INFINITY, t0);
+    for j in 0..=n {
+        let t = t0 + (t1 - t0) * j as f64 / n as f64;
+        let (lo, hi) = band(a, t);
+        out.0 = out.0.min(lo);
+        if hi > out.1 {
+            out.1 = hi;
+            out.2 = t;
+        }
+    }
+    out
+}
+
 fn band(a: &Analysis, t: f64) -> (f64, f64) {
     let amp = a.amplitude().unwrap_or(0.0);
     match (a.damped_frequency, a.gain()) {

@@ -79,6 +79,9 @@ fn regimes() -> Vec<(String, Params)> {
             }),
         ),
         ("ω > ω0".into(), wing(|p| p.omega = 4.0)),
+        // 628 cycles in the window, drawn as a band whose bound turns faster than the
+        // plot's samples: the largest |X| must come from X, not the samples.
+        ("ω = 700, a band".into(), wing(|p| p.omega = 700.0)),
         (
             "overdamped, started".into(),
             wing(|p| {
