@@ -47,15 +47,21 @@ pub fn case_digits(a: &Analysis) -> usize {
     }
 }
 
-/// Significant figures for 2p² and ω0² side by side: four, or as many more as tell them
-/// apart when they are not equal (by the one rule of `tolerance`).
+/// Significant figures for 2p² and ω0² side by side: four, or as many more as make the
+/// difference of the two printed values the difference ω0² − 2p² itself (to a part in
+/// 2000, its own four figures), so that √(ω0² − 2p²) can be followed from the printed
+/// numbers: √(9 − 8.999403) = 0.02443, where four figures gave √(9 − 8.999).
 pub fn peak_digits(a: &Analysis) -> usize {
     let (two_p_sq, w0sq) = (2.0 * a.p * a.p, a.omega0_sq);
-    if crate::model::response::resonance_sq(a.p, w0sq) == 0.0 {
+    let diff = crate::model::response::resonance_sq(a.p, w0sq);
+    if diff == 0.0 {
         return 4;
     }
+    let printed = |x: f64, d: usize| sig(x, d).parse::<f64>().unwrap_or(x);
     let mut digits = 4;
-    while digits < 17 && sig(two_p_sq, digits) == sig(w0sq, digits) {
+    while digits < 17
+        && ((printed(w0sq, digits) - printed(two_p_sq, digits)) - diff).abs() > 5e-4 * diff.abs()
+    {
         digits += 1;
     }
     digits

@@ -305,12 +305,11 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
     let lag = if w > 0.0 && a.p == 0.0 {
         " With no damping each swings exactly in step with the push (φ = 0) when its ω0 is \
          above the drive, and exactly against it (φ = 180°) when below."
+            .to_string()
     } else if w > 0.0 {
-        " Wings stiffer than the drive's match (ω0 above ω) swing nearly in step with the \
-         push (φ under 90°); softer ones (ω0 below ω) lag it by more than a quarter cycle, \
-         the softest nearly against it."
+        lags(ws)
     } else {
-        " The stiffer the spring, the less it gives under the push."
+        " The stiffer the spring, the less it gives under the push.".to_string()
     };
     // How sharply the drive picks its wing: compare the two largest swings.
     let mut sizes: Vec<f64> = ws.iter().filter_map(|w| w.amplitude).collect();
@@ -327,4 +326,33 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
         _ => String::new(),
     };
     format!("{first}{answer}{lag}{broad}")
+}
+
+/// How the damped wings lag the push, from their own phases: under a quarter cycle for
+/// a spring stiffer than the drive's match, over it for a softer one, and "nearly in
+/// step" or "nearly against" only where the lag is (within 30° of 0° or 180°): with heavy
+/// damping the softest may lag only a little over 90°.
+fn lags(ws: &[OnDrive]) -> String {
+    let (Some(soft), Some(stiff)) = (ws.first(), ws.last()) else {
+        return String::new();
+    };
+    let near = |deg: f64, to: f64, words: &str| {
+        if (deg - to).abs() < 30.0 {
+            format!(", {words}")
+        } else {
+            String::new()
+        }
+    };
+    let (soft_deg, stiff_deg) = (soft.phase.to_degrees(), stiff.phase.to_degrees());
+    format!(
+        " A wing stiffer than the drive's match (ω0 above ω) lags the push by less than a \
+         quarter cycle (φ under 90°), a softer one by more: the stiffest, ω0 = {} {PER_S}, by \
+         {}{}; the softest, ω0 = {} {PER_S}, by {}{}.",
+        num(stiff.omega0),
+        degrees(stiff.phase),
+        near(stiff_deg, 0.0, "nearly in step with it"),
+        num(soft.omega0),
+        degrees(soft.phase),
+        near(soft_deg, 180.0, "nearly against it"),
+    )
 }

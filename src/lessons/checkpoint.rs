@@ -1,7 +1,8 @@
 //! A lesson's checkpoint: a prediction the student commits to before the tutor changes
 //! the wing, then what happened beside what was predicted (see `lessons/README.md`).
 
-use super::{Lines, Template, template};
+use super::claim::Claim;
+use super::{Lines, RawText, Text, text};
 use crate::model::{Analysis, Curves, Param, Params};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -32,6 +33,12 @@ pub enum Idea {
     ForcedMotionDies,
     /// 2p and ω0² read off b and k alone, as if the equation were not divided by m.
     NotDividedByM,
+    /// A stiffer wing swings more slowly, as if stiffness held it back.
+    StifferSlower,
+    /// More damping removes the peak at once, rather than moving it down until ζ = 1/√2.
+    PeakVanishesEarly,
+    /// The peak survives any damping, only moving down, as if it could not go.
+    PeakOutlivesDamping,
 }
 
 /// Practice's misconception ids, in its order (a test holds them to Practice's list).
@@ -54,7 +61,7 @@ pub const PRACTICE_IDS: [&str; 14] = [
 
 impl Idea {
     /// The ideas only checkpoints name, in the order `lessons/README.md` lists them.
-    pub const OWN: [Idea; 9] = [
+    pub const OWN: [Idea; 12] = [
         Idea::DampedPeakInfinite,
         Idea::SteadyAtNatural,
         Idea::PowerInPhase,
@@ -64,6 +71,9 @@ impl Idea {
         Idea::ConstantsFromStart,
         Idea::ForcedMotionDies,
         Idea::NotDividedByM,
+        Idea::StifferSlower,
+        Idea::PeakVanishesEarly,
+        Idea::PeakOutlivesDamping,
     ];
 
     /// Every id a checkpoint may use: Practice's fourteen, then the checkpoints' own.
@@ -86,6 +96,9 @@ impl Idea {
             Idea::ConstantsFromStart => "constants_from_start",
             Idea::ForcedMotionDies => "forced_motion_dies",
             Idea::NotDividedByM => "not_divided_by_m",
+            Idea::StifferSlower => "stiffer_slower",
+            Idea::PeakVanishesEarly => "peak_vanishes_early",
+            Idea::PeakOutlivesDamping => "peak_outlives_damping",
         }
     }
 
@@ -114,7 +127,7 @@ impl Idea {
                 "L is linear and L(x_c) = 0, so L(x_p + c·x_c) = L(x_p): any c still solves it."
             }
             Idea::PeakRisesWithDamping => {
-                "ω_r = √(ω0² − 2p²) falls as p = b/(2m) rises; it is below ω0 for every b > 0."
+                "ω_r = √(ω0² − 2p²) falls as p = b/(2m) rises: more damping moves the peak down (until it goes, at 2p² = ω0²), never up."
             }
             Idea::ConstantsFromStart => {
                 "x_c supplies only what x_p does not: y0 = x0 − x_p(0) and y1 = v0 − x_p'(0), not x0 and v0."
@@ -123,7 +136,16 @@ impl Idea {
                 "Damping kills only x_c; the drive keeps feeding x_p, which swings on at amplitude A."
             }
             Idea::NotDividedByM => {
-                "2p = b/m and ω0² = k/m: dividing by m puts m under both, so they change with m even when b and k do not."
+                "2p = b/m and ω0² = k/m: dividing by m puts m under both, so each changes with m (unless it is 0) even when b and k do not."
+            }
+            Idea::StifferSlower => {
+                "ω0 = √(k/m) rises with k: a stiffer spring pulls the wing back harder, so it swings faster."
+            }
+            Idea::PeakVanishesEarly => {
+                "The peak survives until 2p² = ω0² (ζ = 1/√2 ≈ 0.707): below that, more damping moves it down, it does not remove it."
+            }
+            Idea::PeakOutlivesDamping => {
+                "A peak needs 2p² < ω0² (ζ below 1/√2 ≈ 0.707): past that, A(ω) only falls from ω = 0, and there is no ω_r."
             }
         })
     }
@@ -191,10 +213,19 @@ impl Value {
     }
 }
 
+/// When a choice is right.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Right {
+    /// Always right, or never (`right = true`, or no `right`).
+    Fixed(bool),
+    /// Right exactly where what it claims happens (see [`super::claim`]).
+    Claim(Claim),
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Choice {
-    pub text: Template,
-    pub right: bool,
+    pub text: Text,
+    pub right: Right,
     /// What a wrong choice reveals.
     pub idea: Option<Idea>,
     /// The lesson paragraph (1-based `[[paragraphs]]` entry) that covers it.
@@ -216,15 +247,15 @@ pub struct Checkpoint {
     /// The wings it is asked of (`when`, as for paragraphs), and that text, for messages.
     pub when: Vec<super::Condition>,
     pub when_text: Option<String>,
-    pub question: Template,
+    pub question: Text,
     pub ask: Ask,
     /// The change the tutor makes once the student has answered; empty when the
     /// student makes it (`change` says what to do).
     pub set: Vec<(Param, Value)>,
-    pub change: Option<Template>,
+    pub change: Option<Text>,
     /// Placeholders shown before → after, by name.
     pub watch: Vec<(String, super::Field)>,
-    pub explain: Template,
+    pub explain: Text,
 }
 
 /// A checkpoint's answer, marked.
@@ -249,8 +280,8 @@ impl Checkpoint {
             return None;
         }
         Some(format!(
-            "this checkpoint needs a wing with: {}; press s and choose Airplane W",
-            self.when_text.as_deref().unwrap_or("")
+            "this checkpoint needs a wing with {}; press s and choose Airplane W",
+            super::in_words(&self.when)
         ))
     }
 
@@ -267,16 +298,48 @@ impl Checkpoint {
         Ok(params)
     }
 
-    /// The right answer as words: the choice's letter and text, or the number.
-    pub fn right_answer(&self, a: &Analysis, c: &Curves) -> String {
+    /// The wing after the change, with its curves (the wing itself when the change
+    /// cannot be made or there is none).
+    pub fn after(&self, a: &Analysis) -> (Analysis, Curves) {
+        let after = self.changed(a).map_or(*a, |p| Analysis::new(&p));
+        let curves = Curves::new(&after);
+        (after, curves)
+    }
+
+    /// Which choices are right for the wing `a`: each one whose claim holds for the
+    /// change from `a` to `after` (see [`Checkpoint::after`]).
+    pub fn right_choices(
+        &self,
+        a: &Analysis,
+        after: &Analysis,
+        after_curves: &Curves,
+    ) -> Vec<bool> {
         match &self.ask {
             Ask::Choices(choices) => choices
                 .iter()
-                .enumerate()
-                .filter(|(_, ch)| ch.right)
-                .map(|(i, ch)| format!("{}) {}", letter(i), one_line(&ch.text.render(a, c))))
-                .collect::<Vec<_>>()
-                .join("; "),
+                .map(|ch| match &ch.right {
+                    Right::Fixed(r) => *r,
+                    Right::Claim(claim) => claim.holds(a, after, after_curves),
+                })
+                .collect(),
+            Ask::Number { .. } => Vec::new(),
+        }
+    }
+
+    /// The right answer as words: the choice's letter and text, or the number.
+    pub fn right_answer(&self, a: &Analysis, c: &Curves) -> String {
+        match &self.ask {
+            Ask::Choices(choices) => {
+                let (after, ac) = self.after(a);
+                let right = self.right_choices(a, &after, &ac);
+                choices
+                    .iter()
+                    .enumerate()
+                    .filter(|(i, _)| right.get(*i).copied().unwrap_or(false))
+                    .map(|(i, ch)| format!("{}) {}", letter(i), one_line(&ch.text.render(a, c))))
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            }
             Ask::Number { answer, .. } => {
                 quantity(answer, a).map_or_else(|| "none".to_string(), crate::format::num)
             }
@@ -293,27 +356,34 @@ pub fn one_line(s: &str) -> String {
 #[serde(deny_unknown_fields)]
 pub(super) struct RawCheckpoint {
     when: Option<toml::Spanned<String>>,
-    question: toml::Spanned<String>,
+    question: toml::Spanned<RawText>,
     #[serde(default)]
     choices: Option<toml::Spanned<Vec<toml::Spanned<RawChoice>>>>,
     answer: Option<toml::Spanned<String>>,
     tolerance: Option<toml::Spanned<f64>>,
     #[serde(default)]
     set: Option<toml::Spanned<BTreeMap<String, toml::Spanned<RawValue>>>>,
-    change: Option<toml::Spanned<String>>,
+    change: Option<toml::Spanned<RawText>>,
     #[serde(default)]
     watch: Vec<toml::Spanned<String>>,
-    explain: toml::Spanned<String>,
+    explain: toml::Spanned<RawText>,
 }
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawChoice {
-    text: toml::Spanned<String>,
+    text: toml::Spanned<RawText>,
     #[serde(default)]
-    right: bool,
+    right: Option<toml::Spanned<RawRight>>,
     misconception: Option<toml::Spanned<String>>,
     see: Option<toml::Spanned<i64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawRight {
+    Fixed(bool),
+    Claim(String),
 }
 
 #[derive(Deserialize)]
@@ -344,8 +414,8 @@ pub(super) fn build(
             Some(w.get_ref().trim().to_string()),
         ),
     };
-    let question = template(source, lines, &raw.question)?;
-    let explain = template(source, lines, &raw.explain)?;
+    let question = text(source, lines, &raw.question)?;
+    let explain = text(source, lines, &raw.explain)?;
     let ask = match (raw.choices, raw.answer) {
         (Some(_), Some(a)) => {
             return Err((
@@ -373,7 +443,16 @@ pub(super) fn build(
             for c in cs {
                 let line = at(c.span());
                 let c = c.into_inner();
-                let text = template(source, lines, &c.text)?;
+                let words = text(source, lines, &c.text)?;
+                let right = match &c.right {
+                    None => Right::Fixed(false),
+                    Some(r) => match r.get_ref() {
+                        RawRight::Fixed(b) => Right::Fixed(*b),
+                        RawRight::Claim(t) => {
+                            Right::Claim(super::claim::parse(t).map_err(|m| (at(r.span()), m))?)
+                        }
+                    },
+                };
                 let idea = match c.misconception {
                     None => None,
                     Some(m) => Some(Idea::from_id(m.get_ref().trim()).ok_or_else(|| {
@@ -402,25 +481,33 @@ pub(super) fn build(
                         usize::try_from(n).ok()
                     }
                 };
-                if c.right && idea.is_some() {
-                    return Err((line, "the right choice has no misconception".to_string()));
-                }
-                if !c.right && (idea.is_none() || see.is_none()) {
-                    return Err((
-                        line,
-                        "a wrong choice needs `misconception` (what it reveals) and `see` (the paragraph that covers it)"
-                            .to_string(),
-                    ));
+                match &right {
+                    Right::Fixed(true) if idea.is_some() => {
+                        return Err((line, "the right choice has no misconception".to_string()));
+                    }
+                    // A choice that is wrong somewhere says what it reveals there.
+                    Right::Fixed(false) | Right::Claim(_) if idea.is_none() || see.is_none() => {
+                        return Err((
+                            line,
+                            "a wrong choice (and one right only where its claim holds) needs `misconception` (what it reveals) and `see` (the paragraph that covers it)"
+                                .to_string(),
+                        ));
+                    }
+                    _ => {}
                 }
                 choices.push(Choice {
-                    text,
-                    right: c.right,
+                    text: words,
+                    right,
                     idea,
                     see,
                 });
             }
-            if !choices.iter().any(|c| c.right) {
-                return Err((line, "no choice is marked `right = true`".to_string()));
+            if choices.iter().all(|c| c.right == Right::Fixed(false)) {
+                return Err((
+                    line,
+                    "no choice can be right: give one `right = true`, or claims (`right = \"omega_r falls\"`)"
+                        .to_string(),
+                ));
             }
             Ask::Choices(choices)
         }
@@ -499,7 +586,7 @@ pub(super) fn build(
     }
     let change = match raw.change {
         None => None,
-        Some(c) => Some(template(source, lines, &c)?),
+        Some(c) => Some(text(source, lines, &c)?),
     };
     if set.is_empty() && change.is_none() {
         return Err((
@@ -563,6 +650,7 @@ pub fn label(name: &str) -> &str {
         "two_p" => "2p",
         "omega0_sq" => "ω0²",
         "omega0" => "ω0",
+        "omega_ratio" => "ω/ω0",
         "omega" => "ω",
         "omega_r" => "ω_r",
         "omega_d" => "ω_d",

@@ -205,7 +205,14 @@ impl Field {
     /// The value as the lesson prints it.
     pub fn value(self, a: &Analysis, curves: &Curves) -> String {
         let pr = &a.params;
-        let y = (pr.x0 - a.particular_start.0, pr.v0 - a.particular_start.1);
+        // What x_c must supply at t = 0, by the rule the constants were fitted with: a
+        // difference that is only rounding is 0 (x0 set to x_p(0) leaves no 4e-17 m).
+        let snap = crate::model::tolerance::snap;
+        let (xp0, vp0) = a.particular_start;
+        let y = (
+            snap(pr.x0 - xp0, pr.x0.abs().max(xp0.abs())),
+            snap(pr.v0 - vp0, pr.v0.abs().max(vp0.abs())),
+        );
         match self {
             Field::Mass => num(pr.mass),
             Field::Stiffness => num(pr.stiffness),
@@ -385,6 +392,7 @@ pub enum Cond {
     NoForce,
     StaticDrive,
     NearCritical,
+    SettlesAtOnce,
 }
 
 const CONDS: &[(&str, Cond)] = &[
@@ -411,6 +419,7 @@ const CONDS: &[(&str, Cond)] = &[
     ("no_force", Cond::NoForce),
     ("static_drive", Cond::StaticDrive),
     ("near_critical", Cond::NearCritical),
+    ("settles_at_once", Cond::SettlesAtOnce),
 ];
 
 impl Cond {
@@ -420,6 +429,47 @@ impl Cond {
 
     pub fn names() -> impl Iterator<Item = &'static str> {
         CONDS.iter().map(|(n, _)| *n)
+    }
+
+    /// The condition in words, as a wing has it (or, `negated`, has it not): what a
+    /// checkpoint asked of another wing says it needs.
+    pub fn words(self, negated: bool) -> &'static str {
+        let (yes, no) = match self {
+            Cond::Undamped => ("no damping (b = 0)", "some damping (b > 0)"),
+            Cond::Damped => ("some damping (b > 0)", "no damping (b = 0)"),
+            Cond::Underdamped => ("underdamping", "a damping that is not under critical"),
+            Cond::CriticallyDamped => ("critical damping", "a damping that is not critical"),
+            Cond::Overdamped => ("overdamping", "a damping that is not over critical"),
+            Cond::Unbounded => ("a response that grows without bound", "a bounded response"),
+            Cond::Bounded => ("a bounded response", "a response that grows without bound"),
+            Cond::Peak => ("a resonant peak (2p² < ω0²)", "no resonant peak"),
+            Cond::NoPeak => ("no resonant peak", "a resonant peak (2p² < ω0²)"),
+            Cond::AboveOmega0 => ("ω above ω0", "ω not above ω0"),
+            Cond::BelowOmega0 => ("ω below ω0", "ω not below ω0"),
+            Cond::AtOmega0 => ("ω = ω0", "ω ≠ ω0"),
+            Cond::NoSpring => ("no spring (k = 0)", "a spring (k > 0)"),
+            Cond::AtRest => ("a start at rest", "a start away from rest"),
+            Cond::Settles => ("a transient that dies away", "a transient that never dies"),
+            Cond::TwoHalfPower => ("two half-power points", "fewer than two half-power points"),
+            Cond::OneHalfPower => (
+                "only the upper half-power point",
+                "not one half-power point alone",
+            ),
+            Cond::NegativeForce => ("F0 < 0", "F0 ≥ 0"),
+            Cond::GrowsQuadratically => ("x_p growing like t²", "x_p not growing like t²"),
+            Cond::ResidualSmall => (
+                "numbers of a size the live check can confirm",
+                "numbers too extreme for the live check",
+            ),
+            Cond::NoForce => ("no drive (F0 = 0)", "a drive (F0 ≠ 0)"),
+            Cond::StaticDrive => ("a steady push (ω = 0)", "a drive that oscillates (ω > 0)"),
+            Cond::NearCritical => ("ζ within 1% of 1", "ζ not within 1% of 1"),
+            Cond::SettlesAtOnce => (
+                "a transient that never reaches 1% of A",
+                "a transient that reaches 1% of A",
+            ),
+        };
+        if negated { no } else { yes }
     }
 
     pub fn holds(self, a: &Analysis, curves: &Curves) -> bool {
@@ -458,6 +508,8 @@ impl Cond {
                 matches!(a.case(), DampingCase::Underdamped | DampingCase::Overdamped)
                     && a.zeta.is_some_and(|z| (z - 1.0).abs() < 0.01)
             }
+            // |x_c| stays under 1% of A from the start: nothing to wait for.
+            Cond::SettlesAtOnce => a.settling_time == Some(0.0),
         }
     }
 }

@@ -2,6 +2,7 @@
 //! with live values from an [`Analysis`].
 
 pub mod checkpoint;
+pub mod claim;
 pub mod fields;
 
 use crate::model::{Analysis, Curves};
@@ -70,6 +71,108 @@ impl Template {
     }
 }
 
+/// Text that may be worded for the regime: one template, or several, each with the
+/// conditions under which it is said (`[{ when = "peak", text = "…" }, …]` in a file).
+/// The texts whose conditions hold are said, one after another.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Text {
+    /// Each case's conditions (None: `when = "otherwise"`, said only when no case before
+    /// it was) and its words.
+    cases: Vec<(Option<Vec<Condition>>, Template)>,
+}
+
+impl Text {
+    /// The words for this wing, with live values.
+    pub fn render(&self, a: &Analysis, curves: &Curves) -> String {
+        let mut said: Vec<String> = Vec::new();
+        for (when, t) in &self.cases {
+            let holds = match when {
+                Some(when) => when.iter().all(|c| c.holds(a, curves)),
+                None => said.is_empty(),
+            };
+            if holds {
+                let words = t.render(a, curves);
+                if !words.trim().is_empty() {
+                    said.push(words);
+                }
+            }
+        }
+        said.join(" ")
+    }
+
+    /// Every template, whatever the wing (for checks of a file's wording).
+    pub fn templates(&self) -> impl Iterator<Item = &Template> {
+        self.cases.iter().map(|(_, t)| t)
+    }
+}
+
+/// A text as a file gives it: a string, or cases with conditions.
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum RawText {
+    Plain(String),
+    Cases(Vec<RawCase>),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCase {
+    #[serde(default)]
+    when: Option<String>,
+    text: String,
+}
+
+/// Checks a [`Text`]: each case's conditions and placeholders. Errors carry a line: the
+/// case's own where its words can be found in the file, else the key's.
+fn text(
+    source: &str,
+    lines: &Lines,
+    raw: &toml::Spanned<RawText>,
+) -> Result<Text, (usize, String)> {
+    let span = raw.span();
+    match raw.get_ref() {
+        RawText::Plain(s) => Ok(Text {
+            cases: vec![(
+                Some(Vec::new()),
+                template_at(source, lines, s, span, false)?,
+            )],
+        }),
+        RawText::Cases(cases) => {
+            if cases.is_empty() {
+                return Err((
+                    lines.of(span.start),
+                    "a text needs at least one case".to_string(),
+                ));
+            }
+            let whole = source.get(span.clone()).unwrap_or("");
+            let mut out = Vec::new();
+            for case in cases {
+                // The case's place in the file: where its first line of words is.
+                let first = case
+                    .text
+                    .lines()
+                    .find(|l| !l.trim().is_empty())
+                    .unwrap_or("");
+                let at = whole.find(first).map_or(span.start, |i| span.start + i);
+                let line = lines.of(at);
+                let when = match case.when.as_deref().map(str::trim) {
+                    None => Some(Vec::new()),
+                    Some("otherwise") => None,
+                    Some(w) => Some(
+                        w.split(" and ")
+                            .map(parse_condition)
+                            .collect::<Result<Vec<_>, _>>()
+                            .map_err(|m| (line, m))?,
+                    ),
+                };
+                let t = template_at(source, lines, &case.text, at..at + first.len(), true)?;
+                out.push((when, t));
+            }
+            Ok(Text { cases: out })
+        }
+    }
+}
+
 /// A paragraph condition, possibly negated with `not `.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Condition {
@@ -80,6 +183,21 @@ pub struct Condition {
 impl Condition {
     pub fn holds(&self, a: &Analysis, curves: &Curves) -> bool {
         self.cond.holds(a, curves) != self.negated
+    }
+
+    /// What a wing has when the condition holds, in words.
+    pub fn words(&self) -> &'static str {
+        self.cond.words(self.negated)
+    }
+}
+
+/// Conditions in words, as a list: "some damping (b > 0), a spring (k > 0) and a drive".
+pub fn in_words(conds: &[Condition]) -> String {
+    let words: Vec<&str> = conds.iter().map(Condition::words).collect();
+    match words.split_last() {
+        None => String::new(),
+        Some((last, [])) => (*last).to_string(),
+        Some((last, rest)) => format!("{} and {last}", rest.join(", ")),
     }
 }
 
@@ -101,7 +219,7 @@ pub struct Lesson {
     pub title: String,
     pub blocks: Vec<Block>,
     pub figures: Vec<Figure>,
-    pub try_this: Option<Template>,
+    pub try_this: Option<Text>,
     /// The prediction asked before the tutor changes the wing (`[checkpoint]`).
     pub checkpoint: Option<checkpoint::Checkpoint>,
 }
@@ -144,7 +262,7 @@ struct RawLesson {
     paragraphs: toml::Spanned<Vec<RawBlock>>,
     #[serde(default)]
     figures: Vec<toml::Spanned<String>>,
-    try_this: Option<toml::Spanned<String>>,
+    try_this: Option<toml::Spanned<RawText>>,
     checkpoint: Option<toml::Spanned<checkpoint::RawCheckpoint>>,
 }
 
@@ -262,7 +380,7 @@ pub fn parse(file: &str, source: &str) -> Result<Lesson, LessonError> {
 
     let try_this = match raw.try_this {
         None => None,
-        Some(t) => Some(template(source, &lines, &t).map_err(|(line, m)| err(Some(line), m))?),
+        Some(t) => Some(text(source, &lines, &t).map_err(|(line, m)| err(Some(line), m))?),
     };
 
     let checkpoint = match raw.checkpoint {
@@ -348,11 +466,22 @@ fn template(
     lines: &Lines,
     text: &toml::Spanned<String>,
 ) -> Result<Template, (usize, String)> {
-    let start_line = lines.of(text.span().start);
+    template_at(source, lines, text.get_ref(), text.span(), false)
+}
+
+/// [`template`] for the text `s` found at `span` of the source; `inner`: the span starts
+/// at the words themselves, not at the string's opening quotes.
+fn template_at(
+    source: &str,
+    lines: &Lines,
+    s: &str,
+    span: std::ops::Range<usize>,
+    inner: bool,
+) -> Result<Template, (usize, String)> {
+    let start_line = lines.of(span.start);
     // A multi-line string that opens with `"""` and a newline drops that first newline.
-    let raw = source.get(text.span()).unwrap_or("");
-    let skipped = usize::from(raw.starts_with("\"\"\"\n") || raw.starts_with("'''\n"));
-    let s = text.get_ref();
+    let raw = source.get(span).unwrap_or("");
+    let skipped = usize::from(!inner && (raw.starts_with("\"\"\"\n") || raw.starts_with("'''\n")));
     // Lines are counted as the text is walked, once.
     let mut newlines = 0;
     let mut word = 0;

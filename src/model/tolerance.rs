@@ -29,6 +29,12 @@ pub fn snap(x: f64, scale: f64) -> f64 {
     if zero(x, scale) { 0.0 } else { x }
 }
 
+/// a − b, or exactly 0 when the two are equal up to rounding: what is left of a start
+/// minus x_p's start is 0, not 1e-18, when the wing starts on x_p.
+pub fn difference(a: f64, b: f64) -> f64 {
+    snap(a - b, a.abs().max(b.abs()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -42,5 +48,8 @@ mod tests {
         assert_eq!(snap(-2.734e-16, 2.0), 0.0);
         assert_eq!(snap(1e-9, 2.0), 1e-9);
         assert!(zero(0.0, 0.0));
+        let xp0 = 0.1 + 1e-17;
+        assert_eq!(difference(0.1, xp0), 0.0);
+        assert_eq!(difference(0.1, 0.05), 0.05);
     }
 }

@@ -58,7 +58,12 @@ pub(super) fn print(out: &mut Out, lesson: &Lesson, a: &Analysis, c: &Curves) {
     }
     out.para(&one_line(&cp.explain.render(a2, c2)));
     if let Ask::Choices(choices) = &cp.ask {
+        // What each choice that is wrong for this wing reveals.
+        let right = cp.right_choices(a, a2, c2);
         for (i, ch) in choices.iter().enumerate() {
+            if right.get(i).copied().unwrap_or(false) {
+                continue;
+            }
             if let (Some(idea), Some(n)) = (ch.idea, ch.see) {
                 let see = opening(lesson, n, a, c)
                     .map(|(w, shown)| {

@@ -19,13 +19,16 @@ pub fn explanation(idea: Idea) -> &'static str {
 pub fn topic(idea: Idea) -> Option<Topic> {
     Some(match idea {
         Idea::Practice(id) => return Misconception::from_id(id).map(Misconception::topic),
-        Idea::DampedPeakInfinite | Idea::PeakRisesWithDamping => Topic::ResonantFrequency,
+        Idea::DampedPeakInfinite
+        | Idea::PeakRisesWithDamping
+        | Idea::PeakVanishesEarly
+        | Idea::PeakOutlivesDamping => Topic::ResonantFrequency,
         Idea::SteadyAtNatural | Idea::ForcedMotionDies => Topic::SteadyState,
         Idea::InstantResonance => Topic::PureResonance,
         Idea::PowerInPhase => Topic::AveragePower,
         Idea::SuperpositionBreaks => Topic::GeneralSolution,
         Idea::ConstantsFromStart => Topic::IvpSolution,
-        Idea::NotDividedByM => Topic::NaturalFrequency,
+        Idea::NotDividedByM | Idea::StifferSlower => Topic::NaturalFrequency,
     })
 }
 
@@ -51,8 +54,14 @@ pub fn mark(cp: &Checkpoint, input: &str, a: &Analysis) -> Result<Outcome, Strin
                     )
                 })?;
             let ch = &choices[i];
+            let (after, curves) = cp.after(a);
+            let right = cp
+                .right_choices(a, &after, &curves)
+                .get(i)
+                .copied()
+                .unwrap_or(false);
             Ok(Outcome {
-                right: ch.right,
+                right,
                 given: c.to_string(),
                 idea: ch.idea,
                 see: ch.see,

@@ -6,6 +6,7 @@ use super::question::{Misconception, Question, TOLERANCE, Topic, Trap};
 use super::rng::Rng;
 use crate::describe;
 use crate::format::{self, num};
+use crate::model::tolerance::difference;
 use crate::model::{Analysis, Complementary, DampingCase, Params, Resonance};
 use std::f64::consts::PI;
 
@@ -1042,7 +1043,7 @@ fn constants_digits(a: &crate::model::Analysis) -> usize {
 fn constants(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let (xp0, vp0) = a.particular_start;
-    let (y0, y1) = (a.params.x0 - xp0, a.params.v0 - vp0);
+    let (y0, y1) = (difference(a.params.x0, xp0), difference(a.params.v0, vp0));
     let d = constants_digits(a);
     let n = |x: f64| format::sig(x, d);
     let (basis, equations) = match a.complementary {

@@ -10,6 +10,7 @@ use super::generate::{
 use super::question::{Drive, Misconception, Topic, Trap};
 use super::rng::Rng;
 use crate::format::{self, num};
+use crate::model::tolerance::difference;
 use crate::model::{Analysis, Complementary, DampingCase, Params};
 use std::f64::consts::PI;
 
@@ -523,8 +524,8 @@ type Curve = Box<dyn Fn(f64) -> f64>;
 
 fn full_motion(a: &Analysis, sine: bool) -> (String, Curve, (f64, f64)) {
     let xp = Steady::of(a, sine);
-    let y0 = a.params.x0 - xp.at(0.0);
-    let y1 = a.params.v0 - xp.rate_at(0.0);
+    let y0 = difference(a.params.x0, xp.at(0.0));
+    let y1 = difference(a.params.v0, xp.rate_at(0.0));
     let c = a.complementary;
     let (c1, c2) = c.constants(y0, y1);
     // Rounding noise in a constant that is exactly 0 would print as 1e-18.
@@ -1620,16 +1621,16 @@ fn ivp_solution(s: &Sheet, v: usize) -> Parts {
         ),
         format!(
             "x_c(0) = x(0) − x_p(0) = {} and x_c'(0) = x'(0) − x_p'(0) = {}.",
-            n5(a.params.x0 - xp.at(0.0)),
-            n5(a.params.v0 - xp.rate_at(0.0))
+            n5(difference(a.params.x0, xp.at(0.0))),
+            n5(difference(a.params.v0, xp.rate_at(0.0)))
         ),
         "Solve the two equations for the constants A and B.".to_string(),
     ];
     let solution = format!(
         "x_p = {}\nx_c(0) = {}, x_c'(0) = {}, so the constants are {} and {}\nX(t) = {text}",
         xp.text(),
-        n5(a.params.x0 - xp.at(0.0)),
-        n5(a.params.v0 - xp.rate_at(0.0)),
+        n5(difference(a.params.x0, xp.at(0.0))),
+        n5(difference(a.params.v0, xp.rate_at(0.0))),
         n5(c1),
         n5(c2)
     );
@@ -1830,7 +1831,7 @@ fn constant_drive(s: &Sheet, v: usize) -> Parts {
                 format!("x_c = {}.", transient_text(&a.complementary, None, None)),
                 format!(
                     "x_c(0) = x(0) − F0/k = {} and x_c'(0) = x'(0) = {}; solve for the constants.",
-                    n5(pr.x0 - xs),
+                    n5(difference(pr.x0, xs)),
                     n5(pr.v0)
                 ),
             ];

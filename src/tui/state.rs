@@ -314,7 +314,13 @@ impl App {
             Some(lesson) => LessonText {
                 paragraphs: lesson.paragraphs(&self.analysis, &self.curves),
                 try_this: lesson.try_this(&self.analysis, &self.curves).map(|t| {
-                    if lesson.checkpoint.is_some() {
+                    // Only where the checkpoint is asked of this wing (elsewhere the
+                    // prompt says what wing it needs).
+                    let asked = lesson
+                        .checkpoint
+                        .as_ref()
+                        .is_some_and(|cp| cp.not_for(&self.analysis, &self.curves).is_none());
+                    if asked {
                         format!("{t} (Press c to commit to a prediction.)")
                     } else {
                         t

@@ -323,9 +323,9 @@ fn text_that_is_not_utf8_is_refused_with_its_line() {
 }
 
 mod checkpoints {
-    use resonance::lessons::checkpoint::{Ask, Checkpoint, Idea};
+    use resonance::lessons::checkpoint::{Ask, Checkpoint, Idea, Right, letter};
     use resonance::lessons::{self, Lesson};
-    use resonance::model::{Analysis, Curves, Params, SETUPS};
+    use resonance::model::{Analysis, Curves, Params};
 
     fn builtin() -> Vec<Lesson> {
         lessons::builtin().unwrap()
@@ -356,6 +356,12 @@ mod checkpoints {
             .map(Idea::id)
     }
 
+    /// The choices right for the wing `a`, by the lesson's own marking.
+    fn marked_right(cp: &Checkpoint, a: &Analysis) -> Vec<bool> {
+        let (after, c) = cp.after(a);
+        cp.right_choices(a, &after, &c)
+    }
+
     /// A class that learns "it is always a)" learns nothing from the checkpoints: the
     /// right choice stands at different letters, none holding it in more than half of
     /// the lessons.
@@ -363,8 +369,9 @@ mod checkpoints {
     fn the_right_choice_is_not_always_the_same_letter() {
         let mut at = [0usize; 4];
         for l in builtin() {
-            if let Some(Ask::Choices(choices)) = l.checkpoint.as_ref().map(|cp| &cp.ask) {
-                let i = choices.iter().position(|c| c.right).unwrap();
+            let cp = l.checkpoint.clone().unwrap();
+            if let Ask::Choices(_) = &cp.ask {
+                let i = marked_right(&cp, &w()).iter().position(|&r| r).unwrap();
                 at[i] += 1;
             }
         }
@@ -383,8 +390,14 @@ mod checkpoints {
                 .unwrap_or_else(|| panic!("{} has none", l.file));
             if let Ask::Choices(choices) = &cp.ask {
                 assert!((2..=4).contains(&choices.len()), "{}", l.file);
-                assert!(choices.iter().any(|c| c.right), "{}", l.file);
-                for c in choices.iter().filter(|c| !c.right) {
+                for c in choices {
+                    // Every built-in choice is right where what it claims happens, so the
+                    // marking follows the wing; and each says what it reveals when wrong.
+                    assert!(
+                        matches!(c.right, Right::Claim(_)),
+                        "{}: a fixed answer",
+                        l.file
+                    );
                     let idea = c.idea.unwrap();
                     assert!(
                         guide.contains(&format!("| `{}` |", idea.id())),
@@ -394,14 +407,6 @@ mod checkpoints {
                     );
                     assert_eq!(Idea::from_id(idea.id()), Some(idea));
                 }
-            }
-            // The change applies to every setup that is not refused outright, and the
-            // checkpoint text fills in for all of them.
-            for s in SETUPS {
-                let a = Analysis::new(&s.params);
-                let c = Curves::new(&a);
-                assert!(!cp.question.render(&a, &c).is_empty());
-                let _ = cp.changed(&a);
             }
             assert!(cp.changed(&w()).is_ok(), "{}", l.file);
             let a = w();
@@ -432,80 +437,418 @@ mod checkpoints {
         }
     }
 
-    /// The drive's average power over one period, by summing F·x_p' (no closed form).
-    fn average_power(params: &Params) -> f64 {
-        let a = Analysis::new(params);
-        let period = 2.0 * std::f64::consts::PI / params.omega;
-        let n = 200;
+    /// The drive's average power over one period at `omega`, by summing F·x_p' (no
+    /// closed form).
+    fn average_power(params: &Params, omega: f64) -> f64 {
+        let params = Params { omega, ..*params };
+        let a = Analysis::new(&params);
+        let period = 2.0 * std::f64::consts::PI / omega;
+        let n = 64;
         let dt = period / n as f64;
         (0..n)
             .map(|i| {
                 let t = (i as f64 + 0.5) * dt;
                 let (_, v) = a.particular_at(t);
-                params.force * (params.omega * t).cos() * v
+                params.force * (omega * t).cos() * v
             })
             .sum::<f64>()
             / n as f64
     }
 
+    /// Where a function of ω is largest, by a scan of 0 < ω ≤ top and a finer one
+    /// around the best point: 0 when it only falls.
+    fn argmax(f: &dyn Fn(f64) -> f64, top: f64) -> f64 {
+        let n = 400;
+        let grid = |lo: f64, hi: f64| -> (f64, f64) {
+            (0..=n)
+                .map(|i| lo + (hi - lo) * f64::from(i) / f64::from(n))
+                .filter(|&w| w > 0.0)
+                .map(|w| (w, f(w)))
+                .max_by(|x, y| x.1.total_cmp(&y.1))
+                .unwrap()
+        };
+        let (mut best, _) = grid(0.0, top);
+        let mut step = top / f64::from(n);
+        for _ in 0..4 {
+            best = grid((best - step).max(0.0), best + step).0;
+            step /= f64::from(n) / 2.0;
+        }
+        if best <= 2.0 * top / f64::from(n).powi(3) {
+            0.0
+        } else {
+            best
+        }
+    }
+
+    /// x'' by a central difference of X' (the tutor's X(t), checked against the equation
+    /// by this test's own arithmetic).
+    fn solves(a: &Analysis) -> bool {
+        let pr = &a.params;
+        let scale_t = 1.0 / pr.omega.max(a.omega0).max(a.p).max(1e-3);
+        let h = 1e-5 * scale_t;
+        let mut worst: f64 = 0.0;
+        let mut size = pr.force.abs();
+        for i in 1..8 {
+            let t = scale_t * f64::from(i);
+            let (x, v) = a.at(t);
+            let acc = (a.at(t + h).1 - a.at(t - h).1) / (2.0 * h);
+            let terms = [pr.mass * acc, pr.damping * v, pr.stiffness * x];
+            size = terms.iter().fold(size, |s, x| s.max(x.abs()));
+            worst = worst.max((terms.iter().sum::<f64>() - pr.force * (pr.omega * t).cos()).abs());
+        }
+        worst <= 1e-5 * size
+    }
+
+    /// What a checkpoint's answer is in a regime, found without the lesson's claims: the
+    /// index of the choice that says what happens, or the number to type.
+    enum Judged {
+        Choice(usize),
+        Number(f64),
+    }
+
+    /// The answer to lesson `n`'s checkpoint for the wing `a` (the change making `b`),
+    /// each by a method of its own: roots read off the characteristic equation, scans of
+    /// A(ω) and of the average of F·x', bisection on the damping case, X(t) sampled and
+    /// differentiated.
+    fn judge(n: usize, a: &Analysis, b: &Analysis) -> Judged {
+        use std::f64::consts::TAU;
+        let (p0, p1) = (&a.params, &b.params);
+        // r1 + r2 = −2p and r1·r2 = ω0², read off the roots of each wing.
+        let coeffs = |x: &Analysis| {
+            let [r1, r2] = x.roots.exact;
+            (-(r1 + r2).re, (r1 * r2).re)
+        };
+        let ratio = |new: f64, old: f64| {
+            if old == 0.0 && new.abs() < 1e-12 {
+                1.0
+            } else {
+                new / old
+            }
+        };
+        match n {
+            1 => {
+                let r = ratio(coeffs(b).1.sqrt(), coeffs(a).1.sqrt());
+                Judged::Choice(if (r - 4.0).abs() < 1e-6 {
+                    0
+                } else if (r - 2.0).abs() < 1e-6 {
+                    1
+                } else {
+                    2
+                })
+            }
+            2 => {
+                let ((tp0, w0), (tp1, w1)) = (coeffs(a), coeffs(b));
+                let half = |new: f64, old: f64| (ratio(new, old) - 0.5).abs() < 1e-6;
+                let same = |new: f64, old: f64| (ratio(new, old) - 1.0).abs() < 1e-6;
+                Judged::Choice(
+                    match (half(tp1, tp0), half(w1, w0), same(tp1, tp0), same(w1, w0)) {
+                        (_, _, true, true) => 0,
+                        (true, _, _, true) => 1,
+                        (true, true, _, _) => 2,
+                        _ => 3,
+                    },
+                )
+            }
+            3 => Judged::Choice(if solves(b) { 0 } else { 1 }),
+            4 => {
+                // p(iω) = (k − mω²)/m + i·bω/m, from the parameters.
+                let im = p1.damping * p1.omega / p1.mass;
+                Judged::Choice(if im > 0.0 { 1 } else { 0 })
+            }
+            5 => {
+                let re = p1.stiffness - p1.mass * p1.omega * p1.omega;
+                let lag = (p1.damping * p1.omega).atan2(re).to_degrees();
+                Judged::Choice(if re > 0.0 {
+                    2
+                } else if lag > 90.0 && lag < 180.0 {
+                    3
+                } else {
+                    0
+                })
+            }
+            6 => {
+                // Where the response to a drive peaks, by a scan of 1/|k − mω² + ibω|
+                // (the wing's, whatever F0): 0 when it only falls from ω = 0.
+                let peak = |x: &Analysis| {
+                    let pr = x.params;
+                    let gain =
+                        |w: f64| 1.0 / (pr.stiffness - pr.mass * w * w).hypot(pr.damping * w);
+                    argmax(&gain, 2.0 * x.omega0)
+                };
+                let (before, now) = (peak(a), peak(b));
+                Judged::Choice(if now == 0.0 {
+                    3
+                } else if (now - b.omega0).abs() < 1e-6 * b.omega0 {
+                    0
+                } else if now < before {
+                    1
+                } else {
+                    2
+                })
+            }
+            7 => {
+                // Where the roots stop being complex, by bisection on b.
+                let complex = |damping: f64| {
+                    Analysis::new(&Params { damping, ..*p0 }).roots.exact[0]
+                        .im
+                        .abs()
+                        > 0.0
+                };
+                let (mut lo, mut hi) = (0.0, 1.0);
+                while complex(hi) {
+                    hi *= 2.0;
+                }
+                for _ in 0..200 {
+                    let mid = 0.5 * (lo + hi);
+                    if complex(mid) { lo = mid } else { hi = mid }
+                }
+                Judged::Number(hi)
+            }
+            8 => {
+                let period = TAU / p1.omega.max(b.omega0).max(1e-3);
+                let nothing = (0..40).all(|i| {
+                    let t = period * f64::from(i) / 7.0;
+                    let (x, xp) = (b.x(t), b.particular_at(t).0);
+                    (x - xp).abs() <= 1e-9 * xp.abs().max(b.amplitude().unwrap_or(0.0))
+                });
+                Judged::Choice(if nothing { 2 } else { 1 })
+            }
+            9 => {
+                let same = (0..20).all(|i| {
+                    let t = 0.37 * f64::from(i);
+                    a.particular_at(t) == b.particular_at(t)
+                });
+                Judged::Choice(if same { 1 } else { 0 })
+            }
+            10 => {
+                // Long after the start, what is left of X next to x_p.
+                let [r1, r2] = b.roots.exact;
+                let slowest = r1.re.abs().min(r2.re.abs());
+                let late = 40.0 / slowest;
+                let amp = b.amplitude().unwrap();
+                let gone = (0..20).all(|i| {
+                    let t = late + 0.1 * f64::from(i);
+                    (b.x(t) - b.particular_at(t).0).abs() < 0.01 * amp
+                });
+                Judged::Choice(if amp == 0.0 {
+                    3
+                } else if gone {
+                    2
+                } else {
+                    0
+                })
+            }
+            11 => {
+                let best = argmax(&|w| average_power(p1, w), 3.0 * b.omega0);
+                let omega_r = b.resonance.omega_r().unwrap();
+                Judged::Choice(if (best - b.omega0).abs() < 1e-4 * b.omega0 {
+                    2
+                } else if (best - omega_r).abs() < 1e-4 * omega_r {
+                    0
+                } else {
+                    1
+                })
+            }
+            12 => {
+                // The swing's size over successive periods grows in equal steps.
+                let period = TAU / b.omega0;
+                let swing = |k: f64| {
+                    (0..200)
+                        .map(|i| {
+                            b.particular_at(k * period + f64::from(i) * period / 200.0)
+                                .0
+                                .abs()
+                        })
+                        .fold(0.0, f64::max)
+                };
+                let (s1, s2, s3) = (swing(1.0), swing(2.0), swing(3.0));
+                let linear = s2 > s1 && ((s3 - s2) - (s2 - s1)).abs() < 0.01 * (s2 - s1);
+                Judged::Choice(if linear { 1 } else { 2 })
+            }
+            _ => panic!("no judge for lesson {n}"),
+        }
+    }
+
+    /// The numbers written in a text (digits not glued to a name, as the 0 of ω0 is).
+    fn numbers(text: &str) -> Vec<String> {
+        let chars: Vec<char> = text.chars().collect();
+        let mut out = Vec::new();
+        let mut i = 0;
+        while i < chars.len() {
+            let starts = chars[i].is_ascii_digit() && (i == 0 || !chars[i - 1].is_alphanumeric());
+            if !starts {
+                i += 1;
+                continue;
+            }
+            let mut j = i;
+            while j < chars.len()
+                && (chars[j].is_ascii_digit()
+                    || chars[j] == '.'
+                    || chars[j] == 'e'
+                    || (j > i && chars[j] == '-' && chars[j - 1] == 'e'))
+            {
+                j += 1;
+            }
+            out.push(
+                chars[i..j]
+                    .iter()
+                    .collect::<String>()
+                    .trim_end_matches('.')
+                    .to_string(),
+            );
+            i = j;
+        }
+        out
+    }
+
+    /// Every checkpoint in every regime of `model::regimes::audit()`: where it is asked,
+    /// it reads without a missing value, its "Try this" asks the same prediction with
+    /// the same numbers, exactly one choice is marked right, and it is the one an
+    /// independent judge finds (or the typed number it finds is marked right); where it
+    /// is not asked, it says in words what wing it needs.
     #[test]
-    fn lesson_1_the_most_power_is_at_omega0_not_at_the_peak() {
-        let (_, cp) = checkpoint(1);
+    fn every_checkpoint_is_right_in_every_regime() {
+        let ls = builtin();
+        let mut asked = vec![0usize; ls.len()];
+        for (name, params) in resonance::model::regimes::audit() {
+            let a = Analysis::new(&params);
+            let c = Curves::new(&a);
+            for (i, l) in ls.iter().enumerate() {
+                let cp = l.checkpoint.as_ref().unwrap();
+                let at = format!("{name}, lesson {}", i + 1);
+                let try_this = l.try_this(&a, &c).unwrap();
+                if let Some(why) = cp.not_for(&a, &c) {
+                    assert!(!why.contains('_'), "{at}: {why}");
+                    continue;
+                }
+                asked[i] += 1;
+                let (after, ac) = cp.after(&a);
+                assert!(cp.changed(&a).is_ok(), "{at}: the change fails");
+                let mut said = vec![cp.question.render(&a, &c)];
+                if let Ask::Choices(choices) = &cp.ask {
+                    said.extend(choices.iter().map(|ch| ch.text.render(&a, &c)));
+                }
+                let asked_text = said.join(" ");
+                let explain = cp.explain.render(&after, &ac);
+                for text in [&asked_text, &explain, &try_this] {
+                    for word in text.split(|c: char| !c.is_alphanumeric()) {
+                        assert!(
+                            !["none", "NaN", "undefined", "inf"].contains(&word),
+                            "{at}: {word} in {text}"
+                        );
+                    }
+                }
+                if i + 1 == 8 {
+                    // Started on x_p, x_c has nothing to supply: 0, not rounding noise.
+                    assert!(
+                        explain.contains("y0 = x0 − x_p(0) = 0 m")
+                            && explain.contains("c1 = 0 and c2 = 0"),
+                        "{at}: {explain}"
+                    );
+                }
+                // The Try this asks the same prediction: its numbers are the question's.
+                let question_numbers = numbers(&asked_text);
+                for n in numbers(&try_this) {
+                    assert!(
+                        question_numbers.contains(&n),
+                        "{at}: the Try this has {n}, the checkpoint does not:\n{try_this}\n{asked_text}"
+                    );
+                }
+                match (judge(i + 1, &a, &after), &cp.ask) {
+                    (Judged::Choice(want), Ask::Choices(_)) => {
+                        let right = cp.right_choices(&a, &after, &ac);
+                        let marked: Vec<usize> = (0..right.len()).filter(|&k| right[k]).collect();
+                        assert_eq!(marked, vec![want], "{at}: marked {marked:?}, judged {want}");
+                        let key = letter(want).to_string();
+                        assert!(is_right(cp, &key, &a), "{at}");
+                    }
+                    (Judged::Number(want), Ask::Number { .. }) => {
+                        assert!(is_right(cp, &format!("{want:e}"), &a), "{at}: {want}");
+                        assert!(!is_right(cp, &format!("{:e}", 1.05 * want), &a), "{at}");
+                    }
+                    _ => panic!("{at}: judged the wrong kind of answer"),
+                }
+            }
+        }
+        // Each checkpoint is asked in several regimes, not only of Airplane W.
+        for (i, n) in asked.iter().enumerate() {
+            assert!(*n >= 8, "lesson {}: asked in {n} regimes", i + 1);
+        }
+    }
+
+    /// No two lessons ask the same prediction: each makes its own change or watches its
+    /// own quantities, and the questions differ.
+    #[test]
+    fn no_two_lessons_share_a_checkpoint_question() {
+        let ls = builtin();
         let a = w();
-        // A search over ω for the largest average power.
-        let best = (500..=6000)
-            .map(|i| {
-                let om = f64::from(i) * 0.001;
-                let params = a.params.with(resonance::model::Param::Omega, om).unwrap();
-                (om, average_power(&params))
+        let c = Curves::new(&a);
+        let asks: Vec<(String, String, Vec<String>)> = ls
+            .iter()
+            .map(|l| {
+                let cp = l.checkpoint.as_ref().unwrap();
+                (
+                    cp.question.render(&a, &c),
+                    format!("{:?}", cp.changed(&a)),
+                    cp.watch.iter().map(|(n, _)| n.clone()).collect(),
+                )
             })
-            .max_by(|x, y| x.1.total_cmp(&y.1))
-            .unwrap()
-            .0;
-        let right = resonance::practice::checkpoint::mark(&cp, "b", &a).unwrap();
-        assert!(right.right);
-        let after = cp.changed(&a).unwrap();
-        assert!(
-            (after.omega - best).abs() < 2e-3,
-            "{} vs {best}",
-            after.omega
-        );
-        // The peak of the amplitude is elsewhere: the wrong choice a names it.
-        let omega_r = a.resonance.omega_r().unwrap();
-        assert!((best - omega_r).abs() > 0.3);
-        let wrong = resonance::practice::checkpoint::mark(&cp, "a", &a).unwrap();
-        assert!(!wrong.right);
-        assert_eq!(wrong.idea.map(Idea::id), Some("resonant_for_natural"));
-        assert_eq!(idea_of(&cp, "C", &a), Some("power_in_phase"));
-        assert!(
-            resonance::practice::checkpoint::mark(&cp, "e", &a)
-                .unwrap_err()
-                .contains("a to c")
-        );
+            .collect();
+        for (i, x) in asks.iter().enumerate() {
+            for (j, y) in asks.iter().enumerate().skip(i + 1) {
+                assert_ne!(x.0, y.0, "lessons {} and {}", i + 1, j + 1);
+                assert!(
+                    x.1 != y.1 || x.2 != y.2,
+                    "lessons {} and {} make the same change and watch the same",
+                    i + 1,
+                    j + 1
+                );
+            }
+        }
     }
 
     #[test]
-    fn lesson_2_doubling_the_mass_halves_both() {
-        let (_, cp) = checkpoint(2);
+    fn lesson_6_doubling_b_moves_the_peak_down_or_removes_it() {
+        let (_, cp) = checkpoint(6);
         let a = w();
         let after = Analysis::new(&cp.changed(&a).unwrap());
-        assert_eq!(after.params.mass, 2.0 * a.params.mass);
-        // The normalized equation's coefficients, read off the characteristic roots:
-        // r1 + r2 = −2p and r1·r2 = ω0².
-        let coeffs = |x: &Analysis| {
-            let [r1, r2] = x.roots.shown;
-            (-(r1 + r2).re, (r1 * r2).re)
-        };
-        let (tp0, w0) = coeffs(&a);
-        let (tp1, w1) = coeffs(&after);
-        assert!((tp1 / tp0 - 0.5).abs() < 1e-9 && (w1 / w0 - 0.5).abs() < 1e-9);
-        assert!(is_right(&cp, "c", &a));
-        let c = Curves::new(&after);
-        let text = cp.explain.render(&after, &c);
-        assert!(
-            text.contains("2p = b/m = 1 s⁻¹") && text.contains("ω0² = k/m = 4.5 s⁻²"),
-            "{text}"
+        assert_eq!(after.params.damping, 3600.0);
+        assert!(is_right(&cp, "b", &a));
+        assert_eq!(idea_of(&cp, "a", &a), Some("natural_for_resonant"));
+        assert_eq!(idea_of(&cp, "c", &a), Some("peak_rises_with_damping"));
+        assert_eq!(idea_of(&cp, "d", &a), Some("peak_vanishes_early"));
+        // At b = 2700 (ζ = 0.5) doubling reaches critical damping: the peak goes.
+        let mid = Analysis::new(
+            &a.params
+                .with(resonance::model::Param::Damping, 2700.0)
+                .unwrap(),
         );
+        assert!(is_right(&cp, "d", &mid));
+        assert!(!is_right(&cp, "b", &mid));
+        assert_eq!(idea_of(&cp, "b", &mid), Some("peak_outlives_damping"));
+        let (after, ac) = cp.after(&mid);
+        let text = cp.explain.render(&after, &ac);
+        assert!(text.contains("the peak has gone"), "{text}");
+    }
+
+    #[test]
+    fn lesson_2_with_no_spring_halves_2p_alone() {
+        let (_, cp) = checkpoint(2);
+        let k0 = Analysis::new(&Params {
+            stiffness: 0.0,
+            omega: 1.0,
+            ..Params::airplane_w()
+        });
+        assert!(is_right(&cp, "b", &k0), "2p halves, ω0² stays");
+        assert!(!is_right(&cp, "c", &k0));
+        let free = Analysis::new(&Params {
+            stiffness: 0.0,
+            damping: 0.0,
+            omega: 2.0,
+            ..Params::airplane_w()
+        });
+        assert!(is_right(&cp, "a", &free), "neither changes");
+        assert!(is_right(&cp, "c", &w()), "both halve");
     }
 
     #[test]
@@ -518,50 +861,17 @@ mod checkpoints {
         );
         let why = cp.not_for(&a, &Curves::new(&a)).unwrap();
         assert!(
-            why.contains("damped") && why.contains("Airplane W"),
+            why.contains("some damping (b > 0)")
+                && why.contains("a spring (k > 0)")
+                && why.contains("Airplane W"),
             "{why}"
         );
     }
 
     #[test]
-    fn lesson_6_more_damping_moves_the_peak_down() {
-        let (_, cp) = checkpoint(6);
-        let a = w();
-        let after = Analysis::new(&cp.changed(&a).unwrap());
-        assert_eq!(after.params.damping, 3600.0);
-        // The peak found by a search of A(ω), against the Analysis's ω_r.
-        let peak = |x: &Analysis| {
-            (1..=30000)
-                .map(|i| f64::from(i) * 1e-4)
-                .max_by(|&p, &q| {
-                    x.amplitude_at(p)
-                        .unwrap()
-                        .total_cmp(&x.amplitude_at(q).unwrap())
-                })
-                .unwrap()
-        };
-        let (before_peak, after_peak) = (peak(&a), peak(&after));
-        assert!(after_peak < before_peak && after_peak < a.omega0);
-        assert!((after.resonance.omega_r().unwrap() - after_peak).abs() < 1e-3);
-        assert_eq!(idea_of(&cp, "a", &a), Some("natural_for_resonant"));
-        assert_eq!(idea_of(&cp, "c", &a), Some("peak_rises_with_damping"));
-    }
-
-    #[test]
-    fn lesson_7_a_typed_damping_is_marked_against_where_the_roots_meet() {
+    fn lesson_7_a_typed_damping_is_read_like_a_practice_answer() {
         let (_, cp) = checkpoint(7);
         let a = w();
-        // Where the roots meet, by bisection on the damping case (no formula for b).
-        let under = |b: f64| {
-            let x = Analysis::new(&a.params.with(resonance::model::Param::Damping, b).unwrap());
-            x.roots.shown[0].im.abs() > 0.0
-        };
-        let (mut lo, mut hi) = (1800.0, 20000.0);
-        for _ in 0..80 {
-            let mid = 0.5 * (lo + hi);
-            if under(mid) { lo = mid } else { hi = mid }
-        }
-        assert!((lo - 5400.0).abs() < 1e-6 * 5400.0, "{lo}");
         // Typed as Practice reads answers: words, units and expressions.
         for typed in ["5400", "5.4e3", "5400 kg/s", "2*sqrt(900*8100)", "5390"] {
             assert!(is_right(&cp, typed, &a), "{typed}");
@@ -571,94 +881,32 @@ mod checkpoints {
         }
         assert!(resonance::practice::checkpoint::mark(&cp, "lots", &a).is_err());
         let after = Analysis::new(&cp.changed(&a).unwrap());
-        assert!((after.params.damping - lo).abs() < 1e-6 * lo);
         assert_eq!(after.roots.shown[0], after.roots.shown[1]);
     }
 
     #[test]
-    fn lesson_8_a_start_on_x_p_leaves_nothing_for_x_c() {
-        let (_, cp) = checkpoint(8);
+    fn wrong_choices_name_their_misconceptions() {
         let a = w();
-        let after = Analysis::new(&cp.changed(&a).unwrap());
-        // X(t) and x_p(t) agree at every time: x_c is zero, so c1 = c2 = 0.
-        for i in 0..50 {
-            let t = f64::from(i) * 0.2;
-            assert!((after.x(t) - after.particular_at(t).0).abs() < 1e-12);
+        for (n, key, idea) in [
+            (1, "a", "squared"),
+            (1, "c", "stiffer_slower"),
+            (8, "b", "constants_from_start"),
+            (9, "a", "superposition_breaks"),
+            (9, "c", "constants_from_start"),
+            (11, "a", "power_at_resonant"),
+            (11, "b", "power_in_phase"),
+            (12, "a", "instant_resonance"),
+        ] {
+            let (_, cp) = checkpoint(n);
+            assert!(!is_right(&cp, key, &a), "lesson {n} {key}");
+            assert_eq!(idea_of(&cp, key, &a), Some(idea), "lesson {n} {key}");
         }
-        assert!(after.c1.abs() < 1e-12 && after.c2.abs() < 1e-12);
-        assert_eq!(idea_of(&cp, "b", &a), Some("constants_from_start"));
-    }
-
-    #[test]
-    fn lesson_9_a_new_start_changes_only_the_constants() {
-        let (_, cp) = checkpoint(9);
-        let a = w();
-        let after = Analysis::new(&cp.changed(&a).unwrap());
-        assert_eq!(after.params.x0, 0.1);
-        // x_p is the drive's alone: the same at every t.
-        for t in [0.0, 0.7, 2.1] {
-            assert_eq!(a.particular_at(t), after.particular_at(t));
-        }
-        // The new X starts where it was put, and the constants moved.
-        assert!((after.x(0.0) - 0.1).abs() < 1e-12);
+        let (_, one) = checkpoint(1);
         assert!(
-            (after.c1 - a.c1 - 0.1).abs() < 1e-12,
-            "c1 takes the whole new x0"
+            resonance::practice::checkpoint::mark(&one, "e", &a)
+                .unwrap_err()
+                .contains("a to c")
         );
-        assert!(is_right(&cp, "b", &a));
-        assert_eq!(idea_of(&cp, "a", &a), Some("superposition_breaks"));
-        assert_eq!(idea_of(&cp, "c", &a), Some("constants_from_start"));
-    }
-
-    #[test]
-    fn lesson_11_the_drive_gives_most_power_at_omega0() {
-        use resonance::model::energy;
-        let (_, cp) = checkpoint(11);
-        let a = w();
-        let after = Analysis::new(&cp.changed(&a).unwrap());
-        assert_eq!(after.params.omega, a.omega0);
-        // A scan of P(ω) for the wing finds its largest value where the change lands.
-        let best = (1..=60000)
-            .map(|i| f64::from(i) * 1e-4)
-            .max_by(|&p, &q| {
-                energy::mean_power_at(&a, p)
-                    .unwrap()
-                    .total_cmp(&energy::mean_power_at(&a, q).unwrap())
-            })
-            .unwrap();
-        assert!((best - after.params.omega).abs() <= 1e-4, "{best}");
-        let before = energy::steady(&a).unwrap().mean_power;
-        let now = energy::steady(&after).unwrap().mean_power;
-        assert!(now > before, "{now} W at ω0 against {before} W at ω_r");
-        assert!(is_right(&cp, "c", &a));
-        assert_eq!(idea_of(&cp, "a", &a), Some("power_at_resonant"));
-        assert_eq!(idea_of(&cp, "b", &a), Some("power_in_phase"));
-    }
-
-    #[test]
-    fn lesson_12_pure_resonance_grows_like_t() {
-        let (_, cp) = checkpoint(12);
-        let a = w();
-        let after = Analysis::new(&cp.changed(&a).unwrap());
-        assert!(after.unbounded());
-        // The swing's size over successive periods grows in equal steps.
-        let period = 2.0 * std::f64::consts::PI / after.omega0;
-        let peak = |k: f64| {
-            (0..400)
-                .map(|i| {
-                    after
-                        .particular_at(k * period + f64::from(i) * period / 400.0)
-                        .0
-                        .abs()
-                })
-                .fold(0.0, f64::max)
-        };
-        let (p1, p2, p3) = (peak(1.0), peak(2.0), peak(3.0));
-        assert!(
-            ((p3 - p2) - (p2 - p1)).abs() < 0.01 * (p2 - p1),
-            "{p1} {p2} {p3}"
-        );
-        assert_eq!(idea_of(&cp, "a", &a), Some("instant_resonance"));
     }
 
     #[test]
@@ -688,7 +936,12 @@ mod checkpoints {
             (
                 "question = \"q\"\nchoices = [{ text = \"a\", misconception = \"sign\", see = 1 },\n  { text = \"b\", misconception = \"sign\", see = 1 }]\nset = { damping = 0 }\nexplain = \"e\"\n",
                 6,
-                "right = true",
+                "no choice can be right",
+            ),
+            (
+                "question = \"q\"\nchoices = [{ text = \"a\", right = \"omega_q falls\", misconception = \"sign\", see = 1 },\n  { text = \"b\", misconception = \"sign\", see = 1 }]\nset = { damping = 0 }\nexplain = \"e\"\n",
+                6,
+                "unknown quantity",
             ),
             (
                 "question = \"q\"\nanswer = \"b_critical\"\nset = { damping = 0 }\nexplain = \"e\"\n",

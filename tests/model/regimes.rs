@@ -511,3 +511,92 @@ fn snapshot_the_hand_route_for_airplane_w_and_above_omega0() {
         );
     });
 }
+
+/// Lesson 10's sentence on settling and damping, checked by the tutor's own definition
+/// (the last time |x_c| reaches 1% of A) with the equation integrated by RK4: Airplane
+/// W at ω = √7 settles fastest with b just over 4200 kg/s, not at critical damping, and
+/// its settling time does not fall steadily as b rises.
+#[test]
+fn the_settling_sentence_holds_by_the_tutors_own_definition() {
+    let ten = printed(
+        &Analysis::new(&Params::airplane_w()),
+        &Curves::new(&Analysis::new(&Params::airplane_w())),
+    )[9]
+    .replace('\n', " ");
+    let said = after(&ten, "settles fastest with b just over ").expect("the sentence");
+    let said = numbers(&said);
+    let (b_best, t_best, t_crit) = (said[0], said[2], said[3]);
+    let at = |b: f64| {
+        let p = wing(|p| p.damping = b);
+        brute_settling(&p, 8.0)
+    };
+    // Just over the stated b the settling time is the stated one, just under it a
+    // swing more is left above the line, and critical damping is slower.
+    assert!(
+        (at(b_best + 1.0) - t_best).abs() < 0.01,
+        "{}",
+        at(b_best + 1.0)
+    );
+    assert!(at(b_best - 1.0) > t_best + 0.3, "{}", at(b_best - 1.0));
+    assert!((at(5400.0) - t_crit).abs() < 0.005, "{}", at(5400.0));
+    // Nowhere between b = 3000 and critical does it settle faster (a scan by the tutor's
+    // settling time, 10 kg/s apart, each point checked against the integration).
+    for i in 0..=240 {
+        let b = 3000.0 + 10.0 * f64::from(i);
+        let ts = Analysis::new(&wing(|p| p.damping = b))
+            .settling_time
+            .unwrap();
+        assert!(ts >= t_best - 0.005, "b = {b}: {ts} s");
+    }
+    // It rises between 3000 and 3600 kg/s although the envelope shrinks faster.
+    assert!(at(3600.0) > at(3000.0));
+}
+
+/// Past critical damping the settling time grows with b, as lesson 10 says.
+#[test]
+fn overdamped_wings_settle_more_slowly_with_more_damping() {
+    for (name, params) in regimes() {
+        let a = Analysis::new(&params);
+        if a.case() != DampingCase::Overdamped
+            || params.stiffness == 0.0
+            || a.settling_time.is_none()
+        {
+            continue;
+        }
+        let more = Analysis::new(&Params {
+            damping: params.damping * 1.2,
+            ..params
+        });
+        assert!(
+            more.settling_time > a.settling_time,
+            "{name}: {:?} then {:?}",
+            a.settling_time,
+            more.settling_time
+        );
+    }
+}
+
+/// √(ω0² − 2p²) in lesson 6 can be followed from the printed numbers: the difference of
+/// the two printed values gives the printed ω_r (b = 3818 kg/s, just under the edge of
+/// the peak, printed √(9 − 8.999) = 0.02443 before).
+#[test]
+fn the_printed_working_of_omega_r_can_be_followed() {
+    let mut seen = 0;
+    for (name, params) in regimes() {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        let six = printed(&a, &c)[5].replace('\n', " ");
+        let Some(working) = after(&six, "ω_r = √(ω0² − 2p²) = √(") else {
+            continue;
+        };
+        let n = numbers(&working);
+        let (w0sq, two_p_sq, omega_r) = (n[0], n[1], n[2]);
+        let followed = (w0sq - two_p_sq).sqrt();
+        assert!(
+            (followed - omega_r).abs() <= 1e-3 * omega_r,
+            "{name}: √({w0sq} − {two_p_sq}) = {followed}, printed {omega_r}"
+        );
+        seen += 1;
+    }
+    assert!(seen >= 5, "{seen}");
+}
