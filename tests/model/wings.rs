@@ -145,3 +145,35 @@ fn with_no_drive_and_no_damping_at_resonance_nothing_grows() {
     let d = describe(Figure::Wings, &a, &Curves::new(&a), Moment::START);
     assert!(!d.paragraph.contains("without bound"), "{}", d.paragraph);
 }
+
+/// "Nearly against" (or "nearly in step") is said of a wing only where its lag, worked
+/// out here from its own k − mω² and bω, is within 30° of 180° (or 0°): with heavy
+/// damping the softest wing lags little more than a quarter cycle.
+#[test]
+fn the_words_on_the_lags_hold_with_heavy_damping_too() {
+    for (name, params) in resonance::model::regimes::audit() {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        let d = describe(Figure::Wings, &a, &c, Moment::START);
+        let ws = wings(&a);
+        let lag = |k: f64| {
+            (params.damping * params.omega)
+                .atan2(k - params.mass * params.omega * params.omega)
+                .to_degrees()
+        };
+        let (soft, stiff) = (lag(ws[0].stiffness), lag(ws[4].stiffness));
+        if params.damping > 0.0 && params.omega > 0.0 && params.force != 0.0 {
+            assert_eq!(
+                d.paragraph.contains("nearly against it"),
+                soft > 150.0,
+                "{name}: softest lags {soft}°\n{}",
+                d.paragraph
+            );
+            assert_eq!(
+                d.paragraph.contains("nearly in step with it"),
+                stiff < 30.0,
+                "{name}: stiffest lags {stiff}°"
+            );
+        }
+    }
+}
