@@ -343,14 +343,14 @@ mod checkpoints {
 
     /// Whether answering `key` to `cp` for the wing `a` is marked right.
     fn is_right(cp: &Checkpoint, key: &str, a: &Analysis) -> bool {
-        resonance::practice::checkpoint::mark(cp, key, a)
+        resonance::practice::marking::checkpoint::mark(cp, key, a)
             .unwrap()
             .right
     }
 
     /// The misconception answering `key` to `cp` for the wing `a` reveals, by its id.
     fn idea_of(cp: &Checkpoint, key: &str, a: &Analysis) -> Option<&'static str> {
-        resonance::practice::checkpoint::mark(cp, key, a)
+        resonance::practice::marking::checkpoint::mark(cp, key, a)
             .unwrap()
             .idea
             .map(Idea::id)
@@ -427,10 +427,10 @@ mod checkpoints {
             practice
         );
         for idea in Idea::all() {
-            let said = resonance::practice::checkpoint::explanation(idea);
+            let said = resonance::practice::marking::checkpoint::explanation(idea);
             assert!(said.len() > 20, "{}: {said:?}", idea.id());
             assert!(
-                resonance::practice::checkpoint::topic(idea).is_some(),
+                resonance::practice::marking::checkpoint::topic(idea).is_some(),
                 "{}",
                 idea.id()
             );
@@ -879,7 +879,7 @@ mod checkpoints {
         for typed in ["3000", "5300", "-5400"] {
             assert!(!is_right(&cp, typed, &a), "{typed}");
         }
-        assert!(resonance::practice::checkpoint::mark(&cp, "lots", &a).is_err());
+        assert!(resonance::practice::marking::checkpoint::mark(&cp, "lots", &a).is_err());
         let after = Analysis::new(&cp.changed(&a).unwrap());
         assert_eq!(after.roots.shown[0], after.roots.shown[1]);
     }
@@ -903,7 +903,7 @@ mod checkpoints {
         }
         let (_, one) = checkpoint(1);
         assert!(
-            resonance::practice::checkpoint::mark(&one, "e", &a)
+            resonance::practice::marking::checkpoint::mark(&one, "e", &a)
                 .unwrap_err()
                 .contains("a to c")
         );
