@@ -98,6 +98,7 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
             axes: None,
             values: Vec::new(),
             paragraph,
+            numbers: Vec::new(),
         };
     }
     let top = largest * HEADROOM;
@@ -107,7 +108,7 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
     let mut items = vec![
         Item::Curve {
             points: series(|l| l.dissipated),
-            pen: Pen::Line,
+            pen: Pen::Cross,
             ink: Ink::Text,
         },
         Item::Points {
@@ -171,7 +172,7 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
             (Pen::Line, "KE ½mx'²"),
             (Pen::Steady, "PE ½kx²"),
             (
-                Pen::Line,
+                Pen::Cross,
                 if damped {
                     "damper ∫bx'²dt (rising)"
                 } else {
@@ -183,6 +184,7 @@ pub fn energy_figure(a: &Analysis, c: &Curves, m: Moment) -> Description {
         axes: Some(axes),
         values: Vec::new(),
         paragraph,
+        numbers: Vec::new(),
     }
 }
 
@@ -305,6 +307,7 @@ pub fn power_figure(a: &Analysis, c: &Curves) -> Description {
             axes: None,
             values: Vec::new(),
             paragraph,
+            numbers: Vec::new(),
         };
     };
     let end = c.omega_end;

@@ -119,6 +119,8 @@ fn widen(axis: &mut Axis, other: &Axis) {
 /// `now` with `ghost` (the same figure described for the kept values) drawn under it,
 /// and the key naming the difference `key` (see [`legend`]).
 pub fn overlay(mut now: Description, ghost: &Description, key: String) -> Description {
+    // Where the figure is said in words, the ghost's values come first.
+    now.numbers.insert(0, key.clone());
     if !drawn_on(now.figure) || ghost.figure != now.figure {
         now.caption.insert(
             0,

@@ -82,6 +82,10 @@ pub struct Description {
     pub values: Vec<(String, String)>,
     /// One paragraph on what the figure shows for these parameters.
     pub paragraph: String,
+    /// The figure's key numbers in a few short lines, said in its place where the screen
+    /// has no room to draw it truthfully (filled by [`describe`]: the caption, or lines
+    /// of the figure's own where its caption leaves the numbers to the picture).
+    pub numbers: Vec<String>,
 }
 
 impl Description {
@@ -103,6 +107,7 @@ impl Description {
             axes: Some(axes),
             values: Vec::new(),
             paragraph,
+            numbers: Vec::new(),
         }
     }
 }
@@ -160,6 +165,9 @@ pub enum Pen {
     Steady,
     /// The transient's envelope: small dots.
     Envelope,
+    /// A second line beside the main one (the damper's work beside the kinetic energy):
+    /// crosses, so the two are told apart without colour.
+    Cross,
     /// A ghost kept to compare against (see [`ghost`]): its own character, so it is
     /// told apart without colour.
     Ghost,
@@ -333,43 +341,49 @@ impl Item {
 
 /// `fig` for the parameters `a` and their curves `c`, at the animation's moment `m`.
 pub fn describe(fig: Figure, a: &Analysis, c: &Curves, m: Moment) -> Description {
-    // The energy and Bode figures are described whole in their own modules.
-    match fig {
-        Figure::Energy => return typeset(energy::energy_figure(a, c, m)),
-        Figure::Power => return typeset(energy::power_figure(a, c)),
-        Figure::Bode => return typeset(bode::gain_figure(a)),
-        Figure::BodePhase => return typeset(bode::phase_figure(a)),
-        _ => {}
-    }
-    let picture = match fig {
-        Figure::Wing => wing(a, c, m),
-        Figure::Displacement => Picture::Plot(displacement(a, c, m)),
-        Figure::Amplitude => Picture::Plot(amplitude(a, c)),
-        Figure::Phase => Picture::Plot(phase(a, c)),
-        Figure::PhaseTriangle => triangle(a),
-        Figure::Roots => roots(a),
-        Figure::Wings => return typeset(wings::describe(a, c, m)),
-        Figure::Energy | Figure::Power | Figure::Bode | Figure::BodePhase => {
-            Picture::Note(String::new())
+    // The energy, Bode and wings figures are described whole in their own modules.
+    let mut d = match fig {
+        Figure::Energy => energy::energy_figure(a, c, m),
+        Figure::Power => energy::power_figure(a, c),
+        Figure::Bode => bode::gain_figure(a),
+        Figure::BodePhase => bode::phase_figure(a),
+        Figure::Wings => wings::describe(a, c, m),
+        Figure::Wing
+        | Figure::Displacement
+        | Figure::Amplitude
+        | Figure::Phase
+        | Figure::PhaseTriangle
+        | Figure::Roots => {
+            let picture = match fig {
+                Figure::Wing => wing(a, c, m),
+                Figure::Displacement => Picture::Plot(displacement(a, c, m)),
+                Figure::Amplitude => Picture::Plot(amplitude(a, c)),
+                Figure::Phase => Picture::Plot(phase(a, c)),
+                Figure::PhaseTriangle => triangle(a),
+                _ => roots(a),
+            };
+            Description {
+                figure: fig,
+                picture,
+                caption: words::caption(fig, a, m),
+                legend: match fig {
+                    Figure::Displacement => vec![
+                        (Pen::Line, "X(t)"),
+                        (Pen::Steady, "x_p"),
+                        (Pen::Envelope, "±envelope of x_c"),
+                    ],
+                    _ => Vec::new(),
+                },
+                animated: fig == Figure::Wing,
+                axes: words::axes(fig, a, c),
+                values: words::values(fig, a),
+                paragraph: words::description(fig, a, c),
+                numbers: Vec::new(),
+            }
         }
     };
-    typeset(Description {
-        figure: fig,
-        picture,
-        caption: words::caption(fig, a, m),
-        legend: match fig {
-            Figure::Displacement => vec![
-                (Pen::Line, "X(t)"),
-                (Pen::Steady, "x_p"),
-                (Pen::Envelope, "±envelope of x_c"),
-            ],
-            _ => Vec::new(),
-        },
-        animated: fig == Figure::Wing,
-        axes: words::axes(fig, a, c),
-        values: words::values(fig, a),
-        paragraph: words::description(fig, a, c),
-    })
+    d.numbers = words::numbers(&d, a, c);
+    typeset(d)
 }
 
 /// Every string of `d` with one minus sign ([`crate::text::typeset`]), so the screen and
@@ -378,6 +392,7 @@ fn typeset(mut d: Description) -> Description {
     use crate::text::typeset as ts;
     let each = |v: &mut Vec<String>| v.iter_mut().for_each(|s| *s = ts(s));
     each(&mut d.caption);
+    each(&mut d.numbers);
     d.axes = d.axes.as_deref().map(ts);
     d.paragraph = ts(&d.paragraph);
     for (l, v) in &mut d.values {

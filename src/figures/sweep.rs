@@ -63,7 +63,8 @@ pub fn overlay(mut d: Description, s: &Sweep, a: &Analysis) -> Description {
                 (Pen::Line, "x(t) swept"),
                 (Pen::Steady, "±A(ω(t)), steady at each ω"),
             ];
-            d.caption = vec![line];
+            d.caption = vec![line.clone()];
+            d.numbers = vec![line];
         }
         (Figure::Amplitude, Picture::Plot(p)) => {
             let top = s.envelope.iter().map(|e| e.1).fold(p.y.range[1], f64::max);
@@ -86,11 +87,14 @@ pub fn overlay(mut d: Description, s: &Sweep, a: &Analysis) -> Description {
                 accent: true,
             });
             d.legend = vec![(Pen::Line, "steady A(ω)"), (Pen::Envelope, "swept swing")];
-            d.caption.insert(0, line);
+            d.caption.insert(0, line.clone());
+            d.numbers.insert(0, line);
         }
-        _ => d
-            .caption
-            .insert(0, format!("{line} (drawn on X(t) and A(ω))")),
+        _ => {
+            let line = format!("{line} (drawn on X(t) and A(ω))");
+            d.caption.insert(0, line.clone());
+            d.numbers.insert(0, line);
+        }
     }
     d
 }

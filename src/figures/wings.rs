@@ -92,6 +92,7 @@ pub fn describe(a: &Analysis, _c: &Curves, m: Moment) -> Description {
         axes: None,
         values: values(a, &ws, top),
         paragraph: paragraph(a, &ws, top),
+        numbers: Vec::new(),
     }
 }
 
@@ -356,3 +357,50 @@ fn lags(ws: &[OnDrive]) -> String {
         near(soft_deg, 180.0, "nearly against it"),
     )
 }
+
+/// The wings' numbers in a few short lines (to three figures, as the drawing labels
+/// them), for a screen with no room to draw them.
+pub fn numbers(a: &Analysis) -> Vec<String> {
+    let ws = wings(a);
+    let top = loudest(&ws);
+    let list = |f: &dyn Fn(usize, &OnDrive) -> String| {
+        ws.iter()
+            .enumerate()
+            .map(|(i, w)| f(i, w))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let yours = ws
+        .iter()
+        .position(|w| w.yours)
+        .map_or(String::new(), |i| format!(" (yours: the {})", ORDINALS[i]));
+    let mut lines = vec![
+        format!("ω0 = {} {PER_S}{yours}", list(&|_, w| num(w.omega0))),
+        format!(
+            "A = {} m",
+            list(&|i, w| {
+                let mark = if top == Some(i) { "▶" } else { "" };
+                let size = w
+                    .amplitude
+                    .map_or("unbounded".to_string(), |v| crate::format::sig(v, 3));
+                format!("{mark}{size}")
+            })
+        ),
+    ];
+    if a.params.omega > 0.0 && a.params.force != 0.0 {
+        lines.push(format!(
+            "φ = {}",
+            list(&|_, w| format!("{}°", crate::format::sig(w.phase.to_degrees(), 3)))
+        ));
+    }
+    lines.push(match top.and_then(|i| ws.get(i)) {
+        Some(_) => format!(
+            "▶ swings most: k nearest mω² = {} N/m",
+            num(a.params.mass * a.params.omega * a.params.omega)
+        ),
+        None => "F0 = 0: no wing moves".to_string(),
+    });
+    lines
+}
+
+const ORDINALS: [&str; 5] = ["first", "second", "third", "fourth", "fifth"];

@@ -11,6 +11,40 @@ use crate::model::{
 };
 
 /// The key under a figure: the values it shows, in short.
+/// The figure's key numbers in short lines (see [`super::Description::numbers`]): its
+/// caption, or for X(t) and the five wings, whose captions leave the numbers to the
+/// picture, lines of their own.
+pub fn numbers(d: &super::Description, a: &Analysis, c: &Curves) -> Vec<String> {
+    match d.figure {
+        Figure::Displacement => displacement_numbers(a, c),
+        Figure::Wings => super::wings::numbers(a),
+        _ => d.caption.clone(),
+    }
+}
+
+fn displacement_numbers(a: &Analysis, c: &Curves) -> Vec<String> {
+    let mut lines = vec![format!("x_p = {}", describe::particular(a))];
+    let transient = match a.settling_time {
+        _ if a.unbounded() => "x_p grows without bound".to_string(),
+        Some(t) if t > 0.0 => format!("x_c under 1% of A after {} s", num(t)),
+        Some(_) => "x_c never reaches 1% of A".to_string(),
+        None if a.c1 == 0.0 && a.c2 == 0.0 => "no transient: x_c = 0".to_string(),
+        None if a.p == 0.0 => "x_c never dies away (no damping)".to_string(),
+        None if a.params.stiffness == 0.0 => "x_c comes to rest at an offset".to_string(),
+        None => "no drive: x_c dies away to rest".to_string(),
+    };
+    lines.push(transient);
+    if let Some((t, x)) = c.largest {
+        lines.push(format!(
+            "largest |X| = {} m at t = {} s, over 0 to {} s",
+            num(x),
+            num(t),
+            num(c.t_end)
+        ));
+    }
+    lines
+}
+
 pub fn caption(fig: Figure, a: &Analysis, m: Moment) -> Vec<String> {
     match fig {
         Figure::Wing => {

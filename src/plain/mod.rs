@@ -272,7 +272,8 @@ pub fn chart_of(plot: &Plot, ascii: bool) -> chart::Chart {
     for item in &plot.items {
         match item {
             Item::Curve { points, pen, .. } | Item::Points { points, pen, .. } => match pen {
-                Pen::Line => series.push(chart::Series {
+                // The page draws a second line as a line too: its words tell them apart.
+                Pen::Line | Pen::Cross => series.push(chart::Series {
                     points: points.clone(),
                     mark: chart::Mark::Line,
                 }),

@@ -761,6 +761,12 @@ mod checkpoints {
                         assert_eq!(marked, vec![want], "{at}: marked {marked:?}, judged {want}");
                         let key = letter(want).to_string();
                         assert!(is_right(cp, &key, &a), "{at}");
+                        // The right choice names no misconception; each wrong one does.
+                        assert_eq!(idea_of(cp, &key, &a), None, "{at}");
+                        for k in (0..right.len()).filter(|&k| k != want) {
+                            let other = letter(k).to_string();
+                            assert!(idea_of(cp, &other, &a).is_some(), "{at}: {other}");
+                        }
                     }
                     (Judged::Number(want), Ask::Number { .. }) => {
                         assert!(is_right(cp, &format!("{want:e}"), &a), "{at}: {want}");

@@ -11,7 +11,7 @@ use resonance::lessons::Figure;
 use resonance::model::{Analysis, Curves, Params};
 use resonance::tui::Look;
 use resonance::tui::theme::Theme;
-use resonance::tui::view::figures::draw;
+use resonance::tui::view::figures::{draw, fits};
 
 /// Every figure the tutor has, so a new one is scanned as soon as it exists.
 fn all() -> Vec<Figure> {
@@ -66,6 +66,11 @@ fn labels(d: &Description, ascii: bool) -> Vec<(String, bool)> {
         .collect()
 }
 
+/// Whether the screen draws `d` in w × h (or says its numbers in words instead).
+fn drawn(d: &Description, w: u16, h: u16, look: Look) -> bool {
+    fits(d, Rect::new(0, 0, w, h), &Theme::new(look), false)
+}
+
 /// The figure drawn into a w × h buffer, as rows of cells.
 fn render(d: &Description, w: u16, h: u16, look: Look) -> Vec<Vec<String>> {
     let area = Rect::new(0, 0, w, h);
@@ -89,6 +94,10 @@ fn audit(
     h: u16,
     look: Look,
 ) -> Result<Vec<(String, usize, usize)>, String> {
+    if !drawn(d, w, h, look) {
+        // Said in words, not drawn: no label to place (see the test of the words).
+        return Ok(Vec::new());
+    }
     let with = render(d, w, h, look);
     let mut bare = d.clone();
     if let Some(items) = items_mut(&mut bare) {
@@ -228,6 +237,9 @@ fn roots_on_an_axis_are_drawn_on_it() {
                 ..w
             },
         );
+        if !drawn(&d, w_, h, Look::default()) {
+            continue;
+        }
         let found = audit(&d, w_, h, Look::default()).unwrap();
         let (axis_col, axis_row) = axes_of_roots(&d, w_, h);
         let m = marks(&found);
@@ -276,6 +288,9 @@ fn real_roots_keep_their_order_and_spacing_on_the_stated_scale() {
         let [r1, r2] = a.roots.shown;
         for (w_, h) in SIZES {
             let d = describe(Figure::Roots, &params);
+            if !drawn(&d, w_, h, Look::default()) {
+                continue;
+            }
             let found = audit(&d, w_, h, Look::default()).unwrap();
             let (axis_col, axis_row) = axes_of_roots(&d, w_, h);
             let m = marks(&found);
@@ -323,6 +338,9 @@ fn labels_keep_to_their_side_of_the_real_axis() {
                 ..w
             },
         );
+        if !drawn(&d, w_, h, Look::default()) {
+            continue;
+        }
         let found = audit(&d, w_, h, Look::default()).unwrap();
         let (_, axis_row) = axes_of_roots(&d, w_, h);
         for name in ["Im", "Re", "r1 = r2"] {
@@ -338,6 +356,9 @@ fn labels_keep_to_their_side_of_the_real_axis() {
         // The phase triangle stands on the real axis; its horizontal leg is named under it.
         for omega in [2.0, 2.99, 4.0, 20.0] {
             let d = describe(Figure::PhaseTriangle, &Params { omega, ..w });
+            if !drawn(&d, w_, h, Look::default()) {
+                continue;
+            }
             let found = audit(&d, w_, h, Look::default()).unwrap();
             let leg = found
                 .iter()
@@ -365,6 +386,9 @@ fn the_phase_triangle_stands_on_the_real_axis() {
             },
         ] {
             let mut d = describe(Figure::PhaseTriangle, &params);
+            if !drawn(&d, cols, rows, Look::default()) {
+                continue;
+            }
             if let Some(items) = items_mut(&mut d) {
                 items.retain(|i| !matches!(i, Item::Label { .. }));
             }
@@ -428,6 +452,9 @@ fn the_far_end_of_every_plot_is_labelled_with_its_unit() {
                         ascii,
                         no_color: true,
                     };
+                    if !drawn(&d, w, h, look) {
+                        continue;
+                    }
                     let rows: Vec<String> = render(&d, w, h, look)
                         .into_iter()
                         .map(|r| r.concat())
@@ -450,6 +477,72 @@ fn the_far_end_of_every_plot_is_labelled_with_its_unit() {
                         "{fig:?}, {name}, {w}×{h}, ascii {ascii}: no {end:?}\n{}",
                         rows.join("\n")
                     );
+                }
+            }
+        }
+    }
+}
+
+/// Text with its whitespace runs folded to one space.
+fn flat(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// At every size a student meets, every figure in every regime either is drawn with its
+/// whole key under it (no line cut), or, where it cannot be drawn truthfully (beside the
+/// text at 80×24), says all its key numbers in words and the key that draws it. Either
+/// way nothing is cut. The wing's drawing reads at the small size; the plots need the
+/// room z gives them; with z at 80×24 and at 120×40 every figure is drawn.
+#[test]
+fn a_figure_is_drawn_whole_or_said_in_words_with_the_key_that_draws_it() {
+    for (name, params) in regimes() {
+        for fig in all() {
+            let d = describe(fig, &params);
+            for (w, h) in SIZES {
+                for look in [
+                    Look::default(),
+                    Look {
+                        ascii: true,
+                        no_color: true,
+                    },
+                ] {
+                    let say = |s: &str| {
+                        let s = resonance::text::typeset(s);
+                        if look.ascii {
+                            resonance::text::to_ascii(&s)
+                        } else {
+                            s
+                        }
+                    };
+                    let shown = flat(
+                        &render(&d, w, h, look)
+                            .into_iter()
+                            .map(|r| r.concat())
+                            .collect::<Vec<_>>()
+                            .join(" "),
+                    );
+                    let at = format!("{fig:?}, {name}, {w}×{h}, ascii {}", look.ascii);
+                    let big = h >= 19;
+                    if drawn(&d, w, h, look) {
+                        for line in &d.caption {
+                            assert!(
+                                shown.contains(&flat(&say(line))),
+                                "{at}: {line:?} cut:\n{shown}"
+                            );
+                        }
+                    } else {
+                        assert!(!big, "{at}: not drawn with the room z gives");
+                        for line in &d.numbers {
+                            assert!(
+                                shown.contains(&flat(&say(line))),
+                                "{at}: {line:?} cut:\n{shown}"
+                            );
+                        }
+                        assert!(shown.contains("z draws it"), "{at}: {shown}");
+                    }
+                    if fig == Figure::Wing {
+                        assert!(drawn(&d, w, h, look), "{at}: the wing reads small");
+                    }
                 }
             }
         }

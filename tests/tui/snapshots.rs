@@ -162,6 +162,70 @@ fn lesson_11_energy_power_and_bode_figures() {
     }
 }
 
+/// Every figure at 80×24 as it comes, beside the text (said in words where it cannot be
+/// drawn truthfully there, the wing drawn), and enlarged with z (drawn, its key whole).
+#[test]
+fn every_figure_at_80x24_in_both_views() {
+    let w = Params::airplane_w();
+    // (figure, lesson, f presses to reach it)
+    let figures = [
+        ("wing", 0, 0),
+        ("displacement", 2, 0),
+        ("phase_triangle", 4, 0),
+        ("amplitude", 5, 0),
+        ("phase", 5, 1),
+        ("wings", 5, 2),
+        ("roots", 6, 0),
+        ("energy", 10, 0),
+        ("power", 10, 1),
+        ("bode", 10, 2),
+        ("bode_phase", 10, 3),
+    ];
+    for (name, lesson, flips) in figures {
+        for big in [false, true] {
+            let mut app = app_with(w, lesson, Look::default());
+            for _ in 0..flips {
+                keys(&mut app, &[KeyCode::Char('f')]);
+            }
+            if big {
+                keys(&mut app, &[KeyCode::Char('z')]);
+            }
+            let text = screen(&mut app, 80, 24);
+            let drawn_here = name == "wing" || big;
+            assert_eq!(
+                !text.contains("Too small to draw here: z draws it."),
+                drawn_here,
+                "{name}, z {big}:\n{text}"
+            );
+            assert!(!text.contains('~'), "{name}: a line cut:\n{text}");
+            let tag = if big { "_z" } else { "" };
+            snap!(format!("figure_{name}_80x24{tag}"), text);
+        }
+    }
+}
+
+/// With the figure enlarged (z) the parameter keys still step the values, and the figure
+/// follows at once: A(ω)'s key moves with b.
+#[test]
+fn the_enlarged_figure_follows_the_keys_live() {
+    let mut app = app_with(Params::airplane_w(), 5, Look::default());
+    keys(&mut app, &[KeyCode::Char('z')]);
+    let before = screen(&mut app, 80, 24);
+    assert!(before.contains("ω = 2.646 s⁻¹, A = 0.3536 m"), "{before}");
+    keys(
+        &mut app,
+        &[KeyCode::Char('j'), KeyCode::Char('j'), KeyCode::Char('l')],
+    );
+    assert_eq!(app.params.damping, 1900.0);
+    let after = screen(&mut app, 80, 24);
+    let a = app.analysis.amplitude().unwrap();
+    let key = format!("A = {} m", resonance::format::num(a));
+    assert!(after.contains(&key), "{key}:\n{after}");
+    assert!(after.contains("b        1900 kg/s"), "{after}");
+    assert!(after.contains("z: text back"), "still enlarged:\n{after}");
+    assert_ne!(before, after);
+}
+
 /// The energy figure half way through its window, playing: the cursor stands at t and
 /// the key gives the account at that moment.
 #[test]
@@ -268,7 +332,7 @@ fn footer_names_the_keys_of_the_moment() {
     let mut app = app_with(Params::airplane_w(), 8, Look::default());
     let text = screen(&mut app, 80, 24);
     let footer = text.lines().nth(23).unwrap_or_default();
-    for key in ["?help", "q quit", "PgDn scroll", "Space play"] {
+    for key in ["?help", "q quit", "PgDn scroll", "c checkpoint"] {
         assert!(footer.contains(key), "{key:?} missing from {footer:?}");
     }
     assert!(!footer.contains('~'), "a key cut in half: {footer:?}");
@@ -315,7 +379,7 @@ fn a_checkpoint_changes_the_wing_only_after_the_answer_and_r_undoes_it() {
     // Open, nothing has moved yet; Enter alone does not answer a choice.
     keys(&mut app, &[KeyCode::Enter, KeyCode::Char('z')]);
     assert_eq!(app.params, w);
-    assert!(screen(&mut app, 80, 24).contains("press a letter, a to c"));
+    assert!(screen(&mut app, 80, 24).contains("press a letter, a to d"));
     keys(&mut app, &[KeyCode::Char('a')]);
     // The change glides: half way through, the damping and the peak are half way too.
     assert_eq!(app.params, w);
@@ -484,10 +548,17 @@ fn wings_on_one_drive() {
             }
             let text = screen(&mut app, w, h);
             assert!(text.contains("Five wings on one drive"), "{text}");
-            // One wing is marked: its label alone carries the mark.
-            assert_eq!(text.matches(mark).count(), 1, "{text}");
-            let marked = &mark[..mark.len() - "0.355".len()];
-            assert_eq!(text.matches(marked).count(), 1, "{text}");
+            let marked = &mark[..mark.len() - "A=0.355".len()];
+            if w == 80 && !big {
+                // Beside the text, in words: the marked amplitude among the five.
+                assert!(text.contains(&format!("{marked}0.355")), "{text}");
+                assert!(text.contains("z draws it"), "{text}");
+            } else {
+                // One wing is marked: its label alone carries the mark.
+                assert_eq!(text.matches(mark).count(), 1, "{text}");
+                let label = &mark[..mark.len() - "0.355".len()];
+                assert_eq!(text.matches(label).count(), 1, "{text}");
+            }
             if look.ascii {
                 assert!(all_ascii(&text), "{text}");
             }
@@ -528,14 +599,21 @@ fn ghost_with_b_raised(app: &mut App, look: Look, mark: char, w: u16, h: u16) ->
     text
 }
 
-/// g keeps A(ω) as a ghost; b raised to 3000 kg/s draws both.
+/// g keeps A(ω) as a ghost; b raised to 3000 kg/s draws both (at 80×24 with z: beside
+/// the text the figure is said in words).
 #[test]
 fn a_ghost_of_a_with_b_raised() {
     for (look, tag, mark) in [(Look::default(), "", '░'), (ASCII, "_ascii", 'o')] {
         for (w, h) in [(80, 24), (120, 40)] {
             let mut app = app_with(Params::airplane_w(), 5, look);
+            let zoom = if w == 80 {
+                keys(&mut app, &[KeyCode::Char('z')]);
+                "_zoom"
+            } else {
+                ""
+            };
             let text = ghost_with_b_raised(&mut app, look, mark, w, h);
-            snap!(format!("ghost_amplitude{tag}_{w}x{h}"), text);
+            snap!(format!("ghost_amplitude{tag}_{w}x{h}{zoom}"), text);
         }
     }
 }
@@ -545,9 +623,9 @@ fn a_ghost_of_a_with_b_raised() {
 #[test]
 fn a_ghost_on_the_power_and_bode_plots() {
     for (look, tag, mark) in [(Look::default(), "", '░'), (ASCII, "_ascii", 'o')] {
-        // The Bode plot keeps three rows at 80×24, too few to set two curves 3 dB apart
-        // over 60 dB: there it is shown enlarged (z), as a student would look at it.
-        for (fig, flips, zoom_at_80) in [("power", 1, false), ("bode", 2, true)] {
+        // Beside the text at 80×24 a plot is said in words: there it is enlarged (z), as
+        // a student would look at it.
+        for (fig, flips, zoom_at_80) in [("power", 1, true), ("bode", 2, true)] {
             for (w, h) in [(80, 24), (120, 40)] {
                 let mut app = app_with(Params::airplane_w(), 10, look);
                 for _ in 0..flips {
@@ -634,6 +712,10 @@ fn a_sweep_in_progress() {
     for (look, tag) in [(Look::default(), ""), (ASCII, "_ascii")] {
         for (w, h) in [(80, 24), (120, 40)] {
             let mut app = sweeping(2, look, 2, 3.0);
+            if w == 80 {
+                // Beside the text X(t) is said in words; z draws the sweep on it.
+                keys(&mut app, &[KeyCode::Char('z')]);
+            }
             let text = screen(&mut app, w, h);
             assert!(text.contains("x(t) swept"), "{text}");
             assert!(

@@ -63,8 +63,9 @@ pub fn mark(cp: &Checkpoint, input: &str, a: &Analysis) -> Result<Outcome, Strin
             Ok(Outcome {
                 right,
                 given: c.to_string(),
-                idea: ch.idea,
-                see: ch.see,
+                // A choice right for this wing reveals nothing, whatever it would elsewhere.
+                idea: ch.idea.filter(|_| !right),
+                see: ch.see.filter(|_| !right),
             })
         }
         Ask::Number { answer, tolerance } => {

@@ -18,29 +18,6 @@ use ratatui::widgets::{Paragraph, Widget};
 
 pub fn render(app: &App, fig: Figure, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let count = app.current_lesson().map_or(0, |l| l.figures.len());
-    let title = if count > 1 {
-        format!(
-            " {} ({}/{}, f: next) ",
-            fig.title(),
-            app.figure % count + 1,
-            count
-        )
-    } else {
-        format!(" {} ", fig.title())
-    };
-    // The key that trades the text for a larger figure, named where it acts.
-    let resize = if app.figure_large {
-        " z: text back "
-    } else {
-        " z: larger "
-    };
-    let b = block(say(theme, &title), theme)
-        .title_bottom(TextLine::from(say(theme, resize)).right_aligned());
-    let inner = b.inner(area);
-    b.render(area, buf);
-    if inner.width < 10 || inner.height < 4 {
-        return;
-    }
     let moment = Moment {
         t: app.anim.t,
         playing: app.anim.playing,
@@ -58,12 +35,49 @@ pub fn render(app: &App, fig: Figure, area: Rect, buf: &mut Buffer, theme: &Them
         let key = crate::figures::ghost::legend(&g.params, &app.params);
         d = crate::figures::ghost::overlay(d, &was, key);
     }
+    let frame = block(say(theme, &format!(" {} ", fig.title())), theme);
+    let inner = frame.inner(area);
+    let drawn = fits(&d, inner, theme, app.anim.playing);
+    // The key that trades the text for a larger figure, named where it acts: when the
+    // figure is too small to draw, it is what draws it.
+    let resize = match (app.figure_large, drawn) {
+        (true, _) => " z: text back ",
+        (false, true) => " z: larger ",
+        (false, false) => " z: draw it ",
+    };
+    let mut frame = frame.title_bottom(TextLine::from(say(theme, resize)).right_aligned());
+    if count > 1 {
+        // Which of the lesson's figures this is, under it where the title has its room.
+        let which = format!(" {}/{count} · f: next ", app.figure % count + 1);
+        frame = frame.title_bottom(TextLine::from(say(theme, &which)).left_aligned());
+    }
+    frame.render(area, buf);
+    if inner.width < 10 || inner.height < 3 {
+        return;
+    }
     draw(&d, inner, buf, theme, app.anim.playing);
 }
 
-/// A figure's description drawn into `area` (inside its frame); `playing` says which
-/// way Space turns an animated figure.
-pub fn draw(d: &Description, area: Rect, buf: &mut Buffer, theme: &Theme, playing: bool) {
+/// The fewest canvas rows a figure reads at: its curves, marks and labels each on rows
+/// of their own (on fewer, the roots plot printed the circle's top, its bottom and the
+/// real axis as three like dotted rows). The wing's drawing reads at 4; a plot at 8.
+pub fn min_rows(fig: Figure) -> u16 {
+    match fig {
+        Figure::Wing => 4,
+        Figure::Roots => 9,
+        Figure::PhaseTriangle | Figure::Phase | Figure::BodePhase => 7,
+        Figure::Displacement
+        | Figure::Amplitude
+        | Figure::Wings
+        | Figure::Energy
+        | Figure::Power
+        | Figure::Bode => 8,
+    }
+}
+
+/// The key under a figure, a line an entry: the legend's symbols with what they mark,
+/// then the caption.
+fn key_text(d: &Description, theme: &Theme, playing: bool) -> Vec<String> {
     let mut key: Vec<String> = Vec::new();
     let mut caption = d.caption.iter();
     if !d.legend.is_empty() {
@@ -92,8 +106,45 @@ pub fn draw(d: &Description, area: Rect, buf: &mut Buffer, theme: &Theme, playin
             " (Space animates)"
         });
     }
+    key
+}
+
+/// Lines wrapped to `cols` in the theme's alphabet.
+fn wrapped(lines: &[String], cols: u16, theme: &Theme) -> Vec<String> {
+    lines
+        .iter()
+        .flat_map(|l| crate::text::wrap(&say(theme, l), usize::from(cols.max(1))))
+        .collect()
+}
+
+/// Whether `d` can be drawn truthfully in `area` (inside its frame): its picture at
+/// [`min_rows`] or more with an axis row under a plot, and its whole key under it.
+pub fn fits(d: &Description, area: Rect, theme: &Theme, playing: bool) -> bool {
+    let key = wrapped(&key_text(d, theme, playing), area.width, theme).len();
+    let key = u16::try_from(key).unwrap_or(u16::MAX);
+    let picture = match &d.picture {
+        Picture::Plot(_) => min_rows(d.figure).saturating_add(1),
+        Picture::Drawing(_) => min_rows(d.figure),
+        Picture::Note(text) => {
+            u16::try_from(wrapped(std::slice::from_ref(text), area.width, theme).len())
+                .unwrap_or(u16::MAX)
+        }
+    };
+    area.width >= 20 && picture.saturating_add(key) <= area.height
+}
+
+/// A figure's description drawn into `area` (inside its frame); `playing` says which
+/// way Space turns an animated figure. Where it cannot be drawn truthfully there (see
+/// [`fits`]), its key numbers are said in words instead, with the key that draws it.
+pub fn draw(d: &Description, area: Rect, buf: &mut Buffer, theme: &Theme, playing: bool) {
+    if !fits(d, area, theme, playing) {
+        in_words(d, area, buf, theme);
+        return;
+    }
+    let key = key_text(d, theme, playing);
     match &d.picture {
         Picture::Note(text) => {
+            let area = key_lines(area, buf, theme, &key);
             let lines: Vec<TextLine> =
                 crate::text::wrap(&say(theme, text), usize::from(area.width))
                     .into_iter()
@@ -137,6 +188,39 @@ pub fn draw(d: &Description, area: Rect, buf: &mut Buffer, theme: &Theme, playin
     }
 }
 
+/// What a figure too large for `area` shows instead: its key numbers, then how to have
+/// it drawn. The numbers wrap; the note keeps its row should they ever fill the room
+/// (a test holds them to it at 80×24, in every regime of the audit).
+fn in_words(d: &Description, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    // A figure with nothing to draw (a note saying why) says that first.
+    let mut said = match &d.picture {
+        Picture::Note(text) => vec![text.clone()],
+        Picture::Plot(_) | Picture::Drawing(_) => Vec::new(),
+    };
+    said.extend(d.numbers.iter().cloned());
+    let numbers = wrapped(&said, area.width, theme);
+    let note = wrapped(
+        &["Too small to draw here: z draws it.".to_string()],
+        area.width,
+        theme,
+    );
+    let rows = usize::from(area.height);
+    let mut lines: Vec<TextLine> = numbers
+        .iter()
+        .map(|l| TextLine::from(Span::styled(l.clone(), theme.text())))
+        .collect();
+    if lines.len() + note.len() < rows {
+        lines.push(TextLine::from(""));
+    }
+    let room = rows.saturating_sub(note.len());
+    lines.truncate(room);
+    lines.extend(
+        note.into_iter()
+            .map(|l| TextLine::from(Span::styled(l, theme.dim()))),
+    );
+    Paragraph::new(lines).render(area, buf);
+}
+
 /// The symbol a pen draws with, for the legend.
 fn symbol(pen: Pen, theme: &Theme) -> char {
     match (pen, theme.look.ascii) {
@@ -148,6 +232,7 @@ fn symbol(pen: Pen, theme: &Theme) -> char {
         (Pen::Envelope | Pen::Dots, true) => ':',
         (Pen::Ghost, false) => '░',
         (Pen::Ghost, true) => 'o',
+        (Pen::Cross, _) => '+',
     }
 }
 
@@ -157,7 +242,7 @@ fn marker(pen: Pen, theme: &Theme) -> Marker {
         Pen::Dots => theme.dot_marker(),
         Pen::Steady => Marker::Custom(if theme.look.ascii { '.' } else { '•' }),
         Pen::Envelope => Marker::Custom(if theme.look.ascii { ':' } else { '·' }),
-        Pen::Ghost => Marker::Custom(symbol(pen, theme)),
+        Pen::Ghost | Pen::Cross => Marker::Custom(symbol(pen, theme)),
     }
 }
 
@@ -454,17 +539,15 @@ fn slope_char(a: (f64, f64), b: (f64, f64), xb: [f64; 2], yb: [f64; 2], rect: Re
     }
 }
 
-/// Key lines under a figure, wrapped so no value is cut off (at most a third of the
-/// figure's height); returns the area left above them.
+/// Key lines under a figure, wrapped so no value is cut off (the figure is drawn only
+/// where they all fit, see [`fits`]); returns the area left above them.
 fn key_lines(area: Rect, buf: &mut Buffer, theme: &Theme, lines: &[String]) -> Rect {
     let cols = usize::from(area.width);
     let wrapped: Vec<String> = lines
         .iter()
         .flat_map(|l| crate::text::wrap(&say(theme, l), cols))
         .collect();
-    let n = u16::try_from(wrapped.len())
-        .unwrap_or(0)
-        .min(area.height / 3);
+    let n = u16::try_from(wrapped.len()).unwrap_or(0).min(area.height);
     let key = Rect {
         y: area.bottom() - n,
         height: n,

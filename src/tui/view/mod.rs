@@ -115,15 +115,27 @@ fn header(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     );
     let right = format!("setup: {} ", app.setup_name());
     let width = usize::from(area.width);
+    // The title whole: the setup's name gives way first (the panel names it too), then
+    // the program's; only a title longer than the screen itself is cut.
     let right_w = crate::text::width(&right);
-    let left = fit(&left, width.saturating_sub(right_w + 1));
+    let short = say(
+        theme,
+        &format!(" {}/{} {}", app.lesson + 1, app.lessons.len(), title),
+    );
+    let (left, right_w) = if crate::text::width(&left) + right_w < width {
+        (left, right_w)
+    } else if crate::text::width(&left) <= width {
+        (left, usize::MAX)
+    } else {
+        (fit(&short, width), usize::MAX)
+    };
     buf.set_string(
         area.x,
         area.y,
         &left,
         theme.bar().add_modifier(ratatui::style::Modifier::BOLD),
     );
-    if right_w + crate::text::width(&left) < width {
+    if right_w.saturating_add(crate::text::width(&left)) < width {
         let x = area
             .right()
             .saturating_sub(u16::try_from(right_w).unwrap_or(0));
@@ -217,14 +229,32 @@ fn lesson_text(app: &App, area: Rect, marked_below: bool, buf: &mut Buffer, them
         .into_iter()
         .filter_map(|(on, label)| on.then_some(label))
         .collect();
-    let s = if marked_below {
+    let mut s = if marked_below {
         format!(" {} ", marks.join(" "))
     } else {
         format!("{} ", marks.join("   "))
     };
-    let w = u16::try_from(crate::text::width(&s)).unwrap_or(0);
-    // On the border, the corner stays.
+    // On the border, the corner and the figure's title stay: where both marks do not
+    // fit beside the title, the arrows alone do (the panel says which lines are shown).
     let right = area.right().saturating_sub(u16::from(marked_below) * 2);
+    let title_end = if marked_below {
+        let title = app.current_figure().map_or("", |f| f.title());
+        area.x + 2 + u16::try_from(crate::text::width(&say(theme, title))).unwrap_or(0) + 1
+    } else {
+        area.x
+    };
+    let width_of = |s: &str| u16::try_from(crate::text::width(s)).unwrap_or(u16::MAX);
+    if marked_below && title_end + width_of(&s) > right {
+        let arrows: Vec<&str> = [(top > 0, "↑"), (top < max, "↓")]
+            .into_iter()
+            .filter_map(|(on, a)| on.then_some(a))
+            .collect();
+        s = alphabet(theme, &format!(" {} ", arrows.join(" ")));
+    }
+    let w = width_of(&s);
+    if marked_below && title_end + w > right {
+        return;
+    }
     let x = right.saturating_sub(w).max(area.x);
     let room = usize::from(right.saturating_sub(x));
     buf.set_stringn(x, mark_row, s, room, theme.dim());
@@ -243,9 +273,9 @@ const NORMAL_KEYS: [&str; 16] = [
     "PgDn scroll",
     "Space play",
     "f figure",
-    "z big figure",
-    "s setup",
     "x practice",
+    "s setup",
+    "z big figure",
     "t contents",
     "g ghost",
     "w sweep",
