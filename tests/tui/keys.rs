@@ -766,3 +766,39 @@ fn the_key_list_fits_80x24() {
         );
     }
 }
+
+/// The README's key table for the lesson screen names every key the help lists.
+#[test]
+fn the_readme_names_every_key() {
+    let readme = include_str!("../../README.md");
+    let start = readme.find("| key | does |").unwrap();
+    let table: Vec<&str> = readme[start..]
+        .lines()
+        .take_while(|l| l.starts_with('|'))
+        .collect();
+    let named: Vec<String> = table
+        .iter()
+        .filter_map(|row| row.split('|').nth(1))
+        .flat_map(|cell| {
+            cell.split([' ', ',', '(', ')'])
+                .filter(|t| !t.is_empty())
+                .map(str::to_string)
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    for (keys, _) in resonance::tui::input::KEYS {
+        for key in keys.split_whitespace() {
+            let key = key.trim_start_matches("Shift+");
+            if ["wheel", "1–9"].contains(&key) {
+                continue;
+            }
+            assert!(
+                named.iter().any(|n| n == key || n.trim_start_matches("Shift+") == key),
+                "{key} is not in the README's key table"
+            );
+        }
+    }
+    // Examples are written for the installed command, with one line on Cargo.
+    assert_eq!(readme.matches("cargo run --release --").count(), 2);
+    assert!(readme.contains("resonance lesson 6 --print"));
+}
