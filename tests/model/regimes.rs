@@ -600,3 +600,30 @@ fn the_printed_working_of_omega_r_can_be_followed() {
     }
     assert!(seen >= 5, "{seen}");
 }
+
+/// "none" never stands for a number with a unit, in any lesson as printed (its text, its
+/// figures in words and its checkpoint), in the regimes of the audit and of this table.
+#[test]
+fn no_text_writes_none_for_a_number() {
+    let all = resonance::model::regimes::audit()
+        .into_iter()
+        .map(|(n, p)| (n.to_string(), p))
+        .chain(regimes());
+    for (name, params) in all {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        for (i, text) in printed(&a, &c).iter().enumerate() {
+            let flat = text.replace('\n', " ");
+            for unit in [
+                "s⁻¹", "s⁻²", "m", "m/s", "dB", "J", "W", "s", "N", "kg/s", "rad", "°",
+            ] {
+                assert!(
+                    !flat.contains(&format!("none {unit} "))
+                        && !flat.contains(&format!("none {unit}.")),
+                    "{name}, lesson {}: none {unit}\n{text}",
+                    i + 1
+                );
+            }
+        }
+    }
+}

@@ -793,7 +793,9 @@ fn the_readme_names_every_key() {
                 continue;
             }
             assert!(
-                named.iter().any(|n| n == key || n.trim_start_matches("Shift+") == key),
+                named
+                    .iter()
+                    .any(|n| n == key || n.trim_start_matches("Shift+") == key),
                 "{key} is not in the README's key table"
             );
         }

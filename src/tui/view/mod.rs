@@ -320,10 +320,15 @@ fn footer(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let left = if matches!(app.mode, Mode::Normal) {
         // As many whole keys as fit, most needed first; ? lists them all.
         let mut line = String::new();
+        let ready = app.try_this_ready();
         for key in NORMAL_KEYS {
+            if ready && key == "c checkpoint" {
+                // Enter says it already.
+                continue;
+            }
             let key = if app.anim.playing && key == "Space play" {
                 "Space pause"
-            } else if key == "Enter type" && app.try_this_ready() {
+            } else if key == "Enter type" && ready {
                 "Enter checkpoint"
             } else {
                 key
