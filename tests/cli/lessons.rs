@@ -281,24 +281,38 @@ fn thread_cpu_time() -> std::time::Duration {
 #[cfg(unix)]
 #[test]
 fn a_hundred_thousand_paragraphs_load_in_linear_time() {
-    let mut src = String::from("title = \"Long\"\n");
-    for i in 0..100_000 {
-        src.push_str(&format!(
-            "[[paragraphs]]\ntext = \"paragraph {i}: ω0 = {{omega0}}\"\n"
-        ));
-    }
-    // The last one is wrong, so its line number is checked too.
-    src.push_str("[[paragraphs]]\ntext = \"{omgea}\"\n");
-    // A behaviour bound with a wide margin: quadratic loading took over a minute. The
-    // time is this thread's CPU time, so other work on a busy machine does not count.
-    let start = thread_cpu_time();
-    let e = lessons::parse("long.toml", &src).unwrap_err();
-    let took = thread_cpu_time() - start;
+    let lesson_of = |n: usize, wrong: bool| {
+        let mut src = String::from("title = \"Long\"\n");
+        for i in 0..n {
+            src.push_str(&format!(
+                "[[paragraphs]]\ntext = \"paragraph {i}: ω0 = {{omega0}}\"\n"
+            ));
+        }
+        if wrong {
+            // The last one is wrong, so its line number is checked too.
+            src.push_str("[[paragraphs]]\ntext = \"{omgea}\"\n");
+        }
+        src
+    };
+    // This thread's CPU time for ten times the paragraphs, against a tenth as many
+    // loaded in the same run: about 10 when loading is linear, about 100 when it is
+    // quadratic (as it was), whatever else the machine is doing.
+    let (small, large) = (lesson_of(10_000, true), lesson_of(100_000, true));
+    let time = |src: &str| {
+        let start = thread_cpu_time();
+        let e = lessons::parse("long.toml", src).unwrap_err();
+        (thread_cpu_time() - start, e)
+    };
+    let (t_small, _) = time(&small);
+    let (t_large, e) = time(&large);
     assert_eq!(e.line, Some(1 + 2 * 100_000 + 2), "{e}");
-    eprintln!("100k paragraphs: {took:?} of CPU");
-    assert!(took < std::time::Duration::from_secs(1), "took {took:?}");
-    src.truncate(src.len() - "[[paragraphs]]\ntext = \"{omgea}\"\n".len());
-    let lesson = lessons::parse("long.toml", &src).unwrap();
+    let ratio = t_large.as_secs_f64() / t_small.as_secs_f64().max(1e-6);
+    eprintln!("100k paragraphs: {t_large:?}, 10k: {t_small:?}, ratio {ratio:.1}");
+    assert!(
+        ratio < 30.0,
+        "ten times the paragraphs took {ratio:.1} times as long"
+    );
+    let lesson = lessons::parse("long.toml", &lesson_of(100_000, false)).unwrap();
     assert_eq!(lesson.blocks.len(), 100_000);
 }
 
@@ -867,9 +881,7 @@ mod checkpoints {
         );
         let why = cp.not_for(&a, &Curves::new(&a)).unwrap();
         assert!(
-            why.contains("some damping (b > 0)")
-                && why.contains("a spring (k > 0)")
-                && why.contains("Airplane W"),
+            why.contains("a wing with some damping (b > 0) and a spring (k > 0)"),
             "{why}"
         );
     }
