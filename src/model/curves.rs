@@ -148,7 +148,7 @@ impl Curves {
             let t = t_end * i as f64 / (n - 1) as f64;
             let (x, xp) = if banded.is_some() {
                 let half = 0.5 * t_end / (n - 1) as f64;
-                let (lo, hi, at) = band_over(a, (t - half).max(0.0), (t + half).min(t_end), period);
+                let (lo, hi, at) = band_over(a, (t - half).max(0.0), (t + half).min(t_end));
                 if hi > widest.1 {
                     widest = (at, hi);
                 }
@@ -317,14 +317,28 @@ pub const LEDGER_STEPS: usize = 200;
 /// x_c = Re[C·e^((−p + iω_d)t)] with C = c1 − i·c2, X = Re[e^(iωt)·Z(t)] where
 /// Z = P + C·e^(−pt)·e^(i(ω_d − ω)t) changes slowly, so |X| ≤ |Z| and the band is ±|Z|.
 /// When x_c does not ring it is itself slow, and the band is x_c ± A.
-/// The band X(t) sweeps out over [t0, t1]: its bounds there (the widest of
-/// [`band`] at times close enough to follow it, a few to each cycle of the fastest
-/// motion, so a band that changes between the plot's samples is not missed), and the
-/// time the upper bound is largest at.
-fn band_over(a: &Analysis, t0: f64, t1: f64, period: f64) -> (f64, f64, f64) {
-    let step = period / 8.0;
-    let n = if step > 0.0 && step.is_finite() {
-        ((t1 - t0) / step).ceil().clamp(1.0, 400.0) as usize
+/// The band X(t) sweeps out over [t0, t1]: its bounds there and the time the upper
+/// bound is largest at. For a ringing wing the bound |P + c·e^((−p + i(ω_d − ω))t)| (see
+/// [`band`]) turns at the beat |ω_d − ω|, which may be far faster than the plot's
+/// samples: it is followed at a few points a beat, and over a stretch of many beats it
+/// reaches |P| + |c|·e^(−p·t0) (the two parts in step), which is taken directly, so the
+/// band is never the aliased samples of a fast turn (at ω = 700 they gave 7.146e-6 m for
+/// a largest |X| of 8.127e-6 m).
+fn band_over(a: &Analysis, t0: f64, t1: f64) -> (f64, f64, f64) {
+    let (Some(wd), Some(_)) = (a.damped_frequency, a.gain()) else {
+        let (lo, hi) = band(a, t0);
+        return (lo, hi, t0);
+    };
+    let beat = (wd - a.params.omega).abs();
+    let turns = (t1 - t0) * beat / std::f64::consts::TAU;
+    if turns.is_finite() && turns > 2.0 {
+        let big_p = (num_complex::Complex64::new(a.force_per_mass, 0.0) / a.p_of_i_omega).norm();
+        let c = a.c1.hypot(a.c2) * (-a.p * t0).exp();
+        return (-(big_p + c), big_p + c, t0);
+    }
+    // A few points a beat (turns ≤ 2 here, so at most 17).
+    let n = if turns.is_finite() {
+        ((turns * 8.0).ceil() as usize).max(1)
     } else {
         1
     };
