@@ -223,9 +223,21 @@ impl<W: Write> Session<W> {
         self.status();
     }
 
-    /// Saves where the student is, as the full screen does on quitting.
+    /// Saves where the student is, as the full screen does on quitting, and says where
+    /// the session was kept or why it was not saved, if it was not.
     pub fn close(&mut self) {
-        self.app.remember_place();
+        use crate::practice::records::progress::EXIT_WAIT;
+        let notes = self.app.save_at_exit(EXIT_WAIT, |lock| {
+            let _ = writeln!(
+                std::io::stderr(),
+                "resonance: waiting for another resonance to let go of {} (at most {} s)…",
+                crate::text::sanitize(&lock.display().to_string()),
+                EXIT_WAIT.as_secs()
+            );
+        });
+        for note in notes {
+            self.say(&note);
+        }
     }
 
     pub fn quit(&self) -> bool {
@@ -427,25 +439,26 @@ impl<W: Write> Session<W> {
     /// Empties the box that has the keyboard of its `typed` characters and types `text`
     /// into it, as the keys would.
     fn retype(&mut self, typed: usize, text: &str) {
+        // From the end of the line (an editor's cursor may stand anywhere in it).
+        if typed > 0 {
+            self.act(Action::End);
+        }
         for _ in 0..typed {
             self.act(Action::Backspace);
         }
-        for c in text.chars().filter(|c| !c.is_control()) {
-            self.act(Action::Type(c));
+        // A control character is typed as it came (a tab as a space), so the answer is
+        // refused naming it rather than changed in silence.
+        for c in text.chars() {
+            self.act(Action::Type(if c == '\t' { ' ' } else { c }));
         }
     }
 
     /// Types `text` into the answer box, as the keys would, and hands it in.
     fn practice_answer(&mut self, text: &str) {
-        let typed = self
-            .app
-            .practice
-            .as_ref()
-            .map_or(0, |p| p.input.chars().count());
+        let typed = self.app.practice.as_ref().map_or(0, |p| p.input.len());
         self.retype(typed, text);
         if self.app.practice.as_ref().is_some_and(|p| {
-            matches!(p.feedback, Some(Feedback::Note(_)))
-                && p.input.chars().count() < text.chars().count()
+            matches!(p.feedback, Some(Feedback::Note(_))) && p.input.len() < text.chars().count()
         }) {
             // Too long to type: the note says so, and nothing is handed in.
             return;
@@ -691,6 +704,10 @@ impl<W: Write> Session<W> {
     fn status(&mut self) {
         if let Some(s) = self.app.status.take() {
             self.say(&s);
+        }
+        // A failure to save, said where the student reads, as the screen shows it.
+        if let Some(a) = self.app.alert.take() {
+            self.say(&a);
         }
     }
 

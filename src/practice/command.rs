@@ -19,54 +19,60 @@ use std::process::ExitCode;
 /// Most questions `--count` accepts.
 pub const MAX_COUNT: u64 = 10_000;
 
+/// The flags of `resonance practice`. Each pair that cannot be combined — two things to
+/// do (`--due` and `--mark`), or a flag the other would ignore (`--seed` with `--due`,
+/// `--ascii` with `--json`) — is refused, naming both.
 #[derive(Debug, Clone, Default, Args)]
 pub struct PracticeArgs {
     /// Seed of the question set: the same seed gives the same questions [default: a fresh one, shown on screen]
     #[arg(long, value_name = "N", allow_hyphen_values = true,
-          value_parser = values::whole("a seed", 0, u64::MAX))]
+          value_parser = values::whole("a seed", 0, u64::MAX),
+          conflicts_with_all = ["where_", "due"])]
     pub seed: Option<u64>,
     /// How many questions --json, --print and --mark take
     #[arg(long, value_name = "K", default_value_t = 10, allow_hyphen_values = true,
-          value_parser = values::whole("the count", 0, MAX_COUNT))]
+          value_parser = values::whole("the count", 0, MAX_COUNT),
+          conflicts_with_all = ["where_", "due", "exam", "minutes", "review"])]
     pub count: u64,
     /// Print the questions as one JSON array and exit, without the UI
-    #[arg(long, conflicts_with = "where_")]
+    #[arg(long, conflicts_with_all = ["where_", "print", "exam", "minutes", "review", "no_save", "ascii", "width"])]
     pub json: bool,
     /// Print the path of the progress file and exit
-    #[arg(long = "where")]
+    #[arg(long = "where", conflicts_with_all = ["seed", "count", "json", "no_save", "exam", "minutes", "review", "due", "mark", "print", "ascii", "width"])]
     pub where_: bool,
     /// Keep this session's progress in memory only
-    #[arg(long)]
+    #[arg(long, conflicts_with_all = ["where_", "json", "due", "mark", "print", "ascii", "width"])]
     pub no_save: bool,
     /// Open on a timed exam round of N questions (1-100) [default length: 5]
     #[arg(long, value_name = "N", allow_hyphen_values = true,
           value_parser = values::whole("the number of exam questions", 1, super::exam::MAX_QUESTIONS as u32),
-          conflicts_with_all = ["json", "where_", "review", "due"])]
+          conflicts_with_all = ["json", "where_", "review", "due", "mark", "print", "count", "ascii", "width"])]
     pub exam: Option<u32>,
     /// Minutes of the exam round (1-600) [default: 15]; on its own it opens a round of 5
     #[arg(long, value_name = "M", allow_hyphen_values = true,
           value_parser = values::whole("an exam round's minutes", 1, super::exam::MAX_MINUTES),
-          conflicts_with_all = ["json", "where_", "review", "due"])]
+          conflicts_with_all = ["json", "where_", "review", "due", "mark", "print", "count", "ascii", "width"])]
     pub minutes: Option<u64>,
     /// Open on review: the topics that are due, weakest first
-    #[arg(long, conflicts_with_all = ["json", "where_", "due"])]
+    #[arg(long, conflicts_with_all = ["json", "where_", "due", "mark", "print", "exam", "minutes", "count", "ascii", "width"])]
     pub review: bool,
     /// Print each topic's attempts, right first time, mastery and next review, and exit (--json for JSON)
-    #[arg(long, conflicts_with = "where_")]
+    #[arg(long, conflicts_with_all = ["where_", "mark", "print", "exam", "minutes", "review", "seed", "count", "no_save", "ascii", "width"])]
     pub due: bool,
     /// Mark the answers in FILE (line i answers question i, an empty line skips it; - reads stdin) and print a mark sheet, or with --json one object per question; no UI, nothing saved
-    #[arg(long, value_name = "FILE", conflicts_with = "where_")]
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["where_", "due", "print", "exam", "minutes", "review", "no_save"])]
     pub mark: Option<PathBuf>,
     /// Print the questions as a worksheet, numbered, then an answer key with the worked solutions, as plain text
-    #[arg(long, conflicts_with_all = ["where_", "json", "mark"])]
+    #[arg(long, conflicts_with_all = ["where_", "json", "mark", "due", "exam", "minutes", "review", "no_save"])]
     pub print: bool,
     /// With --print or --mark: ASCII only, every byte printable ASCII
-    #[arg(long)]
+    #[arg(long, conflicts_with_all = ["where_", "json", "due", "exam", "minutes", "review", "no_save"])]
     pub ascii: bool,
     /// With --print or --mark: wrap to W columns [default: the terminal's width, or 80 when not a terminal]
     #[arg(long, value_name = "W",
           allow_hyphen_values = true,
-          value_parser = values::whole("the width", MIN_TEXT_WIDTH, MAX_TEXT_WIDTH))]
+          value_parser = values::whole("the width", MIN_TEXT_WIDTH, MAX_TEXT_WIDTH),
+          conflicts_with_all = ["where_", "json", "due", "exam", "minutes", "review", "no_save"])]
     pub width: Option<u16>,
 }
 
@@ -137,7 +143,10 @@ pub fn run(
 ) -> Result<ExitCode, String> {
     if args.where_ {
         return match default_path() {
-            Some(path) => Ok(print(&format!("{}\n", path.display()))),
+            Some(path) => Ok(print(&format!(
+                "{}\n",
+                crate::text::sanitize(&path.display().to_string())
+            ))),
             None => Err(
                 "no data directory for the progress file: set XDG_DATA_HOME to an absolute path"
                     .to_string(),
@@ -147,7 +156,11 @@ pub fn run(
     if args.due {
         let (store, warnings) = super::records::progress::ProgressStore::open_default(args.no_save);
         for w in warnings {
-            eprintln!("resonance: {w}");
+            let _ = writeln!(
+                std::io::stderr(),
+                "resonance: {}",
+                crate::text::sanitize(&w)
+            );
         }
         let now = chrono::Utc::now();
         let standings = store.standings(now);
@@ -252,7 +265,7 @@ fn read_answers(file: &std::path::Path, count: u64) -> Result<Vec<String>, Strin
 /// One question's mark in `--mark`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MarkedAnswer {
-    /// The line as given (trimmed).
+    /// The line as given (trimmed), its control characters shown as escapes.
     pub given: String,
     /// The answer as read, if it could be.
     pub parsed: Option<String>,
@@ -262,13 +275,16 @@ pub struct MarkedAnswer {
     pub feedback: String,
 }
 
-/// Marks `answers[i]` against `questions[i]`; a missing or blank answer is skipped.
+/// Marks `answers[i]` against `questions[i]`; a missing or blank answer is skipped. What
+/// was given is kept with its control characters shown as escapes (it is printed and
+/// put in JSON), and an answer holding one is refused, naming it.
 pub fn mark_all(questions: &[Question], answers: &[String]) -> Vec<MarkedAnswer> {
     questions
         .iter()
         .enumerate()
         .map(|(i, q)| {
-            let given = answers.get(i).map_or("", |a| a.trim()).to_string();
+            let raw = answers.get(i).map_or("", |a| a.trim());
+            let given = crate::text::sanitize(raw);
             if given.is_empty() {
                 return MarkedAnswer {
                     given,
@@ -278,7 +294,7 @@ pub fn mark_all(questions: &[Question], answers: &[String]) -> Vec<MarkedAnswer>
                     feedback: "Not answered.".to_string(),
                 };
             }
-            match q.check(&given) {
+            match q.check(raw) {
                 Ok(m) => MarkedAnswer {
                     given,
                     parsed: Some(m.read_as),
@@ -378,7 +394,7 @@ pub fn mark_sheet(
             "Mark sheet: seed {seed}, {} question{}, answers from {}",
             questions.len(),
             if questions.len() == 1 { "" } else { "s" },
-            file.display()
+            crate::text::sanitize(&file.display().to_string())
         ),
         0,
         layout,

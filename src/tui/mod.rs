@@ -1,12 +1,14 @@
-//! The full-screen tutor: state and `update` (state.rs), keys (input.rs), the screen's
+//! The full-screen tutor: state and `update` (state.rs), keys (input.rs), the one line
+//! editor of the value box and the answer line (edit.rs), the screen's
 //! geometry (layout.rs), drawing (view/), the terminal's bytes read into keys (tty.rs)
 //! and the terminal loop (terminal.rs). The state is shared with the line mode
 //! (`crate::line`), as are the words of answers and records (words.rs) and the naming of
 //! keys or commands in messages (front.rs). Inside, as for the crate (see `lib.rs`):
 //!
-//! Direction: `front` ← `layout`, `wire`, `tty`, `practice`, `checkpoint` ← `state`, `words` ← `theme`, `input` ← `view` ← `terminal`
+//! Direction: `edit`, `front` ← `layout`, `wire`, `tty`, `practice`, `checkpoint` ← `state`, `words` ← `theme`, `input` ← `view` ← `terminal`
 
 pub mod checkpoint;
+pub mod edit;
 pub mod front;
 pub mod input;
 pub mod layout;
@@ -47,7 +49,10 @@ pub fn cannot_open(screen: &str, instead: &str) -> Option<std::process::ExitCode
     } else {
         return None;
     };
-    eprintln!("error: {why}; {instead}");
+    let _ = std::io::Write::write_all(
+        &mut std::io::stderr(),
+        format!("error: {why}; {instead}\n").as_bytes(),
+    );
     Some(std::process::ExitCode::from(RUNTIME_ERROR))
 }
 
@@ -84,5 +89,15 @@ pub fn run_practice_with(
         return Ok(code);
     }
     let app = practice_app(seed, no_save, start, front::Front::Screen)?;
-    terminal::run(app).map_err(|e| e.to_string())
+    match terminal::run(app) {
+        Ok(code) => Ok(code),
+        // The terminal could not be taken: a runtime failure, not a bad command line.
+        Err(e) => {
+            let _ = std::io::Write::write_all(
+                &mut std::io::stderr(),
+                crate::text::sanitize(&format!("error: {e}\n")).as_bytes(),
+            );
+            Ok(std::process::ExitCode::from(RUNTIME_ERROR))
+        }
+    }
 }

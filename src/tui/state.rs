@@ -1,5 +1,6 @@
 //! The tutor's state, the actions that change it, and `update`: the only place state changes.
 
+use super::edit::{EditKey, LineEdit};
 use crate::lessons::{Figure, Lesson};
 use crate::model::{Analysis, Curves, Param, Params, SETUPS};
 
@@ -18,9 +19,7 @@ pub enum Mode {
     Normal,
     /// Typing an exact value for the selected parameter.
     Edit {
-        buffer: String,
-        /// Where the cursor is, in characters from the start of `buffer`.
-        cursor: usize,
+        line: LineEdit,
         error: Option<String>,
     },
     Help,
@@ -80,9 +79,18 @@ pub enum Action {
     /// In the input box: the cursor a character left or right.
     CursorLeft,
     CursorRight,
-    /// In the input box: Ctrl-U clears the line before the cursor, Ctrl-W the word.
+    /// In an input line: Delete (or Ctrl-D) the character under the cursor.
+    Delete,
+    /// In an input line: Ctrl-U clears the line before the cursor, Ctrl-K the line from
+    /// it on, Ctrl-W the word before it.
     KillLine,
+    KillToEnd,
     KillWord,
+    /// In an input line: Alt-D deletes the word after the cursor; Alt-B Alt-F (Ctrl-←
+    /// Ctrl-→) move a word.
+    KillWordForward,
+    WordLeft,
+    WordRight,
     /// Give the figure the whole right side, or the text its share back.
     ToggleFigureSize,
     NextFigure,
@@ -128,6 +136,8 @@ pub enum Action {
     ToggleSweep,
     /// The next sweep rate (`W`).
     SweepRate,
+    /// Ctrl-Z with no job-control shell to continue the tutor: said, and nothing stops.
+    CannotSuspend,
 }
 
 /// The animation: a time cursor sweeping X(t) and moving the mass in the drawing.
@@ -223,6 +233,11 @@ pub struct App {
     pub sweep: Option<SweepRun>,
     /// How fast the next sweep's ω rises, s⁻² (one of [`SWEEP_RATES`]).
     pub sweep_rate: f64,
+    /// A message over the bottom rows of the screen in every mode until the next key: a
+    /// failure to save, or a Ctrl-Z with no shell to return to.
+    pub alert: Option<String>,
+    /// The save problems alerted so far, each shown once.
+    pub save_problems: Vec<String>,
     /// The front end in use, whose keys or commands the messages name.
     pub front: super::front::Front,
     pub quit: bool,
@@ -273,6 +288,8 @@ impl App {
             ghost: None,
             sweep: None,
             sweep_rate: SWEEP_RATES[2],
+            alert: None,
+            save_problems: Vec::new(),
             front: super::front::Front::Screen,
             quit: false,
         };
@@ -312,7 +329,9 @@ impl App {
         );
         if let Some(dir) = &self.lessons_dir {
             line.push_str(" --lessons ");
-            line.push_str(&shell_quote(&dir.to_string_lossy()));
+            // The folder's name is shown, never obeyed: a control character in it is
+            // written as its escape (`^[`), as everywhere else.
+            line.push_str(&crate::text::sanitize(&shell_quote(&dir.to_string_lossy())));
         }
         if self.look.ascii {
             line.push_str(" --ascii");
@@ -552,13 +571,20 @@ pub fn text_page(app: &App) -> u16 {
 /// largest scroll at the terminal's size: the view lays that screen out, so it is handed
 /// in (see [`super::update`]) rather than reached up to from here.
 pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
+    if matches!(action, Action::Tick(_)) {
+        return update_action(app, action, room);
+    }
+    // A key clears the alert (and still does what it does).
+    if !matches!(action, Action::Clock | Action::Resize(..)) {
+        app.alert = None;
+    }
     let here = |app: &App| (app.lesson, app.params);
     if app.status.is_some() && app.status_for.is_none() {
         // A message given before the first key (the offer to resume).
         app.status_for = Some(here(app));
     }
     let before = app.status.clone();
-    update_any(app, action, room);
+    update_action(app, action, room);
     if app.status != before {
         app.status_for = app.status.as_ref().map(|_| here(app));
     } else if app.status_for.is_some_and(|was| was != here(app)) {
@@ -566,9 +592,10 @@ pub fn update_in(app: &mut App, action: Action, room: fn(&App) -> super::practic
         app.status = None;
         app.status_for = None;
     }
+    app.notice_save_problems();
 }
 
-fn update_any(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
+fn update_action(app: &mut App, action: Action, room: fn(&App) -> super::practice::Room) {
     if let Action::Tick(dt) = action {
         if app.anim.playing {
             let t = app.anim.t + dt * app.anim.speed;
@@ -599,13 +626,17 @@ fn update_any(app: &mut App, action: Action, room: fn(&App) -> super::practice::
         app.quit = true;
         return;
     }
+    if action == Action::CannotSuspend {
+        app.alert = Some("cannot suspend: no shell to return to".to_string());
+        return;
+    }
     if let Action::Resize(w, h) = action {
         app.size = (w, h);
         app.scroll = app.scroll.min(max_scroll(app));
         return;
     }
     match app.mode.clone() {
-        Mode::Edit { buffer, cursor, .. } => update_edit(app, action, buffer, cursor),
+        Mode::Edit { line, .. } => update_edit(app, action, line),
         Mode::Help | Mode::Command => {
             if matches!(action, Action::Cancel | Action::Submit | Action::ToggleHelp) {
                 app.mode = Mode::Normal;
@@ -743,9 +774,14 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
                 "an answer has at most {MAX_ANSWER} characters"
             )));
         }
-        Action::Backspace => {
-            p.input.pop();
+        // ← → change a value in the exam setup, and move the cursor in the answer line.
+        Action::CursorLeft | Action::CursorRight if p.setup.is_some() => {
+            p.step_setup(action == Action::CursorRight, false)
         }
+        Action::Step { up, .. } if p.setup.is_none() => {
+            p.edit(if up { EditKey::Right } else { EditKey::Left });
+        }
+        Action::Type(_) => {}
         Action::Submit => p.submit(),
         Action::Hint => p.hint(),
         Action::RevealSolution => p.reveal(),
@@ -755,7 +791,11 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
         Action::StartExam => p.open_exam_setup(),
         Action::ExamRound { questions, minutes } => p.start_exam_with(questions, minutes),
         Action::Review => p.start_review(),
-        Action::ToggleRecord => p.show_record = !p.show_record,
+        Action::ToggleRecord => {
+            // The record and the question each open at their top.
+            p.show_record = !p.show_record;
+            p.scroll = super::practice::Scroll::Line(0);
+        }
         Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, room),
         Action::ScrollDown | Action::SelectNext => p.scroll_by(true, 1, room),
         Action::WheelUp => p.scroll_by(false, 3, room),
@@ -763,7 +803,11 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
         Action::PageUp => p.scroll_by(false, page, room),
         Action::PageDown => p.scroll_by(true, page, room),
         Action::Step { up, coarse } => p.step_setup(up, coarse),
-        _ => {}
+        action => {
+            if let Some(key) = edit_key(action) {
+                p.edit(key);
+            }
+        }
     }
 }
 
@@ -793,22 +837,83 @@ impl App {
     }
 
     /// Records the lesson and setup on screen in the progress file, so the next start
-    /// can offer to resume. A failure to save is not worth stopping a quit for.
+    /// can offer to resume, with a question left half done and an exam round still
+    /// running marked as they stand. A failure to save is not worth stopping a quit for.
     pub fn remember_place(&mut self) {
+        let _ = self.save_at_exit(crate::practice::records::progress::EXIT_WAIT, |_| {});
+    }
+
+    /// The end of the session for the progress file: everything is saved (see
+    /// [`App::remember_place`]); a save still waiting for another tutor's lock is given
+    /// `wait` (`waiting` is called with the lock file when that wait begins), then the
+    /// session is kept in a recovery file. Returns what the restored terminal should say:
+    /// where the session was kept, or why it was not saved; nothing when all is saved.
+    pub fn save_at_exit(
+        &mut self,
+        wait: std::time::Duration,
+        mut waiting: impl FnMut(&std::path::Path),
+    ) -> Vec<String> {
+        use crate::practice::records::progress::{End, ProgressStore};
         let lesson = u32::try_from(self.lesson + 1).unwrap_or(1);
-        match self.practice.as_mut() {
-            Some(p) => {
-                p.settle();
-                p.store.set_last_lesson(lesson, &self.params);
-                let _ = p.store.save();
-            }
-            None => {
-                let (mut store, _) =
-                    crate::practice::records::progress::ProgressStore::open_default(false);
-                store.set_last_lesson(lesson, &self.params);
-                let _ = store.save();
+        let mut opened = None;
+        let mut stores: Vec<&mut ProgressStore> = Vec::new();
+        if let Some(p) = self.practice.as_mut() {
+            p.settle();
+            stores.push(&mut p.store);
+        }
+        if let Some(s) = self.checkpoints.store.as_mut() {
+            stores.push(s);
+        }
+        if stores.is_empty() {
+            stores.push(opened.insert(ProgressStore::open_default(false).0));
+        }
+        if let Some(first) = stores.first_mut() {
+            first.set_last_lesson(lesson, &self.params);
+        }
+        let mut notes = Vec::new();
+        for store in stores {
+            let _ = store.save();
+            let note = match store.finish(wait, &mut waiting) {
+                End::Saved => continue,
+                End::Recovered(file) => format!(
+                    "another resonance held the lock on the progress file, so this session \
+                     was kept in {}; it is merged in at the next start",
+                    file.display()
+                ),
+                End::NotSaved(why) => format!("this session's progress was not saved: {why}"),
+            };
+            if !notes.contains(&note) {
+                notes.push(note);
             }
         }
+        notes
+    }
+
+    /// Shows a save failure not shown before over the bottom of the screen, in every
+    /// mode: the Practice screen's, the checkpoint's and the one the lessons use.
+    fn notice_save_problems(&mut self) {
+        let problems = [
+            self.practice.as_ref().and_then(|p| p.store.problem()),
+            self.checkpoints.store.as_ref().and_then(|s| s.problem()),
+        ];
+        for problem in problems.into_iter().flatten() {
+            if !self.save_problems.contains(&problem) {
+                self.alert = Some(format!("not saved: {problem}"));
+                self.save_problems.push(problem);
+            }
+        }
+    }
+
+    /// Whether a store this session writes to has failed (or refused) to save.
+    pub fn unsaved(&self) -> bool {
+        self.practice
+            .as_ref()
+            .is_some_and(|p| p.store.problem().is_some())
+            || self
+                .checkpoints
+                .store
+                .as_ref()
+                .is_some_and(|s| s.problem().is_some())
     }
 
     /// As the tutor opens: on a plain start (the first lesson, Airplane W, no Practice),
@@ -823,11 +928,10 @@ impl App {
     pub fn offer_resume(&mut self) {
         let (store, warnings) =
             crate::practice::records::progress::ProgressStore::open_default(false);
-        if !warnings.is_empty() {
-            // A corrupt file was moved aside, or the data directory is missing: say so.
-            self.status = Some(warnings.join("; "));
-            return;
-        }
+        // The offer first (the panel's rows are few), then what the store said: a
+        // corrupt file moved aside, a file that is not written, no data directory, a
+        // session kept aside merged in.
+        let mut said = Vec::new();
         // A lesson this set does not have (another set of lessons, or an edited file)
         // is not offered.
         let known = |r: &crate::practice::records::progress::Resume| {
@@ -837,13 +941,17 @@ impl App {
             let same = usize::try_from(r.lesson).is_ok_and(|l| l == self.lesson + 1)
                 && r.params.is_none_or(|p| p == self.params);
             if !same {
-                self.status = Some(format!(
+                said.push(format!(
                     "last time you were on lesson {}: {}",
                     r.lesson,
                     self.front.how(super::front::Do::Resume)
                 ));
                 self.resume = Some(r);
             }
+        }
+        said.extend(warnings);
+        if !said.is_empty() {
+            self.status = Some(said.join("; "));
         }
     }
 }
@@ -881,8 +989,7 @@ fn update_normal(app: &mut App, action: Action) {
         Action::StartEdit => {
             app.reading = false;
             app.mode = Mode::Edit {
-                buffer: String::new(),
-                cursor: 0,
+                line: LineEdit::new(),
                 error: None,
             };
         }
@@ -1198,52 +1305,35 @@ pub const MAX_VALUE: usize = 48;
 /// The longest answer the Practice screen takes, in characters.
 pub const MAX_ANSWER: usize = 128;
 
-fn update_edit(app: &mut App, action: Action, buffer: String, cursor: usize) {
-    let mut chars: Vec<char> = buffer.chars().collect();
-    let mut cursor = cursor.min(chars.len());
+/// The edit an action makes in an input line (the value box, the Practice answer line).
+pub fn edit_key(action: Action) -> Option<EditKey> {
+    Some(match action {
+        Action::Type(c) => EditKey::Insert(c),
+        Action::Backspace => EditKey::Backspace,
+        Action::Delete => EditKey::Delete,
+        Action::CursorLeft => EditKey::Left,
+        Action::CursorRight => EditKey::Right,
+        Action::Home => EditKey::Home,
+        Action::End => EditKey::End,
+        Action::KillLine => EditKey::KillToStart,
+        Action::KillToEnd => EditKey::KillToEnd,
+        Action::KillWord => EditKey::KillWord,
+        Action::KillWordForward => EditKey::KillWordForward,
+        Action::WordLeft => EditKey::WordLeft,
+        Action::WordRight => EditKey::WordRight,
+        _ => return None,
+    })
+}
+
+fn update_edit(app: &mut App, action: Action, mut line: LineEdit) {
     let mut error = None;
     match action {
-        Action::Type(c) => {
-            if chars.len() < MAX_VALUE {
-                chars.insert(cursor, c);
-                cursor += 1;
-            } else {
-                error = Some(format!(
-                    "a value has at most {MAX_VALUE} characters: write long numbers as, say, 1e-41"
-                ));
-            }
-        }
-        Action::Backspace if cursor > 0 => {
-            cursor -= 1;
-            chars.remove(cursor);
-        }
-        Action::CursorLeft => cursor = cursor.saturating_sub(1),
-        Action::CursorRight => cursor = (cursor + 1).min(chars.len()),
-        Action::Home => cursor = 0,
-        Action::End => cursor = chars.len(),
-        Action::KillLine => {
-            chars.drain(..cursor);
-            cursor = 0;
-        }
-        Action::KillWord => {
-            // As in a shell: the spaces before the cursor, then the word before them.
-            let mut start = cursor;
-            while start > 0 && chars[start - 1].is_whitespace() {
-                start -= 1;
-            }
-            while start > 0 && !chars[start - 1].is_whitespace() {
-                start -= 1;
-            }
-            chars.drain(start..cursor);
-            cursor = start;
-        }
         Action::Cancel => {
             app.mode = Mode::Normal;
             return;
         }
         Action::Submit => {
-            let buffer: String = chars.iter().collect();
-            match edited_params(app, &buffer) {
+            match edited_params(app, &line.text()) {
                 Ok(params) => {
                     app.mode = Mode::Normal;
                     app.status = None;
@@ -1256,21 +1346,24 @@ fn update_edit(app: &mut App, action: Action, buffer: String, cursor: usize) {
                 }
                 Err(e) => {
                     app.mode = Mode::Edit {
-                        buffer,
-                        cursor,
+                        line,
                         error: Some(e),
                     }
                 }
             }
             return;
         }
-        _ => {}
+        action => {
+            if let Some(key) = edit_key(action)
+                && line.apply(key, MAX_VALUE).is_err()
+            {
+                error = Some(format!(
+                    "a value has at most {MAX_VALUE} characters: write long numbers as, say, 1e-41"
+                ));
+            }
+        }
     }
-    app.mode = Mode::Edit {
-        buffer: chars.into_iter().collect(),
-        cursor,
-        error,
-    };
+    app.mode = Mode::Edit { line, error };
 }
 
 /// The value typed in the input box, read as Practice reads answers: a number (`3e3`),
@@ -1284,14 +1377,18 @@ pub fn typed_value(param: Param, text: &str) -> Result<f64, String> {
         Err(plain) => match parse(text) {
             Ok(Typed::Values(values)) => match values[..] {
                 [z] if z.im == 0.0 => param.parse(&z.re.to_string()).map_err(|e| e.to_string()),
-                [_] => Err(format!("{} is a real number: {text} is not", param.name())),
+                [_] => Err(format!(
+                    "{} is a real number: {} is not",
+                    param.name(),
+                    crate::text::sanitize(text.trim())
+                )),
                 _ => Err(format!("type one value for {}", param.name())),
             },
             Ok(Typed::Word(_)) => Err(plain.to_string()),
             Err(e) => Err(format!(
                 "could not read {} = {}: {e}",
                 param.name(),
-                text.trim()
+                crate::text::sanitize(text.trim())
             )),
         },
     }

@@ -123,22 +123,7 @@ pub const FIRST_ANSWER_KEPT: &str =
 
 /// A named mistake in words.
 pub fn misconception_words(m: Misconception) -> &'static str {
-    match m {
-        Misconception::NaturalForResonant => "ω0 given for ω_r",
-        Misconception::DampedForResonant => "ω_d given for ω_r",
-        Misconception::NaturalForDamped => "ω0 given for ω_d",
-        Misconception::ResonantForNatural => "ω_r given for ω0",
-        Misconception::Sign => "the right size with the wrong sign",
-        Misconception::Hertz => "f = ω/2π and ω confused",
-        Misconception::DegreesRadians => "degrees and radians confused",
-        Misconception::ArctanQuadrant => "arctan without the +π past ω0",
-        Misconception::BOverMForP => "b/m used where p = b/(2m)",
-        Misconception::Squared => "a square given for its root",
-        Misconception::ForgotMass => "F0/k and F0/m confused",
-        Misconception::SwappedConstants => "c1 and c2 swapped",
-        Misconception::PhaseLead => "a phase lead given for a lag",
-        Misconception::PowerAtResonant => "ω_r given where the power peaks (at ω0)",
-    }
+    m.short()
 }
 
 /// What the marking said beyond "Not right (you gave …).", if anything.
@@ -292,9 +277,11 @@ pub fn record_notes(p: &Practice) -> Vec<(Tone, String)> {
     }
     notes.push((
         Tone::Aside,
-        match p.store.path() {
-            Some(path) => format!("saved to {}", path.display()),
-            None => "not saved (this session only)".to_string(),
+        match (p.store.path(), p.store.problem()) {
+            // Why follows, among the warnings.
+            (_, Some(_)) => "not saved: this session's progress is kept in memory".to_string(),
+            (Some(path), None) => format!("saved to {}", path.display()),
+            (None, None) => "not saved (this session only)".to_string(),
         },
     ));
     for w in &p.warnings {

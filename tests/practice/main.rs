@@ -2,7 +2,9 @@
 //! progress file, and the fuzz corpus replayed.
 
 mod answers;
+mod forms;
 mod fuzz_corpus;
 mod parser;
 mod progress;
 mod session;
+mod slips;

@@ -61,6 +61,7 @@ impl Widget for &App {
         };
         if let (Mode::Practice, Some(p)) = (&self.mode, &self.practice) {
             practice::render(p, area, buf, &theme);
+            alert(self, area, buf, &theme);
             return;
         }
         header(self, a.header, buf, &theme);
@@ -77,6 +78,48 @@ impl Widget for &App {
             Mode::Command => overlay::command(self, area, buf, &theme),
             Mode::Checkpoint => checkpoint::render(self, a.header, a.footer, buf, &theme),
             Mode::Normal | Mode::Edit { .. } | Mode::Practice => {}
+        }
+        alert(self, area, buf, &theme);
+    }
+}
+
+/// Most rows the alert takes at the bottom of the screen.
+const ALERT_ROWS: usize = 3;
+
+/// Where the student is looking, whatever the mode: the alert (a failure to save, a
+/// Ctrl-Z with no shell to return to) over the bottom rows until the next key; after it,
+/// while the session's progress is not being saved, "not saved" at the right of the top
+/// row.
+fn alert(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
+    let style = theme
+        .error()
+        .add_modifier(ratatui::style::Modifier::REVERSED);
+    let cols = usize::from(area.width);
+    if let Some(text) = &app.alert {
+        let mut lines = wrap(&say(theme, text), cols.saturating_sub(2).max(1));
+        if lines.len() > ALERT_ROWS {
+            lines.truncate(ALERT_ROWS);
+            if let Some(last) = lines.last_mut() {
+                *last = fit(&format!("{last} and more"), cols.saturating_sub(2));
+            }
+        }
+        let rows = u16::try_from(lines.len()).unwrap_or(0).min(area.height);
+        for (i, line) in lines.iter().take(usize::from(rows)).enumerate() {
+            let y = area.bottom() - rows + u16::try_from(i).unwrap_or(0);
+            let pad = cols.saturating_sub(1 + crate::text::width(line));
+            buf.set_stringn(
+                area.x,
+                y,
+                format!(" {line}{}", " ".repeat(pad)),
+                cols,
+                style,
+            );
+        }
+    } else if app.unsaved() {
+        let mark = " not saved ";
+        let w = u16::try_from(crate::text::width(mark)).unwrap_or(0);
+        if area.width > w {
+            buf.set_string(area.right() - w, area.y, mark, style);
         }
     }
 }
@@ -141,6 +184,50 @@ fn header(app: &App, area: Rect, buf: &mut Buffer, theme: &Theme) {
             .saturating_sub(u16::try_from(right_w).unwrap_or(0));
         buf.set_string(x, area.y, &right, theme.bar());
     }
+}
+
+/// An input line (the value box, the Practice answer line) drawn in `cols` columns: the
+/// text reversed, the cell under the cursor plain and underlined, scrolled so that the
+/// cursor stays in view (~ where the text is cut), and padded to `cols` when `pad`.
+pub(crate) fn edit_spans(
+    line: &super::edit::LineEdit,
+    cols: usize,
+    pad: bool,
+    theme: &Theme,
+) -> Vec<Span<'static>> {
+    let (before, under, after) = line.split();
+    // A pasted control character is shown as its escape (`^[`), never sent raw.
+    let shown = |cs: &[char]| {
+        cs.iter()
+            .map(|c| crate::text::shown(*c))
+            .collect::<String>()
+    };
+    let text = |cs: &[char]| alphabet(theme, &shown(cs));
+    let under = under.map_or(" ".to_string(), |c| alphabet(theme, &shown(&[c])));
+    let (before, after) = (text(before), text(after));
+    let room = cols.saturating_sub(crate::text::width(&under));
+    let after_w = crate::text::width(&after);
+    // The text before the cursor keeps at least two thirds of the room, so some of what
+    // follows the cursor shows too.
+    let before_room = room.saturating_sub(after_w).max(room * 2 / 3);
+    let before = tail_fit(&before, before_room);
+    let after = fit(&after, room.saturating_sub(crate::text::width(&before)));
+    let used =
+        crate::text::width(&before) + crate::text::width(&under) + crate::text::width(&after);
+    let mut spans = vec![
+        Span::styled(before, theme.selected()),
+        Span::styled(
+            under,
+            theme
+                .text()
+                .add_modifier(ratatui::style::Modifier::UNDERLINED),
+        ),
+        Span::styled(after, theme.selected()),
+    ];
+    if pad && used < cols {
+        spans.push(Span::styled(" ".repeat(cols - used), theme.selected()));
+    }
+    spans
 }
 
 /// `s` cut to `cols` display columns, with ~ when cut (ASCII, so it suits every look).
@@ -362,18 +449,22 @@ pub(crate) fn block<'a>(title: impl Into<Line<'a>>, theme: &Theme) -> Block<'a> 
         .title_style(Style::default())
 }
 
-/// Text in the theme's alphabet, otherwise as it is (what a student typed).
+/// Text in the theme's alphabet, otherwise as it is (what a student typed), with any
+/// control character shown as an escape ([`crate::text::sanitize`]).
 pub(crate) fn alphabet(theme: &Theme, s: &str) -> String {
+    let s = crate::text::sanitize(s);
     if theme.look.ascii {
-        crate::text::to_ascii(s)
+        crate::text::to_ascii(&s)
     } else {
-        s.to_string()
+        s
     }
 }
 
-/// Text for the screen in the theme's alphabet, with one minus sign (− or -).
+/// Text for the screen in the theme's alphabet, with one minus sign (− or -). Every
+/// message the screen shows comes through here, so what it quotes from outside (a path,
+/// an answer, an error) shows its control characters as escapes.
 pub(crate) fn say(theme: &Theme, s: &str) -> String {
-    let s = crate::text::typeset(s);
+    let s = crate::text::typeset(&crate::text::sanitize(s));
     if theme.look.ascii {
         crate::text::to_ascii(&s)
     } else {
