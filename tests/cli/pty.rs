@@ -1145,7 +1145,7 @@ fn a_hangup_on_a_lesson_or_in_the_value_box_saves_the_place_and_exits_129() {
 fn a_hangup_in_a_checkpoint_keeps_its_answer_and_the_lesson() {
     let mut t = started(&[]);
     t.send(b"c");
-    t.wait_for_text("most power");
+    t.wait_for_text("what happens to ω0?");
     t.send(b"b");
     t.wait_until("the checkpoint answered", |s| {
         !s.contents().contains("a letter commits")

@@ -173,19 +173,39 @@ fn numbers(text: &str) -> Vec<f64> {
     out
 }
 
+/// No printed value is rounding left over, and "none" never stands for a number with a
+/// unit, in any lesson as printed (its text, its figures in words and its checkpoint).
 #[test]
-fn no_printed_value_is_only_rounding() {
-    // Every regime here has m, k, b, F0 and ω of size 1e-3 or more, so every quantity the
-    // lessons derive (A, ω0, p, the constants, times) is far above 1e-10 in its unit; a
-    // printed value below 1e-10 is rounding left over from a quantity that is zero.
-    for (name, params) in regimes() {
+fn no_printed_value_is_only_rounding_or_none() {
+    // Every regime of this table has m, k, b, F0 and ω of size 1e-3 or more, so every
+    // quantity the lessons derive (A, ω0, p, the constants, times) is far above 1e-10 in
+    // its unit; a printed value below 1e-10 is rounding left over from a quantity that is
+    // zero. The audit's regimes (extreme scales among them) are read for "none" only.
+    let table = regimes().into_iter().map(|r| (r, true));
+    let audit = resonance::model::regimes::audit()
+        .into_iter()
+        .map(|(n, p)| ((n.to_string(), p), false));
+    for ((name, params), small_is_rounding) in table.chain(audit) {
         let a = Analysis::new(&params);
         let c = Curves::new(&a);
         for (i, text) in printed(&a, &c).iter().enumerate() {
-            for v in numbers(text) {
+            if small_is_rounding {
+                for v in numbers(text) {
+                    assert!(
+                        v == 0.0 || v.abs() >= 1e-10,
+                        "{name}, lesson {}: {v:e} is only rounding:\n{text}",
+                        i + 1
+                    );
+                }
+            }
+            let flat = text.replace('\n', " ");
+            for unit in [
+                "s⁻¹", "s⁻²", "m", "m/s", "dB", "J", "W", "s", "N", "kg/s", "rad", "°",
+            ] {
                 assert!(
-                    v == 0.0 || v.abs() >= 1e-10,
-                    "{name}, lesson {}: {v:e} is only rounding:\n{text}",
+                    !flat.contains(&format!("none {unit} "))
+                        && !flat.contains(&format!("none {unit}.")),
+                    "{name}, lesson {}: none {unit}\n{text}",
                     i + 1
                 );
             }
@@ -599,31 +619,4 @@ fn the_printed_working_of_omega_r_can_be_followed() {
         seen += 1;
     }
     assert!(seen >= 5, "{seen}");
-}
-
-/// "none" never stands for a number with a unit, in any lesson as printed (its text, its
-/// figures in words and its checkpoint), in the regimes of the audit and of this table.
-#[test]
-fn no_text_writes_none_for_a_number() {
-    let all = resonance::model::regimes::audit()
-        .into_iter()
-        .map(|(n, p)| (n.to_string(), p))
-        .chain(regimes());
-    for (name, params) in all {
-        let a = Analysis::new(&params);
-        let c = Curves::new(&a);
-        for (i, text) in printed(&a, &c).iter().enumerate() {
-            let flat = text.replace('\n', " ");
-            for unit in [
-                "s⁻¹", "s⁻²", "m", "m/s", "dB", "J", "W", "s", "N", "kg/s", "rad", "°",
-            ] {
-                assert!(
-                    !flat.contains(&format!("none {unit} "))
-                        && !flat.contains(&format!("none {unit}.")),
-                    "{name}, lesson {}: none {unit}\n{text}",
-                    i + 1
-                );
-            }
-        }
-    }
 }
