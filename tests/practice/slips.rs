@@ -537,8 +537,13 @@ fn rounded_pair(w: &Wing) -> (f64, f64) {
     }
 }
 
+/// `x` to two significant figures as a student rounds by hand: a half away from zero
+/// (1.25 is 1.3), as the tutor prints numbers.
 fn round2(x: f64) -> f64 {
-    format!("{x:.1e}").parse().unwrap()
+    resonance::format::sig(x, 2)
+        .replace('−', "-")
+        .parse()
+        .unwrap()
 }
 
 /// The percentage a settling question asks about.
