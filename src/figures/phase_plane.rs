@@ -75,6 +75,7 @@ pub fn figure(a: &Analysis, c: &Curves) -> Description {
             animated: false,
             axes: None,
             values: Vec::new(),
+            numbers: Vec::new(),
             paragraph,
         };
     }
@@ -155,6 +156,7 @@ pub fn figure(a: &Analysis, c: &Curves) -> Description {
         animated: false,
         axes: Some(axes),
         values: Vec::new(),
+        numbers: Vec::new(),
         paragraph,
     }
 }

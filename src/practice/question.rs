@@ -655,7 +655,7 @@ impl Misconception {
                 "That is what a value rounded part-way through gives: keep 4 or more figures in intermediate steps and round only the answer."
             }
             Misconception::NotDividedByM => {
-                "2p = b/m and ω0² = k/m: dividing by m puts m under both, so they change with m even when b and k do not."
+                "2p = b/m and ω0² = k/m: dividing by m puts m under both, so each changes with m (unless it is 0) even when b and k do not."
             }
             Misconception::OneTrialTerm => {
                 "A trial needs two unknowns, C cos ωt + D sin ωt: the damper makes part of the response a sine, which C cos ωt alone cannot match."
