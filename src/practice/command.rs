@@ -1,9 +1,14 @@
-//! `resonance practice`: the question set as JSON, a file of answers marked (`--mark`),
-//! a printable worksheet (`--print`), the progress file's path, or the Practice screen.
+//! `resonance practice`: the question set as JSON, answers marked (`--mark`, one file or
+//! a class), a printable worksheet (`--print`), the set exported to an LMS (`--export`),
+//! a class's progress (`--report`), each topic's standing (`--due`), the progress file's
+//! path, or the Practice screen. The work is done in [`super::classroom`] and
+//! [`super::records`]; this reads the flags and hands on.
 
+use super::classroom::export::{self, Format};
+use super::classroom::sheets::{self, TextLayout};
+use super::classroom::{class, report};
 use super::families::generate;
-use super::marking::Verdict;
-use super::question::{Drive, Misconception, Question, TOLERANCE_NOTE};
+use super::question::{Drive, Question};
 use super::records::progress::default_path;
 use super::session::fresh_seed;
 use super::{Answer, Topic};
@@ -12,7 +17,7 @@ use crate::text::values;
 use crate::text::{MAX_TEXT_WIDTH, MIN_TEXT_WIDTH};
 use clap::Args;
 use serde::Serialize;
-use std::io::{Read, Write};
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -54,16 +59,30 @@ pub struct PracticeArgs {
     /// Print each topic's attempts, right first time, mastery and next review, and exit (--json for JSON)
     #[arg(long, conflicts_with = "where_")]
     pub due: bool,
-    /// Mark the answers in FILE (line i answers question i, an empty line skips it; - reads stdin) and print a mark sheet, or with --json one object per question; no UI, nothing saved
-    #[arg(long, value_name = "FILE", conflicts_with = "where_")]
-    pub mark: Option<PathBuf>,
+    /// Mark the answers in FILE (line i answers question i, an empty line skips it; - reads stdin) and print a mark sheet, or with --json one object per question; several files mark a class, each named by its file, with a class summary; no UI, nothing saved
+    #[arg(long, value_name = "FILE", num_args = 1.., conflicts_with = "where_")]
+    pub mark: Vec<PathBuf>,
+    /// With --mark or --report: CSV, one row per student and question (or topic)
+    #[arg(long, conflicts_with = "json")]
+    pub csv: bool,
+    /// Write the questions for an LMS, to stdout or --out FILE: gift or moodle-xml
+    #[arg(long, value_name = "FORMAT",
+          conflicts_with_all = ["where_", "json", "mark", "print", "due", "review", "exam", "minutes", "report", "csv"])]
+    pub export: Option<Format>,
+    /// With --export: write to FILE (replaced atomically) instead of stdout
+    #[arg(long, value_name = "FILE", requires = "export")]
+    pub out: Option<PathBuf>,
+    /// Report a class's progress from their progress files (as --where names them): mastery by student and topic, the weakest topics, the misconceptions met; the files are only read
+    #[arg(long, value_name = "FILE", num_args = 1..,
+          conflicts_with_all = ["where_", "mark", "print", "due", "review", "exam", "minutes", "seed", "count", "no_save"])]
+    pub report: Vec<PathBuf>,
     /// Print the questions as a worksheet, numbered, then an answer key with the worked solutions, as plain text
     #[arg(long, conflicts_with_all = ["where_", "json", "mark"])]
     pub print: bool,
-    /// With --print or --mark: ASCII only, every byte printable ASCII
+    /// With --print, --mark or --report: ASCII only, every byte printable ASCII
     #[arg(long)]
     pub ascii: bool,
-    /// With --print or --mark: wrap to W columns [default: the terminal's width, or 80 when not a terminal]
+    /// With --print, --mark or --report: wrap to W columns [default: the terminal's width, or 80 when not a terminal]
     #[arg(long, value_name = "W",
           allow_hyphen_values = true,
           value_parser = values::whole("the width", MIN_TEXT_WIDTH, MAX_TEXT_WIDTH))]
@@ -159,31 +178,85 @@ pub fn run(
         return Ok(print(&text));
     }
     let seed = args.seed.unwrap_or_else(fresh_seed);
-    let text_output = args.print || args.mark.is_some();
+    let text_output =
+        (args.print || !args.mark.is_empty() || !args.report.is_empty()) && !args.json && !args.csv;
     if !text_output && (args.ascii || args.width.is_some()) {
         let flag = if args.ascii { "--ascii" } else { "--width" };
         return Err(format!(
-            "'{flag}' only applies to text: add --print for a worksheet or --mark FILE to mark answers"
+            "'{flag}' only applies to text: add --print for a worksheet, --mark FILE to mark answers or --report FILE for a class's progress (without --json or --csv)"
         ));
+    }
+    if args.csv && args.mark.is_empty() && args.report.is_empty() {
+        return Err(
+            "'--csv' applies to a class's marks or progress: add --mark FILE... or --report FILE..."
+                .to_string(),
+        );
     }
     let layout = TextLayout {
         width: crate::text::output_width(args.width),
         ascii: args.ascii,
     };
-    if let Some(file) = &args.mark {
-        let answers = read_answers(file, args.count)?;
-        let questions = generate::questions(seed, args.count as usize);
-        let marks = mark_all(&questions, &answers);
+    if let Some(format) = args.export {
+        return export_set(seed, args.count as usize, format, args.out.as_deref());
+    }
+    if !args.report.is_empty() {
+        let r = report::read(&args.report, chrono::Utc::now());
         let text = if args.json {
-            format!("{}\n", marks_json(&questions, &marks))
+            format!("{}\n", report::json(&r))
+        } else if args.csv {
+            report::csv(&r)
         } else {
-            layout.finish(&mark_sheet(seed, &questions, &marks, file, layout))
+            report::text(&r, layout)
+        };
+        let failed: Vec<String> = r
+            .skipped
+            .iter()
+            .map(|s| format!("skipped {}: {}", s.file.display(), s.reason))
+            .collect();
+        return Ok(print_and_warn(&text, &failed));
+    }
+    if args.mark.iter().filter(|f| f.as_os_str() == "-").count() > 1 {
+        return Err("'-' (standard input) can be given to --mark only once".to_string());
+    }
+    if let [file] = args.mark.as_slice()
+        && !args.csv
+    {
+        let answers = sheets::read_answers(file, args.count)?;
+        let questions = generate::questions(seed, args.count as usize);
+        let marks = sheets::mark_all(&questions, &answers);
+        let text = if args.json {
+            format!("{}\n", sheets::marks_json(&questions, &marks))
+        } else {
+            layout.finish(&sheets::mark_sheet(
+                seed, &questions, &marks, file, None, layout,
+            ))
         };
         return Ok(print(&text));
     }
+    if !args.mark.is_empty() {
+        let questions = generate::questions(seed, args.count as usize);
+        let marked = class::mark(seed, &questions, &args.mark);
+        if args.mark.len() == 1
+            && let Some(u) = marked.unread.first()
+        {
+            // One file, as one file is marked: refused, nothing printed.
+            return Err(u.reason.clone());
+        }
+        let text = if args.json {
+            format!("{}\n", class::json(&marked, &questions))
+        } else if args.csv {
+            class::csv(&marked, &questions)
+        } else {
+            class::text(&marked, &questions, layout)
+        };
+        let failed: Vec<String> = marked.unread.iter().map(|u| u.reason.clone()).collect();
+        return Ok(print_and_warn(&text, &failed));
+    }
     if args.print {
         let questions = generate::questions(seed, args.count as usize);
-        return Ok(print(&layout.finish(&worksheet(seed, &questions, layout))));
+        return Ok(print(
+            &layout.finish(&sheets::worksheet(seed, &questions, layout)),
+        ));
     }
     if args.json {
         return Ok(print(&format!("{}\n", json(seed, args.count as usize))));
@@ -199,293 +272,49 @@ pub fn run(
     screen(seed, args.no_save, start)
 }
 
-impl TextLayout {
-    /// The text as printed: no control characters but newlines.
-    fn finish(&self, text: &str) -> String {
-        text.chars()
-            .filter(|&c| c == '\n' || !c.is_control())
-            .collect()
-    }
-}
-
-/// Largest answer file read.
-const MAX_MARK_FILE: u64 = 16 * 1024 * 1024;
-
-/// The lines of an answer file, one per question (fewer lines leave the rest skipped;
-/// blank lines past the last question are ignored).
-fn read_answers(file: &std::path::Path, count: u64) -> Result<Vec<String>, String> {
-    let shown = file.display();
-    let mut bytes = Vec::new();
-    let read = if file.as_os_str() == "-" {
-        std::io::stdin()
-            .lock()
-            .take(MAX_MARK_FILE + 1)
-            .read_to_end(&mut bytes)
-    } else {
-        std::fs::File::open(file).and_then(|f| f.take(MAX_MARK_FILE + 1).read_to_end(&mut bytes))
-    };
-    read.map_err(|e| format!("cannot read the answers in '{shown}' (--mark): {e}"))?;
-    if bytes.len() as u64 > MAX_MARK_FILE {
-        return Err(format!(
-            "'{shown}' (--mark) is larger than {} MiB: it should hold one answer a line",
-            MAX_MARK_FILE / (1024 * 1024)
-        ));
-    }
-    let text = String::from_utf8(bytes).map_err(|_| {
-        format!("'{shown}' (--mark) is not UTF-8 text: save the answers as plain text")
-    })?;
-    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
-    let mut lines: Vec<String> = text.lines().map(str::to_string).collect();
-    while lines.len() as u64 > count && lines.last().is_some_and(|l| l.trim().is_empty()) {
-        lines.pop();
-    }
-    if lines.len() as u64 > count {
-        return Err(format!(
-            "'{shown}' (--mark) has {} answer lines but there are only {count} questions: give --count {} or remove the extra lines",
-            lines.len(),
-            lines.len()
-        ));
-    }
-    Ok(lines)
-}
-
-/// One question's mark in `--mark`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct MarkedAnswer {
-    /// The line as given (trimmed).
-    pub given: String,
-    /// The answer as read, if it could be.
-    pub parsed: Option<String>,
-    /// `right`, `close`, `wrong`, `unreadable` or `skipped`.
-    pub verdict: &'static str,
-    pub misconception: Option<Misconception>,
-    pub feedback: String,
-}
-
-/// Marks `answers[i]` against `questions[i]`; a missing or blank answer is skipped.
-pub fn mark_all(questions: &[Question], answers: &[String]) -> Vec<MarkedAnswer> {
-    questions
-        .iter()
-        .enumerate()
-        .map(|(i, q)| {
-            let given = answers.get(i).map_or("", |a| a.trim()).to_string();
-            if given.is_empty() {
-                return MarkedAnswer {
-                    given,
-                    parsed: None,
-                    verdict: "skipped",
-                    misconception: None,
-                    feedback: "Not answered.".to_string(),
-                };
-            }
-            match q.check(&given) {
-                Ok(m) => MarkedAnswer {
-                    given,
-                    parsed: Some(m.read_as),
-                    verdict: m.verdict.id(),
-                    misconception: m.misconception,
-                    feedback: m.feedback,
-                },
-                Err(e) => MarkedAnswer {
-                    given,
-                    parsed: None,
-                    verdict: "unreadable",
-                    misconception: None,
-                    feedback: format!("Can't read that: {}.", e.message),
-                },
-            }
-        })
-        .collect()
-}
-
-/// One object of the `--mark --json` contract: these eight fields, in this order.
-#[derive(Serialize)]
-struct MarkJson<'a> {
-    index: usize,
-    topic: Topic,
-    given: &'a str,
-    parsed: Option<&'a str>,
-    verdict: &'a str,
-    misconception: Option<Misconception>,
-    feedback: &'a str,
-    expected: &'a Answer,
-}
-
-/// The `--mark --json` document: one object per question, in order.
-pub fn marks_json(questions: &[Question], marks: &[MarkedAnswer]) -> String {
-    let docs: Vec<MarkJson> = questions
-        .iter()
-        .zip(marks)
-        .enumerate()
-        .map(|(index, (q, m))| MarkJson {
-            index,
-            topic: q.topic,
-            given: &m.given,
-            parsed: m.parsed.as_deref(),
-            verdict: m.verdict,
-            misconception: m.misconception,
-            feedback: &m.feedback,
-            expected: &q.answer,
-        })
-        .collect();
-    serde_json::to_string(&docs).unwrap_or_else(|_| "[]".to_string())
-}
-
-/// Width and alphabet of a plain-text output.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct TextLayout {
-    pub width: usize,
-    pub ascii: bool,
-}
-
-/// `text` typeset as the lessons are (one minus sign), in ASCII if asked for, wrapped to
-/// the width, every line indented by `indent` spaces.
-fn indented(out: &mut String, text: &str, indent: usize, layout: TextLayout) {
-    as_typed(out, &crate::text::typeset(text), indent, layout);
-}
-
-/// [`indented`] without typesetting: what a student typed, as they typed it.
-fn as_typed(out: &mut String, text: &str, indent: usize, layout: TextLayout) {
-    let width = layout.width;
-    let pad = " ".repeat(indent);
-    let text = if layout.ascii {
-        crate::text::to_ascii(text)
-    } else {
-        text.to_string()
-    };
-    for paragraph in text.split('\n') {
-        for line in crate::text::wrap(paragraph, width.saturating_sub(indent).max(10)) {
-            out.push_str(&pad);
-            out.push_str(&line);
-            out.push('\n');
-        }
-    }
-}
-
-/// The mark sheet: each question's verdict, the answer given and as read, the feedback,
-/// the expected answer where it was not right, and a total.
-pub fn mark_sheet(
-    seed: u64,
-    questions: &[Question],
-    marks: &[MarkedAnswer],
-    file: &std::path::Path,
-    layout: TextLayout,
-) -> String {
-    let mut out = String::new();
-    indented(
-        &mut out,
-        &format!(
-            "Mark sheet: seed {seed}, {} question{}, answers from {}",
-            questions.len(),
-            if questions.len() == 1 { "" } else { "s" },
-            file.display()
-        ),
-        0,
-        layout,
-    );
-    out.push('\n');
-    let count = |v: &str| marks.iter().filter(|m| m.verdict == v).count();
-    for (i, (q, m)) in questions.iter().zip(marks).enumerate() {
-        let named = m
-            .misconception
-            .map(|c| format!(" ({})", c.id()))
-            .unwrap_or_default();
-        indented(
-            &mut out,
-            &format!("{}. {}: {}{named}", i + 1, q.topic.label(), m.verdict),
-            0,
-            layout,
-        );
-        if !m.given.is_empty() {
-            as_typed(&mut out, &format!("Given: {}", m.given), 4, layout);
-        }
-        if m.verdict != "skipped" {
-            indented(&mut out, &m.feedback, 4, layout);
-        }
-        if m.verdict != Verdict::Right.id() {
-            indented(
-                &mut out,
-                &format!("Expected: {}", q.answer_shown()),
-                4,
-                layout,
-            );
-        }
-    }
-    out.push('\n');
-    indented(
-        &mut out,
-        &format!(
-            "Total: {}/{} right, {} close, {} wrong, {} unreadable, {} skipped",
-            count("right"),
-            questions.len(),
-            count("close"),
-            count("wrong"),
-            count("unreadable"),
-            count("skipped")
-        ),
-        0,
-        layout,
-    );
-    out
-}
-
-/// The worksheet: a heading with the seed, the questions numbered with the form of their
-/// answers, then the answer key with each worked solution.
-pub fn worksheet(seed: u64, questions: &[Question], layout: TextLayout) -> String {
-    let mut out = String::new();
-    let n = questions.len();
-    indented(
-        &mut out,
-        &format!(
-            "Exam practice: {n} question{}, seed {seed}",
-            if n == 1 { "" } else { "s" }
-        ),
-        0,
-        layout,
-    );
-    indented(
-        &mut out,
-        &format!("The same set: resonance practice --seed {seed} --count {n} --print"),
-        0,
-        layout,
-    );
-    out.push('\n');
-    indented(&mut out, TOLERANCE_NOTE, 0, layout);
-    for (i, q) in questions.iter().enumerate() {
-        out.push('\n');
-        indented(
-            &mut out,
-            &format!("Question {} ({})", i + 1, q.topic.label()),
-            0,
-            layout,
-        );
-        indented(&mut out, &q.prompt, 3, layout);
-        indented(
-            &mut out,
-            &format!("Answer as {}.", q.topic.answer_form()),
-            3,
-            layout,
-        );
-    }
-    out.push('\n');
-    indented(&mut out, "Answer key", 0, layout);
-    for (i, q) in questions.iter().enumerate() {
-        out.push('\n');
-        indented(
-            &mut out,
-            &format!("{}. {}", i + 1, q.answer_shown()),
-            0,
-            layout,
-        );
-        indented(&mut out, &q.solution, 3, layout);
-    }
-    out
-}
-
 fn print(text: &str) -> ExitCode {
     let mut out = std::io::stdout().lock();
     // A closed pipe (`resonance practice --json | head -c 100`) is not worth a message.
     let _ = out.write_all(text.as_bytes());
     let _ = out.flush();
     ExitCode::SUCCESS
+}
+
+/// Prints `text`, then each of `failed` on stderr; the exit status is 2 if any failed.
+fn print_and_warn(text: &str, failed: &[String]) -> ExitCode {
+    let code = print(text);
+    for f in failed {
+        let _ = writeln!(std::io::stderr(), "resonance: {f}");
+    }
+    if failed.is_empty() {
+        code
+    } else {
+        ExitCode::from(2)
+    }
+}
+
+/// `--export`: the set to stdout or to `out` (replaced atomically), and the summary of
+/// what was left out on stderr.
+fn export_set(
+    seed: u64,
+    count: usize,
+    format: Format,
+    out: Option<&std::path::Path>,
+) -> Result<ExitCode, String> {
+    let (text, tally) = export::export(seed, count, format);
+    let code = match out {
+        Some(path) => {
+            super::records::progress::write_atomic(path, text.as_bytes()).map_err(|e| {
+                format!("cannot write the export to {} (--out): {e}", path.display())
+            })?;
+            ExitCode::SUCCESS
+        }
+        None => print(&text),
+    };
+    let _ = writeln!(
+        std::io::stderr(),
+        "resonance: {}",
+        export::summary(seed, format, &tally, out)
+    );
+    Ok(code)
 }

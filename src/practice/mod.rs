@@ -13,8 +13,10 @@
 //!   (atomic writes, corrupt files kept, merge on save).
 //! - [`session`]: a practice session: submit, hint, reveal, next; score and records.
 //! - [`exam`]: a timed round with no hints, marked at the end.
-//! - [`command`]: `resonance practice` (`--json`, `--mark`, `--print`, `--where`, and the
-//!   screen).
+//! - [`classroom`]: for teachers: the worksheet and mark sheet, the questions exported to
+//!   an LMS (GIFT, Moodle XML), a class's answers marked in one run, a class's progress.
+//! - [`command`]: `resonance practice` (`--json`, `--mark`, `--print`, `--export`,
+//!   `--report`, `--where`, and the screen).
 //!
 //! Answers, in SI units and radians (also the `--json` contract): one number as `[x]`;
 //! roots as `[re1, im1, re2, im2]`; constants as `[c1, c2]` in the case's own basis of
@@ -25,9 +27,10 @@
 //! figures), "close" within 2%; see [`question::Question::check`] for zeros, roots and
 //! functions of t.
 //!
-//! Direction: `rng`, `answer` ← `question` ← `marking`, `families`, `records` ← `session`, `exam` ← `command`
+//! Direction: `rng`, `answer` ← `question` ← `marking`, `families`, `records` ← `session`, `exam`, `classroom` ← `command`
 
 pub mod answer;
+pub mod classroom;
 pub mod command;
 pub mod exam;
 pub mod families;

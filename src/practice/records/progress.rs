@@ -1024,16 +1024,9 @@ fn read(path: &Path) -> Result<Read, ProgressError> {
             });
         }
     };
-    let problem = match std::str::from_utf8(&bytes) {
-        Err(e) => format!("it is not UTF-8 text ({e})"),
-        Ok(text) => match serde_json::from_str::<Value>(text) {
-            Ok(doc) => match ProgressData::deserialize(&doc) {
-                Ok(d) if doc.is_object() => return Ok(Read::Parsed(Box::new(d), doc)),
-                Ok(_) => "it is not a progress file (not a JSON object)".to_string(),
-                Err(e) => format!("it is not a progress file ({e})"),
-            },
-            Err(e) => format!("it is not a progress file ({e})"),
-        },
+    let problem = match parse(&bytes) {
+        Ok((d, doc)) => return Ok(Read::Parsed(Box::new(d), doc)),
+        Err(problem) => problem,
     };
     let aside = move_aside(path).map_err(|source| ProgressError {
         path: path.to_path_buf(),
@@ -1055,6 +1048,44 @@ fn read(path: &Path) -> Result<Read, ProgressError> {
         path.parent()
             .map_or_else(String::new, |d| d.display().to_string())
     )))
+}
+
+/// A progress file's bytes read: the known fields and the whole document, or what is
+/// wrong with them.
+fn parse(bytes: &[u8]) -> Result<(ProgressData, Value), String> {
+    let text = std::str::from_utf8(bytes).map_err(|e| format!("it is not UTF-8 text ({e})"))?;
+    let doc = serde_json::from_str::<Value>(text)
+        .map_err(|e| format!("it is not a progress file ({e})"))?;
+    if !doc.is_object() {
+        return Err("it is not a progress file (not a JSON object)".to_string());
+    }
+    let d =
+        ProgressData::deserialize(&doc).map_err(|e| format!("it is not a progress file ({e})"))?;
+    Ok((d, doc))
+}
+
+/// Reads a progress file and changes nothing: no lock is taken, nothing is written, and
+/// a file that cannot be read stays as it is (a teacher's report reads students' files
+/// this way). The store is in memory, never saved. An error says what is wrong with the
+/// file: missing, not a regular file, not a progress file, or written by a newer
+/// resonance (whose format this one may misread).
+pub fn read_only(path: &Path) -> Result<ProgressStore, String> {
+    let bytes = match read_regular(path) {
+        Ok(Some(b)) => b,
+        Ok(None) => return Err("there is no such file".to_string()),
+        Err(e) => return Err(format!("cannot read it: {e}")),
+    };
+    let (d, raw) = parse(&bytes)?;
+    if let Some(v) = newer(&d) {
+        return Err(format!(
+            "it was written by a newer resonance (format {v}; this one reads {FORMAT_VERSION})"
+        ));
+    }
+    let mut store = ProgressStore::in_memory();
+    store.base = d.clone();
+    store.data = d;
+    store.raw = raw;
+    Ok(store)
 }
 
 /// Renames `path` to `path.corrupt-<unix time>` (with `-2`, `-3`, … if that is taken).
