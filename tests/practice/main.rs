@@ -1,7 +1,8 @@
 //! Exam practice through its library: answers read and marked, the parser, sessions, the
-//! progress file, and the fuzz corpus replayed.
+//! progress file, the questions exported to an LMS, and the fuzz corpus replayed.
 
 mod answers;
+mod classroom;
 mod fuzz_corpus;
 mod parser;
 mod progress;

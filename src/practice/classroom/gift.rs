@@ -158,7 +158,7 @@ fn in_parts(out: &mut String, item: &Item, parts: &[Part], seed: u64, count: usi
     comment(
         out,
         &format!(
-            "Question {} has {} answers; GIFT holds one a question, so each is a question of its own: {} (the Moodle XML export keeps them in one Cloze question).",
+            "Question {} has {} answers; GIFT has no question with several, so each answer is a question of its own: {} (the Moodle XML export keeps them together, as one Cloze question).",
             item.number,
             parts.len(),
             labels.join(", ")

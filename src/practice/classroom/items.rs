@@ -20,6 +20,7 @@
 
 use crate::practice::answer::{Answer, Category, UnitKind};
 use crate::practice::question::{AnswerKind, Question, TOLERANCE, Topic};
+use crate::text::typeset;
 
 /// One question as an LMS holds it.
 #[derive(Debug, Clone, PartialEq)]
@@ -29,7 +30,8 @@ pub struct Item {
     pub topic: Topic,
     /// Its topic and seed: `Q03 steady state, seed 42`.
     pub name: String,
-    /// The question as `--print` writes it (lines separated by `\n`).
+    /// The question as `--print` writes it, typeset with one minus sign (lines separated
+    /// by `\n`).
     pub stem: String,
     /// How to give the answer: the unit and the tolerance, in words.
     pub instruction: String,
@@ -216,10 +218,10 @@ pub fn item(seed: u64, number: usize, count: usize, q: &Question) -> Item {
         number,
         topic: q.topic,
         name: name(number, count, q.topic, seed),
-        stem: q.prompt.clone(),
+        stem: typeset(&q.prompt),
         instruction,
         body,
-        solution: q.solution.clone(),
+        solution: typeset(&q.solution),
     }
 }
 
@@ -260,8 +262,8 @@ fn one_number(q: &Question, e: f64, unit: &'static str) -> NumberAnswer {
 /// A trap's explanation, and the lesson that covers it where it names a misconception.
 fn trap_feedback(q: &Question, t: &crate::practice::question::Trap) -> String {
     match t.misconception {
-        Some(m) => format!("{} See {}.", t.explanation, q.lesson_for(m)),
-        None => t.explanation.clone(),
+        Some(m) => typeset(&format!("{} See {}.", t.explanation, q.lesson_for(m))),
+        None => typeset(&t.explanation),
     }
 }
 
@@ -376,14 +378,10 @@ fn roots(v: &[f64]) -> (String, Body) {
     }
     if im1 != 0.0 {
         let parts = vec![
-            part(
-                0,
-                "the real part of the roots (r = real part ± i·imaginary part)",
-                number(re1, size1),
-            ),
+            part(0, "the real part of the roots", number(re1, size1)),
             part(
                 1,
-                "the size of their imaginary part (positive)",
+                "the positive imaginary part (the roots are the real part ± i times this)",
                 number(im1.abs(), size1),
             ),
         ];
