@@ -63,14 +63,15 @@ pub struct PracticeArgs {
     #[arg(long, value_name = "FILE", num_args = 1.., conflicts_with = "where_")]
     pub mark: Vec<PathBuf>,
     /// With --mark or --report: CSV, one row per student and question (or topic)
-    #[arg(long, conflicts_with = "json")]
+    #[arg(long, conflicts_with_all = ["json", "where_", "no_save", "exam", "minutes", "review", "due", "print", "ascii", "width"])]
     pub csv: bool,
     /// Write the questions for an LMS, to stdout or --out FILE: gift or moodle-xml
     #[arg(long, value_name = "FORMAT",
-          conflicts_with_all = ["where_", "json", "mark", "print", "due", "review", "exam", "minutes", "report", "csv"])]
+          conflicts_with_all = ["where_", "json", "mark", "print", "due", "review", "exam", "minutes", "report", "csv", "no_save", "ascii", "width"])]
     pub export: Option<Format>,
     /// With --export: write to FILE (replaced atomically) instead of stdout
-    #[arg(long, value_name = "FILE", requires = "export")]
+    #[arg(long, value_name = "FILE", requires = "export",
+          conflicts_with_all = ["where_", "json", "mark", "print", "due", "review", "exam", "minutes", "report", "csv", "no_save", "ascii", "width"])]
     pub out: Option<PathBuf>,
     /// Report a class's progress from their progress files (as --where names them): mastery by student and topic, the weakest topics, the misconceptions met; the files are only read
     #[arg(long, value_name = "FILE", num_args = 1..,

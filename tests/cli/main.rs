@@ -2,6 +2,7 @@
 //! codes, lesson folders, the tutor in a pseudo-terminal, and its CPU while idle. One
 //! test binary for all of them (each binary links the whole crate).
 
+mod classroom;
 mod idle_cpu;
 mod lessons;
 mod plain_text;
