@@ -30,7 +30,7 @@ pub struct PracticeArgs {
     #[arg(long, value_name = "N", allow_hyphen_values = true,
           value_parser = values::whole("a seed", 0, u64::MAX))]
     pub seed: Option<u64>,
-    /// How many questions --json, --print and --mark take
+    /// How many questions --json, --print, --mark and --export take
     #[arg(long, value_name = "K", default_value_t = 10, allow_hyphen_values = true,
           value_parser = values::whole("the count", 0, MAX_COUNT))]
     pub count: u64,
