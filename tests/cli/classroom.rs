@@ -697,3 +697,47 @@ fn grid_row_columns(text: &str) -> usize {
         .map(|l| l.split_whitespace().count() - 1)
         .unwrap_or(0)
 }
+
+/// `--ascii` holds for the class's sheets and summary and for the progress report: every
+/// byte printable ASCII, and `--width` is kept.
+#[test]
+fn the_class_and_the_report_in_ascii_fit_the_width() {
+    let dir = temp_dir("ascii");
+    let qs = questions(11, 10);
+    let files = write_class(&dir, &qs);
+    let paths: Vec<&str> = files.iter().take(4).map(|f| f.to_str().unwrap()).collect();
+    let mut args = vec![
+        "practice", "--seed", "11", "--count", "10", "--ascii", "--width", "60", "--mark",
+    ];
+    args.extend_from_slice(&paths);
+    let out = run(&args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let progress = dir.join("ann.json");
+    progress_file(
+        &progress,
+        &[("phase", true), ("roots", false)],
+        &["phase_lead"],
+    );
+    let report = run(&[
+        "practice",
+        "--report",
+        progress.to_str().unwrap(),
+        "--ascii",
+        "--width",
+        "60",
+    ]);
+    assert!(report.status.success(), "{}", stderr(&report));
+    for text in [stdout(&out), stdout(&report)] {
+        assert!(
+            text.bytes()
+                .all(|b| b == b'\n' || (b' '..=b'~').contains(&b)),
+            "{text}"
+        );
+        for line in text.lines() {
+            assert!(line.len() <= 60, "{} columns: {line}", line.len());
+        }
+    }
+    assert!(stdout(&out).contains("Class summary"));
+    assert!(stdout(&report).contains("phase_lead"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -395,7 +395,7 @@ pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -
     out.push('\n');
     line(
         &mut out,
-        "Questions. Facility: the share of the marks earned. Discrimination (−1 to 1): how well the question tells the stronger students from the weaker, as Moodle's quiz statistics give it.",
+        "Questions. Facility: the share of the marks earned. Discrimination (discr., −1 to 1): how well the question tells the stronger students from the weaker, as Moodle's quiz statistics give it.",
         0,
     );
     let label = |t: Topic| ascii_if(t.label(), layout);
@@ -416,7 +416,7 @@ pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -
     table_line(
         &mut out,
         &format!(
-            "{}  {}  {}  {}  discrimination",
+            "{}  {}  {}  {}  discr.",
             pad("#", num_w),
             pad("topic", label_w),
             pad_left("facility", 8),
@@ -437,7 +437,7 @@ pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -
                 pad(&label(qf.topic), label_w),
                 pad_left(&percent(qf.facility), 8),
                 pad_left(&format!("{}/{}", qf.awarded, qf.marks), marks_w),
-                pad_left(&d, 5)
+                pad_left(&d, 6)
             ),
             2,
             layout,

@@ -156,11 +156,17 @@ pub(super) fn indented(out: &mut String, text: &str, indent: usize, layout: Text
     as_typed(out, &crate::text::typeset(text), indent, layout);
 }
 
-/// One line of a table, as it is (no wrapping, which would close up its columns), in
-/// ASCII if asked for, indented by `indent` spaces.
+/// One line of a table, as it is (wrapping would close up its columns), in ASCII if
+/// asked for, indented by `indent` spaces; a line wider than the layout is wrapped all
+/// the same, so nothing runs past the width.
 pub(super) fn table_line(out: &mut String, text: &str, indent: usize, layout: TextLayout) {
+    let text = ascii_if(text, layout);
+    if indent + crate::text::width(&text) > layout.width {
+        as_typed(out, &text, indent, layout);
+        return;
+    }
     out.push_str(&" ".repeat(indent));
-    out.push_str(&ascii_if(text, layout));
+    out.push_str(&text);
     out.push('\n');
 }
 
