@@ -5,10 +5,13 @@
 //! - [`answer`]: reading what a student types (numbers, expressions, complex roots, units,
 //!   words, functions of t) and what an expected answer is.
 //! - [`question`]: topics, questions, their traps and the misconceptions they name.
+//! - [`structured`]: questions in parts and their mark schemes (codes M1, A1, B1, dM1,
+//!   ft), the model the templates build and the marking applies.
 //! - [`marking`]: right, close or wrong, with the misconception shown; functions of t on
-//!   samples; lesson checkpoints.
-//! - [`families`]: the question families: wings for every regime and a generator per
-//!   topic.
+//!   samples; lesson checkpoints; a question in parts marked by its scheme, later parts
+//!   following through from the student's own earlier answers.
+//! - [`families`]: the question families: wings for every regime, a generator per
+//!   topic, a template per structured topic, and a seed's set of both.
 //! - [`records`]: a record per topic, spaced review with FSRS, and the progress file
 //!   (atomic writes, corrupt files kept, merge on save).
 //! - [`session`]: a practice session: submit, hint, reveal, next; score and records.
@@ -25,7 +28,7 @@
 //! figures), "close" within 2%; see [`question::Question::check`] for zeros, roots and
 //! functions of t.
 //!
-//! Direction: `rng`, `answer` ← `question` ← `marking`, `families`, `records` ← `session`, `exam` ← `command`
+//! Direction: `rng`, `answer` ← `question` ← `structured` ← `marking`, `families`, `records` ← `session`, `exam` ← `command`
 
 pub mod answer;
 pub mod command;
@@ -36,6 +39,7 @@ pub mod question;
 pub mod records;
 pub mod rng;
 pub mod session;
+pub mod structured;
 
 pub use answer::{
     Answer, Category, Dimension, ExpressionAnswer, Form, Function, ParseError, Reading, Typed,
@@ -43,11 +47,20 @@ pub use answer::{
 };
 pub use command::PracticeArgs;
 pub use exam::{Ended, ExamMark, ExamRefusal, ExamResult, ExamRound};
-pub use families::{build, question_at, question_on, questions};
-pub use marking::{CLOSE_NOTE, FUNCTION_TOLERANCE_FACTOR, Given, Mark, Verdict};
+pub use families::{
+    build, item_at, item_on, items, question_at, question_on, questions, structured_for,
+    structured_on,
+};
+pub use marking::{
+    Awarded, CLOSE_NOTE, FUNCTION_TOLERANCE_FACTOR, Given, Mark, PartMark, PartVerdict,
+    StructuredMark, Verdict,
+};
 pub use question::{
     AnswerKind, CLOSE_TOLERANCE, Drive, Misconception, Question, TOLERANCE, TOLERANCE_NOTE, Topic,
 };
 pub use records::{ProgressError, ProgressStore, Records, Resume, TopicRecord, default_path};
 pub use rng::Rng;
 pub use session::{Outcome, PracticeSession, Score, fresh_seed};
+pub use structured::{
+    Formula, Item, MarkKind, Part, Rule, SINGLE_MARKS, SchemeMark, Source, StructuredQuestion,
+};

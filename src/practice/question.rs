@@ -59,6 +59,29 @@ pub enum Topic {
     SineDrive,
     ConstantDrive,
     RegimeFromSolution,
+    /// A question in parts: the complementary function, a trial particular integral, the
+    /// general solution, the initial-value problem, the motion for large t.
+    PaperTrialIvp,
+    /// In parts: the complex replacement, z_p by the exponential response formula, x_p in
+    /// amplitude–phase form, the amplitude and lag at another ω.
+    PaperErf,
+    /// In parts, b = 0 and ω = ω0: the complementary function, a particular integral with
+    /// the factor t, the general solution, the growth as t grows.
+    PaperPureResonance,
+    /// In parts: the equilibrium under a constant load, the complementary function, the
+    /// motion from rest, the first instantaneous rest.
+    PaperConstantLoad,
+    /// In parts: the damping case for a given b, the critical b, the range of b that
+    /// oscillates, ω_d for a given b.
+    PaperDampingDesign,
+    /// In parts: A(ω), "show that" the peak is at √(ω0² − 2p²), the peak amplitude, the
+    /// half-power bandwidth.
+    PaperResonancePeak,
+    /// In parts: the amplitude, the energy lost per cycle, the mean power, Q from energy.
+    PaperEnergy,
+    /// In parts: the constants of a given trial, the general solution, the motion for
+    /// large t.
+    PaperVerifyTrial,
 }
 
 /// The shape of a topic's answer, which decides how input is read and marked.
@@ -79,10 +102,69 @@ pub enum AnswerKind {
     /// A function of t, typed as an expression (the question's answer is an
     /// [`Answer::Expression`]).
     Function,
+    /// One complex number `a + bi` (the answer is `[re, im]`), as p(iω) or the complex
+    /// constant of z_p: set by [`Question::shape`], no topic has it.
+    Complex,
 }
 
 impl Topic {
-    pub const ALL: [Topic; 26] = [
+    /// Every topic: the single questions, then the questions in parts.
+    pub const ALL: [Topic; 34] = [
+        Topic::NaturalFrequency,
+        Topic::DampingCase,
+        Topic::Roots,
+        Topic::DampedFrequency,
+        Topic::ResonantFrequency,
+        Topic::Amplitude,
+        Topic::Phase,
+        Topic::Constants,
+        Topic::QualityFactor,
+        Topic::SteadyState,
+        Topic::CriticalDamping,
+        Topic::DesignDamping,
+        Topic::Period,
+        Topic::FrequencyHz,
+        Topic::LogDecrement,
+        Topic::SettlingTime,
+        Topic::PeakAmplitude,
+        Topic::EnergyPerCycle,
+        Topic::AveragePower,
+        Topic::PureResonance,
+        Topic::GeneralSolution,
+        Topic::ParticularSolution,
+        Topic::IvpSolution,
+        Topic::SineDrive,
+        Topic::ConstantDrive,
+        Topic::RegimeFromSolution,
+        Topic::PaperTrialIvp,
+        Topic::PaperErf,
+        Topic::PaperPureResonance,
+        Topic::PaperConstantLoad,
+        Topic::PaperDampingDesign,
+        Topic::PaperResonancePeak,
+        Topic::PaperEnergy,
+        Topic::PaperVerifyTrial,
+    ];
+
+    /// The topics of questions in parts ([`crate::practice::StructuredQuestion`]).
+    pub const STRUCTURED: [Topic; 8] = [
+        Topic::PaperTrialIvp,
+        Topic::PaperErf,
+        Topic::PaperPureResonance,
+        Topic::PaperConstantLoad,
+        Topic::PaperDampingDesign,
+        Topic::PaperResonancePeak,
+        Topic::PaperEnergy,
+        Topic::PaperVerifyTrial,
+    ];
+
+    /// Whether this topic's questions come in parts.
+    pub fn is_structured(self) -> bool {
+        Topic::STRUCTURED.contains(&self)
+    }
+
+    /// The topics of single questions, one answer each.
+    pub const SINGLE: [Topic; 26] = [
         Topic::NaturalFrequency,
         Topic::DampingCase,
         Topic::Roots,
@@ -140,6 +222,14 @@ impl Topic {
             Topic::SineDrive => "sine_drive",
             Topic::ConstantDrive => "constant_drive",
             Topic::RegimeFromSolution => "regime_from_solution",
+            Topic::PaperTrialIvp => "paper_trial_ivp",
+            Topic::PaperErf => "paper_erf",
+            Topic::PaperPureResonance => "paper_pure_resonance",
+            Topic::PaperConstantLoad => "paper_constant_load",
+            Topic::PaperDampingDesign => "paper_damping_design",
+            Topic::PaperResonancePeak => "paper_resonance_peak",
+            Topic::PaperEnergy => "paper_energy",
+            Topic::PaperVerifyTrial => "paper_verify_trial",
         }
     }
 
@@ -172,6 +262,14 @@ impl Topic {
             Topic::SineDrive => "a sine drive",
             Topic::ConstantDrive => "a constant force",
             Topic::RegimeFromSolution => "damping from a solution",
+            Topic::PaperTrialIvp => "in parts: a trial PI and initial values",
+            Topic::PaperErf => "in parts: the exponential response formula",
+            Topic::PaperPureResonance => "in parts: pure resonance",
+            Topic::PaperConstantLoad => "in parts: a constant load",
+            Topic::PaperDampingDesign => "in parts: choosing the damping",
+            Topic::PaperResonancePeak => "in parts: the resonance peak",
+            Topic::PaperEnergy => "in parts: energy, power and Q",
+            Topic::PaperVerifyTrial => "in parts: a given trial function",
         }
     }
 
@@ -180,9 +278,20 @@ impl Topic {
     }
 
     /// The shape most of this topic's answers take. A few topics ask some questions for a
-    /// number and others for a function of t; [`Question::kind`] gives one question's.
+    /// number and others for a function of t; [`Question::kind`] gives one question's. A
+    /// question in parts has an answer per part, each with its own shape (its part's
+    /// question's); for these topics this is the shape most of their parts take, a
+    /// function of t.
     pub fn kind(self) -> AnswerKind {
         match self {
+            Topic::PaperTrialIvp
+            | Topic::PaperErf
+            | Topic::PaperPureResonance
+            | Topic::PaperConstantLoad
+            | Topic::PaperDampingDesign
+            | Topic::PaperResonancePeak
+            | Topic::PaperEnergy
+            | Topic::PaperVerifyTrial => AnswerKind::Function,
             Topic::NaturalFrequency
             | Topic::Amplitude
             | Topic::QualityFactor
@@ -215,6 +324,15 @@ impl Topic {
     /// A new topic adds its line here; see [`UnitKind`] for the units of each kind.
     pub fn units(self) -> &'static [UnitKind] {
         match self {
+            // Each part has its own (its question's).
+            Topic::PaperTrialIvp
+            | Topic::PaperErf
+            | Topic::PaperPureResonance
+            | Topic::PaperConstantLoad
+            | Topic::PaperDampingDesign
+            | Topic::PaperResonancePeak
+            | Topic::PaperEnergy
+            | Topic::PaperVerifyTrial => &[UnitKind::Length],
             Topic::NaturalFrequency
             | Topic::DampedFrequency
             | Topic::ResonantFrequency
@@ -246,6 +364,14 @@ impl Topic {
     /// How to type this topic's answer, shown under the question.
     pub fn answer_form(self) -> &'static str {
         match self {
+            Topic::PaperTrialIvp
+            | Topic::PaperErf
+            | Topic::PaperPureResonance
+            | Topic::PaperConstantLoad
+            | Topic::PaperDampingDesign
+            | Topic::PaperResonancePeak
+            | Topic::PaperEnergy
+            | Topic::PaperVerifyTrial => "one answer a part, each in the form its part asks for",
             Topic::NaturalFrequency => "a number in s⁻¹, e.g. 3 or sqrt(7)",
             Topic::DampingCase => {
                 "undamped, underdamped, critically damped or overdamped (a prefix such as crit will do)"
@@ -320,6 +446,12 @@ impl Topic {
             }
             Topic::GeneralSolution => "general-solution",
             Topic::IvpSolution => "initial-conditions",
+            Topic::PaperTrialIvp | Topic::PaperVerifyTrial => "general-solution",
+            Topic::PaperErf | Topic::PaperPureResonance => "exponential-response",
+            Topic::PaperConstantLoad => "initial-conditions",
+            Topic::PaperDampingDesign => "complementary",
+            Topic::PaperResonancePeak => "resonant-frequency",
+            Topic::PaperEnergy => "energy-power",
         }
     }
 }
@@ -372,10 +504,26 @@ pub enum Misconception {
     /// ω_r given where the drive's power peaks (at ω0): power in phase with the
     /// displacement rather than the velocity.
     PowerAtResonant,
+    /// Real roots (two exponentials) given where the auxiliary equation's roots are
+    /// complex.
+    RealRootsForComplex,
+    /// A complementary function or general solution with the wrong number of arbitrary
+    /// constants (a second-order equation has two).
+    ConstantCount,
+    /// A trial particular integral with one term only (cos without sin, or the reverse).
+    OneTermTrial,
+    /// A plain trial C cos(ωt) + D sin(ωt) at resonance, where it already solves the
+    /// unforced equation: the trial needs the factor t.
+    NoResonanceFactor,
+    /// The initial conditions applied to the complementary function alone, leaving the
+    /// particular integral out.
+    IcOnCfAlone,
+    /// x'(0) used without differentiating the particular integral.
+    PiNotDifferentiated,
 }
 
 impl Misconception {
-    pub const ALL: [Misconception; 14] = [
+    pub const ALL: [Misconception; 20] = [
         Misconception::NaturalForResonant,
         Misconception::DampedForResonant,
         Misconception::NaturalForDamped,
@@ -390,6 +538,12 @@ impl Misconception {
         Misconception::SwappedConstants,
         Misconception::PhaseLead,
         Misconception::PowerAtResonant,
+        Misconception::RealRootsForComplex,
+        Misconception::ConstantCount,
+        Misconception::OneTermTrial,
+        Misconception::NoResonanceFactor,
+        Misconception::IcOnCfAlone,
+        Misconception::PiNotDifferentiated,
     ];
 
     /// The machine name, as `--mark --json` reports it.
@@ -409,6 +563,12 @@ impl Misconception {
             Misconception::SwappedConstants => "swapped_constants",
             Misconception::PhaseLead => "phase_lead",
             Misconception::PowerAtResonant => "power_at_resonant",
+            Misconception::RealRootsForComplex => "real_roots_for_complex",
+            Misconception::ConstantCount => "constant_count",
+            Misconception::OneTermTrial => "one_term_trial",
+            Misconception::NoResonanceFactor => "no_resonance_factor",
+            Misconception::IcOnCfAlone => "ic_on_cf_alone",
+            Misconception::PiNotDifferentiated => "pi_not_differentiated",
         }
     }
 
@@ -459,6 +619,24 @@ impl Misconception {
             Misconception::PowerAtResonant => {
                 "That is ω_r, where the amplitude peaks; power is force times velocity, largest with F in phase with x' (φ = 90°), at ω0 exactly."
             }
+            Misconception::RealRootsForComplex => {
+                "Those are two real exponentials, but the auxiliary equation's discriminant is negative: its roots are −p ± iω_d, so x_c = e^(−pt)(A cos(ω_d t) + B sin(ω_d t))."
+            }
+            Misconception::ConstantCount => {
+                "A second-order equation's complementary function has exactly two arbitrary constants, one for each root of the auxiliary equation."
+            }
+            Misconception::OneTermTrial => {
+                "The damping term turns cos into sin, so a trial needs both: C cos(ωt) + D sin(ωt), two unknowns."
+            }
+            Misconception::NoResonanceFactor => {
+                "At ω = ω0 with no damping, C cos(ωt) + D sin(ωt) solves the unforced equation (it is in the CF), so it gives 0 and cannot balance the force: try t(C cos(ωt) + D sin(ωt))."
+            }
+            Misconception::IcOnCfAlone => {
+                "The initial conditions hold for the whole solution x = x_c + x_p, not for x_c alone: x_c(0) = x(0) − x_p(0) and x_c'(0) = x'(0) − x_p'(0)."
+            }
+            Misconception::PiNotDifferentiated => {
+                "x'(0) is the derivative of the whole solution: differentiate the particular integral too, so x_c'(0) = x'(0) − x_p'(0)."
+            }
         }
     }
 
@@ -483,6 +661,10 @@ impl Misconception {
             Misconception::ForgotMass => Topic::Amplitude,
             Misconception::SwappedConstants => Topic::Constants,
             Misconception::PowerAtResonant => Topic::AveragePower,
+            Misconception::RealRootsForComplex => Topic::Roots,
+            Misconception::ConstantCount | Misconception::OneTermTrial => Topic::GeneralSolution,
+            Misconception::NoResonanceFactor => Topic::PureResonance,
+            Misconception::IcOnCfAlone | Misconception::PiNotDifferentiated => Topic::IvpSolution,
         }
     }
 }
@@ -541,6 +723,10 @@ pub struct Question {
     pub solution: String,
     /// Known mistakes, recognised when marking.
     pub traps: Vec<Trap>,
+    /// The shape of the answer where it is not the topic's: a part of a question in
+    /// parts that asks for a complex number, or for two numbers on a topic of one.
+    /// `None`: the topic's (see [`Question::kind`]).
+    pub shape: Option<AnswerKind>,
 }
 
 /// The lesson with id `id` as feedback names it ("lesson 6, The resonant frequency"),
@@ -575,6 +761,9 @@ impl Question {
     /// The shape of this question's answer: the topic's, except where a topic asks some
     /// questions for a number and others for a function of t.
     pub fn kind(&self) -> AnswerKind {
+        if let Some(shape) = self.shape {
+            return shape;
+        }
         match &self.answer {
             Answer::Expression(_) => AnswerKind::Function,
             Answer::Numbers(_) if self.topic.kind() == AnswerKind::Function => AnswerKind::Real,
@@ -606,7 +795,12 @@ impl Question {
                 }
                 (Topic::Phase, [phi]) => format!("{} rad", n(*phi)),
                 (Topic::SteadyState, [a, w]) => format!("A = {} m, ω = {} s⁻¹", n(*a), n(*w)),
-                (Topic::Constants, [c1, c2]) => format!("c1 = {}, c2 = {}", n(*c1), n(*c2)),
+                (Topic::Constants, [c1, c2]) if self.shape.is_none() => {
+                    format!("c1 = {}, c2 = {}", n(*c1), n(*c2))
+                }
+                _ if self.shape == Some(AnswerKind::Complex) && v.len() == 2 => {
+                    format::complex(Complex64::new(v[0], v[1]), 4)
+                }
                 (_, vs) => vs.iter().map(|&x| n(x)).collect::<Vec<_>>().join(", "),
             },
         }
@@ -666,6 +860,9 @@ impl Question {
     /// How to type this question's answer: its topic's form, or for a function of t the
     /// form of an expression (with free constants where the answer has them).
     pub fn answer_form(&self) -> &'static str {
+        if self.shape == Some(AnswerKind::Complex) {
+            return "a complex number a + bi, e.g. 4.5 + 1.2i or 3 - 0.5i";
+        }
         match &self.answer {
             Answer::Expression(e) if e.basis.is_empty() => {
                 "a function of t, e.g. 0.354cos(2.65t − 1.21) or 0.125cos(2.65t) + 0.331sin(2.65t)"

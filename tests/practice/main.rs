@@ -6,3 +6,4 @@ mod fuzz_corpus;
 mod parser;
 mod progress;
 mod session;
+mod structured;

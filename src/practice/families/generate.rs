@@ -39,21 +39,23 @@ fn regimes(topic: Topic) -> &'static [Regime] {
     }
 }
 
-/// The topic of the `index`-th question of a seed's sequence: every run of
-/// `Topic::ALL.len()` questions covers every topic once, in an order shuffled by the seed.
+/// The topic of the `index`-th single question of a seed's sequence: every run of
+/// `Topic::SINGLE.len()` questions covers every single topic once, in an order shuffled
+/// by the seed. (A seed's set of single questions and questions in parts is
+/// [`super::set`]'s.)
 pub fn topic_at(seed: u64, index: u64) -> Topic {
-    let mut order = Topic::ALL;
+    let mut order = Topic::SINGLE;
     let block = index / order.len() as u64;
     Rng::for_item(seed, block | (1 << 63)).shuffle(&mut order);
     order[(index % order.len() as u64) as usize]
 }
 
-/// The `index`-th question of the sequence for `seed`.
+/// The `index`-th single question of the sequence for `seed`.
 pub fn question_at(seed: u64, index: u64) -> Question {
     question_on(topic_at(seed, index), &mut Rng::for_item(seed, index))
 }
 
-/// The first `count` questions for `seed`.
+/// The first `count` single questions for `seed`.
 pub fn questions(seed: u64, count: usize) -> Vec<Question> {
     (0..count as u64).map(|i| question_at(seed, i)).collect()
 }
@@ -187,5 +189,6 @@ pub fn build_variant(topic: Topic, params: &Params, variant: usize) -> Question 
         hints,
         solution,
         traps,
+        shape: None,
     }
 }

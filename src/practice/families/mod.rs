@@ -6,14 +6,21 @@
 //! - `basics`: the first ten topics.
 //! - `papers`: the question types beyond them (design, decrement, power, solutions as
 //!   functions of t, sine and constant drives).
-//! - [`generate`]: which topic comes next, and a question on it.
+//! - [`generate`]: which single topic comes next, and a question on it.
+//! - [`structured`]: questions in parts, a template per structured topic, with their mark
+//!   schemes.
+//! - [`set`]: a seed's set of single questions and questions in parts, in one sequence.
 //!
-//! Direction: `wing`, `sheet` ← `basics`, `papers` ← `generate`
+//! Direction: `wing`, `sheet` ← `basics`, `papers` ← `generate` ← `structured` ← `set`
 
 mod basics;
 pub mod generate;
 mod papers;
+pub mod set;
 pub mod sheet;
+pub mod structured;
 pub mod wing;
 
 pub use generate::{build, question_at, question_on, questions};
+pub use set::{item_at, item_on, items};
+pub use structured::{structured_for, structured_on};

@@ -226,12 +226,12 @@ pub(super) fn parts(topic: Topic, s: &Sheet, v: usize) -> Parts {
 /// Digits of the numbers in an expression answer.
 const EXPR_DIGITS: usize = 5;
 
-fn n5(x: f64) -> String {
+pub(super) fn n5(x: f64) -> String {
     format::sig(x, EXPR_DIGITS)
 }
 
 /// `2.6458t`, or `t` when the rate is 1.
-fn rate_t(r: f64) -> String {
+pub(super) fn rate_t(r: f64) -> String {
     let s = n5(r);
     if s == "1" {
         "t".to_string()
@@ -241,7 +241,7 @@ fn rate_t(r: f64) -> String {
 }
 
 /// `a·u + b·v` with the signs folded in; terms that print as 0 left out.
-fn combine(terms: &[(f64, String)]) -> String {
+pub(super) fn combine(terms: &[(f64, String)]) -> String {
     let mut out = String::new();
     for (coef, basis) in terms {
         let mag = n5(coef.abs());
@@ -266,7 +266,7 @@ fn combine(terms: &[(f64, String)]) -> String {
 }
 
 /// `u = v`, or `u` alone when the two forms print the same.
-fn also(u: &str, v: &str) -> String {
+pub(super) fn also(u: &str, v: &str) -> String {
     if u == v {
         u.to_string()
     } else {
@@ -275,7 +275,7 @@ fn also(u: &str, v: &str) -> String {
 }
 
 /// `u + v` for two expressions, folding a leading minus of `v`.
-fn plus(u: &str, v: &str) -> String {
+pub(super) fn plus(u: &str, v: &str) -> String {
     match (u, v) {
         ("0", _) => v.to_string(),
         (_, "0") => u.to_string(),
@@ -288,7 +288,7 @@ fn plus(u: &str, v: &str) -> String {
 
 /// `R trig(ωt − φ)` with R ≥ 0 and φ ∈ [0, π]: `0.35355 cos(2.6458t - 1.2094)`,
 /// `-0.1 cos(3t)` for φ = π.
-fn wave(amp: f64, trig: &str, omega: f64, phi: f64) -> String {
+pub(super) fn wave(amp: f64, trig: &str, omega: f64, phi: f64) -> String {
     if (phi - PI).abs() < 1e-12 {
         return combine(&[(-amp, format!("{trig}({})", rate_t(omega)))]);
     }
@@ -299,7 +299,7 @@ fn wave(amp: f64, trig: &str, omega: f64, phi: f64) -> String {
 }
 
 /// The two functions of x_c's basis, as text with `t`.
-fn basis_text(c: &Complementary) -> [String; 2] {
+pub(super) fn basis_text(c: &Complementary) -> [String; 2] {
     match *c {
         Complementary::Underdamped { p, omega_d } => [
             format!("cos({})", rate_t(omega_d)),
@@ -318,7 +318,7 @@ fn basis_text(c: &Complementary) -> [String; 2] {
     }
 }
 
-fn decay_text(rate: f64) -> String {
+pub(super) fn decay_text(rate: f64) -> String {
     if n5(rate) == "0" {
         String::new()
     } else {
@@ -327,7 +327,7 @@ fn decay_text(rate: f64) -> String {
 }
 
 /// x_c with constants (numbers, or the letters A and B), written as a student would.
-fn transient_text(c: &Complementary, c1: Option<f64>, c2: Option<f64>) -> String {
+pub(super) fn transient_text(c: &Complementary, c1: Option<f64>, c2: Option<f64>) -> String {
     let inner = |u: &str, w: &str| -> String {
         match (c1, c2) {
             (Some(x), Some(y)) => combine(&[(x, u.to_string()), (y, w.to_string())]),
@@ -368,7 +368,7 @@ fn transient_text(c: &Complementary, c1: Option<f64>, c2: Option<f64>) -> String
 }
 
 /// The basis functions of x_c at t.
-fn basis_at(c: &Complementary, t: f64) -> (f64, f64) {
+pub(super) fn basis_at(c: &Complementary, t: f64) -> (f64, f64) {
     match *c {
         Complementary::Underdamped { p, omega_d } => {
             let e = (-p * t).exp();
@@ -385,7 +385,7 @@ fn basis_at(c: &Complementary, t: f64) -> (f64, f64) {
 }
 
 /// 64 times over about two drive periods and the transient.
-fn sample_times(a: &Analysis, omega: f64) -> Vec<f64> {
+pub(super) fn sample_times(a: &Analysis, omega: f64) -> Vec<f64> {
     let free = a.damped_frequency.unwrap_or(0.0).max(a.omega0).max(1e-3);
     let mut span = 2.0 * 2.0 * PI / free;
     if omega > 0.0 {
@@ -401,7 +401,7 @@ fn sample_times(a: &Analysis, omega: f64) -> Vec<f64> {
     (0..64).map(|i| span * f64::from(i) / 63.0).collect()
 }
 
-fn expression(
+pub(super) fn expression(
     text: String,
     times: Vec<f64>,
     f: impl Fn(f64) -> f64,
@@ -417,7 +417,7 @@ fn expression(
 }
 
 /// A known wrong function of t, sampled at the answer's times.
-fn expression_trap(
+pub(super) fn expression_trap(
     times: &[f64],
     text: String,
     f: impl Fn(f64) -> f64,
@@ -433,7 +433,7 @@ fn expression_trap(
 
 /// The traps of a steady response x_p = A·trig(ωt − φ): F0 not divided by m, and a lead
 /// for the lag (where it makes a visible difference).
-fn steady_traps(a: &Analysis, xp: &Steady, times: &[f64]) -> Vec<Trap> {
+pub(super) fn steady_traps(a: &Analysis, xp: &Steady, times: &[f64]) -> Vec<Trap> {
     let m = a.params.mass;
     let big = Steady {
         amp: xp.amp * m,
@@ -465,15 +465,15 @@ fn steady_traps(a: &Analysis, xp: &Steady, times: &[f64]) -> Vec<Trap> {
 /// The steady response to F0·trig(ωt): x_p = A·trig(ωt − φ) (trig = cos or sin), its text,
 /// and (x_p(0), x_p'(0)).
 #[derive(Debug, Clone, Copy)]
-struct Steady {
-    amp: f64,
-    phi: f64,
-    omega: f64,
-    sine: bool,
+pub(super) struct Steady {
+    pub(super) amp: f64,
+    pub(super) phi: f64,
+    pub(super) omega: f64,
+    pub(super) sine: bool,
 }
 
 impl Steady {
-    fn of(a: &Analysis, sine: bool) -> Steady {
+    pub(super) fn of(a: &Analysis, sine: bool) -> Steady {
         let (amp, phi) = (a.amplitude().unwrap_or(f64::NAN), a.phase().unwrap_or(0.0));
         // A lag of exactly π (undamped, above ω0) is a sign: −A·trig(ωt).
         let (amp, phi) = if phi == PI { (-amp, 0.0) } else { (amp, phi) };
@@ -485,12 +485,12 @@ impl Steady {
         }
     }
 
-    fn at(&self, t: f64) -> f64 {
+    pub(super) fn at(&self, t: f64) -> f64 {
         let arg = self.omega * t - self.phi;
         self.amp * if self.sine { arg.sin() } else { arg.cos() }
     }
 
-    fn rate_at(&self, t: f64) -> f64 {
+    pub(super) fn rate_at(&self, t: f64) -> f64 {
         let arg = self.omega * t - self.phi;
         self.amp * self.omega * if self.sine { arg.cos() } else { -arg.sin() }
     }
@@ -504,7 +504,7 @@ impl Steady {
         )])
     }
 
-    fn text(&self) -> String {
+    pub(super) fn text(&self) -> String {
         if self.omega == 0.0 {
             return n5(self.amp * self.phi.cos());
         }
@@ -518,9 +518,9 @@ impl Steady {
 }
 
 /// The whole motion for a cosine, sine or constant drive from (x0, v0): text and values.
-type Curve = Box<dyn Fn(f64) -> f64>;
+pub(super) type Curve = Box<dyn Fn(f64) -> f64>;
 
-fn full_motion(a: &Analysis, sine: bool) -> (String, Curve, (f64, f64)) {
+pub(super) fn full_motion(a: &Analysis, sine: bool) -> (String, Curve, (f64, f64)) {
     let xp = Steady::of(a, sine);
     let y0 = a.params.x0 - xp.at(0.0);
     let y1 = a.params.v0 - xp.rate_at(0.0);
@@ -538,7 +538,7 @@ fn full_motion(a: &Analysis, sine: bool) -> (String, Curve, (f64, f64)) {
     (text, f, (c1, c2))
 }
 
-fn basis_samples(c: &Complementary, times: &[f64]) -> Vec<Vec<f64>> {
+pub(super) fn basis_samples(c: &Complementary, times: &[f64]) -> Vec<Vec<f64>> {
     vec![
         times.iter().map(|&t| basis_at(c, t).0).collect(),
         times.iter().map(|&t| basis_at(c, t).1).collect(),
@@ -1650,7 +1650,7 @@ fn ivp_solution(s: &Sheet, v: usize) -> Parts {
 }
 
 /// The equation with F0·sin(ωt) on the right.
-fn sine_equation(s: &Sheet) -> String {
+pub(super) fn sine_equation(s: &Sheet) -> String {
     s.equation.replace("cos(", "sin(")
 }
 

@@ -135,7 +135,11 @@ impl Question {
         };
         use Misconception as M;
         let mut candidates: Vec<(Misconception, Vec<f64>)> = Vec::new();
-        match (self.topic.kind(), e.as_slice()) {
+        match (self.kind(), e.as_slice()) {
+            (AnswerKind::Complex, &[re, im]) => {
+                candidates.push((M::Sign, vec![-re, -im]));
+                candidates.push((M::Sign, vec![re, -im]));
+            }
             (AnswerKind::Angle, &[phi]) => {
                 candidates.push((M::DegreesRadians, vec![phi.to_degrees()]));
                 candidates.push((M::DegreesRadians, vec![phi.to_radians()]));
@@ -179,6 +183,13 @@ impl Question {
             let candidate = Answer::Numbers(cand);
             (differs && self.error(&candidate, given).is_some_and(|r| r <= tol)).then_some(m)
         })
+    }
+
+    /// Reads `input` in this question's shape (numbers, roots, a complex number or a
+    /// word), as [`Question::check`] reads it before marking; not for functions of t.
+    pub fn read_given(&self, input: &str) -> Result<Given, ParseError> {
+        let reading = answer::read(input, Form::Values)?;
+        self.shape(&reading).map(|s| s.given)
     }
 
     /// Puts a reading in this question's shape, or says what shape was expected.
@@ -269,6 +280,16 @@ impl Question {
                 }
                 Given::Numbers(real_only(values)?)
             }
+            AnswerKind::Complex => match values.as_slice() {
+                [z] => Given::Complex(z.value),
+                _ => {
+                    return Err(ParseError::new(format!(
+                        "this answer is one complex number, not {}: {}",
+                        values.len(),
+                        self.answer_form()
+                    )));
+                }
+            },
             AnswerKind::Roots => match values.as_slice() {
                 [a, b] => Given::Roots([a.value, b.value]),
                 // A repeated root may be typed once.
@@ -350,6 +371,15 @@ impl Question {
                 let crossed = far(*a, r2).max(far(*b, r1));
                 Some(straight.min(crossed))
             }
+            (Answer::Numbers(e), Given::Complex(z)) if e.len() == 2 => {
+                let want = Complex64::new(e[0], e[1]);
+                let scale = want.norm();
+                Some(if scale > 0.0 {
+                    (z - want).norm() / scale
+                } else {
+                    (z - want).norm()
+                })
+            }
             (Answer::Numbers(e), Given::Numbers(x)) if e.len() == x.len() => {
                 let floor = if self.topic == Topic::Constants {
                     0.1 * e.iter().fold(0.0f64, |m, v| m.max(v.abs()))
@@ -383,5 +413,7 @@ struct Shaped {
 pub enum Given {
     Numbers(Vec<f64>),
     Roots([Complex64; 2]),
+    /// One complex number (an answer of [`AnswerKind::Complex`]).
+    Complex(Complex64),
     Word(Category),
 }

@@ -198,7 +198,12 @@ fn scales(times: &[f64], y: &[f64]) -> Vec<f64> {
 /// How far `target` is from the span of `columns`, on the scale of `reference`: the
 /// largest |residual|/scale over the samples after a least-squares fit weighted by
 /// 1/scale. 0 for a perfect fit; infinite when the reference is zero and the target not.
-fn fit_error(times: &[f64], reference: &[f64], target: &[f64], columns: &[Vec<f64>]) -> f64 {
+pub(super) fn fit_error(
+    times: &[f64],
+    reference: &[f64],
+    target: &[f64],
+    columns: &[Vec<f64>],
+) -> f64 {
     let scale = scales(times, reference);
     let n = target.len().min(scale.len());
     let floor = scale.iter().fold(0.0f64, |m, s| m.max(*s)) * 1e-12;

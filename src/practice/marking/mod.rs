@@ -1,13 +1,18 @@
 //! Marking: an answer read in a question's shape and judged right, close or wrong, with
 //! the misconception a wrong answer shows; functions of t judged on samples; a lesson's
-//! checkpoint marked.
+//! checkpoint marked; a question in parts marked by its scheme, with follow-through from
+//! the student's own earlier answers (`scheme`, reading properties off typed functions
+//! with `features`).
 //!
-//! Direction: `mark` ← `check`, `function`, `checkpoint`
+//! Direction: `mark` ← `check`, `function`, `checkpoint`, `features` ← `scheme`
 
 pub mod check;
 pub mod checkpoint;
+pub mod features;
 mod function;
 pub mod mark;
+pub mod scheme;
 
 pub use check::Given;
 pub use mark::{CLOSE_NOTE, FUNCTION_TOLERANCE_FACTOR, Mark, Verdict};
+pub use scheme::{Awarded, PartMark, PartVerdict, StructuredMark};

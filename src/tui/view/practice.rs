@@ -574,6 +574,12 @@ pub fn misconception_words(m: Misconception) -> &'static str {
         Misconception::SwappedConstants => "c1 and c2 swapped",
         Misconception::PhaseLead => "a phase lead given for a lag",
         Misconception::PowerAtResonant => "ω_r given where the power peaks (at ω0)",
+        Misconception::RealRootsForComplex => "real roots given for complex ones",
+        Misconception::ConstantCount => "the wrong number of arbitrary constants",
+        Misconception::OneTermTrial => "a trial with one term only",
+        Misconception::NoResonanceFactor => "no factor t in the trial at resonance",
+        Misconception::IcOnCfAlone => "initial conditions applied to the CF alone",
+        Misconception::PiNotDifferentiated => "the PI not differentiated for x'(0)",
     }
 }
 
