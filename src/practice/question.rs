@@ -901,6 +901,7 @@ impl Question {
             AnswerKind::Pair => "two numbers".to_string(),
             AnswerKind::Case => "a damping case".to_string(),
             AnswerKind::Function => "a function of t".to_string(),
+            AnswerKind::Complex => "a complex number".to_string(),
         }
     }
 
