@@ -19,7 +19,7 @@ use ratatui::widgets::{Paragraph, Widget};
 use std::time::Duration;
 
 const RECORD_WIDTH: u16 = 30;
-/// From this width the record sits beside the question; below it Ctrl-T shows it instead.
+/// From this width the record sits beside the question; below it Ctrl-O shows it instead.
 pub const RECORD_BESIDE_FROM: u16 = 100;
 
 fn push_wrapped(
@@ -121,12 +121,12 @@ fn footer_items(p: &Practice, record_hidden: bool) -> Vec<String> {
         ]);
     }
     if p.show_record && record_hidden {
-        return v(&["Ctrl-T or Esc back to the question"]);
+        return v(&["Ctrl-O or Esc back to the question"]);
     }
     let done = p.session.is_finished();
     PRACTICE_KEYS
         .iter()
-        .filter(|(k, _)| *k != "Ctrl-T" || record_hidden)
+        .filter(|(k, _)| *k != "Ctrl-O" || record_hidden)
         .map(|(k, w)| {
             let what = if *k == "Enter" && done {
                 "next"
@@ -143,7 +143,7 @@ struct Layout {
     header: Rect,
     footer: Rect,
     footer_lines: Vec<String>,
-    /// The question box (or the record, when Ctrl-T shows it instead).
+    /// The question box (or the record, when Ctrl-O shows it instead).
     main: Rect,
     record: Option<Rect>,
 }
@@ -363,15 +363,15 @@ fn answer_lines(p: &Practice, theme: &Theme, cols: usize, form: &str) -> Vec<Lin
         cols,
         theme.dim(),
     );
-    let typed = super::tail_fit(
-        // What was typed, as typed (no typesetting of its minus signs).
-        &format!("{}_", super::alphabet(theme, &p.input)),
+    // What was typed, as typed (no typesetting of its minus signs), with its cursor.
+    let mut spans = vec![Span::styled(" > ", theme.heading())];
+    spans.extend(super::edit_spans(
+        &p.input,
         cols.saturating_sub(3),
-    );
-    lines.push(Line::from(vec![
-        Span::styled(" > ", theme.heading()),
-        Span::styled(typed, theme.selected()),
-    ]));
+        false,
+        theme,
+    ));
+    lines.push(Line::from(spans));
     lines
 }
 
@@ -379,6 +379,14 @@ fn feedback(p: &Practice, lines: &mut Vec<Line<'static>>, theme: &Theme, cols: u
     match &p.feedback {
         Some(Feedback::Right(s)) => push_wrapped(lines, theme, s, cols, theme.accent()),
         Some(Feedback::Wrong(s)) => push_wrapped(lines, theme, s, cols, theme.error()),
+        // In a round the message is neutral and says only that nothing was taken.
+        Some(Feedback::Unreadable(s)) if p.in_round() => push_wrapped(
+            lines,
+            theme,
+            &format!("{}; nothing was taken.", capital(s)),
+            cols,
+            theme.error(),
+        ),
         Some(Feedback::Unreadable(s)) => push_wrapped(
             lines,
             theme,
@@ -389,6 +397,14 @@ fn feedback(p: &Practice, lines: &mut Vec<Line<'static>>, theme: &Theme, cols: u
         Some(Feedback::Note(s)) => push_wrapped(lines, theme, s, cols, theme.dim()),
         None => {}
     }
+}
+
+/// `s` with its first letter a capital.
+fn capital(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map(|f| f.to_uppercase().chain(c).collect())
+        .unwrap_or_default()
 }
 
 fn solution_lines(lines: &mut Vec<Line<'static>>, theme: &Theme, cols: usize, solution: &str) {
@@ -574,6 +590,12 @@ pub fn misconception_words(m: Misconception) -> &'static str {
         Misconception::SwappedConstants => "c1 and c2 swapped",
         Misconception::PhaseLead => "a phase lead given for a lag",
         Misconception::PowerAtResonant => "ω_r given where the power peaks (at ω0)",
+        Misconception::RealRootsForComplex => "real roots given for complex ones",
+        Misconception::ConstantCount => "the wrong number of arbitrary constants",
+        Misconception::OneTermTrial => "a trial with one term only",
+        Misconception::NoResonanceFactor => "no factor t in the trial at resonance",
+        Misconception::IcOnCfAlone => "initial conditions applied to the CF alone",
+        Misconception::PiNotDifferentiated => "the PI not differentiated for x'(0)",
     }
 }
 
@@ -785,9 +807,9 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let (topic, start) = p.suggestion();
     notes.push((
         if start {
-            format!("Start with {} (Ctrl-W)", topic.label())
+            format!("Start with {} (Ctrl-G)", topic.label())
         } else {
-            format!("Weakest: {} (Ctrl-W)", topic.label())
+            format!("Weakest: {} (Ctrl-G)", topic.label())
         },
         theme.accent(),
     ));
