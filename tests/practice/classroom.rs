@@ -376,6 +376,10 @@ fn the_number(q: &Question) -> Option<f64> {
 fn every_topic_exports_to_both_formats_and_each_answer_comes_back_as_written() {
     let seed = 77;
     for topic in Topic::ALL {
+        if topic.is_structured() {
+            // Asked in parts: see the next test.
+            continue;
+        }
         let questions = sample(topic);
         let list = items::items(seed, &questions);
         let count = questions.len();
@@ -729,5 +733,211 @@ fn snapshot_one_export_of_each_format() {
     insta::with_settings!({snapshot_path => "../../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
         insta::assert_snapshot!("export_seed42_gift", gift_text);
         insta::assert_snapshot!("export_seed42_moodle_xml", xml_text);
+    });
+}
+
+/// Every topic asked in parts exports as one Cloze question with a blank per value the
+/// LMS can mark, each weighted by its part's marks and carrying the part's key and the
+/// tutor's band; a part whose answer is a function of t is left out, named in a comment
+/// of both files; GIFT has one question per blank with the same answers.
+#[test]
+fn every_question_in_parts_is_one_cloze_question_with_a_blank_per_value() {
+    use resonance::practice::families::set::item_on;
+    use resonance::practice::structured::Rule;
+    let seed = 31;
+    let structured: Vec<Topic> = Topic::ALL
+        .into_iter()
+        .filter(|t| t.is_structured())
+        .collect();
+    assert!(!structured.is_empty());
+    for topic in structured {
+        let set: Vec<_> = (0..6)
+            .map(|i| item_on(topic, &mut Rng::for_item(0xC1A55, i)))
+            .collect();
+        let list = items::items_of_set(seed, &set);
+        let gift_file = read_gift(&gift::write(seed, set.len(), &list));
+        let (xml, xml_comments, _) = read_xml(&moodle::write(seed, set.len(), &list));
+        for (i, it) in set.iter().enumerate() {
+            let n = i + 1;
+            let s = it.as_structured().expect("a question in parts");
+            let name = format!("Q{n:02} {}, seed {seed}", topic.label());
+            let x = xml
+                .iter()
+                .find(|x| x.name == name)
+                .expect("in the Moodle XML");
+            assert_eq!(x.kind, "cloze");
+            let blanks = cloze_blanks(&x.text);
+            let gift_parts: Vec<&GiftQuestion> = gift_file
+                .questions
+                .iter()
+                .filter(|g| g.name.starts_with(&format!("Q{n:02}")))
+                .collect();
+            assert_eq!(
+                gift_parts.len(),
+                blanks.len(),
+                "{name}: one GIFT question per blank"
+            );
+            let mut k = 0;
+            let mut weights = 0;
+            let mut left_out_marks = 0;
+            for p in &s.parts {
+                let note = format!("Part {n}{} of question {n}", p.label);
+                if p.question.kind() == AnswerKind::Function {
+                    assert!(
+                        gift_file.comments.iter().any(|c| c.starts_with(&note)),
+                        "{note}"
+                    );
+                    assert!(xml_comments.iter().any(|c| c.starts_with(&note)), "{note}");
+                    left_out_marks += p.marks();
+                    continue;
+                }
+                let here: Vec<&(u32, String, Vec<String>)> = match (&p.rule, &p.question.answer) {
+                    (Rule::CaseWithReason { .. }, _) => blanks[k..k + 2].iter().collect(),
+                    (_, Answer::Numbers(v)) => blanks[k..k + v.len()].iter().collect(),
+                    _ => blanks[k..k + 1].iter().collect(),
+                };
+                weights += here.iter().map(|b| b.0).sum::<u32>();
+                match (&p.rule, &p.question.answer) {
+                    (Rule::CaseWithReason { reasons }, Answer::Category(c)) => {
+                        assert_eq!(here[0].1, "NUMERICAL");
+                        for r in reasons {
+                            assert!(
+                                here[0].2.iter().any(|a| {
+                                    let v =
+                                        num(a.trim_start_matches('=').split(':').next().unwrap());
+                                    (v - r).abs() <= 1e-5 * r.abs().max(1e-9)
+                                }),
+                                "the reason {r} in {:?}",
+                                here[0].2
+                            );
+                        }
+                        assert_eq!(here[1].1, "MULTICHOICE");
+                        assert!(here[1].2.contains(&format!("={}", c.label())));
+                    }
+                    (_, Answer::Category(c)) => {
+                        let wanted = if c.is_case() {
+                            "MULTICHOICE"
+                        } else {
+                            "SHORTANSWER"
+                        };
+                        assert_eq!(here[0].1, wanted);
+                        assert!(
+                            here[0].2.contains(&format!("={}", c.label())),
+                            "{:?}",
+                            here[0]
+                        );
+                    }
+                    (_, Answer::Numbers(v)) => {
+                        let mut edge = Vec::new();
+                        for (j, (b, &e)) in here.iter().zip(v).enumerate() {
+                            assert_eq!(b.1, "NUMERICAL");
+                            assert_eq!(b.2.len(), 1, "the key alone: {:?}", b.2);
+                            let (value, tol) =
+                                b.2[0].trim_start_matches('=').split_once(':').unwrap();
+                            let (value, tol) = (num(value), num(tol));
+                            assert!(
+                                (value - e).abs() <= 1e-5 * e.abs().max(1e-9),
+                                "{name} part {}{j}: {value} for {e}",
+                                p.label
+                            );
+                            edge.push((value, tol));
+                        }
+                        // The part's own scheme agrees with the band: a value just inside
+                        // (the others exact) earns the part's marks, one just outside does
+                        // not.
+                        let typed = |xs: &[f64]| match p.question.kind() {
+                            AnswerKind::Complex => format!(
+                                "{} {} {}i",
+                                xs[0],
+                                if xs[1] < 0.0 { '-' } else { '+' },
+                                xs[1].abs()
+                            ),
+                            _ => xs
+                                .iter()
+                                .map(|x| format!("{x}"))
+                                .collect::<Vec<_>>()
+                                .join(", "),
+                        };
+                        let index = s.parts.iter().position(|q| q.label == p.label).unwrap();
+                        let marked = |xs: &[f64]| {
+                            let text = typed(xs);
+                            let mut answers: Vec<Option<&str>> = vec![None; s.parts.len()];
+                            answers[index] = Some(&text);
+                            s.mark(&answers).parts[index].awarded
+                        };
+                        for j in 0..edge.len() {
+                            let mut inside: Vec<f64> = edge.iter().map(|(v, _)| *v).collect();
+                            inside[j] += 0.98 * edge[j].1;
+                            assert_eq!(
+                                marked(&inside),
+                                p.marks(),
+                                "{name} ({}) {}",
+                                p.label,
+                                typed(&inside)
+                            );
+                            let mut outside: Vec<f64> = edge.iter().map(|(v, _)| *v).collect();
+                            outside[j] += 1.1 * edge[j].1;
+                            assert!(
+                                marked(&outside) < p.marks(),
+                                "{name} ({}) {} earns every mark",
+                                p.label,
+                                typed(&outside)
+                            );
+                        }
+                    }
+                    other => panic!("{other:?}"),
+                }
+                k += here.len();
+            }
+            assert_eq!(k, blanks.len(), "{name}: every blank is a part's");
+            assert_eq!(
+                weights + left_out_marks,
+                s.marks(),
+                "{name}: the marks add up"
+            );
+            // GIFT's questions hold the same answers as the blanks, in order.
+            for (g, b) in gift_parts.iter().zip(&blanks) {
+                match &g.answers {
+                    GiftAnswers::Numerical(a) => {
+                        let written: Vec<String> = a
+                            .iter()
+                            .filter(|x| x.weight == 100.0)
+                            .map(|x| format!("={}:{}", x.value, x.tolerance))
+                            .collect();
+                        assert_eq!(written, b.2);
+                    }
+                    GiftAnswers::Choice(c) => {
+                        let right: Vec<&String> = c.iter().filter(|x| x.0).map(|x| &x.1).collect();
+                        assert!(b.2.contains(&format!("={}", right[0])));
+                    }
+                    GiftAnswers::Short(w) => assert_eq!(w.len(), b.2.len()),
+                }
+                assert!(g.text.starts_with(&typeset(&s.stem)), "{}", g.text);
+            }
+            // The teacher is told the LMS marks against the key alone.
+            let said = format!("Question {n} is in parts, {} marks", s.marks());
+            assert!(gift_file.comments.iter().any(|c| c.starts_with(&said)));
+            assert!(xml_comments.iter().any(|c| c.starts_with(&said)));
+        }
+        let tally = Tally::of(&list);
+        assert_eq!(tally.in_parts + tally.left_out.len(), set.len());
+    }
+}
+
+/// Two questions in parts, read by eye: one with a reason and a case, a range and a
+/// value that may be none, one with complex numbers and a function of t left out.
+#[test]
+fn snapshot_questions_in_parts_in_each_format() {
+    use resonance::practice::families::set::item_on;
+    let set = vec![
+        item_on(Topic::PaperDampingDesign, &mut Rng::for_item(7, 0)),
+        item_on(Topic::PaperErf, &mut Rng::for_item(7, 1)),
+    ];
+    let list = items::items_of_set(7, &set);
+    let gift_text = gift::write(7, 2, &list);
+    let xml_text = moodle::write(7, 2, &list);
+    insta::with_settings!({snapshot_path => "../../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
+        insta::assert_snapshot!("export_in_parts_gift", gift_text);
+        insta::assert_snapshot!("export_in_parts_moodle_xml", xml_text);
     });
 }

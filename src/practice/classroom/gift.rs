@@ -155,43 +155,42 @@ fn in_parts(out: &mut String, item: &Item, parts: &[Part], seed: u64, count: usi
         .iter()
         .map(|p| format!("{}{}", item.number, p.label))
         .collect();
+    if let Some(note) = &item.note {
+        comment(out, note);
+    }
     comment(
         out,
         &format!(
-            "Question {} has {} answers; GIFT has no question with several, so each answer is a question of its own: {} (the Moodle XML export keeps them together, as one Cloze question).",
+            "Question {} has {} answers an LMS can mark; GIFT has no question with several, so each is a question of its own: {} (the Moodle XML export keeps them together, as one Cloze question).",
             item.number,
-            parts.len(),
+            marked.len(),
             labels.join(", ")
         ),
     );
-    let n = parts.len();
     let mut first = true;
     for part in parts {
-        if !first {
-            out.push('\n');
-        }
-        first = false;
         let answer = match &part.answer {
             PartAnswer::LeftOut(why) => {
+                if !first {
+                    out.push('\n');
+                }
                 comment(out, &part_left_out_note(item, part, why));
                 continue;
             }
             PartAnswer::Number(a) => Answers::Number(a),
             PartAnswer::Choice(c) => Answers::Choice(c),
+            PartAnswer::Words(w) => Answers::Words(w),
         };
-        let unit = match &part.answer {
-            PartAnswer::Number(a) if !a.unit.is_empty() => format!(", in {}", a.unit),
-            _ => String::new(),
-        };
-        let marks = if part.marks == 1 {
-            String::new()
-        } else {
-            format!(" [{} marks]", part.marks)
-        };
-        let text = format!(
-            "{}\n{}\nPart {} of {n}: {}{unit}.{marks}",
-            item.stem, item.instruction, part.label, part.ask
-        );
+        if !first {
+            out.push('\n');
+        }
+        first = false;
+        let mut text = format!("{}\n{}\n", item.stem, item.instruction);
+        if let Some(lead) = items::lead_line(part) {
+            text.push_str(&lead);
+            text.push('\n');
+        }
+        text.push_str(&items::part_line(part));
         let name = part_name(item, part);
         out.push_str(&head(&name, &text));
         self::answers(out, answer, &item.solution);

@@ -16,10 +16,15 @@
 //! - a damping case becomes a choice of the four cases the tutor accepts; `none` (a
 //!   quantity that does not exist) a word answer, with the words the tutor reads as none;
 //! - an answer that is an expression in t cannot be marked by a plain LMS: the question
-//!   (or, in a question in parts, the part) is left out, with the reason.
+//!   (or, in a question in parts, the part) is left out, with the reason;
+//! - a question in parts is one question with a numeric (or choice) answer per part that
+//!   has one, each weighted by the part's marks; the parts are marked against the key
+//!   alone, since a plain LMS cannot follow through from a student's own earlier answer
+//!   (a note says so to the teacher).
 
 use crate::practice::answer::{Answer, Category, UnitKind};
 use crate::practice::question::{AnswerKind, Question, TOLERANCE, Topic};
+use crate::practice::structured::{self, Item as SetItem, Rule, StructuredQuestion};
 use crate::text::typeset;
 
 /// One question as an LMS holds it.
@@ -38,6 +43,8 @@ pub struct Item {
     pub body: Body,
     /// The worked solution, one step a line (the LMS shows it after an attempt).
     pub solution: String,
+    /// For the teacher, beside the question: how a question in parts is marked there.
+    pub note: Option<String>,
 }
 
 /// What the student gives.
@@ -91,8 +98,12 @@ pub struct Choice {
 /// One answer of a question with several.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Part {
-    /// `a`, `b`, … (for a question in parts, the part's own label).
+    /// `a`, `b`, … (for a question in parts, the part's own label; `e(i)`, `e(ii)` for
+    /// the values of a part that asks for two).
     pub label: String,
+    /// For each value of a part that asks for several: the part's own words, shown once
+    /// before its values (and with each, where each is a question of its own).
+    pub lead: Option<String>,
     /// What it asks for: `c1`, `the amplitude A` (a question in parts: the part's prompt).
     pub ask: String,
     /// Its weight in the question's mark.
@@ -104,6 +115,8 @@ pub struct Part {
 pub enum PartAnswer {
     Number(NumberAnswer),
     Choice(Vec<Choice>),
+    /// A word: any of these is right.
+    Words(Vec<String>),
     /// Not exported; the reason.
     LeftOut(String),
 }
@@ -166,6 +179,18 @@ pub fn name(number: usize, count: usize, topic: Topic, seed: u64) -> String {
     format!("Q{number:0digits$} {}, seed {seed}", topic.label())
 }
 
+/// A question set of `seed` (single questions and questions in parts) as an LMS holds
+/// it, numbered from 1.
+pub fn items_of_set(seed: u64, set: &[SetItem]) -> Vec<Item> {
+    set.iter()
+        .enumerate()
+        .map(|(i, it)| match it {
+            SetItem::Single(q) => item(seed, i + 1, set.len(), q),
+            SetItem::Structured(s) => in_parts(seed, i + 1, set.len(), s),
+        })
+        .collect()
+}
+
 /// The questions of `seed` as an LMS holds them, numbered from 1.
 pub fn items(seed: u64, questions: &[Question]) -> Vec<Item> {
     questions
@@ -195,6 +220,10 @@ pub fn item(seed: u64, number: usize, count: usize, q: &Question) -> Item {
         (AnswerKind::Pair, Answer::Numbers(v)) if v.len() == 2 => {
             (format!("{}.", capitalised(WITHIN)), Body::Parts(pair(q, v)))
         }
+        (AnswerKind::Complex, Answer::Numbers(v)) if v.len() == 2 => (
+            format!("{}.", capitalised(WITHIN)),
+            Body::Parts(complex(q, v)),
+        ),
         (kind, Answer::Numbers(v)) if v.len() == 1 => {
             let instruction = match kind {
                 AnswerKind::Angle => format!("Give the angle in radians; {WITHIN}."),
@@ -222,6 +251,7 @@ pub fn item(seed: u64, number: usize, count: usize, q: &Question) -> Item {
         instruction,
         body,
         solution: typeset(&q.solution),
+        note: None,
     }
 }
 
@@ -315,6 +345,7 @@ fn pair(q: &Question, v: &[f64]) -> Vec<Part> {
             }
             Part {
                 label: part_label(i),
+                lead: None,
                 ask: asks[i.min(1)].to_string(),
                 marks: 1,
                 answer: PartAnswer::Number(NumberAnswer {
@@ -361,6 +392,7 @@ fn roots(v: &[f64]) -> (String, Body) {
     };
     let part = |i: usize, ask: &str, answer: PartAnswer| Part {
         label: part_label(i),
+        lead: None,
         ask: ask.to_string(),
         marks: 1,
         answer,
@@ -399,6 +431,194 @@ fn roots(v: &[f64]) -> (String, Body) {
         format!("The roots are real and different; {WITHIN}."),
         Body::Parts(parts),
     )
+}
+
+/// A complex number: its real and imaginary parts, each within 0.5% of its size.
+fn complex(q: &Question, v: &[f64]) -> Vec<Part> {
+    let size = v[0].hypot(v[1]);
+    ["the real part", "the imaginary part"]
+        .iter()
+        .enumerate()
+        .map(|(i, ask)| Part {
+            label: part_label(i),
+            lead: None,
+            ask: ask.to_string(),
+            marks: 1,
+            answer: PartAnswer::Number(NumberAnswer {
+                right: vec![tolerated(v[i], size, q.tolerance)],
+                wrong: Vec::new(),
+                unit: unit_shown(q.unit_of(0)),
+            }),
+        })
+        .collect()
+}
+
+/// `n` marks shared over `k` answers, as whole marks of at least 1 each, the first
+/// taking what does not share evenly.
+fn share_marks(n: u32, k: usize) -> Vec<u32> {
+    let k32 = u32::try_from(k.max(1)).unwrap_or(1);
+    let base = n / k32;
+    let extra = n % k32;
+    (0..k32)
+        .map(|i| (base + u32::from(i < extra)).max(1))
+        .collect()
+}
+
+/// Roman numerals for the values of one part: `i`, `ii`, …
+fn roman(i: usize) -> &'static str {
+    ["i", "ii", "iii", "iv", "v", "vi"]
+        .get(i)
+        .copied()
+        .unwrap_or("vii")
+}
+
+/// What each value of a part that asks for two is: from its form (`A, ω: …`,
+/// `β, ω_r: …`), or as the single question names them (`the real part`).
+fn asks_of(part: &structured::Part, values: &[Part]) -> Vec<String> {
+    if let Rule::DampingRange { .. } = &part.rule {
+        return vec!["the lowest b".to_string(), "the highest b".to_string()];
+    }
+    if let Some((head, _)) = part.form.split_once(':') {
+        let names: Vec<String> = head.split(',').map(|s| s.trim().to_string()).collect();
+        if names.len() == values.len() && names.iter().all(|s| !s.is_empty() && s.len() <= 12) {
+            return names;
+        }
+    }
+    values.iter().map(|v| v.ask.clone()).collect()
+}
+
+/// A question in parts as one question with an answer per part: each part's own
+/// question exported as a single one would be, its marks shared over its answers.
+fn in_parts(seed: u64, number: usize, count: usize, s: &StructuredQuestion) -> Item {
+    let mut parts = Vec::new();
+    let mut solution = Vec::new();
+    for p in &s.parts {
+        let label = p.label.to_string();
+        let prompt = typeset(&p.prompt);
+        solution.push(format!("({label}) {}", typeset(&p.question.solution)));
+        if let Rule::CaseWithReason { reasons } = &p.rule {
+            parts.extend(case_with_reason(s, p, &prompt, reasons));
+            continue;
+        }
+        let single = item(seed, number, count, &p.question);
+        let one = |answer: PartAnswer| Part {
+            label: label.clone(),
+            lead: None,
+            ask: prompt.clone(),
+            marks: p.marks(),
+            answer,
+        };
+        match single.body {
+            Body::Number(n) => parts.push(one(PartAnswer::Number(n))),
+            Body::Choice(c) => parts.push(one(PartAnswer::Choice(c))),
+            Body::Words(w) => parts.push(one(PartAnswer::Words(w))),
+            Body::LeftOut(why) => parts.push(one(PartAnswer::LeftOut(why))),
+            Body::Parts(mut values) => {
+                if let (Answer::Numbers(v), false) =
+                    (&p.question.answer, p.question.kind() == AnswerKind::Complex)
+                {
+                    rescale(p, v, &mut values);
+                }
+                let asks = asks_of(p, &values);
+                let marks = share_marks(p.marks(), values.len());
+                for (i, ((v, ask), m)) in values.into_iter().zip(asks).zip(marks).enumerate() {
+                    parts.push(Part {
+                        label: format!("{label}({})", roman(i)),
+                        lead: Some(prompt.clone()),
+                        ask,
+                        marks: m,
+                        answer: v.answer,
+                    });
+                }
+            }
+        }
+    }
+    let follow_through = s.parts.iter().any(|p| p.scheme.iter().any(|m| m.ft));
+    let note = format!(
+        "Question {number} is in parts, {} marks, each answer weighted by its part's marks. The LMS marks each answer against the key alone: it gives no method mark for a wrong value{}.",
+        s.marks(),
+        if follow_through {
+            ", and no follow-through (ft) mark on a student's own earlier answer"
+        } else {
+            ""
+        }
+    );
+    Item {
+        number,
+        topic: s.topic,
+        name: name(number, count, s.topic, seed),
+        stem: typeset(&s.stem),
+        instruction: format!("{}.", capitalised(WITHIN)),
+        body: Body::Parts(parts),
+        solution: solution.join("\n"),
+        note: Some(note),
+    }
+}
+
+/// A pair within a part, judged as its scheme judges it rather than as the single
+/// question would: each value against the key alone (no second answer from rounded
+/// working); on the scale of the larger of the two where one is small (a part's pair of
+/// constants, β and ω_r), except the long-term A, ω, each on its own scale; and the
+/// lowest b of a range, which is 0, on the scale of the highest.
+fn rescale(p: &structured::Part, v: &[f64], values: &mut [Part]) {
+    let larger = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let scales: Vec<f64> = match &p.rule {
+        Rule::DampingRange { .. } => vec![v.get(1).copied().unwrap_or(0.0).abs(); v.len()],
+        Rule::LongTerm { .. } => v.iter().map(|x| x.abs()).collect(),
+        _ => v.iter().map(|x| x.abs().max(0.1 * larger)).collect(),
+    };
+    for ((part, &e), &scale) in values.iter_mut().zip(v).zip(&scales) {
+        if let PartAnswer::Number(n) = &mut part.answer {
+            n.right = vec![tolerated(e, scale.max(e.abs()), p.question.tolerance)];
+        }
+    }
+}
+
+/// "The reason, then the case": a number (b² − 4mk, p² − ω0² or ζ, of either sign) and
+/// a choice of the four cases.
+fn case_with_reason(
+    s: &StructuredQuestion,
+    p: &structured::Part,
+    prompt: &str,
+    reasons: &[f64],
+) -> Vec<Part> {
+    let pr = &s.params;
+    // The scale a reason of 0 (critical damping) is judged on: b², ω0², 1.
+    let scales = [4.0 * pr.mass * pr.stiffness, pr.stiffness / pr.mass, 1.0];
+    let mut right = Vec::new();
+    for (&c, &scale) in reasons.iter().zip(&scales) {
+        let on = if c == 0.0 { scale } else { c.abs() };
+        right.push(tolerated(c, on, p.question.tolerance));
+        if c != 0.0 {
+            right.push(tolerated(-c, on, p.question.tolerance));
+        }
+    }
+    let marks = share_marks(p.marks(), 2);
+    let label = p.label;
+    let choices = match &p.question.answer {
+        Answer::Category(c) => case_choices(&p.question, *c),
+        _ => Vec::new(),
+    };
+    vec![
+        Part {
+            label: format!("{label}(i)"),
+            lead: Some(prompt.to_string()),
+            ask: "the reason: b² − 4mk, p² − ω0² or ζ = b/(2√(mk))".to_string(),
+            marks: marks[0],
+            answer: PartAnswer::Number(NumberAnswer {
+                right,
+                wrong: Vec::new(),
+                unit: "",
+            }),
+        },
+        Part {
+            label: format!("{label}(ii)"),
+            lead: Some(prompt.to_string()),
+            ask: "the damping case".to_string(),
+            marks: marks.get(1).copied().unwrap_or(1),
+            answer: PartAnswer::Choice(choices),
+        },
+    ]
 }
 
 /// How many of the items were exported whole, as several answers, or left out.
@@ -458,6 +678,45 @@ pub fn left_out_note(item: &Item, seed: u64, count: usize, why: &str, command: b
         item.number,
         item.topic.label()
     )
+}
+
+/// A part's line: `(b) Find the critical b. Give it in kg/s. [2 marks]` for a part in
+/// its own words, `(a) c1, in m` for a value named.
+pub fn part_line(part: &Part) -> String {
+    let unit = match &part.answer {
+        PartAnswer::Number(n) => n.unit,
+        _ => "",
+    };
+    let sentence = part.ask.ends_with(['.', '?']);
+    let unit = match (unit.is_empty(), sentence) {
+        (true, _) => String::new(),
+        (false, true) => format!(" Give it in {unit}."),
+        (false, false) => format!(", in {unit}"),
+    };
+    // A part in its own words shows its marks, as a paper does; a value named (c1 of a
+    // pair) is one mark of one question.
+    let marks = match (part.marks, sentence) {
+        (1, false) => String::new(),
+        (1, true) => " [1 mark]".to_string(),
+        (n, _) => format!(" [{n} marks]"),
+    };
+    format!("{} {}{unit}{marks}", shown_label(&part.label), part.ask)
+}
+
+/// `(a)`, and `(e)(ii)` for the second value of part e.
+pub fn shown_label(label: &str) -> String {
+    match label.split_once('(') {
+        // `e(ii)`: the part, then the value (its closing bracket is in `sub`).
+        Some((part, sub)) => format!("({part})({sub}"),
+        None => format!("({label})"),
+    }
+}
+
+/// The line before the values of a part that asks for several: `(e) Describe …`.
+pub fn lead_line(part: &Part) -> Option<String> {
+    let lead = part.lead.as_ref()?;
+    let base = part.label.split('(').next().unwrap_or(&part.label);
+    Some(format!("({base}) {lead}"))
 }
 
 /// The comment left where a part is left out.

@@ -67,7 +67,8 @@ fn comment<W: Write>(w: &mut Writer<W>, text: &str) -> io::Result<()> {
     while safe.contains("--") {
         safe = safe.replace("--", "- -");
     }
-    w.write_event(Event::Comment(BytesText::new(&safe)))
+    // A comment's text is not escaped: `&` and `<` stand as they are.
+    w.write_event(Event::Comment(BytesText::from_escaped(safe)))
 }
 
 /// `<tag>text</tag>`.
@@ -117,6 +118,9 @@ fn question<W: Write>(w: &mut Writer<W>, item: &Item, seed: u64, count: usize) -
         Body::Words(_) => "shortanswer",
         Body::Parts(_) => "cloze",
     };
+    if let Some(note) = &item.note {
+        comment(w, note)?;
+    }
     if let Body::Parts(parts) = &item.body {
         for p in parts {
             if let PartAnswer::LeftOut(why) = &p.answer {
@@ -225,24 +229,34 @@ fn shortanswer<W: Write>(w: &mut Writer<W>, words: &[String]) -> io::Result<()> 
     Ok(())
 }
 
-/// The Cloze question's text: the question, then each part with its sub-question.
+/// The Cloze question's text: the question, then each part with its sub-question (a
+/// part left out keeps its words, so that the parts after it still read).
 fn cloze_text(item: &Item, parts: &[Part]) -> String {
+    let esc = |t: &str| quick_xml::escape::partial_escape(t).into_owned();
     let mut out = html(&format!("{}\n{}", item.stem, item.instruction));
+    let mut last_lead = None;
     for p in parts {
+        if let Some(lead) = items::lead_line(p)
+            && last_lead.as_ref() != Some(&lead)
+        {
+            out.push_str(&format!("<p>{}</p>", esc(&lead)));
+            last_lead = Some(lead);
+        }
         let blank = match &p.answer {
-            PartAnswer::LeftOut(_) => continue,
+            PartAnswer::LeftOut(_) => {
+                out.push_str(&format!(
+                    "<p>{} (Not marked here: an expression in t.)</p>",
+                    esc(&items::part_line(p))
+                ));
+                continue;
+            }
             PartAnswer::Number(n) => {
                 let answers: Vec<String> = n
                     .right
                     .iter()
                     .map(|r| format!("={}:{}", r.value, r.tolerance))
                     .collect();
-                let unit = if n.unit.is_empty() {
-                    String::new()
-                } else {
-                    format!(" {}", quick_xml::escape::partial_escape(n.unit))
-                };
-                format!("{{{}:NUMERICAL:{}}}{unit}", p.marks, answers.join("~"))
+                format!("{{{}:NUMERICAL:{}}}", p.marks, answers.join("~"))
             }
             PartAnswer::Choice(choices) => {
                 let answers: Vec<String> = choices
@@ -251,12 +265,18 @@ fn cloze_text(item: &Item, parts: &[Part]) -> String {
                     .collect();
                 format!("{{{}:MULTICHOICE:{}}}", p.marks, answers.join("~"))
             }
+            PartAnswer::Words(words) => {
+                let answers: Vec<String> = words.iter().map(|w| format!("={w}")).collect();
+                format!("{{{}:SHORTANSWER:{}}}", p.marks, answers.join("~"))
+            }
         };
-        out.push_str(&format!(
-            "<p>{}) {}: {blank}</p>",
-            quick_xml::escape::partial_escape(&p.label),
-            quick_xml::escape::partial_escape(&p.ask)
-        ));
+        let line = items::part_line(p);
+        let sep = if line.ends_with(['.', '?', ']']) {
+            " "
+        } else {
+            ": "
+        };
+        out.push_str(&format!("<p>{}{sep}{blank}</p>", esc(&line)));
     }
     out
 }
