@@ -77,10 +77,11 @@ fn examine(q: &StructuredQuestion, t: &Transcript) {
             p.label
         );
         // The sheet names every mark withheld.
-        for c in p.codes.iter().filter(|c| !c.earned) {
+        for (s, c) in part.scheme.iter().zip(&p.codes).filter(|(_, c)| !c.earned) {
             if p.given.is_some() && p.verdict.id() != "unreadable" {
                 assert!(
-                    p.feedback.contains(&format!("Withheld {}", c.code)),
+                    p.feedback
+                        .contains(&format!("Withheld {}: {}", s.code(), c.earned_by)),
                     "{}",
                     p.feedback
                 );

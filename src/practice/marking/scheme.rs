@@ -243,6 +243,9 @@ struct Outcome {
     notes: Vec<String>,
     /// Whether the key check called it close.
     close: bool,
+    /// What the key check said about the mistake it named (the trap's own words and
+    /// its lesson), where it named one.
+    explained: Option<(Misconception, String)>,
 }
 
 impl Outcome {
@@ -255,6 +258,7 @@ impl Outcome {
             read_as,
             notes: Vec::new(),
             close: false,
+            explained: None,
         }
     }
 
@@ -456,6 +460,11 @@ impl<'a> Context<'a> {
         let mut o = Outcome::new(n, key.read_as.clone());
         o.close = key.verdict == Verdict::Close;
         o.name(key.misconception);
+        if let (Some(m), Some((_, words))) =
+            (key.misconception, key.feedback.split_once("Not right. "))
+        {
+            o.explained = Some((m, words.trim().to_string()));
+        }
         match &part.rule {
             Rule::Complementary { roots } => self.complementary(part, input, roots, &mut o)?,
             Rule::TrialIntegral { omega, .. } => self.trial(part, input, *omega, &key, &mut o)?,
@@ -1458,7 +1467,13 @@ fn feedback(
     unreadable: Option<String>,
 ) -> String {
     match verdict {
-        PartVerdict::Skipped => return format!("Not answered: {} marks withheld.", part.marks()),
+        PartVerdict::Skipped => {
+            let n = part.marks();
+            return format!(
+                "Not answered: {n} mark{} withheld.",
+                if n == 1 { "" } else { "s" }
+            );
+        }
         PartVerdict::Unreadable => {
             return format!(
                 "Can't read that: {}. No marks.",
@@ -1486,16 +1501,13 @@ fn feedback(
             if parts.len() == 1 { "" } else { "s" }
         ));
     }
-    for c in codes.iter().filter(|c| !c.earned) {
-        let needs = part
-            .scheme
-            .iter()
-            .position(|s| s.earned_by == c.earned_by)
-            .and_then(|i| part.scheme[i].needs)
+    for (s, c) in part.scheme.iter().zip(codes).filter(|(_, c)| !c.earned) {
+        let needs = s
+            .needs
             .filter(|&j| !codes.get(j).is_some_and(|n| n.earned))
             .map(|j| format!(" (it needs {})", part.scheme[j].code()))
             .unwrap_or_default();
-        out.push(format!("Withheld {}: {}{needs}.", c.code, c.earned_by));
+        out.push(format!("Withheld {}: {}{needs}.", s.code(), c.earned_by));
     }
     if verdict != PartVerdict::Right {
         for n in &o.notes {
@@ -1509,11 +1521,14 @@ fn feedback(
         ));
     }
     if let Some(m) = misconception {
-        out.push(format!(
-            "{} See {}.",
-            m.explanation(),
-            part.question.lesson_for(m)
-        ));
+        match &o.explained {
+            Some((named, words)) if *named == m => out.push(words.clone()),
+            _ => out.push(format!(
+                "{} See {}.",
+                m.explanation(),
+                part.question.lesson_for(m)
+            )),
+        }
     }
     if verdict != PartVerdict::Right {
         out.push(format!("The answer: {}.", part.key));

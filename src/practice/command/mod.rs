@@ -1,0 +1,284 @@
+//! `resonance practice`: the question set as JSON, a file of answers marked (`--mark`),
+//! a printable worksheet (`--print`), the progress file's path, or the Practice screen.
+//!
+//! - [`layout`]: plain text typeset, in ASCII if asked, wrapped.
+//! - [`mark`]: a file of answers read (part labels `3a)`, `3(a)`, `3a:`) and marked, as a
+//!   mark sheet or JSON.
+//! - [`sheet`]: the worksheet and its answer key (a question in parts as a mark scheme).
+//!
+//! Direction: `layout` ← `mark`, `sheet`
+
+pub mod layout;
+pub mod mark;
+pub mod sheet;
+
+use super::families::set;
+use super::question::{Drive, Question};
+use super::records::progress::default_path;
+use super::session::fresh_seed;
+use super::structured::{Item, StructuredQuestion};
+use super::{Answer, Topic};
+use crate::model::Params;
+use crate::text::values;
+use crate::text::{MAX_TEXT_WIDTH, MIN_TEXT_WIDTH};
+use clap::Args;
+pub use layout::TextLayout;
+pub use mark::{Given, ItemMark, MarkedAnswer, mark_all, mark_items, mark_sheet, marks_json};
+use serde::Serialize;
+pub use sheet::worksheet;
+use std::io::Write;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+/// Most questions `--count` accepts.
+pub const MAX_COUNT: u64 = 10_000;
+
+#[derive(Debug, Clone, Default, Args)]
+pub struct PracticeArgs {
+    /// Seed of the question set: the same seed gives the same questions [default: a fresh one, shown on screen]
+    #[arg(long, value_name = "N", allow_hyphen_values = true,
+          value_parser = values::whole("a seed", 0, u64::MAX))]
+    pub seed: Option<u64>,
+    /// How many questions --json, --print and --mark take
+    #[arg(long, value_name = "K", default_value_t = 10, allow_hyphen_values = true,
+          value_parser = values::whole("the count", 0, MAX_COUNT))]
+    pub count: u64,
+    /// Print the questions as one JSON array and exit, without the UI
+    #[arg(long, conflicts_with = "where_")]
+    pub json: bool,
+    /// Print the path of the progress file and exit
+    #[arg(long = "where")]
+    pub where_: bool,
+    /// Keep this session's progress in memory only
+    #[arg(long)]
+    pub no_save: bool,
+    /// Open on a timed exam round of N questions (1-100) [default length: 5]
+    #[arg(long, value_name = "N", allow_hyphen_values = true,
+          value_parser = values::whole("the number of exam questions", 1, super::exam::MAX_QUESTIONS as u32),
+          conflicts_with_all = ["json", "where_", "review", "due"])]
+    pub exam: Option<u32>,
+    /// Minutes of the exam round (1-600) [default: 15]; on its own it opens a round of 5
+    #[arg(long, value_name = "M", allow_hyphen_values = true,
+          value_parser = values::whole("an exam round's minutes", 1, super::exam::MAX_MINUTES),
+          conflicts_with_all = ["json", "where_", "review", "due"])]
+    pub minutes: Option<u64>,
+    /// Open on review: the topics that are due, weakest first
+    #[arg(long, conflicts_with_all = ["json", "where_", "due"])]
+    pub review: bool,
+    /// Print each topic's attempts, right first time, mastery and next review, and exit (--json for JSON)
+    #[arg(long, conflicts_with = "where_")]
+    pub due: bool,
+    /// Mark the answers in FILE (line i answers question i, an empty line skips it, 3a) answers part (a) of question 3; - reads stdin) and print a mark sheet, or with --json one object per question; no UI, nothing saved
+    #[arg(long, value_name = "FILE", conflicts_with = "where_")]
+    pub mark: Option<PathBuf>,
+    /// Print the questions as a worksheet, numbered, then an answer key with the worked solutions, as plain text
+    #[arg(long, conflicts_with_all = ["where_", "json", "mark"])]
+    pub print: bool,
+    /// With --print or --mark: ASCII only, every byte printable ASCII
+    #[arg(long)]
+    pub ascii: bool,
+    /// With --print or --mark: wrap to W columns [default: the terminal's width, or 80 when not a terminal]
+    #[arg(long, value_name = "W",
+          allow_hyphen_values = true,
+          value_parser = values::whole("the width", MIN_TEXT_WIDTH, MAX_TEXT_WIDTH))]
+    pub width: Option<u16>,
+}
+
+/// One question in the `--json` contract: these five fields, in this order.
+#[derive(Serialize)]
+struct QuestionJson<'a> {
+    topic: Topic,
+    prompt: &'a str,
+    params: ParamsJson<'a>,
+    answer: &'a Answer,
+    tolerance: f64,
+}
+
+/// A question in parts in the `--json` contract: its topic, its stem as the prompt, the
+/// parameters, its marks, its parts and the tolerance, in this order.
+#[derive(Serialize)]
+struct StructuredJson<'a> {
+    topic: Topic,
+    prompt: &'a str,
+    params: ParamsJson<'a>,
+    marks: u32,
+    parts: Vec<PartJson<'a>>,
+    tolerance: f64,
+}
+
+/// One part: these four fields, in this order; `answer` as a single question's.
+#[derive(Serialize)]
+struct PartJson<'a> {
+    label: String,
+    prompt: &'a str,
+    marks: u32,
+    answer: &'a Answer,
+}
+
+/// The seven parameters, and `drive` (`sin` or `constant`) when the force is not the
+/// usual F0·cos(ωt).
+#[derive(Serialize)]
+struct ParamsJson<'a> {
+    #[serde(flatten)]
+    params: &'a Params,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    drive: Option<&'static str>,
+}
+
+impl<'a> ParamsJson<'a> {
+    fn new(params: &'a Params, drive: Drive) -> ParamsJson<'a> {
+        ParamsJson {
+            params,
+            drive: (drive != Drive::Cos).then(|| drive.id()),
+        }
+    }
+}
+
+fn question_json(q: &Question) -> QuestionJson<'_> {
+    QuestionJson {
+        topic: q.topic,
+        prompt: &q.prompt,
+        params: ParamsJson::new(&q.params, q.drive),
+        answer: &q.answer,
+        tolerance: q.tolerance,
+    }
+}
+
+fn structured_json(s: &StructuredQuestion) -> StructuredJson<'_> {
+    StructuredJson {
+        topic: s.topic,
+        prompt: &s.stem,
+        params: ParamsJson::new(&s.params, s.drive),
+        marks: s.marks(),
+        parts: s
+            .parts
+            .iter()
+            .map(|p| PartJson {
+                label: p.label.to_string(),
+                prompt: &p.prompt,
+                marks: p.marks(),
+                answer: &p.question.answer,
+            })
+            .collect(),
+        tolerance: crate::practice::question::TOLERANCE,
+    }
+}
+
+/// The `--json` document: a JSON array of the first `count` items for `seed`.
+pub fn json(seed: u64, count: usize) -> String {
+    items_json(&set::items(seed, count))
+}
+
+/// Single questions as the `--json` document writes them.
+pub fn json_of(questions: &[Question]) -> String {
+    let docs: Vec<QuestionJson> = questions.iter().map(question_json).collect();
+    // Strings and finite numbers always serialise; an empty array is the safe fallback.
+    serde_json::to_string(&docs).unwrap_or_else(|_| "[]".to_string())
+}
+
+/// One item of the `--json` document, each kind with its own fields in their order.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum ItemJson<'a> {
+    Single(QuestionJson<'a>),
+    Structured(StructuredJson<'a>),
+}
+
+/// Single questions and questions in parts as the `--json` document writes them.
+pub fn items_json(items: &[Item]) -> String {
+    let docs: Vec<ItemJson> = items
+        .iter()
+        .map(|item| match item {
+            Item::Single(q) => ItemJson::Single(question_json(q)),
+            Item::Structured(s) => ItemJson::Structured(structured_json(s)),
+        })
+        .collect();
+    serde_json::to_string(&docs).unwrap_or_else(|_| "[]".to_string())
+}
+
+/// What the Practice screen opens on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Start {
+    Practice,
+    Exam { questions: usize, minutes: u64 },
+    Review,
+}
+
+/// `resonance practice`; `screen` opens the Practice screen with the seed, whether to
+/// save and what to open on (the tutor's, handed down by the caller so practice never
+/// reaches up to it).
+pub fn run(
+    args: &PracticeArgs,
+    screen: impl FnOnce(u64, bool, Start) -> Result<ExitCode, String>,
+) -> Result<ExitCode, String> {
+    if args.where_ {
+        return match default_path() {
+            Some(path) => Ok(print(&format!("{}\n", path.display()))),
+            None => Err(
+                "no data directory for the progress file: set XDG_DATA_HOME to an absolute path"
+                    .to_string(),
+            ),
+        };
+    }
+    if args.due {
+        let (store, warnings) = super::records::progress::ProgressStore::open_default(args.no_save);
+        for w in warnings {
+            eprintln!("resonance: {w}");
+        }
+        let now = chrono::Utc::now();
+        let standings = store.standings(now);
+        let text = if args.json {
+            format!("{}\n", super::records::schedule::listing_json(&standings))
+        } else {
+            super::records::schedule::listing(&standings, now)
+        };
+        return Ok(print(&text));
+    }
+    let seed = args.seed.unwrap_or_else(fresh_seed);
+    let text_output = args.print || args.mark.is_some();
+    if !text_output && (args.ascii || args.width.is_some()) {
+        let flag = if args.ascii { "--ascii" } else { "--width" };
+        return Err(format!(
+            "'{flag}' only applies to text: add --print for a worksheet or --mark FILE to mark answers"
+        ));
+    }
+    let layout = TextLayout {
+        width: crate::text::output_width(args.width),
+        ascii: args.ascii,
+    };
+    if let Some(file) = &args.mark {
+        let items = set::items(seed, args.count as usize);
+        let answers = mark::read_answers(file, &items)?;
+        let marks = mark_items(&items, &answers);
+        let text = if args.json {
+            format!("{}\n", marks_json(&items, &marks))
+        } else {
+            layout.finish(&mark_sheet(seed, &items, &marks, file, layout))
+        };
+        return Ok(print(&text));
+    }
+    if args.print {
+        let items = set::items(seed, args.count as usize);
+        return Ok(print(&layout.finish(&worksheet(seed, &items, layout))));
+    }
+    if args.json {
+        return Ok(print(&format!("{}\n", json(seed, args.count as usize))));
+    }
+    let start = match (args.exam, args.minutes) {
+        (None, None) if args.review => Start::Review,
+        (None, None) => Start::Practice,
+        (n, m) => Start::Exam {
+            questions: n.map_or(super::exam::DEFAULT_QUESTIONS, |n| n as usize),
+            minutes: m.unwrap_or(super::exam::DEFAULT_MINUTES),
+        },
+    };
+    screen(seed, args.no_save, start)
+}
+
+fn print(text: &str) -> ExitCode {
+    let mut out = std::io::stdout().lock();
+    // A closed pipe (`resonance practice --json | head -c 100`) is not worth a message.
+    let _ = out.write_all(text.as_bytes());
+    let _ = out.flush();
+    ExitCode::SUCCESS
+}
