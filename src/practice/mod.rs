@@ -16,8 +16,6 @@
 //!   (atomic writes, corrupt files kept, merge on save).
 //! - [`session`]: a practice session: submit, hint, reveal, next; score and records.
 //! - [`exam`]: a timed round with no hints, marked at the end.
-//! - [`classroom`]: for teachers: the worksheet and mark sheet, the questions exported to
-//!   an LMS (GIFT, Moodle XML), a class's answers marked in one run, a class's progress.
 //! - [`command`]: `resonance practice` (`--json`, `--mark`, `--print`, `--export`,
 //!   `--report`, `--where`, and the screen).
 //!
@@ -30,10 +28,9 @@
 //! figures), "close" within 2%; see [`question::Question::check`] for zeros, roots and
 //! functions of t.
 //!
-//! Direction: `rng`, `answer` ← `question` ← `structured` ← `marking`, `families`, `records` ← `session`, `exam`, `classroom` ← `command`
+//! Direction: `rng`, `answer` ← `question` ← `structured` ← `marking`, `families`, `records` ← `session`, `exam` ← `command`
 
 pub mod answer;
-pub mod classroom;
 pub mod command;
 pub mod exam;
 pub mod families;

@@ -45,17 +45,32 @@ fn questions(seed: u64, count: usize) -> Vec<Value> {
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
-/// The expected answer as a student would type it.
-fn typed(q: &Value) -> String {
+/// The expected answer as a student would type it (`answer` of a question or a part).
+fn typed_answer(topic: &Value, answer: &Value) -> String {
     let n = |x: &Value| resonance::format::sig(x.as_f64().unwrap(), 6);
-    match &q["answer"] {
+    match answer {
         Value::String(s) => s.clone(),
-        Value::Array(v) if q["topic"] == "roots" => {
+        Value::Array(v) if topic == "roots" => {
             format!("{} + {}i, {} + {}i", n(&v[0]), n(&v[1]), n(&v[2]), n(&v[3]))
         }
         Value::Array(v) => v.iter().map(n).collect::<Vec<_>>().join(", "),
         Value::Object(o) => o["expression"].as_str().unwrap().to_string(),
         other => panic!("{other}"),
+    }
+}
+
+/// One answer in a student's pattern: right, a sign slip, a wild value, skipped (None),
+/// unreadable.
+fn patterned(k: usize, topic: &Value, answer: &Value) -> Option<String> {
+    match k % 7 {
+        0..=2 => Some(typed_answer(topic, answer)),
+        3 => Some(match answer {
+            Value::Array(v) if v.len() == 1 => format!("{}", -v[0].as_f64().unwrap()),
+            _ => typed_answer(topic, answer),
+        }),
+        4 => Some("123456".to_string()),
+        5 => None,
+        _ => Some("sqrt(".to_string()),
     }
 }
 
@@ -68,7 +83,12 @@ fn the_export_goes_to_stdout_or_a_file_with_what_was_left_out_on_stderr() {
     let functions: Vec<usize> = qs
         .iter()
         .enumerate()
-        .filter(|(_, q)| q["answer"].is_object())
+        .filter(|(_, q)| {
+            q["answer"].is_object()
+                || q["parts"]
+                    .as_array()
+                    .is_some_and(|p| p.iter().all(|p| p["answer"].is_object()))
+        })
         .map(|(i, _)| i + 1)
         .collect();
     assert!(!functions.is_empty());
@@ -181,8 +201,9 @@ fn the_new_flags_refuse_what_they_cannot_go_with_naming_both() {
 // ---- a class marked in one run ----
 
 /// A class of 24 students (one named with a comma and a quote, for the CSV), each
-/// answering seed 11's ten questions in their own pattern: right, a sign slip, a wild
-/// value, skipped, unreadable.
+/// answering seed 11's ten questions (three of them in parts) in their own pattern:
+/// right, a sign slip, a wild value, skipped, unreadable; a part's answer on a line
+/// labelled `3a)` after the others.
 fn write_class(dir: &Path, qs: &[Value]) -> Vec<PathBuf> {
     (0..24)
         .map(|i| {
@@ -191,27 +212,63 @@ fn write_class(dir: &Path, qs: &[Value]) -> Vec<PathBuf> {
             } else {
                 format!("s{i:02}")
             };
-            let lines: Vec<String> = qs
-                .iter()
-                .enumerate()
-                .map(|(j, q)| match (i * 7 + j * 3 + i / 5) % 7 {
-                    0..=2 => typed(q),
-                    3 => match &q["answer"] {
-                        Value::Array(v) if v.len() == 1 => {
-                            format!("{}", -v[0].as_f64().unwrap())
+            let mut lines: Vec<String> = Vec::new();
+            let mut labelled: Vec<String> = Vec::new();
+            for (j, q) in qs.iter().enumerate() {
+                match q["parts"].as_array() {
+                    None => lines.push(
+                        patterned(i * 7 + j * 3 + i / 5, &q["topic"], &q["answer"])
+                            .unwrap_or_default(),
+                    ),
+                    Some(parts) => {
+                        lines.push(String::new());
+                        for (k, p) in parts.iter().enumerate() {
+                            let k = i * 7 + j * 3 + k * 5 + i / 5;
+                            if let Some(a) = patterned(k, &q["topic"], &p["answer"]) {
+                                let label = p["label"].as_str().unwrap();
+                                labelled.push(format!("{}{label}) {a}", j + 1));
+                            }
                         }
-                        _ => typed(q),
-                    },
-                    4 => "123456".to_string(),
-                    5 => String::new(),
-                    _ => "sqrt(".to_string(),
-                })
-                .collect();
+                    }
+                }
+            }
+            lines.extend(labelled);
             let file = dir.join(format!("{name}.txt"));
             std::fs::write(&file, lines.join("\n") + "\n").unwrap();
             file
         })
         .collect()
+}
+
+/// A question's marks gained and available on a student's own `--mark --json` object:
+/// a single question is worth 2 (M1 A1 right, M1 A0 close), a question in parts its own.
+fn marks_of(m: &Value) -> (u64, u64) {
+    match m["marks"].as_u64() {
+        Some(marks) => (m["awarded"].as_u64().unwrap(), marks),
+        None => (
+            match m["verdict"].as_str().unwrap() {
+                "right" => 2,
+                "close" => 1,
+                _ => 0,
+            },
+            2,
+        ),
+    }
+}
+
+/// The misconceptions a student's object names: its own, or each of its parts'.
+fn named_in(m: &Value) -> Vec<String> {
+    match m["parts"].as_array() {
+        Some(parts) => parts
+            .iter()
+            .filter_map(|p| p["misconception"].as_str().map(String::from))
+            .collect(),
+        None => m["misconception"]
+            .as_str()
+            .map(String::from)
+            .into_iter()
+            .collect(),
+    }
 }
 
 /// Each student's marks as `--mark FILE --json` gives them alone.
@@ -275,9 +332,12 @@ fn a_class_marked_in_one_run_agrees_with_each_student_s_own_marks() {
         );
         assert_eq!(s["name"], name.as_str());
         assert_eq!(s["questions"].as_array().unwrap(), marks);
-        let right = marks.iter().filter(|m| m["verdict"] == "right").count();
-        assert_eq!(s["awarded"], right);
-        assert_eq!(s["marks"], 10);
+        let (gained, available) = marks
+            .iter()
+            .map(marks_of)
+            .fold((0, 0), |(g, a), (x, y)| (g + x, a + y));
+        assert_eq!(s["awarded"], gained);
+        assert_eq!(s["marks"], available);
         verdicts.extend(
             marks
                 .iter()
@@ -285,14 +345,18 @@ fn a_class_marked_in_one_run_agrees_with_each_student_s_own_marks() {
         );
     }
     // The class is right and wrong in every way a mark can be.
-    for v in ["right", "wrong", "skipped", "unreadable"] {
+    for v in ["right", "wrong", "skipped", "unreadable", "partial"] {
         assert!(verdicts.contains(v), "no {v} in {verdicts:?}");
     }
 
     // The summary, counted here from the students' own marks.
     let summary = &doc["summary"];
     let facility = |q: usize| {
-        own.iter().filter(|m| m[q]["verdict"] == "right").count() as f64 / own.len() as f64
+        let (g, a) = own
+            .iter()
+            .map(|m| marks_of(&m[q]))
+            .fold((0, 0), |(g, a), (x, y)| (g + x, a + y));
+        g as f64 / a as f64
     };
     for (j, q) in summary["questions"].as_array().unwrap().iter().enumerate() {
         assert_eq!(q["index"], j);
@@ -302,11 +366,12 @@ fn a_class_marked_in_one_run_agrees_with_each_student_s_own_marks() {
             "{q}"
         );
     }
-    let mut by_topic: BTreeMap<&str, (usize, usize)> = BTreeMap::new();
+    let mut by_topic: BTreeMap<&str, (u64, u64)> = BTreeMap::new();
     for m in own.iter().flatten() {
         let e = by_topic.entry(m["topic"].as_str().unwrap()).or_default();
-        e.0 += usize::from(m["verdict"] == "right");
-        e.1 += 1;
+        let (g, a) = marks_of(m);
+        e.0 += g;
+        e.1 += a;
     }
     let topics = summary["topics"].as_array().unwrap();
     assert_eq!(topics.len(), by_topic.len());
@@ -321,8 +386,8 @@ fn a_class_marked_in_one_run_agrees_with_each_student_s_own_marks() {
     let mut met: BTreeMap<String, (usize, Vec<String>)> = BTreeMap::new();
     for (marks, name) in own.iter().zip(&names) {
         for m in marks {
-            if let Some(id) = m["misconception"].as_str() {
-                let e = met.entry(id.to_string()).or_default();
+            for id in named_in(m) {
+                let e = met.entry(id).or_default();
                 e.0 += 1;
                 if !e.1.contains(name) {
                     e.1.push(name.clone());
@@ -372,18 +437,47 @@ fn a_class_marked_in_one_run_agrees_with_each_student_s_own_marks() {
         ]
     );
     let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
-    assert_eq!(rows.len(), 24 * 10);
-    for (k, row) in rows.iter().enumerate() {
-        let (s, j) = (k / 10, k % 10);
-        let m = &own[s][j];
-        assert_eq!(&row[0], names[s].as_str(), "the name comes back whole");
-        assert_eq!(&row[1], (j + 1).to_string().as_str());
-        assert_eq!(&row[2], "");
-        assert_eq!(&row[3], m["topic"].as_str().unwrap());
-        assert_eq!(&row[4], m["verdict"].as_str().unwrap());
-        assert_eq!(&row[5], if m["verdict"] == "right" { "1" } else { "0" });
-        assert_eq!(&row[6], "1");
-        assert_eq!(&row[7], m["misconception"].as_str().unwrap_or(""));
+    // The rows each student's own marks call for: one per single question, one per part.
+    let mut wanted: Vec<Vec<String>> = Vec::new();
+    for (marks, name) in own.iter().zip(&names) {
+        for (j, m) in marks.iter().enumerate() {
+            let topic = m["topic"].as_str().unwrap().to_string();
+            match m["parts"].as_array() {
+                None => {
+                    let (g, a) = marks_of(m);
+                    wanted.push(vec![
+                        name.clone(),
+                        (j + 1).to_string(),
+                        String::new(),
+                        topic,
+                        m["verdict"].as_str().unwrap().to_string(),
+                        g.to_string(),
+                        a.to_string(),
+                        m["misconception"].as_str().unwrap_or("").to_string(),
+                    ]);
+                }
+                Some(parts) => {
+                    for p in parts {
+                        wanted.push(vec![
+                            name.clone(),
+                            (j + 1).to_string(),
+                            p["label"].as_str().unwrap().to_string(),
+                            topic.clone(),
+                            p["verdict"].as_str().unwrap().to_string(),
+                            p["awarded"].to_string(),
+                            p["marks"].to_string(),
+                            p["misconception"].as_str().unwrap_or("").to_string(),
+                        ]);
+                    }
+                }
+            }
+        }
+    }
+    assert!(wanted.iter().any(|w| !w[2].is_empty()), "rows for parts");
+    assert_eq!(rows.len(), wanted.len());
+    for (row, w) in rows.iter().zip(&wanted) {
+        let got: Vec<&str> = row.iter().collect();
+        assert_eq!(got, w.iter().map(String::as_str).collect::<Vec<_>>());
     }
     assert!(
         stdout(&out).contains("\"o\"\"neil, pat\""),
@@ -404,18 +498,21 @@ fn a_class_marked_in_one_run_agrees_with_each_student_s_own_marks() {
         "{text}"
     );
     assert!(text.contains("Not marked:") && text.contains("absent.txt"));
-    assert_eq!(text.matches("Mark sheet for ").count(), 24);
+    assert_eq!(text.matches("Mark sheet: seed 11").count(), 24);
     for (name, marks) in names.iter().zip(&own) {
-        let right = marks.iter().filter(|m| m["verdict"] == "right").count();
+        assert!(text.contains(&format!("Student: {name}\n")), "{name}");
+        let (gained, available) = marks
+            .iter()
+            .map(marks_of)
+            .fold((0, 0), |(g, a), (x, y)| (g + x, a + y));
         let line = text
             .lines()
             .skip_while(|l| l.trim() != "Totals")
             .find(|l| l.trim_start().starts_with(&format!("{name} ")))
             .unwrap_or_else(|| panic!("no total for {name}"));
-        assert!(line.contains(&format!("{right}/10")), "{line}");
+        assert!(line.contains(&format!("{gained}/{available}")), "{line}");
     }
-    for (j, q) in qs.iter().enumerate() {
-        let _ = q;
+    for j in 0..qs.len() {
         let pct = format!("{:.0}%", 100.0 * facility(j));
         let line = text
             .lines()
@@ -444,9 +541,16 @@ fn one_answer_file_with_csv_is_the_class_table_for_one_student() {
     let own = alone(&files[0], "11", "10");
     let mut reader = csv::Reader::from_reader(out.stdout.as_slice());
     let rows: Vec<csv::StringRecord> = reader.records().map(Result::unwrap).collect();
-    assert_eq!(rows.len(), 10);
-    for (row, m) in rows.iter().zip(&own) {
-        assert_eq!(&row[0], "s00");
+    let parts: usize = own
+        .iter()
+        .map(|m| m["parts"].as_array().map_or(1, Vec::len))
+        .sum();
+    assert_eq!(rows.len(), parts);
+    assert!(rows.iter().all(|r| &r[0] == "s00"));
+    let singles: Vec<&csv::StringRecord> = rows.iter().filter(|r| r[2].is_empty()).collect();
+    let own_singles: Vec<&Value> = own.iter().filter(|m| m["parts"].is_null()).collect();
+    assert_eq!(singles.len(), own_singles.len());
+    for (row, m) in singles.iter().zip(own_singles) {
         assert_eq!(&row[4], m["verdict"].as_str().unwrap());
     }
     // One file that cannot be read is refused as one file always was.

@@ -3,9 +3,9 @@
 //! by roxmltree), and each answer and tolerance that comes back checked against the
 //! question and against the tutor's own marking at the tolerance's edges.
 
-use resonance::practice::classroom::export::{self, Format};
-use resonance::practice::classroom::items::{self, Tally};
-use resonance::practice::classroom::{gift, moodle};
+use resonance::practice::command::classroom::export::{self, Format};
+use resonance::practice::command::classroom::items::{self, Tally};
+use resonance::practice::command::classroom::{gift, moodle};
 use resonance::practice::{Answer, AnswerKind, Question, Rng, Topic, Verdict, question_on};
 use resonance::text::typeset;
 
@@ -640,10 +640,19 @@ impl NumbersOf for Answer {
 
 #[test]
 fn the_moodle_xml_is_moodle_s_question_format_element_by_element() {
-    let (text, tally) = export::export(42, 26, Format::MoodleXml);
+    let (text, tally) = export::export(42, 34, Format::MoodleXml);
+    let list = items::items_of_set(42, &resonance::practice::families::set::items(42, 34));
     let (questions, comments, _) = read_xml(&text);
     assert_eq!(questions.len(), tally.exported);
-    assert_eq!(comments.len(), 1 + tally.left_out.len());
+    // The heading, each question left out, each note on a question in parts, each part
+    // left out.
+    let notes = list.iter().filter(|i| i.note.is_some()).count();
+    assert!(notes > 0, "the set has questions in parts");
+    assert_eq!(
+        comments.len(),
+        1 + tally.left_out.len() + notes + tally.parts_left_out.len(),
+        "{comments:#?}"
+    );
     for q in &questions {
         assert!(q.name.contains("seed 42"), "{}", q.name);
         assert_eq!(q.text_format, "html");
@@ -678,7 +687,9 @@ fn the_moodle_xml_is_moodle_s_question_format_element_by_element() {
                 assert!(q.answers.is_empty());
                 let blanks = cloze_blanks(&q.text);
                 assert!(blanks.len() >= 2, "{}", q.text);
-                assert!(blanks.iter().all(|(w, k, _)| *w >= 1 && k == "NUMERICAL"));
+                assert!(blanks.iter().all(|(w, k, _)| {
+                    *w >= 1 && ["NUMERICAL", "MULTICHOICE", "SHORTANSWER"].contains(&k.as_str())
+                }));
             }
             other => panic!("a question of type {other}"),
         }

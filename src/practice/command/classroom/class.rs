@@ -4,11 +4,16 @@
 //! each student's total — and on top the misconceptions met, with who met them.
 //!
 //! Every figure is counted from one list of rows, one per student × question (× part
-//! for a question in parts), each with the marks awarded and available; the `--csv`
+//! for a question in parts), each with the marks awarded and available — a single
+//! question is worth 2 (M1 A1 right, M1 A0 close), a question in parts its scheme's —
+//! so a total is in marks and a facility is the share of the marks earned. The `--csv`
 //! form is those rows.
 
-use super::sheets::{self, MarkJson, MarkedAnswer, TextLayout, ascii_if, indented, table_line};
-use crate::practice::question::{Misconception, Question, Topic};
+use super::table::{self, ascii_if, pad, pad_left};
+use crate::practice::command::layout::{TextLayout, indented};
+use crate::practice::command::mark::{self, ItemMark};
+use crate::practice::question::{Misconception, Topic};
+use crate::practice::structured::{Item, SINGLE_MARKS};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -19,7 +24,7 @@ pub struct Student {
     /// The answer file's name without its extension (the path, where two share a name).
     pub name: String,
     pub file: PathBuf,
-    pub marks: Vec<MarkedAnswer>,
+    pub marks: Vec<ItemMark>,
 }
 
 /// An answer file that could not be marked, and why.
@@ -80,20 +85,20 @@ pub fn names(files: &[PathBuf]) -> Vec<String> {
         .collect()
 }
 
-/// Reads and marks every file against `questions`; a file that cannot be read is kept
-/// in [`Class::unread`] with the reason, and the others are still marked.
-pub fn mark(seed: u64, questions: &[Question], files: &[PathBuf]) -> Class {
+/// Reads and marks every file against `items`; a file that cannot be read is kept in
+/// [`Class::unread`] with the reason, and the others are still marked.
+pub fn mark(seed: u64, items: &[Item], files: &[PathBuf]) -> Class {
     let mut class = Class {
         seed,
         students: Vec::new(),
         unread: Vec::new(),
     };
     for (file, name) in files.iter().zip(names(files)) {
-        match sheets::read_answers(file, questions.len() as u64) {
-            Ok(lines) => class.students.push(Student {
+        match mark::read_answers(file, items) {
+            Ok(answers) => class.students.push(Student {
                 name,
                 file: file.clone(),
-                marks: sheets::mark_all(questions, &lines),
+                marks: mark::mark_items(items, &answers),
             }),
             Err(reason) => class.unread.push(Unread {
                 file: file.clone(),
@@ -104,32 +109,40 @@ pub fn mark(seed: u64, questions: &[Question], files: &[PathBuf]) -> Class {
     class
 }
 
-/// A student's rows: one per question, a mark for a right answer.
-pub fn rows<'a>(student: &'a Student, questions: &[Question]) -> Vec<Row<'a>> {
-    questions
-        .iter()
-        .zip(&student.marks)
-        .enumerate()
-        .map(|(i, (q, m))| Row {
-            student: &student.name,
-            question: i,
-            part: None,
-            topic: q.topic,
-            verdict: m.verdict,
-            awarded: u32::from(m.verdict == "right"),
-            marks: 1,
-            misconception: m.misconception,
-        })
-        .collect()
+/// A student's rows: one per single question, one per part of a question in parts.
+pub fn rows<'a>(student: &'a Student, items: &[Item]) -> Vec<Row<'a>> {
+    let mut out = Vec::new();
+    for (i, (item, m)) in items.iter().zip(&student.marks).enumerate() {
+        match m {
+            ItemMark::Single(m) => out.push(Row {
+                student: &student.name,
+                question: i,
+                part: None,
+                topic: item.topic(),
+                verdict: m.verdict,
+                awarded: m.marks(),
+                marks: SINGLE_MARKS,
+                misconception: m.misconception,
+            }),
+            ItemMark::Structured(s) => out.extend(s.parts.iter().map(|p| Row {
+                student: &student.name,
+                question: i,
+                part: Some(p.label.to_string()),
+                topic: item.topic(),
+                verdict: p.verdict.id(),
+                awarded: p.awarded,
+                marks: p.marks,
+                misconception: p.misconception,
+            })),
+        }
+    }
+    out
 }
 
 impl Class {
     /// Every row of every student, in class order.
-    pub fn rows<'a>(&'a self, questions: &[Question]) -> Vec<Row<'a>> {
-        self.students
-            .iter()
-            .flat_map(|s| rows(s, questions))
-            .collect()
+    pub fn rows<'a>(&'a self, items: &[Item]) -> Vec<Row<'a>> {
+        self.students.iter().flat_map(|s| rows(s, items)).collect()
     }
 }
 
@@ -211,7 +224,7 @@ fn correlation(x: &[f64], y: &[f64]) -> Option<f64> {
 }
 
 /// The summary of `rows` for `students` (by name, in class order).
-pub fn summary(questions: &[Question], students: &[&str], rows: &[Row]) -> Summary {
+pub fn summary(items: &[Item], students: &[&str], rows: &[Row]) -> Summary {
     // Each student's marks on each question.
     let mut per: BTreeMap<(&str, usize), (u32, u32)> = BTreeMap::new();
     for r in rows {
@@ -233,7 +246,7 @@ pub fn summary(questions: &[Question], students: &[&str], rows: &[Row]) -> Summa
             }
         })
         .collect();
-    let question_figures: Vec<QuestionFigures> = questions
+    let question_figures: Vec<QuestionFigures> = items
         .iter()
         .enumerate()
         .map(|(i, q)| {
@@ -251,7 +264,7 @@ pub fn summary(questions: &[Question], students: &[&str], rows: &[Row]) -> Summa
             }
             QuestionFigures {
                 index: i,
-                topic: q.topic,
+                topic: q.topic(),
                 awarded,
                 marks,
                 facility: share(awarded, marks),
@@ -326,9 +339,9 @@ pub fn summary(questions: &[Question], students: &[&str], rows: &[Row]) -> Summa
 }
 
 impl Class {
-    pub fn summary(&self, questions: &[Question]) -> Summary {
+    pub fn summary(&self, items: &[Item]) -> Summary {
         let names: Vec<&str> = self.students.iter().map(|s| s.name.as_str()).collect();
-        summary(questions, &names, &self.rows(questions))
+        summary(items, &names, &self.rows(items))
     }
 }
 
@@ -337,35 +350,23 @@ fn percent(x: Option<f64>) -> String {
     x.map_or_else(|| "-".to_string(), |x| format!("{:.0}%", 100.0 * x))
 }
 
-fn pad(s: &str, w: usize) -> String {
-    format!("{s}{}", " ".repeat(w.saturating_sub(crate::text::width(s))))
-}
-
-fn pad_left(s: &str, w: usize) -> String {
-    format!("{}{s}", " ".repeat(w.saturating_sub(crate::text::width(s))))
-}
-
-/// The text: each student's mark sheet, then the class summary.
-pub fn text(class: &Class, questions: &[Question], layout: TextLayout) -> String {
+/// The text: each student's mark sheet under their name, then the class summary.
+pub fn text(class: &Class, items: &[Item], layout: TextLayout) -> String {
     let mut out = String::new();
     for s in &class.students {
-        out.push_str(&sheets::mark_sheet(
-            class.seed,
-            questions,
-            &s.marks,
-            &s.file,
-            Some(&s.name),
-            layout,
+        indented(&mut out, &format!("Student: {}", s.name), 0, layout);
+        out.push_str(&mark::mark_sheet(
+            class.seed, items, &s.marks, &s.file, layout,
         ));
         out.push('\n');
     }
-    out.push_str(&summary_text(class, questions, layout));
+    out.push_str(&summary_text(class, items, layout));
     layout.finish(&out)
 }
 
 /// The class summary as text.
-pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -> String {
-    let sum = class.summary(questions);
+pub fn summary_text(class: &Class, items: &[Item], layout: TextLayout) -> String {
+    let sum = class.summary(items);
     let mut out = String::new();
     let n = class.students.len();
     let line = |out: &mut String, text: &str, indent: usize| indented(out, text, indent, layout);
@@ -379,8 +380,8 @@ pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -
         &format!(
             "Class summary: seed {}, {} question{}, {n} student{} marked{unread}",
             class.seed,
-            questions.len(),
-            if questions.len() == 1 { "" } else { "s" },
+            items.len(),
+            if items.len() == 1 { "" } else { "s" },
             if n == 1 { "" } else { "s" },
         ),
         0,
@@ -395,17 +396,17 @@ pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -
     out.push('\n');
     line(
         &mut out,
-        "Questions. Facility: the share of the marks earned. Discrimination (discr., −1 to 1): how well the question tells the stronger students from the weaker, as Moodle's quiz statistics give it.",
+        "Questions. Facility: the share of the marks earned (a single question is worth 2: M1 A1 right, M1 A0 close). Discrimination (discr., −1 to 1): how well the question tells the stronger students from the weaker, as Moodle's quiz statistics give it.",
         0,
     );
     let label = |t: Topic| ascii_if(t.label(), layout);
-    let label_w = questions
+    let label_w = items
         .iter()
-        .map(|q| crate::text::width(&label(q.topic)))
+        .map(|q| crate::text::width(&label(q.topic())))
         .max()
         .unwrap_or(5)
         .max(5);
-    let num_w = questions.len().to_string().len().max(1);
+    let num_w = items.len().to_string().len().max(1);
     let marks_w = sum
         .questions
         .iter()
@@ -413,7 +414,7 @@ pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -
         .max()
         .unwrap_or(3)
         .max(5);
-    table_line(
+    table::line(
         &mut out,
         &format!(
             "{}  {}  {}  {}  discr.",
@@ -429,7 +430,7 @@ pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -
         let d = qf
             .discrimination
             .map_or_else(|| "-".to_string(), |d| format!("{d:+.2}").replace('-', "−"));
-        table_line(
+        table::line(
             &mut out,
             &format!(
                 "{}  {}  {}  {}  {}",
@@ -452,7 +453,7 @@ pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -
         .max()
         .unwrap_or(0);
     for t in &sum.topics {
-        table_line(
+        table::line(
             &mut out,
             &format!(
                 "{}  {}  {}/{} marks in {} question{}",
@@ -486,7 +487,7 @@ pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -
         .max()
         .unwrap_or(0);
     for (t, name) in sum.totals.iter().zip(&names) {
-        table_line(
+        table::line(
             &mut out,
             &format!(
                 "{}  {}  {}",
@@ -546,12 +547,12 @@ pub fn summary_text(class: &Class, questions: &[Question], layout: TextLayout) -
     out
 }
 
-/// The `--json` document.
-pub fn json(class: &Class, questions: &[Question]) -> String {
+/// The `--json` document; each student's `questions` as `--mark FILE --json` gives them.
+pub fn json(class: &Class, items: &[Item]) -> String {
     #[derive(Serialize)]
     struct StudentJson<'a> {
         name: &'a str,
-        questions: Vec<MarkJson<'a>>,
+        questions: serde_json::Value,
         awarded: u32,
         marks: u32,
     }
@@ -583,14 +584,16 @@ pub fn json(class: &Class, questions: &[Question]) -> String {
         students: Vec<StudentJson<'a>>,
         summary: SummaryJson<'a>,
     }
-    let sum = class.summary(questions);
+    let sum = class.summary(items);
     let students = class
         .students
         .iter()
         .zip(&sum.totals)
         .map(|(s, t)| StudentJson {
             name: &s.name,
-            questions: sheets::mark_docs(questions, &s.marks),
+            // One document, so that the objects are exactly one file's.
+            questions: serde_json::from_str(&mark::marks_json(items, &s.marks))
+                .unwrap_or(serde_json::Value::Array(Vec::new())),
             awarded: t.awarded,
             marks: t.marks,
         })
@@ -631,7 +634,7 @@ pub fn json(class: &Class, questions: &[Question]) -> String {
 
 /// The `--csv` table: a header, then one row per student × question (× part), the
 /// question numbered from 1 as on the sheet.
-pub fn csv(class: &Class, questions: &[Question]) -> String {
+pub fn csv(class: &Class, items: &[Item]) -> String {
     let mut w = csv::Writer::from_writer(Vec::new());
     let header = [
         "student",
@@ -645,7 +648,7 @@ pub fn csv(class: &Class, questions: &[Question]) -> String {
     ];
     // Writing to memory cannot fail; were it to, the rows written so far are returned.
     let _ = w.write_record(header);
-    for r in class.rows(questions) {
+    for r in class.rows(items) {
         let _ = w.write_record([
             r.student,
             &(r.question + 1).to_string(),

@@ -8,7 +8,8 @@
 //! `resonance`, the one the file sits in): `class/ann.json` and
 //! `class/ann/resonance/progress.json` are both ann.
 
-use super::sheets::{TextLayout, as_typed, ascii_if, indented, table_line};
+use super::table::{self, ascii_if, pad, pad_left};
+use crate::practice::command::layout::{TextLayout, as_typed, indented};
 use crate::practice::question::{Misconception, Topic};
 use crate::practice::records::progress;
 use crate::practice::records::schedule::{self, Standing};
@@ -195,14 +196,6 @@ pub fn build(at: DateTime<Utc>, students: Vec<StudentProgress>, skipped: Vec<Ski
     }
 }
 
-fn pad(s: &str, w: usize) -> String {
-    format!("{s}{}", " ".repeat(w.saturating_sub(crate::text::width(s))))
-}
-
-fn pad_left(s: &str, w: usize) -> String {
-    format!("{}{s}", " ".repeat(w.saturating_sub(crate::text::width(s))))
-}
-
 /// A misconception's lesson, from its id: none for a slip any topic can show (`sign`,
 /// `squared`), or for one this version does not know (met in a newer tutor's
 /// checkpoint).
@@ -272,7 +265,7 @@ pub fn text(r: &Report, layout: TextLayout) -> String {
             .max()
             .unwrap_or(0);
         for t in tried.iter().take(WEAKEST_SHOWN) {
-            table_line(
+            table::line(
                 &mut out,
                 &format!(
                     "{}  {:>3}  tried by {} of {n}",

@@ -3,7 +3,7 @@
 
 use super::items::{self, Tally};
 use super::{gift, moodle};
-use crate::practice::families::generate;
+use crate::practice::families::set;
 use std::path::Path;
 
 /// The formats `--export` writes.
@@ -31,10 +31,10 @@ impl Format {
     }
 }
 
-/// The first `count` questions of `seed` in `format`, and what was exported.
+/// The first `count` questions of `seed` (the set `--print` writes) in `format`, and what
+/// was exported.
 pub fn export(seed: u64, count: usize, format: Format) -> (String, Tally) {
-    let questions = generate::questions(seed, count);
-    let list = items::items(seed, &questions);
+    let list = items::items_of_set(seed, &set::items(seed, count));
     let text = match format {
         Format::Gift => gift::write(seed, count, &list),
         Format::MoodleXml => moodle::write(seed, count, &list),

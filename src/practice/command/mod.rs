@@ -1,22 +1,38 @@
-//! `resonance practice`: the question set as JSON, answers marked (`--mark`, one file or
-//! a class), a printable worksheet (`--print`), the set exported to an LMS (`--export`),
-//! a class's progress (`--report`), each topic's standing (`--due`), the progress file's
-//! path, or the Practice screen. The work is done in [`super::classroom`] and
-//! [`super::records`]; this reads the flags and hands on.
+//! `resonance practice`: the question set as JSON, a file of answers marked (`--mark`,
+//! one file or a class), a printable worksheet (`--print`), the set exported to an LMS
+//! (`--export`), a class's progress (`--report`), each topic's standing (`--due`), the
+//! progress file's path, or the Practice screen.
+//!
+//! - [`layout`]: plain text typeset, in ASCII if asked, wrapped.
+//! - [`mark`]: a file of answers read (part labels `3a)`, `3(a)`, `3a:`) and marked, as a
+//!   mark sheet or JSON.
+//! - [`sheet`]: the worksheet and its answer key (a question in parts as a mark scheme).
+//! - [`classroom`]: for teachers: the set exported as GIFT or Moodle XML, a class's answer
+//!   files marked in one run with a class summary, a class's progress files reported.
+//!
+//! Direction: `layout` ← `mark`, `sheet` ← `classroom`
 
-use super::classroom::export::{self, Format};
-use super::classroom::sheets::{self, TextLayout};
-use super::classroom::{class, report};
-use super::families::generate;
+pub mod classroom;
+pub mod layout;
+pub mod mark;
+pub mod sheet;
+
+use super::families::set;
 use super::question::{Drive, Question};
 use super::records::progress::default_path;
 use super::session::fresh_seed;
+use super::structured::{Item, StructuredQuestion};
 use super::{Answer, Topic};
 use crate::model::Params;
 use crate::text::values;
 use crate::text::{MAX_TEXT_WIDTH, MIN_TEXT_WIDTH};
 use clap::Args;
+use classroom::export::{self, Format};
+use classroom::{class, report};
+pub use layout::TextLayout;
+pub use mark::{Given, ItemMark, MarkedAnswer, mark_all, mark_items, mark_sheet, marks_json};
 use serde::Serialize;
+pub use sheet::worksheet;
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -59,7 +75,7 @@ pub struct PracticeArgs {
     /// Print each topic's attempts, right first time, mastery and next review, and exit (--json for JSON)
     #[arg(long, conflicts_with = "where_")]
     pub due: bool,
-    /// Mark the answers in FILE (line i answers question i, an empty line skips it; - reads stdin) and print a mark sheet, or with --json one object per question; several files mark a class, each named by its file, with a class summary; no UI, nothing saved
+    /// Mark the answers in FILE (line i answers question i, an empty line skips it, 3a) answers part (a) of question 3; - reads stdin) and print a mark sheet, or with --json one object per question; several files mark a class, each named by its file, with a class summary; no UI, nothing saved
     #[arg(long, value_name = "FILE", num_args = 1.., conflicts_with = "where_")]
     pub mark: Vec<PathBuf>,
     /// With --mark or --report: CSV, one row per student and question (or topic)
@@ -100,6 +116,27 @@ struct QuestionJson<'a> {
     tolerance: f64,
 }
 
+/// A question in parts in the `--json` contract: its topic, its stem as the prompt, the
+/// parameters, its marks, its parts and the tolerance, in this order.
+#[derive(Serialize)]
+struct StructuredJson<'a> {
+    topic: Topic,
+    prompt: &'a str,
+    params: ParamsJson<'a>,
+    marks: u32,
+    parts: Vec<PartJson<'a>>,
+    tolerance: f64,
+}
+
+/// One part: these four fields, in this order; `answer` as a single question's.
+#[derive(Serialize)]
+struct PartJson<'a> {
+    label: String,
+    prompt: &'a str,
+    marks: u32,
+    answer: &'a Answer,
+}
+
 /// The seven parameters, and `drive` (`sin` or `constant`) when the force is not the
 /// usual F0·cos(ωt).
 #[derive(Serialize)]
@@ -111,32 +148,73 @@ struct ParamsJson<'a> {
 }
 
 impl<'a> ParamsJson<'a> {
-    fn of(q: &'a Question) -> ParamsJson<'a> {
+    fn new(params: &'a Params, drive: Drive) -> ParamsJson<'a> {
         ParamsJson {
-            params: &q.params,
-            drive: (q.drive != Drive::Cos).then(|| q.drive.id()),
+            params,
+            drive: (drive != Drive::Cos).then(|| drive.id()),
         }
     }
 }
 
-/// The `--json` document: a JSON array of the first `count` questions for `seed`.
-pub fn json(seed: u64, count: usize) -> String {
-    let questions = generate::questions(seed, count);
-    json_of(&questions)
+fn question_json(q: &Question) -> QuestionJson<'_> {
+    QuestionJson {
+        topic: q.topic,
+        prompt: &q.prompt,
+        params: ParamsJson::new(&q.params, q.drive),
+        answer: &q.answer,
+        tolerance: q.tolerance,
+    }
 }
 
+fn structured_json(s: &StructuredQuestion) -> StructuredJson<'_> {
+    StructuredJson {
+        topic: s.topic,
+        prompt: &s.stem,
+        params: ParamsJson::new(&s.params, s.drive),
+        marks: s.marks(),
+        parts: s
+            .parts
+            .iter()
+            .map(|p| PartJson {
+                label: p.label.to_string(),
+                prompt: &p.prompt,
+                marks: p.marks(),
+                answer: &p.question.answer,
+            })
+            .collect(),
+        tolerance: crate::practice::question::TOLERANCE,
+    }
+}
+
+/// The `--json` document: a JSON array of the first `count` items for `seed`.
+pub fn json(seed: u64, count: usize) -> String {
+    items_json(&set::items(seed, count))
+}
+
+/// Single questions as the `--json` document writes them.
 pub fn json_of(questions: &[Question]) -> String {
-    let docs: Vec<QuestionJson> = questions
+    let docs: Vec<QuestionJson> = questions.iter().map(question_json).collect();
+    // Strings and finite numbers always serialise; an empty array is the safe fallback.
+    serde_json::to_string(&docs).unwrap_or_else(|_| "[]".to_string())
+}
+
+/// One item of the `--json` document, each kind with its own fields in their order.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum ItemJson<'a> {
+    Single(QuestionJson<'a>),
+    Structured(StructuredJson<'a>),
+}
+
+/// Single questions and questions in parts as the `--json` document writes them.
+pub fn items_json(items: &[Item]) -> String {
+    let docs: Vec<ItemJson> = items
         .iter()
-        .map(|q| QuestionJson {
-            topic: q.topic,
-            prompt: &q.prompt,
-            params: ParamsJson::of(q),
-            answer: &q.answer,
-            tolerance: q.tolerance,
+        .map(|item| match item {
+            Item::Single(q) => ItemJson::Single(question_json(q)),
+            Item::Structured(s) => ItemJson::Structured(structured_json(s)),
         })
         .collect();
-    // Strings and finite numbers always serialise; an empty array is the safe fallback.
     serde_json::to_string(&docs).unwrap_or_else(|_| "[]".to_string())
 }
 
@@ -222,21 +300,19 @@ pub fn run(
     if let [file] = args.mark.as_slice()
         && !args.csv
     {
-        let answers = sheets::read_answers(file, args.count)?;
-        let questions = generate::questions(seed, args.count as usize);
-        let marks = sheets::mark_all(&questions, &answers);
+        let items = set::items(seed, args.count as usize);
+        let answers = mark::read_answers(file, &items)?;
+        let marks = mark_items(&items, &answers);
         let text = if args.json {
-            format!("{}\n", sheets::marks_json(&questions, &marks))
+            format!("{}\n", marks_json(&items, &marks))
         } else {
-            layout.finish(&sheets::mark_sheet(
-                seed, &questions, &marks, file, None, layout,
-            ))
+            layout.finish(&mark_sheet(seed, &items, &marks, file, layout))
         };
         return Ok(print(&text));
     }
     if !args.mark.is_empty() {
-        let questions = generate::questions(seed, args.count as usize);
-        let marked = class::mark(seed, &questions, &args.mark);
+        let items = set::items(seed, args.count as usize);
+        let marked = class::mark(seed, &items, &args.mark);
         if args.mark.len() == 1
             && let Some(u) = marked.unread.first()
         {
@@ -244,20 +320,18 @@ pub fn run(
             return Err(u.reason.clone());
         }
         let text = if args.json {
-            format!("{}\n", class::json(&marked, &questions))
+            format!("{}\n", class::json(&marked, &items))
         } else if args.csv {
-            class::csv(&marked, &questions)
+            class::csv(&marked, &items)
         } else {
-            class::text(&marked, &questions, layout)
+            class::text(&marked, &items, layout)
         };
         let failed: Vec<String> = marked.unread.iter().map(|u| u.reason.clone()).collect();
         return Ok(print_and_warn(&text, &failed));
     }
     if args.print {
-        let questions = generate::questions(seed, args.count as usize);
-        return Ok(print(
-            &layout.finish(&sheets::worksheet(seed, &questions, layout)),
-        ));
+        let items = set::items(seed, args.count as usize);
+        return Ok(print(&layout.finish(&worksheet(seed, &items, layout))));
     }
     if args.json {
         return Ok(print(&format!("{}\n", json(seed, args.count as usize))));
