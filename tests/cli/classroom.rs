@@ -520,6 +520,29 @@ fn a_class_marked_in_one_run_agrees_with_each_student_s_own_marks() {
             .find(|l| l.trim_start().starts_with(&format!("{} ", j + 1)))
             .unwrap();
         assert!(line.contains(&pct), "{line} should show {pct}");
+        // Under a question in parts, each part's facility.
+        let Some(parts) = qs[j]["parts"].as_array() else {
+            continue;
+        };
+        let below: Vec<&str> = text
+            .lines()
+            .skip_while(|l| !l.starts_with("Questions."))
+            .skip_while(|l| !l.trim_start().starts_with(&format!("{} ", j + 1)))
+            .skip(1)
+            .take(parts.len())
+            .collect();
+        for (k, (p, l)) in parts.iter().zip(&below).enumerate() {
+            let (g, a) = own.iter().fold((0, 0), |(g, a), m| {
+                let part = &m[j]["parts"][k];
+                (
+                    g + part["awarded"].as_u64().unwrap(),
+                    a + part["marks"].as_u64().unwrap(),
+                )
+            });
+            let label = format!("({})", p["label"].as_str().unwrap());
+            assert!(l.trim_start().starts_with(&label), "{l}");
+            assert!(l.contains(&format!("{g}/{a}")), "{l} should show {g}/{a}");
+        }
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -367,6 +367,7 @@ pub fn text(class: &Class, items: &[Item], layout: TextLayout) -> String {
 /// The class summary as text.
 pub fn summary_text(class: &Class, items: &[Item], layout: TextLayout) -> String {
     let sum = class.summary(items);
+    let rows = class.rows(items);
     let mut out = String::new();
     let n = class.students.len();
     let line = |out: &mut String, text: &str, indent: usize| indented(out, text, indent, layout);
@@ -443,6 +444,33 @@ pub fn summary_text(class: &Class, items: &[Item], layout: TextLayout) -> String
             2,
             layout,
         );
+        // A question in parts: each part's facility under it, as Moodle's statistics
+        // give a Cloze question's sub-questions.
+        let mut parts: Vec<(String, u32, u32)> = Vec::new();
+        for r in rows.iter().filter(|r| r.question == qf.index) {
+            let Some(label) = &r.part else { continue };
+            match parts.iter_mut().find(|(l, _, _)| l == label) {
+                Some(p) => {
+                    p.1 += r.awarded;
+                    p.2 += r.marks;
+                }
+                None => parts.push((label.clone(), r.awarded, r.marks)),
+            }
+        }
+        for (label, awarded, marks) in parts {
+            table::line(
+                &mut out,
+                &format!(
+                    "{}  {}  {}  {}",
+                    pad("", num_w),
+                    pad(&format!("  ({label})"), label_w),
+                    pad_left(&percent(share(awarded, marks)), 8),
+                    pad_left(&format!("{awarded}/{marks}"), marks_w),
+                ),
+                2,
+                layout,
+            );
+        }
     }
     out.push('\n');
     line(&mut out, "Topics, weakest first", 0);
