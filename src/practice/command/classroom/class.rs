@@ -69,22 +69,6 @@ pub fn student_name(file: &Path) -> String {
         .unwrap_or_else(|| file.display().to_string())
 }
 
-/// Names for `files`: each its [`student_name`], or its path where two would share one.
-pub fn names(files: &[PathBuf]) -> Vec<String> {
-    let stems: Vec<String> = files.iter().map(|f| student_name(f)).collect();
-    stems
-        .iter()
-        .zip(files)
-        .map(|(s, f)| {
-            if stems.iter().filter(|t| *t == s).count() > 1 {
-                f.display().to_string()
-            } else {
-                s.clone()
-            }
-        })
-        .collect()
-}
-
 /// Reads and marks every file against `items`; a file that cannot be read is kept in
 /// [`Class::unread`] with the reason, and the others are still marked.
 pub fn mark(seed: u64, items: &[Item], files: &[PathBuf]) -> Class {
@@ -93,7 +77,7 @@ pub fn mark(seed: u64, items: &[Item], files: &[PathBuf]) -> Class {
         students: Vec::new(),
         unread: Vec::new(),
     };
-    for (file, name) in files.iter().zip(names(files)) {
+    for (file, name) in files.iter().zip(table::distinct_names(files, student_name)) {
         match mark::read_answers(file, items) {
             Ok(answers) => class.students.push(Student {
                 name,

@@ -95,29 +95,13 @@ pub fn student_name(file: &Path) -> String {
         .unwrap_or_else(|| file.display().to_string())
 }
 
-/// Names for `files`: each its [`student_name`], or its path where two would share one.
-fn names(files: &[PathBuf]) -> Vec<String> {
-    let stems: Vec<String> = files.iter().map(|f| student_name(f)).collect();
-    stems
-        .iter()
-        .zip(files)
-        .map(|(s, f)| {
-            if stems.iter().filter(|t| *t == s).count() > 1 {
-                f.display().to_string()
-            } else {
-                s.clone()
-            }
-        })
-        .collect()
-}
-
 /// Reads every file (read-only: nothing is locked, written or moved) and builds the
 /// report at `at`; a file that cannot be read, or is of a newer format, is skipped with
 /// the reason.
 pub fn read(files: &[PathBuf], at: DateTime<Utc>) -> Report {
     let mut students = Vec::new();
     let mut skipped = Vec::new();
-    for (file, name) in files.iter().zip(names(files)) {
+    for (file, name) in files.iter().zip(table::distinct_names(files, student_name)) {
         match progress::read_only(file) {
             Ok(store) => students.push(StudentProgress {
                 name,

@@ -1,7 +1,8 @@
 //! Columns in plain text: a table's line as it is (within the width), padding by the
-//! width a reader sees.
+//! width a reader sees; and the names of a table's rows, one per student's file.
 
 use crate::practice::command::layout::{TextLayout, as_typed};
+use std::path::{Path, PathBuf};
 
 /// One line of a table, as it is (wrapping would close up its columns), in ASCII if
 /// asked for, indented by `indent` spaces; a line wider than the layout is wrapped all
@@ -34,4 +35,21 @@ pub fn pad(s: &str, w: usize) -> String {
 /// `s` padded on the left to `w` columns.
 pub fn pad_left(s: &str, w: usize) -> String {
     format!("{}{s}", " ".repeat(w.saturating_sub(crate::text::width(s))))
+}
+
+/// A name for each of `files` from `name_of`, or the file's path where two would share
+/// one, so that no two rows of a class have the same name.
+pub fn distinct_names(files: &[PathBuf], name_of: impl Fn(&Path) -> String) -> Vec<String> {
+    let names: Vec<String> = files.iter().map(|f| name_of(f)).collect();
+    names
+        .iter()
+        .zip(files)
+        .map(|(n, f)| {
+            if names.iter().filter(|m| *m == n).count() > 1 {
+                f.display().to_string()
+            } else {
+                n.clone()
+            }
+        })
+        .collect()
 }
