@@ -163,6 +163,10 @@ fn practice_action(code: KeyCode, ctrl: bool, shift: bool) -> Option<Action> {
             KeyCode::Char('p') => Some(Action::PrevQuestion),
             KeyCode::Char('r') => Some(Action::Review),
             KeyCode::Char('o') => Some(Action::ToggleRecord),
+            // In a question in parts Tab moves between parts, so a hint and a worked
+            // solution have keys of their own (and in a single question they work too).
+            KeyCode::Char('t') => Some(Action::ShowHint),
+            KeyCode::Char('s') => Some(Action::ShowSolution),
             code => edit_ctrl(code),
         };
     }
@@ -221,6 +225,22 @@ pub const KEYS: &[(&str, &str)] = &[
     ("R", "resume where you were last time"),
     ("?", "this help"),
     ("q  Ctrl-C", "quit (Esc only closes a box)"),
+];
+
+/// Keys on the Practice screen with a question in parts (outside an exam round).
+pub const PARTS_KEYS: &[(&str, &str)] = &[
+    ("Enter", "check this part (again: next question)"),
+    ("Tab ↑↓", "part (Shift+Tab: back)"),
+    ("Ctrl-T", "hint for this part"),
+    ("Ctrl-S", "solution of this part (worked)"),
+    ("PgUp PgDn", "scroll"),
+    ("Ctrl-N", "next question"),
+    ("Ctrl-G", "weakest topic next"),
+    ("Ctrl-R", "review what is due"),
+    ("Ctrl-X", "exam (timed, no hints)"),
+    ("Ctrl-L", "lesson behind this part"),
+    ("Ctrl-O", "record (shown or hidden)"),
+    ("Esc", "lessons"),
 ];
 
 /// Keys on the Practice screen (outside an exam round).

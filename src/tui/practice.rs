@@ -3,11 +3,12 @@
 //! every answer is saved to.
 
 use super::edit::{EditKey, LineEdit};
-use crate::practice::exam::{self, Ended, ExamRound};
+use crate::practice::exam::{self, Ended, ExamKind, ExamRound};
 use crate::practice::question::Misconception;
 use crate::practice::records::progress::{ExamEntry, ProgressStore, REPEATED};
 use crate::practice::records::schedule;
 use crate::practice::session::{Outcome, PracticeSession};
+use crate::practice::structured::StructuredQuestion;
 use chrono::{DateTime, Utc};
 use std::time::{Duration, Instant};
 
@@ -67,13 +68,36 @@ impl Clock {
 /// What the Practice screen opens on (chosen by `resonance practice`'s flags).
 pub use crate::practice::command::Start;
 
-/// An exam round's length and time, as chosen before it starts.
+/// An exam round's length, time and kind of questions, as chosen before it starts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct ExamSetup {
     pub questions: usize,
     pub minutes: u64,
-    /// Which of the two ↑↓ has chosen: false questions, true minutes.
-    pub on_minutes: bool,
+    /// Short questions, questions in parts, or a mix as on a paper.
+    pub kind: ExamKind,
+    /// Which of the three ↑↓ has chosen.
+    pub row: SetupRow,
+}
+
+/// The rows of the exam setup.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum SetupRow {
+    #[default]
+    Questions,
+    Minutes,
+    Kind,
+}
+
+impl SetupRow {
+    /// The row below (with `down`) or above, stopping at the ends.
+    fn step(self, down: bool) -> SetupRow {
+        match (self, down) {
+            (SetupRow::Questions, true) => SetupRow::Minutes,
+            (SetupRow::Minutes, true) | (SetupRow::Kind, _) if down => SetupRow::Kind,
+            (SetupRow::Kind, false) => SetupRow::Minutes,
+            _ => SetupRow::Questions,
+        }
+    }
 }
 
 impl Default for ExamSetup {
@@ -81,7 +105,8 @@ impl Default for ExamSetup {
         ExamSetup {
             questions: EXAM_QUESTIONS,
             minutes: EXAM_MINUTES,
-            on_minutes: false,
+            kind: ExamKind::Mixed,
+            row: SetupRow::Questions,
         }
     }
 }
@@ -121,6 +146,12 @@ pub struct Practice {
     pub store: ProgressStore,
     /// The answer line: an editor, as the value box is.
     pub input: LineEdit,
+    /// The answer boxes of a question in parts on screen, one a part, each an editor as
+    /// the answer line is; the chosen part's has the keys. Empty for a single question.
+    pub boxes: Vec<LineEdit>,
+    /// Each part's last word from the marking (in practice: its codes and feedback; in a
+    /// round only an unreadable answer is remarked on).
+    pub part_feedback: Vec<Option<Feedback>>,
     pub feedback: Option<Feedback>,
     /// Problems with the progress file (a corrupt file moved aside, a failed save …).
     pub warnings: Vec<String>,
@@ -152,6 +183,8 @@ impl Practice {
             session: PracticeSession::new(seed),
             store,
             input: LineEdit::new(),
+            boxes: Vec::new(),
+            part_feedback: Vec::new(),
             feedback: None,
             warnings,
             exam: None,
@@ -171,10 +204,81 @@ impl Practice {
     /// Opens on `start`.
     pub fn begin(&mut self, start: Start) {
         match start {
-            Start::Practice => {}
-            Start::Exam { questions, minutes } => self.start_exam_with(questions, minutes),
+            Start::Practice => self.reset_boxes(),
+            Start::Exam { questions, minutes } => {
+                self.start_exam_with(questions, minutes, ExamKind::Mixed)
+            }
             Start::Review => self.start_review(),
         }
+    }
+
+    /// The question in parts on screen (in practice or in a running round), if it is one.
+    pub fn structured_on_screen(&self) -> Option<&StructuredQuestion> {
+        if self.setup.is_some() {
+            return None;
+        }
+        match &self.exam {
+            Some(e) if e.is_running() => e.current_item().as_structured(),
+            Some(_) => None,
+            None => self.session.structured(),
+        }
+    }
+
+    /// The chosen part of the question in parts on screen.
+    pub fn focus(&self) -> usize {
+        match &self.exam {
+            Some(e) if e.is_running() => e.part(),
+            _ => self.session.part(),
+        }
+    }
+
+    /// One answer box a part for the question in parts now on screen (filled with the
+    /// answers given so far), or none for a single question.
+    pub fn reset_boxes(&mut self) {
+        let n = self.structured_on_screen().map_or(0, |s| s.parts.len());
+        let given: Vec<Option<String>> = (0..n)
+            .map(|i| match &self.exam {
+                Some(e) if e.is_running() => e.part_answer(e.position(), i).map(str::to_string),
+                _ => self.session.part_answer(i).map(str::to_string),
+            })
+            .collect();
+        self.boxes = given
+            .iter()
+            .map(|g| LineEdit::with_text(g.as_deref().unwrap_or("")))
+            .collect();
+        self.part_feedback = vec![None; n];
+    }
+
+    /// The line the keys edit: the chosen part's box, or the answer line.
+    fn line_mut(&mut self) -> &mut LineEdit {
+        let i = self.focus();
+        match self.boxes.get_mut(i) {
+            Some(b) => b,
+            None => &mut self.input,
+        }
+    }
+
+    /// The text being typed, taken out of its line (for a round marked as it stands).
+    fn pending(&mut self) -> String {
+        self.line_mut().take()
+    }
+
+    /// Tab or ↓ (`down`), Shift+Tab or ↑: the next or previous part, round the parts.
+    pub fn move_part(&mut self, down: bool) {
+        let Some(n) = self.structured_on_screen().map(|s| s.parts.len()) else {
+            return;
+        };
+        if n == 0 {
+            return;
+        }
+        let i = self.focus();
+        let to = if down { (i + 1) % n } else { (i + n - 1) % n };
+        match &mut self.exam {
+            Some(e) if e.is_running() => e.select_part(to),
+            _ => self.session.select_part(to),
+        }
+        self.feedback = None;
+        self.scroll = Scroll::Newest;
     }
 
     /// Whether an exam round is under way (started, not yet marked).
@@ -236,7 +340,7 @@ impl Practice {
     pub fn settle(&mut self) {
         self.session.settle();
         if self.in_round() {
-            let input = self.input.take();
+            let input = self.pending();
             self.end_round(Some(&input), Ended::Abandoned);
         } else {
             self.save();
@@ -248,7 +352,7 @@ impl Practice {
     pub fn tick(&mut self) {
         let now = self.clock.now();
         if self.in_round() && self.exam.as_ref().is_some_and(|e| e.is_time_up(now)) {
-            let input = self.input.take();
+            let input = self.pending();
             self.end_round(Some(&input), Ended::TimeUp);
         }
     }
@@ -275,6 +379,8 @@ impl Practice {
         let Some(exam) = &mut self.exam else { return };
         let result = exam.end(now, pending, how).clone();
         self.input.clear();
+        self.boxes.clear();
+        self.part_feedback.clear();
         self.abandon = false;
         self.sheet = Sheet::default();
         self.scroll = Scroll::Line(0);
@@ -286,6 +392,8 @@ impl Practice {
             total: u32::try_from(result.total).unwrap_or(u32::MAX),
             seconds: result.elapsed.as_secs(),
             ended: result.ended.id().to_string(),
+            marks: result.awarded,
+            out_of: result.out_of,
         });
         self.save();
     }
@@ -293,7 +401,7 @@ impl Practice {
     pub fn submit(&mut self) {
         let now = self.clock.now();
         if let Some(setup) = self.setup.take() {
-            self.start_exam_with(setup.questions, setup.minutes);
+            self.start_exam_with(setup.questions, setup.minutes, setup.kind);
             return;
         }
         if self.abandon {
@@ -301,6 +409,10 @@ impl Practice {
         }
         if self.on_sheet() {
             self.back_to_practice();
+            return;
+        }
+        if self.structured_on_screen().is_some() {
+            self.submit_part(now);
             return;
         }
         // The text stays in the line, its cursor where it was, until an answer is taken.
@@ -363,6 +475,90 @@ impl Practice {
                 self.input.clear();
                 self.next()
             }
+            // A single question is never marked part by part.
+            Outcome::Part { .. } => {}
+        }
+    }
+
+    /// Enter in a part's box: in a round the answer is taken (and the next empty box
+    /// chosen); in practice the part is marked by its scheme, its codes and feedback shown
+    /// under it, and the next part without an answer chosen.
+    fn submit_part(&mut self, now: Instant) {
+        let i = self.focus();
+        let text = self.boxes.get(i).map(LineEdit::text).unwrap_or_default();
+        if let Some(exam) = &mut self.exam {
+            match exam.answer(&text, now) {
+                Ok(()) => {
+                    let at = exam.position();
+                    if !exam.advance() {
+                        self.end_round(None, Ended::Finished);
+                        return;
+                    }
+                    if exam.position() != at {
+                        self.reset_boxes();
+                    }
+                    self.scroll = Scroll::Newest;
+                    self.note("answer taken");
+                }
+                Err(refusal) => {
+                    self.feedback = Some(Feedback::Unreadable(refusal.to_string()));
+                    self.tick();
+                }
+            }
+            return;
+        }
+        if text.trim().is_empty() {
+            if self.session.is_finished() {
+                self.next();
+            } else {
+                self.note("nothing typed in this part: Tab moves to another");
+            }
+            return;
+        }
+        match self.session.submit(&text) {
+            Outcome::Part { mark } => {
+                let all = mark.awarded == mark.marks;
+                let words = mark.feedback.clone();
+                if let Some(slot) = self.part_feedback.get_mut(i) {
+                    *slot = Some(if all {
+                        Feedback::Right(words)
+                    } else {
+                        Feedback::Wrong(words)
+                    });
+                }
+                // A later part's marks follow through from this one: mark those answered
+                // again, as they now stand.
+                if let Some(marks) = self.session.part_marks() {
+                    for (j, pm) in marks.parts.iter().enumerate().skip(i + 1) {
+                        if pm.given.is_some()
+                            && let Some(slot) = self.part_feedback.get_mut(j)
+                        {
+                            let words = pm.feedback.clone();
+                            *slot = Some(if pm.awarded == pm.marks {
+                                Feedback::Right(words)
+                            } else {
+                                Feedback::Wrong(words)
+                            });
+                        }
+                    }
+                }
+                self.feedback = None;
+                self.save();
+                let n = self.boxes.len();
+                if let Some(next) = (1..n)
+                    .map(|k| (i + k) % n)
+                    .find(|&j| self.session.part_answer(j).is_none())
+                {
+                    self.session.select_part(next);
+                }
+                self.scroll = Scroll::Newest;
+            }
+            Outcome::Unreadable { message } => {
+                if let Some(slot) = self.part_feedback.get_mut(i) {
+                    *slot = Some(Feedback::Unreadable(message));
+                }
+            }
+            _ => {}
         }
     }
 
@@ -376,7 +572,12 @@ impl Practice {
             return;
         }
         if self.session.hint().is_none() {
-            self.note("no more hints: Shift+Tab shows the worked solution");
+            let key = if self.structured_on_screen().is_some() {
+                "Ctrl-S"
+            } else {
+                "Shift+Tab"
+            };
+            self.note(&format!("no more hints: {key} shows the worked solution"));
         } else {
             // The newest hint in view.
             self.scroll = Scroll::Newest;
@@ -414,6 +615,7 @@ impl Practice {
             self.session.next_question();
             self.save();
         }
+        self.reset_boxes();
     }
 
     /// Ctrl-N: the next question (in a round: the next one, and past the last, hand it in).
@@ -428,6 +630,8 @@ impl Practice {
         if let Some(exam) = &mut self.exam {
             if !exam.next_question() {
                 self.end_round(None, Ended::Finished);
+            } else {
+                self.reset_boxes();
             }
             return;
         }
@@ -437,6 +641,7 @@ impl Practice {
             self.session.next_question();
             self.save();
         }
+        self.reset_boxes();
     }
 
     /// Ctrl-P in a round: back to the previous question.
@@ -446,6 +651,7 @@ impl Practice {
             self.scroll = Scroll::Line(0);
             self.input.clear();
             self.feedback = None;
+            self.reset_boxes();
         }
     }
 
@@ -459,6 +665,7 @@ impl Practice {
         self.session.next_on(topic);
         self.save();
         self.input.clear();
+        self.reset_boxes();
         self.scroll = Scroll::Line(0);
         let text = if start {
             format!("a first question on {}", topic.label())
@@ -495,13 +702,14 @@ impl Practice {
     fn serve_due(&mut self) {
         let now = self.clock.wall();
         let standings = self.store.standings(now);
-        let order = schedule::review_order(&standings, now, Some(self.session.current().topic));
+        let order = schedule::review_order(&standings, now, Some(self.session.item().topic()));
         self.scroll = Scroll::Line(0);
         self.input.clear();
         match order.first() {
             Some(&topic) => {
                 self.session.next_on(topic);
                 self.save();
+                self.reset_boxes();
                 let more = order.len() - 1;
                 self.note(&format!(
                     "review: {} ({} more due after this)",
@@ -533,13 +741,13 @@ impl Practice {
             return;
         }
         self.setup = Some(ExamSetup {
-            on_minutes: false,
+            row: SetupRow::Questions,
             ..self.last_setup
         });
     }
 
-    /// Starts a round of `questions` questions and `minutes` minutes at once.
-    pub fn start_exam_with(&mut self, questions: usize, minutes: u64) {
+    /// Starts a round of `questions` questions of `kind` and `minutes` minutes at once.
+    pub fn start_exam_with(&mut self, questions: usize, minutes: u64, kind: ExamKind) {
         if self.in_round() {
             return;
         }
@@ -548,7 +756,8 @@ impl Practice {
         self.last_setup = ExamSetup {
             questions,
             minutes,
-            on_minutes: false,
+            kind,
+            row: SetupRow::Questions,
         };
         self.rounds += 1;
         let seed = self
@@ -560,40 +769,47 @@ impl Practice {
         self.save();
         self.review = false;
         self.setup = None;
-        self.exam = Some(ExamRound::new(
+        self.exam = Some(ExamRound::of_kind(
             seed,
             questions,
+            kind,
             Some(Duration::from_secs(minutes * 60)),
             self.clock.now(),
         ));
         self.input.clear();
         self.feedback = None;
         self.scroll = Scroll::Line(0);
+        self.reset_boxes();
     }
 
     /// The default round, as Ctrl-X then Enter starts it.
     pub fn start_exam(&mut self) {
-        self.start_exam_with(EXAM_QUESTIONS, EXAM_MINUTES);
+        self.start_exam_with(EXAM_QUESTIONS, EXAM_MINUTES, ExamKind::Mixed);
     }
 
-    /// ←→ in the exam setup: change the chosen value (by 5 with `coarse`).
+    /// ←→ in the exam setup: change the chosen value (by 5 with `coarse`), or the kind
+    /// of questions.
     pub fn step_setup(&mut self, up: bool, coarse: bool) {
         if let Some(s) = &mut self.setup {
             let by = if coarse { 5 } else { 1 };
-            if s.on_minutes {
-                s.minutes = if up {
-                    s.minutes.saturating_add(by)
-                } else {
-                    s.minutes.saturating_sub(by)
+            match s.row {
+                SetupRow::Minutes => {
+                    s.minutes = if up {
+                        s.minutes.saturating_add(by)
+                    } else {
+                        s.minutes.saturating_sub(by)
+                    }
+                    .clamp(1, exam::MAX_MINUTES);
                 }
-                .clamp(1, exam::MAX_MINUTES);
-            } else {
-                s.questions = if up {
-                    s.questions.saturating_add(by as usize)
-                } else {
-                    s.questions.saturating_sub(by as usize)
+                SetupRow::Questions => {
+                    s.questions = if up {
+                        s.questions.saturating_add(by as usize)
+                    } else {
+                        s.questions.saturating_sub(by as usize)
+                    }
+                    .clamp(1, exam::MAX_QUESTIONS);
                 }
-                .clamp(1, exam::MAX_QUESTIONS);
+                SetupRow::Kind => s.kind = s.kind.step(up),
             }
         }
     }
@@ -631,7 +847,7 @@ impl Practice {
         if self.abandon {
             match c {
                 'y' | 'Y' => {
-                    let input = self.input.take();
+                    let input = self.pending();
                     self.end_round(Some(&input), Ended::Abandoned);
                 }
                 'n' | 'N' => self.abandon = false,
@@ -642,7 +858,7 @@ impl Practice {
         if self.setup.is_some() || self.on_sheet() {
             return true;
         }
-        self.input.apply(EditKey::Insert(c), max).is_ok()
+        self.line_mut().apply(EditKey::Insert(c), max).is_ok()
     }
 
     /// An edit of the answer line (← → Home End, Backspace Delete, Ctrl-U Ctrl-K Ctrl-W);
@@ -652,14 +868,14 @@ impl Practice {
             return;
         }
         // Only a character can fill the line, and `typed` takes those.
-        let _ = self.input.apply(key, usize::MAX);
+        let _ = self.line_mut().apply(key, usize::MAX);
     }
 
     /// ↑↓ (by one) and PgUp PgDn (by `page`): on the mark sheet they choose a question,
     /// in the exam setup ↑↓ choose between its two values; elsewhere they scroll.
     pub fn scroll_by(&mut self, down: bool, page: u16, room: Room) {
         if let Some(s) = &mut self.setup {
-            s.on_minutes = down;
+            s.row = s.row.step(down);
             return;
         }
         if self.on_sheet() && !self.sheet.open {

@@ -95,6 +95,11 @@ pub enum Action {
     OpenPractice,
     Hint,
     RevealSolution,
+    /// Ctrl-T: a hint (of the chosen part, in a question in parts, where Tab moves
+    /// between parts).
+    ShowHint,
+    /// Ctrl-S: the worked solution (of the chosen part).
+    ShowSolution,
     NextQuestion,
     WeakestTopic,
     StartExam,
@@ -665,8 +670,19 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
         }
         Action::Type(_) => {}
         Action::Submit => p.submit(),
-        Action::Hint => p.hint(),
-        Action::RevealSolution => p.reveal(),
+        // In a question in parts Tab and Shift+Tab, ↑ and ↓ move between its parts.
+        Action::Hint | Action::ScrollDown | Action::SelectNext
+            if p.structured_on_screen().is_some() && !p.abandon =>
+        {
+            p.move_part(true)
+        }
+        Action::RevealSolution | Action::ScrollUp | Action::SelectPrev
+            if p.structured_on_screen().is_some() && !p.abandon =>
+        {
+            p.move_part(false)
+        }
+        Action::Hint | Action::ShowHint => p.hint(),
+        Action::RevealSolution | Action::ShowSolution => p.reveal(),
         Action::NextQuestion => p.next(),
         Action::PrevQuestion => p.previous(),
         Action::WeakestTopic => p.weakest(),

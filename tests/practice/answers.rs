@@ -1341,9 +1341,9 @@ fn regime_from_solution_reads_the_case_off_the_shape_of_the_solution() {
 /// Questions of every topic from many seeds.
 fn many() -> Vec<Question> {
     let mut out: Vec<Question> = (0..12)
-        .flat_map(|s| questions(s, 2 * Topic::ALL.len()))
+        .flat_map(|s| questions(s, 2 * Topic::SINGLE.len()))
         .collect();
-    for t in Topic::ALL {
+    for t in Topic::SINGLE {
         out.extend((0..40).map(|i| question_on(t, &mut Rng::for_item(0xBEEF, i))));
     }
     out
@@ -1412,7 +1412,7 @@ fn wings_are_realistic() {
 
 #[test]
 fn none_is_the_answer_to_at_most_a_quarter_of_any_topic() {
-    for t in Topic::ALL {
+    for t in Topic::SINGLE {
         let qs: Vec<Question> = (0..200)
             .map(|i| question_on(t, &mut Rng::for_item(0x0D0E, i)))
             .collect();
@@ -1505,7 +1505,7 @@ fn every_trap_is_more_than_two_percent_from_the_answer() {
 
 #[test]
 fn every_topic_is_asked_in_at_least_three_ways() {
-    for t in Topic::ALL {
+    for t in Topic::SINGLE {
         let mut asks = std::collections::BTreeSet::new();
         for i in 0..60 {
             let q = question_on(t, &mut Rng::for_item(0xF00D, i));
@@ -1756,7 +1756,11 @@ fn topics_have_distinct_ids_labels_and_lessons_that_exist() {
             t.lesson_id()
         );
     }
-    assert_eq!(ids.len(), 26);
+    assert_eq!(ids.len(), 34);
+    assert_eq!(
+        Topic::SINGLE.len() + Topic::STRUCTURED.len(),
+        Topic::ALL.len()
+    );
 }
 
 /// Worked by hand: ω0² = k/m a whole number and p = b/(2m) a short decimal, except where

@@ -207,7 +207,7 @@ fn typed(q: &Question, digits: usize, scale: f64) -> String {
 
 fn all_questions() -> Vec<Question> {
     let mut out: Vec<Question> = (0..10).flat_map(|s| questions(s, 40)).collect();
-    for t in Topic::ALL {
+    for t in Topic::SINGLE {
         out.extend((0..20).map(|i| question_on(t, &mut Rng::for_item(99, i))));
     }
     // Answers that are functions of t are marked on samples, not by this parser's values.
@@ -621,8 +621,9 @@ fn near_misses_are_close_and_further_off_is_wrong() {
 #[test]
 fn a_first_close_answer_is_not_counted_wrong() {
     use resonance::practice::{Outcome, PracticeSession};
-    // Seed 1 opens on a period question: one number.
+    // Seed 1's single questions open on a period question: one number.
     let mut s = PracticeSession::new(1);
+    s.set_question(resonance::practice::question_at(1, 0));
     let off = |q: &Question, f: f64| match &q.answer {
         Answer::Numbers(v) => v
             .iter()
@@ -651,6 +652,7 @@ fn a_first_close_answer_is_not_counted_wrong() {
     assert_eq!(s.score().right_first_time, 1);
 
     s.next_question();
+    s.set_question(resonance::practice::question_at(1, 1));
     let q = s.current().clone();
     if matches!(q.answer, Answer::Numbers(_)) {
         assert!(matches!(
@@ -995,8 +997,8 @@ proptest! {
 
     /// Whatever the generator prints as the answer is marked right, for every topic.
     #[test]
-    fn the_printed_answer_is_marked_right(topic in 0..Topic::ALL.len(), i in 0u64..100_000) {
-        let t = Topic::ALL[topic];
+    fn the_printed_answer_is_marked_right(topic in 0..Topic::SINGLE.len(), i in 0u64..100_000) {
+        let t = Topic::SINGLE[topic];
         let q = question_on(t, &mut Rng::for_item(0xA5_5E55, i));
         let text = q.answer_text();
         match q.check(&text) {

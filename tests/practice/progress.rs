@@ -27,6 +27,7 @@ fn records(topic: Topic, attempts: u32, right: u32, hints: u32) -> Records {
         attempts,
         right_first_time: right,
         hints_used: hints,
+        ..Default::default()
     };
     r
 }
@@ -243,7 +244,8 @@ fn two_tutors_open_at_once_lose_nothing() {
         TopicRecord {
             attempts: 6,
             right_first_time: 4,
-            hints_used: 1
+            hints_used: 1,
+            ..Default::default()
         }
     );
     assert_eq!(disk.topics["phase"].hints_used, 2);
@@ -543,6 +545,8 @@ fn the_schedule_and_exam_rounds_survive_a_restart_and_two_tutors_merge() {
         total: 5,
         seconds: 600,
         ended: "finished".into(),
+        marks: 0,
+        out_of: 0,
     });
     b.review(Topic::Roots, Grade::RightFirstTime, day(2));
     b.review(Topic::Phase, Grade::RightFirstTime, day(2));
@@ -552,6 +556,8 @@ fn the_schedule_and_exam_rounds_survive_a_restart_and_two_tutors_merge() {
         total: 5,
         seconds: 300,
         ended: "time_up".into(),
+        marks: 0,
+        out_of: 0,
     });
     a.save().unwrap();
     b.save().unwrap();

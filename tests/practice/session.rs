@@ -1,9 +1,10 @@
 //! The practice session and the exam round, as the Practice screen will drive them.
 
 use resonance::model::Params;
+use resonance::practice::exam::ExamKind;
 use resonance::practice::{
-    ExamRefusal, ExamRound, Outcome, PracticeSession, Question, Records, Topic, TopicRecord, build,
-    questions,
+    ExamRefusal, ExamRound, Item, Outcome, PracticeSession, Question, Records, Topic, TopicRecord,
+    build, items, question_at,
 };
 use std::time::{Duration, Instant};
 
@@ -44,15 +45,23 @@ fn wrong_answer(q: &Question) -> String {
 
 #[test]
 fn the_session_asks_the_same_questions_as_the_json_set() {
-    let set = questions(77, 12);
+    let set = items(77, 12);
     let mut s = PracticeSession::new(77);
     assert_eq!(s.seed(), 77);
-    for (i, q) in set.iter().enumerate() {
+    for (i, item) in set.iter().enumerate() {
         assert_eq!(s.number(), i as u64 + 1);
-        assert_eq!(s.current(), q);
+        assert_eq!(s.item(), item);
+        // The question answered now: the single one, or a question in parts' first part.
+        let first = match item {
+            Item::Single(q) => q,
+            Item::Structured(st) => &st.parts[0].question,
+        };
+        assert_eq!(s.current(), first);
         s.next_question();
     }
-    assert_ne!(PracticeSession::new(78).current(), &set[0]);
+    assert!(set.iter().any(|i| matches!(i, Item::Structured(_))));
+    assert!(set.iter().any(|i| matches!(i, Item::Single(_))));
+    assert_ne!(PracticeSession::new(78).item(), &set[0]);
 }
 
 #[test]
@@ -78,7 +87,8 @@ fn right_first_time_is_counted_once() {
         TopicRecord {
             attempts: 1,
             right_first_time: 1,
-            hints_used: 0
+            hints_used: 0,
+            ..Default::default()
         }
     );
     assert_eq!(
@@ -90,6 +100,7 @@ fn right_first_time_is_counted_once() {
 #[test]
 fn a_wrong_answer_then_a_right_one_is_not_right_first_time() {
     let mut s = PracticeSession::new(2);
+    s.set_question(question_at(2, 0));
     let topic = s.current().topic;
     assert_eq!(s.solution(), None);
     let wrong = wrong_answer(s.current());
@@ -117,6 +128,7 @@ fn a_wrong_answer_then_a_right_one_is_not_right_first_time() {
 #[test]
 fn unreadable_input_is_not_an_attempt() {
     let mut s = PracticeSession::new(3);
+    s.set_question(question_at(3, 0));
     let topic = s.current().topic;
     match s.submit("banana") {
         Outcome::Unreadable { message } => {
@@ -217,12 +229,14 @@ fn the_weakest_topic_is_suggested_and_practised() {
             attempts: 4,
             right_first_time: 4,
             hints_used: 0,
+            ..Default::default()
         };
     }
     *history.entry(Topic::Phase) = TopicRecord {
         attempts: 4,
         right_first_time: 1,
         hints_used: 2,
+        ..Default::default()
     };
     let mut s = PracticeSession::new(7);
     assert_eq!(s.suggestion(&history), Topic::Phase);
@@ -234,6 +248,7 @@ fn the_weakest_topic_is_suggested_and_practised() {
         attempts: 4,
         right_first_time: 3,
         hints_used: 0,
+        ..Default::default()
     };
     assert_eq!(partial.weakest(), Topic::Roots);
     // Hints count against a topic.
@@ -243,6 +258,7 @@ fn the_weakest_topic_is_suggested_and_practised() {
             attempts: 2,
             right_first_time: 2,
             hints_used: 0,
+            ..Default::default()
         };
     }
     hinted.entry(Topic::Amplitude).hints_used = 3;
@@ -252,9 +268,9 @@ fn the_weakest_topic_is_suggested_and_practised() {
 #[test]
 fn an_exam_round_is_marked_at_the_end() {
     let t0 = Instant::now();
-    let mut exam = ExamRound::new(14, 5, Some(Duration::from_secs(600)), t0);
+    let mut exam = ExamRound::of_kind(14, 5, ExamKind::Short, Some(Duration::from_secs(600)), t0);
     assert_eq!(exam.len(), 5);
-    let topics: Vec<Topic> = exam.questions().iter().map(|q| q.topic).collect();
+    let topics: Vec<Topic> = exam.items().iter().map(|q| q.topic()).collect();
     let mut distinct = topics.clone();
     distinct.sort();
     distinct.dedup();
@@ -282,7 +298,8 @@ fn an_exam_round_is_marked_at_the_end() {
     let correct: Vec<bool> = result.marks.iter().map(|m| m.correct).collect();
     assert_eq!(correct, [true, false, true, false, true]);
     assert_eq!(result.marks[3].feedback, "Not answered.");
-    assert_eq!(result.summary(), "3/5 (60%) in 2:05");
+    // Each short question is worth 2 marks (M1 A1).
+    assert_eq!(result.summary(), "6/10 marks (60%) in 2:05");
     assert_eq!(exam.answer("1", t0), Err(ExamRefusal::Marked));
     let records = exam.take_unsaved();
     let total: u32 = records.all().iter().map(|(_, r)| r.attempts).sum();
@@ -294,7 +311,7 @@ fn an_exam_round_is_marked_at_the_end() {
 #[test]
 fn when_time_runs_out_answers_are_refused_and_the_round_is_marked() {
     let t0 = Instant::now();
-    let mut exam = ExamRound::new(12, 3, Some(Duration::from_secs(60)), t0);
+    let mut exam = ExamRound::of_kind(12, 3, ExamKind::Short, Some(Duration::from_secs(60)), t0);
     let q = exam.current().clone();
     exam.answer(&right_answer(&q), t0 + Duration::from_secs(30))
         .unwrap();
@@ -332,9 +349,11 @@ fn an_exam_round_never_asks_two_of_one_topic_in_a_row() {
         first.dedup();
         assert_eq!(first.len(), Topic::ALL.len());
     }
-    let round = ExamRound::new(3, 12, None, Instant::now());
-    for pair in round.questions().windows(2) {
-        assert_ne!(pair[0].topic, pair[1].topic);
+    for kind in ExamKind::ALL {
+        let round = ExamRound::of_kind(3, 12, kind, None, Instant::now());
+        for pair in round.items().windows(2) {
+            assert_ne!(pair[0].topic(), pair[1].topic(), "{kind:?}");
+        }
     }
 }
 

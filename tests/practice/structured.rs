@@ -862,3 +862,304 @@ fn there_are_forty_hand_marked_transcripts_or_more() {
         .count();
     assert!(ft >= 15, "{ft}");
 }
+
+// ---- A question in parts in a practice session, in an exam round, in the records ----
+
+use resonance::practice::exam::{ExamKind, ExamRound};
+use resonance::practice::records::schedule::{self, Grade};
+use resonance::practice::{Item, Outcome, PracticeSession};
+use std::time::{Duration, Instant};
+
+fn session_on(q: StructuredQuestion) -> PracticeSession {
+    let mut s = PracticeSession::new(1);
+    s.set_item(Item::Structured(q));
+    s
+}
+
+#[test]
+fn in_practice_each_part_is_marked_on_enter_with_its_codes_and_the_marks_are_recorded() {
+    let q = airplane_trial();
+    let total = q.marks();
+    let mut s = session_on(q);
+    let answers = TRIAL_IVP[1].answers; // ω0 for ω_d, carried through
+    for (i, a) in answers.iter().enumerate() {
+        s.select_part(i);
+        match s.submit(a) {
+            Outcome::Part { mark } => {
+                assert_eq!(mark.codes_line(), TRIAL_IVP[1].codes[i], "({})", mark.label);
+            }
+            other => panic!("{other:?}"),
+        }
+        // Nothing is counted until every part has an answer.
+        if i + 1 < answers.len() {
+            assert_eq!(s.records().get(Topic::PaperTrialIvp).attempts, 0);
+        }
+    }
+    assert!(s.is_finished());
+    let r = s.records().get(Topic::PaperTrialIvp);
+    assert_eq!((r.attempts, r.marks, r.marks_out_of), (1, 10, total));
+    assert_eq!(r.right_first_time, 0);
+    assert_eq!(
+        s.score().summary(),
+        "0/1 right first time, 0 solved, 0 hints, 10/12 marks"
+    );
+    // Graded by the share of its marks: 10/12 is recalled well.
+    assert_eq!(
+        s.take_grades(),
+        vec![(Topic::PaperTrialIvp, Grade::of_marks(10, 12, false))]
+    );
+    // The misconception the marking named in (a) is handed on once.
+    assert_eq!(
+        s.take_misconceptions(),
+        vec![resonance::practice::Misconception::NaturalForDamped]
+    );
+}
+
+#[test]
+fn a_part_answered_again_is_re_marked_but_the_record_keeps_the_first_answers() {
+    let mut s = session_on(airplane_erf());
+    s.select_part(0);
+    assert!(matches!(s.submit("13 + 4i"), Outcome::Part { .. }));
+    // (b) on their p(iω): follow-through.
+    s.select_part(1);
+    let Outcome::Part { mark } = s.submit("0.1405 - 0.04324i") else {
+        panic!("a part")
+    };
+    assert_eq!((mark.codes_line().as_str(), mark.ft), ("M1 A1ft", true));
+    assert!(
+        mark.feedback.contains("Follow-through from your (a)"),
+        "{}",
+        mark.feedback
+    );
+    // (a) put right: (b) no longer follows from it, so it is marked on the key alone.
+    s.select_part(0);
+    let Outcome::Part { mark } = s.submit("5 + 4i") else {
+        panic!("a part")
+    };
+    assert_eq!(mark.codes_line(), "M1 A1");
+    let now = s.part_marks().expect("in parts");
+    assert_eq!(now.parts[1].codes_line(), "M0 A0");
+    assert!(!now.parts[1].ft);
+    for (i, a) in ["0.3123cos(2t - 0.6747)", "0.106", "2.583"]
+        .iter()
+        .enumerate()
+    {
+        s.select_part(i + 2);
+        s.submit(a);
+    }
+    // The record counts the first answers: (a) M1 A0, (b) M1 A1ft, the rest right.
+    assert_eq!(s.records().get(Topic::PaperErf).marks, 9);
+    // Unreadable input to a part is not counted and names the form.
+    s.select_part(3);
+    match s.submit("banana") {
+        Outcome::Unreadable { message } => assert!(!message.is_empty()),
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn hints_and_worked_solutions_are_per_part() {
+    let q = airplane_trial();
+    let hint_b = q.parts[1].question.hints[0].clone();
+    let solution_c = q.parts[2].question.solution.clone();
+    let mut s = session_on(q);
+    s.select_part(1);
+    assert_eq!(s.hint(), Some(hint_b.as_str()));
+    assert_eq!(s.hints_shown().len(), 1);
+    s.select_part(0);
+    assert!(s.hints_shown().is_empty(), "each part its own hints");
+    assert_eq!(s.solution(), None);
+    s.select_part(2);
+    assert_eq!(s.reveal(), solution_c);
+    assert_eq!(s.solution(), Some(solution_c.as_str()));
+    assert_eq!(s.score().hints_used, 1);
+    // Moving on counts what was done: nothing answered, (c) given up.
+    s.next_question();
+    let r = s.records().get(Topic::PaperTrialIvp);
+    assert_eq!(
+        (r.attempts, r.marks, r.marks_out_of, r.hints_used),
+        (1, 0, 12, 1)
+    );
+}
+
+#[test]
+fn an_exam_round_marks_nothing_until_the_end_and_scores_in_marks() {
+    let t0 = Instant::now();
+    let q = airplane_trial();
+    let single = resonance::practice::question_at(4, 0);
+    let mut exam = ExamRound::from_items(
+        4,
+        vec![Item::Single(single.clone()), Item::Structured(q)],
+        Some(Duration::from_secs(900)),
+        t0,
+    )
+    .expect("a round");
+    exam.answer(&single.answer_text(), t0).expect("taken");
+    assert!(exam.advance());
+    assert_eq!((exam.position(), exam.part()), (1, 0));
+    for a in TRIAL_IVP[1].answers {
+        exam.answer(a, t0).expect("taken as typed");
+        exam.advance();
+    }
+    // A unit of the wrong kind is taken as typed; only unreadable text is refused.
+    exam.select_part(4);
+    assert!(exam.answer("fast", t0).is_err());
+    exam.answer("0.3123, 2", t0).expect("taken");
+    assert!(exam.result().is_none());
+    let result = exam.finish(t0 + Duration::from_secs(600)).clone();
+    assert_eq!((result.awarded, result.out_of), (2 + 10, 2 + 12));
+    assert_eq!(result.summary(), "12/14 marks (86%) in 10:00");
+    let parts = result.marks[1].parts.as_ref().expect("in parts");
+    let codes: Vec<String> = parts.parts.iter().map(|p| p.codes_line()).collect();
+    assert_eq!(codes, TRIAL_IVP[1].codes);
+    let r = exam.take_unsaved().get(Topic::PaperTrialIvp);
+    assert_eq!((r.attempts, r.marks, r.marks_out_of), (1, 10, 12));
+}
+
+#[test]
+fn a_mixed_round_sets_short_questions_then_questions_in_parts() {
+    let t0 = Instant::now();
+    for seed in 0..6 {
+        let round = ExamRound::of_kind(seed, 6, ExamKind::Mixed, None, t0);
+        let kinds: Vec<bool> = round
+            .items()
+            .iter()
+            .map(|i| matches!(i, Item::Structured(_)))
+            .collect();
+        assert_eq!(
+            kinds,
+            [false, false, false, false, true, true],
+            "seed {seed}"
+        );
+        let only = ExamRound::of_kind(seed, 4, ExamKind::Structured, None, t0);
+        assert!(
+            only.items()
+                .iter()
+                .all(|i| matches!(i, Item::Structured(_)))
+        );
+        let short = ExamRound::of_kind(seed, 4, ExamKind::Short, None, t0);
+        assert!(short.items().iter().all(|i| matches!(i, Item::Single(_))));
+    }
+}
+
+#[test]
+fn the_review_grades_a_question_in_parts_by_the_share_of_its_marks() {
+    let t0 = chrono::Utc::now();
+    let after = |g: Grade| schedule::review(None, g, t0).due - t0;
+    // Most marks are recalled as a right answer is; half as one after help; few as wrong.
+    assert_eq!(
+        after(Grade::of_marks(11, 12, false)),
+        after(Grade::RightFirstTime)
+    );
+    assert_eq!(
+        after(Grade::of_marks(6, 12, false)),
+        after(Grade::RightAfterHelp)
+    );
+    assert_eq!(
+        after(Grade::of_marks(11, 12, true)),
+        after(Grade::RightAfterHelp)
+    );
+    assert_eq!(after(Grade::of_marks(2, 12, false)), after(Grade::Wrong));
+    assert!(after(Grade::of_marks(11, 12, false)) > after(Grade::of_marks(2, 12, false)));
+}
+
+#[test]
+fn mastery_of_a_topic_in_parts_follows_its_marks() {
+    use resonance::practice::TopicRecord;
+    let record = |marks, out_of| TopicRecord {
+        attempts: 2,
+        marks,
+        marks_out_of: out_of,
+        ..Default::default()
+    };
+    // Two questions of 12 marks: 22 gained stands well above 8, though neither pair
+    // had a question with every mark.
+    assert!(record(22, 24).mastery() > 0.8);
+    assert!(record(8, 24).mastery() < 0.4);
+    assert!(record(22, 24).mastery() > record(8, 24).mastery());
+}
+
+// ---- Properties: every key right, no answer panics ----
+
+use proptest::prelude::*;
+
+/// Answers built from pieces a student might type, keys cut and spliced among them.
+fn scrawl() -> impl Strategy<Value = String> {
+    let piece = prop_oneof![
+        Just("e^(-t)".to_string()),
+        Just("(A cos(3t) + B sin(3t))".to_string()),
+        Just("t sin(2t)".to_string()),
+        Just(" + ".to_string()),
+        Just(" - ".to_string()),
+        Just("0.35".to_string()),
+        Just("1e308".to_string()),
+        Just("-0".to_string()),
+        Just("i".to_string()),
+        Just(", ".to_string()),
+        Just("under".to_string()),
+        Just("A".to_string()),
+        Just("c1".to_string()),
+        Just("/0".to_string()),
+        Just("sqrt(-1)".to_string()),
+        Just("ln(0)".to_string()),
+        Just("3a)".to_string()),
+        "[ -~]{0,12}",
+    ];
+    prop::collection::vec(piece, 0..6).prop_map(|v| v.concat())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// Whatever wing a template draws, each part's key, typed, earns every mark, with no
+    /// follow-through needed.
+    #[test]
+    fn every_part_s_key_is_marked_right(topic in 0..Topic::STRUCTURED.len(), i in 0u64..1_000_000) {
+        let t = Topic::STRUCTURED[topic];
+        let q = structured_on(t, &mut Rng::for_item(0x9A9E5, i)).expect("a template");
+        let keys: Vec<String> = q.parts.iter().map(|p| p.key_typed()).collect();
+        let answers: Vec<Option<&str>> = keys.iter().map(|k| Some(k.as_str())).collect();
+        let m = q.mark(&answers);
+        for p in &m.parts {
+            prop_assert_eq!(p.awarded, p.marks, "{} ({}): {}\n{}", t.id(), p.label, p.feedback, q.stem);
+            prop_assert!(!p.ft);
+        }
+    }
+
+    /// No answer, to any part, panics; marks never exceed a part's, and no A or dM mark
+    /// is given without the mark it needs.
+    #[test]
+    fn no_answer_panics_and_no_a_mark_comes_without_its_m(
+        topic in 0..Topic::STRUCTURED.len(),
+        i in 0u64..1_000_000,
+        typed in prop::collection::vec(scrawl(), 6),
+        keep in prop::collection::vec(any::<bool>(), 6),
+    ) {
+        let t = Topic::STRUCTURED[topic];
+        let q = structured_on(t, &mut Rng::for_item(0xBAD, i)).expect("a template");
+        // Some parts keep their key, so later parts follow through from wrong ones.
+        let answers: Vec<String> = q
+            .parts
+            .iter()
+            .enumerate()
+            .map(|(k, p)| if keep[k] { p.key_typed() } else { typed[k].clone() })
+            .collect();
+        let given: Vec<Option<&str>> = answers.iter().map(|a| Some(a.as_str())).collect();
+        let m = q.mark(&given);
+        prop_assert!(m.awarded <= m.marks);
+        for (p, part) in m.parts.iter().zip(&q.parts) {
+            prop_assert!(p.awarded <= p.marks);
+            prop_assert_eq!(p.codes.len(), part.scheme.len());
+            for (c, s) in p.codes.iter().zip(&part.scheme) {
+                if c.earned && let Some(j) = s.needs {
+                    prop_assert!(p.codes[j].earned, "{}: {} without its M", t.id(), c.code);
+                }
+            }
+            prop_assert!(!p.feedback.is_empty());
+        }
+        for (k, a) in answers.iter().enumerate() {
+            let _ = q.readable(k, a);
+            let _ = q.read_part(k, a);
+        }
+    }
+}

@@ -6,6 +6,7 @@ use ratatui::backend::TestBackend;
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use resonance::lessons;
 use resonance::model::Params;
+use resonance::practice::exam::ExamKind;
 use resonance::tui::input::action_for;
 use resonance::tui::{Action, App, Look, Mode, update};
 
@@ -16,9 +17,14 @@ fn app() -> App {
         0,
         Look::default(),
     );
-    // A fixed seed and no file: the same questions every run, nothing written. (Seed 19
-    // opens on a roots question, and its exam round asks for numbers and words.)
+    // A fixed seed and no file: the same questions every run, nothing written. Seed 19's
+    // single questions open on a roots question (set here in place of its set's first
+    // item), and its exam round of short questions asks for numbers and words.
     app.open_practice(19, true);
+    let p = app.practice.as_mut().unwrap();
+    p.session
+        .set_question(resonance::practice::question_at(19, 0));
+    p.reset_boxes();
     app
 }
 
@@ -51,10 +57,17 @@ fn screen(app: &App) -> String {
 }
 
 /// Ctrl-X opens the round's setup; Enter starts it with the length and time shown.
+/// A round of short questions, chosen in the setup: the third row, one step left of the
+/// mix.
 fn start_exam(app: &mut App) {
     key(app, KeyCode::Char('x'), KeyModifiers::CONTROL);
     let s = screen(app);
     assert!(s.contains("Questions") && s.contains("Minutes"), "{s}");
+    assert!(s.contains("a mix, as on a paper"), "the default: {s}");
+    key(app, KeyCode::Down, KeyModifiers::NONE);
+    key(app, KeyCode::Down, KeyModifiers::NONE);
+    key(app, KeyCode::Left, KeyModifiers::NONE);
+    assert!(screen(app).contains("short questions"), "{}", screen(app));
     key(app, KeyCode::Enter, KeyModifiers::NONE);
     assert!(app.practice.as_ref().unwrap().in_round());
 }
@@ -218,7 +231,7 @@ fn an_exam_round_takes_answers_without_hints_and_marks_at_the_end() {
         key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
     }
     let s = screen(&a);
-    assert!(s.contains("Exam round marked: 5/5"), "{s}");
+    assert!(s.contains("Exam round marked: 10/10 marks"), "{s}");
     // Enter, as the screen says, goes back to practice with hints.
     key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
     assert!(a.practice.as_ref().unwrap().exam.is_none());
@@ -232,7 +245,7 @@ fn skipping_past_the_last_exam_question_hands_the_round_in() {
         update(&mut a, Action::NextQuestion);
     }
     let s = screen(&a);
-    assert!(s.contains("Exam round marked: 0/5"), "{s}");
+    assert!(s.contains("Exam round marked: 0/10 marks"), "{s}");
     assert!(s.contains("No answer"), "{s}");
 }
 
@@ -377,7 +390,7 @@ fn current_exam_question(app: &App) -> resonance::practice::Question {
 #[test]
 fn the_clock_shows_each_second_and_asks_to_be_woken_for_the_next() {
     let mut a = clocked();
-    practice_mut(&mut a).start_exam_with(3, 1);
+    practice_mut(&mut a).start_exam_with(3, 1, ExamKind::Short);
     assert!(title(&a).contains("1:00 left"), "{}", title(&a));
     let mut seen = vec![title(&a)];
     for _ in 0..3 {
@@ -403,7 +416,7 @@ fn the_clock_shows_each_second_and_asks_to_be_woken_for_the_next() {
 #[test]
 fn at_zero_the_round_ends_by_itself_and_the_typed_answer_is_marked() {
     let mut a = clocked();
-    practice_mut(&mut a).start_exam_with(3, 1);
+    practice_mut(&mut a).start_exam_with(3, 1, ExamKind::Short);
     wait(&mut a, 55);
     let s = screen(&a);
     assert!(s.contains("0:05 left"), "{s}");
@@ -428,9 +441,9 @@ fn at_zero_the_round_ends_by_itself_and_the_typed_answer_is_marked() {
     assert_eq!(result.right, 1);
     assert_eq!(a.wake_at(), None, "no more waking once it is marked");
     let s = screen(&a);
-    assert!(s.contains("1/3 (33%) in 1:00, time ran out"), "{s}");
+    assert!(s.contains("2/6 marks (33%) in 1:00, time ran out"), "{s}");
     // The score is in the title bar and the record.
-    assert!(title(&a).contains("exam 1/3"), "{}", title(&a));
+    assert!(title(&a).contains("exam 2/6 marks"), "{}", title(&a));
     assert_eq!(practice(&a).store.exams().len(), 1);
     let attempts: u32 = practice(&a)
         .store
@@ -445,7 +458,7 @@ fn at_zero_the_round_ends_by_itself_and_the_typed_answer_is_marked() {
 #[test]
 fn a_key_pressed_after_zero_finds_the_round_marked_with_what_was_typed() {
     let mut a = clocked();
-    practice_mut(&mut a).start_exam_with(2, 1);
+    practice_mut(&mut a).start_exam_with(2, 1, ExamKind::Short);
     typed(&mut a, "12");
     // The clock passes 0:00 and the next event is a key, not a wake-up.
     practice_mut(&mut a).clock.advance(Duration::from_secs(61));
@@ -473,7 +486,7 @@ fn ctrl_x_during_a_round_is_refused_and_the_clock_goes_on() {
     assert!(s.contains("cannot be restarted"), "{s}");
     assert!(practice(&a).setup.is_none(), "no new round to set up");
     let round = practice(&a).exam.as_ref().unwrap();
-    assert_eq!(round.questions()[0], first, "the same round");
+    assert_eq!(round.items()[0].as_single(), Some(&first), "the same round");
     assert_eq!(round.position(), 1);
     assert!(title(&a).contains("14:30 left"), "{}", title(&a));
 }
@@ -555,7 +568,10 @@ fn the_mark_sheet_shows_each_answer_and_its_worked_solution_one_key_away() {
         key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
     }
     let s = screen(&a);
-    assert!(s.contains("Exam round marked: 1/5 (20%) in 3:20"), "{s}");
+    assert!(
+        s.contains("Exam round marked: 2/10 marks (20%) in 3:20"),
+        "{s}"
+    );
     assert!(s.contains(&format!("You gave {wrong}")), "{s}");
     assert!(s.contains("No answer"), "{s}");
     snap!("exam_mark_sheet", s);
@@ -568,7 +584,10 @@ fn the_mark_sheet_shows_each_answer_and_its_worked_solution_one_key_away() {
         "{s}"
     );
     assert!(s.contains(&format!("Wrong: you gave {wrong}")), "{s}");
-    let second = practice(&a).exam.as_ref().unwrap().questions()[1].clone();
+    let second = practice(&a).exam.as_ref().unwrap().items()[1]
+        .as_single()
+        .cloned()
+        .unwrap();
     let first_line = second.solution.lines().next().unwrap();
     assert!(
         s.contains(&first_line.chars().take(30).collect::<String>()),
@@ -586,7 +605,7 @@ fn the_mark_sheet_shows_each_answer_and_its_worked_solution_one_key_away() {
         &before,
         "question 1 was never touched: not skipped"
     );
-    assert!(title(&a).contains("exam 1/5"), "{}", title(&a));
+    assert!(title(&a).contains("exam 2/10 marks"), "{}", title(&a));
 }
 
 /// Worked solutions longer than the box scroll, with no line left out, and the verdict
@@ -594,8 +613,12 @@ fn the_mark_sheet_shows_each_answer_and_its_worked_solution_one_key_away() {
 #[test]
 fn a_long_worked_solution_scrolls_and_the_verdict_stays_in_view() {
     let mut a = app();
-    // A question whose hints and solution overflow the box at 80×24.
+    // A single question whose hints and solution overflow the box at 80×24.
     for _ in 0..40 {
+        if practice(&a).session.structured().is_some() {
+            key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+            continue;
+        }
         for _ in 0..3 {
             key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
         }

@@ -206,6 +206,19 @@ impl StructuredQuestion {
         }
     }
 
+    /// Whether `input` can be read at all as an answer to part `i` (as an exam round
+    /// takes answers: no feedback on its form or units until the round is marked).
+    pub fn readable(&self, i: usize, input: &str) -> bool {
+        let Some(part) = self.parts.get(i) else {
+            return false;
+        };
+        match (&part.rule, &part.question.answer) {
+            (Rule::CaseWithReason { .. }, _) => reason_and_case(input).is_ok(),
+            (_, Answer::Expression(_)) => answer::read(input, Form::Function).is_ok(),
+            _ => answer::read(input, Form::Values).is_ok(),
+        }
+    }
+
     /// Marks every part: `answers[i]` answers part i (None or blank: not answered).
     pub fn mark(&self, answers: &[Option<&str>]) -> StructuredMark {
         let ctx = Context {

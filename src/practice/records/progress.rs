@@ -165,6 +165,12 @@ pub struct ExamEntry {
     /// `finished`, `time_up` or `abandoned`.
     #[serde(default)]
     pub ended: String,
+    /// Marks gained and available (a single question is worth 2); 0 in rounds marked
+    /// before rounds were scored in marks.
+    #[serde(default)]
+    pub marks: u32,
+    #[serde(default)]
+    pub out_of: u32,
 }
 
 /// Where the student left off.
@@ -907,6 +913,8 @@ fn merge(disk: &ProgressData, base: &ProgressData, ours: &ProgressData) -> Progr
             attempts: now.attempts.saturating_sub(before.attempts),
             right_first_time: now.right_first_time.saturating_sub(before.right_first_time),
             hints_used: now.hints_used.saturating_sub(before.hints_used),
+            marks: now.marks.saturating_sub(before.marks),
+            marks_out_of: now.marks_out_of.saturating_sub(before.marks_out_of),
         };
         if !delta.is_empty() {
             out.topics.entry(id.clone()).or_default().add(&delta);
@@ -1234,6 +1242,7 @@ mod tests {
             attempts: a,
             right_first_time: r,
             hints_used: h,
+            ..Default::default()
         };
         let mut base = ProgressData::default();
         base.topics.insert("roots".into(), rec(2, 1, 0));

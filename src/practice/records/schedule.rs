@@ -34,14 +34,53 @@ pub enum Grade {
     Close,
     /// Wrong, unanswered or given up.
     Wrong,
+    /// A question in parts, graded by the fraction of its marks gained (`helped`: after
+    /// hints or worked solutions).
+    Marks {
+        gained: u32,
+        out_of: u32,
+        helped: bool,
+    },
 }
 
+/// A question in parts with at least this share of its marks is recalled well (Good);
+/// with at least [`HARD_SHARE`], with effort (Hard); with less, not (Again).
+pub const GOOD_SHARE: f64 = 0.8;
+pub const HARD_SHARE: f64 = 0.5;
+
 impl Grade {
+    /// A question in parts' grade from its marks.
+    pub fn of_marks(gained: u32, out_of: u32, helped: bool) -> Grade {
+        Grade::Marks {
+            gained: gained.min(out_of),
+            out_of,
+            helped,
+        }
+    }
+
     fn rating(self) -> Rating {
         match self {
             Grade::RightFirstTime => Rating::Good,
             Grade::RightAfterHelp | Grade::Close => Rating::Hard,
             Grade::Wrong => Rating::Again,
+            Grade::Marks {
+                gained,
+                out_of,
+                helped,
+            } => {
+                let share = if out_of == 0 {
+                    0.0
+                } else {
+                    f64::from(gained) / f64::from(out_of)
+                };
+                if share >= GOOD_SHARE && !helped {
+                    Rating::Good
+                } else if share >= HARD_SHARE {
+                    Rating::Hard
+                } else {
+                    Rating::Again
+                }
+            }
         }
     }
 }
@@ -228,7 +267,14 @@ pub fn upgraded(r: super::record::TopicRecord, now: DateTime<Utc>) -> Option<Mem
     if r.attempts == 0 {
         return None;
     }
-    let right = r.right_first_time.min(r.attempts);
+    // A topic of questions in parts: the share of its marks, as questions right.
+    let right = if r.marks_out_of > 0 {
+        let share = f64::from(r.marks.min(r.marks_out_of)) / f64::from(r.marks_out_of);
+        (share * f64::from(r.attempts)).round() as u32
+    } else {
+        r.right_first_time
+    }
+    .min(r.attempts);
     let wrong = r.attempts - right;
     // Misses first, then the right answers: the order a record of counts cannot tell,
     // taken as the kinder one; at most 20 replayed, in proportion.

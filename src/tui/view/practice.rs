@@ -7,9 +7,10 @@ use super::{block, fit, say};
 use crate::practice::exam::ExamRound;
 use crate::practice::question::Misconception;
 use crate::practice::records::schedule;
+use crate::practice::structured::StructuredQuestion;
 use crate::text::wrap;
-use crate::tui::input::PRACTICE_KEYS;
-use crate::tui::practice::{Feedback, Practice, Room, Scroll};
+use crate::tui::input::{PARTS_KEYS, PRACTICE_KEYS};
+use crate::tui::practice::{Feedback, Practice, Room, Scroll, SetupRow};
 use crate::tui::theme::Theme;
 use ratatui::buffer::Buffer;
 use ratatui::layout::Rect;
@@ -97,6 +98,16 @@ fn footer_items(p: &Practice, record_hidden: bool) -> Vec<String> {
         return v(&["y abandon (it is marked)", "n carry on"]);
     }
     if p.in_round() {
+        if p.structured_on_screen().is_some() {
+            return v(&[
+                "Enter answer",
+                "Tab ↑↓ part",
+                "Ctrl-N skip",
+                "Ctrl-P back",
+                "PgUp PgDn scroll",
+                "Esc abandon",
+            ]);
+        }
         return v(&[
             "Enter answer",
             "Ctrl-N skip",
@@ -124,8 +135,12 @@ fn footer_items(p: &Practice, record_hidden: bool) -> Vec<String> {
         return v(&["Ctrl-O or Esc back to the question"]);
     }
     let done = p.session.is_finished();
-    PRACTICE_KEYS
-        .iter()
+    let keys = if p.structured_on_screen().is_some() {
+        PARTS_KEYS
+    } else {
+        PRACTICE_KEYS
+    };
+    keys.iter()
         .filter(|(k, _)| *k != "Ctrl-O" || record_hidden)
         .map(|(k, w)| {
             let what = if *k == "Enter" && done {
@@ -319,10 +334,15 @@ fn question_box(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     let mut lines: Vec<Line<'static>> = c.body.iter().skip(scroll).take(rows).cloned().collect();
     if room > 0 {
         let last = (scroll + rows).min(c.body.len());
-        let more = match (scroll > 0, last < c.body.len()) {
-            (true, true) => "↑↓ PgUp PgDn: more above and below",
-            (true, false) => "↑ PgUp: more above",
-            _ => "↓ PgDn: more below",
+        // In a question in parts ↑↓ choose a part; only the page keys scroll.
+        let parts = p.structured_on_screen().is_some();
+        let more = match (scroll > 0, last < c.body.len(), parts) {
+            (true, true, false) => "↑↓ PgUp PgDn: more above and below",
+            (true, false, false) => "↑ PgUp: more above",
+            (_, _, false) => "↓ PgDn: more below",
+            (true, true, true) => "PgUp PgDn: more above and below",
+            (true, false, true) => "PgUp: more above",
+            (_, _, true) => "PgDn: more below",
         };
         lines.push(Line::from(Span::styled(
             fit(
@@ -343,11 +363,243 @@ fn content(p: &Practice, theme: &Theme, cols: usize) -> Content {
     if p.setup.is_some() {
         return setup(p, theme, cols);
     }
+    if let Some(s) = p.structured_on_screen() {
+        return structured(p, s, theme, cols);
+    }
     match &p.exam {
         Some(e) if e.is_running() => exam(p, e, theme, cols),
         Some(e) if p.sheet.open => sheet_solution(p, e, theme, cols),
         Some(e) => sheet(p, e, theme, cols),
         None => question(p, theme, cols),
+    }
+}
+
+/// A question in parts: its stem and every part, each with its answer box (the chosen
+/// part's has the cursor), and in practice each answered part's codes; the chosen part's
+/// feedback, hints and worked solution under it. In a round, nothing is marked.
+fn structured(p: &Practice, s: &StructuredQuestion, theme: &Theme, cols: usize) -> Content {
+    let round = p.exam.as_ref().filter(|e| e.is_running());
+    let focus = p.focus();
+    let marks = if round.is_none() {
+        p.session.part_marks()
+    } else {
+        None
+    };
+    let mut body = Vec::new();
+    push_wrapped(&mut body, theme, &s.stem, cols, theme.text());
+    let mut anchor = None;
+    for (i, part) in s.parts.iter().enumerate() {
+        let on = i == focus;
+        body.push(Line::from(""));
+        let start = body.len();
+        if on && i > 0 {
+            anchor = Some(start);
+        }
+        let head = format!("({}) {} [{}]", part.label, part.prompt, part.marks());
+        for (k, l) in wrap(&say(theme, &head), cols.saturating_sub(4).max(8))
+            .into_iter()
+            .enumerate()
+        {
+            let lead = match (k, on) {
+                (0, true) => "▶",
+                _ => " ",
+            };
+            body.push(Line::from(Span::styled(
+                format!(" {lead} {l}"),
+                if on { theme.heading() } else { theme.text() },
+            )));
+        }
+        // The box: the chosen part's with its cursor, the others as typed.
+        let mut spans = vec![Span::styled("     > ", theme.heading())];
+        match p.boxes.get(i) {
+            Some(b) if on => {
+                spans.extend(super::edit_spans(b, cols.saturating_sub(6), false, theme))
+            }
+            Some(b) => spans.push(Span::styled(
+                super::fit(&super::alphabet(theme, &b.text()), cols.saturating_sub(6)),
+                theme.dim(),
+            )),
+            None => {}
+        }
+        body.push(Line::from(spans));
+        // Practice: the part's codes once it has an answer.
+        if let Some(pm) = marks
+            .as_ref()
+            .and_then(|m| m.parts.get(i))
+            .filter(|pm| pm.given.is_some())
+        {
+            let style = if pm.awarded == pm.marks {
+                theme.accent()
+            } else {
+                theme.error()
+            };
+            let ft = if pm.ft { " · follow-through" } else { "" };
+            push_indented(
+                &mut body,
+                theme,
+                &format!("{} · {}/{}{ft}", pm.codes_line(), pm.awarded, pm.marks),
+                cols,
+                style,
+                4,
+            );
+        }
+        if on {
+            if round.is_none() {
+                match p.part_feedback.get(i).cloned().flatten() {
+                    Some(Feedback::Right(t)) => {
+                        push_indented(&mut body, theme, &t, cols, theme.accent(), 4)
+                    }
+                    Some(Feedback::Wrong(t)) => {
+                        push_indented(&mut body, theme, &t, cols, theme.error(), 4)
+                    }
+                    Some(Feedback::Unreadable(t)) => push_indented(
+                        &mut body,
+                        theme,
+                        &format!("Can't read that: {t} (not counted)"),
+                        cols,
+                        theme.error(),
+                        4,
+                    ),
+                    Some(Feedback::Note(t)) => {
+                        push_indented(&mut body, theme, &t, cols, theme.dim(), 4)
+                    }
+                    None => {}
+                }
+                for (k, h) in p.session.hints_shown().iter().enumerate() {
+                    push_indented(
+                        &mut body,
+                        theme,
+                        &format!("Hint {}: {h}", k + 1),
+                        cols,
+                        theme.text(),
+                        4,
+                    );
+                }
+                if let Some(sol) = p.session.solution() {
+                    body.push(Line::from(Span::styled(
+                        "     Worked solution",
+                        theme.heading(),
+                    )));
+                    for para in sol.split('\n') {
+                        push_indented(&mut body, theme, para, cols, theme.text(), 4);
+                    }
+                }
+            } else if let Some(given) = round.and_then(|e| e.part_answer(e.position(), i)) {
+                push_indented(
+                    &mut body,
+                    theme,
+                    &format!("Your answer so far: {given} (Enter replaces it)"),
+                    cols,
+                    theme.dim(),
+                    4,
+                );
+            }
+        }
+    }
+    body.push(Line::from(""));
+    let mut pinned = Vec::new();
+    let part = s.parts.get(focus);
+    if let Some(part) = part {
+        push_wrapped(
+            &mut pinned,
+            theme,
+            &format!(
+                "Answer ({}) as {}. {}",
+                part.label,
+                part.form,
+                crate::practice::question::tolerance_sentence()
+            ),
+            cols,
+            theme.dim(),
+        );
+    }
+    if p.abandon {
+        push_wrapped(
+            &mut pinned,
+            theme,
+            "Abandon the round? It is marked as it stands, unanswered questions wrong. y/n",
+            cols,
+            theme.error(),
+        );
+    } else if let Some(e) = round {
+        let minutes = e.limit().map_or(0, |l| l.as_secs() / 60);
+        push_wrapped(
+            &mut pinned,
+            theme,
+            &format!(
+                "Answered {} of {}, {minutes} minute{}, no hints; nothing is marked until the end.",
+                e.answered(),
+                e.len(),
+                if minutes == 1 { "" } else { "s" }
+            ),
+            cols,
+            theme.dim(),
+        );
+        feedback(p, &mut pinned, theme, cols);
+    } else {
+        let hints = p.session.hints_left();
+        let stuck = if p.session.solution().is_some() {
+            String::new()
+        } else if hints > 0 {
+            format!(
+                "Ctrl-T a hint for ({}) ({hints} left), Ctrl-S its worked solution. ",
+                part.map_or('a', |q| q.label)
+            )
+        } else {
+            format!(
+                "Ctrl-S the worked solution of ({}). ",
+                part.map_or('a', |q| q.label)
+            )
+        };
+        push_wrapped(
+            &mut pinned,
+            theme,
+            &format!(
+                "{stuck}{}",
+                if p.session.is_finished() {
+                    "Every part answered: Enter in an empty box for the next question."
+                } else {
+                    "Tab or ↑↓: another part."
+                }
+            ),
+            cols,
+            theme.dim(),
+        );
+        feedback(p, &mut pinned, theme, cols);
+    }
+    let title = match round {
+        Some(e) => {
+            let left = e
+                .remaining(p.clock.now())
+                .map_or(String::new(), |d| format!(" · {} left", clock(d)));
+            format!(
+                " Exam {}/{}{left} · {} · {} marks ",
+                e.position() + 1,
+                e.len(),
+                s.topic.label(),
+                s.marks()
+            )
+        }
+        None => {
+            let review = if p.review { " · review" } else { "" };
+            let got = marks
+                .as_ref()
+                .filter(|m| m.parts.iter().any(|pm| pm.given.is_some()))
+                .map(|m| format!("{}/{}", m.awarded, m.marks))
+                .unwrap_or_else(|| s.marks().to_string());
+            format!(
+                " Question {} · {} · {got} marks{review} ",
+                p.session.number(),
+                s.topic.label()
+            )
+        }
+    };
+    Content {
+        title,
+        body,
+        pinned,
+        anchor: anchor.or(Some(0)),
+        focus: None,
     }
 }
 
@@ -553,9 +805,29 @@ fn setup(p: &Practice, theme: &Theme, cols: usize) -> Content {
             if on { theme.selected() } else { theme.text() },
         ))
     };
-    body.push(row("Questions", s.questions.to_string(), !s.on_minutes));
-    body.push(row("Minutes", s.minutes.to_string(), s.on_minutes));
+    body.push(row(
+        "Questions",
+        s.questions.to_string(),
+        s.row == SetupRow::Questions,
+    ));
+    body.push(row(
+        "Minutes",
+        s.minutes.to_string(),
+        s.row == SetupRow::Minutes,
+    ));
+    body.push(row(
+        "Kind",
+        s.kind.label().to_string(),
+        s.row == SetupRow::Kind,
+    ));
     body.push(Line::from(""));
+    push_wrapped(
+        &mut body,
+        theme,
+        "A mix sets short questions first and questions in parts after them, a third of the round, as a paper does. The score is in marks: a short question is worth 2.",
+        cols,
+        theme.dim(),
+    );
     let mut pinned = Vec::new();
     push_wrapped(
         &mut pinned,
@@ -614,7 +886,11 @@ fn sheet(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content
     for (i, m) in marks.iter().enumerate() {
         let start = body.len();
         let on = i == selected;
-        let verdict = if m.correct { "right" } else { "wrong" };
+        let verdict = match (&m.parts, m.correct) {
+            (Some(_), _) => format!("{}/{} marks", m.awarded, m.marks),
+            (None, true) => format!("right, {}/{}", m.awarded, m.marks),
+            (None, false) => format!("wrong, {}/{}", m.awarded, m.marks),
+        };
         let style = match (on, m.correct) {
             (true, _) => theme.selected(),
             (false, true) => theme.accent(),
@@ -633,6 +909,38 @@ fn sheet(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content
                 say(theme, &format!(" {lead} {l}")),
                 style,
             )));
+        }
+        if let Some(parts) = &m.parts {
+            // Each part's codes, then the parts marked on the student's own answers.
+            for pm in &parts.parts {
+                let ft = if pm.ft { " (follow-through)" } else { "" };
+                let named = pm
+                    .misconception
+                    .map(|mc| format!("; {}", misconception_words(mc)))
+                    .unwrap_or_default();
+                push_indented(
+                    &mut body,
+                    theme,
+                    &format!(
+                        "({}) {} · {}/{}{ft}{named}",
+                        pm.label,
+                        pm.codes_line(),
+                        pm.awarded,
+                        pm.marks
+                    ),
+                    cols,
+                    if pm.awarded == pm.marks {
+                        theme.text()
+                    } else {
+                        theme.error()
+                    },
+                    3,
+                );
+            }
+            if on {
+                focus = Some((start, body.len()));
+            }
+            continue;
         }
         let given = match m.given.as_deref() {
             Some(g) => format!("You gave {g}"),
@@ -692,6 +1000,72 @@ fn sheet_solution(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -
     let mut body = Vec::new();
     push_wrapped(&mut body, theme, &m.prompt, cols, theme.text());
     body.push(Line::from(""));
+    if let (Some(parts), Some(q)) = (
+        &m.parts,
+        round.items().get(i).and_then(|it| it.as_structured()),
+    ) {
+        // Each part: its question, what was given, its codes and why, its worked
+        // solution.
+        for (part, pm) in q.parts.iter().zip(&parts.parts) {
+            push_wrapped(
+                &mut body,
+                theme,
+                &format!("({}) {} [{}]", part.label, part.prompt, part.marks()),
+                cols,
+                theme.heading(),
+            );
+            push_indented(
+                &mut body,
+                theme,
+                &format!(
+                    "{}: {} · {}/{}",
+                    pm.given
+                        .as_deref()
+                        .map_or("No answer".to_string(), |g| format!("You gave {g}")),
+                    pm.codes_line(),
+                    pm.awarded,
+                    pm.marks
+                ),
+                cols,
+                if pm.awarded == pm.marks {
+                    theme.accent()
+                } else {
+                    theme.error()
+                },
+                3,
+            );
+            push_indented(&mut body, theme, &pm.feedback, cols, theme.dim(), 3);
+            for para in part.question.solution.split('\n') {
+                push_indented(&mut body, theme, para, cols, theme.text(), 3);
+            }
+            body.push(Line::from(""));
+        }
+        let mut pinned = Vec::new();
+        push_wrapped(
+            &mut pinned,
+            theme,
+            &format!(
+                "{}/{} marks. Shift+Tab or Esc: the mark sheet. Enter: back to practice.",
+                m.awarded, m.marks
+            ),
+            cols,
+            theme.dim(),
+        );
+        return Content {
+            title: format!(
+                " Question {} of {} · {} · {}/{} marks ",
+                i + 1,
+                marks.len(),
+                m.topic.label(),
+                m.awarded,
+                m.marks
+            ),
+            body,
+            pinned,
+            anchor: None,
+            focus: None,
+        };
+    }
     if let Some(mc) = m.misconception {
         push_wrapped(
             &mut body,
@@ -788,11 +1162,14 @@ fn record(p: &Practice, area: Rect, buf: &mut Buffer, theme: &Theme) {
     lines.push(Line::from(""));
     let mut notes: Vec<(String, Style)> = Vec::new();
     if let Some(e) = p.store.exams().last() {
+        let score = if e.out_of > 0 {
+            format!("{}/{} marks", e.marks, e.out_of)
+        } else {
+            format!("{}/{}", e.right, e.total)
+        };
         notes.push((
             format!(
-                "Last exam: {}/{} in {}:{:02}{}",
-                e.right,
-                e.total,
+                "Last exam: {score} in {}:{:02}{}",
                 e.seconds / 60,
                 e.seconds % 60,
                 match e.ended.as_str() {

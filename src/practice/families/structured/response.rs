@@ -146,7 +146,7 @@ pub(super) fn erf(params: &Params, v: usize, omega2: f64) -> StructuredQuestion 
     let xp_key = xp.answer_text();
     let xp_spec = Spec {
         prompt: "Deduce the particular integral x_p = Re z_p of the original equation, in the form R cos(ωt − φ).".to_string(),
-        form: "x_p as an expression in t, e.g. 0.354cos(2.65t - 1.21)".to_string(),
+        form: "an expression in t, e.g. 0.354cos(2.65t - 1.21)".to_string(),
         key: Some(format!("x_p = {xp_key}")),
         question: xp,
         scheme: vec![
@@ -239,7 +239,7 @@ pub(super) fn damping_design(params: &Params, v: usize, damping2: f64) -> Struct
             "State, with a reason, whether the motion is underdamped, critically damped or overdamped when b = {}.",
             s.b
         ),
-        form: "the reason as a number, then the case: b² − 4mk (or p² − ω0², or ζ = b/(2√(mk))), e.g. -1.2e6, underdamped".to_string(),
+        form: "a reason and the case: the value of b² − 4mk (or p² − ω0², or ζ = b/(2√(mk))), a comma, then the case, e.g. -1.2e6, underdamped".to_string(),
         key: Some(format!(
             "b² − 4mk = {} {relation}: {label}",
             num(disc)
@@ -304,7 +304,7 @@ pub(super) fn damping_design(params: &Params, v: usize, damping2: f64) -> Struct
     .on(&pr, Drive::Cos);
     let range_spec = Spec {
         prompt: "Hence state the range of values of b for which the wing oscillates when it is displaced and released.".to_string(),
-        form: "the lowest and highest b, as two numbers: e.g. 0, 5400 for 0 ≤ b < 5400".to_string(),
+        form: "two numbers, the lowest and highest b: e.g. 0, 5400 for 0 ≤ b < 5400".to_string(),
         key: Some(format!("0 ≤ b < {} kg/s", num(bc))),
         question: range,
         scheme: vec![
@@ -425,7 +425,7 @@ pub(super) fn resonance_peak(params: &Params, v: usize) -> StructuredQuestion {
     .on(&pr, Drive::Cos);
     let show_spec = Spec {
         prompt: "As ω varies, A(ω) = (F0/m)/√D with D = (ω0² − ω²)² + 4p²ω². By writing D as a quadratic u² + βu + ω0⁴ in u = ω², show that A(ω) is greatest when ω² = ω0² − 2p². Give β, then the frequency ω_r at which this wing's amplitude is greatest.".to_string(),
-        form: "β, ω_r: two numbers, e.g. -150.5, 8.66".to_string(),
+        form: "two numbers β, ω_r, e.g. -150.5, 8.66".to_string(),
         key: Some(format!(
             "β = {}, ω_r = √(ω0² − 2p²) = {} s⁻¹",
             num(beta),

@@ -107,7 +107,7 @@ pub(super) fn trial_ivp(params: &Params, v: usize) -> StructuredQuestion {
             "Using a trial function of the form x = {}, find a particular integral.",
             trial_text(w)
         ),
-        form: "x_p as an expression in t, e.g. 0.125cos(3t) + 0.331sin(3t)".to_string(),
+        form: "an expression in t, e.g. 0.125cos(3t) + 0.331sin(3t)".to_string(),
         question: pi,
         key: Some(format!("x_p = {}", pair_text(cc, dd, w))),
         scheme: vec![
@@ -135,7 +135,8 @@ pub(super) fn trial_ivp(params: &Params, v: usize) -> StructuredQuestion {
     let gs = from_topic(Topic::GeneralSolution, &pr, 0);
     let gs_spec = Spec {
         prompt: "Hence write down the general solution of the differential equation.".to_string(),
-        form: "x(t) with two arbitrary constants A and B: your CF plus your PI".to_string(),
+        form: "an expression in t with two arbitrary constants A and B (your CF plus your PI)"
+            .to_string(),
         key: Some(format!("x = {}", plus(&cf_key, &xp.text()))),
         question: gs,
         scheme: vec![independent_ft(
@@ -151,7 +152,7 @@ pub(super) fn trial_ivp(params: &Params, v: usize) -> StructuredQuestion {
     let ivp_key = ivp.answer_text();
     let ivp_spec = Spec {
         prompt: format!("Given that {}, find x(t).", start_words(&s)),
-        form: "x(t) with every constant found".to_string(),
+        form: "an expression in t with every constant found".to_string(),
         key: Some(format!("x = {ivp_key}")),
         question: ivp,
         scheme: vec![
@@ -181,7 +182,7 @@ pub(super) fn trial_ivp(params: &Params, v: usize) -> StructuredQuestion {
     let amp = a.amplitude().unwrap_or(f64::NAN);
     let long_spec = Spec {
         prompt: "Describe the motion of the wing for large t: state the amplitude A (m) and angular frequency ω (s⁻¹) of the oscillation that remains, as A, ω.".to_string(),
-        form: "A, ω: the amplitude (m) and angular frequency (s⁻¹), e.g. 0.354, 2.65".to_string(),
+        form: "two numbers A, ω: the amplitude (m) and angular frequency (s⁻¹), e.g. 0.354, 2.65".to_string(),
         key: Some(format!(
             "A = {} m, ω = {} s⁻¹: x_c → 0, so x ≈ x_p",
             num(amp),
@@ -265,7 +266,7 @@ pub(super) fn pure_resonance(params: &Params, v: usize, reach: f64) -> Structure
         prompt: format!(
             "Explain why a trial function of the form x = {trig} cannot give a particular integral here, and find one."
         ),
-        form: "x_p as an expression in t, e.g. 0.05t sin(3t)".to_string(),
+        form: "an expression in t, e.g. 0.05t sin(3t)".to_string(),
         key: Some(format!("x_p = {xp_text}")),
         question: pi,
         scheme: vec![
@@ -308,7 +309,8 @@ pub(super) fn pure_resonance(params: &Params, v: usize, reach: f64) -> Structure
     .on(&pr, Drive::Cos);
     let gs_spec = Spec {
         prompt: "Hence write down the general solution.".to_string(),
-        form: "x(t) with two arbitrary constants A and B: your CF plus your PI".to_string(),
+        form: "an expression in t with two arbitrary constants A and B (your CF plus your PI)"
+            .to_string(),
         key: Some(format!("x = {gs_text}")),
         question: gs,
         scheme: vec![independent_ft(
@@ -323,7 +325,7 @@ pub(super) fn pure_resonance(params: &Params, v: usize, reach: f64) -> Structure
     let growth = from_topic(Topic::PureResonance, &pr, 0);
     let growth_spec = Spec {
         prompt: "Describe what happens to the oscillations as t increases, and find the rate c (m/s) at which their amplitude grows.".to_string(),
-        form: "c, a number in m/s".to_string(),
+        form: "a number in m/s".to_string(),
         key: Some(format!(
             "c = {} m/s: the oscillations grow without bound, with amplitude c·t",
             num(rate)
@@ -419,7 +421,7 @@ pub(super) fn constant_load(params: &Params, v: usize) -> StructuredQuestion {
     let motion_key = motion.answer_text();
     let motion_spec = Spec {
         prompt: "Hence find x(t) for t ≥ 0.".to_string(),
-        form: "x(t) with every constant found".to_string(),
+        form: "an expression in t with every constant found".to_string(),
         key: Some(format!("x = {motion_key}")),
         question: motion,
         scheme: vec![
@@ -557,7 +559,7 @@ pub(super) fn verify_trial(params: &Params, v: usize) -> StructuredQuestion {
     .on(&pr, Drive::Sin);
     let constants_spec = Spec {
         prompt: "By substituting this trial into the equation, find C and D.".to_string(),
-        form: "C, D: two numbers in m, e.g. -0.12, 0.05".to_string(),
+        form: "two numbers C, D in m, e.g. -0.12, 0.05".to_string(),
         key: Some(format!("C = {}, D = {}", num(cc), num(dd))),
         question: constants,
         scheme: vec![
@@ -610,7 +612,7 @@ pub(super) fn verify_trial(params: &Params, v: usize) -> StructuredQuestion {
     .on(&pr, Drive::Sin);
     let gs_spec = Spec {
         prompt: "Hence find the general solution of the equation.".to_string(),
-        form: "x(t) with two arbitrary constants A and B".to_string(),
+        form: "an expression in t with two arbitrary constants A and B".to_string(),
         key: Some(format!("x = {gs_text}")),
         question: gs,
         scheme: vec![
@@ -664,7 +666,7 @@ pub(super) fn verify_trial(params: &Params, v: usize) -> StructuredQuestion {
     .on(&pr, Drive::Sin);
     let long_spec = Spec {
         prompt: "Describe the motion for large t: state the amplitude A (m) and angular frequency ω (s⁻¹) of the oscillation that remains, as A, ω.".to_string(),
-        form: "A, ω: the amplitude (m) and angular frequency (s⁻¹), e.g. 0.354, 2.65".to_string(),
+        form: "two numbers A, ω: the amplitude (m) and angular frequency (s⁻¹), e.g. 0.354, 2.65".to_string(),
         key: Some(format!("A = {} m, ω = {} s⁻¹", num(amp), s.w)),
         question: long,
         scheme: vec![
