@@ -35,7 +35,7 @@ pub enum Idea {
 }
 
 /// Practice's misconception ids, in its order (a test holds them to Practice's list).
-pub const PRACTICE_IDS: [&str; 14] = [
+pub const PRACTICE_IDS: [&str; 20] = [
     "natural_for_resonant",
     "damped_for_resonant",
     "natural_for_damped",
@@ -50,6 +50,12 @@ pub const PRACTICE_IDS: [&str; 14] = [
     "swapped_constants",
     "phase_lead",
     "power_at_resonant",
+    "real_roots_for_complex",
+    "constant_count",
+    "one_term_trial",
+    "no_resonance_factor",
+    "ic_on_cf_alone",
+    "pi_not_differentiated",
 ];
 
 impl Idea {
@@ -66,7 +72,7 @@ impl Idea {
         Idea::NotDividedByM,
     ];
 
-    /// Every id a checkpoint may use: Practice's fourteen, then the checkpoints' own.
+    /// Every id a checkpoint may use: Practice's twenty, then the checkpoints' own.
     pub fn all() -> impl Iterator<Item = Idea> {
         PRACTICE_IDS
             .into_iter()

@@ -262,14 +262,14 @@ impl Topic {
             Topic::SineDrive => "a sine drive",
             Topic::ConstantDrive => "a constant force",
             Topic::RegimeFromSolution => "damping from a solution",
-            Topic::PaperTrialIvp => "in parts: a trial PI and initial values",
-            Topic::PaperErf => "in parts: the exponential response formula",
+            Topic::PaperTrialIvp => "in parts: trial PI and IVP",
+            Topic::PaperErf => "in parts: exponential response",
             Topic::PaperPureResonance => "in parts: pure resonance",
             Topic::PaperConstantLoad => "in parts: a constant load",
-            Topic::PaperDampingDesign => "in parts: choosing the damping",
+            Topic::PaperDampingDesign => "in parts: choosing damping",
             Topic::PaperResonancePeak => "in parts: the resonance peak",
-            Topic::PaperEnergy => "in parts: energy, power and Q",
-            Topic::PaperVerifyTrial => "in parts: a given trial function",
+            Topic::PaperEnergy => "in parts: energy, power, Q",
+            Topic::PaperVerifyTrial => "in parts: a given trial",
         }
     }
 

@@ -99,9 +99,56 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
         "overdamped",
         "none",
     ];
+    let papers = [
+        "paper_trial_ivp",
+        "paper_erf",
+        "paper_pure_resonance",
+        "paper_constant_load",
+        "paper_damping_design",
+        "paper_resonance_peak",
+        "paper_energy",
+        "paper_verify_trial",
+    ];
+    let mut structured = 0;
     for q in &items {
         let obj = q.as_object().unwrap();
         let keys: BTreeSet<&str> = obj.keys().map(String::as_str).collect();
+        if let Some(parts) = q["parts"].as_array() {
+            // A question in parts: its stem as the prompt, its marks and its parts.
+            structured += 1;
+            assert_eq!(
+                keys,
+                BTreeSet::from(["topic", "prompt", "params", "marks", "parts", "tolerance"]),
+                "{q}"
+            );
+            assert!(papers.contains(&q["topic"].as_str().unwrap()), "{q}");
+            assert!((3..=6).contains(&parts.len()), "{q}");
+            let mut sum = 0;
+            for (i, part) in parts.iter().enumerate() {
+                let pk: Vec<&str> = part
+                    .as_object()
+                    .unwrap()
+                    .keys()
+                    .map(String::as_str)
+                    .collect();
+                assert_eq!(pk.len(), 4, "{part}");
+                assert_eq!(part["label"], ((b'a' + i as u8) as char).to_string());
+                assert!(!part["prompt"].as_str().unwrap().is_empty());
+                let m = part["marks"].as_u64().unwrap();
+                assert!(m >= 1, "{part}");
+                sum += m;
+                // The same forms as a single question's answer.
+                assert!(
+                    part["answer"].is_array()
+                        || part["answer"].is_string()
+                        || part["answer"]["expression"].is_string(),
+                    "{part}"
+                );
+            }
+            assert_eq!(q["marks"].as_u64(), Some(sum), "{q}");
+            assert!((6..=15).contains(&sum), "{q}");
+            continue;
+        }
         assert_eq!(
             keys,
             BTreeSet::from(["topic", "prompt", "params", "answer", "tolerance"]),
@@ -125,7 +172,10 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
             }
         }
         let topic = q["topic"].as_str().unwrap();
-        assert!(kinds.contains(&topic), "{topic}");
+        assert!(
+            kinds.contains(&topic) && !papers.contains(&topic),
+            "{topic}"
+        );
         assert!(!q["prompt"].as_str().unwrap().is_empty());
         assert_eq!(q["tolerance"].as_f64(), Some(0.005));
         match &q["answer"] {
@@ -170,12 +220,34 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
             other => panic!("answer {other}"),
         }
     }
+    assert!(
+        structured >= 5,
+        "questions in parts in the set: {structured}"
+    );
     // Field order as documented.
     let first = &text[..text.find("},{").unwrap_or(text.len())];
     let at = |k: &str| first.find(&format!("\"{k}\":")).unwrap();
     assert!(at("topic") < at("prompt") && at("prompt") < at("params"));
     assert!(at("params") < at("answer") && at("answer") < at("tolerance"));
     assert!(at("mass") < at("stiffness") && at("damping") < at("force") && at("x0") < at("v0"));
+    // A question in parts: topic, prompt, params, marks, parts, tolerance; each part
+    // label, prompt, marks, answer.
+    let parts_at = text.find("\"parts\":").unwrap();
+    let raw = &text[text[..parts_at].rfind("{\"topic\"").unwrap()..];
+    let one = &raw[..raw.find("\"tolerance\"").unwrap()];
+    let at = |k: &str| raw.find(&format!("\"{k}\":")).unwrap();
+    assert!(
+        at("topic") < at("prompt") && at("prompt") < at("params"),
+        "{one}"
+    );
+    assert!(
+        at("params") < at("marks") && at("marks") < at("parts"),
+        "{one}"
+    );
+    let part = &raw[at("parts")..];
+    let pat = |k: &str| part.find(&format!("\"{k}\":")).unwrap();
+    assert!(pat("label") < pat("prompt") && pat("prompt") < pat("marks"));
+    assert!(pat("marks") < pat("answer"));
 }
 
 #[test]
@@ -263,10 +335,15 @@ fn typed_answer(topic: &str, answer: &Value) -> String {
     }
 }
 
+/// The seed the `--mark` tests mark: singles at 1 and 2, one-number singles from 3, and
+/// questions in parts at 7 and 9.
+const MARK_SEED: u64 = 16;
+
 fn mark_run(args: &[&str], answers: &str, data: &std::path::Path) -> Output {
     let file = data.join("answers.txt");
     std::fs::write(&file, answers).unwrap();
-    let mut all = vec!["practice", "--seed", "7", "--count", "10", "--mark"];
+    let seed = MARK_SEED.to_string();
+    let mut all = vec!["practice", "--seed", &seed, "--count", "10", "--mark"];
     let file_arg = file.to_str().unwrap().to_string();
     all.push(&file_arg);
     all.extend_from_slice(args);
@@ -284,33 +361,57 @@ fn temp_dir(name: &str) -> std::path::PathBuf {
     dir
 }
 
-/// Seed 7's ten questions answered: right, skipped, unreadable, close, a sign slip and the
-/// rest right; as the question set says (`--json`) and marked the way `--mark` promises.
-fn answers_for_seed_7() -> (Vec<Value>, Vec<String>, usize, usize) {
-    let (_, questions) = json(7, 10);
+/// The keys of the question in parts at `index` of the mark seed's set, as labelled
+/// lines: `8a) …`, `8(b) …`, `8c: …` in turn.
+fn labelled_keys(index: usize) -> Vec<String> {
+    let items = resonance::practice::items(MARK_SEED, 10);
+    let q = items[index].as_structured().expect("a question in parts");
+    q.parts
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let n = index + 1;
+            match k % 3 {
+                0 => format!("{n}{}) {}", p.label, p.key_typed()),
+                1 => format!("{n}({}) {}", p.label, p.key_typed()),
+                _ => format!("{n}{}: {}", p.label, p.key_typed()),
+            }
+        })
+        .collect()
+}
+
+/// The mark seed's ten questions answered: right, skipped, unreadable, close, a sign slip
+/// and the rest right; the questions in parts by labelled lines at the end of the file
+/// (their own lines left blank), every part's key.
+fn answers_for_the_mark_seed() -> (Vec<Value>, Vec<String>, usize, usize) {
+    let (_, questions) = json(MARK_SEED, 10);
     let mut lines: Vec<String> = questions
         .iter()
-        .map(|q| typed_answer(q["topic"].as_str().unwrap(), &q["answer"]))
+        .map(|q| {
+            if q["parts"].is_array() {
+                String::new()
+            } else {
+                typed_answer(q["topic"].as_str().unwrap(), &q["answer"])
+            }
+        })
         .collect();
     lines[1] = String::new();
     lines[2] = "sqrt(".to_string();
     // The right size with the wrong sign.
-    let sign = (3..10)
-        .find(|&i| {
-            matches!(
-                questions[i]["topic"].as_str(),
-                Some("natural_frequency" | "quality_factor")
-            )
-        })
-        .unwrap();
-    let w0 = questions[sign]["answer"][0].as_f64().unwrap();
-    lines[sign] = format!("-{}", resonance::format::sig(w0, 6));
+    let sign = (3..10).find(|&i| q_is_one_number(&questions[i])).unwrap();
+    let x = questions[sign]["answer"][0].as_f64().unwrap();
+    lines[sign] = format!("-{}", resonance::format::sig(x, 6));
     // A rounding slip of 1% on another one-number answer.
     let close = (3..10)
         .find(|&i| i != sign && q_is_one_number(&questions[i]))
         .unwrap();
     let x = questions[close]["answer"][0].as_f64().unwrap();
     lines[close] = resonance::format::sig(x * 1.01, 6);
+    for (i, q) in questions.iter().enumerate() {
+        if q["parts"].is_array() {
+            lines.extend(labelled_keys(i));
+        }
+    }
     (questions, lines, close, sign)
 }
 
@@ -322,7 +423,7 @@ fn q_is_one_number(q: &Value) -> bool {
 
 #[test]
 fn mark_json_gives_one_object_per_question_in_the_contract_s_order() {
-    let (questions, lines, close, sign) = answers_for_seed_7();
+    let (questions, lines, close, sign) = answers_for_the_mark_seed();
     let data = temp_dir("json");
     let out = mark_run(&["--json"], &(lines.join("\n") + "\n"), &data);
     assert!(
@@ -335,11 +436,37 @@ fn mark_json_gives_one_object_per_question_in_the_contract_s_order() {
         panic!("{text}")
     };
     assert_eq!(marks.len(), 10);
+    let mut structured = 0;
     for (i, m) in marks.iter().enumerate() {
         let keys: Vec<&str> = m.as_object().unwrap().keys().map(String::as_str).collect();
-        assert_eq!(keys.len(), 8, "{m}");
         assert_eq!(m["index"], i);
         assert_eq!(m["topic"], questions[i]["topic"]);
+        if let Some(parts) = m["parts"].as_array() {
+            // A question in parts gains its marks and its parts; every key is right.
+            structured += 1;
+            assert_eq!(keys.len(), 11, "{m}");
+            assert_eq!(m["verdict"], "right", "{m}");
+            assert_eq!(m["awarded"], questions[i]["marks"], "{m}");
+            assert_eq!(m["marks"], questions[i]["marks"], "{m}");
+            assert_eq!(parts.len(), questions[i]["parts"].as_array().unwrap().len());
+            for p in parts {
+                let pk: Vec<&str> = p.as_object().unwrap().keys().map(String::as_str).collect();
+                assert_eq!(pk.len(), 9, "{p}");
+                assert_eq!(p["verdict"], "right", "{p}");
+                assert_eq!(p["awarded"], p["marks"], "{p}");
+                assert_eq!(p["ft"], false, "{p}");
+                assert!(p["misconception"].is_null(), "{p}");
+                let codes = p["codes"].as_array().unwrap();
+                assert_eq!(codes.len() as u64, p["marks"].as_u64().unwrap(), "{p}");
+                assert!(
+                    codes.iter().all(|c| c.as_str().unwrap().contains('1')),
+                    "{p}"
+                );
+                assert!(p["given"].is_string(), "{p}");
+            }
+            continue;
+        }
+        assert_eq!(keys.len(), 8, "{m}");
         assert_eq!(m["given"], lines[i].as_str());
         assert_eq!(m["expected"], questions[i]["answer"], "{m}");
         let want = match i {
@@ -362,6 +489,7 @@ fn mark_json_gives_one_object_per_question_in_the_contract_s_order() {
         };
         assert_eq!(m["misconception"], named, "{m}");
     }
+    assert_eq!(structured, 2);
     assert!(
         marks[close]["feedback"]
             .as_str()
@@ -384,36 +512,173 @@ fn mark_json_gives_one_object_per_question_in_the_contract_s_order() {
     for w in order.windows(2) {
         assert!(at(w[0]) < at(w[1]), "{} before {}", w[0], w[1]);
     }
+    // A part's nine fields, in order.
+    let part = &text[text.find("\"parts\":[{").unwrap()..];
+    let part = &part[..part.find('}').unwrap()];
+    let at = |k: &str| part.find(&format!("\"{k}\":")).unwrap();
+    let order = [
+        "label",
+        "given",
+        "verdict",
+        "awarded",
+        "marks",
+        "codes",
+        "ft",
+        "misconception",
+        "feedback",
+    ];
+    for w in order.windows(2) {
+        assert!(at(w[0]) < at(w[1]), "{} before {}", w[0], w[1]);
+    }
     // Nothing saved: marking leaves no progress file.
     assert!(!data.join("resonance").exists());
     let _ = std::fs::remove_dir_all(&data);
 }
 
 #[test]
-fn mark_sheet_shows_each_verdict_and_a_total() {
-    let (questions, lines, close, sign) = answers_for_seed_7();
+fn mark_sheet_shows_each_verdict_each_part_s_codes_and_the_totals() {
+    let (questions, lines, close, sign) = answers_for_the_mark_seed();
     let data = temp_dir("sheet");
-    let out = mark_run(&[], &lines.join("\n"), &data);
+    let out = mark_run(&["--width", "200"], &lines.join("\n"), &data);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("seed 7"), "{text}");
+    assert!(text.contains(&format!("seed {MARK_SEED}")), "{text}");
     assert!(
-        text.contains("Total: 6/10 right, 1 close, 1 wrong, 1 unreadable, 1 skipped"),
+        text.contains(
+            "Total: 4/8 right, 1 close, 1 wrong, 1 unreadable, 1 skipped; 2 questions in parts"
+        ),
+        "{text}"
+    );
+    // Marks: 4 right singles at 2, the close one at 1, both questions in parts in full.
+    let parts: u64 = questions.iter().filter_map(|q| q["marks"].as_u64()).sum();
+    assert!(
+        text.contains(&format!("Marks: {}/{}", 9 + parts, 16 + parts)),
         "{text}"
     );
     assert!(text.contains(&format!("{}. ", close + 1)));
     assert!(text.contains("(sign)"), "{text}");
     assert!(text.contains(&format!("Given: {}", lines[sign])), "{text}");
+    // Each part of a question in parts: its codes and its marks.
+    assert!(text.contains("(a) M1 A1: 2/2"), "{text}");
+    assert!(text.contains("(b) B1 M1 A1 A1: 4/4"), "{text}");
     assert!(!text.contains('\x1b'));
-    assert_eq!(questions.len(), 10);
     // Fewer lines than questions: the rest are skipped.
     let out = mark_run(&[], "3\n", &data);
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("9 skipped"), "{text}");
+    assert!(text.contains("7 skipped"), "{text}");
+    let _ = std::fs::remove_dir_all(&data);
+}
+
+/// A wrong ω_r in the peak question's (b), carried through to (c): (b) loses its A mark,
+/// (c) gains M1 A1ft, marked on the student's own ω_r.
+#[test]
+fn mark_follows_through_from_a_student_s_own_earlier_part() {
+    let (_, questions) = json(MARK_SEED, 10);
+    let q = &questions[9];
+    assert_eq!(q["topic"], "paper_resonance_peak");
+    let p = &q["params"];
+    let f = |k: &str| p[k].as_f64().unwrap();
+    let (m, k, b, f0) = (f("mass"), f("stiffness"), f("damping"), f("force"));
+    // ω0 for ω_r; A at ω0 is F0/(bω0), worked here from the parameters alone.
+    let w0 = (k / m).sqrt();
+    let beta = q["parts"][1]["answer"][0].as_f64().unwrap();
+    let at_w0 = f0 / (b * w0);
+    let key = |i: usize| {
+        let v = &q["parts"][i]["answer"][0];
+        resonance::format::sig(v.as_f64().unwrap(), 6)
+    };
+    let file = format!(
+        "10a) {}\n10b) {}, {}\n10c) {}\n10d) {}\n",
+        key(0),
+        resonance::format::sig(beta, 6),
+        resonance::format::sig(w0, 6),
+        resonance::format::sig(at_w0, 6),
+        key(3)
+    );
+    let data = temp_dir("ft");
+    let out = mark_run(&["--json"], &file, &data);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let marks: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
+    let parts = marks[9]["parts"].as_array().unwrap();
+    let codes = |i: usize| -> Vec<&str> {
+        parts[i]["codes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c.as_str().unwrap())
+            .collect()
+    };
+    assert_eq!(codes(0), ["M1", "A1"]);
+    assert_eq!(codes(1), ["M1", "A0"]);
+    assert_eq!(parts[1]["misconception"], "natural_for_resonant");
+    assert_eq!(codes(2), ["M1", "A1ft"]);
+    assert_eq!(parts[2]["ft"], true);
+    assert!(
+        parts[2]["feedback"]
+            .as_str()
+            .unwrap()
+            .contains("Follow-through from your (b)"),
+        "{}",
+        parts[2]
+    );
+    assert_eq!(codes(3), ["M1", "A1"]);
+    assert_eq!(marks[9]["awarded"], 7);
+    assert_eq!(marks[9]["marks"], 8);
+    assert_eq!(marks[9]["verdict"], "partial");
+    // The text sheet says the same.
+    let out = mark_run(&[], &file, &data);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("(c) M1 A1ft: 2/2"), "{text}");
+    assert!(
+        text.contains("10. in parts: the resonance peak: 7/8 marks"),
+        "{text}"
+    );
+    let _ = std::fs::remove_dir_all(&data);
+}
+
+/// An unlabelled line answers the first part of a question in parts; labels that name no
+/// question or part, a label on a single question, and two answers to one part are
+/// refused, naming the line.
+#[test]
+fn mark_reads_part_labels_and_refuses_bad_ones_naming_the_line() {
+    let data = temp_dir("labels");
+    let keys = labelled_keys(7);
+    // Line 8, unlabelled, answers 8(a).
+    let first = keys[0].split_once(") ").unwrap().1.to_string();
+    let mut lines = vec![String::new(); 7];
+    lines.push(first);
+    lines.extend(keys[1..].iter().cloned());
+    let out = mark_run(&["--json"], &lines.join("\n"), &data);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let marks: Vec<Value> = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(marks[7]["verdict"], "right", "{}", marks[7]);
+    for (file, says) in [
+        ("11a) 3\n", "line 1"),
+        ("8z) 3\n", "has parts a–e"),
+        ("2a) 3\n", "not in parts"),
+        ("8a) 3\n8a) 4\n", "line 2"),
+        // Line 8, unlabelled, already answers 8(a).
+        ("\n\n\n\n\n\n\n0.1\n8a) 3\n", "which line 8 answers"),
+    ] {
+        let out = mark_run(&[], file, &data);
+        assert_eq!(out.status.code(), Some(2), "{file}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(says), "{file}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(out.stdout.is_empty());
+    }
     let _ = std::fs::remove_dir_all(&data);
 }
 
@@ -505,6 +770,73 @@ fn print_writes_a_numbered_worksheet_and_an_answer_key() {
     let out = run(&["practice", "--seed", "7", "--width", "60"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--print"));
+}
+
+/// A question in parts prints as a paper sets it, [marks] after each part, and its key is
+/// its mark scheme: each part's answer, then every mark with its code and what earns it.
+#[test]
+fn print_sets_a_question_in_parts_as_a_paper_and_keys_it_as_a_mark_scheme() {
+    let (_, questions) = json(MARK_SEED, 10);
+    let seed = MARK_SEED.to_string();
+    let out = run(&[
+        "practice", "--seed", &seed, "--count", "10", "--print", "--width", "100",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let key = text.find("Answer key").unwrap();
+    let (sheet, answers) = text.split_at(key);
+    for (i, q) in questions.iter().enumerate() {
+        let Some(parts) = q["parts"].as_array() else {
+            continue;
+        };
+        let n = i + 1;
+        let head = format!("Question {n} (in parts: ");
+        let at = sheet
+            .find(&head)
+            .unwrap_or_else(|| panic!("{head}\n{sheet}"));
+        let rest = &sheet[at..];
+        assert!(
+            rest.lines()
+                .next()
+                .unwrap()
+                .ends_with(&format!("[{} marks]", q["marks"])),
+            "{rest}"
+        );
+        let mut from = 0;
+        for p in parts {
+            let line = format!("({}) ", p["label"].as_str().unwrap());
+            let k = rest[from..]
+                .find(&line)
+                .unwrap_or_else(|| panic!("{line}\n{rest}"));
+            from += k;
+            let prompt_end = &rest[from..rest[from..]
+                .find("Answer as")
+                .map_or(rest.len(), |e| from + e)];
+            assert!(
+                prompt_end.contains(&format!("[{}]", p["marks"])),
+                "{prompt_end}"
+            );
+        }
+        let scheme = format!("{n}. Mark scheme [{} marks]", q["marks"]);
+        let at = answers
+            .find(&scheme)
+            .unwrap_or_else(|| panic!("{scheme}\n{answers}"));
+        let rest = &answers[at..];
+        let rest = &rest[..rest.find(&format!("\n{}. ", n + 1)).unwrap_or(rest.len())];
+        for code in ["M1 ", "A1 ", "1ft "] {
+            assert!(rest.contains(code), "{code}\n{rest}");
+        }
+        for p in parts {
+            assert!(
+                rest.contains(&format!("({}) ", p["label"].as_str().unwrap())),
+                "{rest}"
+            );
+        }
+    }
+    assert!(
+        sheet.contains("3a), 3(a) or 3a:"),
+        "how to answer a part in --mark"
+    );
 }
 
 /// `--mark -` reads the answers from standard input.

@@ -379,8 +379,9 @@ pub fn listing(standings: &[Standing], now: DateTime<Utc>) -> String {
         ));
     }
     out.push_str(
-        "1st: right first time, with no hints. Mastery 0-100: the chance of recalling a\n\
-         topic now times how long the memory would last (100 at 30 days).\n",
+        "1st: right first time, with no hints (a question in parts: every mark). Mastery\n\
+         0-100: the chance of recalling a topic now times how long the memory would last\n\
+         (100 at 30 days); a question in parts counts by the share of its marks.\n",
     );
     out
 }
