@@ -417,6 +417,7 @@ impl PracticeSession {
             p.first = Some(text.clone());
         }
         p.latest = Some(text);
+        self.remark();
         let mark = self.part_marks().and_then(|m| m.parts.get(i).cloned());
         self.settle_parts(false);
         match mark {

@@ -3,6 +3,7 @@
 
 mod figure_labels;
 mod keys;
+mod parts;
 mod practice;
 mod robust_extremes;
 mod robust_keys;

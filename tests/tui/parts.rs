@@ -1,0 +1,254 @@
+//! A question in parts on the Practice screen: its stem and every part, a box a part,
+//! Tab and Shift+Tab or ↑ ↓ between them, each part marked on Enter with its codes,
+//! hints and worked solutions per part, and in an exam round nothing marked until the
+//! end, the score in marks; snapshots read by eye.
+
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use resonance::lessons;
+use resonance::model::Params;
+use resonance::practice::{Item, Topic, structured_for};
+use resonance::tui::input::action_for;
+use resonance::tui::{App, Look, update};
+
+/// Airplane W driven at ω = 2 from x(0) = 0.1 (the trial-and-IVP question the marking
+/// tests mark by hand), in practice.
+fn app() -> App {
+    let mut app = App::new(
+        lessons::builtin().unwrap(),
+        Params::airplane_w(),
+        0,
+        Look::default(),
+    );
+    app.open_practice(9, true);
+    let p = Params {
+        omega: 2.0,
+        x0: 0.1,
+        ..Params::airplane_w()
+    };
+    let q = structured_for(Topic::PaperTrialIvp, &p, 0, 0.0).unwrap();
+    let practice = app.practice.as_mut().unwrap();
+    practice.session.set_item(Item::Structured(q));
+    practice.reset_boxes();
+    app
+}
+
+fn key(app: &mut App, code: KeyCode, m: KeyModifiers) {
+    if let Some(a) = action_for(&app.mode, KeyEvent::new(code, m)) {
+        update(app, a);
+    }
+}
+
+fn typed(app: &mut App, s: &str) {
+    for c in s.chars() {
+        key(app, KeyCode::Char(c), KeyModifiers::NONE);
+    }
+}
+
+fn enter(app: &mut App) {
+    key(app, KeyCode::Enter, KeyModifiers::NONE);
+}
+
+fn screen_at(app: &App, w: u16, h: u16) -> String {
+    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
+    t.draw(|f| f.render_widget(app, f.area())).unwrap();
+    let buf = t.backend().buffer();
+    (0..h)
+        .map(|y| {
+            (0..w)
+                .map(|x| buf[(x, y)].symbol())
+                .collect::<String>()
+                .trim_end()
+                .to_string()
+                + "\n"
+        })
+        .collect()
+}
+
+fn screen(app: &App) -> String {
+    screen_at(app, 100, 36)
+}
+
+fn focus(app: &App) -> usize {
+    app.practice.as_ref().unwrap().focus()
+}
+
+macro_rules! snap {
+    ($name:expr, $text:expr) => {
+        insta::with_settings!({snapshot_path => "../../snapshots", prepend_module_to_snapshot => false, omit_expression => true}, {
+            insta::assert_snapshot!($name, $text);
+        })
+    };
+}
+
+#[test]
+fn the_stem_and_every_part_show_with_a_box_each_and_tab_or_arrows_move_between_them() {
+    let mut a = app();
+    let s = screen(&a);
+    for part in [
+        "(a) Find the complementary function. [2]",
+        "(b) Using a trial",
+        "(e) Describe",
+    ] {
+        assert!(s.contains(part), "{part}\n{s}");
+    }
+    assert!(s.contains("12 marks"), "{s}");
+    snap!("parts_question", s);
+    assert_eq!(focus(&a), 0);
+    key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+    assert_eq!(focus(&a), 1);
+    key(&mut a, KeyCode::Down, KeyModifiers::NONE);
+    assert_eq!(focus(&a), 2);
+    key(&mut a, KeyCode::Up, KeyModifiers::NONE);
+    key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
+    assert_eq!(focus(&a), 0);
+    // Round the ends.
+    key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
+    assert_eq!(focus(&a), 4);
+    // Each box keeps its own text, and edits like the value box.
+    typed(&mut a, "0.3123, 3");
+    key(&mut a, KeyCode::Left, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Backspace, KeyModifiers::NONE);
+    typed(&mut a, "2");
+    key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+    typed(&mut a, "e^(-t)");
+    key(&mut a, KeyCode::Char('u'), KeyModifiers::CONTROL);
+    let p = a.practice.as_ref().unwrap();
+    // ← put the cursor before the 3, Backspace took the space before it, and the 2 went in
+    // at the cursor.
+    assert_eq!(p.boxes[4].text(), "0.3123,23", "{:?}", p.boxes[4]);
+    assert_eq!(p.boxes[0].text(), "", "Ctrl-U cleared (a) alone");
+}
+
+#[test]
+fn each_part_is_marked_on_enter_with_its_codes_and_later_parts_follow_through() {
+    let mut a = app();
+    // ω0 for ω_d in (a), carried through: the transcript the marking tests mark by hand.
+    typed(&mut a, "e^(-t)(A cos(3t) + B sin(3t))");
+    enter(&mut a);
+    let s = screen(&a);
+    assert!(s.contains("M1 A0 · 1/2"), "{s}");
+    assert_eq!(focus(&a), 1, "on to the next part without an answer");
+    typed(&mut a, "0.2439cos(2t) + 0.1951sin(2t)");
+    enter(&mut a);
+    typed(
+        &mut a,
+        "e^(-t)(A cos(3t) + B sin(3t)) + 0.2439cos(2t) + 0.1951sin(2t)",
+    );
+    enter(&mut a);
+    // (c)'s feedback is shown under it while it is chosen.
+    key(&mut a, KeyCode::Up, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(s.contains("B1ft · 1/1 · follow-through"), "{s}");
+    assert!(s.contains("Follow-through from your (a)"), "{s}");
+    snap!("parts_follow_through", s);
+    key(&mut a, KeyCode::Down, KeyModifiers::NONE);
+    typed(
+        &mut a,
+        "0.2439cos(2t) + 0.1951sin(2t) + e^(-t)(-0.1439cos(3t) - 0.1780sin(3t))",
+    );
+    enter(&mut a);
+    typed(&mut a, "0.3123, 2");
+    enter(&mut a);
+    let s = screen(&a);
+    assert!(s.contains("10/12 marks"), "{s}");
+    let p = a.practice.as_ref().unwrap();
+    assert!(p.session.is_finished());
+    let r = p.store.records().get(Topic::PaperTrialIvp);
+    assert_eq!((r.marks, r.marks_out_of), (10, 12));
+    // Unreadable text in a part: said so, not counted, kept to be mended.
+    let mut b = app();
+    typed(&mut b, "e^(");
+    enter(&mut b);
+    assert!(screen(&b).contains("Can't read that"), "{}", screen(&b));
+    assert_eq!(b.practice.as_ref().unwrap().boxes[0].text(), "e^(");
+    assert_eq!(focus(&b), 0);
+}
+
+#[test]
+fn hints_and_the_worked_solution_are_the_chosen_part_s() {
+    let mut a = app();
+    key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Char('t'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    assert!(s.contains("Hint 1: With x = C cos(2t) + D sin(2t)"), "{s}");
+    key(&mut a, KeyCode::Char('s'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    assert!(s.contains("Worked solution"), "{s}");
+    assert!(s.contains("4500C + 3600D = 1800"), "{s}");
+    snap!("parts_hint_and_solution", s);
+    // Another part has neither.
+    key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+    let s = screen(&a);
+    assert!(
+        !s.contains("Hint 1") && !s.contains("Worked solution"),
+        "{s}"
+    );
+}
+
+/// Ctrl-X's setup chooses the kind of round; a mix sets short questions first, then
+/// questions in parts; nothing is marked until the end, and the sheet is in marks with
+/// each part's codes.
+#[test]
+fn an_exam_round_of_questions_in_parts_is_marked_at_the_end_in_marks() {
+    let mut a = app();
+    key(&mut a, KeyCode::Char('x'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    assert!(
+        s.contains("Kind") && s.contains("a mix, as on a paper"),
+        "{s}"
+    );
+    snap!("exam_setup_kinds", s);
+    key(&mut a, KeyCode::Down, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Down, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Right, KeyModifiers::NONE);
+    assert!(screen(&a).contains("questions in parts"), "{}", screen(&a));
+    // Two questions in parts.
+    key(&mut a, KeyCode::Up, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Up, KeyModifiers::NONE);
+    for _ in 0..3 {
+        key(&mut a, KeyCode::Left, KeyModifiers::NONE);
+    }
+    enter(&mut a);
+    let p = a.practice.as_ref().unwrap();
+    let round = p.exam.as_ref().unwrap();
+    assert_eq!(round.len(), 2);
+    assert!(
+        round
+            .items()
+            .iter()
+            .all(|i| matches!(i, Item::Structured(_)))
+    );
+    // Every part of the first question answered with its key: taken, not marked.
+    let first = round.items()[0].as_structured().unwrap().clone();
+    for part in &first.parts {
+        typed(&mut a, &part.key_typed());
+        enter(&mut a);
+        let s = screen(&a);
+        assert!(
+            !s.contains("M1") && !s.contains("A1"),
+            "nothing marked in a round:\n{s}"
+        );
+    }
+    let s = screen(&a);
+    assert!(s.contains("Exam 2/2"), "on to the second question:\n{s}");
+    // Hand it in with the second unanswered.
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    let marks = first.marks();
+    assert!(
+        s.contains(&format!(
+            "1. {}: {marks}/{marks} marks",
+            first.topic.label()
+        )),
+        "{s}"
+    );
+    assert!(s.contains("(a) "), "{s}");
+    snap!("exam_parts_mark_sheet", s);
+    // The worked solution of a question in parts: each part with its codes.
+    key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
+    let s = screen_at(&a, 100, 60);
+    assert!(s.contains("You gave"), "{s}");
+    assert!(s.contains(&format!("{marks}/{marks} marks")), "{s}");
+}
