@@ -902,3 +902,29 @@ fn the_practice_answer_line_edits_with_arrows_and_ctrl_w_and_keeps_its_question(
     assert_eq!(code, 0);
     assert_restored(&t);
 }
+
+/// A question in parts in a real terminal: a part answered and marked on Enter with its
+/// codes, Tab and Shift+Tab between parts, Ctrl-T a hint for the chosen part, and the
+/// terminal given back on the way out.
+#[test]
+fn a_question_in_parts_is_answered_part_by_part_in_a_terminal() {
+    // Seed 9 opens on a trial-function question in parts.
+    let mut t = Tutor::start(100, 36, &["practice", "--seed", "9", "--no-save"], &[]);
+    t.wait_for_text("(a) Find the complementary function. [2]");
+    t.send(b"e^(-0.75t)(A cos(14.98t) + B sin(14.98t))\r");
+    t.wait_for_text("M1 A1 · 2/2");
+    // Enter chose (b); Tab (c), Shift+Tab back to (b).
+    t.wait_for_text("▶ (b)");
+    t.send(b"\t");
+    t.wait_for_text("▶ (c)");
+    t.send(b"\x1b[Z");
+    t.wait_for_text("▶ (b)");
+    t.send(b"\x14");
+    t.wait_for_text("Hint 1: With x = C cos(8t) + D sin(8t)");
+    t.send(b"\x1b");
+    t.wait_for_text("1/12 Resonance and the wing");
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+}
