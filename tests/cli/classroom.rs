@@ -868,3 +868,81 @@ fn the_class_and_the_report_in_ascii_fit_the_width() {
     assert!(stdout(&report).contains("phase_lead"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The teacher's flags join the rule every `practice` flag keeps: each pair that cannot
+/// be combined is refused naming both, and the pairs that go together are taken.
+#[test]
+fn each_pair_with_a_teacher_s_flag_is_refused_naming_both_or_taken() {
+    let dir = temp_dir("pairs");
+    let answers = dir.join("answers.txt");
+    std::fs::write(&answers, "1\n").unwrap();
+    let answers = answers.to_str().unwrap();
+    let progress = dir.join("progress.json");
+    std::fs::write(&progress, "{}").unwrap();
+    let progress = progress.to_str().unwrap();
+    let out_file = dir.join("quiz.gift");
+    let out_file = out_file.to_str().unwrap();
+    let flags: [(&str, &[&str]); 17] = [
+        ("--seed", &["--seed", "3"]),
+        ("--count", &["--count", "2"]),
+        ("--json", &["--json"]),
+        ("--where", &["--where"]),
+        ("--no-save", &["--no-save"]),
+        ("--exam", &["--exam", "2"]),
+        ("--minutes", &["--minutes", "3"]),
+        ("--review", &["--review"]),
+        ("--due", &["--due"]),
+        ("--mark", &["--mark", answers]),
+        ("--print", &["--print"]),
+        ("--ascii", &["--ascii"]),
+        ("--width", &["--width", "60"]),
+        ("--csv", &["--csv"]),
+        ("--export", &["--export", "gift"]),
+        ("--out", &["--out", out_file]),
+        ("--report", &["--report", progress]),
+    ];
+    let teachers = ["--csv", "--export", "--out", "--report"];
+    let together = [
+        "--seed --csv",
+        "--count --csv",
+        "--mark --csv",
+        "--csv --report",
+        "--seed --export",
+        "--count --export",
+        "--export --out",
+        "--seed --out",
+        "--count --out",
+        "--json --report",
+        "--ascii --report",
+        "--width --report",
+    ];
+    let mut pairs = 0;
+    for (i, (a, a_args)) in flags.iter().enumerate() {
+        for (b, b_args) in &flags[i + 1..] {
+            if !teachers.contains(a) && !teachers.contains(b) {
+                continue;
+            }
+            pairs += 1;
+            let mut args = vec!["practice"];
+            args.extend_from_slice(a_args);
+            args.extend_from_slice(b_args);
+            let out = Command::new(env!("CARGO_BIN_EXE_resonance"))
+                .args(&args)
+                .env("XDG_DATA_HOME", &dir)
+                .output()
+                .unwrap();
+            let err = stderr(&out);
+            if together.contains(&format!("{a} {b}").as_str()) {
+                assert!(!err.contains("cannot be used with"), "{args:?}: {err}");
+            } else {
+                assert_eq!(out.status.code(), Some(2), "{args:?} was taken: {err}");
+                assert!(
+                    err.contains(&format!("'{a}")) && err.contains(&format!("'{b}")),
+                    "{args:?}: the message should name both flags: {err}"
+                );
+            }
+        }
+    }
+    assert_eq!(pairs, 4 * 13 + 6);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -40,43 +40,48 @@ use std::process::ExitCode;
 /// Most questions `--count` accepts.
 pub const MAX_COUNT: u64 = 10_000;
 
+/// The flags of `resonance practice`. Each pair that cannot be combined — two things to
+/// do (`--due` and `--mark`), or a flag the other would ignore (`--seed` with `--due`,
+/// `--ascii` with `--json`) — is refused, naming both.
 #[derive(Debug, Clone, Default, Args)]
 pub struct PracticeArgs {
     /// Seed of the question set: the same seed gives the same questions [default: a fresh one, shown on screen]
     #[arg(long, value_name = "N", allow_hyphen_values = true,
-          value_parser = values::whole("a seed", 0, u64::MAX))]
+          value_parser = values::whole("a seed", 0, u64::MAX),
+          conflicts_with_all = ["where_", "due"])]
     pub seed: Option<u64>,
     /// How many questions --json, --print, --mark and --export take
     #[arg(long, value_name = "K", default_value_t = 10, allow_hyphen_values = true,
-          value_parser = values::whole("the count", 0, MAX_COUNT))]
+          value_parser = values::whole("the count", 0, MAX_COUNT),
+          conflicts_with_all = ["where_", "due", "exam", "minutes", "review"])]
     pub count: u64,
     /// Print the questions as one JSON array and exit, without the UI
-    #[arg(long, conflicts_with = "where_")]
+    #[arg(long, conflicts_with_all = ["where_", "print", "exam", "minutes", "review", "no_save", "ascii", "width"])]
     pub json: bool,
     /// Print the path of the progress file and exit
-    #[arg(long = "where")]
+    #[arg(long = "where", conflicts_with_all = ["seed", "count", "json", "no_save", "exam", "minutes", "review", "due", "mark", "print", "ascii", "width"])]
     pub where_: bool,
     /// Keep this session's progress in memory only
-    #[arg(long)]
+    #[arg(long, conflicts_with_all = ["where_", "json", "due", "mark", "print", "ascii", "width"])]
     pub no_save: bool,
     /// Open on a timed exam round of N questions (1-100) [default length: 5]
     #[arg(long, value_name = "N", allow_hyphen_values = true,
           value_parser = values::whole("the number of exam questions", 1, super::exam::MAX_QUESTIONS as u32),
-          conflicts_with_all = ["json", "where_", "review", "due"])]
+          conflicts_with_all = ["json", "where_", "review", "due", "mark", "print", "count", "ascii", "width"])]
     pub exam: Option<u32>,
     /// Minutes of the exam round (1-600) [default: 15]; on its own it opens a round of 5
     #[arg(long, value_name = "M", allow_hyphen_values = true,
           value_parser = values::whole("an exam round's minutes", 1, super::exam::MAX_MINUTES),
-          conflicts_with_all = ["json", "where_", "review", "due"])]
+          conflicts_with_all = ["json", "where_", "review", "due", "mark", "print", "count", "ascii", "width"])]
     pub minutes: Option<u64>,
     /// Open on review: the topics that are due, weakest first
-    #[arg(long, conflicts_with_all = ["json", "where_", "due"])]
+    #[arg(long, conflicts_with_all = ["json", "where_", "due", "mark", "print", "exam", "minutes", "count", "ascii", "width"])]
     pub review: bool,
     /// Print each topic's attempts, right first time, mastery and next review, and exit (--json for JSON)
-    #[arg(long, conflicts_with = "where_")]
+    #[arg(long, conflicts_with_all = ["where_", "mark", "print", "exam", "minutes", "review", "seed", "count", "no_save", "ascii", "width"])]
     pub due: bool,
     /// Mark the answers in FILE (line i answers question i, an empty line skips it, 3a) answers part (a) of question 3; - reads stdin) and print a mark sheet, or with --json one object per question; several files mark a class, each named by its file, with a class summary; no UI, nothing saved
-    #[arg(long, value_name = "FILE", num_args = 1.., conflicts_with = "where_")]
+    #[arg(long, value_name = "FILE", num_args = 1.., conflicts_with_all = ["where_", "due", "print", "exam", "minutes", "review", "no_save"])]
     pub mark: Vec<PathBuf>,
     /// With --mark or --report: CSV, one row per student and question (or topic)
     #[arg(long, conflicts_with_all = ["json", "where_", "no_save", "exam", "minutes", "review", "due", "print", "ascii", "width"])]
@@ -94,15 +99,16 @@ pub struct PracticeArgs {
           conflicts_with_all = ["where_", "mark", "print", "due", "review", "exam", "minutes", "seed", "count", "no_save"])]
     pub report: Vec<PathBuf>,
     /// Print the questions as a worksheet, numbered, then an answer key with the worked solutions, as plain text
-    #[arg(long, conflicts_with_all = ["where_", "json", "mark"])]
+    #[arg(long, conflicts_with_all = ["where_", "json", "mark", "due", "exam", "minutes", "review", "no_save"])]
     pub print: bool,
     /// With --print, --mark or --report: ASCII only, every byte printable ASCII
-    #[arg(long)]
+    #[arg(long, conflicts_with_all = ["where_", "json", "due", "exam", "minutes", "review", "no_save"])]
     pub ascii: bool,
     /// With --print, --mark or --report: wrap to W columns [default: the terminal's width, or 80 when not a terminal]
     #[arg(long, value_name = "W",
           allow_hyphen_values = true,
-          value_parser = values::whole("the width", MIN_TEXT_WIDTH, MAX_TEXT_WIDTH))]
+          value_parser = values::whole("the width", MIN_TEXT_WIDTH, MAX_TEXT_WIDTH),
+          conflicts_with_all = ["where_", "json", "due", "exam", "minutes", "review", "no_save"])]
     pub width: Option<u16>,
 }
 
