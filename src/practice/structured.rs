@@ -170,8 +170,9 @@ pub enum Rule {
         method: bool,
         slips: Vec<Misconception>,
     },
-    /// `reason, case`: M1 the reason (b² − 4mk, p² − ω0² or ζ, any of `reasons`), A1 the
-    /// damping case.
+    /// The damping case with its reason (`underdamped, since b² < 4mk`, or the value of
+    /// b² − 4mk, p² − ω0² or ζ, any of `reasons`, before the case): M1 a reason that is
+    /// true of the wing and decides the case, A1 the case.
     CaseWithReason { reasons: Vec<f64> },
     /// `lowest, highest` b for which the wing oscillates. B1: the lower end 0; B1ft: the
     /// upper end their critical b (part `critical`).
@@ -221,11 +222,21 @@ impl Part {
     /// answer text, with the reason before the case where the part asks for one.
     pub fn key_typed(&self) -> String {
         match &self.rule {
-            Rule::CaseWithReason { reasons } => format!(
-                "{}, {}",
-                crate::format::sig(reasons.first().copied().unwrap_or(0.0), 6),
-                self.question.answer_text()
-            ),
+            Rule::CaseWithReason { .. } => {
+                let p = &self.question.params;
+                let (b2, four_mk) = (p.damping * p.damping, 4.0 * p.mass * p.stiffness);
+                let rel = match b2.partial_cmp(&four_mk) {
+                    Some(std::cmp::Ordering::Less) => "<",
+                    Some(std::cmp::Ordering::Greater) => ">",
+                    _ => "=",
+                };
+                format!(
+                    "{}, since b² = {} {rel} 4mk = {}",
+                    self.question.answer_text(),
+                    crate::format::sig(b2, 6),
+                    crate::format::sig(four_mk, 6)
+                )
+            }
             _ => self.question.answer_text(),
         }
     }

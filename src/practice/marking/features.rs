@@ -21,19 +21,100 @@ pub fn samples(f: &Function, times: &[f64], constants: &[f64]) -> Result<Vec<f64
     times.iter().map(|&t| f.at(t, constants)).collect()
 }
 
-/// The family `f` describes on `times` (see [`Family`]).
+/// A choice of constants, the same on every run: none 0, none alike.
+fn choice(i: usize, k: usize) -> Vec<f64> {
+    (0..k)
+        .map(|j| 0.4 + 0.9 * (1.7 * (i + 1) as f64 + 2.3 * (j + 1) as f64).sin())
+        .collect()
+}
+
+/// The family `f` describes on `times` (see [`Family`]), whatever the form of its
+/// constants: linear (A, B, c1 …: the value with them 0 and what each multiplies),
+/// amplitude and phase (R cos(ωt − δ)) or complex (A e^(λt) + B e^(λ̄t), Re(A e^(λt))):
+/// then a member and the directions the family spans, read off members at several
+/// choices of the constants (complex ones, taking the real part, where real constants
+/// give no real value).
 pub fn family(f: &Function, times: &[f64]) -> Result<Family, ParseError> {
     let k = f.constants.len();
+    if k == 0 {
+        return Ok(Family {
+            values: samples(f, times, &[])?,
+            columns: Vec::new(),
+        });
+    }
+    if let Some(linear) = linear_family(f, times) {
+        return Ok(linear);
+    }
+    let real: Option<Vec<Vec<f64>>> = (0..2 * k + 4)
+        .map(|i| samples(f, times, &choice(i, k)).ok())
+        .collect();
+    let members = match real {
+        Some(m) => m,
+        None => (0..2 * k + 4)
+            .map(|i| {
+                let (re, im) = (choice(i, k), choice(i + 17, k));
+                let c: Vec<Complex64> = re
+                    .iter()
+                    .zip(&im)
+                    .map(|(&a, &b)| Complex64::new(a, b))
+                    .collect();
+                times
+                    .iter()
+                    .map(|&t| f.at_complex(t, &c).map(|z| z.re))
+                    .collect::<Result<Vec<f64>, ParseError>>()
+            })
+            .collect::<Result<Vec<Vec<f64>>, ParseError>>()?,
+    };
+    let base = members.first().cloned().unwrap_or_default();
+    let differences: Vec<Vec<f64>> = members[1..]
+        .iter()
+        .map(|m| m.iter().zip(&base).map(|(a, b)| a - b).collect())
+        .collect();
+    Ok(Family {
+        values: base,
+        columns: orthonormal(&differences, 1e-6),
+    })
+}
+
+/// The family of `f` where it is linear in real constants: its value with them 0 and
+/// what each multiplies (None when it is not, checked at two other choices).
+fn linear_family(f: &Function, times: &[f64]) -> Option<Family> {
+    let k = f.constants.len();
     let zeros = vec![0.0; k];
-    let values = samples(f, times, &zeros)?;
+    let values = samples(f, times, &zeros).ok()?;
     let mut columns = Vec::with_capacity(k);
     for j in 0..k {
         let mut c = zeros.clone();
         c[j] = 1.0;
-        let s = samples(f, times, &c)?;
-        columns.push(s.iter().zip(&values).map(|(a, b)| a - b).collect());
+        let s = samples(f, times, &c).ok()?;
+        columns.push(
+            s.iter()
+                .zip(&values)
+                .map(|(a, b)| a - b)
+                .collect::<Vec<f64>>(),
+        );
     }
-    Ok(Family { values, columns })
+    for i in [3, 8] {
+        let c = choice(i, k);
+        let got = samples(f, times, &c).ok()?;
+        let size = got
+            .iter()
+            .chain(&values)
+            .fold(0.0f64, |m, x| m.max(x.abs()))
+            + columns
+                .iter()
+                .zip(&c)
+                .map(|(h, cj)| cj.abs() * h.iter().fold(0.0f64, |m, x| m.max(x.abs())))
+                .sum::<f64>();
+        let linear = got.iter().enumerate().all(|(s, g)| {
+            let want = values[s] + columns.iter().zip(&c).map(|(h, cj)| cj * h[s]).sum::<f64>();
+            (g - want).abs() <= 1e-7 * size.max(1e-300)
+        });
+        if !linear {
+            return None;
+        }
+    }
+    Some(Family { values, columns })
 }
 
 /// The slope of `f` (constants `c`) at t, by a central difference of step `h`.

@@ -4,13 +4,15 @@
 //! the student's own earlier answers (`scheme`, reading properties off typed functions
 //! with `features`).
 //!
-//! Direction: `mark` ← `check`, `function`, `checkpoint`, `features` ← `scheme`
+//! Direction: `mark`, `family`, `features` ← `reason` ← `check`, `function`, `checkpoint` ← `scheme`
 
 pub mod check;
 pub mod checkpoint;
+mod family;
 pub mod features;
 mod function;
 pub mod mark;
+mod reason;
 pub mod scheme;
 
 pub use check::Given;

@@ -14,12 +14,13 @@
 //! the key's value. A and dM marks are never given without the M mark they need.
 
 use super::check::Given;
+use super::family::fit_error;
 use super::features::{
     self, Family, RootKind, auxiliary_roots, coefficients, family, independent, root_kind,
     same_roots, slope,
 };
-use super::function::fit_error;
 use super::mark::{FUNCTION_TOLERANCE_FACTOR, Mark, Verdict};
+use super::reason::Judged;
 use crate::format;
 use crate::practice::answer::{
     self, Answer, Category, ExpressionAnswer, Form, Function, ParseError, Reading,
@@ -201,7 +202,10 @@ impl StructuredQuestion {
             return Err(ParseError::new("this question has no such part"));
         };
         match part.rule {
-            Rule::CaseWithReason { .. } => reason_and_case(input).map(|_| ()),
+            Rule::CaseWithReason { .. } => match part.question.check(input) {
+                Ok(_) => Ok(()),
+                Err(e) => reason_and_case(input).map(|_| ()).map_err(|_| e),
+            },
             _ => part.question.check(input).map(|_| ()),
         }
     }
@@ -213,7 +217,9 @@ impl StructuredQuestion {
             return false;
         };
         match (&part.rule, &part.question.answer) {
-            (Rule::CaseWithReason { .. }, _) => reason_and_case(input).is_ok(),
+            (Rule::CaseWithReason { .. }, _) => {
+                answer::read(input, Form::Values).is_ok() || reason_and_case(input).is_ok()
+            }
             (_, Answer::Expression(_)) => answer::read(input, Form::Function).is_ok(),
             _ => answer::read(input, Form::Values).is_ok(),
         }
@@ -580,7 +586,7 @@ impl<'a> Context<'a> {
             o.give(0, false, &[]);
         }
         if one_term {
-            o.name(Some(Misconception::OneTermTrial));
+            o.name(Some(Misconception::OneTrialTerm));
         }
         if !sinusoid {
             o.notes.push(format!(
@@ -639,7 +645,7 @@ impl<'a> Context<'a> {
             return Ok(());
         }
         if grows <= 1e-6 * rate {
-            o.name(Some(Misconception::NoResonanceFactor));
+            o.name(Some(Misconception::NoTFactor));
             o.notes
                 .push("It has no factor t: it is a solution of the unforced equation.".to_string());
             return Ok(());
@@ -775,7 +781,7 @@ impl<'a> Context<'a> {
             }
             // The slips the scheme names, read off x(0) and x'(0).
             if !meets_x0 && near(y0, x0 + xp0, size, tol) && near(y1, v0 + xp1, speed, tol) {
-                o.name(Some(Misconception::IcOnCfAlone));
+                o.name(Some(Misconception::InitialConditionsOnCf));
             } else if meets_x0 && !meets_v0 && near(y1, v0 + xp1, speed, tol) {
                 o.name(Some(Misconception::PiNotDifferentiated));
             }
@@ -1072,6 +1078,31 @@ impl<'a> Context<'a> {
 
     fn case_with_reason(&self, part: &Part, input: &str, reasons: &[f64]) -> Outcome {
         let n = part.scheme.len();
+        let q = &part.question;
+        // The case with a reason in words or symbols, judged against the wing (a bare
+        // number for the reason is read below).
+        let number = reason_and_case(input).is_ok_and(|(r, _)| r.is_some());
+        if let Ok(Reading::Reasoned(c, reason)) = answer::read(input, Form::Values)
+            && !number
+        {
+            let mut o = Outcome::new(n, format!("{}, since {}", c.label(), reason.text));
+            match q.judge_reason(c, &reason) {
+                Judged::Holds { .. } | Judged::RulesOut { .. } => o.give(0, false, &[]),
+                Judged::False { claim, detail } => {
+                    o.notes.push(format!("The reason is not true of this wing: {claim} ({detail})."))
+                }
+                Judged::Irrelevant => o.notes.push(
+                    "The reason is true but does not decide the case: compare b² with 4mk (p with ω0)."
+                        .to_string(),
+                ),
+                Judged::Unread(text) => o.notes.push(format!(
+                    "The reason (\"{text}\") was not read: write it as b² < 4mk, or as the value of b² − 4mk."
+                )),
+            }
+            self.case_mark(q, c, &mut o);
+            return o;
+        }
+        // The value of b² − 4mk, p² − ω0² or ζ, and the case; or the case alone.
         let Ok((reason, case)) = reason_and_case(input) else {
             return Outcome::new(n, String::new());
         };
@@ -1085,7 +1116,7 @@ impl<'a> Context<'a> {
         let scales = [4.0 * p.mass * p.stiffness, p.stiffness / p.mass, 1.0];
         let good = reason.is_some_and(|r| {
             reasons.iter().zip(scales).any(|(&c, s)| {
-                let tol = part.question.tolerance;
+                let tol = q.tolerance;
                 near(r, c, if c == 0.0 { s } else { c }, tol)
                     || near(-r, c, if c == 0.0 { s } else { c }, tol)
             })
@@ -1096,12 +1127,17 @@ impl<'a> Context<'a> {
             o.notes
                 .push("No reason given: the case earns its mark with the reason.".to_string());
         }
-        match part.question.check(case.label()) {
+        self.case_mark(q, case, &mut o);
+        o
+    }
+
+    /// The case's own mark (A1, after the reason's M1), and its misconception.
+    fn case_mark(&self, q: &Question, case: Category, o: &mut Outcome) {
+        match q.check(case.label()) {
             Ok(m) if m.correct => o.give(1, false, &[]),
             Ok(m) => o.name(m.misconception),
             Err(_) => {}
         }
-        o
     }
 
     fn range(
