@@ -3,6 +3,7 @@
 //! every answer is saved to.
 
 use super::edit::{EditKey, LineEdit};
+use super::front::{Do, Front};
 use crate::practice::exam::{self, Ended, ExamKind, ExamRound};
 use crate::practice::question::Misconception;
 use crate::practice::records::progress::{ExamEntry, ProgressStore, REPEATED};
@@ -175,6 +176,8 @@ pub struct Practice {
     pub rounds: u64,
     /// The last marked round's score this session, for the title bar.
     pub last_exam: Option<String>,
+    /// The front end in use, whose keys or commands the notes name.
+    pub front: Front,
 }
 
 impl Practice {
@@ -198,6 +201,7 @@ impl Practice {
             review: false,
             rounds: 0,
             last_exam: None,
+            front: Front::Screen,
         }
     }
 
@@ -250,6 +254,11 @@ impl Practice {
     }
 
     /// The line the keys edit: the chosen part's box, or the answer line.
+    pub fn line(&self) -> &LineEdit {
+        self.boxes.get(self.focus()).unwrap_or(&self.input)
+    }
+
+    /// The line the keys edit, to edit.
     fn line_mut(&mut self) -> &mut LineEdit {
         let i = self.focus();
         match self.boxes.get_mut(i) {
@@ -517,32 +526,31 @@ impl Practice {
         }
         match self.session.submit(&text) {
             Outcome::Part { mark } => {
-                let all = mark.awarded == mark.marks;
-                let words = mark.feedback.clone();
+                let said = if mark.awarded == mark.marks {
+                    Feedback::Right(mark.feedback.clone())
+                } else {
+                    Feedback::Wrong(mark.feedback.clone())
+                };
                 if let Some(slot) = self.part_feedback.get_mut(i) {
-                    *slot = Some(if all {
-                        Feedback::Right(words)
-                    } else {
-                        Feedback::Wrong(words)
-                    });
+                    *slot = Some(said.clone());
                 }
-                // A later part's marks follow through from this one: mark those answered
-                // again, as they now stand.
+                // A later part's marks follow through from this one: those answered are
+                // marked again, as they now stand.
                 if let Some(marks) = self.session.part_marks() {
                     for (j, pm) in marks.parts.iter().enumerate().skip(i + 1) {
                         if pm.given.is_some()
                             && let Some(slot) = self.part_feedback.get_mut(j)
                         {
-                            let words = pm.feedback.clone();
                             *slot = Some(if pm.awarded == pm.marks {
-                                Feedback::Right(words)
+                                Feedback::Right(pm.feedback.clone())
                             } else {
-                                Feedback::Wrong(words)
+                                Feedback::Wrong(pm.feedback.clone())
                             });
                         }
                     }
                 }
-                self.feedback = None;
+                // The screen shows it under the part; the line mode says it once.
+                self.feedback = Some(said);
                 self.save();
                 let n = self.boxes.len();
                 if let Some(next) = (1..n)
@@ -555,8 +563,9 @@ impl Practice {
             }
             Outcome::Unreadable { message } => {
                 if let Some(slot) = self.part_feedback.get_mut(i) {
-                    *slot = Some(Feedback::Unreadable(message));
+                    *slot = Some(Feedback::Unreadable(message.clone()));
                 }
+                self.feedback = Some(Feedback::Unreadable(message));
             }
             _ => {}
         }
@@ -572,12 +581,15 @@ impl Practice {
             return;
         }
         if self.session.hint().is_none() {
-            let key = if self.structured_on_screen().is_some() {
-                "Ctrl-S"
+            let how = if self.structured_on_screen().is_some() {
+                match self.front {
+                    Front::Screen => "Ctrl-S shows this part's worked solution",
+                    Front::Line => self.front.how(Do::Solution),
+                }
             } else {
-                "Shift+Tab"
+                self.front.how(Do::Solution)
             };
-            self.note(&format!("no more hints: {key} shows the worked solution"));
+            self.note(&format!("no more hints: {how}"));
         } else {
             // The newest hint in view.
             self.scroll = Scroll::Newest;
@@ -657,7 +669,10 @@ impl Practice {
 
     pub fn weakest(&mut self) {
         if self.exam.is_some() {
-            self.note("the round comes first: Ctrl-G works in practice");
+            self.note(&format!(
+                "the round comes first: {}",
+                self.front.how(Do::Weakest)
+            ));
             return;
         }
         let (topic, start) = self.suggestion();
@@ -692,7 +707,10 @@ impl Practice {
     /// Ctrl-R: serve the topics that are due, weakest first.
     pub fn start_review(&mut self) {
         if self.exam.is_some() {
-            self.note("the round comes first: Ctrl-R works in practice");
+            self.note(&format!(
+                "the round comes first: {}",
+                self.front.how(Do::Review)
+            ));
             return;
         }
         self.review = true;
@@ -735,9 +753,10 @@ impl Practice {
     /// Ctrl-X: choose a round's length and time (refused while a round runs).
     pub fn open_exam_setup(&mut self) {
         if self.in_round() {
-            self.note(
-                "a round is running and cannot be restarted: finish it, or Esc to abandon it (it is then marked)",
-            );
+            self.note(&format!(
+                "a round is running and cannot be restarted: finish it, or {} (it is then marked)",
+                self.front.how(Do::Abandon)
+            ));
             return;
         }
         self.setup = Some(ExamSetup {

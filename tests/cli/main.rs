@@ -5,6 +5,7 @@
 mod classroom;
 mod idle_cpu;
 mod lessons;
+mod line;
 mod plain_text;
 mod practice_json;
 mod pty;

@@ -3,6 +3,7 @@
 
 mod answers;
 mod classroom;
+mod forms;
 mod fuzz_corpus;
 mod parser;
 mod progress;

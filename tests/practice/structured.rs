@@ -173,6 +173,20 @@ const TRIAL_IVP: &[Transcript] = &[
         named: &[("a", "natural_for_damped")],
     },
     Transcript {
+        name: "ω0 for ω_d in amplitude-phase form, carried through in the usual one",
+        answers: &[
+            "A e^(-t) cos(3t - B)",
+            "0.2439cos(2t) + 0.1951sin(2t)",
+            "e^(-t)(C cos(3t) + D sin(3t)) + 0.2439cos(2t) + 0.1951sin(2t)",
+            "0.2439cos(2t) + 0.1951sin(2t) + e^(-t)(-0.1439cos(3t) - 0.1780sin(3t))",
+            "0.3123, 2",
+        ],
+        codes: &["M1 A0", "B1 M1 A1 A1", "B1ft", "M1 dM1 A0", "B1 B1"],
+        total: 10,
+        ft: &[("c", "a"), ("d", "c")],
+        named: &[("a", "natural_for_damped")],
+    },
+    Transcript {
         name: "b/m for p in the CF, carried through",
         answers: &[
             // p = 2: roots −2 ± √5 i.
@@ -201,7 +215,7 @@ const TRIAL_IVP: &[Transcript] = &[
         codes: &["M1 A1", "B1 M1 A1 A1", "B1", "M0 dM0 A0", "B1 B1"],
         total: 9,
         ft: &[],
-        named: &[("d", "ic_on_cf_alone")],
+        named: &[("d", "initial_conditions_on_cf")],
     },
     Transcript {
         name: "the PI not differentiated for x'(0)",
@@ -247,7 +261,7 @@ const TRIAL_IVP: &[Transcript] = &[
         codes: &["M1 A1", "B0 M0 A0 A0", "B1ft", "M1 dM1 A0", "B1 B1ft"],
         total: 7,
         ft: &[("c", "b"), ("d", "c"), ("e", "b")],
-        named: &[("b", "one_term_trial")],
+        named: &[("b", "one_trial_term")],
     },
     Transcript {
         name: "real roots for complex ones",
@@ -429,7 +443,7 @@ const PURE_RESONANCE: &[Transcript] = &[
         codes: &["M1 A1", "B0 M0 A0", "B1ft", "B1", "M1 A1"],
         total: 6,
         ft: &[("c", "b")],
-        named: &[("b", "no_resonance_factor")],
+        named: &[("b", "no_t_factor")],
     },
     Transcript {
         name: "resonance: F0 for F0/m, carried to the rate and the time",
@@ -564,7 +578,7 @@ const CONSTANT_LOAD: &[Transcript] = &[
         codes: &["M1 A1", "M1 A1", "M0 dM0 A0", "M1 A1"],
         total: 6,
         ft: &[],
-        named: &[("c", "ic_on_cf_alone")],
+        named: &[("c", "initial_conditions_on_cf")],
     },
 ];
 
@@ -612,6 +626,30 @@ const DAMPING_DESIGN: &[Transcript] = &[
         answers: &["-8, overdamped", "5400", "0, 5400", "2.236"],
         codes: &["M1 A0", "M1 A1", "B1 B1", "M1 A1"],
         total: 7,
+        ft: &[],
+        named: &[],
+    },
+    Transcript {
+        name: "design: the reason in symbols, as a student writes it",
+        answers: &["underdamped, since b^2 < 4mk", "5400", "0, 5400", "2.236"],
+        codes: &["M1 A1", "M1 A1", "B1 B1", "M1 A1"],
+        total: 8,
+        ft: &[],
+        named: &[],
+    },
+    Transcript {
+        name: "design: a true reason, and the case it rules out",
+        answers: &["overdamped, since b² < 4mk", "5400", "0, 5400", "2.236"],
+        codes: &["M1 A0", "M1 A1", "B1 B1", "M1 A1"],
+        total: 7,
+        ft: &[],
+        named: &[],
+    },
+    Transcript {
+        name: "design: the right case for a false reason",
+        answers: &["underdamped, since b² > 4mk", "5400", "0, 5400", "2.236"],
+        codes: &["M0 A0", "M1 A1", "B1 B1", "M1 A1"],
+        total: 6,
         ft: &[],
         named: &[],
     },

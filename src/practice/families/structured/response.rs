@@ -239,7 +239,7 @@ pub(super) fn damping_design(params: &Params, v: usize, damping2: f64) -> Struct
             "State, with a reason, whether the motion is underdamped, critically damped or overdamped when b = {}.",
             s.b
         ),
-        form: "a reason and the case: the value of b² − 4mk (or p² − ω0², or ζ = b/(2√(mk))), a comma, then the case, e.g. -1.2e6, underdamped".to_string(),
+        form: "the case with its reason, e.g. underdamped, since b² = 1.2e6 < 4mk = 9.6e6 (or the value of b² − 4mk, p² − ω0² or ζ, then the case: -8.4e6, underdamped)".to_string(),
         key: Some(format!(
             "b² − 4mk = {} {relation}: {label}",
             num(disc)
