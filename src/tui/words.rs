@@ -284,9 +284,11 @@ pub fn record_notes(p: &Practice) -> Vec<(Tone, String)> {
     }
     notes.push((
         Tone::Aside,
-        match p.store.path() {
-            Some(path) => format!("saved to {}", path.display()),
-            None => "not saved (this session only)".to_string(),
+        match (p.store.path(), p.store.problem()) {
+            // Why follows, among the warnings.
+            (_, Some(_)) => "not saved: this session's progress is kept in memory".to_string(),
+            (Some(path), None) => format!("saved to {}", path.display()),
+            (None, None) => "not saved (this session only)".to_string(),
         },
     ));
     for w in &p.warnings {

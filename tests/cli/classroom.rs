@@ -611,7 +611,8 @@ fn progress_file(path: &Path, history: &[(&str, bool)], slips: &[&str]) {
         store.record_misconception(s);
     }
     store.save().unwrap();
-    store.flush().unwrap();
+    // The save is done (no other tutor holds the lock) before the store goes.
+    let _ = store.finish(std::time::Duration::from_secs(10), |_| {});
 }
 
 /// Every file under `dir` with its bytes and modification time.

@@ -70,12 +70,18 @@ fn transcript(app: App, script: &str) -> String {
 fn exam_answers(questions: usize, minutes: u64) -> Vec<String> {
     let mut twin = app(0, Look::default());
     let p = twin.practice.as_mut().unwrap();
-    p.start_exam_with(questions, minutes);
+    p.start_exam_with(
+        questions,
+        minutes,
+        resonance::practice::exam::ExamKind::Mixed,
+    );
+    // A round's short questions come first, in the order the round asks them.
     p.exam
         .as_ref()
         .unwrap()
-        .questions()
+        .items()
         .iter()
+        .filter_map(|item| item.as_single())
         .map(crate::practice::answer_text)
         .collect()
 }

@@ -181,7 +181,7 @@ pub fn answers_from(text: &str, items: &[Item], shown: &str) -> Result<Vec<Given
 /// One single question's mark in `--mark`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MarkedAnswer {
-    /// The line as given (trimmed).
+    /// The line as given (trimmed), its control characters shown as escapes.
     pub given: String,
     /// The answer as read, if it could be.
     pub parsed: Option<String>,
@@ -219,9 +219,12 @@ impl ItemMark {
     }
 }
 
-/// Marks one answer to a single question; a blank answer is skipped.
+/// Marks one answer to a single question; a blank answer is skipped. What was given is
+/// kept with its control characters shown as escapes (it is printed and put in JSON),
+/// and an answer holding one is refused, naming it.
 pub fn mark_one(q: &Question, given: &str) -> MarkedAnswer {
-    let given = given.trim().to_string();
+    let raw = given.trim();
+    let given = crate::text::sanitize(raw);
     if given.is_empty() {
         return MarkedAnswer {
             given,
@@ -231,7 +234,7 @@ pub fn mark_one(q: &Question, given: &str) -> MarkedAnswer {
             feedback: "Not answered.".to_string(),
         };
     }
-    match q.check(&given) {
+    match q.check(raw) {
         Ok(m) => MarkedAnswer {
             given,
             parsed: Some(m.read_as),
@@ -424,7 +427,7 @@ pub fn mark_sheet(
             "Mark sheet: seed {seed}, {} question{}, answers from {}",
             items.len(),
             if items.len() == 1 { "" } else { "s" },
-            file.display()
+            crate::text::sanitize(&file.display().to_string())
         ),
         0,
         layout,

@@ -241,7 +241,10 @@ pub fn run(
 ) -> Result<ExitCode, String> {
     if args.where_ {
         return match default_path() {
-            Some(path) => Ok(print(&format!("{}\n", path.display()))),
+            Some(path) => Ok(print(&format!(
+                "{}\n",
+                crate::text::sanitize(&path.display().to_string())
+            ))),
             None => Err(
                 "no data directory for the progress file: set XDG_DATA_HOME to an absolute path"
                     .to_string(),
@@ -251,7 +254,11 @@ pub fn run(
     if args.due {
         let (store, warnings) = super::records::progress::ProgressStore::open_default(args.no_save);
         for w in warnings {
-            eprintln!("resonance: {w}");
+            let _ = writeln!(
+                std::io::stderr(),
+                "resonance: {}",
+                crate::text::sanitize(&w)
+            );
         }
         let now = chrono::Utc::now();
         let standings = store.standings(now);
@@ -365,7 +372,7 @@ fn print(text: &str) -> ExitCode {
 fn print_and_warn(text: &str, failed: &[String]) -> ExitCode {
     let code = print(text);
     for f in failed {
-        let _ = writeln!(std::io::stderr(), "resonance: {f}");
+        let _ = writeln!(std::io::stderr(), "resonance: {}", crate::text::sanitize(f));
     }
     if failed.is_empty() {
         code

@@ -374,7 +374,7 @@ pub fn summary_text(class: &Class, items: &[Item], layout: TextLayout) -> String
     for u in &class.unread {
         line(
             &mut out,
-            &format!("Not marked: {}: {}", u.file.display(), u.reason),
+            &crate::text::sanitize(&format!("Not marked: {}: {}", u.file.display(), u.reason)),
             2,
         );
     }

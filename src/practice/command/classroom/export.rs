@@ -59,7 +59,7 @@ pub fn summary(seed: u64, format: Format, tally: &Tally, out: Option<&Path>) -> 
     };
     let whither = out.map_or_else(
         || "to standard output".to_string(),
-        |p| format!("to {}", p.display()),
+        |p| format!("to {}", crate::text::sanitize(&p.display().to_string())),
     );
     let mut line = format!(
         "seed {seed}: {} of {} exported as {} {whither}",

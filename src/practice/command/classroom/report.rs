@@ -213,7 +213,7 @@ pub fn text(r: &Report, layout: TextLayout) -> String {
     for s in &r.skipped {
         line(
             &mut out,
-            &format!("Skipped: {}: {}", s.file.display(), s.reason),
+            &crate::text::sanitize(&format!("Skipped: {}: {}", s.file.display(), s.reason)),
             2,
         );
     }
@@ -400,7 +400,7 @@ pub fn json(r: &Report) -> String {
             .iter()
             .map(|s| StudentJson {
                 name: &s.name,
-                file: s.file.display().to_string(),
+                file: crate::text::sanitize(&s.file.display().to_string()),
                 topics: s.standings.iter().map(topic_json).collect(),
                 misconceptions: s
                     .misconceptions

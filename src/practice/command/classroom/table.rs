@@ -38,18 +38,21 @@ pub fn pad_left(s: &str, w: usize) -> String {
 }
 
 /// A name for each of `files` from `name_of`, or the file's path where two would share
-/// one, so that no two rows of a class have the same name.
+/// one, so that no two rows of a class have the same name; a control character or a
+/// bidirectional override in it is shown as its escape (a name is printed and put in
+/// JSON and CSV).
 pub fn distinct_names(files: &[PathBuf], name_of: impl Fn(&Path) -> String) -> Vec<String> {
     let names: Vec<String> = files.iter().map(|f| name_of(f)).collect();
     names
         .iter()
         .zip(files)
         .map(|(n, f)| {
-            if names.iter().filter(|m| *m == n).count() > 1 {
+            let name = if names.iter().filter(|m| *m == n).count() > 1 {
                 f.display().to_string()
             } else {
                 n.clone()
-            }
+            };
+            crate::text::sanitize(&name)
         })
         .collect()
 }
