@@ -732,7 +732,7 @@ fn a_cut_off_report_gives_the_keys_back_and_a_stalled_paste_stays_text() {
 
 #[test]
 fn a_pasted_escape_sequence_is_shown_in_the_answer_and_refused_naming_it() {
-    let mut t = Tutor::start(80, 24, &["practice", "--seed", "3"], &[]);
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "11"], &[]);
     t.wait_for_text("Question 1");
     let seen = t.output.lock().unwrap().len();
     // A paste that would retitle the window, with a right-to-left override in it.
@@ -1259,7 +1259,7 @@ fn a_hangup_in_a_checkpoint_keeps_its_answer_and_the_lesson() {
 
 #[test]
 fn a_hangup_in_practice_keeps_the_answers_and_an_exam_round_marked_as_it_stands() {
-    let mut t = Tutor::start(80, 24, &["practice", "--seed", "3"], &[]);
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "11"], &[]);
     t.wait_for_text("Question 1");
     t.send(b"1\r");
     t.wait_until("the answer marked", |s| !s.contents().contains("> 1_"));
@@ -1374,7 +1374,7 @@ fn a_hangup_with_the_lock_held_keeps_the_exam_round_aside() {
 
 #[test]
 fn a_progress_file_that_cannot_be_written_is_said_on_the_practice_screen_and_at_exit() {
-    let mut t = Tutor::start(80, 24, &["practice", "--seed", "3"], &[]);
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "11"], &[]);
     t.wait_for_text("Question 1");
     // The folder becomes read-only for the tutor: a file in the way of its save.
     let folder = t.data.join("resonance");
