@@ -281,19 +281,20 @@ pub fn practice_item(p: &Practice) -> Vec<String> {
                     words::round_terms(round)
                 ));
             }
+            let item = round.current_item();
             out.push(format!(
                 "Question {} of {} ({}): {}",
                 round.position() + 1,
                 round.len(),
-                q.topic.label(),
+                words::question_heading(item, round.part()),
                 q.prompt
             ));
-            if let Some(given) = round.answer_at(round.position()) {
+            if let Some(given) = round.part_answer(round.position(), round.part()) {
                 out.push(format!(
                     "Your answer so far: {given} (a new answer replaces it)."
                 ));
             }
-            out.push(answer_as(q.answer_form()));
+            out.push(answer_as(&words::answer_form(item, round.part())));
         }
         Some(round) => {
             if let Some(result) = round.result() {
@@ -314,7 +315,7 @@ pub fn practice_item(p: &Practice) -> Vec<String> {
             out.push(format!(
                 "Question {} ({}{review}): {}",
                 p.session.number(),
-                q.topic.label(),
+                words::question_heading(p.session.item(), p.session.part()),
                 q.prompt
             ));
             let shown = p.session.hints_shown();
@@ -323,7 +324,10 @@ pub fn practice_item(p: &Practice) -> Vec<String> {
                 out.push(hint(h, i + 1, total));
             }
             if p.session.solution().is_none() {
-                out.push(answer_as(q.answer_form()));
+                out.push(answer_as(&words::answer_form(
+                    p.session.item(),
+                    p.session.part(),
+                )));
                 if p.session.hints_left() > 0 {
                     out.push(format!(
                         "Stuck? hint gives one ({} left).",

@@ -149,6 +149,24 @@ pub struct MarkWords {
 }
 
 pub fn mark_words(m: &ExamMark) -> MarkWords {
+    // A question in parts: each part's codes, where any part was answered.
+    if let Some(parts) = m
+        .parts
+        .as_ref()
+        .filter(|p| p.parts.iter().any(|pm| pm.given.is_some()))
+    {
+        let codes: Vec<String> = parts
+            .parts
+            .iter()
+            .map(|pm| format!("({}) {}", pm.label, pm.codes_line()))
+            .collect();
+        return MarkWords {
+            verdict: format!("{}/{} marks", m.awarded, m.marks),
+            given: format!("marked part by part: {}", codes.join(", ")),
+            misconception: None,
+            why: None,
+        };
+    }
     MarkWords {
         verdict: match (&m.parts, m.correct) {
             (Some(_), _) => format!("{}/{} marks", m.awarded, m.marks),
@@ -165,6 +183,37 @@ pub fn mark_words(m: &ExamMark) -> MarkWords {
         why: explanation(&m.feedback)
             .filter(|_| !m.correct && m.given.is_some())
             .map(str::to_string),
+    }
+}
+
+/// The question asked now as a front end heads it: its topic, and for a question in
+/// parts the part chosen, "in parts: pure resonance, part (a) of a–e, 2 marks".
+pub fn question_heading(item: &crate::practice::Item, part: usize) -> String {
+    match item {
+        crate::practice::Item::Single(q) => q.topic.label().to_string(),
+        crate::practice::Item::Structured(s) => match s.parts.get(part) {
+            Some(p) => format!(
+                "{}, part ({}) of {}, {} mark{}",
+                s.topic.label(),
+                p.label,
+                s.labels(),
+                p.marks(),
+                if p.marks() == 1 { "" } else { "s" }
+            ),
+            None => s.topic.label().to_string(),
+        },
+    }
+}
+
+/// How to type the answer asked now: the part's form, or the question's.
+pub fn answer_form(item: &crate::practice::Item, part: usize) -> String {
+    match item {
+        crate::practice::Item::Single(q) => q.answer_form().to_string(),
+        crate::practice::Item::Structured(s) => s
+            .parts
+            .get(part)
+            .map(|p| p.form.clone())
+            .unwrap_or_default(),
     }
 }
 

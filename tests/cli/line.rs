@@ -96,7 +96,7 @@ fn the_progress_file_is_shared_with_the_full_screen() {
     assert_eq!(out.status.code(), Some(0));
     let t = text(&out);
     assert!(t.contains("Mark: right"), "{t}");
-    assert!(t.contains("Exam round marked: 0/1 (0%)"), "{t}");
+    assert!(t.contains("Exam round marked: 0/2 marks (0%)"), "{t}");
     let p = data.progress();
     assert_eq!(p["checkpoints"]["resonance"]["right"], true, "{p}");
     assert_eq!(p["exams"][0]["ended"], "abandoned", "{p}");

@@ -494,7 +494,9 @@ fn mark_json_gives_one_object_per_question_in_the_contract_s_order() {
         marks[close]["feedback"]
             .as_str()
             .unwrap()
-            .contains("check your rounding")
+            .contains("Close, but not right"),
+        "{}",
+        marks[close]
     );
     // Field order as the contract spells it.
     let first = &text[..text.find("},{").unwrap()];

@@ -8,6 +8,8 @@
 use chrono::TimeZone;
 use resonance::line::{self, Event, Session, Source};
 use resonance::model::Params;
+use resonance::practice::Item;
+use resonance::practice::exam::ExamKind;
 use resonance::tui::practice::Clock;
 use resonance::tui::{App, Look, Mode};
 use std::io::BufRead;
@@ -36,8 +38,8 @@ impl<R: BufRead> Source for Script<R> {
 }
 
 /// The tutor on lesson `lesson` (0-based) with Airplane W, its Practice session of seed
-/// 19 kept in memory (nothing is written), on a clock standing still at 9:00 on 1 March
-/// 2026.
+/// 19 kept in memory (nothing is written) and opening on that seed's first single
+/// question (a roots question), on a clock standing still at 9:00 on 1 March 2026.
 fn app(lesson: usize, look: Look) -> App {
     let mut app = App::new(
         resonance::lessons::builtin().unwrap(),
@@ -51,7 +53,11 @@ fn app(lesson: usize, look: Look) -> App {
         .with_ymd_and_hms(2026, 3, 1, 9, 0, 0)
         .single()
         .unwrap();
-    app.practice.as_mut().unwrap().clock = Clock::fixed(t0);
+    let p = app.practice.as_mut().unwrap();
+    p.clock = Clock::fixed(t0);
+    p.session
+        .set_question(resonance::practice::question_at(19, 0));
+    p.reset_boxes();
     app
 }
 
@@ -70,13 +76,16 @@ fn transcript(app: App, script: &str) -> String {
 fn exam_answers(questions: usize, minutes: u64) -> Vec<String> {
     let mut twin = app(0, Look::default());
     let p = twin.practice.as_mut().unwrap();
-    p.start_exam_with(questions, minutes);
+    p.start_exam_with(questions, minutes, ExamKind::Mixed);
     p.exam
         .as_ref()
         .unwrap()
-        .questions()
+        .items()
         .iter()
-        .map(crate::practice::answer_text)
+        .map(|item| match item {
+            Item::Single(q) => crate::practice::answer_text(q),
+            Item::Structured(s) => s.parts[0].key_typed(),
+        })
         .collect()
 }
 

@@ -1565,7 +1565,7 @@ fn feedback(
     }
     if verdict == PartVerdict::Close {
         out.push(format!(
-            "Close (within {}%): check your rounding and give 3 significant figures.",
+            "Close, but not right (within {}%): the accuracy mark needs 3 significant figures right; carry more figures through the working.",
             CLOSE_TOLERANCE * 100.0
         ));
     }
