@@ -71,7 +71,7 @@ pub struct PracticeArgs {
     /// Mark the answers in FILE (line i answers question i, an empty line skips it, 3a) answers part (a) of question 3; - reads stdin) and print a mark sheet, or with --json one object per question; no UI, nothing saved
     #[arg(long, value_name = "FILE", conflicts_with = "where_")]
     pub mark: Option<PathBuf>,
-    /// Print the questions as a worksheet, numbered, then an answer key with the worked solutions, as plain text
+    /// Print the questions as a worksheet, numbered, then an answer key with the worked solutions (a question in parts as on a paper, [marks] after each part, its key a mark scheme), as plain text
     #[arg(long, conflicts_with_all = ["where_", "json", "mark"])]
     pub print: bool,
     /// With --print or --mark: ASCII only, every byte printable ASCII
