@@ -716,8 +716,8 @@ fn a_lock_held_at_the_end_keeps_the_session_in_a_recovery_file_merged_at_the_nex
         total: 5,
         seconds: 300,
         ended: "abandoned".to_string(),
-        marks: 4,
-        out_of: 10,
+        marks: 0,
+        out_of: 0,
     });
     store.save().unwrap();
     store.add(&records(Topic::Phase, 1, 0, 0));

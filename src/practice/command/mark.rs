@@ -317,7 +317,7 @@ struct StructuredMarkJson<'a> {
 #[derive(Serialize)]
 struct PartJson<'a> {
     label: String,
-    given: Option<&'a str>,
+    given: Option<String>,
     verdict: &'static str,
     awarded: u32,
     marks: u32,
@@ -353,7 +353,7 @@ pub fn structured_summary(m: &StructuredMark) -> String {
 fn part_json(p: &PartMark) -> PartJson<'_> {
     PartJson {
         label: p.label.to_string(),
-        given: p.given.as_deref(),
+        given: p.given.as_ref().map(|g| crate::text::sanitize(g)),
         verdict: p.verdict.id(),
         awarded: p.awarded,
         marks: p.marks,
@@ -470,7 +470,12 @@ pub fn mark_sheet(
                         layout,
                     );
                     if let Some(g) = &p.given {
-                        as_typed(&mut out, &format!("Given: {g}"), 8, layout);
+                        as_typed(
+                            &mut out,
+                            &format!("Given: {}", crate::text::sanitize(g)),
+                            8,
+                            layout,
+                        );
                     }
                     indented(&mut out, &p.feedback, 8, layout);
                 }

@@ -98,7 +98,7 @@ pub struct PracticeArgs {
     #[arg(long, value_name = "FILE", num_args = 1..,
           conflicts_with_all = ["where_", "mark", "print", "due", "review", "exam", "minutes", "seed", "count", "no_save"])]
     pub report: Vec<PathBuf>,
-    /// Print the questions as a worksheet, numbered, then an answer key with the worked solutions, as plain text
+    /// Print the questions as a worksheet, numbered, then an answer key with the worked solutions (a question in parts as on a paper, [marks] after each part, its key a mark scheme), as plain text
     #[arg(long, conflicts_with_all = ["where_", "json", "mark", "due", "exam", "minutes", "review", "no_save"])]
     pub print: bool,
     /// With --print, --mark or --report: ASCII only, every byte printable ASCII
