@@ -490,13 +490,11 @@ fn mark_json_gives_one_object_per_question_in_the_contract_s_order() {
         assert_eq!(m["misconception"], named, "{m}");
     }
     assert_eq!(structured, 2);
+    // Typed to six figures, 1% off: close, and never told to give three figures.
+    let feedback = marks[close]["feedback"].as_str().unwrap();
     assert!(
-        marks[close]["feedback"]
-            .as_str()
-            .unwrap()
-            .contains("Close, but not right"),
-        "{}",
-        marks[close]
+        feedback.contains("Close, but not right") && !feedback.contains("give 3 significant"),
+        "{feedback}"
     );
     // Field order as the contract spells it.
     let first = &text[..text.find("},{").unwrap()];

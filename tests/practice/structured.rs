@@ -769,7 +769,7 @@ const ENERGY: &[Transcript] = &[
         codes: &["M1 A1", "M0 A0", "M1 A1ft", "M1 A1ft"],
         total: 6,
         ft: &[("c", "b"), ("d", "b")],
-        named: &[],
+        named: &[("b", "missing_half")],
     },
     Transcript {
         name: "energy: Q without its 2π",

@@ -13,7 +13,7 @@ use crate::practice::rng::Rng;
 use std::f64::consts::PI;
 
 /// How many forms (what is asked) each topic has; the phrasing is chosen separately.
-fn forms(topic: Topic) -> usize {
+pub(super) fn forms(topic: Topic) -> usize {
     match topic {
         Topic::CriticalDamping | Topic::LogDecrement | Topic::AveragePower => 3,
         Topic::PureResonance | Topic::SineDrive | Topic::ConstantDrive => 3,
@@ -496,7 +496,7 @@ impl Steady {
     }
 
     /// The text of a response with a negative phase (a lead): `A cos(ωt + φ)`.
-    fn text_lead(&self) -> String {
+    pub(super) fn text_lead(&self) -> String {
         let trig = if self.sine { "sin" } else { "cos" };
         combine(&[(
             self.amp,
@@ -1237,8 +1237,9 @@ fn energy_per_cycle(s: &Sheet, v: usize) -> Parts {
         num(e)
     );
     let traps = vec![
-        trap(
+        named(
             &[2.0 * e],
+            Misconception::MissingHalf,
             "That is 2π·b·ω·A²: the mean of sin² over a cycle is ½, so the energy is π·b·ω·A².",
         ),
         trap(
@@ -1284,8 +1285,9 @@ fn average_power(s: &Sheet, v: usize) -> Parts {
                 n5(amp),
                 num(pw)
             );
-            let traps = vec![trap(
+            let traps = vec![named(
                 &[b * w * w * amp * amp],
+                Misconception::MissingHalf,
                 "That is b·ω²·A², the peak power of the damper; over a cycle the mean of sin² is ½.",
             )];
             (prompt, numbers(&[pw]), hints, solution, traps)
@@ -1359,8 +1361,9 @@ fn average_power(s: &Sheet, v: usize) -> Parts {
                 let ar = a.amplitude_at(wr).unwrap_or(0.0);
                 0.5 * b * wr * wr * ar * ar
             });
-            let mut traps = vec![trap(
+            let mut traps = vec![named(
                 &[f0 * f0 / b],
+                Misconception::MissingHalf,
                 "That is F0²/b; the mean of cos² over a cycle is ½, so P_max = F0²/(2b).",
             )];
             if let Some(pr) = at_wr {
@@ -1527,11 +1530,12 @@ fn general_solution(s: &Sheet, v: usize) -> Parts {
         format!("x_p = (F0/m)/|p(iω)|·cos(ωt − φ) = {}.", xp.text()),
     ];
     let solution = format!(
-        "{}: the wing is {}, so x_c = {}\nx_p = {}\nX(t) = {text}",
+        "{}: the wing is {}, so x_c = {}\n{}\n{}\nX(t) = {text}",
         crate::describe::characteristic_equation(a),
         a.case().label(),
         transient_text(&c, None, None),
-        xp.text()
+        s.p_step(),
+        s.erf_steps(&xp.text())
     );
     let times = sample_times(a, a.params.omega);
     let basis = basis_samples(&c, &times);
@@ -1576,15 +1580,15 @@ fn particular_solution(s: &Sheet, v: usize) -> Parts {
     ];
     let (ca, sb) = (xp.amp * xp.phi.cos(), xp.amp * xp.phi.sin());
     let solution = format!(
-        "{}\nx_p = {}",
+        "{}\n{}",
         s.p_step(),
-        also(
+        s.erf_steps(&also(
             &xp.text(),
             &combine(&[
                 (ca, format!("cos({})", rate_t(xp.omega))),
                 (sb, format!("sin({})", rate_t(xp.omega))),
             ])
-        )
+        ))
     );
     let times = sample_times(a, xp.omega);
     let text = xp.text();
@@ -1625,8 +1629,9 @@ fn ivp_solution(s: &Sheet, v: usize) -> Parts {
         "Solve the two equations for the constants A and B.".to_string(),
     ];
     let solution = format!(
-        "x_p = {}\nx_c(0) = {}, x_c'(0) = {}, so the constants are {} and {}\nX(t) = {text}",
-        xp.text(),
+        "{}\n{}\nx_c(0) = {}, x_c'(0) = {}, so the constants are {} and {}\nX(t) = {text}",
+        s.p_step(),
+        s.erf_steps(&xp.text()),
         n5(a.params.x0 - xp.at(0.0)),
         n5(a.params.v0 - xp.rate_at(0.0)),
         n5(c1),
@@ -1695,15 +1700,18 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
             };
             let prompt = format!("{intro}\n{ask_text}");
             let solution = format!(
-                "{}\nx_p = Im[(F0/m)e^(iωt)/p(iω)] = {}",
+                "{}\n{}",
                 s.p_step(),
-                also(
-                    &xp.text(),
-                    &combine(&[
-                        (-xp.amp * xp.phi.sin(), format!("cos({})", rate_t(xp.omega))),
-                        (xp.amp * xp.phi.cos(), format!("sin({})", rate_t(xp.omega)))
-                    ])
-                )
+                s.erf_steps(&format!(
+                    "Im[(F0/m)e^(iωt)/p(iω)] = {}",
+                    also(
+                        &xp.text(),
+                        &combine(&[
+                            (-xp.amp * xp.phi.sin(), format!("cos({})", rate_t(xp.omega))),
+                            (xp.amp * xp.phi.cos(), format!("sin({})", rate_t(xp.omega)))
+                        ])
+                    )
+                ))
             );
             let text = xp.text();
             let traps = steady_traps(a, &xp, &times);
@@ -1750,8 +1758,9 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
             };
             let prompt = format!("{intro}\n{ask_text}");
             let solution = format!(
-                "x_p = {}, x_p(0) = {}, x_p'(0) = {}\nx_c = {} with constants {} and {}\nX(t) = {text}",
-                xp.text(),
+                "{}\n{}, x_p(0) = {}, x_p'(0) = {}\nx_c = {} with constants {} and {}\nX(t) = {text}",
+                s.p_step(),
+                s.erf_steps(&xp.text()),
                 n5(xp.at(0.0)),
                 n5(xp.rate_at(0.0)),
                 transient_text(&a.complementary, None, None),

@@ -69,6 +69,35 @@ impl<'a> Sheet<'a> {
         )
     }
 
+    /// The steps of the exponential response formula a mark scheme credits, with this
+    /// wing's numbers: p(iω), then |p(iω)| and its argument, then A and φ (`then` is the
+    /// response's form: `A cos(ωt − φ)`, or `A sin(ωt − φ)` for a sine drive).
+    pub(super) fn erf_steps(&self, then: &str) -> String {
+        let (re, im, abs) = self.p_of_i_omega();
+        let phi = self.a.phase().unwrap_or(0.0);
+        let amp = self.a.amplitude().unwrap_or(f64::NAN);
+        format!(
+            "p(iω) = (ω0² − ω²) + i·2pω = ({} − {}²) + i·2·{}·{} = {}\n\
+             |p(iω)| = √(({})² + ({})²) = {}, φ = arg p(iω) = atan2({}, {}) = {} rad ({})\n\
+             A = (F0/m)/|p(iω)| = {}/{} = {} m, so x_p = {then}",
+            self.w0sq,
+            self.w,
+            self.p,
+            self.w,
+            format::complex(num_complex::Complex64::new(re, im), 4),
+            num(re),
+            num(im),
+            num(abs),
+            num(im),
+            num(re),
+            num(phi),
+            format::degrees(phi),
+            self.fpm,
+            num(abs),
+            num(amp),
+        )
+    }
+
     /// Re and Im of p(iω), and |p(iω)|.
     pub(super) fn p_of_i_omega(&self) -> (f64, f64, f64) {
         let z =
@@ -171,5 +200,47 @@ pub(super) fn case_sentence(s: &Sheet) -> String {
                 case.label()
             )
         }
+    }
+}
+
+/// How far apart two answers must be for a trap to count as a different answer: a
+/// student typing the trap is more than "close".
+pub const TRAP_MARGIN: f64 = 0.02;
+
+/// The relative distance between an answer and a trap: the largest relative difference of
+/// their parts (roots as complex numbers in the nearer order; the parts of a pair on the
+/// scale of the larger); infinite for answers of different shapes.
+pub fn trap_distance(answer: &Answer, trap: &Answer) -> f64 {
+    match (answer, trap) {
+        (Answer::Category(a), Answer::Category(b)) if a == b => 0.0,
+        (Answer::Numbers(e), Answer::Numbers(t)) if e.len() == t.len() => {
+            if e.len() == 4 {
+                let z = |v: &[f64], i: usize| num_complex::Complex64::new(v[2 * i], v[2 * i + 1]);
+                let d = |a: num_complex::Complex64, b: num_complex::Complex64| {
+                    (a - b).norm() / b.norm().max(1e-300)
+                };
+                let straight = d(z(t, 0), z(e, 0)).max(d(z(t, 1), z(e, 1)));
+                let crossed = d(z(t, 0), z(e, 1)).max(d(z(t, 1), z(e, 0)));
+                return straight.min(crossed);
+            }
+            let floor = 0.1 * e.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            e.iter()
+                .zip(t)
+                .map(|(&e, &t)| (t - e).abs() / e.abs().max(floor).max(1e-300))
+                .fold(0.0, f64::max)
+        }
+        (Answer::Expression(e), Answer::Expression(t)) if e.values.len() == t.values.len() => {
+            let scale = e
+                .values
+                .iter()
+                .fold(0.0f64, |m, v| m.max(v.abs()))
+                .max(1e-300);
+            e.values
+                .iter()
+                .zip(&t.values)
+                .map(|(a, b)| (a - b).abs() / scale)
+                .fold(0.0, f64::max)
+        }
+        _ => f64::INFINITY,
     }
 }

@@ -2,9 +2,10 @@
 //! from a question, a question written by hand for what no single topic asks, and the
 //! complementary-function part most templates open with.
 
-use super::super::generate::build_variant;
+use super::super::generate::{TRAP_MARGIN, build_bare, trap_distance};
 use super::super::papers::{basis_samples, expression, sample_times, transient_text};
 use super::super::sheet::{Sheet, case_sentence};
+use super::super::slips::add as add_slips;
 use crate::format::num;
 use crate::model::{Analysis, DampingCase, Params};
 use crate::practice::answer::{Answer, UnitKind};
@@ -85,10 +86,21 @@ pub(super) fn parts(stem: &str, specs: Vec<Spec>) -> Vec<Part> {
         .collect()
 }
 
-/// A single topic's question on `params` (its first phrasing `v`), to take its key,
-/// hints, worked solution and traps from.
+/// A single topic's question on `params` (phrasing `v`), to take its key, hints, worked
+/// solution and traps from: its family's own traps, which the template's wing must keep
+/// clear of the key, and the common slips, less any that gives the key itself on this
+/// wing (such a slip cannot be told from a right answer).
 pub(super) fn from_topic(topic: Topic, params: &Params, v: usize) -> Question {
-    build_variant(topic, params, v)
+    let mut q = build_bare(topic, params, v);
+    let own = q.traps.len();
+    add_slips(&mut q, v, &|w| build_bare(topic, w, v));
+    let answer = q.answer.clone();
+    let mut i = 0;
+    q.traps.retain(|t| {
+        i += 1;
+        i <= own || trap_distance(&answer, &t.answer) > TRAP_MARGIN
+    });
+    q
 }
 
 /// A question written by hand, for a part no single topic asks.
