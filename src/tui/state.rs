@@ -86,6 +86,11 @@ pub enum Action {
     KillLine,
     KillToEnd,
     KillWord,
+    /// In an input line: Alt-D deletes the word after the cursor; Alt-B Alt-F (Ctrl-←
+    /// Ctrl-→) move a word.
+    KillWordForward,
+    WordLeft,
+    WordRight,
     /// Give the figure the whole right side, or the text its share back.
     ToggleFigureSize,
     NextFigure,
@@ -730,7 +735,11 @@ fn update_practice(app: &mut App, action: Action, room: fn(&App) -> super::pract
             p.start_exam_with(questions, minutes, crate::practice::exam::ExamKind::Mixed)
         }
         Action::Review => p.start_review(),
-        Action::ToggleRecord => p.show_record = !p.show_record,
+        Action::ToggleRecord => {
+            // The record and the question each open at their top.
+            p.show_record = !p.show_record;
+            p.scroll = super::practice::Scroll::Line(0);
+        }
         Action::ScrollUp | Action::SelectPrev => p.scroll_by(false, 1, room),
         Action::ScrollDown | Action::SelectNext => p.scroll_by(true, 1, room),
         Action::WheelUp => p.scroll_by(false, 3, room),
@@ -1251,6 +1260,9 @@ pub fn edit_key(action: Action) -> Option<EditKey> {
         Action::KillLine => EditKey::KillToStart,
         Action::KillToEnd => EditKey::KillToEnd,
         Action::KillWord => EditKey::KillWord,
+        Action::KillWordForward => EditKey::KillWordForward,
+        Action::WordLeft => EditKey::WordLeft,
+        Action::WordRight => EditKey::WordRight,
         _ => return None,
     })
 }

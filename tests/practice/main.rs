@@ -8,4 +8,5 @@ mod fuzz_corpus;
 mod parser;
 mod progress;
 mod session;
+mod slips;
 mod structured;

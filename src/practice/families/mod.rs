@@ -6,18 +6,21 @@
 //! - `basics`: the first ten topics.
 //! - `papers`: the question types beyond them (design, decrement, power, solutions as
 //!   functions of t, sine and constant drives).
+//! - `slips`: the common slips every topic where they can occur marks (p = b/m, F0/k for
+//!   A, ω0 for ω_d, a lead for the lag, the transient dropped …), once its wing is chosen.
 //! - [`generate`]: which single topic comes next, and a question on it.
 //! - [`structured`]: questions in parts, a template per structured topic, with their mark
 //!   schemes.
 //! - [`set`]: a seed's set of single questions and questions in parts, in one sequence.
 //!
-//! Direction: `wing`, `sheet` ← `basics`, `papers` ← `generate` ← `structured` ← `set`
+//! Direction: `wing`, `sheet` ← `basics`, `papers` ← `slips` ← `generate` ← `structured` ← `set`
 
 mod basics;
 pub mod generate;
 mod papers;
 pub mod set;
 pub mod sheet;
+mod slips;
 pub mod structured;
 pub mod wing;
 

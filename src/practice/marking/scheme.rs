@@ -1478,7 +1478,9 @@ fn written(
         _ if awarded > 0 => PartVerdict::Partial,
         _ => PartVerdict::Wrong,
     };
-    let misconception = if verdict == PartVerdict::Right {
+    // A part marked on the student's own earlier answers carries that answer's mistake,
+    // already named where it was made.
+    let misconception = if verdict == PartVerdict::Right || ft {
         None
     } else {
         o.misconception
