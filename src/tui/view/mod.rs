@@ -185,15 +185,13 @@ pub(crate) fn edit_spans(
 ) -> Vec<Span<'static>> {
     let (before, under, after) = line.split();
     // A pasted control character is shown as its escape (`^[`), never sent raw.
-    let text = |cs: &[char]| {
-        alphabet(
-            theme,
-            &cs.iter()
-                .map(|c| crate::text::shown(*c))
-                .collect::<String>(),
-        )
+    let shown = |cs: &[char]| {
+        cs.iter()
+            .map(|c| crate::text::shown(*c))
+            .collect::<String>()
     };
-    let under = under.map_or(" ".to_string(), |c| alphabet(theme, &crate::text::shown(c)));
+    let text = |cs: &[char]| alphabet(theme, &shown(cs));
+    let under = under.map_or(" ".to_string(), |c| alphabet(theme, &shown(&[c])));
     let (before, after) = (text(before), text(after));
     let room = cols.saturating_sub(crate::text::width(&under));
     let after_w = crate::text::width(&after);
