@@ -522,6 +522,7 @@ fn check_one(q: &Question, g: &[&GiftQuestion], x: &XmlQuestion) {
                     .iter()
                     .find(|t| matches!(&t.answer, Answer::Numbers(a) if a.len() == 1 && (a[0] - value).abs() <= 1e-5 * a[0].abs()))
                     .unwrap_or_else(|| panic!("{value} is no trap of {}", q.prompt));
+                // The first trap of that value speaks for it, as the tutor's marking does.
                 assert!(
                     w.feedback.starts_with(&typeset(&trap.explanation)),
                     "{}",

@@ -271,17 +271,33 @@ fn capitalised(s: &str) -> String {
 
 /// One number: right within the tolerance, and its one-number traps as wrong answers.
 fn one_number(q: &Question, e: f64, unit: &'static str) -> NumberAnswer {
-    let wrong = q
+    let mut wrong: Vec<WrongNumber> = q
         .traps
         .iter()
         .filter_map(|t| match &t.answer {
-            Answer::Numbers(v) if v.len() == 1 && v[0].is_finite() => Some(WrongNumber {
-                answer: tolerated(v[0], v[0].abs(), q.tolerance),
-                feedback: trap_feedback(q, t),
-            }),
+            // A trap the tutor itself marks right (worked from the prompt's rounded
+            // numbers, within the band) is not a wrong answer there either.
+            Answer::Numbers(v)
+                if v.len() == 1
+                    && v[0].is_finite()
+                    && !q.check(&value_text(v[0])).is_ok_and(|m| m.correct) =>
+            {
+                Some(WrongNumber {
+                    answer: tolerated(v[0], v[0].abs(), q.tolerance),
+                    feedback: trap_feedback(q, t),
+                })
+            }
             _ => None,
         })
         .collect();
+    // Two traps of one value: the first's words, as the tutor (which takes the first)
+    // would give them.
+    let mut seen = Vec::new();
+    wrong.retain(|w| {
+        let fresh = !seen.contains(&w.answer.value);
+        seen.push(w.answer.value.clone());
+        fresh
+    });
     NumberAnswer {
         right: vec![tolerated(e, e.abs(), q.tolerance)],
         wrong,
