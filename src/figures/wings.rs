@@ -92,6 +92,7 @@ pub fn describe(a: &Analysis, _c: &Curves, m: Moment) -> Description {
         axes: None,
         values: values(a, &ws, top),
         paragraph: paragraph(a, &ws, top),
+        numbers: Vec::new(),
     }
 }
 
@@ -305,12 +306,11 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
     let lag = if w > 0.0 && a.p == 0.0 {
         " With no damping each swings exactly in step with the push (φ = 0) when its ω0 is \
          above the drive, and exactly against it (φ = 180°) when below."
+            .to_string()
     } else if w > 0.0 {
-        " Wings stiffer than the drive's match (ω0 above ω) swing nearly in step with the \
-         push (φ under 90°); softer ones (ω0 below ω) lag it by more than a quarter cycle, \
-         the softest nearly against it."
+        lags(ws)
     } else {
-        " The stiffer the spring, the less it gives under the push."
+        " The stiffer the spring, the less it gives under the push.".to_string()
     };
     // How sharply the drive picks its wing: compare the two largest swings.
     let mut sizes: Vec<f64> = ws.iter().filter_map(|w| w.amplitude).collect();
@@ -328,3 +328,79 @@ fn paragraph(a: &Analysis, ws: &[OnDrive], top: Option<usize>) -> String {
     };
     format!("{first}{answer}{lag}{broad}")
 }
+
+/// How the damped wings lag the push, from their own phases: under a quarter cycle for
+/// a spring stiffer than the drive's match, over it for a softer one, and "nearly in
+/// step" or "nearly against" only where the lag is (within 30° of 0° or 180°): with heavy
+/// damping the softest may lag only a little over 90°.
+fn lags(ws: &[OnDrive]) -> String {
+    let (Some(soft), Some(stiff)) = (ws.first(), ws.last()) else {
+        return String::new();
+    };
+    let near = |deg: f64, to: f64, words: &str| {
+        if (deg - to).abs() < 30.0 {
+            format!(", {words}")
+        } else {
+            String::new()
+        }
+    };
+    let (soft_deg, stiff_deg) = (soft.phase.to_degrees(), stiff.phase.to_degrees());
+    format!(
+        " A wing stiffer than the drive's match (ω0 above ω) lags the push by less than a \
+         quarter cycle (φ under 90°), a softer one by more: the stiffest, ω0 = {} {PER_S}, by \
+         {}{}; the softest, ω0 = {} {PER_S}, by {}{}.",
+        num(stiff.omega0),
+        degrees(stiff.phase),
+        near(stiff_deg, 0.0, "nearly in step with it"),
+        num(soft.omega0),
+        degrees(soft.phase),
+        near(soft_deg, 180.0, "nearly against it"),
+    )
+}
+
+/// The wings' numbers in a few short lines (to three figures, as the drawing labels
+/// them), for a screen with no room to draw them.
+pub fn numbers(a: &Analysis) -> Vec<String> {
+    let ws = wings(a);
+    let top = loudest(&ws);
+    let list = |f: &dyn Fn(usize, &OnDrive) -> String| {
+        ws.iter()
+            .enumerate()
+            .map(|(i, w)| f(i, w))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let yours = ws
+        .iter()
+        .position(|w| w.yours)
+        .map_or(String::new(), |i| format!(" (yours: the {})", ORDINALS[i]));
+    let mut lines = vec![
+        format!("ω0 = {} {PER_S}{yours}", list(&|_, w| num(w.omega0))),
+        format!(
+            "A = {} m",
+            list(&|i, w| {
+                let mark = if top == Some(i) { "▶" } else { "" };
+                let size = w
+                    .amplitude
+                    .map_or("unbounded".to_string(), |v| crate::format::sig(v, 3));
+                format!("{mark}{size}")
+            })
+        ),
+    ];
+    if a.params.omega > 0.0 && a.params.force != 0.0 {
+        lines.push(format!(
+            "φ = {}",
+            list(&|_, w| format!("{}°", crate::format::sig(w.phase.to_degrees(), 3)))
+        ));
+    }
+    lines.push(match top.and_then(|i| ws.get(i)) {
+        Some(_) => format!(
+            "▶ swings most: k nearest mω² = {} N/m",
+            num(a.params.mass * a.params.omega * a.params.omega)
+        ),
+        None => "F0 = 0: no wing moves".to_string(),
+    });
+    lines
+}
+
+const ORDINALS: [&str; 5] = ["first", "second", "third", "fourth", "fifth"];

@@ -4,6 +4,7 @@
 use super::sheet::{Parts, Sheet, ask, case_sentence, exact, minus, named, numbers, trap};
 use crate::describe;
 use crate::format::{self, num};
+use crate::model::tolerance::difference;
 use crate::model::{Complementary, Resonance};
 use crate::practice::answer::{Answer, Category};
 use crate::practice::question::{Misconception, TOLERANCE, Trap};
@@ -547,7 +548,7 @@ fn constants_digits(a: &crate::model::Analysis) -> usize {
 pub(super) fn constants(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
     let (xp0, vp0) = a.particular_start;
-    let (y0, y1) = (a.params.x0 - xp0, a.params.v0 - vp0);
+    let (y0, y1) = (difference(a.params.x0, xp0), difference(a.params.v0, vp0));
     let d = constants_digits(a);
     let n = |x: f64| format::sig(x, d);
     let (basis, equations) = match a.complementary {
