@@ -120,11 +120,23 @@ fn settle(pid: u32, what: &str) {
     }
 }
 
+/// Bytes the tutor has passed to write() so far, by the kernel's count (/proc/PID/io).
+/// Counted in the tutor itself, so a frame written just before an idle stretch and read
+/// by this test's reader thread late (on a loaded machine) is never taken for a write
+/// during it.
+fn written(pid: u32) -> u64 {
+    let io = std::fs::read_to_string(format!("/proc/{pid}/io")).unwrap();
+    io.lines()
+        .find_map(|l| l.strip_prefix("wchar:"))
+        .and_then(|n| n.trim().parse().ok())
+        .unwrap()
+}
+
 /// Watches an idle stretch of `length`: every thread asleep at each look, at most
 /// [`STRAY_WAKEUPS`] wake-ups, no byte written.
-fn assert_idle(pid: u32, bytes: &Mutex<usize>, length: Duration, what: &str) {
+fn assert_idle(pid: u32, length: Duration, what: &str) {
     settle(pid, what);
-    let (woke, wrote, cpu) = (wakeups(pid), *bytes.lock().unwrap(), cpu_ms(pid));
+    let (woke, wrote, cpu) = (wakeups(pid), written(pid), cpu_ms(pid));
     let start = Instant::now();
     let mut looks = 0;
     while start.elapsed() < length {
@@ -136,7 +148,7 @@ fn assert_idle(pid: u32, bytes: &Mutex<usize>, length: Duration, what: &str) {
         looks += 1;
         std::thread::sleep(Duration::from_millis(50));
     }
-    let (woke, wrote) = (wakeups(pid) - woke, *bytes.lock().unwrap() - wrote);
+    let (woke, wrote) = (wakeups(pid) - woke, written(pid) - wrote);
     eprintln!(
         "{what}: {looks} looks, all asleep; {woke} wake-ups, {wrote} bytes out, {:.0} ms CPU \
          over {length:?}",
@@ -160,7 +172,7 @@ fn idle_costs_nothing_and_the_animation_keeps_time() {
     let mut t = Pty::start(&[]);
     t.wait_for("Parameters");
     let pid = t.child.process_id().unwrap();
-    assert_idle(pid, &t.bytes, IDLE, "idle");
+    assert_idle(pid, IDLE, "idle");
 
     // The animation: Space plays, Space pauses.
     let woke = wakeups(pid);
@@ -202,7 +214,7 @@ fn idle_costs_nothing_and_the_animation_keeps_time() {
         assert!(start.elapsed() < DEADLINE, "Space did not pause");
         std::thread::sleep(Duration::from_millis(20));
     }
-    assert_idle(pid, &t.bytes, Duration::from_secs(2), "paused");
+    assert_idle(pid, Duration::from_secs(2), "paused");
     t.send(b"q");
     t.wait_exit();
 }
@@ -361,7 +373,7 @@ fn the_exam_clock_ticks_with_no_key_and_stops_costing_once_marked() {
     t.send(b"\x0e");
     t.send(b"\x0e");
     t.wait_for("Exam round marked");
-    assert_idle(pid, &t.bytes, IDLE, "after the round");
+    assert_idle(pid, IDLE, "after the round");
     t.send(b"\x03");
     t.wait_exit();
 }
@@ -378,7 +390,7 @@ fn a_sweep_draws_while_it_runs_and_costs_nothing_once_stopped() {
     t.wait_for_output(seen, "a running sweep");
     t.send(b"w");
     t.wait_for("sweep stopped at");
-    assert_idle(pid, &t.bytes, Duration::from_secs(2), "stopped with w");
+    assert_idle(pid, Duration::from_secs(2), "stopped with w");
     // The fastest rate (three W from 0.1 s⁻²: 0.2, 0.5, 1) at ×16: over in a moment.
     t.send(b"WWW++++w");
     t.wait_for("sweep ω =");
@@ -387,7 +399,7 @@ fn a_sweep_draws_while_it_runs_and_costs_nothing_once_stopped() {
         assert!(start.elapsed() < DEADLINE, "the sweep never ended");
         std::thread::sleep(Duration::from_millis(20));
     }
-    assert_idle(pid, &t.bytes, Duration::from_secs(2), "at its end");
+    assert_idle(pid, Duration::from_secs(2), "at its end");
     t.send(b"\x03");
     t.wait_exit();
 }
