@@ -42,7 +42,7 @@ pub enum Idea {
 }
 
 /// Practice's misconception ids, in its order (a test holds them to Practice's list).
-pub const PRACTICE_IDS: [&str; 32] = [
+pub const PRACTICE_IDS: [&str; 35] = [
     "natural_for_resonant",
     "damped_for_resonant",
     "natural_for_damped",
@@ -75,6 +75,9 @@ pub const PRACTICE_IDS: [&str; 32] = [
     "energy_at_amplitude_rate",
     "damped_for_natural",
     "quarter_period",
+    "real_roots_for_complex",
+    "constant_count",
+    "pi_not_differentiated",
 ];
 
 impl Idea {

@@ -67,6 +67,29 @@ pub enum Topic {
     InverseProblem,
     Bandwidth,
     EnergyDecayQ,
+    /// A question in parts: the complementary function, a trial particular integral, the
+    /// general solution, the initial-value problem, the motion for large t.
+    PaperTrialIvp,
+    /// In parts: the complex replacement, z_p by the exponential response formula, x_p in
+    /// amplitude–phase form, the amplitude and lag at another ω.
+    PaperErf,
+    /// In parts, b = 0 and ω = ω0: the complementary function, a particular integral with
+    /// the factor t, the general solution, the growth as t grows.
+    PaperPureResonance,
+    /// In parts: the equilibrium under a constant load, the complementary function, the
+    /// motion from rest, the first instantaneous rest.
+    PaperConstantLoad,
+    /// In parts: the damping case for a given b, the critical b, the range of b that
+    /// oscillates, ω_d for a given b.
+    PaperDampingDesign,
+    /// In parts: A(ω), "show that" the peak is at √(ω0² − 2p²), the peak amplitude, the
+    /// half-power bandwidth.
+    PaperResonancePeak,
+    /// In parts: the amplitude, the energy lost per cycle, the mean power, Q from energy.
+    PaperEnergy,
+    /// In parts: the constants of a given trial, the general solution, the motion for
+    /// large t.
+    PaperVerifyTrial,
 }
 
 /// The shape of a topic's answer, which decides how input is read and marked.
@@ -87,10 +110,77 @@ pub enum AnswerKind {
     /// A function of t, typed as an expression (the question's answer is an
     /// [`Answer::Expression`]).
     Function,
+    /// One complex number `a + bi` (the answer is `[re, im]`), as p(iω) or the complex
+    /// constant of z_p: set by [`Question::shape`], no topic has it.
+    Complex,
 }
 
 impl Topic {
-    pub const ALL: [Topic; 34] = [
+    /// Every topic: the single questions, then the questions in parts.
+    pub const ALL: [Topic; 42] = [
+        Topic::NaturalFrequency,
+        Topic::DampingCase,
+        Topic::Roots,
+        Topic::DampedFrequency,
+        Topic::ResonantFrequency,
+        Topic::Amplitude,
+        Topic::Phase,
+        Topic::Constants,
+        Topic::QualityFactor,
+        Topic::SteadyState,
+        Topic::CriticalDamping,
+        Topic::DesignDamping,
+        Topic::Period,
+        Topic::FrequencyHz,
+        Topic::LogDecrement,
+        Topic::SettlingTime,
+        Topic::PeakAmplitude,
+        Topic::EnergyPerCycle,
+        Topic::AveragePower,
+        Topic::PureResonance,
+        Topic::GeneralSolution,
+        Topic::ParticularSolution,
+        Topic::IvpSolution,
+        Topic::SineDrive,
+        Topic::ConstantDrive,
+        Topic::RegimeFromSolution,
+        Topic::TrialCoefficients,
+        Topic::FirstOrderSystem,
+        Topic::EulerStep,
+        Topic::TimeOfEvent,
+        Topic::ParameterRange,
+        Topic::InverseProblem,
+        Topic::Bandwidth,
+        Topic::EnergyDecayQ,
+        Topic::PaperTrialIvp,
+        Topic::PaperErf,
+        Topic::PaperPureResonance,
+        Topic::PaperConstantLoad,
+        Topic::PaperDampingDesign,
+        Topic::PaperResonancePeak,
+        Topic::PaperEnergy,
+        Topic::PaperVerifyTrial,
+    ];
+
+    /// The topics of questions in parts ([`crate::practice::StructuredQuestion`]).
+    pub const STRUCTURED: [Topic; 8] = [
+        Topic::PaperTrialIvp,
+        Topic::PaperErf,
+        Topic::PaperPureResonance,
+        Topic::PaperConstantLoad,
+        Topic::PaperDampingDesign,
+        Topic::PaperResonancePeak,
+        Topic::PaperEnergy,
+        Topic::PaperVerifyTrial,
+    ];
+
+    /// Whether this topic's questions come in parts.
+    pub fn is_structured(self) -> bool {
+        Topic::STRUCTURED.contains(&self)
+    }
+
+    /// The topics of single questions, one answer each.
+    pub const SINGLE: [Topic; 34] = [
         Topic::NaturalFrequency,
         Topic::DampingCase,
         Topic::Roots,
@@ -164,6 +254,14 @@ impl Topic {
             Topic::InverseProblem => "inverse_problem",
             Topic::Bandwidth => "bandwidth",
             Topic::EnergyDecayQ => "energy_decay_q",
+            Topic::PaperTrialIvp => "paper_trial_ivp",
+            Topic::PaperErf => "paper_erf",
+            Topic::PaperPureResonance => "paper_pure_resonance",
+            Topic::PaperConstantLoad => "paper_constant_load",
+            Topic::PaperDampingDesign => "paper_damping_design",
+            Topic::PaperResonancePeak => "paper_resonance_peak",
+            Topic::PaperEnergy => "paper_energy",
+            Topic::PaperVerifyTrial => "paper_verify_trial",
         }
     }
 
@@ -204,6 +302,14 @@ impl Topic {
             Topic::InverseProblem => "parameters from a solution",
             Topic::Bandwidth => "3 dB and half-power points",
             Topic::EnergyDecayQ => "Q from energy decay",
+            Topic::PaperTrialIvp => "in parts: trial PI and IVP",
+            Topic::PaperErf => "in parts: exponential response",
+            Topic::PaperPureResonance => "in parts: pure resonance",
+            Topic::PaperConstantLoad => "in parts: a constant load",
+            Topic::PaperDampingDesign => "in parts: choosing damping",
+            Topic::PaperResonancePeak => "in parts: the resonance peak",
+            Topic::PaperEnergy => "in parts: energy, power, Q",
+            Topic::PaperVerifyTrial => "in parts: a given trial",
         }
     }
 
@@ -212,9 +318,20 @@ impl Topic {
     }
 
     /// The shape most of this topic's answers take. A few topics ask some questions for a
-    /// number and others for a function of t; [`Question::kind`] gives one question's.
+    /// number and others for a function of t; [`Question::kind`] gives one question's. A
+    /// question in parts has an answer per part, each with its own shape (its part's
+    /// question's); for these topics this is the shape most of their parts take, a
+    /// function of t.
     pub fn kind(self) -> AnswerKind {
         match self {
+            Topic::PaperTrialIvp
+            | Topic::PaperErf
+            | Topic::PaperPureResonance
+            | Topic::PaperConstantLoad
+            | Topic::PaperDampingDesign
+            | Topic::PaperResonancePeak
+            | Topic::PaperEnergy
+            | Topic::PaperVerifyTrial => AnswerKind::Function,
             Topic::NaturalFrequency
             | Topic::Amplitude
             | Topic::QualityFactor
@@ -256,6 +373,15 @@ impl Topic {
     /// A new topic adds its line here; see [`UnitKind`] for the units of each kind.
     pub fn units(self) -> &'static [UnitKind] {
         match self {
+            // Each part has its own (its question's).
+            Topic::PaperTrialIvp
+            | Topic::PaperErf
+            | Topic::PaperPureResonance
+            | Topic::PaperConstantLoad
+            | Topic::PaperDampingDesign
+            | Topic::PaperResonancePeak
+            | Topic::PaperEnergy
+            | Topic::PaperVerifyTrial => &[UnitKind::Length],
             Topic::NaturalFrequency
             | Topic::DampedFrequency
             | Topic::ResonantFrequency
@@ -294,6 +420,14 @@ impl Topic {
     /// How to type this topic's answer, shown under the question.
     pub fn answer_form(self) -> &'static str {
         match self {
+            Topic::PaperTrialIvp
+            | Topic::PaperErf
+            | Topic::PaperPureResonance
+            | Topic::PaperConstantLoad
+            | Topic::PaperDampingDesign
+            | Topic::PaperResonancePeak
+            | Topic::PaperEnergy
+            | Topic::PaperVerifyTrial => "one answer a part, each in the form its part asks for",
             Topic::NaturalFrequency => "a number in s⁻¹, e.g. 3 or sqrt(7)",
             Topic::DampingCase => {
                 "undamped, underdamped, critically damped or overdamped (a prefix such as crit will do)"
@@ -383,6 +517,12 @@ impl Topic {
             Topic::TimeOfEvent | Topic::ParameterRange | Topic::InverseProblem => "complementary",
             Topic::Bandwidth => "resonant-frequency",
             Topic::EnergyDecayQ => "energy-power",
+            Topic::PaperTrialIvp | Topic::PaperVerifyTrial => "trial-function",
+            Topic::PaperErf | Topic::PaperPureResonance => "exponential-response",
+            Topic::PaperConstantLoad => "initial-conditions",
+            Topic::PaperDampingDesign => "complementary",
+            Topic::PaperResonancePeak => "resonant-frequency",
+            Topic::PaperEnergy => "energy-power",
         }
     }
 }
@@ -472,10 +612,18 @@ pub enum Misconception {
     DampedForNatural,
     /// The first zero of a released wing put at a quarter period.
     QuarterPeriod,
+    /// Real roots (two exponentials) given where the auxiliary equation's roots are
+    /// complex.
+    RealRootsForComplex,
+    /// A complementary function or general solution with the wrong number of arbitrary
+    /// constants (a second-order equation has two).
+    ConstantCount,
+    /// x'(0) used without differentiating the particular integral.
+    PiNotDifferentiated,
 }
 
 impl Misconception {
-    pub const ALL: [Misconception; 32] = [
+    pub const ALL: [Misconception; 35] = [
         Misconception::NaturalForResonant,
         Misconception::DampedForResonant,
         Misconception::NaturalForDamped,
@@ -508,6 +656,9 @@ impl Misconception {
         Misconception::EnergyAtAmplitudeRate,
         Misconception::DampedForNatural,
         Misconception::QuarterPeriod,
+        Misconception::RealRootsForComplex,
+        Misconception::ConstantCount,
+        Misconception::PiNotDifferentiated,
     ];
 
     /// The mistake in a few words, for the record and the mark sheet.
@@ -545,6 +696,9 @@ impl Misconception {
             Misconception::EnergyAtAmplitudeRate => "energy taken to fall at the amplitude's rate",
             Misconception::DampedForNatural => "ω_d given for ω0",
             Misconception::QuarterPeriod => "the first zero put at a quarter period",
+            Misconception::RealRootsForComplex => "real roots given for complex ones",
+            Misconception::ConstantCount => "the wrong number of arbitrary constants",
+            Misconception::PiNotDifferentiated => "the PI not differentiated for x'(0)",
         }
     }
 
@@ -583,6 +737,9 @@ impl Misconception {
             Misconception::EnergyAtAmplitudeRate => "energy_at_amplitude_rate",
             Misconception::DampedForNatural => "damped_for_natural",
             Misconception::QuarterPeriod => "quarter_period",
+            Misconception::RealRootsForComplex => "real_roots_for_complex",
+            Misconception::ConstantCount => "constant_count",
+            Misconception::PiNotDifferentiated => "pi_not_differentiated",
         }
     }
 
@@ -687,6 +844,15 @@ impl Misconception {
             Misconception::QuarterPeriod => {
                 "x = 0 a quarter period in holds only for a pure cosine: released from rest, x = x0·e^(−pt)(cos ω_d t + (p/ω_d)·sin ω_d t) first vanishes at ω_d·t = π − arctan(ω_d/p)."
             }
+            Misconception::RealRootsForComplex => {
+                "Those are two real exponentials, but the auxiliary equation's discriminant is negative: its roots are −p ± iω_d, so x_c = e^(−pt)(A cos(ω_d t) + B sin(ω_d t))."
+            }
+            Misconception::ConstantCount => {
+                "A second-order equation's complementary function has exactly two arbitrary constants, one for each root of the auxiliary equation."
+            }
+            Misconception::PiNotDifferentiated => {
+                "x'(0) is the derivative of the whole solution: differentiate the particular integral too, so x_c'(0) = x'(0) − x_p'(0)."
+            }
         }
     }
 
@@ -727,6 +893,9 @@ impl Misconception {
             Misconception::EnergyAtAmplitudeRate => Topic::EnergyDecayQ,
             Misconception::DampedForNatural => Topic::InverseProblem,
             Misconception::QuarterPeriod => Topic::TimeOfEvent,
+            Misconception::RealRootsForComplex => Topic::Roots,
+            Misconception::ConstantCount => Topic::GeneralSolution,
+            Misconception::PiNotDifferentiated => Topic::IvpSolution,
         }
     }
 }
@@ -785,6 +954,10 @@ pub struct Question {
     pub solution: String,
     /// Known mistakes, recognised when marking.
     pub traps: Vec<Trap>,
+    /// The shape of the answer where it is not the topic's: a part of a question in
+    /// parts that asks for a complex number, or for two numbers on a topic of one.
+    /// `None`: the topic's (see [`Question::kind`]).
+    pub shape: Option<AnswerKind>,
 }
 
 /// The lesson with id `id` as feedback names it ("lesson 6, The resonant frequency"),
@@ -819,6 +992,9 @@ impl Question {
     /// The shape of this question's answer: the topic's, except where a topic asks some
     /// questions for a number and others for a function of t.
     pub fn kind(&self) -> AnswerKind {
+        if let Some(shape) = self.shape {
+            return shape;
+        }
         match &self.answer {
             Answer::Expression(_) => AnswerKind::Function,
             Answer::Numbers(_) if self.topic.kind() == AnswerKind::Function => AnswerKind::Real,
@@ -852,7 +1028,12 @@ impl Question {
                 }
                 (Topic::Phase, [phi]) => format!("{} rad", n(*phi)),
                 (Topic::SteadyState, [a, w]) => format!("A = {} m, ω = {} s⁻¹", n(*a), n(*w)),
-                (Topic::Constants, [c1, c2]) => format!("c1 = {}, c2 = {}", n(*c1), n(*c2)),
+                (Topic::Constants, [c1, c2]) if self.shape.is_none() => {
+                    format!("c1 = {}, c2 = {}", n(*c1), n(*c2))
+                }
+                _ if self.shape == Some(AnswerKind::Complex) && v.len() == 2 => {
+                    format::complex(Complex64::new(v[0], v[1]), 4)
+                }
                 (_, vs) => vs.iter().map(|&x| n(x)).collect::<Vec<_>>().join(", "),
             },
         }
@@ -914,6 +1095,9 @@ impl Question {
     /// How to type this question's answer: its topic's form, or for a function of t the
     /// form of an expression (with free constants where the answer has them).
     pub fn answer_form(&self) -> &'static str {
+        if self.shape == Some(AnswerKind::Complex) {
+            return "a complex number a + bi, e.g. 4.5 + 1.2i or 3 - 0.5i";
+        }
         match &self.answer {
             Answer::Expression(e) if e.basis.is_empty() => {
                 "a function of t, e.g. 0.354cos(2.65t − 1.21) or 0.125cos(2.65t) + 0.331sin(2.65t)"
@@ -954,6 +1138,7 @@ impl Question {
             AnswerKind::Pair => "two numbers".to_string(),
             AnswerKind::Case => "a damping case".to_string(),
             AnswerKind::Function => "a function of t".to_string(),
+            AnswerKind::Complex => "a complex number".to_string(),
         }
     }
 

@@ -138,8 +138,8 @@ pub fn explanation(feedback: &str) -> Option<&str> {
 /// One question of a marked round, in words.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MarkWords {
-    /// "right" or "wrong".
-    pub verdict: &'static str,
+    /// "right, 2/2" or "wrong, 0/2"; a question in parts its marks, "9/12 marks".
+    pub verdict: String,
     /// "you gave 800" or "no answer".
     pub given: String,
     /// "Misconception: ω0 given for ω_r." when the answer showed one.
@@ -149,8 +149,30 @@ pub struct MarkWords {
 }
 
 pub fn mark_words(m: &ExamMark) -> MarkWords {
+    // A question in parts: each part's codes, where any part was answered.
+    if let Some(parts) = m
+        .parts
+        .as_ref()
+        .filter(|p| p.parts.iter().any(|pm| pm.given.is_some()))
+    {
+        let codes: Vec<String> = parts
+            .parts
+            .iter()
+            .map(|pm| format!("({}) {}", pm.label, pm.codes_line()))
+            .collect();
+        return MarkWords {
+            verdict: format!("{}/{} marks", m.awarded, m.marks),
+            given: format!("marked part by part: {}", codes.join(", ")),
+            misconception: None,
+            why: None,
+        };
+    }
     MarkWords {
-        verdict: if m.correct { "right" } else { "wrong" },
+        verdict: match (&m.parts, m.correct) {
+            (Some(_), _) => format!("{}/{} marks", m.awarded, m.marks),
+            (None, true) => format!("right, {}/{}", m.awarded, m.marks),
+            (None, false) => format!("wrong, {}/{}", m.awarded, m.marks),
+        },
         given: match m.given.as_deref() {
             Some(g) => format!("you gave {g}"),
             None => "no answer".to_string(),
@@ -161,6 +183,37 @@ pub fn mark_words(m: &ExamMark) -> MarkWords {
         why: explanation(&m.feedback)
             .filter(|_| !m.correct && m.given.is_some())
             .map(str::to_string),
+    }
+}
+
+/// The question asked now as a front end heads it: its topic, and for a question in
+/// parts the part chosen, "in parts: pure resonance, part (a) of a–e, 2 marks".
+pub fn question_heading(item: &crate::practice::Item, part: usize) -> String {
+    match item {
+        crate::practice::Item::Single(q) => q.topic.label().to_string(),
+        crate::practice::Item::Structured(s) => match s.parts.get(part) {
+            Some(p) => format!(
+                "{}, part ({}) of {}, {} mark{}",
+                s.topic.label(),
+                p.label,
+                s.labels(),
+                p.marks(),
+                if p.marks() == 1 { "" } else { "s" }
+            ),
+            None => s.topic.label().to_string(),
+        },
+    }
+}
+
+/// How to type the answer asked now: the part's form, or the question's.
+pub fn answer_form(item: &crate::practice::Item, part: usize) -> String {
+    match item {
+        crate::practice::Item::Single(q) => q.answer_form().to_string(),
+        crate::practice::Item::Structured(s) => s
+            .parts
+            .get(part)
+            .map(|p| p.form.clone())
+            .unwrap_or_default(),
     }
 }
 
@@ -209,12 +262,15 @@ pub fn record_notes(p: &Practice) -> Vec<(Tone, String)> {
     let standings = p.store.standings(now);
     let mut notes = Vec::new();
     if let Some(e) = p.store.exams().last() {
+        let score = if e.out_of > 0 {
+            format!("{}/{} marks", e.marks, e.out_of)
+        } else {
+            format!("{}/{}", e.right, e.total)
+        };
         notes.push((
             Tone::Text,
             format!(
-                "Last exam: {}/{} in {}:{:02}{}",
-                e.right,
-                e.total,
+                "Last exam: {score} in {}:{:02}{}",
                 e.seconds / 60,
                 e.seconds % 60,
                 match e.ended.as_str() {

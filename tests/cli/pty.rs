@@ -732,7 +732,8 @@ fn a_cut_off_report_gives_the_keys_back_and_a_stalled_paste_stays_text() {
 
 #[test]
 fn a_pasted_escape_sequence_is_shown_in_the_answer_and_refused_naming_it() {
-    let mut t = Tutor::start(80, 24, &["practice", "--seed", "3"], &[]);
+    // Seed 5 opens on questions that take one number.
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "5"], &[]);
     t.wait_for_text("Question 1");
     let seen = t.output.lock().unwrap().len();
     // A paste that would retitle the window, with a right-to-left override in it.
@@ -1097,6 +1098,32 @@ fn g_keeps_a_ghost_capital_g_clears_it_and_w_sweeps() {
     assert_restored(&t);
 }
 
+/// A question in parts in a real terminal: a part answered and marked on Enter with its
+/// codes, Tab and Shift+Tab between parts, Ctrl-T a hint for the chosen part, and the
+/// terminal given back on the way out.
+#[test]
+fn a_question_in_parts_is_answered_part_by_part_in_a_terminal() {
+    // Seed 13 opens on a trial-function question in parts.
+    let mut t = Tutor::start(100, 36, &["practice", "--seed", "13", "--no-save"], &[]);
+    t.wait_for_text("(a) Find the complementary function. [2]");
+    t.send(b"e^(-1.2t)(A cos(19.964t) + B sin(19.964t))\r");
+    t.wait_for_text("M1 A1 · 2/2");
+    // Enter chose (b); Tab (c), Shift+Tab back to (b).
+    t.wait_for_text("▶ (b)");
+    t.send(b"\t");
+    t.wait_for_text("▶ (c)");
+    t.send(b"\x1b[Z");
+    t.wait_for_text("▶ (b)");
+    t.send(b"\x14");
+    t.wait_for_text("Hint 1: With x = C cos(7t) + D sin(7t)");
+    t.send(b"\x1b");
+    t.wait_for_text("1/14 Resonance and the wing");
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+}
+
 // ---- A hangup: the terminal's master side closed ----
 
 /// The progress file the tutor saved, as JSON.
@@ -1157,7 +1184,8 @@ fn a_hangup_in_a_checkpoint_keeps_its_answer_and_the_lesson() {
 
 #[test]
 fn a_hangup_in_practice_keeps_the_answers_and_an_exam_round_marked_as_it_stands() {
-    let mut t = Tutor::start(80, 24, &["practice", "--seed", "3"], &[]);
+    // Seed 5 opens on questions that take one number.
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "5"], &[]);
     t.wait_for_text("Question 1");
     t.send(b"1\r");
     t.wait_until("the answer marked", |s| !s.contents().contains("> 1_"));
@@ -1177,7 +1205,7 @@ fn a_hangup_in_practice_keeps_the_answers_and_an_exam_round_marked_as_it_stands(
     let mut t = Tutor::start(
         80,
         24,
-        &["practice", "--seed", "3", "--exam", "2", "--minutes", "5"],
+        &["practice", "--seed", "5", "--exam", "2", "--minutes", "5"],
         &[],
     );
     t.wait_for_text(" left");
@@ -1253,7 +1281,7 @@ fn a_hangup_with_the_lock_held_keeps_the_exam_round_aside() {
     let mut t = Tutor::start(
         80,
         24,
-        &["practice", "--seed", "3", "--exam", "2", "--minutes", "5"],
+        &["practice", "--seed", "5", "--exam", "2", "--minutes", "5"],
         &[],
     );
     t.wait_for_text(" left");
@@ -1272,7 +1300,8 @@ fn a_hangup_with_the_lock_held_keeps_the_exam_round_aside() {
 
 #[test]
 fn a_progress_file_that_cannot_be_written_is_said_on_the_practice_screen_and_at_exit() {
-    let mut t = Tutor::start(80, 24, &["practice", "--seed", "3"], &[]);
+    // Seed 5 opens on questions that take one number.
+    let mut t = Tutor::start(80, 24, &["practice", "--seed", "5"], &[]);
     t.wait_for_text("Question 1");
     // The folder becomes read-only for the tutor: a file in the way of its save.
     let folder = t.data.join("resonance");

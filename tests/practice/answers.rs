@@ -1341,9 +1341,9 @@ fn regime_from_solution_reads_the_case_off_the_shape_of_the_solution() {
 /// Questions of every topic from many seeds.
 fn many() -> Vec<Question> {
     let mut out: Vec<Question> = (0..12)
-        .flat_map(|s| questions(s, 2 * Topic::ALL.len()))
+        .flat_map(|s| questions(s, 2 * Topic::SINGLE.len()))
         .collect();
-    for t in Topic::ALL {
+    for t in Topic::SINGLE {
         out.extend((0..40).map(|i| question_on(t, &mut Rng::for_item(0xBEEF, i))));
     }
     out
@@ -1414,7 +1414,7 @@ fn wings_are_realistic() {
 
 #[test]
 fn none_is_the_answer_to_at_most_a_quarter_of_any_topic() {
-    for t in Topic::ALL {
+    for t in Topic::SINGLE {
         let qs: Vec<Question> = (0..200)
             .map(|i| question_on(t, &mut Rng::for_item(0x0D0E, i)))
             .collect();
@@ -1542,7 +1542,7 @@ fn every_trap_is_clear_of_the_answer() {
 
 #[test]
 fn every_topic_is_asked_in_at_least_three_ways() {
-    for t in Topic::ALL {
+    for t in Topic::SINGLE {
         let mut asks = std::collections::BTreeSet::new();
         for i in 0..60 {
             let q = question_on(t, &mut Rng::for_item(0xF00D, i));
@@ -1823,6 +1823,17 @@ fn the_lesson_a_topic_names_teaches_it() {
             Topic::InverseProblem => &["b = 2mp", "ω0² = ω_d² + p²"],
             Topic::Bandwidth => &["3 dB points", "half-power points"],
             Topic::EnergyDecayQ => &["e^(−2pt)", "Q = 1/(2ζ)"],
+            Topic::PaperTrialIvp | Topic::PaperVerifyTrial => &[
+                "complementary function",
+                "particular integral",
+                "C cos ωt + D sin ωt",
+            ],
+            Topic::PaperErf => &["complexify", "x_p = "],
+            Topic::PaperPureResonance => &["pure resonance"],
+            Topic::PaperConstantLoad => &["c1", "c2", "x_p(0)"],
+            Topic::PaperDampingDesign => &["2√(mk)", "underdamped"],
+            Topic::PaperResonancePeak => &["ω_r = √(ω0² − 2p²)"],
+            Topic::PaperEnergy => &["P = "],
         };
         let text = said(t.lesson_id());
         for w in words {
@@ -1853,7 +1864,11 @@ fn topics_have_distinct_ids_labels_and_lessons_that_exist() {
             t.lesson_id()
         );
     }
-    assert_eq!(ids.len(), 34);
+    assert_eq!(ids.len(), 42);
+    assert_eq!(
+        Topic::SINGLE.len() + Topic::STRUCTURED.len(),
+        Topic::ALL.len()
+    );
 }
 
 /// Worked by hand: ω0² = k/m a whole number and p = b/(2m) a short decimal, except where
@@ -1957,4 +1972,23 @@ fn worked_solutions_give_p_of_i_omega_its_size_and_angle_then_the_amplitude() {
         }
     }
     assert!(checked > 40, "{checked}");
+}
+
+/// With no damper the free motion never dies away, so no question on an undamped wing
+/// says that it has (the forced part is asked for instead).
+#[test]
+fn no_question_says_an_undamped_transient_dies_away() {
+    let mut undamped = 0;
+    for q in many() {
+        if q.params.damping == 0.0 && q.params.stiffness > 0.0 {
+            undamped += 1;
+            assert!(
+                !q.prompt.contains("transient has died away"),
+                "{:?}: {}",
+                q.topic,
+                q.prompt
+            );
+        }
+    }
+    assert!(undamped > 20, "only {undamped} undamped wings asked about");
 }

@@ -27,6 +27,7 @@ fn records(topic: Topic, attempts: u32, right: u32, hints: u32) -> Records {
         attempts,
         right_first_time: right,
         hints_used: hints,
+        ..Default::default()
     };
     r
 }
@@ -255,7 +256,8 @@ fn two_tutors_open_at_once_lose_nothing() {
         TopicRecord {
             attempts: 6,
             right_first_time: 4,
-            hints_used: 1
+            hints_used: 1,
+            ..Default::default()
         }
     );
     assert_eq!(disk.topics["phase"].hints_used, 2);
@@ -714,6 +716,8 @@ fn a_lock_held_at_the_end_keeps_the_session_in_a_recovery_file_merged_at_the_nex
         total: 5,
         seconds: 300,
         ended: "abandoned".to_string(),
+        marks: 0,
+        out_of: 0,
     });
     store.save().unwrap();
     store.add(&records(Topic::Phase, 1, 0, 0));
@@ -961,6 +965,8 @@ fn the_schedule_and_exam_rounds_survive_a_restart_and_two_tutors_merge() {
         total: 5,
         seconds: 600,
         ended: "finished".into(),
+        marks: 0,
+        out_of: 0,
     });
     b.review(Topic::Roots, Grade::RightFirstTime, day(2));
     b.review(Topic::Phase, Grade::RightFirstTime, day(2));
@@ -970,6 +976,8 @@ fn the_schedule_and_exam_rounds_survive_a_restart_and_two_tutors_merge() {
         total: 5,
         seconds: 300,
         ended: "time_up".into(),
+        marks: 0,
+        out_of: 0,
     });
     a.save().unwrap();
     b.save().unwrap();

@@ -1,9 +1,10 @@
 //! The practice session and the exam round, as the Practice screen will drive them.
 
 use resonance::model::Params;
+use resonance::practice::exam::ExamKind;
 use resonance::practice::{
-    ExamRefusal, ExamRound, Outcome, PracticeSession, Question, Records, Topic, TopicRecord, build,
-    questions,
+    ExamRefusal, ExamRound, Item, Outcome, PracticeSession, Question, Records, Topic, TopicRecord,
+    build, items, question_at,
 };
 use std::time::{Duration, Instant};
 
@@ -42,22 +43,39 @@ fn wrong_answer(q: &Question) -> String {
     }
 }
 
+/// A session on the first seed from `seed` whose first two items are single questions
+/// (the tests below answer one question, then move to the next).
+fn single_session(seed: u64) -> PracticeSession {
+    (seed..)
+        .find(|&s| items(s, 2).iter().all(|i| matches!(i, Item::Single(_))))
+        .map(PracticeSession::new)
+        .unwrap()
+}
+
 #[test]
 fn the_session_asks_the_same_questions_as_the_json_set() {
-    let set = questions(77, 12);
+    let set = items(77, 12);
     let mut s = PracticeSession::new(77);
     assert_eq!(s.seed(), 77);
-    for (i, q) in set.iter().enumerate() {
+    for (i, item) in set.iter().enumerate() {
         assert_eq!(s.number(), i as u64 + 1);
-        assert_eq!(s.current(), q);
+        assert_eq!(s.item(), item);
+        // The question answered now: the single one, or a question in parts' first part.
+        let first = match item {
+            Item::Single(q) => q,
+            Item::Structured(st) => &st.parts[0].question,
+        };
+        assert_eq!(s.current(), first);
         s.next_question();
     }
-    assert_ne!(PracticeSession::new(78).current(), &set[0]);
+    assert!(set.iter().any(|i| matches!(i, Item::Structured(_))));
+    assert!(set.iter().any(|i| matches!(i, Item::Single(_))));
+    assert_ne!(PracticeSession::new(78).item(), &set[0]);
 }
 
 #[test]
 fn right_first_time_is_counted_once() {
-    let mut s = PracticeSession::new(1);
+    let mut s = single_session(1);
     let topic = s.current().topic;
     let answer = right_answer(s.current());
     match s.submit(&answer) {
@@ -78,7 +96,8 @@ fn right_first_time_is_counted_once() {
         TopicRecord {
             attempts: 1,
             right_first_time: 1,
-            hints_used: 0
+            hints_used: 0,
+            ..Default::default()
         }
     );
     assert_eq!(
@@ -89,7 +108,8 @@ fn right_first_time_is_counted_once() {
 
 #[test]
 fn a_wrong_answer_then_a_right_one_is_not_right_first_time() {
-    let mut s = PracticeSession::new(2);
+    let mut s = single_session(2);
+    s.set_question(question_at(2, 0));
     let topic = s.current().topic;
     assert_eq!(s.solution(), None);
     let wrong = wrong_answer(s.current());
@@ -116,7 +136,8 @@ fn a_wrong_answer_then_a_right_one_is_not_right_first_time() {
 
 #[test]
 fn unreadable_input_is_not_an_attempt() {
-    let mut s = PracticeSession::new(3);
+    let mut s = single_session(3);
+    s.set_question(question_at(3, 0));
     let topic = s.current().topic;
     match s.submit("banana") {
         Outcome::Unreadable { message } => {
@@ -139,7 +160,7 @@ fn unreadable_input_is_not_an_attempt() {
 
 #[test]
 fn hints_come_in_order_are_counted_and_run_out() {
-    let mut s = PracticeSession::new(4);
+    let mut s = single_session(4);
     let hints = s.current().hints.clone();
     assert!((1..=3).contains(&hints.len()));
     for (i, h) in hints.iter().enumerate() {
@@ -179,7 +200,7 @@ fn hints_carry_the_question_numbers() {
 
 #[test]
 fn giving_up_shows_the_solution_and_counts_an_attempt() {
-    let mut s = PracticeSession::new(5);
+    let mut s = single_session(5);
     let topic = s.current().topic;
     let solution = s.current().solution.clone();
     assert_eq!(s.reveal(), solution);
@@ -196,7 +217,7 @@ fn giving_up_shows_the_solution_and_counts_an_attempt() {
 
 #[test]
 fn unsaved_records_are_handed_over_once() {
-    let mut s = PracticeSession::new(6);
+    let mut s = single_session(6);
     let right = right_answer(s.current());
     s.submit(&right);
     let first = s.take_unsaved();
@@ -217,14 +238,16 @@ fn the_weakest_topic_is_suggested_and_practised() {
             attempts: 4,
             right_first_time: 4,
             hints_used: 0,
+            ..Default::default()
         };
     }
     *history.entry(Topic::Phase) = TopicRecord {
         attempts: 4,
         right_first_time: 1,
         hints_used: 2,
+        ..Default::default()
     };
-    let mut s = PracticeSession::new(7);
+    let mut s = single_session(7);
     assert_eq!(s.suggestion(&history), Topic::Phase);
     assert_eq!(s.next_on(Topic::Phase).topic, Topic::Phase);
     // An untried topic counts as half known, below a topic mostly right.
@@ -234,6 +257,7 @@ fn the_weakest_topic_is_suggested_and_practised() {
         attempts: 4,
         right_first_time: 3,
         hints_used: 0,
+        ..Default::default()
     };
     assert_eq!(partial.weakest(), Topic::Roots);
     // Hints count against a topic.
@@ -243,6 +267,7 @@ fn the_weakest_topic_is_suggested_and_practised() {
             attempts: 2,
             right_first_time: 2,
             hints_used: 0,
+            ..Default::default()
         };
     }
     hinted.entry(Topic::Amplitude).hints_used = 3;
@@ -252,9 +277,9 @@ fn the_weakest_topic_is_suggested_and_practised() {
 #[test]
 fn an_exam_round_is_marked_at_the_end() {
     let t0 = Instant::now();
-    let mut exam = ExamRound::new(14, 5, Some(Duration::from_secs(600)), t0);
+    let mut exam = ExamRound::of_kind(14, 5, ExamKind::Short, Some(Duration::from_secs(600)), t0);
     assert_eq!(exam.len(), 5);
-    let topics: Vec<Topic> = exam.questions().iter().map(|q| q.topic).collect();
+    let topics: Vec<Topic> = exam.items().iter().map(|q| q.topic()).collect();
     let mut distinct = topics.clone();
     distinct.sort();
     distinct.dedup();
@@ -282,7 +307,8 @@ fn an_exam_round_is_marked_at_the_end() {
     let correct: Vec<bool> = result.marks.iter().map(|m| m.correct).collect();
     assert_eq!(correct, [true, false, true, false, true]);
     assert_eq!(result.marks[3].feedback, "Not answered.");
-    assert_eq!(result.summary(), "3/5 (60%) in 2:05");
+    // Each short question is worth 2 marks (M1 A1).
+    assert_eq!(result.summary(), "6/10 marks (60%) in 2:05");
     assert_eq!(exam.answer("1", t0), Err(ExamRefusal::Marked));
     let records = exam.take_unsaved();
     let total: u32 = records.all().iter().map(|(_, r)| r.attempts).sum();
@@ -294,7 +320,7 @@ fn an_exam_round_is_marked_at_the_end() {
 #[test]
 fn when_time_runs_out_answers_are_refused_and_the_round_is_marked() {
     let t0 = Instant::now();
-    let mut exam = ExamRound::new(12, 3, Some(Duration::from_secs(60)), t0);
+    let mut exam = ExamRound::of_kind(12, 3, ExamKind::Short, Some(Duration::from_secs(60)), t0);
     let q = exam.current().clone();
     exam.answer(&right_answer(&q), t0 + Duration::from_secs(30))
         .unwrap();
@@ -332,15 +358,17 @@ fn an_exam_round_never_asks_two_of_one_topic_in_a_row() {
         first.dedup();
         assert_eq!(first.len(), Topic::ALL.len());
     }
-    let round = ExamRound::new(3, 12, None, Instant::now());
-    for pair in round.questions().windows(2) {
-        assert_ne!(pair[0].topic, pair[1].topic);
+    for kind in ExamKind::ALL {
+        let round = ExamRound::of_kind(3, 12, kind, None, Instant::now());
+        for pair in round.items().windows(2) {
+            assert_ne!(pair[0].topic(), pair[1].topic(), "{kind:?}");
+        }
     }
 }
 
 #[test]
 fn right_after_a_hint_is_right_but_not_right_first_time() {
-    let mut s = PracticeSession::new(5);
+    let mut s = single_session(5);
     s.hint();
     let q = s.current().clone();
     assert!(matches!(

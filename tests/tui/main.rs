@@ -4,6 +4,7 @@
 mod figure_labels;
 mod keys;
 mod line;
+mod parts;
 mod practice;
 mod robust_extremes;
 mod robust_keys;

@@ -227,12 +227,12 @@ pub(super) fn parts(topic: Topic, s: &Sheet, v: usize) -> Parts {
 /// Digits of the numbers in an expression answer.
 const EXPR_DIGITS: usize = 5;
 
-fn n5(x: f64) -> String {
+pub(super) fn n5(x: f64) -> String {
     format::sig(x, EXPR_DIGITS)
 }
 
 /// `2.6458t`, or `t` when the rate is 1.
-fn rate_t(r: f64) -> String {
+pub(super) fn rate_t(r: f64) -> String {
     let s = n5(r);
     if s == "1" {
         "t".to_string()
@@ -242,7 +242,7 @@ fn rate_t(r: f64) -> String {
 }
 
 /// `a·u + b·v` with the signs folded in; terms that print as 0 left out.
-fn combine(terms: &[(f64, String)]) -> String {
+pub(super) fn combine(terms: &[(f64, String)]) -> String {
     let mut out = String::new();
     for (coef, basis) in terms {
         let mag = n5(coef.abs());
@@ -267,7 +267,7 @@ fn combine(terms: &[(f64, String)]) -> String {
 }
 
 /// `u = v`, or `u` alone when the two forms print the same.
-fn also(u: &str, v: &str) -> String {
+pub(super) fn also(u: &str, v: &str) -> String {
     if u == v {
         u.to_string()
     } else {
@@ -289,7 +289,7 @@ pub(super) fn plus(u: &str, v: &str) -> String {
 
 /// `R trig(ωt − φ)` with R ≥ 0 and φ ∈ [0, π]: `0.35355 cos(2.6458t - 1.2094)`,
 /// `-0.1 cos(3t)` for φ = π.
-fn wave(amp: f64, trig: &str, omega: f64, phi: f64) -> String {
+pub(super) fn wave(amp: f64, trig: &str, omega: f64, phi: f64) -> String {
     if (phi - PI).abs() < 1e-12 {
         return combine(&[(-amp, format!("{trig}({})", rate_t(omega)))]);
     }
@@ -300,7 +300,7 @@ fn wave(amp: f64, trig: &str, omega: f64, phi: f64) -> String {
 }
 
 /// The two functions of x_c's basis, as text with `t`.
-fn basis_text(c: &Complementary) -> [String; 2] {
+pub(super) fn basis_text(c: &Complementary) -> [String; 2] {
     match *c {
         Complementary::Underdamped { p, omega_d } => [
             format!("cos({})", rate_t(omega_d)),
@@ -319,7 +319,7 @@ fn basis_text(c: &Complementary) -> [String; 2] {
     }
 }
 
-fn decay_text(rate: f64) -> String {
+pub(super) fn decay_text(rate: f64) -> String {
     if n5(rate) == "0" {
         String::new()
     } else {
@@ -418,7 +418,7 @@ pub(super) fn expression(
 }
 
 /// A known wrong function of t, sampled at the answer's times.
-fn expression_trap(
+pub(super) fn expression_trap(
     times: &[f64],
     text: String,
     f: impl Fn(f64) -> f64,
@@ -434,7 +434,7 @@ fn expression_trap(
 
 /// The traps of a steady response x_p = A·trig(ωt − φ): F0 not divided by m, and a lead
 /// for the lag (where it makes a visible difference).
-fn steady_traps(a: &Analysis, xp: &Steady, times: &[f64]) -> Vec<Trap> {
+pub(super) fn steady_traps(a: &Analysis, xp: &Steady, times: &[f64]) -> Vec<Trap> {
     let m = a.params.mass;
     let big = Steady {
         amp: xp.amp * m,
@@ -519,9 +519,9 @@ impl Steady {
 }
 
 /// The whole motion for a cosine, sine or constant drive from (x0, v0): text and values.
-type Curve = Box<dyn Fn(f64) -> f64>;
+pub(super) type Curve = Box<dyn Fn(f64) -> f64>;
 
-fn full_motion(a: &Analysis, sine: bool) -> (String, Curve, (f64, f64)) {
+pub(super) fn full_motion(a: &Analysis, sine: bool) -> (String, Curve, (f64, f64)) {
     let xp = Steady::of(a, sine);
     let y0 = difference(a.params.x0, xp.at(0.0));
     let y1 = difference(a.params.v0, xp.rate_at(0.0));
@@ -1656,7 +1656,7 @@ fn ivp_solution(s: &Sheet, v: usize) -> Parts {
 }
 
 /// The equation with F0·sin(ωt) on the right.
-fn sine_equation(s: &Sheet) -> String {
+pub(super) fn sine_equation(s: &Sheet) -> String {
     s.equation.replace("cos(", "sin(")
 }
 
@@ -1722,6 +1722,10 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
         1 => {
             let ask_text = match ask(v) {
                 0 => "Find the amplitude of the steady-state response, in m.",
+                // With no damper the free motion never dies away: ask for the forced part.
+                1 if a.params.damping == 0.0 => {
+                    "The free motion never dies away without a damper. How far (m) does the forced part of the motion, x_p, swing either side of equilibrium?"
+                }
                 1 => {
                     "After the transient has died away, how far (m) does the wing swing either side of equilibrium?"
                 }

@@ -168,7 +168,9 @@ impl Question {
     /// the note says how it was read.
     fn read_values(&self, input: &str) -> Result<(Reading, Option<String>, bool), ParseError> {
         let wanted = match self.kind() {
-            AnswerKind::Real | AnswerKind::RealOrNone | AnswerKind::Angle => 1,
+            AnswerKind::Real | AnswerKind::RealOrNone | AnswerKind::Angle | AnswerKind::Complex => {
+                1
+            }
             AnswerKind::Pair | AnswerKind::Roots => 2,
             AnswerKind::Case | AnswerKind::Function => 0,
         };
@@ -361,6 +363,10 @@ impl Question {
         use Misconception as M;
         let mut candidates: Vec<(Misconception, Vec<f64>)> = Vec::new();
         match (self.kind(), e.as_slice()) {
+            (AnswerKind::Complex, &[re, im]) => {
+                candidates.push((M::Sign, vec![-re, -im]));
+                candidates.push((M::Sign, vec![re, -im]));
+            }
             (AnswerKind::Angle, &[phi]) => {
                 candidates.push((M::DegreesRadians, vec![phi.to_degrees()]));
                 candidates.push((M::DegreesRadians, vec![phi.to_radians()]));
@@ -407,6 +413,13 @@ impl Question {
             let candidate = Answer::Numbers(cand);
             (differs && self.error(&candidate, given).is_some_and(|r| r <= tol)).then_some(m)
         })
+    }
+
+    /// Reads `input` in this question's shape (numbers, roots, a complex number or a
+    /// word), as [`Question::check`] reads it before marking; not for functions of t.
+    pub fn read_given(&self, input: &str) -> Result<Given, ParseError> {
+        let reading = answer::read(input, Form::Values)?;
+        self.shape(&reading).map(|s| s.given)
     }
 
     /// Puts a reading in this question's shape, or says what shape was expected.
@@ -498,6 +511,16 @@ impl Question {
                 }
                 Given::Numbers(real_only(values)?)
             }
+            AnswerKind::Complex => match values.as_slice() {
+                [z] => Given::Complex(z.value),
+                _ => {
+                    return Err(ParseError::new(format!(
+                        "this answer is one complex number, not {}: {}",
+                        values.len(),
+                        self.answer_form()
+                    )));
+                }
+            },
             AnswerKind::Roots => match values.as_slice() {
                 [a, b] => Given::Roots([a.value, b.value]),
                 // A repeated root may be typed once.
@@ -579,6 +602,15 @@ impl Question {
                 let straight = far(*a, r1).max(far(*b, r2));
                 let crossed = far(*a, r2).max(far(*b, r1));
                 Some(straight.min(crossed))
+            }
+            (Answer::Numbers(e), Given::Complex(z)) if e.len() == 2 => {
+                let want = Complex64::new(e[0], e[1]);
+                let scale = want.norm();
+                Some(if scale > 0.0 {
+                    (z - want).norm() / scale
+                } else {
+                    (z - want).norm()
+                })
             }
             (Answer::Numbers(e), Given::Numbers(x)) if e.len() == x.len() => {
                 // On the scale of the question's own constants (or a trial's coefficients), so that a trap of zeros
@@ -662,5 +694,7 @@ fn with_note(mut m: Mark, note: Option<String>) -> Mark {
 pub enum Given {
     Numbers(Vec<f64>),
     Roots([Complex64; 2]),
+    /// One complex number (an answer of [`AnswerKind::Complex`]).
+    Complex(Complex64),
     Word(Category),
 }

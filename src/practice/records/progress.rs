@@ -177,6 +177,12 @@ pub struct ExamEntry {
     /// `finished`, `time_up` or `abandoned`.
     #[serde(default)]
     pub ended: String,
+    /// Marks gained and available (a single question is worth 2); 0 in rounds marked
+    /// before rounds were scored in marks.
+    #[serde(default)]
+    pub marks: u32,
+    #[serde(default)]
+    pub out_of: u32,
 }
 
 /// Where the student left off.
@@ -1529,6 +1535,8 @@ fn merge(disk: &ProgressData, base: &ProgressData, ours: &ProgressData) -> Progr
             attempts: now.attempts.saturating_sub(before.attempts),
             right_first_time: now.right_first_time.saturating_sub(before.right_first_time),
             hints_used: now.hints_used.saturating_sub(before.hints_used),
+            marks: now.marks.saturating_sub(before.marks),
+            marks_out_of: now.marks_out_of.saturating_sub(before.marks_out_of),
         };
         if !delta.is_empty() {
             out.topics.entry(id.clone()).or_default().add(&delta);
@@ -1648,16 +1656,9 @@ fn read(path: &Path, may_move: bool) -> Result<Read, ProgressError> {
             });
         }
     };
-    let problem = match std::str::from_utf8(&bytes) {
-        Err(e) => format!("it is not UTF-8 text ({e})"),
-        Ok(text) => match serde_json::from_str::<Value>(text) {
-            Ok(doc) => match ProgressData::deserialize(&doc) {
-                Ok(d) if doc.is_object() => return Ok(Read::Parsed(Box::new(d), doc)),
-                Ok(_) => "it is not a progress file (not a JSON object)".to_string(),
-                Err(e) => format!("it is not a progress file ({e})"),
-            },
-            Err(e) => format!("it is not a progress file ({e})"),
-        },
+    let problem = match parse(&bytes) {
+        Ok((d, doc)) => return Ok(Read::Parsed(Box::new(d), doc)),
+        Err(problem) => problem,
     };
     if !may_move {
         return Err(ProgressError {
@@ -1686,6 +1687,44 @@ fn read(path: &Path, may_move: bool) -> Result<Read, ProgressError> {
         path.parent()
             .map_or_else(String::new, |d| d.display().to_string())
     )))
+}
+
+/// A progress file's bytes read: the known fields and the whole document, or what is
+/// wrong with them.
+fn parse(bytes: &[u8]) -> Result<(ProgressData, Value), String> {
+    let text = std::str::from_utf8(bytes).map_err(|e| format!("it is not UTF-8 text ({e})"))?;
+    let doc = serde_json::from_str::<Value>(text)
+        .map_err(|e| format!("it is not a progress file ({e})"))?;
+    if !doc.is_object() {
+        return Err("it is not a progress file (not a JSON object)".to_string());
+    }
+    let d =
+        ProgressData::deserialize(&doc).map_err(|e| format!("it is not a progress file ({e})"))?;
+    Ok((d, doc))
+}
+
+/// Reads a progress file and changes nothing: no lock is taken, nothing is written, and
+/// a file that cannot be read stays as it is (a teacher's report reads students' files
+/// this way). The store is in memory, never saved. An error says what is wrong with the
+/// file: missing, not a regular file, not a progress file, or written by a newer
+/// resonance (whose format this one may misread).
+pub fn read_only(path: &Path) -> Result<ProgressStore, String> {
+    let bytes = match read_regular(path) {
+        Ok(Some(b)) => b,
+        Ok(None) => return Err("there is no such file".to_string()),
+        Err(e) => return Err(format!("cannot read it: {e}")),
+    };
+    let (d, raw) = parse(&bytes)?;
+    if let Some(v) = newer(&d) {
+        return Err(format!(
+            "it was written by a newer resonance (format {v}; this one reads {FORMAT_VERSION})"
+        ));
+    }
+    let mut store = ProgressStore::in_memory();
+    store.base = d.clone();
+    store.data = d;
+    store.raw = raw;
+    Ok(store)
 }
 
 /// Renames `path` to `path.corrupt-<unix time>` (with `-2`, `-3`, … if that is taken).
@@ -1882,6 +1921,7 @@ mod tests {
             attempts: a,
             right_first_time: r,
             hints_used: h,
+            ..Default::default()
         };
         let mut base = ProgressData::default();
         base.topics.insert("roots".into(), rec(2, 1, 0));
