@@ -1804,10 +1804,16 @@ fn the_lesson_a_topic_names_teaches_it() {
             Topic::Constants | Topic::IvpSolution => &["c1", "c2", "x_p(0)"],
             Topic::SteadyState => &["steady state"],
             Topic::CriticalDamping => &["2√(mk)"],
-            Topic::Period => &["period", "2π/ω_d"],
-            Topic::FrequencyHz => &["Hz", "ω_d/2π"],
-            Topic::LogDecrement => &["logarithmic decrement", "2πζ"],
-            Topic::SettlingTime => &["4/p", "ln 50/p", "1% of A"],
+            Topic::Period => &["period", "T_d = 2π/ω_d"],
+            Topic::FrequencyHz => &["f_d = ω_d/2π", "f0 = ω0/2π", "Hz"],
+            // The decrement, and its light-damping approximation beside the exact value.
+            Topic::LogDecrement => &[
+                "logarithmic decrement is δ = ln(x_n/x_(n+1))",
+                "δ ≈ 2πp/ω0 = 2πζ",
+                "δ = 2πζ/√(1 − ζ²)",
+            ],
+            // The rule of thumb next to the exact time.
+            Topic::SettlingTime => &["t_s ≈ 4/p", "ln 50/p", "last reaches 1% of A"],
             Topic::EnergyPerCycle => &["π·b·ω0·A(ω0)²"],
             Topic::AveragePower => &["P = "],
             Topic::PureResonance => &["pure resonance"],
@@ -1815,14 +1821,56 @@ fn the_lesson_a_topic_names_teaches_it() {
             Topic::ParticularSolution => &["x_p = "],
             Topic::SineDrive => &["sine drive"],
             Topic::ConstantDrive => &["constant trial", "F0/k"],
-            Topic::TrialCoefficients => &["C cos ωt + D sin ωt", "equating coefficients"],
-            Topic::FirstOrderSystem => &["eigenvalues", "[[0, 1], [−k/m, −b/m]]"],
-            Topic::EulerStep => &["Euler", "percentage error"],
-            Topic::TimeOfEvent => &["π/ω_d", "arctan(ω_d/p)", "ln 2/p"],
-            Topic::ParameterRange => &["√(2mk)", "2√(mk)"],
-            Topic::InverseProblem => &["b = 2mp", "ω0² = ω_d² + p²"],
-            Topic::Bandwidth => &["3 dB points", "half-power points"],
-            Topic::EnergyDecayQ => &["e^(−2pt)", "Q = 1/(2ζ)"],
+            // The plain trial, the one with a factor t at resonance, and the sine drive.
+            Topic::TrialCoefficients => &[
+                "C cos ωt + D sin ωt",
+                "equating coefficients",
+                "t(C cos ω0t + D sin ω0t)",
+                "sine drive",
+            ],
+            Topic::FirstOrderSystem => &[
+                "[[0, 1], [−k/m, −b/m]]",
+                "eigenvalues of M are the characteristic roots",
+            ],
+            Topic::EulerStep => &[
+                "x(n+1) = x(n) + h·v(n)",
+                "v(n+1) = v(n) + h·(",
+                "percentage error",
+                "measured against the exact value",
+            ],
+            // At rest again, the first x = 0, the swing halved.
+            Topic::TimeOfEvent => &["t = π/ω_d", "π − arctan(ω_d/p)", "halves every ln 2/p"],
+            // Each of the three properties, in b, in k and in m.
+            Topic::ParameterRange => &[
+                "oscillates freely while b < 2√(mk)",
+                "never passes through equilibrium once b ≥ 2√(mk)",
+                "has a peak only while b < √(2mk)",
+                "k > b²/(4m), or m > b²/(4k)",
+                "k ≤ b²/(4m), or m ≤ b²/(4k)",
+                "k > b²/(2m), or m > b²/(2k)",
+            ],
+            // b, k or m from a solution; k from a measured peak.
+            Topic::InverseProblem => &[
+                "b = 2mp",
+                "ω0² = ω_d² + p²",
+                "k = m·ω0², or m = k/ω0²",
+                "ω0² = ω_r² + 2p²",
+            ],
+            // Both pairs, each with its width, and how the two differ.
+            Topic::Bandwidth => &[
+                "3 dB points, where A = A_max/√2",
+                "3 dB bandwidth",
+                "half-power points are another pair",
+                "half-power bandwidth is exactly 2p",
+                "defined on A and the half-power points on P",
+            ],
+            // From the energy or the amplitude, to Q or b.
+            Topic::EnergyDecayQ => &[
+                "e^(−2pt)",
+                "how fast the energy (or the swing) falls",
+                "b = 2mp",
+                "Q = 1/(2ζ)",
+            ],
             Topic::PaperTrialIvp | Topic::PaperVerifyTrial => &[
                 "complementary function",
                 "particular integral",
