@@ -408,26 +408,34 @@ fn parameter_ranges_end_where_a_search_finds_the_property_change() {
     assert!(seen.len() >= 5, "{seen:?}");
 }
 
-/// The numbers of a printed free motion e^(−pt)(c1 cos(ω_d t) ± c2 sin(ω_d t)).
-fn printed_motion(prompt: &str) -> (f64, f64, f64, f64) {
-    let p = number_after(prompt, "e^(−");
-    let c1 = number_after(prompt, "t)(");
-    let wd = number_after(prompt, "cos(");
-    let sign = if prompt.contains("t) − ") {
-        -1.0
-    } else {
+/// The rate written before t right after `key`: `2.5t` is 2.5, and `t` alone is 1.
+fn rate_after(text: &str, key: &str) -> f64 {
+    let start = text.find(key).map_or(text.len(), |i| i + key.len());
+    if text[start..].starts_with('t') {
         1.0
-    };
-    let after = prompt
-        .split_once(if sign < 0.0 { "t) − " } else { "t) + " })
-        .map_or("", |(_, r)| r);
-    let c2 = sign * number_after(after, "");
+    } else {
+        number_after(&text[start..], "")
+    }
+}
+
+/// The numbers of a printed free motion e^(−pt)(c1 cos(ω_d t) ± c2 sin(ω_d t)), the sine
+/// term left out where c2 is 0.
+fn printed_motion(prompt: &str) -> (f64, f64, f64, f64) {
+    let p = rate_after(prompt, "e^(−");
+    let c1 = number_after(prompt, "t)(");
+    let wd = rate_after(prompt, "cos(");
+    let c2 = prompt.split_once(" sin(").map_or(0.0, |(head, _)| {
+        let (before, c2) = head.rsplit_once(' ').unwrap_or(("", head));
+        let sign = if before.ends_with('−') { -1.0 } else { 1.0 };
+        sign * number_after(c2, "")
+    });
     (p, c1, wd, c2)
 }
 
 #[test]
 fn parameters_read_back_make_the_printed_motion_satisfy_the_equation() {
-    let mut forms = [0; 3];
+    // b, k and m off a free motion; k off a measured peak.
+    let mut forms = [0; 4];
     for q in sample(Topic::InverseProblem) {
         let p = q.params;
         let answer = numbers(&q)[0];
@@ -458,17 +466,26 @@ fn parameters_read_back_make_the_printed_motion_satisfy_the_equation() {
         }
         let (rate, c1, wd, c2) = printed_motion(&q.prompt);
         let x = move |t: f64| (-rate * t).exp() * (c1 * (wd * t).cos() + c2 * (wd * t).sin());
-        let wing = if q.units[0] == UnitKind::Damping {
-            forms[0] += 1;
-            Params {
-                damping: answer,
-                ..p
+        let wing = match q.units[0] {
+            UnitKind::Damping => {
+                forms[0] += 1;
+                Params {
+                    damping: answer,
+                    ..p
+                }
             }
-        } else {
-            forms[1] += 1;
-            Params {
-                stiffness: answer,
-                ..p
+            UnitKind::Mass => {
+                forms[3] += 1;
+                // The prompt gives k and not m: the m it is asked for is the answer alone.
+                assert!(!q.prompt.contains("m = "), "{}: m is given away", q.prompt);
+                Params { mass: answer, ..p }
+            }
+            _ => {
+                forms[1] += 1;
+                Params {
+                    stiffness: answer,
+                    ..p
+                }
             }
         };
         // The unforced equation with the answer in place holds along the printed motion.

@@ -692,8 +692,10 @@ pub(super) fn steady_state(s: &Sheet, v: usize) -> Parts {
         Complementary::Overdamped { r1, r2 } => {
             format!("e^({}t) or e^({}t)", num(r1), num(r2))
         }
-        Complementary::Critical { .. } => format!("e^(−{}t) (times c1 + c2·t)", s.p),
-        _ => format!("e^(−{}t)", s.p),
+        Complementary::Critical { .. } => {
+            format!("e^(−{}) (times c1 + c2·t)", super::sheet::times_t(&s.p))
+        }
+        _ => format!("e^(−{})", super::sheet::times_t(&s.p)),
     };
     let ask_text = match ask(v) {
         0 => {

@@ -1,12 +1,13 @@
 //! Questions that read the free motion for a moment or a bound: when a released wing
 //! first stops, first passes through equilibrium or has its swing halved; the range of
 //! b, k or m for which it oscillates, has a resonant peak or never passes through
-//! equilibrium; and a wing's b or k read back from its motion or a measured peak.
+//! equilibrium; and a wing's b, k or m read back from its motion, or its k from a measured
+//! peak.
 //!
 //! Each question is a function of the wing and the variant alone, so a structured
 //! question can ask one as a part.
 
-use super::sheet::{Parts, Sheet, ask, exact, form, named, numbers, trap};
+use super::sheet::{Parts, Sheet, ask, exact, form, named, numbers, times_t, trap};
 use super::wing::Regime;
 use crate::format::num;
 use crate::model::{Analysis, Params};
@@ -43,10 +44,17 @@ pub(super) fn units(topic: Topic, v: usize) -> Option<&'static [UnitKind]> {
         },
         Topic::InverseProblem => match f {
             0 => &[UnitKind::Damping],
+            1 if reads_mass(v) => &[UnitKind::Mass],
             _ => &[UnitKind::Stiffness],
         },
         _ => return None,
     })
+}
+
+/// Whether an inverse question that reads the roots off a free motion asks for m (with k
+/// given) rather than k (with m given): half of them.
+fn reads_mass(v: usize) -> bool {
+    (v / 324) % 2 == 1
 }
 
 /// Starts of a released wing, m.
@@ -392,16 +400,19 @@ fn free_solution(a: &Analysis) -> String {
     let c1 = a.params.x0;
     let c2 = (a.params.v0 + a.p * c1) / wd;
     let five = |x: f64| crate::format::sig(x, 5);
-    let sine = if c2 < 0.0 {
-        format!("− {} sin({}t)", five(-c2), five(wd))
+    // No sine term where it rounds to 0 (a start with v0 = −p·x0).
+    let sine = if five(c2) == "0" {
+        String::new()
+    } else if c2 < 0.0 {
+        format!(" − {} sin({})", five(-c2), times_t(&five(wd)))
     } else {
-        format!("+ {} sin({}t)", five(c2), five(wd))
+        format!(" + {} sin({})", five(c2), times_t(&five(wd)))
     };
     format!(
-        "x = e^(−{}t)({} cos({}t) {sine})",
-        five(a.p),
+        "x = e^(−{})({} cos({}){sine})",
+        times_t(&five(a.p)),
         five(c1),
-        five(wd)
+        times_t(&five(wd))
     )
 }
 
@@ -475,6 +486,9 @@ fn inverse_problem(s: &Sheet, v: usize) -> Parts {
         );
     }
     let solution_text = free_solution(a);
+    if f == 1 && reads_mass(v) {
+        return mass_from_solution(s, v, &solution_text);
+    }
     let intro = match (v / 3) % 3 {
         0 => format!(
             "The free motion of a wing section of mass m = {} kg is {solution_text} (x in m, t in s).",
@@ -562,6 +576,74 @@ fn inverse_problem(s: &Sheet, v: usize) -> Parts {
     (
         format!("{intro}\n{ask_text}"),
         numbers(&[k]),
+        hints,
+        solution,
+        traps,
+    )
+}
+
+/// The mass of a wing whose stiffness is given, read off its free motion: the roots
+/// −p ± iω_d give ω0² = ω_d² + p², and m = k/ω0².
+fn mass_from_solution(s: &Sheet, v: usize, solution_text: &str) -> Parts {
+    let a = s.a;
+    let k = a.params.stiffness;
+    let wd = a.damped_frequency.unwrap_or(f64::NAN);
+    let five = |x: f64| crate::format::sig(x, 5);
+    let intro = match (v / 3) % 3 {
+        0 => format!(
+            "The free motion of a wing section on a structure of stiffness k = {} N/m is {solution_text} (x in m, t in s).",
+            s.k
+        ),
+        1 => format!(
+            "Released with no drive, a wing section held by a spring of stiffness k = {} N/m moves as {solution_text}.",
+            s.k
+        ),
+        _ => format!(
+            "A record of the free vibration of a wing section (k = {} N/m) fits {solution_text}.",
+            s.k
+        ),
+    };
+    let ask_text = match ask(v) {
+        0 => "Find the mass m (kg) of the wing section.",
+        1 => "What is the wing section's mass m, in kg?",
+        _ => "Deduce m in kg from the solution.",
+    };
+    let hints = vec![
+        "The roots are −p ± iω_d with ω_d² = ω0² − p²: so ω0² = ω_d² + p².".to_string(),
+        format!(
+            "p = {} s⁻¹ and ω_d = {} s⁻¹: ω0² = {}² + {}².",
+            s.p,
+            five(wd),
+            five(wd),
+            s.p
+        ),
+        "ω0² = k/m, so m = k/ω0².".to_string(),
+    ];
+    let solution = format!(
+        "p = {} s⁻¹, ω_d = {} s⁻¹: ω0² = ω_d² + p² = {} + {} = {} s⁻²\nm = k/ω0² = {}/{} = {} kg.",
+        s.p,
+        five(wd),
+        num(wd * wd),
+        num(a.p * a.p),
+        num(a.omega0_sq),
+        s.k,
+        num(a.omega0_sq),
+        num(a.params.mass)
+    );
+    let traps = vec![
+        named(
+            &[k / (wd * wd)],
+            Misconception::DampedForNatural,
+            "That is k/ω_d²: ω_d is the damped frequency, and ω0² = ω_d² + p².",
+        ),
+        trap(
+            &[k / (wd * wd - a.p * a.p)],
+            "That subtracts p²: ω_d² = ω0² − p², so ω0² = ω_d² + p².",
+        ),
+    ];
+    (
+        format!("{intro}\n{ask_text}"),
+        numbers(&[a.params.mass]),
         hints,
         solution,
         traps,

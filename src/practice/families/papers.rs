@@ -1081,12 +1081,12 @@ fn settling_time(s: &Sheet, v: usize) -> Parts {
             "The envelope of e^(−pt)(c1 cos ω_d t + c2 sin ω_d t) is √(c1² + c2²)·e^(−pt)."
                 .to_string(),
             format!(
-                "√(c1² + c2²) = √({}² + {}²) = {}; solve {}·e^(−{}t) = {}·{}.",
+                "√(c1² + c2²) = √({}² + {}²) = {}; solve {}·e^(−{}) = {}·{}.",
                 n5(a.c1.abs()),
                 n5(a.c2.abs()),
                 num(r),
                 num(r),
-                n5(a.p),
+                super::sheet::times_t(&n5(a.p)),
                 exact(f),
                 n5(amp)
             ),
@@ -1098,11 +1098,11 @@ fn settling_time(s: &Sheet, v: usize) -> Parts {
             ),
         ];
         let solution = format!(
-            "Envelope √(c1² + c2²)·e^(−pt) = {}·e^(−{}t)\n{}·e^(−{}t) = {}·{} = {}\nt = ln({})/{} = {} s.",
+            "Envelope √(c1² + c2²)·e^(−pt) = {}·e^(−{})\n{}·e^(−{}) = {}·{} = {}\nt = ln({})/{} = {} s.",
             num(r),
-            n5(a.p),
+            super::sheet::times_t(&n5(a.p)),
             num(r),
-            n5(a.p),
+            super::sheet::times_t(&n5(a.p)),
             exact(f),
             n5(amp),
             num(f * amp),

@@ -29,6 +29,16 @@ pub(super) struct Sheet<'a> {
     pub(super) equation: String,
 }
 
+/// A rate written before t as a student writes it: `2.5t`, and `t` alone for 1
+/// (e^(−t), not e^(−1t)).
+pub(super) fn times_t(rate: &str) -> String {
+    if rate == "1" {
+        "t".to_string()
+    } else {
+        format!("{rate}t")
+    }
+}
+
 pub(super) fn exact(x: f64) -> String {
     format::sig(x, 6)
 }
