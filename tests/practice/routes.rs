@@ -363,7 +363,15 @@ fn parameter_ranges_end_where_a_search_finds_the_property_change() {
         let answer = numbers(&q)[0];
         let which = q.units[0];
         let peak = q.prompt.contains("resonant peak");
-        seen.insert((format!("{which:?}"), peak));
+        let property = if peak {
+            "peak"
+        } else if q.prompt.contains("never passes through") {
+            "never passes"
+        } else {
+            assert!(q.prompt.contains("oscillates"), "{}", q.prompt);
+            "oscillates"
+        };
+        seen.insert((format!("{which:?}"), property));
         if peak {
             // A search over the coefficient for where A(ω) stops (or starts) peaking.
             let found = boundary(&p, which, 0.5 * answer, 1.5 * answer, &has_peak);
@@ -405,7 +413,8 @@ fn parameter_ranges_end_where_a_search_finds_the_property_change() {
             assert!(!crosses(&creeping, span), "{}", q.prompt);
         }
     }
-    assert!(seen.len() >= 5, "{seen:?}");
+    // Each property asked of each of b, k and m.
+    assert_eq!(seen.len(), 9, "{seen:?}");
 }
 
 /// The rate written before t right after `key`: `2.5t` is 2.5, and `t` alone is 1.
