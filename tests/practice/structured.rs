@@ -717,6 +717,15 @@ const RESONANCE_PEAK: &[Transcript] = &[
         named: &[("a", "forgot_mass")],
     },
     Transcript {
+        // The 3 dB points: |p(iω)|² = (ω² − 7)² + 32 = 64 at ω² = 7 ± √32, 2.3988 apart.
+        name: "peak: the 3 dB bandwidth of A for the half-power bandwidth of P",
+        answers: &["0.3123", "-14, 2.646", "0.3536", "2.399"],
+        codes: &["M1 A1", "M1 A1", "M1 A1", "M0 A0"],
+        total: 6,
+        ft: &[],
+        named: &[("d", "bandwidth_definition")],
+    },
+    Transcript {
         name: "peak: rounded too far",
         answers: &["0.3123", "-14, 2.646", "0.35", "2"],
         codes: &["M1 A1", "M1 A1", "M1 A0", "M1 A1"],

@@ -493,7 +493,7 @@ pub(super) fn resonance_peak(params: &Params, v: usize) -> StructuredQuestion {
             ),
         ],
         solution: format!(
-            "P(ω) = ½F0²b/((k/ω − mω)² + b²) is half its peak where k/ω − mω = ±b\n{}ω² ∓ {}ω − {} = 0: ω = (±b + √(b² + 4mk))/(2m)\nΔω = ω2 − ω1 = b/m = 2p = {} s⁻¹",
+            "P(ω) = ½F0²b/((k/ω − mω)² + b²) is half its peak where k/ω − mω = ±b\n{}ω² ∓ {}ω − {} = 0: ω = (±b + √(b² + 4mk))/(2m)\nΔω = ω₂ − ω₁ = b/m = 2p = {} s⁻¹",
             s.m,
             s.b,
             s.k,
@@ -502,11 +502,12 @@ pub(super) fn resonance_peak(params: &Params, v: usize) -> StructuredQuestion {
         traps: vec![
             trap(
                 &[a.p],
-                "That is p = b/(2m); the two half-power frequencies are b/m = 2p apart.",
+                "That is p = b/(2m); the two half-power points are b/m = 2p apart.",
             ),
-            trap(
+            named(
                 &[amplitude_band],
-                "That is the band where A ≥ A_max/√2; the half-power band is where the mean power ½bω²A² is at least half its peak, exactly b/m wide.",
+                Misconception::BandwidthDefinition,
+                "That is the 3 dB bandwidth, the band where A ≥ A_max/√2; the half-power bandwidth is where the mean power ½bω²A² is at least half its peak, exactly b/m wide.",
             ),
         ],
         shape: None,
