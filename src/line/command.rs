@@ -27,6 +27,8 @@ pub enum Command {
     Figures,
     /// A figure's name or its number in the lesson.
     Figure(String),
+    /// The next, smaller step of Euler's method (the screen's `e`).
+    Euler,
     Checkpoint,
     Undo,
     /// An answer to the checkpoint or the practice question, as typed.
@@ -131,6 +133,14 @@ pub const COMMANDS: &[Entry] = &[
         " NAME",
         "f",
         "one figure's plot drawn as text, then its words: figure amplitude",
+        Place::Lessons,
+    ),
+    entry(
+        "euler",
+        "",
+        "eu",
+        "the next, smaller step h of Euler's method, round to the largest again (the \
+         phase plane and the first-order system lesson follow it)",
         Place::Lessons,
     ),
     entry(
@@ -416,6 +426,7 @@ pub fn parse(line: &str) -> Parsed {
             Some(name) => Parsed::Command(Command::Figure(name)),
             None => Parsed::Command(Command::Figures),
         },
+        "euler" | "eu" => alone(Command::Euler),
         "checkpoint" | "c" => alone(Command::Checkpoint),
         "undo" | "u" => alone(Command::Undo),
         "answer" | "a" => match rest_or_none() {

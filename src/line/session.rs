@@ -557,6 +557,18 @@ impl<W: Write> Session<W> {
                 self.act(Action::GoLesson(i));
             }
             C::Reset => self.act(Action::Reset),
+            C::Euler => {
+                self.act(Action::EulerStep);
+                // The screen's message names its key; here the command is typed again.
+                let ladder = crate::model::system::ladder(&self.app.analysis);
+                let i = self.app.curves.euler_step;
+                self.app.status = Some(format!(
+                    "Euler's h = {} s ({} of {}; euler again for the next).",
+                    crate::format::num(ladder[i.min(ladder.len() - 1)]),
+                    i + 1,
+                    ladder.len()
+                ));
+            }
             C::Checkpoint => self.act(Action::OpenCheckpoint),
             C::Answer(text) => self.checkpoint_answer(&text),
             C::Undo => {
@@ -745,8 +757,10 @@ impl<W: Write> Session<W> {
             self.print_changes(before, false);
             self.status();
         } else {
+            // A new wing, or a new Euler step: the values the lesson writes that moved.
             if self.app.lesson == before.lesson
-                && self.app.analysis.params != before.analysis.params
+                && (self.app.analysis.params != before.analysis.params
+                    || self.app.curves.euler_step != before.curves.euler_step)
             {
                 self.print_changes(before, true);
             }

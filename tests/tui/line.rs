@@ -255,3 +255,74 @@ fn what_set_reports_agrees_with_the_equation_worked_by_hand() {
         }
     }
 }
+
+/// The number after the arrow in "label: old → new unit", its minus sign read.
+fn new_value(text: &str, label: &str) -> f64 {
+    let line = text
+        .lines()
+        .find(|l| l.starts_with(label))
+        .unwrap_or_else(|| panic!("no {label:?} in {text}"));
+    let new = line.split('→').nth(1).unwrap().trim();
+    let number = new.split_whitespace().next().unwrap().replace('−', "-");
+    number.parse().unwrap_or_else(|_| panic!("{line}"))
+}
+
+/// `euler` takes Euler's next, smaller step as `e` does on the screen (`e` is the exam
+/// round here), and says what follows it in the first-order system lesson: Euler's x at
+/// the check time and its percentage error, each what Euler's method stepped here and an
+/// RK4 integration of the wing give.
+#[test]
+fn euler_steps_h_down_and_says_the_error_against_an_integration() {
+    let at = resonance::lessons::builtin()
+        .unwrap()
+        .iter()
+        .position(|l| l.id == "first-order-system")
+        .unwrap();
+    let t = transcript(app(at, Look::default()), "help\neuler\n");
+    assert!(t.contains("euler (eu): the next, smaller step h"), "{t}");
+    let after = t.split("> euler").nth(1).unwrap();
+    assert!(
+        after.contains("Euler's h = 0.01 s (3 of 5; euler again for the next)."),
+        "{after}"
+    );
+    let (m, k, b, f0, w) = (900.0_f64, 8100.0_f64, 1800.0_f64, 1800.0_f64, 7f64.sqrt());
+    let accel = |t: f64, x: f64, v: f64| (f0 * (w * t).cos() - b * v - k * x) / m;
+    // Euler with h = 0.01 s to the check time, t = 2 s.
+    let (h, n) = (0.01, 200);
+    let (mut x, mut v) = (0.0, 0.0);
+    for i in 0..n {
+        let t = f64::from(i) * h;
+        (x, v) = (x + h * v, v + h * accel(t, x, v));
+    }
+    // The exact motion by RK4 with a step a hundred times finer.
+    let (hh, mut y) = (1e-4, (0.0_f64, 0.0_f64));
+    for i in 0..20_000 {
+        let t = f64::from(i) * hh;
+        let f = |t: f64, (x, v): (f64, f64)| (v, accel(t, x, v));
+        let k1 = f(t, y);
+        let k2 = f(t + hh / 2.0, (y.0 + hh / 2.0 * k1.0, y.1 + hh / 2.0 * k1.1));
+        let k3 = f(t + hh / 2.0, (y.0 + hh / 2.0 * k2.0, y.1 + hh / 2.0 * k2.1));
+        let k4 = f(t + hh, (y.0 + hh * k3.0, y.1 + hh * k3.1));
+        y = (
+            y.0 + hh / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0),
+            y.1 + hh / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1),
+        );
+    }
+    let said_x = new_value(after, "Euler's x: ");
+    assert!((said_x - x).abs() <= 5e-4 * x.abs(), "{said_x} against {x}");
+    let percent = 100.0 * (x - y.0).abs() / y.0.abs();
+    let said = new_value(after, "Euler's percentage error: ");
+    assert!(
+        (said - percent).abs() <= 1e-3 * percent,
+        "{said}% against {percent}%"
+    );
+    // Halving h about halves the error: the method's first order, as the lesson says.
+    let before: f64 = after
+        .lines()
+        .find(|l| l.starts_with("Euler's percentage error: "))
+        .and_then(|l| l.split(": ").nth(1))
+        .and_then(|l| l.split(' ').next())
+        .and_then(|s| s.parse().ok())
+        .unwrap();
+    assert!((1.8..2.2).contains(&(before / said)), "{before} → {said}");
+}
