@@ -2040,3 +2040,54 @@ fn no_question_says_an_undamped_transient_dies_away() {
     }
     assert!(undamped > 20, "only {undamped} undamped wings asked about");
 }
+
+/// What no question writes where a student reads it (prompt, hints, worked solution, the
+/// words on a wrong answer): a sign after a plus (`+ −23400D`), a double minus, or a rate
+/// of 1 spelled out (`e^(−1t)`, `cos(1t)`).
+fn clumsy(text: &str) -> Option<&'static str> {
+    let typeset = resonance::text::typeset(text);
+    ["+ −", "− −", "+ +", "e^(−1t)", "(1t)"]
+        .into_iter()
+        .find(|bad| typeset.contains(bad))
+}
+
+#[test]
+fn no_question_writes_plus_minus_or_a_rate_of_one() {
+    for t in Topic::SINGLE {
+        for i in 0..30 {
+            let q = question_on(t, &mut Rng::for_item(0x5165, i));
+            let traps = q.traps.iter().map(|t| t.explanation.as_str());
+            for text in [q.prompt.as_str(), q.solution.as_str()]
+                .into_iter()
+                .chain(q.hints.iter().map(String::as_str))
+                .chain(traps)
+            {
+                if let Some(bad) = clumsy(text) {
+                    panic!("{}: {bad:?} in\n{text}", t.id());
+                }
+            }
+        }
+    }
+    // The questions in parts: the stem, each part, its key and its mark scheme too.
+    for t in Topic::STRUCTURED {
+        for i in 0..12 {
+            let Some(s) = resonance::practice::structured_on(t, &mut Rng::for_item(0x5165, i))
+            else {
+                continue;
+            };
+            for part in &s.parts {
+                let q = &part.question;
+                let texts = [&s.stem, &part.prompt, &part.key, &q.solution]
+                    .into_iter()
+                    .chain(&q.hints)
+                    .chain(q.traps.iter().map(|t| &t.explanation))
+                    .chain(part.scheme.iter().map(|m| &m.earned_by));
+                for text in texts {
+                    if let Some(bad) = clumsy(text) {
+                        panic!("{} ({}): {bad:?} in\n{text}", t.id(), part.label);
+                    }
+                }
+            }
+        }
+    }
+}

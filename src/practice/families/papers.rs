@@ -1050,13 +1050,21 @@ fn settling_time(s: &Sheet, v: usize) -> Parts {
         let amp = a.amplitude().unwrap_or(f64::NAN);
         let r = a.c1.hypot(a.c2);
         let t = (r / (f * amp)).ln() / a.p;
+        // A term whose constant rounds to 0 is left out, as a student would write it.
+        let wt = super::sheet::times_t(&n5(wd));
+        let terms: Vec<String> = [(a.c1, "cos"), (a.c2, "sin")]
+            .into_iter()
+            .filter(|(c, _)| n5(*c) != "0")
+            .map(|(c, f)| format!("{} {f}({wt})", n5(c)))
+            .collect();
         let xc = format!(
-            "e^(-{}t)({} cos({}t) + {} sin({}t))",
-            n5(a.p),
-            n5(a.c1),
-            n5(wd),
-            n5(a.c2),
-            n5(wd)
+            "e^(-{})({})",
+            super::sheet::times_t(&n5(a.p)),
+            if terms.is_empty() {
+                "0".to_string()
+            } else {
+                terms.join(" + ")
+            }
         )
         .replace("+ -", "- ");
         let ask_text = match ask(v) {

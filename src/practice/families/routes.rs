@@ -65,6 +65,15 @@ const STARTS: [(f64, f64); 6] = [
     (0.1, -0.2),
 ];
 
+/// "1 step", "3 steps".
+fn steps(n: usize) -> String {
+    if n == 1 {
+        "1 step".to_string()
+    } else {
+        format!("{n} steps")
+    }
+}
+
 fn euler_h(v: usize) -> f64 {
     SIZES[(v / 27) % SIZES.len()]
 }
@@ -604,8 +613,8 @@ fn euler_step(s: &Sheet, v: usize) -> Parts {
                         &[fewer.0],
                         Misconception::EulerStepCount,
                         format!(
-                            "That is after {} steps; t = {} s takes {n}.",
-                            n - 1,
+                            "That is after {}; t = {} s takes {n}.",
+                            steps(n - 1),
                             exact(t)
                         ),
                     ),
@@ -613,8 +622,8 @@ fn euler_step(s: &Sheet, v: usize) -> Parts {
                         &[more.0],
                         Misconception::EulerStepCount,
                         format!(
-                            "That is after {} steps; t = {} s takes {n}.",
-                            n + 1,
+                            "That is after {}; t = {} s takes {n}.",
+                            steps(n + 1),
                             exact(t)
                         ),
                     ),
@@ -635,8 +644,8 @@ fn euler_step(s: &Sheet, v: usize) -> Parts {
                         &[fewer.1],
                         Misconception::EulerStepCount,
                         format!(
-                            "That is after {} steps; t = {} s takes {n}.",
-                            n - 1,
+                            "That is after {}; t = {} s takes {n}.",
+                            steps(n - 1),
                             exact(t)
                         ),
                     ),
@@ -644,8 +653,8 @@ fn euler_step(s: &Sheet, v: usize) -> Parts {
                         &[more.1],
                         Misconception::EulerStepCount,
                         format!(
-                            "That is after {} steps; t = {} s takes {n}.",
-                            n + 1,
+                            "That is after {}; t = {} s takes {n}.",
+                            steps(n + 1),
                             exact(t)
                         ),
                     ),
@@ -676,7 +685,7 @@ fn euler_step(s: &Sheet, v: usize) -> Parts {
                     named(
                         &[100.0 * (fewer.0 - exact_shown).abs() / exact_shown.abs()],
                         Misconception::EulerStepCount,
-                        format!("That uses {} steps; t = {} s takes {n}.", n - 1, exact(t)),
+                        format!("That uses {}; t = {} s takes {n}.", steps(n - 1), exact(t)),
                     ),
                 ],
             )

@@ -75,12 +75,12 @@ pub(super) fn trial_ivp(params: &Params, v: usize) -> StructuredQuestion {
             rate_t(w)
         ),
         format!(
-            "cos: (k − mω²)C + bωD = F0, i.e. {}C + {}D = {}; sin: −bωC + (k − mω²)D = 0, i.e. −{}C + {}D = 0.",
+            "cos: (k − mω²)C + bωD = F0, i.e. {}C {} = {}; sin: −bωC + (k − mω²)D = 0, i.e. −{}C {} = 0.",
             num(re),
-            num(im),
+            then(im, "D"),
             s.f0,
             num(im),
-            num(re)
+            then(re, "D")
         ),
         format!(
             "Solve the pair: C = F0(k − mω²)/((k − mω²)² + (bω)²), D = F0·bω/((k − mω²)² + (bω)²), with (k − mω²)² + (bω)² = {}.",
@@ -88,15 +88,15 @@ pub(super) fn trial_ivp(params: &Params, v: usize) -> StructuredQuestion {
         ),
     ];
     pi.solution = format!(
-        "x = {}: x'' = −ω²x, x' = −ωC sin(ωt) + ωD cos(ωt)\ncos({}): {}C + {}D = {}\nsin({}): −{}C + {}D = 0\nC = {}, D = {}\nx_p = {} = {}",
+        "x = {}: x'' = −ω²x, x' = −ωC sin(ωt) + ωD cos(ωt)\ncos({}): {}C {} = {}\nsin({}): −{}C {} = 0\nC = {}, D = {}\nx_p = {} = {}",
         trial_text(w),
         rate_t(w),
         num(re),
-        num(im),
+        then(im, "D"),
         s.f0,
         rate_t(w),
         num(im),
-        num(re),
+        then(re, "D"),
         num(cc),
         num(dd),
         pair_text(cc, dd, w),
@@ -116,12 +116,12 @@ pub(super) fn trial_ivp(params: &Params, v: usize) -> StructuredQuestion {
                 trial_text(w)
             )),
             method(format!(
-                "differentiates twice, substitutes and equates coefficients: {}C + {}D = {}, −{}C + {}D = 0",
+                "differentiates twice, substitutes and equates coefficients: {}C {} = {}, −{}C {} = 0",
                 num(re),
-                num(im),
+                then(im, "D"),
                 s.f0,
                 num(im),
-                num(re)
+                then(re, "D")
             )),
             accuracy(1, format!("C = {}", num(cc))),
             accuracy(1, format!("D = {}", num(dd))),
@@ -519,11 +519,11 @@ pub(super) fn verify_trial(params: &Params, v: usize) -> StructuredQuestion {
         ),
     };
     let equations = format!(
-        "cos({w}): {}C + {}D = 0; sin({w}): −{}C + {}D = {}",
+        "cos({w}): {}C {} = 0; sin({w}): −{}C {} = {}",
         num(re),
+        then(im, "D"),
         num(im),
-        num(im),
-        num(re),
+        then(re, "D"),
         s.f0,
         w = rate_t(w)
     );
@@ -645,9 +645,9 @@ pub(super) fn verify_trial(params: &Params, v: usize) -> StructuredQuestion {
             ),
         ],
         solution: format!(
-            "x_c → 0, so x ≈ x_p = {xp_text}\nA = √(C² + D²) = √({}² + {}²) = {} m, ω = {} s⁻¹.",
-            n5(cc),
-            n5(dd),
+            "x_c → 0, so x ≈ x_p = {xp_text}\nA = √(C² + D²) = √({} + {}) = {} m, ω = {} s⁻¹.",
+            squared(cc),
+            squared(dd),
             num(amp),
             s.w
         ),
@@ -687,5 +687,25 @@ pub(super) fn verify_trial(params: &Params, v: usize) -> StructuredQuestion {
         stem,
         params: pr,
         drive: Drive::Sin,
+    }
+}
+
+/// A term after another, its sign written as the operator: `+ 19200D`, `− 23400D` (never
+/// `+ −23400D`).
+fn then(coefficient: f64, name: &str) -> String {
+    if coefficient < 0.0 {
+        format!("− {}{name}", num(-coefficient))
+    } else {
+        format!("+ {}{name}", num(coefficient))
+    }
+}
+
+/// `0.125²`, and `(−0.125)²` for a negative number, which squared without its brackets
+/// would read as −(0.125²).
+fn squared(x: f64) -> String {
+    if x < 0.0 {
+        format!("(−{})²", n5(-x))
+    } else {
+        format!("{}²", n5(x))
     }
 }
