@@ -157,9 +157,11 @@ fn glue(text: &str, cols: usize) -> String {
         let function = ["cos", "sin", "tan", "exp", "ln", "arg"]
             .iter()
             .any(|f| a.ends_with(f) && !a[..a.len() - f.len()].ends_with(char::is_alphabetic));
-        // `0.3536 cos(2.646t)`: a coefficient and what it multiplies.
-        let coefficient =
-            ends_in_number(a) && ["cos", "sin", "e^", "exp"].iter().any(|f| b.starts_with(f));
+        // `0.3536 cos(2.646t)`, `2 r`, `9 x`: a coefficient and what it multiplies.
+        let symbol = ["r", "r²", "x", "x'", "x''", "λ", "λ²"]
+            .contains(&b.trim_end_matches([',', '.', ';', ':', ')']));
+        let coefficient = ends_in_number(a)
+            && (symbol || ["cos", "sin", "e^", "exp"].iter().any(|f| b.starts_with(f)));
         tight[i] = function || coefficient;
         formula[i] = OPERATORS.contains(&a);
         before_op[i] = OPERATORS.contains(&b);
@@ -483,6 +485,30 @@ mod tests {
         assert_eq!(wrap("ω0 = √(k/m)", 6), vec!["ω0 =", "√(k/m)"]);
         assert_eq!(wrap("abcdefghij", 4), vec!["abcd", "efgh", "ij"]);
         assert!(wrap("   ", 5).is_empty());
+    }
+
+    /// A coefficient stays with what it multiplies: lesson 5's first screen at 80×24
+    /// broke `r² + 2 r + 9 = 0` after the 2.
+    #[test]
+    fn a_coefficient_keeps_its_variable() {
+        let text = "is the characteristic equation, here r² + 2 r + 9 = 0. Its";
+        for cols in 20..60 {
+            let lines = wrap(text, cols);
+            assert!(
+                lines
+                    .iter()
+                    .all(|l| !l.ends_with(" 2") && !l.starts_with("r +")),
+                "{cols}: {lines:?}"
+            );
+        }
+        for cols in 16..50 {
+            let eq = wrap("Substitute into x'' + 2 x' + 9 x = 2 cos(2.646t) and", cols);
+            assert!(
+                eq.iter()
+                    .all(|l| !l.ends_with("+ 2") && !l.ends_with("+ 9")),
+                "{cols}: {eq:?}"
+            );
+        }
     }
 
     #[test]
