@@ -166,8 +166,13 @@ impl std::fmt::Display for ExamRefusal {
 pub struct ExamRound {
     seed: u64,
     items: Vec<Item>,
-    /// One answer box a part (a single question has one).
+    /// One answer box a part (a single question has one): the answer handed in with
+    /// Enter.
     answers: Vec<Vec<Option<String>>>,
+    /// What each box holds now, where that is not its answer: text typed and not (yet)
+    /// handed in. When the round is marked, a box's text that is not blank is its
+    /// answer; a blank box keeps the answer handed in before.
+    drafts: Vec<Vec<Option<String>>>,
     position: usize,
     /// The chosen part of the current question.
     part: usize,
@@ -248,10 +253,11 @@ impl ExamRound {
     }
 
     fn with_items(seed: u64, items: Vec<Item>, limit: Option<Duration>, now: Instant) -> ExamRound {
-        let answers = items.iter().map(boxes).collect();
+        let answers: Vec<Vec<Option<String>>> = items.iter().map(boxes).collect();
         ExamRound {
             seed,
             items,
+            drafts: answers.clone(),
             answers,
             position: 0,
             part: 0,
@@ -352,7 +358,29 @@ impl ExamRound {
         self.answers.get(i)?.get(part)?.as_deref()
     }
 
-    /// Questions with every box answered.
+    /// What box `part` of question `i` holds: the text typed in it, else its answer.
+    pub fn box_text(&self, i: usize, part: usize) -> Option<&str> {
+        match self.drafts.get(i)?.get(part)? {
+            Some(d) => Some(d.as_str()),
+            None => self.part_answer(i, part),
+        }
+    }
+
+    /// Keeps `text`, typed in box `part` of the current question and not handed in, so
+    /// that it is there when the student comes back to the question and is marked as
+    /// it stands when the round ends (see [`ExamRound::end`]).
+    pub fn keep_typed(&mut self, part: usize, text: &str) {
+        if self.result.is_some() {
+            return;
+        }
+        let i = self.position.min(self.items.len() - 1);
+        let same = self.part_answer(i, part) == Some(text);
+        if let Some(slot) = self.drafts.get_mut(i).and_then(|d| d.get_mut(part)) {
+            *slot = (!same).then(|| text.to_string());
+        }
+    }
+
+    /// Questions with every box answered (handed in with Enter).
     pub fn answered(&self) -> usize {
         self.answers
             .iter()
@@ -442,6 +470,9 @@ impl ExamRound {
         if let Some(slot) = self.answers[i].get_mut(part) {
             *slot = Some(input.trim().to_string());
         }
+        if let Some(slot) = self.drafts[i].get_mut(part) {
+            *slot = None;
+        }
         Ok(())
     }
 
@@ -474,16 +505,25 @@ impl ExamRound {
         self.end(now, None, Ended::Finished)
     }
 
-    /// Marks the round with `pending`, an answer typed and not yet submitted, taken as it
-    /// stands for the current question (or its chosen part) when not blank: at 0:00, or
-    /// when the student abandons the round.
+    /// Marks the round with every box as it stands: text typed in a box and not handed
+    /// in is its answer when it is not blank (a blank box keeps the answer handed in
+    /// before), in every question, not only the one on screen; and `pending`, text typed
+    /// and not kept with [`ExamRound::keep_typed`], is taken the same way for the current
+    /// question (or its chosen part). At 0:00, when the student finishes or abandons the
+    /// round, or when the tutor is stopped.
     pub fn end(&mut self, now: Instant, pending: Option<&str>, how: Ended) -> &ExamResult {
-        if self.result.is_none()
-            && let Some(text) = pending.map(str::trim).filter(|t| !t.is_empty())
-        {
-            let (i, part) = (self.position.min(self.answers.len() - 1), self.part);
-            if let Some(slot) = self.answers[i].get_mut(part) {
-                *slot = Some(text.to_string());
+        if self.result.is_none() {
+            if let Some(text) = pending {
+                self.keep_typed(self.part, text);
+            }
+            for (answers, drafts) in self.answers.iter_mut().zip(&mut self.drafts) {
+                for (slot, draft) in answers.iter_mut().zip(drafts.iter_mut()) {
+                    if let Some(text) = draft.take().map(|d| d.trim().to_string())
+                        && !text.is_empty()
+                    {
+                        *slot = Some(text);
+                    }
+                }
             }
         }
         let result = match self.result.take() {

@@ -236,13 +236,14 @@ impl Practice {
         }
     }
 
-    /// One answer box a part for the question in parts now on screen (filled with the
-    /// answers given so far), or none for a single question.
+    /// One answer box a part for the question in parts now on screen (each holding what
+    /// was typed in it, or the answer given), or none for a single question; in a round a
+    /// single question's answer line holds what was typed in it and not handed in.
     pub fn reset_boxes(&mut self) {
         let n = self.structured_on_screen().map_or(0, |s| s.parts.len());
         let given: Vec<Option<String>> = (0..n)
             .map(|i| match &self.exam {
-                Some(e) if e.is_running() => e.part_answer(e.position(), i).map(str::to_string),
+                Some(e) if e.is_running() => e.box_text(e.position(), i).map(str::to_string),
                 _ => self.session.part_answer(i).map(str::to_string),
             })
             .collect();
@@ -251,6 +252,79 @@ impl Practice {
             .map(|g| LineEdit::with_text(g.as_deref().unwrap_or("")))
             .collect();
         self.part_feedback = vec![None; n];
+        if n == 0
+            && let Some(e) = self.exam.as_ref().filter(|e| e.is_running())
+        {
+            // A single question's line is emptied when its answer is handed in: only
+            // text typed since comes back.
+            let typed = match e.part_answer(e.position(), 0) {
+                Some(given) if e.box_text(e.position(), 0) == Some(given) => "",
+                _ => e.box_text(e.position(), 0).unwrap_or(""),
+            };
+            self.input = LineEdit::with_text(typed);
+        }
+    }
+
+    /// In a round, what the line being edited holds is kept by the round, so that it is
+    /// there when the student comes back and is marked as it stands when the round ends.
+    fn keep_typed(&mut self) {
+        let i = self.focus();
+        let text = self.line().text();
+        if let Some(e) = self.exam.as_mut().filter(|e| e.is_running()) {
+            e.keep_typed(i, &text);
+        }
+    }
+
+    /// In practice, leaving a question in parts: each box whose text was typed and not
+    /// marked is marked as it stands (as Enter would), so that nothing typed is lost
+    /// from the question's marks. Text that cannot be read is named in a note. Returns
+    /// the note to show after moving on, if any.
+    fn mark_typed_parts(&mut self) -> Option<String> {
+        if self.exam.is_some() || self.session.structured().is_none() {
+            return None;
+        }
+        let chosen = self.session.part();
+        let mut marked = Vec::new();
+        let mut unread = Vec::new();
+        let typed: Vec<(usize, String)> = self
+            .boxes
+            .iter()
+            .enumerate()
+            .map(|(i, b)| (i, b.text().trim().to_string()))
+            .filter(|(i, t)| !t.is_empty() && self.session.part_answer(*i) != Some(t.as_str()))
+            .collect();
+        for (i, text) in typed {
+            let label = self
+                .session
+                .structured()
+                .and_then(|s| s.parts.get(i))
+                .map_or('?', |p| p.label);
+            self.session.select_part(i);
+            match self.session.submit(&text) {
+                Outcome::Part { mark } => marked.push(format!(
+                    "({label}) {} {}/{}",
+                    mark.codes_line(),
+                    mark.awarded,
+                    mark.marks
+                )),
+                _ => unread.push(format!("({label})")),
+            }
+        }
+        self.session.select_part(chosen);
+        let mut said = Vec::new();
+        if !marked.is_empty() {
+            said.push(format!(
+                "what was typed and not checked was marked as it stood: {}",
+                marked.join(", ")
+            ));
+        }
+        if !unread.is_empty() {
+            said.push(format!(
+                "{} could not be read, so not marked",
+                unread.join(" and ")
+            ));
+        }
+        (!said.is_empty()).then(|| said.join("; "))
     }
 
     /// The line the keys edit: the chosen part's box, or the answer line.
@@ -347,6 +421,7 @@ impl Practice {
     /// Grades a question left half done and marks a round still running (as abandoned),
     /// before the tutor quits, so that neither is lost.
     pub fn settle(&mut self) {
+        self.mark_typed_parts();
         self.session.settle();
         if self.in_round() {
             let input = self.pending();
@@ -439,6 +514,7 @@ impl Practice {
                     match next {
                         Some(i) => {
                             exam.go_to(i);
+                            self.reset_boxes();
                             self.scroll = Scroll::Line(0);
                             self.note("answer taken");
                         }
@@ -650,8 +726,12 @@ impl Practice {
         if self.review {
             self.serve_due();
         } else {
+            let typed = self.mark_typed_parts();
             self.session.next_question();
             self.save();
+            if let Some(t) = typed {
+                self.note(&format!("On the last question, {t}."));
+            }
         }
         self.reset_boxes();
     }
@@ -675,6 +755,7 @@ impl Practice {
             ));
             return;
         }
+        let typed = self.mark_typed_parts();
         let (topic, start) = self.suggestion();
         self.review = false;
         self.session.next_on(topic);
@@ -687,7 +768,7 @@ impl Practice {
         } else {
             format!("a question on your weakest topic: {}", topic.label())
         };
-        self.note(&text);
+        self.note(&with_typed(text, typed));
     }
 
     /// The topic to suggest and whether it is a start (nothing tried yet) rather than
@@ -725,14 +806,14 @@ impl Practice {
         self.input.clear();
         match order.first() {
             Some(&topic) => {
+                let typed = self.mark_typed_parts();
                 self.session.next_on(topic);
                 self.save();
                 self.reset_boxes();
                 let more = order.len() - 1;
-                self.note(&format!(
-                    "review: {} ({} more due after this)",
-                    topic.label(),
-                    more
+                self.note(&with_typed(
+                    format!("review: {} ({} more due after this)", topic.label(), more),
+                    typed,
                 ));
             }
             None => {
@@ -784,6 +865,7 @@ impl Practice {
             .seed()
             .wrapping_add(self.session.number())
             .wrapping_add(self.rounds.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        self.mark_typed_parts();
         self.session.settle();
         self.save();
         self.review = false;
@@ -878,7 +960,9 @@ impl Practice {
         if self.setup.is_some() || self.on_sheet() {
             return true;
         }
-        self.line_mut().apply(EditKey::Insert(c), max).is_ok()
+        let taken = self.line_mut().apply(EditKey::Insert(c), max).is_ok();
+        self.keep_typed();
+        taken
     }
 
     /// An edit of the answer line (← → Home End, Backspace Delete, Ctrl-U Ctrl-K Ctrl-W);
@@ -889,6 +973,7 @@ impl Practice {
         }
         // Only a character can fill the line, and `typed` takes those.
         let _ = self.line_mut().apply(key, usize::MAX);
+        self.keep_typed();
     }
 
     /// ↑↓ (by one) and PgUp PgDn (by `page`): on the mark sheet they choose a question,
@@ -918,5 +1003,13 @@ impl Practice {
         } else {
             from.saturating_sub(page)
         });
+    }
+}
+
+/// A note on moving on, with what was marked of the question left, if anything was.
+fn with_typed(text: String, typed: Option<String>) -> String {
+    match typed {
+        Some(t) => format!("{text}; on the last question, {t}"),
+        None => text,
     }
 }

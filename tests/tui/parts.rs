@@ -252,3 +252,216 @@ fn an_exam_round_of_questions_in_parts_is_marked_at_the_end_in_marks() {
     assert!(s.contains("You gave"), "{s}");
     assert!(s.contains(&format!("{marks}/{marks} marks")), "{s}");
 }
+
+/// The app of [`app`] on a clock standing still, in a round of two questions in parts
+/// of `minutes` minutes: the questions, as the round set them.
+fn in_round(minutes: u64) -> (App, Vec<resonance::practice::StructuredQuestion>) {
+    use chrono::TimeZone;
+    let mut a = app();
+    let p = a.practice.as_mut().unwrap();
+    let t0 = chrono::Utc
+        .with_ymd_and_hms(2026, 3, 1, 9, 0, 0)
+        .single()
+        .unwrap();
+    p.clock = resonance::tui::practice::Clock::fixed(t0);
+    p.start_exam_with(2, minutes, resonance::practice::exam::ExamKind::Structured);
+    let qs = p
+        .exam
+        .as_ref()
+        .unwrap()
+        .items()
+        .iter()
+        .map(|i| i.as_structured().unwrap().clone())
+        .collect();
+    (a, qs)
+}
+
+/// The marked round's marks of question `i`'s parts: (what was given, marks gained).
+fn sheet_parts(a: &App, i: usize) -> Vec<(Option<String>, u32)> {
+    let round = a.practice.as_ref().unwrap().exam.as_ref().unwrap();
+    let result = round.result().expect("the round is marked");
+    result.marks[i]
+        .parts
+        .as_ref()
+        .unwrap()
+        .parts
+        .iter()
+        .map(|p| (p.given.clone(), p.awarded))
+        .collect()
+}
+
+fn tab(a: &mut App) {
+    key(a, KeyCode::Tab, KeyModifiers::NONE);
+}
+
+/// Text typed in the boxes of (a) and (b) and never handed in with Enter is what is
+/// marked when time runs out: (a) typed right earns its marks, (b) typed wrong is
+/// marked wrong, and both are named as given on the sheet.
+#[test]
+fn at_zero_every_part_s_typed_text_is_marked_though_enter_was_never_pressed() {
+    let (mut a, qs) = in_round(1);
+    let q = &qs[0];
+    typed(&mut a, &q.parts[0].key_typed());
+    tab(&mut a);
+    typed(&mut a, "12345");
+    // Back on (a), as a student checking it.
+    key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
+    let p = a.practice.as_mut().unwrap();
+    p.clock.advance(std::time::Duration::from_secs(60));
+    update(&mut a, resonance::tui::Action::Clock);
+    let parts = sheet_parts(&a, 0);
+    assert_eq!(parts[0].0.as_deref(), Some(q.parts[0].key_typed().as_str()));
+    assert_eq!(parts[0].1, q.parts[0].marks(), "{parts:?}");
+    assert_eq!(parts[1].0.as_deref(), Some("12345"), "{parts:?}");
+    assert_eq!(parts[1].1, 0, "{parts:?}");
+    assert!(parts[2..].iter().all(|(g, _)| g.is_none()), "{parts:?}");
+    let s = screen_at(&a, 100, 40);
+    assert!(!s.contains("No answer"), "{s}");
+    assert!(s.contains(&format!("/{} marks", q.marks())), "{s}");
+}
+
+/// Ctrl-N and Ctrl-P between the questions of a round keep every box's text (shown
+/// again on coming back), and a round handed in with Ctrl-N past the last question
+/// marks the text of every box in both questions.
+#[test]
+fn moving_between_questions_keeps_each_box_s_text_and_finishing_marks_it() {
+    let (mut a, qs) = in_round(15);
+    typed(&mut a, &qs[0].parts[0].key_typed());
+    tab(&mut a);
+    typed(&mut a, &qs[0].parts[1].key_typed());
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    assert_eq!(
+        a.practice
+            .as_ref()
+            .unwrap()
+            .exam
+            .as_ref()
+            .unwrap()
+            .position(),
+        1
+    );
+    tab(&mut a);
+    tab(&mut a);
+    typed(&mut a, &qs[1].parts[2].key_typed());
+    key(&mut a, KeyCode::Char('p'), KeyModifiers::CONTROL);
+    let p = a.practice.as_ref().unwrap();
+    assert_eq!(p.boxes[0].text(), qs[0].parts[0].key_typed());
+    assert_eq!(p.boxes[1].text(), qs[0].parts[1].key_typed());
+    let s = screen(&a);
+    assert!(s.contains(&qs[0].parts[1].key_typed()[..8]), "{s}");
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    assert_eq!(
+        a.practice.as_ref().unwrap().boxes[2].text(),
+        qs[1].parts[2].key_typed()
+    );
+    // Past the last question: handed in.
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    let first = sheet_parts(&a, 0);
+    assert_eq!(first[0].1, qs[0].parts[0].marks(), "{first:?}");
+    assert_eq!(first[1].1, qs[0].parts[1].marks(), "{first:?}");
+    let second = sheet_parts(&a, 1);
+    assert_eq!(
+        second[2].0.as_deref(),
+        Some(qs[1].parts[2].key_typed().as_str())
+    );
+    assert!(second[2].1 > 0, "{second:?}");
+    let result = a
+        .practice
+        .as_ref()
+        .unwrap()
+        .exam
+        .as_ref()
+        .unwrap()
+        .result()
+        .unwrap()
+        .clone();
+    assert_eq!(result.ended, resonance::practice::Ended::Finished);
+}
+
+/// A part handed in with Enter and then edited is marked as the box now stands; a box
+/// emptied keeps the answer handed in, as the round's screen says.
+#[test]
+fn an_answer_edited_after_enter_is_marked_as_it_stands_and_an_emptied_box_keeps_it() {
+    let (mut a, qs) = in_round(15);
+    typed(&mut a, "12345");
+    enter(&mut a);
+    assert_eq!(focus(&a), 1, "on to (b)");
+    typed(&mut a, "999");
+    enter(&mut a);
+    assert_eq!(focus(&a), 2, "on to (c)");
+    // Back to (a): put the key in place of 12345, no Enter.
+    key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
+    key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
+    key(&mut a, KeyCode::Char('u'), KeyModifiers::CONTROL);
+    typed(&mut a, &qs[0].parts[0].key_typed());
+    let s = screen(&a);
+    assert!(s.contains("what is typed now replaces it"), "{s}");
+    // (b) emptied.
+    tab(&mut a);
+    key(&mut a, KeyCode::Char('u'), KeyModifiers::CONTROL);
+    assert!(
+        screen(&a).contains("an empty box keeps it"),
+        "{}",
+        screen(&a)
+    );
+    // Abandoned: Esc, y.
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    key(&mut a, KeyCode::Char('y'), KeyModifiers::NONE);
+    let parts = sheet_parts(&a, 0);
+    assert_eq!(parts[0].1, qs[0].parts[0].marks(), "{parts:?}");
+    assert_eq!(parts[1].0.as_deref(), Some("999"), "{parts:?}");
+}
+
+/// The tutor stopped in the middle of a round (a quit, or a hangup, which saves the
+/// same way) marks every box's typed text, and the saved round has those marks.
+#[test]
+fn a_round_stopped_by_a_hangup_save_marks_every_box_s_typed_text() {
+    let (mut a, qs) = in_round(15);
+    typed(&mut a, &qs[0].parts[0].key_typed());
+    tab(&mut a);
+    typed(&mut a, &qs[0].parts[1].key_typed());
+    a.remember_place();
+    let parts = sheet_parts(&a, 0);
+    let want = qs[0].parts[0].marks() + qs[0].parts[1].marks();
+    assert_eq!(parts[0].1 + parts[1].1, want, "{parts:?}");
+    let p = a.practice.as_ref().unwrap();
+    let saved = p.store.exams().last().unwrap();
+    assert!(saved.marks >= want, "{saved:?}");
+    assert_eq!(saved.ended, "abandoned");
+}
+
+/// In practice, text typed in parts and not checked with Enter is marked as it stands
+/// when the student moves on (Ctrl-N), said in a note, and counted in the record.
+#[test]
+fn moving_on_in_practice_marks_the_parts_typed_and_not_checked() {
+    let mut a = app();
+    let q = a
+        .practice
+        .as_ref()
+        .unwrap()
+        .session
+        .structured()
+        .unwrap()
+        .clone();
+    typed(&mut a, &q.parts[0].key_typed());
+    tab(&mut a);
+    typed(&mut a, &q.parts[1].key_typed());
+    tab(&mut a);
+    typed(&mut a, "e^(");
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    let p = a.practice.as_ref().unwrap();
+    let r = p.store.records().get(Topic::PaperTrialIvp);
+    assert_eq!(r.attempts, 1);
+    assert_eq!(
+        (r.marks, r.marks_out_of),
+        (q.parts[0].marks() + q.parts[1].marks(), q.marks()),
+        "{r:?}"
+    );
+    let s = screen(&a);
+    assert!(s.contains("On the last question, what was typed"), "{s}");
+    let Some(resonance::tui::practice::Feedback::Note(note)) = &p.feedback else {
+        panic!("{s}")
+    };
+    assert!(note.contains("(a) M1 A1 2/2"), "{note}");
+    assert!(note.contains("(c) could not be read"), "{note}");
+}

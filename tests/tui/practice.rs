@@ -1356,3 +1356,35 @@ fn a_long_record_scrolls_at_80_by_24() {
     key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
     assert!(screen(&a).contains("Question 1 ·"), "{}", screen(&a));
 }
+
+/// In a round of short questions, an answer typed and not handed in stays in its line
+/// when the student moves on with Ctrl-N and back with Ctrl-P, and is marked when the
+/// round is handed in.
+#[test]
+fn a_short_question_s_typed_answer_survives_ctrl_n_and_ctrl_p_and_is_marked() {
+    let mut a = clocked();
+    practice_mut(&mut a).start_exam_with(2, 5, ExamKind::Short);
+    let q = current_exam_question(&a);
+    let right = answer_text(&q);
+    typed(&mut a, &right);
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    assert_eq!(
+        practice(&a).input.text(),
+        "",
+        "the second question's line is its own"
+    );
+    key(&mut a, KeyCode::Char('p'), KeyModifiers::CONTROL);
+    assert_eq!(practice(&a).input.text(), right);
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    key(&mut a, KeyCode::Char('n'), KeyModifiers::CONTROL);
+    let result = practice(&a)
+        .exam
+        .as_ref()
+        .unwrap()
+        .result()
+        .cloned()
+        .unwrap();
+    assert_eq!(result.marks[0].given.as_deref(), Some(right.trim()));
+    assert!(result.marks[0].correct, "{:?}", result.marks[0]);
+    assert_eq!(result.marks[1].given, None);
+}

@@ -471,10 +471,11 @@ fn structured(p: &Practice, s: &StructuredQuestion, theme: &Theme, cols: usize) 
                     }
                 }
             } else if let Some(given) = round.and_then(|e| e.part_answer(e.position(), i)) {
+                let typed = p.boxes.get(i).map(|b| b.text()).unwrap_or_default();
                 push_indented(
                     &mut body,
                     theme,
-                    &format!("Your answer so far: {given} (Enter replaces it)"),
+                    &so_far(given, &typed),
                     cols,
                     theme.dim(),
                     4,
@@ -730,13 +731,14 @@ fn exam(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content 
         theme.dim(),
     );
     if let Some(given) = round.answer_at(round.position()) {
-        push_wrapped(
-            &mut body,
-            theme,
-            &format!("Your answer so far: {given} (Enter replaces it)"),
-            cols,
-            theme.dim(),
-        );
+        // The line is emptied when an answer is handed in: empty, nothing replaces it.
+        let typed = p.input.text();
+        let typed = if typed.trim().is_empty() {
+            given.to_string()
+        } else {
+            typed
+        };
+        push_wrapped(&mut body, theme, &so_far(given, &typed), cols, theme.dim());
     }
     body.push(Line::from(""));
     let mut pinned = answer_lines(p, theme, cols, q.answer_form());
@@ -1170,5 +1172,17 @@ fn record_room(p: &Practice, area: Rect, theme: &Theme) -> Room {
         page: cap(rows.saturating_sub(1).max(1)),
         max: cap(room),
         newest: 0,
+    }
+}
+
+/// The answer handed in for a box in a round, and what the box holding `typed` will
+/// give it when the round ends.
+fn so_far(given: &str, typed: &str) -> String {
+    match typed.trim() {
+        t if t == given => format!("Your answer so far: {given} (Enter replaces it)"),
+        "" => format!("Your answer so far: {given} (an empty box keeps it)"),
+        _ => format!(
+            "Your answer so far: {given}; what is typed now replaces it on Enter, or when the round ends"
+        ),
     }
 }
