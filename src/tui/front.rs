@@ -46,7 +46,7 @@ impl Front {
             (Front::Line, Do::BackToPractice) => "practice",
             (Front::Screen, Do::SheetThenLesson) => "Enter",
             (Front::Line, Do::SheetThenLesson) => "next",
-            (Front::Screen, Do::Solution) => "Shift+Tab",
+            (Front::Screen, Do::Solution) => "Ctrl-S",
             (Front::Line, Do::Solution) => "solution",
             (Front::Screen, Do::Weakest) => "Ctrl-G",
             (Front::Line, Do::Weakest) => "type weakest",
@@ -73,7 +73,7 @@ impl Front {
             (Front::Line, Do::SheetThenLesson) => {
                 "type next to go back to practice first; lesson then opens a question's lesson"
             }
-            (Front::Screen, Do::Solution) => "Shift+Tab shows the worked solution",
+            (Front::Screen, Do::Solution) => "Ctrl-S shows the worked solution",
             (Front::Line, Do::Solution) => "type solution for the worked solution",
             (Front::Screen, Do::Weakest) => "Ctrl-G works in practice",
             (Front::Line, Do::Weakest) => "the weakest command works in practice",

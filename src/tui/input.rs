@@ -186,8 +186,9 @@ fn practice_action(code: KeyCode, ctrl: bool, shift: bool) -> Option<Action> {
             KeyCode::Char('p') => Some(Action::PrevQuestion),
             KeyCode::Char('r') => Some(Action::Review),
             KeyCode::Char('o') => Some(Action::ToggleRecord),
-            // In a question in parts Tab moves between parts, so a hint and a worked
-            // solution have keys of their own (and in a single question they work too).
+            // A hint and a worked solution, in a single question and in a question in
+            // parts alike (where Tab moves between the parts; in a single question Tab
+            // and Shift+Tab give them too).
             KeyCode::Char('t') => Some(Action::ShowHint),
             KeyCode::Char('s') => Some(Action::ShowSolution),
             code => edit_ctrl(code),
@@ -278,8 +279,8 @@ pub const PARTS_KEYS: &[(&str, &str)] = &[
 /// Keys on the Practice screen (outside an exam round).
 pub const PRACTICE_KEYS: &[(&str, &str)] = &[
     ("Enter", "check (again: next question)"),
-    ("Tab", "hint (the next step)"),
-    ("Shift+Tab", "solution (worked)"),
+    ("Ctrl-T", "hint (the next step; Tab too)"),
+    ("Ctrl-S", "solution (worked; Shift+Tab too)"),
     ("↑↓ PgUp PgDn", "scroll"),
     ("Ctrl-N", "next question"),
     ("Ctrl-G", "weakest topic next"),

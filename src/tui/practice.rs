@@ -657,14 +657,7 @@ impl Practice {
             return;
         }
         if self.session.hint().is_none() {
-            let how = if self.structured_on_screen().is_some() {
-                match self.front {
-                    Front::Screen => "Ctrl-S shows this part's worked solution",
-                    Front::Line => self.front.how(Do::Solution),
-                }
-            } else {
-                self.front.how(Do::Solution)
-            };
+            let how = self.front.how(Do::Solution);
             self.note(&format!("no more hints: {how}"));
         } else {
             // The newest hint in view.

@@ -1124,6 +1124,27 @@ fn a_question_in_parts_is_answered_part_by_part_in_a_terminal() {
     assert_restored(&t);
 }
 
+/// In a real terminal Ctrl-T and Ctrl-S reach a single question as a hint and its
+/// worked solution (Ctrl-S is not taken by the terminal's flow control, which would
+/// freeze the screen).
+#[test]
+fn ctrl_t_and_ctrl_s_give_a_single_question_s_hint_and_solution_in_a_terminal() {
+    // Seed 5 opens on questions that take one number.
+    let mut t = Tutor::start(100, 36, &["practice", "--seed", "5", "--no-save"], &[]);
+    t.wait_for_text("Question 1");
+    t.wait_for_text("Ctrl-T hint");
+    t.send(b"\x14");
+    t.wait_for_text("Hint 1");
+    t.send(b"\x13");
+    t.wait_for_text("Worked solution");
+    t.send(b"\x1b");
+    t.wait_for_text("1/12 Resonance and the wing");
+    t.send(b"q");
+    let (code, _) = t.wait_exit();
+    assert_eq!(code, 0);
+    assert_restored(&t);
+}
+
 // ---- A hangup: the terminal's master side closed ----
 
 /// The progress file the tutor saved, as JSON.

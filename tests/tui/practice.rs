@@ -1388,3 +1388,37 @@ fn a_short_question_s_typed_answer_survives_ctrl_n_and_ctrl_p_and_is_marked() {
     assert!(result.marks[0].correct, "{:?}", result.marks[0]);
     assert_eq!(result.marks[1].given, None);
 }
+
+/// A single question takes the keys a question in parts uses for a hint and a worked
+/// solution, Ctrl-T and Ctrl-S, as well as Tab and Shift+Tab; the footer names Ctrl-T
+/// and Ctrl-S, as it does for a question in parts.
+#[test]
+fn ctrl_t_and_ctrl_s_give_a_single_question_s_hint_and_worked_solution() {
+    let mut a = app();
+    let footer = |a: &App| {
+        let s = screen(a);
+        s.lines().rev().take(2).collect::<Vec<_>>().join("\n")
+    };
+    let f = footer(&a);
+    assert!(
+        f.contains("Ctrl-T hint") && f.contains("Ctrl-S solution"),
+        "{f}"
+    );
+    assert!(!f.contains("Tab hint"), "{f}");
+    assert!(
+        screen(&a).contains("Stuck? Ctrl-T gives a hint (3 left)."),
+        "{}",
+        screen(&a)
+    );
+    key(&mut a, KeyCode::Char('t'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    assert!(s.contains("Hint 1") && !s.contains("Hint 2"), "{s}");
+    // Tab still gives the next one.
+    key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
+    assert!(screen(&a).contains("Hint 2"), "{}", screen(&a));
+    assert_eq!(practice(&a).session.score().hints_used, 2);
+    key(&mut a, KeyCode::Char('s'), KeyModifiers::CONTROL);
+    let s = screen(&a);
+    assert!(s.contains("Worked solution"), "{s}");
+    assert!(practice(&a).session.solution().is_some());
+}

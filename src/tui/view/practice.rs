@@ -103,13 +103,13 @@ fn footer_items(p: &Practice, record_hidden: bool) -> Vec<String> {
         if p.sheet.open {
             return v(&[
                 "↑↓ PgUp PgDn scroll",
-                "Shift+Tab or Esc mark sheet",
+                "Ctrl-S or Esc mark sheet",
                 "Enter practice",
             ]);
         }
         return v(&[
             "↑↓ choose",
-            "Shift+Tab worked solution",
+            "Ctrl-S worked solution",
             "Enter practice",
             "Esc lessons",
         ]);
@@ -686,7 +686,10 @@ fn question(p: &Practice, theme: &Theme, cols: usize) -> Content {
             push_wrapped(
                 &mut body,
                 theme,
-                &format!("Stuck? Tab gives a hint ({} left).", p.session.hints_left()),
+                &format!(
+                    "Stuck? Ctrl-T gives a hint ({} left).",
+                    p.session.hints_left()
+                ),
                 cols,
                 theme.dim(),
             );
@@ -920,7 +923,7 @@ fn sheet(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content
         &mut pinned,
         theme,
         &format!(
-            "Shift+Tab: the worked solution of question {}. Enter: back to practice.",
+            "Ctrl-S: the worked solution of question {}. Enter: back to practice.",
             selected + 1
         ),
         cols,
@@ -990,7 +993,7 @@ fn sheet_solution(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -
             &mut pinned,
             theme,
             &format!(
-                "{}/{} marks. Shift+Tab or Esc: the mark sheet. Enter: back to practice.",
+                "{}/{} marks. Ctrl-S or Esc: the mark sheet. Enter: back to practice.",
                 m.awarded, m.marks
             ),
             cols,
