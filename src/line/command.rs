@@ -39,6 +39,8 @@ pub enum Command {
     Hint,
     /// `solution`, or on a marked round `solution N`.
     Solution(Option<String>),
+    /// `part c`: in a question in parts, part (c) is the one answered next.
+    Part(String),
     Weakest,
     Time,
     Abandon,
@@ -183,12 +185,27 @@ pub const COMMANDS: &[Entry] = &[
         "your record, topic by topic",
         Place::Both,
     ),
-    entry("hint", "", "h", "the next hint", Place::Practice),
+    entry(
+        "hint",
+        "",
+        "h",
+        "the next hint (in a question in parts: for the part announced last)",
+        Place::Practice,
+    ),
+    entry(
+        "part",
+        " X",
+        "pt",
+        "in a question in parts: answer part X next (part c); (c) before an answer \
+         answers part c at once: (c) 0.25 cos(2t)",
+        Place::Practice,
+    ),
     entry(
         "solution",
         "",
         "so",
-        "the worked solution (on a marked round: solution N for question N)",
+        "the worked solution (of the part announced last, in a question in parts; on a \
+         marked round: solution N for question N)",
         Place::Practice,
     ),
     entry(
@@ -375,6 +392,27 @@ fn step_of(text: &str) -> Option<(bool, bool)> {
     }
 }
 
+/// An answer that names its part first, as on a paper or in a `--mark` file: `(c) …`,
+/// `c) …` or `c: …`, the letter in lower case: the letter and the answer after it (empty
+/// when the letter stands alone, `(c)`). None when the line does not start so.
+pub fn labelled(line: &str) -> Option<(char, &str)> {
+    let t = line.trim();
+    let mut cs = t.char_indices();
+    let (open, first) = match cs.next()? {
+        (_, '(') => (true, cs.next()?.1),
+        (_, c) => (false, c),
+    };
+    if !first.is_ascii_lowercase() {
+        return None;
+    }
+    let (at, close) = cs.next()?;
+    let rest = &t[at + close.len_utf8()..];
+    match (open, close) {
+        (true, ')') | (false, ')') | (false, ':') => Some((first, rest.trim())),
+        _ => None,
+    }
+}
+
 /// Reads one typed line.
 pub fn parse(line: &str) -> Parsed {
     let line = line.trim();
@@ -418,7 +456,9 @@ pub fn parse(line: &str) -> Parsed {
         },
         "checkpoint" | "c" => alone(Command::Checkpoint),
         "undo" | "u" => alone(Command::Undo),
-        "answer" | "a" => match rest_or_none() {
+        // `a` in lower case only: an answer may start with the constant A
+        // (A cos(3t) + B sin(3t)).
+        "answer" | "a" if word != "A" => match rest_or_none() {
             Some(a) => Parsed::Command(Command::Answer(a)),
             None => Parsed::Wrong("answer needs the answer after it: answer b, answer 0.33".into()),
         },
@@ -436,6 +476,10 @@ pub fn parse(line: &str) -> Parsed {
         "record" | "rc" => alone(Command::Record),
         "hint" | "h" => alone(Command::Hint),
         "solution" | "so" => Parsed::Command(Command::Solution(rest_or_none())),
+        "part" | "pt" => match rest_or_none() {
+            Some(label) => Parsed::Command(Command::Part(label)),
+            None => Parsed::Wrong("part needs the part's letter: part b".into()),
+        },
         "weakest" | "wk" => alone(Command::Weakest),
         "time" | "tm" => alone(Command::Time),
         "abandon" | "ab" => alone(Command::Abandon),
@@ -632,6 +676,32 @@ mod tests {
             let (m, _) = message(word);
             assert!(crate::text::width(&m) <= 80, "{m}");
         }
+    }
+
+    #[test]
+    fn an_answer_may_name_its_part_first_as_on_a_paper() {
+        assert_eq!(labelled("(c) 0.25 cos(2t)"), Some(('c', "0.25 cos(2t)")));
+        assert_eq!(labelled("b) 3600"), Some(('b', "3600")));
+        assert_eq!(labelled("d: x = 2"), Some(('d', "x = 2")));
+        assert_eq!(labelled("(a)"), Some(('a', "")));
+        // An answer that only starts with a bracket or a letter is no label.
+        assert_eq!(labelled("(-4 ± sqrt(16-144))/4"), None);
+        assert_eq!(labelled("e^(-t)(A cos 3t)"), None);
+        assert_eq!(labelled("A: 0.35"), None);
+        assert_eq!(labelled("c1: 0.5"), None);
+        assert_eq!(labelled("under"), None);
+        assert_eq!(parse("part c"), Parsed::Command(Command::Part("c".into())));
+        assert_eq!(parse("pt c"), parse("part c"));
+        // The constant A starts an answer; `a` is the short form of answer.
+        assert!(!matches!(
+            parse("A cos(3t) + B sin(3t)"),
+            Parsed::Command(Command::Answer(_))
+        ));
+        assert_eq!(
+            parse("a 0.5"),
+            Parsed::Command(Command::Answer("0.5".into()))
+        );
+        assert!(matches!(parse("part"), Parsed::Wrong(_)));
     }
 
     #[test]

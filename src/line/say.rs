@@ -6,6 +6,7 @@ use crate::figures::{Figure, Moment, Picture};
 use crate::lessons::{Changes, Field, checkpoint::Ask};
 use crate::plain::{Form, Layout};
 use crate::practice::exam::ExamMark;
+use crate::practice::{Item, StructuredQuestion};
 use crate::tui::App;
 use crate::tui::practice::{Feedback, Practice};
 use crate::tui::words::{self, Happened};
@@ -250,8 +251,40 @@ fn answer_as(form: &str) -> String {
     )
 }
 
-/// One question of a marked round: its number and topic, its mark.
-fn marked(m: &ExamMark, i: usize, n: usize) -> Vec<String> {
+/// "2 marks", "1 mark".
+fn marks(n: u32) -> String {
+    format!("{n} mark{}", if n == 1 { "" } else { "s" })
+}
+
+/// One question of a marked round: its number and topic, its mark; a question in parts
+/// (`item`) part by part, each with what was given, the key and the marking's words.
+fn marked(m: &ExamMark, item: Option<&Item>, i: usize, n: usize) -> Vec<String> {
+    if let (Some(sm), Some(Item::Structured(s))) = (&m.parts, item) {
+        let mut out = vec![
+            format!("Question {} of {n} ({}):", i + 1, m.topic.label()),
+            format!("Mark: {}/{} marks.", m.awarded, m.marks),
+        ];
+        for (part, pm) in s.parts.iter().zip(&sm.parts) {
+            let given = match &pm.given {
+                Some(g) => format!("you gave {g}"),
+                None => "no answer".to_string(),
+            };
+            out.push(format!(
+                "Part ({}) [{}]: {}/{}, {}; the answer is {}.",
+                part.label,
+                marks(part.marks()),
+                pm.awarded,
+                pm.marks,
+                given,
+                part.key
+            ));
+            // A part left blank needs no more words than "no answer".
+            if pm.given.is_some() {
+                out.push(pm.feedback.clone());
+            }
+        }
+        return out;
+    }
     let w = words::mark_words(m);
     let mut out = vec![
         format!("Question {} of {n} ({}):", i + 1, m.topic.label()),
@@ -273,7 +306,6 @@ pub fn practice_item(p: &Practice) -> Vec<String> {
     let mut out = Vec::new();
     match &p.exam {
         Some(round) if round.is_running() => {
-            let q = round.current();
             if round.answered() == 0 && round.position() == 0 {
                 out.push(format!(
                     "Exam round: {} The clock runs: time says how long is left, and each \
@@ -282,10 +314,15 @@ pub fn practice_item(p: &Practice) -> Vec<String> {
                 ));
             }
             let item = round.current_item();
+            let number = format!("Question {} of {}", round.position() + 1, round.len());
+            if let Item::Structured(s) = item {
+                out.extend(structured(s, &number));
+                out.extend(part_now(p));
+                return out;
+            }
+            let q = round.current();
             out.push(format!(
-                "Question {} of {} ({}): {}",
-                round.position() + 1,
-                round.len(),
+                "{number} ({}): {}",
                 words::question_heading(item, round.part()),
                 q.prompt
             ));
@@ -301,7 +338,7 @@ pub fn practice_item(p: &Practice) -> Vec<String> {
                 out.push(format!("Exam round marked: {}.", result.summary()));
                 let n = result.marks.len();
                 for (i, m) in result.marks.iter().enumerate() {
-                    out.extend(marked(m, i, n));
+                    out.extend(marked(m, round.items().get(i), i, n));
                 }
                 out.push(
                     "solution N gives question N's worked solution; next goes back to practice."
@@ -310,8 +347,16 @@ pub fn practice_item(p: &Practice) -> Vec<String> {
             }
         }
         None => {
-            let q = p.session.current();
             let review = if p.review { ", review" } else { "" };
+            if let Item::Structured(s) = p.session.item() {
+                out.extend(structured(
+                    s,
+                    &format!("Question {}{review}", p.session.number()),
+                ));
+                out.extend(part_now(p));
+                return out;
+            }
+            let q = p.session.current();
             out.push(format!(
                 "Question {} ({}{review}): {}",
                 p.session.number(),
@@ -340,10 +385,95 @@ pub fn practice_item(p: &Practice) -> Vec<String> {
     out
 }
 
+/// A question in parts set out: "Question 2 (in parts: …, 12 marks): the stem", then
+/// every part with its marks, as a paper lists them, and how to move between them.
+fn structured(s: &StructuredQuestion, number: &str) -> Vec<String> {
+    let mut out = vec![format!(
+        "{number} ({}, parts {}, {}): {}",
+        s.topic.label(),
+        s.labels(),
+        marks(s.marks()),
+        s.stem
+    )];
+    for part in &s.parts {
+        out.push(format!(
+            "({}) {} [{}]",
+            part.label,
+            part.prompt,
+            marks(part.marks())
+        ));
+    }
+    out.push(
+        "Answer the parts in any order: part b goes to part (b), and (b) before an answer \
+         answers that part at once; an answer alone answers the part announced last."
+            .to_string(),
+    );
+    out
+}
+
+/// The part of the question in parts on `p` that is answered now, as it becomes so:
+/// "Part (b) [4 marks]: …", its answer so far, how to type its answer, and in practice
+/// its hints shown and how many are left. Empty when no question in parts is on screen.
+pub fn part_now(p: &Practice) -> Vec<String> {
+    let Some(s) = p.structured_on_screen() else {
+        return Vec::new();
+    };
+    let i = p.focus();
+    let Some(part) = s.parts.get(i) else {
+        return Vec::new();
+    };
+    let mut out = vec![format!(
+        "Part ({}) [{}]: {}",
+        part.label,
+        marks(part.marks()),
+        part.prompt
+    )];
+    match &p.exam {
+        Some(round) => {
+            if let Some(given) = round.part_answer(round.position(), i) {
+                out.push(format!(
+                    "Your answer so far: {given} (a new answer replaces it)."
+                ));
+            }
+            out.push(answer_as(&part.form));
+        }
+        None => {
+            if let (Some(given), Some(pm)) = (
+                p.session.part_answer(i),
+                p.session.part_marks().and_then(|m| m.parts.get(i)),
+            ) {
+                out.push(format!(
+                    "Your answer so far: {given}, marked {} ({}/{}); a new answer is marked again.",
+                    pm.codes_line(),
+                    pm.awarded,
+                    pm.marks
+                ));
+            }
+            let shown = p.session.hints_shown();
+            let total = p.session.current().hints.len();
+            for (k, h) in shown.iter().enumerate() {
+                out.push(hint(h, k + 1, total));
+            }
+            if let Some(sol) = p.session.solution() {
+                out.extend(solution(sol));
+            }
+            // A part can be answered again after its worked solution.
+            out.push(answer_as(&part.form));
+            if p.session.solution().is_none() && p.session.hints_left() > 0 {
+                out.push(format!(
+                    "Stuck? hint gives one for this part ({} left).",
+                    p.session.hints_left()
+                ));
+            }
+        }
+    }
+    out
+}
+
 /// Question `i` (0-based) of a marked round of `n`: its prompt, its mark, its worked
 /// solution.
-pub fn sheet_solution(m: &ExamMark, i: usize, n: usize) -> Vec<String> {
-    let mut out = marked(m, i, n);
+pub fn sheet_solution(m: &ExamMark, item: Option<&Item>, i: usize, n: usize) -> Vec<String> {
+    let mut out = marked(m, item, i, n);
     out[0] = format!(
         "Question {} of {n} ({}): {}",
         i + 1,

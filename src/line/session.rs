@@ -34,6 +34,11 @@ struct PracticeSeen {
     hints: usize,
     solution: bool,
     abandon: bool,
+    /// In a question in parts: the part answered now, what each part was given, and
+    /// each part's marks in practice (its codes), to say what a marking changed.
+    part: usize,
+    given: Vec<Option<String>>,
+    codes: Vec<String>,
 }
 
 /// What the student has seen, taken before a command to say what it changed.
@@ -86,6 +91,26 @@ fn practice_seen(app: &App) -> Option<PracticeSeen> {
         hints: p.session.hints_shown().len(),
         solution: p.session.solution().is_some(),
         abandon: p.abandon,
+        part: p.focus(),
+        given: p
+            .structured_on_screen()
+            .map(|s| {
+                (0..s.parts.len())
+                    .map(|i| match &p.exam {
+                        Some(e) => e.part_answer(e.position(), i).map(str::to_string),
+                        None => p.session.part_answer(i).map(str::to_string),
+                    })
+                    .collect()
+            })
+            .unwrap_or_default(),
+        codes: match (&p.exam, p.session.part_marks()) {
+            (None, Some(m)) => m
+                .parts
+                .iter()
+                .map(|pm| format!("{} ({}/{})", pm.codes_line(), pm.awarded, pm.marks))
+                .collect(),
+            _ => Vec::new(),
+        },
     })
 }
 
@@ -250,6 +275,13 @@ impl<W: Write> Session<W> {
         self.unreadable = false;
         let in_practice = self.app.mode == Mode::Practice;
         let (cmd, unknown) = match self.read(text) {
+            // In practice a line that starts with a parameter's name and is no `set` or
+            // `step` is an answer: B sin(3t) + A cos(3t), k = 3600.
+            Ok(Command::Set(..) | Command::Step { .. })
+                if in_practice && !starts_with_word(text, &["set", "step"]) =>
+            {
+                (Command::Answer(text.trim().into()), None)
+            }
             Ok(cmd) => (cmd, None),
             // In practice, a line that is no command is an answer; if it cannot be read
             // as one either, a command near its first word is named.
@@ -409,9 +441,20 @@ impl<W: Write> Session<W> {
             C::Back => self.say(
                 "back goes to the previous question of an exam round; lessons goes back to the lessons.",
             ),
-            C::Hint => self.act(Action::Hint),
+            // Ctrl-T and Ctrl-S: in a question in parts Tab moves between the parts.
+            C::Hint => self.act(Action::ShowHint),
             C::Solution(Some(n)) => self.sheet_solution(&n),
-            C::Solution(None) => self.act(Action::RevealSolution),
+            C::Solution(None) => self.act(Action::ShowSolution),
+            C::Part(label) => {
+                let t = label.trim().trim_start_matches('(').trim_end_matches(')');
+                let mut cs = t.chars();
+                match (cs.next(), cs.next()) {
+                    (Some(c), None) => {
+                        self.choose_part(c);
+                    }
+                    _ => self.say("part takes one letter: part b."),
+                }
+            }
             C::Weakest => self.act(Action::WeakestTopic),
             C::Answer(text) => self.practice_answer(&text),
             C::Abandon if self.in_round() => self.act(Action::Cancel),
@@ -453,8 +496,48 @@ impl<W: Write> Session<W> {
         }
     }
 
-    /// Types `text` into the answer box, as the keys would, and hands it in.
+    /// In a question in parts, makes part `label` the one answered, as ↓ and ↑ would;
+    /// false (said why) when there is no such part or no question in parts.
+    fn choose_part(&mut self, label: char) -> bool {
+        let Some(p) = self.app.practice.as_ref() else {
+            return false;
+        };
+        let Some(s) = p.structured_on_screen() else {
+            self.say("part works in a question in parts; this question has one answer.");
+            return false;
+        };
+        let Some((to, _)) = s.part(label) else {
+            let labels = s.labels();
+            self.say(&format!(
+                "This question has no part ({label}): its parts are {labels}."
+            ));
+            return false;
+        };
+        let (n, from) = (s.parts.len(), p.focus());
+        for _ in 0..(to + n - from) % n {
+            self.act(Action::SelectNext);
+        }
+        true
+    }
+
+    /// Types `text` into the answer box, as the keys would, and hands it in; in a
+    /// question in parts an answer that names its part first (`(c) …`) answers that part.
     fn practice_answer(&mut self, text: &str) {
+        let mut text = text;
+        if let Some((label, rest)) = super::command::labelled(text)
+            && self
+                .app
+                .practice
+                .as_ref()
+                .and_then(|p| p.structured_on_screen())
+                .is_some_and(|s| s.part(label).is_some())
+        {
+            self.choose_part(label);
+            if rest.is_empty() {
+                return;
+            }
+            text = rest;
+        }
         let typed = self.app.practice.as_ref().map_or(0, |p| p.line().len());
         self.retype(typed, text);
         if self.app.practice.as_ref().is_some_and(|p| {
@@ -499,7 +582,8 @@ impl<W: Write> Session<W> {
         else {
             return;
         };
-        self.paragraphs(say::sheet_solution(&m, i, count));
+        let item = round.items().get(i).cloned();
+        self.paragraphs(say::sheet_solution(&m, item.as_ref(), i, count));
     }
 
     fn solution_text(&mut self, solution: &str) {
@@ -841,6 +925,12 @@ impl<W: Write> Session<W> {
         {
             self.say("Time is up: the round is marked as it stands.");
         }
+        if let Some(b) = before
+            && now.item == b.item
+            && !now.given.is_empty()
+        {
+            return self.print_part_changes(b, &now);
+        }
         self.take_feedback();
         if let Some(b) = before
             && now.item == b.item
@@ -879,6 +969,107 @@ impl<W: Write> Session<W> {
             return;
         }
         self.print_item();
+    }
+
+    /// What a command changed in a question in parts, the question the same: a part's
+    /// marks (and those of later parts marked again on it), its hints and worked
+    /// solution, the abandon prompt, and the part answered next, announced.
+    fn print_part_changes(&mut self, b: &PracticeSeen, now: &PracticeSeen) {
+        let Some(p) = self.app.practice.as_ref() else {
+            return;
+        };
+        let in_round = p.exam.is_some();
+        let labels: Vec<char> = p
+            .structured_on_screen()
+            .map(|s| s.parts.iter().map(|q| q.label).collect())
+            .unwrap_or_default();
+        let label = |i: usize| labels.get(i).copied().unwrap_or('?');
+        // The part just marked: the one whose answer changed (it may have been chosen
+        // by the same line, `(c) …`).
+        let marked = (!in_round)
+            .then(|| (0..now.given.len()).find(|&i| b.given.get(i) != now.given.get(i)))
+            .flatten();
+        match self.app.practice.as_mut().and_then(|p| p.feedback.take()) {
+            Some(Feedback::Right(f) | Feedback::Wrong(f)) if marked.is_some() => {
+                let i = marked.unwrap_or(b.part);
+                self.labelled(&format!("Mark, part ({})", label(i)), &f);
+            }
+            Some(f) => {
+                let (line, unreadable) = say::feedback(&f);
+                self.unreadable |= unreadable;
+                self.say(&line);
+            }
+            None => {}
+        }
+        if let Some(i) = marked {
+            // Later parts answered already are marked again, following through.
+            for (j, (was, is)) in b.codes.iter().zip(&now.codes).enumerate() {
+                if j != i && was != is && now.given.get(j).is_some_and(Option::is_some) {
+                    self.say(&format!(
+                        "Part ({}) marked again on your new ({}): {is}.",
+                        label(j),
+                        label(i)
+                    ));
+                }
+            }
+        }
+        if now.part == b.part {
+            if now.hints > b.hints
+                && let Some(p) = self.app.practice.as_ref()
+            {
+                let total = now.hints + p.session.hints_left();
+                let new: Vec<(usize, String)> = p.session.hints_shown()[b.hints..]
+                    .iter()
+                    .enumerate()
+                    .map(|(i, h)| (b.hints + i + 1, h.clone()))
+                    .collect();
+                for (i, h) in new {
+                    self.say(&say::hint(&h, i, total));
+                }
+            }
+            if now.solution
+                && !b.solution
+                && let Some(sol) = self
+                    .app
+                    .practice
+                    .as_ref()
+                    .and_then(|p| p.session.solution())
+                    .map(str::to_string)
+            {
+                self.solution_text(&sol);
+                self.say("part X goes to another part; next gives the next question.");
+            }
+        }
+        if now.abandon && !b.abandon {
+            self.say("Abandon the round? It is marked as it stands, unanswered questions wrong. Type yes or no.");
+        }
+        if b.abandon && !now.abandon {
+            self.say("The round goes on (time says how long is left).");
+        }
+        let finished = !in_round
+            && self
+                .app
+                .practice
+                .as_ref()
+                .is_some_and(|p| p.session.is_finished());
+        if marked.is_some() && finished && now.part == b.part {
+            if let Some(m) = self
+                .app
+                .practice
+                .as_ref()
+                .and_then(|p| p.session.part_marks())
+            {
+                let (awarded, out_of) = (m.awarded, m.marks);
+                self.say(&format!(
+                    "Every part answered: {awarded}/{out_of} marks. next gives the next \
+                     question; part X answers a part again."
+                ));
+            }
+        } else if now.part != b.part
+            && let Some(lines) = self.app.practice.as_deref().map(say::part_now)
+        {
+            self.paragraphs(lines);
+        }
     }
 
     /// When the session next needs the time, with no line typed: the next whole minute
@@ -957,4 +1148,10 @@ impl<W: Write> Session<W> {
 /// second): 4:37 is 5, 4:00 is 4.
 fn minutes_left(left: std::time::Duration) -> u64 {
     (left.as_secs() + u64::from(left.subsec_nanos() > 0)).div_ceil(60)
+}
+
+/// Whether the first word of `text` is one of `words` (in any case).
+fn starts_with_word(text: &str, words: &[&str]) -> bool {
+    let first = text.split_whitespace().next().unwrap_or("").to_lowercase();
+    words.contains(&first.as_str())
 }

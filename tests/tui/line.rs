@@ -71,6 +71,17 @@ fn transcript(app: App, script: &str) -> String {
     String::from_utf8(session.out().clone()).unwrap()
 }
 
+/// The right answer to each item (a question in parts: its first part's).
+fn answers_of(items: &[Item]) -> Vec<String> {
+    items
+        .iter()
+        .map(|item| match item {
+            Item::Single(q) => crate::practice::answer_text(q),
+            Item::Structured(s) => s.parts[0].key_typed(),
+        })
+        .collect()
+}
+
 /// The right answer to the first questions of the round `exam Q M` starts in the
 /// session of [`app`], found by starting the same round in a twin of it.
 fn exam_answers(questions: usize, minutes: u64) -> Vec<String> {
@@ -87,6 +98,33 @@ fn exam_answers(questions: usize, minutes: u64) -> Vec<String> {
             Item::Structured(s) => s.parts[0].key_typed(),
         })
         .collect()
+}
+
+/// The tutor of [`app`] with a question in parts on its Practice screen: Airplane W
+/// driven at ω = 2 from x(0) = 0.1, the trial-function question the marking tests mark by
+/// hand.
+fn parts_app() -> (App, resonance::practice::StructuredQuestion) {
+    let mut a = app(0, Look::default());
+    let p = Params {
+        omega: 2.0,
+        x0: 0.1,
+        ..Params::airplane_w()
+    };
+    let q =
+        resonance::practice::structured_for(resonance::practice::Topic::PaperTrialIvp, &p, 0, 0.0)
+            .unwrap();
+    let practice = a.practice.as_mut().unwrap();
+    practice.session.set_item(Item::Structured(q.clone()));
+    practice.reset_boxes();
+    (a, q)
+}
+
+/// The items of the round `exam Q M` starts in the session of [`app`].
+fn exam_items(questions: usize, minutes: u64) -> Vec<Item> {
+    let mut twin = app(0, Look::default());
+    let p = twin.practice.as_mut().unwrap();
+    p.start_exam_with(questions, minutes, ExamKind::Mixed);
+    p.exam.as_ref().unwrap().items().to_vec()
 }
 
 /// Every transcript, by name: each lesson (however many there are) opened and its
@@ -137,6 +175,44 @@ fn transcripts() -> &'static [(String, String)] {
                 &format!(
                     "exam 3 10\ntime\n{}\n@wait 2:30\ntime\n800\nback\n@wait 6:00\nabandon\nno\n@wait 1:30\nsolution 1\nnext\n",
                     answers[0]
+                ),
+            ),
+        ));
+        // A question in parts in practice: (a) with ω0 for ω_d, a hint for (b), (b)
+        // right, (e)'s hint and worked solution out of order, (c) followed through from
+        // (a), (a) put right (the later parts marked again), (d), and the total.
+        let (pa, q) = parts_app();
+        let key = |i: usize| q.parts[i].key_typed();
+        all.push((
+            "line_practice_parts".into(),
+            transcript(
+                pa,
+                &format!(
+                    "practice\ne^(-t)(A cos(3t) + B sin(3t))\nhint\n{}\npart e\nhint\nsolution\n(c) e^(-t)(A cos(3t) + B sin(3t)) + {}\npart z\npart a\n{}\n(d) {}\n(e) {}\nnext\n",
+                    key(1),
+                    key(1),
+                    key(0),
+                    // Short enough for one line of 80 columns after the prompt.
+                    key(3).replace(' ', ""),
+                    key(4)
+                ),
+            ),
+        ));
+        // An exam round whose third question is in parts: its parts answered out of
+        // order, one left typed-over, hints refused, then marked at 0:00 part by part.
+        let items = exam_items(3, 10);
+        let Item::Structured(s3) = &items[2] else {
+            panic!("the round's third question is in parts: {:?}", items[2].topic())
+        };
+        all.push((
+            "line_exam_parts".into(),
+            transcript(
+                app(0, Look::default()),
+                &format!(
+                    "exam 3 10\n{}\nnext\n(c) {}\npart a\nhint\n{}\n(e) 12345\nread\n@wait 10:00\nsolution 3\n",
+                    answers_of(&items)[0],
+                    s3.parts[2].key_typed(),
+                    s3.parts[0].key_typed(),
                 ),
             ),
         ));
@@ -254,4 +330,74 @@ fn what_set_reports_agrees_with_the_equation_worked_by_hand() {
             None => assert_eq!(case, "underdamped", "b = {b}:\n{after}"),
         }
     }
+}
+
+fn transcript_named(name: &str) -> &'static str {
+    &transcripts()
+        .iter()
+        .find(|(n, _)| n == name)
+        .unwrap_or_else(|| panic!("no transcript {name}"))
+        .1
+}
+
+/// What follows the prompt line `> command`, up to the next prompt.
+fn after<'a>(t: &'a str, command: &str) -> &'a str {
+    let at = t
+        .find(&format!("> {command}\n"))
+        .unwrap_or_else(|| panic!("no `{command}` in\n{t}"));
+    let rest = &t[at + command.len() + 3..];
+    &rest[..rest.find("\n> ").unwrap_or(rest.len())]
+}
+
+/// In a question in parts each part is announced as it comes up, with its marks; a hint
+/// and the worked solution are the part's; `part X` and `(X) answer` reach any part;
+/// and a marked round lists each part's marks.
+#[test]
+fn a_question_in_parts_announces_each_part_and_marks_each_in_the_line_mode() {
+    let t = transcript_named("line_practice_parts");
+    let first = after(t, "e^(-t)(A cos(3t) + B sin(3t))");
+    assert!(first.starts_with("Mark, part (a): "), "{first}");
+    assert!(first.contains("M1 A0: 1/2 marks"), "{first}");
+    assert!(
+        first.contains("\nPart (b) [4 marks]: Using a trial function"),
+        "{first}"
+    );
+    let hint = after(t, "hint");
+    assert!(
+        hint.starts_with("Hint: With x = C cos(2t) + D sin(2t)"),
+        "{hint}"
+    );
+    let e = after(t, "part e");
+    assert!(
+        e.starts_with("Part (e) [2 marks]: Describe the motion"),
+        "{e}"
+    );
+    let sol = after(t, "solution");
+    assert!(sol.starts_with("Solution: x_c = e^(−t)"), "{sol}");
+    assert!(t.contains("Mark, part (c): ") && t.contains("Follow-through from your (a)"));
+    assert!(
+        t.contains("Part (c) marked again on your new (a): B0 (0/1)."),
+        "{t}"
+    );
+    assert!(t.contains("Every part answered: 11/12 marks."), "{t}");
+
+    let x = transcript_named("line_exam_parts");
+    let marked = &x[x.find("Exam round marked").unwrap()..];
+    for (label, marks) in [
+        ('a', "2/2"),
+        ('b', "0/3"),
+        ('c', "1/1"),
+        ('d', "0/1"),
+        ('e', "0/2"),
+    ] {
+        assert!(
+            marked.contains(&format!("Part ({label}) ["))
+                && marked.contains(&format!("]: {marks}, ")),
+            "({label}) {marks}:\n{marked}"
+        );
+    }
+    assert!(
+        after(x, "hint").starts_with("Note: no hints in an exam round"),
+        "{x}"
+    );
 }
