@@ -42,7 +42,7 @@ pub enum Idea {
 }
 
 /// Practice's misconception ids, in its order (a test holds them to Practice's list).
-pub const PRACTICE_IDS: [&str; 26] = [
+pub const PRACTICE_IDS: [&str; 27] = [
     "natural_for_resonant",
     "damped_for_resonant",
     "natural_for_damped",
@@ -69,6 +69,7 @@ pub const PRACTICE_IDS: [&str; 26] = [
     "one_trial_term",
     "no_t_factor",
     "pi_not_differentiated",
+    "range_reversed",
 ];
 
 impl Idea {
@@ -88,7 +89,7 @@ impl Idea {
         Idea::PeakOutlivesDamping,
     ];
 
-    /// Every id a checkpoint may use: Practice's twenty-six, then the checkpoints' own.
+    /// Every id a checkpoint may use: Practice's twenty-seven, then the checkpoints' own.
     pub fn all() -> impl Iterator<Item = Idea> {
         PRACTICE_IDS
             .into_iter()

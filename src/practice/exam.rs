@@ -457,7 +457,7 @@ impl ExamRound {
                     Answer::Expression(_) => Form::Function,
                     _ => Form::Values,
                 };
-                read(input, form).is_ok()
+                read(input, form).is_ok() || q.given_range(input).is_some_and(|r| r.is_ok())
             }
         };
         if !readable {

@@ -532,10 +532,13 @@ pub enum Misconception {
     NoTFactor,
     /// x'(0) used without differentiating the particular integral.
     PiNotDifferentiated,
+    /// A range on the wrong side of its boundary: b > 2√(mk) for the range of b in which
+    /// the wing oscillates.
+    RangeReversed,
 }
 
 impl Misconception {
-    pub const ALL: [Misconception; 26] = [
+    pub const ALL: [Misconception; 27] = [
         Misconception::NaturalForResonant,
         Misconception::DampedForResonant,
         Misconception::NaturalForDamped,
@@ -562,6 +565,7 @@ impl Misconception {
         Misconception::OneTrialTerm,
         Misconception::NoTFactor,
         Misconception::PiNotDifferentiated,
+        Misconception::RangeReversed,
     ];
 
     /// The mistake in a few words, for the record and the mark sheet.
@@ -593,6 +597,7 @@ impl Misconception {
             Misconception::OneTrialTerm => "a trial with one term only",
             Misconception::NoTFactor => "no factor t in the trial at resonance",
             Misconception::PiNotDifferentiated => "the PI not differentiated for x'(0)",
+            Misconception::RangeReversed => "a range on the wrong side of its boundary",
         }
     }
 
@@ -625,6 +630,7 @@ impl Misconception {
             Misconception::OneTrialTerm => "one_trial_term",
             Misconception::NoTFactor => "no_t_factor",
             Misconception::PiNotDifferentiated => "pi_not_differentiated",
+            Misconception::RangeReversed => "range_reversed",
         }
     }
 
@@ -711,6 +717,9 @@ impl Misconception {
             Misconception::PiNotDifferentiated => {
                 "x'(0) is the derivative of the whole solution: differentiate the particular integral too, so x_c'(0) = x'(0) − x_p'(0)."
             }
+            Misconception::RangeReversed => {
+                "That range is on the wrong side of its boundary: the wing oscillates while the auxiliary equation's roots are complex, b² < 4mk, so for b below 2√(mk) (for k or m, above b²/(4m) or b²/(4k)); past it the motion no longer oscillates."
+            }
         }
     }
 
@@ -745,6 +754,7 @@ impl Misconception {
             Misconception::ConstantCount | Misconception::OneTrialTerm => Topic::GeneralSolution,
             Misconception::NoTFactor => Topic::PureResonance,
             Misconception::PiNotDifferentiated => Topic::IvpSolution,
+            Misconception::RangeReversed => Topic::CriticalDamping,
         }
     }
 }
@@ -807,6 +817,39 @@ pub struct Question {
     /// parts that asks for a complex number, or for two numbers on a topic of one.
     /// `None`: the topic's (see [`Question::kind`]).
     pub shape: Option<AnswerKind>,
+    /// Where the answer is a range of a quantity (or its boundary), the range: then it
+    /// may be typed as one (`0 ≤ b < 3600`, `b < 3600`, `[0, 3600)`), and marked by its
+    /// ends.
+    pub range: Option<RangeKey>,
+}
+
+/// The range of a quantity a question's answer describes: which quantity, what the
+/// answer's numbers are, and how its boundary is to be written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RangeKey {
+    /// The quantity, as the question names it: `b`, `k`, `m`.
+    pub name: &'static str,
+    pub ends: RangeEnds,
+    /// Whether the boundary (the end that is not 0) belongs to the range: not for
+    /// oscillating (at b = 2√(mk) the wing is critically damped), yes for never passing
+    /// through equilibrium.
+    pub boundary_included: bool,
+    /// Whether the mark scheme is strict about the boundary: then `b ≤ 3600` for
+    /// `b < 3600` is not right. Otherwise (as most schemes mark) either is right, and the
+    /// feedback says which is exact.
+    pub strict: bool,
+}
+
+/// What the numbers of a range's answer are.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RangeEnds {
+    /// Two numbers: the lower end, 0 (which belongs to the range: b ≥ 0), and the
+    /// boundary above it.
+    Between,
+    /// One number, the boundary, with the range below it (from 0): b < 3600.
+    Below,
+    /// One number, the boundary, with the range above it: k > 2025.
+    Above,
 }
 
 /// The lesson with id `id` as feedback names it ("lesson 6, The resonant frequency"),

@@ -7,6 +7,7 @@ mod forms;
 mod fuzz_corpus;
 mod parser;
 mod progress;
+mod ranges;
 mod session;
 mod slips;
 mod structured;

@@ -29,6 +29,8 @@
 //!   `no peak`) where a quantity does not exist; a verdict with its reason before or
 //!   after it (`underdamped, since b² < 4mk`, `none (it does not oscillate)`): the reason
 //!   read into claims (`reason`) for the marker to judge;
+//! - where a question asks for a range of a quantity, a range as [`read_range`] reads it:
+//!   `0 ≤ b < 3600`, `b < 3600`, `b in [0, 3600)`, `0 to 3600`, `b less than 3600`;
 //! - with [`read_grouped`], a thousands separator in a number (`3,600`, `3 600`);
 //! - for an answer that is a function of t ([`Form::Function`]): one expression in `t`,
 //!   optionally labelled (`x(t) =`, `x_p =`), e.g. `2sin t − cos t`, `13 sin(t − 0.395)`,
@@ -49,12 +51,13 @@
 //! [`UnitKind::Coefficient`] does for b, m or k.
 
 //!
-//! Direction: `key`, `units`, `error` ← `words`, `lex` ← `expr` ← `reason` ← `read`
+//! Direction: `key`, `units`, `error` ← `words`, `lex` ← `expr` ← `reason` ← `read` ← `range`
 
 mod error;
 mod expr;
 mod key;
 mod lex;
+mod range;
 mod read;
 mod reason;
 mod units;
@@ -62,6 +65,7 @@ mod words;
 
 pub use error::ParseError;
 pub use key::{Answer, Category, ExpressionAnswer};
+pub use range::{End, RANGE_FORMS, Range, read_range};
 pub use read::{Form, Function, MAX_INPUT_CHARS, Reading, Typed, Value, parse, read, read_grouped};
 pub use reason::{Claim, Fact, Reason, Rel, Side, read_reason};
 pub use units::{Dimension, Unit, UnitKind};

@@ -158,5 +158,6 @@ pub(super) fn build_bare(topic: Topic, params: &Params, variant: usize) -> Quest
         solution,
         traps,
         shape: None,
+        range: None,
     }
 }

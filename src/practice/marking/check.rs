@@ -56,6 +56,12 @@ impl Question {
                 ))),
             };
         }
+        // A range, where the answer is one and it is typed as one: `0 ≤ b < 3600`.
+        if let Some(key) = &self.range
+            && let Some(given) = self.given_range(input)
+        {
+            return given.map(|g| self.check_range(key, &g));
+        }
         let (reading, note, comma) = self.read_values(input)?;
         if let Reading::Reasoned(c, reason) = &reading {
             return self.check_reasoned(*c, reason);

@@ -216,6 +216,9 @@ impl StructuredQuestion {
         let Some(part) = self.parts.get(i) else {
             return false;
         };
+        if part.question.given_range(input).is_some_and(|r| r.is_ok()) {
+            return true;
+        }
         match (&part.rule, &part.question.answer) {
             (Rule::CaseWithReason { .. }, _) => {
                 answer::read(input, Form::Values).is_ok() || reason_and_case(input).is_ok()
@@ -262,6 +265,9 @@ struct Outcome {
     notes: Vec<String>,
     /// Whether the key check called it close.
     close: bool,
+    /// A word the mark sheet gives whatever the marks (how a range's boundary is
+    /// written).
+    remark: Option<String>,
     /// What the key check said about the mistake it named (the trap's own words and
     /// its lesson), where it named one.
     explained: Option<(Misconception, String)>,
@@ -277,6 +283,7 @@ impl Outcome {
             read_as,
             notes: Vec::new(),
             close: false,
+            remark: None,
             explained: None,
         }
     }
@@ -468,6 +475,12 @@ impl<'a> Context<'a> {
     }
 
     fn apply(&self, part: &Part, input: &str) -> Result<Outcome, ParseError> {
+        let mut o = self.apply_rule(part, input)?;
+        o.remark = part.question.range_remark(input);
+        Ok(o)
+    }
+
+    fn apply_rule(&self, part: &Part, input: &str) -> Result<Outcome, ParseError> {
         let n = part.scheme.len();
         if let Rule::CaseWithReason { reasons } = &part.rule {
             return Ok(self.case_with_reason(part, input, reasons));
@@ -1147,18 +1160,38 @@ impl<'a> Context<'a> {
         critical: usize,
         o: &mut Outcome,
     ) -> Result<(), ParseError> {
-        let Given::Numbers(v) = part.question.read_given(input)? else {
-            return Ok(());
-        };
         let Answer::Numbers(k) = &part.question.answer else {
             return Ok(());
         };
-        let (Some(&lo), Some(&hi), Some(&khi)) = (v.first(), v.get(1), k.get(1)) else {
+        // The two ends, typed as a range (`0 ≤ b < 3600`, where an end may be missing)
+        // or as the two numbers; the upper end's strictness where it was written.
+        let (lo, hi, hi_strict) = match part.question.given_range(input) {
+            Some(r) => {
+                let r = r?;
+                (
+                    r.lower.map(|(x, _)| x),
+                    r.upper.map(|(x, _)| x),
+                    r.upper.and_then(|(_, s)| s),
+                )
+            }
+            None => {
+                let Given::Numbers(v) = part.question.read_given(input)? else {
+                    return Ok(());
+                };
+                (v.first().copied(), v.get(1).copied(), None)
+            }
+        };
+        let Some(&khi) = k.get(1) else {
             return Ok(());
         };
-        if lo.abs() <= TOLERANCE * khi.abs() {
+        if lo.is_some_and(|lo| lo.abs() <= TOLERANCE * khi.abs()) {
             o.give(0, false, &[]);
         }
+        // A strict scheme wants the critical value left out: b < 3600, not b ≤ 3600.
+        let strict = part.question.range.as_ref().is_some_and(|r| r.strict);
+        let Some(hi) = hi.filter(|_| !(strict && hi_strict == Some(false))) else {
+            return Ok(());
+        };
         if near(hi, khi, khi, TOLERANCE) {
             o.give(1, false, &[]);
         } else if let Some(t) = self.numbers(critical)
@@ -1565,6 +1598,7 @@ fn feedback(
             out.push(n.clone());
         }
     }
+    out.extend(o.remark.clone());
     if verdict == PartVerdict::Close {
         out.push(format!(
             "Close, but not right (within {}%): the accuracy mark needs 3 significant figures right; carry more figures through the working.",

@@ -128,6 +128,7 @@ impl Custom {
             solution: self.solution,
             traps: self.traps,
             shape: self.shape,
+            range: None,
         }
     }
 }

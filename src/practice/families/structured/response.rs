@@ -8,7 +8,9 @@ use super::build::{
 use crate::format::{self, num};
 use crate::model::{Analysis, Params};
 use crate::practice::answer::UnitKind;
-use crate::practice::question::{AnswerKind, Drive, Misconception, Topic};
+use crate::practice::question::{
+    AnswerKind, Drive, Misconception, Question, RangeEnds, RangeKey, Topic,
+};
 use crate::practice::structured::{Formula, Rule, StructuredQuestion};
 use num_complex::Complex64;
 use std::f64::consts::PI;
@@ -302,9 +304,20 @@ pub(super) fn damping_design(params: &Params, v: usize, damping2: f64) -> Struct
         shape: Some(AnswerKind::Pair),
     }
     .on(&pr, Drive::Cos);
+    // Typed as a range, or as its two ends. As most schemes mark it, b ≤ 2√(mk) is
+    // accepted for b < 2√(mk) (the feedback says which is exact).
+    let range = Question {
+        range: Some(RangeKey {
+            name: "b",
+            ends: RangeEnds::Between,
+            boundary_included: false,
+            strict: false,
+        }),
+        ..range
+    };
     let range_spec = Spec {
         prompt: "Hence state the range of values of b for which the wing oscillates when it is displaced and released.".to_string(),
-        form: "two numbers, the lowest and highest b: e.g. 0, 5400 for 0 ≤ b < 5400".to_string(),
+        form: "a range of b, e.g. 0 ≤ b < 5400 (or 0 <= b < 5400, b in [0, 5400), or its two ends 0, 5400)".to_string(),
         key: Some(format!("0 ≤ b < {} kg/s", num(bc))),
         question: range,
         scheme: vec![
