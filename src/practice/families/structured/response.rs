@@ -317,7 +317,7 @@ pub(super) fn damping_design(params: &Params, v: usize, damping2: f64) -> Struct
     };
     let range_spec = Spec {
         prompt: "Hence state the range of values of b for which the wing oscillates when it is displaced and released.".to_string(),
-        form: "a range of b, e.g. 0 ≤ b < 5400 (or 0 <= b < 5400, b in [0, 5400), or its two ends 0, 5400)".to_string(),
+        form: "a range of b, 0 ≤ b < c with c your critical b (or 0 <= b < c, b in [0, c), or the two ends 0, c)".to_string(),
         key: Some(format!("0 ≤ b < {} kg/s", num(bc))),
         question: range,
         scheme: vec![
