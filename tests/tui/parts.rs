@@ -465,3 +465,37 @@ fn moving_on_in_practice_marks_the_parts_typed_and_not_checked() {
     assert!(note.contains("(a) M1 A1 2/2"), "{note}");
     assert!(note.contains("(c) could not be read"), "{note}");
 }
+
+/// Leaving Practice for the lessons (Esc) and coming back (x) finds each box as it was
+/// left; quitting then marks what was typed, as moving on does.
+#[test]
+fn leaving_practice_keeps_the_boxes_and_quitting_marks_them() {
+    let mut a = app();
+    let q = a
+        .practice
+        .as_ref()
+        .unwrap()
+        .session
+        .structured()
+        .unwrap()
+        .clone();
+    tab(&mut a);
+    typed(&mut a, &q.parts[1].key_typed());
+    key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
+    assert_eq!(a.mode, resonance::tui::Mode::Normal);
+    key(&mut a, KeyCode::Char('x'), KeyModifiers::NONE);
+    assert_eq!(a.mode, resonance::tui::Mode::Practice);
+    assert_eq!(
+        a.practice.as_ref().unwrap().boxes[1].text(),
+        q.parts[1].key_typed()
+    );
+    a.remember_place();
+    let r = a
+        .practice
+        .as_ref()
+        .unwrap()
+        .store
+        .records()
+        .get(Topic::PaperTrialIvp);
+    assert_eq!((r.attempts, r.marks), (1, q.parts[1].marks()), "{r:?}");
+}
