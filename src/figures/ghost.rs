@@ -42,6 +42,7 @@ pub fn drawn_on(fig: Figure) -> bool {
             | Figure::Power
             | Figure::Bode
             | Figure::BodePhase
+            | Figure::PhasePlane
     )
 }
 
@@ -124,7 +125,7 @@ pub fn overlay(mut now: Description, ghost: &Description, key: String) -> Descri
     if !drawn_on(now.figure) || ghost.figure != now.figure {
         now.caption.insert(
             0,
-            format!("{key} (drawn on X(t), A(ω), φ(ω), P(ω), Bode, triangle, roots)"),
+            format!("{key} (drawn on X(t), A(ω), φ(ω), P(ω), Bode, triangle, roots, phase plane)"),
         );
         return now;
     }
@@ -133,6 +134,9 @@ pub fn overlay(mut now: Description, ghost: &Description, key: String) -> Descri
             let Plot { x, y, items, .. } = p;
             widen(x, &g.x);
             widen(y, &g.y);
+            // Across, ticks are laid out left to right: one the ghost adds on the left
+            // (a phase plane reaches below 0) goes first.
+            x.ticks.sort_by(|a, b| a.0.total_cmp(&b.0));
             let ghost = marks(&g.items, items);
             items.splice(0..0, ghost);
             true
@@ -250,7 +254,7 @@ mod tests {
             );
             assert_eq!(
                 d.caption[0],
-                "ghost: b = 1800 kg/s (drawn on X(t), A(ω), φ(ω), P(ω), Bode, triangle, roots)"
+                "ghost: b = 1800 kg/s (drawn on X(t), A(ω), φ(ω), P(ω), Bode, triangle, roots, phase plane)"
             );
             assert!(d.legend.iter().all(|(p, _)| *p != Pen::Ghost));
         }

@@ -27,11 +27,12 @@
 //! the canvas would have kept both layouts while changing every printed plot and the
 //! ASCII output for no line of code saved.
 //!
-//! Direction: `bode`, `ghost`, `place`, `sweep`, `wings` ← `words` ← `energy`
+//! Direction: `bode`, `ghost`, `phase_plane`, `place`, `sweep`, `wings` ← `words` ← `energy`
 
 pub mod bode;
 pub mod energy;
 pub mod ghost;
+pub mod phase_plane;
 pub mod place;
 pub mod sweep;
 pub mod wings;
@@ -348,6 +349,7 @@ pub fn describe(fig: Figure, a: &Analysis, c: &Curves, m: Moment) -> Description
         Figure::Bode => bode::gain_figure(a),
         Figure::BodePhase => bode::phase_figure(a),
         Figure::Wings => wings::describe(a, c, m),
+        Figure::PhasePlane => phase_plane::figure(a, c),
         Figure::Wing
         | Figure::Displacement
         | Figure::Amplitude
@@ -602,7 +604,7 @@ fn amplitude(a: &Analysis, c: &Curves) -> Plot {
             Ink::Companion,
             Show::Screen,
         ));
-        // The half-power points, named as the lesson names them, each beyond its end.
+        // The 3 dB points, named as the lesson names them, each beyond its end.
         items.push(Item::label(At::beside(lo, y, -1, 0), "ω₋"));
         items.push(Item::label(At::beside(hp.upper, y, 1, 0), "ω₊"));
     }

@@ -31,18 +31,18 @@ pub enum Idea {
     ConstantsFromStart,
     /// With damping every motion dies away, the forced one too.
     ForcedMotionDies,
-    /// 2p and ω0² read off b and k alone, as if the equation were not divided by m.
-    NotDividedByM,
     /// A stiffer wing swings more slowly, as if stiffness held it back.
     StifferSlower,
     /// More damping removes the peak at once, rather than moving it down until ζ = 1/√2.
     PeakVanishesEarly,
     /// The peak survives any damping, only moving down, as if it could not go.
     PeakOutlivesDamping,
+    /// Euler's points keep the energy of the exact path (or lose it) with no damper.
+    EulerKeepsEnergy,
 }
 
 /// Practice's misconception ids, in its order (a test holds them to Practice's list).
-pub const PRACTICE_IDS: [&str; 27] = [
+pub const PRACTICE_IDS: [&str; 36] = [
     "natural_for_resonant",
     "damped_for_resonant",
     "natural_for_damped",
@@ -64,10 +64,19 @@ pub const PRACTICE_IDS: [&str; 27] = [
     "energy_for_power",
     "rule_of_thumb",
     "rounded_intermediate",
-    "real_roots_for_complex",
-    "constant_count",
+    "not_divided_by_m",
     "one_trial_term",
     "no_t_factor",
+    "euler_new_slope",
+    "euler_step_count",
+    "error_of_estimate",
+    "peak_for_critical",
+    "bandwidth_definition",
+    "energy_at_amplitude_rate",
+    "damped_for_natural",
+    "quarter_period",
+    "real_roots_for_complex",
+    "constant_count",
     "pi_not_differentiated",
     "range_reversed",
 ];
@@ -83,13 +92,13 @@ impl Idea {
         Idea::PeakRisesWithDamping,
         Idea::ConstantsFromStart,
         Idea::ForcedMotionDies,
-        Idea::NotDividedByM,
         Idea::StifferSlower,
         Idea::PeakVanishesEarly,
         Idea::PeakOutlivesDamping,
+        Idea::EulerKeepsEnergy,
     ];
 
-    /// Every id a checkpoint may use: Practice's twenty-seven, then the checkpoints' own.
+    /// Every id a checkpoint may use: Practice's, then the checkpoints' own.
     pub fn all() -> impl Iterator<Item = Idea> {
         PRACTICE_IDS
             .into_iter()
@@ -108,10 +117,10 @@ impl Idea {
             Idea::PeakRisesWithDamping => "peak_rises_with_damping",
             Idea::ConstantsFromStart => "constants_from_start",
             Idea::ForcedMotionDies => "forced_motion_dies",
-            Idea::NotDividedByM => "not_divided_by_m",
             Idea::StifferSlower => "stiffer_slower",
             Idea::PeakVanishesEarly => "peak_vanishes_early",
             Idea::PeakOutlivesDamping => "peak_outlives_damping",
+            Idea::EulerKeepsEnergy => "euler_keeps_energy",
         }
     }
 
@@ -148,9 +157,6 @@ impl Idea {
             Idea::ForcedMotionDies => {
                 "Damping kills only x_c; the drive keeps feeding x_p, which swings on at amplitude A."
             }
-            Idea::NotDividedByM => {
-                "2p = b/m and ω0² = k/m: dividing by m puts m under both, so each changes with m (unless it is 0) even when b and k do not."
-            }
             Idea::StifferSlower => {
                 "ω0 = √(k/m) rises with k: a stiffer spring pulls the wing back harder, so it swings faster."
             }
@@ -159,6 +165,9 @@ impl Idea {
             }
             Idea::PeakOutlivesDamping => {
                 "A peak needs 2p² < ω0² (ζ below 1/√2 ≈ 0.707): past that, A(ω) only falls from ω = 0, and there is no ω_r."
+            }
+            Idea::EulerKeepsEnergy => {
+                "With no damper each Euler step multiplies the energy ½m·v² + ½k·x² by 1 + ω0²h²: its points spiral out from the exact ellipse."
             }
         })
     }

@@ -95,6 +95,47 @@ pub enum Field {
     GainDb,
     PeakDb,
     GainDbOmega0,
+    OmegaSq,
+    ResonantD,
+    ConstantK,
+    SineC,
+    SineD,
+    Matrix,
+    Eigen1,
+    Eigen2,
+    Portrait,
+    PortraitPaths,
+    EulerH,
+    EulerT,
+    EulerN,
+    EulerX,
+    EulerV,
+    ExactX,
+    ExactV,
+    EulerError,
+    EulerX1,
+    EulerV1,
+    EulerGain,
+    EulerPeriodGain,
+    EulerFactor,
+    ExactFactor,
+    EulerStableH,
+    FreePeriod,
+    FreqD,
+    Freq0,
+    LogDec,
+    LogDecApprox,
+    PeakRatio,
+    HalfLife,
+    FirstRest,
+    FirstZero,
+    BPeak,
+    FourOverP,
+    Envelope2Pct,
+    OmegaDSq,
+    EnergyRate,
+    CycleLoss,
+    TwoPiOverQ,
 }
 
 const FIELDS: &[(&str, Field)] = &[
@@ -185,6 +226,47 @@ const FIELDS: &[(&str, Field)] = &[
     ("gain_dB", Field::GainDb),
     ("peak_dB", Field::PeakDb),
     ("gain_dB_omega0", Field::GainDbOmega0),
+    ("omega_sq", Field::OmegaSq),
+    ("resonant_D", Field::ResonantD),
+    ("constant_K", Field::ConstantK),
+    ("sine_C", Field::SineC),
+    ("sine_D", Field::SineD),
+    ("matrix", Field::Matrix),
+    ("eigen1", Field::Eigen1),
+    ("eigen2", Field::Eigen2),
+    ("portrait", Field::Portrait),
+    ("portrait_paths", Field::PortraitPaths),
+    ("euler_h", Field::EulerH),
+    ("euler_t", Field::EulerT),
+    ("euler_n", Field::EulerN),
+    ("euler_x", Field::EulerX),
+    ("euler_v", Field::EulerV),
+    ("exact_x", Field::ExactX),
+    ("exact_v", Field::ExactV),
+    ("euler_error", Field::EulerError),
+    ("euler_x1", Field::EulerX1),
+    ("euler_v1", Field::EulerV1),
+    ("euler_gain", Field::EulerGain),
+    ("euler_period_gain", Field::EulerPeriodGain),
+    ("euler_factor", Field::EulerFactor),
+    ("exact_factor", Field::ExactFactor),
+    ("euler_stable_h", Field::EulerStableH),
+    ("free_period", Field::FreePeriod),
+    ("freq_d", Field::FreqD),
+    ("freq0", Field::Freq0),
+    ("log_dec", Field::LogDec),
+    ("log_dec_approx", Field::LogDecApprox),
+    ("peak_ratio", Field::PeakRatio),
+    ("half_life", Field::HalfLife),
+    ("first_rest", Field::FirstRest),
+    ("first_zero", Field::FirstZero),
+    ("b_peak", Field::BPeak),
+    ("four_over_p", Field::FourOverP),
+    ("envelope_2pct", Field::Envelope2Pct),
+    ("omega_d_sq", Field::OmegaDSq),
+    ("energy_rate", Field::EnergyRate),
+    ("cycle_loss", Field::CycleLoss),
+    ("two_pi_over_Q", Field::TwoPiOverQ),
 ];
 
 const NONE: &str = "none";
@@ -194,8 +276,16 @@ fn opt(v: Option<f64>) -> String {
 }
 
 impl Field {
+    /// The placeholder called `name`, looked up in a table built once: a lesson folder
+    /// may hold a hundred thousand of them.
     pub fn from_name(name: &str) -> Option<Field> {
-        FIELDS.iter().find(|(n, _)| *n == name).map(|&(_, f)| f)
+        use std::collections::HashMap;
+        use std::sync::OnceLock;
+        static BY_NAME: OnceLock<HashMap<&'static str, Field>> = OnceLock::new();
+        BY_NAME
+            .get_or_init(|| FIELDS.iter().copied().collect())
+            .get(name)
+            .copied()
     }
 
     pub fn names() -> impl Iterator<Item = &'static str> {
@@ -322,7 +412,83 @@ impl Field {
             | Field::GainDb
             | Field::PeakDb
             | Field::GainDbOmega0 => opt(energy_value(self, a)),
+            _ => route_value(self, a, curves),
         }
+    }
+}
+
+/// The placeholders of the other routes to x_p (the trial function, the first-order
+/// system and Euler's method) and of the free motion's timing and decay.
+fn route_value(f: Field, a: &Analysis, curves: &Curves) -> String {
+    use crate::model::system::{self, Portrait};
+    use std::f64::consts::{LN_2, PI, TAU};
+    let pr = &a.params;
+    let n2 = a.p_of_i_omega.norm_sqr();
+    let wd = a.damped_frequency;
+    // The free motion's decrement, where it rings and decays.
+    let decrement = wd.filter(|_| a.p > 0.0).map(|w| TAU * a.p / w);
+    let euler = || curves.euler(a);
+    let eigen = || system::eigenvalues(system::matrix(pr));
+    match f {
+        Field::OmegaSq => num(pr.omega * pr.omega),
+        Field::ResonantD => opt((a.omega0 > 0.0).then(|| a.force_per_mass / (2.0 * a.omega0))),
+        Field::ConstantK => opt((pr.stiffness > 0.0).then(|| pr.force / pr.stiffness)),
+        // F0·sin ωt: (ω0² − ω²)C + 2pωD = 0 and −2pωC + (ω0² − ω²)D = F0/m.
+        Field::SineC => opt((n2 > 0.0).then(|| -a.force_per_mass * a.p_of_i_omega.im / n2)),
+        Field::SineD => opt((n2 > 0.0).then(|| a.force_per_mass * a.p_of_i_omega.re / n2)),
+        Field::Matrix => {
+            let m = system::matrix(pr);
+            let e = |x: f64| num(x + 0.0);
+            format!(
+                "[[{}, {}], [{}, {}]]",
+                e(m[0][0]),
+                e(m[0][1]),
+                e(m[1][0]),
+                e(m[1][1])
+            )
+        }
+        Field::Eigen1 => complex(eigen()[0], describe::case_digits(a)),
+        Field::Eigen2 => complex(eigen()[1], describe::case_digits(a)),
+        Field::Portrait => Portrait::of(a).name().to_string(),
+        Field::PortraitPaths => Portrait::of(a).paths().to_string(),
+        Field::EulerH => num(euler().h),
+        Field::EulerT => num(euler().t_check),
+        Field::EulerN => euler().steps_to_check.to_string(),
+        Field::EulerX => num(euler().euler_at_check.0),
+        Field::EulerV => num(euler().euler_at_check.1),
+        Field::ExactX => num(euler().exact_at_check.0),
+        Field::ExactV => num(euler().exact_at_check.1),
+        Field::EulerError => opt(euler().percent_error(a)),
+        Field::EulerX1 => num(euler().first().0),
+        Field::EulerV1 => num(euler().first().1),
+        Field::EulerGain => sig(system::energy_gain(a, euler().h), 5),
+        // The amplitude over one free period of 2π/ω0: √(1 + ω0²h²) per step.
+        Field::EulerPeriodGain => opt((a.omega0 > 0.0).then(|| {
+            let h = euler().h;
+            system::energy_gain(a, h).powf(PI / (a.omega0 * h))
+        })),
+        Field::EulerFactor => sig(system::step_factor(a, euler().h).0, 5),
+        Field::ExactFactor => sig(system::step_factor(a, euler().h).1, 5),
+        Field::EulerStableH => opt(system::stable_step(a)),
+        Field::FreePeriod => opt(wd.map(|w| TAU / w)),
+        Field::FreqD => opt(wd.map(|w| w / TAU)),
+        Field::Freq0 => num(a.omega0 / TAU),
+        Field::LogDec => opt(decrement),
+        Field::LogDecApprox => opt(decrement.map(|_| TAU * a.p / a.omega0)),
+        Field::PeakRatio => opt(decrement.map(|d| (-d).exp())),
+        Field::HalfLife => opt((a.p > 0.0).then(|| LN_2 / a.p)),
+        Field::FirstRest => opt(wd.map(|w| PI / w)),
+        // Released from rest: x = x0·e^(−pt)(cos ω_d t + (p/ω_d)·sin ω_d t) = 0 first at
+        // ω_d·t = π − arctan(ω_d/p).
+        Field::FirstZero => opt(wd.map(|w| (PI - w.atan2(a.p)) / w)),
+        Field::BPeak => num((2.0 * pr.mass * pr.stiffness).sqrt()),
+        Field::FourOverP => opt((a.p > 0.0).then(|| 4.0 / a.p)),
+        Field::Envelope2Pct => opt((a.p > 0.0).then(|| 50f64.ln() / a.p)),
+        Field::OmegaDSq => opt(wd.map(|w| w * w)),
+        Field::EnergyRate => num(2.0 * a.p),
+        Field::CycleLoss => opt(decrement.map(|d| 1.0 - (-2.0 * d).exp())),
+        Field::TwoPiOverQ => opt(a.quality_factor.map(|q| TAU / q)),
+        _ => String::new(),
     }
 }
 
@@ -393,6 +559,10 @@ pub enum Cond {
     StaticDrive,
     NearCritical,
     SettlesAtOnce,
+    Oscillates,
+    Still,
+    EulerPercent,
+    EulerGrows,
 }
 
 const CONDS: &[(&str, Cond)] = &[
@@ -420,6 +590,10 @@ const CONDS: &[(&str, Cond)] = &[
     ("static_drive", Cond::StaticDrive),
     ("near_critical", Cond::NearCritical),
     ("settles_at_once", Cond::SettlesAtOnce),
+    ("oscillates", Cond::Oscillates),
+    ("still", Cond::Still),
+    ("euler_percent", Cond::EulerPercent),
+    ("euler_grows", Cond::EulerGrows),
 ];
 
 impl Cond {
@@ -468,6 +642,19 @@ impl Cond {
                 "a transient that never reaches 1% of A",
                 "a transient that reaches 1% of A",
             ),
+            Cond::Oscillates => (
+                "a free motion that oscillates",
+                "a free motion that does not oscillate",
+            ),
+            Cond::Still => ("a wing that never moves", "a wing that moves"),
+            Cond::EulerPercent => (
+                "an exact x at Euler's check time large enough to compare",
+                "an exact x at Euler's check time too near 0 to compare",
+            ),
+            Cond::EulerGrows => (
+                "Euler's points growing step by step",
+                "Euler's points not growing",
+            ),
         };
         if negated { no } else { yes }
     }
@@ -510,6 +697,15 @@ impl Cond {
             }
             // |x_c| stays under 1% of A from the start: nothing to wait for.
             Cond::SettlesAtOnce => a.settling_time == Some(0.0),
+            // The free motion rings: under- or undamped, with a spring.
+            Cond::Oscillates => a.damped_frequency.is_some(),
+            // Nothing ever moves: no drive, and a start at rest in equilibrium.
+            Cond::Still => a.params.force == 0.0 && a.params.x0 == 0.0 && a.params.v0 == 0.0,
+            Cond::EulerPercent => curves.euler(a).percent_error(a).is_some(),
+            // Euler's free motion grows along its slower eigenvalue: |1 + hλ| > 1.
+            Cond::EulerGrows => {
+                crate::model::system::step_factor(a, curves.euler(a).h).0 > 1.0 + 1e-12
+            }
         }
     }
 }
@@ -529,6 +725,8 @@ pub enum Figure {
     Power,
     Bode,
     BodePhase,
+    /// The phase plane (x, x'): the wing's path, the free motion and Euler's points.
+    PhasePlane,
 }
 
 const FIGURES: &[(&str, Figure)] = &[
@@ -543,6 +741,7 @@ const FIGURES: &[(&str, Figure)] = &[
     ("power", Figure::Power),
     ("bode", Figure::Bode),
     ("bode_phase", Figure::BodePhase),
+    ("phase_plane", Figure::PhasePlane),
 ];
 
 impl Figure {
@@ -572,6 +771,7 @@ impl Figure {
             Figure::Power => "Mean power P(ω)",
             Figure::Bode => "Bode plot: gain in dB",
             Figure::BodePhase => "Bode plot: phase lag",
+            Figure::PhasePlane => "Phase plane (x, x')",
         }
     }
 }
@@ -624,11 +824,11 @@ impl Field {
             Field::PeakA => "A(ω_r)",
             Field::ResonanceSentence => "the peak",
             Field::Q => "Q",
-            Field::Bandwidth => "Δω",
+            Field::Bandwidth => "the 3 dB bandwidth",
             Field::BandwidthApprox => "Δω ≈ 2p",
             Field::OmegaLower => "ω₋",
             Field::OmegaUpper => "ω₊",
-            Field::BandwidthSentence => "the half-power points",
+            Field::BandwidthSentence => "the 3 dB points",
             Field::Xp0 => "x_p(0)",
             Field::Vp0 => "x_p'(0)",
             Field::Y0 => "x0 − x_p(0)",
@@ -662,12 +862,53 @@ impl Field {
             Field::StoredAtOmega0 => "energy held at ω0",
             Field::LossAtOmega0 => "energy lost per cycle at ω0",
             Field::QEnergy => "2π × held / lost",
-            Field::PowerLower => "lower half-power frequency of P",
-            Field::PowerUpper => "upper half-power frequency of P",
-            Field::PowerBandwidth => "width of the power peak",
+            Field::PowerLower => "ω₁, the lower half-power point",
+            Field::PowerUpper => "ω₂, the upper half-power point",
+            Field::PowerBandwidth => "the half-power bandwidth",
             Field::GainDb => "gain",
             Field::PeakDb => "gain at the peak",
             Field::GainDbOmega0 => "gain at ω0",
+            Field::OmegaSq => "ω²",
+            Field::ResonantD => "D at resonance",
+            Field::ConstantK => "K = F0/k",
+            Field::SineC => "C for a sine drive",
+            Field::SineD => "D for a sine drive",
+            Field::Matrix => "the matrix M",
+            Field::Eigen1 => "λ1",
+            Field::Eigen2 => "λ2",
+            Field::Portrait => "the phase portrait",
+            Field::PortraitPaths => "the portrait's paths",
+            Field::EulerH => "Euler's step h",
+            Field::EulerT => "the time Euler is checked at",
+            Field::EulerN => "Euler's steps to it",
+            Field::EulerX => "Euler's x",
+            Field::EulerV => "Euler's v",
+            Field::ExactX => "the exact X",
+            Field::ExactV => "the exact X'",
+            Field::EulerError => "Euler's percentage error",
+            Field::EulerX1 => "x1",
+            Field::EulerV1 => "v1",
+            Field::EulerGain => "1 + ω0²h²",
+            Field::EulerPeriodGain => "Euler's growth over a turn",
+            Field::EulerFactor => "|1 + hλ|",
+            Field::ExactFactor => "e^(Re λ·h)",
+            Field::EulerStableH => "2p/ω0²",
+            Field::FreePeriod => "the free period",
+            Field::FreqD => "f_d",
+            Field::Freq0 => "f0",
+            Field::LogDec => "δ",
+            Field::LogDecApprox => "2πζ",
+            Field::PeakRatio => "x(n+1)/x(n)",
+            Field::HalfLife => "ln 2/p",
+            Field::FirstRest => "the first rest",
+            Field::FirstZero => "the first x = 0",
+            Field::BPeak => "√(2mk)",
+            Field::FourOverP => "4/p",
+            Field::Envelope2Pct => "ln 50/p",
+            Field::OmegaDSq => "ω_d²",
+            Field::EnergyRate => "2p",
+            Field::CycleLoss => "the energy lost a cycle",
+            Field::TwoPiOverQ => "2π/Q",
         }
     }
 
@@ -691,14 +932,19 @@ impl Field {
             | Field::OmegaUpper
             | Field::PowerLower
             | Field::PowerUpper
-            | Field::PowerBandwidth => "s⁻¹",
+            | Field::PowerBandwidth
+            | Field::Eigen1
+            | Field::Eigen2
+            | Field::EnergyRate => "s⁻¹",
             Field::Omega0Sq
             | Field::Disc
             | Field::PRe
             | Field::PIm
             | Field::OmegaRSq
             | Field::TwoPSq
-            | Field::PAbs => "s⁻²",
+            | Field::PAbs
+            | Field::OmegaSq
+            | Field::OmegaDSq => "s⁻²",
             Field::ForceOverMass => "N/kg",
             Field::Gain => "s²",
             Field::X0
@@ -709,11 +955,38 @@ impl Field {
             | Field::StaticDeflection
             | Field::XpCos
             | Field::XpSin
-            | Field::AmplitudeAtOmega0 => "m",
-            Field::V0 | Field::Vp0 | Field::Y1 | Field::Slope => "m/s",
+            | Field::AmplitudeAtOmega0
+            | Field::ConstantK
+            | Field::SineC
+            | Field::SineD
+            | Field::EulerX
+            | Field::ExactX
+            | Field::EulerX1 => "m",
+            Field::V0
+            | Field::Vp0
+            | Field::Y1
+            | Field::Slope
+            | Field::ResonantD
+            | Field::EulerV
+            | Field::ExactV
+            | Field::EulerV1 => "m/s",
             Field::Phi | Field::ArctanPhi => "rad",
             Field::PhiDeg | Field::ArctanPhiDeg => "°",
-            Field::SettlingTime | Field::Period | Field::PhaseDelay => "s",
+            Field::SettlingTime
+            | Field::Period
+            | Field::PhaseDelay
+            | Field::EulerH
+            | Field::EulerT
+            | Field::EulerStableH
+            | Field::FreePeriod
+            | Field::HalfLife
+            | Field::FirstRest
+            | Field::FirstZero
+            | Field::FourOverP
+            | Field::Envelope2Pct => "s",
+            Field::FreqD | Field::Freq0 => "Hz",
+            Field::BPeak => "kg/s",
+            Field::EulerError => "%",
             Field::EnergyPerCycle
             | Field::KineticMax
             | Field::PotentialMax

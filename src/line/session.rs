@@ -524,16 +524,16 @@ impl<W: Write> Session<W> {
     /// question in parts an answer that names its part first (`(c) …`) answers that part.
     fn practice_answer(&mut self, text: &str) {
         let mut text = text;
-        if let Some((label, rest)) = super::command::labelled(text)
-            && self
-                .app
-                .practice
-                .as_ref()
-                .and_then(|p| p.structured_on_screen())
-                .is_some_and(|s| s.part(label).is_some())
-        {
-            self.choose_part(label);
-            if rest.is_empty() {
+        let parts = self
+            .app
+            .practice
+            .as_ref()
+            .and_then(|p| p.structured_on_screen())
+            .is_some();
+        if let Some((label, rest)) = super::command::labelled(text).filter(|_| parts) {
+            // A part that is not there is said so (choose_part says which there are),
+            // not typed into the part announced last.
+            if !self.choose_part(label) || rest.is_empty() {
                 return;
             }
             text = rest;
@@ -547,6 +547,20 @@ impl<W: Write> Session<W> {
             return;
         }
         self.act(Action::Submit);
+        // An answer refused is not kept in the box: nothing unseen is marked later.
+        if self
+            .app
+            .practice
+            .as_ref()
+            .is_some_and(|p| matches!(p.feedback, Some(Feedback::Unreadable(_))))
+        {
+            let typed = self.app.practice.as_ref().map_or(0, |p| p.line().len());
+            let feedback = self.app.practice.as_mut().and_then(|p| p.feedback.take());
+            self.retype(typed, "");
+            if let Some(p) = self.app.practice.as_mut() {
+                p.feedback = feedback;
+            }
+        }
     }
 
     /// `solution N` on a marked round: question N's worked solution.

@@ -450,17 +450,7 @@ impl ExamRound {
             self.finish(now);
             return Err(ExamRefusal::TimeUp);
         }
-        let readable = match self.current_item() {
-            Item::Structured(s) => s.readable(self.part, input),
-            Item::Single(q) => {
-                let form = match q.answer {
-                    Answer::Expression(_) => Form::Function,
-                    _ => Form::Values,
-                };
-                read(input, form).is_ok() || q.given_range(input).is_some_and(|r| r.is_ok())
-            }
-        };
-        if !readable {
+        if !self.readable(self.position, self.part, input) {
             return Err(ExamRefusal::Unreadable(format!(
                 "not read as {}",
                 self.current().answer_shape()
@@ -474,6 +464,22 @@ impl ExamRound {
             *slot = None;
         }
         Ok(())
+    }
+
+    /// Whether `input` can be read as an answer to box `part` of question `i` (as Enter
+    /// takes answers: no feedback on its form or units until the round is marked).
+    fn readable(&self, i: usize, part: usize, input: &str) -> bool {
+        match self.items.get(i) {
+            Some(Item::Structured(s)) => s.readable(part, input),
+            Some(Item::Single(q)) => {
+                let form = match q.answer {
+                    Answer::Expression(_) => Form::Function,
+                    _ => Form::Values,
+                };
+                read(input, form).is_ok() || q.given_range(input).is_some_and(|r| r.is_ok())
+            }
+            None => false,
+        }
     }
 
     /// After an answer is taken: the next box left empty, this question's later parts
@@ -506,25 +512,33 @@ impl ExamRound {
     }
 
     /// Marks the round with every box as it stands: text typed in a box and not handed
-    /// in is its answer when it is not blank (a blank box keeps the answer handed in
-    /// before), in every question, not only the one on screen; and `pending`, text typed
-    /// and not kept with [`ExamRound::keep_typed`], is taken the same way for the current
-    /// question (or its chosen part). At 0:00, when the student finishes or abandons the
-    /// round, or when the tutor is stopped.
+    /// in is its answer, in every question, not only the one on screen — unless the box
+    /// is blank, or its text could not be read and an answer was handed in before, which
+    /// then stands (as Enter would have refused the text and kept the answer). `pending`,
+    /// text typed and not kept with [`ExamRound::keep_typed`], is taken the same way for
+    /// the current question (or its chosen part). At 0:00, when the student finishes or
+    /// abandons the round, or when the tutor is stopped.
     pub fn end(&mut self, now: Instant, pending: Option<&str>, how: Ended) -> &ExamResult {
         if self.result.is_none() {
             if let Some(text) = pending {
                 self.keep_typed(self.part, text);
             }
-            for (answers, drafts) in self.answers.iter_mut().zip(&mut self.drafts) {
-                for (slot, draft) in answers.iter_mut().zip(drafts.iter_mut()) {
-                    if let Some(text) = draft.take().map(|d| d.trim().to_string())
-                        && !text.is_empty()
+            let drafts = std::mem::take(&mut self.drafts);
+            for (i, row) in drafts.iter().enumerate() {
+                for (part, draft) in row.iter().enumerate() {
+                    let Some(text) = draft.as_deref().map(str::trim).filter(|t| !t.is_empty())
+                    else {
+                        continue;
+                    };
+                    let given = self.part_answer(i, part).is_some();
+                    if (!given || self.readable(i, part, text))
+                        && let Some(slot) = self.answers.get_mut(i).and_then(|a| a.get_mut(part))
                     {
-                        *slot = Some(text);
+                        *slot = Some(text.to_string());
                     }
                 }
             }
+            self.drafts = self.answers.iter().map(|a| vec![None; a.len()]).collect();
         }
         let result = match self.result.take() {
             Some(r) => r,

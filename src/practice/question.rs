@@ -59,6 +59,14 @@ pub enum Topic {
     SineDrive,
     ConstantDrive,
     RegimeFromSolution,
+    TrialCoefficients,
+    FirstOrderSystem,
+    EulerStep,
+    TimeOfEvent,
+    ParameterRange,
+    InverseProblem,
+    Bandwidth,
+    EnergyDecayQ,
     /// A question in parts: the complementary function, a trial particular integral, the
     /// general solution, the initial-value problem, the motion for large t.
     PaperTrialIvp,
@@ -109,7 +117,7 @@ pub enum AnswerKind {
 
 impl Topic {
     /// Every topic: the single questions, then the questions in parts.
-    pub const ALL: [Topic; 34] = [
+    pub const ALL: [Topic; 42] = [
         Topic::NaturalFrequency,
         Topic::DampingCase,
         Topic::Roots,
@@ -136,6 +144,14 @@ impl Topic {
         Topic::SineDrive,
         Topic::ConstantDrive,
         Topic::RegimeFromSolution,
+        Topic::TrialCoefficients,
+        Topic::FirstOrderSystem,
+        Topic::EulerStep,
+        Topic::TimeOfEvent,
+        Topic::ParameterRange,
+        Topic::InverseProblem,
+        Topic::Bandwidth,
+        Topic::EnergyDecayQ,
         Topic::PaperTrialIvp,
         Topic::PaperErf,
         Topic::PaperPureResonance,
@@ -164,7 +180,7 @@ impl Topic {
     }
 
     /// The topics of single questions, one answer each.
-    pub const SINGLE: [Topic; 26] = [
+    pub const SINGLE: [Topic; 34] = [
         Topic::NaturalFrequency,
         Topic::DampingCase,
         Topic::Roots,
@@ -191,6 +207,14 @@ impl Topic {
         Topic::SineDrive,
         Topic::ConstantDrive,
         Topic::RegimeFromSolution,
+        Topic::TrialCoefficients,
+        Topic::FirstOrderSystem,
+        Topic::EulerStep,
+        Topic::TimeOfEvent,
+        Topic::ParameterRange,
+        Topic::InverseProblem,
+        Topic::Bandwidth,
+        Topic::EnergyDecayQ,
     ];
 
     /// The machine name used in JSON and in the progress file.
@@ -222,6 +246,14 @@ impl Topic {
             Topic::SineDrive => "sine_drive",
             Topic::ConstantDrive => "constant_drive",
             Topic::RegimeFromSolution => "regime_from_solution",
+            Topic::TrialCoefficients => "trial_coefficients",
+            Topic::FirstOrderSystem => "first_order_system",
+            Topic::EulerStep => "euler_step",
+            Topic::TimeOfEvent => "time_of_event",
+            Topic::ParameterRange => "parameter_range",
+            Topic::InverseProblem => "inverse_problem",
+            Topic::Bandwidth => "bandwidth",
+            Topic::EnergyDecayQ => "energy_decay_q",
             Topic::PaperTrialIvp => "paper_trial_ivp",
             Topic::PaperErf => "paper_erf",
             Topic::PaperPureResonance => "paper_pure_resonance",
@@ -262,6 +294,14 @@ impl Topic {
             Topic::SineDrive => "a sine drive",
             Topic::ConstantDrive => "a constant force",
             Topic::RegimeFromSolution => "damping from a solution",
+            Topic::TrialCoefficients => "trial function C, D",
+            Topic::FirstOrderSystem => "first-order system",
+            Topic::EulerStep => "Euler's method",
+            Topic::TimeOfEvent => "time of an event",
+            Topic::ParameterRange => "range of a parameter",
+            Topic::InverseProblem => "parameters from a solution",
+            Topic::Bandwidth => "3 dB and half-power points",
+            Topic::EnergyDecayQ => "Q from energy decay",
             Topic::PaperTrialIvp => "in parts: trial PI and IVP",
             Topic::PaperErf => "in parts: exponential response",
             Topic::PaperPureResonance => "in parts: pure resonance",
@@ -305,7 +345,13 @@ impl Topic {
             | Topic::EnergyPerCycle
             | Topic::AveragePower
             | Topic::PureResonance
-            | Topic::ConstantDrive => AnswerKind::Real,
+            | Topic::ConstantDrive
+            | Topic::EulerStep
+            | Topic::TimeOfEvent
+            | Topic::ParameterRange
+            | Topic::InverseProblem
+            | Topic::Bandwidth
+            | Topic::EnergyDecayQ => AnswerKind::Real,
             Topic::GeneralSolution
             | Topic::ParticularSolution
             | Topic::IvpSolution
@@ -314,7 +360,10 @@ impl Topic {
             Topic::DampedFrequency | Topic::ResonantFrequency => AnswerKind::RealOrNone,
             Topic::Phase => AnswerKind::Angle,
             Topic::Roots => AnswerKind::Roots,
-            Topic::Constants | Topic::SteadyState => AnswerKind::Pair,
+            Topic::Constants | Topic::SteadyState | Topic::TrialCoefficients => AnswerKind::Pair,
+            // The matrix's two free entries; its eigenvalues are asked as roots (four
+            // numbers, see `Question::kind`).
+            Topic::FirstOrderSystem => AnswerKind::Pair,
             Topic::DampingCase => AnswerKind::Case,
         }
     }
@@ -358,6 +407,13 @@ impl Topic {
             | Topic::ConstantDrive => &[UnitKind::Length],
             Topic::EnergyPerCycle => &[UnitKind::Energy],
             Topic::AveragePower => &[UnitKind::Power],
+            Topic::TrialCoefficients => &[UnitKind::Length, UnitKind::Length],
+            // −k/m in s⁻² and −b/m in s⁻¹: numbers here, so no unit of one is refused.
+            Topic::FirstOrderSystem => &[UnitKind::Number, UnitKind::Number],
+            Topic::EulerStep | Topic::InverseProblem | Topic::ParameterRange => &[UnitKind::Number],
+            Topic::TimeOfEvent => &[UnitKind::Time],
+            Topic::Bandwidth => &[UnitKind::AngularFrequency],
+            Topic::EnergyDecayQ => &[UnitKind::Number],
         }
     }
 
@@ -420,6 +476,18 @@ impl Topic {
             Topic::RegimeFromSolution => {
                 "undamped, underdamped, critically damped or overdamped (a prefix such as crit will do)"
             }
+            Topic::TrialCoefficients => "C, D (two numbers separated by a comma)",
+            Topic::FirstOrderSystem => {
+                "the two entries of the bottom row, e.g. -9, -2; or both eigenvalues, e.g. -1 ± 2.83i"
+            }
+            Topic::EulerStep => "a number (m, m/s, or a percentage without the % sign), as asked",
+            Topic::TimeOfEvent => "a number in s",
+            Topic::ParameterRange => {
+                "a number in the unit asked for (kg/s, N/m or kg), or the range it bounds (b < … or b > …)"
+            }
+            Topic::InverseProblem => "a number in the unit asked for (kg/s, N/m or kg)",
+            Topic::Bandwidth => "a number in s⁻¹ (rad/s)",
+            Topic::EnergyDecayQ => "a number (Q), or b in kg/s where the question asks for it",
         }
     }
 }
@@ -441,12 +509,17 @@ impl Topic {
             Topic::EnergyPerCycle | Topic::AveragePower => "energy-power",
             Topic::SettlingTime => "steady-state",
             Topic::PureResonance => "exponential-response",
-            Topic::ParticularSolution | Topic::SineDrive | Topic::ConstantDrive => {
-                "exponential-response"
-            }
+            Topic::ParticularSolution => "exponential-response",
+            // The trial function's lesson works the sine drive and the constant force.
+            Topic::SineDrive | Topic::ConstantDrive => "trial-function",
             Topic::GeneralSolution => "general-solution",
             Topic::IvpSolution => "initial-conditions",
-            Topic::PaperTrialIvp | Topic::PaperVerifyTrial => "general-solution",
+            Topic::TrialCoefficients => "trial-function",
+            Topic::FirstOrderSystem | Topic::EulerStep => "first-order-system",
+            Topic::TimeOfEvent | Topic::ParameterRange | Topic::InverseProblem => "complementary",
+            Topic::Bandwidth => "resonant-frequency",
+            Topic::EnergyDecayQ => "energy-power",
+            Topic::PaperTrialIvp | Topic::PaperVerifyTrial => "trial-function",
             Topic::PaperErf | Topic::PaperPureResonance => "exponential-response",
             Topic::PaperConstantLoad => "initial-conditions",
             Topic::PaperDampingDesign => "complementary",
@@ -519,17 +592,34 @@ pub enum Misconception {
     RuleOfThumb,
     /// An intermediate value rounded (to 2 or 3 figures) and carried into a later step.
     RoundedIntermediate,
+    /// 2p and ω0² (or the matrix's entries) read off b and k, not b/m and k/m.
+    NotDividedByM,
+    /// A trial with one term only (C cos ωt without D sin ωt).
+    OneTrialTerm,
+    /// No factor t where the trial is already in the complementary function.
+    NoTFactor,
+    /// Euler's x updated with the new v instead of the one at the start of the step.
+    EulerNewSlope,
+    /// One Euler step too few or too many.
+    EulerStepCount,
+    /// A percentage error measured against the estimate, not the exact value.
+    ErrorOfEstimate,
+    /// √(2mk), where the peak goes, and 2√(mk), where oscillation ends, confused.
+    PeakForCritical,
+    /// The 3 dB points of A and the half-power points of P confused.
+    BandwidthDefinition,
+    /// Energy taken to fall at the amplitude's rate p rather than 2p.
+    EnergyAtAmplitudeRate,
+    /// ω_d taken for ω0 when reading k off a solution.
+    DampedForNatural,
+    /// The first zero of a released wing put at a quarter period.
+    QuarterPeriod,
     /// Real roots (two exponentials) given where the auxiliary equation's roots are
     /// complex.
     RealRootsForComplex,
     /// A complementary function or general solution with the wrong number of arbitrary
     /// constants (a second-order equation has two).
     ConstantCount,
-    /// A trial particular integral with one term only (cos without sin, or the reverse).
-    OneTrialTerm,
-    /// A plain trial C cos(ωt) + D sin(ωt) at resonance, where it already solves the
-    /// unforced equation: the trial needs the factor t.
-    NoTFactor,
     /// x'(0) used without differentiating the particular integral.
     PiNotDifferentiated,
     /// A range on the wrong side of its boundary: b > 2√(mk) for the range of b in which
@@ -538,7 +628,7 @@ pub enum Misconception {
 }
 
 impl Misconception {
-    pub const ALL: [Misconception; 27] = [
+    pub const ALL: [Misconception; 36] = [
         Misconception::NaturalForResonant,
         Misconception::DampedForResonant,
         Misconception::NaturalForDamped,
@@ -560,10 +650,19 @@ impl Misconception {
         Misconception::EnergyForPower,
         Misconception::RuleOfThumb,
         Misconception::RoundedIntermediate,
-        Misconception::RealRootsForComplex,
-        Misconception::ConstantCount,
+        Misconception::NotDividedByM,
         Misconception::OneTrialTerm,
         Misconception::NoTFactor,
+        Misconception::EulerNewSlope,
+        Misconception::EulerStepCount,
+        Misconception::ErrorOfEstimate,
+        Misconception::PeakForCritical,
+        Misconception::BandwidthDefinition,
+        Misconception::EnergyAtAmplitudeRate,
+        Misconception::DampedForNatural,
+        Misconception::QuarterPeriod,
+        Misconception::RealRootsForComplex,
+        Misconception::ConstantCount,
         Misconception::PiNotDifferentiated,
         Misconception::RangeReversed,
     ];
@@ -592,10 +691,19 @@ impl Misconception {
             Misconception::EnergyForPower => "energy and power confused",
             Misconception::RuleOfThumb => "the 4/p rule of thumb for an exact time",
             Misconception::RoundedIntermediate => "an intermediate value rounded",
+            Misconception::NotDividedByM => "b and k used where b/m and k/m belong",
+            Misconception::OneTrialTerm => "a trial with one term only",
+            Misconception::NoTFactor => "no factor t at resonance",
+            Misconception::EulerNewSlope => "Euler's x stepped with the new v",
+            Misconception::EulerStepCount => "one Euler step too few or too many",
+            Misconception::ErrorOfEstimate => "the error taken against the estimate",
+            Misconception::PeakForCritical => "√(2mk) and 2√(mk) confused",
+            Misconception::BandwidthDefinition => "3 dB points and half-power points confused",
+            Misconception::EnergyAtAmplitudeRate => "energy taken to fall at the amplitude's rate",
+            Misconception::DampedForNatural => "ω_d given for ω0",
+            Misconception::QuarterPeriod => "the first zero put at a quarter period",
             Misconception::RealRootsForComplex => "real roots given for complex ones",
             Misconception::ConstantCount => "the wrong number of arbitrary constants",
-            Misconception::OneTrialTerm => "a trial with one term only",
-            Misconception::NoTFactor => "no factor t in the trial at resonance",
             Misconception::PiNotDifferentiated => "the PI not differentiated for x'(0)",
             Misconception::RangeReversed => "a range on the wrong side of its boundary",
         }
@@ -625,10 +733,19 @@ impl Misconception {
             Misconception::EnergyForPower => "energy_for_power",
             Misconception::RuleOfThumb => "rule_of_thumb",
             Misconception::RoundedIntermediate => "rounded_intermediate",
-            Misconception::RealRootsForComplex => "real_roots_for_complex",
-            Misconception::ConstantCount => "constant_count",
+            Misconception::NotDividedByM => "not_divided_by_m",
             Misconception::OneTrialTerm => "one_trial_term",
             Misconception::NoTFactor => "no_t_factor",
+            Misconception::EulerNewSlope => "euler_new_slope",
+            Misconception::EulerStepCount => "euler_step_count",
+            Misconception::ErrorOfEstimate => "error_of_estimate",
+            Misconception::PeakForCritical => "peak_for_critical",
+            Misconception::BandwidthDefinition => "bandwidth_definition",
+            Misconception::EnergyAtAmplitudeRate => "energy_at_amplitude_rate",
+            Misconception::DampedForNatural => "damped_for_natural",
+            Misconception::QuarterPeriod => "quarter_period",
+            Misconception::RealRootsForComplex => "real_roots_for_complex",
+            Misconception::ConstantCount => "constant_count",
             Misconception::PiNotDifferentiated => "pi_not_differentiated",
             Misconception::RangeReversed => "range_reversed",
         }
@@ -702,17 +819,44 @@ impl Misconception {
             Misconception::RoundedIntermediate => {
                 "That is what a value rounded part-way through gives: keep 4 or more figures in intermediate steps and round only the answer."
             }
+            Misconception::NotDividedByM => {
+                "2p = b/m and ω0² = k/m: dividing by m puts m under both, so each changes with m (unless it is 0) even when b and k do not."
+            }
+            Misconception::OneTrialTerm => {
+                "A trial needs two unknowns, C cos ωt + D sin ωt: the damper makes part of the response a sine, which C cos ωt alone cannot match."
+            }
+            Misconception::NoTFactor => {
+                "Where the trial is already in the complementary function it gives 0 = F0/m: multiply it by t, x = t(C cos ω0t + D sin ω0t)."
+            }
+            Misconception::EulerNewSlope => {
+                "Euler's method takes each step with the slopes at its start: x(n+1) = x(n) + h·v(n) with the old v(n), not the new one."
+            }
+            Misconception::EulerStepCount => {
+                "Count the steps: from t = 0 to t = n·h takes exactly n steps of size h."
+            }
+            Misconception::ErrorOfEstimate => {
+                "A percentage error is measured against the exact value: 100·|estimate − exact|/|exact|."
+            }
+            Misconception::PeakForCritical => {
+                "Two bounds, √2 apart: the wing oscillates while b < 2√(mk) (p < ω0), but A(ω) has a peak only while b < √(2mk) (2p² < ω0²)."
+            }
+            Misconception::BandwidthDefinition => {
+                "That is the other pair: the 3 dB points are where A = A_max/√2, the half-power points where the mean power P is half its peak, and P carries an extra ω²."
+            }
+            Misconception::EnergyAtAmplitudeRate => {
+                "Energy goes as the amplitude squared: an envelope e^(−pt) makes the energy fall like e^(−2pt), twice as fast."
+            }
+            Misconception::DampedForNatural => {
+                "That takes ω_d, the free oscillation's frequency, for ω0: the spring sets ω0² = k/m = ω_d² + p²."
+            }
+            Misconception::QuarterPeriod => {
+                "x = 0 a quarter period in holds only for a pure cosine: released from rest, x = x0·e^(−pt)(cos ω_d t + (p/ω_d)·sin ω_d t) first vanishes at ω_d·t = π − arctan(ω_d/p)."
+            }
             Misconception::RealRootsForComplex => {
                 "Those are two real exponentials, but the auxiliary equation's discriminant is negative: its roots are −p ± iω_d, so x_c = e^(−pt)(A cos(ω_d t) + B sin(ω_d t))."
             }
             Misconception::ConstantCount => {
                 "A second-order equation's complementary function has exactly two arbitrary constants, one for each root of the auxiliary equation."
-            }
-            Misconception::OneTrialTerm => {
-                "The damping term turns cos into sin, so a trial needs both: C cos(ωt) + D sin(ωt), two unknowns."
-            }
-            Misconception::NoTFactor => {
-                "At ω = ω0 with no damping, C cos(ωt) + D sin(ωt) solves the unforced equation (it is in the CF), so it gives 0 and cannot balance the force: try t(C cos(ωt) + D sin(ωt))."
             }
             Misconception::PiNotDifferentiated => {
                 "x'(0) is the derivative of the whole solution: differentiate the particular integral too, so x_c'(0) = x'(0) − x_p'(0)."
@@ -750,9 +894,18 @@ impl Misconception {
             Misconception::StaticForAmplitude => Topic::Amplitude,
             Misconception::RuleOfThumb => Topic::SettlingTime,
             Misconception::RoundedIntermediate => Topic::NaturalFrequency,
+            Misconception::NotDividedByM => Topic::NaturalFrequency,
+            Misconception::OneTrialTerm | Misconception::NoTFactor => Topic::TrialCoefficients,
+            Misconception::EulerNewSlope
+            | Misconception::EulerStepCount
+            | Misconception::ErrorOfEstimate => Topic::EulerStep,
+            Misconception::PeakForCritical => Topic::ParameterRange,
+            Misconception::BandwidthDefinition => Topic::Bandwidth,
+            Misconception::EnergyAtAmplitudeRate => Topic::EnergyDecayQ,
+            Misconception::DampedForNatural => Topic::InverseProblem,
+            Misconception::QuarterPeriod => Topic::TimeOfEvent,
             Misconception::RealRootsForComplex => Topic::Roots,
-            Misconception::ConstantCount | Misconception::OneTrialTerm => Topic::GeneralSolution,
-            Misconception::NoTFactor => Topic::PureResonance,
+            Misconception::ConstantCount => Topic::GeneralSolution,
             Misconception::PiNotDifferentiated => Topic::IvpSolution,
             Misconception::RangeReversed => Topic::CriticalDamping,
         }
@@ -890,6 +1043,8 @@ impl Question {
         match &self.answer {
             Answer::Expression(_) => AnswerKind::Function,
             Answer::Numbers(_) if self.topic.kind() == AnswerKind::Function => AnswerKind::Real,
+            // Two roots are four numbers (the eigenvalues of a first-order system too).
+            Answer::Numbers(v) if v.len() == 4 => AnswerKind::Roots,
             _ => self.topic.kind(),
         }
     }
@@ -905,7 +1060,7 @@ impl Question {
             Answer::Category(c) => c.label().to_string(),
             Answer::Expression(e) => e.text.clone(),
             Answer::Numbers(v) => match (self.topic, v.as_slice()) {
-                (Topic::Roots, [a, b, c, d]) => {
+                (_, [a, b, c, d]) => {
                     let (r1, r2) = (Complex64::new(*a, *b), Complex64::new(*c, *d));
                     if r1.im != 0.0 && (r1.conj() - r2).norm() == 0.0 {
                         format!("{} ± {}i", n(r1.re), n(r1.im.abs()))
@@ -988,6 +1143,22 @@ impl Question {
         if self.shape == Some(AnswerKind::Complex) {
             return "a complex number a + bi, e.g. 4.5 + 1.2i or 3 - 0.5i";
         }
+        // A boundary may be typed as the range it bounds.
+        if self.range.is_some()
+            && let Answer::Numbers(v) = &self.answer
+            && v.len() == 1
+        {
+            return match self.units.first() {
+                Some(UnitKind::Damping) => {
+                    "a number in kg/s (or the range it bounds, b < … or b > …)"
+                }
+                Some(UnitKind::Stiffness) => {
+                    "a number in N/m (or the range it bounds, k < … or k > …)"
+                }
+                Some(UnitKind::Mass) => "a number in kg (or the range it bounds, m < … or m > …)",
+                _ => self.topic.answer_form(),
+            };
+        }
         match &self.answer {
             Answer::Expression(e) if e.basis.is_empty() => {
                 "a function of t, e.g. 0.354cos(2.65t − 1.21) or 0.125cos(2.65t) + 0.331sin(2.65t)"
@@ -996,15 +1167,17 @@ impl Question {
                 "a function of t with free constants, e.g. e^(−t)(A cos(2.83t) + B sin(2.83t)) + 0.354cos(2.65t − 1.21)"
             }
             // A topic whose forms ask for different quantities names the one asked.
-            _ if self.units != self.topic.units() => match self.units.first() {
-                Some(UnitKind::Damping) => "a number in kg/s (N·s/m)",
-                Some(UnitKind::Mass) => "a number in kg",
-                Some(UnitKind::Stiffness) => "a number in N/m",
-                Some(UnitKind::AngularFrequency) => "a number in s⁻¹ (rad/s)",
-                Some(UnitKind::Velocity) => "a number in m/s",
-                Some(UnitKind::Time) => "a number in s",
-                _ => self.topic.answer_form(),
-            },
+            Answer::Numbers(v) if v.len() == 1 && self.units != self.topic.units() => {
+                match self.units.first() {
+                    Some(UnitKind::Damping) => "a number in kg/s (N·s/m)",
+                    Some(UnitKind::Mass) => "a number in kg",
+                    Some(UnitKind::Stiffness) => "a number in N/m",
+                    Some(UnitKind::AngularFrequency) => "a number in s⁻¹ (rad/s)",
+                    Some(UnitKind::Velocity) => "a number in m/s",
+                    Some(UnitKind::Time) => "a number in s",
+                    _ => self.topic.answer_form(),
+                }
+            }
             _ => self.topic.answer_form(),
         }
     }
@@ -1034,7 +1207,7 @@ impl Question {
     /// degrees of an angle and the word for a double root.
     pub fn answer_shown(&self) -> String {
         let text = self.answer_text();
-        match (&self.answer, self.topic.kind()) {
+        match (&self.answer, self.kind()) {
             (Answer::Numbers(v), AnswerKind::Angle) if v.len() == 1 => {
                 format!("{text} ({})", format::degrees(v[0]))
             }

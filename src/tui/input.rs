@@ -123,6 +123,7 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
             KeyCode::Char('G') => Some(Action::ClearGhost),
             KeyCode::Char('w') => Some(Action::ToggleSweep),
             KeyCode::Char('W') => Some(Action::SweepRate),
+            KeyCode::Char('e') => Some(Action::EulerStep),
             KeyCode::Char(c) => digit_lesson(c),
             _ => None,
         },
@@ -246,7 +247,10 @@ pub const KEYS: &[(&str, &str)] = &[
         "lesson text: a page, the top, the end",
     ),
     ("[ ]  wheel", "scroll it a line (the wheel: 3)"),
-    ("f  z", "next figure; z the figure large, or the text back"),
+    (
+        "f  z  e",
+        "next figure; z large, or the text back; e Euler's h",
+    ),
     ("c", "checkpoint: predict, then see (or Enter on Try this)"),
     (
         "Space  + -",

@@ -141,6 +141,8 @@ pub enum Action {
     ToggleSweep,
     /// The next sweep rate (`W`).
     SweepRate,
+    /// The next, smaller step of Euler's method (`e`), round to the largest again.
+    EulerStep,
     /// Ctrl-Z with no job-control shell to continue the tutor: said, and nothing stops.
     CannotSuspend,
 }
@@ -389,7 +391,7 @@ impl App {
         }
         self.params = params;
         self.analysis = Analysis::new(&params);
-        self.curves = Curves::new(&self.analysis);
+        self.curves = Curves::new(&self.analysis).with_euler_step(self.curves.euler_step);
         if self.anim.t > self.curves.t_end {
             self.anim.t = 0.0;
         }
@@ -1131,6 +1133,18 @@ fn update_normal(app: &mut App, action: Action) {
                 } else {
                     ""
                 }
+            ));
+        }
+        Action::EulerStep => {
+            let i = (app.curves.euler_step + 1) % crate::model::system::LADDER;
+            app.curves.set_euler_step(i);
+            app.refresh_text();
+            let ladder = crate::model::system::ladder(&app.analysis);
+            app.status = Some(format!(
+                "Euler's h = {} s ({} of {}; e: next)",
+                crate::format::num(ladder[i]),
+                i + 1,
+                ladder.len()
             ));
         }
         Action::OpenPractice => {

@@ -6,20 +6,22 @@ use resonance::model::{Analysis, Curves, Params, SETUPS};
 use std::process::Command;
 
 #[test]
-fn the_twelve_stages_load_in_order() {
+fn the_fourteen_stages_load_in_order() {
     let ls = lessons::builtin().unwrap();
     let titles: Vec<&str> = ls.iter().map(|l| l.title.as_str()).collect();
-    assert_eq!(titles.len(), 12, "{titles:?}");
+    assert_eq!(titles.len(), 14, "{titles:?}");
     for (i, word) in [
         "Resonance",
         "Modelling",
         "linear operator",
         "exponential response",
+        "trial function",
         "Amplitude and phase",
         "resonant frequency",
         "complementary",
         "Initial conditions",
         "general solution",
+        "first-order system",
         "steady state",
         "Energy and power",
         "Summary",
@@ -87,17 +89,55 @@ fn every_lesson_reads_cleanly_in_every_regime() {
     }
 }
 
+/// Every lesson in every regime of the audit (`model::regimes`): no broken value, and the
+/// trial function's and the first-order system's lessons never print a value as "none"
+/// (each paragraph that needs one is kept to the wings that have it). Their figures are
+/// audited with the others (tests/tui/figure_labels.rs, tests/cli/plain_text.rs).
+#[test]
+fn every_lesson_reads_cleanly_in_every_audit_regime() {
+    let ls = lessons::builtin().unwrap();
+    for (name, params) in resonance::model::regimes::audit() {
+        let a = Analysis::new(&params);
+        let c = Curves::new(&a);
+        for l in &ls {
+            let mut text =
+                l.paragraphs(&a, &c).join("\n") + &l.try_this(&a, &c).unwrap_or_default();
+            // A checkpoint is asked only of the wings its `when` names.
+            if let Some(cp) = l
+                .checkpoint
+                .as_ref()
+                .filter(|cp| cp.not_for(&a, &c).is_none())
+            {
+                text.push_str(&cp.question.render(&a, &c));
+            }
+            for bad in ["NaN", "undefined", "inf ", "{", "}"] {
+                assert!(
+                    !text.contains(bad),
+                    "{} in {name} shows {bad:?}:\n{text}",
+                    l.file
+                );
+            }
+            if matches!(l.id.as_str(), "trial-function" | "first-order-system") {
+                let none = text
+                    .split_whitespace()
+                    .any(|w| w.trim_matches(|c: char| !c.is_alphanumeric()) == "none");
+                assert!(!none, "{} in {name} prints none:\n{text}", l.file);
+            }
+        }
+    }
+}
+
 #[test]
 fn live_values_reach_the_text() {
     let ls = lessons::builtin().unwrap();
     let a = Analysis::new(&Params::airplane_w());
     let c = Curves::new(&a);
-    let six = ls[5].paragraphs(&a, &c).join(" ");
-    assert!(six.contains("2.646"), "{six}");
+    let seven = ls[6].paragraphs(&a, &c).join(" ");
+    assert!(seven.contains("2.646"), "{seven}");
     let heavy = Analysis::new(&SETUPS[4].params);
     let hc = Curves::new(&heavy);
-    let six_heavy = ls[5].paragraphs(&heavy, &hc).join(" ");
-    assert!(!six_heavy.contains("peaks at ω_r"), "{six_heavy}");
+    let seven_heavy = ls[6].paragraphs(&heavy, &hc).join(" ");
+    assert!(!seven_heavy.contains("peaks at ω_r"), "{seven_heavy}");
 }
 
 fn bad_dir(name: &str, body: &str) -> std::path::PathBuf {
@@ -161,7 +201,7 @@ fn a_malformed_teacher_file_is_refused_with_file_and_line() {
 #[test]
 fn lesson_number_out_of_range_is_refused() {
     let out = Command::new(env!("CARGO_BIN_EXE_resonance"))
-        .args(["--lesson", "13"])
+        .args(["--lesson", "15"])
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
@@ -594,6 +634,24 @@ mod checkpoints {
                 Judged::Choice(if im > 0.0 { 1 } else { 0 })
             }
             5 => {
+                // Whether the plain trial cos ωt, sin ωt is already in the CF: m·x'' +
+                // b·x' + k·x by central differences, for each.
+                let w = p1.omega;
+                let lhs = |x: &dyn Fn(f64) -> f64, t: f64| {
+                    let h = 1e-4 / w.max(1e-3);
+                    let (x0, xp, xm) = (x(t), x(t + h), x(t - h));
+                    p1.mass * (xp - 2.0 * x0 + xm) / (h * h)
+                        + p1.damping * (xp - xm) / (2.0 * h)
+                        + p1.stiffness * x0
+                };
+                let cos = |t: f64| (w * t).cos();
+                let sin = |t: f64| (w * t).sin();
+                let in_cf = [0.3, 1.1, 2.0]
+                    .iter()
+                    .all(|&t| lhs(&cos, t).abs() + lhs(&sin, t).abs() < 1e-4 * p1.stiffness);
+                Judged::Choice(if in_cf { 2 } else { 0 })
+            }
+            6 => {
                 let re = p1.stiffness - p1.mass * p1.omega * p1.omega;
                 let lag = (p1.damping * p1.omega).atan2(re).to_degrees();
                 Judged::Choice(if re > 0.0 {
@@ -604,7 +662,7 @@ mod checkpoints {
                     0
                 })
             }
-            6 => {
+            7 => {
                 // Where the response to a drive peaks, by a scan of 1/|k − mω² + ibω|
                 // (the wing's, whatever F0): 0 when it only falls from ω = 0.
                 let peak = |x: &Analysis| {
@@ -624,7 +682,7 @@ mod checkpoints {
                     2
                 })
             }
-            7 => {
+            8 => {
                 // Where the roots stop being complex, by bisection on b.
                 let complex = |damping: f64| {
                     Analysis::new(&Params { damping, ..*p0 }).roots.exact[0]
@@ -642,7 +700,7 @@ mod checkpoints {
                 }
                 Judged::Number(hi)
             }
-            8 => {
+            9 => {
                 let period = TAU / p1.omega.max(b.omega0).max(1e-3);
                 let nothing = (0..40).all(|i| {
                     let t = period * f64::from(i) / 7.0;
@@ -651,14 +709,34 @@ mod checkpoints {
                 });
                 Judged::Choice(if nothing { 2 } else { 1 })
             }
-            9 => {
+            10 => {
                 let same = (0..20).all(|i| {
                     let t = 0.37 * f64::from(i);
                     a.particular_at(t) == b.particular_at(t)
                 });
                 Judged::Choice(if same { 1 } else { 0 })
             }
-            10 => {
+            11 => {
+                // Euler's method by hand, x += h·v, v += h·(−k·x − b·v)/m, with the
+                // tutor's step; its energy after a hundred steps against the start's.
+                let h = Curves::new(b).euler(b).h;
+                let energy = |x: f64, v: f64| p1.mass * v * v + p1.stiffness * x * x;
+                let (mut x, mut v) = (p1.x0, p1.v0);
+                let e0 = energy(x, v);
+                for _ in 0..100 {
+                    let acc = (-p1.stiffness * x - p1.damping * v) / p1.mass;
+                    (x, v) = (x + h * v, v + h * acc);
+                }
+                let e = energy(x, v);
+                Judged::Choice(if (e / e0 - 1.0).abs() < 1e-9 {
+                    0
+                } else if e < e0 {
+                    1
+                } else {
+                    2
+                })
+            }
+            12 => {
                 // Long after the start, what is left of X next to x_p.
                 let [r1, r2] = b.roots.exact;
                 let slowest = r1.re.abs().min(r2.re.abs());
@@ -676,7 +754,7 @@ mod checkpoints {
                     0
                 })
             }
-            11 => {
+            13 => {
                 let best = argmax(&|w| average_power(p1, w), 3.0 * b.omega0);
                 let omega_r = b.resonance.omega_r().unwrap();
                 Judged::Choice(if (best - b.omega0).abs() < 1e-4 * b.omega0 {
@@ -687,7 +765,7 @@ mod checkpoints {
                     1
                 })
             }
-            12 => {
+            14 => {
                 // The swing's size over successive periods grows in equal steps.
                 let period = TAU / b.omega0;
                 let swing = |k: f64| {
@@ -776,7 +854,7 @@ mod checkpoints {
                         );
                     }
                 }
-                if i + 1 == 8 {
+                if i + 1 == 9 {
                     // Started on x_p, x_c has nothing to supply: 0, not rounding noise.
                     assert!(
                         explain.contains("y0 = x0 − x_p(0) = 0 m")
@@ -852,8 +930,8 @@ mod checkpoints {
     }
 
     #[test]
-    fn lesson_6_doubling_b_moves_the_peak_down_or_removes_it() {
-        let (_, cp) = checkpoint(6);
+    fn lesson_7_doubling_b_moves_the_peak_down_or_removes_it() {
+        let (_, cp) = checkpoint(7);
         let a = w();
         let after = Analysis::new(&cp.changed(&a).unwrap());
         assert_eq!(after.params.damping, 3600.0);
@@ -911,8 +989,8 @@ mod checkpoints {
     }
 
     #[test]
-    fn lesson_7_a_typed_damping_is_read_like_a_practice_answer() {
-        let (_, cp) = checkpoint(7);
+    fn lesson_8_a_typed_damping_is_read_like_a_practice_answer() {
+        let (_, cp) = checkpoint(8);
         let a = w();
         // Typed as Practice reads answers: words, units and expressions.
         for typed in ["5400", "5.4e3", "5400 kg/s", "2*sqrt(900*8100)", "5390"] {
@@ -932,12 +1010,16 @@ mod checkpoints {
         for (n, key, idea) in [
             (1, "a", "squared"),
             (1, "c", "stiffer_slower"),
-            (8, "b", "constants_from_start"),
-            (9, "a", "superposition_breaks"),
-            (9, "c", "constants_from_start"),
-            (11, "a", "power_at_resonant"),
-            (11, "b", "power_in_phase"),
-            (12, "a", "instant_resonance"),
+            (5, "a", "no_t_factor"),
+            (5, "b", "one_trial_term"),
+            (9, "b", "constants_from_start"),
+            (10, "a", "superposition_breaks"),
+            (10, "c", "constants_from_start"),
+            (11, "a", "euler_keeps_energy"),
+            (11, "b", "euler_keeps_energy"),
+            (13, "a", "power_at_resonant"),
+            (13, "b", "power_in_phase"),
+            (14, "a", "instant_resonance"),
         ] {
             let (_, cp) = checkpoint(n);
             assert!(!is_right(&cp, key, &a), "lesson {n} {key}");
@@ -949,6 +1031,71 @@ mod checkpoints {
                 .unwrap_err()
                 .contains("a to c")
         );
+    }
+
+    /// m·x'' + b·x' + k·x − F0·cos(ωt) for x(t), with x'' and x' by central differences.
+    fn residual(a: &Analysis, x: impl Fn(f64) -> f64, t: f64) -> f64 {
+        let p = &a.params;
+        let h = 1e-4;
+        let (x0, xp, xm) = (x(t), x(t + h), x(t - h));
+        let v = (xp - xm) / (2.0 * h);
+        let acc = (xp - 2.0 * x0 + xm) / (h * h);
+        p.mass * acc + p.damping * v + p.stiffness * x0 - p.force * (p.omega * t).cos()
+    }
+
+    #[test]
+    fn lesson_5_at_resonance_only_the_trial_times_t_solves_the_equation() {
+        let (_, cp) = checkpoint(5);
+        let a = w();
+        let after = Analysis::new(&cp.changed(&a).unwrap());
+        assert!(after.unbounded() && after.params.damping == 0.0);
+        let (m, w0, f0) = (after.params.mass, after.omega0, after.params.force);
+        // The plain trial C cos ω0t + D sin ω0t gives L[x] = 0 for any C, D: never F0.
+        for (c, d) in [(1.0, 0.0), (0.0, 1.0), (0.3, -0.2)] {
+            let plain = |t: f64| c * (w0 * t).cos() + d * (w0 * t).sin();
+            for t in [0.3, 1.1, 2.0] {
+                let lhs = residual(&after, plain, t) + f0 * (w0 * t).cos();
+                assert!(lhs.abs() < 1e-3 * f0, "L[x] = {lhs} at {t}");
+            }
+        }
+        // The trial times t with D = F0/(2mω0) solves it, found by differencing.
+        let d = f0 / (2.0 * m * w0);
+        let times_t = |t: f64| d * t * (w0 * t).sin();
+        for t in [0.3, 1.1, 2.0, 5.0] {
+            assert!(residual(&after, times_t, t).abs() < 1e-3 * f0, "{t}");
+        }
+        let c = Curves::new(&after);
+        assert!(
+            cp.explain
+                .render(&after, &c)
+                .contains(&resonance::format::num(d))
+        );
+        assert!(is_right(&cp, "c", &a));
+        assert_eq!(idea_of(&cp, "a", &a), Some("no_t_factor"));
+        assert_eq!(idea_of(&cp, "b", &a), Some("one_trial_term"));
+    }
+
+    #[test]
+    fn lesson_11_euler_adds_energy_every_step_with_no_damper() {
+        let (_, cp) = checkpoint(11);
+        let a = w();
+        let params = cp.changed(&a).unwrap();
+        assert_eq!((params.damping, params.force), (0.0, 0.0));
+        let after = Analysis::new(&params);
+        let c = Curves::new(&after);
+        let run = c.euler(&after);
+        let energy = |x: f64, v: f64| 0.5 * params.mass * v * v + 0.5 * params.stiffness * x * x;
+        let e0 = energy(params.x0, params.v0);
+        // The exact motion keeps its energy; Euler's grows at every step.
+        for t in [0.5, 1.0, 2.0] {
+            let (x, v) = after.at(t);
+            assert!((energy(x, v) / e0 - 1.0).abs() < 1e-9);
+        }
+        for w in run.points.windows(2).take(200) {
+            assert!(energy(w[1].1, w[1].2) > energy(w[0].1, w[0].2));
+        }
+        assert!(is_right(&cp, "c", &a));
+        assert_eq!(idea_of(&cp, "a", &a), Some("euler_keeps_energy"));
     }
 
     #[test]
@@ -1051,7 +1198,7 @@ mod checkpoints {
     #[test]
     fn the_printed_lesson_folds_the_answer_below_the_question() {
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_resonance"))
-            .args(["lesson", "6", "--print"])
+            .args(["lesson", "7", "--print"])
             .output()
             .unwrap();
         let text = String::from_utf8(out.stdout).unwrap();

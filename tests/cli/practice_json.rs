@@ -91,6 +91,14 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
         "sine_drive",
         "constant_drive",
         "regime_from_solution",
+        "trial_coefficients",
+        "first_order_system",
+        "euler_step",
+        "time_of_event",
+        "parameter_range",
+        "inverse_problem",
+        "bandwidth",
+        "energy_decay_q",
     ];
     let words = [
         "undamped",
@@ -181,12 +189,15 @@ fn every_field_is_named_and_shaped_as_the_contract_says() {
         match &q["answer"] {
             Value::Array(v) => {
                 assert!(v.iter().all(Value::is_f64), "{q}");
-                let want = match topic {
-                    "roots" => 4,
-                    "constants" | "steady_state" => 2,
-                    _ => 1,
+                // The first-order system gives its matrix's bottom row or its
+                // eigenvalues.
+                let want: &[usize] = match topic {
+                    "roots" => &[4],
+                    "constants" | "steady_state" | "trial_coefficients" => &[2],
+                    "first_order_system" => &[2, 4],
+                    _ => &[1],
                 };
-                assert_eq!(v.len(), want, "{q}");
+                assert!(want.contains(&v.len()), "{q}");
             }
             Value::String(s) => {
                 assert!(words.contains(&s.as_str()), "{q}");
@@ -321,11 +332,12 @@ fn a_sine_or_constant_drive_is_named_in_the_params() {
 }
 
 /// What a student would type for an answer in the `--json` contract, to 6 figures.
-fn typed_answer(topic: &str, answer: &Value) -> String {
+fn typed_answer(answer: &Value) -> String {
     let n = |x: &Value| resonance::format::sig(x.as_f64().unwrap(), 6);
     match answer {
         Value::String(s) => s.clone(),
-        Value::Array(v) if topic == "roots" => {
+        // Two roots, or a first-order system's two eigenvalues: complex numbers.
+        Value::Array(v) if v.len() == 4 => {
             format!("{} + {}i, {} + {}i", n(&v[0]), n(&v[1]), n(&v[2]), n(&v[3]))
         }
         Value::Array(v) => v.iter().map(n).collect::<Vec<_>>().join(", "),
@@ -337,7 +349,7 @@ fn typed_answer(topic: &str, answer: &Value) -> String {
 
 /// The seed the `--mark` tests mark: singles at 1 and 2, one-number singles from 3, and
 /// questions in parts at 7 and 9.
-const MARK_SEED: u64 = 16;
+const MARK_SEED: u64 = 31576;
 
 fn mark_run(args: &[&str], answers: &str, data: &std::path::Path) -> Output {
     let file = data.join("answers.txt");
@@ -391,7 +403,7 @@ fn answers_for_the_mark_seed() -> (Vec<Value>, Vec<String>, usize, usize) {
             if q["parts"].is_array() {
                 String::new()
             } else {
-                typed_answer(q["topic"].as_str().unwrap(), &q["answer"])
+                typed_answer(&q["answer"])
             }
         })
         .collect();
@@ -846,14 +858,8 @@ fn mark_reads_standard_input() {
     let (_, questions) = json(7, 2);
     let answers = format!(
         "{}\n{}\n",
-        typed_answer(
-            questions[0]["topic"].as_str().unwrap(),
-            &questions[0]["answer"]
-        ),
-        typed_answer(
-            questions[1]["topic"].as_str().unwrap(),
-            &questions[1]["answer"]
-        )
+        typed_answer(&questions[0]["answer"]),
+        typed_answer(&questions[1]["answer"])
     );
     let mut child = Command::new(env!("CARGO_BIN_EXE_resonance"))
         .args([

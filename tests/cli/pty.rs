@@ -414,7 +414,7 @@ fn assert_restored(tutor: &Tutor) {
 /// the "raw mode off" checks afterwards mean something.
 fn started(env: &[(&str, &str)]) -> Tutor {
     let tutor = Tutor::start(80, 24, &[], env);
-    tutor.wait_for_text("1/12 Resonance and the wing");
+    tutor.wait_for_text("1/14 Resonance and the wing");
     let screen = tutor.screen();
     assert!(
         screen.alternate_screen(),
@@ -435,14 +435,14 @@ fn lessons_keys_resize_and_the_minimum_size() {
     let mut t = Tutor::start(80, 24, &[], &[]);
     // Lesson 1, exactly as the library draws it at 80×24.
     wait_for_screen(&t, &[], 80, 24);
-    assert!(t.text().contains("1/12 Resonance and the wing"));
+    assert!(t.text().contains("1/14 Resonance and the wing"));
     assert!(!t.text().contains("ω_r = 2.646"));
 
     t.send(b"n");
-    t.wait_for_text("2/12 Modelling");
+    t.wait_for_text("2/14 Modelling");
 
-    t.send(b"6");
-    t.wait_for_text("6/12 The resonant frequency");
+    t.send(b"7");
+    t.wait_for_text("7/14 The resonant frequency");
     t.wait_for_text("ω_r = 2.646");
 
     // mass → stiffness → damping, then one fine step up each way the keys allow.
@@ -463,7 +463,7 @@ fn lessons_keys_resize_and_the_minimum_size() {
 
     let keys = [
         Action::NextLesson,
-        Action::GoLesson(5),
+        Action::GoLesson(6),
         Action::SelectNext,
         Action::SelectNext,
         Action::Step {
@@ -553,7 +553,7 @@ fn a_fifo_in_place_of_the_progress_file_is_named_and_never_blocks() {
     let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
     assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o644) }, 0);
     let mut t = Tutor::start(100, 30, &[], &[("XDG_DATA_HOME", data.to_str().unwrap())]);
-    t.wait_for_text("1/12 Resonance and the wing");
+    t.wait_for_text("1/14 Resonance and the wing");
     t.wait_for_text("FIFO");
     t.send(b"q");
     let (code, _) = t.wait_exit();
@@ -603,7 +603,7 @@ fn the_panic_key_does_nothing_without_the_variable() {
     let mut t = started(&[]);
     t.send(b"!n");
     // The key after it is still handled: the tutor did not die on `!`.
-    t.wait_for_text("2/12 Modelling");
+    t.wait_for_text("2/14 Modelling");
     t.send(b"q");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
@@ -699,7 +699,7 @@ fn the_mouse_wheel_scrolls_the_lesson_text_and_is_given_back_on_exit() {
     });
     // A click is no key: the lesson stays, and keys after it still work.
     t.send(b"\x1b[<0;40;5M\x1b[<0;40;5mn");
-    t.wait_for_text("2/12 Modelling");
+    t.wait_for_text("2/14 Modelling");
     t.send(b"q");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
@@ -714,7 +714,7 @@ fn a_cut_off_report_gives_the_keys_back_and_a_stalled_paste_stays_text() {
     t.send(b"\x1b[<0;10");
     std::thread::sleep(Duration::from_millis(300));
     t.send(b"n");
-    t.wait_for_text("2/12 Modelling");
+    t.wait_for_text("2/14 Modelling");
     // A paste that stalls (a slow link) for longer than any key sequence waits, then
     // goes on: its q and n are pasted text, never keys, on a lesson as anywhere.
     t.send(b"\x1b[200~");
@@ -722,7 +722,7 @@ fn a_cut_off_report_gives_the_keys_back_and_a_stalled_paste_stays_text() {
     t.send(b"nnnq");
     std::thread::sleep(Duration::from_millis(1000));
     t.send(b"\x1b[201~n");
-    t.wait_for_text("3/12 ");
+    t.wait_for_text("3/14 ");
     assert!(t.child.try_wait().unwrap().is_none(), "a pasted q quit");
     t.send(b"q");
     let (code, _) = t.wait_exit();
@@ -769,7 +769,7 @@ fn y_shows_a_lessons_folder_named_with_escapes_without_obeying_them() {
         }
     }
     let mut t = Tutor::start(100, 30, &["--lessons", dir.to_str().unwrap()], &[]);
-    t.wait_for_text("1/12 Resonance and the wing");
+    t.wait_for_text("1/14 Resonance and the wing");
     let seen = t.output.lock().unwrap().len();
     t.send(b"y");
     t.wait_for_text("^[]52;c;aGk=^G-<U+202E>x");
@@ -872,7 +872,7 @@ fn under_a_job_control_shell_ctrl_z_and_sigtstp_stop_and_fg_redraws() {
         &["-c", JOB_SHELL, env!("CARGO_BIN_EXE_resonance")],
         &[],
     );
-    t.wait_for_text("1/12 Resonance and the wing");
+    t.wait_for_text("1/14 Resonance and the wing");
     let tutor = child_of(t.pid());
     for how in ["Ctrl-Z", "SIGTSTP"] {
         if how == "Ctrl-Z" {
@@ -892,7 +892,7 @@ fn under_a_job_control_shell_ctrl_z_and_sigtstp_stop_and_fg_redraws() {
         // Raw again, on the alternate screen, and drawn anew there (entering the
         // alternate screen blanks it).
         t.wait_until(&format!("{how}: the tutor redrawn after fg"), |s| {
-            s.alternate_screen() && s.contents().contains("1/12 Resonance and the wing")
+            s.alternate_screen() && s.contents().contains("1/14 Resonance and the wing")
         });
         let start = Instant::now();
         while t.cooked() {
@@ -904,9 +904,9 @@ fn under_a_job_control_shell_ctrl_z_and_sigtstp_stop_and_fg_redraws() {
         }
         // Keys act at once again.
         t.send(b"n");
-        t.wait_for_text("2/12 Modelling");
+        t.wait_for_text("2/14 Modelling");
         t.send(b"p");
-        t.wait_for_text("1/12 Resonance and the wing");
+        t.wait_for_text("1/14 Resonance and the wing");
     }
     t.send(b"q");
     let (code, _) = t.wait_exit();
@@ -929,10 +929,10 @@ fn with_no_shell_to_return_to_ctrl_z_says_so_and_carries_on() {
         assert!(!stopped(t.pid()), "{how}: the tutor stopped itself");
         // It carries on: the next key acts, and clears the message.
         t.send(b"n");
-        t.wait_for_text("2/12 Modelling");
+        t.wait_for_text("2/14 Modelling");
         assert!(!t.text().contains("cannot suspend"), "{}", t.text());
         t.send(b"p");
-        t.wait_for_text("1/12 Resonance and the wing");
+        t.wait_for_text("1/14 Resonance and the wing");
     }
     t.send(b"q");
     let (code, _) = t.wait_exit();
@@ -1022,10 +1022,10 @@ impl Tutor {
 #[test]
 fn term_dumb_opens_the_line_mode() {
     let mut t = Tutor::start(80, 24, &[], &[("TERM", "dumb")]);
-    t.wait_for_output("Lesson 1 of 12: Resonance and the wing");
+    t.wait_for_output("Lesson 1 of 14: Resonance and the wing");
     t.wait_for_output("\n> ");
     t.send(b"next\n");
-    t.wait_for_output("Lesson 2 of 12: Modelling");
+    t.wait_for_output("Lesson 2 of 14: Modelling");
     t.send(b"set b 5400\n");
     t.wait_for_output("damping case: underdamped → critically damped");
     t.send(b"quit\n");
@@ -1077,8 +1077,8 @@ fn a_hangup_in_the_line_mode_saves_the_round_it_interrupts() {
 /// clears it; w starts a sweep (the footer follows its ω) and w stops it.
 #[test]
 fn g_keeps_a_ghost_capital_g_clears_it_and_w_sweeps() {
-    let mut t = Tutor::start(80, 24, &["--lesson", "6"], &[]);
-    t.wait_for_text("6/12 The resonant frequency");
+    let mut t = Tutor::start(80, 24, &["--lesson", "7"], &[]);
+    t.wait_for_text("7/14 The resonant frequency");
     t.send(b"g");
     t.wait_for_text("ghost: the same values");
     t.send(b"jjl");
@@ -1103,10 +1103,10 @@ fn g_keeps_a_ghost_capital_g_clears_it_and_w_sweeps() {
 /// terminal given back on the way out.
 #[test]
 fn a_question_in_parts_is_answered_part_by_part_in_a_terminal() {
-    // Seed 9 opens on a trial-function question in parts.
-    let mut t = Tutor::start(100, 36, &["practice", "--seed", "9", "--no-save"], &[]);
+    // Seed 13 opens on a trial-function question in parts.
+    let mut t = Tutor::start(100, 36, &["practice", "--seed", "13", "--no-save"], &[]);
     t.wait_for_text("(a) Find the complementary function. [2]");
-    t.send(b"e^(-0.75t)(A cos(14.98t) + B sin(14.98t))\r");
+    t.send(b"e^(-1.2t)(A cos(19.964t) + B sin(19.964t))\r");
     t.wait_for_text("M1 A1 · 2/2");
     // Enter chose (b); Tab (c), Shift+Tab back to (b).
     t.wait_for_text("▶ (b)");
@@ -1115,9 +1115,9 @@ fn a_question_in_parts_is_answered_part_by_part_in_a_terminal() {
     t.send(b"\x1b[Z");
     t.wait_for_text("▶ (b)");
     t.send(b"\x14");
-    t.wait_for_text("Hint 1: With x = C cos(8t) + D sin(8t)");
+    t.wait_for_text("Hint 1: With x = C cos(7t) + D sin(7t)");
     t.send(b"\x1b");
-    t.wait_for_text("1/12 Resonance and the wing");
+    t.wait_for_text("1/14 Resonance and the wing");
     t.send(b"q");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
@@ -1129,7 +1129,7 @@ fn a_question_in_parts_is_answered_part_by_part_in_a_terminal() {
 /// freeze the screen).
 #[test]
 fn ctrl_t_and_ctrl_s_give_a_single_question_s_hint_and_solution_in_a_terminal() {
-    // Seed 5 opens on questions that take one number.
+    // Seed 5 opens on a single question.
     let mut t = Tutor::start(100, 36, &["practice", "--seed", "5", "--no-save"], &[]);
     t.wait_for_text("Question 1");
     t.wait_for_text("Ctrl-T hint");
@@ -1138,7 +1138,7 @@ fn ctrl_t_and_ctrl_s_give_a_single_question_s_hint_and_solution_in_a_terminal() 
     t.send(b"\x13");
     t.wait_for_text("Worked solution");
     t.send(b"\x1b");
-    t.wait_for_text("1/12 Resonance and the wing");
+    t.wait_for_text("1/14 Resonance and the wing");
     t.send(b"q");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
@@ -1169,13 +1169,13 @@ fn hung_up(t: &mut Tutor, mode: &str) -> serde_json::Value {
 fn a_hangup_on_a_lesson_or_in_the_value_box_saves_the_place_and_exits_129() {
     let mut t = started(&[]);
     t.send(b"3");
-    t.wait_for_text("3/12 ");
+    t.wait_for_text("3/14 ");
     let file = hung_up(&mut t, "lessons");
     assert_eq!(file["last_lesson"], 3, "{file}");
 
     // In the value box, with a value typed and not entered: the setup on screen is kept.
-    let mut t = Tutor::start(80, 24, &["--lesson", "6"], &[]);
-    t.wait_for_text("6/12 The resonant frequency");
+    let mut t = Tutor::start(80, 24, &["--lesson", "7"], &[]);
+    t.wait_for_text("7/14 The resonant frequency");
     t.send(b"jjl");
     t.wait_until("b = 1900", |s| {
         damping_row(s).is_some_and(|r| r.contains("1900 kg/s"))
@@ -1185,7 +1185,7 @@ fn a_hangup_on_a_lesson_or_in_the_value_box_saves_the_place_and_exits_129() {
         damping_row(s).is_some_and(|r| r.contains("= 25"))
     });
     let file = hung_up(&mut t, "the value box");
-    assert_eq!(file["last_lesson"], 6, "{file}");
+    assert_eq!(file["last_lesson"], 7, "{file}");
     assert_eq!(file["last_setup"]["damping"], 1900.0, "{file}");
 }
 
@@ -1268,7 +1268,7 @@ fn a_lock_held_at_quit_is_waited_for_with_a_message_then_the_session_is_kept_asi
     let mut t = started(&[]);
     let lock = hold_lock(&t.data);
     t.send(b"4");
-    t.wait_for_text("4/12 ");
+    t.wait_for_text("4/14 ");
     t.send(b"q");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);
@@ -1292,7 +1292,7 @@ fn a_lock_held_at_quit_is_waited_for_with_a_message_then_the_session_is_kept_asi
         "the recovery file stayed"
     );
     next.send(b"R");
-    next.wait_for_text("4/12 ");
+    next.wait_for_text("4/14 ");
     next.send(b"q");
     assert_eq!(next.wait_exit().0, 0);
 }
@@ -1426,7 +1426,7 @@ fn the_practice_answer_line_edits_with_arrows_and_ctrl_w_and_keeps_its_question(
         "an edit changed the question"
     );
     t.send(b"\x1b");
-    t.wait_for_text("1/12 Resonance and the wing");
+    t.wait_for_text("1/14 Resonance and the wing");
     t.send(b"q");
     let (code, _) = t.wait_exit();
     assert_eq!(code, 0);

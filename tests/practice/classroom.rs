@@ -551,7 +551,7 @@ fn check_parts(q: &Question, v: &[f64], g: &[&GiftQuestion], x: &XmlQuestion) {
             let (hi, lo) = (v[0].max(v[2]), v[0].min(v[2]));
             (vec![hi, lo], vec![hi.abs(), lo.abs()])
         }
-        _ if q.topic == Topic::Constants => {
+        _ if matches!(q.topic, Topic::Constants | Topic::TrialCoefficients) => {
             let floor = 0.1 * v[0].abs().max(v[1].abs());
             (v.to_vec(), v.iter().map(|c| c.abs().max(floor)).collect())
         }

@@ -8,6 +8,7 @@ mod fuzz_corpus;
 mod parser;
 mod progress;
 mod ranges;
+mod routes;
 mod session;
 mod slips;
 mod structured;

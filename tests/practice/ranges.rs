@@ -170,3 +170,124 @@ fn an_exam_round_takes_a_range_for_the_part() {
     let parts = result.marks[0].parts.as_ref().unwrap();
     assert_eq!(parts.parts[i].awarded, 2, "{}", parts.parts[i].feedback);
 }
+
+/// What a parameter-range question asks about: the quantity (`b`, `k` or `m`) and the
+/// property, read from its prompt.
+fn asked(q: &resonance::practice::Question) -> (&'static str, &'static str) {
+    let quantity = if q.prompt.contains("b (kg/s)") {
+        "b"
+    } else if q.prompt.contains("k (N/m)") {
+        "k"
+    } else {
+        assert!(q.prompt.contains("m (kg)"), "{}", q.prompt);
+        "m"
+    };
+    let property = if q.prompt.contains("resonant peak") {
+        "peak"
+    } else if q.prompt.contains("never passes") {
+        "never passes"
+    } else {
+        assert!(q.prompt.contains("oscillates"), "{}", q.prompt);
+        "oscillates"
+    };
+    (quantity, property)
+}
+
+/// Whether the wing (m, b, k) has `property`: it oscillates when m r² + b r + k = 0 has
+/// complex roots; a release from rest never passes equilibrium when they are real; it has
+/// a resonant peak when its steady amplitude somewhere above ω = 0 exceeds A(0), looked
+/// for on a fine grid of ω.
+fn has(property: &str, m: f64, b: f64, k: f64) -> bool {
+    let complex = b * b - 4.0 * m * k < 0.0;
+    match property {
+        "oscillates" => complex,
+        "never passes" => !complex,
+        _ => {
+            let amp = |w: f64| 1.0 / ((k - m * w * w).powi(2) + (b * w).powi(2)).sqrt();
+            let w0 = (k / m).sqrt();
+            (1..4000).any(|i| amp(w0 * i as f64 / 2000.0) > amp(0.0) * (1.0 + 1e-9))
+        }
+    }
+}
+
+/// The boundary of `property` in the quantity asked about, the others the wing's: a
+/// bisection between a value on each side, and the side on which the property holds
+/// (true: below the boundary).
+fn boundary_by_search(q: &resonance::practice::Question) -> (f64, bool) {
+    let (quantity, property) = asked(q);
+    let p = &q.params;
+    let with = |x: f64| match quantity {
+        "b" => has(property, p.mass, x, p.stiffness),
+        "k" => has(property, p.mass, p.damping, x),
+        _ => has(property, x, p.damping, p.stiffness),
+    };
+    let here = match quantity {
+        "b" => p.damping,
+        "k" => p.stiffness,
+        _ => p.mass,
+    };
+    let (mut lo, mut hi) = (here / 8.0, here * 8.0);
+    let below = with(lo);
+    assert_ne!(below, with(hi), "{property} changes between {lo} and {hi}");
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if with(mid) == below {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    (0.5 * (lo + hi), below)
+}
+
+/// A parameter-range question answered with the range it bounds, on the side the property
+/// holds (found by the search), is right; the other side is the named mistake; the
+/// boundary alone still counts; and an exam round takes the range.
+#[test]
+fn a_parameter_range_question_takes_the_range_and_names_the_wrong_side() {
+    use resonance::practice::{Verdict, question_on};
+    let mut seen = std::collections::BTreeSet::new();
+    for i in 0..120 {
+        let q = question_on(Topic::ParameterRange, &mut Rng::for_item(0xAB, i));
+        let (quantity, property) = asked(&q);
+        seen.insert((quantity, property));
+        let (x, below) = boundary_by_search(&q);
+        let x6 = format!("{x:.6}");
+        let (right, wrong) = if below {
+            (format!("{quantity} < {x6}"), format!("{quantity} > {x6}"))
+        } else {
+            (format!("{quantity} ≥ {x6}"), format!("{quantity} ≤ {x6}"))
+        };
+        for answer in [
+            right.clone(),
+            x6.clone(),
+            format!("{quantity} in [{x6}, ∞)"),
+        ]
+        .into_iter()
+        .filter(|a| !below || !a.contains("∞"))
+        {
+            let m = q.check(&answer).unwrap_or_else(|e| panic!("{answer}: {e}"));
+            assert_eq!(
+                m.verdict,
+                Verdict::Right,
+                "{answer}: {}\n{}",
+                m.feedback,
+                q.prompt
+            );
+        }
+        let m = q.check(&wrong).unwrap();
+        assert_eq!(m.verdict, Verdict::Wrong, "{wrong}: {}", m.feedback);
+        assert_eq!(
+            m.misconception.map(|mc| mc.id()),
+            Some("range_reversed"),
+            "{wrong}: {}",
+            m.feedback
+        );
+        let now = Instant::now();
+        let mut round = ExamRound::from_questions(1, vec![q.clone()], None, now).unwrap();
+        round.answer(&right, now).expect("a range is an answer");
+        assert!(round.finish(now).marks[0].correct, "{right}");
+    }
+    // Every quantity and every property came up.
+    assert_eq!(seen.len(), 9, "{seen:?}");
+}

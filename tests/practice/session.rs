@@ -43,6 +43,15 @@ fn wrong_answer(q: &Question) -> String {
     }
 }
 
+/// A session on the first seed from `seed` whose first two items are single questions
+/// (the tests below answer one question, then move to the next).
+fn single_session(seed: u64) -> PracticeSession {
+    (seed..)
+        .find(|&s| items(s, 2).iter().all(|i| matches!(i, Item::Single(_))))
+        .map(PracticeSession::new)
+        .unwrap()
+}
+
 #[test]
 fn the_session_asks_the_same_questions_as_the_json_set() {
     let set = items(77, 12);
@@ -66,7 +75,7 @@ fn the_session_asks_the_same_questions_as_the_json_set() {
 
 #[test]
 fn right_first_time_is_counted_once() {
-    let mut s = PracticeSession::new(1);
+    let mut s = single_session(1);
     let topic = s.current().topic;
     let answer = right_answer(s.current());
     match s.submit(&answer) {
@@ -99,7 +108,7 @@ fn right_first_time_is_counted_once() {
 
 #[test]
 fn a_wrong_answer_then_a_right_one_is_not_right_first_time() {
-    let mut s = PracticeSession::new(2);
+    let mut s = single_session(2);
     s.set_question(question_at(2, 0));
     let topic = s.current().topic;
     assert_eq!(s.solution(), None);
@@ -127,7 +136,7 @@ fn a_wrong_answer_then_a_right_one_is_not_right_first_time() {
 
 #[test]
 fn unreadable_input_is_not_an_attempt() {
-    let mut s = PracticeSession::new(3);
+    let mut s = single_session(3);
     s.set_question(question_at(3, 0));
     let topic = s.current().topic;
     match s.submit("banana") {
@@ -151,7 +160,7 @@ fn unreadable_input_is_not_an_attempt() {
 
 #[test]
 fn hints_come_in_order_are_counted_and_run_out() {
-    let mut s = PracticeSession::new(4);
+    let mut s = single_session(4);
     let hints = s.current().hints.clone();
     assert!((1..=3).contains(&hints.len()));
     for (i, h) in hints.iter().enumerate() {
@@ -191,7 +200,7 @@ fn hints_carry_the_question_numbers() {
 
 #[test]
 fn giving_up_shows_the_solution_and_counts_an_attempt() {
-    let mut s = PracticeSession::new(5);
+    let mut s = single_session(5);
     let topic = s.current().topic;
     let solution = s.current().solution.clone();
     assert_eq!(s.reveal(), solution);
@@ -208,7 +217,7 @@ fn giving_up_shows_the_solution_and_counts_an_attempt() {
 
 #[test]
 fn unsaved_records_are_handed_over_once() {
-    let mut s = PracticeSession::new(6);
+    let mut s = single_session(6);
     let right = right_answer(s.current());
     s.submit(&right);
     let first = s.take_unsaved();
@@ -238,7 +247,7 @@ fn the_weakest_topic_is_suggested_and_practised() {
         hints_used: 2,
         ..Default::default()
     };
-    let mut s = PracticeSession::new(7);
+    let mut s = single_session(7);
     assert_eq!(s.suggestion(&history), Topic::Phase);
     assert_eq!(s.next_on(Topic::Phase).topic, Topic::Phase);
     // An untried topic counts as half known, below a topic mostly right.
@@ -359,7 +368,7 @@ fn an_exam_round_never_asks_two_of_one_topic_in_a_row() {
 
 #[test]
 fn right_after_a_hint_is_right_but_not_right_first_time() {
-    let mut s = PracticeSession::new(5);
+    let mut s = single_session(5);
     s.hint();
     let q = s.current().clone();
     assert!(matches!(

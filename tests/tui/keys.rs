@@ -240,12 +240,13 @@ fn lesson_navigation_keys() {
         press(&mut a, KeyCode::Char(key));
         assert_eq!(a.lesson, lesson, "key {key}");
     }
-    // 0 is lesson 10; the last two are reached with n.
+    // 0 is lesson 10; the last four are reached with n (or the contents).
+    for _ in 0..4 {
+        press(&mut a, KeyCode::Char('n'));
+    }
+    assert_eq!(a.lesson, 13);
     press(&mut a, KeyCode::Char('n'));
-    press(&mut a, KeyCode::Char('n'));
-    assert_eq!(a.lesson, 11);
-    press(&mut a, KeyCode::Char('n'));
-    assert_eq!(a.lesson, 11, "no lesson after the last");
+    assert_eq!(a.lesson, 13, "no lesson after the last");
 }
 
 #[test]
@@ -350,14 +351,14 @@ fn scroll_and_figure_keys() {
         press(&mut a, KeyCode::Char(']'));
     }
     assert!(a.scroll < 100, "scrolling stops at the end of the text");
-    press(&mut a, KeyCode::Char('6'));
+    press(&mut a, KeyCode::Char('7'));
     let first = a.current_figure();
     let mut seen = vec![first];
     for _ in 0..2 {
         press(&mut a, KeyCode::Char('f'));
         assert!(
             !seen.contains(&a.current_figure()),
-            "lesson 6 has three figures"
+            "lesson 7 has three figures"
         );
         seen.push(a.current_figure());
     }
@@ -686,12 +687,12 @@ fn a_status_message_goes_once_it_is_no_longer_true() {
 #[test]
 fn the_place_in_the_text_matches_the_lines_shown_after_the_text_shrinks() {
     let mut a = app();
-    chars(&mut a, "6");
+    chars(&mut a, "7");
     update(&mut a, resonance::tui::Action::Resize(80, 24));
     press(&mut a, KeyCode::End);
     let long = resonance::tui::view::max_scroll(&a);
     assert_eq!(a.scroll, long);
-    // b = 0: lesson 6 loses its peak paragraphs and its Q.
+    // b = 0: lesson 7 loses its peak paragraphs and its Q.
     chars(&mut a, "jj");
     press(&mut a, KeyCode::Enter);
     chars(&mut a, "0");
@@ -759,7 +760,7 @@ fn the_key_list_fits_80x24() {
         "the box closes on screen:\n{shown}"
     );
     // Every key the lesson screen answers to is named in it.
-    for key in ["c", "x", "R", "f", "z", "g", "w", "y", "t", "r", "s"] {
+    for key in ["c", "x", "R", "f", "z", "e", "g", "w", "y", "t", "r", "s"] {
         assert!(
             resonance::tui::input::KEYS
                 .iter()
@@ -804,5 +805,5 @@ fn the_readme_names_every_key() {
     }
     // Examples are written for the installed command, with one line on Cargo.
     assert_eq!(readme.matches("cargo run --release --").count(), 2);
-    assert!(readme.contains("resonance lesson 6 --print"));
+    assert!(readme.contains("resonance lesson 7 --print"));
 }

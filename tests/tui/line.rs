@@ -38,7 +38,7 @@ impl<R: BufRead> Source for Script<R> {
 }
 
 /// The tutor on lesson `lesson` (0-based) with Airplane W, its Practice session of seed
-/// 19 kept in memory (nothing is written) and opening on that seed's first single
+/// 141 kept in memory (nothing is written) and opening on that seed's first single
 /// question (a roots question), on a clock standing still at 9:00 on 1 March 2026.
 fn app(lesson: usize, look: Look) -> App {
     let mut app = App::new(
@@ -47,7 +47,7 @@ fn app(lesson: usize, look: Look) -> App {
         lesson,
         look,
     );
-    app.open_practice(19, true);
+    app.open_practice(141, true);
     app.mode = Mode::Normal;
     let t0 = chrono::Utc
         .with_ymd_and_hms(2026, 3, 1, 9, 0, 0)
@@ -56,7 +56,7 @@ fn app(lesson: usize, look: Look) -> App {
     let p = app.practice.as_mut().unwrap();
     p.clock = Clock::fixed(t0);
     p.session
-        .set_question(resonance::practice::question_at(19, 0));
+        .set_question(resonance::practice::question_at(141, 0));
     p.reset_boxes();
     app
 }
@@ -69,6 +69,24 @@ fn transcript(app: App, script: &str) -> String {
     };
     line::converse(&mut session, &mut source, true);
     String::from_utf8(session.out().clone()).unwrap()
+}
+
+/// The right answer to a question whose answer is a boundary, typed as the range it
+/// bounds (`k > 160000`); `next` for any other.
+fn as_range(item: &Item) -> String {
+    use resonance::practice::RangeEnds;
+    match item
+        .as_single()
+        .and_then(|q| q.range.clone().map(|r| (q, r)))
+    {
+        Some((q, r)) => format!(
+            "{} {} {}",
+            r.name,
+            if r.ends == RangeEnds::Above { ">" } else { "<" },
+            crate::practice::answer_text(q)
+        ),
+        None => "next".to_string(),
+    }
 }
 
 /// The right answer to each item (a question in parts: its first part's).
@@ -145,14 +163,14 @@ fn transcripts() -> &'static [(String, String)] {
         all.push((
             "line_checkpoint_wrong_then_right".into(),
             transcript(
-                app(5, Look::default()),
+                app(6, Look::default()),
                 "checkpoint\na\nundo\nchekpoint\ncheckpoint\nanswer b\nnext\n",
             ),
         ));
         all.push((
             "line_checkpoint_number".into(),
             transcript(
-                app(6, Look::default()),
+                app(7, Look::default()),
                 "c\nanswer about 5000\nanswer 2*sqrt(900*8100)\n",
             ),
         ));
@@ -209,10 +227,12 @@ fn transcripts() -> &'static [(String, String)] {
             transcript(
                 app(0, Look::default()),
                 &format!(
-                    "exam 3 10\n{}\nnext\n(c) {}\npart a\nhint\n{}\n(e) 12345\nread\n@wait 10:00\nsolution 3\n",
+                    "exam 3 10\n{}\n{}\n(c) {}\npart a\nhint\n{}\n(z) 1\n({}) 12345\nread\n@wait 10:00\nsolution 3\n",
                     answers_of(&items)[0],
+                    as_range(&items[1]),
                     s3.parts[2].key_typed(),
                     s3.parts[0].key_typed(),
+                    s3.parts.last().unwrap().label,
                 ),
             ),
         ));
@@ -224,9 +244,9 @@ fn transcripts() -> &'static [(String, String)] {
             ),
         ));
         all.push((
-            "line_ascii_lesson06".into(),
+            "line_ascii_lesson07".into(),
             transcript(
-                app(5, Look {
+                app(6, Look {
                     ascii: true,
                     no_color: false,
                 }),
@@ -283,7 +303,7 @@ fn no_transcript_holds_an_escape_a_drawing_character_or_a_line_over_80_columns()
     }
     let ascii = &all
         .iter()
-        .find(|(n, _)| n == "line_ascii_lesson06")
+        .find(|(n, _)| n == "line_ascii_lesson07")
         .unwrap()
         .1;
     assert!(ascii.is_ascii(), "{ascii}");
@@ -383,19 +403,31 @@ fn a_question_in_parts_announces_each_part_and_marks_each_in_the_line_mode() {
 
     let x = transcript_named("line_exam_parts");
     let marked = &x[x.find("Exam round marked").unwrap()..];
-    for (label, marks) in [
-        ('a', "2/2"),
-        ('b', "0/3"),
-        ('c', "1/1"),
-        ('d', "0/1"),
-        ('e', "0/2"),
-    ] {
+    let items = exam_items(3, 10);
+    let s3 = items[2].as_structured().unwrap();
+    // (a) and (c) answered with their keys, the last part wrong, the others blank.
+    let last = s3.parts.len() - 1;
+    for (i, part) in s3.parts.iter().enumerate() {
+        let m = part.marks();
+        let got = if i == 0 || i == 2 { m } else { 0 };
+        let line = format!("Part ({}) [{m} mark", part.label);
+        let at = marked
+            .find(&line)
+            .unwrap_or_else(|| panic!("{line}:\n{marked}"));
+        let given = if i == last {
+            "you gave 12345"
+        } else if got == 0 {
+            "no answer"
+        } else {
+            "you gave"
+        };
         assert!(
-            marked.contains(&format!("Part ({label}) ["))
-                && marked.contains(&format!("]: {marks}, ")),
-            "({label}) {marks}:\n{marked}"
+            marked[at..].contains(&format!("]: {got}/{m}, {given}")),
+            "({}) {got}/{m}:\n{marked}",
+            part.label
         );
     }
+    assert!(x.contains("This question has no part (z)"), "{x}");
     assert!(
         after(x, "hint").starts_with("Note: no hints in an exam round"),
         "{x}"

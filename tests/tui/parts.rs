@@ -379,7 +379,8 @@ fn moving_between_questions_keeps_each_box_s_text_and_finishing_marks_it() {
 }
 
 /// A part handed in with Enter and then edited is marked as the box now stands; a box
-/// emptied keeps the answer handed in, as the round's screen says.
+/// emptied, or edited into text that cannot be read, keeps the answer handed in, as the
+/// round's screen says.
 #[test]
 fn an_answer_edited_after_enter_is_marked_as_it_stands_and_an_emptied_box_keeps_it() {
     let (mut a, qs) = in_round(15);
@@ -404,12 +405,24 @@ fn an_answer_edited_after_enter_is_marked_as_it_stands_and_an_emptied_box_keeps_
         "{}",
         screen(&a)
     );
+    // (c) handed in, then edited into text that cannot be read: the answer stands.
+    tab(&mut a);
+    typed(&mut a, &qs[0].parts[2].key_typed());
+    enter(&mut a);
+    key(&mut a, KeyCode::BackTab, KeyModifiers::SHIFT);
+    assert_eq!(focus(&a), 2);
+    typed(&mut a, " + e^(");
     // Abandoned: Esc, y.
     key(&mut a, KeyCode::Esc, KeyModifiers::NONE);
     key(&mut a, KeyCode::Char('y'), KeyModifiers::NONE);
     let parts = sheet_parts(&a, 0);
     assert_eq!(parts[0].1, qs[0].parts[0].marks(), "{parts:?}");
     assert_eq!(parts[1].0.as_deref(), Some("999"), "{parts:?}");
+    assert_eq!(
+        parts[2].0.as_deref(),
+        Some(qs[0].parts[2].key_typed().as_str()),
+        "{parts:?}"
+    );
 }
 
 /// The tutor stopped in the middle of a round (a quit, or a hangup, which saves the

@@ -17,13 +17,14 @@ fn app() -> App {
         0,
         Look::default(),
     );
-    // A fixed seed and no file: the same questions every run, nothing written. Seed 19's
-    // single questions open on a roots question (set here in place of its set's first
-    // item), and its exam round of short questions asks for numbers and words.
-    app.open_practice(19, true);
+    // A fixed seed and no file: the same questions every run, nothing written. Seed 141's
+    // set and its single questions both open on a roots question (set here all the same,
+    // so that the tests below keep to a single question), and its exam round of short
+    // questions asks for numbers and words.
+    app.open_practice(141, true);
     let p = app.practice.as_mut().unwrap();
     p.session
-        .set_question(resonance::practice::question_at(19, 0));
+        .set_question(resonance::practice::question_at(141, 0));
     p.reset_boxes();
     app
 }
@@ -117,7 +118,10 @@ fn x_opens_practice_from_a_lesson_and_esc_returns() {
 fn a_question_its_hint_a_wrong_answer_and_the_worked_solution() {
     let mut a = app();
     let first = screen(&a);
-    assert!(first.contains("seed 19"), "the seed is on screen:\n{first}");
+    assert!(
+        first.contains("seed 141"),
+        "the seed is on screen:\n{first}"
+    );
     snap!("practice_question", first);
 
     key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
@@ -172,7 +176,7 @@ fn ctrl_l_opens_the_lesson_behind_the_question_with_its_numbers() {
         a.current_lesson()
             .unwrap()
             .file
-            .contains("07-complementary")
+            .contains("08-complementary")
     );
 }
 
@@ -185,7 +189,7 @@ fn ctrl_l_finds_the_lesson_by_its_id_and_says_so_when_there_is_none() {
         l.file = format!("mine/{i}.toml");
     }
     let mut a = App::new(renamed, Params::airplane_w(), 0, Look::default());
-    a.open_practice(7, true);
+    a.open_practice(141, true);
     let topic = a.practice.as_ref().unwrap().session.current().topic;
     key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
     assert_eq!(a.current_lesson().unwrap().id, topic.lesson_id());
@@ -198,7 +202,7 @@ fn ctrl_l_finds_the_lesson_by_its_id_and_says_so_when_there_is_none() {
     .unwrap();
     assert_eq!(own.id, "wing");
     let mut a = App::new(vec![own], Params::airplane_w(), 0, Look::default());
-    a.open_practice(7, true);
+    a.open_practice(141, true);
     let q = a.practice.as_ref().unwrap().session.current().clone();
     key(&mut a, KeyCode::Char('l'), KeyModifiers::CONTROL);
     assert_eq!(a.mode, Mode::Normal);
@@ -299,7 +303,7 @@ fn the_ascii_look_reaches_every_part_of_the_practice_screen() {
             no_color: true,
         },
     );
-    a.open_practice(19, true);
+    a.open_practice(141, true);
     key(&mut a, KeyCode::Tab, KeyModifiers::NONE);
     key(&mut a, KeyCode::BackTab, KeyModifiers::NONE);
     let ascii = |a: &App| {
@@ -919,7 +923,7 @@ fn a_named_misconception_points_to_its_lesson() {
     key(&mut a, KeyCode::Enter, KeyModifiers::NONE);
     let s = screen(&a);
     assert!(s.contains("Read as 3 s⁻¹. Not right."), "{s}");
-    assert!(s.contains("lesson 6"), "{s}");
+    assert!(s.contains("lesson 7"), "{s}");
     snap!("practice_misconception", s);
 }
 
@@ -952,8 +956,9 @@ fn an_expression_answer_is_echoed_as_read() {
 }
 
 /// New kinds of question on the Practice screen: a question that designs the damper, one
-/// on the logarithmic decrement, a general solution to type as an expression in t, and a
-/// sine drive; each asked, then with its worked solution revealed.
+/// on the logarithmic decrement, a general solution to type as an expression in t, a
+/// sine drive, the trial function's C and D, and Euler's method; each asked, then with
+/// its worked solution revealed.
 #[test]
 fn new_question_kinds_on_the_practice_screen() {
     use resonance::practice::Topic;
@@ -962,6 +967,8 @@ fn new_question_kinds_on_the_practice_screen() {
         (Topic::LogDecrement, "practice_log_decrement"),
         (Topic::GeneralSolution, "practice_general_solution"),
         (Topic::SineDrive, "practice_sine_drive"),
+        (Topic::TrialCoefficients, "practice_trial_coefficients"),
+        (Topic::EulerStep, "practice_euler_step"),
     ] {
         let mut a = app();
         // A different wing for each: move along the sequence first.
@@ -1094,7 +1101,7 @@ fn a_failure_to_save_is_shown_where_the_student_looks_in_every_mode() {
         Look::default(),
     );
     a.practice = Some(Box::new(resonance::tui::practice::Practice::new(
-        19, store, warnings,
+        141, store, warnings,
     )));
     a.mode = Mode::Practice;
     update(&mut a, Action::Resize(80, 24));

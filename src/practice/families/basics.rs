@@ -364,6 +364,11 @@ pub(super) fn amplitude(s: &Sheet, v: usize) -> Parts {
             "The particular integral has the form A cos({}t − φ). Find A, in m.",
             s.w
         ),
+        // With no damper the free motion never dies away: ask for the forced part.
+        _ if a.params.damping == 0.0 => format!(
+            "With no damper the free motion never dies away; the forced part of the motion oscillates at ω = {} rad/s. Find the amplitude of these forced oscillations, in m.",
+            s.w
+        ),
         _ => format!(
             "After the transient has died away the wing oscillates at ω = {} rad/s. Find the amplitude of these forced oscillations, in m.",
             s.w

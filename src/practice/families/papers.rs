@@ -1722,6 +1722,10 @@ fn sine_drive(s: &Sheet, v: usize) -> Parts {
         1 => {
             let ask_text = match ask(v) {
                 0 => "Find the amplitude of the steady-state response, in m.",
+                // With no damper the free motion never dies away: ask for the forced part.
+                1 if a.params.damping == 0.0 => {
+                    "The free motion never dies away without a damper. How far (m) does the forced part of the motion, x_p, swing either side of equilibrium?"
+                }
                 1 => {
                     "After the transient has died away, how far (m) does the wing swing either side of equilibrium?"
                 }

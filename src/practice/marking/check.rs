@@ -156,7 +156,7 @@ impl Question {
             };
             return Ok(mark(Verdict::Close, None, format!("{echo} {note}")));
         }
-        if let (AnswerKind::Angle, Given::Numbers(x)) = (self.topic.kind(), given)
+        if let (AnswerKind::Angle, Given::Numbers(x)) = (self.kind(), given)
             && !shaped.units_typed
             && x.first().is_some_and(|&x| x > PI * (1.0 + TOLERANCE))
         {
@@ -212,7 +212,7 @@ impl Question {
         let (Answer::Numbers(e), Given::Numbers(x)) = (&self.answer, &shaped.given) else {
             return false;
         };
-        if e.len() != x.len() || self.topic.kind() == AnswerKind::Roots {
+        if e.len() != x.len() || self.kind() == AnswerKind::Roots {
             return false;
         }
         let mut coarse = false;
@@ -574,7 +574,7 @@ impl Question {
             None if want == UnitKind::Angle => format!("{} rad", number(v.value)),
             None if assumed
                 && !want.default_unit().is_empty()
-                && self.topic.kind() != AnswerKind::Roots =>
+                && self.kind() != AnswerKind::Roots =>
             {
                 format!("{} {}", number(v.value), want.default_unit())
             }
@@ -619,9 +619,9 @@ impl Question {
                 })
             }
             (Answer::Numbers(e), Given::Numbers(x)) if e.len() == x.len() => {
-                // On the scale of the question's own constants, so that a trap of zeros
+                // On the scale of the question's own constants (or a trial's coefficients), so that a trap of zeros
                 // (x(0) = x'(0) = 0 fitted to x_c alone) is not near every small answer.
-                let floor = if self.topic == Topic::Constants {
+                let floor = if matches!(self.topic, Topic::Constants | Topic::TrialCoefficients) {
                     let own = match &self.answer {
                         Answer::Numbers(a) if a.len() == e.len() => a,
                         _ => e,

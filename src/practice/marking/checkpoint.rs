@@ -28,7 +28,8 @@ pub fn topic(idea: Idea) -> Option<Topic> {
         Idea::PowerInPhase => Topic::AveragePower,
         Idea::SuperpositionBreaks => Topic::GeneralSolution,
         Idea::ConstantsFromStart => Topic::IvpSolution,
-        Idea::NotDividedByM | Idea::StifferSlower => Topic::NaturalFrequency,
+        Idea::StifferSlower => Topic::NaturalFrequency,
+        Idea::EulerKeepsEnergy => Topic::EulerStep,
     })
 }
 

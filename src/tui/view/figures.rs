@@ -71,7 +71,8 @@ pub fn min_rows(fig: Figure) -> u16 {
         | Figure::Wings
         | Figure::Energy
         | Figure::Power
-        | Figure::Bode => 8,
+        | Figure::Bode
+        | Figure::PhasePlane => 8,
     }
 }
 

@@ -1185,7 +1185,7 @@ fn so_far(given: &str, typed: &str) -> String {
         t if t == given => format!("Your answer so far: {given} (Enter replaces it)"),
         "" => format!("Your answer so far: {given} (an empty box keeps it)"),
         _ => format!(
-            "Your answer so far: {given}; what is typed now replaces it on Enter, or when the round ends"
+            "Your answer so far: {given}; what is typed now replaces it on Enter, or when the round ends if it can be read"
         ),
     }
 }

@@ -333,7 +333,8 @@ fn case_choices(q: &Question, right: Category) -> Vec<Choice> {
 
 /// The two values of a pair (c1, c2 or A, ω), each with its unit and tolerance.
 fn pair(q: &Question, v: &[f64]) -> Vec<Part> {
-    let floor = if q.topic == Topic::Constants {
+    // The tutor judges these pairs on the scale of the larger value, as the LMS must.
+    let floor = if matches!(q.topic, Topic::Constants | Topic::TrialCoefficients) {
         0.1 * v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
     } else {
         0.0
@@ -345,6 +346,7 @@ fn pair(q: &Question, v: &[f64]) -> Vec<Part> {
     let asks: [&str; 2] = match q.topic {
         Topic::SteadyState => ["the amplitude A", "the angular frequency ω"],
         Topic::Constants => ["c1", "c2"],
+        Topic::TrialCoefficients => ["C", "D"],
         _ => ["the first value", "the second value"],
     };
     v.iter()
