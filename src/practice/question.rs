@@ -907,7 +907,7 @@ impl Misconception {
             Misconception::RealRootsForComplex => Topic::Roots,
             Misconception::ConstantCount => Topic::GeneralSolution,
             Misconception::PiNotDifferentiated => Topic::IvpSolution,
-            Misconception::RangeReversed => Topic::CriticalDamping,
+            Misconception::RangeReversed => Topic::ParameterRange,
         }
     }
 }
