@@ -42,7 +42,7 @@ pub enum Idea {
 }
 
 /// Practice's misconception ids, in its order (a test holds them to Practice's list).
-pub const PRACTICE_IDS: [&str; 35] = [
+pub const PRACTICE_IDS: [&str; 36] = [
     "natural_for_resonant",
     "damped_for_resonant",
     "natural_for_damped",
@@ -78,6 +78,7 @@ pub const PRACTICE_IDS: [&str; 35] = [
     "real_roots_for_complex",
     "constant_count",
     "pi_not_differentiated",
+    "range_reversed",
 ];
 
 impl Idea {

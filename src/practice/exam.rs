@@ -166,8 +166,13 @@ impl std::fmt::Display for ExamRefusal {
 pub struct ExamRound {
     seed: u64,
     items: Vec<Item>,
-    /// One answer box a part (a single question has one).
+    /// One answer box a part (a single question has one): the answer handed in with
+    /// Enter.
     answers: Vec<Vec<Option<String>>>,
+    /// What each box holds now, where that is not its answer: text typed and not (yet)
+    /// handed in. When the round is marked, a box's text that is not blank is its
+    /// answer; a blank box keeps the answer handed in before.
+    drafts: Vec<Vec<Option<String>>>,
     position: usize,
     /// The chosen part of the current question.
     part: usize,
@@ -248,10 +253,11 @@ impl ExamRound {
     }
 
     fn with_items(seed: u64, items: Vec<Item>, limit: Option<Duration>, now: Instant) -> ExamRound {
-        let answers = items.iter().map(boxes).collect();
+        let answers: Vec<Vec<Option<String>>> = items.iter().map(boxes).collect();
         ExamRound {
             seed,
             items,
+            drafts: answers.clone(),
             answers,
             position: 0,
             part: 0,
@@ -352,7 +358,29 @@ impl ExamRound {
         self.answers.get(i)?.get(part)?.as_deref()
     }
 
-    /// Questions with every box answered.
+    /// What box `part` of question `i` holds: the text typed in it, else its answer.
+    pub fn box_text(&self, i: usize, part: usize) -> Option<&str> {
+        match self.drafts.get(i)?.get(part)? {
+            Some(d) => Some(d.as_str()),
+            None => self.part_answer(i, part),
+        }
+    }
+
+    /// Keeps `text`, typed in box `part` of the current question and not handed in, so
+    /// that it is there when the student comes back to the question and is marked as
+    /// it stands when the round ends (see [`ExamRound::end`]).
+    pub fn keep_typed(&mut self, part: usize, text: &str) {
+        if self.result.is_some() {
+            return;
+        }
+        let i = self.position.min(self.items.len() - 1);
+        let same = self.part_answer(i, part) == Some(text);
+        if let Some(slot) = self.drafts.get_mut(i).and_then(|d| d.get_mut(part)) {
+            *slot = (!same).then(|| text.to_string());
+        }
+    }
+
+    /// Questions with every box answered (handed in with Enter).
     pub fn answered(&self) -> usize {
         self.answers
             .iter()
@@ -422,17 +450,7 @@ impl ExamRound {
             self.finish(now);
             return Err(ExamRefusal::TimeUp);
         }
-        let readable = match self.current_item() {
-            Item::Structured(s) => s.readable(self.part, input),
-            Item::Single(q) => {
-                let form = match q.answer {
-                    Answer::Expression(_) => Form::Function,
-                    _ => Form::Values,
-                };
-                read(input, form).is_ok()
-            }
-        };
-        if !readable {
+        if !self.readable(self.position, self.part, input) {
             return Err(ExamRefusal::Unreadable(format!(
                 "not read as {}",
                 self.current().answer_shape()
@@ -442,7 +460,26 @@ impl ExamRound {
         if let Some(slot) = self.answers[i].get_mut(part) {
             *slot = Some(input.trim().to_string());
         }
+        if let Some(slot) = self.drafts[i].get_mut(part) {
+            *slot = None;
+        }
         Ok(())
+    }
+
+    /// Whether `input` can be read as an answer to box `part` of question `i` (as Enter
+    /// takes answers: no feedback on its form or units until the round is marked).
+    fn readable(&self, i: usize, part: usize, input: &str) -> bool {
+        match self.items.get(i) {
+            Some(Item::Structured(s)) => s.readable(part, input),
+            Some(Item::Single(q)) => {
+                let form = match q.answer {
+                    Answer::Expression(_) => Form::Function,
+                    _ => Form::Values,
+                };
+                read(input, form).is_ok() || q.given_range(input).is_some_and(|r| r.is_ok())
+            }
+            None => false,
+        }
     }
 
     /// After an answer is taken: the next box left empty, this question's later parts
@@ -474,17 +511,34 @@ impl ExamRound {
         self.end(now, None, Ended::Finished)
     }
 
-    /// Marks the round with `pending`, an answer typed and not yet submitted, taken as it
-    /// stands for the current question (or its chosen part) when not blank: at 0:00, or
-    /// when the student abandons the round.
+    /// Marks the round with every box as it stands: text typed in a box and not handed
+    /// in is its answer, in every question, not only the one on screen — unless the box
+    /// is blank, or its text could not be read and an answer was handed in before, which
+    /// then stands (as Enter would have refused the text and kept the answer). `pending`,
+    /// text typed and not kept with [`ExamRound::keep_typed`], is taken the same way for
+    /// the current question (or its chosen part). At 0:00, when the student finishes or
+    /// abandons the round, or when the tutor is stopped.
     pub fn end(&mut self, now: Instant, pending: Option<&str>, how: Ended) -> &ExamResult {
-        if self.result.is_none()
-            && let Some(text) = pending.map(str::trim).filter(|t| !t.is_empty())
-        {
-            let (i, part) = (self.position.min(self.answers.len() - 1), self.part);
-            if let Some(slot) = self.answers[i].get_mut(part) {
-                *slot = Some(text.to_string());
+        if self.result.is_none() {
+            if let Some(text) = pending {
+                self.keep_typed(self.part, text);
             }
+            let drafts = std::mem::take(&mut self.drafts);
+            for (i, row) in drafts.iter().enumerate() {
+                for (part, draft) in row.iter().enumerate() {
+                    let Some(text) = draft.as_deref().map(str::trim).filter(|t| !t.is_empty())
+                    else {
+                        continue;
+                    };
+                    let given = self.part_answer(i, part).is_some();
+                    if (!given || self.readable(i, part, text))
+                        && let Some(slot) = self.answers.get_mut(i).and_then(|a| a.get_mut(part))
+                    {
+                        *slot = Some(text.to_string());
+                    }
+                }
+            }
+            self.drafts = self.answers.iter().map(|a| vec![None; a.len()]).collect();
         }
         let result = match self.result.take() {
             Some(r) => r,

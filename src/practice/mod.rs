@@ -56,7 +56,8 @@ pub use marking::{
     StructuredMark, Verdict,
 };
 pub use question::{
-    AnswerKind, CLOSE_TOLERANCE, Drive, Misconception, Question, TOLERANCE, TOLERANCE_NOTE, Topic,
+    AnswerKind, CLOSE_TOLERANCE, Drive, Misconception, Question, RangeEnds, RangeKey, TOLERANCE,
+    TOLERANCE_NOTE, Topic,
 };
 pub use records::{ProgressError, ProgressStore, Records, Resume, TopicRecord, default_path};
 pub use rng::Rng;

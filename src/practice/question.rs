@@ -482,7 +482,9 @@ impl Topic {
             }
             Topic::EulerStep => "a number (m, m/s, or a percentage without the % sign), as asked",
             Topic::TimeOfEvent => "a number in s",
-            Topic::ParameterRange => "a number in the unit asked for (kg/s, N/m or kg)",
+            Topic::ParameterRange => {
+                "a number in the unit asked for (kg/s, N/m or kg), or the range it bounds (b < … or b > …)"
+            }
             Topic::InverseProblem => "a number in the unit asked for (kg/s, N/m or kg)",
             Topic::Bandwidth => "a number in s⁻¹ (rad/s)",
             Topic::EnergyDecayQ => "a number (Q), or b in kg/s where the question asks for it",
@@ -620,10 +622,13 @@ pub enum Misconception {
     ConstantCount,
     /// x'(0) used without differentiating the particular integral.
     PiNotDifferentiated,
+    /// A range on the wrong side of its boundary: b > 2√(mk) for the range of b in which
+    /// the wing oscillates.
+    RangeReversed,
 }
 
 impl Misconception {
-    pub const ALL: [Misconception; 35] = [
+    pub const ALL: [Misconception; 36] = [
         Misconception::NaturalForResonant,
         Misconception::DampedForResonant,
         Misconception::NaturalForDamped,
@@ -659,6 +664,7 @@ impl Misconception {
         Misconception::RealRootsForComplex,
         Misconception::ConstantCount,
         Misconception::PiNotDifferentiated,
+        Misconception::RangeReversed,
     ];
 
     /// The mistake in a few words, for the record and the mark sheet.
@@ -699,6 +705,7 @@ impl Misconception {
             Misconception::RealRootsForComplex => "real roots given for complex ones",
             Misconception::ConstantCount => "the wrong number of arbitrary constants",
             Misconception::PiNotDifferentiated => "the PI not differentiated for x'(0)",
+            Misconception::RangeReversed => "a range on the wrong side of its boundary",
         }
     }
 
@@ -740,6 +747,7 @@ impl Misconception {
             Misconception::RealRootsForComplex => "real_roots_for_complex",
             Misconception::ConstantCount => "constant_count",
             Misconception::PiNotDifferentiated => "pi_not_differentiated",
+            Misconception::RangeReversed => "range_reversed",
         }
     }
 
@@ -853,6 +861,9 @@ impl Misconception {
             Misconception::PiNotDifferentiated => {
                 "x'(0) is the derivative of the whole solution: differentiate the particular integral too, so x_c'(0) = x'(0) − x_p'(0)."
             }
+            Misconception::RangeReversed => {
+                "That range is on the wrong side of its boundary: the wing oscillates while the auxiliary equation's roots are complex, b² < 4mk, so for b below 2√(mk) (for k or m, above b²/(4m) or b²/(4k)); past it the motion no longer oscillates."
+            }
         }
     }
 
@@ -896,6 +907,7 @@ impl Misconception {
             Misconception::RealRootsForComplex => Topic::Roots,
             Misconception::ConstantCount => Topic::GeneralSolution,
             Misconception::PiNotDifferentiated => Topic::IvpSolution,
+            Misconception::RangeReversed => Topic::ParameterRange,
         }
     }
 }
@@ -958,6 +970,39 @@ pub struct Question {
     /// parts that asks for a complex number, or for two numbers on a topic of one.
     /// `None`: the topic's (see [`Question::kind`]).
     pub shape: Option<AnswerKind>,
+    /// Where the answer is a range of a quantity (or its boundary), the range: then it
+    /// may be typed as one (`0 ≤ b < 3600`, `b < 3600`, `[0, 3600)`), and marked by its
+    /// ends.
+    pub range: Option<RangeKey>,
+}
+
+/// The range of a quantity a question's answer describes: which quantity, what the
+/// answer's numbers are, and how its boundary is to be written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RangeKey {
+    /// The quantity, as the question names it: `b`, `k`, `m`.
+    pub name: &'static str,
+    pub ends: RangeEnds,
+    /// Whether the boundary (the end that is not 0) belongs to the range: not for
+    /// oscillating (at b = 2√(mk) the wing is critically damped), yes for never passing
+    /// through equilibrium.
+    pub boundary_included: bool,
+    /// Whether the mark scheme is strict about the boundary: then `b ≤ 3600` for
+    /// `b < 3600` is not right. Otherwise (as most schemes mark) either is right, and the
+    /// feedback says which is exact.
+    pub strict: bool,
+}
+
+/// What the numbers of a range's answer are.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RangeEnds {
+    /// Two numbers: the lower end, 0 (which belongs to the range: b ≥ 0), and the
+    /// boundary above it.
+    Between,
+    /// One number, the boundary, with the range below it (from 0): b < 3600.
+    Below,
+    /// One number, the boundary, with the range above it: k > 2025.
+    Above,
 }
 
 /// The lesson with id `id` as feedback names it ("lesson 6, The resonant frequency"),
@@ -1097,6 +1142,22 @@ impl Question {
     pub fn answer_form(&self) -> &'static str {
         if self.shape == Some(AnswerKind::Complex) {
             return "a complex number a + bi, e.g. 4.5 + 1.2i or 3 - 0.5i";
+        }
+        // A boundary may be typed as the range it bounds.
+        if self.range.is_some()
+            && let Answer::Numbers(v) = &self.answer
+            && v.len() == 1
+        {
+            return match self.units.first() {
+                Some(UnitKind::Damping) => {
+                    "a number in kg/s (or the range it bounds, b < … or b > …)"
+                }
+                Some(UnitKind::Stiffness) => {
+                    "a number in N/m (or the range it bounds, k < … or k > …)"
+                }
+                Some(UnitKind::Mass) => "a number in kg (or the range it bounds, m < … or m > …)",
+                _ => self.topic.answer_form(),
+            };
         }
         match &self.answer {
             Answer::Expression(e) if e.basis.is_empty() => {

@@ -7,6 +7,7 @@ mod forms;
 mod fuzz_corpus;
 mod parser;
 mod progress;
+mod ranges;
 mod routes;
 mod session;
 mod slips;

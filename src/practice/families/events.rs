@@ -12,7 +12,7 @@ use super::wing::Regime;
 use crate::format::num;
 use crate::model::{Analysis, Params};
 use crate::practice::answer::UnitKind;
-use crate::practice::question::{Misconception, Topic};
+use crate::practice::question::{Misconception, RangeEnds, RangeKey, Topic};
 use crate::practice::rng::Rng;
 use std::f64::consts::{LN_2, PI};
 
@@ -55,6 +55,29 @@ pub(super) fn units(topic: Topic, v: usize) -> Option<&'static [UnitKind]> {
 /// given) rather than k (with m given): half of them.
 fn reads_mass(v: usize) -> bool {
     (v / 324) % 2 == 1
+}
+
+/// The range a question's answer bounds, for a range of b, k or m: typed as a range
+/// (`b < 3600`, `k > 2025`) it is marked by its side of the boundary too. Oscillating
+/// and a resonant peak hold below a b and above a k or m; never passing through
+/// equilibrium on the other side, the boundary in it (critical damping never overshoots).
+pub(super) fn range(topic: Topic, v: usize) -> Option<RangeKey> {
+    if topic != Topic::ParameterRange {
+        return None;
+    }
+    let never_passes = form(v, forms(topic)) == 2;
+    let quantity = unknown(v);
+    let below = (quantity == 0) != never_passes;
+    Some(RangeKey {
+        name: ["b", "k", "m"][quantity],
+        ends: if below {
+            RangeEnds::Below
+        } else {
+            RangeEnds::Above
+        },
+        boundary_included: never_passes,
+        strict: false,
+    })
 }
 
 /// Starts of a released wing, m.

@@ -219,5 +219,9 @@ pub(super) fn build_bare(topic: Topic, params: &Params, variant: usize) -> Quest
         solution,
         traps,
         shape: None,
+        range: match Family::of(topic) {
+            Family::Events => events::range(topic, v),
+            _ => None,
+        },
     }
 }

@@ -103,13 +103,13 @@ fn footer_items(p: &Practice, record_hidden: bool) -> Vec<String> {
         if p.sheet.open {
             return v(&[
                 "↑↓ PgUp PgDn scroll",
-                "Shift+Tab or Esc mark sheet",
+                "Ctrl-S or Esc mark sheet",
                 "Enter practice",
             ]);
         }
         return v(&[
             "↑↓ choose",
-            "Shift+Tab worked solution",
+            "Ctrl-S worked solution",
             "Enter practice",
             "Esc lessons",
         ]);
@@ -471,10 +471,11 @@ fn structured(p: &Practice, s: &StructuredQuestion, theme: &Theme, cols: usize) 
                     }
                 }
             } else if let Some(given) = round.and_then(|e| e.part_answer(e.position(), i)) {
+                let typed = p.boxes.get(i).map(|b| b.text()).unwrap_or_default();
                 push_indented(
                     &mut body,
                     theme,
-                    &format!("Your answer so far: {given} (Enter replaces it)"),
+                    &so_far(given, &typed),
                     cols,
                     theme.dim(),
                     4,
@@ -685,7 +686,10 @@ fn question(p: &Practice, theme: &Theme, cols: usize) -> Content {
             push_wrapped(
                 &mut body,
                 theme,
-                &format!("Stuck? Tab gives a hint ({} left).", p.session.hints_left()),
+                &format!(
+                    "Stuck? Ctrl-T gives a hint ({} left).",
+                    p.session.hints_left()
+                ),
                 cols,
                 theme.dim(),
             );
@@ -730,13 +734,14 @@ fn exam(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content 
         theme.dim(),
     );
     if let Some(given) = round.answer_at(round.position()) {
-        push_wrapped(
-            &mut body,
-            theme,
-            &format!("Your answer so far: {given} (Enter replaces it)"),
-            cols,
-            theme.dim(),
-        );
+        // The line is emptied when an answer is handed in: empty, nothing replaces it.
+        let typed = p.input.text();
+        let typed = if typed.trim().is_empty() {
+            given.to_string()
+        } else {
+            typed
+        };
+        push_wrapped(&mut body, theme, &so_far(given, &typed), cols, theme.dim());
     }
     body.push(Line::from(""));
     let mut pinned = answer_lines(p, theme, cols, q.answer_form());
@@ -918,7 +923,7 @@ fn sheet(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -> Content
         &mut pinned,
         theme,
         &format!(
-            "Shift+Tab: the worked solution of question {}. Enter: back to practice.",
+            "Ctrl-S: the worked solution of question {}. Enter: back to practice.",
             selected + 1
         ),
         cols,
@@ -988,7 +993,7 @@ fn sheet_solution(p: &Practice, round: &ExamRound, theme: &Theme, cols: usize) -
             &mut pinned,
             theme,
             &format!(
-                "{}/{} marks. Shift+Tab or Esc: the mark sheet. Enter: back to practice.",
+                "{}/{} marks. Ctrl-S or Esc: the mark sheet. Enter: back to practice.",
                 m.awarded, m.marks
             ),
             cols,
@@ -1170,5 +1175,17 @@ fn record_room(p: &Practice, area: Rect, theme: &Theme) -> Room {
         page: cap(rows.saturating_sub(1).max(1)),
         max: cap(room),
         newest: 0,
+    }
+}
+
+/// The answer handed in for a box in a round, and what the box holding `typed` will
+/// give it when the round ends.
+fn so_far(given: &str, typed: &str) -> String {
+    match typed.trim() {
+        t if t == given => format!("Your answer so far: {given} (Enter replaces it)"),
+        "" => format!("Your answer so far: {given} (an empty box keeps it)"),
+        _ => format!(
+            "Your answer so far: {given}; what is typed now replaces it on Enter, or when the round ends if it can be read"
+        ),
     }
 }
