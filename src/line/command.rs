@@ -29,6 +29,9 @@ pub enum Command {
     Figure(String),
     /// The next, smaller step of Euler's method (the screen's `e`).
     Euler,
+    /// `euler t 3`: Euler's points checked at this time, as typed (the screen's `E`
+    /// goes through a few).
+    EulerCheck(String),
     Checkpoint,
     Undo,
     /// An answer to the checkpoint or the practice question, as typed.
@@ -142,7 +145,8 @@ pub const COMMANDS: &[Entry] = &[
         "",
         "eu",
         "the next, smaller step h of Euler's method, round to the largest again (the \
-         phase plane and the first-order system lesson follow it)",
+         phase plane and the first-order system lesson follow it); euler t 3 checks \
+         Euler's points at t = 3 s",
         Place::Lessons,
     ),
     entry(
@@ -464,7 +468,7 @@ pub fn parse(line: &str) -> Parsed {
             Some(name) => Parsed::Command(Command::Figure(name)),
             None => Parsed::Command(Command::Figures),
         },
-        "euler" | "eu" => alone(Command::Euler),
+        "euler" | "eu" => euler(rest),
         "checkpoint" | "c" => alone(Command::Checkpoint),
         "undo" | "u" => alone(Command::Undo),
         // `a` in lower case only: an answer may start with the constant A
@@ -541,6 +545,29 @@ fn set(rest: &str) -> Parsed {
         )),
         Some(param) => Parsed::Command(Command::Set(param, value.to_string())),
         None => Parsed::Wrong(not_a_param("set", p)),
+    }
+}
+
+/// `euler` alone, or `euler t 3` (`euler t = 3`) for the check time.
+fn euler(rest: &str) -> Parsed {
+    if rest.is_empty() {
+        return Parsed::Command(Command::Euler);
+    }
+    let (what, value) = rest.split_once(char::is_whitespace).unwrap_or((rest, ""));
+    let (what, value) = match what.split_once('=') {
+        Some((w, v)) => (w, format!("{v} {value}")),
+        None => (what, value.to_string()),
+    };
+    let value = value.trim().trim_start_matches('=').trim();
+    match what.to_lowercase().as_str() {
+        "t" if value.is_empty() => Parsed::Wrong(
+            "euler t needs the time to check Euler's points at, in seconds: euler t 3".into(),
+        ),
+        "t" => Parsed::Command(Command::EulerCheck(value.to_string())),
+        _ => Parsed::Wrong(format!(
+            "euler takes nothing, or t and a time: euler t 3 (not \"{}\")",
+            crate::text::sanitize(rest)
+        )),
     }
 }
 

@@ -667,6 +667,7 @@ impl<W: Write> Session<W> {
                     ladder.len()
                 ));
             }
+            C::EulerCheck(text) => self.euler_check(&text),
             C::Checkpoint => self.act(Action::OpenCheckpoint),
             C::Answer(text) => self.checkpoint_answer(&text),
             C::Undo => {
@@ -714,6 +715,50 @@ impl<W: Write> Session<W> {
                 param.unit()
             ));
         }
+    }
+
+    /// `euler t 3`: Euler's points checked at the time typed (read as a value is read:
+    /// 3, 2*pi, 1.5 s), or a clear word on why not, the check time kept.
+    fn euler_check(&mut self, text: &str) {
+        let typed = text.trim();
+        let bare = typed
+            .strip_suffix('s')
+            .filter(|n| n.trim_end().parse::<f64>().is_ok() || n.ends_with(' '))
+            .map_or(typed, str::trim_end);
+        let h = self.app.curves.euler(&self.app.analysis).h;
+        let latest = crate::model::system::latest_check(h);
+        let num = crate::format::num;
+        let why = match crate::tui::state::reading(bare) {
+            None => format!(
+                "could not read \"{}\" as a time in seconds: euler t 3",
+                crate::text::sanitize(typed)
+            ),
+            Some(t) if !(t.is_finite() && t > 0.0) => {
+                format!(
+                    "the check time is a time after the start, above 0 s, not {}",
+                    num(t)
+                )
+            }
+            Some(t) if t > latest * (1.0 + 1e-9) => format!(
+                "t = {} s is more than {} steps of h = {} s: at most {} s with this step",
+                num(t),
+                crate::model::system::MAX_STEPS,
+                num(h),
+                num(latest)
+            ),
+            Some(t) => {
+                return crate::tui::state::set_euler_check(
+                    &mut self.app,
+                    t,
+                    "euler t and a time for another.",
+                );
+            }
+        };
+        let run = self.app.curves.euler(&self.app.analysis);
+        self.say(&format!(
+            "Euler's check time stays t = {} s: {why}.",
+            num(run.t_check)
+        ));
     }
 
     /// An answer to the lesson's checkpoint (opened first if it is not open).
@@ -858,7 +903,8 @@ impl<W: Write> Session<W> {
             // A new wing, or a new Euler step: the values the lesson writes that moved.
             if self.app.lesson == before.lesson
                 && (self.app.analysis.params != before.analysis.params
-                    || self.app.curves.euler_step != before.curves.euler_step)
+                    || self.app.curves.euler_step != before.curves.euler_step
+                    || self.app.curves.euler_check != before.curves.euler_check)
             {
                 self.print_changes(before, true);
             }

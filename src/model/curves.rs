@@ -69,6 +69,9 @@ pub struct Curves {
     pub phase_end: f64,
     /// The step of the wing's Euler ladder chosen ([`Curves::with_euler_step`]).
     pub euler_step: usize,
+    /// The time Euler's points are checked at, as the student chose it
+    /// ([`Curves::with_euler_check`]); None: the tutor's [`super::system::check_time`].
+    pub euler_check: Option<f64>,
     /// The paths of the phase plane and Euler's run, worked out on first use (only the
     /// phase plane and the lesson on the system need them): [`Curves::phase_paths`],
     /// [`Curves::euler`].
@@ -310,6 +313,7 @@ impl Curves {
             relative_residual,
             phase_end,
             euler_step: super::system::DEFAULT_STEP,
+            euler_check: None,
             paths: OnceCell::new(),
             euler: OnceCell::new(),
             ledger: OnceCell::new(),
@@ -333,6 +337,21 @@ impl Curves {
         }
     }
 
+    /// These curves with Euler's points checked against the exact motion at `check`
+    /// (None: the tutor's check time).
+    pub fn with_euler_check(mut self, check: Option<f64>) -> Curves {
+        self.set_euler_check(check);
+        self
+    }
+
+    /// Euler's check time from now on (see [`Curves::with_euler_check`]).
+    pub fn set_euler_check(&mut self, check: Option<f64>) {
+        if check != self.euler_check {
+            self.euler_check = check;
+            self.euler = OnceCell::new();
+        }
+    }
+
     /// (X, X') and (x_c, x_c') over the phase plane's window, for the Analysis these
     /// curves were sampled from: the wing's path in the phase plane and the free motion
     /// its transient is.
@@ -342,8 +361,9 @@ impl Curves {
 
     /// Euler's method on the wing at the chosen step, over the phase plane's window.
     pub fn euler(&self, a: &Analysis) -> &super::system::EulerRun {
-        self.euler
-            .get_or_init(|| super::system::EulerRun::new(a, self.euler_step, self.phase_end))
+        self.euler.get_or_init(|| {
+            super::system::EulerRun::new(a, self.euler_step, self.phase_end, self.euler_check)
+        })
     }
 
     /// The energy account at `LEDGER_STEPS` + 1 times over the window of X(t), for the

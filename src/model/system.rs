@@ -168,6 +168,28 @@ pub fn check_time(a: &Analysis) -> f64 {
     one_two_five_nearest(time_scale(a))
 }
 
+/// The check times `E` in the tutor goes through, round from the tutor's own: ½, 1, 2
+/// and 4 times [`check_time`] (about half a period to four periods).
+pub fn check_times(a: &Analysis) -> [f64; 4] {
+    let t = check_time(a);
+    [0.5 * t, t, 2.0 * t, 4.0 * t]
+}
+
+/// The check time after `now` in [`check_times`]: the next larger, round to the smallest
+/// (a time of the student's own between two goes to the next above it).
+pub fn next_check_time(a: &Analysis, now: f64) -> f64 {
+    let times = check_times(a);
+    times
+        .into_iter()
+        .find(|&t| t > now * (1.0 + 1e-9))
+        .unwrap_or(times[0])
+}
+
+/// The latest check time a step h reaches within [`MAX_STEPS`] steps.
+pub fn latest_check(h: f64) -> f64 {
+    MAX_STEPS as f64 * h
+}
+
 /// The steps offered, largest first: 1, 2 and 5 times powers of ten from the largest
 /// that is at most a twentieth of the check time and at most 0.2/|λ| for the fastest
 /// eigenvalue (and 0.2/ω for the drive), down four more. Euler's error over a period is
@@ -214,7 +236,7 @@ pub fn euler(p: &Params, h: f64, steps: usize) -> Vec<(f64, f64, f64)> {
 }
 
 /// Euler's method on one wing with one step: its points, and the comparison with the
-/// exact motion at the check time.
+/// exact motion at the check time (the tutor's [`check_time`], or the student's).
 #[derive(Debug, Clone, PartialEq)]
 pub struct EulerRun {
     /// Which step of the ladder (0 is the largest).
@@ -222,7 +244,8 @@ pub struct EulerRun {
     pub h: f64,
     /// (t, x, v) from t = 0 by steps of h to the end of the window (or [`MAX_STEPS`]).
     pub points: Vec<(f64, f64, f64)>,
-    /// The time of the comparison, a whole number of steps.
+    /// The time of the comparison: the check time asked for, rounded to a whole number
+    /// of steps (at least one, at most [`MAX_STEPS`]).
     pub t_check: f64,
     pub steps_to_check: usize,
     /// Euler's (x, v) at the check time, and the exact (X, X').
@@ -231,10 +254,14 @@ pub struct EulerRun {
 }
 
 impl EulerRun {
-    /// Step `index` of the wing's ladder (clamped), run over the window [0, `t_end`].
-    pub fn new(a: &Analysis, index: usize, t_end: f64) -> EulerRun {
+    /// Step `index` of the wing's ladder (clamped), run over the window [0, `t_end`] and
+    /// compared with the exact motion at `check` (None, or a time that is not positive
+    /// and finite: the tutor's [`check_time`]).
+    pub fn new(a: &Analysis, index: usize, t_end: f64, check: Option<f64>) -> EulerRun {
         let index = index.min(LADDER - 1);
-        let t_check = check_time(a);
+        let t_check = check
+            .filter(|t| t.is_finite() && *t > 0.0)
+            .unwrap_or_else(|| check_time(a));
         let h = Some(ladder(a)[index])
             .filter(|h| h.is_finite() && *h > 0.0)
             .unwrap_or(t_check / 20.0);
@@ -397,7 +424,7 @@ mod tests {
         });
         let errors: Vec<f64> = (0..LADDER)
             .map(|i| {
-                let run = EulerRun::new(&a, i, 1.0);
+                let run = EulerRun::new(&a, i, 1.0, None);
                 (run.euler_at_check.0 - run.exact_at_check.0).abs()
             })
             .collect();

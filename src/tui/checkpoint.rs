@@ -234,7 +234,9 @@ impl Checkpoints {
         };
         let a2 = Analysis::new(&after);
         // With the student's Euler step, as the lesson text has it.
-        let c2 = Curves::new(&a2).with_euler_step(c.euler_step);
+        let c2 = Curves::new(&a2)
+            .with_euler_step(c.euler_step)
+            .with_euler_check(c.euler_check);
         let watched = cp
             .watch
             .iter()

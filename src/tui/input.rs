@@ -124,6 +124,7 @@ pub fn action_for(mode: &Mode, key: KeyEvent) -> Option<Action> {
             KeyCode::Char('w') => Some(Action::ToggleSweep),
             KeyCode::Char('W') => Some(Action::SweepRate),
             KeyCode::Char('e') => Some(Action::EulerStep),
+            KeyCode::Char('E') => Some(Action::EulerCheck),
             KeyCode::Char(c) => digit_lesson(c),
             _ => None,
         },
@@ -248,8 +249,8 @@ pub const KEYS: &[(&str, &str)] = &[
     ),
     ("[ ]  wheel", "scroll it a line (the wheel: 3)"),
     (
-        "f  z  e",
-        "next figure; z large, or the text back; e Euler's h",
+        "f  z  e  E",
+        "next figure; z large or text; e Euler's h, E check time",
     ),
     ("c", "checkpoint: predict, then see (or Enter on Try this)"),
     (

@@ -143,6 +143,9 @@ pub enum Action {
     SweepRate,
     /// The next, smaller step of Euler's method (`e`), round to the largest again.
     EulerStep,
+    /// The next time Euler's points are checked at (`E`): ½, 1, 2 and 4 times the
+    /// tutor's own, round again.
+    EulerCheck,
     /// Ctrl-Z with no job-control shell to continue the tutor: said, and nothing stops.
     CannotSuspend,
 }
@@ -391,7 +394,9 @@ impl App {
         }
         self.params = params;
         self.analysis = Analysis::new(&params);
-        self.curves = Curves::new(&self.analysis).with_euler_step(self.curves.euler_step);
+        self.curves = Curves::new(&self.analysis)
+            .with_euler_step(self.curves.euler_step)
+            .with_euler_check(self.curves.euler_check);
         if self.anim.t > self.curves.t_end {
             self.anim.t = 0.0;
         }
@@ -1147,6 +1152,14 @@ fn update_normal(app: &mut App, action: Action) {
                 ladder.len()
             ));
         }
+        Action::EulerCheck => {
+            let now = app
+                .curves
+                .euler_check
+                .unwrap_or_else(|| crate::model::system::check_time(&app.analysis));
+            let t = crate::model::system::next_check_time(&app.analysis, now);
+            set_euler_check(app, t, "E: next");
+        }
         Action::OpenPractice => {
             let seed = crate::practice::session::fresh_seed();
             app.open_practice(seed, false);
@@ -1396,6 +1409,25 @@ fn update_edit(app: &mut App, action: Action, mut line: LineEdit) {
         }
     }
     app.mode = Mode::Edit { line, error };
+}
+
+/// Euler's points checked at `t` from now on, and the status line saying where and how
+/// far off they are (`next` names how to go on).
+pub fn set_euler_check(app: &mut App, t: f64, next: &str) {
+    app.curves.set_euler_check(Some(t));
+    app.refresh_text();
+    let run = app.curves.euler(&app.analysis);
+    let error = run.percent_error(&app.analysis).map_or(String::new(), |e| {
+        format!(", an error of {}%", crate::format::num(e))
+    });
+    app.status = Some(format!(
+        "Euler checked at t = {} s ({} steps of h = {} s): x = {} m, exact {} m{error}; {next}",
+        crate::format::num(run.t_check),
+        run.steps_to_check,
+        crate::format::num(run.h),
+        crate::format::num(run.euler_at_check.0),
+        crate::format::num(run.exact_at_check.0),
+    ));
 }
 
 /// The value typed in the input box, read as Practice reads answers: a number (`3e3`),

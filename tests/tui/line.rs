@@ -381,29 +381,9 @@ fn euler_steps_h_down_and_says_the_error_against_an_integration() {
         after.contains("Euler's h = 0.01 s (3 of 5; euler again for the next)."),
         "{after}"
     );
-    let (m, k, b, f0, w) = (900.0_f64, 8100.0_f64, 1800.0_f64, 1800.0_f64, 7f64.sqrt());
-    let accel = |t: f64, x: f64, v: f64| (f0 * (w * t).cos() - b * v - k * x) / m;
-    // Euler with h = 0.01 s to the check time, t = 2 s.
-    let (h, n) = (0.01, 200);
-    let (mut x, mut v) = (0.0, 0.0);
-    for i in 0..n {
-        let t = f64::from(i) * h;
-        (x, v) = (x + h * v, v + h * accel(t, x, v));
-    }
-    // The exact motion by RK4 with a step a hundred times finer.
-    let (hh, mut y) = (1e-4, (0.0_f64, 0.0_f64));
-    for i in 0..20_000 {
-        let t = f64::from(i) * hh;
-        let f = |t: f64, (x, v): (f64, f64)| (v, accel(t, x, v));
-        let k1 = f(t, y);
-        let k2 = f(t + hh / 2.0, (y.0 + hh / 2.0 * k1.0, y.1 + hh / 2.0 * k1.1));
-        let k3 = f(t + hh / 2.0, (y.0 + hh / 2.0 * k2.0, y.1 + hh / 2.0 * k2.1));
-        let k4 = f(t + hh, (y.0 + hh * k3.0, y.1 + hh * k3.1));
-        y = (
-            y.0 + hh / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0),
-            y.1 + hh / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1),
-        );
-    }
+    // Euler with h = 0.01 s to the check time, t = 2 s, and RK4 for the exact value.
+    let x = euler_by_hand(0.01, 200);
+    let y = (rk4_airplane_w(2.0), 0.0);
     let said_x = new_value(after, "Euler's x: ");
     assert!((said_x - x).abs() <= 5e-4 * x.abs(), "{said_x} against {x}");
     let percent = 100.0 * (x - y.0).abs() / y.0.abs();
@@ -421,6 +401,106 @@ fn euler_steps_h_down_and_says_the_error_against_an_integration() {
         .and_then(|s| s.parse().ok())
         .unwrap();
     assert!((1.8..2.2).contains(&(before / said)), "{before} → {said}");
+}
+
+/// Airplane W's acceleration x'' = (F0·cos ωt − b·x' − k·x)/m, from rest at 0.
+fn airplane_w_accel(t: f64, x: f64, v: f64) -> f64 {
+    let (m, k, b, f0, w) = (900.0_f64, 8100.0_f64, 1800.0_f64, 1800.0_f64, 7f64.sqrt());
+    (f0 * (w * t).cos() - b * v - k * x) / m
+}
+
+/// Airplane W's x after n Euler steps of h from rest at 0, stepped here.
+fn euler_by_hand(h: f64, n: u32) -> f64 {
+    let (mut x, mut v) = (0.0, 0.0);
+    for i in 0..n {
+        let t = f64::from(i) * h;
+        (x, v) = (x + h * v, v + h * airplane_w_accel(t, x, v));
+    }
+    x
+}
+
+/// Airplane W's exact x at `t_end` by RK4 with a step of 10⁻⁴ s, far finer than Euler's.
+fn rk4_airplane_w(t_end: f64) -> f64 {
+    let hh = 1e-4;
+    let n = (t_end / hh).round() as u32;
+    let mut y = (0.0_f64, 0.0_f64);
+    let f = |t: f64, (x, v): (f64, f64)| (v, airplane_w_accel(t, x, v));
+    for i in 0..n {
+        let t = f64::from(i) * hh;
+        let k1 = f(t, y);
+        let k2 = f(t + hh / 2.0, (y.0 + hh / 2.0 * k1.0, y.1 + hh / 2.0 * k1.1));
+        let k3 = f(t + hh / 2.0, (y.0 + hh / 2.0 * k2.0, y.1 + hh / 2.0 * k2.1));
+        let k4 = f(t + hh, (y.0 + hh * k3.0, y.1 + hh * k3.1));
+        y = (
+            y.0 + hh / 6.0 * (k1.0 + 2.0 * k2.0 + 2.0 * k3.0 + k4.0),
+            y.1 + hh / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1),
+        );
+    }
+    y.0
+}
+
+/// `euler t 3` checks Euler's points at t = 3 s: the lesson's Euler x there and its
+/// percentage error are said as they change, each what Euler stepped here (150 steps
+/// of 0.02 s) and an RK4 integration give. A time that is not one is refused, saying
+/// why, and the check time stays; `euler` alone still takes the next step.
+#[test]
+fn euler_t_sets_the_check_time_and_says_the_error_against_an_integration() {
+    let at = resonance::lessons::builtin()
+        .unwrap()
+        .iter()
+        .position(|l| l.id == "first-order-system")
+        .unwrap();
+    let t = transcript(
+        app(at, Look::default()),
+        "euler t 3\neuler t 0\neuler t soon\neu t 2*pi s\neuler t 200\neuler x\n",
+    );
+    let after = t.split("> euler t 3").nth(1).unwrap();
+    let after = after.split("> euler t 0").next().unwrap();
+    assert!(
+        after.contains("Euler checked at t = 3 s (150 steps of h = 0.02 s)"),
+        "{after}"
+    );
+    assert_eq!(new_value(after, "the time Euler is checked at: "), 3.0);
+    let x = euler_by_hand(0.02, 150);
+    let exact = rk4_airplane_w(3.0);
+    let said_x = new_value(after, "Euler's x: ");
+    assert!((said_x - x).abs() <= 5e-4 * x.abs(), "{said_x} against {x}");
+    let percent = 100.0 * (x - exact).abs() / exact.abs();
+    let said = new_value(after, "Euler's percentage error: ");
+    assert!(
+        (said - percent).abs() <= 1e-3 * percent,
+        "{said}% against {percent}%"
+    );
+    // The refusals as one line each, as a screen reader says them.
+    let flat = t.replace('\n', " ");
+    let zero = flat.split("> euler t 0").nth(1).unwrap();
+    assert!(
+        zero.contains(
+            "Euler's check time stays t = 3 s: the check time is a time after the start, above 0 s"
+        ),
+        "{zero}"
+    );
+    let word = flat.split("> euler t soon").nth(1).unwrap();
+    assert!(
+        word.contains("could not read \"soon\" as a time in seconds"),
+        "{word}"
+    );
+    // 2π s, read as a value is read, and rounded to 314 whole steps of 0.02 s.
+    let tau = flat.split("> eu t 2*pi s").nth(1).unwrap();
+    assert!(
+        tau.contains("Euler checked at t = 6.28 s (314 steps"),
+        "{tau}"
+    );
+    let far = flat.split("> euler t 200").nth(1).unwrap();
+    assert!(
+        far.contains("t = 200 s is more than 5000 steps of h = 0.02 s: at most 100 s"),
+        "{far}"
+    );
+    let odd = flat.split("> euler x").nth(1).unwrap();
+    assert!(
+        odd.contains("euler takes nothing, or t and a time"),
+        "{odd}"
+    );
 }
 
 fn transcript_named(name: &str) -> &'static str {

@@ -259,6 +259,58 @@ fn e_steps_through_the_euler_ladder() {
     assert_eq!(app.curves.euler_step, 0);
 }
 
+/// E checks Euler's points at the next of ½, 1, 2 and 4 times the tutor's time (1, 2,
+/// 4 and 8 s for Airplane W), round again: the lesson's sentence, the figure's key and
+/// the status line follow, with Euler's x there what 200 steps of 0.02 s by hand give.
+#[test]
+fn shift_e_steps_through_the_check_times() {
+    let mut app = app_with(Params::airplane_w(), 10, Look::default());
+    let before = screen(&mut app, 120, 40);
+    assert!(before.contains("at t = 2 s (100 steps)"), "{before}");
+    keys(&mut app, &[KeyCode::Char('E')]);
+    let after = screen(&mut app, 120, 40);
+    assert!(after.contains("at t = 4 s (200 steps)"), "{after}");
+    // Euler by hand: x += h·v, v += h·(F0·cos ωt − b·v − k·x)/m, 200 steps of 0.02 s.
+    let (h, mut x, mut v) = (0.02, 0.0_f64, 0.0_f64);
+    for i in 0..200 {
+        let t = f64::from(i) * h;
+        let a = (1800.0 * (7f64.sqrt() * t).cos() - 1800.0 * v - 8100.0 * x) / 900.0;
+        (x, v) = (x + h * v, v + h * a);
+    }
+    let run = app.curves.euler(&app.analysis);
+    assert!((run.euler_at_check.0 - x).abs() < 1e-12, "{:?} {x}", run);
+    let said = resonance::format::num(x);
+    let status = app.status.clone().unwrap_or_default();
+    assert!(
+        status.contains("Euler checked at t = 4 s (200 steps of h = 0.02 s)")
+            && status.contains(&format!("x = {said} m"))
+            && status.ends_with("E: next"),
+        "{status}"
+    );
+    assert!(
+        app.text
+            .paragraphs
+            .iter()
+            .any(|p| p.contains("at t = 4 s") && p.contains(&format!("Euler gives x = {said} m"))),
+        "{:?}",
+        app.text.paragraphs
+    );
+    let mut seen = vec![run.t_check];
+    for _ in 0..3 {
+        keys(&mut app, &[KeyCode::Char('E')]);
+        seen.push(app.curves.euler(&app.analysis).t_check);
+    }
+    assert_eq!(seen, [4.0, 8.0, 1.0, 2.0]);
+    // A smaller step and a change of the wing keep the time chosen.
+    keys(&mut app, &[KeyCode::Char('E'), KeyCode::Char('e')]);
+    keys(
+        &mut app,
+        &[KeyCode::Char('j'), KeyCode::Char('j'), KeyCode::Right],
+    );
+    let run = app.curves.euler(&app.analysis);
+    assert_eq!((run.t_check, run.steps_to_check), (4.0, 400));
+}
+
 /// Every figure at 80×24 as it comes, beside the text (said in words where it cannot be
 /// drawn truthfully there, the wing drawn), and enlarged with z (drawn, its key whole).
 #[test]
