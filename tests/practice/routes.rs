@@ -13,7 +13,7 @@ use super::answers::{
 };
 use num_complex::Complex64;
 use resonance::model::Params;
-use resonance::practice::{Drive, Question, Topic, UnitKind};
+use resonance::practice::{Answer, Drive, Misconception, Question, Topic, UnitKind};
 use std::f64::consts::PI;
 
 /// The force of the question's drive at t.
@@ -547,6 +547,11 @@ fn peak_of(f: &dyn Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, f64) {
     (w, f(w))
 }
 
+/// Every bandwidth question names its definition, and asks one of six things: the
+/// lower point, the upper point or the width of the 3 dB pair of A(ω) or of the
+/// half-power pair of P(ω). Each answer is where a search on A(ω) or P(ω) crosses
+/// A_max/√2 or P_max/2, and typing the other definition's value of the same thing is
+/// met as the bandwidth_definition slip, with a solution in worked steps.
 #[test]
 fn bandwidths_are_where_a_search_finds_a_over_root_2_or_half_the_power() {
     let mut forms = std::collections::BTreeSet::new();
@@ -558,37 +563,72 @@ fn bandwidths_are_where_a_search_finds_a_over_root_2_or_half_the_power() {
         let amp = |w: f64| amplitude_formula(&p, w);
         let power = |w: f64| 0.5 * p.damping * w * w * amplitude_formula(&p, w).powi(2);
         let three_db = q.prompt.contains("3 dB");
-        let (f, level): (&dyn Fn(f64) -> f64, f64) = if three_db {
-            let (_, a_max) = peak_of(&amp, 1e-9, top);
-            (&amp, a_max / 2f64.sqrt())
-        } else {
-            let (_, p_max) = peak_of(&power, 1e-9, top);
-            (&power, p_max / 2.0)
+        assert_ne!(
+            three_db,
+            q.prompt.contains("half-power"),
+            "one definition named: {}",
+            q.prompt
+        );
+        // (lower, upper) where f crosses `fraction` of its peak, by bisection.
+        let pair = |f: &dyn Fn(f64) -> f64, fraction: f64| {
+            let (at, top_value) = peak_of(f, 1e-9, top);
+            let level = top_value * fraction;
+            (crossing(f, level, 1e-9, at), crossing(f, level, at, top))
         };
-        let (at, _) = peak_of(f, 1e-9, top);
-        let lower = crossing(f, level, 1e-9, at);
-        let upper = crossing(f, level, at, top);
+        let by_a = pair(&amp, 1.0 / 2f64.sqrt());
+        let by_p = pair(&power, 0.5);
         let last = q.prompt.lines().last().unwrap_or("");
-        let want = if last.contains("bandwidth") {
-            forms.insert((three_db, "width"));
-            upper - lower
-        } else if last.contains("lower") || last.contains("ω₋") || last.contains("below") {
-            forms.insert((three_db, "lower"));
-            lower
-        } else if last.contains("upper") || last.contains("ω₂") || last.contains("above") {
-            forms.insert((three_db, "upper"));
-            upper
+        let what = if last.contains("bandwidth") {
+            "width"
+        } else if last.contains("lower")
+            || last.contains("ω₋")
+            || last.contains("ω₁")
+            || last.contains("below")
+        {
+            "lower"
+        } else if last.contains("upper")
+            || last.contains("ω₊")
+            || last.contains("ω₂")
+            || last.contains("above")
+        {
+            "upper"
         } else {
-            forms.insert((three_db, "width"));
-            upper - lower
+            panic!("no point or width asked: {}", q.prompt)
+        };
+        forms.insert((three_db, what));
+        let of = |(lo, hi): (f64, f64)| match what {
+            "lower" => lo,
+            "upper" => hi,
+            _ => hi - lo,
+        };
+        let (want, other) = if three_db {
+            (of(by_a), of(by_p))
+        } else {
+            (of(by_p), of(by_a))
         };
         assert!(
             close(answer, want, 1e-6),
             "{}: {answer} vs {want}",
             q.prompt
         );
+        let trap = q
+            .traps
+            .iter()
+            .find(|t| t.misconception == Some(Misconception::BandwidthDefinition))
+            .unwrap_or_else(|| panic!("no bandwidth_definition trap: {}", q.prompt));
+        match &trap.answer {
+            Answer::Numbers(v) => assert!(
+                close(v[0], other, 1e-6),
+                "{}: trap {} vs the other definition's {other}",
+                q.prompt,
+                v[0]
+            ),
+            a => panic!("{}: a trap {a:?}", q.prompt),
+        }
+        assert!(q.hints.len() >= 2, "{}", q.prompt);
+        assert!(q.solution.lines().count() >= 2, "{}", q.prompt);
     }
-    assert_eq!(forms.len(), 4, "{forms:?}");
+    assert_eq!(forms.len(), 6, "{forms:?}");
 }
 
 /// The time a prompt states in seconds: the number before the first " s." or " s ".

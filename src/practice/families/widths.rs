@@ -16,9 +16,13 @@ use crate::practice::question::{Misconception, Topic};
 use crate::practice::rng::Rng;
 use std::f64::consts::{LN_2, PI, TAU};
 
-/// Both topics ask in four forms.
-fn forms(_topic: Topic) -> usize {
-    4
+/// The energy topic asks in four forms; the bandwidth topic in six: each definition's
+/// bandwidth and each of its two points.
+fn forms(topic: Topic) -> usize {
+    match topic {
+        Topic::Bandwidth => 6,
+        _ => 4,
+    }
 }
 
 pub(super) fn regimes(_topic: Topic) -> &'static [Regime] {
@@ -68,7 +72,7 @@ fn zeta_of(delta: f64) -> f64 {
 /// Sets a wing up for the topic, or None to draw another.
 pub(super) fn prepare(topic: Topic, v: usize, p: &Params, _rng: &mut Rng) -> Option<Params> {
     let a = Analysis::new(p);
-    match (topic, form(v, 4)) {
+    match (topic, form(v, forms(topic))) {
         // Both 3 dB points, a peak to be 3 dB below.
         (Topic::Bandwidth, _) => a
             .half_power
@@ -108,7 +112,7 @@ const HALF_POWER: &str = "the half-power points, where the drive's mean power P(
 
 fn bandwidth(s: &Sheet, v: usize) -> Parts {
     let a = s.a;
-    let f = form(v, 4);
+    let f = form(v, forms(Topic::Bandwidth));
     let hp = a.half_power;
     let lower_a = hp.and_then(|h| h.lower).unwrap_or(f64::NAN);
     let upper_a = hp.map_or(f64::NAN, |h| h.upper);
@@ -145,7 +149,7 @@ fn bandwidth(s: &Sheet, v: usize) -> Parts {
                 _ => format!("Taking the bandwidth between {THREE_DB}, find its value in s⁻¹."),
             },
             width_a,
-            a_steps.clone(),
+            a_steps,
             format!(
                 "ω₋² = {} − {} and ω₊² = {} + {}\nω₋ = {}, ω₊ = {} s⁻¹\nΔω = ω₊ − ω₋ = {} s⁻¹ (the estimate 2p = {} is good only for light damping).",
                 num(u_r),
@@ -167,7 +171,7 @@ fn bandwidth(s: &Sheet, v: usize) -> Parts {
                 _ => format!("Taking the bandwidth between {HALF_POWER}, find its value in s⁻¹."),
             },
             width_p,
-            p_steps.clone(),
+            p_steps,
             format!(
                 "ω₁ = √(ω0² + p²) − p = {} and ω₂ = √(ω0² + p²) + p = {} s⁻¹\nΔω = ω₂ − ω₁ = 2p = b/m = {} s⁻¹, exactly.",
                 num(lower_p),
@@ -184,7 +188,10 @@ fn bandwidth(s: &Sheet, v: usize) -> Parts {
                 _ => format!("Find ω₋, the lower of {THREE_DB}."),
             },
             lower_a,
-            a_steps,
+            with_sign(
+                a_steps,
+                "The lower point takes the − sign: ω₋² = ω_r² − 2pω_d.",
+            ),
             format!(
                 "ω₋² = ω_r² − 2pω_d = {} − {} = {}\nω₋ = {} s⁻¹.",
                 num(u_r),
@@ -195,14 +202,17 @@ fn bandwidth(s: &Sheet, v: usize) -> Parts {
             lower_p,
             "That is the lower half-power point of P(ω), √(ω0² + p²) − p; the 3 dB points of A are a different pair.",
         ),
-        _ => (
+        3 => (
             match ask(v) {
                 0 => format!("Find the upper of {HALF_POWER}, in s⁻¹."),
                 1 => format!("Of {HALF_POWER}, find the one above ω0 (s⁻¹)."),
                 _ => format!("Find ω₂, the upper of {HALF_POWER}."),
             },
             upper_p,
-            p_steps,
+            with_sign(
+                p_steps,
+                "Above ω0, mω is the larger, so k/ω − mω = −b: mω² − bω − k = 0, and ω₂ is its positive root.",
+            ),
             format!(
                 "k/ω − mω = −b gives mω² − bω − k = 0, so ω₂ = √(ω0² + p²) + p = √({} + {}) + {} = {} s⁻¹.",
                 s.w0sq,
@@ -212,6 +222,48 @@ fn bandwidth(s: &Sheet, v: usize) -> Parts {
             ),
             upper_a,
             "That is the upper 3 dB point of A(ω); the half-power points of P are a different pair.",
+        ),
+        4 => (
+            match ask(v) {
+                0 => format!("Find the upper of {THREE_DB}, in s⁻¹."),
+                1 => format!("Of {THREE_DB}, find the one above the peak (s⁻¹)."),
+                _ => format!("Find ω₊, the upper of {THREE_DB}."),
+            },
+            upper_a,
+            with_sign(
+                a_steps,
+                "The upper point takes the + sign: ω₊² = ω_r² + 2pω_d.",
+            ),
+            format!(
+                "ω₊² = ω_r² + 2pω_d = {} + {} = {}\nω₊ = {} s⁻¹.",
+                num(u_r),
+                num(2.0 * a.p * wd),
+                num(u_r + 2.0 * a.p * wd),
+                num(upper_a)
+            ),
+            upper_p,
+            "That is the upper half-power point of P(ω), √(ω0² + p²) + p; the 3 dB points of A are a different pair.",
+        ),
+        _ => (
+            match ask(v) {
+                0 => format!("Find the lower of {HALF_POWER}, in s⁻¹."),
+                1 => format!("Of {HALF_POWER}, find the one below ω0 (s⁻¹)."),
+                _ => format!("Find ω₁, the lower of {HALF_POWER}."),
+            },
+            lower_p,
+            with_sign(
+                p_steps,
+                "Below ω0, k/ω is the larger, so k/ω − mω = +b: mω² + bω − k = 0, and ω₁ is its positive root.",
+            ),
+            format!(
+                "k/ω − mω = b gives mω² + bω − k = 0, so ω₁ = √(ω0² + p²) − p = √({} + {}) − {} = {} s⁻¹.",
+                s.w0sq,
+                s.p2,
+                s.p,
+                num(lower_p)
+            ),
+            lower_a,
+            "That is the lower 3 dB point of A(ω); the half-power points of P are a different pair.",
         ),
     };
     let traps = vec![named(
@@ -227,6 +279,12 @@ fn bandwidth(s: &Sheet, v: usize) -> Parts {
         solution,
         traps,
     )
+}
+
+/// A definition's hints, and the sign that picks one of its two points.
+fn with_sign(mut steps: Vec<String>, sign: &str) -> Vec<String> {
+    steps.push(sign.to_string());
+    steps
 }
 
 fn energy_decay_q(s: &Sheet, v: usize) -> Parts {
