@@ -1418,7 +1418,7 @@ pub fn set_euler_check(app: &mut App, t: f64, next: &str) {
     app.refresh_text();
     let run = app.curves.euler(&app.analysis);
     let error = run.percent_error(&app.analysis).map_or(String::new(), |e| {
-        format!(", an error of {}%", crate::format::num(e))
+        format!(", {}% off", crate::format::num(e))
     });
     app.status = Some(format!(
         "Euler checked at t = {} s ({} steps of h = {} s): x = {} m, exact {} m{error}; {next}",
