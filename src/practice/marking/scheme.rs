@@ -1460,7 +1460,15 @@ fn rate_words(omega: f64) -> String {
 fn roots_words(r: &[Complex64]) -> String {
     match r {
         [a, b] if root_kind(r) == RootKind::Complex => {
-            format!("{} ± {}i", num(0.5 * (a.re + b.re)), num(a.im.abs()))
+            // Roots fitted to a student's function carry the fit's noise: a real part a
+            // millionth of the imaginary one is 0, not −4.7e-12.
+            let re = 0.5 * (a.re + b.re);
+            let re = if re.abs() < 1e-6 * a.im.abs() {
+                0.0
+            } else {
+                re
+            };
+            format!("{} ± {}i", num(re), num(a.im.abs()))
         }
         [a, _] if root_kind(r) == RootKind::Repeated => format!("{} (repeated)", num(a.re)),
         [a, b] => format!("{}, {}", num(a.re), num(b.re)),
@@ -1624,6 +1632,18 @@ fn feedback(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A fit's noise in the real part of a centre's roots is not printed as a value.
+    #[test]
+    fn roots_fitted_with_noise_read_as_a_student_writes_them() {
+        let centre = [
+            Complex64::new(-4.7e-12, 3.0),
+            Complex64::new(-4.7e-12, -3.0),
+        ];
+        assert_eq!(roots_words(&centre), "0 ± 3i");
+        let spiral = [Complex64::new(-0.25, 5.995), Complex64::new(-0.25, -5.995)];
+        assert_eq!(roots_words(&spiral), "-0.25 ± 5.995i");
+    }
 
     #[test]
     fn a_reason_and_a_case_are_read_in_either_order() {
