@@ -94,9 +94,10 @@ fn print(text: &str) -> ExitCode {
 fn run(cli: Cli) -> Result<ExitCode, String> {
     match cli.command {
         Some(Command::Practice(args)) => {
+            let in_lines = args.line;
             crate::practice::command::run(&args, |seed, no_save, start| {
-                if crate::tui::term_is_dumb() {
-                    // A terminal that cannot move the cursor gets the tutor in lines.
+                if in_lines || crate::tui::term_is_dumb() {
+                    // Asked for, or a terminal that cannot move the cursor: the tutor in lines.
                     let front = crate::tui::front::Front::Line;
                     let app = crate::tui::practice_app(seed, no_save, start, front)?;
                     return line(app);

@@ -82,6 +82,47 @@ fn a_piped_script_runs_to_the_end_of_its_input_and_exits_0() {
     assert_eq!(out.status.code(), Some(0));
 }
 
+/// `resonance practice --line` (and `--screen-reader`) opens Practice itself in lines,
+/// as `TERM=dumb` does: the seed's first question, an answer marked, its attempt saved;
+/// `--exam` opens on a timed round.
+#[test]
+fn practice_opens_in_lines_when_asked() {
+    let data = Data::new("practice");
+    for flag in ["--line", "--screen-reader"] {
+        let out = piped(
+            &["practice", flag, "--seed", "141"],
+            "0 ± 2.6458i\nquit\n",
+            &data.0,
+        );
+        assert_eq!(out.status.code(), Some(0), "{flag}");
+        let t = text(&out);
+        assert!(t.contains("Question 1 (characteristic roots):"), "{t}");
+        assert!(t.contains("> 0 ± 2.6458i\nMark: right."), "{t}");
+        assert!(!t.contains('\x1b') && !t.contains("Lesson 1 of"), "{t}");
+    }
+    let tried = &data.progress()["topics"]["roots"]["attempts"];
+    assert_eq!(tried.as_u64(), Some(2), "{}", data.progress());
+    let out = piped(
+        &["practice", "--line", "--exam", "2", "--minutes", "5"],
+        "time\nquit\n",
+        &data.0,
+    );
+    let t = text(&out);
+    assert!(t.contains("Question 1 of 2 ("), "{t}");
+    assert!(
+        t.contains("Time: 5:00 left") || t.contains("Time: 4:59 left"),
+        "{t}"
+    );
+    // The flag is for the screen: with a worksheet it is refused, naming both.
+    let out = piped(&["practice", "--line", "--print"], "", &data.0);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("'--line'") && err.contains("'--print'"),
+        "{err}"
+    );
+}
+
 /// The line mode writes the progress file the full screen reads, the same way: a
 /// checkpoint's first answer, an exam round and its attempts, and the lesson it left
 /// on, which the next start offers to go back to.

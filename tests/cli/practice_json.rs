@@ -1017,7 +1017,7 @@ fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
     let answers = dir.join("answers.txt");
     std::fs::write(&answers, "1\n").unwrap();
     let answers = answers.to_str().unwrap();
-    let flags: [(&str, &[&str]); 13] = [
+    let flags: [(&str, &[&str]); 14] = [
         ("--seed", &["--seed", "3"]),
         ("--count", &["--count", "2"]),
         ("--json", &["--json"]),
@@ -1031,6 +1031,7 @@ fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
         ("--print", &["--print"]),
         ("--ascii", &["--ascii"]),
         ("--width", &["--width", "60"]),
+        ("--line", &["--line"]),
     ];
     // What each flag does with the others: the pairs that go together.
     let together = [
@@ -1061,6 +1062,11 @@ fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
         "--print --ascii",
         "--print --width",
         "--ascii --width",
+        "--seed --line",
+        "--no-save --line",
+        "--exam --line",
+        "--minutes --line",
+        "--review --line",
     ];
     let mut refused = 0;
     for (i, (a, a_args)) in flags.iter().enumerate() {
@@ -1082,7 +1088,7 @@ fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
             }
         }
     }
-    assert_eq!(refused, 78 - together.len());
+    assert_eq!(refused, 91 - together.len());
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -101,6 +101,10 @@ pub struct PracticeArgs {
     /// Print the questions as a worksheet, numbered, then an answer key with the worked solutions (a question in parts as on a paper, [marks] after each part, its key a mark scheme), as plain text
     #[arg(long, conflicts_with_all = ["where_", "json", "mark", "due", "exam", "minutes", "review", "no_save"])]
     pub print: bool,
+    /// The Practice screen as plain lines, for a screen reader, a braille display or a script: one answer or command a line from stdin, `help` lists them (as `resonance --line`; also whenever TERM=dumb)
+    #[arg(long, visible_alias = "screen-reader",
+          conflicts_with_all = ["where_", "json", "due", "mark", "print", "export", "out", "report", "csv", "count", "ascii", "width"])]
+    pub line: bool,
     /// With --print, --mark or --report: ASCII only, every byte printable ASCII
     #[arg(long, conflicts_with_all = ["where_", "json", "due", "exam", "minutes", "review", "no_save"])]
     pub ascii: bool,
