@@ -963,37 +963,12 @@ impl<W: Write> Session<W> {
         if let Some(b) = before
             && now.item == b.item
         {
-            if now.hints > b.hints
-                && let Some(p) = self.app.practice.as_ref()
-            {
-                let total = now.hints + p.session.hints_left();
-                let new: Vec<(usize, String)> = p.session.hints_shown()[b.hints..]
-                    .iter()
-                    .enumerate()
-                    .map(|(i, h)| (b.hints + i + 1, h.clone()))
-                    .collect();
-                for (i, h) in new {
-                    self.say(&say::hint(&h, i, total));
-                }
-            }
-            if now.solution
-                && !b.solution
-                && let Some(sol) = self
-                    .app
-                    .practice
-                    .as_ref()
-                    .and_then(|p| p.session.solution())
-                    .map(str::to_string)
-            {
-                self.solution_text(&sol);
-                self.say("next gives the next question; lesson opens this question's lesson.");
-            }
-            if now.abandon && !b.abandon {
-                self.say("Abandon the round? It is marked as it stands, unanswered questions wrong. Type yes or no.");
-            }
-            if b.abandon && !now.abandon {
-                self.say("The round goes on (time says how long is left).");
-            }
+            self.say_new_help(
+                b,
+                &now,
+                "next gives the next question; lesson opens this question's lesson.",
+            );
+            self.say_abandon_change(b, &now);
             return;
         }
         self.print_item();
@@ -1002,6 +977,46 @@ impl<W: Write> Session<W> {
     /// What a command changed in a question in parts, the question the same: a part's
     /// marks (and those of later parts marked again on it), its hints and worked
     /// solution, the abandon prompt, and the part answered next, announced.
+    /// The hints and the worked solution that came since `b`, then `after` under the
+    /// solution (what to type next).
+    fn say_new_help(&mut self, b: &PracticeSeen, now: &PracticeSeen, after: &str) {
+        if now.hints > b.hints
+            && let Some(p) = self.app.practice.as_ref()
+        {
+            let total = now.hints + p.session.hints_left();
+            let new: Vec<(usize, String)> = p.session.hints_shown()[b.hints..]
+                .iter()
+                .enumerate()
+                .map(|(i, h)| (b.hints + i + 1, h.clone()))
+                .collect();
+            for (i, h) in new {
+                self.say(&say::hint(&h, i, total));
+            }
+        }
+        if now.solution
+            && !b.solution
+            && let Some(sol) = self
+                .app
+                .practice
+                .as_ref()
+                .and_then(|p| p.session.solution())
+                .map(str::to_string)
+        {
+            self.solution_text(&sol);
+            self.say(after);
+        }
+    }
+
+    /// The abandon prompt opened or closed since `b`.
+    fn say_abandon_change(&mut self, b: &PracticeSeen, now: &PracticeSeen) {
+        if now.abandon && !b.abandon {
+            self.say("Abandon the round? It is marked as it stands, unanswered questions wrong. Type yes or no.");
+        }
+        if b.abandon && !now.abandon {
+            self.say("The round goes on (time says how long is left).");
+        }
+    }
+
     fn print_part_changes(&mut self, b: &PracticeSeen, now: &PracticeSeen) {
         let Some(p) = self.app.practice.as_ref() else {
             return;
@@ -1042,38 +1057,13 @@ impl<W: Write> Session<W> {
             }
         }
         if now.part == b.part {
-            if now.hints > b.hints
-                && let Some(p) = self.app.practice.as_ref()
-            {
-                let total = now.hints + p.session.hints_left();
-                let new: Vec<(usize, String)> = p.session.hints_shown()[b.hints..]
-                    .iter()
-                    .enumerate()
-                    .map(|(i, h)| (b.hints + i + 1, h.clone()))
-                    .collect();
-                for (i, h) in new {
-                    self.say(&say::hint(&h, i, total));
-                }
-            }
-            if now.solution
-                && !b.solution
-                && let Some(sol) = self
-                    .app
-                    .practice
-                    .as_ref()
-                    .and_then(|p| p.session.solution())
-                    .map(str::to_string)
-            {
-                self.solution_text(&sol);
-                self.say("part X goes to another part; next gives the next question.");
-            }
+            self.say_new_help(
+                b,
+                now,
+                "part X goes to another part; next gives the next question.",
+            );
         }
-        if now.abandon && !b.abandon {
-            self.say("Abandon the round? It is marked as it stands, unanswered questions wrong. Type yes or no.");
-        }
-        if b.abandon && !now.abandon {
-            self.say("The round goes on (time says how long is left).");
-        }
+        self.say_abandon_change(b, now);
         let finished = !in_round
             && self
                 .app

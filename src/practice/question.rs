@@ -117,50 +117,19 @@ pub enum AnswerKind {
 
 impl Topic {
     /// Every topic: the single questions, then the questions in parts.
-    pub const ALL: [Topic; 42] = [
-        Topic::NaturalFrequency,
-        Topic::DampingCase,
-        Topic::Roots,
-        Topic::DampedFrequency,
-        Topic::ResonantFrequency,
-        Topic::Amplitude,
-        Topic::Phase,
-        Topic::Constants,
-        Topic::QualityFactor,
-        Topic::SteadyState,
-        Topic::CriticalDamping,
-        Topic::DesignDamping,
-        Topic::Period,
-        Topic::FrequencyHz,
-        Topic::LogDecrement,
-        Topic::SettlingTime,
-        Topic::PeakAmplitude,
-        Topic::EnergyPerCycle,
-        Topic::AveragePower,
-        Topic::PureResonance,
-        Topic::GeneralSolution,
-        Topic::ParticularSolution,
-        Topic::IvpSolution,
-        Topic::SineDrive,
-        Topic::ConstantDrive,
-        Topic::RegimeFromSolution,
-        Topic::TrialCoefficients,
-        Topic::FirstOrderSystem,
-        Topic::EulerStep,
-        Topic::TimeOfEvent,
-        Topic::ParameterRange,
-        Topic::InverseProblem,
-        Topic::Bandwidth,
-        Topic::EnergyDecayQ,
-        Topic::PaperTrialIvp,
-        Topic::PaperErf,
-        Topic::PaperPureResonance,
-        Topic::PaperConstantLoad,
-        Topic::PaperDampingDesign,
-        Topic::PaperResonancePeak,
-        Topic::PaperEnergy,
-        Topic::PaperVerifyTrial,
-    ];
+    pub const ALL: [Topic; 42] = {
+        let mut all = [Topic::NaturalFrequency; 42];
+        let mut i = 0;
+        while i < all.len() {
+            all[i] = if i < Topic::SINGLE.len() {
+                Topic::SINGLE[i]
+            } else {
+                Topic::STRUCTURED[i - Topic::SINGLE.len()]
+            };
+            i += 1;
+        }
+        all
+    };
 
     /// The topics of questions in parts ([`crate::practice::StructuredQuestion`]).
     pub const STRUCTURED: [Topic; 8] = [
