@@ -950,6 +950,27 @@ fn due_json_lists_every_topic_with_the_five_fields() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// `--count` belongs to the set's outputs: on its own (the Practice screen, which asks
+/// until the student stops) it is refused, saying where it applies, rather than ignored.
+#[test]
+fn a_count_the_screen_would_ignore_is_refused_saying_where_it_applies() {
+    for args in [
+        &["practice", "--count", "5"][..],
+        &["practice", "--seed", "3", "--count", "5", "--no-save"][..],
+        &["practice", "--count", "5", "--line"][..],
+    ] {
+        let out = run(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("'--count"), "{args:?}: {err}");
+    }
+    // Where it applies, it is taken.
+    let out = run(&["practice", "--seed", "3", "--count", "5", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v.as_array().map(Vec::len), Some(5));
+}
+
 #[test]
 fn exam_flags_are_checked() {
     for (args, words) in [

@@ -50,11 +50,11 @@ pub struct PracticeArgs {
           value_parser = values::whole("a seed", 0, u64::MAX),
           conflicts_with_all = ["where_", "due"])]
     pub seed: Option<u64>,
-    /// How many questions --json, --print, --mark and --export take
-    #[arg(long, value_name = "K", default_value_t = 10, allow_hyphen_values = true,
+    /// How many questions --json, --print, --mark and --export take [default: 10]
+    #[arg(long, value_name = "K", allow_hyphen_values = true,
           value_parser = values::whole("the count", 0, MAX_COUNT),
           conflicts_with_all = ["where_", "due", "exam", "minutes", "review"])]
-    pub count: u64,
+    pub count: Option<u64>,
     /// Print the questions as one JSON array and exit, without the UI
     #[arg(long, conflicts_with_all = ["where_", "print", "exam", "minutes", "review", "no_save", "ascii", "width"])]
     pub json: bool,
@@ -115,6 +115,16 @@ pub struct PracticeArgs {
           conflicts_with_all = ["where_", "json", "due", "exam", "minutes", "review", "no_save"])]
     pub width: Option<u16>,
 }
+
+impl PracticeArgs {
+    /// How many questions the set's outputs take: `--count`, or 10.
+    pub fn question_count(&self) -> usize {
+        self.count.unwrap_or(DEFAULT_COUNT) as usize
+    }
+}
+
+/// How many questions `--json`, `--print`, `--mark` and `--export` take without `--count`.
+pub const DEFAULT_COUNT: u64 = 10;
 
 /// One question in the `--json` contract: these five fields, in this order.
 #[derive(Serialize)]
@@ -293,7 +303,7 @@ pub fn run(
         ascii: args.ascii,
     };
     if let Some(format) = args.export {
-        return export_set(seed, args.count as usize, format, args.out.as_deref());
+        return export_set(seed, args.question_count(), format, args.out.as_deref());
     }
     if !args.report.is_empty() {
         let r = report::read(&args.report, chrono::Utc::now());
@@ -317,7 +327,7 @@ pub fn run(
     if let [file] = args.mark.as_slice()
         && !args.csv
     {
-        let items = set::items(seed, args.count as usize);
+        let items = set::items(seed, args.question_count());
         let answers = mark::read_answers(file, &items)?;
         let marks = mark_items(&items, &answers);
         let text = if args.json {
@@ -328,7 +338,7 @@ pub fn run(
         return Ok(print(&text));
     }
     if !args.mark.is_empty() {
-        let items = set::items(seed, args.count as usize);
+        let items = set::items(seed, args.question_count());
         let marked = class::mark(seed, &items, &args.mark);
         if args.mark.len() == 1
             && let Some(u) = marked.unread.first()
@@ -347,11 +357,18 @@ pub fn run(
         return Ok(print_and_warn(&text, &failed));
     }
     if args.print {
-        let items = set::items(seed, args.count as usize);
+        let items = set::items(seed, args.question_count());
         return Ok(print(&layout.finish(&worksheet(seed, &items, layout))));
     }
     if args.json {
-        return Ok(print(&format!("{}\n", json(seed, args.count as usize))));
+        return Ok(print(&format!("{}\n", json(seed, args.question_count()))));
+    }
+    if args.count.is_some() {
+        // The screen asks until the student stops: a count there would be ignored.
+        return Err(
+            "'--count' sets how many questions --json, --print, --mark and --export take; the Practice screen goes on until you stop (--exam N opens a round of N)"
+                .to_string(),
+        );
     }
     let start = match (args.exam, args.minutes) {
         (None, None) if args.review => Start::Review,
