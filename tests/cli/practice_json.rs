@@ -1032,13 +1032,19 @@ fn due_listing_snapshot() {
 
 /// Every pair of `practice` flags that cannot be combined is refused, naming both (two
 /// things to do at once, or a flag the other would ignore); every other pair is taken.
+/// The teacher's flags (`--csv`, `--export`, `--out`, `--report`) keep the same rule.
 #[test]
 fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
     let dir = due_dir("pairs");
     let answers = dir.join("answers.txt");
     std::fs::write(&answers, "1\n").unwrap();
     let answers = answers.to_str().unwrap();
-    let flags: [(&str, &[&str]); 14] = [
+    let progress = dir.join("progress-copy.json");
+    std::fs::write(&progress, "{}").unwrap();
+    let progress = progress.to_str().unwrap();
+    let out_file = dir.join("quiz.gift");
+    let out_file = out_file.to_str().unwrap();
+    let flags: [(&str, &[&str]); 18] = [
         ("--seed", &["--seed", "3"]),
         ("--count", &["--count", "2"]),
         ("--json", &["--json"]),
@@ -1052,6 +1058,10 @@ fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
         ("--print", &["--print"]),
         ("--ascii", &["--ascii"]),
         ("--width", &["--width", "60"]),
+        ("--csv", &["--csv"]),
+        ("--export", &["--export", "gift"]),
+        ("--out", &["--out", out_file]),
+        ("--report", &["--report", progress]),
         ("--line", &["--line"]),
     ];
     // What each flag does with the others: the pairs that go together.
@@ -1088,6 +1098,18 @@ fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
         "--exam --line",
         "--minutes --line",
         "--review --line",
+        "--seed --csv",
+        "--count --csv",
+        "--mark --csv",
+        "--csv --report",
+        "--seed --export",
+        "--count --export",
+        "--export --out",
+        "--seed --out",
+        "--count --out",
+        "--json --report",
+        "--ascii --report",
+        "--width --report",
     ];
     let mut refused = 0;
     for (i, (a, a_args)) in flags.iter().enumerate() {
@@ -1109,7 +1131,7 @@ fn each_pair_of_flags_that_cannot_be_combined_is_refused_naming_both() {
             }
         }
     }
-    assert_eq!(refused, 91 - together.len());
+    assert_eq!(refused, 18 * 17 / 2 - together.len());
     let _ = std::fs::remove_dir_all(&dir);
 }
 
