@@ -2023,19 +2023,21 @@ fn worked_solutions_give_p_of_i_omega_its_size_and_angle_then_the_amplitude() {
 }
 
 /// With no damper the free motion never dies away, so no question on an undamped wing
-/// says that it has (the forced part is asked for instead).
+/// says that it has (the forced part is asked for instead), nor calls it damped or gives
+/// it a damper.
 #[test]
 fn no_question_says_an_undamped_transient_dies_away() {
     let mut undamped = 0;
     for q in many() {
         if q.params.damping == 0.0 && q.params.stiffness > 0.0 {
             undamped += 1;
-            assert!(
-                !q.prompt.contains("transient has died away"),
-                "{:?}: {}",
-                q.topic,
-                q.prompt
-            );
+            for said in [
+                "transient has died away",
+                "a damped spring",
+                "a damper of constant",
+            ] {
+                assert!(!q.prompt.contains(said), "{:?}: {}", q.topic, q.prompt);
+            }
         }
     }
     assert!(undamped > 20, "only {undamped} undamped wings asked about");

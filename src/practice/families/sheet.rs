@@ -161,6 +161,11 @@ impl Sheet<'_> {
     pub(super) fn intro(&self, v: usize) -> String {
         match (v / 3) % 3 {
             0 => format!("{}: {}.", self.wing(), self.equation),
+            // With b = 0 there is no damper to name.
+            1 if self.a.params.damping == 0.0 => format!(
+                "A wing section is modelled as a spring–mass system with m = {} kg, k = {} N/m and no damping (b = 0), so that {}.",
+                self.m, self.k, self.equation
+            ),
             1 => format!(
                 "A wing section is modelled as a damped spring–mass system with m = {} kg, b = {} kg/s and k = {} N/m, so that {}.",
                 self.m, self.b, self.k, self.equation
@@ -176,6 +181,10 @@ impl Sheet<'_> {
     pub(super) fn free_intro(&self, v: usize) -> String {
         match (v / 3) % 3 {
             0 => format!("{}.", self.wing()),
+            1 if self.a.params.damping == 0.0 => format!(
+                "A wing section of mass m = {} kg is held by a structure of stiffness k = {} N/m, with no damper (b = 0).",
+                self.m, self.k
+            ),
             1 => format!(
                 "A wing section of mass m = {} kg is held by a structure of stiffness k = {} N/m and a damper of constant b = {} kg/s.",
                 self.m, self.k, self.b
