@@ -655,18 +655,7 @@ impl<W: Write> Session<W> {
                 self.act(Action::GoLesson(i));
             }
             C::Reset => self.act(Action::Reset),
-            C::Euler => {
-                self.act(Action::EulerStep);
-                // The screen's message names its key; here the command is typed again.
-                let ladder = crate::model::system::ladder(&self.app.analysis);
-                let i = self.app.curves.euler_step;
-                self.app.status = Some(format!(
-                    "Euler's h = {} s ({} of {}; euler again for the next).",
-                    crate::format::num(ladder[i.min(ladder.len() - 1)]),
-                    i + 1,
-                    ladder.len()
-                ));
-            }
+            C::Euler => self.act(Action::EulerStep),
             C::EulerCheck(text) => self.euler_check(&text),
             C::Checkpoint => self.act(Action::OpenCheckpoint),
             C::Answer(text) => self.checkpoint_answer(&text),
@@ -747,11 +736,7 @@ impl<W: Write> Session<W> {
                 num(latest)
             ),
             Some(t) => {
-                return crate::tui::state::set_euler_check(
-                    &mut self.app,
-                    t,
-                    "euler t and a time for another.",
-                );
+                return crate::tui::state::set_euler_check(&mut self.app, t);
             }
         };
         let run = self.app.curves.euler(&self.app.analysis);

@@ -32,6 +32,10 @@ pub enum Do {
     Review,
     /// Abandon the running exam round.
     Abandon,
+    /// Euler's next, smaller step h.
+    EulerStep,
+    /// Another time to check Euler's points at.
+    EulerCheck,
 }
 
 impl Front {
@@ -54,6 +58,10 @@ impl Front {
             (Front::Line, Do::Review) => "type review",
             (Front::Screen, Do::Abandon) => "Esc",
             (Front::Line, Do::Abandon) => "abandon",
+            (Front::Screen, Do::EulerStep) => "e",
+            (Front::Line, Do::EulerStep) => "euler",
+            (Front::Screen, Do::EulerCheck) => "E",
+            (Front::Line, Do::EulerCheck) => "euler t",
         }
     }
 
@@ -81,6 +89,10 @@ impl Front {
             (Front::Line, Do::Review) => "the review command works in practice",
             (Front::Screen, Do::Abandon) => "Esc to abandon it",
             (Front::Line, Do::Abandon) => "type abandon to give it up",
+            (Front::Screen, Do::EulerStep) => "e: next",
+            (Front::Line, Do::EulerStep) => "euler again for the next",
+            (Front::Screen, Do::EulerCheck) => "E: next",
+            (Front::Line, Do::EulerCheck) => "euler t and a time for another.",
         }
     }
 }

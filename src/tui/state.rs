@@ -1146,10 +1146,11 @@ fn update_normal(app: &mut App, action: Action) {
             app.refresh_text();
             let ladder = crate::model::system::ladder(&app.analysis);
             app.status = Some(format!(
-                "Euler's h = {} s ({} of {}; e: next)",
+                "Euler's h = {} s ({} of {}; {}).",
                 crate::format::num(ladder[i]),
                 i + 1,
-                ladder.len()
+                ladder.len(),
+                app.front.how(super::front::Do::EulerStep)
             ));
         }
         Action::EulerCheck => {
@@ -1158,7 +1159,7 @@ fn update_normal(app: &mut App, action: Action) {
                 .euler_check
                 .unwrap_or_else(|| crate::model::system::check_time(&app.analysis));
             let t = crate::model::system::next_check_time(&app.analysis, now);
-            set_euler_check(app, t, "E: next");
+            set_euler_check(app, t);
         }
         Action::OpenPractice => {
             let seed = crate::practice::session::fresh_seed();
@@ -1412,8 +1413,9 @@ fn update_edit(app: &mut App, action: Action, mut line: LineEdit) {
 }
 
 /// Euler's points checked at `t` from now on, and the status line saying where and how
-/// far off they are (`next` names how to go on).
-pub fn set_euler_check(app: &mut App, t: f64, next: &str) {
+/// far off they are, and how to choose another time here.
+pub fn set_euler_check(app: &mut App, t: f64) {
+    let next = app.front.how(super::front::Do::EulerCheck);
     app.curves.set_euler_check(Some(t));
     app.refresh_text();
     let run = app.curves.euler(&app.analysis);
